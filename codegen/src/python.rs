@@ -1,0 +1,176 @@
+//! Runs the sympy derivation with its pinned sympy, provisioning a private
+//! virtual environment under the workspace's `target/` the first time.
+//!
+//! This is what lets `cargo test` and `croc-codegen regenerate` work on a
+//! fresh machine with nothing installed by hand but Python itself.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+/// The workspace root (the directory holding `derivation/`).
+pub fn workspace_root() -> PathBuf {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    here.parent().unwrap_or(here).to_path_buf()
+}
+
+/// `derivation/` in the workspace.
+pub fn derivation_dir() -> PathBuf {
+    workspace_root().join("derivation")
+}
+
+/// The committed derivation output read by the proc-macro.
+pub fn curves_path() -> PathBuf {
+    derivation_dir().join("curves.json")
+}
+
+/// Why the derivation could not be run.
+#[derive(Debug)]
+pub enum ProvisionError {
+    /// No Python interpreter.
+    PythonMissing {
+        /// The command tried.
+        tried: String,
+        /// What running it said.
+        detail: String,
+    },
+    /// `python -m venv` or `pip install` failed.
+    Setup {
+        /// The command that failed.
+        step: String,
+        /// Its output.
+        output: String,
+    },
+    /// Reading or writing the environment failed.
+    Io(std::io::Error),
+}
+
+impl fmt::Display for ProvisionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ProvisionError::PythonMissing { tried, detail } => write!(
+                f,
+                "cannot run `{tried}` ({detail}). The derivation needs Python 3.11 or newer with \
+                 the venv module: install it (Debian/Ubuntu: `apt-get install python3 python3-venv`) \
+                 or point CROC_PYTHON at an interpreter"
+            ),
+            ProvisionError::Setup { step, output } => {
+                write!(f, "provisioning the derivation environment failed at `{step}`:\n{output}")
+            }
+            ProvisionError::Io(e) => write!(f, "provisioning the derivation environment: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ProvisionError {}
+
+impl From<std::io::Error> for ProvisionError {
+    fn from(e: std::io::Error) -> Self {
+        ProvisionError::Io(e)
+    }
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join("target"))
+}
+
+fn run(step: &str, cmd: &mut Command) -> Result<(), ProvisionError> {
+    let out = cmd.stdin(Stdio::null()).output()?;
+    if out.status.success() {
+        Ok(())
+    } else {
+        Err(ProvisionError::Setup {
+            step: step.to_string(),
+            output: format!(
+                "{}{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            ),
+        })
+    }
+}
+
+/// The interpreter of a virtual environment holding exactly the pinned
+/// requirements, created (once per requirements change) under `target/`.
+pub fn provision() -> Result<PathBuf, ProvisionError> {
+    let requirements_path = derivation_dir().join("requirements.txt");
+    let requirements = std::fs::read_to_string(&requirements_path)?;
+    let venv = target_dir().join("derivation-venv");
+    let python = venv.join("bin").join("python");
+    let stamp = venv.join("croc-requirements.txt");
+    if python.exists() && std::fs::read_to_string(&stamp).ok().as_deref() == Some(&requirements) {
+        return Ok(python);
+    }
+
+    let base = std::env::var("CROC_PYTHON").unwrap_or_else(|_| "python3".to_string());
+    match Command::new(&base)
+        .arg("--version")
+        .stdin(Stdio::null())
+        .output()
+    {
+        Ok(out) if out.status.success() => {}
+        Ok(out) => {
+            return Err(ProvisionError::PythonMissing {
+                tried: base,
+                detail: String::from_utf8_lossy(&out.stderr).trim().to_string(),
+            })
+        }
+        Err(e) => {
+            return Err(ProvisionError::PythonMissing {
+                tried: base,
+                detail: e.to_string(),
+            })
+        }
+    }
+
+    // Build beside the final place and rename, so an interrupted or
+    // concurrent setup never leaves a half-made environment in use.
+    std::fs::create_dir_all(target_dir())?;
+    let staging = target_dir().join(format!("derivation-venv.tmp-{}", std::process::id()));
+    if staging.exists() {
+        std::fs::remove_dir_all(&staging)?;
+    }
+    run(
+        &format!("{base} -m venv"),
+        Command::new(&base).arg("-m").arg("venv").arg(&staging),
+    )?;
+    let staged_python = staging.join("bin").join("python");
+    run(
+        "pip install -r derivation/requirements.txt",
+        Command::new(&staged_python)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+                "-r",
+            ])
+            .arg(&requirements_path),
+    )?;
+    std::fs::write(staging.join("croc-requirements.txt"), &requirements)?;
+    if venv.exists() {
+        std::fs::remove_dir_all(&venv)?;
+    }
+    if let Err(e) = std::fs::rename(&staging, &venv) {
+        // Another process finished first: use its environment.
+        std::fs::remove_dir_all(&staging).ok();
+        if !python.exists() {
+            return Err(e.into());
+        }
+    }
+    Ok(python)
+}
+
+/// A command running `derivation/derivate.py ARGS` with the pinned sympy.
+pub fn derivation_command(args: &[&str]) -> Result<Command, ProvisionError> {
+    let python = provision()?;
+    let mut cmd = Command::new(python);
+    cmd.arg(derivation_dir().join("derivate.py"))
+        .args(args)
+        .current_dir(workspace_root())
+        .stdin(Stdio::null());
+    Ok(cmd)
+}

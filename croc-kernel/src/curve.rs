@@ -1,0 +1,250 @@
+//! The values generated code produces, and their evaluation.
+//!
+//! Everything is affine in the free control point `y`: a control point or
+//! polynomial coefficient of the CoM curve is `alpha y + b` ([`AffinePoint`]),
+//! one of the wrench curve is `W y + s` ([`AffineWrench`]). Buffers have a
+//! compile-time capacity sized from the derivation ([`crate::MAX_DEGREE`]).
+
+use crate::real::Real;
+use crate::variants::{MAX_DEGREE, MAX_WRENCH_DEGREE};
+
+/// Boundary states of a curve over `[0, duration]`. A variant reads only the
+/// fields its constraints name (`dc1` only with `end_vel`, ...).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BoundaryConditions<F> {
+    /// Initial position `c0`.
+    pub c0: [F; 3],
+    /// Initial velocity `dc0`.
+    pub dc0: [F; 3],
+    /// Initial acceleration `ddc0`.
+    pub ddc0: [F; 3],
+    /// Final position `c1` (ignored by free-end variants).
+    pub c1: [F; 3],
+    /// Final velocity `dc1`.
+    pub dc1: [F; 3],
+    /// Final acceleration `ddc1`.
+    pub ddc1: [F; 3],
+    /// Total duration `T > 0`.
+    pub duration: F,
+}
+
+/// `alpha y + b`: a point (or vector) of the CoM curve, affine in `y`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AffinePoint<F> {
+    /// Scalar coefficient of `y`.
+    pub alpha: F,
+    /// Constant part.
+    pub b: [F; 3],
+}
+
+/// `W y + s`: a 6-D wrench value, affine in `y`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AffineWrench<F> {
+    /// `W` (6x3, row major).
+    pub wy: [[F; 3]; 6],
+    /// `s`.
+    pub ws: [F; 6],
+}
+
+/// `y^T Q y + q^T y + r`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct QuadraticCost<F> {
+    /// `Q` (symmetric).
+    pub q_matrix: [[F; 3]; 3],
+    /// `q`.
+    pub q_vector: [F; 3],
+    /// `r`.
+    pub r: F,
+}
+
+/// Values that are affine in `y` and so can be combined linearly.
+pub trait Affine<F: Real>: Copy {
+    /// `self * k + other`.
+    fn mul_add(self, k: F, other: Self) -> Self;
+}
+
+impl<F: Real> Affine<F> for AffinePoint<F> {
+    #[inline]
+    fn mul_add(self, k: F, other: Self) -> Self {
+        let mut b = other.b;
+        for (o, s) in b.iter_mut().zip(self.b) {
+            *o += s * k;
+        }
+        AffinePoint {
+            alpha: self.alpha * k + other.alpha,
+            b,
+        }
+    }
+}
+
+impl<F: Real> Affine<F> for AffineWrench<F> {
+    #[inline]
+    fn mul_add(self, k: F, other: Self) -> Self {
+        let mut out = other;
+        for (orow, srow) in out.wy.iter_mut().zip(self.wy) {
+            for (o, s) in orow.iter_mut().zip(srow) {
+                *o += s * k;
+            }
+        }
+        for (o, s) in out.ws.iter_mut().zip(self.ws) {
+            *o += s * k;
+        }
+        out
+    }
+}
+
+impl<F: Real> AffinePoint<F> {
+    /// The point for a given free point `y`.
+    #[inline]
+    pub fn at(&self, y: &[F; 3]) -> [F; 3] {
+        let mut p = self.b;
+        for (p, y) in p.iter_mut().zip(y) {
+            *p += self.alpha * *y;
+        }
+        p
+    }
+}
+
+impl<F: Real> AffineWrench<F> {
+    /// The wrench for a given free point `y`.
+    #[inline]
+    pub fn at(&self, y: &[F; 3]) -> [F; 6] {
+        let mut w = self.ws;
+        for (w, row) in w.iter_mut().zip(&self.wy) {
+            *w += row[0] * y[0] + row[1] * y[1] + row[2] * y[2];
+        }
+        w
+    }
+}
+
+impl<F: Real> QuadraticCost<F> {
+    /// The cost for a given free point `y`.
+    pub fn at(&self, y: &[F; 3]) -> F {
+        let mut total = self.r;
+        for ((row, q), yj) in self.q_matrix.iter().zip(&self.q_vector).zip(y) {
+            let mut inner = *q;
+            for (qjk, yk) in row.iter().zip(y) {
+                inner += *qjk * *yk;
+            }
+            total += inner * *yj;
+        }
+        total
+    }
+}
+
+/// A list of at most `CAP` values (control points or polynomial
+/// coefficients) stored inline: no heap, `Copy`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Points<T, const CAP: usize> {
+    len: usize,
+    items: [T; CAP],
+}
+
+impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
+    /// The values of `array`; `N > CAP` is a compile-time error.
+    #[inline]
+    pub fn from_array<const N: usize>(array: [T; N]) -> Self {
+        const { assert!(N <= CAP, "more points than the buffer capacity") };
+        let mut items = [T::default(); CAP];
+        for (dst, src) in items.iter_mut().zip(array) {
+            *dst = src;
+        }
+        Points { len: N, items }
+    }
+
+    /// The values, in order.
+    #[inline]
+    pub fn as_slice(&self) -> &[T] {
+        self.items.get(..self.len).unwrap_or(&[])
+    }
+
+    /// How many values there are.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Treats the values as Bezier control points on `s in [0, 1]` and
+    /// evaluates the curve at `s` (de Casteljau: stable, no binomials).
+    pub fn bezier_at<F: Real>(&self, s: F) -> T
+    where
+        T: Affine<F>,
+    {
+        let mut work = self.items;
+        let one_minus = F::ONE - s;
+        for level in (1..self.len).rev() {
+            for i in 0..level {
+                if let (Some(&a), Some(&b)) = (work.get(i), work.get(i + 1)) {
+                    if let Some(w) = work.get_mut(i) {
+                        *w = a.mul_add(one_minus, b.mul_add(s, T::default()));
+                    }
+                }
+            }
+        }
+        work.first().copied().unwrap_or_default()
+    }
+
+    /// Treats the values as power-basis coefficients (constant first) and
+    /// evaluates the polynomial at `s` (Horner).
+    pub fn polynomial_at<F: Real>(&self, s: F) -> T
+    where
+        T: Affine<F>,
+    {
+        let mut coeffs = self.as_slice().iter().rev();
+        let mut acc = coeffs.next().copied().unwrap_or_default();
+        for c in coeffs {
+            acc = acc.mul_add(s, *c);
+        }
+        acc
+    }
+}
+
+impl<T: Copy + Default, const CAP: usize> core::ops::Deref for Points<T, CAP> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        self.as_slice()
+    }
+}
+
+/// Capacity of a curve's control-point buffer.
+pub const MAX_CURVE_POINTS: usize = MAX_DEGREE + 1;
+/// Capacity of a wrench curve's control-point buffer.
+pub const MAX_WRENCH_POINTS: usize = MAX_WRENCH_DEGREE + 1;
+
+/// Control points (or power coefficients) of a CoM curve, affine in `y`.
+pub type ControlPoints<F> = Points<AffinePoint<F>, MAX_CURVE_POINTS>;
+/// Control points (or power coefficients) of a wrench curve, affine in `y`.
+pub type WrenchPoints<F> = Points<AffineWrench<F>, MAX_WRENCH_POINTS>;
+
+/// Power-basis coefficients in `s = t / T` of the CoM curve and its time
+/// derivatives (`dc/dt`, `d2c/dt2`, not `d/ds`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurvePolynomial<F> {
+    /// `c(s)`.
+    pub position: ControlPoints<F>,
+    /// `dc/dt (s)`.
+    pub velocity: ControlPoints<F>,
+    /// `d2c/dt2 (s)`.
+    pub acceleration: ControlPoints<F>,
+}
+
+impl<F: Real> CurvePolynomial<F> {
+    /// `c` at `s = t / T`, affine in `y`.
+    pub fn position_at(&self, s: F) -> AffinePoint<F> {
+        self.position.polynomial_at(s)
+    }
+    /// `dc/dt` at `s = t / T`, affine in `y`.
+    pub fn velocity_at(&self, s: F) -> AffinePoint<F> {
+        self.velocity.polynomial_at(s)
+    }
+    /// `d2c/dt2` at `s = t / T`, affine in `y`.
+    pub fn acceleration_at(&self, s: F) -> AffinePoint<F> {
+        self.acceleration.polynomial_at(s)
+    }
+}

@@ -1,0 +1,58 @@
+//! The CROC kernel: `#![no_std]`, no heap, no panics.
+//!
+//! This part holds the curve variants generated from the sympy derivation
+//! (`derivation/curves.json`, expanded by `croc_macros::curve_variants!`):
+//! for each set of boundary constraints, the CoM Bezier curve with one free
+//! control point `y` and the 6-D wrench curve `w(t) = W(t) y + s(t)` that
+//! makes the centroidal dynamics linear in `y` (Fernbach, Tonneau, Taix,
+//! IROS 2018; conventions in MATH.md).
+//!
+//! ```
+//! use croc_kernel::{BoundaryConditions, CurveVariant, VariantId};
+//! use croc_kernel::variants::C0Dc0Ddc0Ddc1Dc1C1;
+//!
+//! let bc = BoundaryConditions {
+//!     c0: [0.0, 0.0, 0.8],
+//!     c1: [0.2, 0.0, 0.8],
+//!     duration: 1.2,
+//!     ..Default::default()
+//! };
+//! let w = C0Dc0Ddc0Ddc1Dc1C1::wrench_points(&bc, &[0.0, 0.0, -9.81]);
+//! assert_eq!(w.len(), 10); // degree 2n - 3 = 9
+//! let same = VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap();
+//! assert_eq!(same.wrench_points(&bc, &[0.0, 0.0, -9.81]), w);
+//! ```
+
+#![no_std]
+#![deny(missing_docs)]
+#![deny(
+    clippy::indexing_slicing,
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::unreachable,
+    clippy::todo,
+    clippy::unimplemented
+)]
+
+// Generated code names kernel items as `::croc_kernel::...`, also from inside this crate.
+extern crate self as croc_kernel;
+
+pub mod curve;
+pub mod real;
+pub mod variant;
+
+/// The generated variants: one zero-sized type per constraint set, each
+/// implementing [`CurveVariant`], and [`VariantId`](variants::VariantId) to
+/// pick one at run time.
+pub mod variants {
+    croc_macros::curve_variants!(path = "derivation/curves.json");
+}
+
+pub use curve::{
+    Affine, AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, CurvePolynomial, Points,
+    QuadraticCost, WrenchPoints, MAX_CURVE_POINTS, MAX_WRENCH_POINTS,
+};
+pub use real::Real;
+pub use variant::{Constraint, ConstraintSet, CurveVariant, VariantInfo};
+pub use variants::{VariantId, MAX_DEGREE, MAX_WRENCH_DEGREE};

@@ -1,0 +1,86 @@
+//! The float bundle trait: f32 and f64 share every code path.
+
+use core::fmt::Debug;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A real number type the kernel computes with (`f32` or `f64`).
+///
+/// Math goes through `libm`, since `core` has no `sqrt` without std.
+pub trait Real:
+    Copy
+    + Default
+    + Debug
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+    + 'static
+{
+    /// 0
+    const ZERO: Self;
+    /// 1
+    const ONE: Self;
+    /// Machine epsilon.
+    const EPSILON: Self;
+    /// The nearest value of this type (generated constants go through this).
+    fn from_f64(x: f64) -> Self;
+    /// Widens to f64.
+    fn to_f64(self) -> f64;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Neither NaN nor infinite.
+    fn is_finite(self) -> bool;
+    /// The larger of two values (NaN-ignoring like `f64::max`).
+    fn max(self, other: Self) -> Self;
+    /// The smaller of two values.
+    fn min(self, other: Self) -> Self;
+}
+
+macro_rules! impl_real {
+    ($t:ty, $sqrt:path, $fabs:path, $fmax:path, $fmin:path) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const EPSILON: Self = <$t>::EPSILON;
+            #[inline(always)]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $fabs(self)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                $fmax(self, other)
+            }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                $fmin(self, other)
+            }
+        }
+    };
+}
+
+impl_real!(f64, libm::sqrt, libm::fabs, libm::fmax, libm::fmin);
+impl_real!(f32, libm::sqrtf, libm::fabsf, libm::fmaxf, libm::fminf);

@@ -1,0 +1,161 @@
+//! `curve_variants!`: expands the committed sympy derivation output into the
+//! kernel's variant types. A thin shell over `croc-codegen`, which holds the
+//! model, the validation and the emission.
+//!
+//! ```ignore
+//! croc_macros::curve_variants!(path = "derivation/curves.json");
+//! croc_macros::curve_variants!(path = "derivation/curves.json", variants = [c0_dc0_c1]);
+//! ```
+//!
+//! `path` is looked up from the invoking crate's manifest directory upwards,
+//! so a workspace member names the workspace-relative path. Cargo rebuilds
+//! the invoking crate whenever that file changes.
+
+#![deny(missing_docs)]
+
+use std::path::PathBuf;
+
+use proc_macro2::{Span, TokenStream};
+use quote::quote;
+use syn::parse::{Parse, ParseStream};
+use syn::punctuated::Punctuated;
+use syn::{bracketed, Ident, LitStr, Token};
+
+/// Expands every variant of the derivation output (or those listed in
+/// `variants = [..]`) into `CurveVariant` types and the `VariantId` enum.
+#[proc_macro]
+pub fn curve_variants(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    match syn::parse::<Args>(input).and_then(expand) {
+        Ok(tokens) => tokens.into(),
+        Err(err) => err.to_compile_error().into(),
+    }
+}
+
+struct Args {
+    path: LitStr,
+    variants: Option<Vec<Ident>>,
+}
+
+impl Parse for Args {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let mut path = None;
+        let mut variants = None;
+        while !input.is_empty() {
+            let key: Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            match key.to_string().as_str() {
+                "path" if path.is_none() => path = Some(input.parse()?),
+                "variants" if variants.is_none() => {
+                    let content;
+                    bracketed!(content in input);
+                    let list = Punctuated::<Ident, Token![,]>::parse_terminated(&content)?;
+                    variants = Some(list.into_iter().collect());
+                }
+                "path" | "variants" => {
+                    return Err(syn::Error::new(key.span(), format!("`{key}` given twice")))
+                }
+                _ => {
+                    return Err(syn::Error::new(
+                        key.span(),
+                        format!("unknown argument `{key}`: expected `path` or `variants`"),
+                    ))
+                }
+            }
+            if !input.is_empty() {
+                input.parse::<Token![,]>()?;
+            }
+        }
+        let path = path.ok_or_else(|| {
+            syn::Error::new(
+                Span::call_site(),
+                "missing `path = \"derivation/curves.json\"`",
+            )
+        })?;
+        Ok(Args { path, variants })
+    }
+}
+
+/// `relative`, searched from the invoking crate's manifest directory upwards.
+fn resolve(relative: &str) -> Option<PathBuf> {
+    let start = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR")?);
+    start
+        .ancestors()
+        .map(|dir| dir.join(relative))
+        .find(|candidate| candidate.is_file())
+}
+
+fn expand(args: Args) -> syn::Result<TokenStream> {
+    let lit = &args.path;
+    let path = resolve(&lit.value()).ok_or_else(|| {
+        syn::Error::new(
+            lit.span(),
+            format!(
+                "`{}` not found from the crate directory upwards",
+                lit.value()
+            ),
+        )
+    })?;
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| syn::Error::new(lit.span(), format!("{}: {e}", path.display())))?;
+    let derivation = croc_codegen::load(&text)
+        .map_err(|e| syn::Error::new(lit.span(), format!("{}: {e}", path.display())))?;
+
+    let selected = match &args.variants {
+        None => derivation.variants.iter().collect::<Vec<_>>(),
+        Some(names) => {
+            let mut errors: Option<syn::Error> = None;
+            let mut selected = Vec::new();
+            for name in names {
+                match derivation.variant(&name.to_string()) {
+                    Some(v)
+                        if selected
+                            .iter()
+                            .any(|s: &&croc_codegen::Variant| s.name == v.name) =>
+                    {
+                        push(
+                            &mut errors,
+                            syn::Error::new(name.span(), format!("variant `{name}` listed twice")),
+                        );
+                    }
+                    Some(v) => selected.push(v),
+                    None => {
+                        let known: Vec<&str> = derivation
+                            .variants
+                            .iter()
+                            .map(|v| v.name.as_str())
+                            .collect();
+                        push(
+                            &mut errors,
+                            syn::Error::new(
+                                name.span(),
+                                format!(
+                                    "unknown variant `{name}`; {} has: {}",
+                                    lit.value(),
+                                    known.join(", ")
+                                ),
+                            ),
+                        );
+                    }
+                }
+            }
+            if let Some(e) = errors {
+                return Err(e);
+            }
+            selected
+        }
+    };
+    let module = croc_codegen::emit::variants_module(&derivation, &selected);
+    let tracked = path.to_string_lossy().into_owned();
+    Ok(quote! {
+        // Makes cargo rebuild the invoking crate when the derivation output changes.
+        const _: &[u8] = include_bytes!(#tracked);
+        #module
+    })
+}
+
+fn push(errors: &mut Option<syn::Error>, e: syn::Error) {
+    match errors {
+        Some(all) => all.combine(e),
+        None => *errors = Some(e),
+    }
+}

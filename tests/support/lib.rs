@@ -1,0 +1,145 @@
+//! Shared helpers of the cross-crate tests: seeded random inputs and an
+//! independent, deliberately plain f64 implementation of Bezier curves and
+//! of the wrench `w = [ddc; c x ddc + g x c]`, written from the definitions
+//! (explicit Bernstein sums, finite differences of control points) so that
+//! nothing here shares code with what it checks.
+
+use croc_kernel::BoundaryConditions;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// A reproducible random generator.
+pub fn rng(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed)
+}
+
+/// A vector with components uniform in `[lo, hi]`.
+pub fn random_vec(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> [f64; 3] {
+    [
+        rng.gen_range(lo..=hi),
+        rng.gen_range(lo..=hi),
+        rng.gen_range(lo..=hi),
+    ]
+}
+
+/// Random boundary states in `[-1, 1]^3` and a duration in `[0.1, 3]`.
+pub fn random_boundary(rng: &mut ChaCha8Rng) -> BoundaryConditions<f64> {
+    BoundaryConditions {
+        c0: random_vec(rng, -1.0, 1.0),
+        dc0: random_vec(rng, -1.0, 1.0),
+        ddc0: random_vec(rng, -1.0, 1.0),
+        c1: random_vec(rng, -1.0, 1.0),
+        dc1: random_vec(rng, -1.0, 1.0),
+        ddc1: random_vec(rng, -1.0, 1.0),
+        duration: rng.gen_range(0.1..=3.0),
+    }
+}
+
+/// `C(n, k)` as a float.
+pub fn binomial(n: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |acc, j| acc * (n - j) as f64 / (j + 1) as f64)
+}
+
+/// The Bernstein polynomial `B_i^n(s)`.
+pub fn bernstein(i: usize, n: usize, s: f64) -> f64 {
+    binomial(n, i) * s.powi(i as i32) * (1.0 - s).powi((n - i) as i32)
+}
+
+/// `sum_i B_i^n(s) P_i` for control points of any dimension.
+pub fn bezier<const D: usize>(points: &[[f64; D]], s: f64) -> [f64; D] {
+    let n = points.len() - 1;
+    let mut out = [0.0; D];
+    for (i, p) in points.iter().enumerate() {
+        let b = bernstein(i, n, s);
+        for (o, x) in out.iter_mut().zip(p) {
+            *o += b * x;
+        }
+    }
+    out
+}
+
+/// Control points of the time derivative of a Bezier curve on `[0, T]`:
+/// `n / T (P_{i+1} - P_i)`. A degree-0 curve has derivative zero.
+pub fn derivative(points: &[[f64; 3]], duration: f64) -> Vec<[f64; 3]> {
+    let n = points.len() - 1;
+    if n == 0 {
+        return vec![[0.0; 3]];
+    }
+    points
+        .windows(2)
+        .map(|w| std::array::from_fn(|k| n as f64 / duration * (w[1][k] - w[0][k])))
+        .collect()
+}
+
+/// `a x b`.
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `w = [ddc; c x ddc + g x c]` (MATH.md section 2).
+pub fn wrench(c: [f64; 3], ddc: [f64; 3], g: [f64; 3]) -> [f64; 6] {
+    let m = cross(c, ddc);
+    let gc = cross(g, c);
+    [
+        ddc[0],
+        ddc[1],
+        ddc[2],
+        m[0] + gc[0],
+        m[1] + gc[1],
+        m[2] + gc[2],
+    ]
+}
+
+/// Nodes and weights of `points`-point Gauss-Legendre quadrature on
+/// `[0, 1]` (exact for polynomials of degree `2 points - 1`), by Newton
+/// iteration on the Legendre polynomial.
+pub fn gauss_legendre(points: usize) -> Vec<(f64, f64)> {
+    (0..points)
+        .map(|i| {
+            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (points as f64 + 0.5)).cos();
+            let mut derivative = 1.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=points {
+                    let k = k as f64;
+                    (p0, p1) = (p1, ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k);
+                }
+                derivative = points as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let step = p1 / derivative;
+                x -= step;
+                if step.abs() < 1e-16 {
+                    break;
+                }
+            }
+            let weight = 2.0 / ((1.0 - x * x) * derivative * derivative);
+            ((x + 1.0) / 2.0, weight / 2.0)
+        })
+        .collect()
+}
+
+/// Largest absolute entry.
+pub fn max_abs(values: impl IntoIterator<Item = f64>) -> f64 {
+    values.into_iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+/// Asserts `|a - b| <= tol * max(1, scale)` entry by entry, naming `what`.
+pub fn assert_close(actual: &[f64], expected: &[f64], tol: f64, scale: f64, what: &str) {
+    assert_eq!(actual.len(), expected.len(), "{what}: length");
+    let bound = tol * scale.max(1.0);
+    for (i, (a, e)) in actual.iter().zip(expected).enumerate() {
+        assert!(
+            (a - e).abs() <= bound && a.is_finite(),
+            "{what}[{i}]: {a} vs expected {e} (|diff| {:.3e} > {bound:.3e})",
+            (a - e).abs()
+        );
+    }
+}
+
+/// The numeric control points `alpha_i y + b_i` of a variant's curve.
+pub fn curve_points(points: &[croc_kernel::AffinePoint<f64>], y: &[f64; 3]) -> Vec<[f64; 3]> {
+    points.iter().map(|p| p.at(y)).collect()
+}
