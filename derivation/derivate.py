@@ -290,6 +290,12 @@ def power_coefficients(expr: sp.Expr, degree: int) -> list[sp.Expr]:
     return coeffs
 
 
+def integrate_unit(expr: sp.Expr) -> sp.Expr:
+    """integral_0^1 expr ds for an expression polynomial in s (term by term)."""
+    poly = sp.Poly(expr, s)
+    return sum((c / (k + 1) for (k,), c in poly.terms()), sp.S.Zero)
+
+
 def bernstein_from_power(coeffs: list[sp.Expr]) -> list[sp.Expr]:
     """Bezier control points of the polynomial sum_k coeffs[k] s^k (degree d):
     b_i = sum_{k<=i} C(i,k)/C(d,k) a_k."""
@@ -354,28 +360,60 @@ def derive(v: Variant):
         "acceleration": affine_poly(curve.ddc, max(n - 2, 0)),
     }
 
-    integrand = sp.expand((curve.ddc.T * curve.ddc)[0, 0])
-    cost = sp.expand(T * sp.integrate(integrand, (s, 0, 1)))
-    zero_y = {yk: 0 for yk in Y}
-    grad = [sp.diff(cost, yk) for yk in Y]
-    acceleration_cost = {
-        "q_matrix": [[sp.expand(sp.diff(cost, Y[j], Y[k]) / 2) for k in range(3)] for j in range(3)],
-        "q_vector": [sp.expand(g.xreplace(zero_y)) for g in grad],
-        "r": sp.expand(cost.xreplace(zero_y)),
-    }
-    # The quadratic form is exact: rebuilding it reproduces the integral.
-    rebuilt = sum((acceleration_cost["q_matrix"][j][k] * Y[j] * Y[k] for j in range(3) for k in range(3)), sp.S.Zero)
-    rebuilt += sum((acceleration_cost["q_vector"][j] * Y[j] for j in range(3)), sp.S.Zero) + acceleration_cost["r"]
-    if sp.expand(rebuilt - cost) != 0:
-        raise SystemExit(f"{v.name}: the cost is not a quadratic form in y")
-
-    return curve, {
+    acceleration_cost, cost_defs = derive_cost(curve)
+    functions = {
         "control_points": control_points,
         "wrench_points": per_point(W_bez, S_bez),
         "wrench_polynomial": per_point(W_pow, S_pow),
         "curve_polynomial": curve_polynomial,
         "acceleration_cost": acceleration_cost,
     }
+    return curve, functions, curve.p_defs + cost_defs
+
+
+def derive_cost(curve: Curve):
+    """integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r, exactly.
+
+    The expressions are written over the Bezier control points of ddc,
+    D_j = a_j y + d_j (the d_j become temporaries), with the positive Gram
+    weights G_jk = integral B_j B_k ds: a sum without the cancellations of
+    the fully expanded polynomial, so f32 keeps its precision."""
+    v = curve.v
+    n = v.degree
+    m = max(n - 2, 0)
+    scale = sp.Integer(n * (n - 1)) / T**2
+    if n >= 2:
+        a = [scale * (curve.alpha[j + 2] - 2 * curve.alpha[j + 1] + curve.alpha[j]) for j in range(m + 1)]
+        d_values = [scale * (curve.p[j + 2] - 2 * curve.p[j + 1] + curve.p[j]) for j in range(m + 1)]
+    else:
+        a, d_values = [sp.S.Zero], [sp.zeros(3, 1)]
+    d, d_defs = [], []
+    for j, value in enumerate(d_values):
+        value = value.applyfunc(sp.expand)
+        if all(e == 0 or e.is_Symbol for e in value):
+            d.append(value)
+        else:
+            sym = vec(f"d{j}")
+            d.append(sym)
+            d_defs += list(zip(sym, value))
+    gram = [[sp.Rational(sp.binomial(m, j) * sp.binomial(m, k), (2 * m + 1) * sp.binomial(2 * m, j + k))
+             for k in range(m + 1)] for j in range(m + 1)]
+    pairs = [(j, k) for j in range(m + 1) for k in range(m + 1)]
+    quad = T * sum((gram[j][k] * a[j] * a[k] for j, k in pairs), sp.S.Zero)
+    q_vec = [sp.expand(2 * T * sum((gram[j][k] * a[j] * d[k][r] for j, k in pairs), sp.S.Zero)) for r in range(3)]
+    r = sp.expand(T * sum((gram[j][k] * (d[j].T * d[k])[0, 0] for j, k in pairs), sp.S.Zero))
+    cost = {
+        "q_matrix": [[sp.expand(quad) if j == k else sp.S.Zero for k in range(3)] for j in range(3)],
+        "q_vector": q_vec,
+        "r": r,
+    }
+    # Exactness: the form equals the integral computed directly from the curve.
+    direct = sp.expand(T * integrate_unit(sp.expand((curve.ddc.T * curve.ddc)[0, 0])))
+    rebuilt = sum((cost["q_matrix"][j][k] * Y[j] * Y[k] for j in range(3) for k in range(3)), sp.S.Zero)
+    rebuilt += sum((cost["q_vector"][j] * Y[j] for j in range(3)), sp.S.Zero) + cost["r"]
+    if sp.expand(rebuilt.xreplace(dict(d_defs)) - direct) != 0:
+        raise SystemExit(f"{v.name}: the cost is not the integral of |ddc|^2")
+    return cost, d_defs
 
 
 # --------------------------------------------------------------------------
@@ -430,11 +468,15 @@ def rebuild(tree, values):
     return next(values)
 
 
-def emit_function(outputs, p_defs):
-    """CSE over every output of one function; the p_i definitions it uses come first."""
+def emit_function(outputs, definitions):
+    """CSE over every output of one function; the definitions (p_i, d_j) it
+    uses, directly or through another definition, come first."""
     exprs = list(flatten(outputs))
     used = set().union(*(sp.sympify(e).free_symbols for e in exprs)) if exprs else set()
-    defs = [(sym, val) for sym, val in p_defs if sym in used]
+    for sym, val in reversed(definitions):
+        if sym in used:
+            used |= val.free_symbols
+    defs = [(sym, val) for sym, val in definitions if sym in used]
     temps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"), order="canonical")
     temporaries = [[str(sym), code(val)] for sym, val in defs]
     temporaries += [[str(sym), code(val)] for sym, val in temps]
@@ -456,13 +498,14 @@ def random_inputs(rng: random.Random) -> dict[str, Fraction]:
     return vals
 
 
-def evaluate(curve: Curve, outputs, inputs: dict[str, Fraction]):
+def evaluate(definitions, outputs, inputs: dict[str, Fraction]):
     env = {sp.Symbol(k): sp.Rational(v.numerator, v.denominator) for k, v in inputs.items()}
     env[T] = sp.Rational(inputs["T"].numerator, inputs["T"].denominator)
-    p_env = {sym: val.xreplace(env) for sym, val in curve.p_defs}
+    for sym, val in definitions:  # in order: a definition reads earlier ones
+        env[sym] = val.xreplace(env)
 
     def value(e):
-        r = sp.sympify(e).xreplace(p_env).xreplace(env)
+        r = sp.sympify(e).xreplace(env)
         if not r.is_Rational:
             raise SystemExit(f"fixture value is not exact: {r}")
         return float(Fraction(int(r.p), int(r.q)))
@@ -488,21 +531,21 @@ def build() -> tuple[str, str]:
     rng = random.Random(20181001)
     out_variants, fixture_variants = [], []
     for v in variants:
-        curve, functions = derive(v)
+        curve, functions, definitions = derive(v)
         out_variants.append({
             "name": v.name,
             "constraints": v.constraints,
             "degree": v.degree,
             "free_index": v.free_index,
             "wrench_degree": v.wrench_degree,
-            "functions": {name: emit_function(outs, curve.p_defs) for name, outs in functions.items()},
+            "functions": {name: emit_function(outs, definitions) for name, outs in functions.items()},
         })
         cases = []
         for _ in range(3):
             inputs = random_inputs(rng)
             cases.append({
                 "inputs": {k: float(x) for k, x in inputs.items()},
-                "outputs": {name: evaluate(curve, outs, inputs) for name, outs in functions.items()},
+                "outputs": {name: evaluate(definitions, outs, inputs) for name, outs in functions.items()},
             })
         fixture_variants.append({"name": v.name, "cases": cases})
         print(f"derived {v.name:<28} n={v.degree} w degree={v.wrench_degree}", file=sys.stderr)

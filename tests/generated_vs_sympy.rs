@@ -6,8 +6,8 @@
 
 use std::collections::HashMap;
 
-use croc_kernel::{AffinePoint, AffineWrench, BoundaryConditions, VariantId};
-use croc_tests::assert_close;
+use croc_kernel::{BoundaryConditions, VariantId};
+use croc_tests::{assert_close_to_largest, flatten_cost, flatten_points, flatten_wrenches};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -66,13 +66,7 @@ fn vector(inputs: &HashMap<String, f64>, name: &str) -> [f64; 3] {
     ["x", "y", "z"].map(|a| inputs[&format!("{name}{a}")])
 }
 
-fn points_flat(p: &[AffinePoint<f64>]) -> Vec<f64> {
-    p.iter()
-        .flat_map(|p| std::iter::once(p.alpha).chain(p.b))
-        .collect()
-}
-
-fn expected_points_flat(p: &Points) -> Vec<f64> {
+fn expected_points(p: &Points) -> Vec<f64> {
     p.alpha
         .iter()
         .zip(&p.b)
@@ -80,19 +74,7 @@ fn expected_points_flat(p: &Points) -> Vec<f64> {
         .collect()
 }
 
-fn wrench_flat(w: &[AffineWrench<f64>]) -> Vec<f64> {
-    w.iter()
-        .flat_map(|w| {
-            w.wy.iter()
-                .flatten()
-                .copied()
-                .chain(w.ws)
-                .collect::<Vec<_>>()
-        })
-        .collect()
-}
-
-fn expected_wrench_flat(w: &Wrench) -> Vec<f64> {
+fn expected_wrenches(w: &Wrench) -> Vec<f64> {
     w.wy.iter()
         .zip(&w.ws)
         .flat_map(|(wy, ws)| wy.iter().flatten().copied().chain(*ws).collect::<Vec<_>>())
@@ -100,8 +82,7 @@ fn expected_wrench_flat(w: &Wrench) -> Vec<f64> {
 }
 
 fn check(actual: &[f64], expected: &[f64], what: &str) {
-    let scale = croc_tests::max_abs(expected.iter().copied());
-    assert_close(actual, expected, 1e-12, scale, what);
+    assert_close_to_largest(actual, expected, 1e-12, what);
 }
 
 #[test]
@@ -135,50 +116,50 @@ fn every_generated_function_matches_sympy() {
             let out = &case.outputs;
             let what = |f: &str| format!("{} case {i}: {f}", fv.name);
             check(
-                &points_flat(&v.control_points(&bc)),
-                &expected_points_flat(&out.control_points),
+                &flatten_points(&v.control_points(&bc)),
+                &expected_points(&out.control_points),
                 &what("control_points"),
             );
             check(
-                &wrench_flat(&v.wrench_points(&bc, &g)),
-                &expected_wrench_flat(&out.wrench_points),
+                &flatten_wrenches(&v.wrench_points(&bc, &g)),
+                &expected_wrenches(&out.wrench_points),
                 &what("wrench_points"),
             );
             check(
-                &wrench_flat(&v.wrench_polynomial(&bc, &g)),
-                &expected_wrench_flat(&out.wrench_polynomial),
+                &flatten_wrenches(&v.wrench_polynomial(&bc, &g)),
+                &expected_wrenches(&out.wrench_polynomial),
                 &what("wrench_polynomial"),
             );
             let cp = v.curve_polynomial(&bc);
             let ep = &out.curve_polynomial;
             check(
-                &points_flat(&cp.position),
-                &expected_points_flat(&ep.position),
+                &flatten_points(&cp.position),
+                &expected_points(&ep.position),
                 &what("position"),
             );
             check(
-                &points_flat(&cp.velocity),
-                &expected_points_flat(&ep.velocity),
+                &flatten_points(&cp.velocity),
+                &expected_points(&ep.velocity),
                 &what("velocity"),
             );
             check(
-                &points_flat(&cp.acceleration),
-                &expected_points_flat(&ep.acceleration),
+                &flatten_points(&cp.acceleration),
+                &expected_points(&ep.acceleration),
                 &what("acceleration"),
             );
             let cost = v.acceleration_cost(&bc);
             let ec = &out.acceleration_cost;
-            let flat = |q: &[[f64; 3]; 3], v: &[f64; 3], r: f64| {
-                q.iter()
-                    .flatten()
-                    .copied()
-                    .chain(*v)
-                    .chain([r])
-                    .collect::<Vec<_>>()
-            };
+            let expected_cost: Vec<f64> = ec
+                .q_matrix
+                .iter()
+                .flatten()
+                .copied()
+                .chain(ec.q_vector)
+                .chain([ec.r])
+                .collect();
             check(
-                &flat(&cost.q_matrix, &cost.q_vector, cost.r),
-                &flat(&ec.q_matrix, &ec.q_vector, ec.r),
+                &flatten_cost(&cost),
+                &expected_cost,
                 &what("acceleration_cost"),
             );
             checked += 1;

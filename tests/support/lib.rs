@@ -143,3 +143,52 @@ pub fn assert_close(actual: &[f64], expected: &[f64], tol: f64, scale: f64, what
 pub fn curve_points(points: &[croc_kernel::AffinePoint<f64>], y: &[f64; 3]) -> Vec<[f64; 3]> {
     points.iter().map(|p| p.at(y)).collect()
 }
+
+/// Every number of a list of affine points (`alpha`, then `b`), widened to f64.
+pub fn flatten_points<F: croc_kernel::Real>(points: &[croc_kernel::AffinePoint<F>]) -> Vec<f64> {
+    points
+        .iter()
+        .flat_map(|p| std::iter::once(p.alpha).chain(p.b).map(F::to_f64))
+        .collect()
+}
+
+/// Every number of a list of affine wrenches (`W` row major, then `s`), widened to f64.
+pub fn flatten_wrenches<F: croc_kernel::Real>(
+    wrenches: &[croc_kernel::AffineWrench<F>],
+) -> Vec<f64> {
+    wrenches
+        .iter()
+        .flat_map(|w| {
+            w.wy.iter()
+                .flatten()
+                .copied()
+                .chain(w.ws)
+                .map(F::to_f64)
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// Every number of a quadratic cost (`Q` row major, `q`, `r`), widened to f64.
+pub fn flatten_cost<F: croc_kernel::Real>(cost: &croc_kernel::QuadraticCost<F>) -> Vec<f64> {
+    cost.q_matrix
+        .iter()
+        .flatten()
+        .copied()
+        .chain(cost.q_vector)
+        .chain([cost.r])
+        .map(F::to_f64)
+        .collect()
+}
+
+/// Asserts agreement to `tol` relative to the largest expected entry (the
+/// scale rounding in one generated function is proportional to).
+pub fn assert_close_to_largest(actual: &[f64], expected: &[f64], tol: f64, what: &str) {
+    assert_close(
+        actual,
+        expected,
+        tol,
+        max_abs(expected.iter().copied()),
+        what,
+    );
+}
