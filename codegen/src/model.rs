@@ -242,14 +242,14 @@ pub struct QuadraticCost {
 impl Outputs for AffinePoint {
     fn for_each_expr(&self, f: &mut dyn FnMut(&Expr)) {
         f(&self.alpha);
-        self.b.iter().for_each(|e| f(e));
+        self.b.iter().for_each(&mut *f);
     }
 }
 
 impl Outputs for AffineWrench {
     fn for_each_expr(&self, f: &mut dyn FnMut(&Expr)) {
-        self.wy.iter().flatten().for_each(|e| f(e));
-        self.ws.iter().for_each(|e| f(e));
+        self.wy.iter().flatten().for_each(&mut *f);
+        self.ws.iter().for_each(&mut *f);
     }
 }
 
@@ -269,8 +269,8 @@ impl Outputs for CurvePolynomial {
 
 impl Outputs for QuadraticCost {
     fn for_each_expr(&self, f: &mut dyn FnMut(&Expr)) {
-        self.q_matrix.iter().flatten().for_each(|e| f(e));
-        self.q_vector.iter().for_each(|e| f(e));
+        self.q_matrix.iter().flatten().for_each(&mut *f);
+        self.q_vector.iter().for_each(&mut *f);
         f(&self.r);
     }
 }

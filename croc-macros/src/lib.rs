@@ -2,7 +2,7 @@
 //! kernel's variant types. A thin shell over `croc-codegen`, which holds the
 //! model, the validation and the emission.
 //!
-//! ```ignore
+//! ```text
 //! croc_macros::curve_variants!(path = "derivation/curves.json");
 //! croc_macros::curve_variants!(path = "derivation/curves.json", variants = [c0_dc0_c1]);
 //! ```
@@ -118,24 +118,17 @@ fn expand(args: Args) -> syn::Result<TokenStream> {
                         );
                     }
                     Some(v) => selected.push(v),
-                    None => {
-                        let known: Vec<&str> = derivation
-                            .variants
-                            .iter()
-                            .map(|v| v.name.as_str())
-                            .collect();
-                        push(
-                            &mut errors,
-                            syn::Error::new(
-                                name.span(),
-                                format!(
-                                    "unknown variant `{name}`; {} has: {}",
-                                    lit.value(),
-                                    known.join(", ")
-                                ),
+                    None => push(
+                        &mut errors,
+                        syn::Error::new(
+                            name.span(),
+                            format!(
+                                "unknown variant `{name}`: not in {} \
+                                 (`cargo run -p croc-codegen -- summary` lists the variants)",
+                                lit.value()
                             ),
-                        );
-                    }
+                        ),
+                    ),
                 }
             }
             if let Some(e) = errors {

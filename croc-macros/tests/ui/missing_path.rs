@@ -1,0 +1,3 @@
+croc_macros::curve_variants!(variants = [c0_c1]);
+
+fn main() {}

@@ -1,0 +1,3 @@
+croc_macros::curve_variants!(file = "derivation/curves.json");
+
+fn main() {}
