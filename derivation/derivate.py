@@ -26,7 +26,8 @@ can be checked against sympy itself.
 Usage:
     derivate.py            rewrite curves.json and fixture.json
     derivate.py --check    regenerate into a temporary place, diff, exit 1 if stale
-    derivate.py --out DIR  write both files into DIR (used by the check)
+    derivate.py --out DIR  write both files into DIR instead
+    derivate.py --variants FILE   derive the variants listed in FILE
 """
 
 from __future__ import annotations
@@ -98,16 +99,21 @@ class Variant:
     """A set of boundary constraints and everything derived from it."""
 
     def __init__(self, constraints: list[str]):
+        jerk = [c for c in constraints if c in ("init_jerk", "end_jerk")]
+        if jerk:
+            raise ValueError(
+                f"{jerk}: jerk constraints leave several free points, which makes "
+                "w bilinear (MATH.md section 4); they are not supported by this derivation")
         unknown = [c for c in constraints if c not in KNOWN]
         if unknown:
-            raise SystemExit(f"{VARIANTS_FILE.name}: unknown constraint(s) {unknown}; known: {sorted(KNOWN)}")
+            raise ValueError(f"unknown constraint(s) {unknown}; known: {sorted(KNOWN)}")
         if len(set(constraints)) != len(constraints):
-            raise SystemExit(f"{VARIANTS_FILE.name}: repeated constraint in {constraints}")
+            raise ValueError(f"repeated constraint in {constraints}")
         self.constraints = [c for c in INIT + END if c in constraints]
         init = [c for c in INIT if c in constraints]
         if init != INIT[: len(init)] or not init:
-            raise SystemExit(
-                f"{VARIANTS_FILE.name}: {constraints}: the initial constraints must be "
+            raise ValueError(
+                f"{constraints}: the initial constraints must be "
                 "init_pos, init_pos+init_vel or init_pos+init_vel+init_acc")
         self.n_init = len(init)
         self.end_pos = "end_pos" in constraints
@@ -133,13 +139,25 @@ class Variant:
         return any(BOUNDARY[c] == vector for c in self.constraints)
 
 
-def load_variants() -> list[Variant]:
-    data = tomllib.loads(VARIANTS_FILE.read_text())
-    variants = [Variant(list(entry["constraints"])) for entry in data.get("variant", [])]
+def load_variants(path: Path) -> list[Variant]:
+    try:
+        data = tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        raise SystemExit(f"{path}: {e}")
+    variants = []
+    for i, entry in enumerate(data.get("variant", [])):
+        try:
+            variants.append(Variant(list(entry["constraints"])))
+        except (KeyError, TypeError):
+            raise SystemExit(f"{path}: variant[{i}]: needs `constraints = [...]`")
+        except ValueError as e:
+            raise SystemExit(f"{path}: variant[{i}]: {e}")
+    if not variants:
+        raise SystemExit(f"{path}: no [[variant]] listed")
     names = [v.name for v in variants]
     dupes = sorted({n for n in names if names.count(n) > 1})
     if dupes:
-        raise SystemExit(f"{VARIANTS_FILE.name}: duplicate variant(s) {dupes}")
+        raise SystemExit(f"{path}: duplicate variant(s) {dupes}")
     return variants
 
 
@@ -526,8 +544,8 @@ def inputs_header():
     }
 
 
-def build() -> tuple[str, str]:
-    variants = load_variants()
+def build(variants_file: Path) -> tuple[str, str]:
+    variants = load_variants(variants_file)
     rng = random.Random(20181001)
     out_variants, fixture_variants = [], []
     for v in variants:
@@ -564,9 +582,11 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--check", action="store_true", help="fail with a diff if the committed output is stale")
     parser.add_argument("--out", type=Path, help="directory to write into (default: next to this script)")
+    parser.add_argument("--variants", type=Path, default=VARIANTS_FILE,
+                        help="variant list to derive (default: variants.toml next to this script)")
     args = parser.parse_args()
 
-    curves, fixture = build()
+    curves, fixture = build(args.variants)
     if args.check:
         stale = False
         with tempfile.TemporaryDirectory() as tmp:

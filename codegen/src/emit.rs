@@ -32,9 +32,9 @@ pub fn type_name(variant: &str) -> String {
 /// Everything the kernel needs for the given variants of `derivation`:
 /// buffer capacities, the variant types and the `VariantId` dispatch enum.
 pub fn variants_module(derivation: &Derivation, selected: &[&Variant]) -> TokenStream {
-    let max_degree = selected.iter().map(|v| v.degree).max().unwrap_or(0);
-    let max_wrench = selected.iter().map(|v| v.wrench_degree).max().unwrap_or(0);
-    let count = selected.len();
+    let max_degree = int(selected.iter().map(|v| v.degree).max().unwrap_or(0));
+    let max_wrench = int(selected.iter().map(|v| v.wrench_degree).max().unwrap_or(0));
+    let count = int(selected.len());
     let types: Vec<_> = selected.iter().map(|v| variant_type(v)).collect();
     let idents: Vec<_> = selected
         .iter()
@@ -82,6 +82,11 @@ pub fn variants_module(derivation: &Derivation, selected: &[&Variant]) -> TokenS
             #(#dispatch)*
         }
     }
+}
+
+/// An integer literal without a type suffix (`3`, not `3usize`).
+fn int(n: usize) -> proc_macro2::Literal {
+    proc_macro2::Literal::usize_unsuffixed(n)
 }
 
 /// The signature pieces shared by the trait method and the dispatch method.
@@ -155,9 +160,7 @@ fn dispatch_fn(kind: FunctionKind, idents: &[proc_macro2::Ident]) -> TokenStream
 pub fn variant_type(v: &Variant) -> TokenStream {
     let ident = format_ident!("{}", type_name(&v.name));
     let name = &v.name;
-    let degree = v.degree;
-    let free_index = v.free_index;
-    let wrench_degree = v.wrench_degree;
+    let (degree, free_index, wrench_degree) = (v.degree, v.free_index, v.wrench_degree);
     let constraints = v.constraints.iter().map(|c| {
         let c = format_ident!("{}", c.rust_name());
         quote!(.with(::croc_kernel::Constraint::#c))
@@ -183,6 +186,7 @@ pub fn variant_type(v: &Variant) -> TokenStream {
         function(v, FunctionKind::CurvePolynomial, &v.curve_polynomial),
         function(v, FunctionKind::AccelerationCost, &v.acceleration_cost),
     ];
+    let (degree, free_index, wrench_degree) = (int(degree), int(free_index), int(wrench_degree));
     quote! {
         #[doc = #doc]
         #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -326,12 +330,12 @@ fn input_bindings<O: Outputs>(f: &Function<O>) -> Vec<TokenStream> {
             Input::Boundary { vector, axis } => {
                 let ident = format_ident!("{}{}", vector, AXES[axis]);
                 let field = format_ident!("{}", vector);
-                let axis = proc_macro2::Literal::usize_unsuffixed(axis);
+                let axis = int(axis);
                 quote!(let #ident = bc.#field[#axis];)
             }
             Input::Gravity { axis } => {
                 let ident = format_ident!("g{}", AXES[axis]);
-                let axis = proc_macro2::Literal::usize_unsuffixed(axis);
+                let axis = int(axis);
                 quote!(let #ident = g[#axis];)
             }
             Input::Duration => quote!(let T = bc.duration;),

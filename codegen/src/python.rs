@@ -92,6 +92,25 @@ fn run(step: &str, cmd: &mut Command) -> Result<(), ProvisionError> {
     }
 }
 
+/// Fails with what to install when `base` cannot be run.
+fn check_interpreter(base: &str) -> Result<(), ProvisionError> {
+    let missing = |detail: String| ProvisionError::PythonMissing {
+        tried: base.to_string(),
+        detail,
+    };
+    match Command::new(base)
+        .arg("--version")
+        .stdin(Stdio::null())
+        .output()
+    {
+        Ok(out) if out.status.success() => Ok(()),
+        Ok(out) => Err(missing(
+            String::from_utf8_lossy(&out.stderr).trim().to_string(),
+        )),
+        Err(e) => Err(missing(e.to_string())),
+    }
+}
+
 /// The interpreter of a virtual environment holding exactly the pinned
 /// requirements, created (once per requirements change) under `target/`.
 pub fn provision() -> Result<PathBuf, ProvisionError> {
@@ -105,25 +124,7 @@ pub fn provision() -> Result<PathBuf, ProvisionError> {
     }
 
     let base = std::env::var("CROC_PYTHON").unwrap_or_else(|_| "python3".to_string());
-    match Command::new(&base)
-        .arg("--version")
-        .stdin(Stdio::null())
-        .output()
-    {
-        Ok(out) if out.status.success() => {}
-        Ok(out) => {
-            return Err(ProvisionError::PythonMissing {
-                tried: base,
-                detail: String::from_utf8_lossy(&out.stderr).trim().to_string(),
-            })
-        }
-        Err(e) => {
-            return Err(ProvisionError::PythonMissing {
-                tried: base,
-                detail: e.to_string(),
-            })
-        }
-    }
+    check_interpreter(&base)?;
 
     // Build beside the final place and rename, so an interrupted or
     // concurrent setup never leaves a half-made environment in use.
@@ -173,4 +174,18 @@ pub fn derivation_command(args: &[&str]) -> Result<Command, ProvisionError> {
         .current_dir(workspace_root())
         .stdin(Stdio::null());
     Ok(cmd)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_interpreter_says_what_to_install() {
+        let e = check_interpreter("croc-no-such-python3")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("cannot run `croc-no-such-python3`"), "{e}");
+        assert!(e.contains("apt-get install python3 python3-venv"), "{e}");
+    }
 }

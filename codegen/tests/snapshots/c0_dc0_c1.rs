@@ -8,9 +8,9 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
             .with(::croc_kernel::Constraint::InitPos)
             .with(::croc_kernel::Constraint::InitVel)
             .with(::croc_kernel::Constraint::EndPos),
-        degree: 3usize,
-        free_index: 2usize,
-        wrench_degree: 3usize,
+        degree: 3,
+        free_index: 2,
+        wrench_degree: 3,
     };
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///

@@ -1,7 +1,7 @@
 /// Highest curve degree among the generated variants.
-pub const MAX_DEGREE: usize = 2usize;
+pub const MAX_DEGREE: usize = 2;
 /// Highest wrench-curve degree among the generated variants.
-pub const MAX_WRENCH_DEGREE: usize = 2usize;
+pub const MAX_WRENCH_DEGREE: usize = 2;
 /// Variant `c0`: init_pos. Degree 1, free point the end point, wrench degree 1.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct C0;
@@ -10,9 +10,9 @@ impl ::croc_kernel::CurveVariant for C0 {
         name: "c0",
         constraints: ::croc_kernel::ConstraintSet::EMPTY
             .with(::croc_kernel::Constraint::InitPos),
-        degree: 1usize,
-        free_index: 1usize,
-        wrench_degree: 1usize,
+        degree: 1,
+        free_index: 1,
+        wrench_degree: 1,
     };
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///
@@ -197,9 +197,9 @@ impl ::croc_kernel::CurveVariant for C0C1 {
         constraints: ::croc_kernel::ConstraintSet::EMPTY
             .with(::croc_kernel::Constraint::InitPos)
             .with(::croc_kernel::Constraint::EndPos),
-        degree: 2usize,
-        free_index: 1usize,
-        wrench_degree: 2usize,
+        degree: 2,
+        free_index: 1,
+        wrench_degree: 2,
     };
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///
@@ -522,7 +522,7 @@ pub enum VariantId {
 }
 impl VariantId {
     /// Every variant, in the order of the derivation's variant list.
-    pub const ALL: [VariantId; 2usize] = [VariantId::C0, VariantId::C0C1];
+    pub const ALL: [VariantId; 2] = [VariantId::C0, VariantId::C0C1];
     /// Name, constraints and degrees of this variant.
     pub const fn info(self) -> ::croc_kernel::VariantInfo {
         match self {
