@@ -40,6 +40,7 @@ extern crate self as croc_kernel;
 
 pub mod curve;
 pub mod real;
+pub mod solver;
 pub mod variant;
 
 /// The generated variants: one zero-sized type per constraint set, each

@@ -1,0 +1,108 @@
+//! Tiny dense linear algebra on `N x N` arrays (N <= 4 in practice), as the
+//! QP needs it: Cholesky factorisation of a leading `q x q` block and the
+//! triangular solves. Hand-written because the sizes are fixed and tiny and
+//! the kernel must not panic: every access goes through `get`, and any
+//! failure (not positive definite, index out of range) is `None`.
+
+use crate::real::Real;
+
+/// `a > b`, false when either is NaN (so `!greater(a, b)` catches NaN too).
+#[inline(always)]
+pub(crate) fn greater<F: PartialOrd>(a: F, b: F) -> bool {
+    a.partial_cmp(&b) == Some(core::cmp::Ordering::Greater)
+}
+
+/// `a[i][j]`, or `None` out of range.
+#[inline(always)]
+pub(crate) fn at<F: Copy, const N: usize>(a: &[[F; N]; N], i: usize, j: usize) -> Option<F> {
+    a.get(i).and_then(|row| row.get(j)).copied()
+}
+
+/// Sets `a[i][j]`; `None` out of range.
+#[inline(always)]
+pub(crate) fn set<F, const N: usize>(a: &mut [[F; N]; N], i: usize, j: usize, v: F) -> Option<()> {
+    *a.get_mut(i)?.get_mut(j)? = v;
+    Some(())
+}
+
+/// `u . v`
+#[inline(always)]
+pub(crate) fn dot<F: Real, const N: usize>(u: &[F; N], v: &[F; N]) -> F {
+    u.iter().zip(v).fold(F::ZERO, |acc, (a, b)| acc + *a * *b)
+}
+
+/// Lower-triangular `L` with `L L^T = A` on the leading `q x q` block, or
+/// `None` when that block is not positive definite (pivot below `tiny`).
+pub(crate) fn cholesky<F: Real, const N: usize>(
+    a: &[[F; N]; N],
+    q: usize,
+    tiny: F,
+) -> Option<[[F; N]; N]> {
+    let mut l = [[F::ZERO; N]; N];
+    for i in 0..q {
+        for j in 0..=i {
+            let mut sum = at(a, i, j)?;
+            for k in 0..j {
+                sum -= at(&l, i, k)? * at(&l, j, k)?;
+            }
+            if i == j {
+                if !greater(sum, tiny) {
+                    return None;
+                }
+                set(&mut l, i, i, sum.sqrt())?;
+            } else {
+                let pivot = at(&l, j, j)?;
+                set(&mut l, i, j, sum / pivot)?;
+            }
+        }
+    }
+    Some(l)
+}
+
+/// Solves `L L^T x = b` on the leading `q` entries (the rest are zero).
+pub(crate) fn cholesky_solve<F: Real, const N: usize>(
+    l: &[[F; N]; N],
+    q: usize,
+    b: &[F; N],
+) -> Option<[F; N]> {
+    let mut y = [F::ZERO; N];
+    for i in 0..q {
+        let mut sum = *b.get(i)?;
+        for k in 0..i {
+            sum -= at(l, i, k)? * *y.get(k)?;
+        }
+        *y.get_mut(i)? = sum / at(l, i, i)?;
+    }
+    let mut x = [F::ZERO; N];
+    for i in (0..q).rev() {
+        let mut sum = *y.get(i)?;
+        for k in i + 1..q {
+            sum -= at(l, k, i)? * *x.get(k)?;
+        }
+        *x.get_mut(i)? = sum / at(l, i, i)?;
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cholesky_solves_a_small_spd_system() {
+        let a = [[4.0, 2.0, 0.6], [2.0, 5.0, 1.0], [0.6, 1.0, 3.0]];
+        let l = cholesky(&a, 3, 1e-12).unwrap();
+        let x = cholesky_solve(&l, 3, &[1.0, 2.0, 3.0]).unwrap();
+        for (row, b) in a.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((dot(row, &x) - b).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn indefinite_and_leading_blocks() {
+        let a = [[1.0, 2.0], [2.0, 1.0]];
+        assert!(cholesky(&a, 2, 1e-12).is_none());
+        let l = cholesky(&a, 1, 1e-12).unwrap();
+        assert_eq!(cholesky_solve(&l, 1, &[3.0, 9.0]).unwrap(), [3.0, 0.0]);
+    }
+}

@@ -1,0 +1,492 @@
+//! A dense dual active-set QP (Goldfarb & Idnani, 1983) for a handful of
+//! unknowns and up to thousands of rows:
+//!
+//! ```text
+//! minimise  1/2 x^T G x + a^T x   subject to   n_j^T x <= b_j,  j = 1..m
+//! ```
+//!
+//! with `G` symmetric positive definite. Why this method: it starts from
+//! the unconstrained minimum and adds the most violated row at a time, so
+//! each iteration costs one pass over the rows plus an `N x N` solve; the
+//! active set never holds more than `N` rows; it needs no feasible start
+//! (no phase 1); and when the rows are inconsistent it stops with a Farkas
+//! combination of at most `N + 1` rows, which is the certificate the kernel
+//! returns. The work is bounded by `max_iterations`, each `O(m N + N^3)`.
+//!
+//! The active-set linear algebra is recomputed from `G^-1` at every step
+//! instead of being updated (as the original QR-update scheme does): for
+//! `N <= 4` that is a few dozen flops, simpler and just as stable.
+
+use super::dense::{at, cholesky, cholesky_solve, dot, greater, set};
+use crate::real::Real;
+
+/// How a solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(C)]
+pub enum QpStatus {
+    /// The minimiser was found; every row holds to the tolerance.
+    Optimal,
+    /// The rows are inconsistent; a certificate proves it.
+    Infeasible,
+    /// `max_iterations` ran out first; the point returned is the last iterate.
+    IterationLimit,
+    /// Breakdown: `G` not positive definite, or a non-finite value.
+    NumericalError,
+}
+
+/// Solver settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QpSettings<F> {
+    /// Hard cap on active-set steps (adds and drops).
+    pub max_iterations: usize,
+    /// A row counts as satisfied when `n_j^T x - b_j <= tolerance` (rows are
+    /// expected normalised, so this is a distance).
+    pub tolerance: F,
+}
+
+impl<F: Real> Default for QpSettings<F> {
+    fn default() -> Self {
+        QpSettings {
+            max_iterations: 200,
+            // ~1.5e-9 for f64, ~3.5e-5 for f32.
+            tolerance: F::EPSILON.sqrt() * F::from_f64(0.1),
+        }
+    }
+}
+
+/// A Farkas certificate of infeasibility: weights `u >= 0` (summing to 1)
+/// on at most `N + 1` rows with `sum u_j n_j ~ 0` and `sum u_j b_j < 0`.
+/// No `x` can satisfy those rows, since it would give `0 <= sum u_j b_j < 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Certificate<F, const K: usize> {
+    len: usize,
+    rows: [usize; K],
+    weights: [F; K],
+}
+
+impl<F: Real, const K: usize> Certificate<F, K> {
+    /// The `(row index, weight)` pairs.
+    pub fn terms(&self) -> impl Iterator<Item = (usize, F)> + '_ {
+        self.rows
+            .iter()
+            .copied()
+            .zip(self.weights.iter().copied())
+            .take(self.len)
+    }
+
+    /// `(|sum u_j n_j|_inf, sum u_j b_j)` recomputed from the rows: a valid
+    /// certificate has the first near zero and the second clearly negative.
+    pub fn evaluate<const N: usize>(&self, rows: &[[F; N]], rhs: &[F]) -> Option<(F, F)> {
+        let mut combo = [F::ZERO; N];
+        let mut gap = F::ZERO;
+        for (j, u) in self.terms() {
+            if !(greater(u, F::ZERO) || u == F::ZERO) {
+                return None;
+            }
+            let row = rows.get(j)?;
+            for (c, n) in combo.iter_mut().zip(row) {
+                *c += u * *n;
+            }
+            gap += u * *rhs.get(j)?;
+        }
+        let residual = combo.iter().fold(F::ZERO, |m, c| m.max(c.abs()));
+        Some((residual, gap))
+    }
+
+    /// Whether it proves infeasibility: residual `<= tolerance` and
+    /// `sum u_j b_j < -tolerance`.
+    pub fn verify<const N: usize>(&self, rows: &[[F; N]], rhs: &[F], tolerance: F) -> bool {
+        matches!(self.evaluate(rows, rhs), Some((r, g)) if r <= tolerance && g < -tolerance)
+    }
+}
+
+/// The result of a solve. `K` is `N + 1` (certificate size).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QpSolution<F, const N: usize, const K: usize> {
+    /// How the solve ended.
+    pub status: QpStatus,
+    /// The minimiser (or last iterate).
+    pub x: [F; N],
+    /// `1/2 x^T G x + a^T x` at `x`.
+    pub objective: F,
+    /// Active-set steps taken.
+    pub iterations: usize,
+    /// Largest `n_j^T x - b_j` over all rows (<= tolerance when optimal).
+    pub max_violation: F,
+    /// For `Infeasible`: the combination of rows that proves it.
+    pub certificate: Option<Certificate<F, K>>,
+}
+
+/// The active set: at most `N` linearly independent rows and their multipliers.
+struct Active<F, const N: usize> {
+    len: usize,
+    rows: [usize; N],
+    normals: [[F; N]; N],
+    rhs: [F; N],
+    u: [F; N],
+}
+
+impl<F: Real, const N: usize> Active<F, N> {
+    fn remove(&mut self, k: usize) {
+        for i in k..self.len.saturating_sub(1) {
+            if let (Some(&r), Some(&n), Some(&b), Some(&u)) = (
+                self.rows.get(i + 1),
+                self.normals.get(i + 1),
+                self.rhs.get(i + 1),
+                self.u.get(i + 1),
+            ) {
+                if let (Some(dr), Some(dn), Some(db), Some(du)) = (
+                    self.rows.get_mut(i),
+                    self.normals.get_mut(i),
+                    self.rhs.get_mut(i),
+                    self.u.get_mut(i),
+                ) {
+                    (*dr, *dn, *db, *du) = (r, n, b, u);
+                }
+            }
+        }
+        self.len = self.len.saturating_sub(1);
+    }
+
+    fn push(&mut self, row: usize, normal: [F; N], rhs: F, u: F) -> Option<()> {
+        let i = self.len;
+        *self.rows.get_mut(i)? = row;
+        *self.normals.get_mut(i)? = normal;
+        *self.rhs.get_mut(i)? = rhs;
+        *self.u.get_mut(i)? = u;
+        self.len += 1;
+        Some(())
+    }
+}
+
+fn mat_vec<F: Real, const N: usize>(m: &[[F; N]; N], v: &[F; N]) -> [F; N] {
+    let mut out = [F::ZERO; N];
+    for (o, row) in out.iter_mut().zip(m) {
+        *o = dot(row, v);
+    }
+    out
+}
+
+/// Solves the QP. `rows[j] . x <= rhs[j]`; rows and rhs must have the same
+/// length (extra entries of the longer one are ignored). `K` must be `N + 1`.
+pub fn solve_qp<F: Real, const N: usize, const K: usize>(
+    hessian: &[[F; N]; N],
+    linear: &[F; N],
+    rows: &[[F; N]],
+    rhs: &[F],
+    settings: &QpSettings<F>,
+) -> QpSolution<F, N, K> {
+    let mut out = QpSolution {
+        status: QpStatus::NumericalError,
+        x: [F::ZERO; N],
+        objective: F::ZERO,
+        iterations: 0,
+        max_violation: F::ZERO,
+        certificate: None,
+    };
+    match run(hessian, linear, rows, rhs, settings, &mut out) {
+        Some(status) => out.status = status,
+        None => out.status = QpStatus::NumericalError,
+    }
+    out.objective = F::from_f64(0.5) * dot(&out.x, &mat_vec(hessian, &out.x)) + dot(linear, &out.x);
+    out.max_violation = rows
+        .iter()
+        .zip(rhs)
+        .fold(F::ZERO, |m, (n, b)| m.max(dot(n, &out.x) - *b));
+    if !out.x.iter().all(|v| v.is_finite()) || !out.objective.is_finite() {
+        out.status = QpStatus::NumericalError;
+    }
+    out
+}
+
+fn run<F: Real, const N: usize, const K: usize>(
+    hessian: &[[F; N]; N],
+    linear: &[F; N],
+    rows: &[[F; N]],
+    rhs: &[F],
+    settings: &QpSettings<F>,
+    out: &mut QpSolution<F, N, K>,
+) -> Option<QpStatus> {
+    if K != N + 1 {
+        return None;
+    }
+    let scale = hessian
+        .iter()
+        .flatten()
+        .fold(F::ZERO, |m, h| m.max(h.abs()));
+    if !greater(scale, F::ZERO) || !scale.is_finite() {
+        return None;
+    }
+    let l = cholesky(hessian, N, scale * F::EPSILON)?;
+    // G^-1, column by column (symmetric).
+    let mut g_inv = [[F::ZERO; N]; N];
+    for j in 0..N {
+        let mut e = [F::ZERO; N];
+        *e.get_mut(j)? = F::ONE;
+        let col = cholesky_solve(&l, N, &e)?;
+        for (i, v) in col.iter().enumerate() {
+            set(&mut g_inv, i, j, *v)?;
+        }
+    }
+    let mut x = mat_vec(&g_inv, linear).map(|v| -v);
+    let mut active = Active::<F, N> {
+        len: 0,
+        rows: [0; N],
+        normals: [[F::ZERO; N]; N],
+        rhs: [F::ZERO; N],
+        u: [F::ZERO; N],
+    };
+    let tol = settings.tolerance;
+    let dependent = F::from_f64(100.0) * F::EPSILON;
+
+    loop {
+        // The most violated row.
+        let mut worst: Option<(usize, F)> = None;
+        for (j, (n, b)) in rows.iter().zip(rhs).enumerate() {
+            let v = dot(n, &x) - *b;
+            if !v.is_finite() {
+                return Some(QpStatus::NumericalError);
+            }
+            if v > tol && worst.is_none_or(|(_, w)| v > w) {
+                worst = Some((j, v));
+            }
+        }
+        let Some((p, _)) = worst else {
+            out.x = x;
+            return Some(QpStatus::Optimal);
+        };
+        let n_p = *rows.get(p)?;
+        let b_p = *rhs.get(p)?;
+        let mut u_p = F::ZERO;
+
+        // Step 2: move until row p is tight, dropping rows whose multiplier hits zero.
+        loop {
+            if out.iterations >= settings.max_iterations {
+                out.x = x;
+                return Some(QpStatus::IterationLimit);
+            }
+            out.iterations += 1;
+            let q = active.len;
+            let ginv_np = mat_vec(&g_inv, &n_p);
+            // r = (N^T G^-1 N)^-1 N^T G^-1 n_p
+            let mut r = [F::ZERO; N];
+            if q > 0 {
+                let mut m = [[F::ZERO; N]; N];
+                let mut v = [F::ZERO; N];
+                for i in 0..q {
+                    let ni = active.normals.get(i)?;
+                    let ginv_ni = mat_vec(&g_inv, ni);
+                    *v.get_mut(i)? = dot(&ginv_ni, &n_p);
+                    for j in 0..q {
+                        set(&mut m, i, j, dot(&ginv_ni, active.normals.get(j)?))?;
+                    }
+                }
+                let m_scale = (0..q).try_fold(F::ZERO, |acc, i| Some(acc.max(at(&m, i, i)?)))?;
+                // Rows enter only when clearly independent of the set (the
+                // `dependent` test below), so M is positive definite; the
+                // pivot floor only guards against breakdown.
+                let lm = cholesky(&m, q, m_scale * F::EPSILON * F::EPSILON)?;
+                r = cholesky_solve(&lm, q, &v)?;
+            }
+            // z = -G^-1 (n_p - N r): the primal direction.
+            let mut projected = n_p;
+            for (i, ri) in r.iter().enumerate().take(q) {
+                let ni = active.normals.get(i)?;
+                for (pj, nj) in projected.iter_mut().zip(ni) {
+                    *pj -= *ri * *nj;
+                }
+            }
+            let z = mat_vec(&g_inv, &projected).map(|v| -v);
+            let descent = -dot(&n_p, &z); // >= 0
+                                          // With N independent rows active, n_p lies in their span: z = 0.
+            let primal_zero = q >= N || !greater(descent, dependent * dot(&n_p, &ginv_np));
+
+            // Partial step: the first active multiplier to reach zero.
+            let mut partial: Option<(usize, F)> = None;
+            for i in 0..q {
+                let ri = *r.get(i)?;
+                if ri > F::ZERO {
+                    let t = *active.u.get(i)? / ri;
+                    if partial.is_none_or(|(_, best)| t < best) {
+                        partial = Some((i, t));
+                    }
+                }
+            }
+            let violation = dot(&n_p, &x) - b_p;
+            let full = if primal_zero {
+                None
+            } else {
+                Some(violation / descent)
+            };
+
+            match (full, partial) {
+                (None, None) => {
+                    // n_p = N r with r <= 0: the rows in the set and p are inconsistent.
+                    out.x = x;
+                    out.certificate = Some(certificate(&active, &r, p)?);
+                    return Some(QpStatus::Infeasible);
+                }
+                (Some(t_full), partial) if partial.is_none_or(|(_, t)| t_full <= t) => {
+                    // Full step: p becomes active.
+                    for (xi, zi) in x.iter_mut().zip(&z) {
+                        *xi += t_full * *zi;
+                    }
+                    for i in 0..q {
+                        let ui = active.u.get_mut(i)?;
+                        *ui = (*ui - t_full * *r.get(i)?).max(F::ZERO);
+                    }
+                    u_p += t_full;
+                    if active.len >= N {
+                        // Cannot happen for independent rows; treat as breakdown.
+                        return Some(QpStatus::NumericalError);
+                    }
+                    active.push(p, n_p, b_p, u_p)?;
+                    break;
+                }
+                (full, Some((k, t))) => {
+                    // Partial step: row k leaves the active set.
+                    if full.is_some() {
+                        for (xi, zi) in x.iter_mut().zip(&z) {
+                            *xi += t * *zi;
+                        }
+                    }
+                    for i in 0..q {
+                        let ui = active.u.get_mut(i)?;
+                        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
+                    }
+                    u_p += t;
+                    active.remove(k);
+                }
+                (Some(_), None) => return Some(QpStatus::NumericalError),
+            }
+        }
+    }
+}
+
+/// Weights `(-r, 1)` on the active rows and `p`, normalised to sum 1.
+fn certificate<F: Real, const N: usize, const K: usize>(
+    active: &Active<F, N>,
+    r: &[F; N],
+    p: usize,
+) -> Option<Certificate<F, K>> {
+    let mut cert = Certificate {
+        len: 0,
+        rows: [0; K],
+        weights: [F::ZERO; K],
+    };
+    let mut total = F::ONE;
+    for i in 0..active.len {
+        let w = (-*r.get(i)?).max(F::ZERO);
+        if w > F::ZERO {
+            *cert.rows.get_mut(cert.len)? = *active.rows.get(i)?;
+            *cert.weights.get_mut(cert.len)? = w;
+            cert.len += 1;
+            total += w;
+        }
+    }
+    *cert.rows.get_mut(cert.len)? = p;
+    *cert.weights.get_mut(cert.len)? = F::ONE;
+    cert.len += 1;
+    for w in cert.weights.iter_mut().take(cert.len) {
+        *w /= total;
+    }
+    Some(cert)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const I3: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+    fn solve(rows: &[[f64; 3]], rhs: &[f64], linear: [f64; 3]) -> QpSolution<f64, 3, 4> {
+        solve_qp(&I3, &linear, rows, rhs, &QpSettings::default())
+    }
+
+    #[test]
+    fn unconstrained_minimum_when_no_row_binds() {
+        let s = solve(&[[1.0, 0.0, 0.0]], &[5.0], [-1.0, -2.0, -3.0]);
+        assert_eq!(s.status, QpStatus::Optimal);
+        assert_eq!(s.x, [1.0, 2.0, 3.0]);
+        assert_eq!(s.iterations, 0);
+    }
+
+    #[test]
+    fn projection_onto_a_corner() {
+        // min |x - (1, 1, 1)|^2 s.t. x <= 0, y <= 0: x = (0, 0, 1).
+        let s = solve(
+            &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            &[0.0, 0.0],
+            [-1.0, -1.0, -1.0],
+        );
+        assert_eq!(s.status, QpStatus::Optimal);
+        for (a, b) in s.x.iter().zip([0.0, 0.0, 1.0]) {
+            assert!((a - b).abs() < 1e-12, "{:?}", s.x);
+        }
+        assert!(s.max_violation <= 1e-12);
+    }
+
+    #[test]
+    fn inconsistent_rows_give_a_checked_certificate() {
+        // x <= -1 and -x <= -1 (x >= 1).
+        let rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]];
+        let rhs = [-1.0, 3.0, -1.0];
+        let s = solve(&rows, &rhs, [0.0; 3]);
+        assert_eq!(s.status, QpStatus::Infeasible);
+        let cert = s.certificate.unwrap();
+        assert!(cert.verify(&rows, &rhs, 1e-9));
+        assert!(cert.terms().count() <= 4);
+        let (residual, gap) = cert.evaluate(&rows, &rhs).unwrap();
+        assert!(
+            residual < 1e-12 && (gap + 1.0).abs() < 1e-12,
+            "{residual} {gap}"
+        );
+    }
+
+    #[test]
+    fn dropping_a_constraint_along_the_way() {
+        // Classic GI case: adding the second row makes the first inactive.
+        let rows = [[-1.0, 0.0, 0.0], [-1.0, -1.0, 0.0]];
+        let rhs = [-1.0, -4.0];
+        let s = solve(&rows, &rhs, [0.0; 3]);
+        assert_eq!(s.status, QpStatus::Optimal);
+        for (a, b) in s.x.iter().zip([2.0, 2.0, 0.0]) {
+            assert!((a - b).abs() < 1e-12, "{:?}", s.x);
+        }
+    }
+
+    #[test]
+    fn bad_hessian_and_non_finite_data_are_numerical_errors() {
+        let zero = [[0.0; 3]; 3];
+        let s: QpSolution<f64, 3, 4> = solve_qp(&zero, &[0.0; 3], &[], &[], &QpSettings::default());
+        assert_eq!(s.status, QpStatus::NumericalError);
+        let s = solve(&[[f64::NAN, 0.0, 0.0]], &[1.0], [0.0; 3]);
+        assert_eq!(s.status, QpStatus::NumericalError);
+    }
+
+    #[test]
+    fn iteration_cap_is_honoured() {
+        let rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let settings = QpSettings {
+            max_iterations: 1,
+            ..QpSettings::default()
+        };
+        let s: QpSolution<f64, 3, 4> = solve_qp(&I3, &[-1.0; 3], &rows, &[0.0; 3], &settings);
+        assert_eq!(s.status, QpStatus::IterationLimit);
+        assert_eq!(s.iterations, 1);
+    }
+
+    #[test]
+    fn f32_path() {
+        let rows = [[1.0f32, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let s: QpSolution<f32, 3, 4> = solve_qp(
+            &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            &[-1.0; 3],
+            &rows,
+            &[0.0; 2],
+            &QpSettings::default(),
+        );
+        assert_eq!(s.status, QpStatus::Optimal);
+        assert!((s.x[2] - 1.0).abs() < 1e-6);
+    }
+}
