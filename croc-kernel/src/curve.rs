@@ -190,6 +190,71 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         work.first().copied().unwrap_or_default()
     }
 
+    /// Control points, on `[0, 1]` again, of the same Bezier curve restricted
+    /// to `s in [from, to]` (two de Casteljau subdivisions; exact up to
+    /// rounding, and the convex-hull property holds for the piece).
+    pub fn segment<F: Real>(&self, from: F, to: F) -> Self
+    where
+        T: Affine<F>,
+    {
+        let left = self.subdivide(to, Side::Left);
+        if to > F::ZERO {
+            left.subdivide(from / to, Side::Right)
+        } else {
+            left
+        }
+    }
+
+    fn subdivide<F: Real>(&self, s: F, side: Side) -> Self
+    where
+        T: Affine<F>,
+    {
+        let mut work = self.items;
+        let mut out = *self;
+        let one_minus = F::ONE - s;
+        let n = self.len;
+        for level in 0..n {
+            // After `level` rounds, work[0..n - level] holds that level's points.
+            let keep = match side {
+                Side::Left => work.first().copied(),
+                Side::Right => work.get(n - 1 - level).copied(),
+            };
+            let slot = match side {
+                Side::Left => out.items.get_mut(level),
+                Side::Right => out.items.get_mut(n - 1 - level),
+            };
+            if let (Some(dst), Some(src)) = (slot, keep) {
+                *dst = src;
+            }
+            for i in 0..n.saturating_sub(level + 1) {
+                if let (Some(&a), Some(&b)) = (work.get(i), work.get(i + 1)) {
+                    if let Some(w) = work.get_mut(i) {
+                        *w = a.mul_add(one_minus, b.mul_add(s, T::default()));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// `factor (P_{i+1} - P_i)`: with `factor = n / T`, the control points of
+    /// the time derivative of a degree-`n` curve on `[0, T]`.
+    pub fn differences<F: Real>(&self, factor: F) -> Self
+    where
+        T: Affine<F>,
+    {
+        let mut out = *self;
+        out.len = self.len.saturating_sub(1);
+        for i in 0..out.len {
+            if let (Some(&a), Some(&b)) = (self.items.get(i), self.items.get(i + 1)) {
+                if let Some(o) = out.items.get_mut(i) {
+                    *o = b.mul_add(factor, a.mul_add(-factor, T::default()));
+                }
+            }
+        }
+        out
+    }
+
     /// Treats the values as power-basis coefficients (constant first) and
     /// evaluates the polynomial at `s` (Horner).
     pub fn polynomial_at<F: Real>(&self, s: F) -> T
@@ -210,6 +275,12 @@ impl<T: Copy + Default, const CAP: usize> core::ops::Deref for Points<T, CAP> {
     fn deref(&self) -> &[T] {
         self.as_slice()
     }
+}
+
+#[derive(Clone, Copy)]
+enum Side {
+    Left,
+    Right,
 }
 
 /// Capacity of a curve's control-point buffer.

@@ -39,6 +39,7 @@
 extern crate self as croc_kernel;
 
 pub mod curve;
+pub mod problem;
 pub mod real;
 pub mod solver;
 pub mod variant;

@@ -1,7 +1,7 @@
 //! The tiny dense optimisation the kernel solves: 3 (or 4, with a margin)
 //! unknowns and hundreds to thousands of rows.
 
-mod dense;
+pub(crate) mod dense;
 pub mod qp;
 
 pub use qp::{solve_qp, Certificate, QpSettings, QpSolution, QpStatus};

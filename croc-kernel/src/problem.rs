@@ -1,0 +1,868 @@
+//! The CROC problems: transition, 0-step and 1-step capturability, in the
+//! continuous (conservative) or discretized formulation, assembled into
+//! `E y <= e` and solved by the dual active-set QP.
+//!
+//! Everything lives in a caller-provided [`Workspace`] whose row capacity is
+//! a const generic: no heap, and running out of rows is an error value.
+
+use crate::curve::{AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, WrenchPoints};
+use crate::real::Real;
+use crate::solver::dense::greater;
+use crate::solver::{solve_qp, QpSettings, QpStatus};
+use crate::variant::Constraint;
+use crate::variants::VariantId;
+use crate::MAX_CURVE_POINTS;
+
+/// Most contact phases a problem may have.
+pub const MAX_PHASES: usize = 8;
+
+/// A CoM state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct State<F> {
+    /// Position.
+    pub c: [F; 3],
+    /// Velocity.
+    pub dc: [F; 3],
+    /// Acceleration.
+    pub ddc: [F; 3],
+}
+
+/// Rows `H w_full <= h` of a phase's contact wrench cone (`w_full` the total
+/// contact wrench about the origin; `h = 0` for point contacts).
+#[derive(Clone, Copy, Debug)]
+pub struct WrenchCone<'a, F> {
+    /// `H`, one 6-vector per row.
+    pub h_rows: &'a [[F; 6]],
+    /// `h`, one entry per row.
+    pub h_rhs: &'a [F],
+}
+
+/// Rows `K c <= k` on the CoM position.
+#[derive(Clone, Copy, Debug)]
+pub struct Kinematics<'a, F> {
+    /// `K`, one 3-vector per row.
+    pub rows: &'a [[F; 3]],
+    /// `k`.
+    pub rhs: &'a [F],
+}
+
+/// One contact phase.
+#[derive(Clone, Copy, Debug)]
+pub struct Phase<'a, F> {
+    /// Its contact wrench cone.
+    pub cone: WrenchCone<'a, F>,
+    /// Optional kinematic constraints.
+    pub kinematics: Option<Kinematics<'a, F>>,
+}
+
+/// Which question is asked (MATH.md section 6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProblemKind {
+    /// Start in the first phase, goal in the last.
+    Transition,
+    /// One phase, end at rest, end point free.
+    ZeroStep,
+    /// Two phases, end at rest, end point free.
+    OneStep,
+}
+
+/// How the continuous-time constraints become rows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Formulation<F> {
+    /// Every control point of every per-phase piece of `w`, `c` and `ddc`:
+    /// feasible means feasible for all `t` (convex hull property).
+    Continuous,
+    /// This many samples per phase, both ends included (at least 2).
+    PointsPerPhase(usize),
+    /// Samples every `dt` seconds in each phase, plus the phase's end.
+    TimeStep(F),
+}
+
+/// What to minimise among feasible curves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cost<F> {
+    /// Feasibility only (the answer is the feasible `y` nearest a reference).
+    None,
+    /// The exact `integral_0^T |ddc|^2 dt`.
+    Acceleration,
+    /// `|y - (c0 + c1) / 2|^2` (`c0` for capturability, whose end is free).
+    Distance,
+    /// `|c(T) - target|^2` (free-end problems only).
+    EndTarget([F; 3]),
+}
+
+/// A whole problem; durations are given separately (see [`solve`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Problem<'a, F> {
+    /// Robot mass, > 0.
+    pub mass: F,
+    /// Gravity, usually `[0, 0, -9.81]`.
+    pub gravity: [F; 3],
+    /// The question.
+    pub kind: ProblemKind,
+    /// The curve's boundary constraints.
+    pub variant: VariantId,
+    /// Contact phases in order.
+    pub phases: &'a [Phase<'a, F>],
+    /// Start state (in the first phase).
+    pub start: State<F>,
+    /// Goal state (transition only; the variant says which parts are used).
+    pub goal: State<F>,
+    /// Continuous or discretized.
+    pub formulation: Formulation<F>,
+    /// What to minimise.
+    pub cost: Cost<F>,
+    /// Optional componentwise bound `|ddc| <= max_acceleration`.
+    pub max_acceleration: Option<F>,
+    /// Subtracted from every normalised dynamic row (robustness margin).
+    pub margin: F,
+}
+
+/// What went wrong with the input. Infeasibility is not an error: see
+/// [`Status`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProblemError {
+    /// A NaN or infinite number in the named input.
+    NonFinite(&'static str),
+    /// `mass <= 0`.
+    NonPositiveMass,
+    /// A phase duration `<= 0` (index given).
+    NonPositiveDuration(usize),
+    /// No phase.
+    NoPhase,
+    /// More than [`MAX_PHASES`].
+    TooManyPhases(usize),
+    /// The durations list does not have one entry per phase.
+    DurationCount {
+        /// Phases in the problem.
+        phases: usize,
+        /// Durations given.
+        durations: usize,
+    },
+    /// The problem kind needs another number of phases.
+    PhaseCount {
+        /// What the kind needs.
+        expected: usize,
+        /// What was given.
+        found: usize,
+    },
+    /// The variant does not fit the problem kind (capturability needs a free
+    /// end and `end_vel`, at rest; transitions need `end_pos`).
+    VariantMismatch,
+    /// A row list and its right-hand side differ in length (phase index).
+    RowLengthMismatch(usize),
+    /// `points_per_phase < 2` or `time_step <= 0`.
+    BadSampling,
+    /// An empty list of duration combinations.
+    NoDurations,
+    /// `EndTarget` on a problem whose end point is fixed.
+    CostNeedsFreeEnd,
+    /// The rows do not fit the workspace.
+    Capacity {
+        /// Rows the problem needs (at least).
+        needed: usize,
+        /// Rows the workspace holds.
+        capacity: usize,
+    },
+}
+
+impl core::fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ProblemError::NonFinite(what) => write!(f, "{what}: not a finite number"),
+            ProblemError::NonPositiveMass => f.write_str("mass must be positive"),
+            ProblemError::NonPositiveDuration(i) => {
+                write!(f, "phase {i}: duration must be positive")
+            }
+            ProblemError::NoPhase => f.write_str("no contact phase"),
+            ProblemError::TooManyPhases(n) => write!(f, "{n} phases, at most {MAX_PHASES}"),
+            ProblemError::DurationCount { phases, durations } => {
+                write!(f, "{durations} durations for {phases} phases")
+            }
+            ProblemError::PhaseCount { expected, found } => {
+                write!(f, "this problem needs {expected} phase(s), found {found}")
+            }
+            ProblemError::VariantMismatch => {
+                f.write_str("the variant does not fit the problem kind")
+            }
+            ProblemError::RowLengthMismatch(i) => {
+                write!(f, "phase {i}: rows and right-hand side differ in length")
+            }
+            ProblemError::BadSampling => {
+                f.write_str("sampling needs >= 2 points per phase or a positive time step")
+            }
+            ProblemError::NoDurations => f.write_str("no duration combination to try"),
+            ProblemError::CostNeedsFreeEnd => f.write_str("end_target needs a free end point"),
+            ProblemError::Capacity { needed, capacity } => {
+                write!(f, "needs more than {capacity} rows (at least {needed})")
+            }
+        }
+    }
+}
+
+/// How a solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(C)]
+pub enum Status {
+    /// A curve satisfying every row (optimal for the cost).
+    Feasible,
+    /// No curve of this variant and these durations satisfies the rows.
+    Infeasible,
+    /// The iteration cap was reached.
+    IterationLimit,
+    /// Numerical breakdown.
+    NumericalError,
+}
+
+/// What a row of `E y <= e` came from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RowOrigin {
+    /// Phase index.
+    pub phase: u8,
+    /// Which constraint family.
+    pub kind: RowKind,
+}
+
+/// Constraint families.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RowKind {
+    /// Contact wrench cone (centroidal dynamics).
+    #[default]
+    Dynamic,
+    /// `K c <= k`.
+    Kinematic,
+    /// `|ddc| <= max_acceleration`.
+    Acceleration,
+}
+
+/// The assembled rows `E y <= e`, normalised, with their origins.
+pub struct Workspace<F, const ROWS: usize> {
+    len: usize,
+    rows: [[F; 3]; ROWS],
+    rhs: [F; ROWS],
+    origin: [RowOrigin; ROWS],
+}
+
+impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
+    /// Bytes this workspace occupies (put it in a static or on the heap for
+    /// thousands of rows).
+    pub const BYTES: usize = core::mem::size_of::<Self>();
+
+    /// An empty workspace.
+    pub fn new() -> Self {
+        Workspace {
+            len: 0,
+            rows: [[F::ZERO; 3]; ROWS],
+            rhs: [F::ZERO; ROWS],
+            origin: [RowOrigin::default(); ROWS],
+        }
+    }
+
+    /// The rows assembled by the last solve.
+    pub fn rows(&self) -> &[[F; 3]] {
+        self.rows.get(..self.len).unwrap_or(&[])
+    }
+
+    /// Their right-hand sides.
+    pub fn rhs(&self) -> &[F] {
+        self.rhs.get(..self.len).unwrap_or(&[])
+    }
+
+    /// Their origins.
+    pub fn origins(&self) -> &[RowOrigin] {
+        self.origin.get(..self.len).unwrap_or(&[])
+    }
+}
+
+impl<F: Real, const ROWS: usize> Default for Workspace<F, ROWS> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A Farkas certificate on the assembled rows (indices into
+/// [`Workspace::rows`]), with where each row came from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Infeasibility<F> {
+    /// How many terms.
+    pub len: usize,
+    /// Row indices.
+    pub rows: [usize; 4],
+    /// Non-negative weights, summing to 1.
+    pub weights: [F; 4],
+    /// Origins of the rows.
+    pub origins: [RowOrigin; 4],
+    /// `|sum u_j E_j|_inf`, recomputed.
+    pub residual: F,
+    /// `sum u_j e_j`, recomputed (negative: no `y` exists).
+    pub gap: F,
+}
+
+/// A curve piece on `[t_min, t_max]`, as ndcurves rebuilds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurvePiece<F> {
+    /// Start time.
+    pub t_min: F,
+    /// End time.
+    pub t_max: F,
+    /// Number of control points (degree + 1).
+    pub len: usize,
+    /// Control points.
+    pub points: [[F; 3]; MAX_CURVE_POINTS],
+}
+
+impl<F: Real> CurvePiece<F> {
+    /// The control points in use.
+    pub fn control_points(&self) -> &[[F; 3]] {
+        self.points.get(..self.len).unwrap_or(&[])
+    }
+}
+
+/// The answer to one problem with one set of durations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solution<F> {
+    /// How the solve ended.
+    pub status: Status,
+    /// The free control point (meaningful when feasible).
+    pub y: [F; 3],
+    /// The whole CoM curve on `[0, T]`.
+    pub curve: CurvePiece<F>,
+    /// The curve split at the phase boundaries.
+    pub pieces: [CurvePiece<F>; MAX_PHASES],
+    /// Number of phases (pieces in use).
+    pub phase_count: usize,
+    /// The cost at `y` (`None` for feasibility problems).
+    pub cost: Option<F>,
+    /// Largest `E_j y - e_j` over the rows (<= the solver tolerance when feasible).
+    pub max_violation: F,
+    /// Active-set iterations.
+    pub iterations: usize,
+    /// Rows assembled.
+    pub rows: usize,
+    /// For `Infeasible`: the certificate.
+    pub certificate: Option<Infeasibility<F>>,
+}
+
+fn check_finite<F: Real>(values: &[F], what: &'static str) -> Result<(), ProblemError> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(ProblemError::NonFinite(what))
+    }
+}
+
+fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(), ProblemError> {
+    check_finite(&[p.mass], "mass")?;
+    check_finite(&p.gravity, "gravity")?;
+    check_finite(&[p.margin], "margin")?;
+    for (v, what) in [
+        (&p.start.c, "start.c"),
+        (&p.start.dc, "start.dc"),
+        (&p.start.ddc, "start.ddc"),
+        (&p.goal.c, "goal.c"),
+        (&p.goal.dc, "goal.dc"),
+        (&p.goal.ddc, "goal.ddc"),
+    ] {
+        check_finite(v, what)?;
+    }
+    if !greater(p.mass, F::ZERO) {
+        return Err(ProblemError::NonPositiveMass);
+    }
+    let n = p.phases.len();
+    if n == 0 {
+        return Err(ProblemError::NoPhase);
+    }
+    if n > MAX_PHASES {
+        return Err(ProblemError::TooManyPhases(n));
+    }
+    if durations.len() != n {
+        return Err(ProblemError::DurationCount {
+            phases: n,
+            durations: durations.len(),
+        });
+    }
+    check_finite(durations, "durations")?;
+    if let Some(i) = durations.iter().position(|d| !greater(*d, F::ZERO)) {
+        return Err(ProblemError::NonPositiveDuration(i));
+    }
+    for (i, ph) in p.phases.iter().enumerate() {
+        if ph.cone.h_rows.len() != ph.cone.h_rhs.len() {
+            return Err(ProblemError::RowLengthMismatch(i));
+        }
+        check_finite(ph.cone.h_rhs, "cone.h")?;
+        if !ph
+            .cone
+            .h_rows
+            .iter()
+            .all(|r| r.iter().all(|v| v.is_finite()))
+        {
+            return Err(ProblemError::NonFinite("cone.H"));
+        }
+        if let Some(k) = ph.kinematics {
+            if k.rows.len() != k.rhs.len() {
+                return Err(ProblemError::RowLengthMismatch(i));
+            }
+            check_finite(k.rhs, "kinematics.b")?;
+            if !k.rows.iter().all(|r| r.iter().all(|v| v.is_finite())) {
+                return Err(ProblemError::NonFinite("kinematics.A"));
+            }
+        }
+    }
+    let info = p.variant.info();
+    let free_end = info.free_end();
+    // Capturability stops: a free end point with (zero) end velocity.
+    let stops = free_end && info.constraints.contains(Constraint::EndVel);
+    match p.kind {
+        ProblemKind::Transition if free_end => return Err(ProblemError::VariantMismatch),
+        ProblemKind::ZeroStep | ProblemKind::OneStep if !stops => {
+            return Err(ProblemError::VariantMismatch)
+        }
+        ProblemKind::ZeroStep if n != 1 => {
+            return Err(ProblemError::PhaseCount {
+                expected: 1,
+                found: n,
+            })
+        }
+        ProblemKind::OneStep if n != 2 => {
+            return Err(ProblemError::PhaseCount {
+                expected: 2,
+                found: n,
+            })
+        }
+        _ => {}
+    }
+    if let Some(a) = p.max_acceleration {
+        check_finite(&[a], "max_acceleration")?;
+    }
+    if let Cost::EndTarget(t) = p.cost {
+        check_finite(&t, "cost.end_target")?;
+        if !free_end {
+            return Err(ProblemError::CostNeedsFreeEnd);
+        }
+    }
+    match p.formulation {
+        Formulation::Continuous => Ok(()),
+        Formulation::PointsPerPhase(k) if k >= 2 => Ok(()),
+        Formulation::TimeStep(dt) if greater(dt, F::ZERO) && dt.is_finite() => Ok(()),
+        _ => Err(ProblemError::BadSampling),
+    }
+}
+
+/// Boundary conditions of the curve. Capturability ends at rest, so its end
+/// velocity and acceleration are zero whatever `goal` says.
+fn boundary<F: Real>(p: &Problem<'_, F>, total: F) -> BoundaryConditions<F> {
+    let rest = !matches!(p.kind, ProblemKind::Transition);
+    BoundaryConditions {
+        c0: p.start.c,
+        dc0: p.start.dc,
+        ddc0: p.start.ddc,
+        c1: p.goal.c,
+        dc1: if rest { [F::ZERO; 3] } else { p.goal.dc },
+        ddc1: if rest { [F::ZERO; 3] } else { p.goal.ddc },
+        duration: total,
+    }
+}
+
+/// Appends rows, normalising each; a near-zero row with a violated
+/// right-hand side is returned as the row that proves infeasibility.
+struct Assembler<'w, F, const ROWS: usize> {
+    ws: &'w mut Workspace<F, ROWS>,
+    needed: usize,
+    contradiction: Option<RowOrigin>,
+    margin: F,
+}
+
+impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
+    fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin) {
+        let norm = (row[0] * row[0] + row[1] * row[1] + row[2] * row[2]).sqrt();
+        let size = norm.max(rhs.abs());
+        if !greater(norm, F::from_f64(1e-9) * size) {
+            // Independent of y: either always true or never.
+            if greater(-rhs, F::from_f64(1e-9) * size.max(F::ONE)) && self.contradiction.is_none() {
+                self.contradiction = Some(origin);
+            }
+            return;
+        }
+        let mut rhs = rhs / norm;
+        if origin.kind == RowKind::Dynamic {
+            rhs -= self.margin;
+        }
+        self.needed += 1;
+        let i = self.ws.len;
+        if let (Some(r), Some(e), Some(o)) = (
+            self.ws.rows.get_mut(i),
+            self.ws.rhs.get_mut(i),
+            self.ws.origin.get_mut(i),
+        ) {
+            *r = row.map(|v| v / norm);
+            *e = rhs;
+            *o = origin;
+            self.ws.len += 1;
+        }
+    }
+
+    /// `A w <= a` at one affine wrench `w = W y + s` (MATH.md section 2).
+    fn wrench(
+        &mut self,
+        p: &Problem<'_, F>,
+        cone: &WrenchCone<'_, F>,
+        w: &AffineWrench<F>,
+        phase: u8,
+    ) {
+        for (h, hr) in cone.h_rows.iter().zip(cone.h_rhs) {
+            // a - A s = h + m H [g; 0] - m H s ;  (A W) y with A = m H.
+            let mut row = [F::ZERO; 3];
+            for (k, r) in row.iter_mut().enumerate() {
+                *r = p.mass
+                    * h.iter().zip(&w.wy).fold(F::ZERO, |acc, (hi, wrow)| {
+                        acc + *hi * wrow.get(k).copied().unwrap_or(F::ZERO)
+                    });
+            }
+            let hg = h[0] * p.gravity[0] + h[1] * p.gravity[1] + h[2] * p.gravity[2];
+            let hs = h
+                .iter()
+                .zip(&w.ws)
+                .fold(F::ZERO, |acc, (a, b)| acc + *a * *b);
+            let rhs = *hr + p.mass * (hg - hs);
+            self.push(
+                row,
+                rhs,
+                RowOrigin {
+                    phase,
+                    kind: RowKind::Dynamic,
+                },
+            );
+        }
+    }
+
+    /// `K c <= k` at one affine point `c = alpha y + b`.
+    fn position(&mut self, k: &Kinematics<'_, F>, c: &AffinePoint<F>, phase: u8) {
+        for (row, rhs) in k.rows.iter().zip(k.rhs) {
+            let kb = row[0] * c.b[0] + row[1] * c.b[1] + row[2] * c.b[2];
+            self.push(
+                row.map(|v| v * c.alpha),
+                *rhs - kb,
+                RowOrigin {
+                    phase,
+                    kind: RowKind::Kinematic,
+                },
+            );
+        }
+    }
+
+    /// `-bound <= ddc_k <= bound` at one affine acceleration.
+    fn acceleration(&mut self, bound: F, a: &AffinePoint<F>, phase: u8) {
+        for k in 0..3 {
+            let mut e = [F::ZERO; 3];
+            if let Some(v) = e.get_mut(k) {
+                *v = a.alpha;
+            }
+            let b = a.b.get(k).copied().unwrap_or(F::ZERO);
+            let origin = RowOrigin {
+                phase,
+                kind: RowKind::Acceleration,
+            };
+            self.push(e, bound - b, origin);
+            self.push(e.map(|v| -v), bound + b, origin);
+        }
+    }
+}
+
+/// Phase boundaries as fractions `s = t / T`: `[0, s_1, ..., 1]`.
+fn boundaries<F: Real>(durations: &[F], total: F) -> [F; MAX_PHASES + 1] {
+    let mut s = [F::ZERO; MAX_PHASES + 1];
+    let mut acc = F::ZERO;
+    for (i, d) in durations.iter().enumerate() {
+        acc += *d;
+        if let Some(v) = s.get_mut(i + 1) {
+            *v = if i + 1 == durations.len() {
+                F::ONE
+            } else {
+                acc / total
+            };
+        }
+    }
+    s
+}
+
+fn assemble<F: Real, const ROWS: usize>(
+    p: &Problem<'_, F>,
+    durations: &[F],
+    bc: &BoundaryConditions<F>,
+    asm: &mut Assembler<'_, F, ROWS>,
+) {
+    let v = p.variant;
+    let total = bc.duration;
+    let s = boundaries(durations, total);
+    let degree = F::from_f64(v.info().degree as f64);
+    match p.formulation {
+        Formulation::Continuous => {
+            let w: WrenchPoints<F> = v.wrench_points(bc, &p.gravity);
+            let c: ControlPoints<F> = v.control_points(bc);
+            let ddc = c
+                .differences(degree / total)
+                .differences((degree - F::ONE) / total);
+            for (i, ph) in p.phases.iter().enumerate() {
+                let (from, to) = (
+                    s.get(i).copied().unwrap_or(F::ZERO),
+                    s.get(i + 1).copied().unwrap_or(F::ONE),
+                );
+                let phase = i as u8;
+                for wi in w.segment(from, to).iter() {
+                    asm.wrench(p, &ph.cone, wi, phase);
+                }
+                if let Some(k) = &ph.kinematics {
+                    for ci in c.segment(from, to).iter() {
+                        asm.position(k, ci, phase);
+                    }
+                }
+                if let Some(bound) = p.max_acceleration {
+                    for ai in ddc.segment(from, to).iter() {
+                        asm.acceleration(bound, ai, phase);
+                    }
+                }
+            }
+        }
+        Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
+            let w = v.wrench_polynomial(bc, &p.gravity);
+            let c = v.curve_polynomial(bc);
+            for (i, ph) in p.phases.iter().enumerate() {
+                let (from, to) = (
+                    s.get(i).copied().unwrap_or(F::ZERO),
+                    s.get(i + 1).copied().unwrap_or(F::ONE),
+                );
+                let phase = i as u8;
+                let count = match p.formulation {
+                    Formulation::PointsPerPhase(k) => k,
+                    Formulation::TimeStep(dt) => {
+                        let span = durations.get(i).copied().unwrap_or(F::ZERO);
+                        // ceil(span / dt) intervals, capped so a tiny dt cannot loop forever.
+                        let intervals = (span / dt).to_f64();
+                        let intervals = if intervals < 1.0e6 {
+                            intervals as usize + 1
+                        } else {
+                            1_000_000
+                        };
+                        intervals + 1
+                    }
+                    Formulation::Continuous => 2,
+                };
+                for j in 0..count {
+                    let frac = F::from_f64(j as f64 / (count - 1).max(1) as f64);
+                    let sj = from + (to - from) * frac;
+                    asm.wrench(p, &ph.cone, &w.polynomial_at(sj), phase);
+                    if let Some(k) = &ph.kinematics {
+                        asm.position(k, &c.position_at(sj), phase);
+                    }
+                    if let Some(bound) = p.max_acceleration {
+                        asm.acceleration(bound, &c.acceleration_at(sj), phase);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Solves `problem` with one duration per phase.
+pub fn solve<F: Real, const ROWS: usize>(
+    problem: &Problem<'_, F>,
+    durations: &[F],
+    workspace: &mut Workspace<F, ROWS>,
+) -> Result<Solution<F>, ProblemError> {
+    validate(problem, durations)?;
+    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
+    let bc = boundary(problem, total);
+    workspace.len = 0;
+    let mut asm = Assembler {
+        ws: workspace,
+        needed: 0,
+        contradiction: None,
+        margin: problem.margin,
+    };
+    assemble(problem, durations, &bc, &mut asm);
+    let (needed, contradiction) = (asm.needed, asm.contradiction);
+    if needed > ROWS {
+        return Err(ProblemError::Capacity {
+            needed,
+            capacity: ROWS,
+        });
+    }
+    let points = problem.variant.control_points(&bc);
+
+    // The QP: cost y^T G y / 2 + a^T y.
+    let (hessian, linear, constant) = objective(problem, &bc, &points);
+    let settings = QpSettings::default();
+    let qp: crate::solver::QpSolution<F, 3, 4> = solve_qp(
+        &hessian,
+        &linear,
+        workspace.rows(),
+        workspace.rhs(),
+        &settings,
+    );
+
+    let y = qp.x;
+    let mut solution = Solution {
+        status: match qp.status {
+            QpStatus::Optimal => Status::Feasible,
+            QpStatus::Infeasible => Status::Infeasible,
+            QpStatus::IterationLimit => Status::IterationLimit,
+            QpStatus::NumericalError => Status::NumericalError,
+        },
+        y,
+        curve: piece(&points, &y, F::ZERO, total),
+        pieces: [piece(&points, &y, F::ZERO, F::ZERO); MAX_PHASES],
+        phase_count: problem.phases.len(),
+        cost: match problem.cost {
+            Cost::None => None,
+            _ => Some(qp.objective + constant),
+        },
+        max_violation: qp.max_violation,
+        iterations: qp.iterations,
+        rows: workspace.len,
+        certificate: None,
+    };
+    let s = boundaries(durations, total);
+    for (i, slot) in solution
+        .pieces
+        .iter_mut()
+        .take(problem.phases.len())
+        .enumerate()
+    {
+        let (from, to) = (
+            s.get(i).copied().unwrap_or(F::ZERO),
+            s.get(i + 1).copied().unwrap_or(F::ONE),
+        );
+        *slot = piece(&points.segment(from, to), &y, from * total, to * total);
+    }
+    if let Some(origin) = contradiction {
+        // A row independent of y that can never hold.
+        solution.status = Status::Infeasible;
+        solution.certificate = Some(Infeasibility {
+            len: 0,
+            rows: [0; 4],
+            weights: [F::ZERO; 4],
+            origins: [origin; 4],
+            residual: F::ZERO,
+            gap: -F::ONE,
+        });
+    } else if let Some(cert) = qp.certificate {
+        let mut out = Infeasibility {
+            len: 0,
+            rows: [0; 4],
+            weights: [F::ZERO; 4],
+            origins: [RowOrigin::default(); 4],
+            residual: F::ZERO,
+            gap: F::ZERO,
+        };
+        for (slot, (j, u)) in cert.terms().enumerate() {
+            if let (Some(r), Some(w), Some(o)) = (
+                out.rows.get_mut(slot),
+                out.weights.get_mut(slot),
+                out.origins.get_mut(slot),
+            ) {
+                *r = j;
+                *w = u;
+                *o = workspace.origins().get(j).copied().unwrap_or_default();
+                out.len += 1;
+            }
+        }
+        if let Some((residual, gap)) = cert.evaluate(workspace.rows(), workspace.rhs()) {
+            out.residual = residual;
+            out.gap = gap;
+        }
+        solution.certificate = Some(out);
+    }
+    Ok(solution)
+}
+
+/// `(G, a, constant)` with cost `y^T G y / 2 + a^T y + constant`.
+fn objective<F: Real>(
+    p: &Problem<'_, F>,
+    bc: &BoundaryConditions<F>,
+    points: &ControlPoints<F>,
+) -> ([[F; 3]; 3], [F; 3], F) {
+    let two = F::from_f64(2.0);
+    let identity = |k: F| {
+        let mut m = [[F::ZERO; 3]; 3];
+        for (i, row) in m.iter_mut().enumerate() {
+            if let Some(v) = row.get_mut(i) {
+                *v = k;
+            }
+        }
+        m
+    };
+    let free_end = p.variant.info().free_end();
+    let reference = if free_end {
+        p.start.c
+    } else {
+        combine(p.start.c, p.goal.c, |a, b| (a + b) / two)
+    };
+    // |y - r|^2 = y.y - 2 r.y + r.r
+    let distance = |r: [F; 3], weight: F| {
+        let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+        (
+            identity(two * weight),
+            r.map(|v| -two * weight * v),
+            weight * rr,
+        )
+    };
+    match p.cost {
+        Cost::None | Cost::Distance => distance(reference, F::ONE),
+        Cost::EndTarget(target) => {
+            // c(T) = alpha y + b; |alpha y + b - t|^2 = alpha^2 |y - (t - b)/alpha|^2.
+            let end = points.as_slice().last().copied().unwrap_or_default();
+            let alpha = end.alpha;
+            let shifted = combine(target, end.b, |t, b| (t - b) / alpha);
+            distance(shifted, alpha * alpha)
+        }
+        Cost::Acceleration => {
+            let q = p.variant.acceleration_cost(bc);
+            let mut g = q.q_matrix.map(|row| row.map(|v| two * v));
+            // Variants of degree < 2 have no acceleration term: keep G definite.
+            let floor = F::EPSILON.sqrt();
+            for (i, row) in g.iter_mut().enumerate() {
+                if let Some(v) = row.get_mut(i) {
+                    *v = (*v).max(floor);
+                }
+            }
+            (g, q.q_vector, q.r)
+        }
+    }
+}
+
+/// `[f(a0, b0), f(a1, b1), f(a2, b2)]`.
+fn combine<F: Copy>(a: [F; 3], b: [F; 3], f: impl Fn(F, F) -> F) -> [F; 3] {
+    [f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2])]
+}
+
+fn piece<F: Real>(points: &ControlPoints<F>, y: &[F; 3], t_min: F, t_max: F) -> CurvePiece<F> {
+    let mut out = CurvePiece {
+        t_min,
+        t_max,
+        len: points.len(),
+        points: [[F::ZERO; 3]; MAX_CURVE_POINTS],
+    };
+    for (dst, p) in out.points.iter_mut().zip(points.iter()) {
+        *dst = p.at(y);
+    }
+    out
+}
+
+/// Tries each duration combination in order and returns the first feasible
+/// answer, with the index of the combination that won (or the last answer
+/// and `None` when none is feasible).
+pub fn solve_first_feasible<F: Real, const ROWS: usize>(
+    problem: &Problem<'_, F>,
+    candidates: &[&[F]],
+    workspace: &mut Workspace<F, ROWS>,
+) -> Result<(Solution<F>, Option<usize>), ProblemError> {
+    let mut last = None;
+    for (i, durations) in candidates.iter().enumerate() {
+        let s = solve(problem, durations, workspace)?;
+        if s.status == Status::Feasible {
+            return Ok((s, Some(i)));
+        }
+        last = Some(s);
+    }
+    last.map(|s| (s, None)).ok_or(ProblemError::NoDurations)
+}

@@ -1,0 +1,117 @@
+//! 1-step capturability: the current contacts, then one contact created
+//! ahead; the robot must come to rest anywhere in the second phase.
+
+use croc_kernel::problem::{
+    solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Status, Workspace, WrenchCone,
+};
+use croc_kernel::VariantId;
+use croc_tests::*;
+
+const G: [f64; 3] = [0.0, 0.0, -9.81];
+const MASS: f64 = 50.0;
+
+struct Fixture {
+    stance: Vec<[f64; 6]>,
+    after_step: Vec<[f64; 6]>,
+    zeros: Vec<f64>,
+}
+
+impl Fixture {
+    fn new() -> Fixture {
+        Fixture {
+            stance: flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5),
+            // Both feet after stepping 0.4 m ahead (the rectangle spanning them).
+            after_step: flat_foot_cone([0.2, 0.0, 0.0], 0.4 + 0.2172, 0.138, 0.5),
+            zeros: vec![0.0; 16],
+        }
+    }
+
+    fn phases(&self) -> [Phase<'_, f64>; 2] {
+        [
+            Phase {
+                cone: WrenchCone {
+                    h_rows: &self.stance,
+                    h_rhs: &self.zeros[..self.stance.len()],
+                },
+                kinematics: None,
+            },
+            Phase {
+                cone: WrenchCone {
+                    h_rows: &self.after_step,
+                    h_rhs: &self.zeros[..self.after_step.len()],
+                },
+                kinematics: None,
+            },
+        ]
+    }
+}
+
+fn problem<'a>(phases: &'a [Phase<'a, f64>], kind: ProblemKind, speed: f64) -> Problem<'a, f64> {
+    Problem {
+        mass: MASS,
+        gravity: G,
+        kind,
+        variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap(),
+        phases,
+        start: State {
+            c: [0.0, 0.0, 0.8],
+            dc: [speed, 0.0, 0.0],
+            ..Default::default()
+        },
+        goal: State::default(),
+        formulation: Formulation::Continuous,
+        cost: Cost::Acceleration,
+        max_acceleration: None,
+        margin: 0.0,
+    }
+}
+
+#[test]
+fn a_step_captures_what_standing_cannot() {
+    let f = Fixture::new();
+    let phases = f.phases();
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    let speed = 0.5;
+    // Standing on the first foot only: not capturable for any of these durations.
+    for t in [0.5, 1.0, 1.5, 2.0] {
+        let zero = solve(
+            &problem(&phases[..1], ProblemKind::ZeroStep, speed),
+            &[t],
+            &mut ws,
+        )
+        .unwrap();
+        assert_eq!(zero.status, Status::Infeasible, "0-step, T = {t}");
+    }
+    // With the step: capturable.
+    let s = solve(
+        &problem(&phases, ProblemKind::OneStep, speed),
+        &[0.2, 1.0],
+        &mut ws,
+    )
+    .unwrap();
+    assert_eq!(s.status, Status::Feasible);
+    assert!(s.cost.unwrap() > 0.0);
+    assert!(sampled_violation(&s, &phases, MASS, G, 1000) <= 1e-9);
+    // It comes to rest beyond the first foot, over the new support.
+    assert!(s.y[0] > 0.11 && s.y[0] < 0.51, "{:?}", s.y);
+    let pts = s.curve.control_points();
+    assert_close(&pts[pts.len() - 2], &s.y, 1e-12, 1.0, "end velocity zero");
+}
+
+#[test]
+fn too_fast_even_for_one_step() {
+    let f = Fixture::new();
+    let phases = f.phases();
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    for durations in [[0.3, 1.2], [0.5, 1.0], [0.2, 2.0]] {
+        let s = solve(
+            &problem(&phases, ProblemKind::OneStep, 4.0),
+            &durations,
+            &mut ws,
+        )
+        .unwrap();
+        assert_eq!(s.status, Status::Infeasible, "{durations:?}");
+        let cert = s.certificate.unwrap();
+        assert!(cert.residual <= 1e-9 && cert.gap < -1e-9);
+    }
+}

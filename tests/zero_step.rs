@@ -1,0 +1,165 @@
+//! 0-step capturability: one phase, the robot must come to rest (dc = ddc
+//! = 0) anywhere, using the at-rest curve `c0_dc0_dc1_ddc1`.
+
+use croc_kernel::problem::{
+    solve, Cost, Formulation, Phase, Problem, ProblemError, ProblemKind, State, Status, Workspace,
+    WrenchCone,
+};
+use croc_kernel::VariantId;
+use croc_tests::*;
+
+const G: [f64; 3] = [0.0, 0.0, -9.81];
+const MASS: f64 = 50.0;
+
+fn foot() -> Vec<[f64; 6]> {
+    flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5)
+}
+
+fn problem<'a>(
+    phases: &'a [Phase<'a, f64>],
+    speed: f64,
+    formulation: Formulation<f64>,
+) -> Problem<'a, f64> {
+    Problem {
+        mass: MASS,
+        gravity: G,
+        kind: ProblemKind::ZeroStep,
+        variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap(),
+        phases,
+        start: State {
+            c: [0.0, 0.0, 0.8],
+            dc: [speed, 0.0, 0.0],
+            ..Default::default()
+        },
+        goal: State::default(),
+        formulation,
+        cost: Cost::Distance,
+        max_acceleration: None,
+        margin: 0.0,
+    }
+}
+
+#[test]
+fn a_slow_robot_is_capturable_and_stops_at_rest() {
+    let h = foot();
+    let zeros = vec![0.0; h.len()];
+    let phases = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &zeros,
+        },
+        kinematics: None,
+    }];
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
+        let mut p = problem(&phases, 0.1, formulation);
+        p.cost = Cost::Acceleration;
+        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        assert_eq!(s.status, Status::Feasible, "{formulation:?}");
+        let pts = s.curve.control_points();
+        let n = pts.len() - 1;
+        // At rest at the free end point y: P2 = P3 = P4 = y.
+        for k in 2..=n {
+            assert_close(&pts[k], &s.y, 1e-12, 1.0, "at-rest end");
+        }
+        assert_close(&pts[0], &p.start.c, 1e-12, 1.0, "c(0)");
+        let dp = derivative(pts, 1.0);
+        assert_close(&dp[0], &p.start.dc, 1e-12, 1.0, "dc(0)");
+        // The smoothest stop is in front of where it started, over the foot.
+        assert!(s.y[0] > 0.0 && s.y[0] < 0.11, "{:?}", s.y);
+        if formulation == Formulation::Continuous {
+            assert!(sampled_violation(&s, &phases, MASS, G, 1000) <= 1e-9);
+        }
+    }
+}
+
+#[test]
+fn a_fast_robot_is_not_capturable() {
+    let h = foot();
+    let zeros = vec![0.0; h.len()];
+    let phases = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &zeros,
+        },
+        kinematics: None,
+    }];
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    for formulation in [
+        Formulation::Continuous,
+        Formulation::PointsPerPhase(10),
+        Formulation::TimeStep(0.05),
+    ] {
+        for duration in [0.3, 0.6, 1.0, 2.0] {
+            let s = solve(&problem(&phases, 3.0, formulation), &[duration], &mut ws).unwrap();
+            assert_eq!(
+                s.status,
+                Status::Infeasible,
+                "{formulation:?} T = {duration}"
+            );
+            let cert = s.certificate.unwrap();
+            assert!(cert.residual <= 1e-9 && cert.gap < -1e-9, "{cert:?}");
+        }
+    }
+}
+
+#[test]
+fn capturability_needs_one_phase_and_an_at_rest_variant() {
+    let h = foot();
+    let zeros = vec![0.0; h.len()];
+    let phase = Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &zeros,
+        },
+        kinematics: None,
+    };
+    let two = [phase, phase];
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    assert_eq!(
+        solve(
+            &problem(&two, 0.1, Formulation::Continuous),
+            &[0.5, 0.5],
+            &mut ws
+        )
+        .unwrap_err(),
+        ProblemError::PhaseCount {
+            expected: 1,
+            found: 2
+        }
+    );
+    let one = [phase];
+    for variant in ["c0_dc0_dc1_c1", "c0_dc0", "c0_dc0_ddc1"] {
+        let mut p = problem(&one, 0.1, Formulation::Continuous);
+        p.variant = VariantId::from_name(variant).unwrap();
+        assert_eq!(
+            solve(&p, &[1.0], &mut ws).unwrap_err(),
+            ProblemError::VariantMismatch,
+            "{variant}"
+        );
+    }
+}
+
+#[test]
+fn the_distance_cost_stops_nearest_the_start() {
+    let h = foot();
+    let zeros = vec![0.0; h.len()];
+    let phases = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &zeros,
+        },
+        kinematics: None,
+    }];
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    let s = solve(
+        &problem(&phases, 0.1, Formulation::Continuous),
+        &[1.0],
+        &mut ws,
+    )
+    .unwrap();
+    assert_eq!(s.status, Status::Feasible);
+    // Slow enough to come back: the minimiser of |y - c0|^2 is c0 itself.
+    assert_close(&s.y, &[0.0, 0.0, 0.8], 1e-12, 1.0, "y");
+    assert!(s.cost.unwrap().abs() < 1e-20);
+}
