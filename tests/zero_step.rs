@@ -59,8 +59,8 @@ fn a_slow_robot_is_capturable_and_stops_at_rest() {
         let pts = s.curve.control_points();
         let n = pts.len() - 1;
         // At rest at the free end point y: P2 = P3 = P4 = y.
-        for k in 2..=n {
-            assert_close(&pts[k], &s.y, 1e-12, 1.0, "at-rest end");
+        for point in &pts[2..=n] {
+            assert_close(point, &s.y, 1e-12, 1.0, "at-rest end");
         }
         assert_close(&pts[0], &p.start.c, 1e-12, 1.0, "c(0)");
         let dp = derivative(pts, 1.0);
