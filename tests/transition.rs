@@ -171,8 +171,8 @@ fn an_acceleration_bound_too_small_makes_the_step_infeasible_with_a_certificate(
         for k in 0..cert.len {
             let (j, u) = (cert.rows[k], cert.weights[k]);
             assert!(u >= 0.0);
-            for d in 0..3 {
-                combo[d] += u * ws.rows()[j][d];
+            for (c, e) in combo.iter_mut().zip(ws.rows()[j]) {
+                *c += u * e;
             }
             gap += u * ws.rhs()[j];
         }
