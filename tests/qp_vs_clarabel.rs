@@ -8,8 +8,8 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
 };
-use croc_kernel::solver::{solve_qp, QpSettings, QpSolution, QpStatus};
-use croc_tests::rng;
+use croc_kernel::solver::{solve_qp, DenseRows, QpSettings, QpSolution, QpStatus};
+use croc_tests::{clarabel_qp, rng};
 use rand::Rng;
 
 struct Problem {
@@ -54,26 +54,9 @@ fn random_problem(rng: &mut rand_chacha::ChaCha8Rng) -> Problem {
 }
 
 fn clarabel(p: &Problem) -> (SolverStatus, Vec<f64>) {
-    let upper: Vec<[f64; 3]> = (0..3)
-        .map(|i| std::array::from_fn(|j| if j >= i { p.hessian[i][j] } else { 0.0 }))
-        .collect();
-    let hessian = CscMatrix::from(&upper);
-    let a = CscMatrix::from(&p.rows);
-    // Tight tolerances: the comparison is at 1e-6 on x, and clarabel's
-    // defaults (1e-8 on the gap) leave x about that uncertain.
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .tol_gap_abs(1e-12)
-        .tol_gap_rel(1e-12)
-        .tol_feas(1e-12)
-        .tol_ktratio(1e-10)
-        .max_iter(400)
-        .build()
-        .unwrap();
-    let cones = [NonnegativeConeT(p.rows.len())];
-    let mut solver = DefaultSolver::new(&hessian, &p.linear, &a, &p.rhs, &cones, settings).unwrap();
-    solver.solve();
-    (solver.solution.status, solver.solution.x.clone())
+    let hessian: Vec<Vec<f64>> = p.hessian.iter().map(|r| r.to_vec()).collect();
+    let rows: Vec<Vec<f64>> = p.rows.iter().map(|r| r.to_vec()).collect();
+    clarabel_qp(&hessian, &p.linear, &rows, &p.rhs)
 }
 
 #[test]
@@ -82,13 +65,12 @@ fn agrees_with_clarabel_on_random_qps() {
     let (mut optimal, mut infeasible, mut inconclusive) = (0, 0, 0);
     for case in 0..10_000 {
         let p = random_problem(&mut rng);
-        let ours: QpSolution<f64, 3, 4> = solve_qp(
-            &p.hessian,
-            &p.linear,
-            &p.rows,
-            &p.rhs,
-            &QpSettings::default(),
-        );
+        let rows = DenseRows {
+            rows: &p.rows,
+            rhs: &p.rhs,
+        };
+        let ours: QpSolution<f64, 3, 4> =
+            solve_qp(&p.hessian, &p.linear, &rows, &QpSettings::default());
         let (status, x) = clarabel(&p);
         match (status, ours.status) {
             (SolverStatus::Solved, QpStatus::Optimal) => {
@@ -113,9 +95,9 @@ fn agrees_with_clarabel_on_random_qps() {
                     .expect("an infeasible answer carries a certificate");
                 assert!(cert.terms().count() <= 4);
                 assert!(
-                    cert.verify(&p.rows, &p.rhs, 1e-9),
+                    cert.verify(&rows, 1e-9),
                     "case {case}: {:?}",
-                    cert.evaluate(&p.rows, &p.rhs)
+                    cert.evaluate(&rows)
                 );
             }
             (SolverStatus::Solved | SolverStatus::PrimalInfeasible, ours_status) => {

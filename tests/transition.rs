@@ -253,3 +253,60 @@ fn duration_search_returns_the_first_feasible_combination() {
     let (s, winner) = solve_first_feasible(&p, &none, &mut ws).unwrap();
     assert_eq!((s.status, winner), (Status::Infeasible, None));
 }
+
+#[test]
+fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
+    let step = Step::new();
+    let phases = step.phases();
+    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
+    for formulation in FORMULATIONS {
+        let mut p = problem(&phases, "c0_dc0_ddc0_ddc1_dc1_c1", formulation);
+        let plain = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+        p.cost = Cost::RobustMargin;
+        let robust = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+        assert_eq!(robust.status, Status::Feasible);
+        assert_eq!(robust.cost, None);
+        let best = robust.margin.unwrap();
+        assert!(
+            best > 0.0 && best >= plain.margin.unwrap() - 1e-12,
+            "{best} vs {:?}",
+            plain.margin
+        );
+
+        // Independent check: the same LP (max t s.t. E y + t d <= e) by clarabel.
+        let rows: Vec<Vec<f64>> = ws
+            .rows()
+            .iter()
+            .zip(ws.origins())
+            .map(|(r, o)| {
+                vec![
+                    r[0],
+                    r[1],
+                    r[2],
+                    if o.kind == RowKind::Dynamic { 1.0 } else { 0.0 },
+                ]
+            })
+            .collect();
+        let zero = vec![vec![0.0; 4]; 4];
+        let (status, x) = clarabel_qp(&zero, &[0.0, 0.0, 0.0, -1.0], &rows, ws.rhs());
+        assert_eq!(status, clarabel::solver::SolverStatus::Solved);
+        assert!(
+            (x[3] - best).abs() <= 1e-6,
+            "{formulation:?}: kernel {best}, clarabel {}",
+            x[3]
+        );
+
+        // Subtracting a margin just below the best keeps it feasible; just above does not.
+        p.cost = Cost::None;
+        p.margin = best * 0.999;
+        assert_eq!(
+            solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap().status,
+            Status::Feasible
+        );
+        p.margin = best * 1.001;
+        assert_eq!(
+            solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap().status,
+            Status::Infeasible
+        );
+    }
+}

@@ -7,8 +7,8 @@
 
 use crate::curve::{AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, WrenchPoints};
 use crate::real::Real;
-use crate::solver::dense::greater;
-use crate::solver::{solve_qp, QpSettings, QpStatus};
+use crate::solver::dense::{greater, solve_square};
+use crate::solver::{solve_qp, DenseRows, QpSettings, QpSolution, QpStatus, RowSet};
 use crate::variant::Constraint;
 use crate::variants::VariantId;
 use crate::MAX_CURVE_POINTS;
@@ -89,6 +89,9 @@ pub enum Cost<F> {
     Distance,
     /// `|c(T) - target|^2` (free-end problems only).
     EndTarget([F; 3]),
+    /// Robust feasibility: maximise the smallest slack of the normalised
+    /// dynamic rows (paper Sec. V-A), reported as [`Solution::margin`].
+    RobustMargin,
 }
 
 /// A whole problem; durations are given separately (see [`solve`]).
@@ -238,6 +241,7 @@ pub enum RowKind {
 /// The assembled rows `E y <= e`, normalised, with their origins.
 pub struct Workspace<F, const ROWS: usize> {
     len: usize,
+    margin: F,
     rows: [[F; 3]; ROWS],
     rhs: [F; ROWS],
     origin: [RowOrigin; ROWS],
@@ -252,6 +256,7 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
     pub fn new() -> Self {
         Workspace {
             len: 0,
+            margin: F::ZERO,
             rows: [[F::ZERO; 3]; ROWS],
             rhs: [F::ZERO; ROWS],
             origin: [RowOrigin::default(); ROWS],
@@ -331,8 +336,12 @@ pub struct Solution<F> {
     pub pieces: [CurvePiece<F>; MAX_PHASES],
     /// Number of phases (pieces in use).
     pub phase_count: usize,
-    /// The cost at `y` (`None` for feasibility problems).
+    /// The cost at `y` (`None` for feasibility and margin problems).
     pub cost: Option<F>,
+    /// The smallest slack `e_j - E_j y` over the normalised dynamic rows at
+    /// `y` (a distance in `y`-space, metres): how far the answer is from the
+    /// edge of the contact wrench cones. Maximised by [`Cost::RobustMargin`].
+    pub margin: Option<F>,
     /// Largest `E_j y - e_j` over the rows (<= the solver tolerance when feasible).
     pub max_violation: F,
     /// Active-set iterations.
@@ -673,6 +682,7 @@ pub fn solve<F: Real, const ROWS: usize>(
     let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
     let bc = boundary(problem, total);
     workspace.len = 0;
+    workspace.margin = problem.margin;
     let mut asm = Assembler {
         ws: workspace,
         needed: 0,
@@ -692,14 +702,18 @@ pub fn solve<F: Real, const ROWS: usize>(
     // The QP: cost y^T G y / 2 + a^T y.
     let (hessian, linear, constant) = objective(problem, &bc, &points);
     let settings = QpSettings::default();
-    let qp: crate::solver::QpSolution<F, 3, 4> = solve_qp(
-        &hessian,
-        &linear,
-        workspace.rows(),
-        workspace.rhs(),
-        &settings,
-    );
-
+    let dense = DenseRows {
+        rows: workspace.rows(),
+        rhs: workspace.rhs(),
+    };
+    let mut qp: QpSolution<F, 3, 4> = solve_qp(&hessian, &linear, &dense, &settings);
+    if problem.cost == Cost::RobustMargin && qp.status == QpStatus::Optimal {
+        let (y, iterations) = max_margin(workspace, &hessian, &linear, &settings);
+        qp.iterations += iterations;
+        if let Some(y) = y {
+            qp.x = y;
+        }
+    }
     let y = qp.x;
     let mut solution = Solution {
         status: match qp.status {
@@ -713,10 +727,11 @@ pub fn solve<F: Real, const ROWS: usize>(
         pieces: [piece(&points, &y, F::ZERO, F::ZERO); MAX_PHASES],
         phase_count: problem.phases.len(),
         cost: match problem.cost {
-            Cost::None => None,
+            Cost::None | Cost::RobustMargin => None,
             _ => Some(qp.objective + constant),
         },
-        max_violation: qp.max_violation,
+        margin: dynamic_margin(workspace, &y),
+        max_violation: max_violation(&dense_rows(workspace), &y),
         iterations: qp.iterations,
         rows: workspace.len,
         certificate: None,
@@ -766,7 +781,7 @@ pub fn solve<F: Real, const ROWS: usize>(
                 out.len += 1;
             }
         }
-        if let Some((residual, gap)) = cert.evaluate(workspace.rows(), workspace.rhs()) {
+        if let Some((residual, gap)) = cert.evaluate(&dense_rows(workspace)) {
             out.residual = residual;
             out.gap = gap;
         }
@@ -807,7 +822,7 @@ fn objective<F: Real>(
         )
     };
     match p.cost {
-        Cost::None | Cost::Distance => distance(reference, F::ONE),
+        Cost::None | Cost::Distance | Cost::RobustMargin => distance(reference, F::ONE),
         Cost::EndTarget(target) => {
             // c(T) = alpha y + b; |alpha y + b - t|^2 = alpha^2 |y - (t - b)/alpha|^2.
             let end = points.as_slice().last().copied().unwrap_or_default();
@@ -828,6 +843,122 @@ fn objective<F: Real>(
             (g, q.q_vector, q.r)
         }
     }
+}
+
+fn dense_rows<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>) -> DenseRows<'_, F, 3> {
+    DenseRows {
+        rows: ws.rows(),
+        rhs: ws.rhs(),
+    }
+}
+
+fn max_violation<F: Real>(rows: &impl RowSet<F, 3>, y: &[F; 3]) -> F {
+    (0..rows.count())
+        .filter_map(|j| rows.row(j))
+        .fold(F::ZERO, |m, (n, e)| {
+            m.max(n[0] * y[0] + n[1] * y[1] + n[2] * y[2] - e)
+        })
+}
+
+/// Smallest slack over the dynamic rows (the margin already subtracted from
+/// their right-hand sides is added back, so this is the distance to the cone).
+fn dynamic_margin<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>, y: &[F; 3]) -> Option<F> {
+    ws.rows()
+        .iter()
+        .zip(ws.rhs())
+        .zip(ws.origins())
+        .filter(|(_, o)| o.kind == RowKind::Dynamic)
+        .map(|((n, e), _)| *e + ws.margin - (n[0] * y[0] + n[1] * y[1] + n[2] * y[2]))
+        .reduce(|a, b| a.min(b))
+}
+
+/// Largest margin the LP allows (in metres of `y`-space; never binding in practice).
+const MARGIN_CAP: f64 = 10.0;
+
+/// The assembled rows with a margin column: dynamic rows read
+/// `E_j y + t <= e_j`, the others `E_j y <= e_j`, plus `t <= MARGIN_CAP`.
+struct MarginRows<'a, F, const ROWS: usize> {
+    ws: &'a Workspace<F, ROWS>,
+}
+
+impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
+    fn count(&self) -> usize {
+        self.ws.len + 1
+    }
+    fn row(&self, j: usize) -> Option<([F; 4], F)> {
+        if j == self.ws.len {
+            return Some(([F::ZERO, F::ZERO, F::ZERO, F::ONE], F::from_f64(MARGIN_CAP)));
+        }
+        let n = self.ws.rows.get(j)?;
+        let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
+        let t = if dynamic { F::ONE } else { F::ZERO };
+        Some(([n[0], n[1], n[2], t], *self.ws.rhs.get(j)?))
+    }
+}
+
+/// Maximises `t` subject to [`MarginRows`]: an LP in `(y, t)`, solved as a
+/// slightly regularised QP (`eps/2 |(y, t) - (y_ref, 0)|^2 - t`) by the same
+/// active-set method, then polished to the exact LP vertex its active set
+/// defines when that vertex is feasible and at least as good. Returns the
+/// best `y` found (if any) and the iterations used.
+fn max_margin<F: Real, const ROWS: usize>(
+    ws: &Workspace<F, ROWS>,
+    hessian: &[[F; 3]; 3],
+    linear: &[F; 3],
+    settings: &QpSettings<F>,
+) -> (Option<[F; 3]>, usize) {
+    let eps = F::from_f64(1e-6);
+    // The feasibility objective is |y - y_ref|^2: recover y_ref = -a / G_00.
+    let g0 = hessian[0][0];
+    let y_ref = linear.map(|a| -a / g0);
+    let mut g4 = [[F::ZERO; 4]; 4];
+    for (i, row) in g4.iter_mut().enumerate() {
+        if let Some(v) = row.get_mut(i) {
+            *v = eps;
+        }
+    }
+    let a4 = [-eps * y_ref[0], -eps * y_ref[1], -eps * y_ref[2], -F::ONE];
+    let rows = MarginRows { ws };
+    let lp: QpSolution<F, 4, 5> = solve_qp(&g4, &a4, &rows, settings);
+    if lp.status != QpStatus::Optimal {
+        return (None, lp.iterations);
+    }
+    let mut best = lp.x;
+    if lp.active_len == 4 {
+        // The vertex where the four active rows meet.
+        let mut a = [[F::ZERO; 4]; 4];
+        let mut b = [F::ZERO; 4];
+        let mut complete = true;
+        for (k, j) in lp.active.iter().enumerate() {
+            match (rows.row(*j), a.get_mut(k), b.get_mut(k)) {
+                (Some((n, e)), Some(ak), Some(bk)) => {
+                    *ak = n;
+                    *bk = e;
+                }
+                _ => complete = false,
+            }
+        }
+        if complete {
+            if let Some(vertex) = solve_square(&a, &b, F::EPSILON) {
+                let violation =
+                    (0..rows.count())
+                        .filter_map(|j| rows.row(j))
+                        .fold(F::ZERO, |m, (n, e)| {
+                            m.max(
+                                n[0] * vertex[0]
+                                    + n[1] * vertex[1]
+                                    + n[2] * vertex[2]
+                                    + n[3] * vertex[3]
+                                    - e,
+                            )
+                        });
+                if violation <= settings.tolerance && vertex[3] >= best[3] {
+                    best = vertex;
+                }
+            }
+        }
+    }
+    (Some([best[0], best[1], best[2]]), lp.iterations)
 }
 
 /// `[f(a0, b0), f(a1, b1), f(a2, b2)]`.

@@ -300,3 +300,40 @@ pub fn sampled_violation(
     }
     worst
 }
+
+/// Solves `min 1/2 x^T P x + q^T x` s.t. `rows x <= rhs` with clarabel (an
+/// interior-point solver sharing no code with the kernel), at tight
+/// tolerances: the comparisons are at 1e-6 and clarabel's defaults (1e-8
+/// on the gap) leave `x` about that uncertain. `P` may be zero (an LP).
+pub fn clarabel_qp(
+    hessian: &[Vec<f64>],
+    linear: &[f64],
+    rows: &[Vec<f64>],
+    rhs: &[f64],
+) -> (clarabel::solver::SolverStatus, Vec<f64>) {
+    use clarabel::algebra::CscMatrix;
+    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT};
+    let n = linear.len();
+    let upper: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| if j >= i { hessian[i][j] } else { 0.0 })
+                .collect()
+        })
+        .collect();
+    let p = CscMatrix::from(&upper);
+    let a = CscMatrix::from(rows);
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .tol_gap_abs(1e-12)
+        .tol_gap_rel(1e-12)
+        .tol_feas(1e-12)
+        .tol_ktratio(1e-10)
+        .max_iter(400)
+        .build()
+        .unwrap();
+    let cones = [NonnegativeConeT(rows.len())];
+    let mut solver = DefaultSolver::new(&p, linear, &a, rhs, &cones, settings).unwrap();
+    solver.solve();
+    (solver.solution.status, solver.solution.x.clone())
+}

@@ -84,8 +84,60 @@ pub(crate) fn cholesky_solve<F: Real, const N: usize>(
     Some(x)
 }
 
+/// Solves the square system `A x = b` by Gaussian elimination with partial
+/// pivoting; `None` when a pivot is below `tiny` (singular).
+pub(crate) fn solve_square<F: Real, const N: usize>(
+    a: &[[F; N]; N],
+    b: &[F; N],
+    tiny: F,
+) -> Option<[F; N]> {
+    let mut m = *a;
+    let mut x = *b;
+    for col in 0..N {
+        let mut pivot = col;
+        for row in col + 1..N {
+            if at(&m, row, col)?.abs() > at(&m, pivot, col)?.abs() {
+                pivot = row;
+            }
+        }
+        if !greater(at(&m, pivot, col)?.abs(), tiny) {
+            return None;
+        }
+        m.swap(col, pivot);
+        x.swap(col, pivot);
+        let diag = at(&m, col, col)?;
+        for row in col + 1..N {
+            let factor = at(&m, row, col)? / diag;
+            for k in col..N {
+                let v = at(&m, row, k)? - factor * at(&m, col, k)?;
+                set(&mut m, row, k, v)?;
+            }
+            let v = *x.get(row)? - factor * *x.get(col)?;
+            *x.get_mut(row)? = v;
+        }
+    }
+    for row in (0..N).rev() {
+        let mut sum = *x.get(row)?;
+        for k in row + 1..N {
+            sum -= at(&m, row, k)? * *x.get(k)?;
+        }
+        *x.get_mut(row)? = sum / at(&m, row, row)?;
+    }
+    Some(x)
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn gaussian_elimination_with_pivoting() {
+        let a = [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]];
+        let x = solve_square(&a, &[3.0, 2.0, 4.0], 1e-12).unwrap();
+        for (row, b) in a.iter().zip([3.0, 2.0, 4.0]) {
+            assert!((dot(row, &x) - b).abs() < 1e-12);
+        }
+        assert!(solve_square(&[[1.0, 2.0], [2.0, 4.0]], &[1.0, 1.0], 1e-12).is_none());
+    }
+
     use super::*;
 
     #[test]

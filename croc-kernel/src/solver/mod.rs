@@ -4,4 +4,4 @@
 pub(crate) mod dense;
 pub mod qp;
 
-pub use qp::{solve_qp, Certificate, QpSettings, QpSolution, QpStatus};
+pub use qp::{solve_qp, Certificate, DenseRows, QpSettings, QpSolution, QpStatus, RowSet};

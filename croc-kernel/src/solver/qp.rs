@@ -20,6 +20,33 @@
 use super::dense::{at, cholesky, cholesky_solve, dot, greater, set};
 use crate::real::Real;
 
+/// The rows `n_j^T x <= b_j` a QP reads, by index. Lets callers present
+/// rows without copying them (the margin problem appends a column).
+pub trait RowSet<F, const N: usize> {
+    /// Number of rows.
+    fn count(&self) -> usize;
+    /// Row `j` and its right-hand side.
+    fn row(&self, j: usize) -> Option<([F; N], F)>;
+}
+
+/// Rows stored as two slices of equal length (the shorter one decides).
+#[derive(Clone, Copy, Debug)]
+pub struct DenseRows<'a, F, const N: usize> {
+    /// `n_j`.
+    pub rows: &'a [[F; N]],
+    /// `b_j`.
+    pub rhs: &'a [F],
+}
+
+impl<F: Copy, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
+    fn count(&self) -> usize {
+        self.rows.len().min(self.rhs.len())
+    }
+    fn row(&self, j: usize) -> Option<([F; N], F)> {
+        Some((*self.rows.get(j)?, *self.rhs.get(j)?))
+    }
+}
+
 /// How a solve ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[repr(C)]
@@ -76,18 +103,18 @@ impl<F: Real, const K: usize> Certificate<F, K> {
 
     /// `(|sum u_j n_j|_inf, sum u_j b_j)` recomputed from the rows: a valid
     /// certificate has the first near zero and the second clearly negative.
-    pub fn evaluate<const N: usize>(&self, rows: &[[F; N]], rhs: &[F]) -> Option<(F, F)> {
+    pub fn evaluate<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<(F, F)> {
         let mut combo = [F::ZERO; N];
         let mut gap = F::ZERO;
         for (j, u) in self.terms() {
             if !(greater(u, F::ZERO) || u == F::ZERO) {
                 return None;
             }
-            let row = rows.get(j)?;
+            let (row, b) = rows.row(j)?;
             for (c, n) in combo.iter_mut().zip(row) {
-                *c += u * *n;
+                *c += u * n;
             }
-            gap += u * *rhs.get(j)?;
+            gap += u * b;
         }
         let residual = combo.iter().fold(F::ZERO, |m, c| m.max(c.abs()));
         Some((residual, gap))
@@ -95,8 +122,8 @@ impl<F: Real, const K: usize> Certificate<F, K> {
 
     /// Whether it proves infeasibility: residual `<= tolerance` and
     /// `sum u_j b_j < -tolerance`.
-    pub fn verify<const N: usize>(&self, rows: &[[F; N]], rhs: &[F], tolerance: F) -> bool {
-        matches!(self.evaluate(rows, rhs), Some((r, g)) if r <= tolerance && g < -tolerance)
+    pub fn verify<const N: usize>(&self, rows: &impl RowSet<F, N>, tolerance: F) -> bool {
+        matches!(self.evaluate(rows), Some((r, g)) if r <= tolerance && g < -tolerance)
     }
 }
 
@@ -115,6 +142,10 @@ pub struct QpSolution<F, const N: usize, const K: usize> {
     pub max_violation: F,
     /// For `Infeasible`: the combination of rows that proves it.
     pub certificate: Option<Certificate<F, K>>,
+    /// Rows active at `x` (first `active_len` entries), for polishing.
+    pub active: [usize; N],
+    /// How many rows are active.
+    pub active_len: usize,
 }
 
 /// The active set: at most `N` linearly independent rows and their multipliers.
@@ -167,13 +198,11 @@ fn mat_vec<F: Real, const N: usize>(m: &[[F; N]; N], v: &[F; N]) -> [F; N] {
     out
 }
 
-/// Solves the QP. `rows[j] . x <= rhs[j]`; rows and rhs must have the same
-/// length (extra entries of the longer one are ignored). `K` must be `N + 1`.
+/// Solves the QP over `rows`. `K` must be `N + 1` (the certificate size).
 pub fn solve_qp<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
-    rows: &[[F; N]],
-    rhs: &[F],
+    rows: &impl RowSet<F, N>,
     settings: &QpSettings<F>,
 ) -> QpSolution<F, N, K> {
     let mut out = QpSolution {
@@ -183,16 +212,17 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
         iterations: 0,
         max_violation: F::ZERO,
         certificate: None,
+        active: [0; N],
+        active_len: 0,
     };
-    match run(hessian, linear, rows, rhs, settings, &mut out) {
+    match run(hessian, linear, rows, settings, &mut out) {
         Some(status) => out.status = status,
         None => out.status = QpStatus::NumericalError,
     }
     out.objective = F::from_f64(0.5) * dot(&out.x, &mat_vec(hessian, &out.x)) + dot(linear, &out.x);
-    out.max_violation = rows
-        .iter()
-        .zip(rhs)
-        .fold(F::ZERO, |m, (n, b)| m.max(dot(n, &out.x) - *b));
+    out.max_violation = (0..rows.count())
+        .filter_map(|j| rows.row(j))
+        .fold(F::ZERO, |m, (n, b)| m.max(dot(&n, &out.x) - b));
     if !out.x.iter().all(|v| v.is_finite()) || !out.objective.is_finite() {
         out.status = QpStatus::NumericalError;
     }
@@ -202,8 +232,7 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
 fn run<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
-    rows: &[[F; N]],
-    rhs: &[F],
+    rows: &impl RowSet<F, N>,
     settings: &QpSettings<F>,
     out: &mut QpSolution<F, N, K>,
 ) -> Option<QpStatus> {
@@ -242,8 +271,9 @@ fn run<F: Real, const N: usize, const K: usize>(
     loop {
         // The most violated row.
         let mut worst: Option<(usize, F)> = None;
-        for (j, (n, b)) in rows.iter().zip(rhs).enumerate() {
-            let v = dot(n, &x) - *b;
+        for j in 0..rows.count() {
+            let (n, b) = rows.row(j)?;
+            let v = dot(&n, &x) - b;
             if !v.is_finite() {
                 return Some(QpStatus::NumericalError);
             }
@@ -253,10 +283,11 @@ fn run<F: Real, const N: usize, const K: usize>(
         }
         let Some((p, _)) = worst else {
             out.x = x;
+            out.active_len = active.len;
+            out.active = active.rows;
             return Some(QpStatus::Optimal);
         };
-        let n_p = *rows.get(p)?;
-        let b_p = *rhs.get(p)?;
+        let (n_p, b_p) = rows.row(p)?;
         let mut u_p = F::ZERO;
 
         // Step 2: move until row p is tight, dropping rows whose multiplier hits zero.
@@ -400,7 +431,12 @@ mod tests {
     const I3: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
     fn solve(rows: &[[f64; 3]], rhs: &[f64], linear: [f64; 3]) -> QpSolution<f64, 3, 4> {
-        solve_qp(&I3, &linear, rows, rhs, &QpSettings::default())
+        solve_qp(
+            &I3,
+            &linear,
+            &DenseRows { rows, rhs },
+            &QpSettings::default(),
+        )
     }
 
     #[test]
@@ -434,9 +470,13 @@ mod tests {
         let s = solve(&rows, &rhs, [0.0; 3]);
         assert_eq!(s.status, QpStatus::Infeasible);
         let cert = s.certificate.unwrap();
-        assert!(cert.verify(&rows, &rhs, 1e-9));
+        let set = DenseRows {
+            rows: &rows,
+            rhs: &rhs,
+        };
+        assert!(cert.verify(&set, 1e-9));
         assert!(cert.terms().count() <= 4);
-        let (residual, gap) = cert.evaluate(&rows, &rhs).unwrap();
+        let (residual, gap) = cert.evaluate(&set).unwrap();
         assert!(
             residual < 1e-12 && (gap + 1.0).abs() < 1e-12,
             "{residual} {gap}"
@@ -458,7 +498,11 @@ mod tests {
     #[test]
     fn bad_hessian_and_non_finite_data_are_numerical_errors() {
         let zero = [[0.0; 3]; 3];
-        let s: QpSolution<f64, 3, 4> = solve_qp(&zero, &[0.0; 3], &[], &[], &QpSettings::default());
+        let none = DenseRows::<f64, 3> {
+            rows: &[],
+            rhs: &[],
+        };
+        let s: QpSolution<f64, 3, 4> = solve_qp(&zero, &[0.0; 3], &none, &QpSettings::default());
         assert_eq!(s.status, QpStatus::NumericalError);
         let s = solve(&[[f64::NAN, 0.0, 0.0]], &[1.0], [0.0; 3]);
         assert_eq!(s.status, QpStatus::NumericalError);
@@ -471,7 +515,11 @@ mod tests {
             max_iterations: 1,
             ..QpSettings::default()
         };
-        let s: QpSolution<f64, 3, 4> = solve_qp(&I3, &[-1.0; 3], &rows, &[0.0; 3], &settings);
+        let set = DenseRows {
+            rows: &rows,
+            rhs: &[0.0; 3],
+        };
+        let s: QpSolution<f64, 3, 4> = solve_qp(&I3, &[-1.0; 3], &set, &settings);
         assert_eq!(s.status, QpStatus::IterationLimit);
         assert_eq!(s.iterations, 1);
     }
@@ -482,8 +530,10 @@ mod tests {
         let s: QpSolution<f32, 3, 4> = solve_qp(
             &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             &[-1.0; 3],
-            &rows,
-            &[0.0; 2],
+            &DenseRows {
+                rows: &rows,
+                rhs: &[0.0; 2],
+            },
             &QpSettings::default(),
         );
         assert_eq!(s.status, QpStatus::Optimal);
