@@ -4,10 +4,7 @@
 //! 1e-6, every infeasibility certificate verified. Disagreements are only
 //! allowed when clarabel's own status is inconclusive, and are counted.
 
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
-};
+use clarabel::solver::SolverStatus;
 use croc_kernel::solver::{solve_qp, DenseRows, QpSettings, QpSolution, QpStatus};
 use croc_tests::{clarabel_qp, rng};
 use rand::Rng;
