@@ -236,7 +236,17 @@ pub enum RowKind {
     Kinematic,
     /// `|ddc| <= max_acceleration`.
     Acceleration,
+    /// `|y_k - ref_k| <= FREE_POINT_RANGE`: keeps the QP well scaled; a
+    /// certificate using these rows proves there is no solution within it.
+    Bound,
 }
+
+/// How far (in metres, per axis) the free point may be from the reference
+/// point of the problem (the start for capturability, the midpoint of start
+/// and goal for transitions). A CoM control point 100 m away is never an
+/// answer; the bound keeps rows with tiny coefficients from throwing the
+/// solver's iterates to 1e15.
+pub const FREE_POINT_RANGE: f64 = 100.0;
 
 /// The assembled rows `E y <= e`, normalised, with their origins.
 pub struct Workspace<F, const ROWS: usize> {
@@ -473,11 +483,12 @@ fn boundary<F: Real>(p: &Problem<'_, F>, total: F) -> BoundaryConditions<F> {
 }
 
 /// Appends rows, normalising each; a near-zero row with a violated
-/// right-hand side is returned as the row that proves infeasibility.
+/// right-hand side is kept (scaled to `e = -1`) as the row that proves
+/// infeasibility on its own.
 struct Assembler<'w, F, const ROWS: usize> {
     ws: &'w mut Workspace<F, ROWS>,
     needed: usize,
-    contradiction: Option<RowOrigin>,
+    contradiction: Option<usize>,
     margin: F,
 }
 
@@ -486,9 +497,14 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         let norm = (row[0] * row[0] + row[1] * row[1] + row[2] * row[2]).sqrt();
         let size = norm.max(rhs.abs());
         if !greater(norm, F::from_f64(1e-9) * size) {
-            // Independent of y: either always true or never.
-            if greater(-rhs, F::from_f64(1e-9) * size.max(F::ONE)) && self.contradiction.is_none() {
-                self.contradiction = Some(origin);
+            // Independent of y: either always true (dropped) or never. (The
+            // margin, defined on rows normalised by |E_j|, does not apply.)
+            if greater(-rhs, F::from_f64(1e-9) * size.max(F::ONE)) {
+                let scale = -rhs;
+                let stored = self.store(row.map(|v| v / scale), -F::ONE, origin);
+                if self.contradiction.is_none() {
+                    self.contradiction = stored;
+                }
             }
             return;
         }
@@ -496,18 +512,21 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         if origin.kind == RowKind::Dynamic {
             rhs -= self.margin;
         }
+        self.store(row.map(|v| v / norm), rhs, origin);
+    }
+
+    /// Appends a row; past the capacity only counts it. Returns its index.
+    fn store(&mut self, row: [F; 3], rhs: F, origin: RowOrigin) -> Option<usize> {
         self.needed += 1;
         let i = self.ws.len;
-        if let (Some(r), Some(e), Some(o)) = (
-            self.ws.rows.get_mut(i),
-            self.ws.rhs.get_mut(i),
-            self.ws.origin.get_mut(i),
-        ) {
-            *r = row.map(|v| v / norm);
-            *e = rhs;
-            *o = origin;
-            self.ws.len += 1;
-        }
+        let (r, e, o) = (
+            self.ws.rows.get_mut(i)?,
+            self.ws.rhs.get_mut(i)?,
+            self.ws.origin.get_mut(i)?,
+        );
+        (*r, *e, *o) = (row, rhs, origin);
+        self.ws.len += 1;
+        Some(i)
     }
 
     /// `A w <= a` at one affine wrench `w = W y + s` (MATH.md section 2).
@@ -690,6 +709,20 @@ pub fn solve<F: Real, const ROWS: usize>(
         margin: problem.margin,
     };
     assemble(problem, durations, &bc, &mut asm);
+    let reference = reference_point(problem);
+    let range = F::from_f64(FREE_POINT_RANGE);
+    let bound = RowOrigin {
+        phase: 0,
+        kind: RowKind::Bound,
+    };
+    for (k, r) in reference.iter().enumerate() {
+        let mut e = [F::ZERO; 3];
+        if let Some(v) = e.get_mut(k) {
+            *v = F::ONE;
+        }
+        asm.push(e, range + *r, bound);
+        asm.push(e.map(|v| -v), range - *r, bound);
+    }
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
         return Err(ProblemError::Capacity {
@@ -706,7 +739,19 @@ pub fn solve<F: Real, const ROWS: usize>(
         rows: workspace.rows(),
         rhs: workspace.rhs(),
     };
-    let mut qp: QpSolution<F, 3, 4> = solve_qp(&hessian, &linear, &dense, &settings);
+    let mut qp: QpSolution<F, 3, 4> = if contradiction.is_some() {
+        // Infeasible whatever y: report the unconstrained minimiser.
+        let none = DenseRows {
+            rows: &[],
+            rhs: &[],
+        };
+        QpSolution {
+            status: QpStatus::Infeasible,
+            ..solve_qp(&hessian, &linear, &none, &settings)
+        }
+    } else {
+        solve_qp(&hessian, &linear, &dense, &settings)
+    };
     if problem.cost == Cost::RobustMargin && qp.status == QpStatus::Optimal {
         let (y, iterations) = max_margin(workspace, &hessian, &linear, &settings);
         qp.iterations += iterations;
@@ -749,15 +794,18 @@ pub fn solve<F: Real, const ROWS: usize>(
         );
         *slot = piece(&points.segment(from, to), &y, from * total, to * total);
     }
-    if let Some(origin) = contradiction {
-        // A row independent of y that can never hold.
-        solution.status = Status::Infeasible;
+    if let Some(row) = contradiction {
+        // One row independent of y that can never hold: E_j ~ 0, e_j = -1.
+        let residual = workspace
+            .rows()
+            .get(row)
+            .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
         solution.certificate = Some(Infeasibility {
-            len: 0,
-            rows: [0; 4],
-            weights: [F::ZERO; 4],
-            origins: [origin; 4],
-            residual: F::ZERO,
+            len: 1,
+            rows: [row; 4],
+            weights: [F::ONE, F::ZERO, F::ZERO, F::ZERO],
+            origins: [workspace.origins().get(row).copied().unwrap_or_default(); 4],
+            residual,
             gap: -F::ONE,
         });
     } else if let Some(cert) = qp.certificate {
@@ -790,6 +838,16 @@ pub fn solve<F: Real, const ROWS: usize>(
     Ok(solution)
 }
 
+/// Where the free point is expected: the start for capturability, the
+/// midpoint of start and goal for a transition.
+fn reference_point<F: Real>(p: &Problem<'_, F>) -> [F; 3] {
+    if p.variant.info().free_end() {
+        p.start.c
+    } else {
+        combine(p.start.c, p.goal.c, |a, b| (a + b) * F::from_f64(0.5))
+    }
+}
+
 /// `(G, a, constant)` with cost `y^T G y / 2 + a^T y + constant`.
 fn objective<F: Real>(
     p: &Problem<'_, F>,
@@ -806,12 +864,7 @@ fn objective<F: Real>(
         }
         m
     };
-    let free_end = p.variant.info().free_end();
-    let reference = if free_end {
-        p.start.c
-    } else {
-        combine(p.start.c, p.goal.c, |a, b| (a + b) / two)
-    };
+    let reference = reference_point(p);
     // |y - r|^2 = y.y - 2 r.y + r.r
     let distance = |r: [F; 3], weight: F| {
         let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
