@@ -61,6 +61,7 @@ fn problem<'a>(phases: &'a [Phase<'a, f64>], kind: ProblemKind, speed: f64) -> P
         goal: State::default(),
         formulation: Formulation::Continuous,
         cost: Cost::Acceleration,
+        max_velocity: None,
         max_acceleration: None,
         margin: 0.0,
     }

@@ -187,6 +187,7 @@ fn random_problems_agree_with_clarabel() {
             goal: r.goal,
             formulation: r.formulation,
             cost: Cost::Acceleration,
+            max_velocity: None,
             max_acceleration: None,
             margin: 0.0,
         };

@@ -70,6 +70,7 @@ fn problem<'a>(
         },
         formulation,
         cost: Cost::None,
+        max_velocity: None,
         max_acceleration: None,
         margin: 0.0,
     }

@@ -34,6 +34,7 @@ fn problem<'a>(
         goal: State::default(),
         formulation,
         cost: Cost::Distance,
+        max_velocity: None,
         max_acceleration: None,
         margin: 0.0,
     }

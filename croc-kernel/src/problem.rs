@@ -115,6 +115,8 @@ pub struct Problem<'a, F> {
     pub formulation: Formulation<F>,
     /// What to minimise.
     pub cost: Cost<F>,
+    /// Optional componentwise bound `|dc| <= max_velocity`.
+    pub max_velocity: Option<F>,
     /// Optional componentwise bound `|ddc| <= max_acceleration`.
     pub max_acceleration: Option<F>,
     /// Subtracted from every normalised dynamic row (robustness margin).
@@ -156,6 +158,8 @@ pub enum ProblemError {
     RowLengthMismatch(usize),
     /// `points_per_phase < 2` or `time_step <= 0`.
     BadSampling,
+    /// A velocity or acceleration bound `<= 0` (which one).
+    NonPositiveBound(&'static str),
     /// An empty list of duration combinations.
     NoDurations,
     /// `EndTarget` on a problem whose end point is fixed.
@@ -194,6 +198,7 @@ impl core::fmt::Display for ProblemError {
             ProblemError::BadSampling => {
                 f.write_str("sampling needs >= 2 points per phase or a positive time step")
             }
+            ProblemError::NonPositiveBound(what) => write!(f, "{what} must be positive"),
             ProblemError::NoDurations => f.write_str("no duration combination to try"),
             ProblemError::CostNeedsFreeEnd => f.write_str("end_target needs a free end point"),
             ProblemError::Capacity { needed, capacity } => {
@@ -234,6 +239,8 @@ pub enum RowKind {
     Dynamic,
     /// `K c <= k`.
     Kinematic,
+    /// `|dc| <= max_velocity`.
+    Velocity,
     /// `|ddc| <= max_acceleration`.
     Acceleration,
     /// `|y_k - ref_k| <= FREE_POINT_RANGE`: keeps the QP well scaled; a
@@ -352,8 +359,11 @@ pub struct Solution<F> {
     /// `y` (a distance in `y`-space, metres): how far the answer is from the
     /// edge of the contact wrench cones. Maximised by [`Cost::RobustMargin`].
     pub margin: Option<F>,
-    /// Largest `E_j y - e_j` over the rows (<= the solver tolerance when feasible).
+    /// Largest `E_j y - e_j` over the rows (normalised, so a distance).
     pub max_violation: F,
+    /// The tolerance the answer meets: `max_violation <= tolerance` when
+    /// feasible; a certificate has `residual <= tolerance` and `gap < -tolerance`.
+    pub tolerance: F,
     /// Active-set iterations.
     pub iterations: usize,
     /// Rows assembled.
@@ -450,8 +460,16 @@ fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(), ProblemE
         }
         _ => {}
     }
-    if let Some(a) = p.max_acceleration {
-        check_finite(&[a], "max_acceleration")?;
+    for (bound, what) in [
+        (p.max_velocity, "max_velocity"),
+        (p.max_acceleration, "max_acceleration"),
+    ] {
+        if let Some(b) = bound {
+            check_finite(&[b], what)?;
+            if !greater(b, F::ZERO) {
+                return Err(ProblemError::NonPositiveBound(what));
+            }
+        }
     }
     if let Cost::EndTarget(t) = p.cost {
         check_finite(&t, "cost.end_target")?;
@@ -578,18 +596,14 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         }
     }
 
-    /// `-bound <= ddc_k <= bound` at one affine acceleration.
-    fn acceleration(&mut self, bound: F, a: &AffinePoint<F>, phase: u8) {
+    /// `-bound <= v_k <= bound` at one affine velocity or acceleration.
+    fn bound(&mut self, bound: F, a: &AffinePoint<F>, origin: RowOrigin) {
         for k in 0..3 {
             let mut e = [F::ZERO; 3];
             if let Some(v) = e.get_mut(k) {
                 *v = a.alpha;
             }
             let b = a.b.get(k).copied().unwrap_or(F::ZERO);
-            let origin = RowOrigin {
-                phase,
-                kind: RowKind::Acceleration,
-            };
             self.push(e, bound - b, origin);
             self.push(e.map(|v| -v), bound + b, origin);
         }
@@ -627,9 +641,8 @@ fn assemble<F: Real, const ROWS: usize>(
         Formulation::Continuous => {
             let w: WrenchPoints<F> = v.wrench_points(bc, &p.gravity);
             let c: ControlPoints<F> = v.control_points(bc);
-            let ddc = c
-                .differences(degree / total)
-                .differences((degree - F::ONE) / total);
+            let dc = c.differences(degree / total);
+            let ddc = dc.differences((degree - F::ONE) / total);
             for (i, ph) in p.phases.iter().enumerate() {
                 let (from, to) = (
                     s.get(i).copied().unwrap_or(F::ZERO),
@@ -644,9 +657,28 @@ fn assemble<F: Real, const ROWS: usize>(
                         asm.position(k, ci, phase);
                     }
                 }
+                if let Some(bound) = p.max_velocity {
+                    for vi in dc.segment(from, to).iter() {
+                        asm.bound(
+                            bound,
+                            vi,
+                            RowOrigin {
+                                phase,
+                                kind: RowKind::Velocity,
+                            },
+                        );
+                    }
+                }
                 if let Some(bound) = p.max_acceleration {
                     for ai in ddc.segment(from, to).iter() {
-                        asm.acceleration(bound, ai, phase);
+                        asm.bound(
+                            bound,
+                            ai,
+                            RowOrigin {
+                                phase,
+                                kind: RowKind::Acceleration,
+                            },
+                        );
                     }
                 }
             }
@@ -660,21 +692,7 @@ fn assemble<F: Real, const ROWS: usize>(
                     s.get(i + 1).copied().unwrap_or(F::ONE),
                 );
                 let phase = i as u8;
-                let count = match p.formulation {
-                    Formulation::PointsPerPhase(k) => k,
-                    Formulation::TimeStep(dt) => {
-                        let span = durations.get(i).copied().unwrap_or(F::ZERO);
-                        // ceil(span / dt) intervals, capped so a tiny dt cannot loop forever.
-                        let intervals = (span / dt).to_f64();
-                        let intervals = if intervals < 1.0e6 {
-                            intervals as usize + 1
-                        } else {
-                            1_000_000
-                        };
-                        intervals + 1
-                    }
-                    Formulation::Continuous => 2,
-                };
+                let count = samples_in_phase(p, durations, i);
                 for j in 0..count {
                     let frac = F::from_f64(j as f64 / (count - 1).max(1) as f64);
                     let sj = from + (to - from) * frac;
@@ -682,13 +700,81 @@ fn assemble<F: Real, const ROWS: usize>(
                     if let Some(k) = &ph.kinematics {
                         asm.position(k, &c.position_at(sj), phase);
                     }
+                    if let Some(bound) = p.max_velocity {
+                        let origin = RowOrigin {
+                            phase,
+                            kind: RowKind::Velocity,
+                        };
+                        asm.bound(bound, &c.velocity_at(sj), origin);
+                    }
                     if let Some(bound) = p.max_acceleration {
-                        asm.acceleration(bound, &c.acceleration_at(sj), phase);
+                        let origin = RowOrigin {
+                            phase,
+                            kind: RowKind::Acceleration,
+                        };
+                        asm.bound(bound, &c.acceleration_at(sj), origin);
                     }
                 }
             }
         }
     }
+}
+
+/// Evaluation points in phase `i`: the control points of a piece
+/// (continuous), or the samples, both ends included; with a time step the
+/// samples are evenly spaced at most `dt` apart.
+fn samples_in_phase<F: Real>(p: &Problem<'_, F>, durations: &[F], i: usize) -> usize {
+    match p.formulation {
+        Formulation::Continuous => p.variant.info().wrench_degree + 1,
+        Formulation::PointsPerPhase(k) => k,
+        Formulation::TimeStep(dt) => {
+            let span = durations.get(i).copied().unwrap_or(F::ZERO);
+            let intervals = (span / dt).to_f64();
+            // Saturates: a tiny step is a capacity error, not a long loop.
+            let intervals = if intervals < 1.0e9 {
+                intervals as usize
+            } else {
+                1_000_000_000
+            };
+            intervals.saturating_add(2)
+        }
+    }
+}
+
+/// An upper bound on the rows `problem` assembles, known before assembling.
+pub fn rows_needed<F: Real>(problem: &Problem<'_, F>, durations: &[F]) -> usize {
+    let per_bound = if problem.formulation == Formulation::Continuous {
+        0
+    } else {
+        1
+    };
+    let info = problem.variant.info();
+    let mut total: usize = 6; // free-point range
+    for (i, ph) in problem.phases.iter().enumerate() {
+        let samples = samples_in_phase(problem, durations, i);
+        let kin = ph.kinematics.map_or(0, |k| k.rows.len());
+        // Continuous: c has degree + 1 points, dc degree, ddc degree - 1.
+        let (c_points, dc_points, ddc_points) = if per_bound == 0 {
+            (info.degree + 1, info.degree, info.degree.saturating_sub(1))
+        } else {
+            (samples, samples, samples)
+        };
+        let rows = samples
+            .saturating_mul(ph.cone.h_rows.len())
+            .saturating_add(c_points.saturating_mul(kin))
+            .saturating_add(if problem.max_velocity.is_some() {
+                6 * dc_points
+            } else {
+                0
+            })
+            .saturating_add(if problem.max_acceleration.is_some() {
+                6 * ddc_points
+            } else {
+                0
+            });
+        total = total.saturating_add(rows);
+    }
+    total
 }
 
 /// Solves `problem` with one duration per phase.
@@ -698,6 +784,13 @@ pub fn solve<F: Real, const ROWS: usize>(
     workspace: &mut Workspace<F, ROWS>,
 ) -> Result<Solution<F>, ProblemError> {
     validate(problem, durations)?;
+    let needed = rows_needed(problem, durations);
+    if needed > ROWS {
+        return Err(ProblemError::Capacity {
+            needed,
+            capacity: ROWS,
+        });
+    }
     let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
     let bc = boundary(problem, total);
     workspace.len = 0;
@@ -777,6 +870,7 @@ pub fn solve<F: Real, const ROWS: usize>(
         },
         margin: dynamic_margin(workspace, &y),
         max_violation: max_violation(&dense_rows(workspace), &y),
+        tolerance: settings.tolerance,
         iterations: qp.iterations,
         rows: workspace.len,
         certificate: None,
@@ -793,6 +887,10 @@ pub fn solve<F: Real, const ROWS: usize>(
             s.get(i + 1).copied().unwrap_or(F::ONE),
         );
         *slot = piece(&points.segment(from, to), &y, from * total, to * total);
+    }
+    let within = solution.max_violation <= settings.tolerance;
+    if solution.status == Status::Feasible && !within {
+        solution.status = Status::NumericalError;
     }
     if let Some(row) = contradiction {
         // One row independent of y that can never hold: E_j ~ 0, e_j = -1.
@@ -832,6 +930,10 @@ pub fn solve<F: Real, const ROWS: usize>(
         if let Some((residual, gap)) = cert.evaluate(&dense_rows(workspace)) {
             out.residual = residual;
             out.gap = gap;
+        }
+        // An infeasibility claim stands only with a certificate that checks.
+        if !(out.residual <= settings.tolerance && out.gap < -settings.tolerance) {
+            solution.status = Status::NumericalError;
         }
         solution.certificate = Some(out);
     }
@@ -1049,4 +1151,32 @@ pub fn solve_first_feasible<F: Real, const ROWS: usize>(
         last = Some(s);
     }
     last.map(|s| (s, None)).ok_or(ProblemError::NoDurations)
+}
+
+/// Tries every duration combination and returns the feasible answer of
+/// lowest cost (for [`Cost::RobustMargin`], of largest margin), with the
+/// index of the combination that won; the last answer and `None` when none
+/// is feasible.
+pub fn solve_best<F: Real, const ROWS: usize>(
+    problem: &Problem<'_, F>,
+    candidates: &[&[F]],
+    workspace: &mut Workspace<F, ROWS>,
+) -> Result<(Solution<F>, Option<usize>), ProblemError> {
+    let score = |s: &Solution<F>| match problem.cost {
+        Cost::RobustMargin => -s.margin.unwrap_or(F::ZERO),
+        _ => s.cost.unwrap_or(F::ZERO),
+    };
+    let mut best: Option<(Solution<F>, usize)> = None;
+    let mut last = None;
+    for (i, durations) in candidates.iter().enumerate() {
+        let s = solve(problem, durations, workspace)?;
+        if s.status == Status::Feasible && best.as_ref().is_none_or(|(b, _)| score(&s) < score(b)) {
+            best = Some((s, i));
+        }
+        last = Some(s);
+    }
+    match best {
+        Some((s, i)) => Ok((s, Some(i))),
+        None => last.map(|s| (s, None)).ok_or(ProblemError::NoDurations),
+    }
 }
