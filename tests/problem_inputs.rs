@@ -1,0 +1,316 @@
+//! Bad input is a typed error naming what is wrong; no input, however
+//! broken (NaN, infinities, 1e300, zero rows, degenerate cones), panics.
+
+use croc_kernel::problem::{
+    rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Phase, Problem,
+    ProblemError, ProblemKind, RowKind, State, Status, Workspace, WrenchCone,
+};
+use croc_kernel::VariantId;
+use croc_tests::*;
+use proptest::prelude::*;
+
+const G: [f64; 3] = [0.0, 0.0, -9.81];
+
+fn foot() -> (Vec<[f64; 6]>, Vec<f64>) {
+    let h = flat_foot_cone([0.0, 0.0, 0.0], 0.3, 0.3, 0.5);
+    let z = vec![0.0; h.len()];
+    (h, z)
+}
+
+fn base<'a>(phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
+    Problem {
+        mass: 50.0,
+        gravity: G,
+        kind: ProblemKind::Transition,
+        variant: VariantId::from_name("c0_dc0_dc1_c1").unwrap(),
+        phases,
+        start: State {
+            c: [0.0, 0.0, 0.8],
+            ..Default::default()
+        },
+        goal: State {
+            c: [0.05, 0.0, 0.8],
+            ..Default::default()
+        },
+        formulation: Formulation::Continuous,
+        cost: Cost::None,
+        max_velocity: None,
+        max_acceleration: None,
+        margin: 0.0,
+    }
+}
+
+#[test]
+fn every_bad_input_has_its_error() {
+    let (h, z) = foot();
+    let phase = Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &z,
+        },
+        kinematics: None,
+    };
+    let one = [phase];
+    let mut ws: Box<Workspace<f64, 1024>> = Box::default();
+    let check = |p: Problem<'_, f64>, d: &[f64], ws: &mut Workspace<f64, 1024>, e: ProblemError| {
+        assert_eq!(solve(&p, d, ws).unwrap_err(), e);
+    };
+    let mut p = base(&one);
+    p.mass = 0.0;
+    check(p, &[1.0], &mut ws, ProblemError::NonPositiveMass);
+    p.mass = f64::NAN;
+    check(p, &[1.0], &mut ws, ProblemError::NonFinite("mass"));
+    let mut p = base(&one);
+    p.start.dc[1] = f64::INFINITY;
+    check(p, &[1.0], &mut ws, ProblemError::NonFinite("start.dc"));
+    check(
+        base(&one),
+        &[0.0],
+        &mut ws,
+        ProblemError::NonPositiveDuration(0),
+    );
+    check(
+        base(&one),
+        &[1.0, 1.0],
+        &mut ws,
+        ProblemError::DurationCount {
+            phases: 1,
+            durations: 2,
+        },
+    );
+    check(base(&[]), &[], &mut ws, ProblemError::NoPhase);
+    let nine = [phase; 9];
+    check(
+        base(&nine),
+        &[0.1; 9],
+        &mut ws,
+        ProblemError::TooManyPhases(9),
+    );
+    let mut p = base(&one);
+    p.variant = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
+    check(p, &[1.0], &mut ws, ProblemError::VariantMismatch);
+    let mut p = base(&one);
+    p.formulation = Formulation::PointsPerPhase(1);
+    check(p, &[1.0], &mut ws, ProblemError::BadSampling);
+    p.formulation = Formulation::TimeStep(-0.1);
+    check(p, &[1.0], &mut ws, ProblemError::BadSampling);
+    let mut p = base(&one);
+    p.cost = Cost::EndTarget([0.0; 3]);
+    check(p, &[1.0], &mut ws, ProblemError::CostNeedsFreeEnd);
+    let mut p = base(&one);
+    p.max_acceleration = Some(-1.0);
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::NonPositiveBound("max_acceleration"),
+    );
+    let short = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &z[..3],
+        },
+        kinematics: None,
+    }];
+    check(
+        base(&short),
+        &[1.0],
+        &mut ws,
+        ProblemError::RowLengthMismatch(0),
+    );
+    let mut bad_h = h.clone();
+    bad_h[2][4] = f64::NAN;
+    let nan = [Phase {
+        cone: WrenchCone {
+            h_rows: &bad_h,
+            h_rhs: &z,
+        },
+        kinematics: None,
+    }];
+    check(
+        base(&nan),
+        &[1.0],
+        &mut ws,
+        ProblemError::NonFinite("cone.H"),
+    );
+    let none: [&[f64]; 0] = [];
+    assert_eq!(
+        solve_first_feasible(&base(&one), &none, &mut ws).unwrap_err(),
+        ProblemError::NoDurations
+    );
+}
+
+#[test]
+fn running_out_of_rows_is_an_error_with_the_count() {
+    let (h, z) = foot();
+    let one = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &z,
+        },
+        kinematics: None,
+    }];
+    let mut small: Box<Workspace<f64, 32>> = Box::default();
+    let mut p = base(&one);
+    p.formulation = Formulation::TimeStep(1e-9);
+    let needed = rows_needed(&p, &[1.0]);
+    assert!(needed > 1_000_000);
+    assert_eq!(
+        solve(&p, &[1.0], &mut small).unwrap_err(),
+        ProblemError::Capacity {
+            needed,
+            capacity: 32
+        }
+    );
+    // The continuous problem: 6 wrench points x 9 rows + 6 range rows.
+    let p = base(&one);
+    assert_eq!(rows_needed(&p, &[1.0]), 6 * 9 + 6);
+    assert!(matches!(
+        solve(&p, &[1.0], &mut small),
+        Err(ProblemError::Capacity { capacity: 32, .. })
+    ));
+    let mut enough: Box<Workspace<f64, 60>> = Box::default();
+    assert_eq!(
+        solve(&p, &[1.0], &mut enough).unwrap().status,
+        Status::Feasible
+    );
+    assert!(Workspace::<f64, 60>::BYTES >= 60 * 4 * 8);
+}
+
+#[test]
+fn velocity_bounds_bind() {
+    let (h, z) = foot();
+    let one = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &z,
+        },
+        kinematics: None,
+    }];
+    let mut ws: Box<Workspace<f64, 1024>> = Box::default();
+    for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(8)] {
+        let mut p = base(&one);
+        p.formulation = formulation;
+        // 0.05 m in 1 s needs a speed of at least 0.05 m/s.
+        p.max_velocity = Some(0.02);
+        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        assert_eq!(s.status, Status::Infeasible, "{formulation:?}");
+        let cert = s.certificate.unwrap();
+        assert!(cert.origins[..cert.len]
+            .iter()
+            .any(|o| o.kind == RowKind::Velocity));
+        p.max_velocity = Some(0.2);
+        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        assert_eq!(s.status, Status::Feasible);
+        let pts = s.curve.control_points();
+        for v in derivative(pts, 1.0) {
+            assert!(max_abs(v) <= 0.2 + 1e-9, "{v:?}");
+        }
+    }
+}
+
+#[test]
+fn best_cost_search_looks_at_every_combination() {
+    let (h, z) = foot();
+    let one = [Phase {
+        cone: WrenchCone {
+            h_rows: &h,
+            h_rhs: &z,
+        },
+        kinematics: None,
+    }];
+    let mut ws: Box<Workspace<f64, 1024>> = Box::default();
+    let mut p = base(&one);
+    p.cost = Cost::Acceleration;
+    let candidates: [&[f64]; 3] = [&[0.5], &[2.0], &[1.0]];
+    let (first, i) = solve_first_feasible(&p, &candidates, &mut ws).unwrap();
+    assert_eq!(i, Some(0));
+    // Slower is smoother: the 2 s combination has the lowest acceleration cost.
+    let (best, j) = solve_best(&p, &candidates, &mut ws).unwrap();
+    assert_eq!(j, Some(1));
+    assert!(best.cost.unwrap() < first.cost.unwrap());
+}
+
+fn any_f64() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        4 => -2.0..2.0f64,
+        1 => prop::num::f64::ANY,
+        1 => Just(0.0),
+        1 => Just(1e300),
+        1 => Just(-1e-300),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    /// Nothing panics: any numbers in, an error or a status out.
+    #[test]
+    fn no_input_panics(
+        mass in any_f64(),
+        state in prop::array::uniform9(any_f64()),
+        rows in prop::collection::vec((prop::array::uniform6(any_f64()), any_f64()), 0..24),
+        durations in prop::collection::vec(any_f64(), 1..3),
+        variant in 0..VariantId::ALL.len(),
+        kind in 0..3usize,
+        formulation in 0..3usize,
+        cost in 0..5usize,
+        margin in any_f64(),
+    ) {
+        let (h, rhs): (Vec<[f64; 6]>, Vec<f64>) = rows.into_iter().unzip();
+        let phases: Vec<Phase<'_, f64>> = durations
+            .iter()
+            .map(|_| Phase { cone: WrenchCone { h_rows: &h, h_rhs: &rhs }, kinematics: None })
+            .collect();
+        let p = Problem {
+            mass,
+            gravity: G,
+            kind: [ProblemKind::Transition, ProblemKind::ZeroStep, ProblemKind::OneStep][kind],
+            variant: VariantId::ALL[variant],
+            phases: &phases,
+            start: State { c: [state[0], state[1], state[2]], dc: [state[3], state[4], state[5]], ddc: [state[6], state[7], state[8]] },
+            goal: State { c: [state[2], state[0], state[1]], ..Default::default() },
+            formulation: [Formulation::Continuous, Formulation::PointsPerPhase(4), Formulation::TimeStep(0.1)][formulation],
+            cost: [Cost::None, Cost::Acceleration, Cost::Distance, Cost::EndTarget([0.0, 0.0, 1.0]), Cost::RobustMargin][cost],
+            max_velocity: None,
+            max_acceleration: Some(5.0),
+            margin,
+        };
+        let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+        if let Ok(s) = solve(&p, &durations, &mut ws) {
+            if s.status == Status::Feasible {
+                prop_assert!(s.y.iter().all(|v| v.is_finite()));
+                prop_assert!(s.max_violation <= s.tolerance);
+            }
+            if s.status == Status::Infeasible {
+                let cert = s.certificate.unwrap();
+                prop_assert!(cert.residual <= s.tolerance && cert.gap < -s.tolerance);
+            }
+        }
+        // f32 through the same code path.
+        let h32: Vec<[f32; 6]> = h.iter().map(|r| r.map(|v| v as f32)).collect();
+        let rhs32: Vec<f32> = rhs.iter().map(|v| *v as f32).collect();
+        let phases32: Vec<Phase<'_, f32>> = durations
+            .iter()
+            .map(|_| Phase { cone: WrenchCone { h_rows: &h32, h_rhs: &rhs32 }, kinematics: None })
+            .collect();
+        let to32 = |v: [f64; 3]| v.map(|x| x as f32);
+        let p32 = Problem {
+            mass: mass as f32,
+            gravity: to32(G),
+            kind: p.kind,
+            variant: p.variant,
+            phases: &phases32,
+            start: State { c: to32(p.start.c), dc: to32(p.start.dc), ddc: to32(p.start.ddc) },
+            goal: State { c: to32(p.goal.c), ..Default::default() },
+            formulation: Formulation::PointsPerPhase(4),
+            cost: Cost::Acceleration,
+            max_velocity: Some(3.0),
+            max_acceleration: None,
+            margin: margin as f32,
+        };
+        let d32: Vec<f32> = durations.iter().map(|v| *v as f32).collect();
+        let mut ws32: Box<Workspace<f32, 2048>> = Box::default();
+        let _ = solve(&p32, &d32, &mut ws32);
+    }
+}
