@@ -174,7 +174,7 @@ fn running_out_of_rows_is_an_error_with_the_count() {
         solve(&p, &[1.0], &mut enough).unwrap().status,
         Status::Feasible
     );
-    assert!(Workspace::<f64, 60>::BYTES >= 60 * 4 * 8);
+    const { assert!(Workspace::<f64, 60>::BYTES >= 60 * 4 * 8) };
 }
 
 #[test]
