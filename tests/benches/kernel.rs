@@ -1,0 +1,113 @@
+//! Kernel timings: the generated closed forms and whole problems (assembly
+//! plus QP), the figures the paper quotes (one QP for three phases: 40 us
+//! with QuadProg on a 3.7 GHz Xeon). Run with
+//! `cargo bench -p croc-tests --bench kernel`.
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use croc_kernel::problem::{
+    solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, State, Workspace, WrenchCone,
+};
+use croc_kernel::{BoundaryConditions, VariantId};
+use croc_tests::{box_rows, flat_foot_cone};
+
+fn generated(c: &mut Criterion) {
+    let v = VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap();
+    let bc = BoundaryConditions {
+        c0: [0.0, 0.0, 0.8],
+        c1: [0.15, 0.0, 0.8],
+        duration: 1.8,
+        ..Default::default()
+    };
+    let g = [0.0, 0.0, -9.81];
+    c.bench_function("wrench_points n=6 f64", |b| {
+        b.iter(|| v.wrench_points(black_box(&bc), black_box(&g)))
+    });
+    let bc32 = BoundaryConditions {
+        c0: [0.0f32, 0.0, 0.8],
+        c1: [0.15, 0.0, 0.8],
+        duration: 1.8,
+        ..Default::default()
+    };
+    let g32 = [0.0f32, 0.0, -9.81];
+    c.bench_function("wrench_points n=6 f32", |b| {
+        b.iter(|| v.wrench_points(black_box(&bc32), black_box(&g32)))
+    });
+    c.bench_function("wrench_polynomial n=6 f64", |b| {
+        b.iter(|| v.wrench_polynomial(black_box(&bc), black_box(&g)))
+    });
+}
+
+fn problems(c: &mut Criterion) {
+    let zeros = vec![0.0; 16];
+    let cones = [
+        flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.338, 0.5),
+        flat_foot_cone([0.075, 0.1, 0.0], 0.2172, 0.138, 0.5),
+        flat_foot_cone([0.075, 0.0, 0.0], 0.3672, 0.338, 0.5),
+    ];
+    let (k_rows, k_rhs) = box_rows([-0.7, -0.4, 0.6], [0.7, 0.4, 0.9]);
+    let phases: Vec<Phase<'_, f64>> = cones
+        .iter()
+        .map(|h| Phase {
+            cone: WrenchCone {
+                h_rows: h,
+                h_rhs: &zeros[..h.len()],
+            },
+            kinematics: Some(Kinematics {
+                rows: &k_rows,
+                rhs: &k_rhs,
+            }),
+        })
+        .collect();
+    let mut problem = Problem {
+        mass: 50.0,
+        gravity: [0.0, 0.0, -9.81],
+        kind: ProblemKind::Transition,
+        variant: VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap(),
+        phases: &phases,
+        start: State {
+            c: [0.0, 0.0, 0.8],
+            ..Default::default()
+        },
+        goal: State {
+            c: [0.15, 0.0, 0.8],
+            ..Default::default()
+        },
+        formulation: Formulation::Continuous,
+        cost: Cost::Acceleration,
+        max_velocity: None,
+        max_acceleration: None,
+        margin: 0.0,
+    };
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    let durations = [0.6, 0.6, 0.6];
+    c.bench_function("transition 3 phases continuous, acceleration cost", |b| {
+        b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap())
+    });
+    problem.cost = Cost::None;
+    c.bench_function("transition 3 phases continuous, feasibility", |b| {
+        b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap())
+    });
+    problem.cost = Cost::RobustMargin;
+    c.bench_function("transition 3 phases continuous, robust margin", |b| {
+        b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap())
+    });
+    problem.cost = Cost::Acceleration;
+    problem.formulation = Formulation::PointsPerPhase(5);
+    c.bench_function(
+        "transition 3 phases 5 samples/phase, acceleration cost",
+        |b| b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap()),
+    );
+    problem.formulation = Formulation::Continuous;
+    problem.phases = &phases[..1];
+    problem.kind = ProblemKind::ZeroStep;
+    problem.variant = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
+    problem.start.dc = [0.1, 0.0, 0.0];
+    c.bench_function("0-step continuous, acceleration cost", |b| {
+        b.iter(|| solve(black_box(&problem), &[1.0], &mut ws).unwrap())
+    });
+}
+
+criterion_group!(benches, generated, problems);
+criterion_main!(benches);
