@@ -40,7 +40,7 @@ fn generated(c: &mut Criterion) {
 }
 
 fn problems(c: &mut Criterion) {
-    let zeros = vec![0.0; 16];
+    let zeros = [0.0; 16];
     let cones = [
         flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.338, 0.5),
         flat_foot_cone([0.075, 0.1, 0.0], 0.2172, 0.138, 0.5),
