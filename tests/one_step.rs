@@ -2,7 +2,7 @@
 //! ahead; the robot must come to rest anywhere in the second phase.
 
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Status, Workspace, WrenchCone,
+    solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Status, Workspace,
 };
 use croc_kernel::VariantId;
 use croc_tests::*;
@@ -11,38 +11,21 @@ const G: [f64; 3] = [0.0, 0.0, -9.81];
 const MASS: f64 = 50.0;
 
 struct Fixture {
-    stance: Vec<[f64; 6]>,
-    after_step: Vec<[f64; 6]>,
-    zeros: Vec<f64>,
+    stance: Cone,
+    after_step: Cone,
 }
 
 impl Fixture {
     fn new() -> Fixture {
         Fixture {
-            stance: flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5),
+            stance: Cone::flat_foot([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5),
             // Both feet after stepping 0.4 m ahead (the rectangle spanning them).
-            after_step: flat_foot_cone([0.2, 0.0, 0.0], 0.4 + 0.2172, 0.138, 0.5),
-            zeros: vec![0.0; 16],
+            after_step: Cone::flat_foot([0.2, 0.0, 0.0], 0.4 + 0.2172, 0.138, 0.5),
         }
     }
 
     fn phases(&self) -> [Phase<'_, f64>; 2] {
-        [
-            Phase {
-                cone: WrenchCone {
-                    h_rows: &self.stance,
-                    h_rhs: &self.zeros[..self.stance.len()],
-                },
-                kinematics: None,
-            },
-            Phase {
-                cone: WrenchCone {
-                    h_rows: &self.after_step,
-                    h_rhs: &self.zeros[..self.after_step.len()],
-                },
-                kinematics: None,
-            },
-        ]
+        [self.stance.phase(), self.after_step.phase()]
     }
 }
 

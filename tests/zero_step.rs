@@ -3,7 +3,6 @@
 
 use croc_kernel::problem::{
     solve, Cost, Formulation, Phase, Problem, ProblemError, ProblemKind, State, Status, Workspace,
-    WrenchCone,
 };
 use croc_kernel::VariantId;
 use croc_tests::*;
@@ -11,8 +10,8 @@ use croc_tests::*;
 const G: [f64; 3] = [0.0, 0.0, -9.81];
 const MASS: f64 = 50.0;
 
-fn foot() -> Vec<[f64; 6]> {
-    flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5)
+fn foot() -> Cone {
+    Cone::flat_foot([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5)
 }
 
 fn problem<'a>(
@@ -42,15 +41,8 @@ fn problem<'a>(
 
 #[test]
 fn a_slow_robot_is_capturable_and_stops_at_rest() {
-    let h = foot();
-    let zeros = vec![0.0; h.len()];
-    let phases = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &zeros,
-        },
-        kinematics: None,
-    }];
+    let cone = foot();
+    let phases = [cone.phase()];
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
         let mut p = problem(&phases, 0.1, formulation);
@@ -76,15 +68,8 @@ fn a_slow_robot_is_capturable_and_stops_at_rest() {
 
 #[test]
 fn a_fast_robot_is_not_capturable() {
-    let h = foot();
-    let zeros = vec![0.0; h.len()];
-    let phases = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &zeros,
-        },
-        kinematics: None,
-    }];
+    let cone = foot();
+    let phases = [cone.phase()];
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     for formulation in [
         Formulation::Continuous,
@@ -106,15 +91,8 @@ fn a_fast_robot_is_not_capturable() {
 
 #[test]
 fn capturability_needs_one_phase_and_an_at_rest_variant() {
-    let h = foot();
-    let zeros = vec![0.0; h.len()];
-    let phase = Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &zeros,
-        },
-        kinematics: None,
-    };
+    let cone = foot();
+    let phase = cone.phase();
     let two = [phase, phase];
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     assert_eq!(
@@ -143,15 +121,8 @@ fn capturability_needs_one_phase_and_an_at_rest_variant() {
 
 #[test]
 fn the_distance_cost_stops_nearest_the_start() {
-    let h = foot();
-    let zeros = vec![0.0; h.len()];
-    let phases = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &zeros,
-        },
-        kinematics: None,
-    }];
+    let cone = foot();
+    let phases = [cone.phase()];
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let s = solve(
         &problem(&phases, 0.1, Formulation::Continuous),

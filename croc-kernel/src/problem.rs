@@ -610,21 +610,22 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
     }
 }
 
-/// Phase boundaries as fractions `s = t / T`: `[0, s_1, ..., 1]`.
-fn boundaries<F: Real>(durations: &[F], total: F) -> [F; MAX_PHASES + 1] {
-    let mut s = [F::ZERO; MAX_PHASES + 1];
+/// Each phase's span `[from, to]` as fractions `s = t / T` of the curve
+/// (the last ends at exactly 1).
+fn phase_spans<F: Real>(durations: &[F], total: F) -> [(F, F); MAX_PHASES] {
+    let mut spans = [(F::ZERO, F::ZERO); MAX_PHASES];
     let mut acc = F::ZERO;
-    for (i, d) in durations.iter().enumerate() {
+    for (i, (span, d)) in spans.iter_mut().zip(durations).enumerate() {
+        let from = acc / total;
         acc += *d;
-        if let Some(v) = s.get_mut(i + 1) {
-            *v = if i + 1 == durations.len() {
-                F::ONE
-            } else {
-                acc / total
-            };
-        }
+        let to = if i + 1 == durations.len() {
+            F::ONE
+        } else {
+            acc / total
+        };
+        *span = (from, to);
     }
-    s
+    spans
 }
 
 fn assemble<F: Real, const ROWS: usize>(
@@ -635,7 +636,7 @@ fn assemble<F: Real, const ROWS: usize>(
 ) {
     let v = p.variant;
     let total = bc.duration;
-    let s = boundaries(durations, total);
+    let spans = phase_spans(durations, total);
     let degree = F::from_f64(v.info().degree as f64);
     match p.formulation {
         Formulation::Continuous => {
@@ -643,11 +644,7 @@ fn assemble<F: Real, const ROWS: usize>(
             let c: ControlPoints<F> = v.control_points(bc);
             let dc = c.differences(degree / total);
             let ddc = dc.differences((degree - F::ONE) / total);
-            for (i, ph) in p.phases.iter().enumerate() {
-                let (from, to) = (
-                    s.get(i).copied().unwrap_or(F::ZERO),
-                    s.get(i + 1).copied().unwrap_or(F::ONE),
-                );
+            for (i, (ph, (from, to))) in p.phases.iter().zip(spans).enumerate() {
                 let phase = i as u8;
                 for wi in w.segment(from, to).iter() {
                     asm.wrench(p, &ph.cone, wi, phase);
@@ -686,11 +683,7 @@ fn assemble<F: Real, const ROWS: usize>(
         Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
             let w = v.wrench_polynomial(bc, &p.gravity);
             let c = v.curve_polynomial(bc);
-            for (i, ph) in p.phases.iter().enumerate() {
-                let (from, to) = (
-                    s.get(i).copied().unwrap_or(F::ZERO),
-                    s.get(i + 1).copied().unwrap_or(F::ONE),
-                );
+            for (i, (ph, (from, to))) in p.phases.iter().zip(spans).enumerate() {
                 let phase = i as u8;
                 let count = samples_in_phase(p, durations, i);
                 for j in 0..count {
@@ -875,17 +868,13 @@ pub fn solve<F: Real, const ROWS: usize>(
         rows: workspace.len,
         certificate: None,
     };
-    let s = boundaries(durations, total);
-    for (i, slot) in solution
+    let spans = phase_spans(durations, total);
+    for (slot, (from, to)) in solution
         .pieces
         .iter_mut()
+        .zip(spans)
         .take(problem.phases.len())
-        .enumerate()
     {
-        let (from, to) = (
-            s.get(i).copied().unwrap_or(F::ZERO),
-            s.get(i + 1).copied().unwrap_or(F::ONE),
-        );
         *slot = piece(&points.segment(from, to), &y, from * total, to * total);
     }
     let within = solution.max_violation <= settings.tolerance;

@@ -337,3 +337,31 @@ pub fn clarabel_qp(
     solver.solve();
     (solver.solution.status, solver.solution.x.clone())
 }
+
+/// Cone rows `H w_full <= 0` owned by a test, lending kernel phases.
+pub struct Cone {
+    /// `H`.
+    pub rows: Vec<[f64; 6]>,
+    /// `h` (zeros: point-contact cones pass through the origin).
+    pub rhs: Vec<f64>,
+}
+
+impl Cone {
+    /// The cone of [`flat_foot_cone`].
+    pub fn flat_foot(p: [f64; 3], length: f64, width: f64, mu: f64) -> Cone {
+        let rows = flat_foot_cone(p, length, width, mu);
+        let rhs = vec![0.0; rows.len()];
+        Cone { rows, rhs }
+    }
+
+    /// A phase with this cone and no kinematic constraint.
+    pub fn phase(&self) -> croc_kernel::problem::Phase<'_, f64> {
+        croc_kernel::problem::Phase {
+            cone: croc_kernel::problem::WrenchCone {
+                h_rows: &self.rows,
+                h_rhs: &self.rhs,
+            },
+            kinematics: None,
+        }
+    }
+}
