@@ -1,0 +1,334 @@
+//! The CROC problems: transition, 0-step and 1-step capturability, in the
+//! continuous (conservative) or discretized formulation, assembled into
+//! `E y <= e` and solved by the dual active-set QP.
+//!
+//! Everything lives in a caller-provided [`Workspace`] whose row capacity is
+//! a const generic: no heap, and running out of rows is an error value.
+//!
+//! - this module: the problem and answer types;
+//! - `validate`: input checks, each failure a [`ProblemError`];
+//! - `assembly`: rows from the curve, the cones and the bounds;
+//! - `solve`: costs, the QP, the robust margin, duration search.
+
+mod assembly;
+mod solve;
+mod validate;
+
+pub use assembly::{rows_needed, Workspace};
+pub use solve::{solve, solve_best, solve_first_feasible};
+
+use crate::real::Real;
+use crate::variants::VariantId;
+use crate::MAX_CURVE_POINTS;
+
+/// Most contact phases a problem may have.
+pub const MAX_PHASES: usize = 8;
+
+/// A CoM state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct State<F> {
+    /// Position.
+    pub c: [F; 3],
+    /// Velocity.
+    pub dc: [F; 3],
+    /// Acceleration.
+    pub ddc: [F; 3],
+}
+
+/// Rows `H w_full <= h` of a phase's contact wrench cone (`w_full` the total
+/// contact wrench about the origin; `h = 0` for point contacts).
+#[derive(Clone, Copy, Debug)]
+pub struct WrenchCone<'a, F> {
+    /// `H`, one 6-vector per row.
+    pub h_rows: &'a [[F; 6]],
+    /// `h`, one entry per row.
+    pub h_rhs: &'a [F],
+}
+
+/// Rows `K c <= k` on the CoM position.
+#[derive(Clone, Copy, Debug)]
+pub struct Kinematics<'a, F> {
+    /// `K`, one 3-vector per row.
+    pub rows: &'a [[F; 3]],
+    /// `k`.
+    pub rhs: &'a [F],
+}
+
+/// One contact phase.
+#[derive(Clone, Copy, Debug)]
+pub struct Phase<'a, F> {
+    /// Its contact wrench cone.
+    pub cone: WrenchCone<'a, F>,
+    /// Optional kinematic constraints.
+    pub kinematics: Option<Kinematics<'a, F>>,
+}
+
+/// Which question is asked (MATH.md section 6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProblemKind {
+    /// Start in the first phase, goal in the last.
+    Transition,
+    /// One phase, end at rest, end point free.
+    ZeroStep,
+    /// Two phases, end at rest, end point free.
+    OneStep,
+}
+
+/// How the continuous-time constraints become rows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Formulation<F> {
+    /// Every control point of every per-phase piece of `w`, `c` and `ddc`:
+    /// feasible means feasible for all `t` (convex hull property).
+    Continuous,
+    /// This many samples per phase, both ends included (at least 2).
+    PointsPerPhase(usize),
+    /// Samples every `dt` seconds in each phase, plus the phase's end.
+    TimeStep(F),
+}
+
+/// What to minimise among feasible curves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cost<F> {
+    /// Feasibility only (the answer is the feasible `y` nearest a reference).
+    None,
+    /// The exact `integral_0^T |ddc|^2 dt`.
+    Acceleration,
+    /// `|y - (c0 + c1) / 2|^2` (`c0` for capturability, whose end is free).
+    Distance,
+    /// `|c(T) - target|^2` (free-end problems only).
+    EndTarget([F; 3]),
+    /// Robust feasibility: maximise the smallest slack of the normalised
+    /// dynamic rows (paper Sec. V-A), reported as [`Solution::margin`].
+    RobustMargin,
+}
+
+/// A whole problem; durations are given separately (see [`solve`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Problem<'a, F> {
+    /// Robot mass, > 0.
+    pub mass: F,
+    /// Gravity, usually `[0, 0, -9.81]`.
+    pub gravity: [F; 3],
+    /// The question.
+    pub kind: ProblemKind,
+    /// The curve's boundary constraints.
+    pub variant: VariantId,
+    /// Contact phases in order.
+    pub phases: &'a [Phase<'a, F>],
+    /// Start state (in the first phase).
+    pub start: State<F>,
+    /// Goal state (transition only; the variant says which parts are used).
+    pub goal: State<F>,
+    /// Continuous or discretized.
+    pub formulation: Formulation<F>,
+    /// What to minimise.
+    pub cost: Cost<F>,
+    /// Optional componentwise bound `|dc| <= max_velocity`.
+    pub max_velocity: Option<F>,
+    /// Optional componentwise bound `|ddc| <= max_acceleration`.
+    pub max_acceleration: Option<F>,
+    /// Subtracted from every normalised dynamic row (robustness margin).
+    pub margin: F,
+}
+
+/// What went wrong with the input. Infeasibility is not an error: see
+/// [`Status`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProblemError {
+    /// A NaN or infinite number in the named input.
+    NonFinite(&'static str),
+    /// `mass <= 0`.
+    NonPositiveMass,
+    /// A phase duration `<= 0` (index given).
+    NonPositiveDuration(usize),
+    /// No phase.
+    NoPhase,
+    /// More than [`MAX_PHASES`].
+    TooManyPhases(usize),
+    /// The durations list does not have one entry per phase.
+    DurationCount {
+        /// Phases in the problem.
+        phases: usize,
+        /// Durations given.
+        durations: usize,
+    },
+    /// The problem kind needs another number of phases.
+    PhaseCount {
+        /// What the kind needs.
+        expected: usize,
+        /// What was given.
+        found: usize,
+    },
+    /// The variant does not fit the problem kind (capturability needs a free
+    /// end and `end_vel`, at rest; transitions need `end_pos`).
+    VariantMismatch,
+    /// A row list and its right-hand side differ in length (phase index).
+    RowLengthMismatch(usize),
+    /// `points_per_phase < 2` or `time_step <= 0`.
+    BadSampling,
+    /// A velocity or acceleration bound `<= 0` (which one).
+    NonPositiveBound(&'static str),
+    /// An empty list of duration combinations.
+    NoDurations,
+    /// `EndTarget` on a problem whose end point is fixed.
+    CostNeedsFreeEnd,
+    /// The rows do not fit the workspace.
+    Capacity {
+        /// Rows the problem needs (at least).
+        needed: usize,
+        /// Rows the workspace holds.
+        capacity: usize,
+    },
+}
+
+impl core::fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ProblemError::NonFinite(what) => write!(f, "{what}: not a finite number"),
+            ProblemError::NonPositiveMass => f.write_str("mass must be positive"),
+            ProblemError::NonPositiveDuration(i) => {
+                write!(f, "phase {i}: duration must be positive")
+            }
+            ProblemError::NoPhase => f.write_str("no contact phase"),
+            ProblemError::TooManyPhases(n) => write!(f, "{n} phases, at most {MAX_PHASES}"),
+            ProblemError::DurationCount { phases, durations } => {
+                write!(f, "{durations} durations for {phases} phases")
+            }
+            ProblemError::PhaseCount { expected, found } => {
+                write!(f, "this problem needs {expected} phase(s), found {found}")
+            }
+            ProblemError::VariantMismatch => {
+                f.write_str("the variant does not fit the problem kind")
+            }
+            ProblemError::RowLengthMismatch(i) => {
+                write!(f, "phase {i}: rows and right-hand side differ in length")
+            }
+            ProblemError::BadSampling => {
+                f.write_str("sampling needs >= 2 points per phase or a positive time step")
+            }
+            ProblemError::NonPositiveBound(what) => write!(f, "{what} must be positive"),
+            ProblemError::NoDurations => f.write_str("no duration combination to try"),
+            ProblemError::CostNeedsFreeEnd => f.write_str("end_target needs a free end point"),
+            ProblemError::Capacity { needed, capacity } => {
+                write!(f, "needs more than {capacity} rows (at least {needed})")
+            }
+        }
+    }
+}
+
+/// How a solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(C)]
+pub enum Status {
+    /// A curve satisfying every row (optimal for the cost).
+    Feasible,
+    /// No curve of this variant and these durations satisfies the rows.
+    Infeasible,
+    /// The iteration cap was reached.
+    IterationLimit,
+    /// Numerical breakdown.
+    NumericalError,
+}
+
+/// What a row of `E y <= e` came from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RowOrigin {
+    /// Phase index.
+    pub phase: u8,
+    /// Which constraint family.
+    pub kind: RowKind,
+}
+
+/// Constraint families.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RowKind {
+    /// Contact wrench cone (centroidal dynamics).
+    #[default]
+    Dynamic,
+    /// `K c <= k`.
+    Kinematic,
+    /// `|dc| <= max_velocity`.
+    Velocity,
+    /// `|ddc| <= max_acceleration`.
+    Acceleration,
+    /// `|y_k - ref_k| <= FREE_POINT_RANGE`: keeps the QP well scaled; a
+    /// certificate using these rows proves there is no solution within it.
+    Bound,
+}
+
+/// How far (in metres, per axis) the free point may be from the reference
+/// point of the problem (the start for capturability, the midpoint of start
+/// and goal for transitions). A CoM control point 100 m away is never an
+/// answer; the bound keeps rows with tiny coefficients from throwing the
+/// solver's iterates to 1e15.
+pub const FREE_POINT_RANGE: f64 = 100.0;
+
+/// A Farkas certificate on the assembled rows (indices into
+/// [`Workspace::rows`]), with where each row came from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Infeasibility<F> {
+    /// How many terms.
+    pub len: usize,
+    /// Row indices.
+    pub rows: [usize; 4],
+    /// Non-negative weights, summing to 1.
+    pub weights: [F; 4],
+    /// Origins of the rows.
+    pub origins: [RowOrigin; 4],
+    /// `|sum u_j E_j|_inf`, recomputed.
+    pub residual: F,
+    /// `sum u_j e_j`, recomputed (negative: no `y` exists).
+    pub gap: F,
+}
+
+/// A curve piece on `[t_min, t_max]`, as ndcurves rebuilds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurvePiece<F> {
+    /// Start time.
+    pub t_min: F,
+    /// End time.
+    pub t_max: F,
+    /// Number of control points (degree + 1).
+    pub len: usize,
+    /// Control points.
+    pub points: [[F; 3]; MAX_CURVE_POINTS],
+}
+
+impl<F: Real> CurvePiece<F> {
+    /// The control points in use.
+    pub fn control_points(&self) -> &[[F; 3]] {
+        self.points.get(..self.len).unwrap_or(&[])
+    }
+}
+
+/// The answer to one problem with one set of durations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solution<F> {
+    /// How the solve ended.
+    pub status: Status,
+    /// The free control point (meaningful when feasible).
+    pub y: [F; 3],
+    /// The whole CoM curve on `[0, T]`.
+    pub curve: CurvePiece<F>,
+    /// The curve split at the phase boundaries.
+    pub pieces: [CurvePiece<F>; MAX_PHASES],
+    /// Number of phases (pieces in use).
+    pub phase_count: usize,
+    /// The cost at `y` (`None` for feasibility and margin problems).
+    pub cost: Option<F>,
+    /// The smallest slack `e_j - E_j y` over the normalised dynamic rows at
+    /// `y` (a distance in `y`-space, metres): how far the answer is from the
+    /// edge of the contact wrench cones. Maximised by [`Cost::RobustMargin`].
+    pub margin: Option<F>,
+    /// Largest `E_j y - e_j` over the rows (normalised, so a distance).
+    pub max_violation: F,
+    /// The tolerance the answer meets: `max_violation <= tolerance` when
+    /// feasible; a certificate has `residual <= tolerance` and `gap < -tolerance`.
+    pub tolerance: F,
+    /// Active-set iterations.
+    pub iterations: usize,
+    /// Rows assembled.
+    pub rows: usize,
+    /// For `Infeasible`: the certificate.
+    pub certificate: Option<Infeasibility<F>>,
+}

@@ -1,0 +1,414 @@
+//! Solving: the cost as a QP objective, the active-set solve, the robust
+//! margin LP, certificates, and the search over duration combinations.
+
+use super::assembly::{assemble, boundary, phase_spans, Assembler};
+use super::validate::validate;
+use super::{
+    rows_needed, Cost, CurvePiece, Infeasibility, Problem, ProblemError, RowKind, RowOrigin,
+    Solution, Status, Workspace, FREE_POINT_RANGE, MAX_PHASES,
+};
+use crate::curve::{BoundaryConditions, ControlPoints};
+use crate::real::Real;
+use crate::solver::dense::solve_square;
+use crate::solver::{solve_qp, DenseRows, QpSettings, QpSolution, QpStatus, RowSet};
+use crate::MAX_CURVE_POINTS;
+
+/// Solves `problem` with one duration per phase.
+pub fn solve<F: Real, const ROWS: usize>(
+    problem: &Problem<'_, F>,
+    durations: &[F],
+    workspace: &mut Workspace<F, ROWS>,
+) -> Result<Solution<F>, ProblemError> {
+    validate(problem, durations)?;
+    let needed = rows_needed(problem, durations);
+    if needed > ROWS {
+        return Err(ProblemError::Capacity {
+            needed,
+            capacity: ROWS,
+        });
+    }
+    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
+    let bc = boundary(problem, total);
+    workspace.len = 0;
+    workspace.margin = problem.margin;
+    let mut asm = Assembler {
+        ws: workspace,
+        needed: 0,
+        contradiction: None,
+        margin: problem.margin,
+    };
+    assemble(problem, durations, &bc, &mut asm);
+    let reference = reference_point(problem);
+    let range = F::from_f64(FREE_POINT_RANGE);
+    let bound = RowOrigin {
+        phase: 0,
+        kind: RowKind::Bound,
+    };
+    for (k, r) in reference.iter().enumerate() {
+        let mut e = [F::ZERO; 3];
+        if let Some(v) = e.get_mut(k) {
+            *v = F::ONE;
+        }
+        asm.push(e, range + *r, bound);
+        asm.push(e.map(|v| -v), range - *r, bound);
+    }
+    let (needed, contradiction) = (asm.needed, asm.contradiction);
+    if needed > ROWS {
+        return Err(ProblemError::Capacity {
+            needed,
+            capacity: ROWS,
+        });
+    }
+    let points = problem.variant.control_points(&bc);
+
+    // The QP: cost y^T G y / 2 + a^T y.
+    let (hessian, linear, constant) = objective(problem, &bc, &points);
+    let settings = QpSettings::default();
+    let dense = DenseRows {
+        rows: workspace.rows(),
+        rhs: workspace.rhs(),
+    };
+    let mut qp: QpSolution<F, 3, 4> = if contradiction.is_some() {
+        // Infeasible whatever y: report the unconstrained minimiser.
+        let none = DenseRows {
+            rows: &[],
+            rhs: &[],
+        };
+        QpSolution {
+            status: QpStatus::Infeasible,
+            ..solve_qp(&hessian, &linear, &none, &settings)
+        }
+    } else {
+        solve_qp(&hessian, &linear, &dense, &settings)
+    };
+    if problem.cost == Cost::RobustMargin && qp.status == QpStatus::Optimal {
+        let (y, iterations) = max_margin(workspace, &hessian, &linear, &settings);
+        qp.iterations += iterations;
+        if let Some(y) = y {
+            qp.x = y;
+        }
+    }
+    let y = qp.x;
+    let mut solution = Solution {
+        status: match qp.status {
+            QpStatus::Optimal => Status::Feasible,
+            QpStatus::Infeasible => Status::Infeasible,
+            QpStatus::IterationLimit => Status::IterationLimit,
+            QpStatus::NumericalError => Status::NumericalError,
+        },
+        y,
+        curve: piece(&points, &y, F::ZERO, total),
+        pieces: [piece(&points, &y, F::ZERO, F::ZERO); MAX_PHASES],
+        phase_count: problem.phases.len(),
+        cost: match problem.cost {
+            Cost::None | Cost::RobustMargin => None,
+            _ => Some(qp.objective + constant),
+        },
+        margin: dynamic_margin(workspace, &y),
+        max_violation: max_violation(&dense_rows(workspace), &y),
+        tolerance: settings.tolerance,
+        iterations: qp.iterations,
+        rows: workspace.len,
+        certificate: None,
+    };
+    let spans = phase_spans(durations, total);
+    for (slot, (from, to)) in solution
+        .pieces
+        .iter_mut()
+        .zip(spans)
+        .take(problem.phases.len())
+    {
+        *slot = piece(&points.segment(from, to), &y, from * total, to * total);
+    }
+    let within = solution.max_violation <= settings.tolerance;
+    if solution.status == Status::Feasible && !within {
+        solution.status = Status::NumericalError;
+    }
+    if let Some(row) = contradiction {
+        // One row independent of y that can never hold: E_j ~ 0, e_j = -1.
+        let residual = workspace
+            .rows()
+            .get(row)
+            .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
+        solution.certificate = Some(Infeasibility {
+            len: 1,
+            rows: [row; 4],
+            weights: [F::ONE, F::ZERO, F::ZERO, F::ZERO],
+            origins: [workspace.origins().get(row).copied().unwrap_or_default(); 4],
+            residual,
+            gap: -F::ONE,
+        });
+    } else if let Some(cert) = qp.certificate {
+        let mut out = Infeasibility {
+            len: 0,
+            rows: [0; 4],
+            weights: [F::ZERO; 4],
+            origins: [RowOrigin::default(); 4],
+            residual: F::ZERO,
+            gap: F::ZERO,
+        };
+        for (slot, (j, u)) in cert.terms().enumerate() {
+            if let (Some(r), Some(w), Some(o)) = (
+                out.rows.get_mut(slot),
+                out.weights.get_mut(slot),
+                out.origins.get_mut(slot),
+            ) {
+                *r = j;
+                *w = u;
+                *o = workspace.origins().get(j).copied().unwrap_or_default();
+                out.len += 1;
+            }
+        }
+        if let Some((residual, gap)) = cert.evaluate(&dense_rows(workspace)) {
+            out.residual = residual;
+            out.gap = gap;
+        }
+        // An infeasibility claim stands only with a certificate that checks.
+        if !(out.residual <= settings.tolerance && out.gap < -settings.tolerance) {
+            solution.status = Status::NumericalError;
+        }
+        solution.certificate = Some(out);
+    }
+    Ok(solution)
+}
+
+/// Where the free point is expected: the start for capturability, the
+/// midpoint of start and goal for a transition.
+fn reference_point<F: Real>(p: &Problem<'_, F>) -> [F; 3] {
+    if p.variant.info().free_end() {
+        p.start.c
+    } else {
+        combine(p.start.c, p.goal.c, |a, b| (a + b) * F::from_f64(0.5))
+    }
+}
+
+/// `(G, a, constant)` with cost `y^T G y / 2 + a^T y + constant`.
+fn objective<F: Real>(
+    p: &Problem<'_, F>,
+    bc: &BoundaryConditions<F>,
+    points: &ControlPoints<F>,
+) -> ([[F; 3]; 3], [F; 3], F) {
+    let two = F::from_f64(2.0);
+    let identity = |k: F| {
+        let mut m = [[F::ZERO; 3]; 3];
+        for (i, row) in m.iter_mut().enumerate() {
+            if let Some(v) = row.get_mut(i) {
+                *v = k;
+            }
+        }
+        m
+    };
+    let reference = reference_point(p);
+    // |y - r|^2 = y.y - 2 r.y + r.r
+    let distance = |r: [F; 3], weight: F| {
+        let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+        (
+            identity(two * weight),
+            r.map(|v| -two * weight * v),
+            weight * rr,
+        )
+    };
+    match p.cost {
+        Cost::None | Cost::Distance | Cost::RobustMargin => distance(reference, F::ONE),
+        Cost::EndTarget(target) => {
+            // c(T) = alpha y + b; |alpha y + b - t|^2 = alpha^2 |y - (t - b)/alpha|^2.
+            let end = points.as_slice().last().copied().unwrap_or_default();
+            let alpha = end.alpha;
+            let shifted = combine(target, end.b, |t, b| (t - b) / alpha);
+            distance(shifted, alpha * alpha)
+        }
+        Cost::Acceleration => {
+            let q = p.variant.acceleration_cost(bc);
+            let mut g = q.q_matrix.map(|row| row.map(|v| two * v));
+            // Variants of degree < 2 have no acceleration term: keep G definite.
+            let floor = F::EPSILON.sqrt();
+            for (i, row) in g.iter_mut().enumerate() {
+                if let Some(v) = row.get_mut(i) {
+                    *v = (*v).max(floor);
+                }
+            }
+            (g, q.q_vector, q.r)
+        }
+    }
+}
+
+fn dense_rows<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>) -> DenseRows<'_, F, 3> {
+    DenseRows {
+        rows: ws.rows(),
+        rhs: ws.rhs(),
+    }
+}
+
+fn max_violation<F: Real>(rows: &impl RowSet<F, 3>, y: &[F; 3]) -> F {
+    (0..rows.count())
+        .filter_map(|j| rows.row(j))
+        .fold(F::ZERO, |m, (n, e)| {
+            m.max(n[0] * y[0] + n[1] * y[1] + n[2] * y[2] - e)
+        })
+}
+
+/// Smallest slack over the dynamic rows (the margin already subtracted from
+/// their right-hand sides is added back, so this is the distance to the cone).
+fn dynamic_margin<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>, y: &[F; 3]) -> Option<F> {
+    ws.rows()
+        .iter()
+        .zip(ws.rhs())
+        .zip(ws.origins())
+        .filter(|(_, o)| o.kind == RowKind::Dynamic)
+        .map(|((n, e), _)| *e + ws.margin - (n[0] * y[0] + n[1] * y[1] + n[2] * y[2]))
+        .reduce(|a, b| a.min(b))
+}
+
+/// Largest margin the LP allows (in metres of `y`-space; never binding in practice).
+const MARGIN_CAP: f64 = 10.0;
+
+/// The assembled rows with a margin column: dynamic rows read
+/// `E_j y + t <= e_j`, the others `E_j y <= e_j`, plus `t <= MARGIN_CAP`.
+struct MarginRows<'a, F, const ROWS: usize> {
+    ws: &'a Workspace<F, ROWS>,
+}
+
+impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
+    fn count(&self) -> usize {
+        self.ws.len + 1
+    }
+    fn row(&self, j: usize) -> Option<([F; 4], F)> {
+        if j == self.ws.len {
+            return Some(([F::ZERO, F::ZERO, F::ZERO, F::ONE], F::from_f64(MARGIN_CAP)));
+        }
+        let n = self.ws.rows.get(j)?;
+        let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
+        let t = if dynamic { F::ONE } else { F::ZERO };
+        Some(([n[0], n[1], n[2], t], *self.ws.rhs.get(j)?))
+    }
+}
+
+/// Maximises `t` subject to [`MarginRows`]: an LP in `(y, t)`, solved as a
+/// slightly regularised QP (`eps/2 |(y, t) - (y_ref, 0)|^2 - t`) by the same
+/// active-set method, then polished to the exact LP vertex its active set
+/// defines when that vertex is feasible and at least as good. Returns the
+/// best `y` found (if any) and the iterations used.
+fn max_margin<F: Real, const ROWS: usize>(
+    ws: &Workspace<F, ROWS>,
+    hessian: &[[F; 3]; 3],
+    linear: &[F; 3],
+    settings: &QpSettings<F>,
+) -> (Option<[F; 3]>, usize) {
+    let eps = F::from_f64(1e-6);
+    // The feasibility objective is |y - y_ref|^2: recover y_ref = -a / G_00.
+    let g0 = hessian[0][0];
+    let y_ref = linear.map(|a| -a / g0);
+    let mut g4 = [[F::ZERO; 4]; 4];
+    for (i, row) in g4.iter_mut().enumerate() {
+        if let Some(v) = row.get_mut(i) {
+            *v = eps;
+        }
+    }
+    let a4 = [-eps * y_ref[0], -eps * y_ref[1], -eps * y_ref[2], -F::ONE];
+    let rows = MarginRows { ws };
+    let lp: QpSolution<F, 4, 5> = solve_qp(&g4, &a4, &rows, settings);
+    if lp.status != QpStatus::Optimal {
+        return (None, lp.iterations);
+    }
+    let mut best = lp.x;
+    if lp.active_len == 4 {
+        // The vertex where the four active rows meet.
+        let mut a = [[F::ZERO; 4]; 4];
+        let mut b = [F::ZERO; 4];
+        let mut complete = true;
+        for (k, j) in lp.active.iter().enumerate() {
+            match (rows.row(*j), a.get_mut(k), b.get_mut(k)) {
+                (Some((n, e)), Some(ak), Some(bk)) => {
+                    *ak = n;
+                    *bk = e;
+                }
+                _ => complete = false,
+            }
+        }
+        if complete {
+            if let Some(vertex) = solve_square(&a, &b, F::EPSILON) {
+                let violation =
+                    (0..rows.count())
+                        .filter_map(|j| rows.row(j))
+                        .fold(F::ZERO, |m, (n, e)| {
+                            m.max(
+                                n[0] * vertex[0]
+                                    + n[1] * vertex[1]
+                                    + n[2] * vertex[2]
+                                    + n[3] * vertex[3]
+                                    - e,
+                            )
+                        });
+                if violation <= settings.tolerance && vertex[3] >= best[3] {
+                    best = vertex;
+                }
+            }
+        }
+    }
+    (Some([best[0], best[1], best[2]]), lp.iterations)
+}
+
+/// `[f(a0, b0), f(a1, b1), f(a2, b2)]`.
+fn combine<F: Copy>(a: [F; 3], b: [F; 3], f: impl Fn(F, F) -> F) -> [F; 3] {
+    [f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2])]
+}
+
+fn piece<F: Real>(points: &ControlPoints<F>, y: &[F; 3], t_min: F, t_max: F) -> CurvePiece<F> {
+    let mut out = CurvePiece {
+        t_min,
+        t_max,
+        len: points.len(),
+        points: [[F::ZERO; 3]; MAX_CURVE_POINTS],
+    };
+    for (dst, p) in out.points.iter_mut().zip(points.iter()) {
+        *dst = p.at(y);
+    }
+    out
+}
+
+/// Tries each duration combination in order and returns the first feasible
+/// answer, with the index of the combination that won (or the last answer
+/// and `None` when none is feasible).
+pub fn solve_first_feasible<F: Real, const ROWS: usize>(
+    problem: &Problem<'_, F>,
+    candidates: &[&[F]],
+    workspace: &mut Workspace<F, ROWS>,
+) -> Result<(Solution<F>, Option<usize>), ProblemError> {
+    let mut last = None;
+    for (i, durations) in candidates.iter().enumerate() {
+        let s = solve(problem, durations, workspace)?;
+        if s.status == Status::Feasible {
+            return Ok((s, Some(i)));
+        }
+        last = Some(s);
+    }
+    last.map(|s| (s, None)).ok_or(ProblemError::NoDurations)
+}
+
+/// Tries every duration combination and returns the feasible answer of
+/// lowest cost (for [`Cost::RobustMargin`], of largest margin), with the
+/// index of the combination that won; the last answer and `None` when none
+/// is feasible.
+pub fn solve_best<F: Real, const ROWS: usize>(
+    problem: &Problem<'_, F>,
+    candidates: &[&[F]],
+    workspace: &mut Workspace<F, ROWS>,
+) -> Result<(Solution<F>, Option<usize>), ProblemError> {
+    let score = |s: &Solution<F>| match problem.cost {
+        Cost::RobustMargin => -s.margin.unwrap_or(F::ZERO),
+        _ => s.cost.unwrap_or(F::ZERO),
+    };
+    let mut best: Option<(Solution<F>, usize)> = None;
+    let mut last = None;
+    for (i, durations) in candidates.iter().enumerate() {
+        let s = solve(problem, durations, workspace)?;
+        if s.status == Status::Feasible && best.as_ref().is_none_or(|(b, _)| score(&s) < score(b)) {
+            best = Some((s, i));
+        }
+        last = Some(s);
+    }
+    match best {
+        Some((s, i)) => Ok((s, Some(i))),
+        None => last.map(|s| (s, None)).ok_or(ProblemError::NoDurations),
+    }
+}
