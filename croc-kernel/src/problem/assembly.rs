@@ -3,7 +3,8 @@
 //! their origins, in a fixed-capacity [`Workspace`].
 
 use super::{
-    Formulation, Kinematics, Problem, ProblemKind, RowKind, RowOrigin, WrenchCone, MAX_PHASES,
+    Formulation, Kinematics, Problem, ProblemKind, RowKind, RowOrigin, WrenchCone,
+    FREE_POINT_RANGE, MAX_PHASES,
 };
 use crate::curve::{AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, WrenchPoints};
 use crate::real::Real;
@@ -78,7 +79,6 @@ pub(super) struct Assembler<'w, F, const ROWS: usize> {
     pub(super) ws: &'w mut Workspace<F, ROWS>,
     pub(super) needed: usize,
     pub(super) contradiction: Option<usize>,
-    pub(super) margin: F,
 }
 
 impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
@@ -99,7 +99,7 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         }
         let mut rhs = rhs / norm;
         if origin.kind == RowKind::Dynamic {
-            rhs -= self.margin;
+            rhs -= self.ws.margin;
         }
         self.store(row.map(|v| v / norm), rhs, origin);
     }
@@ -339,4 +339,24 @@ pub fn rows_needed<F: Real>(problem: &Problem<'_, F>, durations: &[F]) -> usize 
         total = total.saturating_add(rows);
     }
     total
+}
+
+/// `|y_k - reference_k| <= FREE_POINT_RANGE`, six rows.
+pub(super) fn free_point_range<F: Real, const ROWS: usize>(
+    asm: &mut Assembler<'_, F, ROWS>,
+    reference: [F; 3],
+) {
+    let range = F::from_f64(FREE_POINT_RANGE);
+    let origin = RowOrigin {
+        phase: 0,
+        kind: RowKind::Bound,
+    };
+    for (k, r) in reference.iter().enumerate() {
+        let mut e = [F::ZERO; 3];
+        if let Some(v) = e.get_mut(k) {
+            *v = F::ONE;
+        }
+        asm.push(e, range + *r, origin);
+        asm.push(e.map(|v| -v), range - *r, origin);
+    }
 }

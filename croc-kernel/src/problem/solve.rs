@@ -1,11 +1,11 @@
 //! Solving: the cost as a QP objective, the active-set solve, the robust
 //! margin LP, certificates, and the search over duration combinations.
 
-use super::assembly::{assemble, boundary, phase_spans, Assembler};
+use super::assembly::{assemble, boundary, free_point_range, phase_spans, Assembler};
 use super::validate::validate;
 use super::{
     rows_needed, Cost, CurvePiece, Infeasibility, Problem, ProblemError, RowKind, RowOrigin,
-    Solution, Status, Workspace, FREE_POINT_RANGE, MAX_PHASES,
+    Solution, Status, Workspace, MAX_PHASES,
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
@@ -35,23 +35,9 @@ pub fn solve<F: Real, const ROWS: usize>(
         ws: workspace,
         needed: 0,
         contradiction: None,
-        margin: problem.margin,
     };
     assemble(problem, durations, &bc, &mut asm);
-    let reference = reference_point(problem);
-    let range = F::from_f64(FREE_POINT_RANGE);
-    let bound = RowOrigin {
-        phase: 0,
-        kind: RowKind::Bound,
-    };
-    for (k, r) in reference.iter().enumerate() {
-        let mut e = [F::ZERO; 3];
-        if let Some(v) = e.get_mut(k) {
-            *v = F::ONE;
-        }
-        asm.push(e, range + *r, bound);
-        asm.push(e.map(|v| -v), range - *r, bound);
-    }
+    free_point_range(&mut asm, reference_point(problem));
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
         return Err(ProblemError::Capacity {
@@ -124,52 +110,71 @@ pub fn solve<F: Real, const ROWS: usize>(
     if solution.status == Status::Feasible && !within {
         solution.status = Status::NumericalError;
     }
-    if let Some(row) = contradiction {
-        // One row independent of y that can never hold: E_j ~ 0, e_j = -1.
-        let residual = workspace
-            .rows()
-            .get(row)
-            .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
-        solution.certificate = Some(Infeasibility {
-            len: 1,
-            rows: [row; 4],
-            weights: [F::ONE, F::ZERO, F::ZERO, F::ZERO],
-            origins: [workspace.origins().get(row).copied().unwrap_or_default(); 4],
-            residual,
-            gap: -F::ONE,
-        });
-    } else if let Some(cert) = qp.certificate {
-        let mut out = Infeasibility {
-            len: 0,
-            rows: [0; 4],
-            weights: [F::ZERO; 4],
-            origins: [RowOrigin::default(); 4],
-            residual: F::ZERO,
-            gap: F::ZERO,
-        };
-        for (slot, (j, u)) in cert.terms().enumerate() {
-            if let (Some(r), Some(w), Some(o)) = (
-                out.rows.get_mut(slot),
-                out.weights.get_mut(slot),
-                out.origins.get_mut(slot),
-            ) {
-                *r = j;
-                *w = u;
-                *o = workspace.origins().get(j).copied().unwrap_or_default();
-                out.len += 1;
-            }
-        }
-        if let Some((residual, gap)) = cert.evaluate(&dense_rows(workspace)) {
-            out.residual = residual;
-            out.gap = gap;
-        }
-        // An infeasibility claim stands only with a certificate that checks.
-        if !(out.residual <= settings.tolerance && out.gap < -settings.tolerance) {
+    solution.certificate = match (contradiction, qp.certificate) {
+        (Some(row), _) => Some(single_row_certificate(workspace, row)),
+        (None, Some(cert)) => Some(infeasibility(workspace, &cert)),
+        (None, None) => None,
+    };
+    // An infeasibility claim stands only with a certificate that checks.
+    if let Some(cert) = &solution.certificate {
+        if !(cert.residual <= settings.tolerance && cert.gap < -settings.tolerance) {
             solution.status = Status::NumericalError;
         }
-        solution.certificate = Some(out);
     }
     Ok(solution)
+}
+
+/// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j = -1`.
+fn single_row_certificate<F: Real, const ROWS: usize>(
+    ws: &Workspace<F, ROWS>,
+    row: usize,
+) -> Infeasibility<F> {
+    let residual = ws
+        .rows()
+        .get(row)
+        .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
+    Infeasibility {
+        len: 1,
+        rows: [row; 4],
+        weights: [F::ONE, F::ZERO, F::ZERO, F::ZERO],
+        origins: [ws.origins().get(row).copied().unwrap_or_default(); 4],
+        residual,
+        gap: -F::ONE,
+    }
+}
+
+/// The QP's Farkas combination, with the rows' origins and its residual
+/// and gap recomputed on the assembled rows.
+fn infeasibility<F: Real, const ROWS: usize>(
+    ws: &Workspace<F, ROWS>,
+    cert: &crate::solver::Certificate<F, 4>,
+) -> Infeasibility<F> {
+    let mut out = Infeasibility {
+        len: 0,
+        rows: [0; 4],
+        weights: [F::ZERO; 4],
+        origins: [RowOrigin::default(); 4],
+        // Until recomputed: a certificate that cannot be evaluated does not check.
+        residual: F::ONE,
+        gap: F::ZERO,
+    };
+    for (slot, (j, u)) in cert.terms().enumerate() {
+        if let (Some(r), Some(w), Some(o)) = (
+            out.rows.get_mut(slot),
+            out.weights.get_mut(slot),
+            out.origins.get_mut(slot),
+        ) {
+            *r = j;
+            *w = u;
+            *o = ws.origins().get(j).copied().unwrap_or_default();
+            out.len += 1;
+        }
+    }
+    if let Some((residual, gap)) = cert.evaluate(&dense_rows(ws)) {
+        out.residual = residual;
+        out.gap = gap;
+    }
+    out
 }
 
 /// Where the free point is expected: the start for capturability, the
