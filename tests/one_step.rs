@@ -99,3 +99,42 @@ fn too_fast_even_for_one_step() {
         assert!(cert.residual <= 1e-9 && cert.gap < -1e-9);
     }
 }
+
+#[test]
+fn every_at_rest_variant_gives_a_checked_answer() {
+    let f = Fixture::new();
+    let phases = f.phases();
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    let mut feasible = 0;
+    for v in VariantId::ALL.into_iter().filter(|v| {
+        v.info().free_end()
+            && v.info()
+                .constraints
+                .contains(croc_kernel::Constraint::EndVel)
+    }) {
+        for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(6)] {
+            let mut p = problem(&phases, ProblemKind::OneStep, 0.5);
+            p.variant = v;
+            p.formulation = formulation;
+            let s = solve(&p, &[0.2, 1.0], &mut ws).unwrap();
+            match s.status {
+                Status::Feasible => {
+                    feasible += 1;
+                    if formulation == Formulation::Continuous {
+                        assert!(
+                            sampled_violation(&s, &phases, MASS, G, 1000) <= 1e-9,
+                            "{}",
+                            v.name()
+                        );
+                    }
+                }
+                Status::Infeasible => {
+                    let cert = s.certificate.unwrap();
+                    assert!(cert.residual <= s.tolerance && cert.gap < -s.tolerance);
+                }
+                other => panic!("{}: {other:?}", v.name()),
+            }
+        }
+    }
+    assert!(feasible >= 6, "{feasible} of 12");
+}

@@ -311,3 +311,40 @@ fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
         );
     }
 }
+
+#[test]
+fn every_transition_variant_solves_the_step() {
+    let step = Step::new();
+    let phases = step.phases();
+    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
+    let fitting: Vec<VariantId> = VariantId::ALL
+        .into_iter()
+        .filter(|v| !v.info().free_end())
+        .collect();
+    assert_eq!(fitting.len(), 12);
+    let mut feasible = 0;
+    for v in fitting {
+        for formulation in FORMULATIONS {
+            let mut p = problem(&phases, v.name(), formulation);
+            p.cost = Cost::Acceleration;
+            let s = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+            match s.status {
+                Status::Feasible => {
+                    if formulation == Formulation::Continuous {
+                        let worst = sampled_violation(&s, &phases, MASS, G, 1000);
+                        assert!(worst <= 1e-9, "{}: sampled violation {worst}", v.name());
+                    }
+                }
+                Status::Infeasible => {
+                    let cert = s.certificate.unwrap();
+                    assert!(cert.residual <= s.tolerance && cert.gap < -s.tolerance);
+                }
+                other => panic!("{}: {other:?}", v.name()),
+            }
+            feasible += usize::from(s.status == Status::Feasible);
+        }
+    }
+    // Most constraint sets find the step; those that cannot (a curve forced
+    // to end moving, or to do all its motion early) say so with a certificate.
+    assert!(feasible >= 24, "only {feasible} of 36 feasible");
+}

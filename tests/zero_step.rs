@@ -135,3 +135,47 @@ fn the_distance_cost_stops_nearest_the_start() {
     assert_close(&s.y, &[0.0, 0.0, 0.8], 1e-12, 1.0, "y");
     assert!(s.cost.unwrap().abs() < 1e-20);
 }
+
+#[test]
+fn every_at_rest_variant_captures_a_slow_robot() {
+    let cone = foot();
+    let phases = [cone.phase()];
+    let mut ws: Box<Workspace<f64, 2048>> = Box::default();
+    let stopping: Vec<VariantId> = VariantId::ALL
+        .into_iter()
+        .filter(|v| {
+            v.info().free_end()
+                && v.info()
+                    .constraints
+                    .contains(croc_kernel::Constraint::EndVel)
+        })
+        .collect();
+    assert_eq!(stopping.len(), 6);
+    for v in stopping {
+        for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
+            let mut p = problem(&phases, 0.1, formulation);
+            p.variant = v;
+            let slow = solve(&p, &[1.0], &mut ws).unwrap();
+            assert_eq!(
+                slow.status,
+                Status::Feasible,
+                "{} {formulation:?}",
+                v.name()
+            );
+            p.start.dc = [3.0, 0.0, 0.0];
+            let fast = solve(&p, &[1.0], &mut ws).unwrap();
+            // Without init_vel the curve ignores the start velocity: only the others must fail.
+            if v.info()
+                .constraints
+                .contains(croc_kernel::Constraint::InitVel)
+            {
+                assert_eq!(
+                    fast.status,
+                    Status::Infeasible,
+                    "{} {formulation:?}",
+                    v.name()
+                );
+            }
+        }
+    }
+}
