@@ -38,6 +38,7 @@
 // Generated code names kernel items as `::croc_kernel::...`, also from inside this crate.
 extern crate self as croc_kernel;
 
+pub mod cone;
 pub mod curve;
 pub mod problem;
 pub mod real;

@@ -1,0 +1,316 @@
+//! Contacts and the wrench generators of their linearised friction cones
+//! (MATH.md section 3).
+
+use super::ConeError;
+use crate::real::Real;
+use crate::solver::dense::greater;
+
+/// How a rectangular patch is oriented.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Orientation<F> {
+    /// Only the (unit) normal; the length axis is the world x axis
+    /// projected on the patch plane (the world y axis when the normal is x).
+    Normal([F; 3]),
+    /// A rotation matrix whose columns are the patch's length axis, width
+    /// axis and normal, in world coordinates.
+    Rotation([[F; 3]; 3]),
+}
+
+/// One contact of a stance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Contact<'a, F> {
+    /// A point with a unit normal and a friction coefficient.
+    Point {
+        /// Position.
+        position: [F; 3],
+        /// Unit normal (pointing out of the surface, into the robot).
+        normal: [F; 3],
+        /// Friction coefficient, > 0.
+        mu: F,
+    },
+    /// A rectangular foot: its four corners, each a point contact.
+    Rectangle {
+        /// Centre of the rectangle.
+        center: [F; 3],
+        /// Its orientation.
+        orientation: Orientation<F>,
+        /// Full size along the length axis.
+        length: F,
+        /// Full size along the width axis.
+        width: F,
+        /// Friction coefficient, > 0.
+        mu: F,
+    },
+    /// Several points sharing one normal and friction coefficient.
+    Points {
+        /// The points.
+        points: &'a [[F; 3]],
+        /// Their unit normal.
+        normal: [F; 3],
+        /// Friction coefficient, > 0.
+        mu: F,
+    },
+}
+
+/// Most contact points a stance may have (a generator bit each, four per point).
+pub const MAX_POINTS: usize = 32;
+/// Generators of a stance: four per point.
+pub const MAX_GENERATORS: usize = 4 * MAX_POINTS;
+
+/// The contact points of a stance with their normals and friction.
+#[derive(Clone, Copy, Debug)]
+pub struct ContactPoints<F> {
+    pub(crate) len: usize,
+    pub(crate) points: [([F; 3], [F; 3], F); MAX_POINTS],
+}
+
+impl<F: Real> ContactPoints<F> {
+    /// `(position, unit normal, mu)` of each point, in contact order.
+    pub fn as_slice(&self) -> &[([F; 3], [F; 3], F)] {
+        self.points.get(..self.len).unwrap_or(&[])
+    }
+}
+
+/// The wrench generators `[u_j; p x u_j]` of a stance (6 x 4k).
+#[derive(Clone, Copy, Debug)]
+pub struct Generators<F> {
+    pub(crate) len: usize,
+    pub(crate) columns: [[F; 6]; MAX_GENERATORS],
+}
+
+impl<F: Real> Generators<F> {
+    /// The generators, four per contact point.
+    pub fn as_slice(&self) -> &[[F; 6]] {
+        self.columns.get(..self.len).unwrap_or(&[])
+    }
+}
+
+pub(crate) fn cross<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub(crate) fn dot3<F: Real>(a: [F; 3], b: [F; 3]) -> F {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub(crate) fn norm3<F: Real>(a: [F; 3]) -> F {
+    dot3(a, a).sqrt()
+}
+
+fn scale<F: Real>(a: [F; 3], k: F) -> [F; 3] {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+
+fn add<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// How far from 1 a normal's length may be and still be accepted (it is
+/// then normalised).
+const UNIT_TOLERANCE: f64 = 1e-6;
+
+fn finite3<F: Real>(v: [F; 3]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+fn unit_normal<F: Real>(n: [F; 3], contact: usize) -> Result<[F; 3], ConeError> {
+    if !finite3(n) {
+        return Err(ConeError::NonFinite { contact });
+    }
+    let len = norm3(n);
+    if !greater(len, F::from_f64(1e-12)) {
+        return Err(ConeError::ZeroNormal { contact });
+    }
+    if greater((len - F::ONE).abs(), F::from_f64(UNIT_TOLERANCE)) {
+        return Err(ConeError::NonUnitNormal { contact });
+    }
+    Ok(scale(n, F::ONE / len))
+}
+
+fn friction<F: Real>(mu: F, contact: usize) -> Result<F, ConeError> {
+    if !mu.is_finite() {
+        return Err(ConeError::NonFinite { contact });
+    }
+    if !greater(mu, F::ZERO) {
+        return Err(ConeError::NonPositiveFriction { contact });
+    }
+    Ok(mu)
+}
+
+/// The two tangents of the field's convention: `t1 = n x e_y` (or `n x e_x`
+/// when `n` is along `e_y`), `t2 = n x t1`, both normalised.
+pub(crate) fn tangents<F: Real>(n: [F; 3]) -> ([F; 3], [F; 3]) {
+    let ey = [F::ZERO, F::ONE, F::ZERO];
+    let ex = [F::ONE, F::ZERO, F::ZERO];
+    let mut t1 = cross(n, ey);
+    if !greater(norm3(t1), F::from_f64(1e-5)) {
+        t1 = cross(n, ex);
+    }
+    let t1 = scale(t1, F::ONE / norm3(t1));
+    let t2 = cross(n, t1);
+    let t2 = scale(t2, F::ONE / norm3(t2));
+    (t1, t2)
+}
+
+/// Length and width axes of a rectangle given by its normal.
+fn patch_axes<F: Real>(n: [F; 3]) -> ([F; 3], [F; 3]) {
+    let ex = [F::ONE, F::ZERO, F::ZERO];
+    let ey = [F::ZERO, F::ONE, F::ZERO];
+    let mut x = add(ex, scale(n, -dot3(ex, n)));
+    if !greater(norm3(x), F::from_f64(1e-5)) {
+        x = add(ey, scale(n, -dot3(ey, n)));
+    }
+    let x = scale(x, F::ONE / norm3(x));
+    (x, cross(n, x))
+}
+
+fn rotation_axes<F: Real>(
+    r: [[F; 3]; 3],
+    contact: usize,
+) -> Result<([F; 3], [F; 3], [F; 3]), ConeError> {
+    if !r.iter().all(|row| finite3(*row)) {
+        return Err(ConeError::NonFinite { contact });
+    }
+    let col = |k: usize| [r[0][k], r[1][k], r[2][k]];
+    let (x, y, n) = (col(0), col(1), col(2));
+    let tol = F::from_f64(UNIT_TOLERANCE);
+    let unit = |v: [F; 3]| !greater((norm3(v) - F::ONE).abs(), tol);
+    let orthogonal = |a: [F; 3], b: [F; 3]| !greater(dot3(a, b).abs(), tol);
+    let right_handed = !greater(norm3(add(cross(x, y), scale(n, -F::ONE))), tol);
+    if unit(x)
+        && unit(y)
+        && unit(n)
+        && orthogonal(x, y)
+        && orthogonal(y, n)
+        && orthogonal(x, n)
+        && right_handed
+    {
+        Ok((x, y, n))
+    } else {
+        Err(ConeError::NotARotation { contact })
+    }
+}
+
+/// Validates the contacts and lists their points.
+pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoints<F>, ConeError> {
+    if contacts.is_empty() {
+        return Err(ConeError::NoContact);
+    }
+    let mut out = ContactPoints {
+        len: 0,
+        points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); MAX_POINTS],
+    };
+    let push = |out: &mut ContactPoints<F>, p: [F; 3], n: [F; 3], mu: F, contact: usize| {
+        if !finite3(p) {
+            return Err(ConeError::NonFinite { contact });
+        }
+        let scale_of = |q: [F; 3]| norm3(q).max(F::ONE);
+        for (q, _, _) in out.as_slice() {
+            let d = norm3(add(p, scale(*q, -F::ONE)));
+            if !greater(d, F::from_f64(1e-9) * scale_of(p)) {
+                return Err(ConeError::DuplicatePoint { contact });
+            }
+        }
+        let slot = out
+            .points
+            .get_mut(out.len)
+            .ok_or(ConeError::TooManyPoints {
+                capacity: MAX_POINTS,
+            })?;
+        *slot = (p, n, mu);
+        out.len += 1;
+        Ok(())
+    };
+    for (i, c) in contacts.iter().enumerate() {
+        match *c {
+            Contact::Point {
+                position,
+                normal,
+                mu,
+            } => {
+                let n = unit_normal(normal, i)?;
+                push(&mut out, position, n, friction(mu, i)?, i)?;
+            }
+            Contact::Points { points, normal, mu } => {
+                let n = unit_normal(normal, i)?;
+                let mu = friction(mu, i)?;
+                if points.is_empty() {
+                    return Err(ConeError::NoContact);
+                }
+                for p in points {
+                    push(&mut out, *p, n, mu, i)?;
+                }
+            }
+            Contact::Rectangle {
+                center,
+                orientation,
+                length,
+                width,
+                mu,
+            } => {
+                let mu = friction(mu, i)?;
+                if !(length.is_finite() && width.is_finite() && finite3(center)) {
+                    return Err(ConeError::NonFinite { contact: i });
+                }
+                if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
+                    return Err(ConeError::NonPositiveSize { contact: i });
+                }
+                let (x, y, n) = match orientation {
+                    Orientation::Normal(n) => {
+                        let n = unit_normal(n, i)?;
+                        let (x, y) = patch_axes(n);
+                        (x, y, n)
+                    }
+                    Orientation::Rotation(r) => rotation_axes(r, i)?,
+                };
+                let half = F::from_f64(0.5);
+                let (hx, hy) = (scale(x, length * half), scale(y, width * half));
+                for (sx, sy) in [
+                    (F::ONE, F::ONE),
+                    (-F::ONE, F::ONE),
+                    (-F::ONE, -F::ONE),
+                    (F::ONE, -F::ONE),
+                ] {
+                    push(
+                        &mut out,
+                        add(center, add(scale(hx, sx), scale(hy, sy))),
+                        n,
+                        mu,
+                        i,
+                    )?;
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The generators `[u_j; p x u_j]` of every point's inscribed 4-sided
+/// pyramid, `u_j = normalise(n + mu (sin t_j t1 + cos t_j t2))`,
+/// `t_j = pi/4 + j pi/2`.
+pub fn generators<F: Real>(points: &ContactPoints<F>) -> Generators<F> {
+    let mut out = Generators {
+        len: 0,
+        columns: [[F::ZERO; 6]; MAX_GENERATORS],
+    };
+    let s = F::from_f64(core::f64::consts::FRAC_1_SQRT_2);
+    // (sin t_j, cos t_j) for t_j = pi/4, 3pi/4, 5pi/4, 7pi/4.
+    let angles = [(s, s), (s, -s), (-s, -s), (-s, s)];
+    for (p, n, mu) in points.as_slice() {
+        let (t1, t2) = tangents(*n);
+        for (sin, cos) in angles {
+            let u = add(*n, scale(add(scale(t1, sin), scale(t2, cos)), *mu));
+            let u = scale(u, F::ONE / norm3(u));
+            let m = cross(*p, u);
+            if let Some(col) = out.columns.get_mut(out.len) {
+                *col = [u[0], u[1], u[2], m[0], m[1], m[2]];
+                out.len += 1;
+            }
+        }
+    }
+    out
+}

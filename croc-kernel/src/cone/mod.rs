@@ -1,0 +1,117 @@
+//! The contact wrench cone of a stance, computed in the kernel: validated
+//! contacts, the generators of their friction pyramids, and the cone's
+//! H-representation `H w <= 0` (MATH.md section 3).
+
+pub mod contact;
+pub mod polar;
+
+pub use contact::{
+    contact_points, generators, Contact, ContactPoints, Generators, Orientation, MAX_GENERATORS,
+    MAX_POINTS,
+};
+pub use polar::{cone_facets, ConeWorkspace, HalfSpaces};
+
+use crate::real::Real;
+
+/// What is wrong with a stance, or why its cone could not be computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConeError {
+    /// No contact (or an empty point list).
+    NoContact,
+    /// A NaN or infinite number in contact `contact`.
+    NonFinite {
+        /// Index of the contact.
+        contact: usize,
+    },
+    /// A zero normal.
+    ZeroNormal {
+        /// Index of the contact.
+        contact: usize,
+    },
+    /// A normal whose length is not 1 (to within 1e-6).
+    NonUnitNormal {
+        /// Index of the contact.
+        contact: usize,
+    },
+    /// `mu <= 0`.
+    NonPositiveFriction {
+        /// Index of the contact.
+        contact: usize,
+    },
+    /// A rectangle with a length or width `<= 0`.
+    NonPositiveSize {
+        /// Index of the contact.
+        contact: usize,
+    },
+    /// A rectangle orientation that is not a rotation matrix.
+    NotARotation {
+        /// Index of the contact.
+        contact: usize,
+    },
+    /// Two contact points at the same place.
+    DuplicatePoint {
+        /// Index of the contact holding the second one.
+        contact: usize,
+    },
+    /// More contact points than [`MAX_POINTS`].
+    TooManyPoints {
+        /// The capacity.
+        capacity: usize,
+    },
+    /// More intermediate rays than the workspace holds.
+    TooManyRays {
+        /// The capacity.
+        capacity: usize,
+    },
+    /// More facets than the output holds.
+    TooManyFacets {
+        /// The capacity.
+        capacity: usize,
+    },
+    /// A numerical breakdown (singular start, non-finite ray).
+    Numerical,
+}
+
+impl core::fmt::Display for ConeError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ConeError::NoContact => f.write_str("no contact point"),
+            ConeError::NonFinite { contact } => write!(f, "contact {contact}: not a finite number"),
+            ConeError::ZeroNormal { contact } => write!(f, "contact {contact}: zero normal"),
+            ConeError::NonUnitNormal { contact } => {
+                write!(f, "contact {contact}: normal is not unit length")
+            }
+            ConeError::NonPositiveFriction { contact } => {
+                write!(f, "contact {contact}: mu must be positive")
+            }
+            ConeError::NonPositiveSize { contact } => {
+                write!(f, "contact {contact}: length and width must be positive")
+            }
+            ConeError::NotARotation { contact } => {
+                write!(f, "contact {contact}: orientation is not a rotation")
+            }
+            ConeError::DuplicatePoint { contact } => {
+                write!(f, "contact {contact}: duplicate contact point")
+            }
+            ConeError::TooManyPoints { capacity } => {
+                write!(f, "more than {capacity} contact points")
+            }
+            ConeError::TooManyRays { capacity } => {
+                write!(f, "more than {capacity} intermediate rays")
+            }
+            ConeError::TooManyFacets { capacity } => write!(f, "more than {capacity} facets"),
+            ConeError::Numerical => f.write_str("numerical breakdown computing the cone"),
+        }
+    }
+}
+
+/// The rows `H w_full <= 0` of the contact wrench cone of `contacts`.
+pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
+    contacts: &[Contact<'_, F>],
+    workspace: &mut ConeWorkspace<F, RAYS>,
+    out: &mut HalfSpaces<F, ROWS>,
+) -> Result<(), ConeError> {
+    let points = contact_points(contacts)?;
+    let g = generators(&points);
+    cone_facets(g.as_slice(), workspace, out)
+}
