@@ -175,8 +175,12 @@ fn rotation_axes<F: Real>(
     if !r.iter().all(|row| finite3(*row)) {
         return Err(ConeError::NonFinite { contact });
     }
-    let col = |k: usize| [r[0][k], r[1][k], r[2][k]];
-    let (x, y, n) = (col(0), col(1), col(2));
+    let [r0, r1, r2] = r;
+    let (x, y, n) = (
+        [r0[0], r1[0], r2[0]],
+        [r0[1], r1[1], r2[1]],
+        [r0[2], r1[2], r2[2]],
+    );
     let tol = F::from_f64(UNIT_TOLERANCE);
     let unit = |v: [F; 3]| !greater((norm3(v) - F::ONE).abs(), tol);
     let orthogonal = |a: [F; 3], b: [F; 3]| !greater(dot3(a, b).abs(), tol);
