@@ -168,10 +168,10 @@ fn patch_axes<F: Real>(n: [F; 3]) -> ([F; 3], [F; 3]) {
     (x, cross(n, x))
 }
 
-fn rotation_axes<F: Real>(
-    r: [[F; 3]; 3],
-    contact: usize,
-) -> Result<([F; 3], [F; 3], [F; 3]), ConeError> {
+/// A patch's length axis, width axis and normal.
+type Axes<F> = ([F; 3], [F; 3], [F; 3]);
+
+fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<Axes<F>, ConeError> {
     if !r.iter().all(|row| finite3(*row)) {
         return Err(ConeError::NonFinite { contact });
     }
