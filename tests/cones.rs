@@ -34,3 +34,258 @@ fn reference_facet_counts() {
     assert_eq!(side.facets, 16);
     assert_eq!(offset.facets, 38);
 }
+
+use croc_kernel::cone::{contact_points, generators, ConeError};
+use croc_tests::{clarabel_in_cone, rank, rng};
+use rand::Rng;
+
+/// Every generator satisfies every row, and every facet row is tight on
+/// `dimension - 1` linearly independent generators (so it is a facet).
+fn check_facets(h: &HalfSpaces<f64, 1024>, g: &[[f64; 6]]) {
+    let dot = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let unit = |v: &[f64; 6]| v.map(|x| x / dot(v, v).sqrt());
+    for (i, row) in h.rows().iter().enumerate() {
+        let tight: Vec<[f64; 6]> = g
+            .iter()
+            .map(unit)
+            .filter(|u| dot(row, u).abs() <= 1e-7)
+            .collect();
+        for u in g.iter().map(unit) {
+            assert!(
+                dot(row, &u) <= 1e-8,
+                "row {i} cuts a generator: {}",
+                dot(row, &u)
+            );
+        }
+        if i < h.facets {
+            let near: Vec<f64> = {
+                let mut v: Vec<f64> = g.iter().map(unit).map(|u| dot(row, &u)).collect();
+                v.sort_by(|a, b| b.partial_cmp(a).unwrap());
+                v.truncate(8);
+                v
+            };
+            assert!(
+                rank(&tight, 1e-10) >= h.dimension - 1,
+                "row {i} is not a facet: {} tight, rank {}, nearest values {near:?}",
+                tight.len(),
+                rank(&tight, 1e-10)
+            );
+        }
+    }
+}
+
+#[test]
+fn every_row_is_a_facet_of_the_generated_cone() {
+    for contacts in [
+        vec![foot([0.0, 0.0, 0.0])],
+        vec![foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])],
+        vec![foot([0.3, 0.1, 0.0]), foot([0.0, -0.1, 0.0])],
+    ] {
+        let h = facets(&contacts);
+        let g = generators(&contact_points(&contacts).unwrap());
+        check_facets(&h, g.as_slice());
+        assert_eq!(h.dimension, 6);
+    }
+}
+
+#[test]
+fn one_point_contact_is_a_three_dimensional_cone() {
+    let point = [Contact::Point {
+        position: [0.1, 0.2, 0.0],
+        normal: [0.0, 0.0, 1.0],
+        mu: 0.5,
+    }];
+    let h = facets(&point);
+    assert_eq!(h.dimension, 3);
+    assert_eq!(h.facets, 4);
+    assert_eq!(h.rows().len(), 4 + 2 * 3); // the pyramid, and tau = p x f as equalities
+    let g = generators(&contact_points(&point).unwrap());
+    check_facets(&h, g.as_slice());
+    // Collinear points: a 5-dimensional cone (no torque about their line... only 5 independent directions).
+    let line = [Contact::Points {
+        points: &[[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.2, 0.0, 0.0]],
+        normal: [0.0, 0.0, 1.0],
+        mu: 0.5,
+    }];
+    let h = facets(&line);
+    assert_eq!(h.dimension, 5);
+    check_facets(&h, generators(&contact_points(&line).unwrap()).as_slice());
+}
+
+/// A random contact: a rectangle or a point, tilted up to 45 degrees.
+fn random_contact(rng: &mut rand_chacha::ChaCha8Rng) -> Contact<'static, f64> {
+    let tilt = rng.gen_range(0.0..std::f64::consts::FRAC_PI_4);
+    let heading = rng.gen_range(0.0..std::f64::consts::TAU);
+    let normal = [
+        tilt.sin() * heading.cos(),
+        tilt.sin() * heading.sin(),
+        tilt.cos(),
+    ];
+    let center = [
+        rng.gen_range(-0.5..0.5),
+        rng.gen_range(-0.5..0.5),
+        rng.gen_range(0.0..0.3),
+    ];
+    let mu = rng.gen_range(0.2..1.0);
+    if rng.gen_bool(0.7) {
+        Contact::Rectangle {
+            center,
+            orientation: Orientation::Normal(normal),
+            length: rng.gen_range(0.05..0.3),
+            width: rng.gen_range(0.05..0.2),
+            mu,
+        }
+    } else {
+        Contact::Point {
+            position: center,
+            normal,
+            mu,
+        }
+    }
+}
+
+#[test]
+fn membership_agrees_with_an_lp_on_the_generators() {
+    let mut rng = rng(7);
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let (mut inside, mut outside, mut skipped) = (0, 0, 0);
+    for stance in 0..1000 {
+        let contacts: Vec<Contact<'_, f64>> = (0..rng.gen_range(1..=4))
+            .map(|_| random_contact(&mut rng))
+            .collect();
+        wrench_cone(&contacts, &mut ws, &mut h).unwrap_or_else(|e| panic!("stance {stance}: {e}"));
+        let g = generators(&contact_points(&contacts).unwrap());
+        let g = g.as_slice();
+        check_facets(&h, g);
+        for k in 0..8 {
+            // Half inside by construction, half random directions.
+            let w: [f64; 6] = if k % 2 == 0 {
+                let mut w = [0.0; 6];
+                for col in g {
+                    let l = rng.gen_range(0.0..1.0);
+                    for (a, b) in w.iter_mut().zip(col) {
+                        *a += l * b;
+                    }
+                }
+                w
+            } else {
+                std::array::from_fn(|_| rng.gen_range(-1.0..1.0))
+            };
+            let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let depth = h
+                .rows()
+                .iter()
+                .map(|r| r.iter().zip(&w).map(|(a, b)| a * b).sum::<f64>())
+                .fold(f64::MIN, f64::max)
+                / norm;
+            if depth.abs() < 1e-6 {
+                skipped += 1;
+                continue;
+            }
+            match clarabel_in_cone(g, w) {
+                Some(lp) => {
+                    assert_eq!(
+                        lp,
+                        depth < 0.0,
+                        "stance {stance}: H says depth {depth}, LP says {lp}"
+                    );
+                    if lp {
+                        inside += 1
+                    } else {
+                        outside += 1
+                    }
+                }
+                None => skipped += 1,
+            }
+        }
+    }
+    eprintln!("inside {inside}, outside {outside}, skipped {skipped}");
+    assert!(inside > 1000 && outside > 1000 && skipped < 500);
+}
+
+#[test]
+fn bad_contacts_are_typed_errors() {
+    let mut ws: Box<ConeWorkspace<f64, 256>> = Box::default();
+    let mut out: Box<HalfSpaces<f64, 32>> = Box::default();
+    let mut run = |c: &[Contact<'_, f64>]| wrench_cone(c, &mut ws, &mut out).unwrap_err();
+    let n = [0.0, 0.0, 1.0];
+    assert_eq!(run(&[]), ConeError::NoContact);
+    assert_eq!(
+        run(&[Contact::Point {
+            position: [0.0; 3],
+            normal: [0.0; 3],
+            mu: 0.5
+        }]),
+        ConeError::ZeroNormal { contact: 0 }
+    );
+    assert_eq!(
+        run(&[
+            foot([0.0; 3]),
+            Contact::Point {
+                position: [1.0; 3],
+                normal: [0.0, 0.0, 2.0],
+                mu: 0.5
+            }
+        ]),
+        ConeError::NonUnitNormal { contact: 1 }
+    );
+    assert_eq!(
+        run(&[Contact::Point {
+            position: [0.0; 3],
+            normal: n,
+            mu: 0.0
+        }]),
+        ConeError::NonPositiveFriction { contact: 0 }
+    );
+    assert_eq!(
+        run(&[Contact::Point {
+            position: [f64::NAN, 0.0, 0.0],
+            normal: n,
+            mu: 0.5
+        }]),
+        ConeError::NonFinite { contact: 0 }
+    );
+    assert_eq!(
+        run(&[Contact::Points {
+            points: &[[0.0; 3], [0.0; 3]],
+            normal: n,
+            mu: 0.5
+        }]),
+        ConeError::DuplicatePoint { contact: 0 }
+    );
+    let rect = |length: f64| Contact::Rectangle {
+        center: [0.0; 3],
+        orientation: Orientation::Normal(n),
+        length,
+        width: 0.1,
+        mu: 0.5,
+    };
+    assert_eq!(run(&[rect(0.0)]), ConeError::NonPositiveSize { contact: 0 });
+    let skew = Contact::Rectangle {
+        center: [0.0; 3],
+        orientation: Orientation::Rotation([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+        length: 0.1,
+        width: 0.1,
+        mu: 0.5,
+    };
+    assert_eq!(run(&[skew]), ConeError::NotARotation { contact: 0 });
+    let many: Vec<[f64; 3]> = (0..33).map(|i| [i as f64, 0.0, 0.0]).collect();
+    assert_eq!(
+        run(&[Contact::Points {
+            points: &many,
+            normal: n,
+            mu: 0.5
+        }]),
+        ConeError::TooManyPoints { capacity: 32 }
+    );
+    // Capacity of the output and of the workspace are errors too.
+    let two = [foot([0.3, 0.1, 0.0]), foot([0.0, -0.1, 0.0])];
+    assert_eq!(run(&two), ConeError::TooManyFacets { capacity: 32 });
+    let mut tiny_ws: Box<ConeWorkspace<f64, 8>> = Box::default();
+    let mut big_out: Box<HalfSpaces<f64, 1024>> = Box::default();
+    assert_eq!(
+        wrench_cone(&two, &mut tiny_ws, &mut big_out).unwrap_err(),
+        ConeError::TooManyRays { capacity: 8 }
+    );
+}

@@ -365,3 +365,60 @@ impl Cone {
         }
     }
 }
+
+/// Whether `w` is a non-negative combination of `generators` (`G lambda =
+/// w`, `lambda >= 0`), decided by clarabel; `None` when clarabel is
+/// inconclusive.
+pub fn clarabel_in_cone(generators: &[[f64; 6]], w: [f64; 6]) -> Option<bool> {
+    use clarabel::algebra::CscMatrix;
+    use clarabel::solver::{
+        DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT,
+    };
+    let k = generators.len();
+    // Rows: G lambda + s = w with s in {0}^6, then -lambda + s = 0 with s >= 0.
+    let mut rows: Vec<Vec<f64>> = (0..6)
+        .map(|i| generators.iter().map(|g| g[i]).collect())
+        .collect();
+    for j in 0..k {
+        let mut r = vec![0.0; k];
+        r[j] = -1.0;
+        rows.push(r);
+    }
+    let a = CscMatrix::from(&rows);
+    let mut b = w.to_vec();
+    b.extend(std::iter::repeat_n(0.0, k));
+    let p = CscMatrix::<f64>::zeros((k, k));
+    let q = vec![0.0; k];
+    let cones = [ZeroConeT(6), NonnegativeConeT(k)];
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .max_iter(200)
+        .build()
+        .unwrap();
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).unwrap();
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved => Some(true),
+        SolverStatus::PrimalInfeasible => Some(false),
+        _ => None,
+    }
+}
+
+/// Rank of a set of 6-vectors (Gram-Schmidt with tolerance `tol`).
+pub fn rank(vectors: &[[f64; 6]], tol: f64) -> usize {
+    let mut basis: Vec<[f64; 6]> = Vec::new();
+    for v in vectors {
+        let mut r = *v;
+        for q in &basis {
+            let k: f64 = r.iter().zip(q).map(|(a, b)| a * b).sum();
+            for (a, b) in r.iter_mut().zip(q) {
+                *a -= k * b;
+            }
+        }
+        let n = r.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if n > tol {
+            basis.push(r.map(|a| a / n));
+        }
+    }
+    basis.len()
+}

@@ -292,7 +292,16 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
                     *x = vp * *a - vn * *b;
                 }
                 if let Some(ray) = unit(ray) {
-                    keep(ray, common | bit, &mut ws.next, &mut ws.next_tight)?;
+                    // The tight set measured, not inferred: rounding in the
+                    // combination must not leave a stale set for later tests.
+                    let mut tight = bit;
+                    for (i, c) in coords.iter().enumerate().take(m) {
+                        let b = 1u128 << i;
+                        if inserted & b != 0 && dot(c, &ray).abs() <= tol {
+                            tight |= b;
+                        }
+                    }
+                    keep(ray, tight, &mut ws.next, &mut ws.next_tight)?;
                 }
             }
         }
