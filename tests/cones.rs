@@ -23,7 +23,13 @@ fn facets(contacts: &[Contact<'_, f64>]) -> Box<HalfSpaces<f64, 1024>> {
 
 #[test]
 fn reference_facet_counts() {
+    // One rectangle takes the closed form; check the general algorithm too.
     let one = facets(&[foot([0.0, 0.0, 0.0])]);
+    let g = generators(&contact_points(&[foot([0.0, 0.0, 0.0])]).unwrap());
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut general: Box<HalfSpaces<f64, 1024>> = Box::default();
+    croc_kernel::cone::cone_facets(g.as_slice(), &mut ws, &mut general).unwrap();
+    assert_eq!(general.facets, 16);
     let side = facets(&[foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])]);
     let offset = facets(&[foot([0.3, 0.1, 0.0]), foot([0.0, -0.1, 0.0])]);
     eprintln!(
@@ -288,4 +294,70 @@ fn bad_contacts_are_typed_errors() {
         wrench_cone(&two, &mut tiny_ws, &mut big_out).unwrap_err(),
         ConeError::TooManyRays { capacity: 8 }
     );
+}
+
+#[test]
+fn the_closed_form_rectangle_equals_the_general_algorithm() {
+    use croc_kernel::cone::rectangle_cone;
+    let mut rng = rng(8);
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut general: Box<HalfSpaces<f64, 1024>> = Box::default();
+    for case in 0..300 {
+        let tilt = if case == 0 {
+            0.0
+        } else {
+            rng.gen_range(0.0..std::f64::consts::FRAC_PI_4)
+        };
+        let heading = rng.gen_range(0.0..std::f64::consts::TAU);
+        let normal = [
+            tilt.sin() * heading.cos(),
+            tilt.sin() * heading.sin(),
+            tilt.cos(),
+        ];
+        let rect = Contact::Rectangle {
+            center: [
+                rng.gen_range(-0.5..0.5),
+                rng.gen_range(-0.5..0.5),
+                rng.gen_range(0.0..0.3),
+            ],
+            orientation: Orientation::Normal(normal),
+            length: rng.gen_range(0.05..0.3),
+            width: rng.gen_range(0.05..0.2),
+            mu: rng.gen_range(0.2..1.0),
+        };
+        let closed = rectangle_cone(&rect)
+            .unwrap()
+            .expect("a Normal rectangle is lined up with its pyramids");
+        // The general algorithm on the same generators (wrench_cone would take the fast path).
+        let g = generators(&contact_points(&[rect]).unwrap());
+        croc_kernel::cone::cone_facets(g.as_slice(), &mut ws, &mut general).unwrap();
+        assert_eq!(general.facets, 16, "case {case}");
+        for row in &closed {
+            let nearest = general
+                .rows()
+                .iter()
+                .map(|g| {
+                    g.iter()
+                        .zip(row)
+                        .map(|(a, b)| (a - b).abs())
+                        .fold(0.0, f64::max)
+                })
+                .fold(f64::MAX, f64::min);
+            assert!(
+                nearest < 1e-9,
+                "case {case}: closed-form row {row:?} not in the general cone ({nearest})"
+            );
+        }
+    }
+    // A foot yawed away from its pyramids has no closed form here.
+    let yaw = 0.3f64;
+    let (c, s) = (yaw.cos(), yaw.sin());
+    let yawed = Contact::Rectangle {
+        center: [0.0; 3],
+        orientation: Orientation::Rotation([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]),
+        length: 0.2,
+        width: 0.1,
+        mu: 0.5,
+    };
+    assert_eq!(rectangle_cone(&yawed).unwrap(), None);
 }

@@ -8,8 +8,9 @@ use crate::solver::dense::greater;
 /// How a rectangular patch is oriented.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Orientation<F> {
-    /// Only the (unit) normal; the length axis is the world x axis
-    /// projected on the patch plane (the world y axis when the normal is x).
+    /// Only the (unit) normal; the length axis is then the first friction
+    /// tangent `t1 = normalise(n x e_y)` (MATH.md section 3): the world x
+    /// axis on flat ground.
     Normal([F; 3]),
     /// A rotation matrix whose columns are the patch's length axis, width
     /// axis and normal, in world coordinates.
@@ -113,11 +114,11 @@ fn add<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
 /// then normalised).
 const UNIT_TOLERANCE: f64 = 1e-6;
 
-fn finite3<F: Real>(v: [F; 3]) -> bool {
+pub(crate) fn finite3<F: Real>(v: [F; 3]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-fn unit_normal<F: Real>(n: [F; 3], contact: usize) -> Result<[F; 3], ConeError> {
+pub(crate) fn unit_normal<F: Real>(n: [F; 3], contact: usize) -> Result<[F; 3], ConeError> {
     if !finite3(n) {
         return Err(ConeError::NonFinite { contact });
     }
@@ -131,7 +132,7 @@ fn unit_normal<F: Real>(n: [F; 3], contact: usize) -> Result<[F; 3], ConeError> 
     Ok(scale(n, F::ONE / len))
 }
 
-fn friction<F: Real>(mu: F, contact: usize) -> Result<F, ConeError> {
+pub(crate) fn friction<F: Real>(mu: F, contact: usize) -> Result<F, ConeError> {
     if !mu.is_finite() {
         return Err(ConeError::NonFinite { contact });
     }
@@ -156,22 +157,17 @@ pub(crate) fn tangents<F: Real>(n: [F; 3]) -> ([F; 3], [F; 3]) {
     (t1, t2)
 }
 
-/// Length and width axes of a rectangle given by its normal.
+/// Length and width axes of a rectangle given by its normal: the friction
+/// tangents `t1`, `t2` (so the deterministic yaw lines the pyramids up with
+/// the foot; on flat ground, length along x and width along y).
 fn patch_axes<F: Real>(n: [F; 3]) -> ([F; 3], [F; 3]) {
-    let ex = [F::ONE, F::ZERO, F::ZERO];
-    let ey = [F::ZERO, F::ONE, F::ZERO];
-    let mut x = add(ex, scale(n, -dot3(ex, n)));
-    if !greater(norm3(x), F::from_f64(1e-5)) {
-        x = add(ey, scale(n, -dot3(ey, n)));
-    }
-    let x = scale(x, F::ONE / norm3(x));
-    (x, cross(n, x))
+    tangents(n)
 }
 
 /// A patch's length axis, width axis and normal.
-type Axes<F> = ([F; 3], [F; 3], [F; 3]);
+pub(crate) type Axes<F> = ([F; 3], [F; 3], [F; 3]);
 
-fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<Axes<F>, ConeError> {
+pub(crate) fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<Axes<F>, ConeError> {
     if !r.iter().all(|row| finite3(*row)) {
         return Err(ConeError::NonFinite { contact });
     }

@@ -4,12 +4,14 @@
 
 pub mod contact;
 pub mod polar;
+pub mod rectangle;
 
 pub use contact::{
     contact_points, generators, Contact, ContactPoints, Generators, Orientation, MAX_GENERATORS,
     MAX_POINTS,
 };
 pub use polar::{cone_facets, ConeWorkspace, HalfSpaces};
+pub use rectangle::rectangle_cone;
 
 use crate::real::Real;
 
@@ -105,12 +107,19 @@ impl core::fmt::Display for ConeError {
     }
 }
 
-/// The rows `H w_full <= 0` of the contact wrench cone of `contacts`.
+/// The rows `H w_full <= 0` of the contact wrench cone of `contacts`: the
+/// closed form for a single lined-up rectangle, the double description
+/// otherwise.
 pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     contacts: &[Contact<'_, F>],
     workspace: &mut ConeWorkspace<F, RAYS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
+    if let [single] = contacts {
+        if let Some(rows) = rectangle_cone(single)? {
+            return out.set_facets(&rows, 6);
+        }
+    }
     let points = contact_points(contacts)?;
     let g = generators(&points);
     cone_facets(g.as_slice(), workspace, out)

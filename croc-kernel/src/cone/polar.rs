@@ -81,6 +81,21 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
         self.rows.get(..self.len).unwrap_or(&[])
     }
 
+    /// Replaces the content with `rows`, all facets of a `dimension`-D cone.
+    pub(crate) fn set_facets(
+        &mut self,
+        rows: &[[F; 6]],
+        dimension: usize,
+    ) -> Result<(), ConeError> {
+        *self = HalfSpaces::new();
+        for row in rows {
+            self.push(*row)?;
+        }
+        self.facets = self.len;
+        self.dimension = dimension;
+        Ok(())
+    }
+
     fn push(&mut self, row: [F; 6]) -> Result<(), ConeError> {
         let slot = self
             .rows
@@ -350,7 +365,7 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     Ok(())
 }
 
-fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Ordering {
+pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Ordering {
     for (x, y) in a.iter().zip(b) {
         match x.partial_cmp(y) {
             Some(core::cmp::Ordering::Equal) | None => continue,
