@@ -361,3 +361,132 @@ fn the_closed_form_rectangle_equals_the_general_algorithm() {
     };
     assert_eq!(rectangle_cone(&yawed).unwrap(), None);
 }
+
+#[test]
+fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
+    use croc_kernel::cone::{ConeCache, Stance};
+    use croc_kernel::problem::{
+        solve_first_feasible, Cost, Formulation, Problem, ProblemKind, State, Status, Workspace,
+    };
+    let both = [foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])];
+    let left = [foot([0.0, 0.1, 0.0])];
+    let after = [foot([0.0, 0.1, 0.0]), foot([0.3, -0.1, 0.0])];
+    let stances = [
+        Stance {
+            contacts: &both,
+            kinematics: None,
+        },
+        Stance {
+            contacts: &left,
+            kinematics: None,
+        },
+        Stance {
+            contacts: &after,
+            kinematics: None,
+        },
+    ];
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut cache: Box<ConeCache<f64, 4, 512>> = Box::default();
+    let mut qp_ws: Box<Workspace<f64, 8192>> = Box::default();
+    for round in 0..2 {
+        let phases = cache.phases(&stances, &mut ws).unwrap();
+        let phases = phases.as_slice();
+        assert_eq!(
+            phases
+                .iter()
+                .map(|p| p.cone.h_rows.len())
+                .collect::<Vec<_>>(),
+            [16, 16, 38]
+        );
+        let problem = Problem {
+            mass: 50.0,
+            gravity: [0.0, 0.0, -9.81],
+            kind: ProblemKind::Transition,
+            variant: croc_kernel::VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap(),
+            phases,
+            start: State {
+                c: [0.0, 0.0, 0.8],
+                ..Default::default()
+            },
+            goal: State {
+                c: [0.15, 0.0, 0.8],
+                ..Default::default()
+            },
+            formulation: Formulation::Continuous,
+            cost: Cost::Acceleration,
+            max_velocity: None,
+            max_acceleration: None,
+            margin: 0.0,
+        };
+        let candidates: [&[f64]; 3] = [&[0.3, 0.3, 0.3], &[0.6, 0.6, 0.6], &[0.8, 0.8, 0.8]];
+        let (s, winner) = solve_first_feasible(&problem, &candidates, &mut qp_ws).unwrap();
+        assert_eq!(s.status, Status::Feasible, "round {round}");
+        assert!(winner.is_some());
+        let worst = croc_tests::sampled_violation(&s, phases, 50.0, [0.0, 0.0, -9.81], 1000);
+        assert!(worst <= 1e-9, "sampled violation {worst}");
+        assert_eq!(cache.stats(), (3 * round as u64, 3), "round {round}");
+    }
+    // A fourth and fifth stance evict the least recently used entry.
+    let right = [foot([0.3, -0.1, 0.0])];
+    let other = [foot([0.5, 0.1, 0.0])];
+    cache.cone(&right, &mut ws).unwrap();
+    cache.cone(&other, &mut ws).unwrap();
+    assert_eq!(cache.stats(), (3, 5));
+    // More distinct stances in one call than entries: an error, not a wrong cone.
+    let many = [
+        Stance {
+            contacts: &both,
+            kinematics: None,
+        },
+        Stance {
+            contacts: &left,
+            kinematics: None,
+        },
+        Stance {
+            contacts: &after,
+            kinematics: None,
+        },
+        Stance {
+            contacts: &right,
+            kinematics: None,
+        },
+        Stance {
+            contacts: &other,
+            kinematics: None,
+        },
+    ];
+    assert_eq!(
+        cache.phases(&many, &mut ws).unwrap_err(),
+        ConeError::CacheFull { capacity: 4 }
+    );
+}
+
+#[test]
+fn squeezing_two_opposite_walls_allows_every_wrench() {
+    // Friction on two facing walls can hold any force and torque: the cone
+    // is the whole space and has no rows at all.
+    let walls = [
+        Contact::Rectangle {
+            center: [0.0, 0.4, 1.0],
+            orientation: Orientation::Normal([0.0, -1.0, 0.0]),
+            length: 0.1,
+            width: 0.1,
+            mu: 0.5,
+        },
+        Contact::Rectangle {
+            center: [0.0, -0.4, 1.0],
+            orientation: Orientation::Normal([0.0, 1.0, 0.0]),
+            length: 0.1,
+            width: 0.1,
+            mu: 0.5,
+        },
+    ];
+    let h = facets(&walls);
+    assert_eq!((h.rows().len(), h.dimension), (0, 6));
+    let g = generators(&contact_points(&walls).unwrap());
+    let mut rng = rng(9);
+    for _ in 0..50 {
+        let w: [f64; 6] = std::array::from_fn(|_| rng.gen_range(-1.0..1.0));
+        assert_eq!(clarabel_in_cone(g.as_slice(), w), Some(true));
+    }
+}

@@ -109,5 +109,82 @@ fn problems(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, generated, problems);
+fn cones(c: &mut Criterion) {
+    use croc_kernel::cone::{
+        cone_facets, contact_points, generators, wrench_cone, ConeCache, ConeWorkspace, Contact,
+        HalfSpaces, Orientation,
+    };
+    let foot = |center: [f64; 3], normal: [f64; 3]| Contact::Rectangle {
+        center,
+        orientation: Orientation::Normal(normal),
+        length: 0.2172,
+        width: 0.138,
+        mu: 0.5,
+    };
+    let flat = [0.0, 0.0, 1.0];
+    let tilt = 25f64.to_radians();
+    let inclined = [tilt.sin(), 0.0, tilt.cos()];
+    let stances: [(&str, Vec<Contact<'static, f64>>); 5] = [
+        (
+            "one rectangle (closed form)",
+            vec![foot([0.0, 0.0, 0.0], flat)],
+        ),
+        (
+            "two coplanar feet",
+            vec![foot([0.0, 0.1, 0.0], flat), foot([0.0, -0.1, 0.0], flat)],
+        ),
+        (
+            "two feet offset in x",
+            vec![foot([0.3, 0.1, 0.0], flat), foot([0.0, -0.1, 0.0], flat)],
+        ),
+        (
+            "inclined 25 deg + flat foot",
+            vec![
+                foot([0.3, 0.1, 0.1], inclined),
+                foot([0.0, -0.1, 0.0], flat),
+            ],
+        ),
+        (
+            "four contacts",
+            vec![
+                foot([0.3, 0.1, 0.1], inclined),
+                foot([0.0, -0.1, 0.0], flat),
+                Contact::Point {
+                    position: [0.2, 0.4, 1.0],
+                    normal: [0.0, -1.0, 0.0],
+                    mu: 0.5,
+                },
+                Contact::Point {
+                    position: [0.2, -0.4, 1.0],
+                    normal: [0.0, 1.0, 0.0],
+                    mu: 0.5,
+                },
+            ],
+        ),
+    ];
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut out: Box<HalfSpaces<f64, 1024>> = Box::default();
+    for (name, contacts) in &stances {
+        wrench_cone(contacts, &mut ws, &mut out).unwrap();
+        let label = format!("cone: {name} ({} facets)", out.facets);
+        c.bench_function(&label, |b| {
+            b.iter(|| wrench_cone(black_box(contacts), &mut ws, &mut out).unwrap())
+        });
+    }
+    let g = generators(&contact_points(&stances[0].1).unwrap());
+    c.bench_function("cone: one rectangle, general algorithm", |b| {
+        b.iter(|| cone_facets(black_box(g.as_slice()), &mut ws, &mut out).unwrap())
+    });
+    let mut cache: Box<ConeCache<f64, 8, 1024>> = Box::default();
+    c.bench_function("cone: two feet offset in x, cached", |b| {
+        b.iter(|| {
+            cache
+                .cone(black_box(&stances[2].1), &mut ws)
+                .unwrap()
+                .facets
+        })
+    });
+}
+
+criterion_group!(benches, generated, problems, cones);
 criterion_main!(benches);

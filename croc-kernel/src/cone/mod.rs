@@ -2,10 +2,12 @@
 //! contacts, the generators of their friction pyramids, and the cone's
 //! H-representation `H w <= 0` (MATH.md section 3).
 
+pub mod cache;
 pub mod contact;
 pub mod polar;
 pub mod rectangle;
 
+pub use cache::{CachedPhases, ConeCache, Stance};
 pub use contact::{
     contact_points, generators, Contact, ContactPoints, Generators, Orientation, MAX_GENERATORS,
     MAX_POINTS,
@@ -70,6 +72,16 @@ pub enum ConeError {
         /// The capacity.
         capacity: usize,
     },
+    /// The stances of one call do not fit in the cache together.
+    CacheFull {
+        /// Entries in the cache.
+        capacity: usize,
+    },
+    /// More stances than a problem has phases.
+    TooManyStances {
+        /// The capacity.
+        capacity: usize,
+    },
     /// A numerical breakdown (singular start, non-finite ray).
     Numerical,
 }
@@ -102,6 +114,10 @@ impl core::fmt::Display for ConeError {
                 write!(f, "more than {capacity} intermediate rays")
             }
             ConeError::TooManyFacets { capacity } => write!(f, "more than {capacity} facets"),
+            ConeError::CacheFull { capacity } => {
+                write!(f, "the stances do not fit in a cache of {capacity}")
+            }
+            ConeError::TooManyStances { capacity } => write!(f, "more than {capacity} stances"),
             ConeError::Numerical => f.write_str("numerical breakdown computing the cone"),
         }
     }

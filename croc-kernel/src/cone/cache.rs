@@ -1,0 +1,210 @@
+//! A small cache of contact wrench cones keyed by stance: a planner revisits
+//! the same stances constantly, and a cone computed once is then free.
+//!
+//! The key is the validated list of contact points (position, normal,
+//! friction), compared exactly; a hash over their bits makes misses cheap.
+//! Least recently used entries are replaced. Fixed capacity, no heap.
+
+use super::contact::{contact_points, Contact, ContactPoints};
+use super::polar::{ConeWorkspace, HalfSpaces};
+use super::{wrench_cone, ConeError};
+use crate::problem::{Kinematics, Phase, WrenchCone, MAX_PHASES};
+use crate::real::Real;
+
+struct Entry<F, const ROWS: usize> {
+    /// Last use (0: empty).
+    used: u64,
+    hash: u64,
+    key: ContactPoints<F>,
+    cone: HalfSpaces<F, ROWS>,
+}
+
+/// Up to `ENTRIES` cones of up to `ROWS` rows each.
+pub struct ConeCache<F, const ENTRIES: usize, const ROWS: usize> {
+    entries: [Entry<F, ROWS>; ENTRIES],
+    zeros: [F; ROWS],
+    clock: u64,
+    hits: u64,
+    misses: u64,
+}
+
+/// A stance and the kinematic constraints of its phase.
+#[derive(Clone, Copy, Debug)]
+pub struct Stance<'a, F> {
+    /// The active contacts.
+    pub contacts: &'a [Contact<'a, F>],
+    /// Optional `K c <= k`.
+    pub kinematics: Option<Kinematics<'a, F>>,
+}
+
+/// Phases whose cones live in a [`ConeCache`].
+#[derive(Clone, Copy, Debug)]
+pub struct CachedPhases<'c, F> {
+    len: usize,
+    phases: [Phase<'c, F>; MAX_PHASES],
+}
+
+impl<'c, F> CachedPhases<'c, F> {
+    /// The phases, in stance order, ready for a [`crate::problem::Problem`].
+    pub fn as_slice(&self) -> &[Phase<'c, F>] {
+        self.phases.get(..self.len).unwrap_or(&[])
+    }
+}
+
+fn fnv<F: Real>(points: &ContactPoints<F>) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for (p, n, mu) in points.as_slice() {
+        for v in p.iter().chain(n).chain([mu]) {
+            h ^= v.to_f64().to_bits();
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+fn same<F: Real>(a: &ContactPoints<F>, b: &ContactPoints<F>) -> bool {
+    a.as_slice().len() == b.as_slice().len()
+        && a.as_slice()
+            .iter()
+            .zip(b.as_slice())
+            .all(|(x, y)| x.0 == y.0 && x.1 == y.1 && x.2 == y.2)
+}
+
+impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROWS> {
+    /// Bytes the cache occupies.
+    pub const BYTES: usize = core::mem::size_of::<Self>();
+
+    /// An empty cache.
+    pub fn new() -> Self {
+        ConeCache {
+            entries: core::array::from_fn(|_| Entry {
+                used: 0,
+                hash: 0,
+                key: ContactPoints {
+                    len: 0,
+                    points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); super::MAX_POINTS],
+                },
+                cone: HalfSpaces::new(),
+            }),
+            zeros: [F::ZERO; ROWS],
+            clock: 0,
+            hits: 0,
+            misses: 0,
+        }
+    }
+
+    /// `(hits, misses)` so far.
+    pub fn stats(&self) -> (u64, u64) {
+        (self.hits, self.misses)
+    }
+
+    /// The slot holding the cone of `contacts`, computing it on a miss.
+    /// Slots whose bit is set in `pinned` are not replaced.
+    fn slot<const RAYS: usize>(
+        &mut self,
+        contacts: &[Contact<'_, F>],
+        workspace: &mut ConeWorkspace<F, RAYS>,
+        pinned: u64,
+    ) -> Result<usize, ConeError> {
+        let key = contact_points(contacts)?;
+        let hash = fnv(&key);
+        self.clock += 1;
+        let clock = self.clock;
+        if let Some((i, e)) = self
+            .entries
+            .iter_mut()
+            .enumerate()
+            .find(|(_, e)| e.used != 0 && e.hash == hash && same(&e.key, &key))
+        {
+            e.used = clock;
+            self.hits += 1;
+            return Ok(i);
+        }
+        let victim = self
+            .entries
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i >= 64 || pinned & (1u64 << i) == 0)
+            .min_by_key(|(_, e)| e.used)
+            .map(|(i, _)| i)
+            .ok_or(ConeError::CacheFull { capacity: ENTRIES })?;
+        let entry = self
+            .entries
+            .get_mut(victim)
+            .ok_or(ConeError::CacheFull { capacity: ENTRIES })?;
+        entry.used = 0; // stays empty if the computation fails
+        wrench_cone(contacts, workspace, &mut entry.cone)?;
+        entry.key = key;
+        entry.hash = hash;
+        entry.used = clock;
+        self.misses += 1;
+        Ok(victim)
+    }
+
+    /// The cone of `contacts` (computed once, then served from the cache).
+    pub fn cone<const RAYS: usize>(
+        &mut self,
+        contacts: &[Contact<'_, F>],
+        workspace: &mut ConeWorkspace<F, RAYS>,
+    ) -> Result<&HalfSpaces<F, ROWS>, ConeError> {
+        let i = self.slot(contacts, workspace, 0)?;
+        self.entries
+            .get(i)
+            .map(|e| &e.cone)
+            .ok_or(ConeError::CacheFull { capacity: ENTRIES })
+    }
+
+    /// The phases of a contact sequence, each cone from the cache: a
+    /// problem specified from contacts alone. All stances of one call stay
+    /// in the cache together (`CacheFull` when they do not fit).
+    pub fn phases<'c, const RAYS: usize>(
+        &'c mut self,
+        stances: &[Stance<'c, F>],
+        workspace: &mut ConeWorkspace<F, RAYS>,
+    ) -> Result<CachedPhases<'c, F>, ConeError> {
+        if stances.len() > MAX_PHASES {
+            return Err(ConeError::TooManyStances {
+                capacity: MAX_PHASES,
+            });
+        }
+        let mut slots = [0usize; MAX_PHASES];
+        let mut pinned = 0u64;
+        for (slot, stance) in slots.iter_mut().zip(stances) {
+            *slot = self.slot(stance.contacts, workspace, pinned)?;
+            if *slot < 64 {
+                pinned |= 1u64 << *slot;
+            }
+        }
+        let this: &'c Self = self;
+        let empty = Phase {
+            cone: WrenchCone {
+                h_rows: &[],
+                h_rhs: &[],
+            },
+            kinematics: None,
+        };
+        let mut out = CachedPhases {
+            len: 0,
+            phases: [empty; MAX_PHASES],
+        };
+        for ((phase, slot), stance) in out.phases.iter_mut().zip(slots).zip(stances) {
+            let rows = this.entries.get(slot).map(|e| e.cone.rows()).unwrap_or(&[]);
+            let zeros = this.zeros.get(..rows.len()).unwrap_or(&[]);
+            *phase = Phase {
+                cone: WrenchCone {
+                    h_rows: rows,
+                    h_rhs: zeros,
+                },
+                kinematics: stance.kinematics,
+            };
+            out.len += 1;
+        }
+        Ok(out)
+    }
+}
+
+impl<F: Real, const ENTRIES: usize, const ROWS: usize> Default for ConeCache<F, ENTRIES, ROWS> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
