@@ -149,14 +149,15 @@ fn cones(c: &mut Criterion) {
             vec![
                 foot([0.3, 0.1, 0.1], inclined),
                 foot([0.0, -0.1, 0.0], flat),
+                // Hands on a table top.
                 Contact::Point {
-                    position: [0.2, 0.4, 1.0],
-                    normal: [0.0, -1.0, 0.0],
+                    position: [0.5, 0.3, 0.8],
+                    normal: flat,
                     mu: 0.5,
                 },
                 Contact::Point {
-                    position: [0.2, -0.4, 1.0],
-                    normal: [0.0, 1.0, 0.0],
+                    position: [0.5, -0.3, 0.8],
+                    normal: flat,
                     mu: 0.5,
                 },
             ],
