@@ -155,12 +155,13 @@ fn membership_agrees_with_an_lp_on_the_generators() {
     let mut rng = rng(7);
     let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
     let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
-    let (mut inside, mut outside, mut skipped) = (0, 0, 0);
+    let (mut inside, mut outside, mut skipped, mut peak) = (0, 0, 0, 0);
     for stance in 0..1000 {
         let contacts: Vec<Contact<'_, f64>> = (0..rng.gen_range(1..=4))
             .map(|_| random_contact(&mut rng))
             .collect();
         wrench_cone(&contacts, &mut ws, &mut h).unwrap_or_else(|e| panic!("stance {stance}: {e}"));
+        peak = peak.max(h.peak_rays);
         let g = generators(&contact_points(&contacts).unwrap());
         let g = g.as_slice();
         check_facets(&h, g);
@@ -206,7 +207,7 @@ fn membership_agrees_with_an_lp_on_the_generators() {
             }
         }
     }
-    eprintln!("inside {inside}, outside {outside}, skipped {skipped}");
+    eprintln!("inside {inside}, outside {outside}, skipped {skipped}, peak rays {peak}");
     assert!(inside > 1000 && outside > 1000 && skipped < 500);
 }
 

@@ -30,6 +30,7 @@ pub struct ConeWorkspace<F, const RAYS: usize> {
     tight: [u128; RAYS],
     next: [[F; 6]; RAYS],
     next_tight: [u128; RAYS],
+    values: [F; RAYS],
 }
 
 impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
@@ -43,6 +44,7 @@ impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
             tight: [0; RAYS],
             next: [[F::ZERO; 6]; RAYS],
             next_tight: [0; RAYS],
+            values: [F::ZERO; RAYS],
         }
     }
 }
@@ -63,6 +65,9 @@ pub struct HalfSpaces<F, const ROWS: usize> {
     /// How many of the rows are facets; the rest come in pairs `c, -c`
     /// that confine a lower-dimensional cone to its span.
     pub facets: usize,
+    /// Most rays the double description held at once (size `RAYS` from it);
+    /// 0 for the closed form.
+    pub peak_rays: usize,
 }
 
 impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
@@ -73,6 +78,7 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
             rows: [[F::ZERO; 6]; ROWS],
             dimension: 0,
             facets: 0,
+            peak_rays: 0,
         }
     }
 
@@ -231,7 +237,7 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
         }
         inserted |= bit;
         let gj = *coords.get(j).ok_or(ConeError::Numerical)?;
-        let mut values = [F::ZERO; RAYS];
+        let values = &mut ws.values;
         let mut any_positive = false;
         for (v, ray) in values.iter_mut().zip(&ws.rays).take(len) {
             let x = dot(&gj, ray);
@@ -239,7 +245,7 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
             any_positive |= greater(*v, F::ZERO);
         }
         if !any_positive {
-            for (t, v) in ws.tight.iter_mut().zip(&values).take(len) {
+            for (t, v) in ws.tight.iter_mut().zip(values.iter()).take(len) {
                 if *v == F::ZERO {
                     *t |= bit;
                 }
@@ -320,9 +326,15 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
                 }
             }
         }
-        core::mem::swap(&mut ws.rays, &mut ws.next);
-        core::mem::swap(&mut ws.tight, &mut ws.next_tight);
+        // Only the live rays move (swapping whole buffers would copy all RAYS).
+        for (dst, src) in ws.rays.iter_mut().zip(&ws.next).take(next_len) {
+            *dst = *src;
+        }
+        for (dst, src) in ws.tight.iter_mut().zip(&ws.next_tight).take(next_len) {
+            *dst = *src;
+        }
         len = next_len;
+        out.peak_rays = out.peak_rays.max(len);
     }
 
     // Back to 6-D: facets, then the pairs confining the span.
