@@ -366,9 +366,7 @@ fn the_closed_form_rectangle_equals_the_general_algorithm() {
 #[test]
 fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
     use croc_kernel::cone::{ConeCache, Stance};
-    use croc_kernel::problem::{
-        solve_first_feasible, Cost, Formulation, Problem, ProblemKind, State, Status, Workspace,
-    };
+    use croc_kernel::problem::{solve_first_feasible, Cost, ProblemKind, Status, Workspace};
     let both = [foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])];
     let left = [foot([0.0, 0.1, 0.0])];
     let after = [foot([0.0, 0.1, 0.0]), foot([0.3, -0.1, 0.0])];
@@ -399,26 +397,10 @@ fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
                 .collect::<Vec<_>>(),
             [16, 16, 38]
         );
-        let problem = Problem {
-            mass: 50.0,
-            gravity: [0.0, 0.0, -9.81],
-            kind: ProblemKind::Transition,
-            variant: croc_kernel::VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap(),
-            phases,
-            start: State {
-                c: [0.0, 0.0, 0.8],
-                ..Default::default()
-            },
-            goal: State {
-                c: [0.15, 0.0, 0.8],
-                ..Default::default()
-            },
-            formulation: Formulation::Continuous,
-            cost: Cost::Acceleration,
-            max_velocity: None,
-            max_acceleration: None,
-            margin: 0.0,
-        };
+        let mut problem =
+            croc_tests::problem(phases, ProblemKind::Transition, "c0_dc0_ddc0_ddc1_dc1_c1");
+        problem.goal.c = [0.15, 0.0, 0.8];
+        problem.cost = Cost::Acceleration;
         let candidates: [&[f64]; 3] = [&[0.3, 0.3, 0.3], &[0.6, 0.6, 0.6], &[0.8, 0.8, 0.8]];
         let (s, winner) = solve_first_feasible(&problem, &candidates, &mut qp_ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "round {round}");

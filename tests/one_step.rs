@@ -2,7 +2,7 @@
 //! ahead; the robot must come to rest anywhere in the second phase.
 
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Status, Workspace,
+    solve, Cost, Formulation, Phase, Problem, ProblemKind, Status, Workspace,
 };
 use croc_kernel::VariantId;
 use croc_tests::*;
@@ -30,24 +30,10 @@ impl Fixture {
 }
 
 fn problem<'a>(phases: &'a [Phase<'a, f64>], kind: ProblemKind, speed: f64) -> Problem<'a, f64> {
-    Problem {
-        mass: MASS,
-        gravity: G,
-        kind,
-        variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap(),
-        phases,
-        start: State {
-            c: [0.0, 0.0, 0.8],
-            dc: [speed, 0.0, 0.0],
-            ..Default::default()
-        },
-        goal: State::default(),
-        formulation: Formulation::Continuous,
-        cost: Cost::Acceleration,
-        max_velocity: None,
-        max_acceleration: None,
-        margin: 0.0,
-    }
+    let mut p = croc_tests::problem(phases, kind, "c0_dc0_dc1_ddc1");
+    p.start.dc = [speed, 0.0, 0.0];
+    p.cost = Cost::Acceleration;
+    p
 }
 
 #[test]

@@ -18,26 +18,9 @@ fn foot() -> (Vec<[f64; 6]>, Vec<f64>) {
 }
 
 fn base<'a>(phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
-    Problem {
-        mass: 50.0,
-        gravity: G,
-        kind: ProblemKind::Transition,
-        variant: VariantId::from_name("c0_dc0_dc1_c1").unwrap(),
-        phases,
-        start: State {
-            c: [0.0, 0.0, 0.8],
-            ..Default::default()
-        },
-        goal: State {
-            c: [0.05, 0.0, 0.8],
-            ..Default::default()
-        },
-        formulation: Formulation::Continuous,
-        cost: Cost::None,
-        max_velocity: None,
-        max_acceleration: None,
-        margin: 0.0,
-    }
+    let mut p = croc_tests::problem(phases, ProblemKind::Transition, "c0_dc0_dc1_c1");
+    p.goal.c = [0.05, 0.0, 0.8];
+    p
 }
 
 #[test]

@@ -2,7 +2,7 @@
 
 use croc_kernel::problem::{
     solve, solve_first_feasible, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind,
-    RowKind, State, Status, Workspace, WrenchCone,
+    RowKind, Status, Workspace, WrenchCone,
 };
 use croc_kernel::VariantId;
 use croc_tests::*;
@@ -54,26 +54,10 @@ fn problem<'a>(
     variant: &str,
     formulation: Formulation<f64>,
 ) -> Problem<'a, f64> {
-    Problem {
-        mass: MASS,
-        gravity: G,
-        kind: ProblemKind::Transition,
-        variant: VariantId::from_name(variant).unwrap(),
-        phases,
-        start: State {
-            c: [0.0, 0.0, 0.8],
-            ..Default::default()
-        },
-        goal: State {
-            c: [0.15, 0.0, 0.8],
-            ..Default::default()
-        },
-        formulation,
-        cost: Cost::None,
-        max_velocity: None,
-        max_acceleration: None,
-        margin: 0.0,
-    }
+    let mut p = croc_tests::problem(phases, ProblemKind::Transition, variant);
+    p.goal.c = [0.15, 0.0, 0.8];
+    p.formulation = formulation;
+    p
 }
 
 const TRANSITION_VARIANTS: [&str; 4] = [

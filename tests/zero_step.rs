@@ -2,7 +2,7 @@
 //! = 0) anywhere, using the at-rest curve `c0_dc0_dc1_ddc1`.
 
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Phase, Problem, ProblemError, ProblemKind, State, Status, Workspace,
+    solve, Cost, Formulation, Phase, Problem, ProblemError, ProblemKind, Status, Workspace,
 };
 use croc_kernel::VariantId;
 use croc_tests::*;
@@ -19,24 +19,11 @@ fn problem<'a>(
     speed: f64,
     formulation: Formulation<f64>,
 ) -> Problem<'a, f64> {
-    Problem {
-        mass: MASS,
-        gravity: G,
-        kind: ProblemKind::ZeroStep,
-        variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap(),
-        phases,
-        start: State {
-            c: [0.0, 0.0, 0.8],
-            dc: [speed, 0.0, 0.0],
-            ..Default::default()
-        },
-        goal: State::default(),
-        formulation,
-        cost: Cost::Distance,
-        max_velocity: None,
-        max_acceleration: None,
-        margin: 0.0,
-    }
+    let mut p = croc_tests::problem(phases, ProblemKind::ZeroStep, "c0_dc0_dc1_ddc1");
+    p.start.dc = [speed, 0.0, 0.0];
+    p.formulation = formulation;
+    p.cost = Cost::Distance;
+    p
 }
 
 #[test]

@@ -7,7 +7,7 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, State, Workspace, WrenchCone,
+    solve, Cost, Formulation, Kinematics, Phase, ProblemKind, Workspace, WrenchCone,
 };
 use croc_kernel::{BoundaryConditions, VariantId};
 use croc_tests::{box_rows, flat_foot_cone};
@@ -60,26 +60,10 @@ fn problems(c: &mut Criterion) {
             }),
         })
         .collect();
-    let mut problem = Problem {
-        mass: 50.0,
-        gravity: [0.0, 0.0, -9.81],
-        kind: ProblemKind::Transition,
-        variant: VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap(),
-        phases: &phases,
-        start: State {
-            c: [0.0, 0.0, 0.8],
-            ..Default::default()
-        },
-        goal: State {
-            c: [0.15, 0.0, 0.8],
-            ..Default::default()
-        },
-        formulation: Formulation::Continuous,
-        cost: Cost::Acceleration,
-        max_velocity: None,
-        max_acceleration: None,
-        margin: 0.0,
-    };
+    let mut problem =
+        croc_tests::problem(&phases, ProblemKind::Transition, "c0_dc0_ddc0_ddc1_dc1_c1");
+    problem.goal.c = [0.15, 0.0, 0.8];
+    problem.cost = Cost::Acceleration;
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let durations = [0.6, 0.6, 0.6];
     c.bench_function("transition 3 phases continuous, acceleration cost", |b| {

@@ -422,3 +422,38 @@ pub fn rank(vectors: &[[f64; 6]], tol: f64) -> usize {
     }
     basis.len()
 }
+
+/// The tests' robot: 50 kg, as in the reference implementation's tests.
+pub const MASS: f64 = 50.0;
+/// Standard gravity.
+pub const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
+
+/// A problem for the tests' robot starting at rest with its CoM at
+/// `(0, 0, 0.8)`; the goal is the same point, continuous formulation, no
+/// cost, no bounds, no margin. Tests change what they exercise.
+pub fn problem<'a>(
+    phases: &'a [croc_kernel::problem::Phase<'a, f64>],
+    kind: croc_kernel::problem::ProblemKind,
+    variant: &str,
+) -> croc_kernel::problem::Problem<'a, f64> {
+    use croc_kernel::problem::{Cost, Formulation, Problem, State};
+    let at_rest = State {
+        c: [0.0, 0.0, 0.8],
+        ..Default::default()
+    };
+    Problem {
+        mass: MASS,
+        gravity: GRAVITY,
+        kind,
+        variant: croc_kernel::VariantId::from_name(variant)
+            .unwrap_or_else(|| panic!("no variant {variant}")),
+        phases,
+        start: at_rest,
+        goal: at_rest,
+        formulation: Formulation::Continuous,
+        cost: Cost::None,
+        max_velocity: None,
+        max_acceleration: None,
+        margin: 0.0,
+    }
+}
