@@ -473,3 +473,57 @@ fn squeezing_two_opposite_walls_allows_every_wrench() {
         assert_eq!(clarabel_in_cone(g.as_slice(), w), Some(true));
     }
 }
+
+#[test]
+fn a_yawed_foot_goes_through_the_general_algorithm() {
+    let yaw = 0.3f64;
+    let (c, s) = (yaw.cos(), yaw.sin());
+    let yawed = [Contact::Rectangle {
+        center: [0.1, 0.0, 0.0],
+        orientation: Orientation::Rotation([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]),
+        length: 0.2172,
+        width: 0.138,
+        mu: 0.5,
+    }];
+    let h = facets(&yawed);
+    assert_eq!(h.dimension, 6);
+    assert!(h.peak_rays > 0, "not the closed form");
+    check_facets(&h, generators(&contact_points(&yawed).unwrap()).as_slice());
+}
+
+#[test]
+fn f32_cones_have_the_f64_facet_counts() {
+    let foot32 = |center: [f32; 3]| Contact::Rectangle {
+        center,
+        orientation: Orientation::Normal([0.0f32, 0.0, 1.0]),
+        length: 0.2172,
+        width: 0.138,
+        mu: 0.5,
+    };
+    let mut ws: Box<ConeWorkspace<f32, 4096>> = Box::default();
+    let mut out: Box<HalfSpaces<f32, 1024>> = Box::default();
+    for (contacts, expected) in [
+        (vec![foot32([0.0, 0.0, 0.0])], 16),
+        (vec![foot32([0.0, 0.1, 0.0]), foot32([0.0, -0.1, 0.0])], 16),
+        (vec![foot32([0.3, 0.1, 0.0]), foot32([0.0, -0.1, 0.0])], 38),
+    ] {
+        wrench_cone(&contacts, &mut ws, &mut out).unwrap();
+        assert_eq!(out.facets, expected);
+    }
+}
+
+#[test]
+fn more_stances_than_phases_is_an_error() {
+    use croc_kernel::cone::{ConeCache, Stance};
+    let one = [foot([0.0; 3])];
+    let stances = [Stance {
+        contacts: &one,
+        kinematics: None,
+    }; 9];
+    let mut ws: Box<ConeWorkspace<f64, 256>> = Box::default();
+    let mut cache: Box<ConeCache<f64, 2, 64>> = Box::default();
+    assert_eq!(
+        cache.phases(&stances, &mut ws).unwrap_err(),
+        ConeError::TooManyStances { capacity: 8 }
+    );
+}
