@@ -1,0 +1,179 @@
+//! `croc`: CROC feasibility from scenario files.
+//!
+//! ```text
+//! croc solve [FILE] [--json]     solve a scenario (the shipped walking step without FILE)
+//! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
+//! croc derive                    rerun the sympy derivation (pinned sympy)
+//! croc expand VARIANT            the Rust generated for one curve variant
+//! ```
+//! Exit codes: 0 feasible, 1 infeasible, 2 bad input, 3 iteration limit or
+//! numerical error.
+
+mod report;
+mod run;
+mod scenario;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use croc_kernel::problem::Status;
+
+/// The scenario `croc solve` runs without a file: a flat-ground walking step.
+const DEFAULT_SCENARIO: &str = include_str!("../scenarios/walking_step.toml");
+
+#[derive(Parser)]
+#[command(
+    name = "croc",
+    version,
+    about = "CROC: is there a dynamically feasible CoM motion between two contact states?"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Solve a scenario (TOML, or JSON with a .json extension).
+    Solve {
+        /// Scenario file; the shipped walking step when absent.
+        file: Option<PathBuf>,
+        /// Print one JSON object instead of the summary.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print a phase's contact wrench cone: rows H w_full <= 0 and generators.
+    Cone {
+        /// Scenario file.
+        file: PathBuf,
+        /// Phase index (from 0).
+        #[arg(long)]
+        phase: usize,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Rerun the sympy derivation and rewrite derivation/curves.json.
+    Derive,
+    /// Pretty-print the Rust generated for one curve variant.
+    Expand {
+        /// Variant name, e.g. c0_dc0_ddc0_ddc1_dc1_c1.
+        variant: String,
+    },
+}
+
+const BAD_INPUT: u8 = 2;
+
+fn main() -> ExitCode {
+    match Cli::parse().command {
+        Command::Solve { file, json } => solve(file, json),
+        Command::Cone { file, phase, json } => cone(file, phase, json),
+        Command::Derive => derive(),
+        Command::Expand { variant } => expand(&variant),
+    }
+}
+
+fn fail(message: impl std::fmt::Display) -> ExitCode {
+    eprintln!("croc: {message}");
+    ExitCode::from(BAD_INPUT)
+}
+
+fn solve(file: Option<PathBuf>, json: bool) -> ExitCode {
+    let scenario = match &file {
+        Some(path) => scenario::load(path),
+        None => scenario::parse(DEFAULT_SCENARIO, false, "scenarios/walking_step.toml"),
+    };
+    let scenario = match scenario {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    let outcome = match run::Runner::default().run(&scenario) {
+        Ok(o) => o,
+        Err(e) => return fail(e),
+    };
+    if json {
+        println!("{}", report::json(&scenario, &outcome));
+    } else {
+        if file.is_none() {
+            println!("scenario    the shipped flat-ground walking step (croc-cli/scenarios/walking_step.toml)");
+        }
+        print!("{}", report::summary(&scenario, &outcome));
+    }
+    match outcome.solution.status {
+        Status::Feasible => ExitCode::SUCCESS,
+        Status::Infeasible => ExitCode::from(1),
+        Status::IterationLimit | Status::NumericalError => ExitCode::from(3),
+    }
+}
+
+fn cone(file: PathBuf, phase: usize, json: bool) -> ExitCode {
+    let scenario = match scenario::load(&file) {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    let Some(spec) = scenario.phases.get(phase) else {
+        return fail(format!(
+            "--phase: {phase} is out of range ({} phases)",
+            scenario.phases.len()
+        ));
+    };
+    let cones = match run::Runner::default().cones(&scenario) {
+        Ok(c) => c,
+        Err(e) => return fail(e),
+    };
+    let (rows, rhs) = &cones[phase];
+    let generators: Vec<[f64; 6]> = match &spec.cone {
+        scenario::ConeSpec::Contacts(contacts) => run::generators(contacts).unwrap_or_default(),
+        scenario::ConeSpec::Rows { .. } => Vec::new(),
+    };
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({ "H": rows, "h": rhs, "generators": generators })
+        );
+    } else {
+        println!(
+            "phase {phase}: {} rows H w_full <= h, {} generators",
+            rows.len(),
+            generators.len()
+        );
+        for (row, b) in rows.iter().zip(rhs) {
+            let cells: Vec<String> = row.iter().map(|v| format!("{v:>9.5}")).collect();
+            println!("  [{}] <= {b}", cells.join(" "));
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+fn derive() -> ExitCode {
+    let status = croc_codegen::python::derivation_command(&[])
+        .and_then(|mut c| c.status().map_err(Into::into));
+    match status {
+        Ok(s) if s.success() => ExitCode::SUCCESS,
+        Ok(_) => fail("the derivation failed; derivation/curves.json is unchanged"),
+        Err(e) => fail(e),
+    }
+}
+
+fn expand(name: &str) -> ExitCode {
+    let path = croc_codegen::python::curves_path();
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) => return fail(format!("{}: {e}", path.display())),
+    };
+    let derivation = match croc_codegen::load(&text) {
+        Ok(d) => d,
+        Err(e) => return fail(e),
+    };
+    let Some(v) = derivation.variant(name) else {
+        return fail(format!("unknown variant `{name}`"));
+    };
+    match croc_codegen::emit::pretty(&croc_codegen::emit::variant_type(v)) {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
+}

@@ -1,0 +1,178 @@
+//! What `croc solve` prints: a human summary, or one JSON object whose
+//! curves are in the shape ndcurves rebuilds (`t_min`, `t_max`,
+//! `control_points`).
+
+use croc_kernel::problem::{CurvePiece, Formulation, ProblemKind, RowKind, Status};
+use serde_json::{json, Value};
+
+use crate::run::Outcome;
+use crate::scenario::Scenario;
+
+/// The status word used in output.
+pub fn status_name(status: Status) -> &'static str {
+    match status {
+        Status::Feasible => "feasible",
+        Status::Infeasible => "infeasible",
+        Status::IterationLimit => "iteration_limit",
+        Status::NumericalError => "numerical_error",
+    }
+}
+
+fn kind_name(kind: ProblemKind) -> &'static str {
+    match kind {
+        ProblemKind::Transition => "transition",
+        ProblemKind::ZeroStep => "zero_step",
+        ProblemKind::OneStep => "one_step",
+    }
+}
+
+fn row_kind(kind: RowKind) -> &'static str {
+    match kind {
+        RowKind::Dynamic => "dynamic",
+        RowKind::Kinematic => "kinematic",
+        RowKind::Velocity => "velocity",
+        RowKind::Acceleration => "acceleration",
+        RowKind::Bound => "free_point_range",
+    }
+}
+
+fn formulation_json(f: Formulation<f64>) -> Value {
+    match f {
+        Formulation::Continuous => json!("continuous"),
+        Formulation::PointsPerPhase(k) => json!({ "discretized": { "points_per_phase": k } }),
+        Formulation::TimeStep(dt) => json!({ "discretized": { "time_step": dt } }),
+    }
+}
+
+fn piece_json(p: &CurvePiece<f64>) -> Value {
+    json!({ "t_min": p.t_min, "t_max": p.t_max, "control_points": p.control_points() })
+}
+
+/// The `--json` object.
+pub fn json(s: &Scenario, o: &Outcome) -> Value {
+    let sol = &o.solution;
+    let feasible = sol.status == Status::Feasible;
+    let certificate = sol.certificate.map(|c| {
+        let terms: Vec<Value> = (0..c.len)
+            .map(|k| {
+                json!({
+                    "row": c.rows[k],
+                    "weight": c.weights[k],
+                    "phase": c.origins[k].phase,
+                    "kind": row_kind(c.origins[k].kind),
+                })
+            })
+            .collect();
+        json!({ "terms": terms, "residual": c.residual, "gap": c.gap })
+    });
+    json!({
+        "status": status_name(sol.status),
+        "problem": kind_name(s.kind),
+        "variant": s.variant.name(),
+        "formulation": formulation_json(s.formulation),
+        "durations": o.durations,
+        "winner": o.winner,
+        "free_point": if feasible { json!(sol.y) } else { Value::Null },
+        "cost": if feasible { json!(sol.cost) } else { Value::Null },
+        "margin": if feasible { json!(sol.margin) } else { Value::Null },
+        "curve": if feasible {
+            json!({
+                "degree": sol.curve.len - 1,
+                "t_min": sol.curve.t_min,
+                "t_max": sol.curve.t_max,
+                "control_points": sol.curve.control_points(),
+            })
+        } else {
+            Value::Null
+        },
+        "phases": if feasible {
+            sol.pieces[..sol.phase_count].iter().map(piece_json).collect::<Vec<_>>()
+        } else {
+            Vec::new()
+        },
+        "rows": sol.rows,
+        "iterations": sol.iterations,
+        "max_violation": sol.max_violation,
+        "certificate": certificate,
+        "time_us": o.elapsed.as_secs_f64() * 1e6,
+    })
+}
+
+fn vec3(v: &[f64; 3]) -> String {
+    format!("[{:.4}, {:.4}, {:.4}]", v[0], v[1], v[2])
+}
+
+/// The human summary.
+pub fn summary(s: &Scenario, o: &Outcome) -> String {
+    let sol = &o.solution;
+    let info = s.variant.info();
+    let mut out = String::new();
+    let formulation = match s.formulation {
+        Formulation::Continuous => "continuous".to_string(),
+        Formulation::PointsPerPhase(k) => format!("discretized, {k} points per phase"),
+        Formulation::TimeStep(dt) => format!("discretized, time step {dt} s"),
+    };
+    out += &format!(
+        "{} with {} phase(s), curve {} (degree {}), {formulation}\n",
+        kind_name(s.kind),
+        s.phases.len(),
+        info.name,
+        info.degree
+    );
+    out += &format!("status      {}\n", status_name(sol.status));
+    let which = match o.winner {
+        Some(i) => format!("combination {} of {}", i + 1, s.durations.len()),
+        None => format!(
+            "none of {} combinations is feasible; the last tried",
+            s.durations.len()
+        ),
+    };
+    out += &format!("durations   {:?} s ({which})\n", o.durations);
+    if sol.status == Status::Feasible {
+        out += &format!("free point  {}\n", vec3(&sol.y));
+        if let Some(c) = sol.cost {
+            out += &format!("cost        {c:.6e}\n");
+        }
+        if let Some(m) = sol.margin {
+            out += &format!(
+                "margin      {m:.6} (distance to the nearest cone facet, normalised rows)\n"
+            );
+        }
+        let end = sol
+            .curve
+            .control_points()
+            .last()
+            .copied()
+            .unwrap_or_default();
+        out += &format!(
+            "end point   {} at t = {:.3} s\n",
+            vec3(&end),
+            sol.curve.t_max
+        );
+    }
+    if let Some(c) = sol.certificate {
+        let terms: Vec<String> = (0..c.len)
+            .map(|k| {
+                format!(
+                    "row {} ({}, phase {})",
+                    c.rows[k],
+                    row_kind(c.origins[k].kind),
+                    c.origins[k].phase
+                )
+            })
+            .collect();
+        out += &format!(
+            "certificate {} (combination gap {:.3e}, residual {:.1e})\n",
+            terms.join(" + "),
+            c.gap,
+            c.residual
+        );
+    }
+    out += &format!(
+        "rows        {}, iterations {}, {:.1} us\n",
+        sol.rows,
+        sol.iterations,
+        o.elapsed.as_secs_f64() * 1e6
+    );
+    out
+}

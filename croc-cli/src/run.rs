@@ -1,0 +1,182 @@
+//! Runs a validated scenario through the kernel: cones from contacts (or
+//! given rows), the problem, the duration search.
+
+use std::time::{Duration, Instant};
+
+use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace, Contact};
+use croc_kernel::problem::{
+    rows_needed, solve_best, solve_first_feasible, Kinematics, Phase, Problem, Solution, Workspace,
+    WrenchCone,
+};
+
+use crate::scenario::{ConeSpec, ContactSpec, Scenario, ScenarioError, Search};
+
+/// Rows the command's workspace holds.
+pub const MAX_ROWS: usize = 32_768;
+
+/// Reusable state: the cone cache (shared by every scenario of a batch)
+/// and the kernel's workspaces, on the heap.
+#[derive(Default)]
+pub struct Runner {
+    cones: Box<ConeCache<f64, 32, 1024>>,
+    cone_workspace: Box<ConeWorkspace<f64, 4096>>,
+    workspace: Box<Workspace<f64, MAX_ROWS>>,
+}
+
+/// A phase's cone as rows `H` and right-hand sides `h`.
+pub type ConeRows = (Vec<[f64; 6]>, Vec<f64>);
+
+/// The answer to a scenario.
+pub struct Outcome {
+    /// The kernel's answer for the winning (or last tried) durations.
+    pub solution: Solution<f64>,
+    /// Index of the winning combination, if any was feasible.
+    pub winner: Option<usize>,
+    /// The durations of `solution`.
+    pub durations: Vec<f64>,
+    /// Wall-clock time of the solve (cones included).
+    pub elapsed: Duration,
+}
+
+fn kernel_contacts(contacts: &[ContactSpec]) -> Vec<Contact<'_, f64>> {
+    contacts
+        .iter()
+        .map(|c| match c {
+            ContactSpec::Rectangle {
+                center,
+                orientation,
+                length,
+                width,
+                mu,
+            } => Contact::Rectangle {
+                center: *center,
+                orientation: *orientation,
+                length: *length,
+                width: *width,
+                mu: *mu,
+            },
+            ContactSpec::Points { points, normal, mu } => Contact::Points {
+                points,
+                normal: *normal,
+                mu: *mu,
+            },
+        })
+        .collect()
+}
+
+fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
+    let field = match e {
+        ConeError::NonFinite { contact }
+        | ConeError::ZeroNormal { contact }
+        | ConeError::NonUnitNormal { contact }
+        | ConeError::NonPositiveFriction { contact }
+        | ConeError::NonPositiveSize { contact }
+        | ConeError::NotARotation { contact }
+        | ConeError::DuplicatePoint { contact } => format!("phase[{phase}].contacts[{contact}]"),
+        _ => format!("phase[{phase}].contacts"),
+    };
+    let message = match e {
+        ConeError::NonFinite { .. } => "not a finite number".to_string(),
+        ConeError::ZeroNormal { .. } => "zero normal".to_string(),
+        ConeError::NonUnitNormal { .. } => "normal is not unit length".to_string(),
+        ConeError::NonPositiveFriction { .. } => "mu must be positive".to_string(),
+        ConeError::NonPositiveSize { .. } => "length and width must be positive".to_string(),
+        ConeError::NotARotation { .. } => "rotation is not a rotation".to_string(),
+        ConeError::DuplicatePoint { .. } => "two contact points at the same place".to_string(),
+        other => other.to_string(),
+    };
+    ScenarioError { field, message }
+}
+
+impl Runner {
+    /// The rows `H w_full <= h` of every phase.
+    pub fn cones(&mut self, s: &Scenario) -> Result<Vec<ConeRows>, ScenarioError> {
+        s.phases
+            .iter()
+            .enumerate()
+            .map(|(i, ph)| match &ph.cone {
+                ConeSpec::Rows { h, rhs } => Ok((h.clone(), rhs.clone())),
+                ConeSpec::Contacts(contacts) => {
+                    let contacts = kernel_contacts(contacts);
+                    let cone = self
+                        .cones
+                        .cone(&contacts, &mut self.cone_workspace)
+                        .map_err(|e| cone_error(i, e))?;
+                    Ok((cone.rows().to_vec(), vec![0.0; cone.rows().len()]))
+                }
+            })
+            .collect()
+    }
+
+    /// Solves the scenario.
+    pub fn run(&mut self, s: &Scenario) -> Result<Outcome, ScenarioError> {
+        let started = Instant::now();
+        let cones = self.cones(s)?;
+        let phases: Vec<Phase<'_, f64>> = cones
+            .iter()
+            .zip(&s.phases)
+            .map(|((h, rhs), spec)| Phase {
+                cone: WrenchCone {
+                    h_rows: h,
+                    h_rhs: rhs,
+                },
+                kinematics: spec
+                    .kinematics
+                    .as_ref()
+                    .map(|(a, b)| Kinematics { rows: a, rhs: b }),
+            })
+            .collect();
+        let problem = Problem {
+            mass: s.mass,
+            gravity: s.gravity,
+            kind: s.kind,
+            variant: s.variant,
+            phases: &phases,
+            start: s.start,
+            goal: s.goal,
+            formulation: s.formulation,
+            cost: s.cost,
+            max_velocity: s.max_velocity,
+            max_acceleration: s.max_acceleration,
+            margin: s.margin,
+        };
+        for (i, d) in s.durations.iter().enumerate() {
+            let needed = rows_needed(&problem, d);
+            if needed > MAX_ROWS {
+                return Err(ScenarioError {
+                    field: format!("problem.durations[{i}]"),
+                    message: format!(
+                        "needs {needed} constraint rows, at most {MAX_ROWS}: use fewer samples"
+                    ),
+                });
+            }
+        }
+        let candidates: Vec<&[f64]> = s.durations.iter().map(Vec::as_slice).collect();
+        let result = match s.search {
+            Search::First => solve_first_feasible(&problem, &candidates, &mut self.workspace),
+            Search::Best => solve_best(&problem, &candidates, &mut self.workspace),
+        };
+        let (solution, winner) = result.map_err(|e| ScenarioError {
+            field: "problem".into(),
+            message: e.to_string(),
+        })?;
+        let durations = s
+            .durations
+            .get(winner.unwrap_or(s.durations.len() - 1))
+            .cloned()
+            .unwrap_or_default();
+        Ok(Outcome {
+            solution,
+            winner,
+            durations,
+            elapsed: started.elapsed(),
+        })
+    }
+}
+
+/// The wrench generators of a stance (for `croc cone`).
+pub fn generators(contacts: &[ContactSpec]) -> Result<Vec<[f64; 6]>, ConeError> {
+    let contacts = kernel_contacts(contacts);
+    let points = croc_kernel::cone::contact_points(&contacts)?;
+    Ok(croc_kernel::cone::generators(&points).as_slice().to_vec())
+}
