@@ -229,3 +229,24 @@ fn expand_shows_the_generated_rust() {
         Some(2)
     );
 }
+
+#[test]
+fn the_readme_example_scenario_is_valid() {
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
+            .unwrap();
+    let start = readme
+        .find("```toml\n")
+        .expect("a toml example in the README")
+        + 8;
+    let end = start + readme[start..].find("```").unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("readme.toml");
+    std::fs::write(&path, &readme[start..end]).unwrap();
+    let out = croc().arg("solve").arg(&path).output().unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        matches!(out.status.code(), Some(0 | 1)),
+        "the README example is rejected: {stderr}"
+    );
+}
