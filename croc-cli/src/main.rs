@@ -2,6 +2,9 @@
 //!
 //! ```text
 //! croc solve [FILE] [--json]     solve a scenario (the shipped walking step without FILE)
+//! croc solve FILE --plot OUT.svg  ... and draw it
+//! croc plot FILE -o OUT.svg      draw the answer (CoM path over the contacts, c/dc/ddc)
+//! croc batch DIR|FILES... [--json]   many scenarios, a summary table
 //! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
 //! croc derive                    rerun the sympy derivation (pinned sympy)
 //! croc expand VARIANT            the Rust generated for one curve variant
@@ -9,6 +12,8 @@
 //! Exit codes: 0 feasible, 1 infeasible, 2 bad input, 3 iteration limit or
 //! numerical error.
 
+mod batch;
+mod plot;
 mod report;
 mod run;
 mod scenario;
@@ -42,6 +47,26 @@ enum Command {
         /// Print one JSON object instead of the summary.
         #[arg(long)]
         json: bool,
+        /// Also draw the answer as an SVG.
+        #[arg(long, value_name = "OUT.svg")]
+        plot: Option<PathBuf>,
+    },
+    /// Draw a scenario's answer: the CoM path over the contacts, and c, dc, ddc against time.
+    Plot {
+        /// Scenario file.
+        file: PathBuf,
+        /// The SVG to write.
+        #[arg(short, long, value_name = "OUT.svg")]
+        output: PathBuf,
+    },
+    /// Solve many scenarios: every .toml/.json in a folder, or the files given.
+    Batch {
+        /// Folders or files.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// Print one JSON object instead of the table.
+        #[arg(long)]
+        json: bool,
     },
     /// Print a phase's contact wrench cone: rows H w_full <= 0 and generators.
     Cone {
@@ -66,8 +91,23 @@ enum Command {
 const BAD_INPUT: u8 = 2;
 
 fn main() -> ExitCode {
-    match Cli::parse().command {
-        Command::Solve { file, json } => solve(file, json),
+    let cli = Cli::parse();
+    // The kernel's fixed-capacity workspaces (megabytes for thousands of
+    // rows) are built by value before they are boxed: give them room.
+    let worker = std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(move || dispatch(cli));
+    match worker.map(|w| w.join()) {
+        Ok(Ok(code)) => code,
+        _ => fail("internal error: the solver thread did not finish"),
+    }
+}
+
+fn dispatch(cli: Cli) -> ExitCode {
+    match cli.command {
+        Command::Solve { file, json, plot } => solve(file, json, plot),
+        Command::Plot { file, output } => solve(Some(file), false, Some(output)),
+        Command::Batch { paths, json } => batch::run(&paths, json),
         Command::Cone { file, phase, json } => cone(file, phase, json),
         Command::Derive => derive(),
         Command::Expand { variant } => expand(&variant),
@@ -79,7 +119,7 @@ fn fail(message: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(BAD_INPUT)
 }
 
-fn solve(file: Option<PathBuf>, json: bool) -> ExitCode {
+fn solve(file: Option<PathBuf>, json: bool, plot: Option<PathBuf>) -> ExitCode {
     let scenario = match &file {
         Some(path) => scenario::load(path),
         None => scenario::parse(DEFAULT_SCENARIO, false, "scenarios/walking_step.toml"),
@@ -92,6 +132,11 @@ fn solve(file: Option<PathBuf>, json: bool) -> ExitCode {
         Ok(o) => o,
         Err(e) => return fail(e),
     };
+    if let Some(out) = &plot {
+        if let Err(e) = plot::write_svg(&scenario, &outcome, out) {
+            return fail(format!("{}: {e}", out.display()));
+        }
+    }
     if json {
         println!("{}", report::json(&scenario, &outcome));
     } else {
@@ -99,6 +144,9 @@ fn solve(file: Option<PathBuf>, json: bool) -> ExitCode {
             println!("scenario    the shipped flat-ground walking step (croc-cli/scenarios/walking_step.toml)");
         }
         print!("{}", report::summary(&scenario, &outcome));
+        if let Some(out) = &plot {
+            println!("plot        {}", out.display());
+        }
     }
     match outcome.solution.status {
         Status::Feasible => ExitCode::SUCCESS,

@@ -38,30 +38,32 @@ pub struct Outcome {
     pub elapsed: Duration,
 }
 
+/// The kernel's view of a validated contact (points borrowed).
+pub fn kernel_contact(c: &ContactSpec) -> Contact<'_, f64> {
+    match c {
+        ContactSpec::Rectangle {
+            center,
+            orientation,
+            length,
+            width,
+            mu,
+        } => Contact::Rectangle {
+            center: *center,
+            orientation: *orientation,
+            length: *length,
+            width: *width,
+            mu: *mu,
+        },
+        ContactSpec::Points { points, normal, mu } => Contact::Points {
+            points,
+            normal: *normal,
+            mu: *mu,
+        },
+    }
+}
+
 fn kernel_contacts(contacts: &[ContactSpec]) -> Vec<Contact<'_, f64>> {
-    contacts
-        .iter()
-        .map(|c| match c {
-            ContactSpec::Rectangle {
-                center,
-                orientation,
-                length,
-                width,
-                mu,
-            } => Contact::Rectangle {
-                center: *center,
-                orientation: *orientation,
-                length: *length,
-                width: *width,
-                mu: *mu,
-            },
-            ContactSpec::Points { points, normal, mu } => Contact::Points {
-                points,
-                normal: *normal,
-                mu: *mu,
-            },
-        })
-        .collect()
+    contacts.iter().map(kernel_contact).collect()
 }
 
 fn cone_error(phase: usize, e: ConeError) -> ScenarioError {

@@ -250,3 +250,70 @@ fn the_readme_example_scenario_is_valid() {
         "the README example is rejected: {stderr}"
     );
 }
+
+#[test]
+fn plot_writes_an_svg_of_the_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("step.svg");
+    let out = croc()
+        .arg("plot")
+        .arg(scenarios().join("walking_step.toml"))
+        .arg("-o")
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
+    for needle in [
+        "top view",
+        "CoM path",
+        "control points",
+        "ddc against time",
+        "c0_dc0_ddc0_ddc1_dc1_c1",
+    ] {
+        assert!(text.contains(needle), "{needle}");
+    }
+    // An infeasible answer has no curve: a clear error, no file.
+    let none = dir.path().join("none.svg");
+    let out = croc()
+        .args(["solve", "--plot"])
+        .arg(&none)
+        .arg(scenarios().join("zero_step_too_fast.toml"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("no curve to plot"));
+}
+
+#[test]
+fn batch_runs_a_folder_and_summarises() {
+    let out = croc().arg("batch").arg(scenarios()).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("5 scenarios: 3 feasible, 2 infeasible, 0 other, 0 errors"),
+        "{text}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "schema = 2").unwrap();
+    let out = croc()
+        .args(["batch", "--json"])
+        .arg(scenarios().join("one_step.toml"))
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["summary"]["feasible"], 1);
+    assert_eq!(v["summary"]["errors"], 1);
+    assert_eq!(v["scenarios"][1]["status"], "error");
+}
