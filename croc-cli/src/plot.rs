@@ -14,8 +14,9 @@ fn bezier(points: &[[f64; 3]], s: f64) -> [f64; 3] {
     let mut work = points.to_vec();
     for level in (1..work.len()).rev() {
         for i in 0..level {
-            for k in 0..3 {
-                work[i][k] = (1.0 - s) * work[i][k] + s * work[i + 1][k];
+            let next = work[i + 1];
+            for (a, b) in work[i].iter_mut().zip(next) {
+                *a = (1.0 - s) * *a + s * b;
             }
         }
     }
