@@ -317,3 +317,13 @@ fn batch_runs_a_folder_and_summarises() {
     assert_eq!(v["summary"]["errors"], 1);
     assert_eq!(v["scenarios"][1]["status"], "error");
 }
+
+#[test]
+fn nearly_dependent_sampled_rows_give_a_valid_certificate() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/near_dependent_rows.toml");
+    let (code, v) = solve_json(&path);
+    assert_eq!((code, v["status"].as_str().unwrap()), (1, "infeasible"));
+    assert!(v["certificate"]["residual"].as_f64().unwrap() < 1e-12);
+    assert!(v["certificate"]["gap"].as_f64().unwrap() < -1e-3);
+}

@@ -190,6 +190,32 @@ impl<F: Real, const N: usize> Active<F, N> {
     }
 }
 
+/// `L^-1 v` for lower-triangular `L`.
+fn forward<F: Real, const N: usize>(l: &[[F; N]; N], v: &[F; N]) -> Option<[F; N]> {
+    let mut x = [F::ZERO; N];
+    for i in 0..N {
+        let mut sum = *v.get(i)?;
+        for k in 0..i {
+            sum -= at(l, i, k)? * *x.get(k)?;
+        }
+        *x.get_mut(i)? = sum / at(l, i, i)?;
+    }
+    Some(x)
+}
+
+/// `L^-T v` for lower-triangular `L`.
+fn backward<F: Real, const N: usize>(l: &[[F; N]; N], v: &[F; N]) -> Option<[F; N]> {
+    let mut x = [F::ZERO; N];
+    for i in (0..N).rev() {
+        let mut sum = *v.get(i)?;
+        for k in i + 1..N {
+            sum -= at(l, k, i)? * *x.get(k)?;
+        }
+        *x.get_mut(i)? = sum / at(l, i, i)?;
+    }
+    Some(x)
+}
+
 fn mat_vec<F: Real, const N: usize>(m: &[[F; N]; N], v: &[F; N]) -> [F; N] {
     let mut out = [F::ZERO; N];
     for (o, row) in out.iter_mut().zip(m) {
@@ -298,39 +324,58 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
             out.iterations += 1;
             let q = active.len;
-            let ginv_np = mat_vec(&g_inv, &n_p);
-            // r = (N^T G^-1 N)^-1 N^T G^-1 n_p
-            let mut r = [F::ZERO; N];
-            if q > 0 {
-                let mut m = [[F::ZERO; N]; N];
-                let mut v = [F::ZERO; N];
-                for i in 0..q {
-                    let ni = active.normals.get(i)?;
-                    let ginv_ni = mat_vec(&g_inv, ni);
-                    *v.get_mut(i)? = dot(&ginv_ni, &n_p);
-                    for j in 0..q {
-                        set(&mut m, i, j, dot(&ginv_ni, active.normals.get(j)?))?;
+            // Work in the metric of G (G = L L^T, v~ = L^-1 v): orthonormalise
+            // the active rows there (modified Gram-Schmidt, two passes) so that
+            // r = (N^T G^-1 N)^-1 N^T G^-1 n_p comes from a triangular solve
+            // on R, whose condition number is that of N~, not its square.
+            let tp = forward(&l, &n_p)?;
+            let mut qm = [[F::ZERO; N]; N];
+            let mut rm = [[F::ZERO; N]; N];
+            for k in 0..q {
+                let mut v = forward(&l, active.normals.get(k)?)?;
+                for _ in 0..2 {
+                    for j in 0..k {
+                        let qj = *qm.get(j)?;
+                        let c = dot(&qj, &v);
+                        let prior = at(&rm, j, k)?;
+                        set(&mut rm, j, k, prior + c)?;
+                        for (a, b) in v.iter_mut().zip(&qj) {
+                            *a -= c * *b;
+                        }
                     }
                 }
-                let m_scale = (0..q).try_fold(F::ZERO, |acc, i| Some(acc.max(at(&m, i, i)?)))?;
-                // Rows enter only when clearly independent of the set (the
-                // `dependent` test below), so M is positive definite; the
-                // pivot floor only guards against breakdown.
-                let lm = cholesky(&m, q, m_scale * F::EPSILON * F::EPSILON)?;
-                r = cholesky_solve(&lm, q, &v)?;
+                let norm = dot(&v, &v).sqrt();
+                if !greater(norm, F::ZERO) {
+                    return Some(QpStatus::NumericalError);
+                }
+                set(&mut rm, k, k, norm)?;
+                *qm.get_mut(k)? = v.map(|a| a / norm);
             }
-            // z = -G^-1 (n_p - N r): the primal direction.
-            let mut projected = n_p;
-            for (i, ri) in r.iter().enumerate().take(q) {
-                let ni = active.normals.get(i)?;
-                for (pj, nj) in projected.iter_mut().zip(ni) {
-                    *pj -= *ri * *nj;
+            let mut residual = tp;
+            let mut c = [F::ZERO; N];
+            for _ in 0..2 {
+                for j in 0..q {
+                    let qj = *qm.get(j)?;
+                    let cj = dot(&qj, &residual);
+                    *c.get_mut(j)? += cj;
+                    for (a, b) in residual.iter_mut().zip(&qj) {
+                        *a -= cj * *b;
+                    }
                 }
             }
-            let z = mat_vec(&g_inv, &projected).map(|v| -v);
-            let descent = -dot(&n_p, &z); // >= 0
-                                          // With N independent rows active, n_p lies in their span: z = 0.
-            let primal_zero = q >= N || !greater(descent, dependent * dot(&n_p, &ginv_np));
+            let mut r = [F::ZERO; N];
+            for k in (0..q).rev() {
+                let mut sum = *c.get(k)?;
+                for j in k + 1..q {
+                    sum -= at(&rm, k, j)? * *r.get(j)?;
+                }
+                *r.get_mut(k)? = sum / at(&rm, k, k)?;
+            }
+            // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
+            let z = backward(&l, &residual)?.map(|v| -v);
+            let descent = dot(&residual, &residual); // = -n_p . z >= 0
+                                                     // With N independent rows active, n_p lies in their span: z = 0.
+            let primal_zero = q >= N || !greater(descent, dependent * dot(&tp, &tp));
 
             // Partial step: the first active multiplier to reach zero.
             let mut partial: Option<(usize, F)> = None;
