@@ -44,6 +44,8 @@ fn shipped_scenarios_have_their_expected_status() {
         ("zero_step_too_fast.toml", 1, "infeasible"),
         ("one_step.toml", 0, "feasible"),
         ("acceleration_bound_too_small.toml", 1, "infeasible"),
+        ("inclined_platform.toml", 0, "feasible"),
+        ("gap_crossing.toml", 0, "feasible"),
     ];
     let shipped = std::fs::read_dir(scenarios()).unwrap().count();
     assert_eq!(
@@ -81,6 +83,13 @@ fn shipped_scenarios_have_their_expected_status() {
             assert!(v["curve"].is_null());
         }
     }
+}
+
+#[test]
+fn the_gap_is_crossed_dynamically_not_quasi_statically() {
+    // The slow (near-static) combination fails; the walking-speed one wins.
+    let (code, v) = solve_json(&scenarios().join("gap_crossing.toml"));
+    assert_eq!((code, v["winner"].as_u64()), (0, Some(1)));
 }
 
 #[test]
