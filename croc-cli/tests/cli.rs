@@ -308,7 +308,7 @@ fn batch_runs_a_folder_and_summarises() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
-        text.contains("5 scenarios: 3 feasible, 2 infeasible, 0 other, 0 errors"),
+        text.contains("7 scenarios: 5 feasible, 2 infeasible, 0 other, 0 errors"),
         "{text}"
     );
     let dir = tempfile::tempdir().unwrap();
