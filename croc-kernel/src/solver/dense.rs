@@ -59,8 +59,8 @@ pub(crate) fn cholesky<F: Real, const N: usize>(
     Some(l)
 }
 
-/// Solves `L L^T x = b` on the leading `q` entries (the rest are zero).
-pub(crate) fn cholesky_solve<F: Real, const N: usize>(
+/// `L^-1 b` on the leading `q` entries, `L` lower triangular.
+pub(crate) fn forward<F: Real, const N: usize>(
     l: &[[F; N]; N],
     q: usize,
     b: &[F; N],
@@ -73,15 +73,33 @@ pub(crate) fn cholesky_solve<F: Real, const N: usize>(
         }
         *y.get_mut(i)? = sum / at(l, i, i)?;
     }
+    Some(y)
+}
+
+/// `L^-T b` on the leading `q` entries, `L` lower triangular.
+pub(crate) fn backward<F: Real, const N: usize>(
+    l: &[[F; N]; N],
+    q: usize,
+    b: &[F; N],
+) -> Option<[F; N]> {
     let mut x = [F::ZERO; N];
     for i in (0..q).rev() {
-        let mut sum = *y.get(i)?;
+        let mut sum = *b.get(i)?;
         for k in i + 1..q {
             sum -= at(l, k, i)? * *x.get(k)?;
         }
         *x.get_mut(i)? = sum / at(l, i, i)?;
     }
     Some(x)
+}
+
+/// Solves `L L^T x = b` on the leading `q` entries (the rest are zero).
+pub(crate) fn cholesky_solve<F: Real, const N: usize>(
+    l: &[[F; N]; N],
+    q: usize,
+    b: &[F; N],
+) -> Option<[F; N]> {
+    backward(l, q, &forward(l, q, b)?)
 }
 
 /// Solves the square system `A x = b` by Gaussian elimination with partial

@@ -17,7 +17,7 @@
 //! instead of being updated (as the original QR-update scheme does): for
 //! `N <= 4` that is a few dozen flops, simpler and just as stable.
 
-use super::dense::{at, cholesky, cholesky_solve, dot, greater, set};
+use super::dense::{at, backward, cholesky, cholesky_solve, dot, forward, greater, set};
 use crate::real::Real;
 
 /// The rows `n_j^T x <= b_j` a QP reads, by index. Lets callers present
@@ -190,32 +190,6 @@ impl<F: Real, const N: usize> Active<F, N> {
     }
 }
 
-/// `L^-1 v` for lower-triangular `L`.
-fn forward<F: Real, const N: usize>(l: &[[F; N]; N], v: &[F; N]) -> Option<[F; N]> {
-    let mut x = [F::ZERO; N];
-    for i in 0..N {
-        let mut sum = *v.get(i)?;
-        for k in 0..i {
-            sum -= at(l, i, k)? * *x.get(k)?;
-        }
-        *x.get_mut(i)? = sum / at(l, i, i)?;
-    }
-    Some(x)
-}
-
-/// `L^-T v` for lower-triangular `L`.
-fn backward<F: Real, const N: usize>(l: &[[F; N]; N], v: &[F; N]) -> Option<[F; N]> {
-    let mut x = [F::ZERO; N];
-    for i in (0..N).rev() {
-        let mut sum = *v.get(i)?;
-        for k in i + 1..N {
-            sum -= at(l, k, i)? * *x.get(k)?;
-        }
-        *x.get_mut(i)? = sum / at(l, i, i)?;
-    }
-    Some(x)
-}
-
 fn mat_vec<F: Real, const N: usize>(m: &[[F; N]; N], v: &[F; N]) -> [F; N] {
     let mut out = [F::ZERO; N];
     for (o, row) in out.iter_mut().zip(m) {
@@ -328,11 +302,11 @@ fn run<F: Real, const N: usize, const K: usize>(
             // the active rows there (modified Gram-Schmidt, two passes) so that
             // r = (N^T G^-1 N)^-1 N^T G^-1 n_p comes from a triangular solve
             // on R, whose condition number is that of N~, not its square.
-            let tp = forward(&l, &n_p)?;
+            let tp = forward(&l, N, &n_p)?;
             let mut qm = [[F::ZERO; N]; N];
             let mut rm = [[F::ZERO; N]; N];
             for k in 0..q {
-                let mut v = forward(&l, active.normals.get(k)?)?;
+                let mut v = forward(&l, N, active.normals.get(k)?)?;
                 for _ in 0..2 {
                     for j in 0..k {
                         let qj = *qm.get(j)?;
@@ -372,7 +346,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                 *r.get_mut(k)? = sum / at(&rm, k, k)?;
             }
             // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
-            let z = backward(&l, &residual)?.map(|v| -v);
+            let z = backward(&l, N, &residual)?.map(|v| -v);
             let descent = dot(&residual, &residual); // = -n_p . z >= 0
                                                      // With N independent rows active, n_p lies in their span: z = 0.
             let primal_zero = q >= N || !greater(descent, dependent * dot(&tp, &tp));
