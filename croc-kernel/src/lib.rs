@@ -1,11 +1,14 @@
 //! The CROC kernel: `#![no_std]`, no heap, no panics.
 //!
-//! This part holds the curve variants generated from the sympy derivation
-//! (`derivation/curves.json`, expanded by `croc_macros::curve_variants!`):
-//! for each set of boundary constraints, the CoM Bezier curve with one free
-//! control point `y` and the 6-D wrench curve `w(t) = W(t) y + s(t)` that
-//! makes the centroidal dynamics linear in `y` (Fernbach, Tonneau, Taix,
-//! IROS 2018; conventions in MATH.md).
+//! - [`variants`] and [`curve`]: the curve variants generated from the sympy
+//!   derivation (`derivation/curves.json`, expanded by
+//!   `croc_macros::curve_variants!`): for each set of boundary constraints,
+//!   the CoM Bezier curve with one free control point `y` and the 6-D wrench
+//!   curve `w(t) = W(t) y + s(t)` that makes the centroidal dynamics linear
+//!   in `y` (Fernbach, Tonneau, Taix, IROS 2018; conventions in MATH.md);
+//! - [`cone`]: contact wrench cones from contacts;
+//! - [`problem`]: transition and capturability problems, assembled and solved;
+//! - [`solver`]: the dense dual active-set QP with its certificates.
 //!
 //! ```
 //! use croc_kernel::{BoundaryConditions, CurveVariant, VariantId};
