@@ -49,7 +49,7 @@ pub mod solver;
 pub mod variant;
 
 /// The generated variants: one zero-sized type per constraint set, each
-/// implementing [`CurveVariant`], and [`VariantId`](variants::VariantId) to
+/// implementing [`CurveVariant`], and [`VariantId`] to
 /// pick one at run time.
 pub mod variants {
     croc_macros::curve_variants!(path = "derivation/curves.json");
