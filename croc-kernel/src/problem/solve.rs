@@ -68,7 +68,7 @@ pub fn solve<F: Real, const ROWS: usize>(
         solve_qp(&hessian, &linear, &dense, &settings)
     };
     if problem.cost == Cost::RobustMargin && qp.status == QpStatus::Optimal {
-        let (y, iterations) = max_margin(workspace, &hessian, &linear, &settings);
+        let (y, iterations) = max_margin(workspace, reference_point(problem), &settings);
         qp.iterations += iterations;
         if let Some(y) = y {
             qp.x = y;
@@ -295,14 +295,10 @@ impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
 /// best `y` found (if any) and the iterations used.
 fn max_margin<F: Real, const ROWS: usize>(
     ws: &Workspace<F, ROWS>,
-    hessian: &[[F; 3]; 3],
-    linear: &[F; 3],
+    y_ref: [F; 3],
     settings: &QpSettings<F>,
 ) -> (Option<[F; 3]>, usize) {
     let eps = F::from_f64(1e-6);
-    // The feasibility objective is |y - y_ref|^2: recover y_ref = -a / G_00.
-    let g0 = hessian[0][0];
-    let y_ref = linear.map(|a| -a / g0);
     let mut g4 = [[F::ZERO; 4]; 4];
     for (i, row) in g4.iter_mut().enumerate() {
         if let Some(v) = row.get_mut(i) {
