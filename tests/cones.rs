@@ -366,7 +366,10 @@ fn the_closed_form_rectangle_equals_the_general_algorithm() {
 #[test]
 fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
     use croc_kernel::cone::{ConeCache, Stance};
-    use croc_kernel::problem::{solve_first_feasible, Cost, ProblemKind, Status, Workspace};
+    use croc_kernel::problem::{
+        solve_first_feasible, Cost, ProblemKind, Status, Support, Workspace,
+    };
+    use croc_tests::{assert_verified, TestPhase};
     let both = [foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])];
     let left = [foot([0.0, 0.1, 0.0])];
     let after = [foot([0.0, 0.1, 0.0]), foot([0.3, -0.1, 0.0])];
@@ -390,13 +393,11 @@ fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
     for round in 0..2 {
         let phases = cache.phases(&stances, &mut ws).unwrap();
         let phases = phases.as_slice();
-        assert_eq!(
-            phases
-                .iter()
-                .map(|p| p.cone.h_rows.len())
-                .collect::<Vec<_>>(),
-            [16, 16, 38]
-        );
+        let rows = |p: &croc_kernel::problem::Phase<'_, f64>| match p.support {
+            Support::Contact(cone) => cone.h_rows.len(),
+            Support::Flight => 0,
+        };
+        assert_eq!(phases.iter().map(rows).collect::<Vec<_>>(), [16, 16, 38]);
         let mut problem =
             croc_tests::problem(phases, ProblemKind::Transition, "c0_dc0_ddc0_ddc1_dc1_c1");
         problem.goal.c = [0.15, 0.0, 0.8];
@@ -405,8 +406,14 @@ fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
         let (s, winner) = solve_first_feasible(&problem, &candidates, &mut qp_ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "round {round}");
         assert!(winner.is_some());
-        let worst = croc_tests::sampled_violation(&s, phases, 50.0, [0.0, 0.0, -9.81], 1000);
-        assert!(worst <= 1e-9, "sampled violation {worst}");
+        // The same stances as the verifier sees them: contacts, not rows.
+        let spec = |c: [f64; 3]| croc_tests::foot(c);
+        let check = [
+            TestPhase::contacts(vec![spec([0.0, 0.1, 0.0]), spec([0.0, -0.1, 0.0])]),
+            TestPhase::contacts(vec![spec([0.0, 0.1, 0.0])]),
+            TestPhase::contacts(vec![spec([0.0, 0.1, 0.0]), spec([0.3, -0.1, 0.0])]),
+        ];
+        assert_verified(&problem, &check, candidates[winner.unwrap()], &s, 1000);
         assert_eq!(cache.stats(), (3 * round as u64, 3), "round {round}");
     }
     // A fourth and fifth stance evict the least recently used entry.

@@ -7,26 +7,13 @@ use croc_kernel::problem::{
 use croc_kernel::VariantId;
 use croc_tests::*;
 
-const G: [f64; 3] = [0.0, 0.0, -9.81];
-const MASS: f64 = 50.0;
-
-struct Fixture {
-    stance: Cone,
-    after_step: Cone,
-}
-
-impl Fixture {
-    fn new() -> Fixture {
-        Fixture {
-            stance: Cone::flat_foot([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5),
-            // Both feet after stepping 0.4 m ahead (the rectangle spanning them).
-            after_step: Cone::flat_foot([0.2, 0.0, 0.0], 0.4 + 0.2172, 0.138, 0.5),
-        }
-    }
-
-    fn phases(&self) -> [Phase<'_, f64>; 2] {
-        [self.stance.phase(), self.after_step.phase()]
-    }
+/// Standing on one foot, then on both after stepping 0.4 m ahead; the
+/// cones computed by the kernel from the feet.
+fn stances() -> Vec<TestPhase> {
+    vec![
+        TestPhase::contacts(vec![foot([0.0, 0.0, 0.0])]),
+        TestPhase::contacts(vec![foot([0.0, 0.0, 0.0]), foot([0.4, 0.0, 0.0])]),
+    ]
 }
 
 fn problem<'a>(phases: &'a [Phase<'a, f64>], kind: ProblemKind, speed: f64) -> Problem<'a, f64> {
@@ -38,8 +25,8 @@ fn problem<'a>(phases: &'a [Phase<'a, f64>], kind: ProblemKind, speed: f64) -> P
 
 #[test]
 fn a_step_captures_what_standing_cannot() {
-    let f = Fixture::new();
-    let phases = f.phases();
+    let stances = stances();
+    let phases = kernel_phases(&stances);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let speed = 0.5;
     // Standing on the first foot only: not capturable for any of these durations.
@@ -61,7 +48,8 @@ fn a_step_captures_what_standing_cannot() {
     .unwrap();
     assert_eq!(s.status, Status::Feasible);
     assert!(s.cost.unwrap() > 0.0);
-    assert!(sampled_violation(&s, &phases, MASS, G, 1000) <= 1e-9);
+    let p = problem(&phases, ProblemKind::OneStep, speed);
+    assert_verified(&p, &stances, &[0.2, 1.0], &s, 1000);
     // It comes to rest beyond the first foot, over the new support.
     assert!(s.y[0] > 0.11 && s.y[0] < 0.51, "{:?}", s.y);
     let pts = s.curve.control_points();
@@ -70,26 +58,21 @@ fn a_step_captures_what_standing_cannot() {
 
 #[test]
 fn too_fast_even_for_one_step() {
-    let f = Fixture::new();
-    let phases = f.phases();
+    let stances = stances();
+    let phases = kernel_phases(&stances);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     for durations in [[0.3, 1.2], [0.5, 1.0], [0.2, 2.0]] {
-        let s = solve(
-            &problem(&phases, ProblemKind::OneStep, 4.0),
-            &durations,
-            &mut ws,
-        )
-        .unwrap();
+        let p = problem(&phases, ProblemKind::OneStep, 4.0);
+        let s = solve(&p, &durations, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{durations:?}");
-        let cert = s.certificate.unwrap();
-        assert!(cert.residual <= 1e-9 && cert.gap < -1e-9);
+        assert_certificate(&p, &durations, &s);
     }
 }
 
 #[test]
 fn every_at_rest_variant_gives_a_checked_answer() {
-    let f = Fixture::new();
-    let phases = f.phases();
+    let stances = stances();
+    let phases = kernel_phases(&stances);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let mut feasible = 0;
     for v in VariantId::ALL.into_iter().filter(|v| {
@@ -106,18 +89,9 @@ fn every_at_rest_variant_gives_a_checked_answer() {
             match s.status {
                 Status::Feasible => {
                     feasible += 1;
-                    if formulation == Formulation::Continuous {
-                        assert!(
-                            sampled_violation(&s, &phases, MASS, G, 1000) <= 1e-9,
-                            "{}",
-                            v.name()
-                        );
-                    }
+                    assert_verified(&p, &stances, &[0.2, 1.0], &s, 1000);
                 }
-                Status::Infeasible => {
-                    let cert = s.certificate.unwrap();
-                    assert!(cert.residual <= s.tolerance && cert.gap < -s.tolerance);
-                }
+                Status::Infeasible => assert_certificate(&p, &[0.2, 1.0], &s),
                 other => panic!("{}: {other:?}", v.name()),
             }
         }

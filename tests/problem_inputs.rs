@@ -1,18 +1,27 @@
 //! Bad input is a typed error naming what is wrong; no input, however
 //! broken (NaN, infinities, 1e300, zero rows, degenerate cones), panics.
 
+use croc_cli::scenario::ContactSpec;
+use croc_kernel::cone::Orientation;
 use croc_kernel::problem::{
     rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Phase, Problem,
-    ProblemError, ProblemKind, RowKind, State, Status, Workspace, WrenchCone,
+    ProblemError, ProblemKind, Region, RowKind, State, Status, Workspace,
 };
-use croc_kernel::VariantId;
+use croc_kernel::{Constraint, VariantId};
 use croc_tests::*;
 use proptest::prelude::*;
 
 const G: [f64; 3] = [0.0, 0.0, -9.81];
 
+/// A 0.3 m square foot under the CoM: the kernel's 16-row cone.
 fn foot() -> (Vec<[f64; 6]>, Vec<f64>) {
-    let h = flat_foot_cone([0.0, 0.0, 0.0], 0.3, 0.3, 0.5);
+    let h = kernel_cone(&[ContactSpec::Rectangle {
+        center: [0.0; 3],
+        orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+        length: 0.3,
+        width: 0.3,
+        mu: 0.5,
+    }]);
     let z = vec![0.0; h.len()];
     (h, z)
 }
@@ -26,13 +35,7 @@ fn base<'a>(phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
 #[test]
 fn every_bad_input_has_its_error() {
     let (h, z) = foot();
-    let phase = Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &z,
-        },
-        kinematics: None,
-    };
+    let phase = Phase::contact(&h, &z);
     let one = [phase];
     let mut ws: Box<Workspace<f64, 1024>> = Box::default();
     let check = |p: Problem<'_, f64>, d: &[f64], ws: &mut Workspace<f64, 1024>, e: ProblemError| {
@@ -69,9 +72,77 @@ fn every_bad_input_has_its_error() {
         &mut ws,
         ProblemError::TooManyPhases(9),
     );
+    // Out of the accepted ranges (crate::limits): named, with the range.
+    let mut p = base(&one);
+    p.mass = 1e7;
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::OutOfRange {
+            what: "mass",
+            min: 1e-3,
+            max: 1e6,
+        },
+    );
+    let mut p = base(&one);
+    p.start.c[0] = 1e200;
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::OutOfRange {
+            what: "start.c",
+            min: 0.0,
+            max: 1e4,
+        },
+    );
+    check(
+        base(&one),
+        &[5e-324],
+        &mut ws,
+        ProblemError::OutOfRange {
+            what: "durations",
+            min: 1e-3,
+            max: 1e3,
+        },
+    );
+    for margin in [1e308, -0.1] {
+        let mut p = base(&one);
+        p.margin = margin;
+        check(
+            p,
+            &[1.0],
+            &mut ws,
+            ProblemError::OutOfRange {
+                what: "margin",
+                min: 0.0,
+                max: 1e4,
+            },
+        );
+    }
+    let mut p = base(&one);
+    p.region = Some(Region {
+        min: [0.0, 1.0, 0.0],
+        max: [1.0, 0.0, 1.0],
+    });
+    check(p, &[1.0], &mut ws, ProblemError::EmptyRegion(1));
+    // Capturability names the constraint at fault; a transition takes any variant.
+    let mut p = base(&one);
+    p.kind = ProblemKind::ZeroStep;
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::VariantMismatch {
+            kind: ProblemKind::ZeroStep,
+            constraint: Constraint::EndPos,
+            missing: false,
+        },
+    );
     let mut p = base(&one);
     p.variant = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
-    check(p, &[1.0], &mut ws, ProblemError::VariantMismatch);
+    assert!(solve(&p, &[1.0], &mut ws).is_ok());
     let mut p = base(&one);
     p.formulation = Formulation::PointsPerPhase(1);
     check(p, &[1.0], &mut ws, ProblemError::BadSampling);
@@ -88,13 +159,7 @@ fn every_bad_input_has_its_error() {
         &mut ws,
         ProblemError::NonPositiveBound("max_acceleration"),
     );
-    let short = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &z[..3],
-        },
-        kinematics: None,
-    }];
+    let short = [Phase::contact(&h, &z[..3])];
     check(
         base(&short),
         &[1.0],
@@ -103,13 +168,7 @@ fn every_bad_input_has_its_error() {
     );
     let mut bad_h = h.clone();
     bad_h[2][4] = f64::NAN;
-    let nan = [Phase {
-        cone: WrenchCone {
-            h_rows: &bad_h,
-            h_rhs: &z,
-        },
-        kinematics: None,
-    }];
+    let nan = [Phase::contact(&bad_h, &z)];
     check(
         base(&nan),
         &[1.0],
@@ -126,13 +185,7 @@ fn every_bad_input_has_its_error() {
 #[test]
 fn running_out_of_rows_is_an_error_with_the_count() {
     let (h, z) = foot();
-    let one = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &z,
-        },
-        kinematics: None,
-    }];
+    let one = [Phase::contact(&h, &z)];
     let mut small: Box<Workspace<f64, 32>> = Box::default();
     let mut p = base(&one);
     p.formulation = Formulation::TimeStep(1e-9);
@@ -145,31 +198,25 @@ fn running_out_of_rows_is_an_error_with_the_count() {
             capacity: 32
         }
     );
-    // The continuous problem: 6 wrench points x 9 rows + 6 range rows.
+    // The continuous problem: 6 wrench points x 16 cone rows.
     let p = base(&one);
-    assert_eq!(rows_needed(&p, &[1.0]), 6 * 9 + 6);
+    assert_eq!(rows_needed(&p, &[1.0]), 6 * 16);
     assert!(matches!(
         solve(&p, &[1.0], &mut small),
         Err(ProblemError::Capacity { capacity: 32, .. })
     ));
-    let mut enough: Box<Workspace<f64, 60>> = Box::default();
+    let mut enough: Box<Workspace<f64, 96>> = Box::default();
     assert_eq!(
         solve(&p, &[1.0], &mut enough).unwrap().status,
         Status::Feasible
     );
-    const { assert!(Workspace::<f64, 60>::BYTES >= 60 * 4 * 8) };
+    const { assert!(Workspace::<f64, 96>::BYTES >= 96 * 4 * 8) };
 }
 
 #[test]
 fn velocity_bounds_bind() {
     let (h, z) = foot();
-    let one = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &z,
-        },
-        kinematics: None,
-    }];
+    let one = [Phase::contact(&h, &z)];
     let mut ws: Box<Workspace<f64, 1024>> = Box::default();
     for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(8)] {
         let mut p = base(&one);
@@ -195,13 +242,7 @@ fn velocity_bounds_bind() {
 #[test]
 fn best_cost_search_looks_at_every_combination() {
     let (h, z) = foot();
-    let one = [Phase {
-        cone: WrenchCone {
-            h_rows: &h,
-            h_rhs: &z,
-        },
-        kinematics: None,
-    }];
+    let one = [Phase::contact(&h, &z)];
     let mut ws: Box<Workspace<f64, 1024>> = Box::default();
     let mut p = base(&one);
     p.cost = Cost::Acceleration;
@@ -243,7 +284,7 @@ proptest! {
         let (h, rhs): (Vec<[f64; 6]>, Vec<f64>) = rows.into_iter().unzip();
         let phases: Vec<Phase<'_, f64>> = durations
             .iter()
-            .map(|_| Phase { cone: WrenchCone { h_rows: &h, h_rhs: &rhs }, kinematics: None })
+            .map(|_| Phase::contact(&h, &rhs))
             .collect();
         let p = Problem {
             mass,
@@ -258,6 +299,7 @@ proptest! {
             max_velocity: None,
             max_acceleration: Some(5.0),
             margin,
+            region: None,
         };
         let mut ws: Box<Workspace<f64, 2048>> = Box::default();
         if let Ok(s) = solve(&p, &durations, &mut ws) {
@@ -275,7 +317,7 @@ proptest! {
         let rhs32: Vec<f32> = rhs.iter().map(|v| *v as f32).collect();
         let phases32: Vec<Phase<'_, f32>> = durations
             .iter()
-            .map(|_| Phase { cone: WrenchCone { h_rows: &h32, h_rhs: &rhs32 }, kinematics: None })
+            .map(|_| Phase::contact(&h32, &rhs32))
             .collect();
         let to32 = |v: [f64; 3]| v.map(|x| x as f32);
         let p32 = Problem {
@@ -291,6 +333,7 @@ proptest! {
             max_velocity: Some(3.0),
             max_acceleration: None,
             margin: margin as f32,
+            region: None,
         };
         let d32: Vec<f32> = durations.iter().map(|v| *v as f32).collect();
         let mut ws32: Box<Workspace<f32, 2048>> = Box::default();

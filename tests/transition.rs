@@ -1,52 +1,27 @@
-//! Transition problems: start state in the first phase, goal in the last.
+//! Transition problems: start state in the first phase, goal in the last,
+//! on a walking step whose cones the kernel computes from the feet. Every
+//! feasible answer passes the independent verifier; every certificate holds
+//! on rows rebuilt independently of the kernel.
 
 use croc_kernel::problem::{
-    solve, solve_first_feasible, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind,
-    RowKind, Status, Workspace, WrenchCone,
+    solve, solve_first_feasible, Cost, Formulation, Phase, Problem, ProblemKind, RowKind, Status,
+    Workspace,
 };
-use croc_kernel::VariantId;
+use croc_kernel::{Constraint, VariantId};
 use croc_tests::*;
 
-const G: [f64; 3] = [0.0, 0.0, -9.81];
-const MASS: f64 = 50.0;
-const FOOT: (f64, f64) = (0.2172, 0.138);
-
-/// A flat-ground step: double support (both feet, approximated by the
-/// rectangle spanning them), single support on the left foot, double
-/// support with the right foot moved 0.15 m ahead.
-struct Step {
-    cones: Vec<Vec<[f64; 6]>>,
-    zeros: Vec<f64>,
-    kinematics: (Vec<[f64; 3]>, Vec<f64>),
-}
-
-impl Step {
-    fn new() -> Step {
-        let double_before = flat_foot_cone([0.0, 0.0, 0.0], FOOT.0, 0.2 + FOOT.1, 0.5);
-        let left = flat_foot_cone([0.075, 0.1, 0.0], FOOT.0, FOOT.1, 0.5);
-        let double_after = flat_foot_cone([0.075, 0.0, 0.0], FOOT.0 + 0.15, 0.2 + FOOT.1, 0.5);
-        Step {
-            zeros: vec![0.0; 9],
-            cones: vec![double_before, left, double_after],
-            kinematics: box_rows([-0.7, -0.4, 0.6], [0.7, 0.4, 0.9]),
-        }
-    }
-
-    fn phases(&self) -> Vec<Phase<'_, f64>> {
-        self.cones
-            .iter()
-            .map(|h| Phase {
-                cone: WrenchCone {
-                    h_rows: h,
-                    h_rhs: &self.zeros[..h.len()],
-                },
-                kinematics: Some(Kinematics {
-                    rows: &self.kinematics.0,
-                    rhs: &self.kinematics.1,
-                }),
-            })
-            .collect()
-    }
+/// The flat-ground step of `croc-cli/scenarios/walking_step.toml`: both
+/// feet, the left foot alone while the right one swings 0.3 m forward, both
+/// feet again; the CoM moves 0.15 m forward at 0.8 m, kept 0.6-0.9 m high.
+fn step() -> Vec<TestPhase> {
+    let (left, right, ahead) = ([0.0, 0.1, 0.0], [0.0, -0.1, 0.0], [0.3, -0.1, 0.0]);
+    let lo = [-0.7, -0.4, 0.6];
+    let hi = [0.7, 0.4, 0.9];
+    vec![
+        TestPhase::contacts(vec![foot(left), foot(right)]).with_box(lo, hi),
+        TestPhase::contacts(vec![foot(left)]).with_box(lo, hi),
+        TestPhase::contacts(vec![foot(left), foot(ahead)]).with_box(lo, hi),
+    ]
 }
 
 fn problem<'a>(
@@ -60,6 +35,8 @@ fn problem<'a>(
     p
 }
 
+const DURATIONS: [f64; 3] = [0.6, 0.6, 0.6];
+const FULL: &str = "c0_dc0_ddc0_ddc1_dc1_c1";
 const TRANSITION_VARIANTS: [&str; 4] = [
     "c0_dc0_c1",
     "c0_dc0_dc1_c1",
@@ -74,37 +51,23 @@ const FORMULATIONS: [Formulation<f64>; 3] = [
 
 #[test]
 fn a_walking_step_is_feasible_for_every_variant_and_formulation() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     for variant in TRANSITION_VARIANTS {
         for formulation in FORMULATIONS {
             for cost in [Cost::None, Cost::Acceleration, Cost::Distance] {
                 let mut p = problem(&phases, variant, formulation);
                 p.cost = cost;
-                let s = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+                let s = solve(&p, &DURATIONS, &mut ws).unwrap();
                 assert_eq!(
                     s.status,
                     Status::Feasible,
                     "{variant} {formulation:?} {cost:?}"
                 );
-                assert!(
-                    s.max_violation <= 1e-9,
-                    "{variant}: violation {}",
-                    s.max_violation
-                );
-                // Boundary states hold on the returned curve.
-                let pts = s.curve.control_points();
-                assert_close(&pts[0], &p.start.c, 1e-12, 1.0, "c(0)");
-                assert_close(pts.last().unwrap(), &p.goal.c, 1e-12, 1.0, "c(T)");
-                if formulation == Formulation::Continuous {
-                    // The conservative guarantee, sampled: every t satisfies every row.
-                    let worst = sampled_violation(&s, &phases, MASS, G, 1000);
-                    assert!(
-                        worst <= 1e-9,
-                        "{variant} {cost:?}: sampled violation {worst}"
-                    );
-                }
+                assert!(s.max_violation <= s.tolerance);
+                // Boundary states, contacts, kinematics: checked independently.
+                assert_verified(&p, &step, &DURATIONS, &s, 1000);
                 match cost {
                     Cost::None => assert_eq!(s.cost, None),
                     _ => assert!(s.cost.unwrap().is_finite()),
@@ -116,11 +79,12 @@ fn a_walking_step_is_feasible_for_every_variant_and_formulation() {
 
 #[test]
 fn pieces_split_the_curve_at_phase_boundaries() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
-    let p = problem(&phases, "c0_dc0_ddc0_ddc1_dc1_c1", Formulation::Continuous);
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    let p = problem(&phases, FULL, Formulation::Continuous);
     let s = solve(&p, &[0.5, 0.7, 0.6], &mut ws).unwrap();
+    assert_eq!(s.status, Status::Feasible);
     assert_eq!(s.phase_count, 3);
     let total = 1.8;
     let whole = s.curve.control_points();
@@ -138,74 +102,64 @@ fn pieces_split_the_curve_at_phase_boundaries() {
 
 #[test]
 fn an_acceleration_bound_too_small_makes_the_step_infeasible_with_a_certificate() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     for formulation in FORMULATIONS {
-        let mut p = problem(&phases, "c0_dc0_ddc0_ddc1_dc1_c1", formulation);
+        let mut p = problem(&phases, FULL, formulation);
         // Moving 0.15 m in 1.8 s needs |ddc| >= 4 * 0.15 / 1.8^2 ~ 0.19 m/s^2 somewhere.
         p.max_acceleration = Some(0.05);
-        let s = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{formulation:?}");
         let cert = s.certificate.unwrap();
         assert!(cert.len >= 1 && cert.len <= 4);
-        assert!(cert.residual <= 1e-9 && cert.gap < -1e-9, "{cert:?}");
-        // Recheck it on the assembled rows, independently of the kernel's own numbers.
-        let mut combo = [0.0; 3];
-        let mut gap = 0.0;
-        for k in 0..cert.len {
-            let (j, u) = (cert.rows[k], cert.weights[k]);
-            assert!(u >= 0.0);
-            for (c, e) in combo.iter_mut().zip(ws.rows()[j]) {
-                *c += u * e;
-            }
-            gap += u * ws.rhs()[j];
-        }
-        assert!(max_abs(combo) <= 1e-9 && gap < -1e-9, "{combo:?} {gap}");
+        assert_certificate(&p, &DURATIONS, &s);
         assert!(cert.origins[..cert.len]
             .iter()
             .any(|o| o.kind == RowKind::Acceleration));
         // A generous bound makes it feasible again.
         p.max_acceleration = Some(10.0);
-        assert_eq!(
-            solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap().status,
-            Status::Feasible
-        );
+        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        assert_eq!(s.status, Status::Feasible);
+        assert_verified(&p, &step, &DURATIONS, &s, 1000);
     }
 }
 
 #[test]
 fn a_goal_outside_the_kinematic_box_is_infeasible() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
-    let mut p = problem(&phases, "c0_dc0_dc1_c1", Formulation::Continuous);
-    p.goal.c = [0.15, 0.0, 0.95]; // z <= 0.9 in every phase
-    let s = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
-    assert_eq!(s.status, Status::Infeasible);
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    for formulation in FORMULATIONS {
+        let mut p = problem(&phases, "c0_dc0_dc1_c1", formulation);
+        p.goal.c = [0.15, 0.0, 0.95]; // z <= 0.9 in every phase
+        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        assert_eq!(s.status, Status::Infeasible);
+        assert_certificate(&p, &DURATIONS, &s);
+        let cert = s.certificate.unwrap();
+        assert!(cert.origins[..cert.len]
+            .iter()
+            .all(|o| o.kind == RowKind::Kinematic));
+    }
 }
 
 #[test]
 fn the_continuous_formulation_is_conservative_with_respect_to_sampling() {
     // Whatever continuous accepts, sampling accepts; here a fast step only sampling accepts.
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     let mut found_gap = false;
-    for t in (0..=40).map(|k| 0.2 + 0.0025 * k as f64) {
+    for t in (0..=40).map(|k| 0.15 + 0.005 * k as f64) {
         let continuous = solve(
-            &problem(&phases, "c0_dc0_ddc0_ddc1_dc1_c1", Formulation::Continuous),
+            &problem(&phases, FULL, Formulation::Continuous),
             &[t; 3],
             &mut ws,
         )
         .unwrap()
         .status;
         let sampled = solve(
-            &problem(
-                &phases,
-                "c0_dc0_ddc0_ddc1_dc1_c1",
-                Formulation::PointsPerPhase(5),
-            ),
+            &problem(&phases, FULL, Formulation::PointsPerPhase(5)),
             &[t; 3],
             &mut ws,
         )
@@ -224,11 +178,11 @@ fn the_continuous_formulation_is_conservative_with_respect_to_sampling() {
 
 #[test]
 fn duration_search_returns_the_first_feasible_combination() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
-    let mut p = problem(&phases, "c0_dc0_ddc0_ddc1_dc1_c1", Formulation::Continuous);
-    p.max_acceleration = Some(0.5);
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    let mut p = problem(&phases, FULL, Formulation::Continuous);
+    p.max_acceleration = Some(1.0);
     let candidates: [&[f64]; 3] = [&[0.1, 0.1, 0.1], &[0.6, 0.6, 0.6], &[0.8, 0.8, 0.8]];
     let (s, winner) = solve_first_feasible(&p, &candidates, &mut ws).unwrap();
     assert_eq!(winner, Some(1));
@@ -239,96 +193,166 @@ fn duration_search_returns_the_first_feasible_combination() {
     assert_eq!((s.status, winner), (Status::Infeasible, None));
 }
 
+/// `max t` subject to the rows rebuilt here (normalised as the kernel
+/// does, dynamic rows with `+ t`), by clarabel.
+fn clarabel_margin(p: &Problem<'_, f64>, durations: &[f64]) -> f64 {
+    let mut rows = Vec::new();
+    let mut rhs = Vec::new();
+    for r in rebuild_all(p, durations) {
+        let norm = (r.e[0].powi(2) + r.e[1].powi(2) + r.e[2].powi(2)).sqrt();
+        if norm < 1e-9 {
+            assert!(r.rhs >= -1e-9, "a y-independent row is violated: {r:?}");
+            continue;
+        }
+        let t = if r.origin.kind == RowKind::Dynamic {
+            1.0
+        } else {
+            0.0
+        };
+        rows.push(vec![r.e[0] / norm, r.e[1] / norm, r.e[2] / norm, t]);
+        rhs.push(r.rhs / norm);
+    }
+    let zero = vec![vec![0.0; 4]; 4];
+    let (status, x) = clarabel_qp(&zero, &[0.0, 0.0, 0.0, -1.0], &rows, &rhs);
+    assert_eq!(status, clarabel::solver::SolverStatus::Solved);
+    x[3]
+}
+
 #[test]
 fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     for formulation in FORMULATIONS {
-        let mut p = problem(&phases, "c0_dc0_ddc0_ddc1_dc1_c1", formulation);
-        let plain = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+        let mut p = problem(&phases, FULL, formulation);
+        let plain = solve(&p, &DURATIONS, &mut ws).unwrap();
         p.cost = Cost::RobustMargin;
-        let robust = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+        let robust = solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(robust.status, Status::Feasible);
         assert_eq!(robust.cost, None);
+        // The kinematic box bounds the free point: the maximum exists.
+        assert_eq!(robust.unbounded_margin, None);
+        assert_verified(&p, &step, &DURATIONS, &robust, 1000);
         let best = robust.margin.unwrap();
         assert!(
             best > 0.0 && best >= plain.margin.unwrap() - 1e-12,
             "{best} vs {:?}",
             plain.margin
         );
-
-        // Independent check: the same LP (max t s.t. E y + t d <= e) by clarabel.
-        let rows: Vec<Vec<f64>> = ws
-            .rows()
-            .iter()
-            .zip(ws.origins())
-            .map(|(r, o)| {
-                vec![
-                    r[0],
-                    r[1],
-                    r[2],
-                    if o.kind == RowKind::Dynamic { 1.0 } else { 0.0 },
-                ]
-            })
-            .collect();
-        let zero = vec![vec![0.0; 4]; 4];
-        let (status, x) = clarabel_qp(&zero, &[0.0, 0.0, 0.0, -1.0], &rows, ws.rhs());
-        assert_eq!(status, clarabel::solver::SolverStatus::Solved);
+        // The same LP on rows rebuilt independently, by clarabel.
+        let lp = clarabel_margin(&p, &DURATIONS);
         assert!(
-            (x[3] - best).abs() <= 1e-6,
-            "{formulation:?}: kernel {best}, clarabel {}",
-            x[3]
+            (lp - best).abs() <= 1e-6,
+            "{formulation:?}: kernel {best}, clarabel {lp}"
         );
-
         // Subtracting a margin just below the best keeps it feasible; just above does not.
         p.cost = Cost::None;
         p.margin = best * 0.999;
-        assert_eq!(
-            solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap().status,
-            Status::Feasible
-        );
+        assert_eq!(solve(&p, &DURATIONS, &mut ws).unwrap().status, Status::Feasible);
         p.margin = best * 1.001;
-        assert_eq!(
-            solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap().status,
-            Status::Infeasible
-        );
+        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        assert_eq!(s.status, Status::Infeasible);
+        assert_certificate(&p, &DURATIONS, &s);
     }
 }
 
 #[test]
-fn every_transition_variant_solves_the_step() {
-    let step = Step::new();
-    let phases = step.phases();
-    let mut ws: Box<Workspace<f64, 4096>> = Box::default();
-    let fitting: Vec<VariantId> = VariantId::ALL
-        .into_iter()
-        .filter(|v| !v.info().free_end())
-        .collect();
-    assert_eq!(fitting.len(), 12);
+fn every_variant_answers_the_step_with_a_checked_answer() {
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     let mut feasible = 0;
-    for v in fitting {
+    for v in VariantId::ALL {
         for formulation in FORMULATIONS {
             let mut p = problem(&phases, v.name(), formulation);
             p.cost = Cost::Acceleration;
-            let s = solve(&p, &[0.6, 0.6, 0.6], &mut ws).unwrap();
+            let s = solve(&p, &DURATIONS, &mut ws).unwrap();
             match s.status {
                 Status::Feasible => {
-                    if formulation == Formulation::Continuous {
-                        let worst = sampled_violation(&s, &phases, MASS, G, 1000);
-                        assert!(worst <= 1e-9, "{}: sampled violation {worst}", v.name());
-                    }
+                    assert_verified(&p, &step, &DURATIONS, &s, 500);
+                    feasible += 1;
                 }
-                Status::Infeasible => {
-                    let cert = s.certificate.unwrap();
-                    assert!(cert.residual <= s.tolerance && cert.gap < -s.tolerance);
-                }
-                other => panic!("{}: {other:?}", v.name()),
+                Status::Infeasible => assert_certificate(&p, &DURATIONS, &s),
+                other => panic!("{} {formulation:?}: {other:?}", v.name()),
             }
-            feasible += usize::from(s.status == Status::Feasible);
         }
     }
     // Most constraint sets find the step; those that cannot (a curve forced
     // to end moving, or to do all its motion early) say so with a certificate.
-    assert!(feasible >= 24, "only {feasible} of 36 feasible");
+    assert!(feasible >= 36, "only {feasible} of 72 feasible");
+}
+
+/// The walking step without an end position: the free point is where the
+/// CoM ends. Every constraint set that starts from the initial state is
+/// answered with a checked answer; stopping anywhere (the 0-step curve
+/// used as a transition) finds the step with every formulation and cost.
+#[test]
+fn a_free_end_step_ends_at_the_free_point() {
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    let target = [0.15, 0.0, 0.8];
+    let free_end = VariantId::ALL.into_iter().filter(|v| {
+        let c = v.info().constraints;
+        !c.contains(Constraint::EndPos) && c.contains(Constraint::InitVel)
+    });
+    let mut feasible = 0;
+    for v in free_end {
+        for formulation in FORMULATIONS {
+            let mut p = problem(&phases, v.name(), formulation);
+            p.goal = Default::default(); // nothing of the goal is used
+            for cost in [
+                Cost::None,
+                Cost::Distance,
+                Cost::Acceleration,
+                Cost::EndTarget(target),
+            ] {
+                p.cost = cost;
+                let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+                let what = format!("{} {formulation:?} {cost:?}", v.name());
+                match s.status {
+                    Status::Feasible => {
+                        assert_verified(&p, &step, &DURATIONS, &s, 500);
+                        let end = *s.curve.control_points().last().unwrap();
+                        assert_close(&end, &s.y, 1e-12, 1.0, &what);
+                        feasible += 1;
+                    }
+                    Status::Infeasible => assert_certificate(&p, &DURATIONS, &s),
+                    other => panic!("{what}: {other:?}"),
+                }
+                if v.name() == "c0_dc0_dc1_ddc1" {
+                    assert_eq!(s.status, Status::Feasible, "{what}");
+                }
+            }
+            if v.name() == "c0_dc0_dc1_ddc1" {
+                // The end target pulls the end point towards the target:
+                // closer than the feasibility answer, cost = squared distance.
+                p.cost = Cost::None;
+                let plain = solve(&p, &DURATIONS, &mut ws).unwrap();
+                p.cost = Cost::EndTarget(target);
+                let aimed = solve(&p, &DURATIONS, &mut ws).unwrap();
+                let dist = |y: [f64; 3]| (0..3).map(|k| (y[k] - target[k]).powi(2)).sum::<f64>();
+                assert!(dist(aimed.y) < dist(plain.y));
+                assert!((aimed.cost.unwrap() - dist(aimed.y)).abs() <= 1e-9);
+            }
+        }
+    }
+    assert!(feasible >= 12, "only {feasible} feasible free-end answers");
+}
+
+#[test]
+fn a_free_end_velocity_is_met_at_the_end() {
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    for formulation in FORMULATIONS {
+        let mut p = problem(&phases, "c0_dc0_dc1_ddc1", formulation);
+        p.goal = Default::default();
+        p.goal.dc = [0.1, 0.0, 0.0]; // still walking at the end
+        p.cost = Cost::Acceleration;
+        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        assert_eq!(s.status, Status::Feasible);
+        let report = assert_verified(&p, &step, &DURATIONS, &s, 1000);
+        assert!(report.boundary <= 1e-9, "{report}");
+    }
 }

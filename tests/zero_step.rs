@@ -4,14 +4,12 @@
 use croc_kernel::problem::{
     solve, Cost, Formulation, Phase, Problem, ProblemError, ProblemKind, Status, Workspace,
 };
-use croc_kernel::VariantId;
+use croc_kernel::{Constraint, VariantId};
 use croc_tests::*;
 
-const G: [f64; 3] = [0.0, 0.0, -9.81];
-const MASS: f64 = 50.0;
-
-fn foot() -> Cone {
-    Cone::flat_foot([0.0, 0.0, 0.0], 0.2172, 0.138, 0.5)
+/// One flat foot under the CoM; its cone computed by the kernel.
+fn stance() -> Vec<TestPhase> {
+    vec![TestPhase::contacts(vec![croc_tests::foot([0.0, 0.0, 0.0])])]
 }
 
 fn problem<'a>(
@@ -28,8 +26,8 @@ fn problem<'a>(
 
 #[test]
 fn a_slow_robot_is_capturable_and_stops_at_rest() {
-    let cone = foot();
-    let phases = [cone.phase()];
+    let stance = stance();
+    let phases = kernel_phases(&stance);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
         let mut p = problem(&phases, 0.1, formulation);
@@ -47,16 +45,14 @@ fn a_slow_robot_is_capturable_and_stops_at_rest() {
         assert_close(&dp[0], &p.start.dc, 1e-12, 1.0, "dc(0)");
         // The smoothest stop is in front of where it started, over the foot.
         assert!(s.y[0] > 0.0 && s.y[0] < 0.11, "{:?}", s.y);
-        if formulation == Formulation::Continuous {
-            assert!(sampled_violation(&s, &phases, MASS, G, 1000) <= 1e-9);
-        }
+        assert_verified(&p, &stance, &[1.0], &s, 1000);
     }
 }
 
 #[test]
 fn a_fast_robot_is_not_capturable() {
-    let cone = foot();
-    let phases = [cone.phase()];
+    let stance = stance();
+    let phases = kernel_phases(&stance);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     for formulation in [
         Formulation::Continuous,
@@ -64,22 +60,22 @@ fn a_fast_robot_is_not_capturable() {
         Formulation::TimeStep(0.05),
     ] {
         for duration in [0.3, 0.6, 1.0, 2.0] {
-            let s = solve(&problem(&phases, 3.0, formulation), &[duration], &mut ws).unwrap();
+            let p = problem(&phases, 3.0, formulation);
+            let s = solve(&p, &[duration], &mut ws).unwrap();
             assert_eq!(
                 s.status,
                 Status::Infeasible,
                 "{formulation:?} T = {duration}"
             );
-            let cert = s.certificate.unwrap();
-            assert!(cert.residual <= 1e-9 && cert.gap < -1e-9, "{cert:?}");
+            assert_certificate(&p, &[duration], &s);
         }
     }
 }
 
 #[test]
 fn capturability_needs_one_phase_and_an_at_rest_variant() {
-    let cone = foot();
-    let phase = cone.phase();
+    let stance = stance();
+    let phase = stance[0].phase();
     let two = [phase, phase];
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     assert_eq!(
@@ -95,29 +91,37 @@ fn capturability_needs_one_phase_and_an_at_rest_variant() {
         }
     );
     let one = [phase];
-    for variant in ["c0_dc0_dc1_c1", "c0_dc0", "c0_dc0_ddc1"] {
+    // The constraint at fault is named, and whether it is missing or extra.
+    for (variant, constraint, missing) in [
+        ("c0_dc0_dc1_c1", Constraint::EndPos, false),
+        ("c0_dc0", Constraint::EndVel, true),
+        ("c0_dc0_ddc1", Constraint::EndVel, true),
+    ] {
         let mut p = problem(&one, 0.1, Formulation::Continuous);
         p.variant = VariantId::from_name(variant).unwrap();
+        let e = solve(&p, &[1.0], &mut ws).unwrap_err();
         assert_eq!(
-            solve(&p, &[1.0], &mut ws).unwrap_err(),
-            ProblemError::VariantMismatch,
+            e,
+            ProblemError::VariantMismatch {
+                kind: ProblemKind::ZeroStep,
+                constraint,
+                missing
+            },
             "{variant}"
         );
+        assert!(e.to_string().contains(constraint.name()), "{e}");
     }
 }
 
 #[test]
 fn the_distance_cost_stops_nearest_the_start() {
-    let cone = foot();
-    let phases = [cone.phase()];
+    let stance = stance();
+    let phases = kernel_phases(&stance);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
-    let s = solve(
-        &problem(&phases, 0.1, Formulation::Continuous),
-        &[1.0],
-        &mut ws,
-    )
-    .unwrap();
+    let p = problem(&phases, 0.1, Formulation::Continuous);
+    let s = solve(&p, &[1.0], &mut ws).unwrap();
     assert_eq!(s.status, Status::Feasible);
+    assert_verified(&p, &stance, &[1.0], &s, 1000);
     // Slow enough to come back: the minimiser of |y - c0|^2 is c0 itself.
     assert_close(&s.y, &[0.0, 0.0, 0.8], 1e-12, 1.0, "y");
     assert!(s.cost.unwrap().abs() < 1e-20);
@@ -125,8 +129,8 @@ fn the_distance_cost_stops_nearest_the_start() {
 
 #[test]
 fn every_at_rest_variant_captures_a_slow_robot() {
-    let cone = foot();
-    let phases = [cone.phase()];
+    let stance = stance();
+    let phases = kernel_phases(&stance);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let stopping: Vec<VariantId> = VariantId::ALL
         .into_iter()
@@ -149,6 +153,7 @@ fn every_at_rest_variant_captures_a_slow_robot() {
                 "{} {formulation:?}",
                 v.name()
             );
+            assert_verified(&p, &stance, &[1.0], &slow, 1000);
             p.start.dc = [3.0, 0.0, 0.0];
             let fast = solve(&p, &[1.0], &mut ws).unwrap();
             // Without init_vel the curve ignores the start velocity: only the others must fail.
@@ -162,6 +167,7 @@ fn every_at_rest_variant_captures_a_slow_robot() {
                     "{} {formulation:?}",
                     v.name()
                 );
+                assert_certificate(&p, &[1.0], &fast);
             }
         }
     }

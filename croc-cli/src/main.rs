@@ -4,24 +4,22 @@
 //! croc solve [FILE] [--json]     solve a scenario (the shipped walking step without FILE)
 //! croc solve FILE --plot OUT.svg  ... and draw it
 //! croc plot FILE -o OUT.svg      draw the answer (CoM path over the contacts, c/dc/ddc)
+//! croc verify FILE RESULT.json   check a returned curve against the contacts, independently
 //! croc batch DIR|FILES... [--json]   many scenarios, a summary table
 //! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
 //! croc derive                    rerun the sympy derivation (pinned sympy)
 //! croc expand VARIANT            the Rust generated for one curve variant
 //! ```
-//! Exit codes: 0 feasible, 1 infeasible, 2 bad input, 3 iteration limit or
-//! numerical error.
+//! Exit codes: 0 feasible (verify: the curve passes), 1 infeasible (verify:
+//! a violation), 2 bad input, 3 iteration limit or numerical error, 4
+//! internal error.
 
-mod batch;
-mod plot;
-mod report;
-mod run;
-mod scenario;
-
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use croc_cli::{batch, plot, report, run, scenario, verify};
 use croc_kernel::problem::Status;
 
 /// The scenario `croc solve` runs without a file: a flat-ground walking step.
@@ -47,6 +45,10 @@ enum Command {
         /// Print one JSON object instead of the summary.
         #[arg(long)]
         json: bool,
+        /// Include the solve time in the JSON (which is otherwise the same,
+        /// byte for byte, on every run).
+        #[arg(long)]
+        timing: bool,
         /// Also draw the answer as an SVG.
         #[arg(long, value_name = "OUT.svg")]
         plot: Option<PathBuf>,
@@ -58,6 +60,17 @@ enum Command {
         /// The SVG to write.
         #[arg(short, long, value_name = "OUT.svg")]
         output: PathBuf,
+    },
+    /// Check a `croc solve --json` result against the scenario's contacts,
+    /// kinematics, bounds and boundary conditions, independently of the solver.
+    Verify {
+        /// Scenario file.
+        file: PathBuf,
+        /// The result, as `croc solve FILE --json` printed it.
+        result: PathBuf,
+        /// Times checked in each phase.
+        #[arg(long, default_value_t = 10_000)]
+        samples: usize,
     },
     /// Solve many scenarios: every .toml/.json in a folder, or the files given.
     Batch {
@@ -83,12 +96,13 @@ enum Command {
     Derive,
     /// Pretty-print the Rust generated for one curve variant.
     Expand {
-        /// Variant name, e.g. c0_dc0_ddc0_ddc1_dc1_c1.
+        /// Variant name, e.g. c0_dc0_ddc0_ddc1_dc1_c1 (parts in any order).
         variant: String,
     },
 }
 
 const BAD_INPUT: u8 = 2;
+const INTERNAL: u8 = 4;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -99,14 +113,27 @@ fn main() -> ExitCode {
         .spawn(move || dispatch(cli));
     match worker.map(|w| w.join()) {
         Ok(Ok(code)) => code,
-        _ => fail("internal error: the solver thread did not finish"),
+        _ => {
+            eprintln!("croc: internal error: the solver thread did not finish");
+            ExitCode::from(INTERNAL)
+        }
     }
 }
 
 fn dispatch(cli: Cli) -> ExitCode {
     match cli.command {
-        Command::Solve { file, json, plot } => solve(file, json, plot),
-        Command::Plot { file, output } => solve(Some(file), false, Some(output)),
+        Command::Solve {
+            file,
+            json,
+            timing,
+            plot,
+        } => solve(file, json, timing, plot),
+        Command::Plot { file, output } => solve(Some(file), false, false, Some(output)),
+        Command::Verify {
+            file,
+            result,
+            samples,
+        } => verify_result(file, result, samples),
         Command::Batch { paths, json } => batch::run(&paths, json),
         Command::Cone { file, phase, json } => cone(file, phase, json),
         Command::Derive => derive(),
@@ -119,7 +146,26 @@ fn fail(message: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(BAD_INPUT)
 }
 
-fn solve(file: Option<PathBuf>, json: bool, plot: Option<PathBuf>) -> ExitCode {
+/// Prints `text` and ends with `code`. A closed stdout (`croc expand X |
+/// head`) is how the reader says it has seen enough: exit quietly.
+fn print(text: &str, code: ExitCode) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => code,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => code,
+        Err(e) => fail(format!("writing the output: {e}")),
+    }
+}
+
+fn status_code(status: Status) -> ExitCode {
+    match status {
+        Status::Feasible => ExitCode::SUCCESS,
+        Status::Infeasible => ExitCode::from(1),
+        Status::IterationLimit | Status::NumericalError => ExitCode::from(3),
+    }
+}
+
+fn solve(file: Option<PathBuf>, json: bool, timing: bool, plot: Option<PathBuf>) -> ExitCode {
     let scenario = match &file {
         Some(path) => scenario::load(path),
         None => scenario::parse(DEFAULT_SCENARIO, false, "scenarios/walking_step.toml"),
@@ -137,21 +183,38 @@ fn solve(file: Option<PathBuf>, json: bool, plot: Option<PathBuf>) -> ExitCode {
             return fail(format!("{}: {e}", out.display()));
         }
     }
+    let code = status_code(outcome.solution.status);
+    let mut text = String::new();
     if json {
-        println!("{}", report::json(&scenario, &outcome));
+        let mut v = report::json(&scenario, &outcome);
+        if timing {
+            v["time_us"] = serde_json::json!(outcome.elapsed.as_secs_f64() * 1e6);
+        }
+        text = format!("{v}\n");
     } else {
         if file.is_none() {
-            println!("scenario    the shipped flat-ground walking step (croc-cli/scenarios/walking_step.toml)");
+            text += "scenario    the shipped flat-ground walking step (croc-cli/scenarios/walking_step.toml)\n";
         }
-        print!("{}", report::summary(&scenario, &outcome));
+        text += &report::summary(&scenario, &outcome);
         if let Some(out) = &plot {
-            println!("plot        {}", out.display());
+            text += &format!("plot        {}\n", out.display());
         }
     }
-    match outcome.solution.status {
-        Status::Feasible => ExitCode::SUCCESS,
-        Status::Infeasible => ExitCode::from(1),
-        Status::IterationLimit | Status::NumericalError => ExitCode::from(3),
+    print(&text, code)
+}
+
+fn verify_result(file: PathBuf, result: PathBuf, samples: usize) -> ExitCode {
+    let scenario = match scenario::load(&file) {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    let answer = match verify::read_result(&result) {
+        Ok(a) => a,
+        Err(e) => return fail(e),
+    };
+    match verify::verify_answer(&scenario, &answer, samples) {
+        Ok((text, passes)) => print(&text, ExitCode::from(if passes { 0 } else { 1 })),
+        Err(e) => fail(e),
     }
 }
 
@@ -170,28 +233,43 @@ fn cone(file: PathBuf, phase: usize, json: bool) -> ExitCode {
         Ok(c) => c,
         Err(e) => return fail(e),
     };
-    let (rows, rhs) = &cones[phase];
-    let generators: Vec<[f64; 6]> = match &spec.cone {
-        scenario::ConeSpec::Contacts(contacts) => run::generators(contacts).unwrap_or_default(),
-        scenario::ConeSpec::Rows { .. } => Vec::new(),
+    let Some((rows, rhs)) = &cones[phase] else {
+        let text = if json {
+            format!("{}\n", serde_json::json!({ "flight": true }))
+        } else {
+            format!("phase {phase}: flight (no contact: the contact wrench is zero)\n")
+        };
+        return print(&text, ExitCode::SUCCESS);
     };
-    if json {
-        println!(
-            "{}",
+    let generators: Vec<[f64; 6]> = match &spec.support {
+        scenario::SupportSpec::Contacts(contacts) => {
+            run::generators(contacts).unwrap_or_default()
+        }
+        scenario::SupportSpec::Rows { .. } | scenario::SupportSpec::Flight => Vec::new(),
+    };
+    let text = if json {
+        format!(
+            "{}\n",
             serde_json::json!({ "H": rows, "h": rhs, "generators": generators })
-        );
+        )
     } else {
-        println!(
-            "phase {phase}: {} rows H w_full <= h, {} generators",
+        let mut t = format!(
+            "phase {phase}: {} rows H w_full <= h{}, {} generators\n",
             rows.len(),
+            if rows.is_empty() {
+                " (every wrench allowed)"
+            } else {
+                ""
+            },
             generators.len()
         );
         for (row, b) in rows.iter().zip(rhs) {
             let cells: Vec<String> = row.iter().map(|v| format!("{v:>9.5}")).collect();
-            println!("  [{}] <= {b}", cells.join(" "));
+            t += &format!("  [{}] <= {b}\n", cells.join(" "));
         }
-    }
-    ExitCode::SUCCESS
+        t
+    };
+    print(&text, ExitCode::SUCCESS)
 }
 
 fn derive() -> ExitCode {
@@ -205,6 +283,20 @@ fn derive() -> ExitCode {
 }
 
 fn expand(name: &str) -> ExitCode {
+    let known = || {
+        croc_kernel::VariantId::ALL
+            .iter()
+            .map(|v| v.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    // The parts may come in any order, as in the kernel's lookup.
+    let Some(id) = croc_kernel::VariantId::from_name(name) else {
+        return fail(format!(
+            "unknown variant `{name}` (known: {})",
+            known()
+        ));
+    };
     let path = croc_codegen::python::curves_path();
     let text = match std::fs::read_to_string(&path) {
         Ok(t) => t,
@@ -214,14 +306,16 @@ fn expand(name: &str) -> ExitCode {
         Ok(d) => d,
         Err(e) => return fail(e),
     };
-    let Some(v) = derivation.variant(name) else {
-        return fail(format!("unknown variant `{name}`"));
+    let Some(v) = derivation.variant(id.name()) else {
+        return fail(format!(
+            "variant `{}` is not in {} (known: {})",
+            id.name(),
+            path.display(),
+            known()
+        ));
     };
     match croc_codegen::emit::pretty(&croc_codegen::emit::variant_type(v)) {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
+        Ok(text) => print(&text, ExitCode::SUCCESS),
         Err(e) => fail(e),
     }
 }

@@ -7,7 +7,7 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use crate::run::Outcome;
-use crate::scenario::{ConeSpec, ContactSpec, Scenario};
+use crate::scenario::{ContactSpec, Scenario, SupportSpec};
 
 /// Points of a Bezier curve on `[0, 1]` (de Casteljau).
 fn bezier(points: &[[f64; 3]], s: f64) -> [f64; 3] {
@@ -60,22 +60,26 @@ const COLORS: [RGBColor; 3] = [
     RGBColor(31, 119, 180),
 ];
 
-/// Writes the SVG. Only a feasible answer has a curve to draw.
+/// Writes the SVG. Only a feasible answer has a curve to draw; otherwise
+/// the contacts are drawn and the title says why there is no curve.
 pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     let sol = &o.solution;
-    if sol.status != croc_kernel::problem::Status::Feasible {
-        return Err(format!(
-            "no curve to plot: the answer is {}",
-            crate::report::status_name(sol.status)
-        ));
-    }
-    let points = sol.curve.control_points().to_vec();
+    let feasible = sol.status == croc_kernel::problem::Status::Feasible;
+    let points = if feasible {
+        sol.curve.control_points().to_vec()
+    } else {
+        Vec::new()
+    };
     let total = sol.curve.t_max;
     let dp = derivative(&points, total);
     let ddp = derivative(&dp, total);
-    let times: Vec<f64> = (0..=SAMPLES)
-        .map(|j| total * j as f64 / SAMPLES as f64)
-        .collect();
+    let times: Vec<f64> = if feasible {
+        (0..=SAMPLES)
+            .map(|j| total * j as f64 / SAMPLES as f64)
+            .collect()
+    } else {
+        Vec::new()
+    };
     let sample = |cp: &[[f64; 3]]| {
         times
             .iter()
@@ -91,9 +95,10 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let title = format!(
-        "{} - {} - durations {:?} s",
+        "{} - {}{} - durations {:?} s",
         s.variant.name(),
         crate::report::status_name(sol.status),
+        if feasible { "" } else { " (no curve)" },
         o.durations
     );
     let root = root.titled(&title, ("sans-serif", 22)).map_err(err)?;
@@ -114,9 +119,11 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         .phases
         .iter()
         .enumerate()
-        .flat_map(|(i, ph)| match &ph.cone {
-            ConeSpec::Contacts(list) => list.iter().map(|c| (i, outline(c))).collect::<Vec<_>>(),
-            ConeSpec::Rows { .. } => Vec::new(),
+        .flat_map(|(i, ph)| match &ph.support {
+            SupportSpec::Contacts(list) => {
+                list.iter().map(|c| (i, outline(c))).collect::<Vec<_>>()
+            }
+            SupportSpec::Rows { .. } | SupportSpec::Flight => Vec::new(),
         })
         .collect();
     for (_, o) in &outlines {
@@ -124,6 +131,9 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         ys.extend(o.iter().map(|p| p.1));
     }
     let range = |v: &[f64]| {
+        if v.is_empty() {
+            return -1.0..1.0;
+        }
         let (lo, hi) = v
             .iter()
             .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));

@@ -2,7 +2,7 @@
 //! curves are in the shape ndcurves rebuilds (`t_min`, `t_max`,
 //! `control_points`).
 
-use croc_kernel::problem::{CurvePiece, Formulation, ProblemKind, RowKind, Status};
+use croc_kernel::problem::{Cost, CurvePiece, Formulation, ProblemKind, RowKind, Status};
 use serde_json::{json, Value};
 
 use crate::run::Outcome;
@@ -32,7 +32,8 @@ fn row_kind(kind: RowKind) -> &'static str {
         RowKind::Kinematic => "kinematic",
         RowKind::Velocity => "velocity",
         RowKind::Acceleration => "acceleration",
-        RowKind::Bound => "free_point_range",
+        RowKind::Flight => "flight",
+        RowKind::Region => "region",
     }
 }
 
@@ -74,7 +75,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         "winner": o.winner,
         "free_point": if feasible { json!(sol.y) } else { Value::Null },
         "cost": if feasible { json!(sol.cost) } else { Value::Null },
-        "margin": if feasible { json!(sol.margin) } else { Value::Null },
+        "margin": if feasible { json!(sol.margin.map(|m| display_margin(m, sol.tolerance))) } else { Value::Null },
         "curve": if feasible {
             json!({
                 "degree": sol.curve.len - 1,
@@ -90,12 +91,30 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         } else {
             Vec::new()
         },
+        "unbounded_margin": if feasible { json!(sol.unbounded_margin) } else { Value::Null },
         "rows": sol.rows,
         "iterations": sol.iterations,
         "max_violation": sol.max_violation,
         "certificate": certificate,
-        "time_us": o.elapsed.as_secs_f64() * 1e6,
     })
+}
+
+/// A margin within the solver's tolerance of zero is zero: the answer is
+/// on the boundary (never printed as `-0.000000`).
+fn display_margin(m: f64, tolerance: f64) -> f64 {
+    if m.abs() <= tolerance {
+        0.0
+    } else {
+        m
+    }
+}
+
+fn cost_unit(cost: Cost<f64>) -> &'static str {
+    match cost {
+        Cost::Acceleration => "m^2/s^3 (integral of |ddc|^2 dt)",
+        Cost::Distance | Cost::EndTarget(_) => "m^2",
+        Cost::None | Cost::RobustMargin => "",
+    }
 }
 
 fn vec3(v: &[f64; 3]) -> String {
@@ -131,11 +150,24 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     if sol.status == Status::Feasible {
         out += &format!("free point  {}\n", vec3(&sol.y));
         if let Some(c) = sol.cost {
-            out += &format!("cost        {c:.6e}\n");
+            out += &format!("cost        {c:.6e} {}\n", cost_unit(s.cost));
         }
         if let Some(m) = sol.margin {
+            let m = display_margin(m, sol.tolerance);
+            let value = if m == 0.0 {
+                "0".to_string()
+            } else {
+                format!("{m:.6}")
+            };
             out += &format!(
-                "margin      {m:.6} (distance to the nearest cone facet, normalised rows)\n"
+                "margin      {value} m (how far the free point can move before a contact constraint breaks{})\n",
+                if m == 0.0 { "; 0: on the boundary" } else { "" }
+            );
+        }
+        if let Some(d) = sol.unbounded_margin {
+            out += &format!(
+                "            unbounded: every contact slack grows along {}; bound it with kinematics or problem.region\n",
+                vec3(&d)
             );
         }
         let end = sol

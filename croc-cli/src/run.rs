@@ -5,11 +5,11 @@ use std::time::{Duration, Instant};
 
 use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace, Contact};
 use croc_kernel::problem::{
-    rows_needed, solve_best, solve_first_feasible, Kinematics, Phase, Problem, Solution, Workspace,
-    WrenchCone,
+    rows_needed, solve_best, solve_first_feasible, Kinematics, Phase, Problem, Solution, Support,
+    Workspace, WrenchCone,
 };
 
-use crate::scenario::{ConeSpec, ContactSpec, Scenario, ScenarioError, Search};
+use crate::scenario::{ContactSpec, Scenario, ScenarioError, Search, SupportSpec};
 
 /// Rows the command's workspace holds.
 pub const MAX_ROWS: usize = 32_768;
@@ -91,20 +91,21 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
 }
 
 impl Runner {
-    /// The rows `H w_full <= h` of every phase.
-    pub fn cones(&mut self, s: &Scenario) -> Result<Vec<ConeRows>, ScenarioError> {
+    /// The rows `H w_full <= h` of every phase (`None` in flight).
+    pub fn cones(&mut self, s: &Scenario) -> Result<Vec<Option<ConeRows>>, ScenarioError> {
         s.phases
             .iter()
             .enumerate()
-            .map(|(i, ph)| match &ph.cone {
-                ConeSpec::Rows { h, rhs } => Ok((h.clone(), rhs.clone())),
-                ConeSpec::Contacts(contacts) => {
+            .map(|(i, ph)| match &ph.support {
+                SupportSpec::Rows { h, rhs } => Ok(Some((h.clone(), rhs.clone()))),
+                SupportSpec::Flight => Ok(None),
+                SupportSpec::Contacts(contacts) => {
                     let contacts = kernel_contacts(contacts);
                     let cone = self
                         .cones
                         .cone(&contacts, &mut self.cone_workspace)
                         .map_err(|e| cone_error(i, e))?;
-                    Ok((cone.rows().to_vec(), vec![0.0; cone.rows().len()]))
+                    Ok(Some((cone.rows().to_vec(), vec![0.0; cone.rows().len()])))
                 }
             })
             .collect()
@@ -117,10 +118,13 @@ impl Runner {
         let phases: Vec<Phase<'_, f64>> = cones
             .iter()
             .zip(&s.phases)
-            .map(|((h, rhs), spec)| Phase {
-                cone: WrenchCone {
-                    h_rows: h,
-                    h_rhs: rhs,
+            .map(|(cone, spec)| Phase {
+                support: match cone {
+                    Some((h, rhs)) => Support::Contact(WrenchCone {
+                        h_rows: h,
+                        h_rhs: rhs,
+                    }),
+                    None => Support::Flight,
                 },
                 kinematics: spec
                     .kinematics
@@ -141,6 +145,7 @@ impl Runner {
             max_velocity: s.max_velocity,
             max_acceleration: s.max_acceleration,
             margin: s.margin,
+            region: s.region,
         };
         for (i, d) in s.durations.iter().enumerate() {
             let needed = rows_needed(&problem, d);

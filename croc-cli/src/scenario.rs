@@ -10,7 +10,8 @@ use std::fmt;
 use std::path::Path;
 
 use croc_kernel::cone::Orientation;
-use croc_kernel::problem::{Cost, Formulation, ProblemKind, State};
+use croc_kernel::limits::{self, Range};
+use croc_kernel::problem::{Cost, Formulation, ProblemKind, Region, State};
 use croc_kernel::{Constraint, ConstraintSet, VariantId};
 
 /// The schema version this command reads.
@@ -78,25 +79,28 @@ pub enum ContactSpec {
     },
 }
 
-/// Where a phase's wrench cone comes from.
+/// What holds the robot up during a phase.
 #[derive(Debug, Clone, PartialEq)]
-pub enum ConeSpec {
-    /// Computed from contacts.
+pub enum SupportSpec {
+    /// Contacts, whose cone is computed.
     Contacts(Vec<ContactSpec>),
-    /// Given as rows `H w_full <= h`.
+    /// A cone given as rows `H w_full <= h` (no rows: every wrench allowed,
+    /// written `cone = "unconstrained"`).
     Rows {
         /// `H`.
         h: Vec<[f64; 6]>,
         /// `h`.
         rhs: Vec<f64>,
     },
+    /// No contact: the contact wrench is zero (a ballistic CoM).
+    Flight,
 }
 
 /// One contact phase.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhaseSpec {
-    /// Its cone.
-    pub cone: ConeSpec,
+    /// What holds the robot up.
+    pub support: SupportSpec,
     /// Optional `A c <= b`.
     pub kinematics: Option<(Vec<[f64; 3]>, Vec<f64>)>,
 }
@@ -128,14 +132,47 @@ pub struct Scenario {
     pub max_acceleration: Option<f64>,
     /// Start state.
     pub start: State<f64>,
-    /// Goal state (transition only).
+    /// Goal state (transition only; the parts the constraints use).
     pub goal: State<f64>,
+    /// Optional box the CoM stays in.
+    pub region: Option<Region<f64>>,
     /// The phases.
     pub phases: Vec<PhaseSpec>,
 }
 
 mod raw {
+    use std::fmt;
+    use std::marker::PhantomData;
+
+    use serde::de::{self, Deserializer, MapAccess, Visitor};
     use serde::Deserialize;
+
+    /// A value written either as a name (`"continuous"`) or as a table.
+    /// Hand-written instead of `#[serde(untagged)]` so that an error inside
+    /// the table keeps its field path and message.
+    pub enum NameOr<T> {
+        Name(String),
+        Table(T),
+    }
+
+    impl<'de, T: Deserialize<'de>> Deserialize<'de> for NameOr<T> {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct V<T>(PhantomData<T>);
+            impl<'de, T: Deserialize<'de>> Visitor<'de> for V<T> {
+                type Value = NameOr<T>;
+                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                    f.write_str("a name in quotes or a table")
+                }
+                fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                    Ok(NameOr::Name(v.to_string()))
+                }
+                fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
+                    T::deserialize(de::value::MapAccessDeserializer::new(map)).map(NameOr::Table)
+                }
+            }
+            d.deserialize_any(V(PhantomData))
+        }
+    }
 
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
@@ -161,20 +198,20 @@ mod raw {
     pub struct Problem {
         pub kind: String,
         pub constraints: Vec<String>,
-        pub formulation: Option<Formulation>,
-        pub cost: Option<Cost>,
+        pub formulation: Option<NameOr<Discretized>>,
+        pub cost: Option<NameOr<EndTarget>>,
         pub durations: Vec<Vec<f64>>,
         pub search: Option<String>,
         pub margin: Option<f64>,
         pub max_velocity: Option<f64>,
         pub max_acceleration: Option<f64>,
+        pub region: Option<Region>,
     }
 
     #[derive(Deserialize)]
-    #[serde(untagged)]
-    pub enum Formulation {
-        Name(String),
-        Discretized { discretized: Sampling },
+    #[serde(deny_unknown_fields)]
+    pub struct Discretized {
+        pub discretized: Sampling,
     }
 
     #[derive(Deserialize)]
@@ -185,16 +222,22 @@ mod raw {
     }
 
     #[derive(Deserialize)]
-    #[serde(untagged)]
-    pub enum Cost {
-        Name(String),
-        EndTarget { end_target: [f64; 3] },
+    #[serde(deny_unknown_fields)]
+    pub struct EndTarget {
+        pub end_target: [f64; 3],
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Region {
+        pub min: [f64; 3],
+        pub max: [f64; 3],
     }
 
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct StateSpec {
-        pub c: [f64; 3],
+        pub c: Option<[f64; 3]>,
         pub dc: Option<[f64; 3]>,
         pub ddc: Option<[f64; 3]>,
     }
@@ -203,7 +246,8 @@ mod raw {
     #[serde(deny_unknown_fields)]
     pub struct Phase {
         pub contacts: Option<Vec<Contact>>,
-        pub cone: Option<Cone>,
+        pub cone: Option<NameOr<Cone>>,
+        pub flight: Option<bool>,
         pub kinematics: Option<Kinematics>,
     }
 
@@ -255,23 +299,61 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
     parse(&text, is_json, &file)
 }
 
+/// `file:line:column` of a byte offset in `text`.
+fn position(file: &str, text: &str, offset: usize) -> String {
+    let mut end = offset.min(text.len());
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    let before = &text[..end];
+    let line = before.matches('\n').count() + 1;
+    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    format!("{file}:{line}:{column}")
+}
+
 /// Parses and validates scenario text.
 pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, ScenarioError> {
     let raw: raw::Scenario = if is_json {
+        // Syntax first, so that a syntax error names the line and column
+        // (a typed read would only know the field it was in), and a top
+        // level that is not an object is said as such.
+        match serde_json::from_str::<serde_json::Value>(text) {
+            Err(e) => {
+                let at = format!("{file}:{}:{}", e.line(), e.column());
+                let message = e.to_string();
+                let message = message
+                    .rsplit_once(" at line ")
+                    .map_or(message.as_str(), |(m, _)| m);
+                return Err(ScenarioError::new(at, message));
+            }
+            Ok(v) if !v.is_object() => {
+                return Err(ScenarioError::new(
+                    file,
+                    format!(
+                        "the top level must be an object {{ \"schema\": 1, ... }}, found {}",
+                        json_kind(&v)
+                    ),
+                ))
+            }
+            Ok(_) => {}
+        }
         let de = &mut serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(de)
-            .map_err(|e| path_error(file, e.path().to_string(), e.inner().to_string()))?
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            let inner = e.inner();
+            let message = inner.to_string();
+            let message = message
+                .rsplit_once(" at line ")
+                .map_or(message.as_str(), |(m, _)| m)
+                .to_string();
+            let at = format!("{file}:{}:{}", inner.line(), inner.column());
+            path_error(&at, e.path().to_string(), message)
+        })?
     } else {
         let de = toml::Deserializer::new(text);
         serde_path_to_error::deserialize(de).map_err(|e| {
             // Syntax errors have no field: name the line and column instead.
             let at = match e.inner().span() {
-                Some(span) => {
-                    let before = &text[..span.start.min(text.len())];
-                    let line = before.matches('\n').count() + 1;
-                    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-                    format!("{file}:{line}:{column}")
-                }
+                Some(span) => position(file, text, span.start),
                 None => file.to_string(),
             };
             path_error(&at, e.path().to_string(), e.inner().message().to_string())
@@ -280,9 +362,22 @@ pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, Scenario
     validate(raw)
 }
 
-fn path_error(file: &str, path: String, message: String) -> ScenarioError {
-    let field = if path.is_empty() || path == "." {
-        file.to_string()
+fn json_kind(v: &serde_json::Value) -> &'static str {
+    match v {
+        serde_json::Value::Null => "null",
+        serde_json::Value::Bool(_) => "a boolean",
+        serde_json::Value::Number(_) => "a number",
+        serde_json::Value::String(_) => "a string",
+        serde_json::Value::Array(_) => "an array",
+        serde_json::Value::Object(_) => "an object",
+    }
+}
+
+/// The field path when there is one (`problem.kind`), with where it is
+/// (`file:line:column`) otherwise.
+fn path_error(at: &str, path: String, message: String) -> ScenarioError {
+    let field = if path.is_empty() || path == "." || path == "?" {
+        at.to_string()
     } else {
         path
     };
@@ -297,9 +392,23 @@ fn finite(field: &str, values: &[f64]) -> Result<(), ScenarioError> {
     }
 }
 
-fn positive(field: &str, v: f64) -> Result<f64, ScenarioError> {
+/// Finite and within `range` (one of [`croc_kernel::limits`]), in `unit`.
+fn in_range(field: &str, values: &[f64], range: Range, unit: &str) -> Result<(), ScenarioError> {
+    finite(field, values)?;
+    limits::check(values, range).map_err(|v| {
+        let accepted = if range.signed {
+            format!("magnitude at most {:e} {unit}", range.max)
+        } else {
+            format!("{:e} to {:e} {unit}", range.min, range.max)
+        };
+        ScenarioError::new(field, format!("{v:e} is out of range (accepted: {accepted})"))
+    })
+}
+
+fn positive(field: &str, v: f64, max: f64, unit: &str) -> Result<f64, ScenarioError> {
     finite(field, &[v])?;
     if v > 0.0 {
+        in_range(field, &[v], Range::positive(0.0, max), unit)?;
         Ok(v)
     } else {
         Err(ScenarioError::new(
@@ -309,8 +418,12 @@ fn positive(field: &str, v: f64) -> Result<f64, ScenarioError> {
     }
 }
 
+const LENGTH: Range = Range::magnitude(limits::LENGTH);
+const COEFFICIENT: Range = Range::magnitude(limits::COEFFICIENT);
+const DURATION: Range = Range::positive(limits::DURATION.0, limits::DURATION.1);
+
 fn unit(field: &str, n: [f64; 3]) -> Result<[f64; 3], ScenarioError> {
-    finite(field, &n)?;
+    in_range(field, &n, COEFFICIENT, "")?;
     let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
     if len < 1e-12 {
         return Err(ScenarioError::new(field, "zero vector"));
@@ -321,7 +434,7 @@ fn unit(field: &str, n: [f64; 3]) -> Result<[f64; 3], ScenarioError> {
 
 /// The rotation matrix of a quaternion `[x, y, z, w]` (normalised first).
 fn rotation(field: &str, q: [f64; 4]) -> Result<[[f64; 3]; 3], ScenarioError> {
-    finite(field, &q)?;
+    in_range(field, &q, COEFFICIENT, "")?;
     let len = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     if len < 1e-12 {
         return Err(ScenarioError::new(field, "zero quaternion"));
@@ -346,17 +459,63 @@ fn rotation(field: &str, q: [f64; 4]) -> Result<[[f64; 3]; 3], ScenarioError> {
     ])
 }
 
-fn state(field: &str, s: &raw::StateSpec) -> Result<State<f64>, ScenarioError> {
-    finite(&format!("{field}.c"), &s.c)?;
+/// The parts of a state that were written, each checked against its range.
+fn state_parts(
+    field: &str,
+    s: &raw::StateSpec,
+) -> Result<(Option<[f64; 3]>, [f64; 3], [f64; 3]), ScenarioError> {
+    if let Some(c) = &s.c {
+        in_range(&format!("{field}.c"), c, LENGTH, "m")?;
+    }
     let dc = s.dc.unwrap_or([0.0; 3]);
     let ddc = s.ddc.unwrap_or([0.0; 3]);
-    finite(&format!("{field}.dc"), &dc)?;
-    finite(&format!("{field}.ddc"), &ddc)?;
-    Ok(State { c: s.c, dc, ddc })
+    let speed = Range::magnitude(limits::SPEED);
+    let acceleration = Range::magnitude(limits::ACCELERATION);
+    in_range(&format!("{field}.dc"), &dc, speed, "m/s")?;
+    in_range(&format!("{field}.ddc"), &ddc, acceleration, "m/s^2")?;
+    Ok((s.c, dc, ddc))
+}
+
+/// The goal of a transition: exactly the parts its end constraints use.
+fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f64>, ScenarioError> {
+    let empty = raw::StateSpec {
+        c: None,
+        dc: None,
+        ddc: None,
+    };
+    let g = g.unwrap_or(&empty);
+    for (given, constraint, part) in [
+        (g.c.is_some(), Constraint::EndPos, "c"),
+        (g.dc.is_some(), Constraint::EndVel, "dc"),
+        (g.ddc.is_some(), Constraint::EndAcc, "ddc"),
+    ] {
+        if given && !set.contains(constraint) {
+            return Err(ScenarioError::new(
+                format!("goal.{part}"),
+                format!(
+                    "the constraints have no {}, so nothing uses it: remove goal.{part} or add {}",
+                    constraint.name(),
+                    constraint.name()
+                ),
+            ));
+        }
+    }
+    let (c, dc, ddc) = state_parts("goal", g)?;
+    let c = match (c, set.contains(Constraint::EndPos)) {
+        (Some(c), _) => c,
+        (None, false) => [0.0; 3],
+        (None, true) => {
+            return Err(ScenarioError::new(
+                "goal.c",
+                "missing: the constraints have end_pos",
+            ))
+        }
+    };
+    Ok(State { c, dc, ddc })
 }
 
 fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> {
-    let mu = positive(&format!("{field}.mu"), c.mu)?;
+    let mu = positive(&format!("{field}.mu"), c.mu, limits::FRICTION, "")?;
     let kinds = [c.rectangle.is_some(), c.points.is_some(), c.point.is_some()];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(ScenarioError::new(
@@ -372,7 +531,7 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
             ));
         }
         let rf = format!("{field}.rectangle");
-        finite(&format!("{rf}.center"), &r.center)?;
+        in_range(&format!("{rf}.center"), &r.center, LENGTH, "m")?;
         let orientation = match (r.normal, r.rotation) {
             (Some(n), None) => Orientation::Normal(unit(&format!("{rf}.normal"), n)?),
             (None, Some(q)) => Orientation::Rotation(rotation(&format!("{rf}.rotation"), q)?),
@@ -386,8 +545,8 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
         return Ok(ContactSpec::Rectangle {
             center: r.center,
             orientation,
-            length: positive(&format!("{rf}.length"), r.length)?,
-            width: positive(&format!("{rf}.width"), r.width)?,
+            length: positive(&format!("{rf}.length"), r.length, limits::LENGTH, "m")?,
+            width: positive(&format!("{rf}.width"), r.width, limits::LENGTH, "m")?,
             mu,
         });
     }
@@ -405,28 +564,63 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
         return Err(ScenarioError::new(format!("{field}.points"), "empty list"));
     }
     for (k, p) in points.iter().enumerate() {
-        finite(&format!("{field}.points[{k}]"), p)?;
+        let name = match c.point {
+            Some(_) => format!("{field}.point"),
+            None => format!("{field}.points[{k}]"),
+        };
+        in_range(&name, p, LENGTH, "m")?;
     }
     Ok(ContactSpec::Points { points, normal, mu })
 }
 
-fn phase(field: &str, p: &raw::Phase) -> Result<PhaseSpec, ScenarioError> {
-    let cone = match (&p.contacts, &p.cone) {
-        (Some(list), None) => {
-            if list.is_empty() {
+fn support(field: &str, p: &raw::Phase) -> Result<SupportSpec, ScenarioError> {
+    let given = [p.contacts.is_some(), p.cone.is_some(), p.flight.is_some()];
+    if given.iter().filter(|g| **g).count() != 1 {
+        return Err(ScenarioError::new(
+            field,
+            "needs exactly one of `contacts`, `cone` or `flight = true`",
+        ));
+    }
+    if let Some(list) = &p.contacts {
+        if list.is_empty() {
+            return Err(ScenarioError::new(
+                format!("{field}.contacts"),
+                "empty list (a phase without contact is written `flight = true`)",
+            ));
+        }
+        let contacts = list
+            .iter()
+            .enumerate()
+            .map(|(i, c)| contact(&format!("{field}.contacts[{i}]"), c))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(SupportSpec::Contacts(contacts));
+    }
+    if let Some(flight) = p.flight {
+        if !flight {
+            return Err(ScenarioError::new(
+                format!("{field}.flight"),
+                "only `flight = true` is meaningful: give `contacts` or `cone` otherwise",
+            ));
+        }
+        return Ok(SupportSpec::Flight);
+    }
+    match &p.cone {
+        Some(raw::NameOr::Name(n)) if n == "unconstrained" => Ok(SupportSpec::Rows {
+            h: Vec::new(),
+            rhs: Vec::new(),
+        }),
+        Some(raw::NameOr::Name(n)) => Err(ScenarioError::new(
+            format!("{field}.cone"),
+            format!("unknown cone `{n}` (\"unconstrained\" or {{ H = [...], h = [...] }})"),
+        )),
+        Some(raw::NameOr::Table(c)) => {
+            if c.h_rows.is_empty() {
                 return Err(ScenarioError::new(
-                    format!("{field}.contacts"),
-                    "empty list",
+                    format!("{field}.cone"),
+                    "no rows: write `cone = \"unconstrained\"` if every wrench is allowed, \
+                     or `flight = true` for a phase without contact",
                 ));
             }
-            let contacts = list
-                .iter()
-                .enumerate()
-                .map(|(i, c)| contact(&format!("{field}.contacts[{i}]"), c))
-                .collect::<Result<Vec<_>, _>>()?;
-            ConeSpec::Contacts(contacts)
-        }
-        (None, Some(c)) => {
             if c.h_rows.len() != c.h.len() {
                 return Err(ScenarioError::new(
                     format!("{field}.cone"),
@@ -438,21 +632,20 @@ fn phase(field: &str, p: &raw::Phase) -> Result<PhaseSpec, ScenarioError> {
                 ));
             }
             for (i, row) in c.h_rows.iter().enumerate() {
-                finite(&format!("{field}.cone.H[{i}]"), row)?;
+                in_range(&format!("{field}.cone.H[{i}]"), row, COEFFICIENT, "")?;
             }
-            finite(&format!("{field}.cone.h"), &c.h)?;
-            ConeSpec::Rows {
+            in_range(&format!("{field}.cone.h"), &c.h, COEFFICIENT, "")?;
+            Ok(SupportSpec::Rows {
                 h: c.h_rows.clone(),
                 rhs: c.h.clone(),
-            }
+            })
         }
-        _ => {
-            return Err(ScenarioError::new(
-                field,
-                "needs exactly one of `contacts` or `cone`",
-            ))
-        }
-    };
+        None => Err(ScenarioError::new(field, "no support")),
+    }
+}
+
+fn phase(field: &str, p: &raw::Phase) -> Result<PhaseSpec, ScenarioError> {
+    let support = support(field, p)?;
     let kinematics = match &p.kinematics {
         None => None,
         Some(k) => {
@@ -463,13 +656,110 @@ fn phase(field: &str, p: &raw::Phase) -> Result<PhaseSpec, ScenarioError> {
                 ));
             }
             for (i, row) in k.a.iter().enumerate() {
-                finite(&format!("{field}.kinematics.A[{i}]"), row)?;
+                in_range(&format!("{field}.kinematics.A[{i}]"), row, COEFFICIENT, "")?;
             }
-            finite(&format!("{field}.kinematics.b"), &k.b)?;
+            in_range(&format!("{field}.kinematics.b"), &k.b, COEFFICIENT, "")?;
             Some((k.a.clone(), k.b.clone()))
         }
     };
-    Ok(PhaseSpec { cone, kinematics })
+    Ok(PhaseSpec {
+        support,
+        kinematics,
+    })
+}
+
+/// The curve variant of a constraint set, or what is wrong with the set.
+fn variant_of(set: ConstraintSet) -> Result<VariantId, ScenarioError> {
+    if let Some(v) = VariantId::from_constraints(set) {
+        return Ok(v);
+    }
+    let names: Vec<&str> = set.iter().map(Constraint::name).collect();
+    let hint = if !set.contains(Constraint::InitPos) {
+        "every curve starts at the initial position: add init_pos".to_string()
+    } else if set.contains(Constraint::InitAcc) && !set.contains(Constraint::InitVel) {
+        "init_acc needs init_vel".to_string()
+    } else {
+        let known: Vec<&str> = VariantId::ALL.iter().map(|v| v.name()).collect();
+        format!("the generated variants are {}", known.join(", "))
+    };
+    Err(ScenarioError::new(
+        "problem.constraints",
+        format!(
+            "no generated curve variant has exactly [{}]: {hint}",
+            names.join(", ")
+        ),
+    ))
+}
+
+fn formulation(f: Option<&raw::NameOr<raw::Discretized>>) -> Result<Formulation<f64>, ScenarioError> {
+    match f {
+        None => Ok(Formulation::Continuous),
+        Some(raw::NameOr::Name(n)) if n == "continuous" => Ok(Formulation::Continuous),
+        Some(raw::NameOr::Name(n)) => Err(ScenarioError::new(
+            "problem.formulation",
+            format!("unknown formulation `{n}` (\"continuous\" or {{ discretized = {{ ... }} }})"),
+        )),
+        Some(raw::NameOr::Table(raw::Discretized { discretized: s })) => {
+            match (s.points_per_phase, s.time_step) {
+                (Some(k), None) if k >= 2 => Ok(Formulation::PointsPerPhase(k)),
+                (Some(_), None) => Err(ScenarioError::new(
+                    "problem.formulation.discretized.points_per_phase",
+                    "at least 2",
+                )),
+                (None, Some(dt)) => {
+                    let field = "problem.formulation.discretized.time_step";
+                    in_range(field, &[dt], DURATION, "s")?;
+                    Ok(Formulation::TimeStep(dt))
+                }
+                _ => Err(ScenarioError::new(
+                    "problem.formulation.discretized",
+                    "needs exactly one of `points_per_phase` or `time_step`",
+                )),
+            }
+        }
+    }
+}
+
+fn cost(c: Option<&raw::NameOr<raw::EndTarget>>, free_end: bool) -> Result<Cost<f64>, ScenarioError> {
+    match c {
+        None => Ok(Cost::None),
+        Some(raw::NameOr::Name(n)) => match n.as_str() {
+            "none" => Ok(Cost::None),
+            "acceleration" => Ok(Cost::Acceleration),
+            "distance" => Ok(Cost::Distance),
+            "margin" => Ok(Cost::RobustMargin),
+            other => Err(ScenarioError::new(
+                "problem.cost",
+                format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }})"),
+            )),
+        },
+        Some(raw::NameOr::Table(raw::EndTarget { end_target })) => {
+            in_range("problem.cost.end_target", end_target, LENGTH, "m")?;
+            if !free_end {
+                return Err(ScenarioError::new(
+                    "problem.cost.end_target",
+                    "the end point is fixed by end_pos: an end target needs constraints without end_pos",
+                ));
+            }
+            Ok(Cost::EndTarget(*end_target))
+        }
+    }
+}
+
+fn region(r: Option<&raw::Region>) -> Result<Option<Region<f64>>, ScenarioError> {
+    let Some(r) = r else { return Ok(None) };
+    in_range("problem.region.min", &r.min, LENGTH, "m")?;
+    in_range("problem.region.max", &r.max, LENGTH, "m")?;
+    if let Some(k) = (0..3).find(|k| r.min[*k] > r.max[*k]) {
+        return Err(ScenarioError::new(
+            "problem.region",
+            format!("min[{k}] = {} exceeds max[{k}] = {}", r.min[k], r.max[k]),
+        ));
+    }
+    Ok(Some(Region {
+        min: r.min,
+        max: r.max,
+    }))
 }
 
 fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
@@ -479,9 +769,19 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
             format!("version {} is not the supported {SCHEMA}", raw.schema),
         ));
     }
-    let mass = positive("robot.mass", raw.robot.mass)?;
+    let (mass_min, mass_max) = limits::MASS;
+    finite("robot.mass", &[raw.robot.mass])?;
+    if raw.robot.mass <= 0.0 {
+        return Err(ScenarioError::new(
+            "robot.mass",
+            format!("must be positive, found {}", raw.robot.mass),
+        ));
+    }
+    in_range("robot.mass", &[raw.robot.mass], Range::positive(mass_min, mass_max), "kg")?;
+    let mass = raw.robot.mass;
     let gravity = raw.robot.gravity.unwrap_or([0.0, 0.0, -9.81]);
-    finite("robot.gravity", &gravity)?;
+    let acceleration = Range::magnitude(limits::ACCELERATION);
+    in_range("robot.gravity", &gravity, acceleration, "m/s^2")?;
     let p = &raw.problem;
     let kind = match p.kind.as_str() {
         "transition" => ProblemKind::Transition,
@@ -519,71 +819,9 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         // End at rest: dc = ddc = 0 at the free end point.
         set = set.with(Constraint::EndVel).with(Constraint::EndAcc);
     }
-    let variant = VariantId::from_constraints(set).ok_or_else(|| {
-        let names: Vec<&str> = set.iter().map(Constraint::name).collect();
-        ScenarioError::new(
-            "problem.constraints",
-            format!(
-                "no generated curve variant has exactly [{}]",
-                names.join(", ")
-            ),
-        )
-    })?;
-    let formulation = match &p.formulation {
-        None => Formulation::Continuous,
-        Some(raw::Formulation::Name(n)) if n == "continuous" => Formulation::Continuous,
-        Some(raw::Formulation::Name(n)) => {
-            return Err(ScenarioError::new(
-                "problem.formulation",
-                format!(
-                    "unknown formulation `{n}` (\"continuous\" or {{ discretized = {{ ... }} }})"
-                ),
-            ))
-        }
-        Some(raw::Formulation::Discretized { discretized: s }) => {
-            match (s.points_per_phase, s.time_step) {
-                (Some(k), None) if k >= 2 => Formulation::PointsPerPhase(k),
-                (Some(_), None) => {
-                    return Err(ScenarioError::new(
-                        "problem.formulation.discretized.points_per_phase",
-                        "at least 2",
-                    ))
-                }
-                (None, Some(dt)) => Formulation::TimeStep(positive(
-                    "problem.formulation.discretized.time_step",
-                    dt,
-                )?),
-                _ => {
-                    return Err(ScenarioError::new(
-                        "problem.formulation.discretized",
-                        "needs exactly one of `points_per_phase` or `time_step`",
-                    ))
-                }
-            }
-        }
-    };
-    let cost = match &p.cost {
-        None => Cost::None,
-        Some(raw::Cost::Name(n)) => match n.as_str() {
-            "none" => Cost::None,
-            "acceleration" => Cost::Acceleration,
-            "distance" => Cost::Distance,
-            "margin" => Cost::RobustMargin,
-            other => {
-                return Err(ScenarioError::new(
-                    "problem.cost",
-                    format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }})"),
-                ))
-            }
-        },
-        Some(raw::Cost::EndTarget { end_target }) => {
-            finite("problem.cost.end_target", end_target)?;
-            if kind == ProblemKind::Transition {
-                return Err(ScenarioError::new("problem.cost.end_target", "a transition's end point is fixed"));
-            }
-            Cost::EndTarget(*end_target)
-        }
-    };
+    let variant = variant_of(set)?;
+    let formulation = formulation(p.formulation.as_ref())?;
+    let cost = cost(p.cost.as_ref(), variant.info().free_end())?;
     let search = match p.search.as_deref() {
         None | Some("first") => Search::First,
         Some("best") => Search::Best,
@@ -595,32 +833,37 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         }
     };
     let margin = p.margin.unwrap_or(0.0);
-    finite("problem.margin", &[margin])?;
+    in_range(
+        "problem.margin",
+        &[margin],
+        Range::positive(0.0, limits::LENGTH),
+        "m",
+    )?;
     let max_velocity = p
         .max_velocity
-        .map(|v| positive("problem.max_velocity", v))
+        .map(|v| positive("problem.max_velocity", v, limits::SPEED, "m/s"))
         .transpose()?;
     let max_acceleration = p
         .max_acceleration
-        .map(|v| positive("problem.max_acceleration", v))
+        .map(|v| positive("problem.max_acceleration", v, limits::ACCELERATION, "m/s^2"))
         .transpose()?;
+    let region = region(p.region.as_ref())?;
 
-    let start = state("init", &raw.init)?;
-    let goal = match (&raw.goal, kind) {
-        (Some(g), ProblemKind::Transition) => state("goal", g)?,
-        (None, ProblemKind::Transition) => {
-            return Err(ScenarioError::new(
-                "goal",
-                "a transition needs a goal state",
-            ))
-        }
-        (Some(_), _) => {
+    let (c0, dc0, ddc0) = state_parts("init", &raw.init)?;
+    let start = State {
+        c: c0.ok_or_else(|| ScenarioError::new("init.c", "missing"))?,
+        dc: dc0,
+        ddc: ddc0,
+    };
+    let goal = match kind {
+        ProblemKind::Transition => goal_state(raw.goal.as_ref(), set)?,
+        _ if raw.goal.is_some() => {
             return Err(ScenarioError::new(
                 "goal",
                 "capturability has no goal: the end point is free",
             ))
         }
-        (None, _) => State::default(),
+        _ => State::default(),
     };
     let phases = raw
         .phases
@@ -665,7 +908,9 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
             ));
         }
         for (k, d) in combo.iter().enumerate() {
-            positive(&format!("{field}[{k}]"), *d)?;
+            let field = format!("{field}[{k}]");
+            positive(&field, *d, limits::DURATION.1, "s")?;
+            in_range(&field, &[*d], DURATION, "s")?;
         }
     }
     Ok(Scenario {
@@ -682,6 +927,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         max_acceleration,
         start,
         goal,
+        region,
         phases,
     })
 }

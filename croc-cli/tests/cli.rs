@@ -288,18 +288,23 @@ fn plot_writes_an_svg_of_the_step() {
     ] {
         assert!(text.contains(needle), "{needle}");
     }
-    // An infeasible answer has no curve: a clear error, no file.
+    // An infeasible answer has no curve: the contacts are drawn, the title
+    // says so, and the exit code is that of an infeasible answer.
     let none = dir.path().join("none.svg");
-    let out = croc()
-        .args(["solve", "--plot"])
-        .arg(&none)
-        .arg(scenarios().join("zero_step_too_fast.toml"))
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8(out.stderr)
-        .unwrap()
-        .contains("no curve to plot"));
+    for args in [
+        vec!["solve".to_string(), "--plot".into(), none.display().to_string()],
+        vec!["plot".to_string(), "-o".into(), none.display().to_string()],
+    ] {
+        let out = croc()
+            .args(&args)
+            .arg(scenarios().join("zero_step_too_fast.toml"))
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let text = std::fs::read_to_string(&none).unwrap();
+        assert!(text.contains("infeasible (no curve)"), "{args:?}");
+        std::fs::remove_file(&none).unwrap();
+    }
 }
 
 #[test]

@@ -43,6 +43,7 @@ extern crate self as croc_kernel;
 
 pub mod cone;
 pub mod curve;
+pub mod limits;
 pub mod problem;
 pub mod real;
 pub mod solver;

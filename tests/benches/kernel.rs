@@ -7,10 +7,10 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Kinematics, Phase, ProblemKind, Workspace, WrenchCone,
+    solve, Cost, Formulation, ProblemKind, Workspace,
 };
 use croc_kernel::{BoundaryConditions, VariantId};
-use croc_tests::{box_rows, flat_foot_cone};
+use croc_tests::{foot, kernel_phases, TestPhase};
 
 fn generated(c: &mut Criterion) {
     let v = VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1").unwrap();
@@ -40,26 +40,16 @@ fn generated(c: &mut Criterion) {
 }
 
 fn problems(c: &mut Criterion) {
-    let zeros = [0.0; 16];
-    let cones = [
-        flat_foot_cone([0.0, 0.0, 0.0], 0.2172, 0.338, 0.5),
-        flat_foot_cone([0.075, 0.1, 0.0], 0.2172, 0.138, 0.5),
-        flat_foot_cone([0.075, 0.0, 0.0], 0.3672, 0.338, 0.5),
+    // The shipped walking step: both feet, the left foot, both feet with
+    // the right one 0.3 m ahead; the kernel's cones (16, 16, 38 rows).
+    let (left, right, ahead) = ([0.0, 0.1, 0.0], [0.0, -0.1, 0.0], [0.3, -0.1, 0.0]);
+    let (lo, hi) = ([-0.7, -0.4, 0.6], [0.7, 0.4, 0.9]);
+    let step = [
+        TestPhase::contacts(vec![foot(left), foot(right)]).with_box(lo, hi),
+        TestPhase::contacts(vec![foot(left)]).with_box(lo, hi),
+        TestPhase::contacts(vec![foot(left), foot(ahead)]).with_box(lo, hi),
     ];
-    let (k_rows, k_rhs) = box_rows([-0.7, -0.4, 0.6], [0.7, 0.4, 0.9]);
-    let phases: Vec<Phase<'_, f64>> = cones
-        .iter()
-        .map(|h| Phase {
-            cone: WrenchCone {
-                h_rows: h,
-                h_rhs: &zeros[..h.len()],
-            },
-            kinematics: Some(Kinematics {
-                rows: &k_rows,
-                rhs: &k_rhs,
-            }),
-        })
-        .collect();
+    let phases = kernel_phases(&step);
     let mut problem =
         croc_tests::problem(&phases, ProblemKind::Transition, "c0_dc0_ddc0_ddc1_dc1_c1");
     problem.goal.c = [0.15, 0.0, 0.8];

@@ -2,11 +2,23 @@
 //! independent, deliberately plain f64 implementation of Bezier curves and
 //! of the wrench `w = [ddc; c x ddc + g x c]`, written from the definitions
 //! (explicit Bernstein sums, finite differences of control points) so that
-//! nothing here shares code with what it checks.
+//! nothing here shares code with what it checks; test phases built from
+//! contacts ([`stance`]) with every answer checked by the independent
+//! verifier; rows rebuilt independently of the kernel ([`rows`]).
 
 use croc_kernel::BoundaryConditions;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+
+pub mod crosscheck;
+pub mod rows;
+pub mod stance;
+
+pub use rows::{assert_certificate, rebuild, rebuild_all, recheck_certificate, Rebuilt};
+pub use stance::{
+    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, TestPhase,
+    TestSupport, FOOT,
+};
 
 /// A reproducible random generator.
 pub fn rng(seed: u64) -> ChaCha8Rng {
@@ -193,44 +205,6 @@ pub fn assert_close_to_largest(actual: &[f64], expected: &[f64], tol: f64, what:
     );
 }
 
-/// A test wrench cone for one flat rectangular contact centred at `p`
-/// (normal +z, full sizes `length` along x and `width` along y): unilateral
-/// normal force, box friction `|f_x|, |f_y| <= mu f_z`, and the centre of
-/// pressure inside the rectangle, as rows `H w_full <= 0` on the total
-/// wrench about the origin. (It omits the yaw-torque rows of the exact
-/// 16-row cone: a stand-in until the kernel computes cones from contacts.)
-pub fn flat_foot_cone(p: [f64; 3], length: f64, width: f64, mu: f64) -> Vec<[f64; 6]> {
-    let (hx, hy) = (length / 2.0, width / 2.0);
-    // Rows (a . f + b . tau_c) <= 0 with tau_c = tau_o - p x f, i.e.
-    // (a - b x p) . f + b . tau_o <= 0.
-    let rows_at_centre: [([f64; 3], [f64; 3]); 9] = [
-        ([0.0, 0.0, -1.0], [0.0; 3]),
-        ([1.0, 0.0, -mu], [0.0; 3]),
-        ([-1.0, 0.0, -mu], [0.0; 3]),
-        ([0.0, 1.0, -mu], [0.0; 3]),
-        ([0.0, -1.0, -mu], [0.0; 3]),
-        // CoP: x = -tau_y / f_z in [-hx, hx], y = tau_x / f_z in [-hy, hy].
-        ([0.0, 0.0, -hx], [0.0, -1.0, 0.0]),
-        ([0.0, 0.0, -hx], [0.0, 1.0, 0.0]),
-        ([0.0, 0.0, -hy], [1.0, 0.0, 0.0]),
-        ([0.0, 0.0, -hy], [-1.0, 0.0, 0.0]),
-    ];
-    rows_at_centre
-        .iter()
-        .map(|(a, b)| {
-            let bxp = cross(*b, p);
-            [
-                a[0] - bxp[0],
-                a[1] - bxp[1],
-                a[2] - bxp[2],
-                b[0],
-                b[1],
-                b[2],
-            ]
-        })
-        .collect()
-}
-
 /// A kinematic box `lo <= c <= hi` as rows `K c <= k`.
 pub fn box_rows(lo: [f64; 3], hi: [f64; 3]) -> (Vec<[f64; 3]>, Vec<f64>) {
     let mut rows = Vec::new();
@@ -245,60 +219,6 @@ pub fn box_rows(lo: [f64; 3], hi: [f64; 3]) -> (Vec<[f64; 3]>, Vec<f64>) {
         rhs.push(-lo[k]);
     }
     (rows, rhs)
-}
-
-/// Checks a returned curve against the original (un-normalised) phase
-/// constraints by sampling: `m H ([ddc; c x ddc + g x c] - [g; 0]) <= h`
-/// and `K c <= k` at `samples` times per phase, to `tol` relative to the
-/// row's scale. Returns the worst scaled violation.
-pub fn sampled_violation(
-    solution: &croc_kernel::problem::Solution<f64>,
-    phases: &[croc_kernel::problem::Phase<'_, f64>],
-    mass: f64,
-    gravity: [f64; 3],
-    samples: usize,
-) -> f64 {
-    let points = solution.curve.control_points().to_vec();
-    let total = solution.curve.t_max;
-    let dp = derivative(&points, total);
-    let ddp = derivative(&dp, total);
-    let mut worst: f64 = f64::NEG_INFINITY;
-    for (i, phase) in phases.iter().enumerate() {
-        let piece = &solution.pieces[i];
-        for j in 0..samples {
-            let t = piece.t_min + (piece.t_max - piece.t_min) * j as f64 / (samples - 1) as f64;
-            let s = t / total;
-            let c = bezier(&points, s);
-            let ddc = bezier(&ddp, s);
-            let w = wrench(c, ddc, gravity);
-            // Total contact wrench about the origin: m (w - [g; 0]).
-            let full = [
-                mass * (w[0] - gravity[0]),
-                mass * (w[1] - gravity[1]),
-                mass * (w[2] - gravity[2]),
-                mass * w[3],
-                mass * w[4],
-                mass * w[5],
-            ];
-            for (h, hr) in phase.cone.h_rows.iter().zip(phase.cone.h_rhs) {
-                let value: f64 = h.iter().zip(&full).map(|(a, b)| a * b).sum::<f64>() - hr;
-                let scale = h
-                    .iter()
-                    .zip(&full)
-                    .map(|(a, b)| (a * b).abs())
-                    .sum::<f64>()
-                    .max(1.0);
-                worst = worst.max(value / scale);
-            }
-            if let Some(k) = &phase.kinematics {
-                for (row, rhs) in k.rows.iter().zip(k.rhs) {
-                    let value = row[0] * c[0] + row[1] * c[1] + row[2] * c[2] - rhs;
-                    worst = worst.max(value / (1.0 + rhs.abs()));
-                }
-            }
-        }
-    }
-    worst
 }
 
 /// Solves `min 1/2 x^T P x + q^T x` s.t. `rows x <= rhs` with clarabel (an
@@ -336,34 +256,6 @@ pub fn clarabel_qp(
     let mut solver = DefaultSolver::new(&p, linear, &a, rhs, &cones, settings).unwrap();
     solver.solve();
     (solver.solution.status, solver.solution.x.clone())
-}
-
-/// Cone rows `H w_full <= 0` owned by a test, lending kernel phases.
-pub struct Cone {
-    /// `H`.
-    pub rows: Vec<[f64; 6]>,
-    /// `h` (zeros: point-contact cones pass through the origin).
-    pub rhs: Vec<f64>,
-}
-
-impl Cone {
-    /// The cone of [`flat_foot_cone`].
-    pub fn flat_foot(p: [f64; 3], length: f64, width: f64, mu: f64) -> Cone {
-        let rows = flat_foot_cone(p, length, width, mu);
-        let rhs = vec![0.0; rows.len()];
-        Cone { rows, rhs }
-    }
-
-    /// A phase with this cone and no kinematic constraint.
-    pub fn phase(&self) -> croc_kernel::problem::Phase<'_, f64> {
-        croc_kernel::problem::Phase {
-            cone: croc_kernel::problem::WrenchCone {
-                h_rows: &self.rows,
-                h_rhs: &self.rhs,
-            },
-            kinematics: None,
-        }
-    }
 }
 
 /// Whether `w` is a non-negative combination of `generators` (`G lambda =
@@ -455,5 +347,6 @@ pub fn problem<'a>(
         max_velocity: None,
         max_acceleration: None,
         margin: 0.0,
+        region: None,
     }
 }

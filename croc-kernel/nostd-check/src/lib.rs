@@ -51,12 +51,12 @@ pub extern "C" fn croc_check_f32(c0: &[f32; 3], c1: &[f32; 3], duration: f32, y:
 /// (`rows` 6-vectors, `H w_full <= 0`); returns the status as an integer
 /// (`Status` is `repr(C)`), or -1 for bad input.
 fn zero_step<F: croc_kernel::Real>(rows: &[[F; 6]], c0: [F; 3], dc0: [F; 3], duration: F) -> i32 {
-    use croc_kernel::problem::{solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Workspace, WrenchCone};
+    use croc_kernel::problem::{solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Workspace};
     let zeros = [F::ZERO; 64];
     let Some(rhs) = zeros.get(..rows.len()) else {
         return -1;
     };
-    let phases = [Phase { cone: WrenchCone { h_rows: rows, h_rhs: rhs }, kinematics: None }];
+    let phases = [Phase::contact(rows, rhs)];
     let Some(variant) = VariantId::from_name("c0_dc0_dc1_ddc1") else {
         return -1;
     };
@@ -73,6 +73,7 @@ fn zero_step<F: croc_kernel::Real>(rows: &[[F; 6]], c0: [F; 3], dc0: [F; 3], dur
         max_velocity: None,
         max_acceleration: None,
         margin: F::ZERO,
+        region: None,
     };
     let mut workspace = Workspace::<F, 512>::new();
     match solve(&problem, &[duration], &mut workspace) {

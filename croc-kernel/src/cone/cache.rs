@@ -8,7 +8,7 @@
 use super::contact::{contact_points, Contact, ContactPoints};
 use super::polar::{ConeWorkspace, HalfSpaces};
 use super::{wrench_cone, ConeError};
-use crate::problem::{Kinematics, Phase, WrenchCone, MAX_PHASES};
+use crate::problem::{Kinematics, Phase, MAX_PHASES};
 use crate::real::Real;
 
 struct Entry<F, const ROWS: usize> {
@@ -176,13 +176,7 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
             }
         }
         let this: &'c Self = self;
-        let empty = Phase {
-            cone: WrenchCone {
-                h_rows: &[],
-                h_rhs: &[],
-            },
-            kinematics: None,
-        };
+        let empty = Phase::contact(&[], &[]);
         let mut out = CachedPhases {
             len: 0,
             phases: [empty; MAX_PHASES],
@@ -191,11 +185,8 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
             let rows = this.entries.get(slot).map(|e| e.cone.rows()).unwrap_or(&[]);
             let zeros = this.zeros.get(..rows.len()).unwrap_or(&[]);
             *phase = Phase {
-                cone: WrenchCone {
-                    h_rows: rows,
-                    h_rhs: zeros,
-                },
                 kinematics: stance.kinematics,
+                ..Phase::contact(rows, zeros)
             };
             out.len += 1;
         }

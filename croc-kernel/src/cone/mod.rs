@@ -123,6 +123,8 @@ impl core::fmt::Display for ConeError {
     }
 }
 
+impl core::error::Error for ConeError {}
+
 /// The rows `H w_full <= 0` of the contact wrench cone of `contacts`: the
 /// closed form for a single lined-up rectangle, the double description
 /// otherwise.

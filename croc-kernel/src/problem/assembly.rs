@@ -1,12 +1,24 @@
 //! Assembly: the rows `E y <= e` of a problem, from the generated curve
 //! forms, the phases' cones and kinematics, and the bounds; normalised, with
 //! their origins, in a fixed-capacity [`Workspace`].
+//!
+//! Every row is judged against the magnitudes that formed it. A row's
+//! coefficients are sums of products (`m H_j W_i`, `K alpha_i`, ...) whose
+//! rounding error is a small multiple of machine epsilon times the sum of
+//! the magnitudes of the terms, so a row whose coefficients are below
+//! `sqrt(eps)` times that scale carries no information about `y`: it is
+//! either always satisfied (dropped) or violated whatever `y` (kept as a
+//! one-row proof of infeasibility). Comparing a row only with itself, as a
+//! plain relative threshold does, would turn cancellation noise into
+//! constraints with arbitrary directions.
 
 use super::{
-    Formulation, Kinematics, Problem, ProblemKind, RowKind, RowOrigin, WrenchCone,
-    FREE_POINT_RANGE, MAX_PHASES,
+    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Support,
+    WrenchCone, MAX_PHASES,
 };
-use crate::curve::{AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, WrenchPoints};
+use crate::curve::{
+    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchPoints,
+};
 use crate::real::Real;
 use crate::solver::dense::greater;
 
@@ -72,25 +84,49 @@ pub(super) fn boundary<F: Real>(p: &Problem<'_, F>, total: F) -> BoundaryConditi
     }
 }
 
-/// Appends rows, normalising each; a near-zero row with a violated
-/// right-hand side is kept (scaled to `e = -1`) as the row that proves
-/// infeasibility on its own.
+/// The magnitudes a row was formed from: its coefficients' rounding error
+/// is a small multiple of `eps * coef`, its right-hand side's of `eps * rhs`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Scale<F> {
+    pub(super) coef: F,
+    pub(super) rhs: F,
+}
+
+/// How small, relative to its [`Scale`], a row's coefficients may be before
+/// the row is judged independent of `y`: `sqrt(eps)` (1.5e-8 in f64,
+/// 3.5e-4 in f32), far above rounding noise and far below any coefficient
+/// a physical constraint produces.
+fn degenerate<F: Real>() -> F {
+    F::EPSILON.sqrt()
+}
+
+/// Appends rows, normalising each and dropping those that carry no
+/// information about `y` (see the module documentation).
 pub(super) struct Assembler<'w, F, const ROWS: usize> {
     pub(super) ws: &'w mut Workspace<F, ROWS>,
     pub(super) needed: usize,
+    /// The first row violated whatever `y` (stored as `0 y <= -1`).
     pub(super) contradiction: Option<usize>,
+    /// A typical magnitude of `y` (the curve's fixed control points), to
+    /// weigh what a negligible coefficient could still contribute.
+    pub(super) y_scale: F,
 }
 
 impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
-    pub(super) fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin) {
+    pub(super) fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin, scale: Scale<F>) {
         let norm = (row[0] * row[0] + row[1] * row[1] + row[2] * row[2]).sqrt();
-        let size = norm.max(rhs.abs());
-        if !greater(norm, F::from_f64(1e-9) * size) {
-            // Independent of y: either always true (dropped) or never. (The
+        if !(norm.is_finite() && rhs.is_finite()) {
+            // Kept as it is: the solver reports the breakdown.
+            self.store(row, rhs, origin);
+            return;
+        }
+        let tau = degenerate::<F>();
+        if !greater(norm, tau * scale.coef) {
+            // Independent of y: always true (dropped) or never. (The
             // margin, defined on rows normalised by |E_j|, does not apply.)
-            if greater(-rhs, F::from_f64(1e-9) * size.max(F::ONE)) {
-                let scale = -rhs;
-                let stored = self.store(row.map(|v| v / scale), -F::ONE, origin);
+            let slack = tau * (scale.rhs + scale.coef * self.y_scale);
+            if greater(-rhs, slack) {
+                let stored = self.store([F::ZERO; 3], -F::ONE, origin);
                 if self.contradiction.is_none() {
                     self.contradiction = stored;
                 }
@@ -124,9 +160,10 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         p: &Problem<'_, F>,
         cone: &WrenchCone<'_, F>,
         w: &AffineWrench<F>,
-        phase: u8,
+        scale: &WrenchScale<F>,
+        at: RowOrigin,
     ) {
-        for (h, hr) in cone.h_rows.iter().zip(cone.h_rhs) {
+        for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
             // a - A s = h + m H [g; 0] - m H s ;  (A W) y with A = m H.
             let mut row = [F::ZERO; 3];
             for (k, r) in row.iter_mut().enumerate() {
@@ -141,43 +178,160 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
                 .zip(&w.ws)
                 .fold(F::ZERO, |acc, (a, b)| acc + *a * *b);
             let rhs = *hr + p.mass * (hg - hs);
-            self.push(
-                row,
-                rhs,
-                RowOrigin {
-                    phase,
-                    kind: RowKind::Dynamic,
-                },
-            );
+            self.push(row, rhs, at.numbered(j), scale.row(p, h, *hr));
         }
     }
 
     /// `K c <= k` at one affine point `c = alpha y + b`.
-    fn position(&mut self, k: &Kinematics<'_, F>, c: &AffinePoint<F>, phase: u8) {
-        for (row, rhs) in k.rows.iter().zip(k.rhs) {
+    fn position(
+        &mut self,
+        k: &Kinematics<'_, F>,
+        c: &AffinePoint<F>,
+        scale: &PointScale<F>,
+        at: RowOrigin,
+    ) {
+        for (j, (row, rhs)) in k.rows.iter().zip(k.rhs).enumerate() {
             let kb = row[0] * c.b[0] + row[1] * c.b[1] + row[2] * c.b[2];
+            // As for cone rows: every entry known to within its largest.
+            let weight = F::from_f64(3.0) * row[0].abs().max(row[1].abs()).max(row[2].abs());
             self.push(
                 row.map(|v| v * c.alpha),
                 *rhs - kb,
-                RowOrigin {
-                    phase,
-                    kind: RowKind::Kinematic,
+                at.numbered(j),
+                Scale {
+                    coef: weight * scale.alpha,
+                    rhs: rhs.abs() + weight * scale.b,
                 },
             );
         }
     }
 
-    /// `-bound <= v_k <= bound` at one affine velocity or acceleration.
-    fn bound(&mut self, bound: F, a: &AffinePoint<F>, origin: RowOrigin) {
+    /// `lower_k <= v_k <= upper_k` on each axis at one affine point (a
+    /// position, velocity or acceleration): rows `2 k` (upper) and `2 k + 1`.
+    fn interval(
+        &mut self,
+        lower: [F; 3],
+        upper: [F; 3],
+        a: &AffinePoint<F>,
+        scale: &PointScale<F>,
+        at: RowOrigin,
+    ) {
         for k in 0..3 {
             let mut e = [F::ZERO; 3];
             if let Some(v) = e.get_mut(k) {
                 *v = a.alpha;
             }
             let b = a.b.get(k).copied().unwrap_or(F::ZERO);
-            self.push(e, bound - b, origin);
-            self.push(e.map(|v| -v), bound + b, origin);
+            let lo = lower.get(k).copied().unwrap_or(F::ZERO);
+            let hi = upper.get(k).copied().unwrap_or(F::ZERO);
+            let rhs = |bound: F| Scale {
+                coef: scale.alpha,
+                rhs: bound.abs() + scale.b,
+            };
+            self.push(e, hi - b, at.numbered(2 * k), rhs(hi));
+            self.push(e.map(|v| -v), b - lo, at.numbered(2 * k + 1), rhs(lo));
         }
+    }
+
+    /// `|v_k| <= bound` on each axis.
+    fn bound(&mut self, bound: F, a: &AffinePoint<F>, scale: &PointScale<F>, at: RowOrigin) {
+        self.interval([-bound; 3], [bound; 3], a, scale, at);
+    }
+}
+
+impl RowOrigin {
+    fn at(phase: usize, kind: RowKind, point: usize) -> RowOrigin {
+        RowOrigin {
+            phase: u8::try_from(phase).unwrap_or(u8::MAX),
+            kind,
+            point: u16::try_from(point).unwrap_or(u16::MAX),
+            row: 0,
+        }
+    }
+
+    fn numbered(self, row: usize) -> RowOrigin {
+        RowOrigin {
+            row: u16::try_from(row).unwrap_or(u16::MAX),
+            ..self
+        }
+    }
+}
+
+/// Per-component magnitudes of a wrench curve `W y + s`: the largest entry
+/// of each row of `W` and of `s` over its control points (a convex
+/// combination of them is no larger), or the sum over its power
+/// coefficients (Horner's rounding grows with it).
+pub(super) struct WrenchScale<F> {
+    w: [F; 6],
+    s: [F; 6],
+}
+
+impl<F: Real> WrenchScale<F> {
+    pub(super) fn of(points: &WrenchPoints<F>, power_basis: bool) -> Self {
+        let mut out = WrenchScale {
+            w: [F::ZERO; 6],
+            s: [F::ZERO; 6],
+        };
+        for p in points.iter() {
+            for (c, (row, s)) in p.wy.iter().zip(&p.ws).enumerate() {
+                let w = row[0].abs().max(row[1].abs()).max(row[2].abs());
+                if let (Some(ow), Some(os)) = (out.w.get_mut(c), out.s.get_mut(c)) {
+                    (*ow, *os) = if power_basis {
+                        (*ow + w, *os + s.abs())
+                    } else {
+                        ((*ow).max(w), (*os).max(s.abs()))
+                    };
+                }
+            }
+        }
+        out
+    }
+
+    /// The scale of the row `m H_j (W y + s - [g; 0]) <= h_j`. A cone row
+    /// is only known to within rounding of its largest entry in every
+    /// entry (a computed cone mixes all six components), so each product
+    /// is weighed with `|H_j|_inf`, not with its own entry: an entry that
+    /// should be 0 but is 1e-17 still meets wrench components of hundreds.
+    fn row(&self, p: &Problem<'_, F>, h: &[F; 6], hr: F) -> Scale<F> {
+        let weight = h.iter().fold(F::ZERO, |m, v| m.max(v.abs()));
+        let mut coef = F::ZERO;
+        let mut rhs = F::ZERO;
+        for c in 0..6 {
+            let g = p.gravity.get(c).copied().unwrap_or(F::ZERO).abs();
+            coef += self.w.get(c).copied().unwrap_or(F::ZERO);
+            rhs += g + self.s.get(c).copied().unwrap_or(F::ZERO);
+        }
+        Scale {
+            coef: p.mass * weight * coef,
+            rhs: hr.abs() + p.mass * weight * rhs,
+        }
+    }
+}
+
+/// Magnitudes of an affine curve `alpha y + b` (position, velocity or
+/// acceleration), as [`WrenchScale`] for the wrench.
+pub(super) struct PointScale<F> {
+    alpha: F,
+    b: F,
+}
+
+impl<F: Real> PointScale<F> {
+    pub(super) fn of(points: &ControlPoints<F>, power_basis: bool) -> Self {
+        let mut out = PointScale {
+            alpha: F::ZERO,
+            b: F::ZERO,
+        };
+        for p in points.iter() {
+            let b = p.b[0].abs().max(p.b[1].abs()).max(p.b[2].abs());
+            if power_basis {
+                out.alpha += p.alpha.abs();
+                out.b += b;
+            } else {
+                out.alpha = out.alpha.max(p.alpha.abs());
+                out.b = out.b.max(b);
+            }
+        }
+        out
     }
 }
 
@@ -199,6 +353,80 @@ pub(super) fn phase_spans<F: Real>(durations: &[F], total: F) -> [(F, F); MAX_PH
     spans
 }
 
+/// The constraints of one phase at one point of the curve: the wrench (or
+/// flight), the position (kinematics, region), velocity and acceleration
+/// bounds, each given as an affine value with its scale.
+struct PointConstraints<'v, F> {
+    w: &'v [AffineWrench<F>],
+    c: &'v [AffinePoint<F>],
+    dc: &'v [AffinePoint<F>],
+    ddc: &'v [AffinePoint<F>],
+}
+
+struct Scales<F> {
+    w: WrenchScale<F>,
+    c: PointScale<F>,
+    dc: PointScale<F>,
+    ddc: PointScale<F>,
+}
+
+fn phase_rows<F: Real, const ROWS: usize>(
+    p: &Problem<'_, F>,
+    i: usize,
+    at: &PointConstraints<'_, F>,
+    scales: &Scales<F>,
+    asm: &mut Assembler<'_, F, ROWS>,
+) {
+    let Some(ph) = p.phases.get(i) else { return };
+    match &ph.support {
+        Support::Contact(cone) => {
+            for (j, wi) in at.w.iter().enumerate() {
+                let origin = RowOrigin::at(i, RowKind::Dynamic, j);
+                asm.wrench(p, cone, wi, &scales.w, origin);
+            }
+        }
+        Support::Flight => {
+            // No contact wrench: m (w - [g; 0]) = 0, i.e. ddc = g.
+            for (j, ai) in at.ddc.iter().enumerate() {
+                let origin = RowOrigin::at(i, RowKind::Flight, j);
+                let flight = PointScale {
+                    alpha: scales.ddc.alpha,
+                    b: scales.ddc.b + p.gravity.iter().fold(F::ZERO, |m, g| m.max(g.abs())),
+                };
+                asm.interval(p.gravity, p.gravity, ai, &flight, origin);
+            }
+        }
+    }
+    for (j, ci) in at.c.iter().enumerate() {
+        if let Some(k) = &ph.kinematics {
+            asm.position(k, ci, &scales.c, RowOrigin::at(i, RowKind::Kinematic, j));
+        }
+        if let Some(Region { min, max }) = p.region {
+            let origin = RowOrigin::at(i, RowKind::Region, j);
+            asm.interval(min, max, ci, &scales.c, origin);
+        }
+    }
+    if let Some(bound) = p.max_velocity {
+        for (j, vi) in at.dc.iter().enumerate() {
+            let origin = RowOrigin::at(i, RowKind::Velocity, j);
+            asm.bound(bound, vi, &scales.dc, origin);
+        }
+    }
+    if let Some(bound) = p.max_acceleration {
+        for (j, ai) in at.ddc.iter().enumerate() {
+            let origin = RowOrigin::at(i, RowKind::Acceleration, j);
+            asm.bound(bound, ai, &scales.ddc, origin);
+        }
+    }
+}
+
+/// A typical magnitude of `y`: the largest fixed part of a control point.
+pub(super) fn y_scale<F: Real>(points: &ControlPoints<F>) -> F {
+    points.iter().fold(F::ZERO, |m, p| {
+        m.max(p.b[0].abs()).max(p.b[1].abs()).max(p.b[2].abs())
+    })
+}
+
 pub(super) fn assemble<F: Real, const ROWS: usize>(
     p: &Problem<'_, F>,
     durations: &[F],
@@ -215,68 +443,56 @@ pub(super) fn assemble<F: Real, const ROWS: usize>(
             let c: ControlPoints<F> = v.control_points(bc);
             let dc = c.differences(degree / total);
             let ddc = dc.differences((degree - F::ONE) / total);
-            for (i, (ph, (from, to))) in p.phases.iter().zip(spans).enumerate() {
-                let phase = i as u8;
-                for wi in w.segment(from, to).iter() {
-                    asm.wrench(p, &ph.cone, wi, phase);
-                }
-                if let Some(k) = &ph.kinematics {
-                    for ci in c.segment(from, to).iter() {
-                        asm.position(k, ci, phase);
-                    }
-                }
-                if let Some(bound) = p.max_velocity {
-                    for vi in dc.segment(from, to).iter() {
-                        asm.bound(
-                            bound,
-                            vi,
-                            RowOrigin {
-                                phase,
-                                kind: RowKind::Velocity,
-                            },
-                        );
-                    }
-                }
-                if let Some(bound) = p.max_acceleration {
-                    for ai in ddc.segment(from, to).iter() {
-                        asm.bound(
-                            bound,
-                            ai,
-                            RowOrigin {
-                                phase,
-                                kind: RowKind::Acceleration,
-                            },
-                        );
-                    }
-                }
+            // A straight line (degree 1) has the zero acceleration: one point.
+            let ddc = if ddc.is_empty() {
+                Points::from_array([AffinePoint::default()])
+            } else {
+                ddc
+            };
+            let scales = Scales {
+                w: WrenchScale::of(&w, false),
+                c: PointScale::of(&c, false),
+                dc: PointScale::of(&dc, false),
+                ddc: PointScale::of(&ddc, false),
+            };
+            for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
+                let (wp, cp) = (w.segment(*from, *to), c.segment(*from, *to));
+                let (dcp, ddcp) = (dc.segment(*from, *to), ddc.segment(*from, *to));
+                let at = PointConstraints {
+                    w: &wp,
+                    c: &cp,
+                    dc: &dcp,
+                    ddc: &ddcp,
+                };
+                phase_rows(p, i, &at, &scales, asm);
             }
         }
         Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
             let w = v.wrench_polynomial(bc, &p.gravity);
             let c = v.curve_polynomial(bc);
-            for (i, (ph, (from, to))) in p.phases.iter().zip(spans).enumerate() {
-                let phase = i as u8;
+            let scales = Scales {
+                w: WrenchScale::of(&w, true),
+                c: PointScale::of(&c.position, true),
+                dc: PointScale::of(&c.velocity, true),
+                ddc: PointScale::of(&c.acceleration, true),
+            };
+            for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
                 let count = samples_in_phase(p, durations, i);
                 for j in 0..count {
-                    let frac = F::from_f64(j as f64 / (count - 1).max(1) as f64);
-                    let sj = from + (to - from) * frac;
-                    asm.wrench(p, &ph.cone, &w.polynomial_at(sj), phase);
-                    if let Some(k) = &ph.kinematics {
-                        asm.position(k, &c.position_at(sj), phase);
-                    }
-                    if let Some(bound) = p.max_velocity {
-                        let origin = RowOrigin {
-                            phase,
-                            kind: RowKind::Velocity,
-                        };
-                        asm.bound(bound, &c.velocity_at(sj), origin);
-                    }
-                    if let Some(bound) = p.max_acceleration {
-                        let origin = RowOrigin {
-                            phase,
-                            kind: RowKind::Acceleration,
-                        };
-                        asm.bound(bound, &c.acceleration_at(sj), origin);
+                    let sj = *from + (*to - *from) * sample_fraction(p, durations, i, j, count);
+                    let (wj, cj) = (w.polynomial_at(sj), c.position_at(sj));
+                    let (dcj, ddcj) = (c.velocity_at(sj), c.acceleration_at(sj));
+                    let at = PointConstraints {
+                        w: core::slice::from_ref(&wj),
+                        c: core::slice::from_ref(&cj),
+                        dc: core::slice::from_ref(&dcj),
+                        ddc: core::slice::from_ref(&ddcj),
+                    };
+                    let before = asm.ws.len;
+                    phase_rows(p, i, &at, &scales, asm);
+                    // The rows of this sample are numbered by the sample.
+                    for o in asm.ws.origin.iter_mut().take(asm.ws.len).skip(before) {
+                        o.point = u16::try_from(j).unwrap_or(u16::MAX);
                     }
                 }
             }
@@ -284,79 +500,85 @@ pub(super) fn assemble<F: Real, const ROWS: usize>(
     }
 }
 
-/// Evaluation points in phase `i`: the control points of a piece
-/// (continuous), or the samples, both ends included; with a time step the
-/// samples are evenly spaced at most `dt` apart.
+/// Evaluation points in phase `i`: the samples, both ends included.
+/// `PointsPerPhase(k)` takes `k` evenly spaced ones; `TimeStep(dt)` the
+/// phase's start, every `dt` after it and the phase's end.
 fn samples_in_phase<F: Real>(p: &Problem<'_, F>, durations: &[F], i: usize) -> usize {
     match p.formulation {
         Formulation::Continuous => p.variant.info().wrench_degree + 1,
         Formulation::PointsPerPhase(k) => k,
-        Formulation::TimeStep(dt) => {
-            let span = durations.get(i).copied().unwrap_or(F::ZERO);
-            let intervals = (span / dt).to_f64();
-            // Saturates: a tiny step is a capacity error, not a long loop.
-            let intervals = if intervals < 1.0e9 {
-                intervals as usize
-            } else {
-                1_000_000_000
-            };
-            intervals.saturating_add(2)
+        Formulation::TimeStep(dt) => time_steps(durations.get(i).copied(), dt).saturating_add(1),
+    }
+}
+
+/// Intervals of at most `dt` that cover `span`: `ceil(span / dt)`, where
+/// a ratio within rounding of an integer counts as that integer.
+fn time_steps<F: Real>(span: Option<F>, dt: F) -> usize {
+    let ratio = (span.unwrap_or(F::ZERO) / dt).to_f64();
+    let exact = ratio - 1e-9 * ratio.max(1.0);
+    // Saturates: a tiny step is a capacity error, not a long loop.
+    if !(exact < 1.0e9) {
+        return 1_000_000_000;
+    }
+    let mut steps = exact as usize;
+    if (steps as f64) < exact {
+        steps += 1;
+    }
+    steps.max(1)
+}
+
+/// Where sample `j` of `count` lies in its phase, as a fraction of it.
+fn sample_fraction<F: Real>(
+    p: &Problem<'_, F>,
+    durations: &[F],
+    i: usize,
+    j: usize,
+    count: usize,
+) -> F {
+    let last = count.saturating_sub(1).max(1);
+    match p.formulation {
+        Formulation::TimeStep(dt) if j < last => {
+            let span = durations.get(i).copied().unwrap_or(F::ONE);
+            (F::from_f64(j as f64) * dt / span).min(F::ONE)
         }
+        Formulation::TimeStep(_) => F::ONE,
+        _ => F::from_f64(j as f64 / last as f64),
     }
 }
 
 /// An upper bound on the rows `problem` assembles, known before assembling.
 pub fn rows_needed<F: Real>(problem: &Problem<'_, F>, durations: &[F]) -> usize {
-    let per_bound = if problem.formulation == Formulation::Continuous {
-        0
-    } else {
-        1
-    };
+    let continuous = problem.formulation == Formulation::Continuous;
     let info = problem.variant.info();
-    let mut total: usize = 6; // free-point range
+    let mut total: usize = 0;
     for (i, ph) in problem.phases.iter().enumerate() {
         let samples = samples_in_phase(problem, durations, i);
-        let kin = ph.kinematics.map_or(0, |k| k.rows.len());
         // Continuous: c has degree + 1 points, dc degree, ddc degree - 1.
-        let (c_points, dc_points, ddc_points) = if per_bound == 0 {
-            (info.degree + 1, info.degree, info.degree.saturating_sub(1))
+        let (w_points, c_points, dc_points, ddc_points) = if continuous {
+            let n = info.degree;
+            (samples, n + 1, n, n.saturating_sub(1).max(1))
         } else {
-            (samples, samples, samples)
+            (samples, samples, samples, samples)
         };
-        let rows = samples
-            .saturating_mul(ph.cone.h_rows.len())
-            .saturating_add(c_points.saturating_mul(kin))
+        let support = match ph.support {
+            Support::Contact(cone) => w_points.saturating_mul(cone.h_rows.len()),
+            Support::Flight => ddc_points.saturating_mul(6),
+        };
+        let per_position = ph.kinematics.map_or(0, |k| k.rows.len())
+            + if problem.region.is_some() { 6 } else { 0 };
+        let rows = support
+            .saturating_add(c_points.saturating_mul(per_position))
             .saturating_add(if problem.max_velocity.is_some() {
-                6 * dc_points
+                dc_points.saturating_mul(6)
             } else {
                 0
             })
             .saturating_add(if problem.max_acceleration.is_some() {
-                6 * ddc_points
+                ddc_points.saturating_mul(6)
             } else {
                 0
             });
         total = total.saturating_add(rows);
     }
     total
-}
-
-/// `|y_k - reference_k| <= FREE_POINT_RANGE`, six rows.
-pub(super) fn free_point_range<F: Real, const ROWS: usize>(
-    asm: &mut Assembler<'_, F, ROWS>,
-    reference: [F; 3],
-) {
-    let range = F::from_f64(FREE_POINT_RANGE);
-    let origin = RowOrigin {
-        phase: 0,
-        kind: RowKind::Bound,
-    };
-    for (k, r) in reference.iter().enumerate() {
-        let mut e = [F::ZERO; 3];
-        if let Some(v) = e.get_mut(k) {
-            *v = F::ONE;
-        }
-        asm.push(e, range + *r, origin);
-        asm.push(e.map(|v| -v), range - *r, origin);
-    }
 }

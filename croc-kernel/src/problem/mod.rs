@@ -18,6 +18,7 @@ pub use assembly::{rows_needed, Workspace};
 pub use solve::{solve, solve_best, solve_first_feasible};
 
 use crate::real::Real;
+use crate::variant::Constraint;
 use crate::variants::VariantId;
 use crate::MAX_CURVE_POINTS;
 
@@ -37,6 +38,10 @@ pub struct State<F> {
 
 /// Rows `H w_full <= h` of a phase's contact wrench cone (`w_full` the total
 /// contact wrench about the origin; `h = 0` for point contacts).
+///
+/// No rows means every wrench is allowed: contacts that can push in every
+/// direction (two facing walls squeezed) give that cone. A phase without
+/// any contact is [`Support::Flight`], not an empty cone.
 #[derive(Clone, Copy, Debug)]
 pub struct WrenchCone<'a, F> {
     /// `H`, one 6-vector per row.
@@ -54,13 +59,62 @@ pub struct Kinematics<'a, F> {
     pub rhs: &'a [F],
 }
 
+/// What holds the robot up during a phase.
+#[derive(Clone, Copy, Debug)]
+pub enum Support<'a, F> {
+    /// Contacts: the total contact wrench lies in this cone.
+    Contact(WrenchCone<'a, F>),
+    /// No contact at all: the contact wrench is zero, so `ddc = g` (a
+    /// ballistic CoM; the torque condition then holds by itself). The CoM
+    /// curve is one polynomial over every phase, so in the continuous
+    /// formulation a flight phase makes the whole curve ballistic.
+    Flight,
+}
+
 /// One contact phase.
 #[derive(Clone, Copy, Debug)]
 pub struct Phase<'a, F> {
-    /// Its contact wrench cone.
-    pub cone: WrenchCone<'a, F>,
+    /// Its contacts (a wrench cone) or flight.
+    pub support: Support<'a, F>,
     /// Optional kinematic constraints.
     pub kinematics: Option<Kinematics<'a, F>>,
+}
+
+impl<'a, F> Phase<'a, F> {
+    /// A phase in contact, the total contact wrench in `H w_full <= h`.
+    pub const fn contact(h_rows: &'a [[F; 6]], h_rhs: &'a [F]) -> Self {
+        Phase {
+            support: Support::Contact(WrenchCone { h_rows, h_rhs }),
+            kinematics: None,
+        }
+    }
+
+    /// A flight phase: no contact, a ballistic CoM.
+    pub const fn flight() -> Self {
+        Phase {
+            support: Support::Flight,
+            kinematics: None,
+        }
+    }
+
+    /// The same phase with kinematic constraints `K c <= k`.
+    pub const fn with_kinematics(self, rows: &'a [[F; 3]], rhs: &'a [F]) -> Self {
+        Phase {
+            support: self.support,
+            kinematics: Some(Kinematics { rows, rhs }),
+        }
+    }
+}
+
+/// An axis-aligned box the CoM stays in during the whole motion (checked
+/// like kinematics, in every phase). It also bounds the search of
+/// [`Cost::RobustMargin`], whose maximum may otherwise lie at infinity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Region<F> {
+    /// Lower corner.
+    pub min: [F; 3],
+    /// Upper corner.
+    pub max: [F; 3],
 }
 
 /// Which question is asked (MATH.md section 6).
@@ -74,6 +128,17 @@ pub enum ProblemKind {
     OneStep,
 }
 
+impl ProblemKind {
+    /// The kind's name in scenario files (`transition`, `zero_step`, `one_step`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            ProblemKind::Transition => "transition",
+            ProblemKind::ZeroStep => "zero_step",
+            ProblemKind::OneStep => "one_step",
+        }
+    }
+}
+
 /// How the continuous-time constraints become rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Formulation<F> {
@@ -82,7 +147,8 @@ pub enum Formulation<F> {
     Continuous,
     /// This many samples per phase, both ends included (at least 2).
     PointsPerPhase(usize),
-    /// Samples every `dt` seconds in each phase, plus the phase's end.
+    /// Samples at the phase's start and every `dt` seconds after it, plus
+    /// the phase's end (so the last interval may be shorter than `dt`).
     TimeStep(F),
 }
 
@@ -93,9 +159,9 @@ pub enum Cost<F> {
     None,
     /// The exact `integral_0^T |ddc|^2 dt`.
     Acceleration,
-    /// `|y - (c0 + c1) / 2|^2` (`c0` for capturability, whose end is free).
+    /// `|y - (c0 + c1) / 2|^2`, or `|y - c0|^2` when the end point is free.
     Distance,
-    /// `|c(T) - target|^2` (free-end problems only).
+    /// `|c(T) - target|^2` (variants without `end_pos` only).
     EndTarget([F; 3]),
     /// Robust feasibility: maximise the smallest slack of the normalised
     /// dynamic rows (paper Sec. V-A), reported as [`Solution::margin`].
@@ -127,16 +193,29 @@ pub struct Problem<'a, F> {
     pub max_velocity: Option<F>,
     /// Optional componentwise bound `|ddc| <= max_acceleration`.
     pub max_acceleration: Option<F>,
-    /// Subtracted from every normalised dynamic row (robustness margin).
+    /// Subtracted from every normalised dynamic row (robustness margin, a
+    /// distance in metres of `y`-space, `>= 0`).
     pub margin: F,
+    /// Optional box the CoM stays in (bounds the robust margin's search).
+    pub region: Option<Region<F>>,
 }
 
 /// What went wrong with the input. Infeasibility is not an error: see
 /// [`Status`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ProblemError {
     /// A NaN or infinite number in the named input.
     NonFinite(&'static str),
+    /// A finite number outside the range the kernel accepts
+    /// ([`crate::limits`]): the input named, and the range.
+    OutOfRange {
+        /// Which input.
+        what: &'static str,
+        /// Smallest accepted magnitude.
+        min: f64,
+        /// Largest accepted magnitude.
+        max: f64,
+    },
     /// `mass <= 0`.
     NonPositiveMass,
     /// A phase duration `<= 0` (index given).
@@ -159,9 +238,17 @@ pub enum ProblemError {
         /// What was given.
         found: usize,
     },
-    /// The variant does not fit the problem kind (capturability needs a free
-    /// end and `end_vel`, at rest; transitions need `end_pos`).
-    VariantMismatch,
+    /// The variant does not fit the problem kind: capturability ends at
+    /// rest at a free point, so its variant needs `end_vel` and must not
+    /// have `end_pos`.
+    VariantMismatch {
+        /// The problem kind.
+        kind: ProblemKind,
+        /// The constraint at fault.
+        constraint: Constraint,
+        /// Whether it is missing (`true`) or must go (`false`).
+        missing: bool,
+    },
     /// A row list and its right-hand side differ in length (phase index).
     RowLengthMismatch(usize),
     /// `points_per_phase < 2` or `time_step <= 0`.
@@ -172,6 +259,8 @@ pub enum ProblemError {
     NoDurations,
     /// `EndTarget` on a problem whose end point is fixed.
     CostNeedsFreeEnd,
+    /// A region whose lower corner exceeds its upper corner (axis index).
+    EmptyRegion(usize),
     /// The rows do not fit the workspace.
     Capacity {
         /// Rows the problem needs (at least).
@@ -185,6 +274,12 @@ impl core::fmt::Display for ProblemError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             ProblemError::NonFinite(what) => write!(f, "{what}: not a finite number"),
+            ProblemError::OutOfRange { what, min, max } if *min > 0.0 => {
+                write!(f, "{what}: out of range (accepted: {min:e} to {max:e})")
+            }
+            ProblemError::OutOfRange { what, max, .. } => {
+                write!(f, "{what}: out of range (accepted: magnitude at most {max:e})")
+            }
             ProblemError::NonPositiveMass => f.write_str("mass must be positive"),
             ProblemError::NonPositiveDuration(i) => {
                 write!(f, "phase {i}: duration must be positive")
@@ -197,9 +292,26 @@ impl core::fmt::Display for ProblemError {
             ProblemError::PhaseCount { expected, found } => {
                 write!(f, "this problem needs {expected} phase(s), found {found}")
             }
-            ProblemError::VariantMismatch => {
-                f.write_str("the variant does not fit the problem kind")
-            }
+            ProblemError::VariantMismatch {
+                kind,
+                constraint,
+                missing: true,
+            } => write!(
+                f,
+                "{} ends at rest: its constraints need {}",
+                kind.name(),
+                constraint.name()
+            ),
+            ProblemError::VariantMismatch {
+                kind,
+                constraint,
+                missing: false,
+            } => write!(
+                f,
+                "{} ends anywhere (the end point is the free point): remove {}",
+                kind.name(),
+                constraint.name()
+            ),
             ProblemError::RowLengthMismatch(i) => {
                 write!(f, "phase {i}: rows and right-hand side differ in length")
             }
@@ -208,13 +320,20 @@ impl core::fmt::Display for ProblemError {
             }
             ProblemError::NonPositiveBound(what) => write!(f, "{what} must be positive"),
             ProblemError::NoDurations => f.write_str("no duration combination to try"),
-            ProblemError::CostNeedsFreeEnd => f.write_str("end_target needs a free end point"),
+            ProblemError::CostNeedsFreeEnd => {
+                f.write_str("end_target needs a free end point (constraints without end_pos)")
+            }
+            ProblemError::EmptyRegion(axis) => {
+                write!(f, "region: min exceeds max on axis {axis}")
+            }
             ProblemError::Capacity { needed, capacity } => {
                 write!(f, "needs more than {capacity} rows (at least {needed})")
             }
         }
     }
 }
+
+impl core::error::Error for ProblemError {}
 
 /// How a solve ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -230,38 +349,39 @@ pub enum Status {
     NumericalError,
 }
 
-/// What a row of `E y <= e` came from.
+/// What a row of `E y <= e` came from: enough to rebuild it from the curve
+/// and the phase's constraints.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RowOrigin {
     /// Phase index.
     pub phase: u8,
     /// Which constraint family.
     pub kind: RowKind,
+    /// Where on the curve: the control point of the phase's piece
+    /// (continuous) or the sample (discretized), from 0.
+    pub point: u16,
+    /// Which row of the family: the cone row, the kinematic row, or for
+    /// componentwise bounds `2 axis` (upper) and `2 axis + 1` (lower).
+    pub row: u16,
 }
 
 /// Constraint families.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RowKind {
-    /// Contact wrench cone (centroidal dynamics).
+    /// Contact wrench cone (centroidal dynamics) at a point of `w`.
     #[default]
     Dynamic,
-    /// `K c <= k`.
+    /// `K c <= k` at a point of `c`.
     Kinematic,
-    /// `|dc| <= max_velocity`.
+    /// `|dc| <= max_velocity` at a point of `dc`.
     Velocity,
-    /// `|ddc| <= max_acceleration`.
+    /// `|ddc| <= max_acceleration` at a point of `ddc`.
     Acceleration,
-    /// `|y_k - ref_k| <= FREE_POINT_RANGE`: keeps the QP well scaled; a
-    /// certificate using these rows proves there is no solution within it.
-    Bound,
+    /// Flight: `ddc = g` at a point of `ddc` (two rows per axis).
+    Flight,
+    /// The problem's [`Region`] at a point of `c`.
+    Region,
 }
-
-/// How far (in metres, per axis) the free point may be from the reference
-/// point of the problem (the start for capturability, the midpoint of start
-/// and goal for transitions). A CoM control point 100 m away is never an
-/// answer; the bound keeps rows with tiny coefficients from throwing the
-/// solver's iterates to 1e15.
-pub const FREE_POINT_RANGE: f64 = 100.0;
 
 /// A Farkas certificate on the assembled rows (indices into
 /// [`Workspace::rows`]), with where each row came from.
@@ -319,7 +439,14 @@ pub struct Solution<F> {
     /// The smallest slack `e_j - E_j y` over the normalised dynamic rows at
     /// `y` (a distance in `y`-space, metres): how far the answer is from the
     /// edge of the contact wrench cones. Maximised by [`Cost::RobustMargin`].
+    /// `None` without dynamic rows (flight, or cones without rows).
     pub margin: Option<F>,
+    /// For [`Cost::RobustMargin`] when the margin has no maximum: a unit
+    /// direction `d` along which every dynamic slack grows without limit
+    /// while every other row stays satisfied (`y` is then the feasible
+    /// point nearest the reference). Bound the search with kinematics or a
+    /// [`Region`] to get a finite maximum.
+    pub unbounded_margin: Option<[F; 3]>,
     /// Largest `E_j y - e_j` over the rows (normalised, so a distance).
     pub max_violation: F,
     /// The tolerance the answer meets: `max_violation <= tolerance` when

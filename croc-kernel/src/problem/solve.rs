@@ -1,7 +1,7 @@
 //! Solving: the cost as a QP objective, the active-set solve, the robust
 //! margin LP, certificates, and the search over duration combinations.
 
-use super::assembly::{assemble, boundary, free_point_range, phase_spans, Assembler};
+use super::assembly::{assemble, boundary, phase_spans, y_scale, Assembler};
 use super::validate::validate;
 use super::{
     rows_needed, Cost, CurvePiece, Infeasibility, Problem, ProblemError, RowKind, RowOrigin,
@@ -29,15 +29,16 @@ pub fn solve<F: Real, const ROWS: usize>(
     }
     let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
     let bc = boundary(problem, total);
+    let points = problem.variant.control_points(&bc);
     workspace.len = 0;
     workspace.margin = problem.margin;
     let mut asm = Assembler {
         ws: workspace,
         needed: 0,
         contradiction: None,
+        y_scale: y_scale(&points),
     };
     assemble(problem, durations, &bc, &mut asm);
-    free_point_range(&mut asm, reference_point(problem));
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
         return Err(ProblemError::Capacity {
@@ -45,7 +46,6 @@ pub fn solve<F: Real, const ROWS: usize>(
             capacity: ROWS,
         });
     }
-    let points = problem.variant.control_points(&bc);
 
     // The QP: cost y^T G y / 2 + a^T y.
     let (hessian, linear, constant) = objective(problem, &bc, &points);
@@ -67,11 +67,15 @@ pub fn solve<F: Real, const ROWS: usize>(
     } else {
         solve_qp(&hessian, &linear, &dense, &settings)
     };
+    let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == QpStatus::Optimal {
-        let (y, iterations) = max_margin(workspace, reference_point(problem), &settings);
-        qp.iterations += iterations;
-        if let Some(y) = y {
-            qp.x = y;
+        let margin = max_margin(workspace, reference_point(problem), &settings);
+        qp.iterations += margin.iterations;
+        match margin.outcome {
+            MarginOutcome::Maximum(y) => qp.x = y,
+            MarginOutcome::Unbounded(d) => unbounded_margin = Some(d),
+            MarginOutcome::NoDynamicRows => {}
+            MarginOutcome::Failed(status) => qp.status = status,
         }
     }
     let y = qp.x;
@@ -91,6 +95,7 @@ pub fn solve<F: Real, const ROWS: usize>(
             _ => Some(qp.objective + constant),
         },
         margin: dynamic_margin(workspace, &y),
+        unbounded_margin,
         max_violation: max_violation(&dense_rows(workspace), &y),
         tolerance: settings.tolerance,
         iterations: qp.iterations,
@@ -224,13 +229,12 @@ fn objective<F: Real>(
         }
         Cost::Acceleration => {
             let q = p.variant.acceleration_cost(bc);
-            let mut g = q.q_matrix.map(|row| row.map(|v| two * v));
-            // Variants of degree < 2 have no acceleration term: keep G definite.
-            let floor = F::EPSILON.sqrt();
-            for (i, row) in g.iter_mut().enumerate() {
-                if let Some(v) = row.get_mut(i) {
-                    *v = (*v).max(floor);
-                }
+            let g = q.q_matrix.map(|row| row.map(|v| two * v));
+            if g.iter().flatten().all(|v| *v == F::ZERO) {
+                // Degree < 2: no acceleration at all, the cost is constant.
+                // A vanishing pull towards the reference keeps one minimiser.
+                let (g, a, c) = distance(reference, F::EPSILON.sqrt());
+                return (g, a, c + q.r);
             }
             (g, q.q_vector, q.r)
         }
@@ -264,23 +268,17 @@ fn dynamic_margin<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>, y: &[F; 3
         .reduce(|a, b| a.min(b))
 }
 
-/// Largest margin the LP allows (in metres of `y`-space; never binding in practice).
-const MARGIN_CAP: f64 = 10.0;
-
 /// The assembled rows with a margin column: dynamic rows read
-/// `E_j y + t <= e_j`, the others `E_j y <= e_j`, plus `t <= MARGIN_CAP`.
+/// `E_j y + t <= e_j`, the others `E_j y <= e_j`.
 struct MarginRows<'a, F, const ROWS: usize> {
     ws: &'a Workspace<F, ROWS>,
 }
 
 impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
     fn count(&self) -> usize {
-        self.ws.len + 1
+        self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 4], F)> {
-        if j == self.ws.len {
-            return Some(([F::ZERO, F::ZERO, F::ZERO, F::ONE], F::from_f64(MARGIN_CAP)));
-        }
         let n = self.ws.rows.get(j)?;
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
         let t = if dynamic { F::ONE } else { F::ZERO };
@@ -288,16 +286,85 @@ impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
     }
 }
 
-/// Maximises `t` subject to [`MarginRows`]: an LP in `(y, t)`, solved as a
-/// slightly regularised QP (`eps/2 |(y, t) - (y_ref, 0)|^2 - t`) by the same
+/// The rows a direction `d` of unbounded margin satisfies: every dynamic
+/// slack grows (`E_j d <= -1`), no other row gets closer (`E_j d <= 0`).
+struct RecessionRows<'a, F, const ROWS: usize> {
+    ws: &'a Workspace<F, ROWS>,
+}
+
+impl<F: Real, const ROWS: usize> RowSet<F, 3> for RecessionRows<'_, F, ROWS> {
+    fn count(&self) -> usize {
+        self.ws.len
+    }
+    fn row(&self, j: usize) -> Option<([F; 3], F)> {
+        let n = self.ws.rows.get(j)?;
+        let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
+        Some((*n, if dynamic { -F::ONE } else { F::ZERO }))
+    }
+}
+
+/// How the margin maximisation ended.
+enum MarginOutcome<F> {
+    /// The free point of largest margin.
+    Maximum([F; 3]),
+    /// No maximum: every dynamic slack grows along this unit direction.
+    Unbounded([F; 3]),
+    /// No dynamic row: there is no margin to maximise.
+    NoDynamicRows,
+    /// The solver did not finish.
+    Failed(QpStatus),
+}
+
+struct MarginAnswer<F> {
+    outcome: MarginOutcome<F>,
+    iterations: usize,
+}
+
+/// Maximises `t` subject to [`MarginRows`] (the rows are known feasible).
+///
+/// First the recession test: if some direction makes every dynamic slack
+/// grow without another row stopping it, the margin has no maximum and
+/// that direction is the answer (no artificial box decides where the
+/// search stops). Otherwise the LP in `(y, t)` is solved as a slightly
+/// regularised QP (`eps/2 |(y, t) - (y_ref, 0)|^2 - t`) by the same
 /// active-set method, then polished to the exact LP vertex its active set
-/// defines when that vertex is feasible and at least as good. Returns the
-/// best `y` found (if any) and the iterations used.
+/// defines when that vertex is feasible and at least as good.
 fn max_margin<F: Real, const ROWS: usize>(
     ws: &Workspace<F, ROWS>,
     y_ref: [F; 3],
     settings: &QpSettings<F>,
-) -> (Option<[F; 3]>, usize) {
+) -> MarginAnswer<F> {
+    if !ws.origins().iter().any(|o| o.kind == RowKind::Dynamic) {
+        return MarginAnswer {
+            outcome: MarginOutcome::NoDynamicRows,
+            iterations: 0,
+        };
+    }
+    let identity = [
+        [F::ONE, F::ZERO, F::ZERO],
+        [F::ZERO, F::ONE, F::ZERO],
+        [F::ZERO, F::ZERO, F::ONE],
+    ];
+    let recession: QpSolution<F, 3, 4> =
+        solve_qp(&identity, &[F::ZERO; 3], &RecessionRows { ws }, settings);
+    let mut iterations = recession.iterations;
+    match recession.status {
+        QpStatus::Optimal => {
+            let d = recession.x;
+            let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            return MarginAnswer {
+                outcome: MarginOutcome::Unbounded(d.map(|v| v / norm)),
+                iterations,
+            };
+        }
+        QpStatus::Infeasible => {}
+        other => {
+            return MarginAnswer {
+                outcome: MarginOutcome::Failed(other),
+                iterations,
+            }
+        }
+    }
     let eps = F::from_f64(1e-6);
     let mut g4 = [[F::ZERO; 4]; 4];
     for (i, row) in g4.iter_mut().enumerate() {
@@ -308,8 +375,17 @@ fn max_margin<F: Real, const ROWS: usize>(
     let a4 = [-eps * y_ref[0], -eps * y_ref[1], -eps * y_ref[2], -F::ONE];
     let rows = MarginRows { ws };
     let lp: QpSolution<F, 4, 5> = solve_qp(&g4, &a4, &rows, settings);
+    iterations += lp.iterations;
     if lp.status != QpStatus::Optimal {
-        return (None, lp.iterations);
+        let status = match lp.status {
+            // The rows were feasible: an infeasible (y, t) problem is a breakdown.
+            QpStatus::Infeasible => QpStatus::NumericalError,
+            other => other,
+        };
+        return MarginAnswer {
+            outcome: MarginOutcome::Failed(status),
+            iterations,
+        };
     }
     let mut best = lp.x;
     if lp.active_len == 4 {
@@ -346,7 +422,10 @@ fn max_margin<F: Real, const ROWS: usize>(
             }
         }
     }
-    (Some([best[0], best[1], best[2]]), lp.iterations)
+    MarginAnswer {
+        outcome: MarginOutcome::Maximum([best[0], best[1], best[2]]),
+        iterations,
+    }
 }
 
 /// `[f(a0, b0), f(a1, b1), f(a2, b2)]`.
@@ -395,15 +474,22 @@ pub fn solve_best<F: Real, const ROWS: usize>(
     candidates: &[&[F]],
     workspace: &mut Workspace<F, ROWS>,
 ) -> Result<(Solution<F>, Option<usize>), ProblemError> {
+    // Lower is better; an unbounded margin beats every finite one.
     let score = |s: &Solution<F>| match problem.cost {
-        Cost::RobustMargin => -s.margin.unwrap_or(F::ZERO),
-        _ => s.cost.unwrap_or(F::ZERO),
+        Cost::RobustMargin if s.unbounded_margin.is_some() => (0u8, F::ZERO),
+        Cost::RobustMargin => (1, -s.margin.unwrap_or(F::ZERO)),
+        _ => (1, s.cost.unwrap_or(F::ZERO)),
     };
+    let better = |a: (u8, F), b: (u8, F)| a.0 < b.0 || (a.0 == b.0 && a.1 < b.1);
     let mut best: Option<(Solution<F>, usize)> = None;
     let mut last = None;
     for (i, durations) in candidates.iter().enumerate() {
         let s = solve(problem, durations, workspace)?;
-        if s.status == Status::Feasible && best.as_ref().is_none_or(|(b, _)| score(&s) < score(b)) {
+        if s.status == Status::Feasible
+            && best
+                .as_ref()
+                .is_none_or(|(b, _)| better(score(&s), score(b)))
+        {
             best = Some((s, i));
         }
         last = Some(s);

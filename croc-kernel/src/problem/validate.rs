@@ -1,6 +1,7 @@
 //! Input checks: every bad input is a typed [`ProblemError`] naming it.
 
-use super::{Cost, Formulation, Problem, ProblemError, ProblemKind, MAX_PHASES};
+use super::{Cost, Formulation, Problem, ProblemError, ProblemKind, Support, MAX_PHASES};
+use crate::limits::{self, Range};
 use crate::real::Real;
 use crate::solver::dense::greater;
 use crate::variant::Constraint;
@@ -13,19 +14,60 @@ fn check_finite<F: Real>(values: &[F], what: &'static str) -> Result<(), Problem
     }
 }
 
+/// Finite and within `range` ([`crate::limits`]).
+fn check_range<F: Real>(
+    values: &[F],
+    range: Range,
+    what: &'static str,
+) -> Result<(), ProblemError> {
+    check_finite(values, what)?;
+    if values.iter().all(|v| range.contains(v.to_f64())) {
+        Ok(())
+    } else {
+        Err(ProblemError::OutOfRange {
+            what,
+            min: range.min,
+            max: range.max,
+        })
+    }
+}
+
+fn check_rows<F: Real, const N: usize>(
+    rows: &[[F; N]],
+    rhs: &[F],
+    what: (&'static str, &'static str),
+) -> Result<(), ProblemError> {
+    let range = Range::magnitude(limits::COEFFICIENT);
+    for row in rows {
+        check_range(row, range, what.0)?;
+    }
+    check_range(rhs, range, what.1)
+}
+
 pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(), ProblemError> {
-    check_finite(&[p.mass], "mass")?;
-    check_finite(&p.gravity, "gravity")?;
-    check_finite(&[p.margin], "margin")?;
-    for (v, what) in [
-        (&p.start.c, "start.c"),
-        (&p.start.dc, "start.dc"),
-        (&p.start.ddc, "start.ddc"),
-        (&p.goal.c, "goal.c"),
-        (&p.goal.dc, "goal.dc"),
-        (&p.goal.ddc, "goal.ddc"),
+    let (mass_min, mass_max) = limits::MASS;
+    check_range(&[p.mass], Range::positive(mass_min, mass_max), "mass")?;
+    let acceleration = Range::magnitude(limits::ACCELERATION);
+    let length = Range::magnitude(limits::LENGTH);
+    let speed = Range::magnitude(limits::SPEED);
+    check_range(&p.gravity, acceleration, "gravity")?;
+    check_range(&[p.margin], length, "margin")?;
+    if p.margin < F::ZERO {
+        return Err(ProblemError::OutOfRange {
+            what: "margin",
+            min: 0.0,
+            max: limits::LENGTH,
+        });
+    }
+    for (v, range, what) in [
+        (&p.start.c, length, "start.c"),
+        (&p.start.dc, speed, "start.dc"),
+        (&p.start.ddc, acceleration, "start.ddc"),
+        (&p.goal.c, length, "goal.c"),
+        (&p.goal.dc, speed, "goal.dc"),
+        (&p.goal.ddc, acceleration, "goal.ddc"),
     ] {
-        check_finite(v, what)?;
+        check_range(v, range, what)?;
     }
     if !greater(p.mass, F::ZERO) {
         return Err(ProblemError::NonPositiveMass);
@@ -47,73 +89,82 @@ pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(
     if let Some(i) = durations.iter().position(|d| !greater(*d, F::ZERO)) {
         return Err(ProblemError::NonPositiveDuration(i));
     }
+    let (d_min, d_max) = limits::DURATION;
+    check_range(durations, Range::positive(d_min, d_max), "durations")?;
     for (i, ph) in p.phases.iter().enumerate() {
-        if ph.cone.h_rows.len() != ph.cone.h_rhs.len() {
-            return Err(ProblemError::RowLengthMismatch(i));
-        }
-        check_finite(ph.cone.h_rhs, "cone.h")?;
-        if !ph
-            .cone
-            .h_rows
-            .iter()
-            .all(|r| r.iter().all(|v| v.is_finite()))
-        {
-            return Err(ProblemError::NonFinite("cone.H"));
+        if let Support::Contact(cone) = &ph.support {
+            if cone.h_rows.len() != cone.h_rhs.len() {
+                return Err(ProblemError::RowLengthMismatch(i));
+            }
+            check_rows(cone.h_rows, cone.h_rhs, ("cone.H", "cone.h"))?;
         }
         if let Some(k) = ph.kinematics {
             if k.rows.len() != k.rhs.len() {
                 return Err(ProblemError::RowLengthMismatch(i));
             }
-            check_finite(k.rhs, "kinematics.b")?;
-            if !k.rows.iter().all(|r| r.iter().all(|v| v.is_finite())) {
-                return Err(ProblemError::NonFinite("kinematics.A"));
-            }
+            check_rows(k.rows, k.rhs, ("kinematics.A", "kinematics.b"))?;
         }
     }
-    let info = p.variant.info();
-    let free_end = info.free_end();
-    // Capturability stops: a free end point with (zero) end velocity.
-    let stops = free_end && info.constraints.contains(Constraint::EndVel);
-    match p.kind {
-        ProblemKind::Transition if free_end => return Err(ProblemError::VariantMismatch),
-        ProblemKind::ZeroStep | ProblemKind::OneStep if !stops => {
-            return Err(ProblemError::VariantMismatch)
-        }
-        ProblemKind::ZeroStep if n != 1 => {
-            return Err(ProblemError::PhaseCount {
-                expected: 1,
-                found: n,
-            })
-        }
-        ProblemKind::OneStep if n != 2 => {
-            return Err(ProblemError::PhaseCount {
-                expected: 2,
-                found: n,
-            })
-        }
-        _ => {}
-    }
-    for (bound, what) in [
-        (p.max_velocity, "max_velocity"),
-        (p.max_acceleration, "max_acceleration"),
+    check_variant(p)?;
+    for (bound, range, what) in [
+        (p.max_velocity, speed, "max_velocity"),
+        (p.max_acceleration, acceleration, "max_acceleration"),
     ] {
         if let Some(b) = bound {
             check_finite(&[b], what)?;
             if !greater(b, F::ZERO) {
                 return Err(ProblemError::NonPositiveBound(what));
             }
+            check_range(&[b], range, what)?;
         }
     }
     if let Cost::EndTarget(t) = p.cost {
-        check_finite(&t, "cost.end_target")?;
-        if !free_end {
+        check_range(&t, length, "cost.end_target")?;
+        if !p.variant.info().free_end() {
             return Err(ProblemError::CostNeedsFreeEnd);
+        }
+    }
+    if let Some(region) = p.region {
+        check_range(&region.min, length, "region.min")?;
+        check_range(&region.max, length, "region.max")?;
+        if let Some(axis) = (0..3).find(|k| greater(region.min[*k], region.max[*k])) {
+            return Err(ProblemError::EmptyRegion(axis));
         }
     }
     match p.formulation {
         Formulation::Continuous => Ok(()),
         Formulation::PointsPerPhase(k) if k >= 2 => Ok(()),
-        Formulation::TimeStep(dt) if greater(dt, F::ZERO) && dt.is_finite() => Ok(()),
+        Formulation::TimeStep(dt) if greater(dt, F::ZERO) && dt.is_finite() => {
+            check_range(&[dt], Range::positive(d_min, d_max), "time_step")
+        }
         _ => Err(ProblemError::BadSampling),
     }
+}
+
+/// Capturability ends at rest at a free point: its variant needs `end_vel`
+/// and has no `end_pos`. A transition takes any variant: without `end_pos`
+/// its end point is the free point.
+fn check_variant<F: Real>(p: &Problem<'_, F>) -> Result<(), ProblemError> {
+    let n = p.phases.len();
+    let constraints = p.variant.info().constraints;
+    let mismatch = |constraint, missing| ProblemError::VariantMismatch {
+        kind: p.kind,
+        constraint,
+        missing,
+    };
+    let expected = match p.kind {
+        ProblemKind::Transition => return Ok(()),
+        ProblemKind::ZeroStep => 1,
+        ProblemKind::OneStep => 2,
+    };
+    if constraints.contains(Constraint::EndPos) {
+        return Err(mismatch(Constraint::EndPos, false));
+    }
+    if !constraints.contains(Constraint::EndVel) {
+        return Err(mismatch(Constraint::EndVel, true));
+    }
+    if n != expected {
+        return Err(ProblemError::PhaseCount { expected, found: n });
+    }
+    Ok(())
 }

@@ -1,0 +1,661 @@
+//! An independent check of a returned CoM curve: `croc verify`, and the
+//! function every test runs on every feasible answer.
+//!
+//! Nothing here uses the kernel's assembled rows or its cones. The curve is
+//! evaluated from its control points; the dynamics are checked against the
+//! *contacts*: the total contact wrench `m (ddc - g)`, `m c x (ddc - g)` must
+//! be a non-negative combination of the friction-pyramid generators (MATH.md
+//! section 3, written here again from the definition on purpose: a check
+//! must not share code with what it checks), decided by non-negative least
+//! squares (the `nnls` crate). Phases given as rows `H w <= h` are checked
+//! on those rows, flight phases on `ddc = g`. Kinematics, the region, the
+//! velocity and acceleration bounds and the boundary conditions are checked
+//! at the same times.
+
+use std::fmt;
+
+use croc_kernel::cone::Orientation;
+use croc_kernel::problem::{Formulation, ProblemKind, Region, State};
+use croc_kernel::{Constraint, ConstraintSet};
+use ndarray::{Array1, Array2};
+
+use crate::scenario::{ContactSpec, Scenario, SupportSpec};
+
+/// What holds the robot up in a phase, as the verifier sees it.
+#[derive(Debug, Clone)]
+pub enum Support {
+    /// Wrench generators `[u; p x u]` (about the origin) and the point the
+    /// torques are best measured about (the contacts' centroid).
+    Generators {
+        /// The generators.
+        columns: Vec<[f64; 6]>,
+        /// Where torques are taken for the least-squares fit.
+        centre: [f64; 3],
+    },
+    /// Rows `H w_full <= h` given as input.
+    Rows {
+        /// `H`.
+        h: Vec<[f64; 6]>,
+        /// `h`.
+        rhs: Vec<f64>,
+    },
+    /// No contact: the contact wrench is zero.
+    Flight,
+}
+
+/// One phase to check.
+#[derive(Debug, Clone)]
+pub struct PhaseCheck {
+    /// Its support.
+    pub support: Support,
+    /// `A c <= b`.
+    pub kinematics: Option<(Vec<[f64; 3]>, Vec<f64>)>,
+    /// Its duration.
+    pub duration: f64,
+}
+
+/// Everything a curve must satisfy.
+#[derive(Debug, Clone)]
+pub struct Requirements {
+    /// Robot mass.
+    pub mass: f64,
+    /// Gravity.
+    pub gravity: [f64; 3],
+    /// The phases in order.
+    pub phases: Vec<PhaseCheck>,
+    /// The boundary constraints (capturability: `end_vel`, `end_acc` at rest).
+    pub constraints: ConstraintSet,
+    /// Start state.
+    pub start: State<f64>,
+    /// Goal state (the parts `constraints` name).
+    pub goal: State<f64>,
+    /// `|dc_k| <= max_velocity`.
+    pub max_velocity: Option<f64>,
+    /// `|ddc_k| <= max_acceleration`.
+    pub max_acceleration: Option<f64>,
+    /// The CoM box.
+    pub region: Option<Region<f64>>,
+}
+
+/// The worst value of one measure and where it was found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Worst {
+    /// The measure (0 when satisfied; see [`Report`] for units).
+    pub value: f64,
+    /// Phase index.
+    pub phase: usize,
+    /// Time.
+    pub t: f64,
+}
+
+impl Worst {
+    fn none() -> Worst {
+        Worst {
+            value: 0.0,
+            phase: 0,
+            t: 0.0,
+        }
+    }
+
+    fn update(&mut self, value: f64, phase: usize, t: f64) {
+        // NaN is the worst of all: once seen, it stays.
+        if !self.value.is_nan() && (value.is_nan() || value > self.value) {
+            *self = Worst { value, phase, t };
+        }
+    }
+}
+
+/// The worst violations found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Report {
+    /// Contact phases: the least-squares residual of the contact wrench by
+    /// the generators, relative to the wrench or the robot's weight,
+    /// whichever is larger (for given rows, the largest relative row
+    /// violation); flight: `|m (ddc - g)| / (m |g|)`.
+    pub dynamics: Worst,
+    /// `A c - b` over `|A|` (metres).
+    pub kinematics: Worst,
+    /// Distance outside the region (metres).
+    pub region: Worst,
+    /// `|dc_k| - max_velocity` (m/s).
+    pub velocity: Worst,
+    /// `|ddc_k| - max_acceleration` (m/s^2).
+    pub acceleration: Worst,
+    /// Largest error of a boundary condition (in its unit).
+    pub boundary: f64,
+    /// Times checked in each phase.
+    pub samples: usize,
+}
+
+/// What counts as satisfied.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances {
+    /// Relative residual of the wrench.
+    pub dynamics: f64,
+    /// Metres, m/s, m/s^2 (kinematics, region, bounds, boundary conditions).
+    pub absolute: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances {
+            dynamics: 1e-6,
+            absolute: 1e-6,
+        }
+    }
+}
+
+impl Report {
+    /// Whether every measure is within `tol`.
+    pub fn passes(&self, tol: &Tolerances) -> bool {
+        let within = |w: &Worst, t: f64| w.value <= t;
+        within(&self.dynamics, tol.dynamics)
+            && within(&self.kinematics, tol.absolute)
+            && within(&self.region, tol.absolute)
+            && within(&self.velocity, tol.absolute)
+            && within(&self.acceleration, tol.absolute)
+            && self.boundary <= tol.absolute
+    }
+
+    /// The largest measure, whatever its kind (for a one-number summary).
+    pub fn worst(&self) -> f64 {
+        [
+            self.dynamics.value,
+            self.kinematics.value,
+            self.region.value,
+            self.velocity.value,
+            self.acceleration.value,
+            self.boundary,
+        ]
+        .into_iter()
+        .fold(0.0, f64::max)
+    }
+}
+
+impl fmt::Display for Report {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let line = |f: &mut fmt::Formatter<'_>, name: &str, w: &Worst, unit: &str| {
+            writeln!(
+                f,
+                "{name:<13}{:.3e} {unit} (phase {}, t = {:.4} s)",
+                w.value, w.phase, w.t
+            )
+        };
+        line(f, "dynamics", &self.dynamics, "relative")?;
+        line(f, "kinematics", &self.kinematics, "m")?;
+        line(f, "region", &self.region, "m")?;
+        line(f, "velocity", &self.velocity, "m/s")?;
+        line(f, "acceleration", &self.acceleration, "m/s^2")?;
+        writeln!(f, "{:<13}{:.3e}", "boundary", self.boundary)
+    }
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn normalised(a: [f64; 3]) -> [f64; 3] {
+    let n = norm(&a);
+    a.map(|v| v / n)
+}
+
+/// The friction tangents of MATH.md section 3 for a unit normal.
+fn tangents(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let mut t1 = cross(n, [0.0, 1.0, 0.0]);
+    if norm(&t1) < 1e-5 {
+        t1 = cross(n, [1.0, 0.0, 0.0]);
+    }
+    let t1 = normalised(t1);
+    (t1, normalised(cross(n, t1)))
+}
+
+/// The contact points `(position, unit normal, mu)` of a stance.
+fn contact_points(contacts: &[ContactSpec]) -> Vec<([f64; 3], [f64; 3], f64)> {
+    let mut out = Vec::new();
+    for c in contacts {
+        match c {
+            ContactSpec::Points { points, normal, mu } => {
+                let n = normalised(*normal);
+                out.extend(points.iter().map(|p| (*p, n, *mu)));
+            }
+            ContactSpec::Rectangle {
+                center,
+                orientation,
+                length,
+                width,
+                mu,
+            } => {
+                // Length along the first axis, width along the second.
+                let (x, y, n) = match orientation {
+                    Orientation::Normal(n) => {
+                        let n = normalised(*n);
+                        let (t1, t2) = tangents(n);
+                        (t1, t2, n)
+                    }
+                    Orientation::Rotation(r) => (
+                        [r[0][0], r[1][0], r[2][0]],
+                        [r[0][1], r[1][1], r[2][1]],
+                        [r[0][2], r[1][2], r[2][2]],
+                    ),
+                };
+                for (a, b) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
+                    let corner: [f64; 3] = std::array::from_fn(|k| {
+                        center[k] + a * 0.5 * length * x[k] + b * 0.5 * width * y[k]
+                    });
+                    out.push((corner, n, *mu));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The wrench generators `[u; p x u]` of a stance's inscribed pyramids.
+pub fn generators(contacts: &[ContactSpec]) -> Support {
+    let points = contact_points(contacts);
+    let count = points.len().max(1) as f64;
+    let centre: [f64; 3] =
+        std::array::from_fn(|k| points.iter().map(|(p, _, _)| p[k]).sum::<f64>() / count);
+    let mut columns = Vec::new();
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    for (p, n, mu) in points {
+        let (t1, t2) = tangents(n);
+        for (sin, cos) in [(s, s), (s, -s), (-s, -s), (-s, s)] {
+            let u = normalised(std::array::from_fn(|k| {
+                n[k] + mu * (sin * t1[k] + cos * t2[k])
+            }));
+            let m = cross(p, u);
+            columns.push([u[0], u[1], u[2], m[0], m[1], m[2]]);
+        }
+    }
+    Support::Generators { columns, centre }
+}
+
+/// A Bezier curve on `[0, duration]` and its derivatives.
+struct Curve {
+    c: Vec<[f64; 3]>,
+    dc: Vec<[f64; 3]>,
+    ddc: Vec<[f64; 3]>,
+    duration: f64,
+}
+
+fn derivative(points: &[[f64; 3]], duration: f64) -> Vec<[f64; 3]> {
+    if points.len() < 2 {
+        return vec![[0.0; 3]];
+    }
+    let n = (points.len() - 1) as f64;
+    points
+        .windows(2)
+        .map(|w| std::array::from_fn(|k| n / duration * (w[1][k] - w[0][k])))
+        .collect()
+}
+
+fn casteljau(points: &[[f64; 3]], s: f64) -> [f64; 3] {
+    let mut work = points.to_vec();
+    for level in (1..work.len()).rev() {
+        for i in 0..level {
+            let next = work[i + 1];
+            for (a, b) in work[i].iter_mut().zip(next) {
+                *a = (1.0 - s) * *a + s * b;
+            }
+        }
+    }
+    work.first().copied().unwrap_or([0.0; 3])
+}
+
+impl Curve {
+    fn new(points: &[[f64; 3]], duration: f64) -> Curve {
+        let dc = derivative(points, duration);
+        let ddc = derivative(&dc, duration);
+        Curve {
+            c: points.to_vec(),
+            dc,
+            ddc,
+            duration,
+        }
+    }
+
+    fn at(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
+        let s = (t / self.duration).clamp(0.0, 1.0);
+        (
+            casteljau(&self.c, s),
+            casteljau(&self.dc, s),
+            casteljau(&self.ddc, s),
+        )
+    }
+}
+
+/// The least-squares residual of `w` (about the origin) by the generators,
+/// relative to `weight` or to `w` itself when larger: a wrench that is
+/// nearly zero (the robot in free fall during a contact phase) is inside
+/// every cone, and its rounding noise must not count as a violation.
+fn cone_residual(columns: &[[f64; 6]], centre: [f64; 3], w: [f64; 6], weight: f64) -> f64 {
+    // Torques about the centre keep force and torque columns of a size.
+    let shift = |v: &[f64; 6]| {
+        let f = [v[0], v[1], v[2]];
+        let rf = cross(centre, f);
+        [v[0], v[1], v[2], v[3] - rf[0], v[4] - rf[1], v[5] - rf[2]]
+    };
+    let target = shift(&w);
+    let scale = norm(&target).max(weight);
+    if scale == 0.0 {
+        return 0.0;
+    }
+    if columns.is_empty() {
+        return 1.0;
+    }
+    let a = Array2::from_shape_fn((6, columns.len()), |(i, j)| shift(&columns[j])[i]);
+    let b = Array1::from_iter(target.iter().map(|v| v / scale));
+    let (_, residual) = nnls::nnls(a.view(), b.view());
+    residual
+}
+
+/// Checks `points` (a Bezier curve on `[0, T]`, `T` the sum of the
+/// durations) at `samples` evenly spaced times in each phase, ends included.
+pub fn check(req: &Requirements, points: &[[f64; 3]], samples: usize) -> Report {
+    let times = |d: f64| -> Vec<f64> {
+        let n = samples.max(2);
+        (0..n).map(|j| d * j as f64 / (n - 1) as f64).collect()
+    };
+    check_at(req, points, &|_, d| times(d), samples)
+}
+
+/// Checks at the times `times(phase, duration)` returns in each phase
+/// (relative to the phase's start).
+pub fn check_at(
+    req: &Requirements,
+    points: &[[f64; 3]],
+    times: &dyn Fn(usize, f64) -> Vec<f64>,
+    samples: usize,
+) -> Report {
+    let total: f64 = req.phases.iter().map(|p| p.duration).sum();
+    let curve = Curve::new(points, total);
+    let mut report = Report {
+        dynamics: Worst::none(),
+        kinematics: Worst::none(),
+        region: Worst::none(),
+        velocity: Worst::none(),
+        acceleration: Worst::none(),
+        boundary: boundary_error(req, &curve),
+        samples,
+    };
+    let m = req.mass;
+    let g = req.gravity;
+    let mut start = 0.0;
+    for (i, ph) in req.phases.iter().enumerate() {
+        for local in times(i, ph.duration) {
+            let t = start + local;
+            let (c, dc, ddc) = curve.at(t);
+            let f: [f64; 3] = std::array::from_fn(|k| m * (ddc[k] - g[k]));
+            let tau = cross(c, f);
+            let w = [f[0], f[1], f[2], tau[0], tau[1], tau[2]];
+            let dynamic = match &ph.support {
+                Support::Generators { columns, centre } => {
+                    cone_residual(columns, *centre, w, m * norm(&g))
+                }
+                Support::Rows { h, rhs } => h
+                    .iter()
+                    .zip(rhs)
+                    .map(|(row, b)| {
+                        let scale = norm(row) * norm(&w).max(m * norm(&g)) + b.abs();
+                        let v = dot(row, &w) - b;
+                        if scale > 0.0 {
+                            v / scale
+                        } else {
+                            v
+                        }
+                    })
+                    .fold(0.0, f64::max),
+                Support::Flight => norm(&f) / (m * norm(&g).max(1e-300)),
+            };
+            report.dynamics.update(dynamic, i, t);
+            if let Some((a, b)) = &ph.kinematics {
+                for (row, bound) in a.iter().zip(b) {
+                    let v = (dot(row, &c) - bound) / norm(row).max(1e-300);
+                    report.kinematics.update(v, i, t);
+                }
+            }
+            if let Some(r) = &req.region {
+                for k in 0..3 {
+                    report
+                        .region
+                        .update((r.min[k] - c[k]).max(c[k] - r.max[k]), i, t);
+                }
+            }
+            if let Some(v) = req.max_velocity {
+                for x in dc {
+                    report.velocity.update(x.abs() - v, i, t);
+                }
+            }
+            if let Some(a) = req.max_acceleration {
+                for x in ddc {
+                    report.acceleration.update(x.abs() - a, i, t);
+                }
+            }
+        }
+        start += ph.duration;
+    }
+    report
+}
+
+fn boundary_error(req: &Requirements, curve: &Curve) -> f64 {
+    let (c0, dc0, ddc0) = curve.at(0.0);
+    let (c1, dc1, ddc1) = curve.at(curve.duration);
+    let diff = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
+    let mut worst = diff(c0, req.start.c);
+    let checks = [
+        (Constraint::InitVel, dc0, req.start.dc),
+        (Constraint::InitAcc, ddc0, req.start.ddc),
+        (Constraint::EndPos, c1, req.goal.c),
+        (Constraint::EndVel, dc1, req.goal.dc),
+        (Constraint::EndAcc, ddc1, req.goal.ddc),
+    ];
+    for (constraint, got, want) in checks {
+        if req.constraints.contains(constraint) {
+            worst = worst.max(diff(got, want));
+        }
+    }
+    worst
+}
+
+/// The requirements a scenario states, for the answer with `durations`.
+pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
+    let at_rest = s.kind != ProblemKind::Transition;
+    Requirements {
+        mass: s.mass,
+        gravity: s.gravity,
+        phases: s
+            .phases
+            .iter()
+            .zip(durations)
+            .map(|(ph, d)| PhaseCheck {
+                support: match &ph.support {
+                    SupportSpec::Contacts(list) => generators(list),
+                    SupportSpec::Rows { h, rhs } => Support::Rows {
+                        h: h.clone(),
+                        rhs: rhs.clone(),
+                    },
+                    SupportSpec::Flight => Support::Flight,
+                },
+                kinematics: ph.kinematics.clone(),
+                duration: *d,
+            })
+            .collect(),
+        constraints: s.variant.info().constraints,
+        start: s.start,
+        goal: if at_rest {
+            State::default()
+        } else {
+            s.goal
+        },
+        max_velocity: s.max_velocity,
+        max_acceleration: s.max_acceleration,
+        region: s.region,
+    }
+}
+
+/// The sample times of a discretized formulation in a phase of `duration`
+/// (relative to its start), as the scenario defines them.
+pub fn formulation_times(f: Formulation<f64>, duration: f64) -> Option<Vec<f64>> {
+    match f {
+        Formulation::Continuous => None,
+        Formulation::PointsPerPhase(k) => Some(
+            (0..k)
+                .map(|j| duration * j as f64 / (k - 1).max(1) as f64)
+                .collect(),
+        ),
+        Formulation::TimeStep(dt) => {
+            let mut t = vec![0.0];
+            let mut k = 1.0;
+            while k * dt < duration * (1.0 - 1e-9) {
+                t.push(k * dt);
+                k += 1.0;
+            }
+            t.push(duration);
+            Some(t)
+        }
+    }
+}
+
+/// The parts of a `croc solve --json` result the verifier reads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Answer {
+    /// `status`.
+    pub status: String,
+    /// `durations`.
+    pub durations: Vec<f64>,
+    /// `curve.control_points` (empty when not feasible).
+    pub control_points: Vec<[f64; 3]>,
+    /// `phases`: each piece's `t_min`, `t_max` and control points.
+    pub pieces: Vec<(f64, f64, Vec<[f64; 3]>)>,
+}
+
+/// Reads a result file written by `croc solve --json`.
+pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{name}:{}:{}: {e}", e.line(), e.column()))?;
+    let field = |key: &str| {
+        v.get(key)
+            .ok_or_else(|| format!("{name}: `{key}` missing (not a `croc solve --json` result?)"))
+    };
+    let status = field("status")?
+        .as_str()
+        .ok_or_else(|| format!("{name}: `status` is not a string"))?
+        .to_string();
+    let durations: Vec<f64> = serde_json::from_value(field("durations")?.clone())
+        .map_err(|e| format!("{name}: durations: {e}"))?;
+    let control_points: Vec<[f64; 3]> = match field("curve")? {
+        serde_json::Value::Null => Vec::new(),
+        c => serde_json::from_value(c["control_points"].clone())
+            .map_err(|e| format!("{name}: curve.control_points: {e}"))?,
+    };
+    let mut pieces = Vec::new();
+    if let Some(list) = v.get("phases").and_then(|p| p.as_array()) {
+        for (i, p) in list.iter().enumerate() {
+            let get = |k: &str| {
+                p[k].as_f64()
+                    .ok_or_else(|| format!("{name}: phases[{i}].{k}: not a number"))
+            };
+            let points: Vec<[f64; 3]> = serde_json::from_value(p["control_points"].clone())
+                .map_err(|e| format!("{name}: phases[{i}].control_points: {e}"))?;
+            pieces.push((get("t_min")?, get("t_max")?, points));
+        }
+    }
+    Ok(Answer {
+        status,
+        durations,
+        control_points,
+        pieces,
+    })
+}
+
+/// Largest distance between each piece and the whole curve over its span.
+fn piece_deviation(answer: &Answer, total: f64) -> f64 {
+    let whole = Curve::new(&answer.control_points, total);
+    let mut worst: f64 = 0.0;
+    for (t_min, t_max, points) in &answer.pieces {
+        let span = t_max - t_min;
+        if span <= 0.0 {
+            return f64::INFINITY;
+        }
+        for j in 0..=100 {
+            let u = j as f64 / 100.0;
+            let a = casteljau(points, u);
+            let (b, _, _) = whole.at(t_min + span * u);
+            for k in 0..3 {
+                worst = worst.max((a[k] - b[k]).abs());
+            }
+        }
+    }
+    worst
+}
+
+/// Checks a feasible answer against its scenario: the text `croc verify`
+/// prints and whether the curve passes. The continuous formulation
+/// promises every constraint at every time, so it is checked at `samples`
+/// times per phase; the discretized one only at its samples, which decide
+/// (the dense check is printed as well, for information).
+pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String, bool), String> {
+    if a.status != "feasible" {
+        return Err(format!(
+            "the result is {}: there is no curve to verify",
+            a.status
+        ));
+    }
+    if a.durations.len() != s.phases.len() {
+        return Err(format!(
+            "the result has {} durations for the scenario's {} phases",
+            a.durations.len(),
+            s.phases.len()
+        ));
+    }
+    if a.control_points.is_empty() {
+        return Err("the result has no control points".into());
+    }
+    let req = requirements(s, &a.durations);
+    let tol = Tolerances::default();
+    let dense = check(&req, &a.control_points, samples);
+    let total: f64 = a.durations.iter().sum();
+    let pieces = piece_deviation(a, total);
+    let mut text = String::new();
+    let strict = match formulation_times(s.formulation, 1.0) {
+        None => {
+            text += &format!("checked at {samples} times per phase (continuous formulation: every time counts)\n");
+            text += &dense.to_string();
+            dense.clone()
+        }
+        Some(_) => {
+            let at = |_: usize, d: f64| formulation_times(s.formulation, d).unwrap_or_default();
+            let sampled = check_at(&req, &a.control_points, &at, 0);
+            text += "at the formulation's samples (discretized formulation: these count)\n";
+            text += &sampled.to_string();
+            text += &format!(
+                "between samples, at {samples} times per phase (not promised): worst {:.3e}\n",
+                dense.worst()
+            );
+            sampled
+        }
+    };
+    text += &format!("{:<13}{pieces:.3e} m (per-phase pieces against the whole curve)\n", "pieces");
+    let passes = strict.passes(&tol) && pieces <= tol.absolute;
+    text += if passes {
+        "verdict      the curve satisfies the scenario\n"
+    } else {
+        "verdict      VIOLATED: the curve does not satisfy the scenario\n"
+    };
+    Ok((text, passes))
+}

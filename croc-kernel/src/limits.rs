@@ -1,0 +1,71 @@
+//! The ranges of input the kernel accepts.
+//!
+//! They are wide enough for any legged robot on Earth or elsewhere, and
+//! narrow enough that no intermediate product (mass times cone row times
+//! `c / T^2`, ...) can overflow or lose every digit, in f32 as in f64. A
+//! number outside its range is bad input ([`crate::problem::ProblemError::OutOfRange`]),
+//! never a silent wrong answer. The scenario reader checks the same ranges
+//! with [`check`] to name the field at fault.
+
+/// Positions, sizes, kinematic and region bounds, margins: at most 10 km.
+pub const LENGTH: f64 = 1.0e4;
+/// Speeds: at most 1 km/s.
+pub const SPEED: f64 = 1.0e3;
+/// Accelerations, gravity and acceleration bounds: at most 10^4 m/s^2.
+pub const ACCELERATION: f64 = 1.0e4;
+/// Phase durations and time steps: 1 ms to 1000 s.
+pub const DURATION: (f64, f64) = (1.0e-3, 1.0e3);
+/// Robot mass: 1 g to 1000 t.
+pub const MASS: (f64, f64) = (1.0e-3, 1.0e6);
+/// Friction coefficients: at most 1000.
+pub const FRICTION: f64 = 1.0e3;
+/// Entries of given cone rows `H`, `h` and kinematic rows `K`, `k`.
+pub const COEFFICIENT: f64 = 1.0e9;
+
+/// A closed range of magnitudes `[min, max]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Smallest accepted value (0 for signed quantities: any magnitude up to `max`).
+    pub min: f64,
+    /// Largest accepted magnitude.
+    pub max: f64,
+    /// Whether negative values are accepted (`|v| <= max`).
+    pub signed: bool,
+}
+
+impl Range {
+    /// `|v| <= max`, either sign.
+    pub const fn magnitude(max: f64) -> Range {
+        Range {
+            min: 0.0,
+            max,
+            signed: true,
+        }
+    }
+
+    /// `min <= v <= max`, positive.
+    pub const fn positive(min: f64, max: f64) -> Range {
+        Range {
+            min,
+            max,
+            signed: false,
+        }
+    }
+
+    /// Whether `v` lies in the range (false for NaN).
+    pub fn contains(&self, v: f64) -> bool {
+        if self.signed {
+            v.abs() <= self.max
+        } else {
+            v >= self.min && v <= self.max
+        }
+    }
+}
+
+/// `Ok` when every value lies in `range`; the first one that does not otherwise.
+pub fn check(values: &[f64], range: Range) -> Result<(), f64> {
+    match values.iter().find(|v| !range.contains(**v)) {
+        Some(v) => Err(*v),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,198 @@
+//! Test phases built the way a user builds them: from contacts, whose cone
+//! the kernel computes (checked against an independent computation in
+//! `cones.rs` and `cones_vs_cdd.rs`), and every answer checked by the
+//! independent verifier of `croc_cli::verify` against the contacts' own
+//! friction-pyramid generators, never against the kernel's rows.
+
+use croc_cli::scenario::ContactSpec;
+use croc_cli::verify::{self, PhaseCheck, Report, Requirements, Support, Tolerances};
+use croc_kernel::cone::{wrench_cone, ConeWorkspace, HalfSpaces, Orientation};
+use croc_kernel::problem::{Formulation, Phase, Problem, ProblemKind, Solution, State};
+
+/// The reference implementation's foot: 0.2172 x 0.138 m.
+pub const FOOT: (f64, f64) = (0.2172, 0.138);
+
+/// A flat rectangular foot (normal +z, length along x), mu = 0.5.
+pub fn foot(center: [f64; 3]) -> ContactSpec {
+    ContactSpec::Rectangle {
+        center,
+        orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+        length: FOOT.0,
+        width: FOOT.1,
+        mu: 0.5,
+    }
+}
+
+/// One point contact.
+pub fn point(position: [f64; 3], normal: [f64; 3], mu: f64) -> ContactSpec {
+    let n = (normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]).sqrt();
+    ContactSpec::Points {
+        points: vec![position],
+        normal: normal.map(|v| v / n),
+        mu,
+    }
+}
+
+/// What holds the robot up in a test phase.
+#[derive(Debug, Clone)]
+pub enum TestSupport {
+    /// Contacts and the kernel's cone of them.
+    Contacts {
+        /// The contacts.
+        contacts: Vec<ContactSpec>,
+        /// The kernel's rows `H w_full <= 0`.
+        rows: Vec<[f64; 6]>,
+        /// Zeros, one per row.
+        zeros: Vec<f64>,
+    },
+    /// Rows given directly.
+    Rows {
+        /// `H`.
+        h: Vec<[f64; 6]>,
+        /// `h`.
+        rhs: Vec<f64>,
+    },
+    /// No contact.
+    Flight,
+}
+
+/// A phase owned by a test.
+#[derive(Debug, Clone)]
+pub struct TestPhase {
+    /// Its support.
+    pub support: TestSupport,
+    /// `K c <= k`.
+    pub kinematics: Option<(Vec<[f64; 3]>, Vec<f64>)>,
+}
+
+/// The kernel's cone rows of `contacts`.
+pub fn kernel_cone(contacts: &[ContactSpec]) -> Vec<[f64; 6]> {
+    let kernel: Vec<_> = contacts.iter().map(croc_cli::run::kernel_contact).collect();
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut out: Box<HalfSpaces<f64, 1024>> = Box::default();
+    wrench_cone(&kernel, &mut ws, &mut out).expect("a valid stance");
+    out.rows().to_vec()
+}
+
+impl TestPhase {
+    /// In contact through `contacts`.
+    pub fn contacts(contacts: Vec<ContactSpec>) -> TestPhase {
+        let rows = kernel_cone(&contacts);
+        let zeros = vec![0.0; rows.len()];
+        TestPhase {
+            support: TestSupport::Contacts {
+                contacts,
+                rows,
+                zeros,
+            },
+            kinematics: None,
+        }
+    }
+
+    /// A cone given as rows.
+    pub fn rows(h: Vec<[f64; 6]>, rhs: Vec<f64>) -> TestPhase {
+        TestPhase {
+            support: TestSupport::Rows { h, rhs },
+            kinematics: None,
+        }
+    }
+
+    /// No contact.
+    pub fn flight() -> TestPhase {
+        TestPhase {
+            support: TestSupport::Flight,
+            kinematics: None,
+        }
+    }
+
+    /// The same phase with the CoM kept in the box `lo <= c <= hi`.
+    pub fn with_box(mut self, lo: [f64; 3], hi: [f64; 3]) -> TestPhase {
+        self.kinematics = Some(crate::box_rows(lo, hi));
+        self
+    }
+
+    /// The kernel's view.
+    pub fn phase(&self) -> Phase<'_, f64> {
+        let mut phase = match &self.support {
+            TestSupport::Contacts { rows, zeros, .. } => Phase::contact(rows, zeros),
+            TestSupport::Rows { h, rhs } => Phase::contact(h, rhs),
+            TestSupport::Flight => Phase::flight(),
+        };
+        if let Some((a, b)) = &self.kinematics {
+            phase = phase.with_kinematics(a, b);
+        }
+        phase
+    }
+
+    /// The verifier's view (contacts as their own generators).
+    pub fn check(&self, duration: f64) -> PhaseCheck {
+        PhaseCheck {
+            support: match &self.support {
+                TestSupport::Contacts { contacts, .. } => verify::generators(contacts),
+                TestSupport::Rows { h, rhs } => Support::Rows {
+                    h: h.clone(),
+                    rhs: rhs.clone(),
+                },
+                TestSupport::Flight => Support::Flight,
+            },
+            kinematics: self.kinematics.clone(),
+            duration,
+        }
+    }
+}
+
+/// The kernel phases of a list of test phases.
+pub fn kernel_phases(phases: &[TestPhase]) -> Vec<Phase<'_, f64>> {
+    phases.iter().map(TestPhase::phase).collect()
+}
+
+/// What the verifier checks for `p` with `durations`.
+pub fn requirements(p: &Problem<'_, f64>, phases: &[TestPhase], durations: &[f64]) -> Requirements {
+    Requirements {
+        mass: p.mass,
+        gravity: p.gravity,
+        phases: phases
+            .iter()
+            .zip(durations)
+            .map(|(ph, d)| ph.check(*d))
+            .collect(),
+        constraints: p.variant.info().constraints,
+        start: p.start,
+        goal: if p.kind == ProblemKind::Transition {
+            p.goal
+        } else {
+            State::default()
+        },
+        max_velocity: p.max_velocity,
+        max_acceleration: p.max_acceleration,
+        region: p.region,
+    }
+}
+
+/// Checks a feasible answer with the independent verifier: at `samples`
+/// times per phase for the continuous formulation (which promises every
+/// time), at the formulation's samples otherwise. Panics with the report
+/// when a constraint is violated.
+pub fn assert_verified(
+    p: &Problem<'_, f64>,
+    phases: &[TestPhase],
+    durations: &[f64],
+    s: &Solution<f64>,
+    samples: usize,
+) -> Report {
+    let req = requirements(p, phases, durations);
+    let points = s.curve.control_points();
+    let report = match p.formulation {
+        Formulation::Continuous => verify::check(&req, points, samples),
+        f => {
+            let times = move |_: usize, d: f64| verify::formulation_times(f, d).unwrap_or_default();
+            verify::check_at(&req, points, &times, 0)
+        }
+    };
+    assert!(
+        report.passes(&Tolerances::default()),
+        "the verifier rejects the answer ({:?}):\n{report}",
+        p.formulation
+    );
+    report
+}
