@@ -2,7 +2,9 @@
 //! virtual environment under the workspace's `target/` the first time.
 //!
 //! This is what lets `cargo test` and `croc-codegen regenerate` work on a
-//! fresh machine with nothing installed by hand but Python itself.
+//! fresh machine with nothing installed by hand but Python itself. Other
+//! pinned Python scripts (such as the exact cone fixture of `tests/`) get
+//! an environment of their own the same way, with [`venv_for`].
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -24,7 +26,7 @@ pub fn curves_path() -> PathBuf {
     derivation_dir().join("curves.json")
 }
 
-/// Why the derivation could not be run.
+/// Why a pinned Python environment could not be provisioned.
 #[derive(Debug)]
 pub enum ProvisionError {
     /// No Python interpreter.
@@ -50,14 +52,14 @@ impl fmt::Display for ProvisionError {
         match self {
             ProvisionError::PythonMissing { tried, detail } => write!(
                 f,
-                "cannot run `{tried}` ({detail}). The derivation needs Python 3.11 or newer with \
-                 the venv module: install it (Debian/Ubuntu: `apt-get install python3 python3-venv`) \
+                "cannot run `{tried}` ({detail}). CROC's Python scripts (the derivation, the \
+                 cone fixture) need Python 3.11 or newer with the venv module: install it (Debian/Ubuntu: `apt-get install python3 python3-venv`) \
                  or point CROC_PYTHON at an interpreter"
             ),
             ProvisionError::Setup { step, output } => {
-                write!(f, "provisioning the derivation environment failed at `{step}`:\n{output}")
+                write!(f, "provisioning a Python environment failed at `{step}`:\n{output}")
             }
-            ProvisionError::Io(e) => write!(f, "provisioning the derivation environment: {e}"),
+            ProvisionError::Io(e) => write!(f, "provisioning a Python environment: {e}"),
         }
     }
 }
@@ -112,11 +114,21 @@ fn check_interpreter(base: &str) -> Result<(), ProvisionError> {
 }
 
 /// The interpreter of a virtual environment holding exactly the pinned
-/// requirements, created (once per requirements change) under `target/`.
+/// requirements of the derivation, created (once per requirements change)
+/// under `target/`.
 pub fn provision() -> Result<PathBuf, ProvisionError> {
-    let requirements_path = derivation_dir().join("requirements.txt");
-    let requirements = std::fs::read_to_string(&requirements_path)?;
-    let venv = target_dir().join("derivation-venv");
+    venv_for(
+        &derivation_dir().join("requirements.txt"),
+        "derivation-venv",
+    )
+}
+
+/// The interpreter of a virtual environment `target/NAME` holding exactly
+/// the requirements file `requirements_path`, created the first time and
+/// again whenever that file changes. `name` must be unique to the file.
+pub fn venv_for(requirements_path: &Path, name: &str) -> Result<PathBuf, ProvisionError> {
+    let requirements = std::fs::read_to_string(requirements_path)?;
+    let venv = target_dir().join(name);
     let python = venv.join("bin").join("python");
     let stamp = venv.join("croc-requirements.txt");
     if python.exists() && std::fs::read_to_string(&stamp).ok().as_deref() == Some(&requirements) {
@@ -129,7 +141,7 @@ pub fn provision() -> Result<PathBuf, ProvisionError> {
     // Build beside the final place and rename, so an interrupted or
     // concurrent setup never leaves a half-made environment in use.
     std::fs::create_dir_all(target_dir())?;
-    let staging = target_dir().join(format!("derivation-venv.tmp-{}", std::process::id()));
+    let staging = target_dir().join(format!("{name}.tmp-{}", std::process::id()));
     if staging.exists() {
         std::fs::remove_dir_all(&staging)?;
     }
@@ -139,7 +151,7 @@ pub fn provision() -> Result<PathBuf, ProvisionError> {
     )?;
     let staged_python = staging.join("bin").join("python");
     run(
-        "pip install -r derivation/requirements.txt",
+        &format!("pip install -r {}", requirements_path.display()),
         Command::new(&staged_python)
             .args([
                 "-m",
@@ -149,7 +161,7 @@ pub fn provision() -> Result<PathBuf, ProvisionError> {
                 "--disable-pip-version-check",
                 "-r",
             ])
-            .arg(&requirements_path),
+            .arg(requirements_path),
     )?;
     std::fs::write(staging.join("croc-requirements.txt"), &requirements)?;
     if venv.exists() {
