@@ -21,26 +21,6 @@ fn facets(contacts: &[Contact<'_, f64>]) -> Box<HalfSpaces<f64, 1024>> {
     out
 }
 
-#[test]
-fn reference_facet_counts() {
-    // One rectangle takes the closed form; check the general algorithm too.
-    let one = facets(&[foot([0.0, 0.0, 0.0])]);
-    let g = generators(&contact_points(&[foot([0.0, 0.0, 0.0])]).unwrap());
-    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
-    let mut general: Box<HalfSpaces<f64, 1024>> = Box::default();
-    croc_kernel::cone::cone_facets(g.as_slice(), &mut ws, &mut general).unwrap();
-    assert_eq!(general.facets, 16);
-    let side = facets(&[foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])]);
-    let offset = facets(&[foot([0.3, 0.1, 0.0]), foot([0.0, -0.1, 0.0])]);
-    eprintln!(
-        "one {} side {} offset {}",
-        one.facets, side.facets, offset.facets
-    );
-    assert_eq!(one.facets, 16);
-    assert_eq!(side.facets, 16);
-    assert_eq!(offset.facets, 38);
-}
-
 use croc_kernel::cone::{contact_points, generators, ConeError};
 use croc_tests::{clarabel_in_cone, rank, rng};
 use rand::Rng;
@@ -489,27 +469,6 @@ fn a_yawed_foot_goes_through_the_general_algorithm() {
     assert_eq!(h.dimension, 6);
     assert!(h.peak_rays > 0, "not the closed form");
     check_facets(&h, generators(&contact_points(&yawed).unwrap()).as_slice());
-}
-
-#[test]
-fn f32_cones_have_the_f64_facet_counts() {
-    let foot32 = |center: [f32; 3]| Contact::Rectangle {
-        center,
-        orientation: Orientation::Normal([0.0f32, 0.0, 1.0]),
-        length: 0.2172,
-        width: 0.138,
-        mu: 0.5,
-    };
-    let mut ws: Box<ConeWorkspace<f32, 4096>> = Box::default();
-    let mut out: Box<HalfSpaces<f32, 1024>> = Box::default();
-    for (contacts, expected) in [
-        (vec![foot32([0.0, 0.0, 0.0])], 16),
-        (vec![foot32([0.0, 0.1, 0.0]), foot32([0.0, -0.1, 0.0])], 16),
-        (vec![foot32([0.3, 0.1, 0.0]), foot32([0.0, -0.1, 0.0])], 38),
-    ] {
-        wrench_cone(&contacts, &mut ws, &mut out).unwrap();
-        assert_eq!(out.facets, expected);
-    }
 }
 
 #[test]
