@@ -313,9 +313,12 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
                     *x = vp * *a - vn * *b;
                 }
                 if let Some(ray) = unit(ray) {
-                    // The tight set measured, not inferred: rounding in the
-                    // combination must not leave a stale set for later tests.
-                    let mut tight = bit;
+                    // The tight set: the new generator, the two rays' common
+                    // set (tight on both, so exactly tight on any
+                    // combination; measuring it after rounding would lose
+                    // members in f32 and with them adjacencies and facets),
+                    // and whatever else the new ray is measured tight on.
+                    let mut tight = bit | common;
                     for (i, c) in coords.iter().enumerate().take(m) {
                         let b = 1u128 << i;
                         if inserted & b != 0 && dot(c, &ray).abs() <= tol {
