@@ -111,17 +111,16 @@ fn standing_still_above_a_point_is_feasible_for_every_kind_variant_and_formulati
         for formulation in FORMULATIONS {
             for v in VariantId::ALL {
                 let c = v.info().constraints;
-                let kinds: &[ProblemKind] = if !c.contains(Constraint::EndPos)
-                    && c.contains(Constraint::EndVel)
-                {
-                    &[
-                        ProblemKind::Transition,
-                        ProblemKind::ZeroStep,
-                        ProblemKind::OneStep,
-                    ]
-                } else {
-                    &[ProblemKind::Transition]
-                };
+                let kinds: &[ProblemKind] =
+                    if !c.contains(Constraint::EndPos) && c.contains(Constraint::EndVel) {
+                        &[
+                            ProblemKind::Transition,
+                            ProblemKind::ZeroStep,
+                            ProblemKind::OneStep,
+                        ]
+                    } else {
+                        &[ProblemKind::Transition]
+                    };
                 for &kind in kinds {
                     let phases: &[TestPhase] = if kind == ProblemKind::OneStep {
                         &two

@@ -193,31 +193,6 @@ fn duration_search_returns_the_first_feasible_combination() {
     assert_eq!((s.status, winner), (Status::Infeasible, None));
 }
 
-/// `max t` subject to the rows rebuilt here (normalised as the kernel
-/// does, dynamic rows with `+ t`), by clarabel.
-fn clarabel_margin(p: &Problem<'_, f64>, durations: &[f64]) -> f64 {
-    let mut rows = Vec::new();
-    let mut rhs = Vec::new();
-    for r in rebuild_all(p, durations) {
-        let norm = (r.e[0].powi(2) + r.e[1].powi(2) + r.e[2].powi(2)).sqrt();
-        if norm < 1e-9 {
-            assert!(r.rhs >= -1e-9, "a y-independent row is violated: {r:?}");
-            continue;
-        }
-        let t = if r.origin.kind == RowKind::Dynamic {
-            1.0
-        } else {
-            0.0
-        };
-        rows.push(vec![r.e[0] / norm, r.e[1] / norm, r.e[2] / norm, t]);
-        rhs.push(r.rhs / norm);
-    }
-    let zero = vec![vec![0.0; 4]; 4];
-    let (status, x) = clarabel_qp(&zero, &[0.0, 0.0, 0.0, -1.0], &rows, &rhs);
-    assert_eq!(status, clarabel::solver::SolverStatus::Solved);
-    x[3]
-}
-
 #[test]
 fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
     let step = step();
@@ -240,7 +215,7 @@ fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
             plain.margin
         );
         // The same LP on rows rebuilt independently, by clarabel.
-        let lp = clarabel_margin(&p, &DURATIONS);
+        let lp = clarabel_margin(&p, &DURATIONS).unwrap().expect("bounded");
         assert!(
             (lp - best).abs() <= 1e-6,
             "{formulation:?}: kernel {best}, clarabel {lp}"
@@ -248,7 +223,10 @@ fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
         // Subtracting a margin just below the best keeps it feasible; just above does not.
         p.cost = Cost::None;
         p.margin = best * 0.999;
-        assert_eq!(solve(&p, &DURATIONS, &mut ws).unwrap().status, Status::Feasible);
+        assert_eq!(
+            solve(&p, &DURATIONS, &mut ws).unwrap().status,
+            Status::Feasible
+        );
         p.margin = best * 1.001;
         let s = solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible);

@@ -242,9 +242,7 @@ fn cone(file: PathBuf, phase: usize, json: bool) -> ExitCode {
         return print(&text, ExitCode::SUCCESS);
     };
     let generators: Vec<[f64; 6]> = match &spec.support {
-        scenario::SupportSpec::Contacts(contacts) => {
-            run::generators(contacts).unwrap_or_default()
-        }
+        scenario::SupportSpec::Contacts(contacts) => run::generators(contacts).unwrap_or_default(),
         scenario::SupportSpec::Rows { .. } | scenario::SupportSpec::Flight => Vec::new(),
     };
     let text = if json {
@@ -292,10 +290,7 @@ fn expand(name: &str) -> ExitCode {
     };
     // The parts may come in any order, as in the kernel's lookup.
     let Some(id) = croc_kernel::VariantId::from_name(name) else {
-        return fail(format!(
-            "unknown variant `{name}` (known: {})",
-            known()
-        ));
+        return fail(format!("unknown variant `{name}` (known: {})", known()));
     };
     let path = croc_codegen::python::curves_path();
     let text = match std::fs::read_to_string(&path) {

@@ -120,9 +120,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         .iter()
         .enumerate()
         .flat_map(|(i, ph)| match &ph.support {
-            SupportSpec::Contacts(list) => {
-                list.iter().map(|c| (i, outline(c))).collect::<Vec<_>>()
-            }
+            SupportSpec::Contacts(list) => list.iter().map(|c| (i, outline(c))).collect::<Vec<_>>(),
             SupportSpec::Rows { .. } | SupportSpec::Flight => Vec::new(),
         })
         .collect();

@@ -401,7 +401,10 @@ fn in_range(field: &str, values: &[f64], range: Range, unit: &str) -> Result<(),
         } else {
             format!("{:e} to {:e} {unit}", range.min, range.max)
         };
-        ScenarioError::new(field, format!("{v:e} is out of range (accepted: {accepted})"))
+        ScenarioError::new(
+            field,
+            format!("{v:e} is out of range (accepted: {accepted})"),
+        )
     })
 }
 
@@ -691,7 +694,9 @@ fn variant_of(set: ConstraintSet) -> Result<VariantId, ScenarioError> {
     ))
 }
 
-fn formulation(f: Option<&raw::NameOr<raw::Discretized>>) -> Result<Formulation<f64>, ScenarioError> {
+fn formulation(
+    f: Option<&raw::NameOr<raw::Discretized>>,
+) -> Result<Formulation<f64>, ScenarioError> {
     match f {
         None => Ok(Formulation::Continuous),
         Some(raw::NameOr::Name(n)) if n == "continuous" => Ok(Formulation::Continuous),
@@ -720,7 +725,10 @@ fn formulation(f: Option<&raw::NameOr<raw::Discretized>>) -> Result<Formulation<
     }
 }
 
-fn cost(c: Option<&raw::NameOr<raw::EndTarget>>, free_end: bool) -> Result<Cost<f64>, ScenarioError> {
+fn cost(
+    c: Option<&raw::NameOr<raw::EndTarget>>,
+    free_end: bool,
+) -> Result<Cost<f64>, ScenarioError> {
     match c {
         None => Ok(Cost::None),
         Some(raw::NameOr::Name(n)) => match n.as_str() {
@@ -777,7 +785,12 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
             format!("must be positive, found {}", raw.robot.mass),
         ));
     }
-    in_range("robot.mass", &[raw.robot.mass], Range::positive(mass_min, mass_max), "kg")?;
+    in_range(
+        "robot.mass",
+        &[raw.robot.mass],
+        Range::positive(mass_min, mass_max),
+        "kg",
+    )?;
     let mass = raw.robot.mass;
     let gravity = raw.robot.gravity.unwrap_or([0.0, 0.0, -9.81]);
     let acceleration = Range::magnitude(limits::ACCELERATION);

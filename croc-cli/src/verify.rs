@@ -495,11 +495,7 @@ pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
             .collect(),
         constraints: s.variant.info().constraints,
         start: s.start,
-        goal: if at_rest {
-            State::default()
-        } else {
-            s.goal
-        },
+        goal: if at_rest { State::default() } else { s.goal },
         max_velocity: s.max_velocity,
         max_acceleration: s.max_acceleration,
         region: s.region,
@@ -546,8 +542,8 @@ pub struct Answer {
 pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| format!("{name}:{}:{}: {e}", e.line(), e.column()))?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| format!("{name}:{}:{}: {e}", e.line(), e.column()))?;
     let field = |key: &str| {
         v.get(key)
             .ok_or_else(|| format!("{name}: `{key}` missing (not a `croc solve --json` result?)"))
@@ -650,7 +646,10 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
             sampled
         }
     };
-    text += &format!("{:<13}{pieces:.3e} m (per-phase pieces against the whole curve)\n", "pieces");
+    text += &format!(
+        "{:<13}{pieces:.3e} m (per-phase pieces against the whole curve)\n",
+        "pieces"
+    );
     let passes = strict.passes(&tol) && pieces <= tol.absolute;
     text += if passes {
         "verdict      the curve satisfies the scenario\n"

@@ -292,7 +292,11 @@ fn plot_writes_an_svg_of_the_step() {
     // says so, and the exit code is that of an infeasible answer.
     let none = dir.path().join("none.svg");
     for args in [
-        vec!["solve".to_string(), "--plot".into(), none.display().to_string()],
+        vec![
+            "solve".to_string(),
+            "--plot".into(),
+            none.display().to_string(),
+        ],
         vec!["plot".to_string(), "-o".into(), none.display().to_string()],
     ] {
         let out = croc()

@@ -6,9 +6,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use croc_kernel::problem::{
-    solve, Cost, Formulation, ProblemKind, Workspace,
-};
+use croc_kernel::problem::{solve, Cost, Formulation, ProblemKind, Workspace};
 use croc_kernel::{BoundaryConditions, VariantId};
 use croc_tests::{foot, kernel_phases, TestPhase};
 

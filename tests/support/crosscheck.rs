@@ -180,15 +180,13 @@ fn objective(p: &Problem<'_, f64>, durations: &[f64]) -> (Vec<Vec<f64>>, Vec<f64
     // kernel takes the point nearest the reference, as for Distance.
     let flat = q.q_matrix.iter().flatten().all(|v| *v == 0.0);
     match p.cost {
-        Cost::Acceleration if !flat => {
-            (
-                q.q_matrix
-                    .iter()
-                    .map(|r| r.iter().map(|v| 2.0 * v).collect())
-                    .collect(),
-                q.q_vector.to_vec(),
-            )
-        }
+        Cost::Acceleration if !flat => (
+            q.q_matrix
+                .iter()
+                .map(|r| r.iter().map(|v| 2.0 * v).collect())
+                .collect(),
+            q.q_vector.to_vec(),
+        ),
         _ => {
             // |y - r|^2, r the start (free end) or the midpoint.
             let r: [f64; 3] = if p.variant.info().free_end() {
@@ -269,7 +267,9 @@ pub fn run(seed: u64, cases: usize, verifier_samples: usize) -> Counts {
         };
         match s.status {
             Status::Feasible => {
-                if std::env::var("CROC_DEBUG").is_ok() { eprintln!("{what} y {:?} d {d:?}", s.y); }
+                if std::env::var("CROC_DEBUG").is_ok() {
+                    eprintln!("{what} y {:?} d {d:?}", s.y);
+                }
                 assert_verified(&p, &case.phases, d, &s, verifier_samples);
             }
             Status::Infeasible => assert_certificate(&p, d, &s),
@@ -291,7 +291,10 @@ pub fn run(seed: u64, cases: usize, verifier_samples: usize) -> Counts {
             }
             (SolverStatus::PrimalInfeasible, Status::Feasible) => {
                 let v = rebuilt_violation(&rows, &rhs, &s.y);
-                assert!(v < 1e-7, "{what}: the kernel's y violates rebuilt rows by {v:e}");
+                assert!(
+                    v < 1e-7,
+                    "{what}: the kernel's y violates rebuilt rows by {v:e}"
+                );
                 counts.borderline += 1;
             }
             _ => counts.inconclusive += 1,

@@ -14,10 +14,12 @@ pub mod crosscheck;
 pub mod rows;
 pub mod stance;
 
-pub use rows::{assert_certificate, rebuild, rebuild_all, recheck_certificate, Rebuilt};
+pub use rows::{
+    assert_certificate, clarabel_margin, rebuild, rebuild_all, recheck_certificate, Rebuilt,
+};
 pub use stance::{
-    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, TestPhase,
-    TestSupport, FOOT,
+    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, TestPhase, TestSupport,
+    FOOT,
 };
 
 /// A reproducible random generator.

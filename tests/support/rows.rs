@@ -140,7 +140,10 @@ fn curve_data(p: &Problem<'_, f64>, durations: &[f64], y: [f64; 3]) -> Vec<Phase
                 let ddc: Vec<[f64; 3]> = s.iter().map(|s| bezier(&ddp, *s)).collect();
                 PhaseData {
                     dc: s.iter().map(|s| bezier(&dp, *s)).collect(),
-                    w: c.iter().zip(&ddc).map(|(c, a)| wrench(*c, *a, p.gravity)).collect(),
+                    w: c.iter()
+                        .zip(&ddc)
+                        .map(|(c, a)| wrench(*c, *a, p.gravity))
+                        .collect(),
                     c,
                     ddc,
                 }
@@ -166,9 +169,8 @@ fn row_value(p: &Problem<'_, f64>, data: &[PhaseData], origin: RowOrigin) -> Opt
             };
             let w = d.w.get(j)?;
             let h = cone.h_rows.get(r)?;
-            let full: [f64; 6] = std::array::from_fn(|i| {
-                p.mass * (w[i] - if i < 3 { p.gravity[i] } else { 0.0 })
-            });
+            let full: [f64; 6] =
+                std::array::from_fn(|i| p.mass * (w[i] - if i < 3 { p.gravity[i] } else { 0.0 }));
             h.iter().zip(full).map(|(a, b)| a * b).sum::<f64>() - cone.h_rhs.get(r)?
         }
         RowKind::Kinematic => {
@@ -210,7 +212,11 @@ fn affine_data(p: &Problem<'_, f64>, durations: &[f64]) -> [Vec<PhaseData>; 4] {
     ]
 }
 
-fn row_from(p: &Problem<'_, f64>, data: &[Vec<PhaseData>; 4], origin: RowOrigin) -> Option<Rebuilt> {
+fn row_from(
+    p: &Problem<'_, f64>,
+    data: &[Vec<PhaseData>; 4],
+    origin: RowOrigin,
+) -> Option<Rebuilt> {
     let g0 = row_value(p, &data[0], origin)?;
     let mut e = [0.0; 3];
     for (k, ek) in e.iter_mut().enumerate() {
@@ -276,14 +282,18 @@ pub fn assert_certificate(
     durations: &[f64],
     s: &croc_kernel::problem::Solution<f64>,
 ) {
-    let cert = s.certificate.expect("an infeasible answer has a certificate");
+    let cert = s
+        .certificate
+        .expect("an infeasible answer has a certificate");
     assert!(
         cert.residual <= s.tolerance && cert.gap < -s.tolerance,
         "{cert:?}"
     );
     let (residual, gap) = recheck_certificate(p, durations, &cert);
     assert!(
-        residual <= 1e-7 && gap < -s.tolerance && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs()),
+        residual <= 1e-7
+            && gap < -s.tolerance
+            && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs()),
         "the certificate does not hold on rebuilt rows: residual {residual:e}, gap {gap:e} \
          (kernel: {:e}, {:e}) for {cert:?}",
         cert.residual,
@@ -341,4 +351,43 @@ pub fn rebuild_all(p: &Problem<'_, f64>, durations: &[f64]) -> Vec<Rebuilt> {
         }
     }
     out
+}
+
+/// `max t` subject to the rows rebuilt here, normalised as the kernel
+/// normalises them, dynamic rows with `+ t` (the robust margin LP), by
+/// clarabel. A box of 1 km around the start keeps clarabel's iterates
+/// finite when the optimal face is unbounded (its point would drift to
+/// 1e11 m and lose the digits the comparison needs); it does not change
+/// the maximum when a maximiser lies within it. `Ok(None)` when clarabel
+/// finds the LP unbounded, `Err` when it is inconclusive.
+pub fn clarabel_margin(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+) -> Result<Option<f64>, clarabel::solver::SolverStatus> {
+    let mut rows = Vec::new();
+    let mut rhs = Vec::new();
+    for r in rebuild_all(p, durations) {
+        let norm = (r.e[0].powi(2) + r.e[1].powi(2) + r.e[2].powi(2)).sqrt();
+        if norm < 1e-9 {
+            continue;
+        }
+        let t = f64::from(u8::from(r.origin.kind == RowKind::Dynamic));
+        rows.push(vec![r.e[0] / norm, r.e[1] / norm, r.e[2] / norm, t]);
+        rhs.push(r.rhs / norm);
+    }
+    for k in 0..3 {
+        for sign in [1.0, -1.0] {
+            let mut row = vec![0.0; 4];
+            row[k] = sign;
+            rows.push(row);
+            rhs.push(1e3 + sign * p.start.c[k]);
+        }
+    }
+    let zero = vec![vec![0.0; 4]; 4];
+    let (status, x) = crate::clarabel_qp(&zero, &[0.0, 0.0, 0.0, -1.0], &rows, &rhs);
+    match status {
+        clarabel::solver::SolverStatus::Solved => Ok(Some(x[3])),
+        clarabel::solver::SolverStatus::DualInfeasible => Ok(None),
+        other => Err(other),
+    }
 }

@@ -13,8 +13,8 @@
 //! constraints with arbitrary directions.
 
 use super::{
-    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Support,
-    WrenchCone, MAX_PHASES,
+    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Support, WrenchCone,
+    MAX_PHASES,
 };
 use crate::curve::{
     AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchPoints,

@@ -278,7 +278,10 @@ impl core::fmt::Display for ProblemError {
                 write!(f, "{what}: out of range (accepted: {min:e} to {max:e})")
             }
             ProblemError::OutOfRange { what, max, .. } => {
-                write!(f, "{what}: out of range (accepted: magnitude at most {max:e})")
+                write!(
+                    f,
+                    "{what}: out of range (accepted: magnitude at most {max:e})"
+                )
             }
             ProblemError::NonPositiveMass => f.write_str("mass must be positive"),
             ProblemError::NonPositiveDuration(i) => {
