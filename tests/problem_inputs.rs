@@ -188,9 +188,9 @@ fn running_out_of_rows_is_an_error_with_the_count() {
     let one = [Phase::contact(&h, &z)];
     let mut small: Box<Workspace<f64, 32>> = Box::default();
     let mut p = base(&one);
-    p.formulation = Formulation::TimeStep(1e-9);
+    p.formulation = Formulation::TimeStep(1e-3);
     let needed = rows_needed(&p, &[1.0]);
-    assert!(needed > 1_000_000);
+    assert_eq!(needed, 1001 * 16);
     assert_eq!(
         solve(&p, &[1.0], &mut small).unwrap_err(),
         ProblemError::Capacity {

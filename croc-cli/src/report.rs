@@ -61,6 +61,8 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
                     "weight": c.weights[k],
                     "phase": c.origins[k].phase,
                     "kind": row_kind(c.origins[k].kind),
+                    "point": c.origins[k].point,
+                    "index": c.origins[k].row,
                 })
             })
             .collect();
@@ -118,7 +120,9 @@ fn cost_unit(cost: Cost<f64>) -> &'static str {
 }
 
 fn vec3(v: &[f64; 3]) -> String {
-    format!("[{:.4}, {:.4}, {:.4}]", v[0], v[1], v[2])
+    // Four decimals; what rounds to zero is printed as 0, never -0.
+    let f = |x: f64| if x.abs() < 5e-5 { 0.0 } else { x };
+    format!("[{:.4}, {:.4}, {:.4}]", f(v[0]), f(v[1]), f(v[2]))
 }
 
 /// The human summary.
@@ -185,11 +189,14 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     if let Some(c) = sol.certificate {
         let terms: Vec<String> = (0..c.len)
             .map(|k| {
+                let o = c.origins[k];
                 format!(
-                    "row {} ({}, phase {})",
+                    "row {} ({} {} at point {} of phase {})",
                     c.rows[k],
-                    row_kind(c.origins[k].kind),
-                    c.origins[k].phase
+                    row_kind(o.kind),
+                    o.row,
+                    o.point,
+                    o.phase
                 )
             })
             .collect();

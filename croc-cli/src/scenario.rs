@@ -462,11 +462,11 @@ fn rotation(field: &str, q: [f64; 4]) -> Result<[[f64; 3]; 3], ScenarioError> {
     ])
 }
 
+/// A state's position (if written), velocity and acceleration (0 if not).
+type StateParts = (Option<[f64; 3]>, [f64; 3], [f64; 3]);
+
 /// The parts of a state that were written, each checked against its range.
-fn state_parts(
-    field: &str,
-    s: &raw::StateSpec,
-) -> Result<(Option<[f64; 3]>, [f64; 3], [f64; 3]), ScenarioError> {
+fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioError> {
     if let Some(c) = &s.c {
         in_range(&format!("{field}.c"), c, LENGTH, "m")?;
     }

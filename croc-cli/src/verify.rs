@@ -428,10 +428,8 @@ pub fn check_at(
                 }
             }
             if let Some(r) = &req.region {
-                for k in 0..3 {
-                    report
-                        .region
-                        .update((r.min[k] - c[k]).max(c[k] - r.max[k]), i, t);
+                for ((lo, hi), x) in r.min.iter().zip(&r.max).zip(c) {
+                    report.region.update((lo - x).max(x - hi), i, t);
                 }
             }
             if let Some(v) = req.max_velocity {

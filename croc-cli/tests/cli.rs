@@ -36,16 +36,37 @@ fn close(a: [f64; 3], b: [f64; 3]) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
 }
 
+/// `croc verify FILE RESULT` on a result written to a temporary file.
+fn verify(file: &Path, result: &Value) -> (i32, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("result.json");
+    std::fs::write(&path, result.to_string()).unwrap();
+    let out = croc()
+        .args(["verify", "--samples", "2000"])
+        .arg(file)
+        .arg(&path)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap(),
+        String::from_utf8(out.stdout).unwrap() + &String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
 #[test]
 fn shipped_scenarios_have_their_expected_status() {
     let expected = [
         ("walking_step.toml", 0, "feasible"),
+        ("free_end_step.toml", 0, "feasible"),
         ("zero_step_capturable.toml", 0, "feasible"),
         ("zero_step_too_fast.toml", 1, "infeasible"),
+        ("standing_on_a_point.toml", 0, "feasible"),
         ("one_step.toml", 0, "feasible"),
+        ("one_step_margin.toml", 0, "feasible"),
         ("acceleration_bound_too_small.toml", 1, "infeasible"),
         ("inclined_platform.toml", 0, "feasible"),
         ("gap_crossing.toml", 0, "feasible"),
+        ("flight_arc.toml", 0, "feasible"),
     ];
     let shipped = std::fs::read_dir(scenarios()).unwrap().count();
     assert_eq!(
@@ -54,25 +75,23 @@ fn shipped_scenarios_have_their_expected_status() {
         "every shipped scenario has an expected status here"
     );
     for (file, code, status) in expected {
-        let (c, v) = solve_json(&scenarios().join(file));
+        let path = scenarios().join(file);
+        let (c, v) = solve_json(&path);
         assert_eq!((c, v["status"].as_str().unwrap()), (code, status), "{file}");
         if status == "feasible" {
+            // Boundary conditions, contacts, kinematics, bounds: checked
+            // independently of the solver.
+            let (vc, text) = verify(&path, &v);
+            assert_eq!(vc, 0, "{file}: {text}");
+            assert!(text.contains("the curve satisfies the scenario"), "{text}");
             let pts = points(&v);
-            let text = std::fs::read_to_string(scenarios().join(file)).unwrap();
+            let text = std::fs::read_to_string(&path).unwrap();
             let scenario: toml::Value = toml::from_str(&text).unwrap();
-            let c0: [f64; 3] = scenario["init"]["c"].clone().try_into().unwrap();
-            assert!(close(pts[0], c0), "{file}: c(0)");
-            if let Some(goal) = scenario.get("goal") {
-                let c1: [f64; 3] = goal["c"].clone().try_into().unwrap();
-                assert!(close(*pts.last().unwrap(), c1), "{file}: c(T)");
-            } else {
-                // Capturability: at rest at the free point y.
+            let constraints = scenario["problem"]["constraints"].as_array().unwrap();
+            if !constraints.iter().any(|c| c.as_str() == Some("end_pos")) {
+                // A free end: the end point is the free point.
                 let y: [f64; 3] = serde_json::from_value(v["free_point"].clone()).unwrap();
-                let n = pts.len();
-                assert!(
-                    close(pts[n - 1], y) && close(pts[n - 2], y) && close(pts[n - 3], y),
-                    "{file}: at rest"
-                );
+                assert!(close(*pts.last().unwrap(), y), "{file}: free end");
             }
             // Pieces tile [0, T].
             let phases = v["phases"].as_array().unwrap();
@@ -83,6 +102,50 @@ fn shipped_scenarios_have_their_expected_status() {
             assert!(v["curve"].is_null());
         }
     }
+}
+
+#[test]
+fn verify_rejects_a_tampered_curve() {
+    let path = scenarios().join("walking_step.toml");
+    let (_, mut v) = solve_json(&path);
+    // Lift the middle control point 0.3 m: the kinematic box (z <= 0.9) and
+    // the contacts no longer hold.
+    v["curve"]["control_points"][3][2] = serde_json::json!(1.4);
+    let (code, text) = verify(&path, &v);
+    assert_eq!(code, 1, "{text}");
+    assert!(text.contains("VIOLATED"), "{text}");
+    // An infeasible result has no curve to check: bad input.
+    let (_, v) = solve_json(&scenarios().join("zero_step_too_fast.toml"));
+    let (code, text) = verify(&scenarios().join("zero_step_too_fast.toml"), &v);
+    assert_eq!(code, 2, "{text}");
+    assert!(text.contains("no curve to verify"), "{text}");
+}
+
+#[test]
+fn the_same_input_gives_the_same_json_in_fresh_processes() {
+    for entry in std::fs::read_dir(scenarios()).unwrap() {
+        let path = entry.unwrap().path();
+        let run = || {
+            croc()
+                .arg("solve")
+                .arg(&path)
+                .arg("--json")
+                .output()
+                .unwrap()
+                .stdout
+        };
+        let (a, b) = (run(), run());
+        assert!(!a.is_empty());
+        assert_eq!(a, b, "{}", path.display());
+    }
+    // The time is opt-in.
+    let out = croc()
+        .args(["solve", "--json", "--timing"])
+        .arg(scenarios().join("one_step.toml"))
+        .output()
+        .unwrap();
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["time_us"].as_f64().unwrap() > 0.0);
 }
 
 #[test]
@@ -170,6 +233,48 @@ fn bad_files_exit_2_naming_the_field() {
             "durations = [[0.0, 0.3, 0.3]",
             "problem.durations[0][0]",
         ),
+        // Absurd but finite: bad input, the field named, the range stated.
+        (
+            "margin = 0.0",
+            "margin = 1e308",
+            "problem.margin: 1e308 is out of range (accepted: 0e0 to 1e4 m)",
+        ),
+        (
+            "durations = [[0.3, 0.3, 0.3]",
+            "durations = [[5e-324, 0.3, 0.3]",
+            "problem.durations[0][0]: 5e-324 is out of range (accepted: 1e-3 to 1e3 s)",
+        ),
+        (
+            "center = [0.0, 0.1, 0.0]",
+            "center = [1e200, 0.1, 0.0]",
+            "phase[0].contacts[0].rectangle.center: 1e200 is out of range (accepted: magnitude at most 1e4 m)",
+        ),
+        (
+            "c = [0.0, 0.0, 0.8]",
+            "c = [0.0, 0.0, 1e200]",
+            "init.c: 1e200 is out of range",
+        ),
+        (
+            "mass = 50.0",
+            "mass = 1e9",
+            "robot.mass: 1e9 is out of range (accepted: 1e-3 to 1e6 kg)",
+        ),
+        // The goal holds what the constraints use, and only that.
+        (
+            "\"end_pos\", ",
+            "",
+            "goal.c: the constraints have no end_pos",
+        ),
+        (
+            "[goal]\nc = [0.15, 0.0, 0.8]",
+            "[goal]\ndc = [0.1, 0.0, 0.0]",
+            "goal.c: missing: the constraints have end_pos",
+        ),
+        (
+            "[[phase]]   # single support on the left foot\ncontacts",
+            "[[phase]]   # single support on the left foot\nflight = false\ncontacts",
+            "phase[1]: needs exactly one of `contacts`, `cone` or `flight = true`",
+        ),
     ];
     for (from, to, needle) in cases {
         let (code, stdout, stderr) = malformed(|t| t.replacen(from, to, 1), "bad.toml");
@@ -178,6 +283,127 @@ fn bad_files_exit_2_naming_the_field() {
         assert!(stderr.contains(needle), "expected `{needle}` in: {stderr}");
         assert!(!stderr.contains("panicked"), "{stderr}");
     }
+}
+
+/// Writes `text` to `name` in a temporary folder and runs `croc solve` on it.
+fn solve_text(text: &str, name: &str) -> (Option<i32>, String, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    let out = croc().arg("solve").arg(&path).output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn a_phase_says_what_holds_the_robot_up() {
+    let base = "schema = 1\n[robot]\nmass = 50.0\n[problem]\nkind = \"zero_step\"\n\
+                constraints = [\"init_pos\", \"init_vel\"]\ndurations = [[0.5]]\n\
+                [init]\nc = [0.1, 0.1, 0.8]\n[[phase]]\n";
+    let cases = [
+        (
+            "contacts = []",
+            2,
+            "phase[0].contacts: empty list (a phase without contact is written `flight = true`)",
+        ),
+        (
+            "cone = { H = [], h = [] }",
+            2,
+            "phase[0].cone: no rows: write `cone = \"unconstrained\"`",
+        ),
+        (
+            "cone = \"whatever\"",
+            2,
+            "phase[0].cone: unknown cone `whatever`",
+        ),
+        (
+            "flight = false",
+            2,
+            "phase[0].flight: only `flight = true` is meaningful",
+        ),
+        // Standing still with every wrench allowed: feasible; in flight: not.
+        ("cone = \"unconstrained\"", 0, ""),
+        ("flight = true", 1, ""),
+    ];
+    for (phase, code, needle) in cases {
+        let (c, _, stderr) = solve_text(&format!("{base}{phase}\n"), "phase.toml");
+        assert_eq!(c, Some(code), "{phase}: {stderr}");
+        assert!(stderr.contains(needle), "{phase}: {stderr}");
+    }
+}
+
+#[test]
+fn json_errors_name_the_place() {
+    let text = std::fs::read_to_string(scenarios().join("one_step.toml")).unwrap();
+    let value: toml::Value = toml::from_str(&text).unwrap();
+    let json = serde_json::to_string_pretty(&value).unwrap();
+    // A syntax error: file, line and column.
+    let broken = json.replacen("\"mass\": 50.0", "\"mass\": 50.0,,", 1);
+    let (code, _, stderr) = solve_text(&broken, "bad.json");
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("bad.json:"), "{stderr}");
+    let at: Vec<&str> = stderr
+        .split("bad.json:")
+        .nth(1)
+        .unwrap()
+        .splitn(3, ':')
+        .collect();
+    assert!(
+        at[0].parse::<usize>().is_ok() && at[1].parse::<usize>().is_ok(),
+        "{stderr}"
+    );
+    assert!(!stderr.contains('?'), "{stderr}");
+    // A field of the wrong type: its path.
+    let wrong = json.replacen("\"mass\": 50.0", "\"mass\": \"heavy\"", 1);
+    let (code, _, stderr) = solve_text(&wrong, "bad.json");
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("robot.mass: invalid type"), "{stderr}");
+    // A top level that is not an object.
+    let (code, _, stderr) = solve_text(&format!("[{json}]"), "bad.json");
+    assert_eq!(code, Some(2));
+    assert!(
+        stderr.contains("the top level must be an object") && stderr.contains("an array"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_closed_stdout_ends_the_command_quietly() {
+    use std::io::Read;
+    use std::process::{Command as Process, Stdio};
+    // ~90 kB of generated Rust, more than a pipe holds: the writer meets
+    // the closed pipe while writing.
+    let mut child = Process::new(env!("CARGO_BIN_EXE_croc"))
+        .args(["expand", "c0_dc0_ddc0_ddc1_dc1_c1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut head = [0u8; 10];
+    child.stdout.take().unwrap().read_exact(&mut head).unwrap();
+    // Dropping the read end closes it, as `head -c 10` does.
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
+}
+
+#[test]
+fn expand_takes_the_parts_in_any_order_and_lists_the_known_variants() {
+    let out = croc().args(["expand", "c1_dc0_c0"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8(out.stdout)
+        .unwrap()
+        .contains("impl ::croc_kernel::CurveVariant for C0Dc0C1"));
+    let out = croc().args(["expand", "c0_jerk"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        stderr.contains("unknown variant `c0_jerk`") && stderr.contains("c0_dc0_ddc0_ddc1_dc1_c1"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -317,7 +543,7 @@ fn batch_runs_a_folder_and_summarises() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
-        text.contains("7 scenarios: 5 feasible, 2 infeasible, 0 other, 0 errors"),
+        text.contains("11 scenarios: 9 feasible, 2 infeasible, 0 other, 0 errors"),
         "{text}"
     );
     let dir = tempfile::tempdir().unwrap();

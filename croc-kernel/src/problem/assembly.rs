@@ -517,7 +517,7 @@ fn time_steps<F: Real>(span: Option<F>, dt: F) -> usize {
     let ratio = (span.unwrap_or(F::ZERO) / dt).to_f64();
     let exact = ratio - 1e-9 * ratio.max(1.0);
     // Saturates: a tiny step is a capacity error, not a long loop.
-    if !(exact < 1.0e9) {
+    if !crate::solver::dense::greater(1.0e9, exact) {
         return 1_000_000_000;
     }
     let mut steps = exact as usize;

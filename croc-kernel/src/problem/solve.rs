@@ -90,9 +90,11 @@ pub fn solve<F: Real, const ROWS: usize>(
         curve: piece(&points, &y, F::ZERO, total),
         pieces: [piece(&points, &y, F::ZERO, F::ZERO); MAX_PHASES],
         phase_count: problem.phases.len(),
+        // Every cost is a squared norm or an integral of one: rounding in
+        // `y^T G y / 2 + a^T y + c` below zero carries no information.
         cost: match problem.cost {
             Cost::None | Cost::RobustMargin => None,
-            _ => Some(qp.objective + constant),
+            _ => Some((qp.objective + constant).max(F::ZERO)),
         },
         margin: dynamic_margin(workspace, &y),
         unbounded_margin,

@@ -45,6 +45,10 @@ fn check_rows<F: Real, const N: usize>(
 }
 
 pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(), ProblemError> {
+    check_finite(&[p.mass], "mass")?;
+    if !greater(p.mass, F::ZERO) {
+        return Err(ProblemError::NonPositiveMass);
+    }
     let (mass_min, mass_max) = limits::MASS;
     check_range(&[p.mass], Range::positive(mass_min, mass_max), "mass")?;
     let acceleration = Range::magnitude(limits::ACCELERATION);
@@ -68,9 +72,6 @@ pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(
         (&p.goal.ddc, acceleration, "goal.ddc"),
     ] {
         check_range(v, range, what)?;
-    }
-    if !greater(p.mass, F::ZERO) {
-        return Err(ProblemError::NonPositiveMass);
     }
     let n = p.phases.len();
     if n == 0 {
@@ -127,7 +128,12 @@ pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(
     if let Some(region) = p.region {
         check_range(&region.min, length, "region.min")?;
         check_range(&region.max, length, "region.max")?;
-        if let Some(axis) = (0..3).find(|k| greater(region.min[*k], region.max[*k])) {
+        let empty = region
+            .min
+            .iter()
+            .zip(&region.max)
+            .position(|(lo, hi)| greater(*lo, *hi));
+        if let Some(axis) = empty {
             return Err(ProblemError::EmptyRegion(axis));
         }
     }
