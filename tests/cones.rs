@@ -198,6 +198,24 @@ fn bad_contacts_are_typed_errors() {
     let mut run = |c: &[Contact<'_, f64>]| wrench_cone(c, &mut ws, &mut out).unwrap_err();
     let n = [0.0, 0.0, 1.0];
     assert_eq!(run(&[]), ConeError::NoContact);
+    // Beyond the accepted ranges: said so, not mistaken for a duplicate.
+    let far = [[1e200, 0.0, 0.0], [1e200, 0.1, 0.0]];
+    assert_eq!(
+        run(&[Contact::Points {
+            points: &far,
+            normal: n,
+            mu: 0.5
+        }]),
+        ConeError::OutOfRange { contact: 0 }
+    );
+    assert_eq!(
+        run(&[Contact::Point {
+            position: [0.0; 3],
+            normal: n,
+            mu: 1e5
+        }]),
+        ConeError::OutOfRange { contact: 0 }
+    );
     assert_eq!(
         run(&[Contact::Point {
             position: [0.0; 3],

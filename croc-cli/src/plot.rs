@@ -9,31 +9,7 @@ use plotters::prelude::*;
 use crate::run::Outcome;
 use crate::scenario::{ContactSpec, Scenario, SupportSpec};
 
-/// Points of a Bezier curve on `[0, 1]` (de Casteljau).
-fn bezier(points: &[[f64; 3]], s: f64) -> [f64; 3] {
-    let mut work = points.to_vec();
-    for level in (1..work.len()).rev() {
-        for i in 0..level {
-            let next = work[i + 1];
-            for (a, b) in work[i].iter_mut().zip(next) {
-                *a = (1.0 - s) * *a + s * b;
-            }
-        }
-    }
-    work.first().copied().unwrap_or([0.0; 3])
-}
-
-/// Control points of the time derivative of a curve of duration `duration`.
-fn derivative(points: &[[f64; 3]], duration: f64) -> Vec<[f64; 3]> {
-    let n = points.len().saturating_sub(1) as f64;
-    if points.len() < 2 {
-        return vec![[0.0; 3]];
-    }
-    points
-        .windows(2)
-        .map(|w| std::array::from_fn(|k| n / duration * (w[1][k] - w[0][k])))
-        .collect()
-}
+use crate::verify::{casteljau as bezier, derivative};
 
 /// The outline of a contact in the x-y plane: rectangle corners or points.
 fn outline(c: &ContactSpec) -> Vec<(f64, f64)> {

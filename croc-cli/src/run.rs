@@ -74,6 +74,7 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
         | ConeError::NonPositiveFriction { contact }
         | ConeError::NonPositiveSize { contact }
         | ConeError::NotARotation { contact }
+        | ConeError::OutOfRange { contact }
         | ConeError::DuplicatePoint { contact } => format!("phase[{phase}].contacts[{contact}]"),
         _ => format!("phase[{phase}].contacts"),
     };
@@ -85,6 +86,11 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
         ConeError::NonPositiveSize { .. } => "length and width must be positive".to_string(),
         ConeError::NotARotation { .. } => "rotation is not a rotation".to_string(),
         ConeError::DuplicatePoint { .. } => "two contact points at the same place".to_string(),
+        ConeError::OutOfRange { .. } => format!(
+            "out of range (positions and sizes at most {:e} m, mu at most {:e})",
+            croc_kernel::limits::LENGTH,
+            croc_kernel::limits::FRICTION
+        ),
         other => other.to_string(),
     };
     ScenarioError { field, message }

@@ -291,7 +291,9 @@ struct Curve {
     duration: f64,
 }
 
-fn derivative(points: &[[f64; 3]], duration: f64) -> Vec<[f64; 3]> {
+/// Control points of the time derivative of a Bezier curve of duration
+/// `duration` (a single zero point for a constant curve).
+pub fn derivative(points: &[[f64; 3]], duration: f64) -> Vec<[f64; 3]> {
     if points.len() < 2 {
         return vec![[0.0; 3]];
     }
@@ -302,7 +304,8 @@ fn derivative(points: &[[f64; 3]], duration: f64) -> Vec<[f64; 3]> {
         .collect()
 }
 
-fn casteljau(points: &[[f64; 3]], s: f64) -> [f64; 3] {
+/// The point at `s` in `[0, 1]` of a Bezier curve (de Casteljau).
+pub fn casteljau(points: &[[f64; 3]], s: f64) -> [f64; 3] {
     let mut work = points.to_vec();
     for level in (1..work.len()).rev() {
         for i in 0..level {

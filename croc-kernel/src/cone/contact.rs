@@ -139,7 +139,20 @@ pub(crate) fn friction<F: Real>(mu: F, contact: usize) -> Result<F, ConeError> {
     if !greater(mu, F::ZERO) {
         return Err(ConeError::NonPositiveFriction { contact });
     }
+    if greater(mu, F::from_f64(crate::limits::FRICTION)) {
+        return Err(ConeError::OutOfRange { contact });
+    }
     Ok(mu)
+}
+
+/// Positions and sizes within [`crate::limits::LENGTH`]: beyond it two
+/// distinct points could not be told apart, nor a cone computed.
+fn in_reach<F: Real>(values: &[F], contact: usize) -> Result<(), ConeError> {
+    let limit = F::from_f64(crate::limits::LENGTH);
+    if values.iter().any(|v| greater(v.abs(), limit)) {
+        return Err(ConeError::OutOfRange { contact });
+    }
+    Ok(())
 }
 
 /// The two tangents of the field's convention: `t1 = n x e_y` (or `n x e_x`
@@ -208,6 +221,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
         if !finite3(p) {
             return Err(ConeError::NonFinite { contact });
         }
+        in_reach(&p, contact)?;
         let scale_of = |q: [F; 3]| norm3(q).max(F::ONE);
         for (q, _, _) in out.as_slice() {
             let d = norm3(add(p, scale(*q, -F::ONE)));
@@ -259,6 +273,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                 if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
                     return Err(ConeError::NonPositiveSize { contact: i });
                 }
+                in_reach(&[length, width], i)?;
                 let (x, y, n) = match orientation {
                     Orientation::Normal(n) => {
                         let n = unit_normal(n, i)?;

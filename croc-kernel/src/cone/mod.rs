@@ -52,6 +52,11 @@ pub enum ConeError {
         /// Index of the contact.
         contact: usize,
     },
+    /// A position, size or friction coefficient beyond [`crate::limits`].
+    OutOfRange {
+        /// Index of the contact.
+        contact: usize,
+    },
     /// Two contact points at the same place.
     DuplicatePoint {
         /// Index of the contact holding the second one.
@@ -104,6 +109,12 @@ impl core::fmt::Display for ConeError {
             ConeError::NotARotation { contact } => {
                 write!(f, "contact {contact}: orientation is not a rotation")
             }
+            ConeError::OutOfRange { contact } => write!(
+                f,
+                "contact {contact}: out of range (positions and sizes at most {:e} m, mu at most {:e})",
+                crate::limits::LENGTH,
+                crate::limits::FRICTION
+            ),
             ConeError::DuplicatePoint { contact } => {
                 write!(f, "contact {contact}: duplicate contact point")
             }
