@@ -284,10 +284,13 @@ fn function<O: EmitOutputs>(v: &Variant, kind: FunctionKind, f: &Function<O>) ->
         quote!(let #ident = #e;)
     });
     let value = f.outputs.value();
+    // `T` keeps the derivation's name; a function whose outputs are all
+    // constants (the zero cost of a line) reads none of its arguments, which
+    // only a proc-macro expansion would not warn about.
     quote! {
         #( #[doc = #doc] )*
         #[inline]
-        #[allow(non_snake_case, unused_parens, clippy::all)]
+        #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
         fn #name<F: ::croc_kernel::Real>(#params) -> #ret {
             #(#bindings)*
             #(#temps)*

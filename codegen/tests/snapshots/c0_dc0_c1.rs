@@ -16,7 +16,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`control_points`): 1 temporaries, 7 ops: 3 add/sub, 4 mul, 0 div, 0 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn control_points<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::ControlPoints<F> {
@@ -54,7 +54,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`wrench_points`): 43 temporaries, 154 ops: 57 add/sub, 78 mul, 1 div, 18 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_points<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
@@ -195,7 +195,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`wrench_polynomial`): 53 temporaries, 269 ops: 99 add/sub, 150 mul, 1 div, 19 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_polynomial<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
@@ -349,7 +349,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`curve_polynomial`): 21 temporaries, 111 ops: 36 add/sub, 59 mul, 2 div, 14 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn curve_polynomial<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::CurvePolynomial<F> {
@@ -457,7 +457,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`acceleration_cost`): 12 temporaries, 88 ops: 17 add/sub, 54 mul, 14 div, 3 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::QuadraticCost<F> {

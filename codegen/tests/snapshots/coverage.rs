@@ -18,7 +18,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     ///
     /// Variant `c0`, generated from `derivation/curves.json` (`control_points`): 3 temporaries, 25 ops: 9 add/sub, 10 mul, 4 div, 2 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn control_points<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::ControlPoints<F> {
@@ -45,7 +45,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     ///
     /// Variant `c0`, generated from `derivation/curves.json` (`wrench_points`): 0 temporaries, 12 ops: 3 add/sub, 6 mul, 0 div, 3 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_points<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
@@ -92,7 +92,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     ///
     /// Variant `c0`, generated from `derivation/curves.json` (`wrench_polynomial`): 3 temporaries, 15 ops: 3 add/sub, 6 mul, 0 div, 6 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_polynomial<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
@@ -135,7 +135,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     ///
     /// Variant `c0`, generated from `derivation/curves.json` (`curve_polynomial`): 1 temporaries, 10 ops: 0 add/sub, 3 mul, 1 div, 6 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn curve_polynomial<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::CurvePolynomial<F> {
@@ -173,7 +173,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     ///
     /// Variant `c0`, generated from `derivation/curves.json` (`acceleration_cost`): 0 temporaries, 0 ops: 0 add/sub, 0 mul, 0 div, 0 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::QuadraticCost<F> {
@@ -205,7 +205,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     ///
     /// Variant `c0_c1`, generated from `derivation/curves.json` (`control_points`): 0 temporaries, 0 ops: 0 add/sub, 0 mul, 0 div, 0 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn control_points<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::ControlPoints<F> {
@@ -234,7 +234,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     ///
     /// Variant `c0_c1`, generated from `derivation/curves.json` (`wrench_points`): 26 temporaries, 68 ops: 24 add/sub, 33 mul, 1 div, 10 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_points<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
@@ -329,7 +329,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     ///
     /// Variant `c0_c1`, generated from `derivation/curves.json` (`wrench_polynomial`): 19 temporaries, 106 ops: 33 add/sub, 57 mul, 1 div, 15 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_polynomial<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
@@ -425,7 +425,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     ///
     /// Variant `c0_c1`, generated from `derivation/curves.json` (`curve_polynomial`): 10 temporaries, 37 ops: 9 add/sub, 20 mul, 2 div, 6 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn curve_polynomial<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::CurvePolynomial<F> {
@@ -483,7 +483,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     ///
     /// Variant `c0_c1`, generated from `derivation/curves.json` (`acceleration_cost`): 5 temporaries, 39 ops: 5 add/sub, 23 mul, 8 div, 3 neg.
     #[inline]
-    #[allow(non_snake_case, unused_parens, clippy::all)]
+    #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::QuadraticCost<F> {
