@@ -1,74 +1,174 @@
-//! The kernel's variants are exactly those of the derivation output: no
-//! hand-written list exists, so a variant added to `derivation/variants.toml`
-//! and regenerated is usable from croc-kernel with no other change.
+//! The kernel's variants against MATH.md section 4, recomputed here without
+//! the derivation: every initial prefix (pos, pos+vel, pos+vel+acc) with every
+//! subset of the end constraints is a variant (24); each has the smallest
+//! degree whose boundary constraints are independent and leave one control
+//! point free, the end point is free without `end_pos`, every other point
+//! follows from the free one, the wrench degree is `max(2n - 3, n)`, and the
+//! buffer capacities are the largest of these; lookup by name ignores the
+//! order of the parts and rejects anything that is not a variant.
+//!
+//! It guards against a variant dropped from `derivation/variants.toml`, a
+//! wrong degree or free point in `derivate.py`, names that disagree with the
+//! constraints, and a broken lookup. It does not compare the kernel with
+//! `curves.json`: the macro expands that file verbatim, so such a comparison
+//! could not fail.
 
-use croc_kernel::{Constraint, ConstraintSet, VariantId, MAX_DEGREE, MAX_WRENCH_DEGREE};
+use std::collections::HashSet;
 
-fn derivation() -> croc_codegen::Derivation {
-    let text = std::fs::read_to_string(croc_codegen::python::curves_path()).unwrap();
-    croc_codegen::load(&text).unwrap()
-}
+use croc_kernel::Constraint::{self, *};
+use croc_kernel::{ConstraintSet, VariantId, MAX_DEGREE, MAX_WRENCH_DEGREE};
+use nalgebra::DMatrix;
 
-#[test]
-fn kernel_variants_are_the_derivation_variants() {
-    let d = derivation();
-    assert_eq!(VariantId::ALL.len(), d.variants.len());
-    for (id, v) in VariantId::ALL.iter().zip(&d.variants) {
-        let info = id.info();
-        assert_eq!(info.name, v.name);
-        assert_eq!(info.degree, v.degree, "{}", v.name);
-        assert_eq!(info.free_index, v.free_index, "{}", v.name);
-        assert_eq!(info.wrench_degree, v.wrench_degree, "{}", v.name);
-        let names: Vec<&str> = info.constraints.iter().map(Constraint::name).collect();
-        let expected: Vec<&str> = v.constraints.iter().map(|c| c.name()).collect();
-        assert_eq!(names, expected, "{}", v.name);
-    }
-    assert_eq!(MAX_DEGREE, d.max_degree());
-    assert_eq!(MAX_WRENCH_DEGREE, d.max_wrench_degree());
-}
-
-#[test]
-fn the_shipped_variants_are_there_with_their_degrees() {
-    // (name, degree, free point index) as MATH.md section 4 states them.
-    let expected = [
-        ("c0_dc0_c1", 3, 2),
-        ("c0_dc0_dc1", 3, 3),
-        ("c0_dc0_dc1_c1", 4, 2),
-        ("c0_dc0_ddc0", 3, 3),
-        ("c0_dc0_ddc0_c1", 4, 3),
-        ("c0_dc0_ddc0_dc1_c1", 5, 3),
-        ("c0_dc0_ddc0_ddc1_dc1_c1", 6, 3),
-        ("c0_dc0_dc1_ddc1", 4, 4),
-        ("c0_dc0_ddc0_dc1_ddc1", 5, 5),
+/// Every initial prefix with every subset of the end constraints.
+fn combinations() -> Vec<ConstraintSet> {
+    let prefixes: [&[Constraint]; 3] = [
+        &[InitPos],
+        &[InitPos, InitVel],
+        &[InitPos, InitVel, InitAcc],
     ];
-    for (name, degree, free) in expected {
-        let v = VariantId::from_name(name).unwrap_or_else(|| panic!("{name} missing"));
-        assert_eq!(v.name(), name);
-        assert_eq!(v.info().degree, degree, "{name}");
-        assert_eq!(v.info().free_index, free, "{name}");
+    let mut out = Vec::new();
+    for prefix in prefixes {
+        for mask in 0..8 {
+            let mut set = prefix.iter().fold(ConstraintSet::EMPTY, |s, c| s.with(*c));
+            for (bit, c) in [EndPos, EndVel, EndAcc].into_iter().enumerate() {
+                if mask & (1 << bit) != 0 {
+                    set = set.with(c);
+                }
+            }
+            out.push(set);
+        }
     }
-    // Every init {pos, pos+vel, pos+vel+acc} x end subset of {pos, vel, acc}.
-    assert_eq!(VariantId::ALL.len(), 3 * 8);
+    out
+}
+
+/// The constraints on `P_0..P_n` (homogeneous parts, one row each, the same on
+/// every axis): `P0`, `P1 - P0`, `P2 - 2 P1 + P0`, and mirrored at the end.
+/// `None` when a degree-`n` curve cannot meet one (an acceleration on a line).
+fn constraint_matrix(set: ConstraintSet, n: usize) -> Option<DMatrix<f64>> {
+    let rows: Vec<Constraint> = set.iter().collect();
+    let mut a = DMatrix::zeros(rows.len(), n + 1);
+    for (i, c) in rows.iter().enumerate() {
+        let (order, at_end) = match c {
+            InitPos => (0, false),
+            InitVel => (1, false),
+            InitAcc => (2, false),
+            EndPos => (0, true),
+            EndVel => (1, true),
+            EndAcc => (2, true),
+        };
+        if order > n {
+            return None;
+        }
+        let difference = [[1.0, 0.0, 0.0], [-1.0, 1.0, 0.0], [1.0, -2.0, 1.0]][order];
+        let start = if at_end { n - order } else { 0 };
+        for (k, d) in difference.into_iter().take(order + 1).enumerate() {
+            a[(i, start + k)] = d;
+        }
+    }
+    Some(a)
+}
+
+/// The smallest degree whose constraints are independent and leave one free point.
+fn degree(set: ConstraintSet) -> usize {
+    (1..=12)
+        .find(|&n| {
+            constraint_matrix(set, n).is_some_and(|a| a.rank(1e-9) == a.nrows() && a.nrows() == n)
+        })
+        .unwrap()
+}
+
+fn names(set: ConstraintSet) -> Vec<&'static str> {
+    set.iter().map(Constraint::name).collect()
 }
 
 #[test]
-fn lookup_ignores_part_order_and_rejects_unknown_names() {
+fn every_initial_prefix_with_every_end_subset_is_a_variant() {
+    let kernel: HashSet<ConstraintSet> = VariantId::ALL
+        .iter()
+        .map(|v| v.info().constraints)
+        .collect();
     assert_eq!(
-        VariantId::from_name("c1_dc1_ddc1_ddc0_dc0_c0"),
-        VariantId::from_name("c0_dc0_ddc0_ddc1_dc1_c1")
+        kernel.len(),
+        VariantId::ALL.len(),
+        "two variants share constraints"
     );
-    for bad in ["", "c0_c0", "c0_jerk", "dc0", "c0__c1"] {
+    let expected: HashSet<ConstraintSet> = combinations().into_iter().collect();
+    let missing: Vec<_> = expected.difference(&kernel).map(|s| names(*s)).collect();
+    let extra: Vec<_> = kernel.difference(&expected).map(|s| names(*s)).collect();
+    assert!(missing.is_empty(), "missing from the kernel: {missing:?}");
+    assert!(extra.is_empty(), "not a MATH.md combination: {extra:?}");
+}
+
+#[test]
+fn degrees_free_points_and_capacities_follow_math_md() {
+    let (mut max_degree, mut max_wrench) = (0, 0);
+    for set in combinations() {
+        let Some(v) = VariantId::from_constraints(set) else {
+            panic!("{:?}: no variant", names(set));
+        };
+        let info = v.info();
+        let n = degree(set);
+        let wrench = (2 * n).saturating_sub(3).max(n);
+        assert_eq!(
+            (info.degree, info.wrench_degree),
+            (n, wrench),
+            "{}",
+            info.name
+        );
+        if !set.contains(EndPos) {
+            assert_eq!(info.free_index, n, "{}: the end point is free", info.name);
+        }
+        // The others follow from the free point: without its column the system is invertible.
+        let a = constraint_matrix(set, n).unwrap();
+        let rest = a.remove_column(info.free_index);
+        assert!(
+            rest.determinant().abs() > 1e-9,
+            "{}: P{} is not free",
+            info.name,
+            info.free_index
+        );
+        max_degree = max_degree.max(n);
+        max_wrench = max_wrench.max(wrench);
+    }
+    assert_eq!((MAX_DEGREE, MAX_WRENCH_DEGREE), (max_degree, max_wrench));
+    // MATH.md's worked examples: (name, degree, free point where it says).
+    for (name, n, free) in [
+        ("c0_dc0_c1", 3, None),
+        ("c0_dc0_dc1_c1", 4, None),
+        ("c0_dc0_ddc0_dc1_c1", 5, None),
+        ("c0_dc0_ddc0_ddc1_dc1_c1", 6, Some(3)),
+        ("c0_dc0_dc1_ddc1", 4, Some(4)),
+        ("c0_dc0_dc1", 3, Some(3)),
+    ] {
+        let info = VariantId::from_name(name).unwrap().info();
+        assert_eq!(info.degree, n, "{name}");
+        if let Some(free) = free {
+            assert_eq!(info.free_index, free, "{name}");
+        }
+    }
+}
+
+#[test]
+fn lookup_ignores_part_order_and_rejects_non_variants() {
+    for v in VariantId::ALL {
+        let name = v.name();
+        assert_eq!(
+            ConstraintSet::from_variant_name(name),
+            Some(v.info().constraints),
+            "{name}"
+        );
+        let mut parts: Vec<&str> = name.split('_').collect();
+        parts.reverse();
+        for _ in 0..parts.len() {
+            assert_eq!(VariantId::from_name(&parts.join("_")), Some(v), "{parts:?}");
+            parts.rotate_left(1);
+        }
+        let repeated = format!("{name}_{}", parts[0]);
+        assert_eq!(VariantId::from_name(&repeated), None, "{repeated}");
+    }
+    for bad in ["", "c0__c1", "c0_jerk", "c0_C1", "dc0", "dc0_c1"] {
         assert_eq!(VariantId::from_name(bad), None, "{bad}");
     }
-    let set = ConstraintSet::EMPTY
-        .with(Constraint::InitPos)
-        .with(Constraint::InitVel)
-        .with(Constraint::EndVel)
-        .with(Constraint::EndAcc);
-    assert_eq!(
-        VariantId::from_constraints(set).map(VariantId::name),
-        Some("c0_dc0_dc1_ddc1")
-    );
 }
 
 #[test]
