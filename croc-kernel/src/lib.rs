@@ -8,6 +8,7 @@
 //!   in `y` (Fernbach, Tonneau, Taix, IROS 2018; conventions in MATH.md);
 //! - [`cone`]: contact wrench cones from contacts;
 //! - [`problem`]: transition and capturability problems, assembled and solved;
+//! - [`limits`]: the ranges of input accepted (beyond them: an error);
 //! - [`solver`]: the dense dual active-set QP with its certificates.
 //!
 //! ```
