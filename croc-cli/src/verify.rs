@@ -7,7 +7,7 @@
 //! be a non-negative combination of the friction-pyramid generators (MATH.md
 //! section 3, written here again from the definition on purpose: a check
 //! must not share code with what it checks), decided by non-negative least
-//! squares (the `nnls` crate). Phases given as rows `H w <= h` are checked
+//! squares ([`nnls`]). Phases given as rows `H w <= h` are checked
 //! on those rows, flight phases on `ddc = g`. Kinematics, the region, the
 //! velocity and acceleration bounds and the boundary conditions are checked
 //! at the same times.
@@ -17,7 +17,7 @@ use std::fmt;
 use croc_kernel::cone::Orientation;
 use croc_kernel::problem::{Formulation, ProblemKind, Region, State};
 use croc_kernel::{Constraint, ConstraintSet};
-use ndarray::{Array1, Array2};
+use nalgebra::{DMatrix, DVector};
 
 use crate::scenario::{ContactSpec, Scenario, SupportSpec};
 
@@ -359,10 +359,61 @@ fn cone_residual(columns: &[[f64; 6]], centre: [f64; 3], w: [f64; 6], weight: f6
     if columns.is_empty() {
         return 1.0;
     }
-    let a = Array2::from_shape_fn((6, columns.len()), |(i, j)| shift(&columns[j])[i]);
-    let b = Array1::from_iter(target.iter().map(|v| v / scale));
-    let (_, residual) = nnls::nnls(a.view(), b.view());
-    residual
+    let a = DMatrix::from_fn(6, columns.len(), |i, j| shift(&columns[j])[i]);
+    let b = DVector::from_iterator(6, target.iter().map(|v| v / scale));
+    nnls(&a, &b)
+}
+
+/// `min |A x - b|` over `x >= 0`, the residual norm, by the active-set
+/// method of Lawson and Hanson (1974, ch. 23). Written here because the
+/// `nnls` crate (0.5) panics on a round-off path its port leaves out, and
+/// a verifier must answer. Each step solves the least-squares problem on
+/// the passive columns by SVD (minimum norm, so dependent generators are
+/// harmless). Stopping early only leaves a residual that is too large:
+/// the check can then fail a good curve, never pass a bad one.
+pub fn nnls(a: &DMatrix<f64>, b: &DVector<f64>) -> f64 {
+    let n = a.ncols();
+    let tol = 1e-12 * (1.0 + b.norm()) * (1.0 + a.norm());
+    let mut x = DVector::<f64>::zeros(n);
+    let mut passive = vec![false; n];
+    for _ in 0..3 * n + 10 {
+        let gradient = a.transpose() * (b - a * &x);
+        let entering = (0..n)
+            .filter(|j| !passive[*j])
+            .max_by(|i, j| gradient[*i].total_cmp(&gradient[*j]));
+        let Some(t) = entering.filter(|t| gradient[*t] > tol) else {
+            break;
+        };
+        passive[t] = true;
+        for _ in 0..3 * n + 10 {
+            let cols: Vec<usize> = (0..n).filter(|j| passive[*j]).collect();
+            let sub = DMatrix::from_fn(a.nrows(), cols.len(), |i, k| a[(i, cols[k])]);
+            let Ok(z) = sub.svd(true, true).solve(b, 1e-14) else {
+                return (b - a * &x).norm();
+            };
+            if z.iter().all(|v| *v > 0.0) {
+                for (k, j) in cols.iter().enumerate() {
+                    x[*j] = z[k];
+                }
+                break;
+            }
+            // Step towards z until the first passive coefficient hits zero.
+            let alpha = cols
+                .iter()
+                .enumerate()
+                .filter(|(k, _)| z[*k] <= 0.0)
+                .map(|(k, j)| x[*j] / (x[*j] - z[k]))
+                .fold(1.0, f64::min);
+            for (k, j) in cols.iter().enumerate() {
+                x[*j] += alpha * (z[k] - x[*j]);
+                if x[*j] <= tol {
+                    x[*j] = 0.0;
+                    passive[*j] = false;
+                }
+            }
+        }
+    }
+    (b - a * &x).norm()
 }
 
 /// Checks `points` (a Bezier curve on `[0, T]`, `T` the sum of the
@@ -658,4 +709,37 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
         "verdict      VIOLATED: the curve does not satisfy the scenario\n"
     };
     Ok((text, passes))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nnls_projects_onto_the_orthant_and_handles_dependent_columns() {
+        // The non-negative orthant: the residual drops the negative entries.
+        let a = DMatrix::<f64>::identity(6, 6);
+        let b = DVector::from_vec(vec![1.0, -2.0, 3.0, 0.0, -1.0, 0.5]);
+        assert!((nnls(&a, &b) - 5f64.sqrt()).abs() < 1e-12);
+        // Repeated and opposite columns: the whole line along e0 is reachable.
+        let mut a = DMatrix::<f64>::zeros(6, 4);
+        a[(0, 0)] = 1.0;
+        a[(0, 1)] = 1.0;
+        a[(0, 2)] = -1.0;
+        a[(1, 3)] = 1.0;
+        let b = DVector::from_vec(vec![-3.0, 2.0, 0.0, 0.0, 0.0, 1.0]);
+        assert!((nnls(&a, &b) - 1.0).abs() < 1e-12);
+        // Inside a pyramid: zero residual.
+        let s = std::f64::consts::FRAC_1_SQRT_2;
+        let pyramid = DMatrix::from_fn(6, 4, |i, j| match i {
+            0 => [s, -s, -s, s][j] * 0.5,
+            1 => [s, s, -s, -s][j] * 0.5,
+            2 => 1.0,
+            _ => 0.0,
+        });
+        let inside = DVector::from_vec(vec![0.1, 0.05, 1.0, 0.0, 0.0, 0.0]);
+        assert!(nnls(&pyramid, &inside) < 1e-12);
+        let outside = DVector::from_vec(vec![0.0, 0.0, -1.0, 0.0, 0.0, 0.0]);
+        assert!((nnls(&pyramid, &outside) - 1.0).abs() < 1e-12);
+    }
 }
