@@ -369,28 +369,42 @@ fn cone_residual(columns: &[[f64; 6]], centre: [f64; 3], w: [f64; 6], weight: f6
 /// `nnls` crate (0.5) panics on a round-off path its port leaves out, and
 /// a verifier must answer. Each step solves the least-squares problem on
 /// the passive columns by SVD (minimum norm, so dependent generators are
-/// harmless). Stopping early only leaves a residual that is too large:
-/// the check can then fail a good curve, never pass a bad one.
+/// harmless); a column whose own coefficient would not be positive there
+/// (it depends on the passive ones, or rounding says so) is passed over
+/// until the point moves, as the original method does. Stopping early only
+/// leaves a residual that is too large: the check can then fail a good
+/// curve, never pass a bad one.
 pub fn nnls(a: &DMatrix<f64>, b: &DVector<f64>) -> f64 {
     let n = a.ncols();
-    let tol = 1e-12 * (1.0 + b.norm()) * (1.0 + a.norm());
+    let tol = 1e-13 * (1.0 + b.norm()) * (1.0 + a.norm());
     let mut x = DVector::<f64>::zeros(n);
     let mut passive = vec![false; n];
-    for _ in 0..3 * n + 10 {
+    let mut passed_over = vec![false; n];
+    let least_squares = |passive: &[bool]| {
+        let cols: Vec<usize> = (0..n).filter(|j| passive[*j]).collect();
+        let sub = DMatrix::from_fn(a.nrows(), cols.len(), |i, k| a[(i, cols[k])]);
+        sub.svd(true, true).solve(b, 1e-14).ok().map(|z| (cols, z))
+    };
+    for _ in 0..10 * n + 50 {
         let gradient = a.transpose() * (b - a * &x);
         let entering = (0..n)
-            .filter(|j| !passive[*j])
+            .filter(|j| !passive[*j] && !passed_over[*j])
             .max_by(|i, j| gradient[*i].total_cmp(&gradient[*j]));
         let Some(t) = entering.filter(|t| gradient[*t] > tol) else {
             break;
         };
         passive[t] = true;
-        for _ in 0..3 * n + 10 {
-            let cols: Vec<usize> = (0..n).filter(|j| passive[*j]).collect();
-            let sub = DMatrix::from_fn(a.nrows(), cols.len(), |i, k| a[(i, cols[k])]);
-            let Ok(z) = sub.svd(true, true).solve(b, 1e-14) else {
-                return (b - a * &x).norm();
-            };
+        let Some((cols, z)) = least_squares(&passive) else {
+            break;
+        };
+        let own = cols.iter().position(|j| *j == t).map_or(0.0, |k| z[k]);
+        if own <= 0.0 {
+            passive[t] = false;
+            passed_over[t] = true;
+            continue;
+        }
+        let (mut cols, mut z) = (cols, z);
+        for _ in 0..n + 1 {
             if z.iter().all(|v| *v > 0.0) {
                 for (k, j) in cols.iter().enumerate() {
                     x[*j] = z[k];
@@ -406,12 +420,17 @@ pub fn nnls(a: &DMatrix<f64>, b: &DVector<f64>) -> f64 {
                 .fold(1.0, f64::min);
             for (k, j) in cols.iter().enumerate() {
                 x[*j] += alpha * (z[k] - x[*j]);
-                if x[*j] <= tol {
+                if x[*j] <= 0.0 || z[k] <= 0.0 && x[*j] <= tol {
                     x[*j] = 0.0;
                     passive[*j] = false;
                 }
             }
+            match least_squares(&passive) {
+                Some((c, zz)) => (cols, z) = (c, zz),
+                None => break,
+            }
         }
+        passed_over.iter_mut().for_each(|p| *p = false);
     }
     (b - a * &x).norm()
 }
@@ -741,5 +760,122 @@ mod tests {
         assert!(nnls(&pyramid, &inside) < 1e-12);
         let outside = DVector::from_vec(vec![0.0, 0.0, -1.0, 0.0, 0.0, 0.0]);
         assert!((nnls(&pyramid, &outside) - 1.0).abs() < 1e-12);
+    }
+
+    /// Degenerate stances (coplanar feet: many generators on one facet)
+    /// once left a residual of 6e-7 on a wrench inside the cone.
+    #[test]
+    fn nnls_finds_every_combination_of_degenerate_generators() {
+        let foot = |x: f64, y: f64| ContactSpec::Rectangle {
+            center: [x, y, 0.0],
+            orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+            length: 0.2172,
+            width: 0.138,
+            mu: 0.5,
+        };
+        let mut seed = 12345u64;
+        let mut uniform = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for stance in [
+            vec![foot(0.0, 0.0)],
+            vec![foot(0.0, 0.1), foot(0.0, -0.1)],
+            vec![foot(0.0, 0.1), foot(0.3, -0.1)],
+        ] {
+            let Support::Generators { columns, .. } = generators(&stance) else {
+                unreachable!()
+            };
+            let a = DMatrix::from_fn(6, columns.len(), |i, j| columns[j][i]);
+            for _ in 0..500 {
+                let lambda = DVector::from_fn(columns.len(), |_, _| {
+                    if uniform() < 0.2 {
+                        100.0 * uniform()
+                    } else {
+                        0.0
+                    }
+                });
+                let w = &a * lambda;
+                let r = nnls(&a, &w);
+                assert!(
+                    r <= 1e-10 * (1.0 + w.norm()),
+                    "residual {r:e} for |w| {}",
+                    w.norm()
+                );
+            }
+        }
+        // Two tilted, yawed feet of the long cross-check and a contact
+        // wrench on a facet of their cone (case 13271 of seed 2026): an
+        // earlier version of this function stopped at a residual of 3e-4 N.
+        let feet = [
+            ContactSpec::Rectangle {
+                center: [
+                    0.08056795844891027,
+                    0.06524547246228601,
+                    -0.0071395995946813146,
+                ],
+                orientation: Orientation::Rotation([
+                    [
+                        0.9868054575242862,
+                        -0.03127348351469407,
+                        0.15886144349445017,
+                    ],
+                    [
+                        -0.008961790415870292,
+                        0.9691145077939037,
+                        0.2464482848305536,
+                    ],
+                    [
+                        -0.16166222599242608,
+                        -0.2446201954300499,
+                        0.9560472188521537,
+                    ],
+                ]),
+                length: 0.21083425147445117,
+                width: 0.09444178225590402,
+                mu: 0.5799104043569152,
+            },
+            ContactSpec::Rectangle {
+                center: [
+                    0.09056700210953375,
+                    -0.08274882639436554,
+                    -0.009409727256107489,
+                ],
+                orientation: Orientation::Rotation([
+                    [
+                        0.9994341903017174,
+                        0.03334641086799528,
+                        0.004395012875218995,
+                    ],
+                    [
+                        -0.03338612158006184,
+                        0.9993993047074803,
+                        0.00929497907723658,
+                    ],
+                    [
+                        -0.004082418620355337,
+                        -0.009436452322127345,
+                        0.9999471422159175,
+                    ],
+                ]),
+                length: 0.19423996609543165,
+                width: 0.11773866015999765,
+                mu: 0.3731652258917947,
+            },
+        ];
+        let Support::Generators { columns, centre } = generators(&feet) else {
+            unreachable!()
+        };
+        let w = [
+            -4.8285646367359405,
+            -15.156758899892758,
+            488.0001966925116,
+            32.557156379133986,
+            -90.20597181241386,
+            -2.479560131998772,
+        ];
+        assert!(cone_residual(&columns, centre, w, 490.5) < 1e-12);
     }
 }
