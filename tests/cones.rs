@@ -25,8 +25,10 @@ use croc_kernel::cone::{contact_points, generators, ConeError};
 use croc_tests::{clarabel_in_cone, rank, rng};
 use rand::Rng;
 
-/// Every generator satisfies every row, and every facet row is tight on
-/// `dimension - 1` linearly independent generators (so it is a facet).
+/// Every generator satisfies every row, to the kernel's degeneracy
+/// tolerance (a generator that close to a facet is on it: the rows may
+/// exclude it by that much, the conservative side), and every facet row is
+/// tight on `dimension - 1` linearly independent generators (a facet).
 fn check_facets(h: &HalfSpaces<f64, 1024>, g: &[[f64; 6]]) {
     let dot = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
     let unit = |v: &[f64; 6]| v.map(|x| x / dot(v, v).sqrt());
@@ -34,11 +36,11 @@ fn check_facets(h: &HalfSpaces<f64, 1024>, g: &[[f64; 6]]) {
         let tight: Vec<[f64; 6]> = g
             .iter()
             .map(unit)
-            .filter(|u| dot(row, u).abs() <= 1e-7)
+            .filter(|u| dot(row, u).abs() <= 2.0 * <f64 as croc_kernel::Real>::DEGENERACY)
             .collect();
         for u in g.iter().map(unit) {
             assert!(
-                dot(row, &u) <= 1e-8,
+                dot(row, &u) <= <f64 as croc_kernel::Real>::DEGENERACY,
                 "row {i} cuts a generator: {}",
                 dot(row, &u)
             );
@@ -189,6 +191,85 @@ fn membership_agrees_with_an_lp_on_the_generators() {
     }
     eprintln!("inside {inside}, outside {outside}, skipped {skipped}, peak rays {peak}");
     assert!(inside > 1000 && outside > 1000 && skipped < 500);
+}
+
+/// The largest relative distance to `cone(g)` (NNLS, independent of the
+/// kernel) of random wrenches the rows admit.
+fn worst_admitted(rows: &[[f64; 6]], g: &[[f64; 6]], rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
+    let a = nalgebra::DMatrix::from_fn(6, g.len(), |i, j| g[j][i]);
+    let mut worst: f64 = 0.0;
+    for _ in 0..3000 {
+        let w: [f64; 6] = std::array::from_fn(|_| rng.gen_range(-1.0..1.0));
+        let admitted = rows
+            .iter()
+            .all(|r| r.iter().zip(&w).map(|(a, b)| a * b).sum::<f64>() <= 0.0);
+        if admitted {
+            let b = nalgebra::DVector::from_iterator(6, w);
+            worst = worst.max(croc_cli::verify::nnls(&a, &b) / b.norm());
+        }
+    }
+    worst
+}
+
+/// Data given to single precision leaves near-degeneracies of 1e-7 in a
+/// stance: a foot's corners measured as four points on an inclined plane
+/// (no longer exactly coplanar), generators handed over in f32. The cone
+/// must still admit nothing the contacts cannot push (it once admitted
+/// wrenches 96% outside, on such generators), in f64 and in f32.
+#[test]
+fn rows_never_admit_wrenches_the_contacts_cannot_make() {
+    let mut rng = rng(17);
+    let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let mut ws32: Box<ConeWorkspace<f32, 8192>> = Box::default();
+    let mut h32: Box<HalfSpaces<f32, 1024>> = Box::default();
+    let single = |v: [f64; 3]| v.map(|x| x as f32 as f64);
+    let (mut exact, mut measured, mut handed, mut narrow) = (0f64, 0f64, 0f64, 0f64);
+    for stance in 0..150 {
+        let contacts: Vec<Contact<'_, f64>> = (0..rng.gen_range(1..=4))
+            .map(|_| random_contact(&mut rng))
+            .collect();
+        let points = contact_points(&contacts).unwrap();
+        let g = generators(&points);
+        wrench_cone(&contacts, &mut ws, &mut h).unwrap_or_else(|e| panic!("stance {stance}: {e}"));
+        exact = exact.max(worst_admitted(h.rows(), g.as_slice(), &mut rng));
+        // Every contact point measured to single precision, one by one.
+        let corners: Vec<[[f64; 3]; 1]> = points.as_slice().iter().map(|p| [single(p.0)]).collect();
+        let as_points: Vec<Contact<'_, f64>> = corners
+            .iter()
+            .zip(points.as_slice())
+            .map(|(c, p)| Contact::Points {
+                points: c,
+                normal: p.1,
+                mu: p.2,
+            })
+            .collect();
+        let g_measured = generators(&contact_points(&as_points).unwrap());
+        wrench_cone(&as_points, &mut ws, &mut h).unwrap_or_else(|e| panic!("stance {stance}: {e}"));
+        measured = measured.max(worst_admitted(h.rows(), g_measured.as_slice(), &mut rng));
+        // The generators themselves handed over in f32.
+        let g_handed: Vec<[f64; 6]> = g
+            .as_slice()
+            .iter()
+            .map(|c| c.map(|x| x as f32 as f64))
+            .collect();
+        croc_kernel::cone::cone_facets(&g_handed, &mut ws, &mut h).unwrap();
+        handed = handed.max(worst_admitted(h.rows(), &g_handed, &mut rng));
+        // And computed in f32 from them.
+        let g32: Vec<[f32; 6]> = g.as_slice().iter().map(|c| c.map(|x| x as f32)).collect();
+        croc_kernel::cone::cone_facets(&g32, &mut ws32, &mut h32).unwrap();
+        let rows: Vec<[f64; 6]> = h32.rows().iter().map(|r| r.map(f64::from)).collect();
+        narrow = narrow.max(worst_admitted(&rows, &g_handed, &mut rng));
+    }
+    eprintln!(
+        "worst admitted distance: exact {exact:e}, measured points {measured:e}, \
+         f32 generators {handed:e}, f32 kernel {narrow:e}"
+    );
+    assert!(
+        exact < 1e-12 && measured < 1e-12 && handed < 1e-12,
+        "{exact:e} {measured:e} {handed:e}"
+    );
+    assert!(narrow < 1e-5, "{narrow:e}");
 }
 
 #[test]

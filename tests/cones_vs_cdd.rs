@@ -286,30 +286,12 @@ fn f32_disagreement(label: &str, h: &HalfSpaces<f32, 1024>, stance: &Stance) -> 
     None
 }
 
-/// Stances whose f32 cone is known to be wrong: on four contacts the f32
-/// double description finds 149 of the 153 facets (it depends on the
-/// insertion order; the f64 algorithm on the f32-rounded generators does
-/// the same, so it is the near-degeneracies rounding leaves in the
-/// generators, not the f32 arithmetic of the method). Listed so that the
-/// test fails the day it is fixed, and the list must shrink.
-const KNOWN_F32_FAILURES: &[&str] = &["four_contacts"];
-
 #[test]
 fn f32_cones_have_the_exact_facets() {
     let mut ws: Box<ConeWorkspace<f32, 4096>> = Box::default();
     let mut h: Box<HalfSpaces<f32, 1024>> = Box::default();
     let mut failures = Vec::new();
     for stance in fixture() {
-        if KNOWN_F32_FAILURES.contains(&stance.name.as_str()) {
-            let contacts = contacts::<f32>(&stance);
-            wrench_cone(&contacts, &mut ws, &mut h).unwrap();
-            assert!(
-                f32_disagreement(&stance.name, &h, &stance).is_some(),
-                "{} now agrees with cdd in f32: remove it from KNOWN_F32_FAILURES",
-                stance.name
-            );
-            continue;
-        }
         let contacts = contacts::<f32>(&stance);
         wrench_cone(&contacts, &mut ws, &mut h)
             .unwrap_or_else(|e| panic!("{}: f32 wrench_cone: {e}", stance.name));

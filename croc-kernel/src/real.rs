@@ -28,6 +28,12 @@ pub trait Real:
     const ONE: Self;
     /// Machine epsilon.
     const EPSILON: Self;
+    /// Below this (relative, on unit vectors) geometric data counts as
+    /// degenerate: a generator this close to a plane is on it. It must sit
+    /// well above the rounding of the data, which is rarely given to more
+    /// than single precision (1.2e-7), and of the arithmetic. f64: 6e-6
+    /// (`EPSILON^(1/3)`); f32: 3.5e-5 (`sqrt(EPSILON) / 10`).
+    const DEGENERACY: Self;
     /// The nearest value of this type (generated constants go through this).
     fn from_f64(x: f64) -> Self;
     /// Widens to f64.
@@ -45,11 +51,12 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $sqrt:path, $fabs:path, $fmax:path, $fmin:path) => {
+    ($t:ty, $degeneracy:expr, $sqrt:path, $fabs:path, $fmax:path, $fmin:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const EPSILON: Self = <$t>::EPSILON;
+            const DEGENERACY: Self = $degeneracy;
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
                 x as $t
@@ -82,5 +89,30 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f64, libm::sqrt, libm::fabs, libm::fmax, libm::fmin);
-impl_real!(f32, libm::sqrtf, libm::fabsf, libm::fmaxf, libm::fminf);
+impl_real!(
+    f64,
+    6.055_454_452_393_343e-6,
+    libm::sqrt,
+    libm::fabs,
+    libm::fmax,
+    libm::fmin
+);
+impl_real!(
+    f32,
+    3.452_669_8e-5,
+    libm::sqrtf,
+    libm::fabsf,
+    libm::fmaxf,
+    libm::fminf
+);
+
+#[cfg(test)]
+mod tests {
+    use super::Real;
+
+    #[test]
+    fn degeneracy_tolerances_are_what_they_say() {
+        assert!((libm::cbrt(f64::EPSILON) - f64::DEGENERACY).abs() < 1e-20);
+        assert!((libm::sqrtf(f32::EPSILON) / 10.0 - f32::DEGENERACY).abs() < 1e-10);
+    }
+}

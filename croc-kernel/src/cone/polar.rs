@@ -140,7 +140,12 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
             capacity: MAX_GENERATORS / 4,
         });
     }
-    let tol = F::EPSILON.sqrt() * F::from_f64(0.1);
+    // A generator this close to a ray's plane is on it (Real::DEGENERACY:
+    // above the rounding of contact data given in single precision). A
+    // tolerance below that noise (once sqrt(EPSILON) / 10 in f64) splits
+    // near-degenerate stances into slivers the arithmetic cannot follow,
+    // and the cone came out far larger than the contacts allow.
+    let tol = F::DEGENERACY;
 
     // Unit generators (zero ones generate nothing).
     let mut g = [[F::ZERO; 6]; MAX_GENERATORS];
@@ -312,19 +317,22 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
                 for ((x, a), b) in ray.iter_mut().zip(&rn).zip(&rp) {
                     *x = vp * *a - vn * *b;
                 }
-                if let Some(ray) = unit(ray) {
-                    // The tight set: the new generator, the two rays' common
-                    // set (tight on both, so exactly tight on any
-                    // combination; measuring it after rounding would lose
-                    // members in f32 and with them adjacencies and facets),
-                    // and whatever else the new ray is measured tight on.
-                    let mut tight = bit | common;
-                    for (i, c) in coords.iter().enumerate().take(m) {
-                        let b = 1u128 << i;
-                        if inserted & b != 0 && dot(c, &ray).abs() <= tol {
-                            tight |= b;
-                        }
-                    }
+                // The combination carries rounding of EPSILON / |v|, and
+                // later generators are classified on it. The new ray is
+                // the direction orthogonal to the generators of `common`
+                // and the new one: recomputed from them, it is exact to
+                // working precision.
+                if let Some(ray) = unit(ray).map(|ray| polish(&ray, common | bit, &coords, r)) {
+                    // Its tight set, inferred, not measured: an inserted
+                    // generator satisfied by both rays vanishes on their
+                    // positive combination exactly when it vanishes on
+                    // both, so the set is `common` and the new generator,
+                    // exactly. Measuring it on the rounded ray instead adds
+                    // or drops members near the tolerance, and the
+                    // combinatorial adjacency test then joins the wrong
+                    // rays (on near-degenerate stances: missing facets,
+                    // a cone far larger than the contacts allow).
+                    let tight = bit | common;
                     keep(ray, tight, &mut ws.next, &mut ws.next_tight)?;
                 }
             }
@@ -378,6 +386,59 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
         rows.sort_unstable_by(|a, b| lexicographic(a, b));
     }
     Ok(())
+}
+
+/// The direction orthogonal to the generators in `tight` (rank `r - 1`),
+/// near `ray`, to working precision: two steps of inverse iteration on
+/// their Gram matrix from the ray itself (its smallest eigenvalue is ~0,
+/// the next ones of order 1); a singular system means the ray is already
+/// exact. Kept only if no generator is further outside than before.
+fn polish<F: Real>(
+    ray: &[F; 6],
+    tight: u128,
+    coords: &[[F; 6]; MAX_GENERATORS],
+    r: usize,
+) -> [F; 6] {
+    let mut gram = [[F::ZERO; 6]; 6];
+    for (i, c) in coords.iter().enumerate() {
+        if tight & (1u128 << i) == 0 {
+            continue;
+        }
+        for (row, ci) in gram.iter_mut().zip(c).take(r) {
+            for (g, cj) in row.iter_mut().zip(c).take(r) {
+                *g += *ci * *cj;
+            }
+        }
+    }
+    // Unused coordinates (beyond the span) stay exactly zero.
+    for (k, row) in gram.iter_mut().enumerate().skip(r) {
+        if let Some(d) = row.get_mut(k) {
+            *d = F::ONE;
+        }
+    }
+    let mut x = *ray;
+    for _ in 0..2 {
+        let Some(next) = solve_square(&gram, &x, F::EPSILON * F::EPSILON) else {
+            return *ray;
+        };
+        let Some(next) = unit(next) else {
+            return *ray;
+        };
+        x = next;
+    }
+    // Same orientation as the ray, and no worse than it on the generators.
+    let sign = if greater(F::ZERO, dot(&x, ray)) {
+        -F::ONE
+    } else {
+        F::ONE
+    };
+    let x = x.map(|v| v * sign);
+    let worst = |v: &[F; 6]| coords.iter().fold(F::ZERO, |m, c| m.max(dot(c, v)));
+    if worst(&x) <= worst(ray) {
+        x
+    } else {
+        *ray
+    }
 }
 
 pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Ordering {
