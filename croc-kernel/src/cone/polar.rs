@@ -322,7 +322,9 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
                 // the direction orthogonal to the generators of `common`
                 // and the new one: recomputed from them, it is exact to
                 // working precision.
-                if let Some(ray) = unit(ray).map(|ray| polish(&ray, common | bit, &coords, r)) {
+                if let Some(ray) = unit(ray)
+                    .map(|ray| polish(&ray, common | bit, coords.get(..m).unwrap_or(&[]), r))
+                {
                     // Its tight set, inferred, not measured: an inserted
                     // generator satisfied by both rays vanishes on their
                     // positive combination exactly when it vanishes on
@@ -392,18 +394,14 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// near `ray`, to working precision: two steps of inverse iteration on
 /// their Gram matrix from the ray itself (its smallest eigenvalue is ~0,
 /// the next ones of order 1); a singular system means the ray is already
-/// exact. Kept only if no generator is further outside than before.
-fn polish<F: Real>(
-    ray: &[F; 6],
-    tight: u128,
-    coords: &[[F; 6]; MAX_GENERATORS],
-    r: usize,
-) -> [F; 6] {
+/// exact.
+fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F; 6] {
     let mut gram = [[F::ZERO; 6]; 6];
-    for (i, c) in coords.iter().enumerate() {
-        if tight & (1u128 << i) == 0 {
-            continue;
-        }
+    let mut bits = tight;
+    while bits != 0 {
+        let i = bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        let Some(c) = coords.get(i) else { break };
         for (row, ci) in gram.iter_mut().zip(c).take(r) {
             for (g, cj) in row.iter_mut().zip(c).take(r) {
                 *g += *ci * *cj;
@@ -418,15 +416,14 @@ fn polish<F: Real>(
     }
     let mut x = *ray;
     for _ in 0..2 {
-        let Some(next) = solve_square(&gram, &x, F::EPSILON * F::EPSILON) else {
-            return *ray;
-        };
-        let Some(next) = unit(next) else {
+        let Some(next) = solve_square(&gram, &x, F::EPSILON * F::EPSILON).and_then(unit) else {
             return *ray;
         };
         x = next;
     }
-    // Same orientation as the ray, and no worse than it on the generators.
+    // Same orientation as the ray, and no generator further outside: where
+    // the set does not pin the direction down (nearly dependent in f32),
+    // the step may wander, and the ray stays as it was.
     let sign = if greater(F::ZERO, dot(&x, ray)) {
         -F::ONE
     } else {
