@@ -14,7 +14,7 @@ use croc_kernel::{Constraint, VariantId};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::{assert_certificate, assert_verified, rebuild_all, TestPhase};
+use crate::{certificate_holds, rebuild_all, verify_answer, TestPhase};
 
 /// A rotation whose third column is the unit normal tilted by `tilt` towards
 /// `heading`, with a yaw about it.
@@ -267,12 +267,15 @@ pub fn run(seed: u64, cases: usize, verifier_samples: usize) -> Counts {
         };
         match s.status {
             Status::Feasible => {
-                if std::env::var("CROC_DEBUG").is_ok() {
-                    eprintln!("{what} y {:?} d {d:?}", s.y);
+                if let Err(e) = verify_answer(&p, &case.phases, d, &s, verifier_samples) {
+                    panic!("{what}: {e}");
                 }
-                assert_verified(&p, &case.phases, d, &s, verifier_samples);
             }
-            Status::Infeasible => assert_certificate(&p, d, &s),
+            Status::Infeasible => {
+                if let Err(e) = certificate_holds(&p, d, &s) {
+                    panic!("{what}: {e}");
+                }
+            }
             other => panic!("{what}: {other:?}"),
         };
         match (status, s.status) {

@@ -15,11 +15,12 @@ pub mod rows;
 pub mod stance;
 
 pub use rows::{
-    assert_certificate, clarabel_margin, rebuild, rebuild_all, recheck_certificate, Rebuilt,
+    assert_certificate, certificate_holds, clarabel_margin, rebuild, rebuild_all,
+    recheck_certificate, Rebuilt,
 };
 pub use stance::{
-    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, TestPhase, TestSupport,
-    FOOT,
+    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, verify_answer,
+    TestPhase, TestSupport, FOOT,
 };
 
 /// A reproducible random generator.

@@ -276,29 +276,39 @@ pub fn recheck_certificate(
     (combo.iter().fold(0.0, |m: f64, v| m.max(v.abs())), gap)
 }
 
-/// Asserts that an infeasible answer's certificate holds on rebuilt rows.
+/// Whether an infeasible answer's certificate holds on rebuilt rows (why
+/// not, otherwise).
+pub fn certificate_holds(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+    s: &croc_kernel::problem::Solution<f64>,
+) -> Result<(), String> {
+    let cert = s
+        .certificate
+        .ok_or("an infeasible answer without a certificate")?;
+    if !(cert.residual <= s.tolerance && cert.gap < -s.tolerance) {
+        return Err(format!("the certificate does not check: {cert:?}"));
+    }
+    let (residual, gap) = recheck_certificate(p, durations, &cert);
+    if residual <= 1e-7 && gap < -s.tolerance && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs())
+    {
+        Ok(())
+    } else {
+        Err(format!(
+            "the certificate does not hold on rebuilt rows: residual {residual:e}, gap {gap:e} \
+             (kernel: {:e}, {:e}) for {cert:?}",
+            cert.residual, cert.gap
+        ))
+    }
+}
+
+/// [`certificate_holds`], panicking when it does not.
 pub fn assert_certificate(
     p: &Problem<'_, f64>,
     durations: &[f64],
     s: &croc_kernel::problem::Solution<f64>,
 ) {
-    let cert = s
-        .certificate
-        .expect("an infeasible answer has a certificate");
-    assert!(
-        cert.residual <= s.tolerance && cert.gap < -s.tolerance,
-        "{cert:?}"
-    );
-    let (residual, gap) = recheck_certificate(p, durations, &cert);
-    assert!(
-        residual <= 1e-7
-            && gap < -s.tolerance
-            && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs()),
-        "the certificate does not hold on rebuilt rows: residual {residual:e}, gap {gap:e} \
-         (kernel: {:e}, {:e}) for {cert:?}",
-        cert.residual,
-        cert.gap
-    );
+    certificate_holds(p, durations, s).unwrap_or_else(|e| panic!("{e}"));
 }
 
 /// Every row of the problem, rebuilt (origins enumerated from the problem's

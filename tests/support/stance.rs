@@ -171,15 +171,15 @@ pub fn requirements(p: &Problem<'_, f64>, phases: &[TestPhase], durations: &[f64
 
 /// Checks a feasible answer with the independent verifier: at `samples`
 /// times per phase for the continuous formulation (which promises every
-/// time), at the formulation's samples otherwise. Panics with the report
-/// when a constraint is violated.
-pub fn assert_verified(
+/// time), at the formulation's samples otherwise. The report, or why the
+/// answer fails.
+pub fn verify_answer(
     p: &Problem<'_, f64>,
     phases: &[TestPhase],
     durations: &[f64],
     s: &Solution<f64>,
     samples: usize,
-) -> Report {
+) -> Result<Report, String> {
     let req = requirements(p, phases, durations);
     let points = s.curve.control_points();
     let report = match p.formulation {
@@ -189,10 +189,23 @@ pub fn assert_verified(
             verify::check_at(&req, points, &times, 0)
         }
     };
-    assert!(
-        report.passes(&Tolerances::default()),
-        "the verifier rejects the answer ({:?}):\n{report}",
-        p.formulation
-    );
-    report
+    if report.passes(&Tolerances::default()) {
+        Ok(report)
+    } else {
+        Err(format!(
+            "the verifier rejects the answer ({:?}):\n{report}",
+            p.formulation
+        ))
+    }
+}
+
+/// [`verify_answer`], panicking when the answer fails.
+pub fn assert_verified(
+    p: &Problem<'_, f64>,
+    phases: &[TestPhase],
+    durations: &[f64],
+    s: &Solution<f64>,
+    samples: usize,
+) -> Report {
+    verify_answer(p, phases, durations, s, samples).unwrap_or_else(|e| panic!("{e}"))
 }
