@@ -96,6 +96,18 @@ fn one_point_contact_is_a_three_dimensional_cone() {
     let h = facets(&line);
     assert_eq!(h.dimension, 5);
     check_facets(&h, generators(&contact_points(&line).unwrap()).as_slice());
+    // Two points on a line skew to the axes: the 5-dimensional cone's
+    // normal spreads over all six coordinates (none above 0.5), and the
+    // pair confining the span is still there (found by the cone fuzz target).
+    let skew = [Contact::Points {
+        points: &[[1.024, 0.5, 1.0], [15.9375, 15.9375, 0.4375]],
+        normal: [0.0, 0.0, 1.0],
+        mu: 0.5,
+    }];
+    let h = facets(&skew);
+    assert_eq!(h.dimension, 5);
+    assert_eq!(h.rows().len() - h.facets, 2);
+    check_facets(&h, generators(&contact_points(&skew).unwrap()).as_slice());
 }
 
 /// A random contact: a rectangle or a point, tilted up to 45 degrees.
@@ -257,6 +269,40 @@ fn bad_contacts_are_typed_errors() {
         mu: 0.5,
     };
     assert_eq!(run(&[skew]), ConeError::NotARotation { contact: 0 });
+    // Beyond crate::limits: typed errors, not zero or wrong generators.
+    let out_of_range = |what| ConeError::OutOfRange { contact: 0, what };
+    assert_eq!(
+        run(&[Contact::Point {
+            position: [0.0; 3],
+            normal: n,
+            mu: 5e169
+        }]),
+        out_of_range("mu")
+    );
+    assert_eq!(
+        run(&[Contact::Points {
+            points: &[[0.0; 3], [-1.0, 1e38, 1e3]],
+            normal: n,
+            mu: 0.5
+        }]),
+        out_of_range("position")
+    );
+    let placed = |center: [f64; 3], length: f64| Contact::Rectangle {
+        center,
+        orientation: Orientation::Normal(n),
+        length,
+        width: 0.1,
+        mu: 0.5,
+    };
+    assert_eq!(run(&[placed([0.0, 2e4, 0.0], 0.1)]), out_of_range("center"));
+    assert_eq!(run(&[rect(1e5)]), out_of_range("size"));
+    // The closed form accepts what the corners do: a rectangle too small
+    // for its distance from the origin has coinciding corners (found by
+    // the cone fuzz target).
+    assert_eq!(
+        run(&[placed([1e4, 0.0, 0.0], 1e-9)]),
+        ConeError::DuplicatePoint { contact: 0 }
+    );
     let many: Vec<[f64; 3]> = (0..33).map(|i| [i as f64, 0.0, 0.0]).collect();
     assert_eq!(
         run(&[Contact::Points {

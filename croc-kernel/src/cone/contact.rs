@@ -2,6 +2,7 @@
 //! (MATH.md section 3).
 
 use super::ConeError;
+use crate::limits;
 use crate::real::Real;
 use crate::solver::dense::greater;
 
@@ -139,7 +140,54 @@ pub(crate) fn friction<F: Real>(mu: F, contact: usize) -> Result<F, ConeError> {
     if !greater(mu, F::ZERO) {
         return Err(ConeError::NonPositiveFriction { contact });
     }
+    if greater(mu, F::from_f64(limits::FRICTION)) {
+        return Err(ConeError::OutOfRange {
+            contact,
+            what: "mu",
+        });
+    }
     Ok(mu)
+}
+
+/// Finite, and each component at most [`limits::LENGTH`] in magnitude.
+pub(crate) fn length3<F: Real>(
+    v: [F; 3],
+    contact: usize,
+    what: &'static str,
+) -> Result<(), ConeError> {
+    if !finite3(v) {
+        return Err(ConeError::NonFinite { contact });
+    }
+    if v.iter()
+        .any(|x| greater(x.abs(), F::from_f64(limits::LENGTH)))
+    {
+        return Err(ConeError::OutOfRange { contact, what });
+    }
+    Ok(())
+}
+
+/// A rectangle's centre, length and width: finite, in range, sizes positive.
+pub(crate) fn rectangle_extent<F: Real>(
+    center: [F; 3],
+    length: F,
+    width: F,
+    contact: usize,
+) -> Result<(), ConeError> {
+    if !(length.is_finite() && width.is_finite()) {
+        return Err(ConeError::NonFinite { contact });
+    }
+    length3(center, contact, "center")?;
+    if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
+        return Err(ConeError::NonPositiveSize { contact });
+    }
+    let max = F::from_f64(limits::LENGTH);
+    if greater(length, max) || greater(width, max) {
+        return Err(ConeError::OutOfRange {
+            contact,
+            what: "size",
+        });
+    }
+    Ok(())
 }
 
 /// The two tangents of the field's convention: `t1 = n x e_y` (or `n x e_x`
@@ -233,6 +281,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                 mu,
             } => {
                 let n = unit_normal(normal, i)?;
+                length3(position, i, "position")?;
                 push(&mut out, position, n, friction(mu, i)?, i)?;
             }
             Contact::Points { points, normal, mu } => {
@@ -242,6 +291,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                     return Err(ConeError::NoContact);
                 }
                 for p in points {
+                    length3(*p, i, "position")?;
                     push(&mut out, *p, n, mu, i)?;
                 }
             }
@@ -253,12 +303,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                 mu,
             } => {
                 let mu = friction(mu, i)?;
-                if !(length.is_finite() && width.is_finite() && finite3(center)) {
-                    return Err(ConeError::NonFinite { contact: i });
-                }
-                if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
-                    return Err(ConeError::NonPositiveSize { contact: i });
-                }
+                rectangle_extent(center, length, width, i)?;
                 let (x, y, n) = match orientation {
                     Orientation::Normal(n) => {
                         let n = unit_normal(n, i)?;

@@ -82,7 +82,19 @@ pub enum ConeError {
         /// The capacity.
         capacity: usize,
     },
-    /// A numerical breakdown (singular start, non-finite ray).
+    /// A finite number outside the range the kernel accepts
+    /// ([`crate::limits`]): positions, centres and sizes at most
+    /// [`crate::limits::LENGTH`], friction at most
+    /// [`crate::limits::FRICTION`] (beyond them products such as `p x u` or
+    /// `|n + mu t|^2` overflow or lose every digit, in f32 first).
+    OutOfRange {
+        /// Index of the contact.
+        contact: usize,
+        /// Which input: `"position"`, `"center"`, `"size"` or `"mu"`.
+        what: &'static str,
+    },
+    /// A numerical breakdown (singular start, non-finite ray, or rows that
+    /// cut off one of the stance's own generators).
     Numerical,
 }
 
@@ -118,6 +130,17 @@ impl core::fmt::Display for ConeError {
                 write!(f, "the stances do not fit in a cache of {capacity}")
             }
             ConeError::TooManyStances { capacity } => write!(f, "more than {capacity} stances"),
+            ConeError::OutOfRange { contact, what } => {
+                let max = if *what == "mu" {
+                    crate::limits::FRICTION
+                } else {
+                    crate::limits::LENGTH
+                };
+                write!(
+                    f,
+                    "contact {contact}: {what} out of range (accepted: magnitude at most {max:e})"
+                )
+            }
             ConeError::Numerical => f.write_str("numerical breakdown computing the cone"),
         }
     }
@@ -127,18 +150,21 @@ impl core::error::Error for ConeError {}
 
 /// The rows `H w_full <= 0` of the contact wrench cone of `contacts`: the
 /// closed form for a single lined-up rectangle, the double description
-/// otherwise.
+/// otherwise. Both paths accept exactly the stances [`contact_points`]
+/// accepts (a rectangle too small for its distance from the origin has
+/// coinciding corners, [`ConeError::DuplicatePoint`], either way).
 pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     contacts: &[Contact<'_, F>],
     workspace: &mut ConeWorkspace<F, RAYS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
+    let points = contact_points(contacts)?;
     if let [single] = contacts {
         if let Some(rows) = rectangle_cone(single)? {
-            return out.set_facets(&rows, 6);
+            out.set_facets(&rows, 6)?;
+            return polar::verify(out.rows(), generators(&points).as_slice());
         }
     }
-    let points = contact_points(contacts)?;
     let g = generators(&points);
     cone_facets(g.as_slice(), workspace, out)
 }

@@ -119,10 +119,21 @@ impl<F: Real, const ROWS: usize> Default for HalfSpaces<F, ROWS> {
     }
 }
 
-fn unit<F: Real>(v: [F; 6]) -> Option<[F; 6]> {
-    let n = dot(&v, &v).sqrt();
+/// `v / |v|`, or `None` for a zero or non-finite `v`. Scaled by the largest
+/// entry first, so that no square overflows or underflows (a generator of
+/// entries 1e200, or 1e20 in f32, is a direction like any other).
+pub(crate) fn unit<F: Real>(v: [F; 6]) -> Option<[F; 6]> {
+    if !v.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let largest = v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
+    if !greater(largest, F::ZERO) {
+        return None;
+    }
+    let w = v.map(|x| x / largest);
+    let n = dot(&w, &w).sqrt();
     if greater(n, F::ZERO) && n.is_finite() {
-        Some(v.map(|x| x / n))
+        Some(w.map(|x| x / n))
     } else {
         None
     }
@@ -352,40 +363,123 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
         out.push(unit(h).ok_or(ConeError::Numerical)?)?;
     }
     out.facets = out.len;
+    // Each pair confines one more direction: the coordinate axis farthest
+    // from the span so far (its residual is at least sqrt((6 - dims) / 6),
+    // so one always qualifies; a fixed threshold of 0.5 left a
+    // 5-dimensional cone whose normal spreads over all six axes without
+    // its pair, found by the cone fuzz target).
     let mut complement = basis;
     let mut dims = r;
-    for axis in 0..6 {
-        if dims == 6 {
-            break;
-        }
-        let mut e = [F::ZERO; 6];
-        *e.get_mut(axis).ok_or(ConeError::Numerical)? = F::ONE;
-        for q in complement.iter().take(dims) {
-            let k = dot(&e, q);
-            for (a, b) in e.iter_mut().zip(q) {
-                *a -= k * *b;
+    while dims < 6 {
+        let mut best: Option<([F; 6], F)> = None;
+        for axis in 0..6 {
+            let mut e = [F::ZERO; 6];
+            *e.get_mut(axis).ok_or(ConeError::Numerical)? = F::ONE;
+            // Twice, so that the residual is orthogonal to working precision.
+            for _ in 0..2 {
+                for q in complement.iter().take(dims) {
+                    let k = dot(&e, q);
+                    for (a, b) in e.iter_mut().zip(q) {
+                        *a -= k * *b;
+                    }
+                }
+            }
+            let n = dot(&e, &e).sqrt();
+            if best.is_none_or(|(_, b)| greater(n, b)) {
+                best = Some((e, n));
             }
         }
-        if let Some(c) = unit(e).filter(|_| greater(dot(&e, &e).sqrt(), F::from_f64(0.5))) {
-            *complement.get_mut(dims).ok_or(ConeError::Numerical)? = c;
-            dims += 1;
-            out.push(c)?;
-            out.push(c.map(|v| -v))?;
-        }
+        let c = best
+            .and_then(|(e, _)| unit(e))
+            .ok_or(ConeError::Numerical)?;
+        *complement.get_mut(dims).ok_or(ConeError::Numerical)? = c;
+        dims += 1;
+        out.push(c)?;
+        out.push(c.map(|v| -v))?;
     }
     let facets = out.facets;
     if let Some(rows) = out.rows.get_mut(..facets) {
         rows.sort_unstable_by(|a, b| lexicographic(a, b));
     }
+    verify(out.rows(), g.get(..m).unwrap_or(&[]))
+}
+
+/// Every generator (normalised) satisfies every row to `sqrt(eps)` (1.5e-8
+/// in f64, 3.5e-4 in f32), or [`ConeError::Numerical`]. On nearly
+/// degenerate stances (a friction coefficient of 0.003, in f32) the double
+/// description can misjudge which generators a ray is tight on and return
+/// rows that cut generators off; this check turns such a cone into an error
+/// instead of a wrong answer.
+pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<(), ConeError> {
+    let tol = F::EPSILON.sqrt();
+    for u in generators.iter().filter_map(|g| unit(*g)) {
+        let outside = |row: &[F; 6]| {
+            let v = dot(row, &u);
+            greater(v, tol) || !v.is_finite()
+        };
+        if rows.iter().any(outside) {
+            return Err(ConeError::Numerical);
+        }
+    }
     Ok(())
 }
 
+/// Lexicographic order on rows, a total order even with NaN entries (they
+/// sort after every number, equal to each other) so that `sort_unstable_by`
+/// can never see an inconsistent order (it may panic on one since Rust
+/// 1.81). Numbers compare as `partial_cmp` does (`-0 = 0`).
 pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Ordering {
+    use core::cmp::Ordering;
     for (x, y) in a.iter().zip(b) {
-        match x.partial_cmp(y) {
-            Some(core::cmp::Ordering::Equal) | None => continue,
-            Some(order) => return order,
+        let order = match (x.partial_cmp(x).is_none(), y.partial_cmp(y).is_none()) {
+            (false, false) => x.partial_cmp(y).unwrap_or(Ordering::Equal),
+            (true, true) => Ordering::Equal,
+            (true, false) => Ordering::Greater,
+            (false, true) => Ordering::Less,
+        };
+        if order != Ordering::Equal {
+            return order;
         }
     }
-    core::cmp::Ordering::Equal
+    Ordering::Equal
+}
+
+#[cfg(test)]
+mod tests {
+    use super::lexicographic;
+    use core::cmp::Ordering;
+
+    /// NaN entries give a total order: consistent on every triple, so
+    /// sorting never sees a contradiction.
+    #[test]
+    fn lexicographic_is_total_with_nan() {
+        let n = f64::NAN;
+        let rows = [
+            [n, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [2.0, -1.0, 0.0, 0.0, 0.0, 0.0],
+            [n, 3.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, n, 0.0, 0.0, 0.0, 0.0],
+            [-0.0, 2.0, n, 0.0, 0.0, 0.0],
+            [n, n, n, n, n, n],
+        ];
+        for a in &rows {
+            assert_eq!(lexicographic(a, a), Ordering::Equal);
+            for b in &rows {
+                assert_eq!(lexicographic(a, b), lexicographic(b, a).reverse());
+                for c in &rows {
+                    if lexicographic(a, b) != Ordering::Greater
+                        && lexicographic(b, c) != Ordering::Greater
+                    {
+                        assert_ne!(lexicographic(a, c), Ordering::Greater, "{a:?} {b:?} {c:?}");
+                    }
+                }
+            }
+        }
+        let mut many: [[f64; 6]; 70] = core::array::from_fn(|i| rows[(i * 5) % rows.len()]);
+        many.sort_unstable_by(lexicographic);
+        for w in many.windows(2) {
+            assert_ne!(lexicographic(&w[0], &w[1]), Ordering::Greater);
+        }
+    }
 }

@@ -10,7 +10,8 @@
 //! algorithm is used.
 
 use super::contact::{
-    cross, dot3, finite3, friction, rotation_axes, tangents, unit_normal, Contact, Orientation,
+    cross, dot3, friction, rectangle_extent, rotation_axes, tangents, unit_normal, Contact,
+    Orientation,
 };
 use super::ConeError;
 use crate::real::Real;
@@ -32,12 +33,7 @@ pub fn rectangle_cone<F: Real>(
         return Ok(None);
     };
     let mu = friction(mu, 0)?;
-    if !(finite3(center) && length.is_finite() && width.is_finite()) {
-        return Err(ConeError::NonFinite { contact: 0 });
-    }
-    if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
-        return Err(ConeError::NonPositiveSize { contact: 0 });
-    }
+    rectangle_extent(center, length, width, 0)?;
     let (x, y, n) = match orientation {
         Orientation::Normal(n) => {
             let n = unit_normal(n, 0)?;
@@ -98,8 +94,7 @@ pub fn rectangle_cone<F: Real>(
             rb[1],
             rb[2],
         ];
-        let norm = full.iter().fold(o, |acc, v| acc + *v * *v).sqrt();
-        *row = full.map(|v| v / norm);
+        *row = super::polar::unit(full).ok_or(ConeError::Numerical)?;
     }
     rows.sort_unstable_by(super::polar::lexicographic);
     Ok(Some(rows))
