@@ -11,6 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 pub mod crosscheck;
+pub mod fuzz;
 pub mod rows;
 pub mod stance;
 

@@ -1,0 +1,7 @@
+//! Fuzz target `cone`: the body is [`croc_tests::fuzz::contacts`], which the
+//! stable test `tests/fuzz_regressions.rs` also runs on every stored input.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| croc_tests::fuzz::contacts(data));
