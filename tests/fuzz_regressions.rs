@@ -11,13 +11,16 @@ use std::path::{Path, PathBuf};
 use croc_kernel::cone::{
     contact_points, generators, wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation,
 };
-use croc_kernel::problem::{solve, Formulation, Phase, ProblemKind, Status, Workspace};
+use croc_kernel::problem::{
+    solve, Formulation, Phase, ProblemError, ProblemKind, Status, Workspace,
+};
 use croc_tests::fuzz::{check_cone, check_outcome, check_solution, contacts, scenario_bytes};
 use croc_tests::fuzz::{cone_results, scenario_readings, solve_floats, solve_results};
 use croc_tests::fuzz::{FuzzReal, Reading};
 use rand::{Rng, RngCore};
 
 type Body = fn(&[u8]);
+type SolveResults = [Result<Status, ProblemError>; 2];
 
 const TARGETS: [(&str, Body); 3] = [
     ("scenario", scenario_bytes),
@@ -108,7 +111,11 @@ fn the_scenario_seeds_reach_the_runner() {
     // feasible and infeasible answers are checked.
     let mut paths = files(&root().join("../croc-cli/scenarios"));
     let toml = paths.len();
-    paths.extend(files(&root().join("fuzz/seeds/scenario")));
+    paths.extend(
+        files(&root().join("fuzz/seeds/scenario"))
+            .into_iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "json")),
+    );
     assert!(toml >= 7 && paths.len() >= 2 * toml, "{paths:?}");
     let readings: Vec<(String, [Reading; 2])> = big_stack(move || {
         paths
@@ -133,6 +140,25 @@ fn the_scenario_seeds_reach_the_runner() {
         }
     }
     assert!(statuses.len() >= 10, "{readings:?}");
+    // How far the whole stored scenario corpus gets (both readings).
+    let all: Vec<[Reading; 2]> = big_stack(|| {
+        read_all(&stored("scenario"))
+            .iter()
+            .map(|(_, d)| scenario_readings(d))
+            .collect()
+    });
+    let tally = |f: &dyn Fn(&Reading) -> bool| all.iter().flatten().filter(|r| f(r)).count();
+    eprintln!(
+        "{} scenario inputs: readings refused {}, parsed beyond the caps {}, run {} \
+         (feasible {}, infeasible {}, runner errors {})",
+        all.len(),
+        tally(&|r| *r == Reading::Refused),
+        tally(&|r| *r == Reading::Parsed),
+        tally(&|r| matches!(r, Reading::Ran(_))),
+        tally(&|r| *r == Reading::Ran(Ok(Status::Feasible))),
+        tally(&|r| *r == Reading::Ran(Ok(Status::Infeasible))),
+        tally(&|r| matches!(r, Reading::Ran(Err(_)))),
+    );
     assert!(statuses.contains(&Status::Feasible) && statuses.contains(&Status::Infeasible));
 }
 
@@ -149,8 +175,27 @@ fn the_cone_and_solve_seeds_reach_every_outcome() {
             .collect();
         (cones, solves)
     });
+    eprintln!("{} cone inputs, {} solve inputs", cones.len(), solves.len());
+    for p in files(&root().join("fuzz/regressions/cone")) {
+        let data = std::fs::read(&p).unwrap();
+        let name = p.file_name().unwrap().to_string_lossy().to_string();
+        eprintln!(
+            "regression {name}: {:?}",
+            big_stack(move || cone_results(&data))
+        );
+    }
     for k in 0..2 {
         let precision = ["f64", "f32"][k];
+        let count = |f: &dyn Fn(&SolveResults) -> bool| solves.iter().filter(|r| f(r)).count();
+        eprintln!(
+            "{precision}: cones {} of {}; solves feasible {}, infeasible {}, other {}, errors {}",
+            cones.iter().filter(|r| r[k].is_ok()).count(),
+            cones.len(),
+            count(&|r| r[k] == Ok(Status::Feasible)),
+            count(&|r| r[k] == Ok(Status::Infeasible)),
+            count(&|r| matches!(r[k], Ok(Status::IterationLimit | Status::NumericalError))),
+            count(&|r| r[k].is_err()),
+        );
         let dims: Vec<_> = cones.iter().map(|r| r[k]).collect();
         assert!(
             dims.contains(&Ok(6)),
