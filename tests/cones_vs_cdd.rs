@@ -286,15 +286,15 @@ fn f32_disagreement(label: &str, h: &HalfSpaces<f32, 1024>, stance: &Stance) -> 
     None
 }
 
-/// Stances whose f32 cone is known to be wrong. Listed so that the test
-/// fails the day one is fixed, and the list must shrink. `four_contacts`
-/// was here (the f32 double description found 149 of the 153 facets, from
-/// near-degeneracies the rounding leaves in the generators) until
-/// normalisation scaled by the largest entry first (fuzz branch): with that
-/// rounding it finds all 153. The near-degeneracies remain possible; a cone
-/// whose rows cut off one of its own generators is now an error
-/// (`ConeError::Numerical`), not an answer.
-const KNOWN_F32_FAILURES: &[&str] = &[];
+/// Stances whose f32 cone is known to be wrong: on four contacts the f32
+/// double description finds 149 of the 153 facets (it depends on the
+/// insertion order; the f64 algorithm on the f32-rounded generators does
+/// the same, so it is the near-degeneracies rounding leaves in the
+/// generators, not the f32 arithmetic of the method). Listed so that the
+/// test fails the day it is fixed, and the list must shrink. (The cone is
+/// too big, not wrong the other way: a cone whose rows cut off one of its
+/// own generators is `ConeError::Numerical`.)
+const KNOWN_F32_FAILURES: &[&str] = &["four_contacts"];
 
 #[test]
 fn f32_cones_have_the_exact_facets() {

@@ -119,12 +119,18 @@ impl<F: Real, const ROWS: usize> Default for HalfSpaces<F, ROWS> {
     }
 }
 
-/// `v / |v|`, or `None` for a zero or non-finite `v`. Scaled by the largest
-/// entry first, so that no square overflows or underflows (a generator of
-/// entries 1e200, or 1e20 in f32, is a direction like any other).
+/// `v / |v|`, or `None` for a zero or non-finite `v`. When `|v|^2`
+/// overflows or underflows (entries beyond 1e154, or 1e19 in f32, or tiny
+/// ones), `v` is scaled by its largest entry first, so that such a vector
+/// is a direction like any other; otherwise the plain formula, whose
+/// rounding every cone so far was computed with.
 pub(crate) fn unit<F: Real>(v: [F; 6]) -> Option<[F; 6]> {
     if !v.iter().all(|x| x.is_finite()) {
         return None;
+    }
+    let n = dot(&v, &v).sqrt();
+    if greater(n, F::EPSILON) && n.is_finite() {
+        return Some(v.map(|x| x / n));
     }
     let largest = v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
     if !greater(largest, F::ZERO) {
