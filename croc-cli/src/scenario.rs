@@ -356,7 +356,13 @@ pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, Scenario
                 Some(span) => position(file, text, span.start),
                 None => file.to_string(),
             };
-            path_error(&at, e.path().to_string(), e.inner().message().to_string())
+            // toml gives some syntax errors (a lone carriage return, a
+            // control character in a comment) an empty message.
+            let message = match e.inner().message().trim() {
+                "" => "invalid TOML syntax (a control character or a lone carriage return?)",
+                m => m,
+            };
+            path_error(&at, e.path().to_string(), message.to_string())
         })?
     };
     validate(raw)

@@ -336,6 +336,19 @@ fn a_phase_says_what_holds_the_robot_up() {
 }
 
 #[test]
+fn toml_syntax_errors_always_say_something() {
+    // toml leaves these messages empty (found by the scenario fuzz target).
+    for text in ["\r", "#\0"] {
+        let (code, _, stderr) = solve_text(text, "bad.toml");
+        assert_eq!(code, Some(2));
+        assert!(
+            stderr.contains("bad.toml:1:") && stderr.contains("invalid TOML syntax"),
+            "{stderr:?}"
+        );
+    }
+}
+
+#[test]
 fn json_errors_name_the_place() {
     let text = std::fs::read_to_string(scenarios().join("one_step.toml")).unwrap();
     let value: toml::Value = toml::from_str(&text).unwrap();

@@ -2,6 +2,7 @@
 //! (MATH.md section 3).
 
 use super::ConeError;
+use crate::limits;
 use crate::real::Real;
 use crate::solver::dense::greater;
 
@@ -139,18 +140,52 @@ pub(crate) fn friction<F: Real>(mu: F, contact: usize) -> Result<F, ConeError> {
     if !greater(mu, F::ZERO) {
         return Err(ConeError::NonPositiveFriction { contact });
     }
-    if greater(mu, F::from_f64(crate::limits::FRICTION)) {
-        return Err(ConeError::OutOfRange { contact });
+    if greater(mu, F::from_f64(limits::FRICTION)) {
+        return Err(ConeError::OutOfRange {
+            contact,
+            what: "mu",
+        });
     }
     Ok(mu)
 }
 
-/// Positions and sizes within [`crate::limits::LENGTH`]: beyond it two
-/// distinct points could not be told apart, nor a cone computed.
-fn in_reach<F: Real>(values: &[F], contact: usize) -> Result<(), ConeError> {
-    let limit = F::from_f64(crate::limits::LENGTH);
-    if values.iter().any(|v| greater(v.abs(), limit)) {
-        return Err(ConeError::OutOfRange { contact });
+/// Finite, and each component at most [`limits::LENGTH`] in magnitude.
+pub(crate) fn length3<F: Real>(
+    v: [F; 3],
+    contact: usize,
+    what: &'static str,
+) -> Result<(), ConeError> {
+    if !finite3(v) {
+        return Err(ConeError::NonFinite { contact });
+    }
+    if v.iter()
+        .any(|x| greater(x.abs(), F::from_f64(limits::LENGTH)))
+    {
+        return Err(ConeError::OutOfRange { contact, what });
+    }
+    Ok(())
+}
+
+/// A rectangle's centre, length and width: finite, in range, sizes positive.
+pub(crate) fn rectangle_extent<F: Real>(
+    center: [F; 3],
+    length: F,
+    width: F,
+    contact: usize,
+) -> Result<(), ConeError> {
+    if !(length.is_finite() && width.is_finite()) {
+        return Err(ConeError::NonFinite { contact });
+    }
+    length3(center, contact, "center")?;
+    if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
+        return Err(ConeError::NonPositiveSize { contact });
+    }
+    let max = F::from_f64(limits::LENGTH);
+    if greater(length, max) || greater(width, max) {
+        return Err(ConeError::OutOfRange {
+            contact,
+            what: "size",
+        });
     }
     Ok(())
 }
@@ -221,7 +256,6 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
         if !finite3(p) {
             return Err(ConeError::NonFinite { contact });
         }
-        in_reach(&p, contact)?;
         let scale_of = |q: [F; 3]| norm3(q).max(F::ONE);
         for (q, _, _) in out.as_slice() {
             let d = norm3(add(p, scale(*q, -F::ONE)));
@@ -247,6 +281,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                 mu,
             } => {
                 let n = unit_normal(normal, i)?;
+                length3(position, i, "position")?;
                 push(&mut out, position, n, friction(mu, i)?, i)?;
             }
             Contact::Points { points, normal, mu } => {
@@ -256,6 +291,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                     return Err(ConeError::NoContact);
                 }
                 for p in points {
+                    length3(*p, i, "position")?;
                     push(&mut out, *p, n, mu, i)?;
                 }
             }
@@ -267,13 +303,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                 mu,
             } => {
                 let mu = friction(mu, i)?;
-                if !(length.is_finite() && width.is_finite() && finite3(center)) {
-                    return Err(ConeError::NonFinite { contact: i });
-                }
-                if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
-                    return Err(ConeError::NonPositiveSize { contact: i });
-                }
-                in_reach(&[length, width], i)?;
+                rectangle_extent(center, length, width, i)?;
                 let (x, y, n) = match orientation {
                     Orientation::Normal(n) => {
                         let n = unit_normal(n, i)?;
