@@ -452,8 +452,32 @@ pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Order
 
 #[cfg(test)]
 mod tests {
-    use super::lexicographic;
+    use super::{lexicographic, verify};
+    use crate::cone::ConeError;
     use core::cmp::Ordering;
+
+    /// A row that cuts a generator off (by more than `sqrt(eps)`) makes
+    /// the cone an error; generators on or inside the rows do not.
+    #[test]
+    fn rows_cutting_a_generator_are_an_error() {
+        let rows = [[0.0, 0.0, -1.0, 0.0, 0.0, 0.0]];
+        let inside = [
+            [0.0, 0.0, 2.0, 1.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        ];
+        assert_eq!(verify(&rows, &inside), Ok(()));
+        let outside = [
+            [0.0, 0.0, 2.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, -1e-3, 1.0, 0.0, 0.0],
+        ];
+        assert_eq!(verify(&rows, &outside), Err(ConeError::Numerical));
+        let rows32 = [[0.0f32, 0.0, -1.0, 0.0, 0.0, 0.0]];
+        assert_eq!(verify(&rows32, &[[0.0, 0.0, -1e-4, 1.0, 0.0, 0.0]]), Ok(()));
+        assert_eq!(
+            verify(&rows32, &[[0.0, 0.0, -1e-3, 1.0, 0.0, 0.0]]),
+            Err(ConeError::Numerical)
+        );
+    }
 
     /// NaN entries give a total order: consistent on every triple, so
     /// sorting never sees a contradiction.
