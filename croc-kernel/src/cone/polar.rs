@@ -516,7 +516,7 @@ mod tests {
     use crate::cone::ConeError;
     use core::cmp::Ordering;
 
-    /// A row that cuts a generator off (by more than `sqrt(eps)`) makes
+    /// A row that cuts a generator off (beyond `verify`'s tolerance) makes
     /// the cone an error; generators on or inside the rows do not.
     #[test]
     fn rows_cutting_a_generator_are_an_error() {
