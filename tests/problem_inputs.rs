@@ -300,6 +300,7 @@ proptest! {
             max_acceleration: Some(5.0),
             margin,
             region: None,
+            settings: Default::default(),
         };
         let mut ws: Box<Workspace<f64, 2048>> = Box::default();
         if let Ok(s) = solve(&p, &durations, &mut ws) {
@@ -334,6 +335,7 @@ proptest! {
             max_acceleration: None,
             margin: margin as f32,
             region: None,
+            settings: Default::default(),
         };
         let d32: Vec<f32> = durations.iter().map(|v| *v as f32).collect();
         let mut ws32: Box<Workspace<f32, 2048>> = Box::default();

@@ -5,7 +5,7 @@
 //! allowed when clarabel's own status is inconclusive, and are counted.
 
 use clarabel::solver::SolverStatus;
-use croc_kernel::solver::{solve_qp, DenseRows, QpSettings, QpSolution, QpStatus};
+use croc_kernel::solver::{solve_qp, DenseRows, QpSolution, Settings, Status};
 use croc_tests::{clarabel_qp, rng};
 use rand::Rng;
 
@@ -67,10 +67,10 @@ fn agrees_with_clarabel_on_random_qps() {
             rhs: &p.rhs,
         };
         let ours: QpSolution<f64, 3, 4> =
-            solve_qp(&p.hessian, &p.linear, &rows, &QpSettings::default());
+            solve_qp(&p.hessian, &p.linear, &rows, &Settings::default());
         let (status, x) = clarabel(&p);
         match (status, ours.status) {
-            (SolverStatus::Solved, QpStatus::Optimal) => {
+            (SolverStatus::Solved, Status::Feasible) => {
                 optimal += 1;
                 for k in 0..3 {
                     assert!(
@@ -85,7 +85,7 @@ fn agrees_with_clarabel_on_random_qps() {
                     ours.max_violation
                 );
             }
-            (SolverStatus::PrimalInfeasible, QpStatus::Infeasible) => {
+            (SolverStatus::PrimalInfeasible, Status::Infeasible) => {
                 infeasible += 1;
                 let cert = ours
                     .certificate

@@ -52,6 +52,10 @@ pub fn variants_module(derivation: &Derivation, selected: &[&Variant]) -> TokenS
         .iter()
         .map(|kind| dispatch_fn(*kind, &idents))
         .collect();
+    let delegation: Vec<TokenStream> = FunctionKind::ALL
+        .iter()
+        .map(|kind| delegate_fn(*kind))
+        .collect();
     quote! {
         /// Highest curve degree among the generated variants.
         pub const MAX_DEGREE: usize = #max_degree;
@@ -80,6 +84,14 @@ pub fn variants_module(derivation: &Derivation, selected: &[&Variant]) -> TokenS
             }
 
             #(#dispatch)*
+        }
+
+        impl ::croc_kernel::Variant for VariantId {
+            #[inline]
+            fn info(self) -> ::croc_kernel::VariantInfo {
+                VariantId::info(self)
+            }
+            #(#delegation)*
         }
     }
 }
@@ -152,6 +164,23 @@ fn dispatch_fn(kind: FunctionKind, idents: &[proc_macro2::Ident]) -> TokenStream
             match self {
                 #( VariantId::#idents => <#idents as ::croc_kernel::CurveVariant>::#name(#args), )*
             }
+        }
+    }
+}
+
+/// The `Variant` method for `kind`, calling the run-time dispatch above.
+fn delegate_fn(kind: FunctionKind) -> TokenStream {
+    let Signature {
+        name,
+        params,
+        args,
+        ret,
+        ..
+    } = signature(kind);
+    quote! {
+        #[inline]
+        fn #name<F: ::croc_kernel::Real>(self, #params) -> #ret {
+            VariantId::#name(self, #args)
         }
     }
 }

@@ -155,6 +155,7 @@ impl Runner {
             max_acceleration: s.max_acceleration,
             margin: s.margin,
             region: s.region,
+            settings: s.settings,
         };
         for (i, d) in s.durations.iter().enumerate() {
             let needed = rows_needed(&problem, d);

@@ -12,7 +12,7 @@ use std::path::Path;
 use croc_kernel::cone::Orientation;
 use croc_kernel::limits::{self, Range};
 use croc_kernel::problem::{Cost, Formulation, ProblemKind, Region, State};
-use croc_kernel::{Constraint, ConstraintSet, VariantId};
+use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId};
 
 /// The schema version this command reads.
 pub const SCHEMA: u32 = 1;
@@ -136,6 +136,8 @@ pub struct Scenario {
     pub goal: State<f64>,
     /// Optional box the CoM stays in.
     pub region: Option<Region<f64>>,
+    /// The solver's iteration budget and tolerance.
+    pub settings: Settings<f64>,
     /// The phases.
     pub phases: Vec<PhaseSpec>,
 }
@@ -206,6 +208,8 @@ mod raw {
         pub max_velocity: Option<f64>,
         pub max_acceleration: Option<f64>,
         pub region: Option<Region>,
+        pub max_iterations: Option<usize>,
+        pub tolerance: Option<f64>,
     }
 
     #[derive(Deserialize)]
@@ -867,6 +871,20 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         .map(|v| positive("problem.max_acceleration", v, limits::ACCELERATION, "m/s^2"))
         .transpose()?;
     let region = region(p.region.as_ref())?;
+    let mut settings = Settings::default();
+    if let Some(n) = p.max_iterations {
+        settings.max_iterations = n;
+    }
+    if let Some(t) = p.tolerance {
+        finite("problem.tolerance", &[t])?;
+        in_range(
+            "problem.tolerance",
+            &[t],
+            Range::positive(limits::TOLERANCE.0, limits::TOLERANCE.1),
+            "m",
+        )?;
+        settings.tolerance = t;
+    }
 
     let (c0, dc0, ddc0) = state_parts("init", &raw.init)?;
     let start = State {
@@ -947,6 +965,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         start,
         goal,
         region,
+        settings,
         phases,
     })
 }

@@ -259,6 +259,16 @@ fn bad_files_exit_2_naming_the_field() {
             "mass = 1e9",
             "robot.mass: 1e9 is out of range (accepted: 1e-3 to 1e6 kg)",
         ),
+        (
+            "margin = 0.0",
+            "margin = 0.0\ntolerance = 0.5",
+            "problem.tolerance: 5e-1 is out of range (accepted: 1e-12 to 1e-2 m)",
+        ),
+        (
+            "margin = 0.0",
+            "margin = 0.0\nmax_iterations = -3",
+            "problem.max_iterations",
+        ),
         // The goal holds what the constraints use, and only that.
         (
             "\"end_pos\", ",
@@ -283,6 +293,18 @@ fn bad_files_exit_2_naming_the_field() {
         assert!(stderr.contains(needle), "expected `{needle}` in: {stderr}");
         assert!(!stderr.contains("panicked"), "{stderr}");
     }
+}
+
+#[test]
+fn the_iteration_budget_comes_from_the_scenario() {
+    let edit = |budget: &'static str| {
+        move |t: String| t.replacen("margin = 0.0", &format!("margin = 0.0\n{budget}"), 1)
+    };
+    let (code, stdout, stderr) = malformed(edit("max_iterations = 0"), "budget.toml");
+    assert_eq!(code, Some(3), "{stdout}{stderr}");
+    assert!(stdout.contains("iteration"), "{stdout}");
+    let (code, stdout, stderr) = malformed(edit("max_iterations = 50"), "budget.toml");
+    assert_eq!(code, Some(0), "{stdout}{stderr}");
 }
 
 /// Writes `text` to `name` in a temporary folder and runs `croc solve` on it.

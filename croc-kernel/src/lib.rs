@@ -62,5 +62,6 @@ pub use curve::{
     QuadraticCost, WrenchPoints, MAX_CURVE_POINTS, MAX_WRENCH_POINTS,
 };
 pub use real::Real;
-pub use variant::{Constraint, ConstraintSet, CurveVariant, VariantInfo};
+pub use solver::{Settings, Status};
+pub use variant::{Constraint, ConstraintSet, CurveVariant, Variant, VariantInfo};
 pub use variants::{VariantId, MAX_DEGREE, MAX_WRENCH_DEGREE};

@@ -19,6 +19,11 @@ pub const DURATION: (f64, f64) = (1.0e-3, 1.0e3);
 pub const MASS: (f64, f64) = (1.0e-3, 1.0e6);
 /// Friction coefficients: at most 1000.
 pub const FRICTION: f64 = 1.0e3;
+/// Solver tolerances ([`crate::Settings::tolerance`], a distance in
+/// metres): 1e-12 to 1 cm. A tolerance near the float type's rounding
+/// (about 1e-6 m in f32) may not be met, and the solve then ends in
+/// `NumericalError`.
+pub const TOLERANCE: (f64, f64) = (1.0e-12, 1.0e-2);
 /// Entries of given cone rows `H`, `h` and kinematic rows `K`, `k`.
 pub const COEFFICIENT: f64 = 1.0e9;
 

@@ -161,6 +161,56 @@ pub trait CurveVariant {
     fn acceleration_cost<F: Real>(bc: &BoundaryConditions<F>) -> QuadraticCost<F>;
 }
 
+/// The variant a problem uses, fixed at compile time or picked at run time.
+///
+/// Every generated type (`C0Dc0C1`, ...) is a `Variant` through its
+/// [`CurveVariant`] implementation: a problem over one of them is
+/// monomorphised, calls the generated code directly and links that variant
+/// alone. [`VariantId`] (and the `VariantId` of any other
+/// `curve_variants!` expansion) is a `Variant` too, dispatching at run time
+/// over every variant it lists, all of which it links.
+pub trait Variant: Copy {
+    /// Name, constraints and degrees.
+    fn info(self) -> VariantInfo;
+    /// See [`CurveVariant::control_points`].
+    fn control_points<F: Real>(self, bc: &BoundaryConditions<F>) -> ControlPoints<F>;
+    /// See [`CurveVariant::wrench_points`].
+    fn wrench_points<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F>;
+    /// See [`CurveVariant::wrench_polynomial`].
+    fn wrench_polynomial<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F>;
+    /// See [`CurveVariant::curve_polynomial`].
+    fn curve_polynomial<F: Real>(self, bc: &BoundaryConditions<F>) -> CurvePolynomial<F>;
+    /// See [`CurveVariant::acceleration_cost`].
+    fn acceleration_cost<F: Real>(self, bc: &BoundaryConditions<F>) -> QuadraticCost<F>;
+}
+
+impl<V: CurveVariant + Copy> Variant for V {
+    #[inline]
+    fn info(self) -> VariantInfo {
+        V::INFO
+    }
+    #[inline]
+    fn control_points<F: Real>(self, bc: &BoundaryConditions<F>) -> ControlPoints<F> {
+        V::control_points(bc)
+    }
+    #[inline]
+    fn wrench_points<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
+        V::wrench_points(bc, g)
+    }
+    #[inline]
+    fn wrench_polynomial<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
+        V::wrench_polynomial(bc, g)
+    }
+    #[inline]
+    fn curve_polynomial<F: Real>(self, bc: &BoundaryConditions<F>) -> CurvePolynomial<F> {
+        V::curve_polynomial(bc)
+    }
+    #[inline]
+    fn acceleration_cost<F: Real>(self, bc: &BoundaryConditions<F>) -> QuadraticCost<F> {
+        V::acceleration_cost(bc)
+    }
+}
+
 impl VariantId {
     /// The canonical name.
     pub const fn name(self) -> &'static str {

@@ -33,7 +33,7 @@ use croc_kernel::problem::{
     rows_needed, solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemError, ProblemKind,
     Region, Solution, State, Status, Support, Workspace, WrenchCone,
 };
-use croc_kernel::{Real, VariantId};
+use croc_kernel::{Real, Settings, VariantId};
 
 /// Most constraint rows (summed over the duration combinations) of a
 /// scenario that [`scenario_bytes`] still runs; larger ones are only parsed.
@@ -472,6 +472,7 @@ pub fn run_small(s: &Scenario) -> Reading {
         max_acceleration: s.max_acceleration,
         margin: s.margin,
         region: s.region,
+        settings: s.settings,
     };
     let rows = s
         .durations
@@ -665,6 +666,9 @@ pub struct ProblemInput {
     margin: f64,
     region: Option<Region<f64>>,
     durations: Vec<f64>,
+    /// `None`: the default settings.
+    max_iterations: Option<usize>,
+    tolerance: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -793,6 +797,13 @@ pub fn problem_input(u: &mut Unstructured<'_>) -> ProblemInput {
     if byte(u) == 255 {
         durations.push(1.0);
     }
+    // Read last, so that inputs written before settings existed keep their
+    // meaning (an exhausted input reads as zeros: the defaults).
+    let (max_iterations, tolerance) = match byte(u) % 4 {
+        1 => (Some(usize::from(byte(u) % 16)), None),
+        2 => (None, Some(float(u))),
+        _ => (None, None),
+    };
     ProblemInput {
         mass,
         gravity,
@@ -808,6 +819,8 @@ pub fn problem_input(u: &mut Unstructured<'_>) -> ProblemInput {
         margin,
         region,
         durations,
+        max_iterations,
+        tolerance,
     }
 }
 
@@ -886,6 +899,16 @@ fn solve_in<F: FuzzReal>(
             min: v3(r.min),
             max: v3(r.max),
         }),
+        settings: {
+            let mut settings = Settings::default();
+            if let Some(n) = input.max_iterations {
+                settings.max_iterations = n;
+            }
+            if let Some(t) = input.tolerance {
+                settings.tolerance = to(t);
+            }
+            settings
+        },
     };
     let durations: Vec<F> = input.durations.iter().map(|d| to(*d)).collect();
     F::with_workspace(|ws| {

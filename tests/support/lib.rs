@@ -352,5 +352,6 @@ pub fn problem<'a>(
         max_acceleration: None,
         margin: 0.0,
         region: None,
+        settings: Default::default(),
     }
 }

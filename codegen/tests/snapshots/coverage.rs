@@ -598,3 +598,46 @@ impl VariantId {
         }
     }
 }
+impl ::croc_kernel::Variant for VariantId {
+    #[inline]
+    fn info(self) -> ::croc_kernel::VariantInfo {
+        VariantId::info(self)
+    }
+    #[inline]
+    fn control_points<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::ControlPoints<F> {
+        VariantId::control_points(self, bc)
+    }
+    #[inline]
+    fn wrench_points<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+        g: &[F; 3],
+    ) -> ::croc_kernel::WrenchPoints<F> {
+        VariantId::wrench_points(self, bc, g)
+    }
+    #[inline]
+    fn wrench_polynomial<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+        g: &[F; 3],
+    ) -> ::croc_kernel::WrenchPoints<F> {
+        VariantId::wrench_polynomial(self, bc, g)
+    }
+    #[inline]
+    fn curve_polynomial<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::CurvePolynomial<F> {
+        VariantId::curve_polynomial(self, bc)
+    }
+    #[inline]
+    fn acceleration_cost<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::QuadraticCost<F> {
+        VariantId::acceleration_cost(self, bc)
+    }
+}

@@ -74,6 +74,7 @@ fn zero_step<F: croc_kernel::Real>(rows: &[[F; 6]], c0: [F; 3], dc0: [F; 3], dur
         max_acceleration: None,
         margin: F::ZERO,
         region: None,
+        settings: croc_kernel::Settings::new(),
     };
     let mut workspace = Workspace::<F, 512>::new();
     match solve(&problem, &[duration], &mut workspace) {

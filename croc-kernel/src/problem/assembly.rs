@@ -21,6 +21,7 @@ use crate::curve::{
 };
 use crate::real::Real;
 use crate::solver::dense::greater;
+use crate::variant::Variant;
 
 /// The assembled rows `E y <= e`, normalised, with their origins.
 pub struct Workspace<F, const ROWS: usize> {
@@ -71,7 +72,10 @@ impl<F: Real, const ROWS: usize> Default for Workspace<F, ROWS> {
 
 /// Boundary conditions of the curve. Capturability ends at rest, so its end
 /// velocity and acceleration are zero whatever `goal` says.
-pub(super) fn boundary<F: Real>(p: &Problem<'_, F>, total: F) -> BoundaryConditions<F> {
+pub(super) fn boundary<F: Real, V: Variant>(
+    p: &Problem<'_, F, V>,
+    total: F,
+) -> BoundaryConditions<F> {
     let rest = !matches!(p.kind, ProblemKind::Transition);
     BoundaryConditions {
         c0: p.start.c,
@@ -155,9 +159,9 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
     }
 
     /// `A w <= a` at one affine wrench `w = W y + s` (MATH.md section 2).
-    fn wrench(
+    fn wrench<V: Variant>(
         &mut self,
-        p: &Problem<'_, F>,
+        p: &Problem<'_, F, V>,
         cone: &WrenchCone<'_, F>,
         w: &AffineWrench<F>,
         scale: &WrenchScale<F>,
@@ -292,7 +296,7 @@ impl<F: Real> WrenchScale<F> {
     /// entry (a computed cone mixes all six components), so each product
     /// is weighed with `|H_j|_inf`, not with its own entry: an entry that
     /// should be 0 but is 1e-17 still meets wrench components of hundreds.
-    fn row(&self, p: &Problem<'_, F>, h: &[F; 6], hr: F) -> Scale<F> {
+    fn row<V: Variant>(&self, p: &Problem<'_, F, V>, h: &[F; 6], hr: F) -> Scale<F> {
         let weight = h.iter().fold(F::ZERO, |m, v| m.max(v.abs()));
         let mut coef = F::ZERO;
         let mut rhs = F::ZERO;
@@ -370,8 +374,8 @@ struct Scales<F> {
     ddc: PointScale<F>,
 }
 
-fn phase_rows<F: Real, const ROWS: usize>(
-    p: &Problem<'_, F>,
+fn phase_rows<F: Real, V: Variant, const ROWS: usize>(
+    p: &Problem<'_, F, V>,
     i: usize,
     at: &PointConstraints<'_, F>,
     scales: &Scales<F>,
@@ -427,8 +431,8 @@ pub(super) fn y_scale<F: Real>(points: &ControlPoints<F>) -> F {
     })
 }
 
-pub(super) fn assemble<F: Real, const ROWS: usize>(
-    p: &Problem<'_, F>,
+pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
+    p: &Problem<'_, F, V>,
     durations: &[F],
     bc: &BoundaryConditions<F>,
     asm: &mut Assembler<'_, F, ROWS>,
@@ -503,7 +507,11 @@ pub(super) fn assemble<F: Real, const ROWS: usize>(
 /// Evaluation points in phase `i`: the samples, both ends included.
 /// `PointsPerPhase(k)` takes `k` evenly spaced ones; `TimeStep(dt)` the
 /// phase's start, every `dt` after it and the phase's end.
-fn samples_in_phase<F: Real>(p: &Problem<'_, F>, durations: &[F], i: usize) -> usize {
+fn samples_in_phase<F: Real, V: Variant>(
+    p: &Problem<'_, F, V>,
+    durations: &[F],
+    i: usize,
+) -> usize {
     match p.formulation {
         Formulation::Continuous => p.variant.info().wrench_degree + 1,
         Formulation::PointsPerPhase(k) => k,
@@ -528,8 +536,8 @@ fn time_steps<F: Real>(span: Option<F>, dt: F) -> usize {
 }
 
 /// Where sample `j` of `count` lies in its phase, as a fraction of it.
-fn sample_fraction<F: Real>(
-    p: &Problem<'_, F>,
+fn sample_fraction<F: Real, V: Variant>(
+    p: &Problem<'_, F, V>,
     durations: &[F],
     i: usize,
     j: usize,
@@ -547,7 +555,7 @@ fn sample_fraction<F: Real>(
 }
 
 /// An upper bound on the rows `problem` assembles, known before assembling.
-pub fn rows_needed<F: Real>(problem: &Problem<'_, F>, durations: &[F]) -> usize {
+pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: &[F]) -> usize {
     let continuous = problem.formulation == Formulation::Continuous;
     let info = problem.variant.info();
     let mut total: usize = 0;

@@ -14,6 +14,7 @@ mod assembly;
 mod solve;
 mod validate;
 
+pub use crate::solver::{Settings, Status};
 pub use assembly::{rows_needed, Workspace};
 pub use solve::{solve, solve_best, solve_first_feasible};
 
@@ -169,8 +170,13 @@ pub enum Cost<F> {
 }
 
 /// A whole problem; durations are given separately (see [`solve`]).
+///
+/// `V` is the curve variant: [`VariantId`] to choose it at run time (every
+/// variant is linked), or a generated type such as
+/// [`crate::variants::C0Dc0Dc1C1`] to fix it at compile time (that variant
+/// alone is linked, and its code is called directly).
 #[derive(Clone, Copy, Debug)]
-pub struct Problem<'a, F> {
+pub struct Problem<'a, F, V = VariantId> {
     /// Robot mass, > 0.
     pub mass: F,
     /// Gravity, usually `[0, 0, -9.81]`.
@@ -178,7 +184,7 @@ pub struct Problem<'a, F> {
     /// The question.
     pub kind: ProblemKind,
     /// The curve's boundary constraints.
-    pub variant: VariantId,
+    pub variant: V,
     /// Contact phases in order.
     pub phases: &'a [Phase<'a, F>],
     /// Start state (in the first phase).
@@ -198,6 +204,9 @@ pub struct Problem<'a, F> {
     pub margin: F,
     /// Optional box the CoM stays in (bounds the robust margin's search).
     pub region: Option<Region<F>>,
+    /// The solver's iteration budget and tolerance for this problem
+    /// (`Settings::default()`: 200 iterations per QP, `sqrt(eps) / 10`).
+    pub settings: Settings<F>,
 }
 
 /// What went wrong with the input. Infeasibility is not an error: see
@@ -337,20 +346,6 @@ impl core::fmt::Display for ProblemError {
 }
 
 impl core::error::Error for ProblemError {}
-
-/// How a solve ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(C)]
-pub enum Status {
-    /// A curve satisfying every row (optimal for the cost).
-    Feasible,
-    /// No curve of this variant and these durations satisfies the rows.
-    Infeasible,
-    /// The iteration cap was reached.
-    IterationLimit,
-    /// Numerical breakdown.
-    NumericalError,
-}
 
 /// What a row of `E y <= e` came from: enough to rebuild it from the curve
 /// and the phase's constraints.

@@ -10,12 +10,13 @@ use super::{
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
 use crate::solver::dense::solve_square;
-use crate::solver::{solve_qp, DenseRows, QpSettings, QpSolution, QpStatus, RowSet};
+use crate::solver::{solve_qp, DenseRows, QpSolution, RowSet, Settings};
+use crate::variant::Variant;
 use crate::MAX_CURVE_POINTS;
 
 /// Solves `problem` with one duration per phase.
-pub fn solve<F: Real, const ROWS: usize>(
-    problem: &Problem<'_, F>,
+pub fn solve<F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
     durations: &[F],
     workspace: &mut Workspace<F, ROWS>,
 ) -> Result<Solution<F>, ProblemError> {
@@ -49,7 +50,7 @@ pub fn solve<F: Real, const ROWS: usize>(
 
     // The QP: cost y^T G y / 2 + a^T y.
     let (hessian, linear, constant) = objective(problem, &bc, &points);
-    let settings = QpSettings::default();
+    let settings = problem.settings;
     let dense = DenseRows {
         rows: workspace.rows(),
         rhs: workspace.rhs(),
@@ -61,14 +62,14 @@ pub fn solve<F: Real, const ROWS: usize>(
             rhs: &[],
         };
         QpSolution {
-            status: QpStatus::Infeasible,
+            status: Status::Infeasible,
             ..solve_qp(&hessian, &linear, &none, &settings)
         }
     } else {
         solve_qp(&hessian, &linear, &dense, &settings)
     };
     let mut unbounded_margin = None;
-    if problem.cost == Cost::RobustMargin && qp.status == QpStatus::Optimal {
+    if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
         let margin = max_margin(workspace, reference_point(problem), &settings);
         qp.iterations += margin.iterations;
         match margin.outcome {
@@ -80,12 +81,7 @@ pub fn solve<F: Real, const ROWS: usize>(
     }
     let y = qp.x;
     let mut solution = Solution {
-        status: match qp.status {
-            QpStatus::Optimal => Status::Feasible,
-            QpStatus::Infeasible => Status::Infeasible,
-            QpStatus::IterationLimit => Status::IterationLimit,
-            QpStatus::NumericalError => Status::NumericalError,
-        },
+        status: qp.status,
         y,
         curve: piece(&points, &y, F::ZERO, total),
         pieces: [piece(&points, &y, F::ZERO, F::ZERO); MAX_PHASES],
@@ -186,7 +182,7 @@ fn infeasibility<F: Real, const ROWS: usize>(
 
 /// Where the free point is expected: the start for capturability, the
 /// midpoint of start and goal for a transition.
-fn reference_point<F: Real>(p: &Problem<'_, F>) -> [F; 3] {
+fn reference_point<F: Real, V: Variant>(p: &Problem<'_, F, V>) -> [F; 3] {
     if p.variant.info().free_end() {
         p.start.c
     } else {
@@ -195,8 +191,8 @@ fn reference_point<F: Real>(p: &Problem<'_, F>) -> [F; 3] {
 }
 
 /// `(G, a, constant)` with cost `y^T G y / 2 + a^T y + constant`.
-fn objective<F: Real>(
-    p: &Problem<'_, F>,
+fn objective<F: Real, V: Variant>(
+    p: &Problem<'_, F, V>,
     bc: &BoundaryConditions<F>,
     points: &ControlPoints<F>,
 ) -> ([[F; 3]; 3], [F; 3], F) {
@@ -314,7 +310,7 @@ enum MarginOutcome<F> {
     /// No dynamic row: there is no margin to maximise.
     NoDynamicRows,
     /// The solver did not finish.
-    Failed(QpStatus),
+    Failed(Status),
 }
 
 struct MarginAnswer<F> {
@@ -334,7 +330,7 @@ struct MarginAnswer<F> {
 fn max_margin<F: Real, const ROWS: usize>(
     ws: &Workspace<F, ROWS>,
     y_ref: [F; 3],
-    settings: &QpSettings<F>,
+    settings: &Settings<F>,
 ) -> MarginAnswer<F> {
     if !ws.origins().iter().any(|o| o.kind == RowKind::Dynamic) {
         return MarginAnswer {
@@ -351,7 +347,7 @@ fn max_margin<F: Real, const ROWS: usize>(
         solve_qp(&identity, &[F::ZERO; 3], &RecessionRows { ws }, settings);
     let mut iterations = recession.iterations;
     match recession.status {
-        QpStatus::Optimal => {
+        Status::Feasible => {
             let d = recession.x;
             let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             return MarginAnswer {
@@ -359,7 +355,7 @@ fn max_margin<F: Real, const ROWS: usize>(
                 iterations,
             };
         }
-        QpStatus::Infeasible => {}
+        Status::Infeasible => {}
         other => {
             return MarginAnswer {
                 outcome: MarginOutcome::Failed(other),
@@ -378,10 +374,10 @@ fn max_margin<F: Real, const ROWS: usize>(
     let rows = MarginRows { ws };
     let lp: QpSolution<F, 4, 5> = solve_qp(&g4, &a4, &rows, settings);
     iterations += lp.iterations;
-    if lp.status != QpStatus::Optimal {
+    if lp.status != Status::Feasible {
         let status = match lp.status {
             // The rows were feasible: an infeasible (y, t) problem is a breakdown.
-            QpStatus::Infeasible => QpStatus::NumericalError,
+            Status::Infeasible => Status::NumericalError,
             other => other,
         };
         return MarginAnswer {
@@ -451,8 +447,8 @@ fn piece<F: Real>(points: &ControlPoints<F>, y: &[F; 3], t_min: F, t_max: F) -> 
 /// Tries each duration combination in order and returns the first feasible
 /// answer, with the index of the combination that won (or the last answer
 /// and `None` when none is feasible).
-pub fn solve_first_feasible<F: Real, const ROWS: usize>(
-    problem: &Problem<'_, F>,
+pub fn solve_first_feasible<F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
     candidates: &[&[F]],
     workspace: &mut Workspace<F, ROWS>,
 ) -> Result<(Solution<F>, Option<usize>), ProblemError> {
@@ -471,8 +467,8 @@ pub fn solve_first_feasible<F: Real, const ROWS: usize>(
 /// lowest cost (for [`Cost::RobustMargin`], of largest margin), with the
 /// index of the combination that won; the last answer and `None` when none
 /// is feasible.
-pub fn solve_best<F: Real, const ROWS: usize>(
-    problem: &Problem<'_, F>,
+pub fn solve_best<F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
     candidates: &[&[F]],
     workspace: &mut Workspace<F, ROWS>,
 ) -> Result<(Solution<F>, Option<usize>), ProblemError> {

@@ -5,6 +5,7 @@ use crate::limits::{self, Range};
 use crate::real::Real;
 use crate::solver::dense::greater;
 use crate::variant::Constraint;
+use crate::variant::Variant;
 
 fn check_finite<F: Real>(values: &[F], what: &'static str) -> Result<(), ProblemError> {
     if values.iter().all(|v| v.is_finite()) {
@@ -44,7 +45,10 @@ fn check_rows<F: Real, const N: usize>(
     check_range(rhs, range, what.1)
 }
 
-pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(), ProblemError> {
+pub(super) fn validate<F: Real, V: Variant>(
+    p: &Problem<'_, F, V>,
+    durations: &[F],
+) -> Result<(), ProblemError> {
     check_finite(&[p.mass], "mass")?;
     if !greater(p.mass, F::ZERO) {
         return Err(ProblemError::NonPositiveMass);
@@ -56,6 +60,12 @@ pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(
     let speed = Range::magnitude(limits::SPEED);
     check_range(&p.gravity, acceleration, "gravity")?;
     check_range(&[p.margin], length, "margin")?;
+    let (tolerance_min, tolerance_max) = limits::TOLERANCE;
+    check_range(
+        &[p.settings.tolerance],
+        Range::positive(tolerance_min, tolerance_max),
+        "settings.tolerance",
+    )?;
     if p.margin < F::ZERO {
         return Err(ProblemError::OutOfRange {
             what: "margin",
@@ -150,7 +160,7 @@ pub(super) fn validate<F: Real>(p: &Problem<'_, F>, durations: &[F]) -> Result<(
 /// Capturability ends at rest at a free point: its variant needs `end_vel`
 /// and has no `end_pos`. A transition takes any variant: without `end_pos`
 /// its end point is the free point.
-fn check_variant<F: Real>(p: &Problem<'_, F>) -> Result<(), ProblemError> {
+fn check_variant<F: Real, V: Variant>(p: &Problem<'_, F, V>) -> Result<(), ProblemError> {
     let n = p.phases.len();
     let constraints = p.variant.info().constraints;
     let mismatch = |constraint, missing| ProblemError::VariantMismatch {

@@ -14,4 +14,67 @@
 pub(crate) mod dense;
 pub mod qp;
 
-pub use qp::{solve_qp, Certificate, DenseRows, QpSettings, QpSolution, QpStatus, RowSet};
+pub use qp::{solve_qp, Certificate, DenseRows, QpSolution, RowSet};
+
+use crate::real::Real;
+
+/// How a solve ended: the one status a caller reads, from the QP as from
+/// a whole problem.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(C)]
+pub enum Status {
+    /// A point satisfying every row to the tolerance (for a problem: a
+    /// feasible curve, optimal for its cost).
+    Feasible,
+    /// No point satisfies the rows; a certificate (a Farkas combination of
+    /// at most `N + 1` rows) proves it.
+    Infeasible,
+    /// [`Settings::max_iterations`] ran out first: no verdict.
+    IterationLimit,
+    /// Breakdown (a non-finite value, a dependent active set): no verdict.
+    NumericalError,
+}
+
+/// Solver settings, given per call (a problem carries them in
+/// `Problem::settings`).
+///
+/// # Worst-case work
+///
+/// One iteration of the active-set method adds or drops one row. Each add
+/// scans every row once for the most violated (`m (2N + 1)` flops for `m`
+/// rows of `N` unknowns), and each iteration solves in the active set
+/// (modified Gram-Schmidt, at most `N` rows: under `4 N^3` flops). So one
+/// QP costs at most `max_iterations (m (2N + 1) + 4 N^3)` flops plus
+/// `O(N^3)` set-up, with `N = 3` (curve) or `4` (robust margin), and no
+/// allocation. A problem solve runs one QP, and with
+/// `Cost::RobustMargin` two more (the recession test with `N = 3` and the
+/// margin LP with `N = 4`): at most `3 max_iterations` iterations in all,
+/// `Solution::iterations` reporting how many were used. The assembly
+/// before it is linear in the rows it produces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings<F> {
+    /// Hard cap on active-set steps (adds and drops) per QP. Reaching it
+    /// ends the solve with [`Status::IterationLimit`].
+    pub max_iterations: usize,
+    /// A row counts as satisfied when `n_j^T x - b_j <= tolerance` (rows are
+    /// normalised, so this is a distance in the unknowns' units, metres for
+    /// a problem). A certificate must reach a gap below `-tolerance`.
+    pub tolerance: F,
+}
+
+impl<F: Real> Settings<F> {
+    /// 200 iterations, tolerance `sqrt(eps) / 10` (1.5e-9 in f64, 3.5e-5 in
+    /// f32).
+    pub fn new() -> Self {
+        Settings {
+            max_iterations: 200,
+            tolerance: F::EPSILON.sqrt() * F::from_f64(0.1),
+        }
+    }
+}
+
+impl<F: Real> Default for Settings<F> {
+    fn default() -> Self {
+        Self::new()
+    }
+}

@@ -18,6 +18,7 @@
 //! `N <= 4` that is a few dozen flops, simpler and just as stable.
 
 use super::dense::{at, backward, cholesky, cholesky_solve, dot, forward, greater, set};
+use super::{Settings, Status};
 use crate::real::Real;
 
 /// The rows `n_j^T x <= b_j` a QP reads, by index. Lets callers present
@@ -44,40 +45,6 @@ impl<F: Copy, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
     }
     fn row(&self, j: usize) -> Option<([F; N], F)> {
         Some((*self.rows.get(j)?, *self.rhs.get(j)?))
-    }
-}
-
-/// How a solve ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(C)]
-pub enum QpStatus {
-    /// The minimiser was found; every row holds to the tolerance.
-    Optimal,
-    /// The rows are inconsistent; a certificate proves it.
-    Infeasible,
-    /// `max_iterations` ran out first; the point returned is the last iterate.
-    IterationLimit,
-    /// Breakdown: `G` not positive definite, or a non-finite value.
-    NumericalError,
-}
-
-/// Solver settings.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct QpSettings<F> {
-    /// Hard cap on active-set steps (adds and drops).
-    pub max_iterations: usize,
-    /// A row counts as satisfied when `n_j^T x - b_j <= tolerance` (rows are
-    /// expected normalised, so this is a distance).
-    pub tolerance: F,
-}
-
-impl<F: Real> Default for QpSettings<F> {
-    fn default() -> Self {
-        QpSettings {
-            max_iterations: 200,
-            // ~1.5e-9 for f64, ~3.5e-5 for f32.
-            tolerance: F::EPSILON.sqrt() * F::from_f64(0.1),
-        }
     }
 }
 
@@ -131,7 +98,7 @@ impl<F: Real, const K: usize> Certificate<F, K> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct QpSolution<F, const N: usize, const K: usize> {
     /// How the solve ended.
-    pub status: QpStatus,
+    pub status: Status,
     /// The minimiser (or last iterate).
     pub x: [F; N],
     /// `1/2 x^T G x + a^T x` at `x`.
@@ -203,10 +170,10 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
     rows: &impl RowSet<F, N>,
-    settings: &QpSettings<F>,
+    settings: &Settings<F>,
 ) -> QpSolution<F, N, K> {
     let mut out = QpSolution {
-        status: QpStatus::NumericalError,
+        status: Status::NumericalError,
         x: [F::ZERO; N],
         objective: F::ZERO,
         iterations: 0,
@@ -217,14 +184,14 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
     };
     match run(hessian, linear, rows, settings, &mut out) {
         Some(status) => out.status = status,
-        None => out.status = QpStatus::NumericalError,
+        None => out.status = Status::NumericalError,
     }
     out.objective = F::from_f64(0.5) * dot(&out.x, &mat_vec(hessian, &out.x)) + dot(linear, &out.x);
     out.max_violation = (0..rows.count())
         .filter_map(|j| rows.row(j))
         .fold(F::ZERO, |m, (n, b)| m.max(dot(&n, &out.x) - b));
     if !out.x.iter().all(|v| v.is_finite()) || !out.objective.is_finite() {
-        out.status = QpStatus::NumericalError;
+        out.status = Status::NumericalError;
     }
     out
 }
@@ -233,9 +200,9 @@ fn run<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
     rows: &impl RowSet<F, N>,
-    settings: &QpSettings<F>,
+    settings: &Settings<F>,
     out: &mut QpSolution<F, N, K>,
-) -> Option<QpStatus> {
+) -> Option<Status> {
     if K != N + 1 {
         return None;
     }
@@ -275,7 +242,7 @@ fn run<F: Real, const N: usize, const K: usize>(
             let (n, b) = rows.row(j)?;
             let v = dot(&n, &x) - b;
             if !v.is_finite() {
-                return Some(QpStatus::NumericalError);
+                return Some(Status::NumericalError);
             }
             if v > tol && worst.is_none_or(|(_, w)| v > w) {
                 worst = Some((j, v));
@@ -285,7 +252,7 @@ fn run<F: Real, const N: usize, const K: usize>(
             out.x = x;
             out.active_len = active.len;
             out.active = active.rows;
-            return Some(QpStatus::Optimal);
+            return Some(Status::Feasible);
         };
         let (n_p, b_p) = rows.row(p)?;
         let mut u_p = F::ZERO;
@@ -294,7 +261,7 @@ fn run<F: Real, const N: usize, const K: usize>(
         loop {
             if out.iterations >= settings.max_iterations {
                 out.x = x;
-                return Some(QpStatus::IterationLimit);
+                return Some(Status::IterationLimit);
             }
             out.iterations += 1;
             let q = active.len;
@@ -320,7 +287,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                 }
                 let norm = dot(&v, &v).sqrt();
                 if !greater(norm, F::ZERO) {
-                    return Some(QpStatus::NumericalError);
+                    return Some(Status::NumericalError);
                 }
                 set(&mut rm, k, k, norm)?;
                 *qm.get_mut(k)? = v.map(|a| a / norm);
@@ -374,7 +341,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                     // n_p = N r with r <= 0: the rows in the set and p are inconsistent.
                     out.x = x;
                     out.certificate = Some(certificate(&active, &r, p)?);
-                    return Some(QpStatus::Infeasible);
+                    return Some(Status::Infeasible);
                 }
                 (Some(t_full), partial) if partial.is_none_or(|(_, t)| t_full <= t) => {
                     // Full step: p becomes active.
@@ -388,7 +355,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                     u_p += t_full;
                     if active.len >= N {
                         // Cannot happen for independent rows; treat as breakdown.
-                        return Some(QpStatus::NumericalError);
+                        return Some(Status::NumericalError);
                     }
                     active.push(p, n_p, b_p, u_p)?;
                     break;
@@ -407,7 +374,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                     u_p += t;
                     active.remove(k);
                 }
-                (Some(_), None) => return Some(QpStatus::NumericalError),
+                (Some(_), None) => return Some(Status::NumericalError),
             }
         }
     }
@@ -450,18 +417,13 @@ mod tests {
     const I3: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
     fn solve(rows: &[[f64; 3]], rhs: &[f64], linear: [f64; 3]) -> QpSolution<f64, 3, 4> {
-        solve_qp(
-            &I3,
-            &linear,
-            &DenseRows { rows, rhs },
-            &QpSettings::default(),
-        )
+        solve_qp(&I3, &linear, &DenseRows { rows, rhs }, &Settings::default())
     }
 
     #[test]
     fn unconstrained_minimum_when_no_row_binds() {
         let s = solve(&[[1.0, 0.0, 0.0]], &[5.0], [-1.0, -2.0, -3.0]);
-        assert_eq!(s.status, QpStatus::Optimal);
+        assert_eq!(s.status, Status::Feasible);
         assert_eq!(s.x, [1.0, 2.0, 3.0]);
         assert_eq!(s.iterations, 0);
     }
@@ -474,7 +436,7 @@ mod tests {
             &[0.0, 0.0],
             [-1.0, -1.0, -1.0],
         );
-        assert_eq!(s.status, QpStatus::Optimal);
+        assert_eq!(s.status, Status::Feasible);
         for (a, b) in s.x.iter().zip([0.0, 0.0, 1.0]) {
             assert!((a - b).abs() < 1e-12, "{:?}", s.x);
         }
@@ -487,7 +449,7 @@ mod tests {
         let rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]];
         let rhs = [-1.0, 3.0, -1.0];
         let s = solve(&rows, &rhs, [0.0; 3]);
-        assert_eq!(s.status, QpStatus::Infeasible);
+        assert_eq!(s.status, Status::Infeasible);
         let cert = s.certificate.unwrap();
         let set = DenseRows {
             rows: &rows,
@@ -508,7 +470,7 @@ mod tests {
         let rows = [[-1.0, 0.0, 0.0], [-1.0, -1.0, 0.0]];
         let rhs = [-1.0, -4.0];
         let s = solve(&rows, &rhs, [0.0; 3]);
-        assert_eq!(s.status, QpStatus::Optimal);
+        assert_eq!(s.status, Status::Feasible);
         for (a, b) in s.x.iter().zip([2.0, 2.0, 0.0]) {
             assert!((a - b).abs() < 1e-12, "{:?}", s.x);
         }
@@ -521,25 +483,25 @@ mod tests {
             rows: &[],
             rhs: &[],
         };
-        let s: QpSolution<f64, 3, 4> = solve_qp(&zero, &[0.0; 3], &none, &QpSettings::default());
-        assert_eq!(s.status, QpStatus::NumericalError);
+        let s: QpSolution<f64, 3, 4> = solve_qp(&zero, &[0.0; 3], &none, &Settings::default());
+        assert_eq!(s.status, Status::NumericalError);
         let s = solve(&[[f64::NAN, 0.0, 0.0]], &[1.0], [0.0; 3]);
-        assert_eq!(s.status, QpStatus::NumericalError);
+        assert_eq!(s.status, Status::NumericalError);
     }
 
     #[test]
     fn iteration_cap_is_honoured() {
         let rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        let settings = QpSettings {
+        let settings = Settings {
             max_iterations: 1,
-            ..QpSettings::default()
+            ..Settings::default()
         };
         let set = DenseRows {
             rows: &rows,
             rhs: &[0.0; 3],
         };
         let s: QpSolution<f64, 3, 4> = solve_qp(&I3, &[-1.0; 3], &set, &settings);
-        assert_eq!(s.status, QpStatus::IterationLimit);
+        assert_eq!(s.status, Status::IterationLimit);
         assert_eq!(s.iterations, 1);
     }
 
@@ -553,9 +515,9 @@ mod tests {
                 rows: &rows,
                 rhs: &[0.0; 2],
             },
-            &QpSettings::default(),
+            &Settings::default(),
         );
-        assert_eq!(s.status, QpStatus::Optimal);
+        assert_eq!(s.status, Status::Feasible);
         assert!((s.x[2] - 1.0).abs() < 1e-6);
     }
 }

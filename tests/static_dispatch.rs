@@ -1,0 +1,116 @@
+//! A problem over a generated variant type (fixed at compile time, the
+//! firmware path) gives bit for bit the answer of the same problem over
+//! `VariantId` (chosen at run time, the CLI path), for every variant, kind,
+//! formulation and cost.
+
+use croc_kernel::problem::{solve, solve_best, Problem, Workspace};
+use croc_kernel::variants::*;
+use croc_kernel::{Variant, VariantId};
+use croc_tests::crosscheck::random_case;
+
+/// `p` with its variant replaced by `variant`.
+fn over<'a, V: Variant>(p: &Problem<'a, f64>, variant: V) -> Problem<'a, f64, V> {
+    Problem {
+        mass: p.mass,
+        gravity: p.gravity,
+        kind: p.kind,
+        variant,
+        phases: p.phases,
+        start: p.start,
+        goal: p.goal,
+        formulation: p.formulation,
+        cost: p.cost,
+        max_velocity: p.max_velocity,
+        max_acceleration: p.max_acceleration,
+        margin: p.margin,
+        region: p.region,
+        settings: p.settings,
+    }
+}
+
+/// Solves `p` (whose variant is `id`) over the generated type of `id`.
+fn solve_static(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+    ws: &mut Workspace<f64, 16384>,
+) -> croc_kernel::problem::Solution<f64> {
+    macro_rules! by_type {
+        ($($t:ident),* $(,)?) => {
+            $(
+                if p.variant.name() == <$t as croc_kernel::CurveVariant>::INFO.name {
+                    return solve(&over(p, $t), durations, ws).unwrap();
+                }
+            )*
+        };
+    }
+    by_type!(
+        C0,
+        C0C1,
+        C0Dc1,
+        C0Ddc1,
+        C0Dc1Ddc1,
+        C0Dc1C1,
+        C0Ddc1C1,
+        C0Ddc1Dc1C1,
+        C0Dc0,
+        C0Dc0C1,
+        C0Dc0Dc1,
+        C0Dc0Ddc1,
+        C0Dc0Dc1Ddc1,
+        C0Dc0Dc1C1,
+        C0Dc0Ddc1C1,
+        C0Dc0Ddc1Dc1C1,
+        C0Dc0Ddc0,
+        C0Dc0Ddc0C1,
+        C0Dc0Ddc0Dc1,
+        C0Dc0Ddc0Ddc1,
+        C0Dc0Ddc0Dc1Ddc1,
+        C0Dc0Ddc0Dc1C1,
+        C0Dc0Ddc0Ddc1C1,
+        C0Dc0Ddc0Ddc1Dc1C1,
+    );
+    panic!("{} has no type listed here", p.variant.name())
+}
+
+#[test]
+fn every_variant_type_answers_as_its_variant_id() {
+    let mut rng = croc_tests::rng(4242);
+    let mut ws: Box<Workspace<f64, 16384>> = Box::default();
+    let mut seen = std::collections::BTreeSet::new();
+    for index in 0..600 {
+        let case = random_case(&mut rng, index);
+        let phases = croc_tests::kernel_phases(&case.phases);
+        let mut p = croc_tests::problem(&phases, case.kind, case.variant.name());
+        p.start = case.start;
+        p.goal = case.goal;
+        p.formulation = case.formulation;
+        p.cost = case.cost;
+        let d = &case.durations;
+        let dynamic = solve(&p, d, &mut ws).unwrap();
+        let fixed = solve_static(&p, d, &mut ws);
+        assert_eq!(fixed, dynamic, "case {index} ({})", p.variant.name());
+        seen.insert(p.variant.name());
+    }
+    // The random cases reach every variant.
+    assert_eq!(seen.len(), VariantId::ALL.len());
+}
+
+#[test]
+fn duration_searches_take_a_variant_type() {
+    let stance = [croc_tests::TestPhase::contacts(vec![
+        croc_tests::foot([0.0, 0.1, 0.0]),
+        croc_tests::foot([0.0, -0.1, 0.0]),
+    ])];
+    let phases = croc_tests::kernel_phases(&stance);
+    let p = croc_tests::problem(
+        &phases,
+        croc_kernel::problem::ProblemKind::ZeroStep,
+        "c0_dc0_dc1",
+    );
+    let mut ws: Box<Workspace<f64, 16384>> = Box::default();
+    let candidates: [&[f64]; 3] = [&[0.4], &[0.8], &[1.2]];
+    let by_id = solve_best(&p, &candidates, &mut ws).unwrap();
+    let by_type = solve_best(&over(&p, C0Dc0Dc1), &candidates, &mut ws).unwrap();
+    assert_eq!(by_id, by_type);
+    assert!(by_id.1.is_some());
+}
