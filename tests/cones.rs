@@ -544,7 +544,7 @@ fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
             TestPhase::contacts(vec![spec([0.0, 0.1, 0.0])]),
             TestPhase::contacts(vec![spec([0.0, 0.1, 0.0]), spec([0.3, -0.1, 0.0])]),
         ];
-        assert_verified(&problem, &check, candidates[winner.unwrap()], &s, 1000);
+        assert_verified(&problem, &check, candidates[winner.unwrap()], s, 1000);
         assert_eq!(cache.stats(), (3 * round as u64, 3), "round {round}");
     }
     // A fourth and fifth stance evict the least recently used entry.

@@ -32,7 +32,7 @@ fn a_flight_phase_follows_the_ballistic_arc() {
             p.start.c = c0;
             p.start.dc = dc0;
             p.formulation = formulation;
-            let s = solve(&p, &[t], &mut ws).unwrap();
+            let s = *solve(&p, &[t], &mut ws).unwrap();
             assert_eq!(s.status, Status::Feasible, "{formulation:?} T = {t}");
             assert_close(&s.y, &ballistic(c0, dc0, t), 1e-9, 1.0, "landing");
             let report = assert_verified(&p, &phases, &[t], &s, 1000);
@@ -44,12 +44,12 @@ fn a_flight_phase_follows_the_ballistic_arc() {
             p.start.dc = dc0;
             p.goal.c = ballistic(c0, dc0, t);
             p.formulation = formulation;
-            let s = solve(&p, &[t], &mut ws).unwrap();
+            let s = *solve(&p, &[t], &mut ws).unwrap();
             assert_eq!(s.status, Status::Feasible, "{formulation:?} T = {t}");
             assert_verified(&p, &phases, &[t], &s, 1000);
             // ... and 10 cm off it there is none.
             p.goal.c[0] += 0.1;
-            let s = solve(&p, &[t], &mut ws).unwrap();
+            let s = *solve(&p, &[t], &mut ws).unwrap();
             assert_eq!(s.status, Status::Infeasible, "{formulation:?} T = {t}");
             assert_certificate(&p, &[t], &s);
             let cert = s.certificate.unwrap();
@@ -78,7 +78,7 @@ fn a_take_off_then_flight_makes_the_whole_curve_ballistic() {
         p.start.ddc = GRAVITY; // already falling freely at take-off
         p.formulation = formulation;
         p.cost = Cost::Acceleration;
-        let s = solve(&p, &durations, &mut ws).unwrap();
+        let s = *solve(&p, &durations, &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         assert_close(
             &s.y,
@@ -90,7 +90,7 @@ fn a_take_off_then_flight_makes_the_whole_curve_ballistic() {
         assert_verified(&p, &phases, &durations, &s, 1000);
         // Pushing off (ddc(0) = g + 5 m/s^2 up) cannot end in a ballistic flight.
         p.start.ddc = [0.0, 0.0, -4.81];
-        let s = solve(&p, &durations, &mut ws).unwrap();
+        let s = *solve(&p, &durations, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{formulation:?}");
         assert_certificate(&p, &durations, &s);
     }
@@ -118,7 +118,7 @@ fn squeezing_two_walls_allows_any_motion_and_flight_does_not() {
         let mut p = problem(&kernel, ProblemKind::Transition, "c0_dc0_dc1_c1");
         p.goal.c = [0.0, 0.0, 1.3];
         p.formulation = formulation;
-        let s = solve(&p, &[0.5], &mut ws).unwrap();
+        let s = *solve(&p, &[0.5], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         assert_eq!(s.margin, None);
         assert_verified(&p, &phases, &[0.5], &s, 1000);
@@ -128,7 +128,7 @@ fn squeezing_two_walls_allows_any_motion_and_flight_does_not() {
         let mut p = problem(&kernel, ProblemKind::Transition, "c0_dc0_dc1_c1");
         p.goal.c = [0.0, 0.0, 1.3];
         p.formulation = formulation;
-        let s = solve(&p, &[0.5], &mut ws).unwrap();
+        let s = *solve(&p, &[0.5], &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{formulation:?}");
         assert_certificate(&p, &[0.5], &s);
     }

@@ -262,7 +262,7 @@ fn the_checks_reject_wrong_answers() {
     let mut p = croc_tests::problem(&one, ProblemKind::Transition, "c0_dc0_dc1_c1");
     p.goal.c = [0.05, 0.0, 0.8];
     let mut ws: Box<Workspace<f64, 1024>> = Box::default();
-    let s = solve(&p, &[1.0], &mut ws).unwrap();
+    let s = *solve(&p, &[1.0], &mut ws).unwrap();
     assert_eq!(s.status, Status::Feasible);
     check_solution(&s, &ws, &"");
     let mut moved = s;
@@ -277,7 +277,7 @@ fn the_checks_reject_wrong_answers() {
     // weakened: the recomputed combination no longer proves anything.
     p.formulation = Formulation::PointsPerPhase(8);
     p.max_velocity = Some(0.02);
-    let s = solve(&p, &[1.0], &mut ws).unwrap();
+    let s = *solve(&p, &[1.0], &mut ws).unwrap();
     assert_eq!(s.status, Status::Infeasible);
     check_solution(&s, &ws, &"");
     let mut weak = s;

@@ -54,7 +54,7 @@ fn an_unbounded_margin_is_reported_with_its_direction() {
         let mut p = problem(&phases, ProblemKind::OneStep, "c0_dc1");
         p.formulation = formulation;
         p.cost = Cost::RobustMargin;
-        let s = solve(&p, &[0.3, 1.0], &mut ws).unwrap();
+        let s = *solve(&p, &[0.3, 1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         let d = s.unbounded_margin.expect("nothing bounds the margin");
         assert!((d.iter().map(|v| v * v).sum::<f64>().sqrt() - 1.0).abs() < 1e-12);
@@ -93,7 +93,7 @@ fn a_region_bounds_the_margin_and_the_maximum_matches_clarabel() {
             p.formulation = formulation;
             p.cost = Cost::RobustMargin;
             p.region = Some(region);
-            let s = solve(&p, &[0.3, 1.0], &mut ws).unwrap();
+            let s = *solve(&p, &[0.3, 1.0], &mut ws).unwrap();
             assert_eq!(s.status, Status::Feasible, "{formulation:?}");
             assert_eq!(s.unbounded_margin, None);
             let report = assert_verified(&p, &stances, &[0.3, 1.0], &s, 1000);
@@ -121,7 +121,7 @@ fn kinematics_bound_the_margin_too() {
         p.start.dc = [0.2, 0.0, 0.0];
         p.formulation = formulation;
         p.cost = Cost::RobustMargin;
-        let s = solve(&p, &[0.3, 1.0], &mut ws).unwrap();
+        let s = *solve(&p, &[0.3, 1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         assert_eq!(s.unbounded_margin, None);
         assert_verified(&p, &stances, &[0.3, 1.0], &s, 1000);
@@ -149,7 +149,7 @@ fn random_margin_problems_are_bounded_by_what_they_state_or_say_so() {
                 max: [0.8, 0.5, 1.2],
             });
         }
-        let s = solve(&p, &case.durations, &mut ws).unwrap();
+        let s = *solve(&p, &case.durations, &mut ws).unwrap();
         match s.status {
             Status::Feasible => {
                 assert_verified(&p, &case.phases, &case.durations, &s, 100);

@@ -49,7 +49,7 @@ fn a_step_captures_what_standing_cannot() {
     assert_eq!(s.status, Status::Feasible);
     assert!(s.cost.unwrap() > 0.0);
     let p = problem(&phases, ProblemKind::OneStep, speed);
-    assert_verified(&p, &stances, &[0.2, 1.0], &s, 1000);
+    assert_verified(&p, &stances, &[0.2, 1.0], s, 1000);
     // It comes to rest beyond the first foot, over the new support.
     assert!(s.y[0] > 0.11 && s.y[0] < 0.51, "{:?}", s.y);
     let pts = s.curve.control_points();
@@ -63,7 +63,7 @@ fn too_fast_even_for_one_step() {
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     for durations in [[0.3, 1.2], [0.5, 1.0], [0.2, 2.0]] {
         let p = problem(&phases, ProblemKind::OneStep, 4.0);
-        let s = solve(&p, &durations, &mut ws).unwrap();
+        let s = *solve(&p, &durations, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{durations:?}");
         assert_certificate(&p, &durations, &s);
     }
@@ -85,7 +85,7 @@ fn every_at_rest_variant_gives_a_checked_answer() {
             let mut p = problem(&phases, ProblemKind::OneStep, 0.5);
             p.variant = v;
             p.formulation = formulation;
-            let s = solve(&p, &[0.2, 1.0], &mut ws).unwrap();
+            let s = *solve(&p, &[0.2, 1.0], &mut ws).unwrap();
             match s.status {
                 Status::Feasible => {
                     feasible += 1;

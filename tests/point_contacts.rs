@@ -71,7 +71,7 @@ fn the_issue_case_standing_still_above_a_point_off_the_origin() {
         let mut p = problem(&kernel, ProblemKind::ZeroStep, "c0_dc0_dc1_ddc1");
         p.start.c = stance.com;
         p.formulation = formulation;
-        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        let s = *solve(&p, &[1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         assert_close(&s.y, &stance.com, 1e-9, 1.0, "stays put");
         assert_verified(&p, &phases, &[1.0], &s, 2000);
@@ -79,7 +79,7 @@ fn the_issue_case_standing_still_above_a_point_off_the_origin() {
         t.start.c = stance.com;
         t.goal.c = stance.com;
         t.formulation = formulation;
-        let s = solve(&t, &[1.0], &mut ws).unwrap();
+        let s = *solve(&t, &[1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         assert_verified(&t, &phases, &[1.0], &s, 2000);
     }
@@ -134,7 +134,7 @@ fn standing_still_above_a_point_is_feasible_for_every_kind_variant_and_formulati
                     p.goal = at_rest;
                     p.formulation = formulation;
                     p.cost = Cost::Acceleration;
-                    let s = solve(&p, &durations, &mut ws).unwrap();
+                    let s = *solve(&p, &durations, &mut ws).unwrap();
                     assert_eq!(
                         s.status,
                         Status::Feasible,
@@ -175,7 +175,7 @@ fn moving_along_the_line_through_the_point_is_feasible() {
             p.start.c = stance.com;
             p.start.dc = [0.0, 0.0, speed];
             p.formulation = formulation;
-            let s = solve(&p, &[duration], &mut ws).unwrap();
+            let s = *solve(&p, &[duration], &mut ws).unwrap();
             assert_eq!(s.status, Status::Feasible, "v = {speed}, {formulation:?}");
             assert_verified(&p, &phases, &[duration], &s, 1000);
             // It stops on the vertical line through the contact.
@@ -210,7 +210,7 @@ fn moving_across_the_point_is_infeasible_with_a_certificate_on_real_rows() {
                 back.goal.c = stance.com;
                 back.formulation = formulation;
                 for p in [zero, back] {
-                    let s = solve(&p, &[duration], &mut ws).unwrap();
+                    let s = *solve(&p, &[duration], &mut ws).unwrap();
                     assert_eq!(s.status, Status::Infeasible, "{:?} T = {duration}", p.kind);
                     assert_certificate(&p, &[duration], &s);
                     certificates += 1;

@@ -223,14 +223,14 @@ fn velocity_bounds_bind() {
         p.formulation = formulation;
         // 0.05 m in 1 s needs a speed of at least 0.05 m/s.
         p.max_velocity = Some(0.02);
-        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        let s = *solve(&p, &[1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{formulation:?}");
         let cert = s.certificate.unwrap();
         assert!(cert.origins[..cert.len]
             .iter()
             .any(|o| o.kind == RowKind::Velocity));
         p.max_velocity = Some(0.2);
-        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        let s = *solve(&p, &[1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible);
         let pts = s.curve.control_points();
         for v in derivative(pts, 1.0) {
@@ -248,11 +248,16 @@ fn best_cost_search_looks_at_every_combination() {
     p.cost = Cost::Acceleration;
     let candidates: [&[f64]; 3] = [&[0.5], &[2.0], &[1.0]];
     let (first, i) = solve_first_feasible(&p, &candidates, &mut ws).unwrap();
+    let first = *first;
     assert_eq!(i, Some(0));
     // Slower is smoother: the 2 s combination has the lowest acceleration cost.
     let (best, j) = solve_best(&p, &candidates, &mut ws).unwrap();
     assert_eq!(j, Some(1));
     assert!(best.cost.unwrap() < first.cost.unwrap());
+    // The best is solved again at the end (the last one tried was not it):
+    // the answer is that of its combination alone.
+    let best = *best;
+    assert_eq!(best, *solve(&p, candidates[1], &mut ws).unwrap());
 }
 
 fn any_f64() -> impl Strategy<Value = f64> {

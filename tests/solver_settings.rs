@@ -26,7 +26,7 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
             case.cost
         };
         let d = &case.durations;
-        let free = solve(&p, d, &mut ws).unwrap();
+        let free = *solve(&p, d, &mut ws).unwrap();
         assert!(
             matches!(free.status, Status::Feasible | Status::Infeasible),
             "case {index}: {:?}",
@@ -39,7 +39,7 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
 
         // Exactly the iterations used: the same answer, bit for bit.
         p.settings.max_iterations = free.iterations;
-        let same = solve(&p, d, &mut ws).unwrap();
+        let same = *solve(&p, d, &mut ws).unwrap();
         assert_eq!(
             same, free,
             "case {index}: a sufficient budget changed the answer"
@@ -48,7 +48,7 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
         // One fewer: no verdict, unless a later QP of the margin had slack.
         if free.iterations > 0 && qps == 1 {
             p.settings.max_iterations = free.iterations - 1;
-            let short = solve(&p, d, &mut ws).unwrap();
+            let short = *solve(&p, d, &mut ws).unwrap();
             assert_eq!(short.status, Status::IterationLimit, "case {index}");
             assert_eq!(short.iterations, free.iterations - 1, "case {index}");
             assert!(short.certificate.is_none(), "case {index}");
@@ -56,7 +56,7 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
         }
         if qps == 3 && free.status == Status::Feasible {
             p.settings.max_iterations = 0;
-            let none = solve(&p, d, &mut ws).unwrap();
+            let none = *solve(&p, d, &mut ws).unwrap();
             if free.iterations > 0 {
                 assert_eq!(none.status, Status::IterationLimit, "case {index}");
             }
@@ -85,7 +85,7 @@ fn the_answer_meets_the_tolerance_it_was_given() {
         let d = &case.durations;
         for tolerance in [1e-11, 1e-6, 1e-4] {
             p.settings.tolerance = tolerance;
-            let s = solve(&p, d, &mut ws).unwrap();
+            let s = *solve(&p, d, &mut ws).unwrap();
             assert_eq!(s.tolerance, tolerance);
             match s.status {
                 Status::Feasible => {

@@ -38,7 +38,7 @@ fn solve_static(
         ($($t:ident),* $(,)?) => {
             $(
                 if p.variant.name() == <$t as croc_kernel::CurveVariant>::INFO.name {
-                    return solve(&over(p, $t), durations, ws).unwrap();
+                    return *solve(&over(p, $t), durations, ws).unwrap();
                 }
             )*
         };
@@ -86,7 +86,7 @@ fn every_variant_type_answers_as_its_variant_id() {
         p.formulation = case.formulation;
         p.cost = case.cost;
         let d = &case.durations;
-        let dynamic = solve(&p, d, &mut ws).unwrap();
+        let dynamic = *solve(&p, d, &mut ws).unwrap();
         let fixed = solve_static(&p, d, &mut ws);
         assert_eq!(fixed, dynamic, "case {index} ({})", p.variant.name());
         seen.insert(p.variant.name());
@@ -109,8 +109,9 @@ fn duration_searches_take_a_variant_type() {
     );
     let mut ws: Box<Workspace<f64, 16384>> = Box::default();
     let candidates: [&[f64]; 3] = [&[0.4], &[0.8], &[1.2]];
-    let by_id = solve_best(&p, &candidates, &mut ws).unwrap();
-    let by_type = solve_best(&over(&p, C0Dc0Dc1), &candidates, &mut ws).unwrap();
-    assert_eq!(by_id, by_type);
+    let (s, winner) = solve_best(&p, &candidates, &mut ws).unwrap();
+    let by_id = (*s, winner);
+    let (s, winner) = solve_best(&over(&p, C0Dc0Dc1), &candidates, &mut ws).unwrap();
+    assert_eq!(by_id, (*s, winner));
     assert!(by_id.1.is_some());
 }

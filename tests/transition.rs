@@ -59,7 +59,7 @@ fn a_walking_step_is_feasible_for_every_variant_and_formulation() {
             for cost in [Cost::None, Cost::Acceleration, Cost::Distance] {
                 let mut p = problem(&phases, variant, formulation);
                 p.cost = cost;
-                let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+                let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
                 assert_eq!(
                     s.status,
                     Status::Feasible,
@@ -83,13 +83,13 @@ fn pieces_split_the_curve_at_phase_boundaries() {
     let phases = kernel_phases(&step);
     let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     let p = problem(&phases, FULL, Formulation::Continuous);
-    let s = solve(&p, &[0.5, 0.7, 0.6], &mut ws).unwrap();
+    let s = *solve(&p, &[0.5, 0.7, 0.6], &mut ws).unwrap();
     assert_eq!(s.status, Status::Feasible);
     assert_eq!(s.phase_count, 3);
     let total = 1.8;
     let whole = s.curve.control_points();
     for (i, (t0, t1)) in [(0.0, 0.5), (0.5, 1.2), (1.2, 1.8)].into_iter().enumerate() {
-        let piece = &s.pieces[i];
+        let piece = &s.piece(i).unwrap();
         assert!((piece.t_min - t0).abs() < 1e-12 && (piece.t_max - t1).abs() < 1e-12);
         for j in 0..=10 {
             let u = j as f64 / 10.0;
@@ -98,6 +98,8 @@ fn pieces_split_the_curve_at_phase_boundaries() {
             assert_close(&on_piece, &on_curve, 1e-12, 1.0, "piece vs curve");
         }
     }
+    assert_eq!(s.pieces().count(), 3);
+    assert!(s.piece(3).is_none());
 }
 
 #[test]
@@ -109,7 +111,7 @@ fn an_acceleration_bound_too_small_makes_the_step_infeasible_with_a_certificate(
         let mut p = problem(&phases, FULL, formulation);
         // Moving 0.15 m in 1.8 s needs |ddc| >= 4 * 0.15 / 1.8^2 ~ 0.19 m/s^2 somewhere.
         p.max_acceleration = Some(0.05);
-        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible, "{formulation:?}");
         let cert = s.certificate.unwrap();
         assert!(cert.len >= 1 && cert.len <= 4);
@@ -119,7 +121,7 @@ fn an_acceleration_bound_too_small_makes_the_step_infeasible_with_a_certificate(
             .any(|o| o.kind == RowKind::Acceleration));
         // A generous bound makes it feasible again.
         p.max_acceleration = Some(10.0);
-        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible);
         assert_verified(&p, &step, &DURATIONS, &s, 1000);
     }
@@ -133,7 +135,7 @@ fn a_goal_outside_the_kinematic_box_is_infeasible() {
     for formulation in FORMULATIONS {
         let mut p = problem(&phases, "c0_dc0_dc1_c1", formulation);
         p.goal.c = [0.15, 0.0, 0.95]; // z <= 0.9 in every phase
-        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible);
         assert_certificate(&p, &DURATIONS, &s);
         let cert = s.certificate.unwrap();
@@ -200,9 +202,9 @@ fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
     let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     for formulation in FORMULATIONS {
         let mut p = problem(&phases, FULL, formulation);
-        let plain = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let plain = *solve(&p, &DURATIONS, &mut ws).unwrap();
         p.cost = Cost::RobustMargin;
-        let robust = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let robust = *solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(robust.status, Status::Feasible);
         assert_eq!(robust.cost, None);
         // The kinematic box bounds the free point: the maximum exists.
@@ -228,7 +230,7 @@ fn the_robust_margin_is_the_largest_margin_that_stays_feasible() {
             Status::Feasible
         );
         p.margin = best * 1.001;
-        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Infeasible);
         assert_certificate(&p, &DURATIONS, &s);
     }
@@ -244,7 +246,7 @@ fn every_variant_answers_the_step_with_a_checked_answer() {
         for formulation in FORMULATIONS {
             let mut p = problem(&phases, v.name(), formulation);
             p.cost = Cost::Acceleration;
-            let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+            let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
             match s.status {
                 Status::Feasible => {
                     assert_verified(&p, &step, &DURATIONS, &s, 500);
@@ -286,7 +288,7 @@ fn a_free_end_step_ends_at_the_free_point() {
                 Cost::EndTarget(target),
             ] {
                 p.cost = cost;
-                let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+                let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
                 let what = format!("{} {formulation:?} {cost:?}", v.name());
                 match s.status {
                     Status::Feasible => {
@@ -306,9 +308,9 @@ fn a_free_end_step_ends_at_the_free_point() {
                 // The end target pulls the end point towards the target:
                 // closer than the feasibility answer, cost = squared distance.
                 p.cost = Cost::None;
-                let plain = solve(&p, &DURATIONS, &mut ws).unwrap();
+                let plain = *solve(&p, &DURATIONS, &mut ws).unwrap();
                 p.cost = Cost::EndTarget(target);
-                let aimed = solve(&p, &DURATIONS, &mut ws).unwrap();
+                let aimed = *solve(&p, &DURATIONS, &mut ws).unwrap();
                 let dist = |y: [f64; 3]| (0..3).map(|k| (y[k] - target[k]).powi(2)).sum::<f64>();
                 assert!(dist(aimed.y) < dist(plain.y));
                 assert!((aimed.cost.unwrap() - dist(aimed.y)).abs() <= 1e-9);
@@ -328,7 +330,7 @@ fn a_free_end_velocity_is_met_at_the_end() {
         p.goal = Default::default();
         p.goal.dc = [0.1, 0.0, 0.0]; // still walking at the end
         p.cost = Cost::Acceleration;
-        let s = solve(&p, &DURATIONS, &mut ws).unwrap();
+        let s = *solve(&p, &DURATIONS, &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible);
         let report = assert_verified(&p, &step, &DURATIONS, &s, 1000);
         assert!(report.boundary <= 1e-9, "{report}");

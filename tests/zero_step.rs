@@ -32,7 +32,7 @@ fn a_slow_robot_is_capturable_and_stops_at_rest() {
     for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
         let mut p = problem(&phases, 0.1, formulation);
         p.cost = Cost::Acceleration;
-        let s = solve(&p, &[1.0], &mut ws).unwrap();
+        let s = *solve(&p, &[1.0], &mut ws).unwrap();
         assert_eq!(s.status, Status::Feasible, "{formulation:?}");
         let pts = s.curve.control_points();
         let n = pts.len() - 1;
@@ -61,7 +61,7 @@ fn a_fast_robot_is_not_capturable() {
     ] {
         for duration in [0.3, 0.6, 1.0, 2.0] {
             let p = problem(&phases, 3.0, formulation);
-            let s = solve(&p, &[duration], &mut ws).unwrap();
+            let s = *solve(&p, &[duration], &mut ws).unwrap();
             assert_eq!(
                 s.status,
                 Status::Infeasible,
@@ -119,7 +119,7 @@ fn the_distance_cost_stops_nearest_the_start() {
     let phases = kernel_phases(&stance);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let p = problem(&phases, 0.1, Formulation::Continuous);
-    let s = solve(&p, &[1.0], &mut ws).unwrap();
+    let s = *solve(&p, &[1.0], &mut ws).unwrap();
     assert_eq!(s.status, Status::Feasible);
     assert_verified(&p, &stance, &[1.0], &s, 1000);
     // Slow enough to come back: the minimiser of |y - c0|^2 is c0 itself.
@@ -146,7 +146,7 @@ fn every_at_rest_variant_captures_a_slow_robot() {
         for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
             let mut p = problem(&phases, 0.1, formulation);
             p.variant = v;
-            let slow = solve(&p, &[1.0], &mut ws).unwrap();
+            let slow = *solve(&p, &[1.0], &mut ws).unwrap();
             assert_eq!(
                 slow.status,
                 Status::Feasible,
@@ -155,7 +155,7 @@ fn every_at_rest_variant_captures_a_slow_robot() {
             );
             assert_verified(&p, &stance, &[1.0], &slow, 1000);
             p.start.dc = [3.0, 0.0, 0.0];
-            let fast = solve(&p, &[1.0], &mut ws).unwrap();
+            let fast = *solve(&p, &[1.0], &mut ws).unwrap();
             // Without init_vel the curve ignores the start velocity: only the others must fail.
             if v.info()
                 .constraints

@@ -102,12 +102,52 @@ fn int(n: usize) -> proc_macro2::Literal {
 }
 
 /// The signature pieces shared by the trait method and the dispatch method.
+///
+/// Curves are written into the caller's `out` (`control_points_into`, ...):
+/// a wrench curve is one or two kilobytes, and returning it by value costs
+/// a temporary of that size in every frame it passes through. The cost, a
+/// dozen numbers, is returned by value.
 struct Signature {
+    /// `wrench_points_into` (or `acceleration_cost`).
     name: proc_macro2::Ident,
+    /// The by-value name (`wrench_points`) when `name` writes into `out`.
+    by_value: Option<proc_macro2::Ident>,
+    /// `bc: &BoundaryConditions<F>, g: &[F; 3]`, without `out`.
     params: TokenStream,
+    /// `bc, g`.
     args: TokenStream,
+    /// The output type.
     ret: TokenStream,
     summary: &'static str,
+}
+
+impl Signature {
+    /// The parameters of the function itself, `out` included.
+    fn all_params(&self) -> TokenStream {
+        let (params, ret) = (&self.params, &self.ret);
+        match self.by_value {
+            Some(_) => quote!(#params, out: &mut #ret),
+            None => quote!(#params),
+        }
+    }
+
+    /// Its return type, `-> T` (nothing when it writes into `out`).
+    fn returns(&self) -> TokenStream {
+        let ret = &self.ret;
+        match self.by_value {
+            Some(_) => quote!(),
+            None => quote!(-> #ret),
+        }
+    }
+
+    /// The arguments to pass on, `out` included.
+    fn all_args(&self) -> TokenStream {
+        let args = &self.args;
+        match self.by_value {
+            Some(_) => quote!(#args, out),
+            None => quote!(#args),
+        }
+    }
 }
 
 fn signature(kind: FunctionKind) -> Signature {
@@ -140,8 +180,16 @@ fn signature(kind: FunctionKind) -> Signature {
             "Exact `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.",
         ),
     };
+    let (name, by_value) = match kind {
+        FunctionKind::AccelerationCost => (format_ident!("{}", kind.name()), None),
+        _ => (
+            format_ident!("{}_into", kind.name()),
+            Some(format_ident!("{}", kind.name())),
+        ),
+    };
     Signature {
-        name: format_ident!("{}", kind.name()),
+        name,
+        by_value,
         params,
         args,
         ret,
@@ -150,19 +198,31 @@ fn signature(kind: FunctionKind) -> Signature {
 }
 
 fn dispatch_fn(kind: FunctionKind, idents: &[proc_macro2::Ident]) -> TokenStream {
-    let Signature {
-        name,
-        params,
-        args,
-        ret,
-        summary,
-    } = signature(kind);
-    quote! {
+    let sig = signature(kind);
+    let (name, summary, ret) = (&sig.name, sig.summary, &sig.ret);
+    let (all_params, returns, all_args) = (sig.all_params(), sig.returns(), sig.all_args());
+    let dispatch = quote! {
         #[doc = #summary]
         #[inline]
-        pub fn #name<F: ::croc_kernel::Real>(self, #params) -> #ret {
+        pub fn #name<F: ::croc_kernel::Real>(self, #all_params) #returns {
             match self {
-                #( VariantId::#idents => <#idents as ::croc_kernel::CurveVariant>::#name(#args), )*
+                #( VariantId::#idents => <#idents as ::croc_kernel::CurveVariant>::#name(#all_args), )*
+            }
+        }
+    };
+    match &sig.by_value {
+        None => dispatch,
+        Some(by_value) => {
+            let (params, args) = (&sig.params, &sig.args);
+            let doc = format!("{summary}\n\nReturned by value (see `{name}`).");
+            quote! {
+                #dispatch
+
+                #[doc = #doc]
+                #[inline]
+                pub fn #by_value<F: ::croc_kernel::Real>(self, #params) -> #ret {
+                    <Self as ::croc_kernel::Variant>::#by_value(self, #args)
+                }
             }
         }
     }
@@ -170,17 +230,13 @@ fn dispatch_fn(kind: FunctionKind, idents: &[proc_macro2::Ident]) -> TokenStream
 
 /// The `Variant` method for `kind`, calling the run-time dispatch above.
 fn delegate_fn(kind: FunctionKind) -> TokenStream {
-    let Signature {
-        name,
-        params,
-        args,
-        ret,
-        ..
-    } = signature(kind);
+    let sig = signature(kind);
+    let name = &sig.name;
+    let (all_params, returns, all_args) = (sig.all_params(), sig.returns(), sig.all_args());
     quote! {
         #[inline]
-        fn #name<F: ::croc_kernel::Real>(self, #params) -> #ret {
-            VariantId::#name(self, #args)
+        fn #name<F: ::croc_kernel::Real>(self, #all_params) #returns {
+            VariantId::#name(self, #all_args)
         }
     }
 }
@@ -235,37 +291,46 @@ pub fn variant_type(v: &Variant) -> TokenStream {
     }
 }
 
-/// Outputs that know how to build their kernel value.
+/// Outputs that know how to build their kernel value: statements writing
+/// curves into `out`, or the cost as an expression.
 trait EmitOutputs: Outputs {
     fn value(&self) -> TokenStream;
 }
 
 impl EmitOutputs for Vec<AffinePoint> {
     fn value(&self) -> TokenStream {
-        points(self)
+        write_points(&quote!(out), self, &quote!(::croc_kernel::MAX_CURVE_POINTS))
     }
 }
 
 impl EmitOutputs for Vec<AffineWrench> {
     fn value(&self) -> TokenStream {
-        let items = self.iter().map(|w| {
-            let rows = w.wy.iter().map(|row| {
-                let row = row.iter().map(Expr::to_tokens);
-                quote!([#(#row),*])
-            });
-            let ws = w.ws.iter().map(Expr::to_tokens);
-            quote!(::croc_kernel::AffineWrench { wy: [#(#rows),*], ws: [#(#ws),*] })
-        });
-        quote!(::croc_kernel::Points::from_array([#(#items),*]))
+        let items: Vec<TokenStream> = self
+            .iter()
+            .map(|w| {
+                let rows = w.wy.iter().map(|row| {
+                    let row = row.iter().map(Expr::to_tokens);
+                    quote!([#(#row),*])
+                });
+                let ws = w.ws.iter().map(Expr::to_tokens);
+                quote!(::croc_kernel::AffineWrench { wy: [#(#rows),*], ws: [#(#ws),*] })
+            })
+            .collect();
+        write_items(
+            &quote!(out),
+            &items,
+            &quote!(::croc_kernel::MAX_WRENCH_POINTS),
+        )
     }
 }
 
 impl EmitOutputs for CurvePolynomial {
     fn value(&self) -> TokenStream {
-        let position = points(&self.position);
-        let velocity = points(&self.velocity);
-        let acceleration = points(&self.acceleration);
-        quote!(::croc_kernel::CurvePolynomial { position: #position, velocity: #velocity, acceleration: #acceleration })
+        let cap = quote!(::croc_kernel::MAX_CURVE_POINTS);
+        let position = write_points(&quote!(out.position), &self.position, &cap);
+        let velocity = write_points(&quote!(out.velocity), &self.velocity, &cap);
+        let acceleration = write_points(&quote!(out.acceleration), &self.acceleration, &cap);
+        quote!(#position #velocity #acceleration)
     }
 }
 
@@ -281,23 +346,33 @@ impl EmitOutputs for QuadraticCost {
     }
 }
 
-fn points(points: &[AffinePoint]) -> TokenStream {
-    let items = points.iter().map(|p| {
-        let alpha = p.alpha.to_tokens();
-        let b = p.b.iter().map(Expr::to_tokens);
-        quote!(::croc_kernel::AffinePoint { alpha: #alpha, b: [#(#b),*] })
-    });
-    quote!(::croc_kernel::Points::from_array([#(#items),*]))
+fn write_points(target: &TokenStream, points: &[AffinePoint], cap: &TokenStream) -> TokenStream {
+    let items: Vec<TokenStream> = points
+        .iter()
+        .map(|p| {
+            let alpha = p.alpha.to_tokens();
+            let b = p.b.iter().map(Expr::to_tokens);
+            quote!(::croc_kernel::AffinePoint { alpha: #alpha, b: [#(#b),*] })
+        })
+        .collect();
+    write_items(target, &items, cap)
+}
+
+/// `target.clear(); target.push(item); ...`, each item stored straight
+/// into the caller's buffer, after a compile-time check that they fit.
+fn write_items(target: &TokenStream, items: &[TokenStream], cap: &TokenStream) -> TokenStream {
+    let count = int(items.len());
+    quote! {
+        const { assert!(#count <= #cap, "more points than the kernel's buffer holds") };
+        #target.clear();
+        #( #target.push(#items); )*
+    }
 }
 
 fn function<O: EmitOutputs>(v: &Variant, kind: FunctionKind, f: &Function<O>) -> TokenStream {
-    let Signature {
-        name,
-        params,
-        ret,
-        summary,
-        ..
-    } = signature(kind);
+    let sig = signature(kind);
+    let (name, summary) = (&sig.name, sig.summary);
+    let (params, ret) = (sig.all_params(), sig.returns());
     let doc = format!(
         "{summary}\n\nVariant `{}`, generated from `derivation/curves.json` (`{}`): {} temporaries, {}.",
         v.name,
@@ -315,12 +390,16 @@ fn function<O: EmitOutputs>(v: &Variant, kind: FunctionKind, f: &Function<O>) ->
     let value = f.outputs.value();
     // `T` keeps the derivation's name; a function whose outputs are all
     // constants (the zero cost of a line) reads none of its arguments, which
-    // only a proc-macro expansion would not warn about.
+    // only a proc-macro expansion would not warn about. Never inlined: a
+    // function of a few hundred temporaries keeps its spills in its own
+    // frame, popped on return, instead of growing its caller's frame for the
+    // caller's whole life (and `VariantId`'s dispatch stays a jump table,
+    // not 24 bodies in one frame).
     quote! {
         #( #[doc = #doc] )*
-        #[inline]
+        #[inline(never)]
         #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
-        fn #name<F: ::croc_kernel::Real>(#params) -> #ret {
+        fn #name<F: ::croc_kernel::Real>(#params) #ret {
             #(#bindings)*
             #(#temps)*
             #value

@@ -63,10 +63,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
             .collect::<Vec<_>>()
     };
     let (c, dc, ddc) = (sample(&points), sample(&dp), sample(&ddp));
-    let boundaries: Vec<f64> = sol.pieces[..sol.phase_count]
-        .iter()
-        .map(|p| p.t_max)
-        .collect();
+    let boundaries: Vec<f64> = sol.pieces().map(|p| p.t_max).collect();
 
     let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;

@@ -89,7 +89,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
             Value::Null
         },
         "phases": if feasible {
-            sol.pieces[..sol.phase_count].iter().map(piece_json).collect::<Vec<_>>()
+            sol.pieces().map(|p| piece_json(&p)).collect::<Vec<_>>()
         } else {
             Vec::new()
         },

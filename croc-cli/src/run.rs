@@ -183,7 +183,7 @@ impl Runner {
             .cloned()
             .unwrap_or_default();
         Ok(Outcome {
-            solution,
+            solution: *solution,
             winner,
             durations,
             elapsed: started.elapsed(),

@@ -37,6 +37,14 @@ pub struct AffinePoint<F> {
     pub b: [F; 3],
 }
 
+impl<F: Real> AffinePoint<F> {
+    /// `0 y + 0`.
+    pub const ZERO: Self = AffinePoint {
+        alpha: F::ZERO,
+        b: [F::ZERO; 3],
+    };
+}
+
 /// `W y + s`: a 6-D wrench value, affine in `y`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AffineWrench<F> {
@@ -44,6 +52,14 @@ pub struct AffineWrench<F> {
     pub wy: [[F; 3]; 6],
     /// `s`.
     pub ws: [F; 6],
+}
+
+impl<F: Real> AffineWrench<F> {
+    /// `0 y + 0`.
+    pub const ZERO: Self = AffineWrench {
+        wy: [[F::ZERO; 3]; 6],
+        ws: [F::ZERO; 6],
+    };
 }
 
 /// `y^T Q y + q^T y + r`.
@@ -170,6 +186,26 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         self.len == 0
     }
 
+    /// Removes every value (the storage is kept).
+    #[inline]
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    /// Appends `value`; `false` (and nothing stored) when full. Generated
+    /// code checks at compile time that its points fit.
+    #[inline]
+    pub fn push(&mut self, value: T) -> bool {
+        match self.items.get_mut(self.len) {
+            Some(slot) => {
+                *slot = value;
+                self.len += 1;
+                true
+            }
+            None => false,
+        }
+    }
+
     /// Treats the values as Bezier control points on `s in [0, 1]` and
     /// evaluates the curve at `s` (de Casteljau: stable, no binomials).
     pub fn bezier_at<F: Real>(&self, s: F) -> T
@@ -197,44 +233,57 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     where
         T: Affine<F>,
     {
-        let left = self.subdivide(to, Side::Left);
-        if to > F::ZERO {
-            left.subdivide(from / to, Side::Right)
-        } else {
-            left
-        }
+        let mut out = *self;
+        out.restrict(from, to);
+        out
     }
 
-    fn subdivide<F: Real>(&self, s: F, side: Side) -> Self
+    /// [`Self::segment`] in place: no copy of the points.
+    pub fn restrict<F: Real>(&mut self, from: F, to: F)
     where
         T: Affine<F>,
     {
-        let mut work = self.items;
-        let mut out = *self;
+        self.keep_left(to);
+        if to > F::ZERO {
+            self.keep_right(from / to);
+        }
+    }
+
+    /// The control points of the curve on `[0, s]`, in place: after step
+    /// `k` of de Casteljau, point `i >= k` holds the level-`k` point `i - k`
+    /// (updated from the top so that its left neighbour is still of level
+    /// `k - 1`), and point `k` is final.
+    fn keep_left<F: Real>(&mut self, s: F)
+    where
+        T: Affine<F>,
+    {
         let one_minus = F::ONE - s;
-        let n = self.len;
-        for level in 0..n {
-            // After `level` rounds, work[0..n - level] holds that level's points.
-            let keep = match side {
-                Side::Left => work.first().copied(),
-                Side::Right => work.get(n - 1 - level).copied(),
-            };
-            let slot = match side {
-                Side::Left => out.items.get_mut(level),
-                Side::Right => out.items.get_mut(n - 1 - level),
-            };
-            if let (Some(dst), Some(src)) = (slot, keep) {
-                *dst = src;
-            }
-            for i in 0..n.saturating_sub(level + 1) {
-                if let (Some(&a), Some(&b)) = (work.get(i), work.get(i + 1)) {
-                    if let Some(w) = work.get_mut(i) {
-                        *w = a.mul_add(one_minus, b.mul_add(s, T::default()));
-                    }
+        let n = self.len.min(CAP);
+        for k in 1..n {
+            for i in (k..n).rev() {
+                if let Some([a, b]) = self.items.get_mut(i - 1..=i) {
+                    *b = a.mul_add(one_minus, b.mul_add(s, T::default()));
                 }
             }
         }
-        out
+    }
+
+    /// The control points of the curve on `[s, 1]`, in place: after step
+    /// `k`, point `i < n - k` holds the level-`k` point `i`, and point
+    /// `n - 1 - k` is final.
+    fn keep_right<F: Real>(&mut self, s: F)
+    where
+        T: Affine<F>,
+    {
+        let one_minus = F::ONE - s;
+        let n = self.len.min(CAP);
+        for k in 1..n {
+            for i in 0..n - k {
+                if let Some([a, b]) = self.items.get_mut(i..=i + 1) {
+                    *a = a.mul_add(one_minus, b.mul_add(s, T::default()));
+                }
+            }
+        }
     }
 
     /// `factor (P_{i+1} - P_i)`: with `factor = n / T`, the control points of
@@ -270,17 +319,27 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     }
 }
 
+impl<F: Real, const CAP: usize> Points<AffinePoint<F>, CAP> {
+    /// No point (a constant).
+    pub const EMPTY: Self = Points {
+        len: 0,
+        items: [AffinePoint::ZERO; CAP],
+    };
+}
+
+impl<F: Real, const CAP: usize> Points<AffineWrench<F>, CAP> {
+    /// No point (a constant).
+    pub const EMPTY: Self = Points {
+        len: 0,
+        items: [AffineWrench::ZERO; CAP],
+    };
+}
+
 impl<T: Copy + Default, const CAP: usize> core::ops::Deref for Points<T, CAP> {
     type Target = [T];
     fn deref(&self) -> &[T] {
         self.as_slice()
     }
-}
-
-#[derive(Clone, Copy)]
-enum Side {
-    Left,
-    Right,
 }
 
 /// Capacity of a curve's control-point buffer.
@@ -306,6 +365,13 @@ pub struct CurvePolynomial<F> {
 }
 
 impl<F: Real> CurvePolynomial<F> {
+    /// No coefficient (a constant).
+    pub const EMPTY: Self = CurvePolynomial {
+        position: ControlPoints::EMPTY,
+        velocity: ControlPoints::EMPTY,
+        acceleration: ControlPoints::EMPTY,
+    };
+
     /// `c` at `s = t / T`, affine in `y`.
     pub fn position_at(&self, s: F) -> AffinePoint<F> {
         self.position.polynomial_at(s)

@@ -34,6 +34,9 @@ pub trait Real:
     /// than single precision (1.2e-7), and of the arithmetic. f64: 6e-6
     /// (`EPSILON^(1/3)`); f32: 3.5e-5 (`sqrt(EPSILON) / 10`).
     const DEGENERACY: Self;
+    /// The solver's default tolerance, `sqrt(EPSILON) / 10` (1.5e-9 in
+    /// f64, 3.5e-5 in f32), as a constant.
+    const TOLERANCE: Self;
     /// The nearest value of this type (generated constants go through this).
     fn from_f64(x: f64) -> Self;
     /// Widens to f64.
@@ -51,12 +54,13 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $degeneracy:expr, $sqrt:path, $fabs:path, $fmax:path, $fmin:path) => {
+    ($t:ty, $degeneracy:expr, $tolerance:expr, $sqrt:path, $fabs:path, $fmax:path, $fmin:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const EPSILON: Self = <$t>::EPSILON;
             const DEGENERACY: Self = $degeneracy;
+            const TOLERANCE: Self = $tolerance;
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
                 x as $t
@@ -92,6 +96,7 @@ macro_rules! impl_real {
 impl_real!(
     f64,
     6.055_454_452_393_343e-6,
+    1.490_116_119_384_765_7e-9,
     libm::sqrt,
     libm::fabs,
     libm::fmax,
@@ -100,6 +105,7 @@ impl_real!(
 impl_real!(
     f32,
     3.452_669_8e-5,
+    3.452_67e-5,
     libm::sqrtf,
     libm::fabsf,
     libm::fmaxf,
@@ -114,5 +120,14 @@ mod tests {
     fn degeneracy_tolerances_are_what_they_say() {
         assert!((libm::cbrt(f64::EPSILON) - f64::DEGENERACY).abs() < 1e-20);
         assert!((libm::sqrtf(f32::EPSILON) / 10.0 - f32::DEGENERACY).abs() < 1e-10);
+    }
+
+    #[test]
+    fn the_default_tolerance_is_sqrt_eps_over_ten_exactly() {
+        fn computed<F: Real>() -> F {
+            F::EPSILON.sqrt() * F::from_f64(0.1)
+        }
+        assert_eq!(computed::<f64>().to_bits(), f64::TOLERANCE.to_bits());
+        assert_eq!(computed::<f32>().to_bits(), f32::TOLERANCE.to_bits());
     }
 }

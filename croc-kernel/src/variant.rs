@@ -141,24 +141,64 @@ impl VariantInfo {
 /// `croc_macros::curve_variants!` from the sympy derivation; none is written
 /// by hand. All functions are straight-line code: no loops, no heap, no
 /// panics, for `f32` and `f64` alike.
+///
+/// Curves are written into the caller's buffer (`*_into`): a wrench curve
+/// is one or two kilobytes, and firmware keeps it in a workspace, not on the
+/// stack. The by-value forms are for hosts.
 pub trait CurveVariant {
     /// Name, constraints and degrees.
     const INFO: VariantInfo;
 
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve on `[0, T]`.
-    fn control_points<F: Real>(bc: &BoundaryConditions<F>) -> ControlPoints<F>;
+    fn control_points_into<F: Real>(bc: &BoundaryConditions<F>, out: &mut ControlPoints<F>);
 
     /// Bezier control points `w_i = W_i y + s_i` of `w = [ddc; c x ddc + g x c]`.
-    fn wrench_points<F: Real>(bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F>;
+    fn wrench_points_into<F: Real>(
+        bc: &BoundaryConditions<F>,
+        g: &[F; 3],
+        out: &mut WrenchPoints<F>,
+    );
 
     /// Power-basis coefficients of `w(s)`, `s = t / T`, for sampled constraints.
-    fn wrench_polynomial<F: Real>(bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F>;
+    fn wrench_polynomial_into<F: Real>(
+        bc: &BoundaryConditions<F>,
+        g: &[F; 3],
+        out: &mut WrenchPoints<F>,
+    );
 
     /// Power-basis coefficients of `c`, `dc/dt`, `d2c/dt2` in `s = t / T`.
-    fn curve_polynomial<F: Real>(bc: &BoundaryConditions<F>) -> CurvePolynomial<F>;
+    fn curve_polynomial_into<F: Real>(bc: &BoundaryConditions<F>, out: &mut CurvePolynomial<F>);
 
     /// `integral_0^T |ddc|^2 dt` as a quadratic form in `y`.
     fn acceleration_cost<F: Real>(bc: &BoundaryConditions<F>) -> QuadraticCost<F>;
+
+    /// [`Self::control_points_into`], returned by value.
+    fn control_points<F: Real>(bc: &BoundaryConditions<F>) -> ControlPoints<F> {
+        let mut out = ControlPoints::EMPTY;
+        Self::control_points_into(bc, &mut out);
+        out
+    }
+
+    /// [`Self::wrench_points_into`], returned by value.
+    fn wrench_points<F: Real>(bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
+        let mut out = WrenchPoints::EMPTY;
+        Self::wrench_points_into(bc, g, &mut out);
+        out
+    }
+
+    /// [`Self::wrench_polynomial_into`], returned by value.
+    fn wrench_polynomial<F: Real>(bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
+        let mut out = WrenchPoints::EMPTY;
+        Self::wrench_polynomial_into(bc, g, &mut out);
+        out
+    }
+
+    /// [`Self::curve_polynomial_into`], returned by value.
+    fn curve_polynomial<F: Real>(bc: &BoundaryConditions<F>) -> CurvePolynomial<F> {
+        let mut out = CurvePolynomial::EMPTY;
+        Self::curve_polynomial_into(bc, &mut out);
+        out
+    }
 }
 
 /// The variant a problem uses, fixed at compile time or picked at run time.
@@ -172,16 +212,55 @@ pub trait CurveVariant {
 pub trait Variant: Copy {
     /// Name, constraints and degrees.
     fn info(self) -> VariantInfo;
-    /// See [`CurveVariant::control_points`].
-    fn control_points<F: Real>(self, bc: &BoundaryConditions<F>) -> ControlPoints<F>;
-    /// See [`CurveVariant::wrench_points`].
-    fn wrench_points<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F>;
-    /// See [`CurveVariant::wrench_polynomial`].
-    fn wrench_polynomial<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F>;
-    /// See [`CurveVariant::curve_polynomial`].
-    fn curve_polynomial<F: Real>(self, bc: &BoundaryConditions<F>) -> CurvePolynomial<F>;
+    /// See [`CurveVariant::control_points_into`].
+    fn control_points_into<F: Real>(self, bc: &BoundaryConditions<F>, out: &mut ControlPoints<F>);
+    /// See [`CurveVariant::wrench_points_into`].
+    fn wrench_points_into<F: Real>(
+        self,
+        bc: &BoundaryConditions<F>,
+        g: &[F; 3],
+        out: &mut WrenchPoints<F>,
+    );
+    /// See [`CurveVariant::wrench_polynomial_into`].
+    fn wrench_polynomial_into<F: Real>(
+        self,
+        bc: &BoundaryConditions<F>,
+        g: &[F; 3],
+        out: &mut WrenchPoints<F>,
+    );
+    /// See [`CurveVariant::curve_polynomial_into`].
+    fn curve_polynomial_into<F: Real>(
+        self,
+        bc: &BoundaryConditions<F>,
+        out: &mut CurvePolynomial<F>,
+    );
     /// See [`CurveVariant::acceleration_cost`].
     fn acceleration_cost<F: Real>(self, bc: &BoundaryConditions<F>) -> QuadraticCost<F>;
+
+    /// [`Self::control_points_into`], returned by value.
+    fn control_points<F: Real>(self, bc: &BoundaryConditions<F>) -> ControlPoints<F> {
+        let mut out = ControlPoints::EMPTY;
+        self.control_points_into(bc, &mut out);
+        out
+    }
+    /// [`Self::wrench_points_into`], returned by value.
+    fn wrench_points<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
+        let mut out = WrenchPoints::EMPTY;
+        self.wrench_points_into(bc, g, &mut out);
+        out
+    }
+    /// [`Self::wrench_polynomial_into`], returned by value.
+    fn wrench_polynomial<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
+        let mut out = WrenchPoints::EMPTY;
+        self.wrench_polynomial_into(bc, g, &mut out);
+        out
+    }
+    /// [`Self::curve_polynomial_into`], returned by value.
+    fn curve_polynomial<F: Real>(self, bc: &BoundaryConditions<F>) -> CurvePolynomial<F> {
+        let mut out = CurvePolynomial::EMPTY;
+        self.curve_polynomial_into(bc, &mut out);
+        out
+    }
 }
 
 impl<V: CurveVariant + Copy> Variant for V {
@@ -190,20 +269,34 @@ impl<V: CurveVariant + Copy> Variant for V {
         V::INFO
     }
     #[inline]
-    fn control_points<F: Real>(self, bc: &BoundaryConditions<F>) -> ControlPoints<F> {
-        V::control_points(bc)
+    fn control_points_into<F: Real>(self, bc: &BoundaryConditions<F>, out: &mut ControlPoints<F>) {
+        V::control_points_into(bc, out)
     }
     #[inline]
-    fn wrench_points<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
-        V::wrench_points(bc, g)
+    fn wrench_points_into<F: Real>(
+        self,
+        bc: &BoundaryConditions<F>,
+        g: &[F; 3],
+        out: &mut WrenchPoints<F>,
+    ) {
+        V::wrench_points_into(bc, g, out)
     }
     #[inline]
-    fn wrench_polynomial<F: Real>(self, bc: &BoundaryConditions<F>, g: &[F; 3]) -> WrenchPoints<F> {
-        V::wrench_polynomial(bc, g)
+    fn wrench_polynomial_into<F: Real>(
+        self,
+        bc: &BoundaryConditions<F>,
+        g: &[F; 3],
+        out: &mut WrenchPoints<F>,
+    ) {
+        V::wrench_polynomial_into(bc, g, out)
     }
     #[inline]
-    fn curve_polynomial<F: Real>(self, bc: &BoundaryConditions<F>) -> CurvePolynomial<F> {
-        V::curve_polynomial(bc)
+    fn curve_polynomial_into<F: Real>(
+        self,
+        bc: &BoundaryConditions<F>,
+        out: &mut CurvePolynomial<F>,
+    ) {
+        V::curve_polynomial_into(bc, out)
     }
     #[inline]
     fn acceleration_cost<F: Real>(self, bc: &BoundaryConditions<F>) -> QuadraticCost<F> {

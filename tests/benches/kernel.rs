@@ -55,21 +55,39 @@ fn problems(c: &mut Criterion) {
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let durations = [0.6, 0.6, 0.6];
     c.bench_function("transition 3 phases continuous, acceleration cost", |b| {
-        b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap())
+        b.iter(|| {
+            solve(black_box(&problem), &durations, &mut ws)
+                .unwrap()
+                .status
+        })
     });
     problem.cost = Cost::None;
     c.bench_function("transition 3 phases continuous, feasibility", |b| {
-        b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap())
+        b.iter(|| {
+            solve(black_box(&problem), &durations, &mut ws)
+                .unwrap()
+                .status
+        })
     });
     problem.cost = Cost::RobustMargin;
     c.bench_function("transition 3 phases continuous, robust margin", |b| {
-        b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap())
+        b.iter(|| {
+            solve(black_box(&problem), &durations, &mut ws)
+                .unwrap()
+                .status
+        })
     });
     problem.cost = Cost::Acceleration;
     problem.formulation = Formulation::PointsPerPhase(5);
     c.bench_function(
         "transition 3 phases 5 samples/phase, acceleration cost",
-        |b| b.iter(|| solve(black_box(&problem), &durations, &mut ws).unwrap()),
+        |b| {
+            b.iter(|| {
+                solve(black_box(&problem), &durations, &mut ws)
+                    .unwrap()
+                    .status
+            })
+        },
     );
     problem.formulation = Formulation::Continuous;
     problem.phases = &phases[..1];
@@ -77,7 +95,7 @@ fn problems(c: &mut Criterion) {
     problem.variant = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
     problem.start.dc = [0.1, 0.0, 0.0];
     c.bench_function("0-step continuous, acceleration cost", |b| {
-        b.iter(|| solve(black_box(&problem), &[1.0], &mut ws).unwrap())
+        b.iter(|| solve(black_box(&problem), &[1.0], &mut ws).unwrap().status)
     });
 }
 

@@ -227,7 +227,7 @@ pub fn run(seed: u64, cases: usize, verifier_samples: usize) -> Counts {
         p.formulation = case.formulation;
         p.cost = case.cost;
         let d = &case.durations;
-        let s = solve(&p, d, &mut ws).unwrap();
+        let s = *solve(&p, d, &mut ws).unwrap();
         let what = format!(
             "case {index} ({:?} {} {:?}, {} phases)",
             case.kind,

@@ -912,7 +912,7 @@ fn solve_in<F: FuzzReal>(
     };
     let durations: Vec<F> = input.durations.iter().map(|d| to(*d)).collect();
     F::with_workspace(|ws| {
-        let s = solve(&problem, &durations, ws)?;
+        let s = *solve(&problem, &durations, ws)?;
         check_solution(&s, ws, &(&problem, &durations));
         Ok(s.status)
     })

@@ -15,11 +15,12 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`control_points`): 1 temporaries, 7 ops: 3 add/sub, 4 mul, 0 div, 0 neg.
-    #[inline]
+    #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
-    fn control_points<F: ::croc_kernel::Real>(
+    fn control_points_into<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
-    ) -> ::croc_kernel::ControlPoints<F> {
+        out: &mut ::croc_kernel::ControlPoints<F>,
+    ) {
         let c0x = bc.c0[0];
         let c0y = bc.c0[1];
         let c0z = bc.c0[2];
@@ -31,34 +32,40 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
         let c1z = bc.c1[2];
         let T = bc.duration;
         let x0 = T * F::from_f64(0.3333333333333333f64);
-        ::croc_kernel::Points::from_array([
-            ::croc_kernel::AffinePoint {
-                alpha: F::ZERO,
-                b: [c0x, c0y, c0z],
-            },
-            ::croc_kernel::AffinePoint {
-                alpha: F::ZERO,
-                b: [c0x + dc0x * x0, c0y + dc0y * x0, c0z + dc0z * x0],
-            },
-            ::croc_kernel::AffinePoint {
-                alpha: F::ONE,
-                b: [F::ZERO, F::ZERO, F::ZERO],
-            },
-            ::croc_kernel::AffinePoint {
-                alpha: F::ZERO,
-                b: [c1x, c1y, c1z],
-            },
-        ])
+        const {
+            assert!(
+                4 <= ::croc_kernel::MAX_CURVE_POINTS,
+                "more points than the kernel's buffer holds"
+            )
+        };
+        out.clear();
+        out.push(::croc_kernel::AffinePoint {
+            alpha: F::ZERO,
+            b: [c0x, c0y, c0z],
+        });
+        out.push(::croc_kernel::AffinePoint {
+            alpha: F::ZERO,
+            b: [c0x + dc0x * x0, c0y + dc0y * x0, c0z + dc0z * x0],
+        });
+        out.push(::croc_kernel::AffinePoint {
+            alpha: F::ONE,
+            b: [F::ZERO, F::ZERO, F::ZERO],
+        });
+        out.push(::croc_kernel::AffinePoint {
+            alpha: F::ZERO,
+            b: [c1x, c1y, c1z],
+        });
     }
     /// Bezier control points `w_i = W_i y + s_i` of the wrench curve `w = [ddc; c x ddc + g x c]`.
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`wrench_points`): 43 temporaries, 154 ops: 57 add/sub, 78 mul, 1 div, 18 neg.
-    #[inline]
+    #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
-    fn wrench_points<F: ::croc_kernel::Real>(
+    fn wrench_points_into<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
-    ) -> ::croc_kernel::WrenchPoints<F> {
+        out: &mut ::croc_kernel::WrenchPoints<F>,
+    ) {
         let c0x = bc.c0[0];
         let c0y = bc.c0[1];
         let c0z = bc.c0[2];
@@ -115,91 +122,96 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
         let x37 = c1x * x5;
         let x38 = c1y * x11;
         let x39 = c1x * x8;
-        ::croc_kernel::Points::from_array([
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [x1, F::ZERO, F::ZERO],
-                    [F::ZERO, x1, F::ZERO],
-                    [F::ZERO, F::ZERO, x1],
-                    [F::ZERO, -x2, x3],
-                    [x2, F::ZERO, -x4],
-                    [-x3, x4, F::ZERO],
-                ],
-                ws: [
-                    x4 - x23,
-                    x3 - x24,
-                    x2 - x25,
-                    c0z * gy - c0y * gz - c0y * x25
-                        + F::from_f64(12f64) * c0z * p1y * x0,
-                    c0x * gz + c0x * x25 - c0z * gx - c0z * x23,
-                    c0y * gx - c0x * gy - c0x * x24 + F::from_f64(12f64) * c0y * p1x * x0,
-                ],
-            },
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, x7, -x10],
-                    [-x7, F::ZERO, x13],
-                    [x10, -x13, F::ZERO],
-                ],
-                ws: [
-                    x12 + x28 + c0x * x26,
-                    x29 + x9 + c0y * x26,
-                    x30 + x6 + c0z * x26,
-                    x31 + gy * p1z - gz * p1y,
-                    -x32 + gz * p1x - gx * p1z,
-                    x33 + gx * p1y - gy * p1x,
-                ],
-            },
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [x14, F::ZERO, F::ZERO],
-                    [F::ZERO, x14, F::ZERO],
-                    [F::ZERO, F::ZERO, x14],
-                    [F::ZERO, -x15, x16],
-                    [x15, F::ZERO, -x17],
-                    [-x16, x17, F::ZERO],
-                ],
-                ws: [
-                    c0x * x27 + c1x * x26,
-                    c0y * x27 + c1y * x26,
-                    c0z * x27 + c1z * x26,
-                    x34 - x31 - x35,
-                    x32 + x37 - x36,
-                    x38 - x33 - x39,
-                ],
-            },
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [x19, F::ZERO, F::ZERO],
-                    [F::ZERO, x19, F::ZERO],
-                    [F::ZERO, F::ZERO, x19],
-                    [F::ZERO, x20, -x21],
-                    [-x20, F::ZERO, x22],
-                    [x21, -x22, F::ZERO],
-                ],
-                ws: [
-                    x11 + c1x * x1,
-                    x8 + c1y * x1,
-                    x5 + c1z * x1,
-                    x35 - x34 + c1z * gy - c1y * gz,
-                    x36 - x37 + c1x * gz - c1z * gx,
-                    x39 - x38 + c1y * gx - c1x * gy,
-                ],
-            },
-        ])
+        const {
+            assert!(
+                4 <= ::croc_kernel::MAX_WRENCH_POINTS,
+                "more points than the kernel's buffer holds"
+            )
+        };
+        out.clear();
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [x1, F::ZERO, F::ZERO],
+                [F::ZERO, x1, F::ZERO],
+                [F::ZERO, F::ZERO, x1],
+                [F::ZERO, -x2, x3],
+                [x2, F::ZERO, -x4],
+                [-x3, x4, F::ZERO],
+            ],
+            ws: [
+                x4 - x23,
+                x3 - x24,
+                x2 - x25,
+                c0z * gy - c0y * gz - c0y * x25 + F::from_f64(12f64) * c0z * p1y * x0,
+                c0x * gz + c0x * x25 - c0z * gx - c0z * x23,
+                c0y * gx - c0x * gy - c0x * x24 + F::from_f64(12f64) * c0y * p1x * x0,
+            ],
+        });
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, x7, -x10],
+                [-x7, F::ZERO, x13],
+                [x10, -x13, F::ZERO],
+            ],
+            ws: [
+                x12 + x28 + c0x * x26,
+                x29 + x9 + c0y * x26,
+                x30 + x6 + c0z * x26,
+                x31 + gy * p1z - gz * p1y,
+                -x32 + gz * p1x - gx * p1z,
+                x33 + gx * p1y - gy * p1x,
+            ],
+        });
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [x14, F::ZERO, F::ZERO],
+                [F::ZERO, x14, F::ZERO],
+                [F::ZERO, F::ZERO, x14],
+                [F::ZERO, -x15, x16],
+                [x15, F::ZERO, -x17],
+                [-x16, x17, F::ZERO],
+            ],
+            ws: [
+                c0x * x27 + c1x * x26,
+                c0y * x27 + c1y * x26,
+                c0z * x27 + c1z * x26,
+                x34 - x31 - x35,
+                x32 + x37 - x36,
+                x38 - x33 - x39,
+            ],
+        });
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [x19, F::ZERO, F::ZERO],
+                [F::ZERO, x19, F::ZERO],
+                [F::ZERO, F::ZERO, x19],
+                [F::ZERO, x20, -x21],
+                [-x20, F::ZERO, x22],
+                [x21, -x22, F::ZERO],
+            ],
+            ws: [
+                x11 + c1x * x1,
+                x8 + c1y * x1,
+                x5 + c1z * x1,
+                x35 - x34 + c1z * gy - c1y * gz,
+                x36 - x37 + c1x * gz - c1z * gx,
+                x39 - x38 + c1y * gx - c1x * gy,
+            ],
+        });
     }
     /// Power-basis coefficients (in `s = t / T`) of the wrench curve: `w(s) = sum_k s^k (W_k y + s_k)`.
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`wrench_polynomial`): 53 temporaries, 269 ops: 99 add/sub, 150 mul, 1 div, 19 neg.
-    #[inline]
+    #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
-    fn wrench_polynomial<F: ::croc_kernel::Real>(
+    fn wrench_polynomial_into<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
         g: &[F; 3],
-    ) -> ::croc_kernel::WrenchPoints<F> {
+        out: &mut ::croc_kernel::WrenchPoints<F>,
+    ) {
         let c0x = bc.c0[0];
         let c0y = bc.c0[1];
         let c0z = bc.c0[2];
@@ -266,93 +278,98 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
         let x47 = F::from_f64(6f64) * p1z;
         let x48 = c1z * x8;
         let x49 = p1z * x26;
-        ::croc_kernel::Points::from_array([
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [x1, F::ZERO, F::ZERO],
-                    [F::ZERO, x1, F::ZERO],
-                    [F::ZERO, F::ZERO, x1],
-                    [F::ZERO, x3, x4],
-                    [x2, F::ZERO, x6],
-                    [x7, x5, F::ZERO],
-                ],
-                ws: [x5 - x34, x4 - x35, x2 - x36, -x37, x38, -x39],
-            },
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [x9, F::ZERO, F::ZERO],
-                    [F::ZERO, x9, F::ZERO],
-                    [F::ZERO, F::ZERO, x9],
-                    [F::ZERO, x13, -x15],
-                    [-x13, F::ZERO, x18],
-                    [x15, -x18, F::ZERO],
-                ],
-                ws: [
-                    x17 + x6 + c1x * x1,
-                    x40 + x7 + c1y * x1,
-                    x12 + x3 + c1z * x1,
-                    x41 + x42 + c1z * x4 - c1y * x2,
-                    -x43 - x44 - c1z * x5 + F::from_f64(6f64) * c0z * c1x * x0,
-                    x45 + x46 + c1y * x5 - c1x * x4,
-                ],
-            },
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, -x21, x23],
-                    [x21, F::ZERO, -x25],
-                    [-x23, x25, F::ZERO],
-                ],
-                ws: [
-                    F::ZERO,
-                    F::ZERO,
-                    F::ZERO,
-                    -x42 - c0y * x48 - c1y * x12 - gy * x47
-                        + F::from_f64(6f64) * gz * p1y
-                        + F::from_f64(18f64) * c0z * c1y * x0
-                        + F::from_f64(18f64) * c1z * p1y * x0,
-                    x44 + c0x * x48 + c1x * x12 + gx * x47 - c1z * x17
-                        - F::from_f64(6f64) * gz * p1x - c0z * c1x * x8,
-                    -x46 - c1x * x40 - F::from_f64(6f64) * gx * p1y
-                        + F::from_f64(6f64) * gy * p1x - c0x * c1y * x8
-                        + F::from_f64(18f64) * c0y * c1x * x0
-                        + F::from_f64(18f64) * c1y * p1x * x0,
-                ],
-            },
-            ::croc_kernel::AffineWrench {
-                wy: [
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, F::ZERO, F::ZERO],
-                    [F::ZERO, x29, -x31],
-                    [-x29, F::ZERO, x33],
-                    [x31, -x33, F::ZERO],
-                ],
-                ws: [
-                    F::ZERO,
-                    F::ZERO,
-                    F::ZERO,
-                    x37 + x41 + c0y * x28 + c1y * x49 + c1z * gy - c0z * x30 - c1y * gz
-                        - c1z * p1y * x26,
-                    -x38 - x43 + c1x * gz - c0x * x28 - c1x * x49 - c1z * gx
-                        + F::from_f64(12f64) * c0z * c1x * x0
-                        + F::from_f64(24f64) * c1z * p1x * x0,
-                    x39 + x45 + c0x * x30 + c1y * gx - c0y * x32 - c1x * gy
-                        + c1x * p1y * x26 - c1y * p1x * x26,
-                ],
-            },
-        ])
+        const {
+            assert!(
+                4 <= ::croc_kernel::MAX_WRENCH_POINTS,
+                "more points than the kernel's buffer holds"
+            )
+        };
+        out.clear();
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [x1, F::ZERO, F::ZERO],
+                [F::ZERO, x1, F::ZERO],
+                [F::ZERO, F::ZERO, x1],
+                [F::ZERO, x3, x4],
+                [x2, F::ZERO, x6],
+                [x7, x5, F::ZERO],
+            ],
+            ws: [x5 - x34, x4 - x35, x2 - x36, -x37, x38, -x39],
+        });
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [x9, F::ZERO, F::ZERO],
+                [F::ZERO, x9, F::ZERO],
+                [F::ZERO, F::ZERO, x9],
+                [F::ZERO, x13, -x15],
+                [-x13, F::ZERO, x18],
+                [x15, -x18, F::ZERO],
+            ],
+            ws: [
+                x17 + x6 + c1x * x1,
+                x40 + x7 + c1y * x1,
+                x12 + x3 + c1z * x1,
+                x41 + x42 + c1z * x4 - c1y * x2,
+                -x43 - x44 - c1z * x5 + F::from_f64(6f64) * c0z * c1x * x0,
+                x45 + x46 + c1y * x5 - c1x * x4,
+            ],
+        });
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, -x21, x23],
+                [x21, F::ZERO, -x25],
+                [-x23, x25, F::ZERO],
+            ],
+            ws: [
+                F::ZERO,
+                F::ZERO,
+                F::ZERO,
+                -x42 - c0y * x48 - c1y * x12 - gy * x47 + F::from_f64(6f64) * gz * p1y
+                    + F::from_f64(18f64) * c0z * c1y * x0
+                    + F::from_f64(18f64) * c1z * p1y * x0,
+                x44 + c0x * x48 + c1x * x12 + gx * x47 - c1z * x17
+                    - F::from_f64(6f64) * gz * p1x - c0z * c1x * x8,
+                -x46 - c1x * x40 - F::from_f64(6f64) * gx * p1y
+                    + F::from_f64(6f64) * gy * p1x - c0x * c1y * x8
+                    + F::from_f64(18f64) * c0y * c1x * x0
+                    + F::from_f64(18f64) * c1y * p1x * x0,
+            ],
+        });
+        out.push(::croc_kernel::AffineWrench {
+            wy: [
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, F::ZERO, F::ZERO],
+                [F::ZERO, x29, -x31],
+                [-x29, F::ZERO, x33],
+                [x31, -x33, F::ZERO],
+            ],
+            ws: [
+                F::ZERO,
+                F::ZERO,
+                F::ZERO,
+                x37 + x41 + c0y * x28 + c1y * x49 + c1z * gy - c0z * x30 - c1y * gz
+                    - c1z * p1y * x26,
+                -x38 - x43 + c1x * gz - c0x * x28 - c1x * x49 - c1z * gx
+                    + F::from_f64(12f64) * c0z * c1x * x0
+                    + F::from_f64(24f64) * c1z * p1x * x0,
+                x39 + x45 + c0x * x30 + c1y * gx - c0y * x32 - c1x * gy + c1x * p1y * x26
+                    - c1y * p1x * x26,
+            ],
+        });
     }
     /// Power-basis coefficients (in `s = t / T`) of `c`, `dc/dt` and `d2c/dt2`.
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`curve_polynomial`): 21 temporaries, 111 ops: 36 add/sub, 59 mul, 2 div, 14 neg.
-    #[inline]
+    #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
-    fn curve_polynomial<F: ::croc_kernel::Real>(
+    fn curve_polynomial_into<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,
-    ) -> ::croc_kernel::CurvePolynomial<F> {
+        out: &mut ::croc_kernel::CurvePolynomial<F>,
+    ) {
         let c0x = bc.c0[0];
         let c0y = bc.c0[1];
         let c0z = bc.c0[2];
@@ -384,79 +401,101 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
         let x15 = F::from_f64(12f64) * x11;
         let x16 = c0y * x12;
         let x17 = c0z * x12;
-        ::croc_kernel::CurvePolynomial {
-            position: ::croc_kernel::Points::from_array([
-                ::croc_kernel::AffinePoint {
-                    alpha: F::ZERO,
-                    b: [c0x, c0y, c0z],
-                },
-                ::croc_kernel::AffinePoint {
-                    alpha: F::ZERO,
-                    b: [
-                        -x0 + F::from_f64(3f64) * p1x,
-                        -x1 + F::from_f64(3f64) * p1y,
-                        -x2 + F::from_f64(3f64) * p1z,
-                    ],
-                },
-                ::croc_kernel::AffinePoint {
-                    alpha: F::from_f64(3f64),
-                    b: [
-                        x0 - F::from_f64(6f64) * p1x,
-                        x1 - F::from_f64(6f64) * p1y,
-                        x2 - F::from_f64(6f64) * p1z,
-                    ],
-                },
-                ::croc_kernel::AffinePoint {
-                    alpha: F::from_f64(-3f64),
-                    b: [
-                        c1x - c0x + F::from_f64(3f64) * p1x,
-                        c1y - c0y + F::from_f64(3f64) * p1y,
-                        c1z - c0z + F::from_f64(3f64) * p1z,
-                    ],
-                },
-            ]),
-            velocity: ::croc_kernel::Points::from_array([
-                ::croc_kernel::AffinePoint {
-                    alpha: F::ZERO,
-                    b: [
-                        -x6 + F::from_f64(3f64) * p1x * x3,
-                        -x7 + F::from_f64(3f64) * p1y * x3,
-                        -x8 + F::from_f64(3f64) * p1z * x3,
-                    ],
-                },
-                ::croc_kernel::AffinePoint {
-                    alpha: x4,
-                    b: [c0x * x4 - p1x * x9, c0y * x4 - p1y * x9, c0z * x4 - p1z * x9],
-                },
-                ::croc_kernel::AffinePoint {
-                    alpha: -x5,
-                    b: [
-                        -x6 + c1x * x10 + p1x * x5,
-                        -x7 + c1y * x10 + p1y * x5,
-                        -x8 + c1z * x10 + p1z * x5,
-                    ],
-                },
-            ]),
-            acceleration: ::croc_kernel::Points::from_array([
-                ::croc_kernel::AffinePoint {
-                    alpha: x12,
-                    b: [x14 - p1x * x15, x16 - p1y * x15, x17 - p1z * x15],
-                },
-                ::croc_kernel::AffinePoint {
-                    alpha: -x13,
-                    b: [
-                        -x14 + c1x * x12 + p1x * x13,
-                        -x16 + c1y * x12 + p1y * x13,
-                        -x17 + c1z * x12 + p1z * x13,
-                    ],
-                },
-            ]),
-        }
+        const {
+            assert!(
+                4 <= ::croc_kernel::MAX_CURVE_POINTS,
+                "more points than the kernel's buffer holds"
+            )
+        };
+        out.position.clear();
+        out.position
+            .push(::croc_kernel::AffinePoint {
+                alpha: F::ZERO,
+                b: [c0x, c0y, c0z],
+            });
+        out.position
+            .push(::croc_kernel::AffinePoint {
+                alpha: F::ZERO,
+                b: [
+                    -x0 + F::from_f64(3f64) * p1x,
+                    -x1 + F::from_f64(3f64) * p1y,
+                    -x2 + F::from_f64(3f64) * p1z,
+                ],
+            });
+        out.position
+            .push(::croc_kernel::AffinePoint {
+                alpha: F::from_f64(3f64),
+                b: [
+                    x0 - F::from_f64(6f64) * p1x,
+                    x1 - F::from_f64(6f64) * p1y,
+                    x2 - F::from_f64(6f64) * p1z,
+                ],
+            });
+        out.position
+            .push(::croc_kernel::AffinePoint {
+                alpha: F::from_f64(-3f64),
+                b: [
+                    c1x - c0x + F::from_f64(3f64) * p1x,
+                    c1y - c0y + F::from_f64(3f64) * p1y,
+                    c1z - c0z + F::from_f64(3f64) * p1z,
+                ],
+            });
+        const {
+            assert!(
+                3 <= ::croc_kernel::MAX_CURVE_POINTS,
+                "more points than the kernel's buffer holds"
+            )
+        };
+        out.velocity.clear();
+        out.velocity
+            .push(::croc_kernel::AffinePoint {
+                alpha: F::ZERO,
+                b: [
+                    -x6 + F::from_f64(3f64) * p1x * x3,
+                    -x7 + F::from_f64(3f64) * p1y * x3,
+                    -x8 + F::from_f64(3f64) * p1z * x3,
+                ],
+            });
+        out.velocity
+            .push(::croc_kernel::AffinePoint {
+                alpha: x4,
+                b: [c0x * x4 - p1x * x9, c0y * x4 - p1y * x9, c0z * x4 - p1z * x9],
+            });
+        out.velocity
+            .push(::croc_kernel::AffinePoint {
+                alpha: -x5,
+                b: [
+                    -x6 + c1x * x10 + p1x * x5,
+                    -x7 + c1y * x10 + p1y * x5,
+                    -x8 + c1z * x10 + p1z * x5,
+                ],
+            });
+        const {
+            assert!(
+                2 <= ::croc_kernel::MAX_CURVE_POINTS,
+                "more points than the kernel's buffer holds"
+            )
+        };
+        out.acceleration.clear();
+        out.acceleration
+            .push(::croc_kernel::AffinePoint {
+                alpha: x12,
+                b: [x14 - p1x * x15, x16 - p1y * x15, x17 - p1z * x15],
+            });
+        out.acceleration
+            .push(::croc_kernel::AffinePoint {
+                alpha: -x13,
+                b: [
+                    -x14 + c1x * x12 + p1x * x13,
+                    -x16 + c1y * x12 + p1y * x13,
+                    -x17 + c1z * x12 + p1z * x13,
+                ],
+            });
     }
     /// Exact `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.
     ///
     /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`acceleration_cost`): 12 temporaries, 88 ops: 17 add/sub, 54 mul, 14 div, 3 neg.
-    #[inline]
+    #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(
         bc: &::croc_kernel::BoundaryConditions<F>,

@@ -1,13 +1,110 @@
-//! A `#![no_std]` static library over croc-kernel, exporting C functions
-//! that instantiate every generated variant and the problem solver in f32
-//! and f64. No allocator is defined, so any use of `alloc` by the kernel
-//! fails to link.
+//! The firmware harness: a `#![no_std]` static library over croc-kernel,
+//! with no allocator and a panic handler that cannot link, calling every
+//! public computational entry point of the kernel in f32 and f64 from C
+//! (`c/main.c`, built and run by `.ci/run`).
+//!
+//! - **no_std, no alloc:** no global allocator is defined, so any use of
+//!   `alloc` by the kernel fails to link.
+//! - **No panic:** the panic handler calls `croc_kernel_panic_is_reachable`,
+//!   which is defined nowhere. Built with fat LTO, only code reachable from
+//!   the exported functions survives, so the symbol is referenced, and the
+//!   C program fails to link, exactly when some entry point keeps a panic
+//!   path after optimisation. `.ci/run` also checks the archive with `nm`.
+//! - **Static storage:** every workspace, cache and result lives in a
+//!   `static`, built by the kernel's `const fn` constructors, as firmware
+//!   keeps them; the stack holds only what the kernel itself puts there,
+//!   which `c/main.c` measures by painting the stack it runs each call on.
+//!
+//! Formatting (`Display` of the error types) is for hosts and is not called.
 
 #![no_std]
 
-use croc_kernel::{BoundaryConditions, VariantId};
+use core::cell::UnsafeCell;
 
-fn checksum<F: croc_kernel::Real>(c0: [F; 3], c1: [F; 3], duration: F, y: [F; 3]) -> F {
+use croc_kernel::cone::{
+    cone_facets, contact_points, generators, rectangle_cone, wrench_cone, ConeCache,
+    ConeWorkspace, Contact, HalfSpaces, Orientation, Stance,
+};
+use croc_kernel::problem::{
+    rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Problem,
+    ProblemKind, Region, Settings, State, Workspace,
+};
+use croc_kernel::solver::{solve_qp, DenseRows, QpSolution};
+use croc_kernel::{BoundaryConditions, Real, VariantId};
+
+/// Rows of a problem's workspace in the harness.
+const ROWS: usize = 2048;
+/// Rays of the cone workspace, and rows of a cone.
+const RAYS: usize = 1024;
+const CONE_ROWS: usize = 256;
+
+/// Storage for one float type, all in statics.
+struct Storage<F> {
+    problem: Workspace<F, ROWS>,
+    rays: ConeWorkspace<F, RAYS>,
+    cone: HalfSpaces<F, CONE_ROWS>,
+    cache: ConeCache<F, 4, CONE_ROWS>,
+}
+
+impl<F: Real> Storage<F> {
+    const fn new() -> Self {
+        Storage {
+            problem: Workspace::new(),
+            rays: ConeWorkspace::new(),
+            cone: HalfSpaces::new(),
+            cache: ConeCache::new(),
+        }
+    }
+}
+
+/// A `static` the single-threaded C caller hands out one `&mut` at a time.
+struct Static<T>(UnsafeCell<T>);
+
+// SAFETY: the harness is called from one thread, one entry point at a time.
+unsafe impl<T> Sync for Static<T> {}
+
+impl<T> Static<T> {
+    /// SAFETY: no other reference to the content may be alive.
+    #[allow(clippy::mut_from_ref)]
+    unsafe fn get(&self) -> &mut T {
+        unsafe { &mut *self.0.get() }
+    }
+}
+
+static STORAGE_F32: Static<Storage<f32>> = Static(UnsafeCell::new(Storage::new()));
+static STORAGE_F64: Static<Storage<f64>> = Static(UnsafeCell::new(Storage::new()));
+
+/// A rectangular foot as C passes it: centre, unit normal, length, width, mu.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct Foot<F> {
+    pub center: [F; 3],
+    pub normal: [F; 3],
+    pub length: F,
+    pub width: F,
+    pub mu: F,
+}
+
+fn contacts<F: Real>(feet: &[Foot<F>]) -> [Contact<'static, F>; 2] {
+    let mut out = [Contact::Point {
+        position: [F::ZERO; 3],
+        normal: [F::ZERO, F::ZERO, F::ONE],
+        mu: F::ONE,
+    }; 2];
+    for (slot, f) in out.iter_mut().zip(feet) {
+        *slot = Contact::Rectangle {
+            center: f.center,
+            orientation: Orientation::Normal(f.normal),
+            length: f.length,
+            width: f.width,
+            mu: f.mu,
+        };
+    }
+    out
+}
+
+/// Every generated function of every variant, through `VariantId`; a sum.
+fn variants<F: Real>(c0: [F; 3], c1: [F; 3], duration: F, y: [F; 3]) -> F {
     let bc = BoundaryConditions {
         c0,
         c1,
@@ -15,99 +112,300 @@ fn checksum<F: croc_kernel::Real>(c0: [F; 3], c1: [F; 3], duration: F, y: [F; 3]
         ..Default::default()
     };
     let g = [F::ZERO, F::ZERO, F::from_f64(-9.81)];
+    let half = F::from_f64(0.5);
     let mut sum = F::ZERO;
     for v in VariantId::ALL {
-        let w = v.wrench_points(&bc, &g);
-        let p = v.wrench_polynomial(&bc, &g);
+        let sums = [
+            v.wrench_points(&bc, &g).bezier_at(half).at(&y),
+            v.wrench_polynomial(&bc, &g).polynomial_at(half).at(&y),
+        ];
+        for x in sums.iter().flatten() {
+            sum += *x;
+        }
         let c = v.curve_polynomial(&bc);
-        for x in w.bezier_at(F::from_f64(0.5)).at(&y) {
-            sum += x;
-        }
-        for x in p.polynomial_at(F::from_f64(0.5)).at(&y) {
-            sum += x;
-        }
-        for x in c.position_at(F::from_f64(0.5)).at(&y) {
-            sum += x;
+        for p in [c.position_at(half), c.velocity_at(half), c.acceleration_at(half)] {
+            for x in p.at(&y) {
+                sum += x;
+            }
         }
         sum += v.acceleration_cost(&bc).at(&y);
-        sum += v.control_points(&bc).bezier_at(F::ONE).at(&y)[0];
+        let points = v.control_points(&bc);
+        sum += points.bezier_at(F::ONE).at(&y)[0];
+        sum += points.segment(F::ZERO, half).differences(F::ONE).bezier_at(half).at(&y)[0];
     }
     sum
 }
 
-/// Sum of every generated function of every variant (f64).
-#[no_mangle]
-pub extern "C" fn croc_check_f64(c0: &[f64; 3], c1: &[f64; 3], duration: f64, y: &[f64; 3]) -> f64 {
-    checksum(*c0, *c1, duration, *y)
-}
-
-/// Sum of every generated function of every variant (f32).
-#[no_mangle]
-pub extern "C" fn croc_check_f32(c0: &[f32; 3], c1: &[f32; 3], duration: f32, y: &[f32; 3]) -> f32 {
-    checksum(*c0, *c1, duration, *y)
-}
-
-/// A 0-step capturability test on one flat contact given as cone rows
-/// (`rows` 6-vectors, `H w_full <= 0`); returns the status as an integer
-/// (`Status` is `repr(C)`), or -1 for bad input.
-fn zero_step<F: croc_kernel::Real>(rows: &[[F; 6]], c0: [F; 3], dc0: [F; 3], duration: F) -> i32 {
-    use croc_kernel::problem::{solve, Cost, Formulation, Phase, Problem, ProblemKind, State, Workspace};
-    let zeros = [F::ZERO; 64];
-    let Some(rhs) = zeros.get(..rows.len()) else {
+/// The cone of `count` feet (1 or 2) by `wrench_cone`: its facets, or -1.
+fn cone<F: Real>(feet: &[Foot<F>], s: &mut Storage<F>) -> i32 {
+    let all = contacts(feet);
+    let Some(stance) = all.get(..feet.len().min(2)) else {
         return -1;
     };
-    let phases = [Phase::contact(rows, rhs)];
-    let Some(variant) = VariantId::from_name("c0_dc0_dc1_ddc1") else {
-        return -1;
-    };
-    let problem = Problem {
-        mass: F::from_f64(50.0),
-        gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
-        kind: ProblemKind::ZeroStep,
-        variant,
-        phases: &phases,
-        start: State { c: c0, dc: dc0, ddc: [F::ZERO; 3] },
-        goal: State::default(),
-        formulation: Formulation::Continuous,
-        cost: Cost::RobustMargin,
-        max_velocity: None,
-        max_acceleration: None,
-        margin: F::ZERO,
-        region: None,
-        settings: croc_kernel::Settings::new(),
-    };
-    let mut workspace = Workspace::<F, 512>::new();
-    match solve(&problem, &[duration], &mut workspace) {
-        Ok(solution) => solution.status as i32,
+    match wrench_cone(stance, &mut s.rays, &mut s.cone) {
+        Ok(()) => s.cone.facets as i32,
         Err(_) => -1,
     }
 }
 
-/// 0-step capturability in f64 (see `zero_step`).
-#[no_mangle]
-pub extern "C" fn croc_zero_step_f64(rows: *const [f64; 6], count: usize, c0: &[f64; 3], dc0: &[f64; 3], duration: f64) -> i32 {
-    if rows.is_null() || count > 64 {
+/// The same cone by the separate steps (points, generators, facets, the
+/// closed form): its facets when every path agrees, or -1.
+fn cone_by_steps<F: Real>(feet: &[Foot<F>], s: &mut Storage<F>) -> i32 {
+    let all = contacts(feet);
+    let Some(stance) = all.get(..feet.len().min(2)) else {
+        return -1;
+    };
+    let Ok(points) = contact_points(stance) else {
+        return -1;
+    };
+    let g = generators(&points);
+    if cone_facets(g.as_slice(), &mut s.rays, &mut s.cone).is_err() {
         return -1;
     }
-    // SAFETY: the caller passes `count` readable rows.
-    let rows = unsafe { core::slice::from_raw_parts(rows, count) };
-    zero_step(rows, *c0, *dc0, duration)
+    let facets = s.cone.facets;
+    if let [single] = stance {
+        match rectangle_cone(single) {
+            Ok(Some(rows)) if rows.len() == facets => {}
+            _ => return -1,
+        }
+    }
+    facets as i32
 }
 
-/// 0-step capturability in f32 (see `zero_step`).
-#[no_mangle]
-pub extern "C" fn croc_zero_step_f32(rows: *const [f32; 6], count: usize, c0: &[f32; 3], dc0: &[f32; 3], duration: f32) -> i32 {
-    if rows.is_null() || count > 64 {
-        return -1;
+/// The QP alone: nearest point to `target` in the box `|x| <= 1`.
+fn qp<F: Real>(target: [F; 3]) -> i32 {
+    let one = F::ONE;
+    let z = F::ZERO;
+    let rows = [
+        [one, z, z],
+        [-one, z, z],
+        [z, one, z],
+        [z, -one, z],
+        [z, z, one],
+        [z, z, -one],
+    ];
+    let rhs = [one; 6];
+    let identity = [[one, z, z], [z, one, z], [z, z, one]];
+    let two = F::from_f64(2.0);
+    let linear = target.map(|t| -two * t);
+    let identity = identity.map(|r| r.map(|v| two * v));
+    let dense = DenseRows {
+        rows: &rows,
+        rhs: &rhs,
+    };
+    let s: QpSolution<F, 3, 4> = solve_qp(&identity, &linear, &dense, &Settings::new());
+    s.status as i32
+}
+
+/// A walking-step query: the cones of `stances` (1 or 2 feet each) from
+/// the cache, then `kind` with every cost and formulation, and the duration
+/// searches. Writes the last answer and returns its status (or -1-code).
+fn step<F: Real>(
+    stances: &[&[Foot<F>]],
+    kind: ProblemKind,
+    start: State<F>,
+    goal: State<F>,
+    durations: &[F],
+    s: &mut Storage<F>,
+) -> i32 {
+    let feet: [[Contact<'static, F>; 2]; 3] = [
+        stances.first().map_or(contacts(&[]), |f| contacts(f)),
+        stances.get(1).map_or(contacts(&[]), |f| contacts(f)),
+        stances.get(2).map_or(contacts(&[]), |f| contacts(f)),
+    ];
+    let mut list = [Stance {
+        contacts: &[],
+        kinematics: None,
+    }; 3];
+    for ((slot, stance), contacts) in list.iter_mut().zip(stances).zip(&feet) {
+        slot.contacts = contacts.get(..stance.len().min(2)).unwrap_or(&[]);
     }
-    // SAFETY: the caller passes `count` readable rows.
-    let rows = unsafe { core::slice::from_raw_parts(rows, count) };
-    zero_step(rows, *c0, *dc0, duration)
+    let Some(list) = list.get(..stances.len()) else {
+        return -1;
+    };
+    let Ok(phases) = s.cache.phases(list, &mut s.rays) else {
+        return -2;
+    };
+    let variant = match kind {
+        ProblemKind::Transition => VariantId::from_name("c0_dc0_dc1_c1"),
+        _ => VariantId::from_name("c0_dc0_dc1_ddc1"),
+    };
+    let Some(variant) = variant else { return -3 };
+    let mut problem = Problem {
+        mass: F::from_f64(50.0),
+        gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
+        kind,
+        variant,
+        phases: phases.as_slice(),
+        start,
+        goal,
+        formulation: Formulation::Continuous,
+        cost: Cost::None,
+        max_velocity: None,
+        max_acceleration: None,
+        margin: F::ZERO,
+        region: None,
+        settings: Settings::new(),
+    };
+    if rows_needed(&problem, durations) > ROWS {
+        return -4;
+    }
+    let mut status = -5;
+    let high = F::from_f64(2.0);
+    for formulation in [
+        Formulation::Continuous,
+        Formulation::PointsPerPhase(6),
+        Formulation::TimeStep(F::from_f64(0.1)),
+    ] {
+        for cost in [Cost::None, Cost::Acceleration, Cost::Distance, Cost::RobustMargin] {
+            problem.formulation = formulation;
+            problem.cost = cost;
+            problem.region = (cost == Cost::RobustMargin).then_some(Region {
+                min: [-high, -high, F::ZERO],
+                max: [high, high, high],
+            });
+            match solve(&problem, durations, &mut s.problem) {
+                Ok(answer) => {
+                    if formulation == Formulation::Continuous && cost == Cost::None {
+                        status = answer.status as i32;
+                    }
+                    // Pieces are computed on demand: every phase's, once.
+                    if answer.pieces().count() != answer.phase_count {
+                        return -8;
+                    }
+                }
+                Err(_) => return -6,
+            }
+        }
+    }
+    problem.formulation = Formulation::Continuous;
+    problem.cost = Cost::None;
+    problem.region = None;
+    let candidates = [durations, durations];
+    if solve_first_feasible(&problem, &candidates, &mut s.problem).is_err()
+        || solve_best(&problem, &candidates, &mut s.problem).is_err()
+    {
+        return -7;
+    }
+    status
+}
+
+macro_rules! exports {
+    ($f:ty, $storage:ident, $variants:ident, $cone:ident, $steps:ident, $qp:ident, $step:ident) => {
+        /// Every generated function of every variant; a checksum.
+        #[no_mangle]
+        pub extern "C" fn $variants(c0: &[$f; 3], c1: &[$f; 3], duration: $f, y: &[$f; 3]) -> $f {
+            variants(*c0, *c1, duration, *y)
+        }
+
+        /// The facets of the cone of `count` (1 or 2) feet, or -1.
+        ///
+        /// # Safety
+        /// `feet` points to `count` readable feet.
+        #[no_mangle]
+        pub unsafe extern "C" fn $cone(feet: *const Foot<$f>, count: usize) -> i32 {
+            if feet.is_null() || count == 0 || count > 2 {
+                return -1;
+            }
+            // SAFETY: the caller passes `count` readable feet; one entry
+            // point runs at a time.
+            let (feet, s) = unsafe { (core::slice::from_raw_parts(feet, count), $storage.get()) };
+            cone(feet, s)
+        }
+
+        /// The same cone by the separate steps, or -1.
+        ///
+        /// # Safety
+        /// `feet` points to `count` readable feet.
+        #[no_mangle]
+        pub unsafe extern "C" fn $steps(feet: *const Foot<$f>, count: usize) -> i32 {
+            if feet.is_null() || count == 0 || count > 2 {
+                return -1;
+            }
+            // SAFETY: as for the cone.
+            let (feet, s) = unsafe { (core::slice::from_raw_parts(feet, count), $storage.get()) };
+            cone_by_steps(feet, s)
+        }
+
+        /// The QP on a box: the status of the nearest point to `target`.
+        #[no_mangle]
+        pub extern "C" fn $qp(target: &[$f; 3]) -> i32 {
+            qp(*target)
+        }
+
+        /// A step over `phases` (1-3) stances of `per_phase[i]` feet (1 or
+        /// 2) taken in order from `feet`: `kind` 0 transition, 1 zero-step,
+        /// 2 one-step; states as `[c, dc, ddc]`. The status of the
+        /// continuous feasibility answer, or a negative error.
+        ///
+        /// # Safety
+        /// `feet` holds the sum of `per_phase` feet, `per_phase` and
+        /// `durations` hold `phases` entries.
+        #[no_mangle]
+        pub unsafe extern "C" fn $step(
+            feet: *const Foot<$f>,
+            per_phase: *const usize,
+            durations: *const $f,
+            phases: usize,
+            kind: u32,
+            start: &[[$f; 3]; 3],
+            goal: &[[$f; 3]; 3],
+        ) -> i32 {
+            if feet.is_null() || per_phase.is_null() || durations.is_null() || phases == 0 || phases > 3 {
+                return -1;
+            }
+            // SAFETY: as documented; one entry point runs at a time.
+            let (per_phase, durations) = unsafe {
+                (
+                    core::slice::from_raw_parts(per_phase, phases),
+                    core::slice::from_raw_parts(durations, phases),
+                )
+            };
+            let total: usize = per_phase.iter().sum();
+            // SAFETY: as documented.
+            let feet = unsafe { core::slice::from_raw_parts(feet, total) };
+            let mut split: [&[Foot<$f>]; 3] = [&[]; 3];
+            let mut rest = feet;
+            for (slot, n) in split.iter_mut().zip(per_phase) {
+                let Some((head, tail)) = rest.split_at_checked(*n) else {
+                    return -1;
+                };
+                *slot = head;
+                rest = tail;
+            }
+            let kind = match kind {
+                0 => ProblemKind::Transition,
+                1 => ProblemKind::ZeroStep,
+                2 => ProblemKind::OneStep,
+                _ => return -1,
+            };
+            let state = |s: &[[$f; 3]; 3]| State { c: s[0], dc: s[1], ddc: s[2] };
+            // SAFETY: one entry point runs at a time.
+            let s = unsafe { $storage.get() };
+            step(
+                split.get(..phases).unwrap_or(&[]),
+                kind,
+                state(start),
+                state(goal),
+                durations,
+                s,
+            )
+        }
+    };
+}
+
+exports!(f32, STORAGE_F32, croc_variants_f32, croc_cone_f32, croc_cone_steps_f32, croc_qp_f32, croc_step_f32);
+exports!(f64, STORAGE_F64, croc_variants_f64, croc_cone_f64, croc_cone_steps_f64, croc_qp_f64, croc_step_f64);
+
+extern "C" {
+    /// Defined nowhere: referenced only if a panic path survives.
+    fn croc_kernel_panic_is_reachable() -> !;
 }
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
-    loop {}
+    // SAFETY: never called; a reference to it makes the link fail.
+    unsafe { croc_kernel_panic_is_reachable() }
 }
 
 /// The precompiled `core` of a std target references the unwinding

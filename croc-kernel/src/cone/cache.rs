@@ -5,7 +5,7 @@
 //! friction), compared exactly; a hash over their bits makes misses cheap.
 //! Least recently used entries are replaced. Fixed capacity, no heap.
 
-use super::contact::{contact_points, Contact, ContactPoints};
+use super::contact::{Contact, ContactPoints};
 use super::polar::{ConeWorkspace, HalfSpaces};
 use super::{wrench_cone, ConeError};
 use crate::problem::{Kinematics, Phase, MAX_PHASES};
@@ -17,6 +17,18 @@ struct Entry<F, const ROWS: usize> {
     hash: u64,
     key: ContactPoints<F>,
     cone: HalfSpaces<F, ROWS>,
+}
+
+impl<F: Real, const ROWS: usize> Entry<F, ROWS> {
+    const EMPTY: Self = Entry {
+        used: 0,
+        hash: 0,
+        key: ContactPoints {
+            len: 0,
+            points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); super::MAX_POINTS],
+        },
+        cone: HalfSpaces::new(),
+    };
 }
 
 /// Up to `ENTRIES` cones of up to `ROWS` rows each.
@@ -74,18 +86,10 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
     /// Bytes the cache occupies.
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
-    /// An empty cache.
-    pub fn new() -> Self {
+    /// An empty cache (a `const fn`: it can be a `static`).
+    pub const fn new() -> Self {
         ConeCache {
-            entries: core::array::from_fn(|_| Entry {
-                used: 0,
-                hash: 0,
-                key: ContactPoints {
-                    len: 0,
-                    points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); super::MAX_POINTS],
-                },
-                cone: HalfSpaces::new(),
-            }),
+            entries: [Entry::EMPTY; ENTRIES],
             zeros: [F::ZERO; ROWS],
             clock: 0,
             hits: 0,
@@ -106,15 +110,18 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
         workspace: &mut ConeWorkspace<F, RAYS>,
         pinned: u64,
     ) -> Result<usize, ConeError> {
-        let key = contact_points(contacts)?;
-        let hash = fnv(&key);
+        // The key is listed in the workspace (no copy on the stack);
+        // `wrench_cone` lists the same points there again.
+        super::contact::list_points(contacts, &mut workspace.points)?;
+        let key = &workspace.points;
+        let hash = fnv(key);
         self.clock += 1;
         let clock = self.clock;
         if let Some((i, e)) = self
             .entries
             .iter_mut()
             .enumerate()
-            .find(|(_, e)| e.used != 0 && e.hash == hash && same(&e.key, &key))
+            .find(|(_, e)| e.used != 0 && e.hash == hash && same(&e.key, key))
         {
             e.used = clock;
             self.hits += 1;
@@ -134,7 +141,7 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
             .ok_or(ConeError::CacheFull { capacity: ENTRIES })?;
         entry.used = 0; // stays empty if the computation fails
         wrench_cone(contacts, workspace, &mut entry.cone)?;
-        entry.key = key;
+        entry.key = workspace.points;
         entry.hash = hash;
         entry.used = clock;
         self.misses += 1;

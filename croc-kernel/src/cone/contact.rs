@@ -67,9 +67,23 @@ pub struct ContactPoints<F> {
 }
 
 impl<F: Real> ContactPoints<F> {
+    /// No point (a `const fn`).
+    pub const fn new() -> Self {
+        ContactPoints {
+            len: 0,
+            points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); MAX_POINTS],
+        }
+    }
+
     /// `(position, unit normal, mu)` of each point, in contact order.
     pub fn as_slice(&self) -> &[([F; 3], [F; 3], F)] {
         self.points.get(..self.len).unwrap_or(&[])
+    }
+}
+
+impl<F: Real> Default for ContactPoints<F> {
+    fn default() -> Self {
+        Self::new()
     }
 }
 
@@ -81,9 +95,23 @@ pub struct Generators<F> {
 }
 
 impl<F: Real> Generators<F> {
+    /// No generator (a `const fn`).
+    pub const fn new() -> Self {
+        Generators {
+            len: 0,
+            columns: [[F::ZERO; 6]; MAX_GENERATORS],
+        }
+    }
+
     /// The generators, four per contact point.
     pub fn as_slice(&self) -> &[[F; 6]] {
         self.columns.get(..self.len).unwrap_or(&[])
+    }
+}
+
+impl<F: Real> Default for Generators<F> {
+    fn default() -> Self {
+        Self::new()
     }
 }
 
@@ -245,13 +273,20 @@ pub(crate) fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<A
 
 /// Validates the contacts and lists their points.
 pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoints<F>, ConeError> {
+    let mut out = ContactPoints::new();
+    list_points(contacts, &mut out)?;
+    Ok(out)
+}
+
+/// [`contact_points`] into `out` (the workspaces' path: no copy on the stack).
+pub(crate) fn list_points<F: Real>(
+    contacts: &[Contact<'_, F>],
+    out: &mut ContactPoints<F>,
+) -> Result<(), ConeError> {
+    out.len = 0;
     if contacts.is_empty() {
         return Err(ConeError::NoContact);
     }
-    let mut out = ContactPoints {
-        len: 0,
-        points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); MAX_POINTS],
-    };
     let push = |out: &mut ContactPoints<F>, p: [F; 3], n: [F; 3], mu: F, contact: usize| {
         if !finite3(p) {
             return Err(ConeError::NonFinite { contact });
@@ -282,7 +317,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
             } => {
                 let n = unit_normal(normal, i)?;
                 length3(position, i, "position")?;
-                push(&mut out, position, n, friction(mu, i)?, i)?;
+                push(out, position, n, friction(mu, i)?, i)?;
             }
             Contact::Points { points, normal, mu } => {
                 let n = unit_normal(normal, i)?;
@@ -292,7 +327,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                 }
                 for p in points {
                     length3(*p, i, "position")?;
-                    push(&mut out, *p, n, mu, i)?;
+                    push(out, *p, n, mu, i)?;
                 }
             }
             Contact::Rectangle {
@@ -321,7 +356,7 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
                     (F::ONE, -F::ONE),
                 ] {
                     push(
-                        &mut out,
+                        out,
                         add(center, add(scale(hx, sx), scale(hy, sy))),
                         n,
                         mu,
@@ -331,17 +366,21 @@ pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoi
             }
         }
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The generators `[u_j; p x u_j]` of every point's inscribed 4-sided
 /// pyramid, `u_j = normalise(n + mu (sin t_j t1 + cos t_j t2))`,
 /// `t_j = pi/4 + j pi/2`.
 pub fn generators<F: Real>(points: &ContactPoints<F>) -> Generators<F> {
-    let mut out = Generators {
-        len: 0,
-        columns: [[F::ZERO; 6]; MAX_GENERATORS],
-    };
+    let mut out = Generators::new();
+    list_generators(points, &mut out);
+    out
+}
+
+/// [`generators`] into `out`.
+pub(crate) fn list_generators<F: Real>(points: &ContactPoints<F>, out: &mut Generators<F>) {
+    out.len = 0;
     let s = F::from_f64(core::f64::consts::FRAC_1_SQRT_2);
     // (sin t_j, cos t_j) for t_j = pi/4, 3pi/4, 5pi/4, 7pi/4.
     let angles = [(s, s), (s, -s), (-s, -s), (-s, s)];
@@ -357,5 +396,4 @@ pub fn generators<F: Real>(points: &ContactPoints<F>) -> Generators<F> {
             }
         }
     }
-    out
 }

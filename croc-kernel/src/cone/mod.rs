@@ -158,13 +158,18 @@ pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     workspace: &mut ConeWorkspace<F, RAYS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
-    let points = contact_points(contacts)?;
+    let ConeWorkspace {
+        points,
+        generators,
+        dd,
+    } = workspace;
+    contact::list_points(contacts, points)?;
+    contact::list_generators(points, generators);
     if let [single] = contacts {
         if let Some(rows) = rectangle_cone(single)? {
             out.set_facets(&rows, 6)?;
-            return polar::verify(out.rows(), generators(&points).as_slice());
+            return polar::verify(out.rows(), generators.as_slice());
         }
     }
-    let g = generators(&points);
-    cone_facets(g.as_slice(), workspace, out)
+    polar::facets(generators.as_slice(), dd, out)
 }

@@ -18,33 +18,53 @@
 //! H-representations without a heap; capacities are const generics and
 //! overflow is an error.
 
-use super::contact::MAX_GENERATORS;
+use super::contact::{ContactPoints, Generators, MAX_GENERATORS};
 use super::ConeError;
 use crate::real::Real;
 use crate::solver::dense::{dot, greater, solve_square};
 
-/// Scratch space for the double description: the current rays and the
-/// next ones, each with its tight set.
+/// Scratch space for a cone computation: the stance's points and
+/// generators, and the double description's rays (the current ones and the
+/// next ones, each with its tight set). Everything a cone needs beyond a
+/// few hundred bytes lives here, not on the stack.
 pub struct ConeWorkspace<F, const RAYS: usize> {
+    pub(crate) points: ContactPoints<F>,
+    pub(crate) generators: Generators<F>,
+    pub(crate) dd: Scratch<F, RAYS>,
+}
+
+/// The double description's arrays.
+pub(crate) struct Scratch<F, const RAYS: usize> {
     rays: [[F; 6]; RAYS],
     tight: [u128; RAYS],
     next: [[F; 6]; RAYS],
     next_tight: [u128; RAYS],
     values: [F; RAYS],
+    /// The unit generators.
+    unit: [[F; 6]; MAX_GENERATORS],
+    /// First their residuals during Gram-Schmidt, then their coordinates
+    /// in the span's basis.
+    coords: [[F; 6]; MAX_GENERATORS],
 }
 
 impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
     /// Bytes this workspace occupies.
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
-    /// An empty workspace.
-    pub fn new() -> Self {
+    /// An empty workspace (a `const fn`: it can be a `static`).
+    pub const fn new() -> Self {
         ConeWorkspace {
-            rays: [[F::ZERO; 6]; RAYS],
-            tight: [0; RAYS],
-            next: [[F::ZERO; 6]; RAYS],
-            next_tight: [0; RAYS],
-            values: [F::ZERO; RAYS],
+            points: ContactPoints::new(),
+            generators: Generators::new(),
+            dd: Scratch {
+                rays: [[F::ZERO; 6]; RAYS],
+                tight: [0; RAYS],
+                next: [[F::ZERO; 6]; RAYS],
+                next_tight: [0; RAYS],
+                values: [F::ZERO; RAYS],
+                unit: [[F::ZERO; 6]; MAX_GENERATORS],
+                coords: [[F::ZERO; 6]; MAX_GENERATORS],
+            },
         }
     }
 }
@@ -71,8 +91,8 @@ pub struct HalfSpaces<F, const ROWS: usize> {
 }
 
 impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
-    /// No rows.
-    pub fn new() -> Self {
+    /// No rows (a `const fn`: it can be a `static`).
+    pub const fn new() -> Self {
         HalfSpaces {
             len: 0,
             rows: [[F::ZERO; 6]; ROWS],
@@ -87,13 +107,21 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
         self.rows.get(..self.len).unwrap_or(&[])
     }
 
+    /// Empties it (the storage is kept as it is).
+    pub(crate) fn clear(&mut self) {
+        self.len = 0;
+        self.dimension = 0;
+        self.facets = 0;
+        self.peak_rays = 0;
+    }
+
     /// Replaces the content with `rows`, all facets of a `dimension`-D cone.
     pub(crate) fn set_facets(
         &mut self,
         rows: &[[F; 6]],
         dimension: usize,
     ) -> Result<(), ConeError> {
-        *self = HalfSpaces::new();
+        self.clear();
         for row in rows {
             self.push(*row)?;
         }
@@ -151,7 +179,17 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     ws: &mut ConeWorkspace<F, RAYS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
-    *out = HalfSpaces::new();
+    facets(generators, &mut ws.dd, out)
+}
+
+/// [`cone_facets`] on the double description's own arrays (the generators
+/// may live in the same workspace).
+pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
+    generators: &[[F; 6]],
+    ws: &mut Scratch<F, RAYS>,
+    out: &mut HalfSpaces<F, ROWS>,
+) -> Result<(), ConeError> {
+    out.clear();
     if generators.len() > MAX_GENERATORS {
         return Err(ConeError::TooManyPoints {
             capacity: MAX_GENERATORS / 4,
@@ -165,7 +203,7 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     let tol = F::DEGENERACY;
 
     // Unit generators (zero ones generate nothing).
-    let mut g = [[F::ZERO; 6]; MAX_GENERATORS];
+    let g = &mut ws.unit;
     let mut m = 0;
     for col in generators {
         if !col.iter().all(|v| v.is_finite()) {
@@ -179,12 +217,16 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     if m == 0 {
         return Err(ConeError::NoContact);
     }
+    let g = &ws.unit;
 
     // Orthonormal basis of span(G): Gram-Schmidt, largest residual first.
     let mut basis = [[F::ZERO; 6]; 6];
     let mut chosen = [0usize; 6];
     let mut r = 0;
-    let mut residual = g;
+    let residual = &mut ws.coords;
+    for (res, gj) in residual.iter_mut().zip(g.iter()).take(m) {
+        *res = *gj;
+    }
     while r < 6 {
         let mut best: Option<(usize, F)> = None;
         for (j, res) in residual.iter().enumerate().take(m) {
@@ -207,15 +249,18 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     }
     out.dimension = r;
 
-    // Generators in that basis (coordinates beyond r are zero).
-    let mut coords = [[F::ZERO; 6]; MAX_GENERATORS];
+    // Generators in that basis (coordinates beyond r are zero), over the
+    // residuals, which are no longer needed.
+    let coords = &mut ws.coords;
     for (c, gj) in coords.iter_mut().zip(g.iter()).take(m) {
+        *c = [F::ZERO; 6];
         for (k, q) in basis.iter().enumerate().take(r) {
             if let Some(v) = c.get_mut(k) {
                 *v = dot(gj, q);
             }
         }
     }
+    let coords = &ws.coords;
 
     // The simplicial start: rays with b_i . ray_k = -delta_ik on the chosen generators.
     let mut b = [[F::ZERO; 6]; 6];
@@ -415,7 +460,7 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     }
     let facets = out.facets;
     if let Some(rows) = out.rows.get_mut(..facets) {
-        rows.sort_unstable_by(|a, b| lexicographic(a, b));
+        sort_rows(rows);
     }
     verify(out.rows(), g.get(..m).unwrap_or(&[]))
 }
@@ -490,10 +535,33 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F
     }
 }
 
+/// Sorts rows into [`lexicographic`] order, in place (insertion sort,
+/// stable).
+///
+/// Written here because `core`'s sorts keep a panic path
+/// (`panic_on_ord_violation`, for comparators that are not total orders)
+/// that the optimiser cannot remove even when the order is total, and the
+/// kernel must link with no reachable panic. A cone has at most a few
+/// hundred rows, sorted once: quadratic work is noise next to the double
+/// description that produced them.
+pub(crate) fn sort_rows<F: Real>(rows: &mut [[F; 6]]) {
+    for i in 1..rows.len() {
+        let mut j = i;
+        while j > 0 {
+            match rows.get_mut(j - 1..=j) {
+                Some([a, b]) if lexicographic(a, b) == core::cmp::Ordering::Greater => {
+                    core::mem::swap(a, b);
+                    j -= 1;
+                }
+                _ => break,
+            }
+        }
+    }
+}
+
 /// Lexicographic order on rows, a total order even with NaN entries (they
-/// sort after every number, equal to each other) so that `sort_unstable_by`
-/// can never see an inconsistent order (it may panic on one since Rust
-/// 1.81). Numbers compare as `partial_cmp` does (`-0 = 0`).
+/// sort after every number, equal to each other). Numbers compare as
+/// `partial_cmp` does (`-0 = 0`).
 pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Ordering {
     use core::cmp::Ordering;
     for (x, y) in a.iter().zip(b) {
@@ -512,7 +580,7 @@ pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Order
 
 #[cfg(test)]
 mod tests {
-    use super::{lexicographic, verify};
+    use super::{lexicographic, sort_rows, verify};
     use crate::cone::ConeError;
     use core::cmp::Ordering;
 
@@ -567,9 +635,15 @@ mod tests {
             }
         }
         let mut many: [[f64; 6]; 70] = core::array::from_fn(|i| rows[(i * 5) % rows.len()]);
-        many.sort_unstable_by(lexicographic);
+        let mut reference = many;
+        sort_rows(&mut many);
         for w in many.windows(2) {
             assert_ne!(lexicographic(&w[0], &w[1]), Ordering::Greater);
         }
+        // The same order as core's (stable) sort, row for row (NaN rows
+        // compared by bits).
+        reference.sort_by(lexicographic);
+        let bits = |r: &[f64; 6]| r.map(f64::to_bits);
+        assert!(many.iter().zip(&reference).all(|(a, b)| bits(a) == bits(b)));
     }
 }

@@ -96,6 +96,6 @@ pub fn rectangle_cone<F: Real>(
         ];
         *row = super::polar::unit(full).ok_or(ConeError::Numerical)?;
     }
-    rows.sort_unstable_by(super::polar::lexicographic);
+    super::polar::sort_rows(&mut rows);
     Ok(Some(rows))
 }

@@ -13,53 +13,96 @@
 //! constraints with arbitrary directions.
 
 use super::{
-    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Support, WrenchCone,
-    MAX_PHASES,
+    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Solution, Support,
+    WrenchCone, MAX_PHASES,
 };
 use crate::curve::{
-    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchPoints,
+    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, CurvePolynomial, Points,
+    WrenchPoints,
 };
 use crate::real::Real;
 use crate::solver::dense::greater;
-use crate::variant::Variant;
+use crate::variant::{Variant, VariantInfo};
 
-/// The assembled rows `E y <= e`, normalised, with their origins.
+/// Everything a solve needs beyond a few hundred bytes of stack: the
+/// assembled rows `E y <= e` (normalised, with their origins), the wrench
+/// curve being cut into rows, and the answer. A `const fn` builds it, so it
+/// can be a `static`; its size is fixed by the row capacity `ROWS`.
 pub struct Workspace<F, const ROWS: usize> {
+    pub(super) rows: RowStore<F, ROWS>,
+    pub(super) curve: CurveScratch<F>,
+    pub(super) solution: Solution<F>,
+}
+
+/// The rows of the last solve.
+pub(super) struct RowStore<F, const ROWS: usize> {
     pub(super) len: usize,
+    /// The problem's margin, subtracted from every dynamic row.
     pub(super) margin: F,
-    pub(super) rows: [[F; 3]; ROWS],
+    pub(super) e: [[F; 3]; ROWS],
     pub(super) rhs: [F; ROWS],
     pub(super) origin: [RowOrigin; ROWS],
 }
 
+/// The wrench curve of the problem and the piece of it a phase constrains.
+pub(super) struct CurveScratch<F> {
+    pub(super) w: WrenchPoints<F>,
+    pub(super) piece: WrenchPoints<F>,
+}
+
 impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
-    /// Bytes this workspace occupies (put it in a static or on the heap for
-    /// thousands of rows).
+    /// Bytes this workspace occupies.
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
-    /// An empty workspace.
-    pub fn new() -> Self {
+    /// An empty workspace (a `const fn`: it can be a `static`).
+    pub const fn new() -> Self {
         Workspace {
-            len: 0,
-            margin: F::ZERO,
-            rows: [[F::ZERO; 3]; ROWS],
-            rhs: [F::ZERO; ROWS],
-            origin: [RowOrigin::default(); ROWS],
+            rows: RowStore {
+                len: 0,
+                margin: F::ZERO,
+                e: [[F::ZERO; 3]; ROWS],
+                rhs: [F::ZERO; ROWS],
+                origin: [RowOrigin::NONE; ROWS],
+            },
+            curve: CurveScratch {
+                w: WrenchPoints::EMPTY,
+                piece: WrenchPoints::EMPTY,
+            },
+            solution: Solution::EMPTY,
         }
     }
 
     /// The rows assembled by the last solve.
     pub fn rows(&self) -> &[[F; 3]] {
-        self.rows.get(..self.len).unwrap_or(&[])
+        self.rows.rows()
     }
 
     /// Their right-hand sides.
     pub fn rhs(&self) -> &[F] {
-        self.rhs.get(..self.len).unwrap_or(&[])
+        self.rows.rhs()
     }
 
     /// Their origins.
     pub fn origins(&self) -> &[RowOrigin] {
+        self.rows.origins()
+    }
+
+    /// The answer of the last solve (empty before the first).
+    pub fn solution(&self) -> &Solution<F> {
+        &self.solution
+    }
+}
+
+impl<F: Real, const ROWS: usize> RowStore<F, ROWS> {
+    pub(super) fn rows(&self) -> &[[F; 3]] {
+        self.e.get(..self.len).unwrap_or(&[])
+    }
+
+    pub(super) fn rhs(&self) -> &[F] {
+        self.rhs.get(..self.len).unwrap_or(&[])
+    }
+
+    pub(super) fn origins(&self) -> &[RowOrigin] {
         self.origin.get(..self.len).unwrap_or(&[])
     }
 }
@@ -107,7 +150,7 @@ fn degenerate<F: Real>() -> F {
 /// Appends rows, normalising each and dropping those that carry no
 /// information about `y` (see the module documentation).
 pub(super) struct Assembler<'w, F, const ROWS: usize> {
-    pub(super) ws: &'w mut Workspace<F, ROWS>,
+    pub(super) rows: &'w mut RowStore<F, ROWS>,
     pub(super) needed: usize,
     /// The first row violated whatever `y` (stored as `0 y <= -1`).
     pub(super) contradiction: Option<usize>,
@@ -139,7 +182,7 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         }
         let mut rhs = rhs / norm;
         if origin.kind == RowKind::Dynamic {
-            rhs -= self.ws.margin;
+            rhs -= self.rows.margin;
         }
         self.store(row.map(|v| v / norm), rhs, origin);
     }
@@ -147,14 +190,14 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
     /// Appends a row; past the capacity only counts it. Returns its index.
     fn store(&mut self, row: [F; 3], rhs: F, origin: RowOrigin) -> Option<usize> {
         self.needed += 1;
-        let i = self.ws.len;
+        let i = self.rows.len;
         let (r, e, o) = (
-            self.ws.rows.get_mut(i)?,
-            self.ws.rhs.get_mut(i)?,
-            self.ws.origin.get_mut(i)?,
+            self.rows.e.get_mut(i)?,
+            self.rows.rhs.get_mut(i)?,
+            self.rows.origin.get_mut(i)?,
         );
         (*r, *e, *o) = (row, rhs, origin);
-        self.ws.len += 1;
+        self.rows.len += 1;
         Some(i)
     }
 
@@ -435,6 +478,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     p: &Problem<'_, F, V>,
     durations: &[F],
     bc: &BoundaryConditions<F>,
+    scratch: &mut CurveScratch<F>,
     asm: &mut Assembler<'_, F, ROWS>,
 ) {
     let v = p.variant;
@@ -443,8 +487,10 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     let degree = F::from_f64(v.info().degree as f64);
     match p.formulation {
         Formulation::Continuous => {
-            let w: WrenchPoints<F> = v.wrench_points(bc, &p.gravity);
-            let c: ControlPoints<F> = v.control_points(bc);
+            v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
+            let w = &scratch.w;
+            let mut c = ControlPoints::EMPTY;
+            v.control_points_into(bc, &mut c);
             let dc = c.differences(degree / total);
             let ddc = dc.differences((degree - F::ONE) / total);
             // A straight line (degree 1) has the zero acceleration: one point.
@@ -454,16 +500,23 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
                 ddc
             };
             let scales = Scales {
-                w: WrenchScale::of(&w, false),
+                w: WrenchScale::of(w, false),
                 c: PointScale::of(&c, false),
                 dc: PointScale::of(&dc, false),
                 ddc: PointScale::of(&ddc, false),
             };
             for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
-                let (wp, cp) = (w.segment(*from, *to), c.segment(*from, *to));
-                let (dcp, ddcp) = (dc.segment(*from, *to), ddc.segment(*from, *to));
+                // The piece is cut in place, in the workspace: a wrench
+                // curve is a kilobyte or two, too much to copy on the stack.
+                scratch.piece = scratch.w;
+                scratch.piece.restrict(*from, *to);
+                let (cp, dcp, ddcp) = (
+                    c.segment(*from, *to),
+                    dc.segment(*from, *to),
+                    ddc.segment(*from, *to),
+                );
                 let at = PointConstraints {
-                    w: &wp,
+                    w: &scratch.piece,
                     c: &cp,
                     dc: &dcp,
                     ddc: &ddcp,
@@ -472,10 +525,12 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
             }
         }
         Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
-            let w = v.wrench_polynomial(bc, &p.gravity);
-            let c = v.curve_polynomial(bc);
+            v.wrench_polynomial_into(bc, &p.gravity, &mut scratch.w);
+            let w = &scratch.w;
+            let mut c = CurvePolynomial::EMPTY;
+            v.curve_polynomial_into(bc, &mut c);
             let scales = Scales {
-                w: WrenchScale::of(&w, true),
+                w: WrenchScale::of(w, true),
                 c: PointScale::of(&c.position, true),
                 dc: PointScale::of(&c.velocity, true),
                 ddc: PointScale::of(&c.acceleration, true),
@@ -492,10 +547,10 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
                         dc: core::slice::from_ref(&dcj),
                         ddc: core::slice::from_ref(&ddcj),
                     };
-                    let before = asm.ws.len;
+                    let before = asm.rows.len;
                     phase_rows(p, i, &at, &scales, asm);
                     // The rows of this sample are numbered by the sample.
-                    for o in asm.ws.origin.iter_mut().take(asm.ws.len).skip(before) {
+                    for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
                         o.point = u16::try_from(j).unwrap_or(u16::MAX);
                     }
                 }
@@ -554,39 +609,112 @@ fn sample_fraction<F: Real, V: Variant>(
     }
 }
 
-/// An upper bound on the rows `problem` assembles, known before assembling.
-pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: &[F]) -> usize {
-    let continuous = problem.formulation == Formulation::Continuous;
-    let info = problem.variant.info();
+/// How one phase is sampled, for [`rows_for`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sampling {
+    /// The continuous formulation: every control point of the phase's pieces.
+    Continuous,
+    /// This many samples in the phase (`PointsPerPhase(k)`: `k`;
+    /// `TimeStep(dt)` over a duration `d`: `ceil(d / dt) + 1`).
+    Samples(usize),
+}
+
+/// What decides the rows of one phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PhaseShape {
+    /// Rows of its wrench cone, or `None` for flight.
+    pub cone_rows: Option<usize>,
+    /// Rows of its kinematic constraints (0 without).
+    pub kinematic_rows: usize,
+    /// How it is sampled.
+    pub sampling: Sampling,
+}
+
+/// What decides the rows a problem assembles, without its numbers: enough
+/// to size a [`Workspace`] at compile time with [`rows_for`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shape<'a> {
+    /// The curve variant (`V::INFO` for a generated type).
+    pub variant: VariantInfo,
+    /// The phases.
+    pub phases: &'a [PhaseShape],
+    /// Whether the problem has a [`Region`].
+    pub region: bool,
+    /// Whether it bounds the velocity.
+    pub max_velocity: bool,
+    /// Whether it bounds the acceleration.
+    pub max_acceleration: bool,
+}
+
+/// An upper bound on the rows a problem of this shape assembles, as a
+/// `const fn`: `Workspace<F, { rows_for(&SHAPE) }>` fits the problem by
+/// construction. [`rows_needed`] is this function on a problem's shape.
+pub const fn rows_for(shape: &Shape<'_>) -> usize {
+    let n = shape.variant.degree;
     let mut total: usize = 0;
-    for (i, ph) in problem.phases.iter().enumerate() {
-        let samples = samples_in_phase(problem, durations, i);
-        // Continuous: c has degree + 1 points, dc degree, ddc degree - 1.
-        let (w_points, c_points, dc_points, ddc_points) = if continuous {
-            let n = info.degree;
-            (samples, n + 1, n, n.saturating_sub(1).max(1))
+    let mut rest = shape.phases;
+    while let [phase, tail @ ..] = rest {
+        rest = tail;
+        // Continuous: w has wrench_degree + 1 points, c degree + 1, dc
+        // degree, ddc degree - 1 (one point, zero, for a line).
+        let (w_points, c_points, dc_points, ddc_points) = match phase.sampling {
+            Sampling::Continuous => {
+                let ddc = if n > 1 { n - 1 } else { 1 };
+                (shape.variant.wrench_degree + 1, n + 1, n, ddc)
+            }
+            Sampling::Samples(k) => (k, k, k, k),
+        };
+        let support = match phase.cone_rows {
+            Some(rows) => w_points.saturating_mul(rows),
+            None => ddc_points.saturating_mul(6),
+        };
+        let region = if shape.region { 6 } else { 0 };
+        let per_position = phase.kinematic_rows.saturating_add(region);
+        let velocity = if shape.max_velocity {
+            dc_points.saturating_mul(6)
         } else {
-            (samples, samples, samples, samples)
+            0
         };
-        let support = match ph.support {
-            Support::Contact(cone) => w_points.saturating_mul(cone.h_rows.len()),
-            Support::Flight => ddc_points.saturating_mul(6),
+        let acceleration = if shape.max_acceleration {
+            ddc_points.saturating_mul(6)
+        } else {
+            0
         };
-        let per_position = ph.kinematics.map_or(0, |k| k.rows.len())
-            + if problem.region.is_some() { 6 } else { 0 };
-        let rows = support
+        total = total
+            .saturating_add(support)
             .saturating_add(c_points.saturating_mul(per_position))
-            .saturating_add(if problem.max_velocity.is_some() {
-                dc_points.saturating_mul(6)
-            } else {
-                0
-            })
-            .saturating_add(if problem.max_acceleration.is_some() {
-                ddc_points.saturating_mul(6)
-            } else {
-                0
-            });
-        total = total.saturating_add(rows);
+            .saturating_add(velocity)
+            .saturating_add(acceleration);
     }
     total
+}
+
+/// An upper bound on the rows `problem` assembles, known before assembling.
+pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: &[F]) -> usize {
+    let mut phases = [PhaseShape {
+        cone_rows: None,
+        kinematic_rows: 0,
+        sampling: Sampling::Continuous,
+    }; MAX_PHASES];
+    let count = problem.phases.len().min(MAX_PHASES);
+    for (i, (slot, ph)) in phases.iter_mut().zip(problem.phases).enumerate() {
+        *slot = PhaseShape {
+            cone_rows: match ph.support {
+                Support::Contact(cone) => Some(cone.h_rows.len()),
+                Support::Flight => None,
+            },
+            kinematic_rows: ph.kinematics.map_or(0, |k| k.rows.len()),
+            sampling: match problem.formulation {
+                Formulation::Continuous => Sampling::Continuous,
+                _ => Sampling::Samples(samples_in_phase(problem, durations, i)),
+            },
+        };
+    }
+    rows_for(&Shape {
+        variant: problem.variant.info(),
+        phases: phases.get(..count).unwrap_or(&[]),
+        region: problem.region.is_some(),
+        max_velocity: problem.max_velocity.is_some(),
+        max_acceleration: problem.max_acceleration.is_some(),
+    })
 }

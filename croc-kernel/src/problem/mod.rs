@@ -15,9 +15,10 @@ mod solve;
 mod validate;
 
 pub use crate::solver::{Settings, Status};
-pub use assembly::{rows_needed, Workspace};
+pub use assembly::{rows_for, rows_needed, PhaseShape, Sampling, Shape, Workspace};
 pub use solve::{solve, solve_best, solve_first_feasible};
 
+use crate::curve::ControlPoints;
 use crate::real::Real;
 use crate::variant::Constraint;
 use crate::variants::VariantId;
@@ -363,6 +364,16 @@ pub struct RowOrigin {
     pub row: u16,
 }
 
+impl RowOrigin {
+    /// The default origin, as a constant.
+    pub const NONE: RowOrigin = RowOrigin {
+        phase: 0,
+        kind: RowKind::Dynamic,
+        point: 0,
+        row: 0,
+    };
+}
+
 /// Constraint families.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RowKind {
@@ -413,13 +424,23 @@ pub struct CurvePiece<F> {
 }
 
 impl<F: Real> CurvePiece<F> {
+    /// No curve (a constant).
+    pub const EMPTY: Self = CurvePiece {
+        t_min: F::ZERO,
+        t_max: F::ZERO,
+        len: 0,
+        points: [[F::ZERO; 3]; MAX_CURVE_POINTS],
+    };
+
     /// The control points in use.
     pub fn control_points(&self) -> &[[F; 3]] {
         self.points.get(..self.len).unwrap_or(&[])
     }
 }
 
-/// The answer to one problem with one set of durations.
+/// The answer to one problem with one set of durations. It lives in the
+/// [`Workspace`] that solved it ([`solve`] returns a reference; copy it to
+/// keep it past the next solve).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Solution<F> {
     /// How the solve ended.
@@ -428,9 +449,8 @@ pub struct Solution<F> {
     pub y: [F; 3],
     /// The whole CoM curve on `[0, T]`.
     pub curve: CurvePiece<F>,
-    /// The curve split at the phase boundaries.
-    pub pieces: [CurvePiece<F>; MAX_PHASES],
-    /// Number of phases (pieces in use).
+    /// Number of phases ([`Solution::piece`] splits the curve at their
+    /// boundaries).
     pub phase_count: usize,
     /// The cost at `y` (`None` for feasibility and margin problems).
     pub cost: Option<F>,
@@ -456,4 +476,69 @@ pub struct Solution<F> {
     pub rows: usize,
     /// For `Infeasible`: the certificate.
     pub certificate: Option<Infeasibility<F>>,
+    /// The curve's control points, affine in `y` (pieces are cut from them).
+    pub(crate) points: ControlPoints<F>,
+    /// Each phase's span as fractions of the whole duration.
+    pub(crate) spans: [(F, F); MAX_PHASES],
+}
+
+impl<F: Real> Solution<F> {
+    /// No answer (before the first solve, or after an input error): status
+    /// `NumericalError`, no curve.
+    pub const EMPTY: Self = Solution {
+        status: Status::NumericalError,
+        y: [F::ZERO; 3],
+        curve: CurvePiece::EMPTY,
+        phase_count: 0,
+        cost: None,
+        margin: None,
+        unbounded_margin: None,
+        max_violation: F::ZERO,
+        tolerance: F::ZERO,
+        iterations: 0,
+        rows: 0,
+        certificate: None,
+        points: ControlPoints::EMPTY,
+        spans: [(F::ZERO, F::ZERO); MAX_PHASES],
+    };
+
+    /// The piece of the curve in phase `phase` (control points on the
+    /// phase's own time span), computed on demand.
+    pub fn piece(&self, phase: usize) -> Option<CurvePiece<F>> {
+        if phase >= self.phase_count {
+            return None;
+        }
+        let (from, to) = *self.spans.get(phase)?;
+        let total = self.curve.t_max;
+        Some(curve_piece(
+            &self.points.segment(from, to),
+            &self.y,
+            from * total,
+            to * total,
+        ))
+    }
+
+    /// Every phase's piece, in order.
+    pub fn pieces(&self) -> impl Iterator<Item = CurvePiece<F>> + '_ {
+        (0..self.phase_count).filter_map(|i| self.piece(i))
+    }
+}
+
+/// The control points `points` evaluated at `y`, on `[t_min, t_max]`.
+pub(crate) fn curve_piece<F: Real>(
+    points: &ControlPoints<F>,
+    y: &[F; 3],
+    t_min: F,
+    t_max: F,
+) -> CurvePiece<F> {
+    let mut out = CurvePiece {
+        t_min,
+        t_max,
+        len: points.len(),
+        points: [[F::ZERO; 3]; MAX_CURVE_POINTS],
+    };
+    for (dst, p) in out.points.iter_mut().zip(points.iter()) {
+        *dst = p.at(y);
+    }
+    out
 }

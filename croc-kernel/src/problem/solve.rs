@@ -1,25 +1,35 @@
 //! Solving: the cost as a QP objective, the active-set solve, the robust
 //! margin LP, certificates, and the search over duration combinations.
 
-use super::assembly::{assemble, boundary, phase_spans, y_scale, Assembler};
+use super::assembly::{assemble, boundary, phase_spans, y_scale, Assembler, RowStore};
 use super::validate::validate;
 use super::{
-    rows_needed, Cost, CurvePiece, Infeasibility, Problem, ProblemError, RowKind, RowOrigin,
-    Solution, Status, Workspace, MAX_PHASES,
+    curve_piece, rows_needed, Cost, Infeasibility, Problem, ProblemError, RowKind, RowOrigin,
+    Solution, Status, Workspace,
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
 use crate::solver::dense::solve_square;
 use crate::solver::{solve_qp, DenseRows, QpSolution, RowSet, Settings};
 use crate::variant::Variant;
-use crate::MAX_CURVE_POINTS;
 
-/// Solves `problem` with one duration per phase.
-pub fn solve<F: Real, V: Variant, const ROWS: usize>(
+/// Solves `problem` with one duration per phase. The answer is written
+/// into the workspace, which also keeps the assembled rows (for
+/// inspection, and for the certificate's row indices); the reference
+/// returned points there.
+pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    workspace: &mut Workspace<F, ROWS>,
-) -> Result<Solution<F>, ProblemError> {
+    workspace: &'w mut Workspace<F, ROWS>,
+) -> Result<&'w Solution<F>, ProblemError> {
+    let Workspace {
+        rows,
+        curve,
+        solution,
+    } = workspace;
+    // Whatever happens next, no answer of an earlier problem stays behind.
+    rows.len = 0;
+    *solution = Solution::EMPTY;
     validate(problem, durations)?;
     let needed = rows_needed(problem, durations);
     if needed > ROWS {
@@ -30,31 +40,30 @@ pub fn solve<F: Real, V: Variant, const ROWS: usize>(
     }
     let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
     let bc = boundary(problem, total);
-    let points = problem.variant.control_points(&bc);
-    workspace.len = 0;
-    workspace.margin = problem.margin;
+    let mut points = ControlPoints::EMPTY;
+    problem.variant.control_points_into(&bc, &mut points);
+    rows.margin = problem.margin;
     let mut asm = Assembler {
-        ws: workspace,
+        rows,
         needed: 0,
         contradiction: None,
         y_scale: y_scale(&points),
     };
-    assemble(problem, durations, &bc, &mut asm);
+    assemble(problem, durations, &bc, curve, &mut asm);
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
+        rows.len = 0;
         return Err(ProblemError::Capacity {
             needed,
             capacity: ROWS,
         });
     }
+    let rows: &RowStore<F, ROWS> = rows;
 
     // The QP: cost y^T G y / 2 + a^T y.
     let (hessian, linear, constant) = objective(problem, &bc, &points);
     let settings = problem.settings;
-    let dense = DenseRows {
-        rows: workspace.rows(),
-        rhs: workspace.rhs(),
-    };
+    let dense = dense_rows(rows);
     let mut qp: QpSolution<F, 3, 4> = if contradiction.is_some() {
         // Infeasible whatever y: report the unconstrained minimiser.
         let none = DenseRows {
@@ -70,7 +79,7 @@ pub fn solve<F: Real, V: Variant, const ROWS: usize>(
     };
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
-        let margin = max_margin(workspace, reference_point(problem), &settings);
+        let margin = max_margin(rows, reference_point(problem), &settings);
         qp.iterations += margin.iterations;
         match margin.outcome {
             MarginOutcome::Maximum(y) => qp.x = y,
@@ -80,56 +89,46 @@ pub fn solve<F: Real, V: Variant, const ROWS: usize>(
         }
     }
     let y = qp.x;
-    let mut solution = Solution {
-        status: qp.status,
-        y,
-        curve: piece(&points, &y, F::ZERO, total),
-        pieces: [piece(&points, &y, F::ZERO, F::ZERO); MAX_PHASES],
-        phase_count: problem.phases.len(),
-        // Every cost is a squared norm or an integral of one: rounding in
-        // `y^T G y / 2 + a^T y + c` below zero carries no information.
-        cost: match problem.cost {
-            Cost::None | Cost::RobustMargin => None,
-            _ => Some((qp.objective + constant).max(F::ZERO)),
-        },
-        margin: dynamic_margin(workspace, &y),
-        unbounded_margin,
-        max_violation: max_violation(&dense_rows(workspace), &y),
-        tolerance: settings.tolerance,
-        iterations: qp.iterations,
-        rows: workspace.len,
-        certificate: None,
+    // Field by field: the answer is built in place, not on the stack.
+    let s = solution;
+    s.status = qp.status;
+    s.y = y;
+    s.curve = curve_piece(&points, &y, F::ZERO, total);
+    s.phase_count = problem.phases.len();
+    // Every cost is a squared norm or an integral of one: rounding in
+    // `y^T G y / 2 + a^T y + c` below zero carries no information.
+    s.cost = match problem.cost {
+        Cost::None | Cost::RobustMargin => None,
+        _ => Some((qp.objective + constant).max(F::ZERO)),
     };
-    let spans = phase_spans(durations, total);
-    for (slot, (from, to)) in solution
-        .pieces
-        .iter_mut()
-        .zip(spans)
-        .take(problem.phases.len())
-    {
-        *slot = piece(&points.segment(from, to), &y, from * total, to * total);
+    s.margin = dynamic_margin(rows, &y);
+    s.unbounded_margin = unbounded_margin;
+    s.max_violation = max_violation(&dense, &y);
+    s.tolerance = settings.tolerance;
+    s.iterations = qp.iterations;
+    s.rows = rows.len;
+    s.points = points;
+    s.spans = phase_spans(durations, total);
+    if s.status == Status::Feasible && s.max_violation > settings.tolerance {
+        s.status = Status::NumericalError;
     }
-    let within = solution.max_violation <= settings.tolerance;
-    if solution.status == Status::Feasible && !within {
-        solution.status = Status::NumericalError;
-    }
-    solution.certificate = match (contradiction, qp.certificate) {
-        (Some(row), _) => Some(single_row_certificate(workspace, row)),
-        (None, Some(cert)) => Some(infeasibility(workspace, &cert)),
+    s.certificate = match (contradiction, qp.certificate) {
+        (Some(row), _) => Some(single_row_certificate(rows, row)),
+        (None, Some(cert)) => Some(infeasibility(rows, &cert)),
         (None, None) => None,
     };
     // An infeasibility claim stands only with a certificate that checks.
-    if let Some(cert) = &solution.certificate {
+    if let Some(cert) = &s.certificate {
         if !(cert.residual <= settings.tolerance && cert.gap < -settings.tolerance) {
-            solution.status = Status::NumericalError;
+            s.status = Status::NumericalError;
         }
     }
-    Ok(solution)
+    Ok(s)
 }
 
 /// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j = -1`.
 fn single_row_certificate<F: Real, const ROWS: usize>(
-    ws: &Workspace<F, ROWS>,
+    ws: &RowStore<F, ROWS>,
     row: usize,
 ) -> Infeasibility<F> {
     let residual = ws
@@ -149,7 +148,7 @@ fn single_row_certificate<F: Real, const ROWS: usize>(
 /// The QP's Farkas combination, with the rows' origins and its residual
 /// and gap recomputed on the assembled rows.
 fn infeasibility<F: Real, const ROWS: usize>(
-    ws: &Workspace<F, ROWS>,
+    ws: &RowStore<F, ROWS>,
     cert: &crate::solver::Certificate<F, 4>,
 ) -> Infeasibility<F> {
     let mut out = Infeasibility {
@@ -239,7 +238,7 @@ fn objective<F: Real, V: Variant>(
     }
 }
 
-fn dense_rows<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>) -> DenseRows<'_, F, 3> {
+fn dense_rows<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>) -> DenseRows<'_, F, 3> {
     DenseRows {
         rows: ws.rows(),
         rhs: ws.rhs(),
@@ -256,7 +255,7 @@ fn max_violation<F: Real>(rows: &impl RowSet<F, 3>, y: &[F; 3]) -> F {
 
 /// Smallest slack over the dynamic rows (the margin already subtracted from
 /// their right-hand sides is added back, so this is the distance to the cone).
-fn dynamic_margin<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>, y: &[F; 3]) -> Option<F> {
+fn dynamic_margin<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, y: &[F; 3]) -> Option<F> {
     ws.rows()
         .iter()
         .zip(ws.rhs())
@@ -269,7 +268,7 @@ fn dynamic_margin<F: Real, const ROWS: usize>(ws: &Workspace<F, ROWS>, y: &[F; 3
 /// The assembled rows with a margin column: dynamic rows read
 /// `E_j y + t <= e_j`, the others `E_j y <= e_j`.
 struct MarginRows<'a, F, const ROWS: usize> {
-    ws: &'a Workspace<F, ROWS>,
+    ws: &'a RowStore<F, ROWS>,
 }
 
 impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
@@ -277,7 +276,7 @@ impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
         self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 4], F)> {
-        let n = self.ws.rows.get(j)?;
+        let n = self.ws.e.get(j)?;
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
         let t = if dynamic { F::ONE } else { F::ZERO };
         Some(([n[0], n[1], n[2], t], *self.ws.rhs.get(j)?))
@@ -287,7 +286,7 @@ impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
 /// The rows a direction `d` of unbounded margin satisfies: every dynamic
 /// slack grows (`E_j d <= -1`), no other row gets closer (`E_j d <= 0`).
 struct RecessionRows<'a, F, const ROWS: usize> {
-    ws: &'a Workspace<F, ROWS>,
+    ws: &'a RowStore<F, ROWS>,
 }
 
 impl<F: Real, const ROWS: usize> RowSet<F, 3> for RecessionRows<'_, F, ROWS> {
@@ -295,7 +294,7 @@ impl<F: Real, const ROWS: usize> RowSet<F, 3> for RecessionRows<'_, F, ROWS> {
         self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 3], F)> {
-        let n = self.ws.rows.get(j)?;
+        let n = self.ws.e.get(j)?;
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
         Some((*n, if dynamic { -F::ONE } else { F::ZERO }))
     }
@@ -328,7 +327,7 @@ struct MarginAnswer<F> {
 /// active-set method, then polished to the exact LP vertex its active set
 /// defines when that vertex is feasible and at least as good.
 fn max_margin<F: Real, const ROWS: usize>(
-    ws: &Workspace<F, ROWS>,
+    ws: &RowStore<F, ROWS>,
     y_ref: [F; 3],
     settings: &Settings<F>,
 ) -> MarginAnswer<F> {
@@ -431,47 +430,42 @@ fn combine<F: Copy>(a: [F; 3], b: [F; 3], f: impl Fn(F, F) -> F) -> [F; 3] {
     [f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2])]
 }
 
-fn piece<F: Real>(points: &ControlPoints<F>, y: &[F; 3], t_min: F, t_max: F) -> CurvePiece<F> {
-    let mut out = CurvePiece {
-        t_min,
-        t_max,
-        len: points.len(),
-        points: [[F::ZERO; 3]; MAX_CURVE_POINTS],
-    };
-    for (dst, p) in out.points.iter_mut().zip(points.iter()) {
-        *dst = p.at(y);
-    }
-    out
-}
-
 /// Tries each duration combination in order and returns the first feasible
 /// answer, with the index of the combination that won (or the last answer
-/// and `None` when none is feasible).
-pub fn solve_first_feasible<F: Real, V: Variant, const ROWS: usize>(
+/// and `None` when none is feasible). The answer lives in the workspace, as
+/// for [`solve`].
+pub fn solve_first_feasible<'w, F: Real, V: Variant, const ROWS: usize>(
     problem: &Problem<'_, F, V>,
     candidates: &[&[F]],
-    workspace: &mut Workspace<F, ROWS>,
-) -> Result<(Solution<F>, Option<usize>), ProblemError> {
-    let mut last = None;
+    workspace: &'w mut Workspace<F, ROWS>,
+) -> Result<(&'w Solution<F>, Option<usize>), ProblemError> {
+    let mut winner = None;
     for (i, durations) in candidates.iter().enumerate() {
-        let s = solve(problem, durations, workspace)?;
-        if s.status == Status::Feasible {
-            return Ok((s, Some(i)));
+        if solve(problem, durations, workspace)?.status == Status::Feasible {
+            winner = Some(i);
+            break;
         }
-        last = Some(s);
     }
-    last.map(|s| (s, None)).ok_or(ProblemError::NoDurations)
+    if candidates.is_empty() {
+        return Err(ProblemError::NoDurations);
+    }
+    Ok((&workspace.solution, winner))
 }
 
 /// Tries every duration combination and returns the feasible answer of
 /// lowest cost (for [`Cost::RobustMargin`], of largest margin), with the
 /// index of the combination that won; the last answer and `None` when none
 /// is feasible.
-pub fn solve_best<F: Real, V: Variant, const ROWS: usize>(
+///
+/// The workspace holds one answer: when the best is not the last one
+/// tried, its combination is solved again at the end (solves are
+/// deterministic, so the answer is the same), which costs at most one
+/// solve and no storage for a second answer.
+pub fn solve_best<'w, F: Real, V: Variant, const ROWS: usize>(
     problem: &Problem<'_, F, V>,
     candidates: &[&[F]],
-    workspace: &mut Workspace<F, ROWS>,
-) -> Result<(Solution<F>, Option<usize>), ProblemError> {
+    workspace: &'w mut Workspace<F, ROWS>,
+) -> Result<(&'w Solution<F>, Option<usize>), ProblemError> {
     // Lower is better; an unbounded margin beats every finite one.
     let score = |s: &Solution<F>| match problem.cost {
         Cost::RobustMargin if s.unbounded_margin.is_some() => (0u8, F::ZERO),
@@ -479,21 +473,26 @@ pub fn solve_best<F: Real, V: Variant, const ROWS: usize>(
         _ => (1, s.cost.unwrap_or(F::ZERO)),
     };
     let better = |a: (u8, F), b: (u8, F)| a.0 < b.0 || (a.0 == b.0 && a.1 < b.1);
-    let mut best: Option<(Solution<F>, usize)> = None;
-    let mut last = None;
+    let mut best: Option<(usize, (u8, F))> = None;
     for (i, durations) in candidates.iter().enumerate() {
         let s = solve(problem, durations, workspace)?;
-        if s.status == Status::Feasible
-            && best
-                .as_ref()
-                .is_none_or(|(b, _)| better(score(&s), score(b)))
-        {
-            best = Some((s, i));
+        if s.status == Status::Feasible && best.is_none_or(|(_, b)| better(score(s), b)) {
+            best = Some((i, score(s)));
         }
-        last = Some(s);
     }
+    let last = candidates
+        .len()
+        .checked_sub(1)
+        .ok_or(ProblemError::NoDurations)?;
     match best {
-        Some((s, i)) => Ok((s, Some(i))),
-        None => last.map(|s| (s, None)).ok_or(ProblemError::NoDurations),
+        Some((i, _)) => {
+            if i != last {
+                if let Some(durations) = candidates.get(i) {
+                    solve(problem, durations, workspace)?;
+                }
+            }
+            Ok((&workspace.solution, Some(i)))
+        }
+        None => Ok((&workspace.solution, None)),
     }
 }

@@ -65,10 +65,10 @@ pub struct Settings<F> {
 impl<F: Real> Settings<F> {
     /// 200 iterations, tolerance `sqrt(eps) / 10` (1.5e-9 in f64, 3.5e-5 in
     /// f32).
-    pub fn new() -> Self {
+    pub const fn new() -> Self {
         Settings {
             max_iterations: 200,
-            tolerance: F::EPSILON.sqrt() * F::from_f64(0.1),
+            tolerance: F::TOLERANCE,
         }
     }
 }
