@@ -2,6 +2,7 @@
 //! curves are in the shape ndcurves rebuilds (`t_min`, `t_max`,
 //! `control_points`).
 
+use croc_kernel::problem::workspace_bytes;
 use croc_kernel::problem::{Cost, CurvePiece, Formulation, ProblemKind, RowKind, Status};
 use serde_json::{json, Value};
 
@@ -95,6 +96,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         },
         "unbounded_margin": if feasible { json!(sol.unbounded_margin) } else { Value::Null },
         "rows": sol.rows,
+        "workspace_rows": o.workspace_rows,
         "iterations": sol.iterations,
         "max_violation": sol.max_violation,
         "certificate": certificate,
@@ -212,6 +214,12 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         sol.rows,
         sol.iterations,
         o.elapsed.as_secs_f64() * 1e6
+    );
+    out += &format!(
+        "workspace   {} rows: {} bytes in f64, {} in f32\n",
+        o.workspace_rows,
+        workspace_bytes::<f64>(o.workspace_rows),
+        workspace_bytes::<f32>(o.workspace_rows)
     );
     out
 }

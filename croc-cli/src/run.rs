@@ -36,6 +36,8 @@ pub struct Outcome {
     pub durations: Vec<f64>,
     /// Wall-clock time of the solve (cones included).
     pub elapsed: Duration,
+    /// Rows a workspace needs for every combination of the scenario.
+    pub workspace_rows: usize,
 }
 
 /// The kernel's view of a validated contact (points borrowed).
@@ -157,8 +159,10 @@ impl Runner {
             region: s.region,
             settings: s.settings,
         };
+        let mut workspace_rows = 0;
         for (i, d) in s.durations.iter().enumerate() {
             let needed = rows_needed(&problem, d);
+            workspace_rows = workspace_rows.max(needed);
             if needed > MAX_ROWS {
                 return Err(ScenarioError {
                     field: format!("problem.durations[{i}]"),
@@ -187,6 +191,7 @@ impl Runner {
             winner,
             durations,
             elapsed: started.elapsed(),
+            workspace_rows,
         })
     }
 }

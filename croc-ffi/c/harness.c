@@ -1,29 +1,35 @@
-/* The firmware harness's C side: calls every entry point of the no_std
- * kernel library (src/lib.rs) in f32 and f64, checks the answers, and
- * measures the peak stack of each call by running it on a stack of its own
- * painted with a pattern (the deepest byte overwritten is the peak).
+/* The firmware harness: calls every entry point of libcroc.a built with
+ * the `harness` feature (the C ABI of croc.h and the extra entry points of
+ * staticlib/src/harness.rs) in f32 and f64, checks the answers, and
+ * measures the peak stack of each call by running it on a stack of its
+ * own painted with a pattern (the deepest byte overwritten is the peak).
+ * That it links at all is the no-panic proof (see staticlib/src/lib.rs).
  *
- * Usage: croc-c [--budgets]   (exit 0 when every answer is the expected
+ * Usage: harness [--budgets]   (exit 0 when every answer is the expected
  * one and, with --budgets, every peak is within its stated budget). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <ucontext.h>
 
+#include "croc.h"
+
 typedef struct { float center[3], normal[3], length, width, mu; } foot_f32;
 typedef struct { double center[3], normal[3], length, width, mu; } foot_f64;
 
-float croc_variants_f32(const float c0[3], const float c1[3], float duration, const float y[3]);
-double croc_variants_f64(const double c0[3], const double c1[3], double duration, const double y[3]);
-int croc_cone_f32(const foot_f32 *feet, unsigned long count);
-int croc_cone_f64(const foot_f64 *feet, unsigned long count);
-int croc_cone_steps_f32(const foot_f32 *feet, unsigned long count);
-int croc_cone_steps_f64(const foot_f64 *feet, unsigned long count);
-int croc_qp_f32(const float target[3]);
-int croc_qp_f64(const double target[3]);
-int croc_step_f32(const foot_f32 *feet, const unsigned long *per_phase, const float *durations,
+float croc_harness_variants_f32(const float c0[3], const float c1[3], float duration, const float y[3]);
+double croc_harness_variants_f64(const double c0[3], const double c1[3], double duration, const double y[3]);
+int croc_harness_cone_f32(const foot_f32 *feet, unsigned long count);
+int croc_harness_cone_f64(const foot_f64 *feet, unsigned long count);
+int croc_harness_cone_steps_f32(const foot_f32 *feet, unsigned long count);
+int croc_harness_cone_steps_f64(const foot_f64 *feet, unsigned long count);
+int croc_harness_capture_f32(float speed, bool static_variant);
+int croc_harness_capture_f64(double speed, bool static_variant);
+int croc_harness_qp_f32(const float target[3]);
+int croc_harness_qp_f64(const double target[3]);
+int croc_harness_step_f32(const foot_f32 *feet, const unsigned long *per_phase, const float *durations,
                   unsigned long phases, unsigned kind, const float start[3][3], const float goal[3][3]);
-int croc_step_f64(const foot_f64 *feet, const unsigned long *per_phase, const double *durations,
+int croc_harness_step_f64(const foot_f64 *feet, const unsigned long *per_phase, const double *durations,
                   unsigned long phases, unsigned kind, const double start[3][3], const double goal[3][3]);
 
 /* ---- stack painting ------------------------------------------------- */
@@ -61,6 +67,8 @@ static foot_f32 feet32[5];
 static foot_f64 feet64[5];
 static int result;
 static double value;
+static CrocContact_f32 abi_feet32[2];
+static CrocContact_f64 abi_feet64[2];
 
 static void make_feet(void) {
     /* Double support, left foot ahead: the walking step of the README. */
@@ -79,26 +87,35 @@ static void make_feet(void) {
         feet64[i].width = width;   feet32[i].width = width;
         feet64[i].mu = mu;         feet32[i].mu = mu;
     }
+    for (int i = 0; i < 2; i++) {
+        abi_feet64[i].kind = abi_feet32[i].kind = CROC_CONTACT_RECTANGLE;
+        abi_feet64[i].position[1] = i ? -0.1 : 0.1;
+        abi_feet32[i].position[1] = i ? -0.1f : 0.1f;
+        abi_feet64[i].normal[2] = abi_feet32[i].normal[2] = 1;
+        abi_feet64[i].length = length; abi_feet32[i].length = length;
+        abi_feet64[i].width = width;   abi_feet32[i].width = width;
+        abi_feet64[i].mu = mu;         abi_feet32[i].mu = mu;
+    }
 }
 
 static void variants_f32(void) {
     const float c0[3] = {0, 0, 0.8f}, c1[3] = {0.2f, 0, 0.8f}, y[3] = {0.1f, 0, 0.8f};
-    value = croc_variants_f32(c0, c1, 1.2f, y);
+    value = croc_harness_variants_f32(c0, c1, 1.2f, y);
 }
 static void variants_f64(void) {
     const double c0[3] = {0, 0, 0.8}, c1[3] = {0.2, 0, 0.8}, y[3] = {0.1, 0, 0.8};
-    value = croc_variants_f64(c0, c1, 1.2, y);
+    value = croc_harness_variants_f64(c0, c1, 1.2, y);
 }
-static void cone_one_f32(void) { result = croc_cone_f32(feet32 + 2, 1); }
-static void cone_one_f64(void) { result = croc_cone_f64(feet64 + 2, 1); }
-static void cone_two_f32(void) { result = croc_cone_f32(feet32 + 3, 2); }
-static void cone_two_f64(void) { result = croc_cone_f64(feet64 + 3, 2); }
-static void steps_one_f32(void) { result = croc_cone_steps_f32(feet32 + 2, 1); }
-static void steps_one_f64(void) { result = croc_cone_steps_f64(feet64 + 2, 1); }
-static void steps_two_f32(void) { result = croc_cone_steps_f32(feet32 + 3, 2); }
-static void steps_two_f64(void) { result = croc_cone_steps_f64(feet64 + 3, 2); }
-static void qp_f32(void) { const float t[3] = {2, 0.5f, -3}; result = croc_qp_f32(t); }
-static void qp_f64(void) { const double t[3] = {2, 0.5, -3}; result = croc_qp_f64(t); }
+static void cone_one_f32(void) { result = croc_harness_cone_f32(feet32 + 2, 1); }
+static void cone_one_f64(void) { result = croc_harness_cone_f64(feet64 + 2, 1); }
+static void cone_two_f32(void) { result = croc_harness_cone_f32(feet32 + 3, 2); }
+static void cone_two_f64(void) { result = croc_harness_cone_f64(feet64 + 3, 2); }
+static void steps_one_f32(void) { result = croc_harness_cone_steps_f32(feet32 + 2, 1); }
+static void steps_one_f64(void) { result = croc_harness_cone_steps_f64(feet64 + 2, 1); }
+static void steps_two_f32(void) { result = croc_harness_cone_steps_f32(feet32 + 3, 2); }
+static void steps_two_f64(void) { result = croc_harness_cone_steps_f64(feet64 + 3, 2); }
+static void qp_f32(void) { const float t[3] = {2, 0.5f, -3}; result = croc_harness_qp_f32(t); }
+static void qp_f64(void) { const double t[3] = {2, 0.5, -3}; result = croc_harness_qp_f64(t); }
 
 /* A transition over the three stances, CoM from above the first double
  * support to above the last; a 0-step capture at slow and fast speed. */
@@ -106,24 +123,88 @@ static const unsigned long per_phase[3] = {2, 1, 2};
 static void step_f32(void) {
     const float d[3] = {0.6f, 0.6f, 0.6f};
     const float s[3][3] = {{0, 0, 0.8f}, {0}, {0}}, g[3][3] = {{0.15f, 0, 0.8f}, {0}, {0}};
-    result = croc_step_f32(feet32, per_phase, d, 3, 0, s, g);
+    result = croc_harness_step_f32(feet32, per_phase, d, 3, 0, s, g);
 }
 static void step_f64(void) {
     const double d[3] = {0.6, 0.6, 0.6};
     const double s[3][3] = {{0, 0, 0.8}, {0}, {0}}, g[3][3] = {{0.15, 0, 0.8}, {0}, {0}};
-    result = croc_step_f64(feet64, per_phase, d, 3, 0, s, g);
+    result = croc_harness_step_f64(feet64, per_phase, d, 3, 0, s, g);
 }
 static void capture(int fast, int f64) {
     const unsigned long one[1] = {2};
     const double v = fast ? 3.0 : 0.1;
     if (f64) {
         const double d[1] = {1.0}, s[3][3] = {{0, 0, 0.8}, {v, 0, 0}, {0}}, g[3][3] = {{0}};
-        result = croc_step_f64(feet64, one, d, 1, 1, s, g);
+        result = croc_harness_step_f64(feet64, one, d, 1, 1, s, g);
     } else {
         const float d[1] = {1.0f}, s[3][3] = {{0, 0, 0.8f}, {(float)v, 0, 0}, {0}}, g[3][3] = {{0}};
-        result = croc_step_f32(feet32, one, d, 1, 1, s, g);
+        result = croc_harness_step_f32(feet32, one, d, 1, 1, s, g);
     }
 }
+/* The C ABI: solvers in static memory, a 0-step capture from contacts. */
+static unsigned char solver_memory32[1 << 18] __attribute__((aligned(64)));
+static unsigned char solver_memory64[1 << 19] __attribute__((aligned(64)));
+static CrocSolverF32 *solver32;
+static CrocSolverF64 *solver64;
+static void init_f32(void) {
+    solver32 = croc_solver_init_f32(solver_memory32, sizeof solver_memory32);
+    result = solver32 ? 0 : -1;
+}
+static void init_f64(void) {
+    solver64 = croc_solver_init_f64(solver_memory64, sizeof solver_memory64);
+    result = solver64 ? 0 : -1;
+}
+static void abi_capture_f64(void) {
+    CrocPhase_f64 phase = {0};
+    phase.support = CROC_SUPPORT_CONTACTS;
+    phase.contacts = abi_feet64;
+    phase.contact_count = 2;
+    CrocProblem_f64 p = {0};
+    p.mass = 50;
+    p.gravity[2] = -9.81;
+    p.kind = CROC_KIND_ZERO_STEP;
+    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1");
+    p.phases = &phase;
+    p.phase_count = 1;
+    p.start.c[2] = 0.8;
+    p.start.dc[0] = 0.1;
+    p.cost = CROC_COST_MARGIN;
+    p.has_region = true;
+    for (int k = 0; k < 3; k++) p.region_min[k] = -2, p.region_max[k] = 2;
+    p.max_iterations = croc_default_max_iterations();
+    static CrocSolution_f64 s;
+    const double one[1] = {1.0};
+    result = croc_solve_f64(solver64, &p, one, &s, NULL) == CROC_ERROR_OK ? (int)s.status : -1;
+}
+static void abi_capture_f32(void) {
+    CrocPhase_f32 phase = {0};
+    phase.support = CROC_SUPPORT_CONTACTS;
+    phase.contacts = abi_feet32;
+    phase.contact_count = 2;
+    CrocProblem_f32 p = {0};
+    p.mass = 50;
+    p.gravity[2] = -9.81f;
+    p.kind = CROC_KIND_ZERO_STEP;
+    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1");
+    p.phases = &phase;
+    p.phase_count = 1;
+    p.start.c[2] = 0.8f;
+    p.start.dc[0] = 0.1f;
+    p.cost = CROC_COST_MARGIN;
+    p.has_region = true;
+    for (int k = 0; k < 3; k++) p.region_min[k] = -2, p.region_max[k] = 2;
+    p.max_iterations = croc_default_max_iterations();
+    static CrocSolution_f32 s;
+    const float one[1] = {1.0f};
+    result = croc_solve_f32(solver32, &p, one, &s, NULL) == CROC_ERROR_OK ? (int)s.status : -1;
+}
+
+/* `solve` alone on the two-feet cone (computed first, not measured). */
+static void solve_static_f32(void) { result = croc_harness_capture_f32(0.1f, true); }
+static void solve_static_f64(void) { result = croc_harness_capture_f64(0.1, true); }
+static void solve_dynamic_f32(void) { result = croc_harness_capture_f32(0.1f, false); }
+static void solve_dynamic_f64(void) { result = croc_harness_capture_f64(0.1, false); }
+
 static void slow_f32(void) { capture(0, 0); }
 static void slow_f64(void) { capture(0, 1); }
 static void fast_f32(void) { capture(1, 0); }
@@ -138,26 +219,40 @@ typedef struct {
     unsigned long budget; /* bytes of stack allowed */
 } entry;
 
-/* Status codes: 0 feasible, 1 infeasible (croc_kernel::Status is repr(C)). */
+/* Status codes: 0 feasible, 1 infeasible (croc_kernel::Status is repr(C)).
+ * Budgets: the aims of the firmware issue (4 KiB for a cone and for solve
+ * in f32, on a variant fixed at compile time) where they are met, else the
+ * measured peak (x86-64, rustc 1.95, opt-level 3, fat LTO) with about 20%
+ * of headroom; README.md ("Embedding") lists the figures. The "steps"
+ * entries of the harness include its own frames (contact lists, a problem
+ * per phase). */
 static const entry entries[] = {
-    {"variants (every variant), f32", variants_f32, -99, 16384},
-    {"variants (every variant), f64", variants_f64, -99, 16384},
+    {"variants (every variant), f32", variants_f32, -99, 8192},
+    {"variants (every variant), f64", variants_f64, -99, 8192},
     {"cone, one foot (closed form), f32", cone_one_f32, 16, 4096},
-    {"cone, one foot (closed form), f64", cone_one_f64, 16, 8192},
+    {"cone, one foot (closed form), f64", cone_one_f64, 16, 6144},
     {"cone, two feet (double description), f32", cone_two_f32, 38, 4096},
-    {"cone, two feet (double description), f64", cone_two_f64, 38, 8192},
+    {"cone, two feet (double description), f64", cone_two_f64, 38, 6144},
     {"cone by steps (points, generators, facets), one foot, f32", steps_one_f32, 16, 8192},
     {"cone by steps (points, generators, facets), one foot, f64", steps_one_f64, 16, 16384},
     {"cone by steps (points, generators, facets), two feet, f32", steps_two_f32, 38, 8192},
     {"cone by steps (points, generators, facets), two feet, f64", steps_two_f64, 38, 16384},
     {"qp, box, f32", qp_f32, 0, 2048},
     {"qp, box, f64", qp_f64, 0, 2048},
-    {"solve, walking step (transition, 3 phases), f32", step_f32, 0, 4096},
-    {"solve, walking step (transition, 3 phases), f64", step_f64, 0, 8192},
-    {"solve, 0-step capture at 0.1 m/s, f32", slow_f32, 0, 4096},
-    {"solve, 0-step capture at 0.1 m/s, f64", slow_f64, 0, 8192},
-    {"solve, 0-step capture at 3 m/s, f32", fast_f32, 1, 4096},
-    {"solve, 0-step capture at 3 m/s, f64", fast_f64, 1, 8192},
+    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 4096},
+    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f64", solve_static_f64, 0, 8192},
+    {"solve, 0-step, VariantId, f32", solve_dynamic_f32, 0, 6144},
+    {"solve, 0-step, VariantId, f64", solve_dynamic_f64, 0, 12288},
+    {"C ABI: croc_solver_init, f32", init_f32, 0, 16384},
+    {"C ABI: croc_solver_init, f64", init_f64, 0, 16384},
+    {"C ABI: croc_solve, 0-step from contacts, robust margin, f32", abi_capture_f32, 0, 8192},
+    {"C ABI: croc_solve, 0-step from contacts, robust margin, f64", abi_capture_f64, 0, 12288},
+    {"solve, walking step (transition, 3 phases), f32", step_f32, 0, 6144},
+    {"solve, walking step (transition, 3 phases), f64", step_f64, 0, 10240},
+    {"solve, 0-step capture at 0.1 m/s, f32", slow_f32, 0, 6144},
+    {"solve, 0-step capture at 0.1 m/s, f64", slow_f64, 0, 10240},
+    {"solve, 0-step capture at 3 m/s, f32", fast_f32, 1, 6144},
+    {"solve, 0-step capture at 3 m/s, f64", fast_f64, 1, 10240},
 };
 
 int main(int argc, char **argv) {

@@ -1,35 +1,27 @@
-//! The firmware harness: a `#![no_std]` static library over croc-kernel,
-//! with no allocator and a panic handler that cannot link, calling every
-//! public computational entry point of the kernel in f32 and f64 from C
-//! (`c/main.c`, built and run by `.ci/run`).
+//! Entry points for `c/harness.c` beyond the C ABI: every generated
+//! variant, the cone by its separate steps, the QP alone, and a walking
+//! step through the cone cache, every cost and formulation and the
+//! duration searches, in f32 and f64. Together with the C ABI they call
+//! every public computational entry point of the kernel, so the library's
+//! panic handler (which cannot link) proves the whole API panic-free, and
+//! `c/harness.c` measures each one's peak stack.
 //!
-//! - **no_std, no alloc:** no global allocator is defined, so any use of
-//!   `alloc` by the kernel fails to link.
-//! - **No panic:** the panic handler calls `croc_kernel_panic_is_reachable`,
-//!   which is defined nowhere. Built with fat LTO, only code reachable from
-//!   the exported functions survives, so the symbol is referenced, and the
-//!   C program fails to link, exactly when some entry point keeps a panic
-//!   path after optimisation. `.ci/run` also checks the archive with `nm`.
-//! - **Static storage:** every workspace, cache and result lives in a
-//!   `static`, built by the kernel's `const fn` constructors, as firmware
-//!   keeps them; the stack holds only what the kernel itself puts there,
-//!   which `c/main.c` measures by painting the stack it runs each call on.
-//!
-//! Formatting (`Display` of the error types) is for hosts and is not called.
-
-#![no_std]
+//! Every workspace, cache and result lives in a `static`, built by the
+//! kernel's `const fn` constructors, as firmware keeps them. Formatting
+//! (`Display` of the error types) is for hosts and is not called.
 
 use core::cell::UnsafeCell;
 
 use croc_kernel::cone::{
-    cone_facets, contact_points, generators, rectangle_cone, wrench_cone, ConeCache,
-    ConeWorkspace, Contact, HalfSpaces, Orientation, Stance,
+    cone_facets, contact_points, generators, rectangle_cone, wrench_cone, ConeCache, ConeWorkspace,
+    Contact, HalfSpaces, Orientation, Stance,
 };
 use croc_kernel::problem::{
-    rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Problem,
+    rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Phase, Problem,
     ProblemKind, Region, Settings, State, Workspace,
 };
 use croc_kernel::solver::{solve_qp, DenseRows, QpSolution};
+use croc_kernel::variants::C0Dc0Dc1Ddc1;
 use croc_kernel::{BoundaryConditions, Real, VariantId};
 
 /// Rows of a problem's workspace in the harness.
@@ -123,7 +115,11 @@ fn variants<F: Real>(c0: [F; 3], c1: [F; 3], duration: F, y: [F; 3]) -> F {
             sum += *x;
         }
         let c = v.curve_polynomial(&bc);
-        for p in [c.position_at(half), c.velocity_at(half), c.acceleration_at(half)] {
+        for p in [
+            c.position_at(half),
+            c.velocity_at(half),
+            c.acceleration_at(half),
+        ] {
             for x in p.at(&y) {
                 sum += x;
             }
@@ -131,7 +127,11 @@ fn variants<F: Real>(c0: [F; 3], c1: [F; 3], duration: F, y: [F; 3]) -> F {
         sum += v.acceleration_cost(&bc).at(&y);
         let points = v.control_points(&bc);
         sum += points.bezier_at(F::ONE).at(&y)[0];
-        sum += points.segment(F::ZERO, half).differences(F::ONE).bezier_at(half).at(&y)[0];
+        sum += points
+            .segment(F::ZERO, half)
+            .differences(F::ONE)
+            .bezier_at(half)
+            .at(&y)[0];
     }
     sum
 }
@@ -170,6 +170,66 @@ fn cone_by_steps<F: Real>(feet: &[Foot<F>], s: &mut Storage<F>) -> i32 {
         }
     }
     facets as i32
+}
+
+/// `solve` alone, as firmware calls it: a 0-step capture at `speed` on
+/// the rows of the last cone computed (`croc_harness_cone_*`), the variant
+/// fixed at compile time (`static_variant`) or chosen at run time.
+fn capture<F: Real>(speed: F, static_variant: bool, s: &mut Storage<F>) -> i32 {
+    let zeros = [F::ZERO; CONE_ROWS];
+    let rows = s.cone.rows();
+    let phases = [Phase::contact(rows, zeros.get(..rows.len()).unwrap_or(&[]))];
+    let start = State {
+        c: [F::ZERO, F::ZERO, F::from_f64(0.8)],
+        dc: [speed, F::ZERO, F::ZERO],
+        ddc: [F::ZERO; 3],
+    };
+    let problem = Problem {
+        mass: F::from_f64(50.0),
+        gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
+        kind: ProblemKind::ZeroStep,
+        variant: C0Dc0Dc1Ddc1,
+        phases: &phases,
+        start,
+        goal: State::default(),
+        formulation: Formulation::Continuous,
+        cost: Cost::Acceleration,
+        max_velocity: None,
+        max_acceleration: None,
+        margin: F::ZERO,
+        region: None,
+        settings: Settings::new(),
+    };
+    let answer = if static_variant {
+        solve(&problem, &[F::ONE], &mut s.problem).map(|a| a.status)
+    } else {
+        let by_id = Problem {
+            variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap_or(VariantId::C0Dc0Dc1Ddc1),
+            ..problem_by_id(&problem)
+        };
+        solve(&by_id, &[F::ONE], &mut s.problem).map(|a| a.status)
+    };
+    answer.map_or(-1, |status| status as i32)
+}
+
+/// The same problem over `VariantId`.
+fn problem_by_id<'a, F: Real>(p: &Problem<'a, F, C0Dc0Dc1Ddc1>) -> Problem<'a, F> {
+    Problem {
+        mass: p.mass,
+        gravity: p.gravity,
+        kind: p.kind,
+        variant: VariantId::C0Dc0Dc1Ddc1,
+        phases: p.phases,
+        start: p.start,
+        goal: p.goal,
+        formulation: p.formulation,
+        cost: p.cost,
+        max_velocity: p.max_velocity,
+        max_acceleration: p.max_acceleration,
+        margin: p.margin,
+        region: p.region,
+        settings: p.settings,
+    }
 }
 
 /// The QP alone: nearest point to `target` in the box `|x| <= 1`.
@@ -257,7 +317,12 @@ fn step<F: Real>(
         Formulation::PointsPerPhase(6),
         Formulation::TimeStep(F::from_f64(0.1)),
     ] {
-        for cost in [Cost::None, Cost::Acceleration, Cost::Distance, Cost::RobustMargin] {
+        for cost in [
+            Cost::None,
+            Cost::Acceleration,
+            Cost::Distance,
+            Cost::RobustMargin,
+        ] {
             problem.formulation = formulation;
             problem.cost = cost;
             problem.region = (cost == Cost::RobustMargin).then_some(Region {
@@ -291,7 +356,7 @@ fn step<F: Real>(
 }
 
 macro_rules! exports {
-    ($f:ty, $storage:ident, $variants:ident, $cone:ident, $steps:ident, $qp:ident, $step:ident) => {
+    ($f:ty, $storage:ident, $variants:ident, $cone:ident, $steps:ident, $qp:ident, $step:ident, $capture:ident) => {
         /// Every generated function of every variant; a checksum.
         #[no_mangle]
         pub extern "C" fn $variants(c0: &[$f; 3], c1: &[$f; 3], duration: $f, y: &[$f; 3]) -> $f {
@@ -327,6 +392,14 @@ macro_rules! exports {
             cone_by_steps(feet, s)
         }
 
+        /// `solve` alone on the last cone's rows (see `capture`).
+        #[no_mangle]
+        pub extern "C" fn $capture(speed: $f, static_variant: bool) -> i32 {
+            // SAFETY: one entry point runs at a time.
+            let s = unsafe { $storage.get() };
+            capture(speed, static_variant, s)
+        }
+
         /// The QP on a box: the status of the nearest point to `target`.
         #[no_mangle]
         pub extern "C" fn $qp(target: &[$f; 3]) -> i32 {
@@ -351,7 +424,12 @@ macro_rules! exports {
             start: &[[$f; 3]; 3],
             goal: &[[$f; 3]; 3],
         ) -> i32 {
-            if feet.is_null() || per_phase.is_null() || durations.is_null() || phases == 0 || phases > 3 {
+            if feet.is_null()
+                || per_phase.is_null()
+                || durations.is_null()
+                || phases == 0
+                || phases > 3
+            {
                 return -1;
             }
             // SAFETY: as documented; one entry point runs at a time.
@@ -379,7 +457,11 @@ macro_rules! exports {
                 2 => ProblemKind::OneStep,
                 _ => return -1,
             };
-            let state = |s: &[[$f; 3]; 3]| State { c: s[0], dc: s[1], ddc: s[2] };
+            let state = |s: &[[$f; 3]; 3]| State {
+                c: s[0],
+                dc: s[1],
+                ddc: s[2],
+            };
             // SAFETY: one entry point runs at a time.
             let s = unsafe { $storage.get() };
             step(
@@ -394,21 +476,23 @@ macro_rules! exports {
     };
 }
 
-exports!(f32, STORAGE_F32, croc_variants_f32, croc_cone_f32, croc_cone_steps_f32, croc_qp_f32, croc_step_f32);
-exports!(f64, STORAGE_F64, croc_variants_f64, croc_cone_f64, croc_cone_steps_f64, croc_qp_f64, croc_step_f64);
-
-extern "C" {
-    /// Defined nowhere: referenced only if a panic path survives.
-    fn croc_kernel_panic_is_reachable() -> !;
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    // SAFETY: never called; a reference to it makes the link fail.
-    unsafe { croc_kernel_panic_is_reachable() }
-}
-
-/// The precompiled `core` of a std target references the unwinding
-/// personality even with `panic = "abort"`; nothing calls it here.
-#[no_mangle]
-pub extern "C" fn rust_eh_personality() {}
+exports!(
+    f32,
+    STORAGE_F32,
+    croc_harness_variants_f32,
+    croc_harness_cone_f32,
+    croc_harness_cone_steps_f32,
+    croc_harness_qp_f32,
+    croc_harness_step_f32,
+    croc_harness_capture_f32
+);
+exports!(
+    f64,
+    STORAGE_F64,
+    croc_harness_variants_f64,
+    croc_harness_cone_f64,
+    croc_harness_cone_steps_f64,
+    croc_harness_qp_f64,
+    croc_harness_step_f64,
+    croc_harness_capture_f64
+);

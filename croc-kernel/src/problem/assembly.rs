@@ -93,6 +93,16 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
     }
 }
 
+/// Bytes of a [`Workspace`] holding `rows` rows (to within alignment
+/// padding): what `Workspace::<F, ROWS>::BYTES` gives, for a row count
+/// known only at run time.
+pub const fn workspace_bytes<F: Real>(rows: usize) -> usize {
+    let per_row = core::mem::size_of::<[F; 3]>()
+        + core::mem::size_of::<F>()
+        + core::mem::size_of::<RowOrigin>();
+    core::mem::size_of::<Workspace<F, 0>>().saturating_add(rows.saturating_mul(per_row))
+}
+
 impl<F: Real, const ROWS: usize> RowStore<F, ROWS> {
     pub(super) fn rows(&self) -> &[[F; 3]] {
         self.e.get(..self.len).unwrap_or(&[])
@@ -717,4 +727,26 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
         max_velocity: problem.max_velocity.is_some(),
         max_acceleration: problem.max_acceleration.is_some(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{workspace_bytes, Workspace};
+
+    #[test]
+    fn workspace_bytes_is_the_size_of_the_workspace() {
+        fn check<F: crate::Real, const ROWS: usize>() {
+            let exact = Workspace::<F, ROWS>::BYTES;
+            let computed = workspace_bytes::<F>(ROWS);
+            assert!(
+                exact.abs_diff(computed) < 16,
+                "{ROWS}: {exact} vs {computed}"
+            );
+        }
+        check::<f64, 0>();
+        check::<f64, 1>();
+        check::<f64, 777>();
+        check::<f32, 3>();
+        check::<f32, 2048>();
+    }
 }

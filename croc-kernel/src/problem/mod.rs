@@ -15,7 +15,9 @@ mod solve;
 mod validate;
 
 pub use crate::solver::{Settings, Status};
-pub use assembly::{rows_for, rows_needed, PhaseShape, Sampling, Shape, Workspace};
+pub use assembly::{
+    rows_for, rows_needed, workspace_bytes, PhaseShape, Sampling, Shape, Workspace,
+};
 pub use solve::{solve, solve_best, solve_first_feasible};
 
 use crate::curve::ControlPoints;
