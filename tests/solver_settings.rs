@@ -32,9 +32,9 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
             "case {index}: {:?}",
             free.status
         );
-        // Each QP of the solve (one, or three for the margin) is capped
-        // separately: the total stays below three budgets.
-        let qps = if p.cost == Cost::RobustMargin { 3 } else { 1 };
+        // Each QP of the solve (one, or up to ten for the margin: the
+        // recession test and the proximal steps) is capped separately.
+        let qps = if p.cost == Cost::RobustMargin { 10 } else { 1 };
         assert!(free.iterations <= qps * Settings::<f64>::new().max_iterations);
 
         // Exactly the iterations used: the same answer, bit for bit.
@@ -54,7 +54,7 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
             assert!(short.certificate.is_none(), "case {index}");
             capped += 1;
         }
-        if qps == 3 && free.status == Status::Feasible {
+        if qps == 10 && free.status == Status::Feasible {
             p.settings.max_iterations = 0;
             let none = *solve(&p, d, &mut ws).unwrap();
             if free.iterations > 0 {

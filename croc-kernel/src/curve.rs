@@ -249,6 +249,17 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         }
     }
 
+    /// The curve's value at `s` by de Casteljau, in place (the points are
+    /// left as those of the curve on `[0, s]`): [`Self::bezier_at`]
+    /// without a copy of the points on the stack.
+    pub fn value_in_place<F: Real>(&mut self, s: F) -> T
+    where
+        T: Affine<F>,
+    {
+        self.keep_left(s);
+        self.as_slice().last().copied().unwrap_or_default()
+    }
+
     /// The control points of the curve on `[0, s]`, in place: after step
     /// `k` of de Casteljau, point `i >= k` holds the level-`k` point `i - k`
     /// (updated from the top so that its left neighbour is still of level

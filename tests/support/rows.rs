@@ -254,12 +254,18 @@ pub fn recheck_certificate(
             .unwrap_or_else(|| panic!("the certificate names no row: {origin:?}"));
         let norm = (row.e[0].powi(2) + row.e[1].powi(2) + row.e[2].powi(2)).sqrt();
         let (e, rhs) = if cert.len == 1 && cert.residual == 0.0 {
-            // A row independent of y, violated: stored as 0 y <= -1.
+            // A row independent of y, violated: stored as `0 y <= -v`, `v`
+            // its violation relative to its magnitudes (at most 1).
             assert!(
                 row.rhs < 0.0,
                 "{origin:?}: a one-row certificate on a satisfiable row ({row:?})"
             );
-            ([0.0; 3], -1.0)
+            assert!(
+                (-1.0..0.0).contains(&cert.gap),
+                "{origin:?}: a relative violation out of (0, 1]: {}",
+                -cert.gap
+            );
+            ([0.0; 3], cert.gap)
         } else {
             let shift = if origin.kind == RowKind::Dynamic {
                 p.margin

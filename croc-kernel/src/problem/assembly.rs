@@ -17,8 +17,7 @@ use super::{
     WrenchCone, MAX_PHASES,
 };
 use crate::curve::{
-    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, CurvePolynomial, Points,
-    WrenchPoints,
+    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchPoints,
 };
 use crate::real::Real;
 use crate::solver::dense::greater;
@@ -167,6 +166,9 @@ pub(super) struct Assembler<'w, F, const ROWS: usize> {
     /// A typical magnitude of `y` (the curve's fixed control points), to
     /// weigh what a negligible coefficient could still contribute.
     pub(super) y_scale: F,
+    /// The solver's tolerance: a smaller relative violation of a row
+    /// independent of `y` counts as none.
+    pub(super) tolerance: F,
 }
 
 impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
@@ -181,9 +183,21 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         if !greater(norm, tau * scale.coef) {
             // Independent of y: always true (dropped) or never. (The
             // margin, defined on rows normalised by |E_j|, does not apply.)
-            let slack = tau * (scale.rhs + scale.coef * self.y_scale);
-            if greater(-rhs, slack) {
-                let stored = self.store([F::ZERO; 3], -F::ONE, origin);
+            // Its violation is measured against the magnitudes it was
+            // formed from; one within rounding (or within the solver's
+            // tolerance) is no violation.
+            let magnitude = scale.rhs + scale.coef * self.y_scale;
+            let violation = if greater(magnitude, F::ZERO) {
+                (-rhs / magnitude).min(F::ONE)
+            } else if greater(-rhs, F::ZERO) {
+                F::ONE
+            } else {
+                F::ZERO
+            };
+            if greater(violation, tau.max(self.tolerance)) {
+                // Stored as `0 y <= -violation`: the certificate's gap says
+                // by how much (relative, at most 1) the row fails.
+                let stored = self.store([F::ZERO; 3], -violation, origin);
                 if self.contradiction.is_none() {
                     self.contradiction = stored;
                 }
@@ -315,16 +329,15 @@ impl RowOrigin {
 }
 
 /// Per-component magnitudes of a wrench curve `W y + s`: the largest entry
-/// of each row of `W` and of `s` over its control points (a convex
-/// combination of them is no larger), or the sum over its power
-/// coefficients (Horner's rounding grows with it).
+/// of each row of `W` and of `s` over its control points (a point of the
+/// curve or of a piece, convex combinations of them, is no larger).
 pub(super) struct WrenchScale<F> {
     w: [F; 6],
     s: [F; 6],
 }
 
 impl<F: Real> WrenchScale<F> {
-    pub(super) fn of(points: &WrenchPoints<F>, power_basis: bool) -> Self {
+    pub(super) fn of(points: &WrenchPoints<F>) -> Self {
         let mut out = WrenchScale {
             w: [F::ZERO; 6],
             s: [F::ZERO; 6],
@@ -333,11 +346,7 @@ impl<F: Real> WrenchScale<F> {
             for (c, (row, s)) in p.wy.iter().zip(&p.ws).enumerate() {
                 let w = row[0].abs().max(row[1].abs()).max(row[2].abs());
                 if let (Some(ow), Some(os)) = (out.w.get_mut(c), out.s.get_mut(c)) {
-                    (*ow, *os) = if power_basis {
-                        (*ow + w, *os + s.abs())
-                    } else {
-                        ((*ow).max(w), (*os).max(s.abs()))
-                    };
+                    (*ow, *os) = ((*ow).max(w), (*os).max(s.abs()));
                 }
             }
         }
@@ -373,20 +382,15 @@ pub(super) struct PointScale<F> {
 }
 
 impl<F: Real> PointScale<F> {
-    pub(super) fn of(points: &ControlPoints<F>, power_basis: bool) -> Self {
+    pub(super) fn of(points: &ControlPoints<F>) -> Self {
         let mut out = PointScale {
             alpha: F::ZERO,
             b: F::ZERO,
         };
         for p in points.iter() {
             let b = p.b[0].abs().max(p.b[1].abs()).max(p.b[2].abs());
-            if power_basis {
-                out.alpha += p.alpha.abs();
-                out.b += b;
-            } else {
-                out.alpha = out.alpha.max(p.alpha.abs());
-                out.b = out.b.max(b);
-            }
+            out.alpha = out.alpha.max(p.alpha.abs());
+            out.b = out.b.max(b);
         }
         out
     }
@@ -495,26 +499,31 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     let total = bc.duration;
     let spans = phase_spans(durations, total);
     let degree = F::from_f64(v.info().degree as f64);
+    // The Bezier forms of w, c, dc and ddc serve both formulations: the
+    // continuous one constrains their control points piece by piece, the
+    // discretized one their values at the samples, by de Casteljau. (The
+    // power basis, evaluated by Horner, loses the digits of its large
+    // alternating coefficients: at degree 9 in f32, enough to call a
+    // clearly infeasible step feasible.)
+    v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
+    let mut c = ControlPoints::EMPTY;
+    v.control_points_into(bc, &mut c);
+    let dc = c.differences(degree / total);
+    let ddc = dc.differences((degree - F::ONE) / total);
+    // A straight line (degree 1) has the zero acceleration: one point.
+    let ddc = if ddc.is_empty() {
+        Points::from_array([AffinePoint::default()])
+    } else {
+        ddc
+    };
+    let scales = Scales {
+        w: WrenchScale::of(&scratch.w),
+        c: PointScale::of(&c),
+        dc: PointScale::of(&dc),
+        ddc: PointScale::of(&ddc),
+    };
     match p.formulation {
         Formulation::Continuous => {
-            v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
-            let w = &scratch.w;
-            let mut c = ControlPoints::EMPTY;
-            v.control_points_into(bc, &mut c);
-            let dc = c.differences(degree / total);
-            let ddc = dc.differences((degree - F::ONE) / total);
-            // A straight line (degree 1) has the zero acceleration: one point.
-            let ddc = if ddc.is_empty() {
-                Points::from_array([AffinePoint::default()])
-            } else {
-                ddc
-            };
-            let scales = Scales {
-                w: WrenchScale::of(w, false),
-                c: PointScale::of(&c, false),
-                dc: PointScale::of(&dc, false),
-                ddc: PointScale::of(&ddc, false),
-            };
             for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
                 // The piece is cut in place, in the workspace: a wrench
                 // curve is a kilobyte or two, too much to copy on the stack.
@@ -535,22 +544,13 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
             }
         }
         Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
-            v.wrench_polynomial_into(bc, &p.gravity, &mut scratch.w);
-            let w = &scratch.w;
-            let mut c = CurvePolynomial::EMPTY;
-            v.curve_polynomial_into(bc, &mut c);
-            let scales = Scales {
-                w: WrenchScale::of(w, true),
-                c: PointScale::of(&c.position, true),
-                dc: PointScale::of(&c.velocity, true),
-                ddc: PointScale::of(&c.acceleration, true),
-            };
             for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
                 let count = samples_in_phase(p, durations, i);
                 for j in 0..count {
                     let sj = *from + (*to - *from) * sample_fraction(p, durations, i, j, count);
-                    let (wj, cj) = (w.polynomial_at(sj), c.position_at(sj));
-                    let (dcj, ddcj) = (c.velocity_at(sj), c.acceleration_at(sj));
+                    scratch.piece = scratch.w;
+                    let wj = scratch.piece.value_in_place(sj);
+                    let (cj, dcj, ddcj) = (c.bezier_at(sj), dc.bezier_at(sj), ddc.bezier_at(sj));
                     let at = PointConstraints {
                         w: core::slice::from_ref(&wj),
                         c: core::slice::from_ref(&cj),

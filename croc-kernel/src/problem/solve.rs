@@ -9,7 +9,7 @@ use super::{
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
-use crate::solver::dense::solve_square;
+use crate::solver::dense::{greater, solve_square};
 use crate::solver::{solve_qp, DenseRows, QpSolution, RowSet, Settings};
 use crate::variant::Variant;
 
@@ -48,6 +48,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
         needed: 0,
         contradiction: None,
         y_scale: y_scale(&points),
+        tolerance: problem.settings.tolerance,
     };
     assemble(problem, durations, &bc, curve, &mut asm);
     let (needed, contradiction) = (asm.needed, asm.contradiction);
@@ -79,7 +80,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     };
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
-        let margin = max_margin(rows, reference_point(problem), &settings);
+        let margin = max_margin(rows, qp.x, &settings);
         qp.iterations += margin.iterations;
         match margin.outcome {
             MarginOutcome::Maximum(y) => qp.x = y,
@@ -126,7 +127,8 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     Ok(s)
 }
 
-/// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j = -1`.
+/// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j < 0`
+/// (minus its relative violation).
 fn single_row_certificate<F: Real, const ROWS: usize>(
     ws: &RowStore<F, ROWS>,
     row: usize,
@@ -141,7 +143,7 @@ fn single_row_certificate<F: Real, const ROWS: usize>(
         weights: [F::ONE, F::ZERO, F::ZERO, F::ZERO],
         origins: [ws.origins().get(row).copied().unwrap_or_default(); 4],
         residual,
-        gap: -F::ONE,
+        gap: ws.rhs().get(row).copied().unwrap_or(-F::ONE),
     }
 }
 
@@ -176,7 +178,83 @@ fn infeasibility<F: Real, const ROWS: usize>(
         out.residual = residual;
         out.gap = gap;
     }
+    refine(ws, &mut out);
     out
+}
+
+/// Recomputes a certificate's weights from its rows alone: the combination
+/// of least norm, `min |sum u_j E_j|^2` subject to `sum u_j = 1` (the KKT
+/// system of the rows' Gram matrix). The active-set method's weights carry
+/// the rounding of its whole path; in f32 their residual can exceed the
+/// tolerance on rows that do prove infeasibility. The new weights are kept
+/// when they are non-negative and the residual is smaller (the gap is
+/// recomputed, and must stay below minus the tolerance to count).
+fn refine<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, cert: &mut Infeasibility<F>) {
+    let k = cert.len;
+    if !(2..=4).contains(&k) {
+        return;
+    }
+    let mut normals = [[F::ZERO; 3]; 4];
+    let mut rhs = [F::ZERO; 4];
+    for ((n, e), j) in normals
+        .iter_mut()
+        .zip(rhs.iter_mut())
+        .zip(&cert.rows)
+        .take(k)
+    {
+        match (ws.rows().get(*j), ws.rhs().get(*j)) {
+            (Some(row), Some(b)) => (*n, *e) = (*row, *b),
+            _ => return,
+        }
+    }
+    // [G 1; 1^T 0] [u; lambda] = [0; 1], padded to 5 x 5 with identity rows.
+    let mut m = [[F::ZERO; 5]; 5];
+    for (i, row) in m.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            *v = match (i < k, j < k) {
+                (true, true) => match (normals.get(i), normals.get(j)) {
+                    (Some(a), Some(b)) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
+                    _ => F::ZERO,
+                },
+                (true, false) | (false, true) if i == k || j == k => F::ONE,
+                _ if i == j && i > k => F::ONE,
+                _ => F::ZERO,
+            };
+        }
+    }
+    let mut b = [F::ZERO; 5];
+    if let Some(v) = b.get_mut(k) {
+        *v = F::ONE;
+    }
+    let Some(x) = solve_square(&m, &b, F::EPSILON) else {
+        return;
+    };
+    let mut u = [F::ZERO; 4];
+    for (dst, src) in u.iter_mut().zip(x).take(k) {
+        if !(src >= F::ZERO) {
+            return;
+        }
+        *dst = src;
+    }
+    let total = u.iter().fold(F::ZERO, |a, v| a + *v);
+    if !greater(total, F::ZERO) {
+        return;
+    }
+    let mut combo = [F::ZERO; 3];
+    let mut gap = F::ZERO;
+    for ((w, n), e) in u.iter_mut().zip(&normals).zip(&rhs).take(k) {
+        *w = *w / total;
+        for (c, v) in combo.iter_mut().zip(n) {
+            *c += *w * *v;
+        }
+        gap += *w * *e;
+    }
+    let residual = combo.iter().fold(F::ZERO, |m, c| m.max(c.abs()));
+    if residual < cert.residual && gap < F::ZERO {
+        cert.weights = u;
+        cert.residual = residual;
+        cert.gap = gap;
+    }
 }
 
 /// Where the free point is expected: the start for capturability, the
@@ -322,13 +400,13 @@ struct MarginAnswer<F> {
 /// First the recession test: if some direction makes every dynamic slack
 /// grow without another row stopping it, the margin has no maximum and
 /// that direction is the answer (no artificial box decides where the
-/// search stops). Otherwise the LP in `(y, t)` is solved as a slightly
-/// regularised QP (`eps/2 |(y, t) - (y_ref, 0)|^2 - t`) by the same
-/// active-set method, then polished to the exact LP vertex its active set
-/// defines when that vertex is feasible and at least as good.
+/// search stops). Otherwise the LP in `(y, t)` is solved by proximal
+/// steps from `y_start` (the feasible answer), each a strictly convex QP
+/// for the same active-set method, polished to the exact LP vertex its
+/// active set defines when that vertex is feasible and at least as good.
 fn max_margin<F: Real, const ROWS: usize>(
     ws: &RowStore<F, ROWS>,
-    y_ref: [F; 3],
+    y_start: [F; 3],
     settings: &Settings<F>,
 ) -> MarginAnswer<F> {
     if !ws.origins().iter().any(|o| o.kind == RowKind::Dynamic) {
@@ -362,67 +440,89 @@ fn max_margin<F: Real, const ROWS: usize>(
             }
         }
     }
-    let eps = F::from_f64(1e-6);
+    // Proximal steps: each maximises `t - eps/2 |(y, t) - x_k|^2` from the
+    // last point, a strictly convex QP the active-set method solves, then
+    // snaps to the exact LP vertex its active set defines. Proximal point
+    // iterations reach an LP's optimum in finitely many steps; `eps` keeps
+    // each step's unconstrained start (`t_k + 1/eps`) within a few
+    // hundred metres in f64 and twenty in f32, where the arithmetic still
+    // resolves the tolerance (a tiny `eps` puts it at 1/eps: a million,
+    // and f32 then misses the rows by centimetres).
+    let eps = F::EPSILON.sqrt().sqrt();
     let mut g4 = [[F::ZERO; 4]; 4];
     for (i, row) in g4.iter_mut().enumerate() {
         if let Some(v) = row.get_mut(i) {
             *v = eps;
         }
     }
-    let a4 = [-eps * y_ref[0], -eps * y_ref[1], -eps * y_ref[2], -F::ONE];
     let rows = MarginRows { ws };
-    let lp: QpSolution<F, 4, 5> = solve_qp(&g4, &a4, &rows, settings);
-    iterations += lp.iterations;
-    if lp.status != Status::Feasible {
-        let status = match lp.status {
-            // The rows were feasible: an infeasible (y, t) problem is a breakdown.
-            Status::Infeasible => Status::NumericalError,
-            other => other,
-        };
-        return MarginAnswer {
-            outcome: MarginOutcome::Failed(status),
-            iterations,
-        };
-    }
-    let mut best = lp.x;
-    if lp.active_len == 4 {
-        // The vertex where the four active rows meet.
-        let mut a = [[F::ZERO; 4]; 4];
-        let mut b = [F::ZERO; 4];
-        let mut complete = true;
-        for (k, j) in lp.active.iter().enumerate() {
-            match (rows.row(*j), a.get_mut(k), b.get_mut(k)) {
-                (Some((n, e)), Some(ak), Some(bk)) => {
-                    *ak = n;
-                    *bk = e;
-                }
-                _ => complete = false,
-            }
+    let t0 = dynamic_margin(ws, &y_start).map_or(F::ZERO, |m| m - ws.margin);
+    let mut best = [y_start[0], y_start[1], y_start[2], t0];
+    for _ in 0..PROXIMAL_STEPS {
+        let a4 = [
+            -eps * best[0],
+            -eps * best[1],
+            -eps * best[2],
+            -eps * best[3] - F::ONE,
+        ];
+        let lp: QpSolution<F, 4, 5> = solve_qp(&g4, &a4, &rows, settings);
+        iterations += lp.iterations;
+        if lp.status != Status::Feasible {
+            let status = match lp.status {
+                // The rows were feasible: an infeasible (y, t) problem is a breakdown.
+                Status::Infeasible => Status::NumericalError,
+                other => other,
+            };
+            return MarginAnswer {
+                outcome: MarginOutcome::Failed(status),
+                iterations,
+            };
         }
-        if complete {
-            if let Some(vertex) = solve_square(&a, &b, F::EPSILON) {
-                let violation =
-                    (0..rows.count())
-                        .filter_map(|j| rows.row(j))
-                        .fold(F::ZERO, |m, (n, e)| {
-                            m.max(
-                                n[0] * vertex[0]
-                                    + n[1] * vertex[1]
-                                    + n[2] * vertex[2]
-                                    + n[3] * vertex[3]
-                                    - e,
-                            )
-                        });
-                if violation <= settings.tolerance && vertex[3] >= best[3] {
-                    best = vertex;
-                }
-            }
+        let step = vertex_of(&rows, &lp, settings.tolerance)
+            .filter(|v| v[3] >= lp.x[3])
+            .unwrap_or(lp.x);
+        let improved = step[3] > best[3] + settings.tolerance;
+        if step[3] >= best[3] {
+            best = step;
+        }
+        if !improved {
+            break;
         }
     }
     MarginAnswer {
         outcome: MarginOutcome::Maximum([best[0], best[1], best[2]]),
         iterations,
     }
+}
+
+/// Most proximal steps of the margin LP (each one QP; from the feasible
+/// answer, a handful reach the vertex).
+const PROXIMAL_STEPS: usize = 8;
+
+/// The point where the LP's four active rows meet, when they define one and
+/// it satisfies every row.
+fn vertex_of<F: Real, const ROWS: usize>(
+    rows: &MarginRows<'_, F, ROWS>,
+    lp: &QpSolution<F, 4, 5>,
+    tolerance: F,
+) -> Option<[F; 4]> {
+    if lp.active_len != 4 {
+        return None;
+    }
+    let mut a = [[F::ZERO; 4]; 4];
+    let mut b = [F::ZERO; 4];
+    for (k, j) in lp.active.iter().enumerate() {
+        let (n, e) = rows.row(*j)?;
+        *a.get_mut(k)? = n;
+        *b.get_mut(k)? = e;
+    }
+    let vertex = solve_square(&a, &b, F::EPSILON)?;
+    let violation = (0..rows.count())
+        .filter_map(|j| rows.row(j))
+        .fold(F::ZERO, |m, (n, e)| {
+            m.max(n[0] * vertex[0] + n[1] * vertex[1] + n[2] * vertex[2] + n[3] * vertex[3] - e)
+        });
+    (violation <= tolerance).then_some(vertex)
 }
 
 /// `[f(a0, b0), f(a1, b1), f(a2, b2)]`.

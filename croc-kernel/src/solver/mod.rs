@@ -47,8 +47,9 @@ pub enum Status {
 /// QP costs at most `max_iterations (m (2N + 1) + 4 N^3)` flops plus
 /// `O(N^3)` set-up, with `N = 3` (curve) or `4` (robust margin), and no
 /// allocation. A problem solve runs one QP, and with
-/// `Cost::RobustMargin` two more (the recession test with `N = 3` and the
-/// margin LP with `N = 4`): at most `3 max_iterations` iterations in all,
+/// `Cost::RobustMargin` up to nine more (the recession test with `N = 3`
+/// and at most eight proximal steps of the margin LP with `N = 4`, usually
+/// two or three): at most `10 max_iterations` iterations in all,
 /// `Solution::iterations` reporting how many were used. The assembly
 /// before it is linear in the rows it produces.
 #[derive(Clone, Copy, Debug, PartialEq)]
