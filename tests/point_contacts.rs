@@ -220,3 +220,69 @@ fn moving_across_the_point_is_infeasible_with_a_certificate_on_real_rows() {
     }
     assert_eq!(certificates, 180);
 }
+
+/// The same in f32 (cones computed in f32 from the rounded contacts): the
+/// rounding noise of f32 rows must not make standing still infeasible
+/// either, and the noise threshold must not drop real rows (see
+/// `f32_verdicts.rs`).
+#[test]
+fn standing_still_above_a_point_is_feasible_in_f32_too() {
+    use croc_kernel::problem::{Formulation, Phase, Problem, Settings};
+    let mut rng = rng(12);
+    let mut ws: Box<Workspace<f32, 4096>> = Box::default();
+    let mut answers = 0;
+    for _ in 0..8 {
+        let stance = random_stance(&mut rng);
+        let rows =
+            croc_tests::precision::cone_f32(&[point(stance.contact, stance.normal, stance.mu)])
+                .expect("an f32 cone");
+        let zeros = vec![0f32; rows.len()];
+        let phases = [Phase::contact(&rows, &zeros)];
+        let com = stance.com.map(|x| x as f32);
+        let at_rest = State {
+            c: com,
+            ..Default::default()
+        };
+        for formulation in [
+            Formulation::Continuous,
+            Formulation::PointsPerPhase(5),
+            Formulation::TimeStep(0.1),
+        ] {
+            for v in VariantId::ALL {
+                let c = v.info().constraints;
+                let kind = if !c.contains(Constraint::EndPos) && c.contains(Constraint::EndVel) {
+                    ProblemKind::ZeroStep
+                } else {
+                    ProblemKind::Transition
+                };
+                let p = Problem {
+                    mass: 50.0f32,
+                    gravity: [0.0, 0.0, -9.81],
+                    kind,
+                    variant: v,
+                    phases: &phases,
+                    start: at_rest,
+                    goal: at_rest,
+                    formulation,
+                    cost: Cost::Acceleration,
+                    max_velocity: None,
+                    max_acceleration: None,
+                    margin: 0.0,
+                    region: None,
+                    settings: Settings::new(),
+                };
+                let s = solve(&p, &[0.8], &mut ws).unwrap();
+                assert_eq!(
+                    s.status,
+                    Status::Feasible,
+                    "{} {kind:?} {formulation:?}, contact {:?}, com {:?}",
+                    v.name(),
+                    stance.contact,
+                    stance.com
+                );
+                answers += 1;
+            }
+        }
+    }
+    assert!(answers >= 8 * 3 * 24);
+}

@@ -39,8 +39,16 @@ pub trait Real:
     const TOLERANCE: Self;
     /// The nearest value of this type (generated constants go through this).
     fn from_f64(x: f64) -> Self;
-    /// Widens to f64.
+    /// Widens to f64 (for hosts: the kernel's own arithmetic never
+    /// leaves the type, so f32 code on a single-precision FPU has no
+    /// double-precision work).
     fn to_f64(self) -> f64;
+    /// The nearest value of this type to `n`.
+    fn from_usize(n: usize) -> Self;
+    /// `self` rounded towards zero, saturating (`as` semantics: NaN is 0).
+    fn to_usize(self) -> usize;
+    /// The bit pattern, widened to 64 bits (for hashing).
+    fn to_bits_u64(self) -> u64;
     /// Square root.
     fn sqrt(self) -> Self;
     /// Absolute value.
@@ -68,6 +76,18 @@ macro_rules! impl_real {
             #[inline(always)]
             fn to_f64(self) -> f64 {
                 self as f64
+            }
+            #[inline(always)]
+            fn from_usize(n: usize) -> Self {
+                n as $t
+            }
+            #[inline(always)]
+            fn to_usize(self) -> usize {
+                self as usize
+            }
+            #[inline(always)]
+            fn to_bits_u64(self) -> u64 {
+                u64::from(self.to_bits())
             }
             #[inline(always)]
             fn sqrt(self) -> Self {

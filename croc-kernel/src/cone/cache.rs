@@ -67,7 +67,7 @@ fn fnv<F: Real>(points: &ContactPoints<F>) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for (p, n, mu) in points.as_slice() {
         for v in p.iter().chain(n).chain([mu]) {
-            h ^= v.to_f64().to_bits();
+            h ^= v.to_bits_u64();
             h = h.wrapping_mul(0x0100_0000_01b3);
         }
     }

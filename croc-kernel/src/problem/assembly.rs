@@ -149,11 +149,14 @@ pub(super) struct Scale<F> {
 }
 
 /// How small, relative to its [`Scale`], a row's coefficients may be before
-/// the row is judged independent of `y`: `sqrt(eps)` (1.5e-8 in f64,
-/// 3.5e-4 in f32), far above rounding noise and far below any coefficient
-/// a physical constraint produces.
+/// the row is judged independent of `y`: `eps^(3/4)` (1.8e-12 in f64,
+/// 6.4e-6 in f32), well above rounding noise (a few eps) and below the
+/// coefficients real constraints produce. (`sqrt(eps)`, 3.5e-4 in f32,
+/// dropped real rows there: a step then came out feasible in f32 that
+/// f64 proves infeasible.)
 fn degenerate<F: Real>() -> F {
-    F::EPSILON.sqrt()
+    let root = F::EPSILON.sqrt();
+    root * root.sqrt()
 }
 
 /// Appends rows, normalising each and dropping those that carry no
@@ -204,7 +207,14 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
             }
             return;
         }
-        let mut rhs = rhs / norm;
+        // A row is known only to within the rounding of the magnitudes that
+        // formed it: widened by that much (a few eps of its scale, in the
+        // row's normalised units), rows that agree in exact arithmetic (a
+        // point contact's equality pairs, at every sample) stay consistent
+        // in f32 too. Negligible in f64 (1e-13 m for a 50 kg robot); an
+        // infeasibility proved on the widened rows holds for the rows.
+        let rounding = F::from_f64(4.0) * F::EPSILON * (scale.rhs + scale.coef * self.y_scale);
+        let mut rhs = (rhs + rounding) / norm;
         if origin.kind == RowKind::Dynamic {
             rhs -= self.rows.margin;
         }
@@ -498,7 +508,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     let v = p.variant;
     let total = bc.duration;
     let spans = phase_spans(durations, total);
-    let degree = F::from_f64(v.info().degree as f64);
+    let degree = F::from_usize(v.info().degree);
     // The Bezier forms of w, c, dc and ddc serve both formulations: the
     // continuous one constrains their control points piece by piece, the
     // discretized one their values at the samples, by de Casteljau. (The
@@ -587,14 +597,16 @@ fn samples_in_phase<F: Real, V: Variant>(
 /// Intervals of at most `dt` that cover `span`: `ceil(span / dt)`, where
 /// a ratio within rounding of an integer counts as that integer.
 fn time_steps<F: Real>(span: Option<F>, dt: F) -> usize {
-    let ratio = (span.unwrap_or(F::ZERO) / dt).to_f64();
-    let exact = ratio - 1e-9 * ratio.max(1.0);
+    let ratio = span.unwrap_or(F::ZERO) / dt;
+    // Within rounding of an integer: 1e-9 relative in f64, a few ulps in f32.
+    let slack = F::from_f64(1e-9).max(F::from_f64(4.0) * F::EPSILON);
+    let exact = ratio - slack * ratio.max(F::ONE);
     // Saturates: a tiny step is a capacity error, not a long loop.
-    if !crate::solver::dense::greater(1.0e9, exact) {
+    if !greater(F::from_f64(1.0e9), exact) {
         return 1_000_000_000;
     }
-    let mut steps = exact as usize;
-    if (steps as f64) < exact {
+    let mut steps = exact.to_usize();
+    if F::from_usize(steps) < exact {
         steps += 1;
     }
     steps.max(1)
@@ -612,10 +624,10 @@ fn sample_fraction<F: Real, V: Variant>(
     match p.formulation {
         Formulation::TimeStep(dt) if j < last => {
             let span = durations.get(i).copied().unwrap_or(F::ONE);
-            (F::from_f64(j as f64) * dt / span).min(F::ONE)
+            (F::from_usize(j) * dt / span).min(F::ONE)
         }
         Formulation::TimeStep(_) => F::ONE,
-        _ => F::from_f64(j as f64 / last as f64),
+        _ => F::from_usize(j) / F::from_usize(last),
     }
 }
 

@@ -15,14 +15,25 @@ fn check_finite<F: Real>(values: &[F], what: &'static str) -> Result<(), Problem
     }
 }
 
-/// Finite and within `range` ([`crate::limits`]).
+/// Finite and within `range` ([`crate::limits`]). Compared in `F`: the
+/// limits are constants, converted at compile time once this is inlined,
+/// so an f32 problem is checked without double-precision work.
+#[inline(always)]
 fn check_range<F: Real>(
     values: &[F],
     range: Range,
     what: &'static str,
 ) -> Result<(), ProblemError> {
     check_finite(values, what)?;
-    if values.iter().all(|v| range.contains(v.to_f64())) {
+    let (min, max) = (F::from_f64(range.min), F::from_f64(range.max));
+    let inside = |v: F| {
+        if range.signed {
+            v.abs() <= max
+        } else {
+            v >= min && v <= max
+        }
+    };
+    if values.iter().copied().all(inside) {
         Ok(())
     } else {
         Err(ProblemError::OutOfRange {
@@ -33,6 +44,22 @@ fn check_range<F: Real>(
     }
 }
 
+/// An optional positive bound within `range`.
+#[inline(always)]
+fn check_bound<F: Real>(
+    bound: Option<F>,
+    range: Range,
+    what: &'static str,
+) -> Result<(), ProblemError> {
+    let Some(b) = bound else { return Ok(()) };
+    check_finite(&[b], what)?;
+    if !greater(b, F::ZERO) {
+        return Err(ProblemError::NonPositiveBound(what));
+    }
+    check_range(&[b], range, what)
+}
+
+#[inline(always)]
 fn check_rows<F: Real, const N: usize>(
     rows: &[[F; N]],
     rhs: &[F],
@@ -73,16 +100,14 @@ pub(super) fn validate<F: Real, V: Variant>(
             max: limits::LENGTH,
         });
     }
-    for (v, range, what) in [
-        (&p.start.c, length, "start.c"),
-        (&p.start.dc, speed, "start.dc"),
-        (&p.start.ddc, acceleration, "start.ddc"),
-        (&p.goal.c, length, "goal.c"),
-        (&p.goal.dc, speed, "goal.dc"),
-        (&p.goal.ddc, acceleration, "goal.ddc"),
-    ] {
-        check_range(v, range, what)?;
-    }
+    // One call per range (not a loop over them), so each range is a
+    // constant where `check_range` is inlined.
+    check_range(&p.start.c, length, "start.c")?;
+    check_range(&p.start.dc, speed, "start.dc")?;
+    check_range(&p.start.ddc, acceleration, "start.ddc")?;
+    check_range(&p.goal.c, length, "goal.c")?;
+    check_range(&p.goal.dc, speed, "goal.dc")?;
+    check_range(&p.goal.ddc, acceleration, "goal.ddc")?;
     let n = p.phases.len();
     if n == 0 {
         return Err(ProblemError::NoPhase);
@@ -117,18 +142,8 @@ pub(super) fn validate<F: Real, V: Variant>(
         }
     }
     check_variant(p)?;
-    for (bound, range, what) in [
-        (p.max_velocity, speed, "max_velocity"),
-        (p.max_acceleration, acceleration, "max_acceleration"),
-    ] {
-        if let Some(b) = bound {
-            check_finite(&[b], what)?;
-            if !greater(b, F::ZERO) {
-                return Err(ProblemError::NonPositiveBound(what));
-            }
-            check_range(&[b], range, what)?;
-        }
-    }
+    check_bound(p.max_velocity, speed, "max_velocity")?;
+    check_bound(p.max_acceleration, acceleration, "max_acceleration")?;
     if let Cost::EndTarget(t) = p.cost {
         check_range(&t, length, "cost.end_target")?;
         if !p.variant.info().free_end() {
