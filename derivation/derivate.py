@@ -24,7 +24,7 @@ exact inputs with the outputs sympy evaluates for them, so the generated Rust
 can be checked against sympy itself.
 
 Usage:
-    derivate.py            rewrite curves.json and fixture.json
+    derivate.py            rewrite croc-kernel/curves.json and fixture.json
     derivate.py --check    regenerate into a temporary place, diff, exit 1 if stale
     derivate.py --out DIR  write both files into DIR instead
     derivate.py --variants FILE   derive the variants listed in FILE
@@ -54,6 +54,9 @@ REQUIREMENTS = HERE / "requirements.txt"
 VARIANTS_FILE = HERE / "variants.toml"
 OUTPUT_NAME = "curves.json"
 FIXTURE_NAME = "fixture.json"
+# The kernel expands curves.json at compile time, so it lives in the
+# kernel's crate (packaged with it); the fixture is test data and stays here.
+KERNEL_DIR = HERE.parent / "croc-kernel"
 FORMAT_VERSION = 1
 
 
@@ -72,7 +75,7 @@ try:
 except ImportError:  # pragma: no cover - depends on the machine
     raise SystemExit(
         "derivate.py needs sympy: pip install -r derivation/requirements.txt "
-        "(or run `cargo run -p croc-codegen -- regenerate`, which provisions it)"
+        "(or run `cargo run -p croc-codegen-cli -- regenerate`, which provisions it)"
     )
 
 if sp.__version__ != pinned_sympy_version():
@@ -590,30 +593,32 @@ def main() -> int:
     if args.check:
         stale = False
         with tempfile.TemporaryDirectory() as tmp:
-            for name, fresh in ((OUTPUT_NAME, curves), (FIXTURE_NAME, fixture)):
+            for name, fresh, home in ((OUTPUT_NAME, curves, KERNEL_DIR), (FIXTURE_NAME, fixture, HERE)):
                 (Path(tmp) / name).write_text(fresh)
-                committed_path = HERE / name
+                committed_path = home / name
                 committed = committed_path.read_text() if committed_path.exists() else ""
                 if committed != fresh:
                     stale = True
                     diff = difflib.unified_diff(
                         committed.splitlines(keepends=True), fresh.splitlines(keepends=True),
-                        fromfile=f"derivation/{name} (committed)", tofile=f"derivation/{name} (fresh)", n=2)
+                        fromfile=f"{committed_path.relative_to(HERE.parent)} (committed)",
+                        tofile=f"{committed_path.relative_to(HERE.parent)} (fresh)", n=2)
                     sys.stdout.writelines(list(diff)[:400])
         if stale:
-            print("\nderivation output is stale: run `cargo run -p croc-codegen -- regenerate`", file=sys.stderr)
+            print("\nderivation output is stale: run `cargo run -p croc-codegen-cli -- regenerate`", file=sys.stderr)
             return 1
         print("derivation output is up to date", file=sys.stderr)
         return 0
 
-    out_dir = args.out or HERE
-    out_dir.mkdir(parents=True, exist_ok=True)
+    # --out DIR: both files there; otherwise each in its home.
+    targets = ((OUTPUT_NAME, curves, args.out or KERNEL_DIR), (FIXTURE_NAME, fixture, args.out or HERE))
     # Write both files atomically: a failure leaves the previous copies intact.
-    for name, text in ((OUTPUT_NAME, curves), (FIXTURE_NAME, fixture)):
+    for name, text, out_dir in targets:
+        out_dir.mkdir(parents=True, exist_ok=True)
         tmp = out_dir / f".{name}.tmp"
         tmp.write_text(text)
         tmp.replace(out_dir / name)
-    print(f"wrote {out_dir / OUTPUT_NAME} and {out_dir / FIXTURE_NAME}", file=sys.stderr)
+    print(f"wrote {targets[0][2] / OUTPUT_NAME} and {targets[1][2] / FIXTURE_NAME}", file=sys.stderr)
     return 0
 
 

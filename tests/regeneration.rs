@@ -11,7 +11,7 @@ fn committed_derivation_output_is_fresh() {
     let out = cmd.output().expect("derivate.py could not be started");
     assert!(
         out.status.success(),
-        "derivation/curves.json or fixture.json is stale; run `cargo run -p croc-codegen -- regenerate`\n{}{}",
+        "croc-kernel/curves.json or fixture.json is stale; run `cargo run -p croc-codegen-cli -- regenerate`\n{}{}",
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );

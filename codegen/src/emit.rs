@@ -374,7 +374,7 @@ fn function<O: EmitOutputs>(v: &Variant, kind: FunctionKind, f: &Function<O>) ->
     let (name, summary) = (&sig.name, sig.summary);
     let (params, ret) = (sig.all_params(), sig.returns());
     let doc = format!(
-        "{summary}\n\nVariant `{}`, generated from `derivation/curves.json` (`{}`): {} temporaries, {}.",
+        "{summary}\n\nVariant `{}`, generated from `croc-kernel/curves.json` (`{}`): {} temporaries, {}.",
         v.name,
         kind.name(),
         f.temporaries.len(),
@@ -454,6 +454,7 @@ fn input_bindings<O: Outputs>(f: &Function<O>) -> Vec<TokenStream> {
         .collect()
 }
 
+#[cfg(feature = "pretty")]
 /// Pretty-prints emitted items (for snapshots and `croc-codegen expand`).
 pub fn pretty(tokens: &TokenStream) -> Result<String, syn::Error> {
     let file: syn::File = syn::parse2(tokens.clone())?;

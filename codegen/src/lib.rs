@@ -1,5 +1,5 @@
 //! From the sympy derivation to Rust: the typed model of
-//! `derivation/curves.json`, its validation, and the emission of unrolled,
+//! `croc-kernel/curves.json`, its validation, and the emission of unrolled,
 //! allocation-free kernel code generic over the float type.
 //!
 //! The pipeline is `derivation/derivate.py` (sympy, exact) ->

@@ -1,4 +1,4 @@
-//! The typed model of the derivation output (`derivation/curves.json`) and
+//! The typed model of the derivation output (`croc-kernel/curves.json`) and
 //! its validation.
 //!
 //! Loading never stops at the first problem: every error is collected with

@@ -10,10 +10,20 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-/// The workspace root (the directory holding `derivation/`).
+/// The checkout the derivation runs in (the directory holding
+/// `derivation/variants.toml`), found at run time: `CROC_ROOT` when set,
+/// else the nearest such directory from the current one upwards (cargo
+/// runs tests in their package's directory, commands run from a
+/// checkout), else the current directory. Found, not compiled in: no
+/// checkout path is baked into a binary.
 pub fn workspace_root() -> PathBuf {
-    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
-    here.parent().unwrap_or(here).to_path_buf()
+    if let Some(root) = std::env::var_os("CROC_ROOT") {
+        return PathBuf::from(root);
+    }
+    let here = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+    here.ancestors()
+        .find(|dir| dir.join("derivation").join("variants.toml").is_file())
+        .map_or(here.clone(), Path::to_path_buf)
 }
 
 /// `derivation/` in the workspace.
@@ -21,9 +31,10 @@ pub fn derivation_dir() -> PathBuf {
     workspace_root().join("derivation")
 }
 
-/// The committed derivation output read by the proc-macro.
+/// The committed derivation output the proc-macro expands (in the
+/// kernel's crate, so that it is packaged with it).
 pub fn curves_path() -> PathBuf {
-    derivation_dir().join("curves.json")
+    workspace_root().join("croc-kernel").join("curves.json")
 }
 
 /// Why a pinned Python environment could not be provisioned.

@@ -92,7 +92,7 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Rerun the sympy derivation and rewrite derivation/curves.json.
+    /// Rerun the sympy derivation and rewrite croc-kernel/curves.json.
     Derive,
     /// Pretty-print the Rust generated for one curve variant.
     Expand {
@@ -275,7 +275,7 @@ fn derive() -> ExitCode {
         .and_then(|mut c| c.status().map_err(Into::into));
     match status {
         Ok(s) if s.success() => ExitCode::SUCCESS,
-        Ok(_) => fail("the derivation failed; derivation/curves.json is unchanged"),
+        Ok(_) => fail("the derivation failed; croc-kernel/curves.json is unchanged"),
         Err(e) => fail(e),
     }
 }

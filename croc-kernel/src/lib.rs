@@ -1,7 +1,7 @@
 //! The CROC kernel: `#![no_std]`, no heap, no panics.
 //!
 //! - [`variants`] and [`curve`]: the curve variants generated from the sympy
-//!   derivation (`derivation/curves.json`, expanded by
+//!   derivation (`croc-kernel/curves.json`, expanded by
 //!   `croc_macros::curve_variants!`): for each set of boundary constraints,
 //!   the CoM Bezier curve with one free control point `y` and the 6-D wrench
 //!   curve `w(t) = W(t) y + s(t)` that makes the centroidal dynamics linear
@@ -54,7 +54,7 @@ pub mod variant;
 /// implementing [`CurveVariant`], and [`VariantId`] to
 /// pick one at run time.
 pub mod variants {
-    croc_macros::curve_variants!(path = "derivation/curves.json");
+    croc_macros::curve_variants!(path = "curves.json");
 }
 
 pub use curve::{

@@ -3,13 +3,15 @@
 //! model, the validation and the emission.
 //!
 //! ```text
-//! croc_macros::curve_variants!(path = "derivation/curves.json");
-//! croc_macros::curve_variants!(path = "derivation/curves.json", variants = [c0_dc0_c1]);
+//! croc_macros::curve_variants!(path = "curves.json");
+//! croc_macros::curve_variants!(path = "curves.json", variants = [c0_dc0_c1]);
 //! ```
 //!
-//! `path` is looked up from the invoking crate's manifest directory upwards,
-//! so a workspace member names the workspace-relative path. Cargo rebuilds
-//! the invoking crate whenever that file changes.
+//! `path` is relative to the invoking crate's own directory (its
+//! `CARGO_MANIFEST_DIR`), nowhere else: the file must be part of the crate,
+//! so that `cargo package` and vendoring carry it, and no stray file
+//! higher up can be picked instead. Cargo rebuilds the invoking crate
+//! whenever that file changes.
 
 #![deny(missing_docs)]
 
@@ -68,20 +70,17 @@ impl Parse for Args {
         let path = path.ok_or_else(|| {
             syn::Error::new(
                 Span::call_site(),
-                "missing `path = \"derivation/curves.json\"`",
+                "missing `path = \"curves.json\"` (relative to the crate's directory)",
             )
         })?;
         Ok(Args { path, variants })
     }
 }
 
-/// `relative`, searched from the invoking crate's manifest directory upwards.
+/// `relative` in the invoking crate's directory.
 fn resolve(relative: &str) -> Option<PathBuf> {
-    let start = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR")?);
-    start
-        .ancestors()
-        .map(|dir| dir.join(relative))
-        .find(|candidate| candidate.is_file())
+    let path = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR")?).join(relative);
+    path.is_file().then_some(path)
 }
 
 fn expand(args: Args) -> syn::Result<TokenStream> {
@@ -90,7 +89,7 @@ fn expand(args: Args) -> syn::Result<TokenStream> {
         syn::Error::new(
             lit.span(),
             format!(
-                "`{}` not found from the crate directory upwards",
+                "`{}` not found in the crate's directory (`path` is relative to it)",
                 lit.value()
             ),
         )
@@ -124,7 +123,7 @@ fn expand(args: Args) -> syn::Result<TokenStream> {
                             name.span(),
                             format!(
                                 "unknown variant `{name}`: not in {} \
-                                 (`cargo run -p croc-codegen -- summary` lists the variants)",
+                                 (`cargo run -p croc-codegen-cli -- summary` lists the variants)",
                                 lit.value()
                             ),
                         ),

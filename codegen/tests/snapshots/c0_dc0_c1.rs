@@ -14,7 +14,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     };
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///
-    /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`control_points`): 1 temporaries, 7 ops: 3 add/sub, 4 mul, 0 div, 0 neg.
+    /// Variant `c0_dc0_c1`, generated from `croc-kernel/curves.json` (`control_points`): 1 temporaries, 7 ops: 3 add/sub, 4 mul, 0 div, 0 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn control_points_into<F: ::croc_kernel::Real>(
@@ -58,7 +58,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     }
     /// Bezier control points `w_i = W_i y + s_i` of the wrench curve `w = [ddc; c x ddc + g x c]`.
     ///
-    /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`wrench_points`): 43 temporaries, 154 ops: 57 add/sub, 78 mul, 1 div, 18 neg.
+    /// Variant `c0_dc0_c1`, generated from `croc-kernel/curves.json` (`wrench_points`): 43 temporaries, 154 ops: 57 add/sub, 78 mul, 1 div, 18 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_points_into<F: ::croc_kernel::Real>(
@@ -204,7 +204,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     }
     /// Power-basis coefficients (in `s = t / T`) of the wrench curve: `w(s) = sum_k s^k (W_k y + s_k)`.
     ///
-    /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`wrench_polynomial`): 53 temporaries, 269 ops: 99 add/sub, 150 mul, 1 div, 19 neg.
+    /// Variant `c0_dc0_c1`, generated from `croc-kernel/curves.json` (`wrench_polynomial`): 53 temporaries, 269 ops: 99 add/sub, 150 mul, 1 div, 19 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_polynomial_into<F: ::croc_kernel::Real>(
@@ -363,7 +363,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     }
     /// Power-basis coefficients (in `s = t / T`) of `c`, `dc/dt` and `d2c/dt2`.
     ///
-    /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`curve_polynomial`): 21 temporaries, 111 ops: 36 add/sub, 59 mul, 2 div, 14 neg.
+    /// Variant `c0_dc0_c1`, generated from `croc-kernel/curves.json` (`curve_polynomial`): 21 temporaries, 111 ops: 36 add/sub, 59 mul, 2 div, 14 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn curve_polynomial_into<F: ::croc_kernel::Real>(
@@ -494,7 +494,7 @@ impl ::croc_kernel::CurveVariant for C0Dc0C1 {
     }
     /// Exact `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.
     ///
-    /// Variant `c0_dc0_c1`, generated from `derivation/curves.json` (`acceleration_cost`): 12 temporaries, 88 ops: 17 add/sub, 54 mul, 14 div, 3 neg.
+    /// Variant `c0_dc0_c1`, generated from `croc-kernel/curves.json` (`acceleration_cost`): 12 temporaries, 88 ops: 17 add/sub, 54 mul, 14 div, 3 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(

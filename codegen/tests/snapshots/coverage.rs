@@ -16,7 +16,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     };
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///
-    /// Variant `c0`, generated from `derivation/curves.json` (`control_points`): 3 temporaries, 25 ops: 9 add/sub, 10 mul, 4 div, 2 neg.
+    /// Variant `c0`, generated from `croc-kernel/curves.json` (`control_points`): 3 temporaries, 25 ops: 9 add/sub, 10 mul, 4 div, 2 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn control_points_into<F: ::croc_kernel::Real>(
@@ -49,7 +49,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     }
     /// Bezier control points `w_i = W_i y + s_i` of the wrench curve `w = [ddc; c x ddc + g x c]`.
     ///
-    /// Variant `c0`, generated from `derivation/curves.json` (`wrench_points`): 0 temporaries, 12 ops: 3 add/sub, 6 mul, 0 div, 3 neg.
+    /// Variant `c0`, generated from `croc-kernel/curves.json` (`wrench_points`): 0 temporaries, 12 ops: 3 add/sub, 6 mul, 0 div, 3 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_points_into<F: ::croc_kernel::Real>(
@@ -102,7 +102,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     }
     /// Power-basis coefficients (in `s = t / T`) of the wrench curve: `w(s) = sum_k s^k (W_k y + s_k)`.
     ///
-    /// Variant `c0`, generated from `derivation/curves.json` (`wrench_polynomial`): 3 temporaries, 15 ops: 3 add/sub, 6 mul, 0 div, 6 neg.
+    /// Variant `c0`, generated from `croc-kernel/curves.json` (`wrench_polynomial`): 3 temporaries, 15 ops: 3 add/sub, 6 mul, 0 div, 6 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_polynomial_into<F: ::croc_kernel::Real>(
@@ -151,7 +151,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     }
     /// Power-basis coefficients (in `s = t / T`) of `c`, `dc/dt` and `d2c/dt2`.
     ///
-    /// Variant `c0`, generated from `derivation/curves.json` (`curve_polynomial`): 1 temporaries, 10 ops: 0 add/sub, 3 mul, 1 div, 6 neg.
+    /// Variant `c0`, generated from `croc-kernel/curves.json` (`curve_polynomial`): 1 temporaries, 10 ops: 0 add/sub, 3 mul, 1 div, 6 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn curve_polynomial_into<F: ::croc_kernel::Real>(
@@ -207,7 +207,7 @@ impl ::croc_kernel::CurveVariant for C0 {
     }
     /// Exact `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.
     ///
-    /// Variant `c0`, generated from `derivation/curves.json` (`acceleration_cost`): 0 temporaries, 0 ops: 0 add/sub, 0 mul, 0 div, 0 neg.
+    /// Variant `c0`, generated from `croc-kernel/curves.json` (`acceleration_cost`): 0 temporaries, 0 ops: 0 add/sub, 0 mul, 0 div, 0 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(
@@ -239,7 +239,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     };
     /// Control points `P_i = alpha_i y + b_i` of the CoM curve (degree n, on [0, T]).
     ///
-    /// Variant `c0_c1`, generated from `derivation/curves.json` (`control_points`): 0 temporaries, 0 ops: 0 add/sub, 0 mul, 0 div, 0 neg.
+    /// Variant `c0_c1`, generated from `croc-kernel/curves.json` (`control_points`): 0 temporaries, 0 ops: 0 add/sub, 0 mul, 0 div, 0 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn control_points_into<F: ::croc_kernel::Real>(
@@ -274,7 +274,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     }
     /// Bezier control points `w_i = W_i y + s_i` of the wrench curve `w = [ddc; c x ddc + g x c]`.
     ///
-    /// Variant `c0_c1`, generated from `derivation/curves.json` (`wrench_points`): 26 temporaries, 68 ops: 24 add/sub, 33 mul, 1 div, 10 neg.
+    /// Variant `c0_c1`, generated from `croc-kernel/curves.json` (`wrench_points`): 26 temporaries, 68 ops: 24 add/sub, 33 mul, 1 div, 10 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_points_into<F: ::croc_kernel::Real>(
@@ -375,7 +375,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     }
     /// Power-basis coefficients (in `s = t / T`) of the wrench curve: `w(s) = sum_k s^k (W_k y + s_k)`.
     ///
-    /// Variant `c0_c1`, generated from `derivation/curves.json` (`wrench_polynomial`): 19 temporaries, 106 ops: 33 add/sub, 57 mul, 1 div, 15 neg.
+    /// Variant `c0_c1`, generated from `croc-kernel/curves.json` (`wrench_polynomial`): 19 temporaries, 106 ops: 33 add/sub, 57 mul, 1 div, 15 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn wrench_polynomial_into<F: ::croc_kernel::Real>(
@@ -477,7 +477,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     }
     /// Power-basis coefficients (in `s = t / T`) of `c`, `dc/dt` and `d2c/dt2`.
     ///
-    /// Variant `c0_c1`, generated from `derivation/curves.json` (`curve_polynomial`): 10 temporaries, 37 ops: 9 add/sub, 20 mul, 2 div, 6 neg.
+    /// Variant `c0_c1`, generated from `croc-kernel/curves.json` (`curve_polynomial`): 10 temporaries, 37 ops: 9 add/sub, 20 mul, 2 div, 6 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn curve_polynomial_into<F: ::croc_kernel::Real>(
@@ -555,7 +555,7 @@ impl ::croc_kernel::CurveVariant for C0C1 {
     }
     /// Exact `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.
     ///
-    /// Variant `c0_c1`, generated from `derivation/curves.json` (`acceleration_cost`): 5 temporaries, 39 ops: 5 add/sub, 23 mul, 8 div, 3 neg.
+    /// Variant `c0_c1`, generated from `croc-kernel/curves.json` (`acceleration_cost`): 5 temporaries, 39 ops: 5 add/sub, 23 mul, 8 div, 3 neg.
     #[inline(never)]
     #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
     fn acceleration_cost<F: ::croc_kernel::Real>(

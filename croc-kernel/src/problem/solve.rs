@@ -231,7 +231,8 @@ fn refine<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, cert: &mut Infeasi
     };
     let mut u = [F::ZERO; 4];
     for (dst, src) in u.iter_mut().zip(x).take(k) {
-        if !(src >= F::ZERO) {
+        // Negative or NaN: not a Farkas combination.
+        if src < F::ZERO || !src.is_finite() {
             return;
         }
         *dst = src;
@@ -243,7 +244,7 @@ fn refine<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, cert: &mut Infeasi
     let mut combo = [F::ZERO; 3];
     let mut gap = F::ZERO;
     for ((w, n), e) in u.iter_mut().zip(&normals).zip(&rhs).take(k) {
-        *w = *w / total;
+        *w /= total;
         for (c, v) in combo.iter_mut().zip(n) {
             *c += *w * *v;
         }

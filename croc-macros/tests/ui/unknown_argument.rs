@@ -1,3 +1,3 @@
-croc_macros::curve_variants!(file = "derivation/curves.json");
+croc_macros::curve_variants!(file = "curves.json");
 
 fn main() {}

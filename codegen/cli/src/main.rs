@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! croc-codegen regenerate      rerun the sympy derivation (pinned sympy), rewrite
-//!                              derivation/curves.json, then summarise it
+//!                              croc-kernel/curves.json, then summarise it
 //! croc-codegen check           fail with a diff if the committed output is stale
 //! croc-codegen summary         what the committed output holds, with op counts
 //! croc-codegen expand NAME     the Rust generated for one variant
@@ -97,7 +97,7 @@ fn run(cmd: Cmd) -> Result<ExitCode, String> {
 
 fn summary(d: &Derivation) {
     println!(
-        "{} variants in derivation/curves.json (sympy {}), expanded into croc-kernel by croc-macros:",
+        "{} variants in croc-kernel/curves.json (sympy {}), expanded into croc-kernel by croc-macros:",
         d.variants.len(),
         d.sympy
     );
@@ -131,6 +131,6 @@ fn summary(d: &Derivation) {
     }
     println!();
     println!(
-        "`cargo run -p croc-codegen -- expand NAME` prints the Rust generated for one variant."
+        "`cargo run -p croc-codegen-cli -- expand NAME` prints the Rust generated for one variant."
     );
 }
