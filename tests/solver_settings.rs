@@ -16,15 +16,10 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
     for index in 0..300 {
         let case = random_case(&mut rng, index);
         let phases = croc_tests::kernel_phases(&case.phases);
-        let mut p = croc_tests::problem(&phases, case.kind, case.variant.name());
-        p.start = case.start;
-        p.goal = case.goal;
-        p.formulation = case.formulation;
-        p.cost = if index % 4 == 0 {
-            Cost::RobustMargin
-        } else {
-            case.cost
-        };
+        let mut p = case.problem(&phases);
+        if index % 4 == 0 {
+            p.cost = Cost::RobustMargin;
+        }
         let d = &case.durations;
         let free = *solve(&p, d, &mut ws).unwrap();
         assert!(
@@ -77,11 +72,7 @@ fn the_answer_meets_the_tolerance_it_was_given() {
     for index in 0..200 {
         let case = random_case(&mut rng, index);
         let phases = croc_tests::kernel_phases(&case.phases);
-        let mut p = croc_tests::problem(&phases, case.kind, case.variant.name());
-        p.start = case.start;
-        p.goal = case.goal;
-        p.formulation = case.formulation;
-        p.cost = case.cost;
+        let mut p = case.problem(&phases);
         let d = &case.durations;
         for tolerance in [1e-11, 1e-6, 1e-4] {
             p.settings.tolerance = tolerance;

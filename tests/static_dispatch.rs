@@ -5,28 +5,8 @@
 
 use croc_kernel::problem::{solve, solve_best, Problem, Workspace};
 use croc_kernel::variants::*;
-use croc_kernel::{Variant, VariantId};
+use croc_kernel::VariantId;
 use croc_tests::crosscheck::random_case;
-
-/// `p` with its variant replaced by `variant`.
-fn over<'a, V: Variant>(p: &Problem<'a, f64>, variant: V) -> Problem<'a, f64, V> {
-    Problem {
-        mass: p.mass,
-        gravity: p.gravity,
-        kind: p.kind,
-        variant,
-        phases: p.phases,
-        start: p.start,
-        goal: p.goal,
-        formulation: p.formulation,
-        cost: p.cost,
-        max_velocity: p.max_velocity,
-        max_acceleration: p.max_acceleration,
-        margin: p.margin,
-        region: p.region,
-        settings: p.settings,
-    }
-}
 
 /// Solves `p` (whose variant is `id`) over the generated type of `id`.
 fn solve_static(
@@ -38,7 +18,7 @@ fn solve_static(
         ($($t:ident),* $(,)?) => {
             $(
                 if p.variant.name() == <$t as croc_kernel::CurveVariant>::INFO.name {
-                    return *solve(&over(p, $t), durations, ws).unwrap();
+                    return *solve(&p.with_variant($t), durations, ws).unwrap();
                 }
             )*
         };
@@ -80,11 +60,7 @@ fn every_variant_type_answers_as_its_variant_id() {
     for index in 0..600 {
         let case = random_case(&mut rng, index);
         let phases = croc_tests::kernel_phases(&case.phases);
-        let mut p = croc_tests::problem(&phases, case.kind, case.variant.name());
-        p.start = case.start;
-        p.goal = case.goal;
-        p.formulation = case.formulation;
-        p.cost = case.cost;
+        let p = case.problem(&phases);
         let d = &case.durations;
         let dynamic = *solve(&p, d, &mut ws).unwrap();
         let fixed = solve_static(&p, d, &mut ws);
@@ -111,7 +87,7 @@ fn duration_searches_take_a_variant_type() {
     let candidates: [&[f64]; 3] = [&[0.4], &[0.8], &[1.2]];
     let (s, winner) = solve_best(&p, &candidates, &mut ws).unwrap();
     let by_id = (*s, winner);
-    let (s, winner) = solve_best(&over(&p, C0Dc0Dc1), &candidates, &mut ws).unwrap();
+    let (s, winner) = solve_best(&p.with_variant(C0Dc0Dc1), &candidates, &mut ws).unwrap();
     assert_eq!(by_id, (*s, winner));
     assert!(by_id.1.is_some());
 }

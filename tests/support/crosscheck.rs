@@ -93,6 +93,21 @@ pub struct Case {
     pub goal: State<f64>,
 }
 
+impl Case {
+    /// The kernel's problem of the case, on `phases` (its phases' kernel view).
+    pub fn problem<'a>(
+        &self,
+        phases: &'a [croc_kernel::problem::Phase<'a, f64>],
+    ) -> Problem<'a, f64> {
+        let mut p = crate::problem(phases, self.kind, self.variant.name());
+        p.start = self.start;
+        p.goal = self.goal;
+        p.formulation = self.formulation;
+        p.cost = self.cost;
+        p
+    }
+}
+
 /// A walking-like sequence of 1-3 stances, the CoM near the support.
 pub fn random_case(rng: &mut ChaCha8Rng, index: usize) -> Case {
     let count = rng.gen_range(1..=3);
@@ -221,11 +236,7 @@ pub fn run(seed: u64, cases: usize, verifier_samples: usize) -> Counts {
     for index in 0..cases {
         let case = random_case(&mut rng, index);
         let phases = crate::kernel_phases(&case.phases);
-        let mut p = crate::problem(&phases, case.kind, case.variant.name());
-        p.start = case.start;
-        p.goal = case.goal;
-        p.formulation = case.formulation;
-        p.cost = case.cost;
+        let p = case.problem(&phases);
         let d = &case.durations;
         let s = *solve(&p, d, &mut ws).unwrap();
         let what = format!(

@@ -116,16 +116,6 @@ pub fn cone_f32(contacts: &[ContactSpec]) -> Option<Vec<[f32; 6]>> {
     Some(out.rows().to_vec())
 }
 
-/// The f64 problem of a case.
-pub fn problem_f64<'a>(case: &Case, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
-    let mut p = crate::problem(phases, case.kind, case.variant.name());
-    p.start = case.start;
-    p.goal = case.goal;
-    p.formulation = case.formulation;
-    p.cost = case.cost;
-    p
-}
-
 fn state32(s: &State<f64>) -> State<f32> {
     State {
         c: f32s(s.c),
@@ -182,7 +172,7 @@ pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
 /// The band of a case's f64 answer.
 pub fn band(case: &Case) -> (Band, Status) {
     let phases = crate::kernel_phases(&case.phases);
-    let mut p = problem_f64(case, &phases);
+    let mut p = case.problem(&phases);
     let mut ws: Box<Workspace<f64, 16384>> = Box::default();
     let s = *solve(&p, &case.durations, &mut ws).unwrap();
     let band = match s.status {

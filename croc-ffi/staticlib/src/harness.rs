@@ -203,33 +203,10 @@ fn capture<F: Real>(speed: F, static_variant: bool, s: &mut Storage<F>) -> i32 {
     let answer = if static_variant {
         solve(&problem, &[F::ONE], &mut s.problem).map(|a| a.status)
     } else {
-        let by_id = Problem {
-            variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap_or(VariantId::C0Dc0Dc1Ddc1),
-            ..problem_by_id(&problem)
-        };
+        let by_id = problem.with_variant(VariantId::C0Dc0Dc1Ddc1);
         solve(&by_id, &[F::ONE], &mut s.problem).map(|a| a.status)
     };
     answer.map_or(-1, |status| status as i32)
-}
-
-/// The same problem over `VariantId`.
-fn problem_by_id<'a, F: Real>(p: &Problem<'a, F, C0Dc0Dc1Ddc1>) -> Problem<'a, F> {
-    Problem {
-        mass: p.mass,
-        gravity: p.gravity,
-        kind: p.kind,
-        variant: VariantId::C0Dc0Dc1Ddc1,
-        phases: p.phases,
-        start: p.start,
-        goal: p.goal,
-        formulation: p.formulation,
-        cost: p.cost,
-        max_velocity: p.max_velocity,
-        max_acceleration: p.max_acceleration,
-        margin: p.margin,
-        region: p.region,
-        settings: p.settings,
-    }
 }
 
 /// The QP alone: nearest point to `target` in the box `|x| <= 1`.

@@ -212,6 +212,29 @@ pub struct Problem<'a, F, V = VariantId> {
     pub settings: Settings<F>,
 }
 
+impl<'a, F: Copy, V> Problem<'a, F, V> {
+    /// The same problem over another variant (e.g. a generated type in
+    /// place of the `VariantId` it names, or the other way round).
+    pub fn with_variant<W>(&self, variant: W) -> Problem<'a, F, W> {
+        Problem {
+            mass: self.mass,
+            gravity: self.gravity,
+            kind: self.kind,
+            variant,
+            phases: self.phases,
+            start: self.start,
+            goal: self.goal,
+            formulation: self.formulation,
+            cost: self.cost,
+            max_velocity: self.max_velocity,
+            max_acceleration: self.max_acceleration,
+            margin: self.margin,
+            region: self.region,
+            settings: self.settings,
+        }
+    }
+}
+
 /// What went wrong with the input. Infeasibility is not an error: see
 /// [`Status`].
 #[derive(Clone, Copy, Debug, PartialEq)]
