@@ -7,6 +7,8 @@
 //!   curve `w(t) = W(t) y + s(t)` that makes the centroidal dynamics linear
 //!   in `y` (Fernbach, Tonneau, Taix, IROS 2018; conventions in MATH.md);
 //! - [`cone`]: contact wrench cones from contacts;
+//! - `convert` (feature `nalgebra`): nalgebra rotations, quaternions and
+//!   vectors at the API boundary;
 //! - [`problem`]: transition and capturability problems, assembled and solved;
 //! - [`limits`]: the ranges of input accepted (beyond them: an error);
 //! - [`solver`]: the dense dual active-set QP with its certificates.
@@ -43,6 +45,8 @@
 extern crate self as croc_kernel;
 
 pub mod cone;
+#[cfg(feature = "nalgebra")]
+pub mod convert;
 pub mod curve;
 pub mod limits;
 pub mod problem;
