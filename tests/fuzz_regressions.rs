@@ -304,7 +304,7 @@ fn the_checks_reject_wrong_answers() {
             out, &outside, 1e-6, &"point"
         )))
         .is_err());
-        let mut claimed = *out;
+        let mut claimed = out.clone();
         claimed.dimension = 6;
         assert!(catch_unwind(|| check_cone(&claimed, g.as_slice(), 1e-6, &"point")).is_err());
     });

@@ -23,10 +23,7 @@ impl<F: Real, const ROWS: usize> Entry<F, ROWS> {
     const EMPTY: Self = Entry {
         used: 0,
         hash: 0,
-        key: ContactPoints {
-            len: 0,
-            points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); super::MAX_POINTS],
-        },
+        key: ContactPoints::new(),
         cone: HalfSpaces::new(),
     };
 }
@@ -141,7 +138,7 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
             .ok_or(ConeError::CacheFull { capacity: ENTRIES })?;
         entry.used = 0; // stays empty if the computation fails
         wrench_cone(contacts, workspace, &mut entry.cone)?;
-        entry.key = workspace.points;
+        entry.key.clone_from(&workspace.points);
         entry.hash = hash;
         entry.used = clock;
         self.misses += 1;

@@ -60,24 +60,22 @@ pub const MAX_POINTS: usize = 32;
 pub const MAX_GENERATORS: usize = 4 * MAX_POINTS;
 
 /// The contact points of a stance with their normals and friction.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct ContactPoints<F> {
-    pub(crate) len: usize,
-    pub(crate) points: [([F; 3], [F; 3], F); MAX_POINTS],
+    pub(crate) points: heapless::Vec<([F; 3], [F; 3], F), MAX_POINTS>,
 }
 
 impl<F: Real> ContactPoints<F> {
     /// No point (a `const fn`).
     pub const fn new() -> Self {
         ContactPoints {
-            len: 0,
-            points: [([F::ZERO; 3], [F::ZERO; 3], F::ZERO); MAX_POINTS],
+            points: heapless::Vec::new(),
         }
     }
 
     /// `(position, unit normal, mu)` of each point, in contact order.
     pub fn as_slice(&self) -> &[([F; 3], [F; 3], F)] {
-        self.points.get(..self.len).unwrap_or(&[])
+        self.points.as_slice()
     }
 }
 
@@ -88,24 +86,22 @@ impl<F: Real> Default for ContactPoints<F> {
 }
 
 /// The wrench generators `[u_j; p x u_j]` of a stance (6 x 4k).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Generators<F> {
-    pub(crate) len: usize,
-    pub(crate) columns: [[F; 6]; MAX_GENERATORS],
+    pub(crate) columns: heapless::Vec<[F; 6], MAX_GENERATORS>,
 }
 
 impl<F: Real> Generators<F> {
     /// No generator (a `const fn`).
     pub const fn new() -> Self {
         Generators {
-            len: 0,
-            columns: [[F::ZERO; 6]; MAX_GENERATORS],
+            columns: heapless::Vec::new(),
         }
     }
 
     /// The generators, four per contact point.
     pub fn as_slice(&self) -> &[[F; 6]] {
-        self.columns.get(..self.len).unwrap_or(&[])
+        self.columns.as_slice()
     }
 }
 
@@ -283,7 +279,7 @@ pub(crate) fn list_points<F: Real>(
     contacts: &[Contact<'_, F>],
     out: &mut ContactPoints<F>,
 ) -> Result<(), ConeError> {
-    out.len = 0;
+    out.points.clear();
     if contacts.is_empty() {
         return Err(ConeError::NoContact);
     }
@@ -298,15 +294,11 @@ pub(crate) fn list_points<F: Real>(
                 return Err(ConeError::DuplicatePoint { contact });
             }
         }
-        let slot = out
-            .points
-            .get_mut(out.len)
-            .ok_or(ConeError::TooManyPoints {
+        out.points
+            .push((p, n, mu))
+            .map_err(|_| ConeError::TooManyPoints {
                 capacity: MAX_POINTS,
-            })?;
-        *slot = (p, n, mu);
-        out.len += 1;
-        Ok(())
+            })
     };
     for (i, c) in contacts.iter().enumerate() {
         match *c {
@@ -380,7 +372,7 @@ pub fn generators<F: Real>(points: &ContactPoints<F>) -> Generators<F> {
 
 /// [`generators`] into `out`.
 pub(crate) fn list_generators<F: Real>(points: &ContactPoints<F>, out: &mut Generators<F>) {
-    out.len = 0;
+    out.columns.clear();
     let s = F::from_f64(core::f64::consts::FRAC_1_SQRT_2);
     // (sin t_j, cos t_j) for t_j = pi/4, 3pi/4, 5pi/4, 7pi/4.
     let angles = [(s, s), (s, -s), (-s, -s), (-s, s)];
@@ -390,10 +382,8 @@ pub(crate) fn list_generators<F: Real>(points: &ContactPoints<F>, out: &mut Gene
             let u = add(*n, scale(add(scale(t1, sin), scale(t2, cos)), *mu));
             let u = scale(u, F::ONE / norm3(u));
             let m = cross(*p, u);
-            if let Some(col) = out.columns.get_mut(out.len) {
-                *col = [u[0], u[1], u[2], m[0], m[1], m[2]];
-                out.len += 1;
-            }
+            // Four per point and at most MAX_POINTS points: always fits.
+            let _ = out.columns.push([u[0], u[1], u[2], m[0], m[1], m[2]]);
         }
     }
 }

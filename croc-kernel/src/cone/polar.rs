@@ -76,10 +76,9 @@ impl<F: Real, const RAYS: usize> Default for ConeWorkspace<F, RAYS> {
 }
 
 /// Rows `H w <= 0` of a cone, unit norm, in lexicographic order.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct HalfSpaces<F, const ROWS: usize> {
-    len: usize,
-    rows: [[F; 6]; ROWS],
+    rows: heapless::Vec<[F; 6], ROWS>,
     /// Dimension of the cone (6 when full-dimensional).
     pub dimension: usize,
     /// How many of the rows are facets; the rest come in pairs `c, -c`
@@ -94,8 +93,7 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
     /// No rows (a `const fn`: it can be a `static`).
     pub const fn new() -> Self {
         HalfSpaces {
-            len: 0,
-            rows: [[F::ZERO; 6]; ROWS],
+            rows: heapless::Vec::new(),
             dimension: 0,
             facets: 0,
             peak_rays: 0,
@@ -104,12 +102,12 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
 
     /// The rows.
     pub fn rows(&self) -> &[[F; 6]] {
-        self.rows.get(..self.len).unwrap_or(&[])
+        self.rows.as_slice()
     }
 
     /// Empties it (the storage is kept as it is).
     pub(crate) fn clear(&mut self) {
-        self.len = 0;
+        self.rows.clear();
         self.dimension = 0;
         self.facets = 0;
         self.peak_rays = 0;
@@ -125,19 +123,15 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
         for row in rows {
             self.push(*row)?;
         }
-        self.facets = self.len;
+        self.facets = self.rows.len();
         self.dimension = dimension;
         Ok(())
     }
 
     fn push(&mut self, row: [F; 6]) -> Result<(), ConeError> {
-        let slot = self
-            .rows
-            .get_mut(self.len)
-            .ok_or(ConeError::TooManyFacets { capacity: ROWS })?;
-        *slot = row;
-        self.len += 1;
-        Ok(())
+        self.rows
+            .push(row)
+            .map_err(|_| ConeError::TooManyFacets { capacity: ROWS })
     }
 }
 
@@ -423,7 +417,7 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         }
         out.push(unit(h).ok_or(ConeError::Numerical)?)?;
     }
-    out.facets = out.len;
+    out.facets = out.rows.len();
     // Each pair confines one more direction: the coordinate axis farthest
     // from the span so far (its residual is at least sqrt((6 - dims) / 6),
     // so one always qualifies; a fixed threshold of 0.5 left a
@@ -459,7 +453,7 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         out.push(c.map(|v| -v))?;
     }
     let facets = out.facets;
-    if let Some(rows) = out.rows.get_mut(..facets) {
+    if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
         sort_rows(rows);
     }
     verify(out.rows(), g.get(..m).unwrap_or(&[]))
