@@ -1,0 +1,142 @@
+//! The shipped scenarios (transitions, 0-step and 1-step captures, flight,
+//! a point contact, margins, an acceleration bound) solved entirely in f32:
+//! cones computed in f32 from the rounded contacts, every number of the
+//! problem rounded once. Each gives the status the f64 `croc` gives (the
+//! table of `croc-cli/tests/cli.rs`).
+
+use croc_cli::scenario::{parse, Search, SupportSpec};
+use croc_kernel::problem::{
+    solve_best, solve_first_feasible, Cost, Formulation, Kinematics, Phase, Problem, Region, State,
+    Status, Support, Workspace, WrenchCone,
+};
+use croc_tests::precision::cone_f32;
+
+fn f32s(v: [f64; 3]) -> [f32; 3] {
+    v.map(|x| x as f32)
+}
+
+fn state(s: &State<f64>) -> State<f32> {
+    State {
+        c: f32s(s.c),
+        dc: f32s(s.dc),
+        ddc: f32s(s.ddc),
+    }
+}
+
+fn status_in_f32(file: &str) -> Status {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../croc-cli/scenarios")
+        .join(file);
+    let s = parse(&std::fs::read_to_string(&path).unwrap(), false, file).unwrap();
+    type Rows = (Vec<[f32; 6]>, Vec<f32>);
+    let supports: Vec<Option<Rows>> = s
+        .phases
+        .iter()
+        .map(|ph| match &ph.support {
+            SupportSpec::Contacts(list) => {
+                let rows = cone_f32(list).expect("an f32 cone");
+                let zeros = vec![0.0; rows.len()];
+                Some((rows, zeros))
+            }
+            SupportSpec::Rows { h, rhs } => Some((
+                h.iter().map(|r| r.map(|x| x as f32)).collect(),
+                rhs.iter().map(|x| *x as f32).collect(),
+            )),
+            SupportSpec::Flight => None,
+        })
+        .collect();
+    type KRows = (Vec<[f32; 3]>, Vec<f32>);
+    let kinematics: Vec<Option<KRows>> = s
+        .phases
+        .iter()
+        .map(|ph| {
+            ph.kinematics.as_ref().map(|(a, b)| {
+                (
+                    a.iter().map(|r| f32s(*r)).collect(),
+                    b.iter().map(|x| *x as f32).collect(),
+                )
+            })
+        })
+        .collect();
+    let phases: Vec<Phase<'_, f32>> = supports
+        .iter()
+        .zip(&kinematics)
+        .map(|(support, k)| Phase {
+            support: match support {
+                Some((h, rhs)) => Support::Contact(WrenchCone {
+                    h_rows: h,
+                    h_rhs: rhs,
+                }),
+                None => Support::Flight,
+            },
+            kinematics: k.as_ref().map(|(a, b)| Kinematics { rows: a, rhs: b }),
+        })
+        .collect();
+    let problem = Problem {
+        mass: s.mass as f32,
+        gravity: f32s(s.gravity),
+        kind: s.kind,
+        variant: s.variant,
+        phases: &phases,
+        start: state(&s.start),
+        goal: state(&s.goal),
+        formulation: match s.formulation {
+            Formulation::Continuous => Formulation::Continuous,
+            Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
+            Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
+        },
+        cost: match s.cost {
+            Cost::None => Cost::None,
+            Cost::Acceleration => Cost::Acceleration,
+            Cost::Distance => Cost::Distance,
+            Cost::EndTarget(t) => Cost::EndTarget(f32s(t)),
+            Cost::RobustMargin => Cost::RobustMargin,
+        },
+        max_velocity: s.max_velocity.map(|v| v as f32),
+        max_acceleration: s.max_acceleration.map(|v| v as f32),
+        margin: s.margin as f32,
+        region: s.region.map(|r| Region {
+            min: f32s(r.min),
+            max: f32s(r.max),
+        }),
+        settings: Default::default(),
+    };
+    let durations: Vec<Vec<f32>> = s
+        .durations
+        .iter()
+        .map(|d| d.iter().map(|x| *x as f32).collect())
+        .collect();
+    let candidates: Vec<&[f32]> = durations.iter().map(Vec::as_slice).collect();
+    let mut ws: Box<Workspace<f32, 16384>> = Box::default();
+    let (answer, _) = match s.search {
+        Search::First => solve_first_feasible(&problem, &candidates, &mut ws),
+        Search::Best => solve_best(&problem, &candidates, &mut ws),
+    }
+    .unwrap();
+    answer.status
+}
+
+#[test]
+fn every_shipped_scenario_has_its_status_in_f32() {
+    let expected = [
+        ("walking_step.toml", Status::Feasible),
+        ("free_end_step.toml", Status::Feasible),
+        ("zero_step_capturable.toml", Status::Feasible),
+        ("zero_step_too_fast.toml", Status::Infeasible),
+        ("standing_on_a_point.toml", Status::Feasible),
+        ("one_step.toml", Status::Feasible),
+        ("one_step_margin.toml", Status::Feasible),
+        ("acceleration_bound_too_small.toml", Status::Infeasible),
+        ("inclined_platform.toml", Status::Feasible),
+        ("gap_crossing.toml", Status::Feasible),
+        ("flight_arc.toml", Status::Feasible),
+    ];
+    let mut wrong = Vec::new();
+    for (file, status) in expected {
+        let got = status_in_f32(file);
+        if got != status {
+            wrong.push(format!("{file}: {got:?}, expected {status:?}"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
