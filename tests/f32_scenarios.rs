@@ -6,22 +6,10 @@
 
 use croc_cli::scenario::{parse, Search, SupportSpec};
 use croc_kernel::problem::{
-    solve_best, solve_first_feasible, Cost, Formulation, Kinematics, Phase, Problem, Region, State,
-    Status, Support, Workspace, WrenchCone,
+    solve_best, solve_first_feasible, Kinematics, Phase, Problem, Region, Status, Support,
+    Workspace, WrenchCone,
 };
-use croc_tests::precision::cone_f32;
-
-fn f32s(v: [f64; 3]) -> [f32; 3] {
-    v.map(|x| x as f32)
-}
-
-fn state(s: &State<f64>) -> State<f32> {
-    State {
-        c: f32s(s.c),
-        dc: f32s(s.dc),
-        ddc: f32s(s.ddc),
-    }
-}
+use croc_tests::precision::{cone_f32, cost32, f32s, formulation32, state32};
 
 fn status_in_f32(file: &str) -> Status {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -78,20 +66,10 @@ fn status_in_f32(file: &str) -> Status {
         kind: s.kind,
         variant: s.variant,
         phases: &phases,
-        start: state(&s.start),
-        goal: state(&s.goal),
-        formulation: match s.formulation {
-            Formulation::Continuous => Formulation::Continuous,
-            Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
-            Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
-        },
-        cost: match s.cost {
-            Cost::None => Cost::None,
-            Cost::Acceleration => Cost::Acceleration,
-            Cost::Distance => Cost::Distance,
-            Cost::EndTarget(t) => Cost::EndTarget(f32s(t)),
-            Cost::RobustMargin => Cost::RobustMargin,
-        },
+        start: state32(&s.start),
+        goal: state32(&s.goal),
+        formulation: formulation32(s.formulation),
+        cost: cost32(s.cost),
         max_velocity: s.max_velocity.map(|v| v as f32),
         max_acceleration: s.max_acceleration.map(|v| v as f32),
         margin: s.margin as f32,

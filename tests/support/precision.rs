@@ -60,7 +60,8 @@ pub struct Counts {
     pub disagreements: usize,
 }
 
-fn f32s(v: [f64; 3]) -> [f32; 3] {
+/// A vector rounded to f32.
+pub fn f32s(v: [f64; 3]) -> [f32; 3] {
     v.map(|x| x as f32)
 }
 
@@ -116,7 +117,28 @@ pub fn cone_f32(contacts: &[ContactSpec]) -> Option<Vec<[f32; 6]>> {
     Some(out.rows().to_vec())
 }
 
-fn state32(s: &State<f64>) -> State<f32> {
+/// A formulation rounded to f32.
+pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
+    match f {
+        Formulation::Continuous => Formulation::Continuous,
+        Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
+        Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
+    }
+}
+
+/// A cost rounded to f32.
+pub fn cost32(c: Cost<f64>) -> Cost<f32> {
+    match c {
+        Cost::None => Cost::None,
+        Cost::Acceleration => Cost::Acceleration,
+        Cost::Distance => Cost::Distance,
+        Cost::EndTarget(t) => Cost::EndTarget(f32s(t)),
+        Cost::RobustMargin => Cost::RobustMargin,
+    }
+}
+
+/// A state rounded to f32.
+pub fn state32(s: &State<f64>) -> State<f32> {
     State {
         c: f32s(s.c),
         dc: f32s(s.dc),
@@ -146,18 +168,8 @@ pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
         phases: &phases,
         start: state32(&case.start),
         goal: state32(&case.goal),
-        formulation: match case.formulation {
-            Formulation::Continuous => Formulation::Continuous,
-            Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
-            Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
-        },
-        cost: match cost {
-            Cost::None => Cost::None,
-            Cost::Acceleration => Cost::Acceleration,
-            Cost::Distance => Cost::Distance,
-            Cost::EndTarget(t) => Cost::EndTarget(f32s(t)),
-            Cost::RobustMargin => Cost::RobustMargin,
-        },
+        formulation: formulation32(case.formulation),
+        cost: cost32(cost),
         max_velocity: None,
         max_acceleration: None,
         margin: 0.0,
