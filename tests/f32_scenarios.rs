@@ -2,16 +2,22 @@
 //! a point contact, margins, an acceleration bound) solved entirely in f32:
 //! cones computed in f32 from the rounded contacts, every number of the
 //! problem rounded once. Each gives the status the f64 `croc` gives (the
-//! table of `croc-cli/tests/cli.rs`).
+//! table of `croc-cli/tests/cli.rs`), and each feasible f32 curve passes
+//! the independent verifier on the contacts, at f32's precision.
 
 use croc_cli::scenario::{parse, Search, SupportSpec};
+use croc_cli::verify;
 use croc_kernel::problem::{
-    solve_best, solve_first_feasible, Kinematics, Phase, Problem, Region, Status, Support,
-    Workspace, WrenchCone,
+    solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Problem, Region, Status,
+    Support, Workspace, WrenchCone,
 };
 use croc_tests::precision::{cone_f32, cost32, f32s, formulation32, state32};
 
-fn status_in_f32(file: &str) -> Status {
+/// The f32 answer's status, its curve widened to f64 checked against the
+/// scenario's contacts by the independent verifier when feasible (at f32's
+/// precision: the wrench within 1e-3 of the weight, the rest within 0.1
+/// mm); the report when that check fails.
+fn status_in_f32(file: &str) -> (Status, Option<String>) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../croc-cli/scenarios")
         .join(file);
@@ -86,12 +92,34 @@ fn status_in_f32(file: &str) -> Status {
         .collect();
     let candidates: Vec<&[f32]> = durations.iter().map(Vec::as_slice).collect();
     let mut ws: Box<Workspace<f32, 16384>> = Box::default();
-    let (answer, _) = match s.search {
+    let (answer, winner) = match s.search {
         Search::First => solve_first_feasible(&problem, &candidates, &mut ws),
         Search::Best => solve_best(&problem, &candidates, &mut ws),
     }
     .unwrap();
-    answer.status
+    let Some(i) = winner else {
+        return (answer.status, None);
+    };
+    let points: Vec<[f64; 3]> = answer
+        .curve
+        .control_points()
+        .iter()
+        .map(|p| p.map(f64::from))
+        .collect();
+    let req = verify::requirements(&s, &s.durations[i]);
+    let report = match s.formulation {
+        Formulation::Continuous => verify::check(&req, &points, 1000),
+        f => {
+            let times = move |_: usize, d: f64| verify::formulation_times(f, d).unwrap_or_default();
+            verify::check_at(&req, &points, &times, 0)
+        }
+    };
+    let f32_precision = verify::Tolerances {
+        dynamics: 1e-3,
+        absolute: 1e-4,
+    };
+    let failed = (!report.passes(&f32_precision)).then(|| report.to_string());
+    (answer.status, failed)
 }
 
 #[test]
@@ -111,9 +139,14 @@ fn every_shipped_scenario_has_its_status_in_f32() {
     ];
     let mut wrong = Vec::new();
     for (file, status) in expected {
-        let got = status_in_f32(file);
+        let (got, failed) = status_in_f32(file);
         if got != status {
             wrong.push(format!("{file}: {got:?}, expected {status:?}"));
+        }
+        if let Some(report) = failed {
+            wrong.push(format!(
+                "{file}: the f32 curve fails the verifier:\n{report}"
+            ));
         }
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));

@@ -207,23 +207,14 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     }
 
     /// Treats the values as Bezier control points on `s in [0, 1]` and
-    /// evaluates the curve at `s` (de Casteljau: stable, no binomials).
+    /// evaluates the curve at `s` (de Casteljau: stable, no binomials), on
+    /// a copy ([`Self::value_in_place`] without it).
     pub fn bezier_at<F: Real>(&self, s: F) -> T
     where
         T: Affine<F>,
     {
-        let mut work = self.items;
-        let one_minus = F::ONE - s;
-        for level in (1..self.len).rev() {
-            for i in 0..level {
-                if let (Some(&a), Some(&b)) = (work.get(i), work.get(i + 1)) {
-                    if let Some(w) = work.get_mut(i) {
-                        *w = a.mul_add(one_minus, b.mul_add(s, T::default()));
-                    }
-                }
-            }
-        }
-        work.first().copied().unwrap_or_default()
+        let mut work = *self;
+        work.value_in_place(s)
     }
 
     /// Control points, on `[0, 1]` again, of the same Bezier curve restricted

@@ -9,7 +9,7 @@ use super::{
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
-use crate::solver::dense::{greater, solve_square};
+use crate::solver::dense::solve_square;
 use crate::solver::{solve_qp, DenseRows, QpSolution, RowSet, Settings};
 use crate::variant::Variant;
 
@@ -178,84 +178,7 @@ fn infeasibility<F: Real, const ROWS: usize>(
         out.residual = residual;
         out.gap = gap;
     }
-    refine(ws, &mut out);
     out
-}
-
-/// Recomputes a certificate's weights from its rows alone: the combination
-/// of least norm, `min |sum u_j E_j|^2` subject to `sum u_j = 1` (the KKT
-/// system of the rows' Gram matrix). The active-set method's weights carry
-/// the rounding of its whole path; in f32 their residual can exceed the
-/// tolerance on rows that do prove infeasibility. The new weights are kept
-/// when they are non-negative and the residual is smaller (the gap is
-/// recomputed, and must stay below minus the tolerance to count).
-fn refine<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, cert: &mut Infeasibility<F>) {
-    let k = cert.len;
-    if !(2..=4).contains(&k) {
-        return;
-    }
-    let mut normals = [[F::ZERO; 3]; 4];
-    let mut rhs = [F::ZERO; 4];
-    for ((n, e), j) in normals
-        .iter_mut()
-        .zip(rhs.iter_mut())
-        .zip(&cert.rows)
-        .take(k)
-    {
-        match (ws.rows().get(*j), ws.rhs().get(*j)) {
-            (Some(row), Some(b)) => (*n, *e) = (*row, *b),
-            _ => return,
-        }
-    }
-    // [G 1; 1^T 0] [u; lambda] = [0; 1], padded to 5 x 5 with identity rows.
-    let mut m = [[F::ZERO; 5]; 5];
-    for (i, row) in m.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = match (i < k, j < k) {
-                (true, true) => match (normals.get(i), normals.get(j)) {
-                    (Some(a), Some(b)) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
-                    _ => F::ZERO,
-                },
-                (true, false) | (false, true) if i == k || j == k => F::ONE,
-                _ if i == j && i > k => F::ONE,
-                _ => F::ZERO,
-            };
-        }
-    }
-    let mut b = [F::ZERO; 5];
-    if let Some(v) = b.get_mut(k) {
-        *v = F::ONE;
-    }
-    let Some(x) = solve_square(&m, &b, F::EPSILON) else {
-        return;
-    };
-    let mut u = [F::ZERO; 4];
-    for (dst, src) in u.iter_mut().zip(x).take(k) {
-        // Negative or NaN: not a Farkas combination.
-        if src < F::ZERO || !src.is_finite() {
-            return;
-        }
-        *dst = src;
-    }
-    let total = u.iter().fold(F::ZERO, |a, v| a + *v);
-    if !greater(total, F::ZERO) {
-        return;
-    }
-    let mut combo = [F::ZERO; 3];
-    let mut gap = F::ZERO;
-    for ((w, n), e) in u.iter_mut().zip(&normals).zip(&rhs).take(k) {
-        *w /= total;
-        for (c, v) in combo.iter_mut().zip(n) {
-            *c += *w * *v;
-        }
-        gap += *w * *e;
-    }
-    let residual = combo.iter().fold(F::ZERO, |m, c| m.max(c.abs()));
-    if residual < cert.residual && gap < F::ZERO {
-        cert.weights = u;
-        cert.residual = residual;
-        cert.gap = gap;
-    }
 }
 
 /// Where the free point is expected: the start for capturability, the
