@@ -5,7 +5,10 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 
 /// A real number type the kernel computes with (`f32` or `f64`).
 ///
-/// Math goes through `libm`, since `core` has no `sqrt` without std.
+/// The square root goes through `libm`, since `core` has no `sqrt` without
+/// std. `abs`, `max` and `min` are `core`'s own: they inline to a few
+/// instructions, where `libm::fmax` is an out-of-line call (a quarter of
+/// a transition's time went to it).
 pub trait Real:
     Copy
     + Default
@@ -62,7 +65,7 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $degeneracy:expr, $tolerance:expr, $sqrt:path, $fabs:path, $fmax:path, $fmin:path) => {
+    ($t:ty, $degeneracy:expr, $tolerance:expr, $sqrt:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -95,7 +98,7 @@ macro_rules! impl_real {
             }
             #[inline(always)]
             fn abs(self) -> Self {
-                $fabs(self)
+                <$t>::abs(self)
             }
             #[inline(always)]
             fn is_finite(self) -> bool {
@@ -103,11 +106,11 @@ macro_rules! impl_real {
             }
             #[inline(always)]
             fn max(self, other: Self) -> Self {
-                $fmax(self, other)
+                <$t>::max(self, other)
             }
             #[inline(always)]
             fn min(self, other: Self) -> Self {
-                $fmin(self, other)
+                <$t>::min(self, other)
             }
         }
     };
@@ -117,20 +120,9 @@ impl_real!(
     f64,
     6.055_454_452_393_343e-6,
     1.490_116_119_384_765_7e-9,
-    libm::sqrt,
-    libm::fabs,
-    libm::fmax,
-    libm::fmin
+    libm::sqrt
 );
-impl_real!(
-    f32,
-    3.452_669_8e-5,
-    3.452_67e-5,
-    libm::sqrtf,
-    libm::fabsf,
-    libm::fmaxf,
-    libm::fminf
-);
+impl_real!(f32, 3.452_669_8e-5, 3.452_67e-5, libm::sqrtf);
 
 #[cfg(test)]
 mod tests {

@@ -172,18 +172,37 @@ pub(super) struct Assembler<'w, F, const ROWS: usize> {
     /// The solver's tolerance: a smaller relative violation of a row
     /// independent of `y` counts as none.
     pub(super) tolerance: F,
+    /// [`degenerate`], computed once.
+    tau: F,
 }
 
-impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
-    pub(super) fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin, scale: Scale<F>) {
-        let norm = (row[0] * row[0] + row[1] * row[1] + row[2] * row[2]).sqrt();
-        if !(norm.is_finite() && rhs.is_finite()) {
+impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
+    pub(super) fn new(rows: &'w mut RowStore<F, ROWS>, y_scale: F, tolerance: F) -> Self {
+        Assembler {
+            rows,
+            needed: 0,
+            contradiction: None,
+            y_scale,
+            tolerance,
+            tau: degenerate::<F>(),
+        }
+    }
+
+    /// Appends a row, widened but not yet normalised: each method that
+    /// pushes rows ends with [`Self::normalise`] over the rows it pushed.
+    /// (Two passes, because the square root and the division of a row are
+    /// long-latency operations: in a short loop of their own, many rows'
+    /// are in flight at once; inline, each row waited for its own.)
+    fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin, scale: Scale<F>) {
+        let squared = row[0] * row[0] + row[1] * row[1] + row[2] * row[2];
+        if !(squared.is_finite() && rhs.is_finite()) {
             // Kept as it is: the solver reports the breakdown.
             self.store(row, rhs, origin);
             return;
         }
-        let tau = degenerate::<F>();
-        if !greater(norm, tau * scale.coef) {
+        let tau = self.tau;
+        let threshold = tau * scale.coef;
+        if !greater(squared, threshold * threshold) {
             // Independent of y: always true (dropped) or never. (The
             // margin, defined on rows normalised by |E_j|, does not apply.)
             // Its violation is measured against the magnitudes it was
@@ -214,11 +233,40 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         // in f32 too. Negligible in f64 (1e-13 m for a 50 kg robot); an
         // infeasibility proved on the widened rows holds for the rows.
         let rounding = F::from_f64(4.0) * F::EPSILON * (scale.rhs + scale.coef * self.y_scale);
-        let mut rhs = (rhs + rounding) / norm;
-        if origin.kind == RowKind::Dynamic {
-            rhs -= self.rows.margin;
+        self.store(row, rhs + rounding, origin);
+    }
+
+    /// Normalises the rows from `start` on to `|E_j| = 1` and subtracts
+    /// the margin from the dynamic ones. Rows kept as they are (zero: a
+    /// row independent of `y`; not finite: a breakdown) stay so.
+    fn normalise(&mut self, start: usize) {
+        let RowStore {
+            len,
+            margin,
+            e,
+            rhs,
+            origin,
+        } = &mut *self.rows;
+        let end = *len;
+        let (Some(e), Some(rhs), Some(origin)) = (
+            e.get_mut(start..end),
+            rhs.get_mut(start..end),
+            origin.get(start..end),
+        ) else {
+            return;
+        };
+        for ((row, b), o) in e.iter_mut().zip(rhs.iter_mut()).zip(origin) {
+            let squared = row[0] * row[0] + row[1] * row[1] + row[2] * row[2];
+            if greater(squared, F::ZERO) && squared.is_finite() && b.is_finite() {
+                // One division per row, not four.
+                let inverse = F::ONE / squared.sqrt();
+                *row = row.map(|v| v * inverse);
+                *b *= inverse;
+                if o.kind == RowKind::Dynamic {
+                    *b -= *margin;
+                }
+            }
         }
-        self.store(row.map(|v| v / norm), rhs, origin);
     }
 
     /// Appends a row; past the capacity only counts it. Returns its index.
@@ -235,32 +283,55 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         Some(i)
     }
 
-    /// `A w <= a` at one affine wrench `w = W y + s` (MATH.md section 2).
+    /// `A w <= a` at each affine wrench `w_i = W_i y + s_i` of `points`
+    /// (MATH.md section 2), with `A = m H`: row `j` at point `i` is
+    /// `(m H_j W_i) y <= h_j + m H_j [g; 0] - m H_j s_i`. Cone row by cone
+    /// row, so that what depends on `H_j` alone (`m H_j`, its constant
+    /// part, its scale) is computed once for all the points.
     fn wrench<V: Variant>(
         &mut self,
         p: &Problem<'_, F, V>,
         cone: &WrenchCone<'_, F>,
-        w: &AffineWrench<F>,
+        points: &[AffineWrench<F>],
         scale: &WrenchScale<F>,
         at: RowOrigin,
     ) {
+        let (g, start) = (p.gravity, self.rows.len);
+        let structured = points.iter().all(has_form);
         for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
-            // a - A s = h + m H [g; 0] - m H s ;  (A W) y with A = m H.
-            let mut row = [F::ZERO; 3];
-            for (k, r) in row.iter_mut().enumerate() {
-                *r = p.mass
-                    * h.iter().zip(&w.wy).fold(F::ZERO, |acc, (hi, wrow)| {
-                        acc + *hi * wrow.get(k).copied().unwrap_or(F::ZERO)
-                    });
+            let mh = h.map(|v| p.mass * v);
+            let constant = *hr + (mh[0] * g[0] + mh[1] * g[1] + mh[2] * g[2]);
+            let row_scale = scale.row(p.mass, h, *hr);
+            let origin = at.numbered(j);
+            let [m0, m1, m2, m3, m4, m5] = mh;
+            for (i, w) in points.iter().enumerate() {
+                let row = match structured.then(|| form(w)) {
+                    // m H_j W_i = a m h_f + m h_t x v: 15 flops, not 33.
+                    Some((a, [vx, vy, vz])) => [
+                        a * m0 + (m4 * vz - m5 * vy),
+                        a * m1 + (m5 * vx - m3 * vz),
+                        a * m2 + (m3 * vy - m4 * vx),
+                    ],
+                    None => {
+                        let [w0, w1, w2, w3, w4, w5] = &w.wy;
+                        let column = |k: usize| {
+                            let entry = |w: &[F; 3]| w.get(k).copied().unwrap_or(F::ZERO);
+                            m0 * entry(w0)
+                                + m1 * entry(w1)
+                                + m2 * entry(w2)
+                                + m3 * entry(w3)
+                                + m4 * entry(w4)
+                                + m5 * entry(w5)
+                        };
+                        [column(0), column(1), column(2)]
+                    }
+                };
+                let s = &w.ws;
+                let ms = m0 * s[0] + m1 * s[1] + m2 * s[2] + m3 * s[3] + m4 * s[4] + m5 * s[5];
+                self.push(row, constant - ms, origin.at_point(i), row_scale);
             }
-            let hg = h[0] * p.gravity[0] + h[1] * p.gravity[1] + h[2] * p.gravity[2];
-            let hs = h
-                .iter()
-                .zip(&w.ws)
-                .fold(F::ZERO, |acc, (a, b)| acc + *a * *b);
-            let rhs = *hr + p.mass * (hg - hs);
-            self.push(row, rhs, at.numbered(j), scale.row(p, h, *hr));
         }
+        self.normalise(start);
     }
 
     /// `K c <= k` at one affine point `c = alpha y + b`.
@@ -271,6 +342,7 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         scale: &PointScale<F>,
         at: RowOrigin,
     ) {
+        let start = self.rows.len;
         for (j, (row, rhs)) in k.rows.iter().zip(k.rhs).enumerate() {
             let kb = row[0] * c.b[0] + row[1] * c.b[1] + row[2] * c.b[2];
             // As for cone rows: every entry known to within its largest.
@@ -285,6 +357,7 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
                 },
             );
         }
+        self.normalise(start);
     }
 
     /// `lower_k <= v_k <= upper_k` on each axis at one affine point (a
@@ -297,6 +370,7 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
         scale: &PointScale<F>,
         at: RowOrigin,
     ) {
+        let start = self.rows.len;
         for k in 0..3 {
             let mut e = [F::ZERO; 3];
             if let Some(v) = e.get_mut(k) {
@@ -312,12 +386,40 @@ impl<F: Real, const ROWS: usize> Assembler<'_, F, ROWS> {
             self.push(e, hi - b, at.numbered(2 * k), rhs(hi));
             self.push(e.map(|v| -v), b - lo, at.numbered(2 * k + 1), rhs(lo));
         }
+        self.normalise(start);
     }
 
     /// `|v_k| <= bound` on each axis.
     fn bound(&mut self, bound: F, a: &AffinePoint<F>, scale: &PointScale<F>, at: RowOrigin) {
         self.interval([-bound; 3], [bound; 3], a, scale, at);
     }
+}
+
+/// `W = [a I; [v]x]`, the form every wrench control point of a curve with
+/// one free control point has (`w = [m (ddc - g); m c x (ddc - g)]` with
+/// `c = alpha y + b`, `ddc = beta y + d`: the force part is `beta y`, the
+/// torque part `(beta b - alpha (d - g)) x y`). The generated
+/// code builds every entry of that form from the same few values, and the
+/// de Casteljau steps that cut pieces act entry by entry, so the form holds
+/// exactly, not to rounding; anything else (a `W` from elsewhere) takes
+/// the general product.
+fn has_form<F: Real>(w: &AffineWrench<F>) -> bool {
+    let [f0, f1, f2, t0, t1, t2] = &w.wy;
+    let (a, [vx, vy, vz]) = form(w);
+    let zero = F::ZERO;
+    *f0 == [a, zero, zero]
+        && *f1 == [zero, a, zero]
+        && *f2 == [zero, zero, a]
+        && *t0 == [zero, -vz, vy]
+        && *t1 == [vz, zero, -vx]
+        && *t2 == [-vy, vx, zero]
+}
+
+/// `(a, v)` read from `W`, for a `W` that [`has_form`].
+#[inline(always)]
+fn form<F: Real>(w: &AffineWrench<F>) -> (F, [F; 3]) {
+    let [f0, _, _, t0, t1, t2] = &w.wy;
+    (f0[0], [t2[1], t0[2], t1[0]])
 }
 
 impl RowOrigin {
@@ -336,31 +438,42 @@ impl RowOrigin {
             ..self
         }
     }
+
+    fn at_point(self, point: usize) -> RowOrigin {
+        RowOrigin {
+            point: u16::try_from(point).unwrap_or(u16::MAX),
+            ..self
+        }
+    }
 }
 
 /// Per-component magnitudes of a wrench curve `W y + s`: the largest entry
 /// of each row of `W` and of `s` over its control points (a point of the
 /// curve or of a piece, convex combinations of them, is no larger).
 pub(super) struct WrenchScale<F> {
-    w: [F; 6],
-    s: [F; 6],
+    /// The sum over the six components of the largest `|W|` entry.
+    w: F,
+    /// The same for `|s|`, plus `|g|`.
+    s: F,
 }
 
 impl<F: Real> WrenchScale<F> {
-    pub(super) fn of(points: &WrenchPoints<F>) -> Self {
-        let mut out = WrenchScale {
-            w: [F::ZERO; 6],
-            s: [F::ZERO; 6],
-        };
+    pub(super) fn of(points: &WrenchPoints<F>, gravity: &[F; 3]) -> Self {
+        let mut w = [F::ZERO; 6];
+        let mut s = [F::ZERO; 6];
         for p in points.iter() {
-            for (c, (row, s)) in p.wy.iter().zip(&p.ws).enumerate() {
-                let w = row[0].abs().max(row[1].abs()).max(row[2].abs());
-                if let (Some(ow), Some(os)) = (out.w.get_mut(c), out.s.get_mut(c)) {
-                    (*ow, *os) = ((*ow).max(w), (*os).max(s.abs()));
+            for (c, (row, sc)) in p.wy.iter().zip(&p.ws).enumerate() {
+                let wc = row[0].abs().max(row[1].abs()).max(row[2].abs());
+                if let (Some(ow), Some(os)) = (w.get_mut(c), s.get_mut(c)) {
+                    (*ow, *os) = ((*ow).max(wc), (*os).max(sc.abs()));
                 }
             }
         }
-        out
+        let g = gravity.iter().fold(F::ZERO, |a, v| a + v.abs());
+        WrenchScale {
+            w: w.iter().fold(F::ZERO, |a, v| a + *v),
+            s: s.iter().fold(g, |a, v| a + *v),
+        }
     }
 
     /// The scale of the row `m H_j (W y + s - [g; 0]) <= h_j`. A cone row
@@ -368,18 +481,11 @@ impl<F: Real> WrenchScale<F> {
     /// entry (a computed cone mixes all six components), so each product
     /// is weighed with `|H_j|_inf`, not with its own entry: an entry that
     /// should be 0 but is 1e-17 still meets wrench components of hundreds.
-    fn row<V: Variant>(&self, p: &Problem<'_, F, V>, h: &[F; 6], hr: F) -> Scale<F> {
-        let weight = h.iter().fold(F::ZERO, |m, v| m.max(v.abs()));
-        let mut coef = F::ZERO;
-        let mut rhs = F::ZERO;
-        for c in 0..6 {
-            let g = p.gravity.get(c).copied().unwrap_or(F::ZERO).abs();
-            coef += self.w.get(c).copied().unwrap_or(F::ZERO);
-            rhs += g + self.s.get(c).copied().unwrap_or(F::ZERO);
-        }
+    fn row(&self, mass: F, h: &[F; 6], hr: F) -> Scale<F> {
+        let weight = mass * h.iter().fold(F::ZERO, |m, v| m.max(v.abs()));
         Scale {
-            coef: p.mass * weight * coef,
-            rhs: hr.abs() + p.mass * weight * rhs,
+            coef: weight * self.w,
+            rhs: hr.abs() + weight * self.s,
         }
     }
 }
@@ -451,10 +557,8 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize>(
     let Some(ph) = p.phases.get(i) else { return };
     match &ph.support {
         Support::Contact(cone) => {
-            for (j, wi) in at.w.iter().enumerate() {
-                let origin = RowOrigin::at(i, RowKind::Dynamic, j);
-                asm.wrench(p, cone, wi, &scales.w, origin);
-            }
+            let origin = RowOrigin::at(i, RowKind::Dynamic, 0);
+            asm.wrench(p, cone, at.w, &scales.w, origin);
         }
         Support::Flight => {
             // No contact wrench: m (w - [g; 0]) = 0, i.e. ddc = g.
@@ -527,7 +631,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
         ddc
     };
     let scales = Scales {
-        w: WrenchScale::of(&scratch.w),
+        w: WrenchScale::of(&scratch.w, &p.gravity),
         c: PointScale::of(&c),
         dc: PointScale::of(&dc),
         ddc: PointScale::of(&ddc),

@@ -43,13 +43,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     let mut points = ControlPoints::EMPTY;
     problem.variant.control_points_into(&bc, &mut points);
     rows.margin = problem.margin;
-    let mut asm = Assembler {
-        rows,
-        needed: 0,
-        contradiction: None,
-        y_scale: y_scale(&points),
-        tolerance: problem.settings.tolerance,
-    };
+    let mut asm = Assembler::new(rows, y_scale(&points), problem.settings.tolerance);
     assemble(problem, durations, &bc, curve, &mut asm);
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
@@ -83,7 +77,10 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
         let margin = max_margin(rows, qp.x, &settings);
         qp.iterations += margin.iterations;
         match margin.outcome {
-            MarginOutcome::Maximum(y) => qp.x = y,
+            MarginOutcome::Maximum(y) => {
+                qp.x = y;
+                qp.max_violation = max_violation(&dense, &y);
+            }
             MarginOutcome::Unbounded(d) => unbounded_margin = Some(d),
             MarginOutcome::NoDynamicRows => {}
             MarginOutcome::Failed(status) => qp.status = status,
@@ -104,7 +101,12 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     };
     s.margin = dynamic_margin(rows, &y);
     s.unbounded_margin = unbounded_margin;
-    s.max_violation = max_violation(&dense, &y);
+    // Measured by the QP at its answer (and again after the margin moved it).
+    s.max_violation = if contradiction.is_some() {
+        max_violation(&dense, &y)
+    } else {
+        qp.max_violation
+    };
     s.tolerance = settings.tolerance;
     s.iterations = qp.iterations;
     s.rows = rows.len;

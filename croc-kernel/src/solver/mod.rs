@@ -14,7 +14,7 @@
 pub(crate) mod dense;
 pub mod qp;
 
-pub use qp::{solve_qp, Certificate, DenseRows, QpSolution, RowSet};
+pub use qp::{solve_qp, Certificate, DenseRows, QpSolution, RowSet, Scan};
 
 use crate::real::Real;
 

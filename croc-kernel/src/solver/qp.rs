@@ -28,6 +28,68 @@ pub trait RowSet<F, const N: usize> {
     fn count(&self) -> usize;
     /// Row `j` and its right-hand side.
     fn row(&self, j: usize) -> Option<([F; N], F)>;
+    /// The most violated row at `x` (beyond `tolerance`, the first of
+    /// equals) and the largest `n_j^T x - b_j` (at least 0); `None` if a
+    /// violation is not finite. The QP's one pass over the rows per step:
+    /// an implementation over contiguous storage overrides it with a loop
+    /// the compiler can keep tight.
+    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>>
+    where
+        F: Real,
+    {
+        let mut scan = Scan::new();
+        for j in 0..self.count() {
+            let (n, b) = self.row(j)?;
+            scan.offer(j, dot(&n, x) - b, tolerance)?;
+        }
+        Some(scan)
+    }
+}
+
+/// What one pass over the rows found (see [`RowSet::scan`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Scan<F> {
+    /// The most violated row, if any is violated beyond the tolerance.
+    pub most_violated: Option<usize>,
+    /// Its violation.
+    pub worst: F,
+    /// The largest violation over all rows (at least 0).
+    pub largest: F,
+}
+
+impl<F: Real> Scan<F> {
+    /// Nothing seen yet.
+    pub fn new() -> Self {
+        Scan {
+            most_violated: None,
+            worst: F::ZERO,
+            largest: F::ZERO,
+        }
+    }
+
+    /// Takes row `j` with violation `v` into account; `None` if `v` is not
+    /// finite.
+    #[inline(always)]
+    pub fn offer(&mut self, j: usize, v: F, tolerance: F) -> Option<()> {
+        if !v.is_finite() {
+            return None;
+        }
+        // The most violated row is the one of the largest violation, if
+        // that is beyond the tolerance (the first of equals: strict `>`).
+        if v > self.largest {
+            self.largest = v;
+            if v > tolerance {
+                (self.most_violated, self.worst) = (Some(j), v);
+            }
+        }
+        Some(())
+    }
+}
+
+impl<F: Real> Default for Scan<F> {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// Rows stored as two slices of equal length (the shorter one decides).
@@ -39,12 +101,62 @@ pub struct DenseRows<'a, F, const N: usize> {
     pub rhs: &'a [F],
 }
 
-impl<F: Copy, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
+impl<F: Real, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
     fn count(&self) -> usize {
         self.rows.len().min(self.rhs.len())
     }
     fn row(&self, j: usize) -> Option<([F; N], F)> {
         Some((*self.rows.get(j)?, *self.rhs.get(j)?))
+    }
+    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
+        // Four rows at a time, each lane keeping its own largest violation
+        // and where it is, so that no comparison waits for the previous
+        // row's (one running maximum made every row wait for the last);
+        // finiteness is checked once at the end.
+        const LANES: usize = 4;
+        let count = self.count();
+        let (rows, rhs) = (self.rows.get(..count)?, self.rhs.get(..count)?);
+        let mut best = [F::ZERO; LANES];
+        let mut at = [0usize; LANES];
+        let mut finite = true;
+        let (row_blocks, rhs_blocks) = (rows.chunks_exact(LANES), rhs.chunks_exact(LANES));
+        let tail = row_blocks.len() * LANES;
+        for (block, (n, b)) in row_blocks.zip(rhs_blocks).enumerate() {
+            for lane in 0..LANES {
+                if let (Some(n), Some(b), Some(best), Some(at)) = (
+                    n.get(lane),
+                    b.get(lane),
+                    best.get_mut(lane),
+                    at.get_mut(lane),
+                ) {
+                    let v = dot(n, x) - *b;
+                    finite &= v.is_finite();
+                    if v > *best {
+                        (*best, *at) = (v, block * LANES + lane);
+                    }
+                }
+            }
+        }
+        if !finite {
+            return None;
+        }
+        // The lanes' answers, merged: the largest, and of equals the
+        // first row (what one pass in order finds).
+        let mut scan = Scan::new();
+        let mut first = usize::MAX;
+        for (v, j) in best.iter().zip(at) {
+            if *v > scan.largest || (*v == scan.largest && j < first && *v > F::ZERO) {
+                (scan.largest, first) = (*v, j);
+            }
+        }
+        if scan.largest > tolerance {
+            (scan.most_violated, scan.worst) = (Some(first), scan.largest);
+        }
+        let rest = rows.get(tail..)?.iter().zip(rhs.get(tail..)?);
+        for (j, (n, b)) in rest.enumerate() {
+            scan.offer(tail + j, dot(n, x) - *b, tolerance)?;
+        }
+        Some(scan)
     }
 }
 
@@ -187,9 +299,12 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
         None => out.status = Status::NumericalError,
     }
     out.objective = F::from_f64(0.5) * dot(&out.x, &mat_vec(hessian, &out.x)) + dot(linear, &out.x);
-    out.max_violation = (0..rows.count())
-        .filter_map(|j| rows.row(j))
-        .fold(F::ZERO, |m, (n, b)| m.max(dot(&n, &out.x) - b));
+    if out.status != Status::Feasible {
+        // (A feasible exit measured it in its last scan, at the same x.)
+        out.max_violation = (0..rows.count())
+            .filter_map(|j| rows.row(j))
+            .fold(F::ZERO, |m, (n, b)| m.max(dot(&n, &out.x) - b));
+    }
     if !out.x.iter().all(|v| v.is_finite()) || !out.objective.is_finite() {
         out.status = Status::NumericalError;
     }
@@ -236,22 +351,14 @@ fn run<F: Real, const N: usize, const K: usize>(
     let dependent = F::from_f64(100.0) * F::EPSILON;
 
     loop {
-        // The most violated row.
-        let mut worst: Option<(usize, F)> = None;
-        for j in 0..rows.count() {
-            let (n, b) = rows.row(j)?;
-            let v = dot(&n, &x) - b;
-            if !v.is_finite() {
-                return Some(Status::NumericalError);
-            }
-            if v > tol && worst.is_none_or(|(_, w)| v > w) {
-                worst = Some((j, v));
-            }
-        }
-        let Some((p, _)) = worst else {
+        // The most violated row (one pass over all of them), and the
+        // largest violation, which is the answer's when none is violated.
+        let scan = rows.scan(&x, tol)?;
+        let Some(p) = scan.most_violated else {
             out.x = x;
             out.active_len = active.len;
             out.active = active.rows;
+            out.max_violation = scan.largest;
             return Some(Status::Feasible);
         };
         let (n_p, b_p) = rows.row(p)?;

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Regenerates tests/results/BENCHMARKS.md: every benchmark case on this
+# tree's kernel and on a baseline revision's, in one process, alternating
+# rounds (croc-compare time), plus valgrind instruction counts per call of
+# each case on both sides (repeatable where timings on a shared machine are
+# not), plus clarabel on the same rows.
+#
+#   bash tests/benches/run.sh [BASELINE_REV]     (default: tests/benches/BASELINE)
+#
+# Needs valgrind (Debian: apt install valgrind) for the counts; without it
+# the file has the timings only. Takes about five minutes.
+set -euo pipefail
+root=$(git rev-parse --show-toplevel)
+cd "$root"
+base=${1:-$(cat tests/benches/BASELINE)}
+base=$(git rev-parse --short "$base")
+out=target/compare
+dir=target/baseline
+
+# The baseline's sources, as a tree of their own. Cargo refuses two
+# packages of one name and version in one build, so the baseline's
+# versions get a pre-release tag.
+rm -rf "$dir" && mkdir -p "$dir" "$out"
+git archive "$base" | tar -x -C "$dir"
+find "$dir" -name Cargo.toml -exec sed -i 's/"0\.1\.0"/"0.1.0-base"/g' {} +
+
+cargo build --release --manifest-path tests/benches/compare/Cargo.toml --target-dir "$out"
+bin=$out/release/croc-compare
+
+echo "timing (alternating rounds)..." >&2
+"$bin" time > "$out/times.tsv"
+
+: > "$out/counts.tsv"
+if command -v valgrind > /dev/null; then
+    echo "counting instructions..." >&2
+    # Per call: the difference between 6 calls and 1, over 5 (set-up cancels).
+    count() {
+        valgrind --tool=callgrind --toggle-collect='*batch*' --callgrind-out-file=/dev/null \
+            "$bin" count "$1" "$2" "$3" 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,
+    }
+    "$bin" list | while IFS= read -r case; do
+        line="$case"
+        for side in base new; do
+            one=$(count "$side" "$case" 1)
+            six=$(count "$side" "$case" 6)
+            line="$line	$(( (six - one) / 5 ))"
+        done
+        printf '%s\n' "$line" >> "$out/counts.tsv"
+    done
+fi
+
+python3 tests/benches/report.py "$base" "$out/times.tsv" "$out/counts.tsv" > tests/results/BENCHMARKS.md
+echo "wrote tests/results/BENCHMARKS.md" >&2
