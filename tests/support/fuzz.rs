@@ -940,7 +940,7 @@ fn solution_fault<F: Real, const ROWS: usize>(
     outcome_fault(s)?;
     let eps = F::EPSILON.to_f64();
     let tol = s.tolerance.to_f64();
-    let rows = ws.rows();
+    let rows: Vec<[F; 3]> = ws.rows().collect();
     let rhs = ws.rhs();
     ensure!(
         rows.len() == s.rows,

@@ -33,12 +33,14 @@ pub struct Workspace<F, const ROWS: usize> {
     pub(super) solution: Solution<F>,
 }
 
-/// The rows of the last solve.
+/// The rows of the last solve, column by column (`e[k][j]` is entry `k` of
+/// row `j`): the passes over every row (normalising, the QP's scans) then
+/// read contiguous arrays the compiler can vectorise.
 pub(super) struct RowStore<F, const ROWS: usize> {
     pub(super) len: usize,
     /// The problem's margin, subtracted from every dynamic row.
     pub(super) margin: F,
-    pub(super) e: [[F; 3]; ROWS],
+    pub(super) e: [[F; ROWS]; 3],
     pub(super) rhs: [F; ROWS],
     pub(super) origin: [RowOrigin; ROWS],
 }
@@ -59,7 +61,7 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
             rows: RowStore {
                 len: 0,
                 margin: F::ZERO,
-                e: [[F::ZERO; 3]; ROWS],
+                e: [[F::ZERO; ROWS]; 3],
                 rhs: [F::ZERO; ROWS],
                 origin: [RowOrigin::NONE; ROWS],
             },
@@ -71,9 +73,14 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
         }
     }
 
-    /// The rows assembled by the last solve.
-    pub fn rows(&self) -> &[[F; 3]] {
+    /// The rows assembled by the last solve, in order.
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = [F; 3]> + '_ {
         self.rows.rows()
+    }
+
+    /// Row `j` of the last solve.
+    pub fn row(&self, j: usize) -> Option<[F; 3]> {
+        self.rows.row(j)
     }
 
     /// Their right-hand sides.
@@ -103,8 +110,24 @@ pub const fn workspace_bytes<F: Real>(rows: usize) -> usize {
 }
 
 impl<F: Real, const ROWS: usize> RowStore<F, ROWS> {
-    pub(super) fn rows(&self) -> &[[F; 3]] {
-        self.e.get(..self.len).unwrap_or(&[])
+    /// The three columns of the rows in use.
+    pub(super) fn columns(&self) -> [&[F]; 3] {
+        let [x, y, z] = &self.e;
+        let n = self.len;
+        [x, y, z].map(|c| c.get(..n).unwrap_or(&[]))
+    }
+
+    pub(super) fn rows(&self) -> impl ExactSizeIterator<Item = [F; 3]> + '_ {
+        let [x, y, z] = self.columns();
+        x.iter().zip(y).zip(z).map(|((a, b), c)| [*a, *b, *c])
+    }
+
+    pub(super) fn row(&self, j: usize) -> Option<[F; 3]> {
+        if j >= self.len {
+            return None;
+        }
+        let [x, y, z] = &self.e;
+        Some([*x.get(j)?, *y.get(j)?, *z.get(j)?])
     }
 
     pub(super) fn rhs(&self) -> &[F] {
@@ -236,36 +259,41 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
         self.store(row, rhs + rounding, origin);
     }
 
-    /// Normalises the rows from `start` on to `|E_j| = 1` and subtracts
-    /// the margin from the dynamic ones. Rows kept as they are (zero: a
-    /// row independent of `y`; not finite: a breakdown) stay so.
-    fn normalise(&mut self, start: usize) {
+    /// Normalises the rows from `start` on to `|E_j| = 1`, and subtracts
+    /// the margin if they are dynamic rows. Rows kept as they are (zero: a
+    /// row independent of `y`; not finite: a breakdown) stay so. Without a
+    /// branch per row, so that the compiler vectorises the loop.
+    fn normalise(&mut self, start: usize, dynamic: bool) {
         let RowStore {
             len,
             margin,
-            e,
+            e: [x, y, z],
             rhs,
-            origin,
+            ..
         } = &mut *self.rows;
         let end = *len;
-        let (Some(e), Some(rhs), Some(origin)) = (
-            e.get_mut(start..end),
+        let margin = if dynamic { *margin } else { F::ZERO };
+        let (Some(x), Some(y), Some(z), Some(rhs)) = (
+            x.get_mut(start..end),
+            y.get_mut(start..end),
+            z.get_mut(start..end),
             rhs.get_mut(start..end),
-            origin.get(start..end),
         ) else {
             return;
         };
-        for ((row, b), o) in e.iter_mut().zip(rhs.iter_mut()).zip(origin) {
-            let squared = row[0] * row[0] + row[1] * row[1] + row[2] * row[2];
-            if greater(squared, F::ZERO) && squared.is_finite() && b.is_finite() {
-                // One division per row, not four.
-                let inverse = F::ONE / squared.sqrt();
-                *row = row.map(|v| v * inverse);
-                *b *= inverse;
-                if o.kind == RowKind::Dynamic {
-                    *b -= *margin;
-                }
-            }
+        let rows = x.iter_mut().zip(y.iter_mut()).zip(z.iter_mut());
+        for (((x, y), z), b) in rows.zip(rhs.iter_mut()) {
+            let squared = *x * *x + *y * *y + *z * *z;
+            let normal = greater(squared, F::ZERO) && squared.is_finite() && b.is_finite();
+            // One division per row, not four.
+            let inverse = F::ONE / squared.sqrt();
+            let (inverse, margin) = if normal {
+                (inverse, margin)
+            } else {
+                (F::ONE, F::ZERO)
+            };
+            (*x, *y, *z) = (*x * inverse, *y * inverse, *z * inverse);
+            *b = *b * inverse - margin;
         }
     }
 
@@ -273,12 +301,15 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     fn store(&mut self, row: [F; 3], rhs: F, origin: RowOrigin) -> Option<usize> {
         self.needed += 1;
         let i = self.rows.len;
-        let (r, e, o) = (
-            self.rows.e.get_mut(i)?,
+        let [x, y, z] = &mut self.rows.e;
+        let (x, y, z, e, o) = (
+            x.get_mut(i)?,
+            y.get_mut(i)?,
+            z.get_mut(i)?,
             self.rows.rhs.get_mut(i)?,
             self.rows.origin.get_mut(i)?,
         );
-        (*r, *e, *o) = (row, rhs, origin);
+        (*x, *y, *z, *e, *o) = (row[0], row[1], row[2], rhs, origin);
         self.rows.len += 1;
         Some(i)
     }
@@ -331,7 +362,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
                 self.push(row, constant - ms, origin.at_point(i), row_scale);
             }
         }
-        self.normalise(start);
+        self.normalise(start, true);
     }
 
     /// `K c <= k` at one affine point `c = alpha y + b`.
@@ -357,7 +388,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
                 },
             );
         }
-        self.normalise(start);
+        self.normalise(start, false);
     }
 
     /// `lower_k <= v_k <= upper_k` on each axis at one affine point (a
@@ -386,7 +417,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
             self.push(e, hi - b, at.numbered(2 * k), rhs(hi));
             self.push(e.map(|v| -v), b - lo, at.numbered(2 * k + 1), rhs(lo));
         }
-        self.normalise(start);
+        self.normalise(start, false);
     }
 
     /// `|v_k| <= bound` on each axis.

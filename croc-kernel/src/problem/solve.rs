@@ -10,7 +10,7 @@ use super::{
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
 use crate::solver::dense::solve_square;
-use crate::solver::{solve_qp, DenseRows, QpSolution, RowSet, Settings};
+use crate::solver::{scan_columns, solve_qp, DenseRows, QpSolution, RowSet, Scan, Settings};
 use crate::variant::Variant;
 
 /// Solves `problem` with one duration per phase. The answer is written
@@ -58,7 +58,6 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     // The QP: cost y^T G y / 2 + a^T y.
     let (hessian, linear, constant) = objective(problem, &bc, &points);
     let settings = problem.settings;
-    let dense = dense_rows(rows);
     let mut qp: QpSolution<F, 3, 4> = if contradiction.is_some() {
         // Infeasible whatever y: report the unconstrained minimiser.
         let none = DenseRows {
@@ -70,7 +69,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
             ..solve_qp(&hessian, &linear, &none, &settings)
         }
     } else {
-        solve_qp(&hessian, &linear, &dense, &settings)
+        solve_qp(&hessian, &linear, rows, &settings)
     };
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
@@ -79,7 +78,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
         match margin.outcome {
             MarginOutcome::Maximum(y) => {
                 qp.x = y;
-                qp.max_violation = max_violation(&dense, &y);
+                qp.max_violation = max_violation(rows, &y);
             }
             MarginOutcome::Unbounded(d) => unbounded_margin = Some(d),
             MarginOutcome::NoDynamicRows => {}
@@ -103,7 +102,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     s.unbounded_margin = unbounded_margin;
     // Measured by the QP at its answer (and again after the margin moved it).
     s.max_violation = if contradiction.is_some() {
-        max_violation(&dense, &y)
+        max_violation(rows, &y)
     } else {
         qp.max_violation
     };
@@ -136,8 +135,7 @@ fn single_row_certificate<F: Real, const ROWS: usize>(
     row: usize,
 ) -> Infeasibility<F> {
     let residual = ws
-        .rows()
-        .get(row)
+        .row(row)
         .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
     Infeasibility {
         len: 1,
@@ -176,7 +174,7 @@ fn infeasibility<F: Real, const ROWS: usize>(
             out.len += 1;
         }
     }
-    if let Some((residual, gap)) = cert.evaluate(&dense_rows(ws)) {
+    if let Some((residual, gap)) = cert.evaluate(ws) {
         out.residual = residual;
         out.gap = gap;
     }
@@ -242,10 +240,19 @@ fn objective<F: Real, V: Variant>(
     }
 }
 
-fn dense_rows<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>) -> DenseRows<'_, F, 3> {
-    DenseRows {
-        rows: ws.rows(),
-        rhs: ws.rhs(),
+/// The assembled rows as the QP reads them.
+impl<F: Real, const ROWS: usize> RowSet<F, 3> for RowStore<F, ROWS> {
+    fn count(&self) -> usize {
+        self.len
+    }
+
+    fn row(&self, j: usize) -> Option<([F; 3], F)> {
+        Some((RowStore::row(self, j)?, *self.rhs.get(j)?))
+    }
+
+    fn scan(&self, x: &[F; 3], tolerance: F) -> Option<Scan<F>> {
+        let [a, b, c] = self.columns();
+        scan_columns([a, b, c], self.rhs.get(..self.len)?, x, tolerance)
     }
 }
 
@@ -261,7 +268,6 @@ fn max_violation<F: Real>(rows: &impl RowSet<F, 3>, y: &[F; 3]) -> F {
 /// their right-hand sides is added back, so this is the distance to the cone).
 fn dynamic_margin<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, y: &[F; 3]) -> Option<F> {
     ws.rows()
-        .iter()
         .zip(ws.rhs())
         .zip(ws.origins())
         .filter(|(_, o)| o.kind == RowKind::Dynamic)
@@ -280,7 +286,7 @@ impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
         self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 4], F)> {
-        let n = self.ws.e.get(j)?;
+        let n = self.ws.row(j)?;
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
         let t = if dynamic { F::ONE } else { F::ZERO };
         Some(([n[0], n[1], n[2], t], *self.ws.rhs.get(j)?))
@@ -298,9 +304,9 @@ impl<F: Real, const ROWS: usize> RowSet<F, 3> for RecessionRows<'_, F, ROWS> {
         self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 3], F)> {
-        let n = self.ws.e.get(j)?;
+        let n = self.ws.row(j)?;
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
-        Some((*n, if dynamic { -F::ONE } else { F::ZERO }))
+        Some((n, if dynamic { -F::ONE } else { F::ZERO }))
     }
 }
 

@@ -86,6 +86,86 @@ impl<F: Real> Scan<F> {
     }
 }
 
+/// Rows a scan evaluates at a time (a buffer of this many on the stack).
+const BLOCK: usize = 32;
+
+/// [`RowSet::scan`] over `count` rows whose violations `n_j^T x - b_j`
+/// `fill(start, out)` writes for rows `start..start + out.len()`.
+///
+/// Block by block: `fill` is a plain loop over slices, which the compiler
+/// vectorises; the maximum is then kept in four lanes (row `j` in lane
+/// `j mod 4`), so that no comparison waits for the previous row's (one
+/// running maximum made every row wait for the last). Finiteness is
+/// checked once at the end. The lanes' answers merge to what one pass in
+/// order finds: the largest, the first of equals.
+pub(crate) fn scan_blocks<F: Real>(
+    count: usize,
+    tolerance: F,
+    mut fill: impl FnMut(usize, &mut [F]),
+) -> Option<Scan<F>> {
+    const LANES: usize = 4;
+    let mut best = [F::ZERO; LANES];
+    let mut at = [0usize; LANES];
+    let mut finite = true;
+    let mut buffer = [F::ZERO; BLOCK];
+    let mut start = 0;
+    while start < count {
+        let len = (count - start).min(BLOCK);
+        let (block, rest) = buffer.split_at_mut(len);
+        fill(start, block);
+        // Past the last row: zeros, which are no violation.
+        rest.fill(F::ZERO);
+        for (k, quad) in buffer.chunks_exact(LANES).enumerate() {
+            for (lane, ((v, b), a)) in quad.iter().zip(&mut best).zip(&mut at).enumerate() {
+                finite &= v.is_finite();
+                if *v > *b {
+                    (*b, *a) = (*v, start + k * LANES + lane);
+                }
+            }
+        }
+        start += len;
+    }
+    if !finite {
+        return None;
+    }
+    let mut scan = Scan::new();
+    let mut first = usize::MAX;
+    for (v, j) in best.iter().zip(at) {
+        if *v > scan.largest || (*v == scan.largest && *v > F::ZERO && j < first) {
+            (scan.largest, first) = (*v, j);
+        }
+    }
+    if scan.largest > tolerance {
+        (scan.most_violated, scan.worst) = (Some(first), scan.largest);
+    }
+    Some(scan)
+}
+
+/// [`scan_blocks`] over rows stored column by column.
+pub(crate) fn scan_columns<F: Real>(
+    [a, b, c]: [&[F]; 3],
+    rhs: &[F],
+    x: &[F; 3],
+    tolerance: F,
+) -> Option<Scan<F>> {
+    let count = a.len().min(b.len()).min(c.len()).min(rhs.len());
+    scan_blocks(count, tolerance, |start, out| {
+        let end = start + out.len();
+        let (Some(a), Some(b), Some(c), Some(r)) = (
+            a.get(start..end),
+            b.get(start..end),
+            c.get(start..end),
+            rhs.get(start..end),
+        ) else {
+            out.fill(F::ZERO / F::ZERO);
+            return;
+        };
+        for ((((o, a), b), c), r) in out.iter_mut().zip(a).zip(b).zip(c).zip(r) {
+            *o = *a * x[0] + *b * x[1] + *c * x[2] - *r;
+        }
+    })
+}
+
 impl<F: Real> Default for Scan<F> {
     fn default() -> Self {
         Self::new()
@@ -109,54 +189,17 @@ impl<F: Real, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
         Some((*self.rows.get(j)?, *self.rhs.get(j)?))
     }
     fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
-        // Four rows at a time, each lane keeping its own largest violation
-        // and where it is, so that no comparison waits for the previous
-        // row's (one running maximum made every row wait for the last);
-        // finiteness is checked once at the end.
-        const LANES: usize = 4;
-        let count = self.count();
-        let (rows, rhs) = (self.rows.get(..count)?, self.rhs.get(..count)?);
-        let mut best = [F::ZERO; LANES];
-        let mut at = [0usize; LANES];
-        let mut finite = true;
-        let (row_blocks, rhs_blocks) = (rows.chunks_exact(LANES), rhs.chunks_exact(LANES));
-        let tail = row_blocks.len() * LANES;
-        for (block, (n, b)) in row_blocks.zip(rhs_blocks).enumerate() {
-            for lane in 0..LANES {
-                if let (Some(n), Some(b), Some(best), Some(at)) = (
-                    n.get(lane),
-                    b.get(lane),
-                    best.get_mut(lane),
-                    at.get_mut(lane),
-                ) {
-                    let v = dot(n, x) - *b;
-                    finite &= v.is_finite();
-                    if v > *best {
-                        (*best, *at) = (v, block * LANES + lane);
-                    }
-                }
+        scan_blocks(self.count(), tolerance, |start, out| {
+            let end = start + out.len();
+            let (Some(rows), Some(rhs)) = (self.rows.get(start..end), self.rhs.get(start..end))
+            else {
+                out.fill(F::ZERO / F::ZERO);
+                return;
+            };
+            for ((o, n), b) in out.iter_mut().zip(rows).zip(rhs) {
+                *o = dot(n, x) - *b;
             }
-        }
-        if !finite {
-            return None;
-        }
-        // The lanes' answers, merged: the largest, and of equals the
-        // first row (what one pass in order finds).
-        let mut scan = Scan::new();
-        let mut first = usize::MAX;
-        for (v, j) in best.iter().zip(at) {
-            if *v > scan.largest || (*v == scan.largest && j < first && *v > F::ZERO) {
-                (scan.largest, first) = (*v, j);
-            }
-        }
-        if scan.largest > tolerance {
-            (scan.most_violated, scan.worst) = (Some(first), scan.largest);
-        }
-        let rest = rows.get(tail..)?.iter().zip(rhs.get(tail..)?);
-        for (j, (n, b)) in rest.enumerate() {
-            scan.offer(tail + j, dot(n, x) - *b, tolerance)?;
-        }
-        Some(scan)
+        })
     }
 }
 

@@ -87,7 +87,7 @@ fn qp_rows() -> Vec<QpRows> {
         let _ = solve(&p, &durations, &mut ws);
         QpRows {
             name: name.to_string(),
-            rows: ws.rows().to_vec(),
+            rows: ws.rows().collect(),
             rhs: ws.rhs().to_vec(),
             reference: s.start.c,
         }
