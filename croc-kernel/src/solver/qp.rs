@@ -90,7 +90,8 @@ impl<F: Real> Scan<F> {
 const BLOCK: usize = 32;
 
 /// [`RowSet::scan`] over `count` rows whose violations `n_j^T x - b_j`
-/// `fill(start, out)` writes for rows `start..start + out.len()`.
+/// `fill(start, out)` writes for rows `start..start + out.len()` (`None`
+/// if it cannot).
 ///
 /// Block by block: `fill` is a plain loop over slices, which the compiler
 /// vectorises; the maximum is then kept in four lanes (row `j` in lane
@@ -101,7 +102,7 @@ const BLOCK: usize = 32;
 pub(crate) fn scan_blocks<F: Real>(
     count: usize,
     tolerance: F,
-    mut fill: impl FnMut(usize, &mut [F]),
+    mut fill: impl FnMut(usize, &mut [F]) -> Option<()>,
 ) -> Option<Scan<F>> {
     const LANES: usize = 4;
     let mut best = [F::ZERO; LANES];
@@ -112,7 +113,7 @@ pub(crate) fn scan_blocks<F: Real>(
     while start < count {
         let len = (count - start).min(BLOCK);
         let (block, rest) = buffer.split_at_mut(len);
-        fill(start, block);
+        fill(start, block)?;
         // Past the last row: zeros, which are no violation.
         rest.fill(F::ZERO);
         for (k, quad) in buffer.chunks_exact(LANES).enumerate() {
@@ -157,12 +158,12 @@ pub(crate) fn scan_columns<F: Real>(
             c.get(start..end),
             rhs.get(start..end),
         ) else {
-            out.fill(F::ZERO / F::ZERO);
-            return;
+            return None;
         };
         for ((((o, a), b), c), r) in out.iter_mut().zip(a).zip(b).zip(c).zip(r) {
             *o = *a * x[0] + *b * x[1] + *c * x[2] - *r;
         }
+        Some(())
     })
 }
 
@@ -193,12 +194,12 @@ impl<F: Real, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
             let end = start + out.len();
             let (Some(rows), Some(rhs)) = (self.rows.get(start..end), self.rhs.get(start..end))
             else {
-                out.fill(F::ZERO / F::ZERO);
-                return;
+                return None;
             };
             for ((o, n), b) in out.iter_mut().zip(rows).zip(rhs) {
                 *o = dot(n, x) - *b;
             }
+            Some(())
         })
     }
 }
