@@ -1,8 +1,10 @@
-//! `croc batch`: many scenarios, a progress bar on a terminal, a summary.
+//! `croc batch`: many scenarios on every core, a progress bar on a
+//! terminal, a summary.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use croc_kernel::problem::Status;
@@ -36,15 +38,93 @@ fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     Ok(files)
 }
 
-struct Row {
-    file: PathBuf,
-    status: Result<(Status, Option<usize>), String>,
-    micros: f64,
+/// One scenario's answer in a batch.
+pub struct Row {
+    /// The scenario file.
+    pub file: PathBuf,
+    /// Its status and winning duration combination, or why it could not run.
+    pub status: Result<(Status, Option<usize>), String>,
+    /// Time to read and solve it, in microseconds.
+    pub micros: f64,
 }
 
-/// Runs every scenario; exit 0 when all could be read (whatever their
-/// status), 2 when one was bad input.
-pub fn run(paths: &[PathBuf], json: bool) -> ExitCode {
+/// Stack of each worker: the kernel's workspaces are built by value before
+/// they are boxed (see `main`).
+const WORKER_STACK: usize = 64 << 20;
+
+/// Solves every scenario file on `threads` workers (each with its own
+/// workspaces and cone cache), the answers in the order of `files`.
+/// Scenarios are handed out one at a time, so a slow one does not hold
+/// back a worker's share. `done` is called after each.
+pub fn solve_all(files: &[PathBuf], threads: usize, done: &(dyn Fn(&Path) + Sync)) -> Vec<Row> {
+    let next = AtomicUsize::new(0);
+    let threads = threads.clamp(1, files.len().max(1));
+    let work = || {
+        let mut runner = Runner::default();
+        let mut rows = Vec::new();
+        loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(file) = files.get(i) else { break };
+            let started = Instant::now();
+            let status = scenario::load(file)
+                .and_then(|s| runner.run(&s))
+                .map(|o| (o.solution.status, o.winner))
+                .map_err(|e| e.to_string());
+            let micros = started.elapsed().as_secs_f64() * 1e6;
+            done(file);
+            rows.push((
+                i,
+                Row {
+                    file: file.clone(),
+                    status,
+                    micros,
+                },
+            ));
+        }
+        rows
+    };
+    let mut rows: Vec<(usize, Row)> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                std::thread::Builder::new()
+                    .stack_size(WORKER_STACK)
+                    .spawn_scoped(scope, work)
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| match w.map(|w| w.join()) {
+                Ok(Ok(rows)) => rows,
+                // A worker that could not start or stopped: its scenarios
+                // are reported as not run, below.
+                _ => Vec::new(),
+            })
+            .collect()
+    });
+    rows.sort_by_key(|(i, _)| *i);
+    let mut out = Vec::with_capacity(files.len());
+    let mut rows = rows.into_iter().peekable();
+    for (i, file) in files.iter().enumerate() {
+        match rows.next_if(|(j, _)| *j == i) {
+            Some((_, row)) => out.push(row),
+            None => out.push(Row {
+                file: file.clone(),
+                status: Err("internal error: its worker did not finish".into()),
+                micros: 0.0,
+            }),
+        }
+    }
+    out
+}
+
+/// The cores this machine offers (1 if it cannot tell).
+pub fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// Runs every scenario on `threads` workers; exit 0 when all could be read
+/// (whatever their status), 2 when one was bad input.
+pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
     let files = match scenario_files(paths) {
         Ok(f) => f,
         Err(e) => {
@@ -60,22 +140,10 @@ pub fn run(paths: &[PathBuf], json: bool) -> ExitCode {
     if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} {wide_msg}") {
         bar.set_style(style);
     }
-    let mut runner = Runner::default();
-    let mut rows = Vec::new();
-    for file in &files {
+    let rows = solve_all(&files, threads, &|file| {
         bar.set_message(file.display().to_string());
-        let started = Instant::now();
-        let status = scenario::load(file)
-            .and_then(|s| runner.run(&s))
-            .map(|o| (o.solution.status, o.winner))
-            .map_err(|e| e.to_string());
-        rows.push(Row {
-            file: file.clone(),
-            status,
-            micros: started.elapsed().as_secs_f64() * 1e6,
-        });
         bar.inc(1);
-    }
+    });
     bar.finish_and_clear();
     let count = |want: Status| {
         rows.iter()

@@ -5,7 +5,7 @@
 //! croc solve FILE --plot OUT.svg  ... and draw it
 //! croc plot FILE -o OUT.svg      draw the answer (CoM path over the contacts, c/dc/ddc)
 //! croc verify FILE RESULT.json   check a returned curve against the contacts, independently
-//! croc batch DIR|FILES... [--json]   many scenarios, a summary table
+//! croc batch DIR|FILES... [--json] [--threads N]   many scenarios, a summary table
 //! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
 //! croc derive                    rerun the sympy derivation (pinned sympy)
 //! croc expand VARIANT            the Rust generated for one curve variant
@@ -80,6 +80,9 @@ enum Command {
         /// Print one JSON object instead of the table.
         #[arg(long)]
         json: bool,
+        /// Worker threads (default: one per core).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+        threads: Option<u32>,
     },
     /// Print a phase's contact wrench cone: rows H w_full <= 0 and generators.
     Cone {
@@ -134,7 +137,14 @@ fn dispatch(cli: Cli) -> ExitCode {
             result,
             samples,
         } => verify_result(file, result, samples),
-        Command::Batch { paths, json } => batch::run(&paths, json),
+        Command::Batch {
+            paths,
+            json,
+            threads,
+        } => {
+            let threads = threads.map_or_else(batch::cores, |n| n as usize);
+            batch::run(&paths, json, threads)
+        }
         Command::Cone { file, phase, json } => cone(file, phase, json),
         Command::Derive => derive(),
         Command::Expand { variant } => expand(&variant),

@@ -598,6 +598,36 @@ fn batch_runs_a_folder_and_summarises() {
 }
 
 #[test]
+fn batch_answers_are_the_same_on_any_number_of_threads() {
+    let answers = |threads: &str| {
+        let out = croc()
+            .args(["batch", "--json", "--threads", threads])
+            .arg(scenarios())
+            .arg(scenarios())
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{threads} threads");
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["scenarios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| (s["file"].clone(), s["status"].clone(), s["winner"].clone()))
+            .collect::<Vec<_>>()
+    };
+    let one = answers("1");
+    assert_eq!(one.len(), 22);
+    assert_eq!(one, answers("3"));
+    let out = croc()
+        .args(["batch", "--threads", "0"])
+        .arg(scenarios())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--threads"));
+}
+
+#[test]
 fn nearly_dependent_sampled_rows_give_a_valid_certificate() {
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/near_dependent_rows.toml");

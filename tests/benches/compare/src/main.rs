@@ -178,6 +178,34 @@ fn median(v: &mut [f64]) -> f64 {
     v[v.len() / 2]
 }
 
+/// `croc batch`'s work (read and solve every scenario) on the shipped
+/// scenarios, twenty times over, on one thread and on every core: this
+/// tree only (the baseline had no threads).
+fn batch_cases(want: &dyn Fn(&str) -> bool) -> Vec<Case> {
+    let files: Vec<PathBuf> = (0..20).flat_map(|_| scenarios()).collect();
+    let cores = croc_cli::batch::cores();
+    let mut threads = vec![1];
+    if cores > 1 {
+        threads.push(cores);
+    }
+    let mut out = Vec::new();
+    for n in threads {
+        let name = format!("batch: {} scenarios, {n} thread(s)", files.len());
+        if !want(&name) {
+            continue;
+        }
+        let files = files.clone();
+        out.push(Case {
+            name,
+            run: Box::new(move || {
+                let rows = croc_cli::batch::solve_all(&files, n, &|_| {});
+                rows.iter().filter(|r| r.status.is_ok()).count() as u64
+            }),
+        });
+    }
+    out
+}
+
 struct Sides {
     new: Vec<Case>,
     base: Vec<Case>,
@@ -189,7 +217,11 @@ fn build(want: &dyn Fn(&str) -> bool, with_qp: bool) -> Sides {
     // Assembling the QP's rows takes a while under valgrind: only when asked.
     let qp = if with_qp { qp_rows() } else { Vec::new() };
     Sides {
-        new: suite::new::cases(&files, &qp, want),
+        new: {
+            let mut new = suite::new::cases(&files, &qp, want);
+            new.extend(batch_cases(want));
+            new
+        },
         base: suite::base::cases(&files, &qp, want),
         clarabel: clarabel_cases(&qp, want),
     }
