@@ -21,7 +21,7 @@
 use super::contact::{ContactPoints, Generators, MAX_GENERATORS};
 use super::ConeError;
 use crate::real::Real;
-use crate::solver::dense::{dot, greater, solve_square};
+use crate::solver::dense::{dot, greater, solve_square, Lu};
 
 /// Scratch space for a cone computation: the stance's points and
 /// generators, and the double description's rays (the current ones and the
@@ -487,15 +487,28 @@ pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<
 /// the next ones of order 1); a singular system means the ray is already
 /// exact.
 fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F; 6] {
+    // The upper triangle, then mirrored: the Gram matrix is symmetric.
     let mut gram = [[F::ZERO; 6]; 6];
     let mut bits = tight;
     while bits != 0 {
         let i = bits.trailing_zeros() as usize;
         bits &= bits - 1;
         let Some(c) = coords.get(i) else { break };
-        for (row, ci) in gram.iter_mut().zip(c).take(r) {
-            for (g, cj) in row.iter_mut().zip(c).take(r) {
+        for (k, (row, ci)) in gram.iter_mut().zip(c).take(r).enumerate() {
+            let (Some(row), Some(c)) = (row.get_mut(k..r), c.get(k..r)) else {
+                break;
+            };
+            for (g, cj) in row.iter_mut().zip(c) {
                 *g += *ci * *cj;
+            }
+        }
+    }
+    for i in 0..6 {
+        for j in 0..i {
+            if let Some(v) = gram.get(j).and_then(|row| row.get(i)).copied() {
+                if let Some(slot) = gram.get_mut(i).and_then(|row| row.get_mut(j)) {
+                    *slot = v;
+                }
             }
         }
     }
@@ -505,9 +518,12 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F
             *d = F::ONE;
         }
     }
+    let Some(lu) = Lu::new(&gram, F::EPSILON * F::EPSILON) else {
+        return *ray;
+    };
     let mut x = *ray;
     for _ in 0..2 {
-        let Some(next) = solve_square(&gram, &x, F::EPSILON * F::EPSILON).and_then(unit) else {
+        let Some(next) = lu.solve(&x).and_then(unit) else {
             return *ray;
         };
         x = next;
@@ -521,6 +537,17 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F
         F::ONE
     };
     let x = x.map(|v| v * sign);
+    // A step below a hundred rounding units moves no generator's value by
+    // more than that (unit generators): nothing can wander that little,
+    // and the check over every generator (most of a cone's time) is
+    // skipped.
+    let moved = x
+        .iter()
+        .zip(ray)
+        .fold(F::ZERO, |m, (a, b)| m.max((*a - *b).abs()));
+    if !greater(moved, F::from_f64(100.0) * F::EPSILON) {
+        return x;
+    }
     let worst = |v: &[F; 6]| coords.iter().fold(F::ZERO, |m, c| m.max(dot(c, v)));
     if worst(&x) <= worst(ray) {
         x

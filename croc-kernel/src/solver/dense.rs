@@ -102,6 +102,80 @@ pub(crate) fn cholesky_solve<F: Real, const N: usize>(
     backward(l, q, &forward(l, q, b)?)
 }
 
+/// `P A = L U` by Gaussian elimination with partial pivoting, stored in
+/// one matrix (`U` on and above the diagonal, `L`'s multipliers below it)
+/// with the row order; factor once, solve with [`Lu::solve`] as often as
+/// needed.
+pub(crate) struct Lu<F, const N: usize> {
+    m: [[F; N]; N],
+    order: [usize; N],
+}
+
+impl<F: Real, const N: usize> Lu<F, N> {
+    /// The factors of `a`, or `None` when a pivot is below `tiny` (singular).
+    pub(crate) fn new(a: &[[F; N]; N], tiny: F) -> Option<Self> {
+        let mut m = *a;
+        let mut order = [0usize; N];
+        for (i, o) in order.iter_mut().enumerate() {
+            *o = i;
+        }
+        for col in 0..N {
+            let mut pivot = col;
+            for row in col + 1..N {
+                if at(&m, row, col)?.abs() > at(&m, pivot, col)?.abs() {
+                    pivot = row;
+                }
+            }
+            if !greater(at(&m, pivot, col)?.abs(), tiny) {
+                return None;
+            }
+            m.swap(col, pivot);
+            order.swap(col, pivot);
+            // Rows below the pivot row, eliminated with it (slices instead
+            // of an index check per entry).
+            let (done, below) = m.split_at_mut(col + 1);
+            let pivot_row = done.last()?;
+            let diag = *pivot_row.get(col)?;
+            for row in below {
+                let factor = *row.get(col)? / diag;
+                *row.get_mut(col)? = factor;
+                let (Some(rest), Some(pivot_rest)) =
+                    (row.get_mut(col + 1..), pivot_row.get(col + 1..))
+                else {
+                    return None;
+                };
+                for (v, p) in rest.iter_mut().zip(pivot_rest) {
+                    *v -= factor * *p;
+                }
+            }
+        }
+        Some(Lu { m, order })
+    }
+
+    /// `A^-1 b`.
+    pub(crate) fn solve(&self, b: &[F; N]) -> Option<[F; N]> {
+        let mut x = [F::ZERO; N];
+        for (xi, &o) in x.iter_mut().zip(&self.order) {
+            *xi = *b.get(o)?;
+        }
+        for row in 1..N {
+            let mut sum = *x.get(row)?;
+            for k in 0..row {
+                sum -= at(&self.m, row, k)? * *x.get(k)?;
+            }
+            *x.get_mut(row)? = sum;
+        }
+        for row in (0..N).rev() {
+            let mut sum = *x.get(row)?;
+            for k in row + 1..N {
+                sum -= at(&self.m, row, k)? * *x.get(k)?;
+            }
+            *x.get_mut(row)? = sum / at(&self.m, row, row)?;
+        }
+        Some(x)
+    }
+}
+
 /// Solves the square system `A x = b` by Gaussian elimination with partial
 /// pivoting; `None` when a pivot is below `tiny` (singular).
 pub(crate) fn solve_square<F: Real, const N: usize>(
@@ -109,39 +183,7 @@ pub(crate) fn solve_square<F: Real, const N: usize>(
     b: &[F; N],
     tiny: F,
 ) -> Option<[F; N]> {
-    let mut m = *a;
-    let mut x = *b;
-    for col in 0..N {
-        let mut pivot = col;
-        for row in col + 1..N {
-            if at(&m, row, col)?.abs() > at(&m, pivot, col)?.abs() {
-                pivot = row;
-            }
-        }
-        if !greater(at(&m, pivot, col)?.abs(), tiny) {
-            return None;
-        }
-        m.swap(col, pivot);
-        x.swap(col, pivot);
-        let diag = at(&m, col, col)?;
-        for row in col + 1..N {
-            let factor = at(&m, row, col)? / diag;
-            for k in col..N {
-                let v = at(&m, row, k)? - factor * at(&m, col, k)?;
-                set(&mut m, row, k, v)?;
-            }
-            let v = *x.get(row)? - factor * *x.get(col)?;
-            *x.get_mut(row)? = v;
-        }
-    }
-    for row in (0..N).rev() {
-        let mut sum = *x.get(row)?;
-        for k in row + 1..N {
-            sum -= at(&m, row, k)? * *x.get(k)?;
-        }
-        *x.get_mut(row)? = sum / at(&m, row, row)?;
-    }
-    Some(x)
+    Lu::new(a, tiny)?.solve(b)
 }
 
 #[cfg(test)]
