@@ -37,8 +37,13 @@ pub struct ConeWorkspace<F, const RAYS: usize> {
 pub(crate) struct Scratch<F, const RAYS: usize> {
     rays: [[F; 6]; RAYS],
     tight: [u128; RAYS],
+    /// A bound on how far each ray is from orthogonal to its tight
+    /// generators (see `facets`: where it stays small, a new ray needs no
+    /// polishing).
+    error: [F; RAYS],
     next: [[F; 6]; RAYS],
     next_tight: [u128; RAYS],
+    next_error: [F; RAYS],
     values: [F; RAYS],
     /// The unit generators.
     unit: [[F; 6]; MAX_GENERATORS],
@@ -59,8 +64,10 @@ impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
             dd: Scratch {
                 rays: [[F::ZERO; 6]; RAYS],
                 tight: [0; RAYS],
+                error: [F::ZERO; RAYS],
                 next: [[F::ZERO; 6]; RAYS],
                 next_tight: [0; RAYS],
+                next_error: [F::ZERO; RAYS],
                 values: [F::ZERO; RAYS],
                 unit: [[F::ZERO; 6]; MAX_GENERATORS],
                 coords: [[F::ZERO; 6]; MAX_GENERATORS],
@@ -269,6 +276,13 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
             e
         };
     }
+    // What a ray solved or polished to working precision is off by, and
+    // how far off a ray may be and still need no polishing: far below the
+    // classification tolerance and the rows' accuracy (1e4 eps = 2.2e-12 in
+    // f64; in f32, 1e-3 of the tolerance is below rounding, so every new
+    // ray is polished).
+    let exact = F::from_f64(8.0) * F::EPSILON;
+    let accurate = (F::from_f64(1e4) * F::EPSILON).min(F::from_f64(1e-3) * tol);
     let mut len = 0;
     let mut inserted: u128 = 0;
     for &j in chosen.iter().take(r) {
@@ -286,6 +300,9 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         *ws.tight
             .get_mut(len)
             .ok_or(ConeError::TooManyRays { capacity: RAYS })? = inserted & !own;
+        *ws.error
+            .get_mut(len)
+            .ok_or(ConeError::TooManyRays { capacity: RAYS })? = exact;
         len += 1;
     }
 
@@ -300,9 +317,16 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         let gj = *coords.get(j).ok_or(ConeError::Numerical)?;
         let values = &mut ws.values;
         let mut any_positive = false;
-        for (v, ray) in values.iter_mut().zip(&ws.rays).take(len) {
+        for ((v, ray), e) in values.iter_mut().zip(&ws.rays).zip(&mut ws.error).take(len) {
             let x = dot(&gj, ray);
-            *v = if x.abs() <= tol { F::ZERO } else { x };
+            *v = if x.abs() <= tol {
+                // On the ray's plane, to within the tolerance: the ray
+                // counts as tight on it, and is off by as much.
+                *e = e.max(x.abs());
+                F::ZERO
+            } else {
+                x
+            };
             any_positive |= greater(*v, F::ZERO);
         }
         if !any_positive {
@@ -316,12 +340,17 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         let mut next_len = 0;
         let mut keep = |ray: [F; 6],
                         tight: u128,
+                        error: F,
                         ws_next: &mut [[F; 6]; RAYS],
-                        ws_tight: &mut [u128; RAYS]| {
-            match (ws_next.get_mut(next_len), ws_tight.get_mut(next_len)) {
-                (Some(r), Some(t)) => {
-                    *r = ray;
-                    *t = tight;
+                        ws_tight: &mut [u128; RAYS],
+                        ws_error: &mut [F; RAYS]| {
+            match (
+                ws_next.get_mut(next_len),
+                ws_tight.get_mut(next_len),
+                ws_error.get_mut(next_len),
+            ) {
+                (Some(r), Some(t), Some(e)) => {
+                    (*r, *t, *e) = (ray, tight, error);
                     next_len += 1;
                     Ok(())
                 }
@@ -333,11 +362,14 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
             if !greater(v, F::ZERO) {
                 let t = *ws.tight.get(i).ok_or(ConeError::Numerical)?;
                 let ray = *ws.rays.get(i).ok_or(ConeError::Numerical)?;
+                let e = *ws.error.get(i).ok_or(ConeError::Numerical)?;
                 keep(
                     ray,
                     if v == F::ZERO { t | bit } else { t },
+                    e,
                     &mut ws.next,
                     &mut ws.next_tight,
+                    &mut ws.next_error,
                 )?;
             }
         }
@@ -369,18 +401,37 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
                     *ws.rays.get(p).ok_or(ConeError::Numerical)?,
                     *ws.rays.get(n).ok_or(ConeError::Numerical)?,
                 );
+                let (ep, en) = (
+                    *ws.error.get(p).ok_or(ConeError::Numerical)?,
+                    *ws.error.get(n).ok_or(ConeError::Numerical)?,
+                );
                 let mut ray = [F::ZERO; 6];
                 for ((x, a), b) in ray.iter_mut().zip(&rn).zip(&rp) {
                     *x = vp * *a - vn * *b;
                 }
-                // The combination carries rounding of EPSILON / |v|, and
-                // later generators are classified on it. The new ray is
-                // the direction orthogonal to the generators of `common`
-                // and the new one: recomputed from them, it is exact to
-                // working precision.
-                if let Some(ray) = unit(ray)
-                    .map(|ray| polish(&ray, common | bit, coords.get(..m).unwrap_or(&[]), r))
-                {
+                // The combination is off (from orthogonal to `common` and
+                // the new generator) by its parents' errors and its own
+                // rounding, each magnified by (|vp| + |vn|) / |ray|, and
+                // later generators are classified on it. While that stays
+                // far below what matters (`accurate`) it is kept as it is;
+                // beyond (two rays nearly cancel, or errors piled up), the
+                // ray is recomputed as the direction orthogonal to those
+                // generators, exact to working precision. (Polishing every
+                // new ray was most of a cone's time.)
+                let norm = dot(&ray, &ray).sqrt();
+                let error = (vp * en - vn * ep + F::from_f64(4.0) * F::EPSILON * (vp - vn)) / norm;
+                let coords = coords.get(..m).unwrap_or(&[]);
+                let polished = unit(ray).map(|ray| {
+                    if error <= accurate {
+                        (ray, error)
+                    } else {
+                        match polish(&ray, common | bit, coords, r) {
+                            Some(exact_ray) => (exact_ray, exact),
+                            None => (ray, error),
+                        }
+                    }
+                });
+                if let Some((ray, error)) = polished {
                     // Its tight set, inferred, not measured: an inserted
                     // generator satisfied by both rays vanishes on their
                     // positive combination exactly when it vanishes on
@@ -391,7 +442,14 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
                     // rays (on near-degenerate stances: missing facets,
                     // a cone far larger than the contacts allow).
                     let tight = bit | common;
-                    keep(ray, tight, &mut ws.next, &mut ws.next_tight)?;
+                    keep(
+                        ray,
+                        tight,
+                        error,
+                        &mut ws.next,
+                        &mut ws.next_tight,
+                        &mut ws.next_error,
+                    )?;
                 }
             }
         }
@@ -400,6 +458,9 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
             *dst = *src;
         }
         for (dst, src) in ws.tight.iter_mut().zip(&ws.next_tight).take(next_len) {
+            *dst = *src;
+        }
+        for (dst, src) in ws.error.iter_mut().zip(&ws.next_error).take(next_len) {
             *dst = *src;
         }
         len = next_len;
@@ -485,8 +546,8 @@ pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<
 /// near `ray`, to working precision: two steps of inverse iteration on
 /// their Gram matrix from the ray itself (its smallest eigenvalue is ~0,
 /// the next ones of order 1); a singular system means the ray is already
-/// exact.
-fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F; 6] {
+/// exact. `None` where the ray stays as it is.
+fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> Option<[F; 6]> {
     // The upper triangle, then mirrored: the Gram matrix is symmetric.
     let mut gram = [[F::ZERO; 6]; 6];
     let mut bits = tight;
@@ -518,15 +579,10 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F
             *d = F::ONE;
         }
     }
-    let Some(lu) = Lu::new(&gram, F::EPSILON * F::EPSILON) else {
-        return *ray;
-    };
+    let lu = Lu::new(&gram, F::EPSILON * F::EPSILON)?;
     let mut x = *ray;
     for _ in 0..2 {
-        let Some(next) = lu.solve(&x).and_then(unit) else {
-            return *ray;
-        };
-        x = next;
+        x = lu.solve(&x).and_then(unit)?;
     }
     // Same orientation as the ray, and no generator further outside: where
     // the set does not pin the direction down (nearly dependent in f32),
@@ -537,23 +593,8 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> [F
         F::ONE
     };
     let x = x.map(|v| v * sign);
-    // A step below a hundred rounding units moves no generator's value by
-    // more than that (unit generators): nothing can wander that little,
-    // and the check over every generator (most of a cone's time) is
-    // skipped.
-    let moved = x
-        .iter()
-        .zip(ray)
-        .fold(F::ZERO, |m, (a, b)| m.max((*a - *b).abs()));
-    if !greater(moved, F::from_f64(100.0) * F::EPSILON) {
-        return x;
-    }
     let worst = |v: &[F; 6]| coords.iter().fold(F::ZERO, |m, c| m.max(dot(c, v)));
-    if worst(&x) <= worst(ray) {
-        x
-    } else {
-        *ray
-    }
+    (worst(&x) <= worst(ray)).then_some(x)
 }
 
 /// Sorts rows into [`lexicographic`] order, in place (insertion sort,
