@@ -77,6 +77,16 @@ pub struct QuadraticCost<F> {
 pub trait Affine<F: Real>: Copy {
     /// `self * k + other`.
     fn mul_add(self, k: F, other: Self) -> Self;
+
+    /// `self * (1 - s) + other * s`, given `one_minus = 1 - s`: a de
+    /// Casteljau step.
+    #[inline]
+    fn lerp(self, one_minus: F, other: Self, s: F) -> Self
+    where
+        Self: Default,
+    {
+        self.mul_add(one_minus, other.mul_add(s, Self::default()))
+    }
 }
 
 impl<F: Real> Affine<F> for AffinePoint<F> {
@@ -104,6 +114,22 @@ impl<F: Real> Affine<F> for AffineWrench<F> {
         }
         for (o, s) in out.ws.iter_mut().zip(self.ws) {
             *o += s * k;
+        }
+        out
+    }
+
+    /// Entry by entry, without the zero the default adds (24 entries:
+    /// the step is most of the cost of cutting a wrench curve into pieces).
+    #[inline]
+    fn lerp(self, one_minus: F, other: Self, s: F) -> Self {
+        let mut out = self;
+        for (orow, brow) in out.wy.iter_mut().zip(other.wy) {
+            for (o, b) in orow.iter_mut().zip(brow) {
+                *o = *o * one_minus + b * s;
+            }
+        }
+        for (o, b) in out.ws.iter_mut().zip(other.ws) {
+            *o = *o * one_minus + b * s;
         }
         out
     }
@@ -234,8 +260,11 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     where
         T: Affine<F>,
     {
-        self.keep_left(to);
-        if to > F::ZERO {
+        // Cutting at an end (the first and last phases) changes nothing.
+        if to != F::ONE {
+            self.keep_left(to);
+        }
+        if to > F::ZERO && from != F::ZERO {
             self.keep_right(from / to);
         }
     }
@@ -264,7 +293,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         for k in 1..n {
             for i in (k..n).rev() {
                 if let Some([a, b]) = self.items.get_mut(i - 1..=i) {
-                    *b = a.mul_add(one_minus, b.mul_add(s, T::default()));
+                    *b = a.lerp(one_minus, *b, s);
                 }
             }
         }
@@ -282,7 +311,7 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         for k in 1..n {
             for i in 0..n - k {
                 if let Some([a, b]) = self.items.get_mut(i..=i + 1) {
-                    *a = a.mul_add(one_minus, b.mul_add(s, T::default()));
+                    *a = a.lerp(one_minus, *b, s);
                 }
             }
         }
