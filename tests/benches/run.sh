@@ -33,7 +33,7 @@ echo "timing (alternating rounds)..." >&2
 : > "$out/counts.tsv"
 if command -v valgrind > /dev/null; then
     echo "counting instructions..." >&2
-    # Per call: the difference between 6 calls and 1, over 5 (set-up cancels).
+    # Per call: the difference between 3 calls and 1, over 2 (set-up cancels).
     count() {
         valgrind --tool=callgrind --toggle-collect='*batch*' --callgrind-out-file=/dev/null \
             "$bin" count "$1" "$2" "$3" 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,
@@ -42,8 +42,8 @@ if command -v valgrind > /dev/null; then
         line="$case"
         for side in base new; do
             one=$(count "$side" "$case" 1)
-            six=$(count "$side" "$case" 6)
-            line="$line	$(( (six - one) / 5 ))"
+            three=$(count "$side" "$case" 3)
+            line="$line	$(( (three - one) / 2 ))"
         done
         printf '%s\n' "$line" >> "$out/counts.tsv"
     done

@@ -37,14 +37,14 @@ macro_rules! side {
             };
             use $kernel::problem::{
                 solve, solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Problem,
-                Support, Workspace, WrenchCone,
+                Status, Support, Workspace, WrenchCone,
             };
             use $kernel::solver::{solve_qp, DenseRows, Settings};
 
             type Rows = Workspace<f64, 8192>;
 
-            fn status<T: core::fmt::Debug>(s: T) -> u64 {
-                format!("{s:?}").len() as u64
+            fn status(s: Status) -> u64 {
+                s as u64
             }
 
             /// The stances of the cone cases.
@@ -195,6 +195,15 @@ macro_rules! side {
                 want: &dyn Fn(&str) -> bool,
                 out: &mut Vec<Case>,
             ) {
+                let names = [
+                    format!("solve from H: {name}"),
+                    format!("search from H: {name}"),
+                    format!("end to end (cones + search): {name}"),
+                ];
+                if !names.iter().any(|n| want(n)) {
+                    // (Set-up is slow under valgrind: only what is asked for.)
+                    return;
+                }
                 let cones: &'static [_] = Runner::default().cones(s).unwrap().leak();
                 let phases: &'static [Phase<'static, f64>] = phases(s, cones).leak();
                 let candidates: &'static [&'static [f64]] = s
@@ -290,11 +299,11 @@ macro_rules! side {
                     let name = path.file_stem().unwrap().to_string_lossy().into_owned();
                     let s: &'static Scenario = Box::leak(Box::new(load(path).unwrap()));
                     scenario_cases(&name, s, want, &mut out);
-                    if DISCRETIZED.contains(&name.as_str()) {
+                    let label = format!("{name}, 6 points per phase");
+                    if DISCRETIZED.contains(&name.as_str()) && want(&format!("solve from H: {label}")) {
                         let mut d = load(path).unwrap();
                         d.formulation = Formulation::PointsPerPhase(6);
                         let d: &'static Scenario = Box::leak(Box::new(d));
-                        let label = format!("{name}, 6 points per phase");
                         scenario_cases(&label, d, &|n| want(n) && n.starts_with("solve"), &mut out);
                     }
                 }
