@@ -33,6 +33,14 @@ pub struct ConeWorkspace<F, const RAYS: usize> {
     pub(crate) dd: Scratch<F, RAYS>,
 }
 
+/// Words of a row of [`Scratch::incidence`].
+const INCIDENCE_WORDS: usize = 8;
+/// Rays the incidence rows cover; beyond, the adjacency test scans the rays.
+const INCIDENCE_RAYS: usize = 64 * INCIDENCE_WORDS;
+/// Rays from which the incidence rows are built: below, a scan of the rays
+/// is cheaper than building them (measured on the benchmark stances).
+const INDEXED_FROM: usize = 64;
+
 /// The double description's arrays.
 pub(crate) struct Scratch<F, const RAYS: usize> {
     rays: [[F; 6]; RAYS],
@@ -45,6 +53,11 @@ pub(crate) struct Scratch<F, const RAYS: usize> {
     next_tight: [u128; RAYS],
     next_error: [F; RAYS],
     values: [F; RAYS],
+    /// Which rays each generator is tight on (bit `i` of row `j`: ray `i`
+    /// is tight on generator `j`), for the first [`INCIDENCE_RAYS`] rays:
+    /// the adjacency test's "is a third ray tight on all of these" becomes
+    /// a few word-wide ANDs instead of a pass over every ray.
+    incidence: [[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
     /// The unit generators.
     unit: [[F; 6]; MAX_GENERATORS],
     /// First their residuals during Gram-Schmidt, then their coordinates
@@ -69,6 +82,7 @@ impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
                 next_tight: [0; RAYS],
                 next_error: [F::ZERO; RAYS],
                 values: [F::ZERO; RAYS],
+                incidence: [[0; INCIDENCE_WORDS]; MAX_GENERATORS],
                 unit: [[F::ZERO; 6]; MAX_GENERATORS],
                 coords: [[F::ZERO; 6]; MAX_GENERATORS],
             },
@@ -337,6 +351,27 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
             }
             continue;
         }
+        // The incidence rows of the current rays, for the adjacency test
+        // (where there are enough rays for them to pay their building).
+        let indexed = (INDEXED_FROM..=INCIDENCE_RAYS).contains(&len);
+        if indexed {
+            let words = len.div_ceil(64);
+            for row in ws.incidence.iter_mut().take(m) {
+                for w in row.iter_mut().take(words) {
+                    *w = 0;
+                }
+            }
+            for (i, t) in ws.tight.iter().take(len).enumerate() {
+                let mut bits = *t;
+                while bits != 0 {
+                    let j = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    if let Some(w) = ws.incidence.get_mut(j).and_then(|row| row.get_mut(i / 64)) {
+                        *w |= 1u64 << (i % 64);
+                    }
+                }
+            }
+        }
         let mut next_len = 0;
         let mut keep = |ray: [F; 6],
                         tight: u128,
@@ -385,16 +420,20 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
                     continue;
                 }
                 let common = tp & *ws.tight.get(n).ok_or(ConeError::Numerical)?;
-                if common.count_ones() < need {
+                if !at_least(common, need) {
                     continue;
                 }
-                let blocked = ws
-                    .tight
-                    .iter()
-                    .take(len)
-                    .enumerate()
-                    .any(|(k, t)| k != p && k != n && t & common == common);
-                if blocked {
+                // Adjacent unless a third ray is tight on all of `common`
+                // (p and n are).
+                let containing = if indexed {
+                    rays_tight_on(&ws.incidence, common, len)
+                } else {
+                    ws.tight
+                        .iter()
+                        .take(len)
+                        .fold(0usize, |c, t| c + usize::from(t & common == common))
+                };
+                if containing > 2 {
                     continue;
                 }
                 let (rp, rn) = (
@@ -597,25 +636,72 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> Op
     (worst(&x) <= worst(ray)).then_some(x)
 }
 
-/// Sorts rows into [`lexicographic`] order, in place (insertion sort,
-/// stable).
+/// How many of the first `len` rays are tight on every generator of
+/// `common` (a non-empty set): the AND of their incidence rows.
+fn rays_tight_on(
+    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    common: u128,
+    len: usize,
+) -> usize {
+    let words = len.div_ceil(64).min(INCIDENCE_WORDS);
+    let mut all = [u64::MAX; INCIDENCE_WORDS];
+    let mut bits = common;
+    while bits != 0 {
+        let j = bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        if let Some(row) = incidence.get(j) {
+            for (a, r) in all.iter_mut().zip(row).take(words) {
+                *a &= *r;
+            }
+        }
+    }
+    // Bits past `len` in the last word are clear in every row.
+    all.iter()
+        .take(words)
+        .map(|w| w.count_ones() as usize)
+        .sum()
+}
+
+/// Whether `bits` has at least `k` members (`k` is at most 4 here: `r - 2`);
+/// cheaper than counting them all, which has no instruction on the
+/// targets without `popcnt` (baseline x86-64, Cortex-M).
+fn at_least(bits: u128, k: u32) -> bool {
+    let mut rest = bits;
+    for _ in 1..k {
+        rest &= rest.wrapping_sub(1);
+    }
+    k == 0 || rest != 0
+}
+
+/// Sorts rows into [`lexicographic`] order, in place: insertion sort over
+/// shrinking gaps (Shell's method, Ciura's gaps), so a few hundred rows
+/// take a few thousand comparisons, not tens of thousands. Rows that
+/// compare equal are equal in every entry but the sign of zero (and NaN
+/// payloads), so the order of equals is of no consequence.
 ///
 /// Written here because `core`'s sorts keep a panic path
 /// (`panic_on_ord_violation`, for comparators that are not total orders)
 /// that the optimiser cannot remove even when the order is total, and the
-/// kernel must link with no reachable panic. A cone has at most a few
-/// hundred rows, sorted once: quadratic work is noise next to the double
-/// description that produced them.
+/// kernel must link with no reachable panic.
 pub(crate) fn sort_rows<F: Real>(rows: &mut [[F; 6]]) {
-    for i in 1..rows.len() {
-        let mut j = i;
-        while j > 0 {
-            match rows.get_mut(j - 1..=j) {
-                Some([a, b]) if lexicographic(a, b) == core::cmp::Ordering::Greater => {
-                    core::mem::swap(a, b);
-                    j -= 1;
+    const GAPS: [usize; 8] = [701, 301, 132, 57, 23, 10, 4, 1];
+    for gap in GAPS {
+        for i in gap..rows.len() {
+            let mut j = i;
+            while j >= gap {
+                // The pair `j - gap`, `j` as the two ends of one slice.
+                let Some(span) = rows.get_mut(j - gap..=j) else {
+                    break;
+                };
+                let Some((a, rest)) = span.split_first_mut() else {
+                    break;
+                };
+                let Some(b) = rest.last_mut() else { break };
+                if lexicographic(a, b) != core::cmp::Ordering::Greater {
+                    break;
                 }
-                _ => break,
+                core::mem::swap(a, b);
+                j -= gap;
             }
         }
     }
@@ -702,10 +788,11 @@ mod tests {
         for w in many.windows(2) {
             assert_ne!(lexicographic(&w[0], &w[1]), Ordering::Greater);
         }
-        // The same order as core's (stable) sort, row for row (NaN rows
-        // compared by bits).
+        // The same rows as core's sort gives, in an order equal row for row.
         reference.sort_by(lexicographic);
-        let bits = |r: &[f64; 6]| r.map(f64::to_bits);
-        assert!(many.iter().zip(&reference).all(|(a, b)| bits(a) == bits(b)));
+        assert!(many
+            .iter()
+            .zip(&reference)
+            .all(|(a, b)| lexicographic(a, b) == Ordering::Equal));
     }
 }
