@@ -84,6 +84,65 @@ def group(name):
     return "Other"
 
 
+def targets(w, times):
+    """The issue's targets against this run's measurements."""
+
+    def t(name, column=1):
+        values = times.get(name)
+        return num(values[column]) if values and len(values) > column else None
+
+    def find(prefix):
+        return next((n for n in times if n.startswith(prefix)), None)
+
+    rows = []
+
+    def at_most(label, name, limit_us):
+        v = t(name)
+        met = v is not None and v <= limit_us * 1000
+        rows.append((label, f"<= {limit_us} µs", f"{us(v)} µs", met))
+
+    def faster(label, name, factor):
+        b, n = t(name, 0), t(name, 1)
+        r = b / n if b and n else None
+        rows.append((label, f">= {factor}x the baseline", f"{r:.2f}x" if r else "-", r is not None and r >= factor))
+
+    faster("3-phase transition from H, acceleration cost (walking step)", "solve from H: walking_step", 4)
+    at_most("the same, absolute", "solve from H: walking_step", 3.5)
+    faster("25-degree platform step from H", "solve from H: inclined_platform", 4)
+    at_most("the same, absolute", "solve from H: inclined_platform", 5)
+    faster("walking step, 6 points per phase", "solve from H: walking_step, 6 points per phase", 4)
+    for name in [n for n in times if n.startswith("QP alone: ")]:
+        faster(name, name, 2)
+    at_most("cone: one rectangle (closed form)", "cone: one rectangle", 2)
+    at_most("cone: two flat feet", "cone: two flat feet", 10)
+    at_most("cone: two feet offset in x", "cone: two feet offset in x", 18)
+    at_most("cone: inclined 25 deg + flat foot", "cone: inclined 25 deg + flat foot", 70)
+    at_most("cone: four contacts", "cone: four contacts (two feet, two hands)", 120)
+    at_most("zero-step, one rectangle, continuous", "solve from H: zero_step_capturable", 0.7)
+    at_most("platform step end to end from contacts (no cache)", "end to end (cones + search): inclined_platform", 100)
+    # Clarabel on the walking step's own rows (the same QP as the kernel's
+    # feasibility QP) against the kernel's whole solve from H.
+    qp = find("QP alone: walking step rows")
+    c, n = (t(qp, 2) if qp else None), t("solve from H: walking_step")
+    r = c / n if c and n else None
+    rows.append(("solve from H against clarabel on the same rows", ">= 200x", f"{r:.0f}x" if r else "-", r is not None and r >= 200))
+    q = t(qp) if qp else None
+    r = n / (n - q) if n and q and n > q else None
+    rows.append(("whole solve against its assembly pass (solve - QP alone)", "<= 3x", f"{r:.2f}x" if r else "-", r is not None and r <= 3))
+    batch = [n for n in times if n.startswith("batch:")]
+    if len(batch) == 2:
+        a, b = t(batch[0]), t(batch[1])
+        r = a / b if a and b else None
+        rows.append(("croc batch, every core against one", ">= 1.8x", f"{r:.2f}x" if r else "-", r is not None and r >= 1.8))
+    w("## Targets (issue 9)")
+    w("")
+    w("| target | aim | measured | met |")
+    w("| --- | --- | ---: | --- |")
+    for label, aim, got, met in rows:
+        w(f"| {label} | {aim} | {got} | {'yes' if met else '**no**'} |")
+    w("")
+
+
 def main():
     base, times_path, counts_path = sys.argv[1:4]
     times = read_tsv(times_path, header=True)
@@ -108,6 +167,7 @@ def main():
     w(f"- machine: {cpu()}, {os.cpu_count()} cores, {memory_gib()}; {sh('rustc', '-V')}")
     w(f"- {sh('date', '-u', '+%Y-%m-%d %H:%M UTC')}")
     w("")
+    targets(w, times)
     groups = {}
     for name, values in times.items():
         groups.setdefault(group(name), []).append((name, values))

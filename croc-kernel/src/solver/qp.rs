@@ -86,45 +86,32 @@ impl<F: Real> Scan<F> {
     }
 }
 
-/// Rows a scan evaluates at a time (a buffer of this many on the stack).
-const BLOCK: usize = 32;
-
-/// [`RowSet::scan`] over `count` rows whose violations `n_j^T x - b_j`
-/// `fill(start, out)` writes for rows `start..start + out.len()` (`None`
-/// if it cannot).
+/// [`RowSet::scan`] over violations `n_j^T x - b_j` given four rows at a
+/// time (`quads`, rows `4 k .. 4 k + 4`) and then the last few (`tail`).
 ///
-/// Block by block: `fill` is a plain loop over slices, which the compiler
-/// vectorises; the maximum is then kept in four lanes (row `j` in lane
-/// `j mod 4`), so that no comparison waits for the previous row's (one
-/// running maximum made every row wait for the last). Finiteness is
-/// checked once at the end. The lanes' answers merge to what one pass in
-/// order finds: the largest, the first of equals.
-pub(crate) fn scan_blocks<F: Real>(
-    count: usize,
+/// Each of the four lanes keeps its own largest violation and where it is,
+/// so that no comparison waits for the previous row's (one running maximum
+/// made every row wait for the last), and a quad is computed in registers
+/// (the compiler vectorises it). Finiteness is checked once at the end.
+/// The lanes' answers merge to what one pass in order finds: the largest,
+/// the first of equals.
+pub(crate) fn scan_quads<F: Real>(
+    quads: impl Iterator<Item = [F; 4]>,
+    tail: impl Iterator<Item = F>,
     tolerance: F,
-    mut fill: impl FnMut(usize, &mut [F]) -> Option<()>,
 ) -> Option<Scan<F>> {
-    const LANES: usize = 4;
-    let mut best = [F::ZERO; LANES];
-    let mut at = [0usize; LANES];
+    let mut best = [F::ZERO; 4];
+    let mut at = [0usize; 4];
     let mut finite = true;
-    let mut buffer = [F::ZERO; BLOCK];
-    let mut start = 0;
-    while start < count {
-        let len = (count - start).min(BLOCK);
-        let (block, rest) = buffer.split_at_mut(len);
-        fill(start, block)?;
-        // Past the last row: zeros, which are no violation.
-        rest.fill(F::ZERO);
-        for (k, quad) in buffer.chunks_exact(LANES).enumerate() {
-            for (lane, ((v, b), a)) in quad.iter().zip(&mut best).zip(&mut at).enumerate() {
-                finite &= v.is_finite();
-                if *v > *b {
-                    (*b, *a) = (*v, start + k * LANES + lane);
-                }
+    let mut count = 0;
+    for (k, quad) in quads.enumerate() {
+        for (lane, ((v, b), a)) in quad.iter().zip(&mut best).zip(&mut at).enumerate() {
+            finite &= v.is_finite();
+            if *v > *b {
+                (*b, *a) = (*v, 4 * k + lane);
             }
         }
-        start += len;
+        count = 4 * k + 4;
     }
     if !finite {
         return None;
@@ -139,10 +126,24 @@ pub(crate) fn scan_blocks<F: Real>(
     if scan.largest > tolerance {
         (scan.most_violated, scan.worst) = (Some(first), scan.largest);
     }
+    for (j, v) in tail.enumerate() {
+        scan.offer(count + j, v, tolerance)?;
+    }
     Some(scan)
 }
 
-/// [`scan_blocks`] over rows stored column by column.
+/// A chunk of `chunks_exact(4)` as an array.
+#[inline(always)]
+fn four<T>(chunk: &[T]) -> Option<&[T; 4]> {
+    <&[T; 4]>::try_from(chunk).ok()
+}
+
+/// `v[start..]`, empty past the end.
+fn from<T>(v: &[T], start: usize) -> &[T] {
+    v.get(start..).unwrap_or(&[])
+}
+
+/// [`scan_quads`] over rows stored column by column.
 pub(crate) fn scan_columns<F: Real>(
     [a, b, c]: [&[F]; 3],
     rhs: &[F],
@@ -150,21 +151,32 @@ pub(crate) fn scan_columns<F: Real>(
     tolerance: F,
 ) -> Option<Scan<F>> {
     let count = a.len().min(b.len()).min(c.len()).min(rhs.len());
-    scan_blocks(count, tolerance, |start, out| {
-        let end = start + out.len();
-        let (Some(a), Some(b), Some(c), Some(r)) = (
-            a.get(start..end),
-            b.get(start..end),
-            c.get(start..end),
-            rhs.get(start..end),
-        ) else {
-            return None;
-        };
-        for ((((o, a), b), c), r) in out.iter_mut().zip(a).zip(b).zip(c).zip(r) {
-            *o = *a * x[0] + *b * x[1] + *c * x[2] - *r;
-        }
-        Some(())
-    })
+    let whole = count / 4 * 4;
+    let (a, b, c, r) = (
+        a.get(..count)?,
+        b.get(..count)?,
+        c.get(..count)?,
+        rhs.get(..count)?,
+    );
+    let quads = a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(c.chunks_exact(4))
+        .zip(r.chunks_exact(4))
+        .filter_map(|(((a, b), c), r)| {
+            let (a, b, c, r) = (four(a)?, four(b)?, four(c)?, four(r)?);
+            Some(core::array::from_fn(|k| {
+                let at = |v: &[F; 4]| v.get(k).copied().unwrap_or(F::ZERO);
+                at(a) * x[0] + at(b) * x[1] + at(c) * x[2] - at(r)
+            }))
+        });
+    let tail = from(a, whole)
+        .iter()
+        .zip(from(b, whole))
+        .zip(from(c, whole))
+        .zip(from(r, whole))
+        .map(|(((a, b), c), r)| *a * x[0] + *b * x[1] + *c * x[2] - *r);
+    scan_quads(quads, tail, tolerance)
 }
 
 impl<F: Real> Default for Scan<F> {
@@ -190,17 +202,21 @@ impl<F: Real, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
         Some((*self.rows.get(j)?, *self.rhs.get(j)?))
     }
     fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
-        scan_blocks(self.count(), tolerance, |start, out| {
-            let end = start + out.len();
-            let (Some(rows), Some(rhs)) = (self.rows.get(start..end), self.rhs.get(start..end))
-            else {
-                return None;
-            };
-            for ((o, n), b) in out.iter_mut().zip(rows).zip(rhs) {
-                *o = dot(n, x) - *b;
-            }
-            Some(())
-        })
+        let count = self.count();
+        let whole = count / 4 * 4;
+        let (rows, rhs) = (self.rows.get(..count)?, self.rhs.get(..count)?);
+        let quads = rows
+            .chunks_exact(4)
+            .zip(rhs.chunks_exact(4))
+            .filter_map(|(n, b)| {
+                let (n, b) = (four(n)?, four(b)?);
+                Some(core::array::from_fn(|k| match (n.get(k), b.get(k)) {
+                    (Some(n), Some(b)) => dot(n, x) - *b,
+                    _ => F::ZERO,
+                }))
+            });
+        let tail = rows.get(whole..)?.iter().zip(rhs.get(whole..)?);
+        scan_quads(quads, tail.map(|(n, b)| dot(n, x) - *b), tolerance)
     }
 }
 
