@@ -1,6 +1,6 @@
 """Writes tests/results/BENCHMARKS.md from croc-compare's measurements.
 
-usage: python3 report.py BASELINE_REV times.tsv counts.tsv > BENCHMARKS.md
+usage: python3 report.py BASELINE_REV times.tsv counts.tsv TREE > BENCHMARKS.md
 (run.sh calls it; see there).
 """
 
@@ -144,12 +144,9 @@ def targets(w, times):
 
 
 def main():
-    base, times_path, counts_path = sys.argv[1:4]
+    base, times_path, counts_path, tree = sys.argv[1:5]
     times = read_tsv(times_path, header=True)
     counts = read_tsv(counts_path, header=False)
-    head = sh("git", "rev-parse", "--short", "HEAD")
-    dirty = sh("git", "status", "--porcelain", "--untracked-files=no")
-    tree = head + (" with uncommitted changes" if dirty not in ("", "?") else "")
 
     out = []
     w = out.append
@@ -193,7 +190,7 @@ def main():
                 ratio(tb, tn),
                 f"{cb:,.0f}" if cb else "-",
                 f"{cn:,.0f}" if cn else "-",
-                ratio(cb, cn),
+                ratio(cb, cn) if cb and cn else "-",
             ]
             if with_clarabel:
                 cells += [us(tc), ratio(tc, tn)]

@@ -14,6 +14,9 @@ root=$(git rev-parse --show-toplevel)
 cd "$root"
 base=${1:-$(cat tests/benches/BASELINE)}
 base=$(git rev-parse --short "$base")
+# What is measured: this tree as it is now.
+tree=$(git rev-parse --short HEAD)
+if [ -n "$(git status --porcelain --untracked-files=no)" ]; then tree="$tree with uncommitted changes"; fi
 out=target/compare
 dir=target/baseline
 
@@ -38,7 +41,9 @@ if command -v valgrind > /dev/null; then
         valgrind --tool=callgrind --toggle-collect='*batch*' --callgrind-out-file=/dev/null \
             "$bin" count "$1" "$2" "$3" 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,
     }
-    "$bin" list | while IFS= read -r case; do
+    # (Not the batch cases: their work runs on threads callgrind's toggle
+    # does not follow; they are there for the threads' speed-up.)
+    "$bin" list | grep -v '^batch:' | while IFS= read -r case; do
         line="$case"
         for side in base new; do
             one=$(count "$side" "$case" 1)
@@ -49,5 +54,5 @@ if command -v valgrind > /dev/null; then
     done
 fi
 
-python3 tests/benches/report.py "$base" "$out/times.tsv" "$out/counts.tsv" > tests/results/BENCHMARKS.md
+python3 tests/benches/report.py "$base" "$out/times.tsv" "$out/counts.tsv" "$tree" > tests/results/BENCHMARKS.md
 echo "wrote tests/results/BENCHMARKS.md" >&2
