@@ -6,13 +6,22 @@
 # not), plus clarabel on the same rows.
 #
 #   bash tests/benches/run.sh [BASELINE_REV]     (default: tests/benches/BASELINE)
+#   bash tests/benches/run.sh --check            (CI: builds it, and checks that
+#                                                 both kernels answer the QP cases alike)
 #
 # Needs valgrind (Debian: apt install valgrind) for the counts; without it
 # the file has the timings only. Takes about five minutes.
 set -euo pipefail
 root=$(git rev-parse --show-toplevel)
 cd "$root"
+check=false
+if [ "${1:-}" = "--check" ]; then check=true; shift; fi
 base=${1:-$(cat tests/benches/BASELINE)}
+if ! git cat-file -e "$base^{commit}" 2> /dev/null; then
+    echo "baseline $base is not in this clone (a shallow clone?)" >&2
+    if $check; then echo "benchmark check skipped" >&2; exit 0; fi
+    exit 1
+fi
 base=$(git rev-parse --short "$base")
 # What is measured: this tree as it is now.
 tree=$(git rev-parse --short HEAD)
@@ -29,6 +38,11 @@ find "$dir" -name Cargo.toml -exec sed -i 's/"0\.1\.0"/"0.1.0-base"/g' {} +
 
 cargo build --release --manifest-path tests/benches/compare/Cargo.toml --target-dir "$out"
 bin=$out/release/croc-compare
+if $check; then
+    "$bin" qp
+    "$bin" list > /dev/null
+    exit 0
+fi
 
 echo "timing (alternating rounds)..." >&2
 "$bin" time > "$out/times.tsv"

@@ -315,8 +315,8 @@ fn main() {
     }
 }
 
-/// Both sides' answers and iteration counts on the QP cases: a faster QP
-/// must still give the same answer.
+/// Both sides' answers and iteration counts on the QP cases; exits 1 when
+/// they differ (a faster QP must still give the same answer).
 fn qp_stats() {
     for q in qp_rows() {
         let hessian = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
@@ -345,5 +345,13 @@ fn qp_stats() {
             "{}: new {:?} {} {:?} | base {:?} {} {:?}",
             q.name, s.status, s.iterations, s.x, s2.status, s2.iterations, s2.x
         );
+        let apart =
+            s.x.iter()
+                .zip(&s2.x)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        if format!("{:?}", s.status) != format!("{:?}", s2.status) || apart > 1e-9 {
+            eprintln!("{}: the two kernels disagree ({apart:e} apart)", q.name);
+            std::process::exit(1);
+        }
     }
 }

@@ -300,7 +300,9 @@ macro_rules! side {
                     let s: &'static Scenario = Box::leak(Box::new(load(path).unwrap()));
                     scenario_cases(&name, s, want, &mut out);
                     let label = format!("{name}, 6 points per phase");
-                    if DISCRETIZED.contains(&name.as_str()) && want(&format!("solve from H: {label}")) {
+                    if DISCRETIZED.contains(&name.as_str())
+                        && want(&format!("solve from H: {label}"))
+                    {
                         let mut d = load(path).unwrap();
                         d.formulation = Formulation::PointsPerPhase(6);
                         let d: &'static Scenario = Box::leak(Box::new(d));
