@@ -38,9 +38,7 @@ fn scenarios() -> Vec<PathBuf> {
 /// nearest each target; and the two continuous transitions' own rows.
 fn qp_rows() -> Vec<QpRows> {
     use croc_cli::run::Runner;
-    use croc_kernel::problem::{
-        solve, Formulation, Kinematics, Phase, Problem, Support, Workspace, WrenchCone,
-    };
+    use croc_kernel::problem::{solve, Formulation, Workspace};
     let mut out = Vec::new();
     let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     let mut assembled = |name: &str, file: &str, k: Option<usize>| {
@@ -51,39 +49,8 @@ fn qp_rows() -> Vec<QpRows> {
         }
         let durations = Runner::default().run(&s).expect("it solves").durations;
         let cones = Runner::default().cones(&s).expect("its cones");
-        let phases: Vec<_> = cones
-            .iter()
-            .zip(&s.phases)
-            .map(|(c, spec)| {
-                let (h, rhs) = c.as_ref().expect("contact phases");
-                Phase {
-                    support: Support::Contact(WrenchCone {
-                        h_rows: h,
-                        h_rhs: rhs,
-                    }),
-                    kinematics: spec
-                        .kinematics
-                        .as_ref()
-                        .map(|(a, b)| Kinematics { rows: a, rhs: b }),
-                }
-            })
-            .collect();
-        let p = Problem {
-            mass: s.mass,
-            gravity: s.gravity,
-            kind: s.kind,
-            variant: s.variant,
-            phases: &phases,
-            start: s.start,
-            goal: s.goal,
-            formulation: s.formulation,
-            cost: s.cost,
-            max_velocity: s.max_velocity,
-            max_acceleration: s.max_acceleration,
-            margin: s.margin,
-            region: s.region,
-            settings: s.settings,
-        };
+        let phases = suite::new::phases(&s, &cones);
+        let p = suite::new::problem(&s, &phases);
         let _ = solve(&p, &durations, &mut ws);
         QpRows {
             name: name.to_string(),

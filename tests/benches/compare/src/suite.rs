@@ -125,8 +125,10 @@ macro_rules! side {
                 }
             }
 
-            /// The kernel's phases over given cone rows.
-            fn phases<'a>(
+            /// The kernel's phases over given cone rows. (What the CLI's
+            /// `Runner::run` does, written here because the baseline's CLI
+            /// offers it as no function of its own.)
+            pub fn phases<'a>(
                 s: &'a Scenario,
                 cones: &'a [Option<(Vec<[f64; 6]>, Vec<f64>)>],
             ) -> Vec<Phase<'a, f64>> {
@@ -149,7 +151,8 @@ macro_rules! side {
                     .collect()
             }
 
-            fn problem<'a>(s: &'a Scenario, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
+            /// The kernel's problem for a scenario over `phases`.
+            pub fn problem<'a>(s: &'a Scenario, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
                 Problem {
                     mass: s.mass,
                     gravity: s.gravity,
