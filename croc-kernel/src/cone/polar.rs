@@ -52,6 +52,9 @@ pub(crate) struct Scratch<F, const RAYS: usize> {
     next: [[F; 6]; RAYS],
     next_tight: [u128; RAYS],
     next_error: [F; RAYS],
+    /// The rays on the wrong side of the generator being inserted, by index
+    /// (the inner loop of the pairing reads only these).
+    negative: [u32; RAYS],
     values: [F; RAYS],
     /// Which rays each generator is tight on (bit `i` of row `j`: ray `i`
     /// is tight on generator `j`), for the first [`INCIDENCE_RAYS`] rays:
@@ -81,6 +84,7 @@ impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
                 next: [[F::ZERO; 6]; RAYS],
                 next_tight: [0; RAYS],
                 next_error: [F::ZERO; RAYS],
+                negative: [0; RAYS],
                 values: [F::ZERO; RAYS],
                 incidence: [[0; INCIDENCE_WORDS]; MAX_GENERATORS],
                 unit: [[F::ZERO; 6]; MAX_GENERATORS],
@@ -408,17 +412,25 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
                 )?;
             }
         }
+        let mut negatives = 0;
+        for (i, v) in values.iter().enumerate().take(len) {
+            if greater(F::ZERO, *v) {
+                if let (Some(slot), Ok(i)) = (ws.negative.get_mut(negatives), u32::try_from(i)) {
+                    *slot = i;
+                    negatives += 1;
+                }
+            }
+        }
+        let negative = ws.negative.get(..negatives).unwrap_or(&[]);
         for p in 0..len {
             let vp = *values.get(p).ok_or(ConeError::Numerical)?;
             if !greater(vp, F::ZERO) {
                 continue;
             }
             let tp = *ws.tight.get(p).ok_or(ConeError::Numerical)?;
-            for n in 0..len {
+            for &n in negative {
+                let n = n as usize;
                 let vn = *values.get(n).ok_or(ConeError::Numerical)?;
-                if !greater(F::ZERO, vn) {
-                    continue;
-                }
                 let common = tp & *ws.tight.get(n).ok_or(ConeError::Numerical)?;
                 if !at_least(common, need) {
                     continue;
@@ -569,16 +581,20 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// an error instead of a wrong answer.
 pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<(), ConeError> {
     let tol = (F::from_f64(4.0) * F::DEGENERACY).max(F::EPSILON.sqrt());
+    // Every row against every generator, without a branch per pair (the
+    // compiler vectorises the pass; a cone that passes reads them all anyway).
+    let mut outside = false;
     for u in generators.iter().filter_map(|g| unit(*g)) {
-        let outside = |row: &[F; 6]| {
+        for row in rows {
             let v = dot(row, &u);
-            greater(v, tol) || !v.is_finite()
-        };
-        if rows.iter().any(outside) {
-            return Err(ConeError::Numerical);
+            outside |= !(v <= tol && v.is_finite());
         }
     }
-    Ok(())
+    if outside {
+        Err(ConeError::Numerical)
+    } else {
+        Ok(())
+    }
 }
 
 /// The direction orthogonal to the generators in `tight` (rank `r - 1`),
@@ -665,12 +681,23 @@ fn rays_tight_on(
 /// Whether `bits` has at least `k` members (`k` is at most 4 here: `r - 2`);
 /// cheaper than counting them all, which has no instruction on the
 /// targets without `popcnt` (baseline x86-64, Cortex-M).
+#[inline(always)]
 fn at_least(bits: u128, k: u32) -> bool {
-    let mut rest = bits;
-    for _ in 1..k {
-        rest &= rest.wrapping_sub(1);
+    let drop = |b: u128| b & b.wrapping_sub(1);
+    match k {
+        0 => true,
+        1 => bits != 0,
+        2 => drop(bits) != 0,
+        3 => drop(drop(bits)) != 0,
+        4 => drop(drop(drop(bits))) != 0,
+        _ => {
+            let mut rest = bits;
+            for _ in 1..k {
+                rest = drop(rest);
+            }
+            rest != 0
+        }
     }
-    k == 0 || rest != 0
 }
 
 /// Sorts rows into [`lexicographic`] order, in place: insertion sort over
