@@ -230,7 +230,12 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
             // margin, defined on rows normalised by |E_j|, does not apply.)
             // Its violation is measured against the magnitudes it was
             // formed from; one within rounding (or within the solver's
-            // tolerance) is no violation.
+            // tolerance) is no violation. A row that holds (the common
+            // case: a point of the curve `y` does not reach) is dropped
+            // without that division.
+            if !greater(-rhs, F::ZERO) {
+                return;
+            }
             let magnitude = scale.rhs + scale.coef * self.y_scale;
             let violation = if greater(magnitude, F::ZERO) {
                 (-rhs / magnitude).min(F::ONE)
