@@ -213,9 +213,8 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
 
     /// Appends a row, widened but not yet normalised: each method that
     /// pushes rows ends with [`Self::normalise`] over the rows it pushed.
-    /// (Two passes, because the square root and the division of a row are
-    /// long-latency operations: in a short loop of their own, many rows'
-    /// are in flight at once; inline, each row waited for its own.)
+    /// (Two passes: the normalising one is a branch-free loop over the
+    /// stored columns, with one square root and one division per row.)
     fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin, scale: Scale<F>) {
         let squared = row[0] * row[0] + row[1] * row[1] + row[2] * row[2];
         if !(squared.is_finite() && rhs.is_finite()) {
