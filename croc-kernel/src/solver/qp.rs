@@ -49,10 +49,9 @@ pub trait RowSet<F, const N: usize> {
 /// What one pass over the rows found (see [`RowSet::scan`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Scan<F> {
-    /// The most violated row, if any is violated beyond the tolerance.
+    /// The most violated row, if any is violated beyond the tolerance (its
+    /// violation is `largest`).
     pub most_violated: Option<usize>,
-    /// Its violation.
-    pub worst: F,
     /// The largest violation over all rows (at least 0).
     pub largest: F,
 }
@@ -62,7 +61,6 @@ impl<F: Real> Scan<F> {
     pub fn new() -> Self {
         Scan {
             most_violated: None,
-            worst: F::ZERO,
             largest: F::ZERO,
         }
     }
@@ -79,7 +77,7 @@ impl<F: Real> Scan<F> {
         if v > self.largest {
             self.largest = v;
             if v > tolerance {
-                (self.most_violated, self.worst) = (Some(j), v);
+                self.most_violated = Some(j);
             }
         }
         Some(())
@@ -124,7 +122,7 @@ pub(crate) fn scan_quads<F: Real>(
         }
     }
     if scan.largest > tolerance {
-        (scan.most_violated, scan.worst) = (Some(first), scan.largest);
+        scan.most_violated = Some(first);
     }
     for (j, v) in tail.enumerate() {
         scan.offer(count + j, v, tolerance)?;
@@ -136,6 +134,13 @@ pub(crate) fn scan_quads<F: Real>(
 #[inline(always)]
 fn four<T>(chunk: &[T]) -> Option<&[T; 4]> {
     <&[T; 4]>::try_from(chunk).ok()
+}
+
+/// The violations of a quad that could not be read (a chunk of
+/// `chunks_exact(4)` always can): not finite, so the scan reports a
+/// breakdown instead of skipping rows and misnumbering the rest.
+fn unreadable<F: Real>() -> [F; 4] {
+    [F::from_f64(f64::NAN); 4]
 }
 
 /// `v[start..]`, empty past the end.
@@ -163,13 +168,15 @@ pub(crate) fn scan_columns<F: Real>(
         .zip(b.chunks_exact(4))
         .zip(c.chunks_exact(4))
         .zip(r.chunks_exact(4))
-        .filter_map(|(((a, b), c), r)| {
-            let (a, b, c, r) = (four(a)?, four(b)?, four(c)?, four(r)?);
-            Some(core::array::from_fn(|k| {
-                let at = |v: &[F; 4]| v.get(k).copied().unwrap_or(F::ZERO);
-                at(a) * x[0] + at(b) * x[1] + at(c) * x[2] - at(r)
-            }))
-        });
+        .map(
+            |(((a, b), c), r)| match (four(a), four(b), four(c), four(r)) {
+                (Some(a), Some(b), Some(c), Some(r)) => core::array::from_fn(|k| {
+                    let at = |v: &[F; 4]| v.get(k).copied().unwrap_or(F::ZERO);
+                    at(a) * x[0] + at(b) * x[1] + at(c) * x[2] - at(r)
+                }),
+                _ => unreadable(),
+            },
+        );
     let tail = from(a, whole)
         .iter()
         .zip(from(b, whole))
@@ -205,16 +212,16 @@ impl<F: Real, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
         let count = self.count();
         let whole = count / 4 * 4;
         let (rows, rhs) = (self.rows.get(..count)?, self.rhs.get(..count)?);
-        let quads = rows
-            .chunks_exact(4)
-            .zip(rhs.chunks_exact(4))
-            .filter_map(|(n, b)| {
-                let (n, b) = (four(n)?, four(b)?);
-                Some(core::array::from_fn(|k| match (n.get(k), b.get(k)) {
-                    (Some(n), Some(b)) => dot(n, x) - *b,
-                    _ => F::ZERO,
-                }))
-            });
+        let quads =
+            rows.chunks_exact(4)
+                .zip(rhs.chunks_exact(4))
+                .map(|(n, b)| match (four(n), four(b)) {
+                    (Some(n), Some(b)) => core::array::from_fn(|k| match (n.get(k), b.get(k)) {
+                        (Some(n), Some(b)) => dot(n, x) - *b,
+                        _ => F::ZERO,
+                    }),
+                    _ => unreadable(),
+                });
         let tail = rows.get(whole..)?.iter().zip(rhs.get(whole..)?);
         scan_quads(quads, tail.map(|(n, b)| dot(n, x) - *b), tolerance)
     }
