@@ -882,7 +882,50 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
 
 #[cfg(test)]
 mod tests {
-    use super::{workspace_bytes, Workspace};
+    use super::{form, has_form, workspace_bytes, Workspace};
+    use crate::curve::{BoundaryConditions, WrenchPoints};
+    use crate::variant::Variant;
+    use crate::VariantId;
+
+    /// Every variant's wrench points, and the pieces cut from them, have the
+    /// exact `[a I; [v]x]` form the fast row product relies on (else the
+    /// assembly falls back to the general product: right, but slower), and
+    /// `form` reads `(a, v)` with `W y = [a y; v x y]`.
+    #[test]
+    fn wrench_points_have_the_form_the_fast_row_product_relies_on() {
+        let bc = BoundaryConditions {
+            c0: [0.05, -0.02, 0.81],
+            dc0: [0.3, 0.1, -0.05],
+            ddc0: [0.5, -0.2, 0.1],
+            c1: [0.31, 0.04, 0.78],
+            dc1: [0.2, -0.1, 0.02],
+            ddc1: [-0.3, 0.1, 0.05],
+            duration: 1.3,
+        };
+        let (g, y) = ([0.0, 0.0, -9.81], [0.37, -1.3, 0.52]);
+        for v in VariantId::ALL {
+            let mut w = WrenchPoints::EMPTY;
+            v.wrench_points_into(&bc, &g, &mut w);
+            let mut piece = w;
+            piece.restrict(0.2, 0.7);
+            for p in w.iter().chain(piece.iter()) {
+                assert!(has_form(p), "{}: {p:?}", v.name());
+                let (a, [vx, vy, vz]) = form(p);
+                let expected = [
+                    a * y[0],
+                    a * y[1],
+                    a * y[2],
+                    vy * y[2] - vz * y[1],
+                    vz * y[0] - vx * y[2],
+                    vx * y[1] - vy * y[0],
+                ];
+                for (row, e) in p.wy.iter().zip(expected) {
+                    let wy: f64 = row.iter().zip(&y).map(|(r, y)| r * y).sum();
+                    assert!((wy - e).abs() <= 1e-12 * (1.0 + e.abs()), "{}", v.name());
+                }
+            }
+        }
+    }
 
     #[test]
     fn workspace_bytes_is_the_size_of_the_workspace() {
