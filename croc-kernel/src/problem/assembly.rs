@@ -884,7 +884,6 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
 mod tests {
     use super::{form, has_form, workspace_bytes, Workspace};
     use crate::curve::{BoundaryConditions, WrenchPoints};
-    use crate::variant::Variant;
     use crate::VariantId;
 
     /// Every variant's wrench points, and the pieces cut from them, have the
