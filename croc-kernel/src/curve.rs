@@ -135,6 +135,76 @@ impl<F: Real> Affine<F> for AffineWrench<F> {
     }
 }
 
+/// `W y + s` with `W = [a I; [v]x]` (so `W y = [a y; v x y]`): the form
+/// every wrench control point of a curve with one free control point has.
+/// With `c = alpha y + b` and `ddc = beta y + d`, the wrench `[m (ddc - g);
+/// m c x (ddc - g)]` has force part `beta y` and torque part `(beta b -
+/// alpha (d - g)) x y`. Ten numbers instead of twenty-four: the assembly
+/// cuts pieces and forms rows from these.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WrenchForm<F> {
+    /// `a`.
+    pub a: F,
+    /// `v`.
+    pub v: [F; 3],
+    /// `s`.
+    pub s: [F; 6],
+}
+
+impl<F: Real> WrenchForm<F> {
+    /// `w` in this form, if its `W` is exactly `[a I; [v]x]`. The generated
+    /// code builds every entry of that form from the same few values, and
+    /// de Casteljau steps act entry by entry, so the form holds exactly,
+    /// not to rounding, for every variant's points and pieces.
+    pub fn of(w: &AffineWrench<F>) -> Option<Self> {
+        let [f0, f1, f2, t0, t1, t2] = &w.wy;
+        let (a, [vx, vy, vz]) = (f0[0], [t2[1], t0[2], t1[0]]);
+        let zero = F::ZERO;
+        let exact = *f0 == [a, zero, zero]
+            && *f1 == [zero, a, zero]
+            && *f2 == [zero, zero, a]
+            && *t0 == [zero, -vz, vy]
+            && *t1 == [vz, zero, -vx]
+            && *t2 == [-vy, vx, zero];
+        exact.then_some(WrenchForm {
+            a,
+            v: [vx, vy, vz],
+            s: w.ws,
+        })
+    }
+}
+
+impl<F: Real> Affine<F> for WrenchForm<F> {
+    #[inline]
+    fn mul_add(self, k: F, other: Self) -> Self {
+        let mut out = other;
+        out.a += self.a * k;
+        for (o, s) in out.v.iter_mut().zip(self.v) {
+            *o += s * k;
+        }
+        for (o, s) in out.s.iter_mut().zip(self.s) {
+            *o += s * k;
+        }
+        out
+    }
+
+    /// Entry by entry, as for [`AffineWrench`] (so a piece cut from the
+    /// forms is the form of the piece cut from the wrench points).
+    #[inline]
+    fn lerp(self, one_minus: F, other: Self, s: F) -> Self {
+        let step = |a: F, b: F| a * one_minus + b * s;
+        let mut out = self;
+        out.a = step(out.a, other.a);
+        for (o, b) in out.v.iter_mut().zip(other.v) {
+            *o = step(*o, b);
+        }
+        for (o, b) in out.s.iter_mut().zip(other.s) {
+            *o = step(*o, b);
+        }
+        out
+    }
+}
+
 impl<F: Real> AffinePoint<F> {
     /// The point for a given free point `y`.
     #[inline]
@@ -366,6 +436,18 @@ impl<F: Real, const CAP: usize> Points<AffineWrench<F>, CAP> {
     };
 }
 
+impl<F: Real, const CAP: usize> Points<WrenchForm<F>, CAP> {
+    /// No point (a constant).
+    pub const EMPTY: Self = Points {
+        len: 0,
+        items: [WrenchForm {
+            a: F::ZERO,
+            v: [F::ZERO; 3],
+            s: [F::ZERO; 6],
+        }; CAP],
+    };
+}
+
 impl<T: Copy + Default, const CAP: usize> core::ops::Deref for Points<T, CAP> {
     type Target = [T];
     fn deref(&self) -> &[T] {
@@ -382,6 +464,8 @@ pub const MAX_WRENCH_POINTS: usize = MAX_WRENCH_DEGREE + 1;
 pub type ControlPoints<F> = Points<AffinePoint<F>, MAX_CURVE_POINTS>;
 /// Control points (or power coefficients) of a wrench curve, affine in `y`.
 pub type WrenchPoints<F> = Points<AffineWrench<F>, MAX_WRENCH_POINTS>;
+/// The control points of a wrench curve, each a [`WrenchForm`].
+pub type WrenchForms<F> = Points<WrenchForm<F>, MAX_WRENCH_POINTS>;
 
 /// Power-basis coefficients in `s = t / T` of the CoM curve and its time
 /// derivatives (`dc/dt`, `d2c/dt2`, not `d/ds`).

@@ -17,7 +17,8 @@ use super::{
     WrenchCone, MAX_PHASES,
 };
 use crate::curve::{
-    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchPoints,
+    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchForm, WrenchForms,
+    WrenchPoints,
 };
 use crate::real::Real;
 use crate::solver::dense::greater;
@@ -45,10 +46,14 @@ pub(super) struct RowStore<F, const ROWS: usize> {
     pub(super) origin: [RowOrigin; ROWS],
 }
 
-/// The wrench curve of the problem and the piece of it a phase constrains.
+/// The wrench curve of the problem and the piece of it a phase constrains,
+/// as general points and, when every point has it, in [`WrenchForm`]
+/// (what the assembly then cuts and reads: 10 numbers a point, not 24).
 pub(super) struct CurveScratch<F> {
     pub(super) w: WrenchPoints<F>,
     pub(super) piece: WrenchPoints<F>,
+    pub(super) forms: WrenchForms<F>,
+    pub(super) form_piece: WrenchForms<F>,
 }
 
 impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
@@ -68,6 +73,8 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
             curve: CurveScratch {
                 w: WrenchPoints::EMPTY,
                 piece: WrenchPoints::EMPTY,
+                forms: WrenchForms::EMPTY,
+                form_piece: WrenchForms::EMPTY,
             },
             solution: Solution::EMPTY,
         }
@@ -327,46 +334,57 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
         &mut self,
         p: &Problem<'_, F, V>,
         cone: &WrenchCone<'_, F>,
-        points: &[AffineWrench<F>],
+        points: Wrenches<'_, F>,
         scale: &WrenchScale<F>,
         at: RowOrigin,
     ) {
-        let (g, start) = (p.gravity, self.rows.len);
-        let structured = points.iter().all(has_form);
+        let g = p.gravity;
         for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
             let mh = h.map(|v| p.mass * v);
-            let constant = *hr + (mh[0] * g[0] + mh[1] * g[1] + mh[2] * g[2]);
-            let row_scale = scale.row(p.mass, h, *hr);
-            let origin = at.numbered(j);
-            let [m0, m1, m2, m3, m4, m5] = mh;
-            for (i, w) in points.iter().enumerate() {
-                let row = match structured.then(|| form(w)) {
-                    // m H_j W_i = a m h_f + m h_t x v: 15 flops, not 33.
-                    Some((a, [vx, vy, vz])) => [
-                        a * m0 + (m4 * vz - m5 * vy),
-                        a * m1 + (m5 * vx - m3 * vz),
-                        a * m2 + (m3 * vy - m4 * vx),
-                    ],
-                    None => {
-                        let [w0, w1, w2, w3, w4, w5] = &w.wy;
-                        let column = |k: usize| {
-                            let entry = |w: &[F; 3]| w.get(k).copied().unwrap_or(F::ZERO);
-                            m0 * entry(w0)
-                                + m1 * entry(w1)
-                                + m2 * entry(w2)
-                                + m3 * entry(w3)
-                                + m4 * entry(w4)
-                                + m5 * entry(w5)
-                        };
-                        [column(0), column(1), column(2)]
+            let row = ConeRow {
+                mh,
+                constant: *hr + (mh[0] * g[0] + mh[1] * g[1] + mh[2] * g[2]),
+                scale: scale.row(p.mass, h, *hr),
+                origin: at.numbered(j),
+            };
+            match points {
+                Wrenches::Forms(forms) => self.wrench_rows(&row, forms),
+                Wrenches::General(points) => {
+                    let start = self.rows.len;
+                    for (i, w) in points.iter().enumerate() {
+                        let (e, rhs) = row.at(w);
+                        self.push(e, rhs, row.origin.at_point(i), row.scale);
                     }
-                };
-                let s = &w.ws;
-                let ms = m0 * s[0] + m1 * s[1] + m2 * s[2] + m3 * s[3] + m4 * s[4] + m5 * s[5];
-                self.push(row, constant - ms, origin.at_point(i), row_scale);
+                    self.normalise(start, true);
+                }
             }
         }
-        self.normalise(start, true);
+    }
+
+    /// The rows of one cone row at every point of `forms`, each stored
+    /// normalised: the work of [`Self::push`] and [`Self::normalise`], with
+    /// the same arithmetic (so the same rows), in one pass. A row `push`
+    /// treats specially (independent of `y`, as every row is at a fixed
+    /// end of the curve, or not finite) goes through `push`.
+    fn wrench_rows(&mut self, row: &ConeRow<F>, forms: &[WrenchForm<F>]) {
+        let threshold = self.tau * row.scale.coef;
+        let threshold = threshold * threshold;
+        let rounding =
+            F::from_f64(4.0) * F::EPSILON * (row.scale.rhs + row.scale.coef * self.y_scale);
+        let margin = self.rows.margin;
+        for (i, form) in forms.iter().enumerate() {
+            let (e, raw) = row.at_form(form);
+            let squared = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+            let origin = row.origin.at_point(i);
+            if squared.is_finite() && raw.is_finite() && squared > threshold {
+                let inverse = F::ONE / squared.sqrt();
+                let e = [e[0] * inverse, e[1] * inverse, e[2] * inverse];
+                self.store(e, (raw + rounding) * inverse - margin, origin);
+            } else {
+                // Stored, if at all, as a row `normalise` leaves as it is.
+                self.push(e, raw, origin, row.scale);
+            }
+        }
     }
 
     /// `K c <= k` at one affine point `c = alpha y + b`.
@@ -430,31 +448,59 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     }
 }
 
-/// `W = [a I; [v]x]`, the form every wrench control point of a curve with
-/// one free control point has (`w = [m (ddc - g); m c x (ddc - g)]` with
-/// `c = alpha y + b`, `ddc = beta y + d`: the force part is `beta y`, the
-/// torque part `(beta b - alpha (d - g)) x y`). The generated
-/// code builds every entry of that form from the same few values, and the
-/// de Casteljau steps that cut pieces act entry by entry, so the form holds
-/// exactly, not to rounding; anything else (a `W` from elsewhere) takes
-/// the general product.
-fn has_form<F: Real>(w: &AffineWrench<F>) -> bool {
-    let [f0, f1, f2, t0, t1, t2] = &w.wy;
-    let (a, [vx, vy, vz]) = form(w);
-    let zero = F::ZERO;
-    *f0 == [a, zero, zero]
-        && *f1 == [zero, a, zero]
-        && *f2 == [zero, zero, a]
-        && *t0 == [zero, -vz, vy]
-        && *t1 == [vz, zero, -vx]
-        && *t2 == [-vy, vx, zero]
+/// One cone row `H_j` as the wrench rows need it.
+struct ConeRow<F> {
+    /// `m H_j`.
+    mh: [F; 6],
+    /// `h_j + m H_j [g; 0]`.
+    constant: F,
+    scale: Scale<F>,
+    origin: RowOrigin,
 }
 
-/// `(a, v)` read from `W`, for a `W` that [`has_form`].
-#[inline(always)]
-fn form<F: Real>(w: &AffineWrench<F>) -> (F, [F; 3]) {
-    let [f0, _, _, t0, t1, t2] = &w.wy;
-    (f0[0], [t2[1], t0[2], t1[0]])
+impl<F: Real> ConeRow<F> {
+    /// `(m H_j W, h_j + m H_j [g; 0] - m H_j s)` at the affine wrench `w`,
+    /// by the full product (any `W`).
+    fn at(&self, w: &AffineWrench<F>) -> ([F; 3], F) {
+        let [m0, m1, m2, m3, m4, m5] = self.mh;
+        let [w0, w1, w2, w3, w4, w5] = &w.wy;
+        let column = |k: usize| {
+            let entry = |w: &[F; 3]| w.get(k).copied().unwrap_or(F::ZERO);
+            m0 * entry(w0)
+                + m1 * entry(w1)
+                + m2 * entry(w2)
+                + m3 * entry(w3)
+                + m4 * entry(w4)
+                + m5 * entry(w5)
+        };
+        let s = &w.ws;
+        let ms = m0 * s[0] + m1 * s[1] + m2 * s[2] + m3 * s[3] + m4 * s[4] + m5 * s[5];
+        ([column(0), column(1), column(2)], self.constant - ms)
+    }
+
+    /// The same at a wrench in [`WrenchForm`]: `m H_j W = a m h_f + m h_t
+    /// x v`, 15 flops instead of 33.
+    #[inline(always)]
+    fn at_form(&self, w: &WrenchForm<F>) -> ([F; 3], F) {
+        let [m0, m1, m2, m3, m4, m5] = self.mh;
+        let (a, [vx, vy, vz], s) = (w.a, w.v, &w.s);
+        let e = [
+            a * m0 + (m4 * vz - m5 * vy),
+            a * m1 + (m5 * vx - m3 * vz),
+            a * m2 + (m3 * vy - m4 * vx),
+        ];
+        let ms = m0 * s[0] + m1 * s[1] + m2 * s[2] + m3 * s[3] + m4 * s[4] + m5 * s[5];
+        (e, self.constant - ms)
+    }
+}
+
+/// The wrench points a phase constrains: in [`WrenchForm`] when all of the
+/// curve's points have it (the generated variants' always do), else as
+/// they are.
+#[derive(Clone, Copy)]
+enum Wrenches<'v, F> {
+    Forms(&'v [WrenchForm<F>]),
+    General(&'v [AffineWrench<F>]),
 }
 
 impl RowOrigin {
@@ -569,7 +615,7 @@ pub(super) fn phase_spans<F: Real>(durations: &[F], total: F) -> [(F, F); MAX_PH
 /// flight), the position (kinematics, region), velocity and acceleration
 /// bounds, each given as an affine value with its scale.
 struct PointConstraints<'v, F> {
-    w: &'v [AffineWrench<F>],
+    w: Wrenches<'v, F>,
     c: &'v [AffinePoint<F>],
     dc: &'v [AffinePoint<F>],
     ddc: &'v [AffinePoint<F>],
@@ -671,20 +717,34 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
         dc: PointScale::of(&dc),
         ddc: PointScale::of(&ddc),
     };
+    // The wrench points in the form the fast row product reads, if they
+    // all have it (a piece or a sample of them then has it too).
+    scratch.forms.clear();
+    let structured = scratch
+        .w
+        .iter()
+        .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)));
     match p.formulation {
         Formulation::Continuous => {
             for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
                 // The piece is cut in place, in the workspace: a wrench
                 // curve is a kilobyte or two, too much to copy on the stack.
-                scratch.piece = scratch.w;
-                scratch.piece.restrict(*from, *to);
+                let w = if structured {
+                    scratch.form_piece = scratch.forms;
+                    scratch.form_piece.restrict(*from, *to);
+                    Wrenches::Forms(&scratch.form_piece)
+                } else {
+                    scratch.piece = scratch.w;
+                    scratch.piece.restrict(*from, *to);
+                    Wrenches::General(&scratch.piece)
+                };
                 let (cp, dcp, ddcp) = (
                     c.segment(*from, *to),
                     dc.segment(*from, *to),
                     ddc.segment(*from, *to),
                 );
                 let at = PointConstraints {
-                    w: &scratch.piece,
+                    w,
                     c: &cp,
                     dc: &dcp,
                     ddc: &ddcp,
@@ -697,11 +757,19 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
                 let count = samples_in_phase(p, durations, i);
                 for j in 0..count {
                     let sj = *from + (*to - *from) * sample_fraction(p, durations, i, j, count);
-                    scratch.piece = scratch.w;
-                    let wj = scratch.piece.value_in_place(sj);
+                    let (form, general);
+                    let w = if structured {
+                        scratch.form_piece = scratch.forms;
+                        form = scratch.form_piece.value_in_place(sj);
+                        Wrenches::Forms(core::slice::from_ref(&form))
+                    } else {
+                        scratch.piece = scratch.w;
+                        general = scratch.piece.value_in_place(sj);
+                        Wrenches::General(core::slice::from_ref(&general))
+                    };
                     let (cj, dcj, ddcj) = (c.bezier_at(sj), dc.bezier_at(sj), ddc.bezier_at(sj));
                     let at = PointConstraints {
-                        w: core::slice::from_ref(&wj),
+                        w,
                         c: core::slice::from_ref(&cj),
                         dc: core::slice::from_ref(&dcj),
                         ddc: core::slice::from_ref(&ddcj),
@@ -882,14 +950,16 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
 
 #[cfg(test)]
 mod tests {
-    use super::{form, has_form, workspace_bytes, Workspace};
-    use crate::curve::{BoundaryConditions, WrenchPoints};
+    use super::{workspace_bytes, Workspace};
+    use crate::curve::{BoundaryConditions, WrenchForm, WrenchForms, WrenchPoints};
     use crate::VariantId;
 
-    /// Every variant's wrench points, and the pieces cut from them, have the
-    /// exact `[a I; [v]x]` form the fast row product relies on (else the
-    /// assembly falls back to the general product: right, but slower), and
-    /// `form` reads `(a, v)` with `W y = [a y; v x y]`.
+    /// Every variant's wrench points, and the pieces and samples cut from
+    /// them, have the exact [`WrenchForm`] the fast row product relies on
+    /// (else the assembly falls back to the general product: right, but
+    /// slower), with `W y = [a y; v x y]`; and a piece cut from the forms
+    /// is exactly the form of the piece cut from the points, so both paths
+    /// assemble the same rows.
     #[test]
     fn wrench_points_have_the_form_the_fast_row_product_relies_on() {
         let bc = BoundaryConditions {
@@ -905,11 +975,26 @@ mod tests {
         for v in VariantId::ALL {
             let mut w = WrenchPoints::EMPTY;
             v.wrench_points_into(&bc, &g, &mut w);
-            let mut piece = w;
-            piece.restrict(0.2, 0.7);
-            for p in w.iter().chain(piece.iter()) {
-                assert!(has_form(p), "{}: {p:?}", v.name());
-                let (a, [vx, vy, vz]) = form(p);
+            let mut forms = WrenchForms::EMPTY;
+            for p in w.iter() {
+                assert!(forms.push(WrenchForm::of(p).unwrap_or_else(|| panic!("{}", v.name()))));
+            }
+            for (from, to) in [(0.0, 0.3), (0.2, 0.7), (0.55, 1.0)] {
+                let (mut piece, mut form_piece) = (w, forms);
+                piece.restrict(from, to);
+                form_piece.restrict(from, to);
+                assert_eq!(piece.len(), form_piece.len());
+                for (p, f) in piece.iter().zip(form_piece.iter()) {
+                    assert_eq!(WrenchForm::of(p).as_ref(), Some(f), "{}", v.name());
+                }
+                let (mut sample, mut form_sample) = (w, forms);
+                let (p, f) = (sample.value_in_place(to), form_sample.value_in_place(to));
+                assert_eq!(WrenchForm::of(&p), Some(f), "{}", v.name());
+            }
+            for p in w.iter() {
+                let WrenchForm {
+                    a, v: [vx, vy, vz], ..
+                } = WrenchForm::of(p).unwrap_or_else(|| panic!("{}", v.name()));
                 let expected = [
                     a * y[0],
                     a * y[1],
