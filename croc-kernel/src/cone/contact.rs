@@ -361,6 +361,152 @@ pub(crate) fn list_points<F: Real>(
     Ok(())
 }
 
+/// The points that can generate something the others do not: a bit per
+/// point, set for those kept. Points of one normal and one friction share
+/// their pyramid's directions `u_j`, and `[u; p x u]` is linear in `p`, so
+/// a point in the convex hull of others of its kind generates nothing new:
+/// among coplanar points of a kind (two flat feet), only the vertices of
+/// their hull in the plane are kept. The others (a foot's inner corners on
+/// the hull's edge, or inside it) would only add rays for the double
+/// description to insert and discard. Points of a kind that are not
+/// coplanar are all kept (that would need a hull in three dimensions).
+pub(crate) fn hull_vertices<F: Real>(points: &ContactPoints<F>) -> u32 {
+    let bit = point_bit;
+    let all = points.as_slice();
+    let mut keep = 0u32;
+    let mut seen = 0u32;
+    for (i, (_, n, mu)) in all.iter().enumerate() {
+        if seen & bit(i) != 0 {
+            continue;
+        }
+        // The points of i's kind: same normal, same friction, exactly (the
+        // normals of one surface are normalised from the same input).
+        let mut kind = 0u32;
+        for (j, (_, nj, muj)) in all.iter().enumerate().skip(i) {
+            if nj == n && muj == mu {
+                kind |= bit(j);
+            }
+        }
+        seen |= kind;
+        keep |= planar_hull(all, kind, *n);
+    }
+    keep
+}
+
+/// Bit `i` of a set of points (none past [`MAX_POINTS`]).
+fn point_bit(i: usize) -> u32 {
+    u32::try_from(i)
+        .ok()
+        .and_then(|i| 1u32.checked_shl(i))
+        .unwrap_or(0)
+}
+
+/// The vertices of the convex hull of the points in `kind` (bits), all of
+/// normal `n`, in their plane (Andrew's monotone chain): points on an edge
+/// or inside are left out, to within rounding of the stance's size. All of
+/// them if they are not coplanar or too few to leave one out.
+fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u32 {
+    if kind.count_ones() < 3 {
+        return kind;
+    }
+    let (t1, t2) = tangents(n);
+    // Plane coordinates of the kind's points, sorted by (x, y).
+    let mut at = [(F::ZERO, F::ZERO, 0usize); MAX_POINTS];
+    let mut len = 0;
+    let (mut low, mut high, mut size) = (F::ZERO, F::ZERO, F::ONE);
+    for (i, (p, _, _)) in all.iter().enumerate() {
+        if kind & point_bit(i) == 0 {
+            continue;
+        }
+        let height = dot3(*p, n);
+        (low, high) = if len == 0 {
+            (height, height)
+        } else {
+            (low.min(height), high.max(height))
+        };
+        size = size.max(norm3(*p));
+        if let Some(slot) = at.get_mut(len) {
+            *slot = (dot3(*p, t1), dot3(*p, t2), i);
+            len += 1;
+        }
+    }
+    // Rounding of coordinates of this size, with room to spare.
+    let tolerance = F::from_f64(64.0) * F::EPSILON * size;
+    if greater(high - low, tolerance) {
+        return kind;
+    }
+    let Some(at) = at.get_mut(..len) else {
+        return kind;
+    };
+    // Insertion sort: a few dozen points at most.
+    for k in 1..at.len() {
+        let mut j = k;
+        while j > 0 {
+            let (Some(a), Some(b)) = (at.get(j - 1).copied(), at.get(j).copied()) else {
+                break;
+            };
+            if a.0 < b.0 || (a.0 == b.0 && a.1 <= b.1) {
+                break;
+            }
+            if let Some([a, b]) = at.get_mut(j - 1..=j) {
+                core::mem::swap(a, b);
+            }
+            j -= 1;
+        }
+    }
+    // `b` turns left of `o -> a` by more than rounding (an area of
+    // `tolerance * size`).
+    let left = |o: (F, F, usize), a: (F, F, usize), b: (F, F, usize)| {
+        let cross = (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
+        greater(cross, tolerance * size)
+    };
+    let mut hull = 0u32;
+    // Lower chain left to right, then upper chain right to left.
+    for forward in [true, false] {
+        let mut chain = [(F::ZERO, F::ZERO, 0usize); MAX_POINTS];
+        let mut top = 0;
+        for k in 0..at.len() {
+            let index = if forward { k } else { at.len() - 1 - k };
+            let Some(&q) = at.get(index) else { break };
+            while top >= 2 {
+                match (chain.get(top - 2), chain.get(top - 1)) {
+                    (Some(&o), Some(&a)) if !left(o, a, q) => top -= 1,
+                    _ => break,
+                }
+            }
+            if let Some(slot) = chain.get_mut(top) {
+                *slot = q;
+                top += 1;
+            }
+        }
+        for (_, _, i) in chain.iter().take(top) {
+            hull |= point_bit(*i);
+        }
+    }
+    hull
+}
+
+/// Moves the generators of the points in `keep` (four each) to the front,
+/// in order, and those of the others behind them: the double description
+/// reads the front, the check of its answer all of them. Returns how many
+/// are in front.
+pub(crate) fn front_generators<F: Real>(generators: &mut Generators<F>, keep: u32) -> usize {
+    let columns = generators.columns.as_mut_slice();
+    let mut front = 0;
+    for point in 0..columns.len() / 4 {
+        if keep & point_bit(point) == 0 {
+            continue;
+        }
+        // Rotating the block into place keeps both groups in order.
+        match columns.get_mut(front..4 * point + 4) {
+            Some(span) if span.len() >= 4 => span.rotate_right(4),
+            _ => return front,
+        }
+        front += 4;
+    }
+    front
+}
+
 /// The generators `[u_j; p x u_j]` of every point's inscribed 4-sided
 /// pyramid, `u_j = normalise(n + mu (sin t_j t1 + cos t_j t2))`,
 /// `t_j = pi/4 + j pi/2`.
@@ -384,6 +530,113 @@ pub(crate) fn list_generators<F: Real>(points: &ContactPoints<F>, out: &mut Gene
             let m = cross(*p, u);
             // Four per point and at most MAX_POINTS points: always fits.
             let _ = out.columns.push([u[0], u[1], u[2], m[0], m[1], m[2]]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{contact_points, front_generators, generators, hull_vertices, Contact};
+    use crate::cone::Orientation;
+
+    fn foot(center: [f64; 3], normal: [f64; 3], mu: f64) -> Contact<'static, f64> {
+        Contact::Rectangle {
+            center,
+            orientation: Orientation::Normal(normal),
+            length: 0.2,
+            width: 0.1,
+            mu,
+        }
+    }
+
+    const FLAT: [f64; 3] = [0.0, 0.0, 1.0];
+
+    /// Which of the corners (four per foot, in order) are kept.
+    fn kept(contacts: &[Contact<'_, f64>]) -> u32 {
+        hull_vertices(&contact_points(contacts).unwrap())
+    }
+
+    /// The bits of `points`.
+    fn bits(points: &[usize]) -> u32 {
+        points.iter().fold(0, |m, p| m | (1 << p))
+    }
+
+    #[test]
+    fn side_by_side_feet_keep_their_outer_corners_only() {
+        // On flat ground the axes are t1 = -x, t2 = -y, so the corners
+        // come in the order (-x-y, +x-y, +x+y, -x+y): the left foot's -y
+        // corners and the right foot's +y ones lie on the hull's edges.
+        let feet = [
+            foot([0.0, 0.1, 0.0], FLAT, 0.5),
+            foot([0.0, -0.1, 0.0], FLAT, 0.5),
+        ];
+        assert_eq!(kept(&feet), bits(&[2, 3, 4, 5]));
+    }
+
+    #[test]
+    fn a_foot_ahead_keeps_the_corners_of_the_hexagon() {
+        // The right foot 0.3 ahead: the hull is a hexagon; the left foot's
+        // +x-y corner (1) and the right foot's -x+y corner (7) are inside.
+        let feet = [
+            foot([0.0, 0.1, 0.0], FLAT, 0.5),
+            foot([0.3, -0.1, 0.0], FLAT, 0.5),
+        ];
+        assert_eq!(kept(&feet), bits(&[0, 2, 3, 4, 5, 6]));
+    }
+
+    #[test]
+    fn points_of_another_kind_or_plane_are_all_kept() {
+        let other_friction = [
+            foot([0.0, 0.1, 0.0], FLAT, 0.5),
+            foot([0.0, -0.1, 0.0], FLAT, 0.4),
+        ];
+        assert_eq!(kept(&other_friction), 0xff);
+        let step = [
+            foot([0.0, 0.1, 0.0], FLAT, 0.5),
+            foot([0.0, -0.1, 0.05], FLAT, 0.5),
+        ];
+        assert_eq!(kept(&step), 0xff);
+        let tilt = 0.3f64;
+        let inclined = [tilt.sin(), 0.0, tilt.cos()];
+        let mixed = [
+            foot([0.0, 0.1, 0.0], FLAT, 0.5),
+            foot([0.3, -0.1, 0.1], inclined, 0.5),
+        ];
+        assert_eq!(kept(&mixed), 0xff);
+    }
+
+    #[test]
+    fn points_on_a_line_keep_their_ends() {
+        let line = [
+            [0.0, 0.0, 0.0],
+            [0.1, 0.0, 0.0],
+            [0.25, 0.0, 0.0],
+            [0.05, 0.0, 0.0],
+        ];
+        let contact = [Contact::Points {
+            points: &line,
+            normal: FLAT,
+            mu: 0.7,
+        }];
+        assert_eq!(kept(&contact), bits(&[0, 2]));
+    }
+
+    #[test]
+    fn kept_generators_move_to_the_front_in_order() {
+        let feet = [
+            foot([0.0, 0.1, 0.0], FLAT, 0.5),
+            foot([0.0, -0.1, 0.0], FLAT, 0.5),
+        ];
+        let points = contact_points(&feet).unwrap();
+        let before = generators(&points);
+        let mut after = before.clone();
+        let keep = hull_vertices(&points);
+        assert_eq!(front_generators(&mut after, keep), 16);
+        let order = [2, 3, 4, 5, 0, 1, 6, 7]
+            .iter()
+            .flat_map(|p| 4 * p..4 * p + 4);
+        for (moved, g) in after.as_slice().iter().zip(order) {
+            assert_eq!(*moved, before.as_slice()[g]);
         }
     }
 }

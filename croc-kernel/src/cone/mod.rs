@@ -171,5 +171,14 @@ pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
             return polar::verify(out.rows(), generators.as_slice());
         }
     }
-    polar::facets(generators.as_slice(), dd, out)
+    // The double description on the generators of the points that can
+    // generate something new, its rows checked against every generator.
+    let keep = contact::hull_vertices(points);
+    let front = contact::front_generators(generators, keep);
+    let all = generators.as_slice();
+    if front == all.len() {
+        return polar::facets(all, dd, out);
+    }
+    polar::facets(all.get(..front).unwrap_or(all), dd, out)?;
+    polar::verify(out.rows(), all)
 }
