@@ -5,6 +5,7 @@ usage: python3 report.py BASELINE_REV times.tsv counts.tsv TREE > BENCHMARKS.md
 """
 
 import os
+import re
 import platform
 import subprocess
 import sys
@@ -143,6 +144,67 @@ def targets(w, times):
     w("")
 
 
+def limits(w, times, counts):
+    """What stands between the measurements and the targets not met, with
+    this run's per-row figures (instruction counts divided by row counts)."""
+
+    def count(name):
+        values = counts.get(name)
+        return num(values[1]) if values and len(values) > 1 else None
+
+    def per_row(scenario):
+        qp = next((n for n in times if n.startswith(f"QP alone: {scenario} rows (")), None)
+        rows = int(re.search(r"\((\d+)\)", qp).group(1)) if qp else None
+        solve, alone = count(f"solve from H: {scenario.replace(' ', '_')}"), count(qp) if qp else None
+        if not (rows and solve and alone):
+            return None
+        return rows, (solve - alone) / rows, alone / rows
+
+    w("## What limits the targets not met")
+    w("")
+    for scenario, aim_us in [("walking step", 3.5), ("inclined platform", 5)]:
+        figures = per_row(scenario)
+        solve = times.get(f"solve from H: {scenario.replace(' ', '_')}")
+        if figures and solve and num(solve[1]):
+            rows, assembly, qp = figures
+            w(f"- **{scenario}, from H:** {rows} rows, {num(solve[1]) / rows:.1f} ns per row against")
+            w(f"  the aim's {aim_us * 1000 / rows:.1f}; about {assembly:.0f} instructions per row outside the QP")
+            w(f"  (forming, normalising and storing the row; the curve, its pieces,")
+            w(f"  validation and the cost) and {qp:.0f} in the QP alone on the same rows")
+            w(f"  (one pass over every row per active-set change, five or six here).")
+    w("""- **Transitions (4x, 3.5 µs / 5 µs):** the aims leave a few nanoseconds per
+  row for forming it and every QP pass over it. Forming a row is already the
+  structured product (`m H_j W_i = a_i m h_f + m h_t x v_i`, 15 flops, plus
+  11 for the constant part), one square root and one division; the loop is
+  tight scalar SSE2 code, with the scans vectorised two lanes wide. What is
+  left is width: forming rows four or eight at a time needs AVX2/AVX-512,
+  which the x86-64 baseline target the kernel is built for does not have,
+  or not forming most rows at all. The working sets tried (a 16-row
+  candidate set, pruning blocks by their slack at the unconstrained
+  minimum, a whole phase's wrench as one block) cost more passes than they
+  saved: the dual active set needs the most violated of *all* rows at
+  every step.
+- **QP alone (2x):** each pass is three multiply-adds and a running
+  maximum per row, vectorised; the count of passes is the number of
+  active-set changes. Halving it needs a warm start (the previous
+  duration's active set in a search), not tried.
+- **Cones:** the double description's pair loop (an incidence test per
+  pair of rays, about 24,000 pairs for the inclined stance) and the
+  incidence rebuild after each insertion dominate. Coplanar points of one
+  normal and friction are first reduced to the vertices of their hull
+  (two flat feet side by side: 8 points to 4), which leaves stances whose
+  contacts differ in normal (the inclined step, the four contacts) at
+  full size.
+- **Zero-step (0.7 µs):** a fixed cost per call of about 20,000
+  instructions (validation, the curve and its cost, about 100 rows at
+  the per-row cost above) for a single phase.
+- **End to end (100 µs):** the three cones are most of it (see the cones).
+- **200x clarabel:** the QP alone is 300x to 650x faster than clarabel on
+  the same rows; the target compares the whole solve, assembly included,
+  so it is bounded by the assembly as the transitions are.
+""")
+
+
 def main():
     base, times_path, counts_path, tree = sys.argv[1:5]
     times = read_tsv(times_path, header=True)
@@ -165,6 +227,7 @@ def main():
     w(f"- {sh('date', '-u', '+%Y-%m-%d %H:%M UTC')}")
     w("")
     targets(w, times)
+    limits(w, times, counts)
     groups = {}
     for name, values in times.items():
         groups.setdefault(group(name), []).append((name, values))

@@ -356,3 +356,9 @@ pub fn problem<'a>(
         settings: Default::default(),
     }
 }
+
+/// The README's Rust snippets, compiled and run by `cargo test` as this
+/// item's doctests, so that what a newcomer copies still builds.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeSnippets;
