@@ -14,7 +14,7 @@ and exact rationals only:
   ``ddc`` and ``w``, for sampled (discretized) constraints;
 * the exact cost ``integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r``.
 
-Conventions are those of ``shared/MATH.md`` (sections 2 and 4).
+Conventions are those of ``docs/MATH.md`` (sections 2 and 4).
 
 The output, ``curves.json``, holds every expression after common-subexpression
 elimination, printed in a small arithmetic grammar (integers, symbols,
@@ -106,7 +106,7 @@ class Variant:
         if jerk:
             raise ValueError(
                 f"{jerk}: jerk constraints leave several free points, which makes "
-                "w bilinear (MATH.md section 4); they are not supported by this derivation")
+                "w bilinear (docs/MATH.md section 4); they are not supported by this derivation")
         unknown = [c for c in constraints if c not in KNOWN]
         if unknown:
             raise ValueError(f"unknown constraint(s) {unknown}; known: {sorted(KNOWN)}")

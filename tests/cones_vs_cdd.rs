@@ -1,7 +1,7 @@
 //! The kernel's contact wrench cones against cdd in exact arithmetic.
 //!
 //! `fixtures/cones/cones.json` is written by `fixtures/cones/exact_cones.py`
-//! (pycddlib, rational numbers, generators built exactly from MATH.md
+//! (pycddlib, rational numbers, generators built exactly from docs/MATH.md
 //! section 3). For every stance in it the kernel's cone must have the same
 //! dimension, the same number of facets and the same facet rows (1e-9), in
 //! f64 through `wrench_cone` and through the general algorithm

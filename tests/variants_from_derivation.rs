@@ -1,4 +1,4 @@
-//! The kernel's variants against MATH.md section 4, recomputed here without
+//! The kernel's variants against docs/MATH.md section 4, recomputed here without
 //! the derivation: every initial prefix (pos, pos+vel, pos+vel+acc) with every
 //! subset of the end constraints is a variant (24); each has the smallest
 //! degree whose boundary constraints are independent and leave one control
@@ -96,7 +96,10 @@ fn every_initial_prefix_with_every_end_subset_is_a_variant() {
     let missing: Vec<_> = expected.difference(&kernel).map(|s| names(*s)).collect();
     let extra: Vec<_> = kernel.difference(&expected).map(|s| names(*s)).collect();
     assert!(missing.is_empty(), "missing from the kernel: {missing:?}");
-    assert!(extra.is_empty(), "not a MATH.md combination: {extra:?}");
+    assert!(
+        extra.is_empty(),
+        "not a docs/MATH.md combination: {extra:?}"
+    );
 }
 
 #[test]
@@ -131,7 +134,7 @@ fn degrees_free_points_and_capacities_follow_math_md() {
         max_wrench = max_wrench.max(wrench);
     }
     assert_eq!((MAX_DEGREE, MAX_WRENCH_DEGREE), (max_degree, max_wrench));
-    // MATH.md's worked examples: (name, degree, free point where it says).
+    // docs/MATH.md's worked examples: (name, degree, free point where it says).
     for (name, n, free) in [
         ("c0_dc0_c1", 3, None),
         ("c0_dc0_dc1_c1", 4, None),
@@ -173,7 +176,7 @@ fn lookup_ignores_part_order_and_rejects_non_variants() {
 
 #[test]
 fn at_rest_capturability_curve_stops_at_its_free_point() {
-    // c0_dc0_dc1_ddc1 with dc1 = ddc1 = 0: P2 = P3 = P4 = y (MATH.md section 4).
+    // c0_dc0_dc1_ddc1 with dc1 = ddc1 = 0: P2 = P3 = P4 = y (docs/MATH.md section 4).
     let v = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
     let bc = croc_kernel::BoundaryConditions {
         c0: [0.0, 0.0, 0.8],

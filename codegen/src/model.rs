@@ -15,7 +15,7 @@ use crate::expr::{Expr, OpCount};
 /// The derivation output format this crate reads.
 pub const FORMAT_VERSION: u32 = 1;
 
-/// A boundary constraint on the CoM curve (MATH.md section 4).
+/// A boundary constraint on the CoM curve (docs/MATH.md section 4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Constraint {
     /// `c(0) = c0`

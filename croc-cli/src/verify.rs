@@ -4,7 +4,7 @@
 //! Nothing here uses the kernel's assembled rows or its cones. The curve is
 //! evaluated from its control points; the dynamics are checked against the
 //! *contacts*: the total contact wrench `m (ddc - g)`, `m c x (ddc - g)` must
-//! be a non-negative combination of the friction-pyramid generators (MATH.md
+//! be a non-negative combination of the friction-pyramid generators (docs/MATH.md
 //! section 3, written here again from the definition on purpose: a check
 //! must not share code with what it checks), decided by non-negative least
 //! squares ([`nnls`]). Phases given as rows `H w <= h` are checked
@@ -215,7 +215,7 @@ fn normalised(a: [f64; 3]) -> [f64; 3] {
     a.map(|v| v / n)
 }
 
-/// The friction tangents of MATH.md section 3 for a unit normal.
+/// The friction tangents of docs/MATH.md section 3 for a unit normal.
 fn tangents(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     let mut t1 = cross(n, [0.0, 1.0, 0.0]);
     if norm(&t1) < 1e-5 {

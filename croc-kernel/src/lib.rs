@@ -5,7 +5,7 @@
 //!   `croc_macros::curve_variants!`): for each set of boundary constraints,
 //!   the CoM Bezier curve with one free control point `y` and the 6-D wrench
 //!   curve `w(t) = W(t) y + s(t)` that makes the centroidal dynamics linear
-//!   in `y` (Fernbach, Tonneau, Taix, IROS 2018; conventions in MATH.md);
+//!   in `y` (Fernbach, Tonneau, Taix, IROS 2018; conventions in docs/MATH.md);
 //! - [`cone`]: contact wrench cones from contacts;
 //! - `convert` (feature `nalgebra`): nalgebra rotations, quaternions and
 //!   vectors at the API boundary;

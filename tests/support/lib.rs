@@ -97,7 +97,7 @@ pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-/// `w = [ddc; c x ddc + g x c]` (MATH.md section 2).
+/// `w = [ddc; c x ddc + g x c]` (docs/MATH.md section 2).
 pub fn wrench(c: [f64; 3], ddc: [f64; 3], g: [f64; 3]) -> [f64; 6] {
     let m = cross(c, ddc);
     let gc = cross(g, c);

@@ -1,5 +1,5 @@
 //! Contacts and the wrench generators of their linearised friction cones
-//! (MATH.md section 3).
+//! (docs/MATH.md section 3).
 
 use super::ConeError;
 use crate::limits;
@@ -10,7 +10,7 @@ use crate::solver::dense::greater;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Orientation<F> {
     /// Only the (unit) normal; the length axis is then the first friction
-    /// tangent `t1 = normalise(n x e_y)` (MATH.md section 3): the world x
+    /// tangent `t1 = normalise(n x e_y)` (docs/MATH.md section 3): the world x
     /// axis on flat ground.
     Normal([F; 3]),
     /// A rotation matrix whose columns are the patch's length axis, width

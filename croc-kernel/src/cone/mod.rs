@@ -1,6 +1,6 @@
 //! The contact wrench cone of a stance, computed in the kernel: validated
 //! contacts, the generators of their friction pyramids, and the cone's
-//! H-representation `H w <= 0` (MATH.md section 3).
+//! H-representation `H w <= 0` (docs/MATH.md section 3).
 
 pub mod cache;
 pub mod contact;

@@ -326,7 +326,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     }
 
     /// `A w <= a` at each affine wrench `w_i = W_i y + s_i` of `points`
-    /// (MATH.md section 2), with `A = m H`: row `j` at point `i` is
+    /// (docs/MATH.md section 2), with `A = m H`: row `j` at point `i` is
     /// `(m H_j W_i) y <= h_j + m H_j [g; 0] - m H_j s_i`. Cone row by cone
     /// row, so that what depends on `H_j` alone (`m H_j`, its constant
     /// part, its scale) is computed once for all the points.

@@ -121,7 +121,7 @@ pub struct Region<F> {
     pub max: [F; 3],
 }
 
-/// Which question is asked (MATH.md section 6).
+/// Which question is asked (docs/MATH.md section 6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ProblemKind {
     /// Start in the first phase, goal in the last.
