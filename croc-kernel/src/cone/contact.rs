@@ -370,6 +370,9 @@ pub(crate) fn list_points<F: Real>(
 /// the hull's edge, or inside it) would only add rays for the double
 /// description to insert and discard. Points of a kind that are not
 /// coplanar are all kept (that would need a hull in three dimensions).
+// Not inlined: its arrays' frame is gone before the double description's
+// begins, instead of adding to it (the stack budgets of `.ci/run`).
+#[inline(never)]
 pub(crate) fn hull_vertices<F: Real>(points: &ContactPoints<F>) -> u32 {
     let bit = point_bit;
     let all = points.as_slice();
@@ -461,26 +464,31 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
         greater(cross, tolerance * size)
     };
     let mut hull = 0u32;
-    // Lower chain left to right, then upper chain right to left.
+    // Lower chain left to right, then upper chain right to left; the chain
+    // holds positions in `at` (a byte each: the stack budgets are tight).
+    let point = |k: u8| at.get(usize::from(k)).copied();
     for forward in [true, false] {
-        let mut chain = [(F::ZERO, F::ZERO, 0usize); MAX_POINTS];
+        let mut chain = [0u8; MAX_POINTS];
         let mut top = 0;
         for k in 0..at.len() {
             let index = if forward { k } else { at.len() - 1 - k };
-            let Some(&q) = at.get(index) else { break };
+            let (Ok(index), Some(q)) = (u8::try_from(index), at.get(index).copied()) else {
+                break;
+            };
             while top >= 2 {
-                match (chain.get(top - 2), chain.get(top - 1)) {
-                    (Some(&o), Some(&a)) if !left(o, a, q) => top -= 1,
+                let (o, a) = (chain.get(top - 2).copied(), chain.get(top - 1).copied());
+                match (o.and_then(point), a.and_then(point)) {
+                    (Some(o), Some(a)) if !left(o, a, q) => top -= 1,
                     _ => break,
                 }
             }
             if let Some(slot) = chain.get_mut(top) {
-                *slot = q;
+                *slot = index;
                 top += 1;
             }
         }
-        for (_, _, i) in chain.iter().take(top) {
-            hull |= point_bit(*i);
+        for (_, _, i) in chain.iter().take(top).filter_map(|k| point(*k)) {
+            hull |= point_bit(i);
         }
     }
     hull

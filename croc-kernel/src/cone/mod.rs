@@ -176,9 +176,9 @@ pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     let keep = contact::hull_vertices(points);
     let front = contact::front_generators(generators, keep);
     let all = generators.as_slice();
-    if front == all.len() {
-        return polar::facets(all, dd, out);
-    }
     polar::facets(all.get(..front).unwrap_or(all), dd, out)?;
-    polar::verify(out.rows(), all)
+    if front < all.len() {
+        polar::verify(out.rows(), all)?;
+    }
+    Ok(())
 }
