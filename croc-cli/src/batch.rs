@@ -50,40 +50,64 @@ pub struct Row {
 
 /// Stack of each worker: the kernel's workspaces are built by value before
 /// they are boxed (see `main`).
-const WORKER_STACK: usize = 64 << 20;
+pub const WORKER_STACK: usize = 64 << 20;
 
 /// Solves every scenario file on `threads` workers (each with its own
 /// workspaces and cone cache), the answers in the order of `files`.
 /// Scenarios are handed out one at a time, so a slow one does not hold
 /// back a worker's share. `done` is called after each.
 pub fn solve_all(files: &[PathBuf], threads: usize, done: &(dyn Fn(&Path) + Sync)) -> Vec<Row> {
+    let rows = on_workers(files, threads, |runner, file| {
+        let started = Instant::now();
+        let status = scenario::load(file)
+            .and_then(|s| runner.run(&s))
+            .map(|o| (o.solution.status, o.winner))
+            .map_err(|e| e.to_string());
+        let micros = started.elapsed().as_secs_f64() * 1e6;
+        done(file);
+        Row {
+            file: file.clone(),
+            status,
+            micros,
+        }
+    });
+    rows.into_iter()
+        .zip(files)
+        .map(|(row, file)| {
+            row.unwrap_or_else(|| Row {
+                file: file.clone(),
+                status: Err("internal error: its worker did not finish".into()),
+                micros: 0.0,
+            })
+        })
+        .collect()
+}
+
+/// `job` on every item, on `threads` workers, each with its own [`Runner`]
+/// (built on the worker, whose stack is large enough for the kernel's
+/// workspaces), the answers in the order of `items`. Items are handed out
+/// one at a time. `None` for an item whose worker could not start or
+/// stopped.
+pub fn on_workers<T, R, J>(items: &[T], threads: usize, job: J) -> Vec<Option<R>>
+where
+    T: Sync,
+    R: Send,
+    J: Fn(&mut Runner, &T) -> R + Sync,
+{
     let next = AtomicUsize::new(0);
-    let threads = threads.clamp(1, files.len().max(1));
+    let threads = threads.clamp(1, items.len().max(1));
     let work = || {
         let mut runner = Runner::default();
-        let mut rows = Vec::new();
+        let mut done = Vec::new();
         loop {
             let i = next.fetch_add(1, Ordering::Relaxed);
-            let Some(file) = files.get(i) else { break };
-            let started = Instant::now();
-            let status = scenario::load(file)
-                .and_then(|s| runner.run(&s))
-                .map(|o| (o.solution.status, o.winner))
-                .map_err(|e| e.to_string());
-            let micros = started.elapsed().as_secs_f64() * 1e6;
-            done(file);
-            rows.push((
-                i,
-                Row {
-                    file: file.clone(),
-                    status,
-                    micros,
-                },
-            ));
+            let Some(item) = items.get(i) else { break };
+            done.push((i, job(&mut runner, item)));
         }
-        rows
+        done
     };
-    let mut rows: Vec<(usize, Row)> = std::thread::scope(|scope| {
+    let mut out: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
         let workers: Vec<_> = (0..threads)
             .map(|_| {
                 std::thread::Builder::new()
@@ -91,29 +115,17 @@ pub fn solve_all(files: &[PathBuf], threads: usize, done: &(dyn Fn(&Path) + Sync
                     .spawn_scoped(scope, work)
             })
             .collect();
-        workers
-            .into_iter()
-            .flat_map(|w| match w.map(|w| w.join()) {
-                Ok(Ok(rows)) => rows,
-                // A worker that could not start or stopped: its scenarios
-                // are reported as not run, below.
-                _ => Vec::new(),
-            })
-            .collect()
-    });
-    rows.sort_by_key(|(i, _)| *i);
-    let mut out = Vec::with_capacity(files.len());
-    let mut rows = rows.into_iter().peekable();
-    for (i, file) in files.iter().enumerate() {
-        match rows.next_if(|(j, _)| *j == i) {
-            Some((_, row)) => out.push(row),
-            None => out.push(Row {
-                file: file.clone(),
-                status: Err("internal error: its worker did not finish".into()),
-                micros: 0.0,
-            }),
+        for worker in workers {
+            // A worker that could not start or stopped leaves its items None.
+            if let Ok(Ok(done)) = worker.map(|w| w.join()) {
+                for (i, r) in done {
+                    if let Some(slot) = out.get_mut(i) {
+                        *slot = Some(r);
+                    }
+                }
+            }
         }
-    }
+    });
     out
 }
 

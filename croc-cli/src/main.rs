@@ -23,7 +23,6 @@ use croc_cli::{batch, plot, report, run, scenario, verify};
 use croc_kernel::problem::Status;
 
 /// The scenario `croc solve` runs without a file: a flat-ground walking step.
-const DEFAULT_SCENARIO: &str = include_str!("../scenarios/walking_step.toml");
 
 #[derive(Parser)]
 #[command(
@@ -178,7 +177,11 @@ fn status_code(status: Status) -> ExitCode {
 fn solve(file: Option<PathBuf>, json: bool, timing: bool, plot: Option<PathBuf>) -> ExitCode {
     let scenario = match &file {
         Some(path) => scenario::load(path),
-        None => scenario::parse(DEFAULT_SCENARIO, false, "scenarios/walking_step.toml"),
+        None => scenario::parse(
+            scenario::DEFAULT_SCENARIO,
+            false,
+            scenario::DEFAULT_SCENARIO_FILE,
+        ),
     };
     let scenario = match scenario {
         Ok(s) => s,

@@ -19,7 +19,8 @@ pub fn status_name(status: Status) -> &'static str {
     }
 }
 
-fn kind_name(kind: ProblemKind) -> &'static str {
+/// The schema name of a problem kind (`"transition"`, ...).
+pub fn kind_name(kind: ProblemKind) -> &'static str {
     match kind {
         ProblemKind::Transition => "transition",
         ProblemKind::ZeroStep => "zero_step",

@@ -17,6 +17,13 @@ use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId};
 /// The schema version this command reads.
 pub const SCHEMA: u32 = 1;
 
+/// The shipped flat-ground walking step (`scenarios/walking_step.toml`),
+/// what `croc solve` solves without a file.
+pub const DEFAULT_SCENARIO: &str = include_str!("../scenarios/walking_step.toml");
+
+/// The name [`DEFAULT_SCENARIO`] is reported under.
+pub const DEFAULT_SCENARIO_FILE: &str = "scenarios/walking_step.toml";
+
 /// A bad scenario: which field, and what is wrong with it.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ScenarioError {
@@ -27,7 +34,8 @@ pub struct ScenarioError {
 }
 
 impl ScenarioError {
-    fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+    /// An error at `field`.
+    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
         ScenarioError {
             field: field.into(),
             message: message.into(),

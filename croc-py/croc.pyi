@@ -1,0 +1,124 @@
+"""CROC from Python: is there a dynamically feasible centre-of-mass motion
+between two contact states? Scenarios follow the `croc` command's schema
+(see the repository's README); every answer carries its certificate."""
+
+from os import PathLike
+from typing import Any, Sequence, overload
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+class ScenarioError(ValueError):
+    """A scenario (or contact list) the command would reject."""
+
+    field: str
+    """The field at fault, named as `croc solve` names it (`robot.mass`,
+    `phase[1].contacts[0].mu`, or `file:line:column` for syntax)."""
+
+class Scenario:
+    """A validated scenario."""
+
+    def __init__(self, **tables: Any) -> None:
+        """From keyword arguments, one per top-level table (`schema`,
+        `robot`, `problem`, `init`, `goal`, `phase`, ...); with none, the
+        shipped flat-ground walking step."""
+    @staticmethod
+    def load(path: str | PathLike[str]) -> Scenario:
+        """A scenario file: JSON with a `.json` extension, else TOML."""
+    @staticmethod
+    def from_toml(text: str, source: str = "<toml>") -> Scenario: ...
+    @staticmethod
+    def from_json(text: str, source: str = "<json>") -> Scenario: ...
+    @staticmethod
+    def from_dict(scenario: dict[str, Any]) -> Scenario:
+        """The JSON form of the schema as a dict; numpy arrays are accepted
+        wherever a list of numbers is."""
+    @property
+    def kind(self) -> str:
+        """`"transition"`, `"zero_step"` or `"one_step"`."""
+    @property
+    def variant(self) -> str:
+        """The curve variant its constraints select."""
+    @property
+    def phases(self) -> int: ...
+    @property
+    def durations(self) -> list[list[float]]:
+        """The candidate duration combinations, in search order."""
+    @property
+    def mass(self) -> float: ...
+    def solve(self) -> Solution: ...
+
+class Solution:
+    """The answer to a scenario: the values of `croc solve --json`."""
+
+    @property
+    def status(self) -> str:
+        """`"feasible"`, `"infeasible"`, `"iteration_limit"` or `"numerical_error"`."""
+    @property
+    def feasible(self) -> bool: ...
+    @property
+    def durations(self) -> npt.NDArray[np.float64]:
+        """Durations of the answer (s), one per phase."""
+    @property
+    def winner(self) -> int | None:
+        """Index of the winning duration combination."""
+    @property
+    def free_point(self) -> npt.NDArray[np.float64] | None:
+        """The free control point `y` (m), when feasible."""
+    @property
+    def cost(self) -> float | None:
+        """m^2/s^3 for the acceleration integral, m^2 for distances."""
+    @property
+    def margin(self) -> float | None:
+        """How far (m) `y` can move before a contact constraint breaks
+        (exactly 0 on the boundary)."""
+    @property
+    def certificate(self) -> dict[str, Any] | None:
+        """For an infeasible answer: `terms` (row, weight, phase, kind,
+        point, index), `residual` and `gap`."""
+    @property
+    def control_points(self) -> npt.NDArray[np.float64]:
+        """The whole curve's control points, `(n + 1, 3)` (empty unless feasible)."""
+    @property
+    def duration(self) -> float:
+        """The curve runs on `[0, duration]` (s)."""
+    @property
+    def phases(self) -> list[dict[str, Any]]:
+        """Each phase's piece: `t_min`, `t_max`, `control_points`."""
+    @property
+    def rows(self) -> int | None: ...
+    @property
+    def iterations(self) -> int | None: ...
+    @property
+    def max_violation(self) -> float | None: ...
+    @overload
+    def curve(self, t: float) -> npt.NDArray[np.float64]: ...
+    @overload
+    def curve(self, t: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
+    def curve(self, t: Any) -> npt.NDArray[np.float64]:
+        """`c(t)` (m): a 3-vector for one time, `(n, 3)` for an array of
+        times. Raises `ValueError` outside `[0, duration]` or when there is
+        no curve."""
+    def dcurve(self, t: Any) -> npt.NDArray[np.float64]:
+        """`dc/dt` (m/s), as `curve`."""
+    def ddcurve(self, t: Any) -> npt.NDArray[np.float64]:
+        """`d2c/dt2` (m/s^2), as `curve`."""
+    def to_json(self) -> str:
+        """The answer exactly as `croc solve --json` prints it."""
+
+def solve(scenario: Scenario) -> Solution:
+    """Solves one scenario: its cones, its duration search, the kernel."""
+
+def solve_all(scenarios: Sequence[Scenario], threads: int | None = None) -> list[Solution]:
+    """Solves many on `threads` workers (every core by default), without
+    the GIL; answers in order. Raises `ScenarioError` naming
+    `scenarios[i]` for one that cannot be solved."""
+
+def cone(
+    contacts: Sequence[dict[str, Any]],
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """A stance's contact wrench cone, from a phase's `contacts` list:
+    `(H, h, generators)` with `H w_full <= h` (rows normalised) and the
+    generators `[u; p x u]` as the columns of a `(6, k)` array."""

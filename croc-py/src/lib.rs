@@ -1,0 +1,157 @@
+//! `import croc`: CROC from Python.
+//!
+//! The API mirrors the scenario schema and the `croc` command: a
+//! [`Scenario`] is read from a file, TOML or JSON text, a dict or keyword
+//! arguments, and validated exactly as the command validates it (a bad
+//! field raises `croc.ScenarioError`, a `ValueError`, whose message names
+//! the field as the command does); `croc.solve` runs it (cones, duration
+//! search, the kernel) and returns a [`Solution`] with numpy arrays;
+//! `croc.solve_all` runs many on every core with the GIL released;
+//! `croc.cone` gives a stance's wrench cone and generators.
+
+mod scenario;
+mod solution;
+
+use std::sync::Mutex;
+
+use croc_cli::batch;
+use croc_cli::run::Runner;
+use croc_cli::scenario::ScenarioError as BadScenario;
+use numpy::{PyArray1, PyArray2, ToPyArray};
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+use scenario::Scenario;
+use solution::Solution;
+
+create_exception!(
+    croc,
+    ScenarioError,
+    PyValueError,
+    "A scenario (or contact list) the command would reject: `field` names the \
+     field exactly as `croc solve` does, the message says what is wrong."
+);
+
+/// The Python exception for a bad scenario, with its `field` attribute.
+pub(crate) fn scenario_error(py: Python<'_>, e: &BadScenario) -> PyErr {
+    let err = ScenarioError::new_err(e.to_string());
+    // Setting an attribute on a fresh exception object cannot fail in
+    // practice; if it did, the message still names the field.
+    let _ = err.value(py).setattr("field", e.field.clone());
+    err
+}
+
+/// The runner single solves reuse (its cone cache and workspaces are a few
+/// megabytes: built once, on a thread with a stack large enough for them).
+static RUNNER: Mutex<Option<Box<Runner>>> = Mutex::new(None);
+
+/// Runs `job` with the shared runner, building it on first use.
+fn with_runner<R>(job: impl FnOnce(&mut Runner) -> R) -> Result<R, String> {
+    let mut slot = RUNNER
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if slot.is_none() {
+        let built = std::thread::Builder::new()
+            .stack_size(batch::WORKER_STACK)
+            .spawn(|| Box::new(Runner::default()))
+            .ok()
+            .and_then(|worker| worker.join().ok());
+        *slot = Some(built.ok_or("internal error: no worker thread could build the runner")?);
+    }
+    match slot.as_mut() {
+        Some(runner) => Ok(job(runner)),
+        None => Err("internal error: no runner".into()),
+    }
+}
+
+/// Solves one scenario: its cones, its duration search, the kernel.
+#[pyfunction]
+fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
+    let s = scenario.inner();
+    let outcome = py
+        .detach(|| with_runner(|runner| runner.run(s)))
+        .map_err(pyo3::exceptions::PyRuntimeError::new_err)?
+        .map_err(|e| scenario_error(py, &e))?;
+    Ok(Solution::new(s, outcome))
+}
+
+/// Solves many scenarios on `threads` workers (every core by default),
+/// without the GIL; the answers in order. A scenario that cannot be solved
+/// (a bad cone) raises `ScenarioError` naming it (`scenarios[i]...`).
+#[pyfunction]
+#[pyo3(signature = (scenarios, threads = None))]
+fn solve_all(
+    py: Python<'_>,
+    scenarios: Vec<PyRef<'_, Scenario>>,
+    threads: Option<usize>,
+) -> PyResult<Vec<Solution>> {
+    let inner: Vec<_> = scenarios.iter().map(|s| s.inner().clone()).collect();
+    let threads = threads.unwrap_or_else(batch::cores).max(1);
+    let outcomes = py.detach(|| batch::on_workers(&inner, threads, |runner, s| runner.run(s)));
+    let mut out = Vec::with_capacity(inner.len());
+    for (i, (s, outcome)) in inner.iter().zip(outcomes).enumerate() {
+        match outcome {
+            Some(Ok(o)) => out.push(Solution::new(s, o)),
+            Some(Err(e)) => {
+                let e = BadScenario {
+                    field: format!("scenarios[{i}].{}", e.field),
+                    message: e.message,
+                };
+                return Err(scenario_error(py, &e));
+            }
+            None => {
+                return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
+                    "internal error: the worker of scenarios[{i}] did not finish"
+                )))
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The contact wrench cone of a stance, given as the `contacts` list of a
+/// scenario phase (dicts such as `{"rectangle": {...}, "mu": 0.5}`):
+/// `(H, h, generators)` with `H w_full <= h` (rows normalised, `h = 0`)
+/// and the friction-pyramid generators `[u; p x u]` as columns of a 6 x k
+/// array.
+#[pyfunction]
+fn cone<'py>(py: Python<'py>, contacts: &Bound<'py, PyAny>) -> PyResult<ConeArrays<'py>> {
+    let scenario::StanceCone { h, rhs, generators } = scenario::cone(py, contacts)?;
+    let rows: Vec<Vec<f64>> = h.iter().map(|r| r.to_vec()).collect();
+    let columns: Vec<Vec<f64>> = (0..6)
+        .map(|k| generators.iter().map(|g| g[k]).collect())
+        .collect();
+    let empty = |n: usize| PyArray2::<f64>::zeros(py, [n, 0], false);
+    let h_array = if rows.is_empty() {
+        empty(0)
+    } else {
+        PyArray2::from_vec2(py, &rows)?
+    };
+    let g_array = if generators.is_empty() {
+        empty(6)
+    } else {
+        PyArray2::from_vec2(py, &columns)?
+    };
+    Ok((h_array, rhs.to_pyarray(py), g_array))
+}
+
+/// `(H, h, generators)` as numpy arrays.
+type ConeArrays<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray2<f64>>,
+);
+
+/// The module.
+#[pymodule]
+fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;
+    m.add_class::<Scenario>()?;
+    m.add_class::<Solution>()?;
+    m.add_function(wrap_pyfunction!(solve, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_all, m)?)?;
+    m.add_function(wrap_pyfunction!(cone, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

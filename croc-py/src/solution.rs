@@ -1,0 +1,275 @@
+//! `croc.Solution`: the answer to a scenario, holding the same values as
+//! `croc solve --json` (built by the command's own report), with the curve
+//! as numpy arrays and its evaluation at times given as numpy arrays.
+
+use croc_cli::report;
+use croc_cli::run::Outcome;
+use croc_cli::scenario;
+use croc_cli::verify::{casteljau, derivative};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray1, ToPyArray};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde_json::Value;
+
+/// The answer to a scenario.
+#[pyclass(module = "croc", frozen)]
+pub struct Solution {
+    /// `croc solve --json`'s object.
+    report: Value,
+    /// The whole curve (empty unless feasible), on `[0, duration]`.
+    points: Vec<[f64; 3]>,
+    duration: f64,
+}
+
+impl Solution {
+    pub(crate) fn new(s: &scenario::Scenario, o: Outcome) -> Self {
+        let report = report::json(s, &o);
+        let curve = &o.solution.curve;
+        let feasible = o.solution.status == croc_kernel::problem::Status::Feasible;
+        Solution {
+            report,
+            points: if feasible {
+                curve.control_points().to_vec()
+            } else {
+                Vec::new()
+            },
+            duration: curve.t_max,
+        }
+    }
+
+    fn field(&self, name: &str) -> &Value {
+        self.report.get(name).unwrap_or(&Value::Null)
+    }
+
+    /// A JSON value of the report as a Python object (through `json`).
+    fn python<'py>(&self, py: Python<'py>, value: &Value) -> PyResult<Bound<'py, PyAny>> {
+        py.import("json")?
+            .call_method1("loads", (value.to_string(),))
+    }
+
+    /// The curve's control points differentiated `order` times, or why
+    /// there is no curve.
+    fn derived(&self, order: usize) -> PyResult<Vec<[f64; 3]>> {
+        if self.points.is_empty() {
+            return Err(PyValueError::new_err(format!(
+                "no curve: the answer is {}",
+                self.status()
+            )));
+        }
+        let mut points = self.points.clone();
+        for _ in 0..order {
+            points = derivative(&points, self.duration);
+        }
+        Ok(points)
+    }
+
+    /// The curve (or a derivative) at `t`: one time (a float) gives a
+    /// 3-vector, an array of times an `(n, 3)` array. Times outside the
+    /// curve's span are an error, not extrapolated.
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+        order: usize,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let points = self.derived(order)?;
+        let at = |t: f64| -> PyResult<[f64; 3]> {
+            let slack = 1e-12 * self.duration.max(1.0);
+            if !(t >= -slack && t <= self.duration + slack) {
+                return Err(PyValueError::new_err(format!(
+                    "t = {t} s is outside the curve's [0, {}] s",
+                    self.duration
+                )));
+            }
+            Ok(casteljau(&points, (t / self.duration).clamp(0.0, 1.0)))
+        };
+        if let Ok(one) = t.extract::<f64>() {
+            return Ok(at(one)?.to_pyarray(py).into_any());
+        }
+        let times: PyReadonlyArray1<'py, f64> = t
+            .extract()
+            .map_err(|_| PyValueError::new_err("t must be a float or a 1-D array of floats"))?;
+        let rows = times
+            .as_array()
+            .iter()
+            .map(|t| at(*t).map(|p| p.to_vec()))
+            .collect::<PyResult<Vec<_>>>()?;
+        if rows.is_empty() {
+            return Ok(PyArray2::<f64>::zeros(py, [0, 3], false).into_any());
+        }
+        Ok(PyArray2::from_vec2(py, &rows)?.into_any())
+    }
+}
+
+/// `rows` as an `(n, 3)` array.
+fn matrix<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    if rows.is_empty() {
+        return Ok(PyArray2::zeros(py, [0, 3], false));
+    }
+    let rows: Vec<Vec<f64>> = rows.iter().map(|r| r.to_vec()).collect();
+    Ok(PyArray2::from_vec2(py, &rows)?)
+}
+
+/// A JSON array of numbers as a vector of floats.
+fn floats(value: &Value) -> Vec<f64> {
+    value
+        .as_array()
+        .map(|a| a.iter().filter_map(Value::as_f64).collect())
+        .unwrap_or_default()
+}
+
+/// A JSON array of 3-vectors.
+fn points(value: &Value) -> Vec<[f64; 3]> {
+    value
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .map(|p| {
+                    let v = floats(p);
+                    [0, 1, 2].map(|k| v.get(k).copied().unwrap_or(f64::NAN))
+                })
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+#[pymethods]
+impl Solution {
+    /// `"feasible"`, `"infeasible"`, `"iteration_limit"` or
+    /// `"numerical_error"`.
+    #[getter]
+    fn status(&self) -> String {
+        self.field("status").as_str().unwrap_or("").to_string()
+    }
+
+    /// Whether a feasible curve was found.
+    #[getter]
+    fn feasible(&self) -> bool {
+        self.status() == "feasible"
+    }
+
+    /// The durations of the answer (s), one per phase.
+    #[getter]
+    fn durations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        floats(self.field("durations")).to_pyarray(py)
+    }
+
+    /// Index of the winning duration combination, or None.
+    #[getter]
+    fn winner(&self) -> Option<u64> {
+        self.field("winner").as_u64()
+    }
+
+    /// The free control point `y` (m), or None unless feasible.
+    #[getter]
+    fn free_point<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        let y = floats(self.field("free_point"));
+        (y.len() == 3).then(|| y.to_pyarray(py))
+    }
+
+    /// The cost at the answer (its unit is the cost's: m^2/s^3 for the
+    /// acceleration integral, m^2 for distances), or None.
+    #[getter]
+    fn cost(&self) -> Option<f64> {
+        self.field("cost").as_f64()
+    }
+
+    /// How far (m) the free point can move before a contact constraint
+    /// breaks (exactly 0 on the boundary), or None.
+    #[getter]
+    fn margin(&self) -> Option<f64> {
+        self.field("margin").as_f64()
+    }
+
+    /// For an infeasible answer, the Farkas certificate as a dict (`terms`:
+    /// rows with weight, phase, kind, point and index; `residual`; `gap`),
+    /// else None.
+    #[getter]
+    fn certificate<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.python(py, self.field("certificate"))
+    }
+
+    /// The whole curve's control points, an `(n + 1, 3)` array (empty
+    /// unless feasible).
+    #[getter]
+    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        matrix(py, &self.points)
+    }
+
+    /// The curve's span `T` (s): it runs on `[0, T]`.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// Each phase's piece: dicts with `t_min`, `t_max` and `control_points`
+    /// (an `(n + 1, 3)` array on the phase's own span).
+    #[getter]
+    fn phases<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let pieces = self.field("phases").as_array().cloned().unwrap_or_default();
+        pieces
+            .iter()
+            .map(|piece| {
+                let d = PyDict::new(py);
+                d.set_item("t_min", piece.get("t_min").and_then(Value::as_f64))?;
+                d.set_item("t_max", piece.get("t_max").and_then(Value::as_f64))?;
+                let cp = points(piece.get("control_points").unwrap_or(&Value::Null));
+                d.set_item("control_points", matrix(py, &cp)?)?;
+                Ok(d)
+            })
+            .collect()
+    }
+
+    /// Rows the kernel assembled, QP iterations, and the largest row
+    /// violation at the answer.
+    #[getter]
+    fn rows(&self) -> Option<u64> {
+        self.field("rows").as_u64()
+    }
+
+    #[getter]
+    fn iterations(&self) -> Option<u64> {
+        self.field("iterations").as_u64()
+    }
+
+    #[getter]
+    fn max_violation(&self) -> Option<f64> {
+        self.field("max_violation").as_f64()
+    }
+
+    /// The CoM `c(t)` (m).
+    fn curve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.evaluate(py, t, 0)
+    }
+
+    /// Its velocity `dc/dt (t)` (m/s).
+    fn dcurve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.evaluate(py, t, 1)
+    }
+
+    /// Its acceleration `d2c/dt2 (t)` (m/s^2).
+    fn ddcurve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.evaluate(py, t, 2)
+    }
+
+    /// The answer as `croc solve --json` prints it.
+    fn to_json(&self) -> String {
+        self.report.to_string()
+    }
+
+    fn __repr__(&self) -> String {
+        match (self.cost(), self.feasible()) {
+            (Some(cost), true) => format!(
+                "Solution({}, durations {:?}, cost {cost:e})",
+                self.status(),
+                floats(self.field("durations"))
+            ),
+            _ => format!(
+                "Solution({}, durations {:?})",
+                self.status(),
+                floats(self.field("durations"))
+            ),
+        }
+    }
+}

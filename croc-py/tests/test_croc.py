@@ -1,0 +1,224 @@
+"""The Python package against the `croc` command and against independent
+computations (finite differences, the cone's own generators)."""
+
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tomllib
+
+import numpy as np
+import pytest
+
+import croc
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCENARIOS = sorted((ROOT / "croc-cli" / "scenarios").glob("*.toml"))
+
+
+@pytest.fixture(scope="session")
+def croc_bin():
+    """The `croc` command: $CROC_BIN, else built here."""
+    given = os.environ.get("CROC_BIN")
+    if given:
+        return given
+    subprocess.run(
+        ["cargo", "build", "--release", "-q", "-p", "croc-cli"], cwd=ROOT, check=True
+    )
+    return str(ROOT / "target" / "release" / "croc")
+
+
+def cli(croc_bin, *args):
+    return subprocess.run([croc_bin, *args], capture_output=True, text=True, cwd=ROOT)
+
+
+def test_the_shipped_scenarios_are_here():
+    assert len(SCENARIOS) >= 11
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
+def test_every_shipped_scenario_answers_as_the_command_does(croc_bin, path):
+    expected = json.loads(cli(croc_bin, "solve", "--json", str(path)).stdout)
+    answer = croc.solve(croc.Scenario.load(path))
+    # The same object, byte for byte (the command's JSON has no timing).
+    assert json.loads(answer.to_json()) == expected
+    assert answer.status == expected["status"]
+    assert answer.feasible == (expected["status"] == "feasible")
+    assert list(answer.durations) == expected["durations"]
+    if answer.feasible:
+        np.testing.assert_array_equal(answer.free_point, expected["free_point"])
+        np.testing.assert_array_equal(
+            answer.control_points, expected["curve"]["control_points"]
+        )
+        assert answer.cost == expected["cost"]
+        assert answer.margin == expected["margin"]
+        assert len(answer.phases) == len(expected["phases"])
+        assert answer.certificate is None
+    else:
+        assert answer.free_point is None
+        assert answer.control_points.shape == (0, 3)
+        assert answer.certificate == expected["certificate"]
+        with pytest.raises(ValueError, match="no curve"):
+            answer.curve(0.0)
+
+
+def test_a_scenario_is_the_same_from_a_file_toml_json_a_dict_and_keywords():
+    path = ROOT / "croc-cli" / "scenarios" / "walking_step.toml"
+    table = tomllib.loads(path.read_text())
+    reference = croc.solve(croc.Scenario.load(path)).to_json()
+    for scenario in [
+        croc.Scenario.from_toml(path.read_text()),
+        croc.Scenario.from_json(json.dumps(table)),
+        croc.Scenario.from_dict(table),
+        croc.Scenario(**table),
+        croc.Scenario(),  # the shipped walking step
+    ]:
+        assert croc.solve(scenario).to_json() == reference
+        assert scenario.kind == "transition"
+        assert scenario.phases == 3
+        assert scenario.variant == "c0_dc0_ddc0_ddc1_dc1_c1"
+
+
+def test_numpy_values_round_trip():
+    path = ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml"
+    table = tomllib.loads(path.read_text())
+    with_arrays = json.loads(json.dumps(table))
+    with_arrays["init"]["c"] = np.array(table["init"]["c"])
+    with_arrays["init"]["dc"] = np.asarray(table["init"]["dc"], dtype=np.float64)
+    with_arrays["robot"]["mass"] = np.float64(table["robot"]["mass"])
+    a = croc.solve(croc.Scenario.from_dict(with_arrays))
+    b = croc.solve(croc.Scenario.load(path))
+    assert a.to_json() == b.to_json()
+    assert a.free_point.dtype == np.float64 and a.free_point.shape == (3,)
+    assert a.control_points.dtype == np.float64
+    assert a.control_points.shape == (len(a.control_points), 3)
+    # The answer's own arrays round-trip into a new scenario's values.
+    again = json.loads(json.dumps(table))
+    again["init"]["c"] = a.curve(0.0)
+    assert croc.solve(croc.Scenario.from_dict(again)).to_json() == b.to_json()
+
+
+@pytest.mark.parametrize(
+    "edit, field",
+    [
+        (lambda t: t["robot"].update(mass=-1.0), "robot.mass"),
+        (lambda t: t["problem"].update(durations=[[0.3, -0.3, 0.3]]), "problem.durations[0][1]"),
+        (lambda t: t["phase"][1]["contacts"][0].update(mu=0.0), "phase[1].contacts[0].mu"),
+        (lambda t: t["problem"].update(cost="fastest"), "problem.cost"),
+    ],
+)
+def test_a_bad_field_raises_scenario_error_naming_it_as_the_command_does(
+    croc_bin, tmp_path, edit, field
+):
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
+    edit(table)
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(table))
+    run = cli(croc_bin, "solve", str(bad))
+    assert run.returncode == 2 and run.stdout == ""
+    with pytest.raises(croc.ScenarioError) as from_file:
+        croc.Scenario.load(bad)
+    assert isinstance(from_file.value, ValueError)
+    assert from_file.value.field == field
+    assert run.stderr.strip() == f"croc: {from_file.value}"
+    with pytest.raises(croc.ScenarioError) as from_dict:
+        croc.Scenario.from_dict(table)
+    assert from_dict.value.field == field
+    assert str(from_dict.value) == str(from_file.value)
+
+
+def test_values_json_cannot_hold_are_a_type_error():
+    with pytest.raises(TypeError, match="not a scenario value"):
+        croc.Scenario.from_dict({"schema": 1, "robot": {"mass": object()}})
+
+
+def test_the_curve_and_its_derivatives_agree_with_finite_differences():
+    answer = croc.solve(croc.Scenario())
+    assert answer.feasible
+    T = answer.duration
+    t = np.linspace(0.01, T - 0.01, 101)
+    h = 1e-5
+    c, dc, ddc = answer.curve(t), answer.dcurve(t), answer.ddcurve(t)
+    assert c.shape == dc.shape == ddc.shape == (101, 3)
+    np.testing.assert_allclose(dc, (answer.curve(t + h) - answer.curve(t - h)) / (2 * h), atol=1e-6)
+    np.testing.assert_allclose(ddc, (answer.dcurve(t + h) - answer.dcurve(t - h)) / (2 * h), atol=1e-5)
+    # The boundary conditions of the walking step: start and end at rest.
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
+    np.testing.assert_allclose(answer.curve(0.0), table["init"]["c"], atol=1e-12)
+    np.testing.assert_allclose(answer.curve(T), table["goal"]["c"], atol=1e-12)
+    np.testing.assert_allclose(answer.dcurve(0.0), [0, 0, 0], atol=1e-12)
+    # Each phase's piece is the curve on its span.
+    for piece in answer.phases:
+        points = piece["control_points"]
+        np.testing.assert_allclose(points[0], answer.curve(piece["t_min"]), atol=1e-12)
+        np.testing.assert_allclose(points[-1], answer.curve(piece["t_max"]), atol=1e-12)
+    with pytest.raises(ValueError, match="outside"):
+        answer.curve(T + 0.1)
+    with pytest.raises(ValueError, match="outside"):
+        answer.ddcurve(np.array([0.0, -0.5]))
+
+
+def test_the_cone_contains_its_generators_and_has_the_fixture_facets():
+    def foot(center):
+        return {
+            "rectangle": {"center": center, "normal": [0.0, 0.0, 1.0], "length": 0.2172, "width": 0.138},
+            "mu": 0.5,
+        }
+
+    H, h, G = croc.cone([foot([0.3, 0.1, 0.0]), foot([0.0, -0.1, 0.0])])
+    assert H.shape == (38, 6) and h.shape == (38,) and G.shape == (6, 32)
+    np.testing.assert_allclose(np.linalg.norm(H, axis=1), 1.0, atol=1e-12)
+    assert (H @ G <= 1e-9).all()
+    # Each generator is tight on some facet (the cone is no larger than needed).
+    assert (np.abs(H @ G).min(axis=0) <= 1e-9).all()
+    H1, _, G1 = croc.cone([foot([0.0, 0.0, 0.0])])
+    assert H1.shape == (16, 6) and G1.shape == (6, 16)
+    with pytest.raises(croc.ScenarioError) as bad:
+        croc.cone([{"point": {"position": [0, 0, 0], "normal": [0, 0, 0]}, "mu": 0.5}])
+    assert bad.value.field.startswith("contacts[0]")
+
+
+def capture(speed):
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
+    table["init"]["dc"] = [float(speed), 0.0, 0.0]
+    return croc.Scenario.from_dict(table)
+
+
+def test_a_batch_of_a_thousand_answers_as_one_by_one_on_any_number_of_threads():
+    speeds = np.linspace(0.0, 3.0, 1000)
+    scenarios = [capture(v) for v in speeds]
+    answers = croc.solve_all(scenarios)
+    assert len(answers) == 1000
+    statuses = [a.status for a in answers]
+    # Slow captures succeed, fast ones do not: both kinds are in the batch.
+    assert statuses[0] == "feasible" and statuses[-1] == "infeasible"
+    one_thread = croc.solve_all(scenarios, threads=1)
+    assert [a.to_json() for a in one_thread] == [a.to_json() for a in answers]
+    for i in range(0, 1000, 97):
+        assert croc.solve(scenarios[i]).to_json() == answers[i].to_json()
+
+
+def test_a_batch_names_the_scenario_that_cannot_be_solved():
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
+    good = croc.Scenario.from_dict(table)
+    # Coinciding corners: valid fields, but no cone.
+    table["phase"][0]["contacts"][0]["rectangle"].update(length=1e-12, width=1e-12)
+    bad = croc.Scenario.from_dict(table)
+    with pytest.raises(croc.ScenarioError) as e:
+        croc.solve_all([good, good, bad])
+    assert e.value.field.startswith("scenarios[2].phase[0].contacts")
+
+
+def test_the_readme_python_example_runs():
+    readme = (ROOT / "README.md").read_text()
+    blocks = readme.split("```python\n")[1:]
+    assert blocks, "README.md has no Python example"
+    for block in blocks:
+        code = block.split("```", 1)[0]
+        run = subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True, text=True, cwd=ROOT,
+        )
+        assert run.returncode == 0, run.stderr
+        assert "robot.mass | robot.mass: must be positive" in run.stdout
