@@ -413,14 +413,15 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
         return kind;
     }
     let (t1, t2) = tangents(n);
-    // Plane coordinates of the kind's points, sorted by (x, y).
-    let mut at = [(F::ZERO, F::ZERO, 0usize); MAX_POINTS];
+    // The kind's points by index (a byte each, their plane coordinates
+    // recomputed where needed: the stack budgets are tight).
+    let mut at = [0u8; MAX_POINTS];
     let mut len = 0;
     let (mut low, mut high, mut size) = (F::ZERO, F::ZERO, F::ONE);
     for (i, (p, _, _)) in all.iter().enumerate() {
-        if kind & point_bit(i) == 0 {
+        let (Ok(index), true) = (u8::try_from(i), kind & point_bit(i) != 0) else {
             continue;
-        }
+        };
         let height = dot3(*p, n);
         (low, high) = if len == 0 {
             (height, height)
@@ -429,7 +430,7 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
         };
         size = size.max(norm3(*p));
         if let Some(slot) = at.get_mut(len) {
-            *slot = (dot3(*p, t1), dot3(*p, t2), i);
+            *slot = index;
             len += 1;
         }
     }
@@ -441,11 +442,18 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
     let Some(at) = at.get_mut(..len) else {
         return kind;
     };
-    // Insertion sort: a few dozen points at most.
+    let xy = |i: u8| {
+        all.get(usize::from(i))
+            .map(|(p, _, _)| (dot3(*p, t1), dot3(*p, t2)))
+    };
+    // Insertion sort by (x, y): a few dozen points at most.
     for k in 1..at.len() {
         let mut j = k;
         while j > 0 {
-            let (Some(a), Some(b)) = (at.get(j - 1).copied(), at.get(j).copied()) else {
+            let (Some(a), Some(b)) = (at.get(j - 1), at.get(j)) else {
+                break;
+            };
+            let (Some(a), Some(b)) = (xy(*a), xy(*b)) else {
                 break;
             };
             if a.0 < b.0 || (a.0 == b.0 && a.1 <= b.1) {
@@ -457,38 +465,37 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
             j -= 1;
         }
     }
+    let at: &[u8] = at;
     // `b` turns left of `o -> a` by more than rounding (an area of
     // `tolerance * size`).
-    let left = |o: (F, F, usize), a: (F, F, usize), b: (F, F, usize)| {
-        let cross = (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
-        greater(cross, tolerance * size)
+    let left = |o: u8, a: u8, b: u8| match (xy(o), xy(a), xy(b)) {
+        (Some(o), Some(a), Some(b)) => {
+            let cross = (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
+            greater(cross, tolerance * size)
+        }
+        _ => true,
     };
     let mut hull = 0u32;
-    // Lower chain left to right, then upper chain right to left; the chain
-    // holds positions in `at` (a byte each: the stack budgets are tight).
-    let point = |k: u8| at.get(usize::from(k)).copied();
+    // Lower chain left to right, then upper chain right to left.
     for forward in [true, false] {
         let mut chain = [0u8; MAX_POINTS];
         let mut top = 0;
         for k in 0..at.len() {
-            let index = if forward { k } else { at.len() - 1 - k };
-            let (Ok(index), Some(q)) = (u8::try_from(index), at.get(index).copied()) else {
-                break;
-            };
+            let position = if forward { k } else { at.len() - 1 - k };
+            let Some(&q) = at.get(position) else { break };
             while top >= 2 {
-                let (o, a) = (chain.get(top - 2).copied(), chain.get(top - 1).copied());
-                match (o.and_then(point), a.and_then(point)) {
-                    (Some(o), Some(a)) if !left(o, a, q) => top -= 1,
+                match (chain.get(top - 2), chain.get(top - 1)) {
+                    (Some(&o), Some(&a)) if !left(o, a, q) => top -= 1,
                     _ => break,
                 }
             }
             if let Some(slot) = chain.get_mut(top) {
-                *slot = index;
+                *slot = q;
                 top += 1;
             }
         }
-        for (_, _, i) in chain.iter().take(top).filter_map(|k| point(*k)) {
-            hull |= point_bit(i);
+        for i in chain.iter().take(top) {
+            hull |= point_bit(usize::from(*i));
         }
     }
     hull
