@@ -42,6 +42,7 @@ fn row_kind(kind: RowKind) -> &'static str {
 fn formulation_json(f: Formulation<f64>) -> Value {
     match f {
         Formulation::Continuous => json!("continuous"),
+        Formulation::Subdivided(k) => json!({ "continuous": { "subdivisions": k } }),
         Formulation::PointsPerPhase(k) => json!({ "discretized": { "points_per_phase": k } }),
         Formulation::TimeStep(dt) => json!({ "discretized": { "time_step": dt } }),
     }
@@ -135,6 +136,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     let mut out = String::new();
     let formulation = match s.formulation {
         Formulation::Continuous => "continuous".to_string(),
+        Formulation::Subdivided(k) => format!("continuous, {k} sub-pieces per phase"),
         Formulation::PointsPerPhase(k) => format!("discretized, {k} points per phase"),
         Formulation::TimeStep(dt) => format!("discretized, time step {dt} s"),
     };

@@ -11,7 +11,7 @@ use std::path::Path;
 
 use croc_kernel::cone::Orientation;
 use croc_kernel::limits::{self, Range};
-use croc_kernel::problem::{Cost, Formulation, ProblemKind, Region, State};
+use croc_kernel::problem::{Cost, Formulation, ProblemKind, Region, State, MAX_SUBDIVISIONS};
 use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId};
 
 /// The schema version this command reads.
@@ -220,10 +220,18 @@ mod raw {
         pub tolerance: Option<f64>,
     }
 
+    /// `{ discretized = { ... } }` or `{ continuous = { ... } }`.
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct Discretized {
-        pub discretized: Sampling,
+        pub discretized: Option<Sampling>,
+        pub continuous: Option<Pieces>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Pieces {
+        pub subdivisions: usize,
     }
 
     #[derive(Deserialize)]
@@ -720,9 +728,23 @@ fn formulation(
         Some(raw::NameOr::Name(n)) if n == "continuous" => Ok(Formulation::Continuous),
         Some(raw::NameOr::Name(n)) => Err(ScenarioError::new(
             "problem.formulation",
-            format!("unknown formulation `{n}` (\"continuous\" or {{ discretized = {{ ... }} }})"),
+            format!("unknown formulation `{n}` (\"continuous\", {{ continuous = {{ subdivisions = k }} }} or {{ discretized = {{ ... }} }})"),
         )),
-        Some(raw::NameOr::Table(raw::Discretized { discretized: s })) => {
+        Some(raw::NameOr::Table(raw::Discretized {
+            discretized: None,
+            continuous: Some(raw::Pieces { subdivisions }),
+        })) => match *subdivisions {
+            1 => Ok(Formulation::Continuous),
+            k if (1..=MAX_SUBDIVISIONS).contains(&k) => Ok(Formulation::Subdivided(k)),
+            _ => Err(ScenarioError::new(
+                "problem.formulation.continuous.subdivisions",
+                format!("1 to {MAX_SUBDIVISIONS} sub-pieces per phase"),
+            )),
+        },
+        Some(raw::NameOr::Table(raw::Discretized {
+            discretized: Some(s),
+            continuous: None,
+        })) => {
             match (s.points_per_phase, s.time_step) {
                 (Some(k), None) if k >= 2 => Ok(Formulation::PointsPerPhase(k)),
                 (Some(_), None) => Err(ScenarioError::new(
@@ -740,6 +762,10 @@ fn formulation(
                 )),
             }
         }
+        Some(raw::NameOr::Table(_)) => Err(ScenarioError::new(
+            "problem.formulation",
+            "needs exactly one of `continuous` or `discretized`",
+        )),
     }
 }
 

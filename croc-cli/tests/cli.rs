@@ -285,6 +285,16 @@ fn bad_files_exit_2_naming_the_field() {
             "[[phase]]   # single support on the left foot\nflight = false\ncontacts",
             "phase[1]: needs exactly one of `contacts`, `cone` or `flight = true`",
         ),
+        (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { subdivisions = 0 } }",
+            "problem.formulation.continuous.subdivisions: 1 to 64 sub-pieces per phase",
+        ),
+        (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { subdivisions = 2 }, discretized = { points_per_phase = 3 } }",
+            "problem.formulation: needs exactly one of `continuous` or `discretized`",
+        ),
     ];
     for (from, to, needle) in cases {
         let (code, stdout, stderr) = malformed(|t| t.replacen(from, to, 1), "bad.toml");
@@ -635,4 +645,38 @@ fn nearly_dependent_sampled_rows_give_a_valid_certificate() {
     assert_eq!((code, v["status"].as_str().unwrap()), (1, "infeasible"));
     assert!(v["certificate"]["residual"].as_f64().unwrap() < 1e-12);
     assert!(v["certificate"]["gap"].as_f64().unwrap() < -1e-3);
+}
+
+#[test]
+fn sub_pieces_per_phase_are_a_formulation_of_their_own() {
+    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let solve = |formulation: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("walking.toml");
+        std::fs::write(
+            &path,
+            text.replacen("formulation = \"continuous\"", formulation, 1),
+        )
+        .unwrap();
+        let (code, v) = solve_json(&path);
+        assert_eq!(code, 0, "{v}");
+        v
+    };
+    let one = solve("formulation = { continuous = { subdivisions = 1 } }");
+    let plain = solve("formulation = \"continuous\"");
+    // One sub-piece is the continuous formulation, reported as such.
+    assert_eq!(one, plain);
+    let four = solve("formulation = { continuous = { subdivisions = 4 } }");
+    assert_eq!(
+        four["formulation"],
+        serde_json::json!({ "continuous": { "subdivisions": 4 } })
+    );
+    assert_eq!(four["status"], "feasible");
+    // Four times the rows before degenerate ones are dropped.
+    assert_eq!(
+        four["workspace_rows"].as_u64(),
+        plain["workspace_rows"].as_u64().map(|r| 4 * r)
+    );
+    // The cheaper curve the larger feasible set allows, never a dearer one.
+    assert!(four["cost"].as_f64().unwrap() <= plain["cost"].as_f64().unwrap() * (1.0 + 1e-9));
 }

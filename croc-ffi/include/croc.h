@@ -44,6 +44,10 @@
 // `CrocProblem*.formulation`: a sample every `time_step` seconds.
 #define CROC_FORMULATION_TIME_STEP 2
 
+// `CrocProblem*.formulation`: continuous on `subdivisions` sub-pieces per
+// phase (1 to 64; `k` times the rows, less conservative as `k` grows).
+#define CROC_FORMULATION_SUBDIVIDED 3
+
 // `CrocProblem*.cost`: feasibility only.
 #define CROC_COST_NONE 0
 
@@ -200,6 +204,8 @@ typedef struct {
   size_t points_per_phase;
   // Seconds between samples (`CROC_FORMULATION_TIME_STEP`).
   float time_step;
+  // Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
+  size_t subdivisions;
   // `CROC_COST_*`.
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
@@ -371,6 +377,8 @@ typedef struct {
   size_t points_per_phase;
   // Seconds between samples (`CROC_FORMULATION_TIME_STEP`).
   double time_step;
+  // Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
+  size_t subdivisions;
   // `CROC_COST_*`.
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.

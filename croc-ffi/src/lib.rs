@@ -69,6 +69,9 @@ pub const CROC_FORMULATION_CONTINUOUS: u32 = 0;
 pub const CROC_FORMULATION_POINTS_PER_PHASE: u32 = 1;
 /// `CrocProblem*.formulation`: a sample every `time_step` seconds.
 pub const CROC_FORMULATION_TIME_STEP: u32 = 2;
+/// `CrocProblem*.formulation`: continuous on `subdivisions` sub-pieces per
+/// phase (1 to 64; `k` times the rows, less conservative as `k` grows).
+pub const CROC_FORMULATION_SUBDIVIDED: u32 = 3;
 
 /// `CrocProblem*.cost`: feasibility only.
 pub const CROC_COST_NONE: u32 = 0;
@@ -227,6 +230,8 @@ pub struct CrocProblem<F> {
     pub points_per_phase: usize,
     /// Seconds between samples (`CROC_FORMULATION_TIME_STEP`).
     pub time_step: F,
+    /// Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
+    pub subdivisions: usize,
     /// `CROC_COST_*`.
     pub cost: u32,
     /// The target of `CROC_COST_END_TARGET`.
@@ -615,6 +620,7 @@ fn kernel_problem<'a, F: Real>(
         CROC_FORMULATION_CONTINUOUS => Formulation::Continuous,
         CROC_FORMULATION_POINTS_PER_PHASE => Formulation::PointsPerPhase(p.points_per_phase),
         CROC_FORMULATION_TIME_STEP => Formulation::TimeStep(p.time_step),
+        CROC_FORMULATION_SUBDIVIDED => Formulation::Subdivided(p.subdivisions),
         _ => return Err(choice("formulation")),
     };
     let cost = match p.cost {

@@ -151,6 +151,10 @@ pub fn random_case(rng: &mut ChaCha8Rng, index: usize) -> Case {
         .collect();
     let variant = fitting[rng.gen_range(0..fitting.len())];
     let formulation = match index % 3 {
+        // Every other continuous case (3, 9, 15, ...) on two sub-pieces per phase (chosen
+        // by the index, not the generator, so the cases stay those of
+        // earlier runs but for their formulation).
+        0 if index % 6 == 3 => Formulation::Subdivided(2),
         0 => Formulation::Continuous,
         1 => Formulation::PointsPerPhase(rng.gen_range(2..8)),
         _ => Formulation::TimeStep(rng.gen_range(0.05..0.3)),

@@ -774,9 +774,11 @@ pub fn problem_input(u: &mut Unstructured<'_>) -> ProblemInput {
     let phases: Vec<PhaseInput> = (0..count).map(|_| phase(u)).collect();
     let start = state(u);
     let goal = state(u);
-    let formulation = match byte(u) % 4 {
+    let formulation = match byte(u) % 5 {
         0 | 1 => Formulation::Continuous,
-        2 => Formulation::PointsPerPhase(pick(u, 12)),
+        // 0 and past 64 are bad input.
+        2 => Formulation::Subdivided(pick(u, 70)),
+        3 => Formulation::PointsPerPhase(pick(u, 12)),
         _ => Formulation::TimeStep(float(u)),
     };
     let cost = match byte(u) % 5 {
@@ -882,6 +884,7 @@ fn solve_in<F: FuzzReal>(
         goal: st(input.goal),
         formulation: match input.formulation {
             Formulation::Continuous => Formulation::Continuous,
+            Formulation::Subdivided(k) => Formulation::Subdivided(k),
             Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
             Formulation::TimeStep(dt) => Formulation::TimeStep(to(dt)),
         },

@@ -121,6 +121,7 @@ pub fn cone_f32(contacts: &[ContactSpec]) -> Option<Vec<[f32; 6]>> {
 pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
     match f {
         Formulation::Continuous => Formulation::Continuous,
+        Formulation::Subdivided(k) => Formulation::Subdivided(k),
         Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
         Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
     }

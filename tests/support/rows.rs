@@ -124,15 +124,35 @@ fn curve_data(p: &Problem<'_, f64>, durations: &[f64], y: [f64; 3]) -> Vec<Phase
         };
         let span = (to - from) * total;
         out.push(match p.formulation {
-            Formulation::Continuous => {
-                let c = sub_curve(&points, from, to);
-                let dc = derivative(&c, span);
-                let ddc = derivative(&dc, span);
-                let w = bezier_fit(p.variant.info().wrench_degree, |u| {
-                    let s = from + (to - from) * u;
-                    wrench(bezier(&points, s), bezier(&ddp, s), p.gravity)
-                });
-                PhaseData { c, dc, ddc, w }
+            Formulation::Continuous | Formulation::Subdivided(_) => {
+                // The control points of each sub-piece, one after another
+                // (the kernel numbers them so).
+                let pieces = match p.formulation {
+                    Formulation::Subdivided(k) => k,
+                    _ => 1,
+                };
+                let mut data = PhaseData {
+                    c: vec![],
+                    dc: vec![],
+                    ddc: vec![],
+                    w: vec![],
+                };
+                for q in 0..pieces {
+                    let a = from + (to - from) * q as f64 / pieces as f64;
+                    let b = from + (to - from) * (q + 1) as f64 / pieces as f64;
+                    let c = sub_curve(&points, a, b);
+                    let dc = derivative(&c, span / pieces as f64);
+                    let ddc = derivative(&dc, span / pieces as f64);
+                    let w = bezier_fit(p.variant.info().wrench_degree, |u| {
+                        let s = a + (b - a) * u;
+                        wrench(bezier(&points, s), bezier(&ddp, s), p.gravity)
+                    });
+                    data.c.extend(c);
+                    data.dc.extend(dc);
+                    data.ddc.extend(ddc);
+                    data.w.extend(w);
+                }
+                data
             }
             _ => {
                 let s = sample_fractions(p, durations, phase);
@@ -325,12 +345,18 @@ pub fn rebuild_all(p: &Problem<'_, f64>, durations: &[f64]) -> Vec<Rebuilt> {
     let mut out = Vec::new();
     for (i, ph) in p.phases.iter().enumerate() {
         let (w_points, c_points, dc_points, ddc_points) = match p.formulation {
-            Formulation::Continuous => (
-                info.wrench_degree + 1,
-                info.degree + 1,
-                info.degree,
-                info.degree.saturating_sub(1).max(1),
-            ),
+            Formulation::Continuous | Formulation::Subdivided(_) => {
+                let k = match p.formulation {
+                    Formulation::Subdivided(k) => k,
+                    _ => 1,
+                };
+                (
+                    k * (info.wrench_degree + 1),
+                    k * (info.degree + 1),
+                    k * info.degree,
+                    k * info.degree.saturating_sub(1).max(1),
+                )
+            }
             _ => {
                 let n = sample_fractions(p, durations, i).len();
                 (n, n, n, n)

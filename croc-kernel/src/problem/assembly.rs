@@ -503,6 +503,15 @@ enum Wrenches<'v, F> {
     General(&'v [AffineWrench<F>]),
 }
 
+impl<F> Wrenches<'_, F> {
+    fn len(&self) -> usize {
+        match self {
+            Wrenches::Forms(w) => w.len(),
+            Wrenches::General(w) => w.len(),
+        }
+    }
+}
+
 impl RowOrigin {
     fn at(phase: usize, kind: RowKind, point: usize) -> RowOrigin {
         RowOrigin {
@@ -725,31 +734,48 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
         .iter()
         .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)));
     match p.formulation {
-        Formulation::Continuous => {
+        Formulation::Continuous | Formulation::Subdivided(_) => {
+            let pieces = subdivisions(p.formulation);
             for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
-                // The piece is cut in place, in the workspace: a wrench
-                // curve is a kilobyte or two, too much to copy on the stack.
-                let w = if structured {
-                    scratch.form_piece = scratch.forms;
-                    scratch.form_piece.restrict(*from, *to);
-                    Wrenches::Forms(&scratch.form_piece)
-                } else {
-                    scratch.piece = scratch.w;
-                    scratch.piece.restrict(*from, *to);
-                    Wrenches::General(&scratch.piece)
-                };
-                let (cp, dcp, ddcp) = (
-                    c.segment(*from, *to),
-                    dc.segment(*from, *to),
-                    ddc.segment(*from, *to),
-                );
-                let at = PointConstraints {
-                    w,
-                    c: &cp,
-                    dc: &dcp,
-                    ddc: &ddcp,
-                };
-                phase_rows(p, i, &at, &scales, asm);
+                for piece in 0..pieces {
+                    let (a, b) = sub_span(*from, *to, piece, pieces);
+                    let before = asm.rows.len;
+                    // The piece is cut in place, in the workspace: a wrench
+                    // curve is a kilobyte or two, too much to copy on the stack.
+                    let w = if structured {
+                        scratch.form_piece = scratch.forms;
+                        scratch.form_piece.restrict(a, b);
+                        Wrenches::Forms(&scratch.form_piece)
+                    } else {
+                        scratch.piece = scratch.w;
+                        scratch.piece.restrict(a, b);
+                        Wrenches::General(&scratch.piece)
+                    };
+                    let (cp, dcp, ddcp) = (c.segment(a, b), dc.segment(a, b), ddc.segment(a, b));
+                    let at = PointConstraints {
+                        w,
+                        c: &cp,
+                        dc: &dcp,
+                        ddc: &ddcp,
+                    };
+                    phase_rows(p, i, &at, &scales, asm);
+                    if piece > 0 {
+                        // Points are numbered through the phase's
+                        // sub-pieces: piece `q`'s point `i` of a family of
+                        // `n` points per piece is `q n + i`.
+                        let counts = PieceCounts {
+                            w: at.w.len(),
+                            c: cp.len(),
+                            dc: dcp.len(),
+                            ddc: ddcp.len(),
+                        };
+                        for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
+                            let stride = counts.of(o.kind).saturating_mul(piece);
+                            o.point = u16::try_from(usize::from(o.point).saturating_add(stride))
+                                .unwrap_or(u16::MAX);
+                        }
+                    }
+                }
             }
         }
         Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
@@ -786,6 +812,48 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     }
 }
 
+/// Sub-pieces per phase of a continuous formulation (1 otherwise).
+fn subdivisions<F>(f: Formulation<F>) -> usize {
+    match f {
+        Formulation::Subdivided(k) => k.max(1),
+        _ => 1,
+    }
+}
+
+/// Sub-piece `piece` of `pieces` of the span `[from, to]` (the last ends
+/// at exactly `to`).
+fn sub_span<F: Real>(from: F, to: F, piece: usize, pieces: usize) -> (F, F) {
+    if pieces <= 1 {
+        return (from, to);
+    }
+    let at = |q: usize| from + (to - from) * (F::from_usize(q) / F::from_usize(pieces));
+    let end = if piece + 1 >= pieces {
+        to
+    } else {
+        at(piece + 1)
+    };
+    (at(piece), end)
+}
+
+/// Control points per sub-piece of each constraint family.
+struct PieceCounts {
+    w: usize,
+    c: usize,
+    dc: usize,
+    ddc: usize,
+}
+
+impl PieceCounts {
+    fn of(&self, kind: RowKind) -> usize {
+        match kind {
+            RowKind::Dynamic => self.w,
+            RowKind::Kinematic | RowKind::Region => self.c,
+            RowKind::Velocity => self.dc,
+            RowKind::Acceleration | RowKind::Flight => self.ddc,
+        }
+    }
+}
+
 /// Evaluation points in phase `i`: the samples, both ends included.
 /// `PointsPerPhase(k)` takes `k` evenly spaced ones; `TimeStep(dt)` the
 /// phase's start, every `dt` after it and the phase's end.
@@ -795,7 +863,7 @@ fn samples_in_phase<F: Real, V: Variant>(
     i: usize,
 ) -> usize {
     match p.formulation {
-        Formulation::Continuous => p.variant.info().wrench_degree + 1,
+        Formulation::Continuous | Formulation::Subdivided(_) => p.variant.info().wrench_degree + 1,
         Formulation::PointsPerPhase(k) => k,
         Formulation::TimeStep(dt) => time_steps(durations.get(i).copied(), dt).saturating_add(1),
     }
@@ -843,6 +911,8 @@ fn sample_fraction<F: Real, V: Variant>(
 pub enum Sampling {
     /// The continuous formulation: every control point of the phase's pieces.
     Continuous,
+    /// The continuous formulation on this many sub-pieces per phase.
+    Subdivided(usize),
     /// This many samples in the phase (`PointsPerPhase(k)`: `k`;
     /// `TimeStep(dt)` over a duration `d`: `ceil(d / dt) + 1`).
     Samples(usize),
@@ -887,9 +957,19 @@ pub const fn rows_for(shape: &Shape<'_>) -> usize {
         // Continuous: w has wrench_degree + 1 points, c degree + 1, dc
         // degree, ddc degree - 1 (one point, zero, for a line).
         let (w_points, c_points, dc_points, ddc_points) = match phase.sampling {
-            Sampling::Continuous => {
+            Sampling::Continuous | Sampling::Subdivided(_) => {
+                // Per sub-piece, times the sub-pieces.
+                let k = match phase.sampling {
+                    Sampling::Subdivided(k) => k,
+                    _ => 1,
+                };
                 let ddc = if n > 1 { n - 1 } else { 1 };
-                (shape.variant.wrench_degree + 1, n + 1, n, ddc)
+                (
+                    (shape.variant.wrench_degree + 1).saturating_mul(k),
+                    (n + 1).saturating_mul(k),
+                    n.saturating_mul(k),
+                    ddc.saturating_mul(k),
+                )
             }
             Sampling::Samples(k) => (k, k, k, k),
         };
@@ -935,6 +1015,7 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
             kinematic_rows: ph.kinematics.map_or(0, |k| k.rows.len()),
             sampling: match problem.formulation {
                 Formulation::Continuous => Sampling::Continuous,
+                Formulation::Subdivided(k) => Sampling::Subdivided(k),
                 _ => Sampling::Samples(samples_in_phase(problem, durations, i)),
             },
         };

@@ -149,12 +149,23 @@ pub enum Formulation<F> {
     /// Every control point of every per-phase piece of `w`, `c` and `ddc`:
     /// feasible means feasible for all `t` (convex hull property).
     Continuous,
+    /// The continuous formulation with each phase's piece cut by de
+    /// Casteljau into this many equal sub-pieces (1 is [`Self::Continuous`]),
+    /// every control point of every sub-piece constrained. Still sufficient
+    /// for every `t`, and less conservative as the count grows: a
+    /// sub-piece's control points are convex combinations of its parent's,
+    /// so whatever `k` accepts, `2 k` accepts too. It costs `k` times the
+    /// rows. At most [`MAX_SUBDIVISIONS`].
+    Subdivided(usize),
     /// This many samples per phase, both ends included (at least 2).
     PointsPerPhase(usize),
     /// Samples at the phase's start and every `dt` seconds after it, plus
     /// the phase's end (so the last interval may be shorter than `dt`).
     TimeStep(F),
 }
+
+/// Most sub-pieces per phase [`Formulation::Subdivided`] takes.
+pub const MAX_SUBDIVISIONS: usize = 64;
 
 /// What to minimise among feasible curves.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -286,7 +297,8 @@ pub enum ProblemError {
     },
     /// A row list and its right-hand side differ in length (phase index).
     RowLengthMismatch(usize),
-    /// `points_per_phase < 2` or `time_step <= 0`.
+    /// `points_per_phase < 2`, `time_step <= 0`, or subdivisions outside
+    /// `1..=MAX_SUBDIVISIONS`.
     BadSampling,
     /// A velocity or acceleration bound `<= 0` (which one).
     NonPositiveBound(&'static str),
@@ -353,9 +365,10 @@ impl core::fmt::Display for ProblemError {
             ProblemError::RowLengthMismatch(i) => {
                 write!(f, "phase {i}: rows and right-hand side differ in length")
             }
-            ProblemError::BadSampling => {
-                f.write_str("sampling needs >= 2 points per phase or a positive time step")
-            }
+            ProblemError::BadSampling => f.write_str(
+                "sampling needs >= 2 points per phase, a positive time step, \
+                     or 1 to 64 subdivisions per phase",
+            ),
             ProblemError::NonPositiveBound(what) => write!(f, "{what} must be positive"),
             ProblemError::NoDurations => f.write_str("no duration combination to try"),
             ProblemError::CostNeedsFreeEnd => {

@@ -164,6 +164,7 @@ pub(super) fn validate<F: Real, V: Variant>(
     }
     match p.formulation {
         Formulation::Continuous => Ok(()),
+        Formulation::Subdivided(k) if (1..=super::MAX_SUBDIVISIONS).contains(&k) => Ok(()),
         Formulation::PointsPerPhase(k) if k >= 2 => Ok(()),
         Formulation::TimeStep(dt) if greater(dt, F::ZERO) && dt.is_finite() => {
             check_range(&[dt], Range::positive(d_min, d_max), "time_step")
