@@ -22,8 +22,6 @@ use clap::{Parser, Subcommand};
 use croc_cli::{batch, plot, report, run, scenario, verify};
 use croc_kernel::problem::Status;
 
-/// The scenario `croc solve` runs without a file: a flat-ground walking step.
-
 #[derive(Parser)]
 #[command(
     name = "croc",

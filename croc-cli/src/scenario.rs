@@ -208,7 +208,7 @@ mod raw {
     pub struct Problem {
         pub kind: String,
         pub constraints: Vec<String>,
-        pub formulation: Option<NameOr<Discretized>>,
+        pub formulation: Option<NameOr<FormulationTable>>,
         pub cost: Option<NameOr<EndTarget>>,
         pub durations: Vec<Vec<f64>>,
         pub search: Option<String>,
@@ -223,7 +223,7 @@ mod raw {
     /// `{ discretized = { ... } }` or `{ continuous = { ... } }`.
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
-    pub struct Discretized {
+    pub struct FormulationTable {
         pub discretized: Option<Sampling>,
         pub continuous: Option<Pieces>,
     }
@@ -721,7 +721,7 @@ fn variant_of(set: ConstraintSet) -> Result<VariantId, ScenarioError> {
 }
 
 fn formulation(
-    f: Option<&raw::NameOr<raw::Discretized>>,
+    f: Option<&raw::NameOr<raw::FormulationTable>>,
 ) -> Result<Formulation<f64>, ScenarioError> {
     match f {
         None => Ok(Formulation::Continuous),
@@ -730,7 +730,7 @@ fn formulation(
             "problem.formulation",
             format!("unknown formulation `{n}` (\"continuous\", {{ continuous = {{ subdivisions = k }} }} or {{ discretized = {{ ... }} }})"),
         )),
-        Some(raw::NameOr::Table(raw::Discretized {
+        Some(raw::NameOr::Table(raw::FormulationTable {
             discretized: None,
             continuous: Some(raw::Pieces { subdivisions }),
         })) => match *subdivisions {
@@ -741,7 +741,7 @@ fn formulation(
                 format!("1 to {MAX_SUBDIVISIONS} sub-pieces per phase"),
             )),
         },
-        Some(raw::NameOr::Table(raw::Discretized {
+        Some(raw::NameOr::Table(raw::FormulationTable {
             discretized: Some(s),
             continuous: None,
         })) => {

@@ -374,12 +374,11 @@ pub(crate) fn list_points<F: Real>(
 // begins, instead of adding to it (the stack budgets of `.ci/run`).
 #[inline(never)]
 pub(crate) fn hull_vertices<F: Real>(points: &ContactPoints<F>) -> u32 {
-    let bit = point_bit;
     let all = points.as_slice();
     let mut keep = 0u32;
     let mut seen = 0u32;
     for (i, (_, n, mu)) in all.iter().enumerate() {
-        if seen & bit(i) != 0 {
+        if seen & point_bit(i) != 0 {
             continue;
         }
         // The points of i's kind: same normal, same friction, exactly (the
@@ -387,7 +386,7 @@ pub(crate) fn hull_vertices<F: Real>(points: &ContactPoints<F>) -> u32 {
         let mut kind = 0u32;
         for (j, (_, nj, muj)) in all.iter().enumerate().skip(i) {
             if nj == n && muj == mu {
-                kind |= bit(j);
+                kind |= point_bit(j);
             }
         }
         seen |= kind;

@@ -218,6 +218,24 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
         }
     }
 
+    /// The squared norm a row of this scale must exceed to depend on `y`
+    /// (see the module documentation).
+    fn dependence_threshold(&self, scale: &Scale<F>) -> F {
+        let threshold = self.tau * scale.coef;
+        threshold * threshold
+    }
+
+    /// The magnitudes a row of this scale was formed from, at a typical `y`.
+    fn magnitude(&self, scale: &Scale<F>) -> F {
+        scale.rhs + scale.coef * self.y_scale
+    }
+
+    /// How much a row of this scale is widened: the rounding of the
+    /// magnitudes that formed it.
+    fn rounding(&self, scale: &Scale<F>) -> F {
+        F::from_f64(4.0) * F::EPSILON * self.magnitude(scale)
+    }
+
     /// Appends a row, widened but not yet normalised: each method that
     /// pushes rows ends with [`Self::normalise`] over the rows it pushed.
     /// (Two passes: the normalising one is a branch-free loop over the
@@ -230,8 +248,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
             return;
         }
         let tau = self.tau;
-        let threshold = tau * scale.coef;
-        if !greater(squared, threshold * threshold) {
+        if !greater(squared, self.dependence_threshold(&scale)) {
             // Independent of y: always true (dropped) or never. (The
             // margin, defined on rows normalised by |E_j|, does not apply.)
             // Its violation is measured against the magnitudes it was
@@ -242,7 +259,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
             if !greater(-rhs, F::ZERO) {
                 return;
             }
-            let magnitude = scale.rhs + scale.coef * self.y_scale;
+            let magnitude = self.magnitude(&scale);
             let violation = if greater(magnitude, F::ZERO) {
                 (-rhs / magnitude).min(F::ONE)
             } else if greater(-rhs, F::ZERO) {
@@ -266,8 +283,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
         // point contact's equality pairs, at every sample) stay consistent
         // in f32 too. Negligible in f64 (1e-13 m for a 50 kg robot); an
         // infeasibility proved on the widened rows holds for the rows.
-        let rounding = F::from_f64(4.0) * F::EPSILON * (scale.rhs + scale.coef * self.y_scale);
-        self.store(row, rhs + rounding, origin);
+        self.store(row, rhs + self.rounding(&scale), origin);
     }
 
     /// Normalises the rows from `start` on to `|E_j| = 1`, and subtracts
@@ -367,10 +383,8 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     /// treats specially (independent of `y`, as every row is at a fixed
     /// end of the curve, or not finite) goes through `push`.
     fn wrench_rows(&mut self, row: &ConeRow<F>, forms: &[WrenchForm<F>]) {
-        let threshold = self.tau * row.scale.coef;
-        let threshold = threshold * threshold;
-        let rounding =
-            F::from_f64(4.0) * F::EPSILON * (row.scale.rhs + row.scale.coef * self.y_scale);
+        let threshold = self.dependence_threshold(&row.scale);
+        let rounding = self.rounding(&row.scale);
         let margin = self.rows.margin;
         for (i, form) in forms.iter().enumerate() {
             let (e, raw) = row.at_form(form);
