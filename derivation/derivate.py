@@ -89,12 +89,16 @@ if sp.__version__ != pinned_sympy_version():
 # Variants
 # --------------------------------------------------------------------------
 
-INIT = ["init_pos", "init_vel", "init_acc"]
-END = ["end_pos", "end_vel", "end_acc"]
+INIT = ["init_pos", "init_vel", "init_acc", "init_jerk"]
+END = ["end_pos", "end_vel", "end_acc", "end_jerk"]
 KNOWN = set(INIT + END)
-# Boundary vectors, in the order of the constraints that use them.
-BOUNDARY = {"init_pos": "c0", "init_vel": "dc0", "init_acc": "ddc0",
-            "end_pos": "c1", "end_vel": "dc1", "end_acc": "ddc1"}
+# The boundary vector each constraint fixes. Their order is the order of the
+# kernel's BoundaryConditions fields and of the output's input vectors.
+BOUNDARY = {"init_pos": "c0", "init_vel": "dc0", "init_acc": "ddc0", "init_jerk": "dddc0",
+            "end_pos": "c1", "end_vel": "dc1", "end_acc": "ddc1", "end_jerk": "dddc1"}
+# The derivative of c each constraint fixes (0 for the position).
+ORDER = {"init_pos": 0, "init_vel": 1, "init_acc": 2, "init_jerk": 3,
+         "end_pos": 0, "end_vel": 1, "end_acc": 2, "end_jerk": 3}
 AXES = "xyz"
 
 
@@ -102,11 +106,6 @@ class Variant:
     """A set of boundary constraints and everything derived from it."""
 
     def __init__(self, constraints: list[str]):
-        jerk = [c for c in constraints if c in ("init_jerk", "end_jerk")]
-        if jerk:
-            raise ValueError(
-                f"{jerk}: jerk constraints leave several free points, which makes "
-                "w bilinear (docs/MATH.md section 4); they are not supported by this derivation")
         unknown = [c for c in constraints if c not in KNOWN]
         if unknown:
             raise ValueError(f"unknown constraint(s) {unknown}; known: {sorted(KNOWN)}")
@@ -116,13 +115,21 @@ class Variant:
         init = [c for c in INIT if c in constraints]
         if init != INIT[: len(init)] or not init:
             raise ValueError(
-                f"{constraints}: the initial constraints must be "
-                "init_pos, init_pos+init_vel or init_pos+init_vel+init_acc")
+                f"{constraints}: the initial constraints must be a prefix of "
+                "init_pos, init_vel, init_acc, init_jerk")
+        if "end_jerk" in constraints and "end_acc" not in constraints:
+            raise ValueError(f"{constraints}: end_jerk needs end_acc (the third difference "
+                             "of the last points extends the second)")
         self.n_init = len(init)
         self.end_pos = "end_pos" in constraints
-        self.end_derivs = [c for c in ("end_vel", "end_acc") if c in constraints]
+        self.end_derivs = [c for c in END[1:] if c in constraints]
         # Smallest degree leaving exactly one free control point.
         self.degree = self.n_init + len(self.end_derivs) + (1 if self.end_pos else 0)
+        # A derivative of order k exists only on a curve of degree >= k.
+        highest = max(ORDER[c] for c in constraints)
+        if self.degree < highest:
+            raise ValueError(f"{constraints}: a degree-{self.degree} curve has no derivative "
+                             f"of order {highest}")
         # With END_POS the first point the start does not fix is free;
         # without it the end point itself is free.
         self.free_index = self.n_init if self.end_pos else self.degree
@@ -204,20 +211,15 @@ def scalar_control_points(v: Variant) -> list[sp.Expr]:
     n = v.degree
     P = sp.symbols(f"P0:{n + 1}")
     eqs = [sp.Eq(P[v.free_index], y_scalar)]
-    c0, dc0, ddc0 = scalar["c0"], scalar["dc0"], scalar["ddc0"]
-    c1, dc1, ddc1 = scalar["c1"], scalar["dc1"], scalar["ddc1"]
-    if "init_pos" in v.constraints:
-        eqs.append(sp.Eq(P[0], c0))
-    if "init_vel" in v.constraints:
-        eqs.append(sp.Eq(P[1], P[0] + dc0 * T / n))
-    if "init_acc" in v.constraints:
-        eqs.append(sp.Eq(P[2], ddc0 * T**2 / (n * (n - 1)) + 2 * P[1] - P[0]))
-    if v.end_pos:
-        eqs.append(sp.Eq(P[n], c1))
-    if "end_vel" in v.constraints:
-        eqs.append(sp.Eq(P[n - 1], P[n] - dc1 * T / n))
-    if "end_acc" in v.constraints:
-        eqs.append(sp.Eq(P[n - 2], ddc1 * T**2 / (n * (n - 1)) + 2 * P[n - 1] - P[n]))
+    # The k-th derivative at s = 0 is n!/(n-k)! / T^k times the k-th forward
+    # difference of P0..Pk; at s = 1, of P(n-k)..Pn. Each constraint fixes
+    # that difference (docs/MATH.md section 4).
+    for name in v.constraints:
+        k = ORDER[name]
+        value = scalar[BOUNDARY[name]] * T**k / sp.ff(n, k)
+        points = P[: k + 1] if name in INIT else P[n - k:]
+        difference = sum((sp.binomial(k, j) * (-1) ** (k - j) * points[j] for j in range(k + 1)), sp.S.Zero)
+        eqs.append(sp.Eq(difference, value))
     sol = sp.solve(eqs, P, dict=True)
     if len(sol) != 1 or len(sol[0]) != n + 1:
         raise SystemExit(f"{v.name}: boundary equations do not fix all control points but one")
@@ -269,6 +271,7 @@ class Curve:
         self.c = self.c.applyfunc(sp.expand)
         self.dc = (sp.diff(self.c, s) / T).applyfunc(sp.expand)
         self.ddc = (sp.diff(self.c, s, 2) / T**2).applyfunc(sp.expand)
+        self.dddc = (sp.diff(self.c, s, 3) / T**3).applyfunc(sp.expand)
         self.w = sp.Matrix.vstack(self.ddc, cross(self.c, self.ddc) + cross(G, self.c)).applyfunc(sp.expand)
 
     def substitute_p(self, expr: sp.Expr) -> sp.Expr:
@@ -277,11 +280,9 @@ class Curve:
     def check_boundary(self) -> None:
         """The curve meets every boundary constraint of its variant, exactly."""
         v, sub = self.v, self.substitute_p
-        checks = {
-            "init_pos": (self.c, 0, "c0"), "init_vel": (self.dc, 0, "dc0"),
-            "init_acc": (self.ddc, 0, "ddc0"), "end_pos": (self.c, 1, "c1"),
-            "end_vel": (self.dc, 1, "dc1"), "end_acc": (self.ddc, 1, "ddc1"),
-        }
+        derivatives = [self.c, self.dc, self.ddc, self.dddc]
+        checks = {name: (derivatives[ORDER[name]], 0 if name in INIT else 1, BOUNDARY[name])
+                  for name in KNOWN}
         for name in v.constraints:
             curve, s_val, vector = checks[name]
             diff = (curve.subs(s, s_val).applyfunc(sub) - BOUNDARY_VECS[vector]).applyfunc(sp.expand)

@@ -91,6 +91,8 @@ fn check<F: Real>() {
             ddc0: to_f([-8.0, 9.0, 3.0]),
             dc1: to_f([2.0, 4.0, -5.0]),
             ddc1: to_f([6.0, -7.0, 8.0]),
+            dddc0: to_f([1.0, -3.0, 2.0]),
+            dddc1: to_f([-4.0, 5.0, 1.5]),
         };
         // The reference starts from the inputs as rounded to F.
         let (c0, c1, t, gv) = (

@@ -81,7 +81,7 @@ fn the_robust_margin_works_in_f32() {
             start: State {
                 c: p.start.c.map(|x| x as f32),
                 dc: dc.map(|x| x as f32),
-                ddc: [0.0; 3],
+                ..State::default()
             },
             goal: State::default(),
             formulation: croc_kernel::problem::Formulation::Continuous,

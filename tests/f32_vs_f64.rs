@@ -23,6 +23,8 @@ fn f32_agrees_with_f64() {
                 c1: to_f32(bc64.c1),
                 dc1: to_f32(bc64.dc1),
                 ddc1: to_f32(bc64.ddc1),
+                dddc0: to_f32(bc64.dddc0),
+                dddc1: to_f32(bc64.dddc1),
                 duration: bc64.duration as f32,
             };
             let widen = |v: [f32; 3]| v.map(f64::from);
@@ -33,6 +35,8 @@ fn f32_agrees_with_f64() {
                 c1: widen(bc32.c1),
                 dc1: widen(bc32.dc1),
                 ddc1: widen(bc32.ddc1),
+                dddc0: widen(bc32.dddc0),
+                dddc1: widen(bc32.dddc1),
                 duration: f64::from(bc32.duration),
             };
             let g32 = to_f32(random_vec(&mut rng, -10.0, 10.0));

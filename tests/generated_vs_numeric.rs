@@ -59,19 +59,22 @@ fn boundary_conditions_hold() {
             );
             let dp = derivative(&p, bc.duration);
             let ddp = derivative(&dp, bc.duration);
+            let dddp = derivative(&ddp, bc.duration);
             let (first, last) = (0, p.len() - 1);
-            let checks: [(Constraint, [f64; 3], [f64; 3]); 6] = [
+            let checks: [(Constraint, [f64; 3], [f64; 3]); 8] = [
                 (Constraint::InitPos, p[first], bc.c0),
                 (Constraint::InitVel, dp[first], bc.dc0),
                 (Constraint::InitAcc, ddp[first], bc.ddc0),
                 (Constraint::EndPos, p[last], bc.c1),
                 (Constraint::EndVel, dp[dp.len() - 1], bc.dc1),
                 (Constraint::EndAcc, ddp[ddp.len() - 1], bc.ddc1),
+                (Constraint::InitJerk, dddp[first], bc.dddc0),
+                (Constraint::EndJerk, dddp[dddp.len() - 1], bc.dddc1),
             ];
             for (c, actual, expected) in checks {
                 if info.constraints.contains(c) {
                     let what = format!("{}: {}", info.name, c.name());
-                    assert_close(&actual, &expected, 1e-12, 1.0 / bc.duration.powi(2), &what);
+                    assert_close(&actual, &expected, 1e-12, 1.0 / bc.duration.powi(3), &what);
                 }
             }
             assert_close(

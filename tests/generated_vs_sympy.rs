@@ -107,9 +107,11 @@ fn every_generated_function_matches_sympy() {
                 c0: vector(inp, "c0"),
                 dc0: vector(inp, "dc0"),
                 ddc0: vector(inp, "ddc0"),
+                dddc0: vector(inp, "dddc0"),
                 c1: vector(inp, "c1"),
                 dc1: vector(inp, "dc1"),
                 ddc1: vector(inp, "ddc1"),
+                dddc1: vector(inp, "dddc1"),
                 duration: inp["T"],
             };
             let g = vector(inp, "g");

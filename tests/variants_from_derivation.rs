@@ -1,11 +1,13 @@
 //! The kernel's variants against docs/MATH.md section 4, recomputed here without
 //! the derivation: every initial prefix (pos, pos+vel, pos+vel+acc) with every
-//! subset of the end constraints is a variant (24); each has the smallest
-//! degree whose boundary constraints are independent and leave one control
-//! point free, the end point is free without `end_pos`, every other point
-//! follows from the free one, the wrench degree is `max(2n - 3, n)`, and the
-//! buffer capacities are the largest of these; lookup by name ignores the
-//! order of the parts and rejects anything that is not a variant.
+//! subset of the end position, velocity and acceleration is a variant (24),
+//! and every other variant (those with jerk constraints) is a combination
+//! docs/MATH.md allows; each has the smallest degree whose boundary
+//! constraints are independent and leave one control point free, the end
+//! point is free without `end_pos`, every other point follows from the free
+//! one, the wrench degree is `max(2n - 3, n)`, and the buffer capacities are
+//! the largest of these; lookup by name ignores the order of the parts and
+//! rejects anything that is not a variant.
 //!
 //! It guards against a variant dropped from `derivation/variants.toml`, a
 //! wrong degree or free point in `derivate.py`, names that disagree with the
@@ -19,31 +21,39 @@ use croc_kernel::Constraint::{self, *};
 use croc_kernel::{ConstraintSet, VariantId, MAX_DEGREE, MAX_WRENCH_DEGREE};
 use nalgebra::DMatrix;
 
-/// Every initial prefix with every subset of the end constraints.
-fn combinations() -> Vec<ConstraintSet> {
-    let prefixes: [&[Constraint]; 3] = [
-        &[InitPos],
-        &[InitPos, InitVel],
-        &[InitPos, InitVel, InitAcc],
-    ];
+/// Every initial prefix with every subset of the end constraints, jerks
+/// included when `jerk`: `end_jerk` only with `end_acc`, and only sets a
+/// curve can meet.
+fn combinations(jerk: bool) -> Vec<ConstraintSet> {
+    let init = [InitPos, InitVel, InitAcc, InitJerk];
+    let end = [EndPos, EndVel, EndAcc, EndJerk];
+    let (prefixes, masks) = if jerk { (4, 16) } else { (3, 8) };
     let mut out = Vec::new();
-    for prefix in prefixes {
-        for mask in 0..8 {
-            let mut set = prefix.iter().fold(ConstraintSet::EMPTY, |s, c| s.with(*c));
-            for (bit, c) in [EndPos, EndVel, EndAcc].into_iter().enumerate() {
+    for len in 1..=prefixes {
+        for mask in 0..masks {
+            if mask & 8 != 0 && mask & 4 == 0 {
+                continue;
+            }
+            let mut set = init[..len]
+                .iter()
+                .fold(ConstraintSet::EMPTY, |s, c| s.with(*c));
+            for (bit, c) in end.into_iter().enumerate() {
                 if mask & (1 << bit) != 0 {
                     set = set.with(c);
                 }
             }
-            out.push(set);
+            if (1..=12).any(|n| constraint_matrix(set, n).is_some()) {
+                out.push(set);
+            }
         }
     }
     out
 }
 
 /// The constraints on `P_0..P_n` (homogeneous parts, one row each, the same on
-/// every axis): `P0`, `P1 - P0`, `P2 - 2 P1 + P0`, and mirrored at the end.
-/// `None` when a degree-`n` curve cannot meet one (an acceleration on a line).
+/// every axis): the k-th forward difference of `P_0..P_k` for a derivative
+/// of order k at the start, mirrored at the end. `None` when a degree-`n`
+/// curve cannot meet one (an acceleration on a line).
 fn constraint_matrix(set: ConstraintSet, n: usize) -> Option<DMatrix<f64>> {
     let rows: Vec<Constraint> = set.iter().collect();
     let mut a = DMatrix::zeros(rows.len(), n + 1);
@@ -52,14 +62,21 @@ fn constraint_matrix(set: ConstraintSet, n: usize) -> Option<DMatrix<f64>> {
             InitPos => (0, false),
             InitVel => (1, false),
             InitAcc => (2, false),
+            InitJerk => (3, false),
             EndPos => (0, true),
             EndVel => (1, true),
             EndAcc => (2, true),
+            EndJerk => (3, true),
         };
         if order > n {
             return None;
         }
-        let difference = [[1.0, 0.0, 0.0], [-1.0, 1.0, 0.0], [1.0, -2.0, 1.0]][order];
+        let difference = [
+            [1.0, 0.0, 0.0, 0.0],
+            [-1.0, 1.0, 0.0, 0.0],
+            [1.0, -2.0, 1.0, 0.0],
+            [-1.0, 3.0, -3.0, 1.0],
+        ][order];
         let start = if at_end { n - order } else { 0 };
         for (k, d) in difference.into_iter().take(order + 1).enumerate() {
             a[(i, start + k)] = d;
@@ -92,20 +109,26 @@ fn every_initial_prefix_with_every_end_subset_is_a_variant() {
         VariantId::ALL.len(),
         "two variants share constraints"
     );
-    let expected: HashSet<ConstraintSet> = combinations().into_iter().collect();
+    let expected: HashSet<ConstraintSet> = combinations(false).into_iter().collect();
+    let allowed: HashSet<ConstraintSet> = combinations(true).into_iter().collect();
     let missing: Vec<_> = expected.difference(&kernel).map(|s| names(*s)).collect();
-    let extra: Vec<_> = kernel.difference(&expected).map(|s| names(*s)).collect();
+    let extra: Vec<_> = kernel.difference(&allowed).map(|s| names(*s)).collect();
     assert!(missing.is_empty(), "missing from the kernel: {missing:?}");
     assert!(
         extra.is_empty(),
         "not a docs/MATH.md combination: {extra:?}"
     );
+    let jerk = kernel
+        .iter()
+        .filter(|s| s.contains(InitJerk) || s.contains(EndJerk))
+        .count();
+    assert!(jerk > 0, "no variant with a jerk constraint is shipped");
 }
 
 #[test]
 fn degrees_free_points_and_capacities_follow_math_md() {
     let (mut max_degree, mut max_wrench) = (0, 0);
-    for set in combinations() {
+    for set in VariantId::ALL.map(|v| v.info().constraints) {
         let Some(v) = VariantId::from_constraints(set) else {
             panic!("{:?}: no variant", names(set));
         };
@@ -142,6 +165,9 @@ fn degrees_free_points_and_capacities_follow_math_md() {
         ("c0_dc0_ddc0_ddc1_dc1_c1", 6, Some(3)),
         ("c0_dc0_dc1_ddc1", 4, Some(4)),
         ("c0_dc0_dc1", 3, Some(3)),
+        ("c0_dc0_ddc0_dddc0_c1", 5, Some(4)),
+        ("c0_dc0_ddc0_dddc0_dc1_ddc1", 6, Some(6)),
+        ("c0_dc0_dddc1_ddc1_dc1_c1", 6, Some(2)),
     ] {
         let info = VariantId::from_name(name).unwrap().info();
         assert_eq!(info.degree, n, "{name}");
@@ -169,7 +195,17 @@ fn lookup_ignores_part_order_and_rejects_non_variants() {
         let repeated = format!("{name}_{}", parts[0]);
         assert_eq!(VariantId::from_name(&repeated), None, "{repeated}");
     }
-    for bad in ["", "c0__c1", "c0_jerk", "c0_C1", "dc0", "dc0_c1"] {
+    for bad in [
+        "",
+        "c0__c1",
+        "c0_jerk",
+        "c0_C1",
+        "dc0",
+        "dc0_c1",
+        "c0_dddc0",
+        "c0_dc0_dddc0",
+        "c0_dddc1_c1",
+    ] {
         assert_eq!(VariantId::from_name(bad), None, "{bad}");
     }
 }

@@ -153,6 +153,28 @@ impl Expr {
         }
     }
 
+    /// The value in `f64`, each symbol's value from `value`; `None` for a
+    /// symbol it does not know. An interpreter of the derivation output,
+    /// independent of the emitted code, so a test can check a derivation
+    /// before any of it is compiled.
+    pub fn eval(&self, value: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
+        Some(match self {
+            Expr::Number(r) => r.to_f64(),
+            Expr::Symbol(name) => value(name)?,
+            Expr::Neg(e) => -e.eval(value)?,
+            Expr::Powi(e, k) => e.eval(value)?.powi(*k),
+            Expr::Binary(op, l, r) => {
+                let (l, r) = (l.eval(value)?, r.eval(value)?);
+                match op {
+                    BinOp::Add => l + r,
+                    BinOp::Sub => l - r,
+                    BinOp::Mul => l * r,
+                    BinOp::Div => l / r,
+                }
+            }
+        })
+    }
+
     /// Whether the expression is the constant zero.
     pub fn is_zero(&self) -> bool {
         matches!(self, Expr::Number(r) if r.is_zero())

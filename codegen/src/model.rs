@@ -30,17 +30,23 @@ pub enum Constraint {
     EndVel,
     /// `ddc(T) = ddc1`
     EndAcc,
+    /// `dddc(0) = dddc0`
+    InitJerk,
+    /// `dddc(T) = dddc1`
+    EndJerk,
 }
 
 impl Constraint {
     /// Every constraint, in the order of the kernel's bit flags.
-    pub const ALL: [Constraint; 6] = [
+    pub const ALL: [Constraint; 8] = [
         Constraint::InitPos,
         Constraint::InitVel,
         Constraint::InitAcc,
         Constraint::EndPos,
         Constraint::EndVel,
         Constraint::EndAcc,
+        Constraint::InitJerk,
+        Constraint::EndJerk,
     ];
 
     /// The name used in the derivation and in scenario files.
@@ -52,6 +58,8 @@ impl Constraint {
             Constraint::EndPos => "end_pos",
             Constraint::EndVel => "end_vel",
             Constraint::EndAcc => "end_acc",
+            Constraint::InitJerk => "init_jerk",
+            Constraint::EndJerk => "end_jerk",
         }
     }
 
@@ -64,6 +72,8 @@ impl Constraint {
             Constraint::EndPos => "EndPos",
             Constraint::EndVel => "EndVel",
             Constraint::EndAcc => "EndAcc",
+            Constraint::InitJerk => "InitJerk",
+            Constraint::EndJerk => "EndJerk",
         }
     }
 
@@ -181,6 +191,23 @@ pub struct Function<O> {
     pub outputs: O,
 }
 
+impl<O> Function<O> {
+    /// The temporaries' values in `f64`, in order, for inputs given by
+    /// `input` (`c0x`, `T`, ...): a lookup [`Expr::eval`] then reads the
+    /// outputs with. `None` when an expression reads an unknown symbol.
+    pub fn eval_temporaries(
+        &self,
+        input: &dyn Fn(&str) -> Option<f64>,
+    ) -> Option<HashMap<String, f64>> {
+        let mut values = HashMap::new();
+        for (name, e) in &self.temporaries {
+            let v = e.eval(&|s| values.get(s).copied().or_else(|| input(s)))?;
+            values.insert(name.clone(), v);
+        }
+        Some(values)
+    }
+}
+
 impl<O: Outputs> Function<O> {
     /// Floating-point operations of the function as emitted.
     pub fn op_count(&self) -> OpCount {
@@ -276,7 +303,8 @@ impl Outputs for QuadraticCost {
 }
 
 /// The boundary vectors the kernel's `BoundaryConditions` holds, in order.
-pub const BOUNDARY_VECTORS: [&str; 6] = ["c0", "dc0", "ddc0", "c1", "dc1", "ddc1"];
+pub const BOUNDARY_VECTORS: [&str; 8] =
+    ["c0", "dc0", "ddc0", "dddc0", "c1", "dc1", "ddc1", "dddc1"];
 /// The gravity vector, an argument of the wrench functions.
 pub const GRAVITY: &str = "g";
 /// The total duration `T`, `BoundaryConditions::duration` in the kernel.

@@ -180,7 +180,7 @@ fn bad_expressions_constraints_and_versions_are_rejected() {
     let mut v = with_variants(&["c0_dc0_c1"]);
     v["format"] = json!(7);
     let var = first_variant(&mut v);
-    var["constraints"][0] = json!("init_jerk");
+    var["constraints"][0] = json!("init_snap");
     var["wrench_degree"] = json!(5);
     let f = &mut var["functions"];
     f["control_points"]["outputs"]["alpha"][0] = json!("0.5*T");
@@ -189,7 +189,7 @@ fn bad_expressions_constraints_and_versions_are_rejected() {
     let e = errors_of(v);
     for needle in [
         "format: format 7 is not the supported 1",
-        "unknown constraint `init_jerk`",
+        "unknown constraint `init_snap`",
         "wrench_degree: 5 but a degree-3 curve has a degree-3 wrench",
         "only integer constants are exact",
         "unknown function call `sqrt (T)`",

@@ -168,7 +168,7 @@ fn status_code(status: Status) -> ExitCode {
     match status {
         Status::Feasible => ExitCode::SUCCESS,
         Status::Infeasible => ExitCode::from(1),
-        Status::IterationLimit | Status::NumericalError => ExitCode::from(3),
+        Status::IterationLimit | Status::NumericalError | Status::Undecided => ExitCode::from(3),
     }
 }
 

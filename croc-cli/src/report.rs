@@ -16,6 +16,7 @@ pub fn status_name(status: Status) -> &'static str {
         Status::Infeasible => "infeasible",
         Status::IterationLimit => "iteration_limit",
         Status::NumericalError => "numerical_error",
+        Status::Undecided => "undecided",
     }
 }
 
@@ -43,6 +44,12 @@ fn formulation_json(f: Formulation<f64>) -> Value {
     match f {
         Formulation::Continuous => json!("continuous"),
         Formulation::Subdivided(k) => json!({ "continuous": { "subdivisions": k } }),
+        Formulation::Adaptive {
+            max_rows,
+            max_rounds,
+        } => json!({
+            "continuous": { "refine": "adaptive", "max_rows": max_rows, "max_rounds": max_rounds }
+        }),
         Formulation::PointsPerPhase(k) => json!({ "discretized": { "points_per_phase": k } }),
         Formulation::TimeStep(dt) => json!({ "discretized": { "time_step": dt } }),
     }
@@ -102,6 +109,15 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         "iterations": sol.iterations,
         "max_violation": sol.max_violation,
         "certificate": certificate,
+        "refinement": sol.refinement.map(|r| json!({
+            "rounds": r.rounds,
+            "pieces": r.pieces,
+            "sufficient_rows": r.sufficient_rows,
+            "necessary_rows": r.necessary_rows,
+            // Undecided: the answer feasible at the samples, not proved
+            // between them.
+            "candidate": if sol.status == Status::Undecided { json!(sol.y) } else { Value::Null },
+        })),
     })
 }
 
@@ -137,6 +153,12 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     let formulation = match s.formulation {
         Formulation::Continuous => "continuous".to_string(),
         Formulation::Subdivided(k) => format!("continuous, {k} sub-pieces per phase"),
+        Formulation::Adaptive {
+            max_rows,
+            max_rounds,
+        } => {
+            format!("continuous, refined adaptively (at most {max_rows} rows, {max_rounds} rounds)")
+        }
         Formulation::PointsPerPhase(k) => format!("discretized, {k} points per phase"),
         Formulation::TimeStep(dt) => format!("discretized, time step {dt} s"),
     };
@@ -211,6 +233,21 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
             c.gap,
             c.residual
         );
+    }
+    if let Some(r) = sol.refinement {
+        let verdict = match sol.status {
+            Status::Feasible => "proved feasible on control points",
+            Status::Infeasible => "proved infeasible on samples",
+            Status::Undecided => "feasible on samples, not proved on control points: budget spent",
+            _ => "no verdict from the solver",
+        };
+        out += &format!(
+            "refinement  {} round(s), {} piece(s): {verdict} ({} control-point rows, {} sample rows)\n",
+            r.rounds, r.pieces, r.sufficient_rows, r.necessary_rows
+        );
+        if sol.status == Status::Undecided {
+            out += &format!("candidate   {} (feasible at the samples)\n", vec3(&sol.y));
+        }
     }
     out += &format!(
         "rows        {}, iterations {}, {:.1} us\n",

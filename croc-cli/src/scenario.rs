@@ -9,6 +9,7 @@
 use std::fmt;
 use std::path::Path;
 
+use crate::run::MAX_ROWS;
 use croc_kernel::cone::Orientation;
 use croc_kernel::limits::{self, Range};
 use croc_kernel::problem::{Cost, Formulation, ProblemKind, Region, State, MAX_SUBDIVISIONS};
@@ -231,7 +232,10 @@ mod raw {
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct Pieces {
-        pub subdivisions: usize,
+        pub subdivisions: Option<usize>,
+        pub refine: Option<String>,
+        pub max_rows: Option<usize>,
+        pub max_rounds: Option<usize>,
     }
 
     #[derive(Deserialize)]
@@ -260,6 +264,7 @@ mod raw {
         pub c: Option<[f64; 3]>,
         pub dc: Option<[f64; 3]>,
         pub ddc: Option<[f64; 3]>,
+        pub dddc: Option<[f64; 3]>,
     }
 
     #[derive(Deserialize)]
@@ -488,21 +493,28 @@ fn rotation(field: &str, q: [f64; 4]) -> Result<[[f64; 3]; 3], ScenarioError> {
     ])
 }
 
-/// A state's position (if written), velocity and acceleration (0 if not).
-type StateParts = (Option<[f64; 3]>, [f64; 3], [f64; 3]);
+/// A state's position (if written), and the state with its derivatives (0
+/// where not written) and a zero position.
+type StateParts = (Option<[f64; 3]>, State<f64>);
 
 /// The parts of a state that were written, each checked against its range.
 fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioError> {
     if let Some(c) = &s.c {
         in_range(&format!("{field}.c"), c, LENGTH, "m")?;
     }
-    let dc = s.dc.unwrap_or([0.0; 3]);
-    let ddc = s.ddc.unwrap_or([0.0; 3]);
+    let state = State {
+        c: [0.0; 3],
+        dc: s.dc.unwrap_or([0.0; 3]),
+        ddc: s.ddc.unwrap_or([0.0; 3]),
+        dddc: s.dddc.unwrap_or([0.0; 3]),
+    };
     let speed = Range::magnitude(limits::SPEED);
     let acceleration = Range::magnitude(limits::ACCELERATION);
-    in_range(&format!("{field}.dc"), &dc, speed, "m/s")?;
-    in_range(&format!("{field}.ddc"), &ddc, acceleration, "m/s^2")?;
-    Ok((s.c, dc, ddc))
+    let jerk = Range::magnitude(limits::JERK);
+    in_range(&format!("{field}.dc"), &state.dc, speed, "m/s")?;
+    in_range(&format!("{field}.ddc"), &state.ddc, acceleration, "m/s^2")?;
+    in_range(&format!("{field}.dddc"), &state.dddc, jerk, "m/s^3")?;
+    Ok((s.c, state))
 }
 
 /// The goal of a transition: exactly the parts its end constraints use.
@@ -511,12 +523,14 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
         c: None,
         dc: None,
         ddc: None,
+        dddc: None,
     };
     let g = g.unwrap_or(&empty);
     for (given, constraint, part) in [
         (g.c.is_some(), Constraint::EndPos, "c"),
         (g.dc.is_some(), Constraint::EndVel, "dc"),
         (g.ddc.is_some(), Constraint::EndAcc, "ddc"),
+        (g.dddc.is_some(), Constraint::EndJerk, "dddc"),
     ] {
         if given && !set.contains(constraint) {
             return Err(ScenarioError::new(
@@ -529,7 +543,7 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
             ));
         }
     }
-    let (c, dc, ddc) = state_parts("goal", g)?;
+    let (c, state) = state_parts("goal", g)?;
     let c = match (c, set.contains(Constraint::EndPos)) {
         (Some(c), _) => c,
         (None, false) => [0.0; 3],
@@ -540,7 +554,7 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
             ))
         }
     };
-    Ok(State { c, dc, ddc })
+    Ok(State { c, ..state })
 }
 
 fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> {
@@ -707,6 +721,10 @@ fn variant_of(set: ConstraintSet) -> Result<VariantId, ScenarioError> {
         "every curve starts at the initial position: add init_pos".to_string()
     } else if set.contains(Constraint::InitAcc) && !set.contains(Constraint::InitVel) {
         "init_acc needs init_vel".to_string()
+    } else if set.contains(Constraint::InitJerk) && !set.contains(Constraint::InitAcc) {
+        "init_jerk needs init_acc".to_string()
+    } else if set.contains(Constraint::EndJerk) && !set.contains(Constraint::EndAcc) {
+        "end_jerk needs end_acc".to_string()
     } else {
         let known: Vec<&str> = VariantId::ALL.iter().map(|v| v.name()).collect();
         format!("the generated variants are {}", known.join(", "))
@@ -732,15 +750,8 @@ fn formulation(
         )),
         Some(raw::NameOr::Table(raw::FormulationTable {
             discretized: None,
-            continuous: Some(raw::Pieces { subdivisions }),
-        })) => match *subdivisions {
-            1 => Ok(Formulation::Continuous),
-            k if (1..=MAX_SUBDIVISIONS).contains(&k) => Ok(Formulation::Subdivided(k)),
-            _ => Err(ScenarioError::new(
-                "problem.formulation.continuous.subdivisions",
-                format!("1 to {MAX_SUBDIVISIONS} sub-pieces per phase"),
-            )),
-        },
+            continuous: Some(pieces),
+        })) => continuous(pieces),
         Some(raw::NameOr::Table(raw::FormulationTable {
             discretized: Some(s),
             continuous: None,
@@ -768,6 +779,67 @@ fn formulation(
         )),
     }
 }
+
+/// `{ continuous = { subdivisions = k } }` or
+/// `{ continuous = { refine = "adaptive", max_rows = .., max_rounds = .. } }`.
+fn continuous(p: &raw::Pieces) -> Result<Formulation<f64>, ScenarioError> {
+    let field = "problem.formulation.continuous";
+    match (p.subdivisions, p.refine.as_deref()) {
+        (Some(k), None) => {
+            if p.max_rows.is_some() || p.max_rounds.is_some() {
+                return Err(ScenarioError::new(
+                    field,
+                    "max_rows and max_rounds go with refine = \"adaptive\", not subdivisions",
+                ));
+            }
+            match k {
+                1 => Ok(Formulation::Continuous),
+                k if (1..=MAX_SUBDIVISIONS).contains(&k) => Ok(Formulation::Subdivided(k)),
+                _ => Err(ScenarioError::new(
+                    format!("{field}.subdivisions"),
+                    format!("1 to {MAX_SUBDIVISIONS} sub-pieces per phase"),
+                )),
+            }
+        }
+        (None, Some("adaptive")) => {
+            let max_rows = p.max_rows.unwrap_or(MAX_ROWS);
+            if !(1..=MAX_ROWS).contains(&max_rows) {
+                return Err(ScenarioError::new(
+                    format!("{field}.max_rows"),
+                    format!("1 to {MAX_ROWS} rows"),
+                ));
+            }
+            let max_rounds = p.max_rounds.unwrap_or(DEFAULT_ROUNDS);
+            if !(1..=MAX_ROUNDS).contains(&max_rounds) {
+                return Err(ScenarioError::new(
+                    format!("{field}.max_rounds"),
+                    format!("1 to {MAX_ROUNDS} rounds"),
+                ));
+            }
+            Ok(Formulation::Adaptive {
+                max_rows,
+                max_rounds,
+            })
+        }
+        (None, Some(other)) => Err(ScenarioError::new(
+            format!("{field}.refine"),
+            format!("unknown refinement `{other}` (\"adaptive\")"),
+        )),
+        (Some(_), Some(_)) => Err(ScenarioError::new(
+            field,
+            "needs one of `subdivisions` or `refine`, not both",
+        )),
+        (None, None) => Err(ScenarioError::new(
+            field,
+            "needs `subdivisions = k` or `refine = \"adaptive\"`",
+        )),
+    }
+}
+
+/// Rounds of adaptive refinement when the scenario does not say.
+pub const DEFAULT_ROUNDS: usize = 16;
+/// Most rounds a scenario may ask for (each halves at most four pieces).
+pub const MAX_ROUNDS: usize = 256;
 
 fn cost(
     c: Option<&raw::NameOr<raw::EndTarget>>,
@@ -873,7 +945,8 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         set = set.with(c);
     }
     if kind != ProblemKind::Transition {
-        // End at rest: dc = ddc = 0 at the free end point.
+        // End at rest: dc = ddc = 0 (and dddc = 0 with end_jerk) at the
+        // free end point.
         set = set.with(Constraint::EndVel).with(Constraint::EndAcc);
     }
     let variant = variant_of(set)?;
@@ -920,11 +993,10 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         settings.tolerance = t;
     }
 
-    let (c0, dc0, ddc0) = state_parts("init", &raw.init)?;
+    let (c0, start) = state_parts("init", &raw.init)?;
     let start = State {
         c: c0.ok_or_else(|| ScenarioError::new("init.c", "missing"))?,
-        dc: dc0,
-        ddc: ddc0,
+        ..start
     };
     let goal = match kind {
         ProblemKind::Transition => goal_state(raw.goal.as_ref(), set)?,

@@ -292,6 +292,7 @@ struct Curve {
     c: Vec<[f64; 3]>,
     dc: Vec<[f64; 3]>,
     ddc: Vec<[f64; 3]>,
+    dddc: Vec<[f64; 3]>,
     duration: f64,
 }
 
@@ -326,10 +327,12 @@ impl Curve {
     fn new(points: &[[f64; 3]], duration: f64) -> Curve {
         let dc = derivative(points, duration);
         let ddc = derivative(&dc, duration);
+        let dddc = derivative(&ddc, duration);
         Curve {
             c: points.to_vec(),
             dc,
             ddc,
+            dddc,
             duration,
         }
     }
@@ -528,6 +531,7 @@ pub fn check_at(
 fn boundary_error(req: &Requirements, curve: &Curve) -> f64 {
     let (c0, dc0, ddc0) = curve.at(0.0);
     let (c1, dc1, ddc1) = curve.at(curve.duration);
+    let (dddc0, dddc1) = (casteljau(&curve.dddc, 0.0), casteljau(&curve.dddc, 1.0));
     let diff = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
     let mut worst = diff(c0, req.start.c);
     let checks = [
@@ -536,6 +540,8 @@ fn boundary_error(req: &Requirements, curve: &Curve) -> f64 {
         (Constraint::EndPos, c1, req.goal.c),
         (Constraint::EndVel, dc1, req.goal.dc),
         (Constraint::EndAcc, ddc1, req.goal.ddc),
+        (Constraint::InitJerk, dddc0, req.start.dddc),
+        (Constraint::EndJerk, dddc1, req.goal.dddc),
     ];
     for (constraint, got, want) in checks {
         if req.constraints.contains(constraint) {
@@ -581,7 +587,7 @@ pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
 /// (relative to its start), as the scenario defines them.
 pub fn formulation_times(f: Formulation<f64>, duration: f64) -> Option<Vec<f64>> {
     match f {
-        Formulation::Continuous | Formulation::Subdivided(_) => None,
+        Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Adaptive { .. } => None,
         Formulation::PointsPerPhase(k) => Some(
             (0..k)
                 .map(|j| duration * j as f64 / (k - 1).max(1) as f64)

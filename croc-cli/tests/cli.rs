@@ -210,8 +210,23 @@ fn bad_files_exit_2_naming_the_field() {
         ),
         (
             "\"end_acc\"]",
+            "\"end_snap\"]",
+            "problem.constraints[5]: unknown constraint `end_snap` (known: init_pos, init_vel, init_acc, end_pos, end_vel, end_acc, init_jerk, end_jerk)",
+        ),
+        (
+            "\"end_acc\"]",
             "\"end_jerk\"]",
-            "problem.constraints[5]: unknown constraint `end_jerk`",
+            "problem.constraints: no generated curve variant has exactly [init_pos, init_vel, init_acc, end_pos, end_vel, end_jerk]: end_jerk needs end_acc",
+        ),
+        (
+            "c = [0.15, 0.0, 0.8]",
+            "c = [0.15, 0.0, 0.8]\ndddc = [1.0, 0.0, 0.0]",
+            "goal.dddc: the constraints have no end_jerk, so nothing uses it",
+        ),
+        (
+            "c = [0.0, 0.0, 0.8]",
+            "c = [0.0, 0.0, 0.8]\ndddc = [0.0, 0.0, 2e6]",
+            "init.dddc: 2e6 is out of range (accepted: magnitude at most 1e6 m/s^3)",
         ),
         (
             "kind = \"transition\"",
@@ -679,4 +694,48 @@ fn sub_pieces_per_phase_are_a_formulation_of_their_own() {
     );
     // The cheaper curve the larger feasible set allows, never a dearer one.
     assert!(four["cost"].as_f64().unwrap() <= plain["cost"].as_f64().unwrap() * (1.0 + 1e-9));
+}
+
+#[test]
+fn jerk_constraints_fix_the_third_derivative_at_the_ends() {
+    // Capturability from a state with a jerk: the curve starts with it.
+    let text = std::fs::read_to_string(scenarios().join("zero_step_capturable.toml")).unwrap();
+    let text = text
+        .replacen(
+            r#"constraints = ["init_pos", "init_vel"]"#,
+            r#"constraints = ["init_pos", "init_vel", "init_acc", "init_jerk"]"#,
+            1,
+        )
+        .replacen(
+            "dc = [0.1, 0.0, 0.0]",
+            "dc = [0.1, 0.0, 0.0]\ndddc = [-0.5, 0.2, 0.0]",
+            1,
+        );
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("jerk.toml");
+    std::fs::write(&path, text).unwrap();
+    let (code, v) = solve_json(&path);
+    assert_eq!(code, 0, "{v}");
+    assert_eq!(v["variant"], "c0_dc0_ddc0_dddc0_dc1_ddc1");
+    assert_eq!(v["status"], "feasible", "{v}");
+    let p = points(&v);
+    assert_eq!(p.len(), 7);
+    let total: f64 = serde_json::from_value::<Vec<f64>>(v["durations"].clone())
+        .unwrap()
+        .iter()
+        .sum();
+    // dddc(0) = n (n-1) (n-2) / T^3 (P3 - 3 P2 + 3 P1 - P0), n = 6.
+    let jerk: [f64; 3] = std::array::from_fn(|k| {
+        120.0 / total.powi(3) * (p[3][k] - 3.0 * p[2][k] + 3.0 * p[1][k] - p[0][k])
+    });
+    assert!(close(jerk, [-0.5, 0.2, 0.0]), "{jerk:?}");
+    // The independent verifier checks the jerk too: moving P3 alone (no
+    // other boundary condition reads it) breaks only the jerk.
+    let (code, out) = verify(&path, &v);
+    assert_eq!(code, 0, "{out}");
+    let mut off = v.clone();
+    off["curve"]["control_points"][3][1] = serde_json::json!(p[3][1] + 1e-3);
+    let (code, out) = verify(&path, &off);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("boundary"), "{out}");
 }

@@ -25,8 +25,8 @@ static void *reserve(size_t bytes) {
 
 static const char *status_name(uint32_t status) {
     static const char *names[] = {"feasible", "infeasible", "iteration_limit",
-                                  "numerical_error"};
-    return status < 4 ? names[status] : "?";
+                                  "numerical_error", "undecided"};
+    return status < 5 ? names[status] : "?";
 }
 
 /* ---- f64 ------------------------------------------------------------ */

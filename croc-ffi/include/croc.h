@@ -178,6 +178,8 @@ typedef struct {
   float dc[3];
   // Acceleration.
   float ddc[3];
+  // Jerk (read by variants with `init_jerk` / `end_jerk` only).
+  float dddc[3];
 } CrocState_f32;
 
 // A whole problem (see croc-kernel's `Problem` for each field's meaning).
@@ -351,6 +353,8 @@ typedef struct {
   double dc[3];
   // Acceleration.
   double ddc[3];
+  // Jerk (read by variants with `init_jerk` / `end_jerk` only).
+  double dddc[3];
 } CrocState_f64;
 
 // A whole problem (see croc-kernel's `Problem` for each field's meaning).

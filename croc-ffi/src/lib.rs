@@ -72,6 +72,10 @@ pub const CROC_FORMULATION_TIME_STEP: u32 = 2;
 /// `CrocProblem*.formulation`: continuous on `subdivisions` sub-pieces per
 /// phase (1 to 64; `k` times the rows, less conservative as `k` grows).
 pub const CROC_FORMULATION_SUBDIVIDED: u32 = 3;
+/// `CrocProblem*.formulation`: continuous, refined where it binds until
+/// proved feasible or infeasible, at most `max_rows` rows (0: the
+/// workspace's) and `max_rounds` rounds (status 4 when they run out).
+pub const CROC_FORMULATION_ADAPTIVE: u32 = 4;
 
 /// `CrocProblem*.cost`: feasibility only.
 pub const CROC_COST_NONE: u32 = 0;
@@ -202,6 +206,8 @@ pub struct CrocState<F> {
     pub dc: [F; 3],
     /// Acceleration.
     pub ddc: [F; 3],
+    /// Jerk (read by variants with `init_jerk` / `end_jerk` only).
+    pub dddc: [F; 3],
 }
 
 /// A whole problem (see croc-kernel's `Problem` for each field's meaning).
@@ -232,6 +238,10 @@ pub struct CrocProblem<F> {
     pub time_step: F,
     /// Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
     pub subdivisions: usize,
+    /// Most rows of a round (`CROC_FORMULATION_ADAPTIVE`; 0: the workspace's).
+    pub max_rows: usize,
+    /// Most rounds (`CROC_FORMULATION_ADAPTIVE`).
+    pub max_rounds: usize,
     /// `CROC_COST_*`.
     pub cost: u32,
     /// The target of `CROC_COST_END_TARGET`.
@@ -273,7 +283,8 @@ pub struct CrocRowOrigin {
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct CrocSolution<F> {
-    /// 0 feasible, 1 infeasible, 2 iteration limit, 3 numerical error.
+    /// 0 feasible, 1 infeasible, 2 iteration limit, 3 numerical error,
+    /// 4 undecided (`CROC_FORMULATION_ADAPTIVE` ran out of its budget).
     pub status: u32,
     /// The free control point.
     pub y: [F; 3],
@@ -313,6 +324,10 @@ pub struct CrocSolution<F> {
     pub certificate_residual: F,
     /// `sum u_j e_j` (negative).
     pub certificate_gap: F,
+    /// Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
+    pub rounds: u32,
+    /// Pieces of its last round, over all phases.
+    pub pieces: u32,
 }
 
 /// A solver: the workspace of a problem and of its cones, in memory the
@@ -621,6 +636,14 @@ fn kernel_problem<'a, F: Real>(
         CROC_FORMULATION_POINTS_PER_PHASE => Formulation::PointsPerPhase(p.points_per_phase),
         CROC_FORMULATION_TIME_STEP => Formulation::TimeStep(p.time_step),
         CROC_FORMULATION_SUBDIVIDED => Formulation::Subdivided(p.subdivisions),
+        CROC_FORMULATION_ADAPTIVE => Formulation::Adaptive {
+            max_rows: if p.max_rows == 0 {
+                CROC_MAX_ROWS
+            } else {
+                p.max_rows
+            },
+            max_rounds: p.max_rounds,
+        },
         _ => return Err(choice("formulation")),
     };
     let cost = match p.cost {
@@ -636,6 +659,7 @@ fn kernel_problem<'a, F: Real>(
         c: s.c,
         dc: s.dc,
         ddc: s.ddc,
+        dddc: s.dddc,
     };
     let mut settings = Settings::new();
     settings.max_iterations = usize::try_from(p.max_iterations).unwrap_or(usize::MAX);
@@ -669,6 +693,7 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
         Status::Infeasible => 1,
         Status::IterationLimit => 2,
         Status::NumericalError => 3,
+        Status::Undecided => 4,
     };
     out.y = s.y;
     out.duration = s.curve.t_max;
@@ -689,6 +714,9 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
     out.certificate_weights = [F::ZERO; 4];
     out.certificate_residual = F::ZERO;
     out.certificate_gap = F::ZERO;
+    let refinement = s.refinement.unwrap_or_default();
+    out.rounds = u32::try_from(refinement.rounds).unwrap_or(u32::MAX);
+    out.pieces = u32::try_from(refinement.pieces).unwrap_or(u32::MAX);
     if let Some(c) = &s.certificate {
         out.certificate_len = u32::try_from(c.len).unwrap_or(0);
         for (dst, o) in out.certificate_rows.iter_mut().zip(&c.origins).take(c.len) {

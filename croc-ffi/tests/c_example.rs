@@ -145,6 +145,7 @@ fn the_c_example_gives_the_rust_answers() {
             Status::Infeasible => "infeasible",
             Status::IterationLimit => "iteration_limit",
             Status::NumericalError => "numerical_error",
+            Status::Undecided => "undecided",
         };
         assert_eq!(line[2], status_name, "{name} {precision}");
         // The same code on the same numbers: the same answer, to the last

@@ -18,12 +18,16 @@ pub struct BoundaryConditions<F> {
     pub dc0: [F; 3],
     /// Initial acceleration `ddc0`.
     pub ddc0: [F; 3],
+    /// Initial jerk `dddc0`.
+    pub dddc0: [F; 3],
     /// Final position `c1` (ignored by free-end variants).
     pub c1: [F; 3],
     /// Final velocity `dc1`.
     pub dc1: [F; 3],
     /// Final acceleration `ddc1`.
     pub ddc1: [F; 3],
+    /// Final jerk `dddc1`.
+    pub dddc1: [F; 3],
     /// Total duration `T > 0`.
     pub duration: F,
 }

@@ -13,6 +13,8 @@ pub const LENGTH: f64 = 1.0e4;
 pub const SPEED: f64 = 1.0e3;
 /// Accelerations, gravity and acceleration bounds: at most 10^4 m/s^2.
 pub const ACCELERATION: f64 = 1.0e4;
+/// Jerks: at most 10^6 m/s^3.
+pub const JERK: f64 = 1.0e6;
 /// Phase durations and time steps: 1 ms to 1000 s.
 pub const DURATION: (f64, f64) = (1.0e-3, 1.0e3);
 /// Robot mass: 1 g to 1000 t.

@@ -23,17 +23,23 @@ pub enum Constraint {
     EndVel = 4,
     /// `ddc(T) = ddc1`
     EndAcc = 5,
+    /// `dddc(0) = dddc0`
+    InitJerk = 6,
+    /// `dddc(T) = dddc1`
+    EndJerk = 7,
 }
 
 impl Constraint {
     /// Every constraint.
-    pub const ALL: [Constraint; 6] = [
+    pub const ALL: [Constraint; 8] = [
         Constraint::InitPos,
         Constraint::InitVel,
         Constraint::InitAcc,
         Constraint::EndPos,
         Constraint::EndVel,
         Constraint::EndAcc,
+        Constraint::InitJerk,
+        Constraint::EndJerk,
     ];
 
     /// The constraint's name (`init_pos`, ... as in scenario files).
@@ -45,6 +51,8 @@ impl Constraint {
             Constraint::EndPos => "end_pos",
             Constraint::EndVel => "end_vel",
             Constraint::EndAcc => "end_acc",
+            Constraint::InitJerk => "init_jerk",
+            Constraint::EndJerk => "end_jerk",
         }
     }
 
@@ -57,6 +65,8 @@ impl Constraint {
             Constraint::EndPos => "c1",
             Constraint::EndVel => "dc1",
             Constraint::EndAcc => "ddc1",
+            Constraint::InitJerk => "dddc0",
+            Constraint::EndJerk => "dddc1",
         }
     }
 

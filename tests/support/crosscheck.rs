@@ -133,6 +133,7 @@ pub fn random_case(rng: &mut ChaCha8Rng, index: usize) -> Case {
         ],
         dc: std::array::from_fn(|_| rng.gen_range(-0.3..0.3)),
         ddc: std::array::from_fn(|_| rng.gen_range(-0.5..0.5)),
+        dddc: std::array::from_fn(|_| rng.gen_range(-2.0..2.0)),
     };
     let start = near(rng, 0.0);
     let goal = near(rng, x);

@@ -518,7 +518,8 @@ pub fn check_outcome<F: Real>(s: &Solution<F>) {
 
 fn outcome_fault<F: Real>(s: &Solution<F>) -> Result<(), String> {
     match s.status {
-        Status::Feasible => {
+        // Undecided: feasible at the samples, which are the rows kept.
+        Status::Feasible | Status::Undecided => {
             ensure!(s.y.iter().all(|v| v.is_finite()), "feasible y {:?}", s.y);
             ensure!(
                 s.curve
@@ -694,6 +695,7 @@ fn state(u: &mut Unstructured<'_>) -> State<f64> {
             c: vec3(u),
             dc: vec3(u),
             ddc: vec3(u),
+            dddc: vec3(u),
         },
     }
 }
@@ -776,8 +778,15 @@ pub fn problem_input(u: &mut Unstructured<'_>) -> ProblemInput {
     let goal = state(u);
     let formulation = match byte(u) % 5 {
         0 | 1 => Formulation::Continuous,
-        // 0 and past 64 are bad input.
-        2 => Formulation::Subdivided(pick(u, 70)),
+        // 0 and past 64 are bad input; the last few picks refine adaptively
+        // (0 rounds being bad input too).
+        2 => match pick(u, 70) {
+            k if k >= 66 => Formulation::Adaptive {
+                max_rows: 1 + pick(u, 4000),
+                max_rounds: pick(u, 12),
+            },
+            k => Formulation::Subdivided(k),
+        },
         3 => Formulation::PointsPerPhase(pick(u, 12)),
         _ => Formulation::TimeStep(float(u)),
     };
@@ -837,6 +846,7 @@ fn solve_in<F: FuzzReal>(
         c: v3(s.c),
         dc: v3(s.dc),
         ddc: v3(s.ddc),
+        dddc: v3(s.dddc),
     };
     type Owned<F> = (Option<(Vec<[F; 6]>, Vec<F>)>, Option<(Vec<[F; 3]>, Vec<F>)>);
     let owned: Vec<Owned<F>> = input
@@ -885,6 +895,13 @@ fn solve_in<F: FuzzReal>(
         formulation: match input.formulation {
             Formulation::Continuous => Formulation::Continuous,
             Formulation::Subdivided(k) => Formulation::Subdivided(k),
+            Formulation::Adaptive {
+                max_rows,
+                max_rounds,
+            } => Formulation::Adaptive {
+                max_rows,
+                max_rounds,
+            },
             Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
             Formulation::TimeStep(dt) => Formulation::TimeStep(to(dt)),
         },
@@ -952,7 +969,7 @@ fn solution_fault<F: Real, const ROWS: usize>(
         rows.len()
     );
     match s.status {
-        Status::Feasible => {
+        Status::Feasible | Status::Undecided => {
             let y = s.y.map(F::to_f64);
             for (j, (row, e)) in rows.iter().zip(rhs).enumerate() {
                 let row = row.map(F::to_f64);

@@ -49,6 +49,8 @@ pub fn random_boundary(rng: &mut ChaCha8Rng) -> BoundaryConditions<f64> {
         dc1: random_vec(rng, -1.0, 1.0),
         ddc1: random_vec(rng, -1.0, 1.0),
         duration: rng.gen_range(0.1..=3.0),
+        dddc0: random_vec(rng, -3.0, 3.0),
+        dddc1: random_vec(rng, -3.0, 3.0),
     }
 }
 

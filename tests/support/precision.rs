@@ -122,6 +122,13 @@ pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
     match f {
         Formulation::Continuous => Formulation::Continuous,
         Formulation::Subdivided(k) => Formulation::Subdivided(k),
+        Formulation::Adaptive {
+            max_rows,
+            max_rounds,
+        } => Formulation::Adaptive {
+            max_rows,
+            max_rounds,
+        },
         Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
         Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
     }
@@ -144,6 +151,7 @@ pub fn state32(s: &State<f64>) -> State<f32> {
         c: f32s(s.c),
         dc: f32s(s.dc),
         ddc: f32s(s.ddc),
+        dddc: f32s(s.dddc),
     }
 }
 

@@ -34,6 +34,8 @@ pub fn boundary(p: &Problem<'_, f64>, durations: &[f64]) -> BoundaryConditions<f
         c1: p.goal.c,
         dc1: if rest { [0.0; 3] } else { p.goal.dc },
         ddc1: if rest { [0.0; 3] } else { p.goal.ddc },
+        dddc0: p.start.dddc,
+        dddc1: if rest { [0.0; 3] } else { p.goal.dddc },
         duration: durations.iter().sum(),
     }
 }
@@ -103,7 +105,16 @@ struct PhaseData {
     w: Vec<[f64; 6]>,
 }
 
-fn curve_data(p: &Problem<'_, f64>, durations: &[f64], y: [f64; 3]) -> Vec<PhaseData> {
+/// Sample times (fractions of the whole curve) per phase that override
+/// the problem's formulation: the rows of an adaptive solve's samples.
+type Samples<'s> = Option<&'s [Vec<f64>]>;
+
+fn curve_data(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+    y: [f64; 3],
+    samples: Samples<'_>,
+) -> Vec<PhaseData> {
     let bc = boundary(p, durations);
     let total = bc.duration;
     let points: Vec<[f64; 3]> = p
@@ -124,7 +135,7 @@ fn curve_data(p: &Problem<'_, f64>, durations: &[f64], y: [f64; 3]) -> Vec<Phase
         };
         let span = (to - from) * total;
         out.push(match p.formulation {
-            Formulation::Continuous | Formulation::Subdivided(_) => {
+            Formulation::Continuous | Formulation::Subdivided(_) if samples.is_none() => {
                 // The control points of each sub-piece, one after another
                 // (the kernel numbers them so).
                 let pieces = match p.formulation {
@@ -155,7 +166,10 @@ fn curve_data(p: &Problem<'_, f64>, durations: &[f64], y: [f64; 3]) -> Vec<Phase
                 data
             }
             _ => {
-                let s = sample_fractions(p, durations, phase);
+                let s = match samples {
+                    Some(s) => s[phase].clone(),
+                    None => sample_fractions(p, durations, phase),
+                };
                 let c: Vec<[f64; 3]> = s.iter().map(|s| bezier(&points, *s)).collect();
                 let ddc: Vec<[f64; 3]> = s.iter().map(|s| bezier(&ddp, *s)).collect();
                 PhaseData {
@@ -218,17 +232,21 @@ fn row_value(p: &Problem<'_, f64>, data: &[PhaseData], origin: RowOrigin) -> Opt
 }
 
 /// The curve data at `y = 0` and at the three unit vectors.
-fn affine_data(p: &Problem<'_, f64>, durations: &[f64]) -> [Vec<PhaseData>; 4] {
+fn affine_data(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+    samples: Samples<'_>,
+) -> [Vec<PhaseData>; 4] {
     let unit = |k: usize| {
         let mut e = [0.0; 3];
         e[k] = 1.0;
         e
     };
     [
-        curve_data(p, durations, [0.0; 3]),
-        curve_data(p, durations, unit(0)),
-        curve_data(p, durations, unit(1)),
-        curve_data(p, durations, unit(2)),
+        curve_data(p, durations, [0.0; 3], samples),
+        curve_data(p, durations, unit(0), samples),
+        curve_data(p, durations, unit(1), samples),
+        curve_data(p, durations, unit(2), samples),
     ]
 }
 
@@ -251,7 +269,7 @@ fn row_from(
 
 /// Rebuilds the row with this origin (`None` if the origin names no row).
 pub fn rebuild(p: &Problem<'_, f64>, durations: &[f64], origin: RowOrigin) -> Option<Rebuilt> {
-    row_from(p, &affine_data(p, durations), origin)
+    row_from(p, &affine_data(p, durations, None), origin)
 }
 
 /// Re-checks a certificate on rows rebuilt here: each term's row,
@@ -264,13 +282,25 @@ pub fn recheck_certificate(
     durations: &[f64],
     cert: &Infeasibility<f64>,
 ) -> (f64, f64) {
+    recheck_certificate_at(p, durations, cert, None)
+}
+
+/// [`recheck_certificate`] on rows at the given sample times of each phase
+/// (fractions of the whole curve) whatever the formulation says.
+pub fn recheck_certificate_at(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+    cert: &Infeasibility<f64>,
+    samples: Samples<'_>,
+) -> (f64, f64) {
+    let data = affine_data(p, durations, samples);
     let mut combo = [0.0; 3];
     let mut gap = 0.0;
     for k in 0..cert.len {
         let origin = cert.origins[k];
         let u = cert.weights[k];
         assert!(u >= 0.0, "negative weight {u}");
-        let row = rebuild(p, durations, origin)
+        let row = row_from(p, &data, origin)
             .unwrap_or_else(|| panic!("the certificate names no row: {origin:?}"));
         let norm = (row.e[0].powi(2) + row.e[1].powi(2) + row.e[2].powi(2)).sqrt();
         let (e, rhs) = if cert.len == 1 && cert.residual == 0.0 {
@@ -309,13 +339,23 @@ pub fn certificate_holds(
     durations: &[f64],
     s: &croc_kernel::problem::Solution<f64>,
 ) -> Result<(), String> {
+    certificate_holds_at(p, durations, s, None)
+}
+
+/// [`certificate_holds`] on rows at the given sample times of each phase.
+pub fn certificate_holds_at(
+    p: &Problem<'_, f64>,
+    durations: &[f64],
+    s: &croc_kernel::problem::Solution<f64>,
+    samples: Samples<'_>,
+) -> Result<(), String> {
     let cert = s
         .certificate
         .ok_or("an infeasible answer without a certificate")?;
     if !(cert.residual <= s.tolerance && cert.gap < -s.tolerance) {
         return Err(format!("the certificate does not check: {cert:?}"));
     }
-    let (residual, gap) = recheck_certificate(p, durations, &cert);
+    let (residual, gap) = recheck_certificate_at(p, durations, &cert, samples);
     if residual <= 1e-7 && gap < -s.tolerance && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs())
     {
         Ok(())
@@ -341,7 +381,7 @@ pub fn assert_certificate(
 /// own description), for a solver that never sees the kernel's rows.
 pub fn rebuild_all(p: &Problem<'_, f64>, durations: &[f64]) -> Vec<Rebuilt> {
     let info = p.variant.info();
-    let data = affine_data(p, durations);
+    let data = affine_data(p, durations, None);
     let mut out = Vec::new();
     for (i, ph) in p.phases.iter().enumerate() {
         let (w_points, c_points, dc_points, ddc_points) = match p.formulation {

@@ -183,7 +183,7 @@ pub fn verify_answer(
     let req = requirements(p, phases, durations);
     let points = s.curve.control_points();
     let report = match p.formulation {
-        Formulation::Continuous | Formulation::Subdivided(_) => {
+        Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Adaptive { .. } => {
             verify::check(&req, points, samples)
         }
         f => {

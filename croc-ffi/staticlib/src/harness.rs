@@ -183,6 +183,7 @@ fn capture<F: Real>(speed: F, static_variant: bool, s: &mut Storage<F>) -> i32 {
         c: [F::ZERO, F::ZERO, F::from_f64(0.8)],
         dc: [speed, F::ZERO, F::ZERO],
         ddc: [F::ZERO; 3],
+        dddc: [F::ZERO; 3],
     };
     let problem = Problem {
         mass: F::from_f64(50.0),
@@ -438,6 +439,7 @@ macro_rules! exports {
                 c: s[0],
                 dc: s[1],
                 ddc: s[2],
+                dddc: [0.0; 3],
             };
             // SAFETY: one entry point runs at a time.
             let s = unsafe { $storage.get() };

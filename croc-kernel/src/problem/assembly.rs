@@ -12,6 +12,7 @@
 //! plain relative threshold does, would turn cancellation noise into
 //! constraints with arbitrary directions.
 
+use super::refine::Plan;
 use super::{
     Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Solution, Support,
     WrenchCone, MAX_PHASES,
@@ -32,6 +33,8 @@ pub struct Workspace<F, const ROWS: usize> {
     pub(super) rows: RowStore<F, ROWS>,
     pub(super) curve: CurveScratch<F>,
     pub(super) solution: Solution<F>,
+    /// The pieces of the last adaptive solve.
+    pub(super) plan: Plan,
 }
 
 /// The rows of the last solve, column by column (`e[k][j]` is entry `k` of
@@ -77,6 +80,7 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
                 form_piece: WrenchForms::EMPTY,
             },
             solution: Solution::EMPTY,
+            plan: Plan::EMPTY,
         }
     }
 
@@ -103,6 +107,16 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
     /// The answer of the last solve (empty before the first).
     pub fn solution(&self) -> &Solution<F> {
         &self.solution
+    }
+
+    /// The pieces of the last [`super::Formulation::Adaptive`] solve (empty
+    /// after any other): the rows' origins number points through them,
+    /// piece `q` of a phase holding points `q n .. q n + n - 1` of a family
+    /// of `n` points per piece (`d + 1` samples per piece for sampled rows,
+    /// `d` the wrench degree, at the piece's Greville abscissae
+    /// `a + (b - a) j / d`).
+    pub fn plan(&self) -> &Plan {
+        &self.plan
     }
 }
 
@@ -153,7 +167,7 @@ impl<F: Real, const ROWS: usize> Default for Workspace<F, ROWS> {
 }
 
 /// Boundary conditions of the curve. Capturability ends at rest, so its end
-/// velocity and acceleration are zero whatever `goal` says.
+/// velocity, acceleration and jerk are zero whatever `goal` says.
 pub(super) fn boundary<F: Real, V: Variant>(
     p: &Problem<'_, F, V>,
     total: F,
@@ -163,9 +177,11 @@ pub(super) fn boundary<F: Real, V: Variant>(
         c0: p.start.c,
         dc0: p.start.dc,
         ddc0: p.start.ddc,
+        dddc0: p.start.dddc,
         c1: p.goal.c,
         dc1: if rest { [F::ZERO; 3] } else { p.goal.dc },
         ddc1: if rest { [F::ZERO; 3] } else { p.goal.ddc },
+        dddc1: if rest { [F::ZERO; 3] } else { p.goal.dddc },
         duration: total,
     }
 }
@@ -706,10 +722,35 @@ pub(super) fn y_scale<F: Real>(points: &ControlPoints<F>) -> F {
     })
 }
 
+/// Where the rows are taken: as the problem's formulation says, or on the
+/// pieces of a refinement [`Plan`] (their control points, or samples at
+/// their Greville abscissae).
+#[derive(Clone, Copy)]
+pub(super) enum Layout<'p> {
+    /// [`Problem::formulation`]'s pieces or samples.
+    Formulation,
+    /// Every control point of every piece of the plan (sufficient).
+    Pieces(&'p Plan),
+    /// Every family sampled at each piece's `d + 1` Greville abscissae,
+    /// `d` the wrench degree (necessary).
+    Samples(&'p Plan),
+}
+
+/// The curve forms every piece or sample is cut from.
+struct Forms<F> {
+    c: ControlPoints<F>,
+    dc: ControlPoints<F>,
+    ddc: ControlPoints<F>,
+    scales: Scales<F>,
+    /// Whether every wrench point has a [`WrenchForm`] (in `scratch.forms`).
+    structured: bool,
+}
+
 pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     p: &Problem<'_, F, V>,
     durations: &[F],
     bc: &BoundaryConditions<F>,
+    layout: Layout<'_>,
     scratch: &mut CurveScratch<F>,
     asm: &mut Assembler<'_, F, ROWS>,
 ) {
@@ -747,82 +788,146 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
         .w
         .iter()
         .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)));
-    match p.formulation {
-        Formulation::Continuous | Formulation::Subdivided(_) => {
-            let pieces = subdivisions(p.formulation);
-            for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
-                for piece in 0..pieces {
-                    let (a, b) = sub_span(*from, *to, piece, pieces);
-                    let before = asm.rows.len;
-                    // The piece is cut in place, in the workspace: a wrench
-                    // curve is a kilobyte or two, too much to copy on the stack.
-                    let w = if structured {
-                        scratch.form_piece = scratch.forms;
-                        scratch.form_piece.restrict(a, b);
-                        Wrenches::Forms(&scratch.form_piece)
-                    } else {
-                        scratch.piece = scratch.w;
-                        scratch.piece.restrict(a, b);
-                        Wrenches::General(&scratch.piece)
-                    };
-                    let (cp, dcp, ddcp) = (c.segment(a, b), dc.segment(a, b), ddc.segment(a, b));
-                    let at = PointConstraints {
-                        w,
-                        c: &cp,
-                        dc: &dcp,
-                        ddc: &ddcp,
-                    };
-                    phase_rows(p, i, &at, &scales, asm);
-                    if piece > 0 {
-                        // Points are numbered through the phase's
-                        // sub-pieces: piece `q`'s point `i` of a family of
-                        // `n` points per piece is `q n + i`.
-                        let counts = PieceCounts {
-                            w: at.w.len(),
-                            c: cp.len(),
-                            dc: dcp.len(),
-                            ddc: ddcp.len(),
-                        };
-                        for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
-                            let stride = counts.of(o.kind).saturating_mul(piece);
-                            o.point = u16::try_from(usize::from(o.point).saturating_add(stride))
-                                .unwrap_or(u16::MAX);
-                        }
+    let forms = Forms {
+        c,
+        dc,
+        ddc,
+        scales,
+        structured,
+    };
+    let phases = spans.iter().take(p.phases.len()).enumerate();
+    match (layout, p.formulation) {
+        (Layout::Pieces(plan), _) => {
+            for (i, (from, to)) in phases {
+                for (ordinal, piece) in plan.in_phase(i).enumerate() {
+                    let (a, b) = piece.span(*from, *to);
+                    piece_rows(p, i, (a, b), ordinal, &forms, scratch, asm);
+                }
+            }
+        }
+        (Layout::Samples(plan), _) => {
+            let d = v.info().wrench_degree.max(1);
+            for (i, (from, to)) in phases {
+                for (ordinal, piece) in plan.in_phase(i).enumerate() {
+                    let (a, b) = piece.span(*from, *to);
+                    for j in 0..=d {
+                        let sj = a + (b - a) * (F::from_usize(j) / F::from_usize(d));
+                        let index = ordinal.saturating_mul(d + 1).saturating_add(j);
+                        sample_rows(p, i, sj, index, &forms, scratch, asm);
                     }
                 }
             }
         }
-        Formulation::PointsPerPhase(_) | Formulation::TimeStep(_) => {
-            for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
+        (Layout::Formulation, Formulation::PointsPerPhase(_) | Formulation::TimeStep(_)) => {
+            for (i, (from, to)) in phases {
                 let count = samples_in_phase(p, durations, i);
                 for j in 0..count {
                     let sj = *from + (*to - *from) * sample_fraction(p, durations, i, j, count);
-                    let (form, general);
-                    let w = if structured {
-                        scratch.form_piece = scratch.forms;
-                        form = scratch.form_piece.value_in_place(sj);
-                        Wrenches::Forms(core::slice::from_ref(&form))
-                    } else {
-                        scratch.piece = scratch.w;
-                        general = scratch.piece.value_in_place(sj);
-                        Wrenches::General(core::slice::from_ref(&general))
-                    };
-                    let (cj, dcj, ddcj) = (c.bezier_at(sj), dc.bezier_at(sj), ddc.bezier_at(sj));
-                    let at = PointConstraints {
-                        w,
-                        c: core::slice::from_ref(&cj),
-                        dc: core::slice::from_ref(&dcj),
-                        ddc: core::slice::from_ref(&ddcj),
-                    };
-                    let before = asm.rows.len;
-                    phase_rows(p, i, &at, &scales, asm);
-                    // The rows of this sample are numbered by the sample.
-                    for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
-                        o.point = u16::try_from(j).unwrap_or(u16::MAX);
-                    }
+                    sample_rows(p, i, sj, j, &forms, scratch, asm);
                 }
             }
         }
+        (Layout::Formulation, _) => {
+            let pieces = subdivisions(p.formulation);
+            for (i, (from, to)) in phases {
+                for piece in 0..pieces {
+                    let span = sub_span(*from, *to, piece, pieces);
+                    piece_rows(p, i, span, piece, &forms, scratch, asm);
+                }
+            }
+        }
+    }
+}
+
+/// The rows of phase `i` at every control point of its piece on the span
+/// `(a, b)` (fractions of the whole curve), the phase's `ordinal`-th piece.
+fn piece_rows<F: Real, V: Variant, const ROWS: usize>(
+    p: &Problem<'_, F, V>,
+    i: usize,
+    (a, b): (F, F),
+    ordinal: usize,
+    forms: &Forms<F>,
+    scratch: &mut CurveScratch<F>,
+    asm: &mut Assembler<'_, F, ROWS>,
+) {
+    let before = asm.rows.len;
+    // The piece is cut in place, in the workspace: a wrench curve is a
+    // kilobyte or two, too much to copy on the stack.
+    let w = if forms.structured {
+        scratch.form_piece = scratch.forms;
+        scratch.form_piece.restrict(a, b);
+        Wrenches::Forms(&scratch.form_piece)
+    } else {
+        scratch.piece = scratch.w;
+        scratch.piece.restrict(a, b);
+        Wrenches::General(&scratch.piece)
+    };
+    let (cp, dcp, ddcp) = (
+        forms.c.segment(a, b),
+        forms.dc.segment(a, b),
+        forms.ddc.segment(a, b),
+    );
+    let at = PointConstraints {
+        w,
+        c: &cp,
+        dc: &dcp,
+        ddc: &ddcp,
+    };
+    phase_rows(p, i, &at, &forms.scales, asm);
+    if ordinal > 0 {
+        // Points are numbered through the phase's pieces: piece `q`'s
+        // point `i` of a family of `n` points per piece is `q n + i`.
+        let counts = PieceCounts {
+            w: at.w.len(),
+            c: cp.len(),
+            dc: dcp.len(),
+            ddc: ddcp.len(),
+        };
+        for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
+            let stride = counts.of(o.kind).saturating_mul(ordinal);
+            o.point =
+                u16::try_from(usize::from(o.point).saturating_add(stride)).unwrap_or(u16::MAX);
+        }
+    }
+}
+
+/// The rows of phase `i` at the curve's value at `sj` (a fraction of the
+/// whole curve), numbered as sample `index` of the phase.
+fn sample_rows<F: Real, V: Variant, const ROWS: usize>(
+    p: &Problem<'_, F, V>,
+    i: usize,
+    sj: F,
+    index: usize,
+    forms: &Forms<F>,
+    scratch: &mut CurveScratch<F>,
+    asm: &mut Assembler<'_, F, ROWS>,
+) {
+    let (form, general);
+    let w = if forms.structured {
+        scratch.form_piece = scratch.forms;
+        form = scratch.form_piece.value_in_place(sj);
+        Wrenches::Forms(core::slice::from_ref(&form))
+    } else {
+        scratch.piece = scratch.w;
+        general = scratch.piece.value_in_place(sj);
+        Wrenches::General(core::slice::from_ref(&general))
+    };
+    let (cj, dcj, ddcj) = (
+        forms.c.bezier_at(sj),
+        forms.dc.bezier_at(sj),
+        forms.ddc.bezier_at(sj),
+    );
+    let at = PointConstraints {
+        w,
+        c: core::slice::from_ref(&cj),
+        dc: core::slice::from_ref(&dcj),
+        ddc: core::slice::from_ref(&ddcj),
+    };
+    let before = asm.rows.len;
+    phase_rows(p, i, &at, &forms.scales, asm);
+    // The rows of this sample are numbered by the sample.
+    for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
+        o.point = u16::try_from(index).unwrap_or(u16::MAX);
     }
 }
 
@@ -877,7 +982,9 @@ fn samples_in_phase<F: Real, V: Variant>(
     i: usize,
 ) -> usize {
     match p.formulation {
-        Formulation::Continuous | Formulation::Subdivided(_) => p.variant.info().wrench_degree + 1,
+        Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Adaptive { .. } => {
+            p.variant.info().wrench_degree + 1
+        }
         Formulation::PointsPerPhase(k) => k,
         Formulation::TimeStep(dt) => time_steps(durations.get(i).copied(), dt).saturating_add(1),
     }
@@ -1012,8 +1119,21 @@ pub const fn rows_for(shape: &Shape<'_>) -> usize {
     total
 }
 
-/// An upper bound on the rows `problem` assembles, known before assembling.
+/// An upper bound on the rows `problem` assembles, known before assembling
+/// (for [`Formulation::Adaptive`]: its first round).
 pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: &[F]) -> usize {
+    rows_with(problem, |i| match problem.formulation {
+        Formulation::Continuous => Sampling::Continuous,
+        Formulation::Subdivided(k) => Sampling::Subdivided(k),
+        _ => Sampling::Samples(samples_in_phase(problem, durations, i)),
+    })
+}
+
+/// [`rows_for`] on the problem's shape, phase `i` sampled as `sampling(i)`.
+pub(super) fn rows_with<F: Real, V: Variant>(
+    problem: &Problem<'_, F, V>,
+    sampling: impl Fn(usize) -> Sampling,
+) -> usize {
     let mut phases = [PhaseShape {
         cone_rows: None,
         kinematic_rows: 0,
@@ -1027,11 +1147,7 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
                 Support::Flight => None,
             },
             kinematic_rows: ph.kinematics.map_or(0, |k| k.rows.len()),
-            sampling: match problem.formulation {
-                Formulation::Continuous => Sampling::Continuous,
-                Formulation::Subdivided(k) => Sampling::Subdivided(k),
-                _ => Sampling::Samples(samples_in_phase(problem, durations, i)),
-            },
+            sampling: sampling(i),
         };
     }
     rows_for(&Shape {
@@ -1061,9 +1177,11 @@ mod tests {
             c0: [0.05, -0.02, 0.81],
             dc0: [0.3, 0.1, -0.05],
             ddc0: [0.5, -0.2, 0.1],
+            dddc0: [1.5, 0.4, -0.8],
             c1: [0.31, 0.04, 0.78],
             dc1: [0.2, -0.1, 0.02],
             ddc1: [-0.3, 0.1, 0.05],
+            dddc1: [-0.7, 1.1, 0.3],
             duration: 1.3,
         };
         let (g, y) = ([0.0, 0.0, -9.81], [0.37, -1.3, 0.52]);

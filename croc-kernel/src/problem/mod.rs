@@ -8,9 +8,11 @@
 //! - this module: the problem and answer types;
 //! - `validate`: input checks, each failure a [`ProblemError`];
 //! - `assembly`: rows from the curve, the cones and the bounds;
-//! - `solve`: costs, the QP, the robust margin, duration search.
+//! - `solve`: costs, the QP, the robust margin, duration search;
+//! - `refine`: the adaptive formulation's rounds of refinement.
 
 mod assembly;
+mod refine;
 mod solve;
 mod validate;
 
@@ -18,6 +20,7 @@ pub use crate::solver::{Settings, Status};
 pub use assembly::{
     rows_for, rows_needed, workspace_bytes, PhaseShape, Sampling, Shape, Workspace,
 };
+pub use refine::{Piece, Plan, Refinement, MAX_LEVEL, MAX_PIECES};
 pub use solve::{solve, solve_best, solve_first_feasible};
 
 use crate::curve::ControlPoints;
@@ -29,7 +32,8 @@ use crate::MAX_CURVE_POINTS;
 /// Most contact phases a problem may have.
 pub const MAX_PHASES: usize = 8;
 
-/// A CoM state.
+/// A CoM state. A variant reads the derivatives its constraints name
+/// (`dddc` only with `init_jerk` / `end_jerk`); the others are ignored.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct State<F> {
     /// Position.
@@ -38,6 +42,8 @@ pub struct State<F> {
     pub dc: [F; 3],
     /// Acceleration.
     pub ddc: [F; 3],
+    /// Jerk.
+    pub dddc: [F; 3],
 }
 
 /// Rows `H w_full <= h` of a phase's contact wrench cone (`w_full` the total
@@ -157,6 +163,22 @@ pub enum Formulation<F> {
     /// so whatever `k` accepts, `2 k` accepts too. It costs `k` times the
     /// rows. At most [`MAX_SUBDIVISIONS`].
     Subdivided(usize),
+    /// A decision, not a bound: the continuous formulation refined where
+    /// it binds. Each round constrains the control points of the current
+    /// pieces (feasible: proved at every `t`); if they are infeasible, the
+    /// curve's values at each piece's Greville abscissae (infeasible:
+    /// proved, samples being necessary); otherwise the pieces whose rows
+    /// carry the certificate are halved and the next round runs. Starts
+    /// from one piece per phase; ends [`Status::Undecided`] when
+    /// `max_rounds` rounds, `max_rows` rows (or the workspace's),
+    /// [`MAX_PIECES`] pieces or [`MAX_LEVEL`] halvings run out first.
+    /// [`Solution::refinement`] says how it went.
+    Adaptive {
+        /// Most rows a round may assemble.
+        max_rows: usize,
+        /// Most rounds (at least 1).
+        max_rounds: usize,
+    },
     /// This many samples per phase, both ends included (at least 2).
     PointsPerPhase(usize),
     /// Samples at the phase's start and every `dt` seconds after it, plus
@@ -514,6 +536,9 @@ pub struct Solution<F> {
     pub rows: usize,
     /// For `Infeasible`: the certificate.
     pub certificate: Option<Infeasibility<F>>,
+    /// For [`Formulation::Adaptive`]: the rounds, pieces and rows it used
+    /// (the pieces are [`Workspace::plan`]).
+    pub refinement: Option<Refinement>,
     /// The curve's control points, affine in `y` (pieces are cut from them).
     pub(crate) points: ControlPoints<F>,
     /// Each phase's span as fractions of the whole duration.
@@ -536,6 +561,7 @@ impl<F: Real> Solution<F> {
         iterations: 0,
         rows: 0,
         certificate: None,
+        refinement: None,
         points: ControlPoints::EMPTY,
         spans: [(F::ZERO, F::ZERO); MAX_PHASES],
     };

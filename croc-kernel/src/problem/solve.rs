@@ -1,11 +1,14 @@
 //! Solving: the cost as a QP objective, the active-set solve, the robust
 //! margin LP, certificates, and the search over duration combinations.
 
-use super::assembly::{assemble, boundary, phase_spans, y_scale, Assembler, RowStore};
+use super::assembly::{
+    assemble, boundary, phase_spans, y_scale, Assembler, CurveScratch, Layout, RowStore,
+};
+use super::refine::{solve_adaptive, Plan};
 use super::validate::validate;
 use super::{
-    curve_piece, rows_needed, Cost, Infeasibility, Problem, ProblemError, RowKind, RowOrigin,
-    Solution, Status, Workspace,
+    curve_piece, rows_needed, Cost, Formulation, Infeasibility, Problem, ProblemError, RowKind,
+    RowOrigin, Solution, Status, Workspace,
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
@@ -26,10 +29,12 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
         rows,
         curve,
         solution,
+        plan,
     } = workspace;
     // Whatever happens next, no answer of an earlier problem stays behind.
     rows.len = 0;
     *solution = Solution::EMPTY;
+    *plan = Plan::EMPTY;
     validate(problem, durations)?;
     let needed = rows_needed(problem, durations);
     if needed > ROWS {
@@ -42,9 +47,38 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     let bc = boundary(problem, total);
     let mut points = ControlPoints::EMPTY;
     problem.variant.control_points_into(&bc, &mut points);
+    if let Formulation::Adaptive { .. } = problem.formulation {
+        solve_adaptive(
+            problem, durations, &bc, &points, rows, curve, plan, solution,
+        )?;
+    } else {
+        let layout = Layout::Formulation;
+        assemble_and_solve(
+            problem, durations, &bc, &points, layout, rows, curve, solution,
+        )?;
+    }
+    Ok(solution)
+}
+
+/// Assembles the rows of `layout` into `rows` and solves them, the answer
+/// written into `solution` field by field (it is built in place, not on
+/// the stack).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    bc: &BoundaryConditions<F>,
+    points: &ControlPoints<F>,
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS>,
+    curve: &mut CurveScratch<F>,
+    solution: &mut Solution<F>,
+) -> Result<(), ProblemError> {
+    rows.len = 0;
     rows.margin = problem.margin;
-    let mut asm = Assembler::new(rows, y_scale(&points), problem.settings.tolerance);
-    assemble(problem, durations, &bc, curve, &mut asm);
+    let total = bc.duration;
+    let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
+    assemble(problem, durations, bc, layout, curve, &mut asm);
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
         rows.len = 0;
@@ -56,7 +90,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     let rows: &RowStore<F, ROWS> = rows;
 
     // The QP: cost y^T G y / 2 + a^T y.
-    let (hessian, linear, constant) = objective(problem, &bc, &points);
+    let (hessian, linear, constant) = objective(problem, bc, points);
     let settings = problem.settings;
     let mut qp: QpSolution<F, 3, 4> = if contradiction.is_some() {
         // Infeasible whatever y: report the unconstrained minimiser.
@@ -90,7 +124,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     let s = solution;
     s.status = qp.status;
     s.y = y;
-    s.curve = curve_piece(&points, &y, F::ZERO, total);
+    s.curve = curve_piece(points, &y, F::ZERO, total);
     s.phase_count = problem.phases.len();
     // Every cost is a squared norm or an integral of one: rounding in
     // `y^T G y / 2 + a^T y + c` below zero carries no information.
@@ -109,7 +143,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     s.tolerance = settings.tolerance;
     s.iterations = qp.iterations;
     s.rows = rows.len;
-    s.points = points;
+    s.points = *points;
     s.spans = phase_spans(durations, total);
     if s.status == Status::Feasible && s.max_violation > settings.tolerance {
         s.status = Status::NumericalError;
@@ -125,7 +159,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
             s.status = Status::NumericalError;
         }
     }
-    Ok(s)
+    Ok(())
 }
 
 /// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j < 0`

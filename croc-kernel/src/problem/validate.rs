@@ -85,6 +85,7 @@ pub(super) fn validate<F: Real, V: Variant>(
     let acceleration = Range::magnitude(limits::ACCELERATION);
     let length = Range::magnitude(limits::LENGTH);
     let speed = Range::magnitude(limits::SPEED);
+    let jerk = Range::magnitude(limits::JERK);
     check_range(&p.gravity, acceleration, "gravity")?;
     check_range(&[p.margin], length, "margin")?;
     let (tolerance_min, tolerance_max) = limits::TOLERANCE;
@@ -105,9 +106,11 @@ pub(super) fn validate<F: Real, V: Variant>(
     check_range(&p.start.c, length, "start.c")?;
     check_range(&p.start.dc, speed, "start.dc")?;
     check_range(&p.start.ddc, acceleration, "start.ddc")?;
+    check_range(&p.start.dddc, jerk, "start.dddc")?;
     check_range(&p.goal.c, length, "goal.c")?;
     check_range(&p.goal.dc, speed, "goal.dc")?;
     check_range(&p.goal.ddc, acceleration, "goal.ddc")?;
+    check_range(&p.goal.dddc, jerk, "goal.dddc")?;
     let n = p.phases.len();
     if n == 0 {
         return Err(ProblemError::NoPhase);
@@ -165,6 +168,10 @@ pub(super) fn validate<F: Real, V: Variant>(
     match p.formulation {
         Formulation::Continuous => Ok(()),
         Formulation::Subdivided(k) if (1..=super::MAX_SUBDIVISIONS).contains(&k) => Ok(()),
+        Formulation::Adaptive {
+            max_rows,
+            max_rounds,
+        } if max_rows > 0 && max_rounds > 0 => Ok(()),
         Formulation::PointsPerPhase(k) if k >= 2 => Ok(()),
         Formulation::TimeStep(dt) if greater(dt, F::ZERO) && dt.is_finite() => {
             check_range(&[dt], Range::positive(d_min, d_max), "time_step")

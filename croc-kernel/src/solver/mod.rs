@@ -34,6 +34,11 @@ pub enum Status {
     IterationLimit,
     /// Breakdown (a non-finite value, a dependent active set): no verdict.
     NumericalError,
+    /// Only from [`crate::problem::Formulation::Adaptive`]: its budget ran
+    /// out with the curve feasible at the samples (necessary conditions)
+    /// but not yet proved at every time (sufficient ones): no verdict,
+    /// the sampled answer returned.
+    Undecided,
 }
 
 /// Solver settings, given per call (a problem carries them in
