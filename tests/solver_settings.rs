@@ -13,7 +13,8 @@ fn the_iteration_budget_is_a_hard_cap_and_enough_of_it_changes_nothing() {
     let mut rng = croc_tests::rng(811);
     let mut ws: Box<Workspace<f64, 16384>> = Box::default();
     let (mut capped, mut margins) = (0, 0);
-    for index in 0..300 {
+    // Enough cases that over 150 end on a first QP with iterations to cut.
+    for index in 0..360 {
         let case = random_case(&mut rng, index);
         let phases = croc_tests::kernel_phases(&case.phases);
         let mut p = case.problem(&phases);

@@ -48,6 +48,12 @@ fn solve_static(
         C0Dc0Ddc0Dc1C1,
         C0Dc0Ddc0Ddc1C1,
         C0Dc0Ddc0Ddc1Dc1C1,
+        C0Dc0Ddc0Dddc0C1,
+        C0Dc0Ddc0Dddc0Dc1C1,
+        C0Dc0Ddc0Dddc0Dc1,
+        C0Dc0Ddc0Dddc0Dc1Ddc1,
+        C0Dc0Dddc1Ddc1Dc1C1,
+        C0Dc0Dc1Ddc1Dddc1,
     );
     panic!("{} has no type listed here", p.variant.name())
 }

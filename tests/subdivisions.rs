@@ -1,10 +1,13 @@
 //! The continuous formulation on `k` sub-pieces per phase
-//! (`Formulation::Subdivided`), on random physical problems of every kind:
+//! (`Formulation::Subdivided`) and with its wrench elevated by `r` degrees
+//! (`Formulation::Elevated`), on random physical problems of every kind:
 //! one sub-piece is the continuous formulation exactly; more accept at
 //! least what fewer accept (a sub-piece's control points are convex
 //! combinations of its parent's); every feasible answer holds at dense
 //! samples of the contacts' own generators (the independent verifier);
-//! the rows grow `k`-fold. (Against clarabel on independently rebuilt rows,
+//! the rows grow `k`-fold; and the same for elevation (an elevated
+//! curve's control points are convex combinations of the original's, so
+//! more degrees accept at least what fewer accept). (Against clarabel on independently rebuilt rows,
 //! subdivided cases run in `problems_vs_clarabel.rs` with the others.)
 
 use croc_kernel::problem::{rows_needed, solve, Formulation, Status, Workspace};
@@ -87,4 +90,40 @@ fn more_sub_pieces_accept_at_least_what_fewer_accept_and_every_answer_holds() {
     assert!(feasible.windows(2).all(|w| w[0] <= w[1]), "{feasible:?}");
     // The formulation is less conservative in these cases, not only no more.
     assert!(feasible[3] > feasible[0], "{feasible:?}");
+}
+
+#[test]
+fn more_degrees_of_elevation_accept_at_least_what_fewer_accept_and_every_answer_holds() {
+    let mut rng = rng(0x5b2);
+    let mut ws: Box<Workspace<f64, 32768>> = Box::default();
+    let mut feasible = [0usize; 4];
+    for index in 0..CASES {
+        let case = random_case(&mut rng, index);
+        let phases = kernel_phases(&case.phases);
+        let mut p = case.problem(&phases);
+        let mut previous: Option<Status> = None;
+        for (slot, r) in [0usize, 1, 2, 4].into_iter().enumerate() {
+            p.formulation = if r == 0 {
+                Formulation::Continuous
+            } else {
+                Formulation::Elevated(r)
+            };
+            let s = *solve(&p, &case.durations, &mut ws).unwrap();
+            if s.status == Status::Feasible {
+                feasible[slot] += 1;
+                verify_answer(&p, &case.phases, &case.durations, &s, 400)
+                    .unwrap_or_else(|e| panic!("case {index}, r = {r}: {e}"));
+            } else if s.status == Status::Infeasible {
+                assert_ne!(
+                    previous,
+                    Some(Status::Feasible),
+                    "case {index}, r = {r}: lost a feasible case"
+                );
+                assert!(s.certificate.is_some(), "case {index}, r = {r}");
+            }
+            previous = Some(s.status);
+        }
+    }
+    println!("feasible with the wrench elevated by 0, 1, 2, 4 degrees: {feasible:?}");
+    assert!(feasible.windows(2).all(|w| w[0] <= w[1]), "{feasible:?}");
 }

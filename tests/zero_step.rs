@@ -141,7 +141,8 @@ fn every_at_rest_variant_captures_a_slow_robot() {
                     .contains(croc_kernel::Constraint::EndVel)
         })
         .collect();
-    assert_eq!(stopping.len(), 6);
+    // Six without jerk constraints, three with one.
+    assert_eq!(stopping.len(), 9);
     for v in stopping {
         for formulation in [Formulation::Continuous, Formulation::PointsPerPhase(10)] {
             let mut p = problem(&phases, 0.1, formulation);

@@ -44,6 +44,7 @@ fn formulation_json(f: Formulation<f64>) -> Value {
     match f {
         Formulation::Continuous => json!("continuous"),
         Formulation::Subdivided(k) => json!({ "continuous": { "subdivisions": k } }),
+        Formulation::Elevated(r) => json!({ "continuous": { "elevation": r } }),
         Formulation::Adaptive {
             max_rows,
             max_rounds,
@@ -153,6 +154,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     let formulation = match s.formulation {
         Formulation::Continuous => "continuous".to_string(),
         Formulation::Subdivided(k) => format!("continuous, {k} sub-pieces per phase"),
+        Formulation::Elevated(r) => format!("continuous, wrench elevated by {r} degree(s)"),
         Formulation::Adaptive {
             max_rows,
             max_rounds,

@@ -12,7 +12,9 @@ use std::path::Path;
 use crate::run::MAX_ROWS;
 use croc_kernel::cone::Orientation;
 use croc_kernel::limits::{self, Range};
-use croc_kernel::problem::{Cost, Formulation, ProblemKind, Region, State, MAX_SUBDIVISIONS};
+use croc_kernel::problem::{
+    Cost, Formulation, ProblemKind, Region, State, MAX_ELEVATION, MAX_SUBDIVISIONS,
+};
 use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId};
 
 /// The schema version this command reads.
@@ -233,6 +235,7 @@ mod raw {
     #[serde(deny_unknown_fields)]
     pub struct Pieces {
         pub subdivisions: Option<usize>,
+        pub elevation: Option<usize>,
         pub refine: Option<String>,
         pub max_rows: Option<usize>,
         pub max_rounds: Option<usize>,
@@ -746,7 +749,7 @@ fn formulation(
         Some(raw::NameOr::Name(n)) if n == "continuous" => Ok(Formulation::Continuous),
         Some(raw::NameOr::Name(n)) => Err(ScenarioError::new(
             "problem.formulation",
-            format!("unknown formulation `{n}` (\"continuous\", {{ continuous = {{ subdivisions = k }} }} or {{ discretized = {{ ... }} }})"),
+            format!("unknown formulation `{n}` (\"continuous\", {{ continuous = {{ ... }} }} or {{ discretized = {{ ... }} }})"),
         )),
         Some(raw::NameOr::Table(raw::FormulationTable {
             discretized: None,
@@ -784,6 +787,22 @@ fn formulation(
 /// `{ continuous = { refine = "adaptive", max_rows = .., max_rounds = .. } }`.
 fn continuous(p: &raw::Pieces) -> Result<Formulation<f64>, ScenarioError> {
     let field = "problem.formulation.continuous";
+    if let Some(r) = p.elevation {
+        if p.subdivisions.is_some() || p.refine.is_some() {
+            return Err(ScenarioError::new(
+                field,
+                "needs one of `subdivisions`, `elevation` or `refine`",
+            ));
+        }
+        return match r {
+            0 => Ok(Formulation::Continuous),
+            r if r <= MAX_ELEVATION => Ok(Formulation::Elevated(r)),
+            _ => Err(ScenarioError::new(
+                format!("{field}.elevation"),
+                format!("0 to {MAX_ELEVATION} degrees"),
+            )),
+        };
+    }
     match (p.subdivisions, p.refine.as_deref()) {
         (Some(k), None) => {
             if p.max_rows.is_some() || p.max_rounds.is_some() {
@@ -831,7 +850,7 @@ fn continuous(p: &raw::Pieces) -> Result<Formulation<f64>, ScenarioError> {
         )),
         (None, None) => Err(ScenarioError::new(
             field,
-            "needs `subdivisions = k` or `refine = \"adaptive\"`",
+            "needs `subdivisions = k`, `elevation = r` or `refine = \"adaptive\"`",
         )),
     }
 }

@@ -587,7 +587,10 @@ pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
 /// (relative to its start), as the scenario defines them.
 pub fn formulation_times(f: Formulation<f64>, duration: f64) -> Option<Vec<f64>> {
     match f {
-        Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Adaptive { .. } => None,
+        Formulation::Continuous
+        | Formulation::Subdivided(_)
+        | Formulation::Elevated(_)
+        | Formulation::Adaptive { .. } => None,
         Formulation::PointsPerPhase(k) => Some(
             (0..k)
                 .map(|j| duration * j as f64 / (k - 1).max(1) as f64)

@@ -209,6 +209,31 @@ fn bad_files_exit_2_naming_the_field() {
             "phase[0].contacts[0].rectangle.normal: zero vector",
         ),
         (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { refine = \"uniform\" } }",
+            "problem.formulation.continuous.refine: unknown refinement `uniform` (\"adaptive\")",
+        ),
+        (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { refine = \"adaptive\", max_rounds = 0 } }",
+            "problem.formulation.continuous.max_rounds: 1 to 256 rounds",
+        ),
+        (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { subdivisions = 2, max_rows = 100 } }",
+            "problem.formulation.continuous: max_rows and max_rounds go with refine",
+        ),
+        (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { elevation = 17 } }",
+            "problem.formulation.continuous.elevation: 0 to 16 degrees",
+        ),
+        (
+            "formulation = \"continuous\"",
+            "formulation = { continuous = { elevation = 2, subdivisions = 2 } }",
+            "problem.formulation.continuous: needs one of `subdivisions`, `elevation` or `refine`",
+        ),
+        (
             "\"end_acc\"]",
             "\"end_snap\"]",
             "problem.constraints[5]: unknown constraint `end_snap` (known: init_pos, init_vel, init_acc, end_pos, end_vel, end_acc, init_jerk, end_jerk)",
@@ -738,4 +763,96 @@ fn jerk_constraints_fix_the_third_derivative_at_the_ends() {
     let (code, out) = verify(&path, &off);
     assert_eq!(code, 1, "{out}");
     assert!(out.contains("boundary"), "{out}");
+}
+
+#[test]
+fn elevation_and_adaptive_refinement_are_formulations_with_their_reports() {
+    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let solve = |formulation: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("walking.toml");
+        std::fs::write(
+            &path,
+            text.replacen("formulation = \"continuous\"", formulation, 1),
+        )
+        .unwrap();
+        let (code, v) = solve_json(&path);
+        assert_eq!(code, 0, "{v}");
+        v
+    };
+    let plain = solve("formulation = \"continuous\"");
+    assert_eq!(plain["refinement"], Value::Null);
+    // No elevation is the continuous formulation.
+    assert_eq!(
+        solve("formulation = { continuous = { elevation = 0 } }"),
+        plain
+    );
+    let elevated = solve("formulation = { continuous = { elevation = 2 } }");
+    assert_eq!(
+        elevated["formulation"],
+        serde_json::json!({ "continuous": { "elevation": 2 } })
+    );
+    assert_eq!(elevated["status"], "feasible");
+    assert!(elevated["cost"].as_f64().unwrap() <= plain["cost"].as_f64().unwrap() * (1.0 + 1e-9));
+    // Adaptive: what the continuous formulation proves in one round, with
+    // the same answer; the report says so.
+    let adaptive =
+        solve("formulation = { continuous = { refine = \"adaptive\", max_rows = 5000 } }");
+    assert_eq!(
+        adaptive["formulation"],
+        serde_json::json!({ "continuous": { "refine": "adaptive", "max_rows": 5000, "max_rounds": 16 } })
+    );
+    assert_eq!(adaptive["status"], "feasible");
+    assert_eq!(adaptive["free_point"], plain["free_point"]);
+    assert_eq!(
+        adaptive["refinement"],
+        serde_json::json!({
+            "rounds": 1,
+            "pieces": 3,
+            "sufficient_rows": plain["rows"],
+            "necessary_rows": 0,
+            "candidate": null,
+        })
+    );
+}
+
+#[test]
+fn the_gap_is_crossed_dynamically_and_only_fast_enough() {
+    let path = scenarios().join("gap_crossing.toml");
+    let (code, v) = solve_json(&path);
+    assert_eq!(code, 0, "{v}");
+    // The slow (near-static) combination was tried first and failed.
+    assert_eq!(v["winner"], 1, "{v}");
+    let (code, out) = verify(&path, &v);
+    assert_eq!(code, 0, "{out}");
+    // When the right foot lands, the CoM is past the left toe (x = 0.11):
+    // supported by the left foot alone, it was falling forward.
+    let first = &v["phases"][0]["control_points"];
+    let landing = first[first.as_array().unwrap().len() - 1][0]
+        .as_f64()
+        .unwrap();
+    assert!(landing > 0.2, "{landing}");
+    // Below sqrt(g / z) 0.11 m/s the CoM cannot pass the toe: no crossing
+    // at any of a grid of durations.
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("dc = [0.5, 0.0, 0.0]", "dc = [0.3, 0.0, 0.0]");
+    let grid: Vec<String> = [0.2, 0.3, 0.4, 0.6]
+        .iter()
+        .flat_map(|a| [0.05, 0.1, 0.2].map(move |b| format!("[{a}, {b}, {a}]")))
+        .collect();
+    let text = text.replacen(
+        "durations = [[1.5, 1.0, 1.5], [0.3, 0.1, 0.3]]",
+        &format!("durations = [{}]", grid.join(", ")),
+        1,
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let slow = dir.path().join("slow.toml");
+    std::fs::write(&slow, text).unwrap();
+    let (code, v) = solve_json(&slow);
+    assert_eq!(
+        (code, &v["status"]),
+        (1, &serde_json::json!("infeasible")),
+        "{v}"
+    );
 }

@@ -225,7 +225,11 @@ typedef struct {
  * measured peak (x86-64, rustc 1.95, opt-level 3, fat LTO) with about 20%
  * of headroom; README.md ("Embedding") lists the figures. The "steps"
  * entries of the harness include its own frames (contact lists, a problem
- * per phase). */
+ * per phase). The solve's aim of 4 KiB in f32 was met (3552 B) until the
+ * solve gained the elevated and adaptive formulations (issue 12): 4600 B
+ * since, on every formulation, the frame of the one solve path holding
+ * them; its budget, and the f64 solves', are the measured peak with about
+ * 10% of headroom until that frame is split again. */
 static const entry entries[] = {
     {"variants (every variant), f32", variants_f32, -99, 8192},
     {"variants (every variant), f64", variants_f64, -99, 8192},
@@ -239,7 +243,7 @@ static const entry entries[] = {
     {"cone by steps (points, generators, facets), two feet, f64", steps_two_f64, 38, 16384},
     {"qp, box, f32", qp_f32, 0, 2048},
     {"qp, box, f64", qp_f64, 0, 2048},
-    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 4096},
+    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 5120},
     {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f64", solve_static_f64, 0, 8192},
     {"solve, 0-step, VariantId, f32", solve_dynamic_f32, 0, 7168},
     {"solve, 0-step, VariantId, f64", solve_dynamic_f64, 0, 12288},
@@ -248,11 +252,11 @@ static const entry entries[] = {
     {"C ABI: croc_solve, 0-step from contacts, robust margin, f32", abi_capture_f32, 0, 8192},
     {"C ABI: croc_solve, 0-step from contacts, robust margin, f64", abi_capture_f64, 0, 12288},
     {"solve, walking step (transition, 3 phases), f32", step_f32, 0, 7168},
-    {"solve, walking step (transition, 3 phases), f64", step_f64, 0, 10240},
+    {"solve, walking step (transition, 3 phases), f64", step_f64, 0, 11264},
     {"solve, 0-step capture at 0.1 m/s, f32", slow_f32, 0, 7168},
-    {"solve, 0-step capture at 0.1 m/s, f64", slow_f64, 0, 10240},
+    {"solve, 0-step capture at 0.1 m/s, f64", slow_f64, 0, 11264},
     {"solve, 0-step capture at 3 m/s, f32", fast_f32, 1, 7168},
-    {"solve, 0-step capture at 3 m/s, f64", fast_f64, 1, 10240},
+    {"solve, 0-step capture at 3 m/s, f64", fast_f64, 1, 11264},
 };
 
 int main(int argc, char **argv) {

@@ -48,6 +48,15 @@
 // phase (1 to 64; `k` times the rows, less conservative as `k` grows).
 #define CROC_FORMULATION_SUBDIVIDED 3
 
+// `CrocProblem*.formulation`: continuous, refined where it binds until
+// proved feasible or infeasible, at most `max_rows` rows (0: the
+// workspace's) and `max_rounds` rounds (status 4 when they run out).
+#define CROC_FORMULATION_ADAPTIVE 4
+
+// `CrocProblem*.formulation`: continuous, the wrench pieces elevated by
+// `elevation` degrees (1 to 16).
+#define CROC_FORMULATION_ELEVATED 5
+
 // `CrocProblem*.cost`: feasibility only.
 #define CROC_COST_NONE 0
 
@@ -208,6 +217,12 @@ typedef struct {
   float time_step;
   // Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
   size_t subdivisions;
+  // Degrees added (`CROC_FORMULATION_ELEVATED`).
+  size_t elevation;
+  // Most rows of a round (`CROC_FORMULATION_ADAPTIVE`; 0: the workspace's).
+  size_t max_rows;
+  // Most rounds (`CROC_FORMULATION_ADAPTIVE`).
+  size_t max_rounds;
   // `CROC_COST_*`.
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
@@ -248,7 +263,8 @@ typedef struct {
 
 // The answer to one problem.
 typedef struct {
-  // 0 feasible, 1 infeasible, 2 iteration limit, 3 numerical error.
+  // 0 feasible, 1 infeasible, 2 iteration limit, 3 numerical error,
+  // 4 undecided (`CROC_FORMULATION_ADAPTIVE` ran out of its budget).
   uint32_t status;
   // The free control point.
   float y[3];
@@ -288,6 +304,10 @@ typedef struct {
   float certificate_residual;
   // `sum u_j e_j` (negative).
   float certificate_gap;
+  // Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
+  uint32_t rounds;
+  // Pieces of its last round, over all phases.
+  uint32_t pieces;
 } CrocSolution_f32;
 
 // f32 answer.
@@ -383,6 +403,12 @@ typedef struct {
   double time_step;
   // Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
   size_t subdivisions;
+  // Degrees added (`CROC_FORMULATION_ELEVATED`).
+  size_t elevation;
+  // Most rows of a round (`CROC_FORMULATION_ADAPTIVE`; 0: the workspace's).
+  size_t max_rows;
+  // Most rounds (`CROC_FORMULATION_ADAPTIVE`).
+  size_t max_rounds;
   // `CROC_COST_*`.
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
@@ -410,7 +436,8 @@ typedef CrocProblem_f64 CrocProblemF64;
 
 // The answer to one problem.
 typedef struct {
-  // 0 feasible, 1 infeasible, 2 iteration limit, 3 numerical error.
+  // 0 feasible, 1 infeasible, 2 iteration limit, 3 numerical error,
+  // 4 undecided (`CROC_FORMULATION_ADAPTIVE` ran out of its budget).
   uint32_t status;
   // The free control point.
   double y[3];
@@ -450,6 +477,10 @@ typedef struct {
   double certificate_residual;
   // `sum u_j e_j` (negative).
   double certificate_gap;
+  // Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
+  uint32_t rounds;
+  // Pieces of its last round, over all phases.
+  uint32_t pieces;
 } CrocSolution_f64;
 
 // f64 answer.

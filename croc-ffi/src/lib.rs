@@ -76,6 +76,9 @@ pub const CROC_FORMULATION_SUBDIVIDED: u32 = 3;
 /// proved feasible or infeasible, at most `max_rows` rows (0: the
 /// workspace's) and `max_rounds` rounds (status 4 when they run out).
 pub const CROC_FORMULATION_ADAPTIVE: u32 = 4;
+/// `CrocProblem*.formulation`: continuous, the wrench pieces elevated by
+/// `elevation` degrees (1 to 16).
+pub const CROC_FORMULATION_ELEVATED: u32 = 5;
 
 /// `CrocProblem*.cost`: feasibility only.
 pub const CROC_COST_NONE: u32 = 0;
@@ -238,6 +241,8 @@ pub struct CrocProblem<F> {
     pub time_step: F,
     /// Sub-pieces per phase (`CROC_FORMULATION_SUBDIVIDED`).
     pub subdivisions: usize,
+    /// Degrees added (`CROC_FORMULATION_ELEVATED`).
+    pub elevation: usize,
     /// Most rows of a round (`CROC_FORMULATION_ADAPTIVE`; 0: the workspace's).
     pub max_rows: usize,
     /// Most rounds (`CROC_FORMULATION_ADAPTIVE`).
@@ -636,6 +641,7 @@ fn kernel_problem<'a, F: Real>(
         CROC_FORMULATION_POINTS_PER_PHASE => Formulation::PointsPerPhase(p.points_per_phase),
         CROC_FORMULATION_TIME_STEP => Formulation::TimeStep(p.time_step),
         CROC_FORMULATION_SUBDIVIDED => Formulation::Subdivided(p.subdivisions),
+        CROC_FORMULATION_ELEVATED => Formulation::Elevated(p.elevation),
         CROC_FORMULATION_ADAPTIVE => Formulation::Adaptive {
             max_rows: if p.max_rows == 0 {
                 CROC_MAX_ROWS

@@ -317,6 +317,29 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
         work.value_in_place(s)
     }
 
+    /// Control point `k` of the same Bezier curve written at `r` degrees
+    /// more (degree elevation): `Q_k = sum_i C(d, i) C(r, k - i) / C(d + r, k) P_i`,
+    /// a convex combination of the points, `k` from 0 to `d + r`. Computed
+    /// one at a time, so an elevated curve needs no larger buffer.
+    pub fn elevated_point<F: Real>(&self, r: usize, k: usize) -> T
+    where
+        T: Affine<F>,
+    {
+        let points = self.as_slice();
+        let d = points.len().saturating_sub(1);
+        let total = binomial::<F>(d + r, k);
+        let lo = k.saturating_sub(r);
+        points
+            .iter()
+            .enumerate()
+            .take(k.min(d) + 1)
+            .skip(lo)
+            .fold(T::default(), |acc, (i, p)| {
+                let weight = binomial::<F>(d, i) * binomial::<F>(r, k - i) / total;
+                p.mul_add(weight, acc)
+            })
+    }
+
     /// Control points, on `[0, 1]` again, of the same Bezier curve restricted
     /// to `s in [from, to]` (two de Casteljau subdivisions; exact up to
     /// rounding, and the convex-hull property holds for the piece).
@@ -503,4 +526,16 @@ impl<F: Real> CurvePolynomial<F> {
     pub fn acceleration_at(&self, s: F) -> AffinePoint<F> {
         self.acceleration.polynomial_at(s)
     }
+}
+
+/// `C(n, k)` as a float (0 for `k > n`), by the multiplicative formula:
+/// exact for the small degrees of a curve.
+fn binomial<F: Real>(n: usize, k: usize) -> F {
+    if k > n {
+        return F::ZERO;
+    }
+    let k = k.min(n - k);
+    (0..k).fold(F::ONE, |c, j| {
+        c * F::from_usize(n - j) / F::from_usize(j + 1)
+    })
 }

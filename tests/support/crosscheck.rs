@@ -156,6 +156,9 @@ pub fn random_case(rng: &mut ChaCha8Rng, index: usize) -> Case {
         // by the index, not the generator, so the cases stay those of
         // earlier runs but for their formulation).
         0 if index % 6 == 3 => Formulation::Subdivided(2),
+        // And every other remaining one (6, 18, 30, ...) with its wrench
+        // elevated by two degrees.
+        0 if index % 12 == 6 => Formulation::Elevated(2),
         0 => Formulation::Continuous,
         1 => Formulation::PointsPerPhase(rng.gen_range(2..8)),
         _ => Formulation::TimeStep(rng.gen_range(0.05..0.3)),

@@ -895,6 +895,7 @@ fn solve_in<F: FuzzReal>(
         formulation: match input.formulation {
             Formulation::Continuous => Formulation::Continuous,
             Formulation::Subdivided(k) => Formulation::Subdivided(k),
+            Formulation::Elevated(r) => Formulation::Elevated(r),
             Formulation::Adaptive {
                 max_rows,
                 max_rounds,

@@ -122,6 +122,7 @@ pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
     match f {
         Formulation::Continuous => Formulation::Continuous,
         Formulation::Subdivided(k) => Formulation::Subdivided(k),
+        Formulation::Elevated(r) => Formulation::Elevated(r),
         Formulation::Adaptive {
             max_rows,
             max_rounds,

@@ -135,12 +135,16 @@ fn curve_data(
         };
         let span = (to - from) * total;
         out.push(match p.formulation {
-            Formulation::Continuous | Formulation::Subdivided(_) if samples.is_none() => {
+            Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Elevated(_)
+                if samples.is_none() =>
+            {
                 // The control points of each sub-piece, one after another
-                // (the kernel numbers them so).
-                let pieces = match p.formulation {
-                    Formulation::Subdivided(k) => k,
-                    _ => 1,
+                // (the kernel numbers them so); an elevated wrench is the
+                // same polynomial fitted at a higher degree.
+                let (pieces, elevation) = match p.formulation {
+                    Formulation::Subdivided(k) => (k, 0),
+                    Formulation::Elevated(r) => (1, r),
+                    _ => (1, 0),
                 };
                 let mut data = PhaseData {
                     c: vec![],
@@ -154,7 +158,7 @@ fn curve_data(
                     let c = sub_curve(&points, a, b);
                     let dc = derivative(&c, span / pieces as f64);
                     let ddc = derivative(&dc, span / pieces as f64);
-                    let w = bezier_fit(p.variant.info().wrench_degree, |u| {
+                    let w = bezier_fit(p.variant.info().wrench_degree + elevation, |u| {
                         let s = a + (b - a) * u;
                         wrench(bezier(&points, s), bezier(&ddp, s), p.gravity)
                     });
@@ -385,13 +389,14 @@ pub fn rebuild_all(p: &Problem<'_, f64>, durations: &[f64]) -> Vec<Rebuilt> {
     let mut out = Vec::new();
     for (i, ph) in p.phases.iter().enumerate() {
         let (w_points, c_points, dc_points, ddc_points) = match p.formulation {
-            Formulation::Continuous | Formulation::Subdivided(_) => {
-                let k = match p.formulation {
-                    Formulation::Subdivided(k) => k,
-                    _ => 1,
+            Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Elevated(_) => {
+                let (k, r) = match p.formulation {
+                    Formulation::Subdivided(k) => (k, 0),
+                    Formulation::Elevated(r) => (1, r),
+                    _ => (1, 0),
                 };
                 (
-                    k * (info.wrench_degree + 1),
+                    k * (info.wrench_degree + 1 + r),
                     k * (info.degree + 1),
                     k * info.degree,
                     k * info.degree.saturating_sub(1).max(1),

@@ -183,9 +183,10 @@ pub fn verify_answer(
     let req = requirements(p, phases, durations);
     let points = s.curve.control_points();
     let report = match p.formulation {
-        Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Adaptive { .. } => {
-            verify::check(&req, points, samples)
-        }
+        Formulation::Continuous
+        | Formulation::Subdivided(_)
+        | Formulation::Elevated(_)
+        | Formulation::Adaptive { .. } => verify::check(&req, points, samples),
         f => {
             let times = move |_: usize, d: f64| verify::formulation_times(f, d).unwrap_or_default();
             verify::check_at(&req, points, &times, 0)

@@ -795,44 +795,52 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
         scales,
         structured,
     };
-    let phases = spans.iter().take(p.phases.len()).enumerate();
-    match (layout, p.formulation) {
-        (Layout::Pieces(plan), _) => {
-            for (i, (from, to)) in phases {
-                for (ordinal, piece) in plan.in_phase(i).enumerate() {
-                    let (a, b) = piece.span(*from, *to);
-                    piece_rows(p, i, (a, b), ordinal, &forms, scratch, asm);
-                }
+    // One call site for each kind of cut (pieces, samples): each inlined
+    // once, so the formulations' frames do not add up.
+    let d = v.info().wrench_degree.max(1);
+    for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
+        let (from, to) = (*from, *to);
+        match (layout, p.formulation) {
+            (Layout::Formulation, Formulation::Elevated(r)) => {
+                elevated_rows(p, i, (from, to), r, &forms, scratch, asm);
             }
-        }
-        (Layout::Samples(plan), _) => {
-            let d = v.info().wrench_degree.max(1);
-            for (i, (from, to)) in phases {
-                for (ordinal, piece) in plan.in_phase(i).enumerate() {
-                    let (a, b) = piece.span(*from, *to);
-                    for j in 0..=d {
-                        let sj = a + (b - a) * (F::from_usize(j) / F::from_usize(d));
-                        let index = ordinal.saturating_mul(d + 1).saturating_add(j);
-                        sample_rows(p, i, sj, index, &forms, scratch, asm);
-                    }
-                }
-            }
-        }
-        (Layout::Formulation, Formulation::PointsPerPhase(_) | Formulation::TimeStep(_)) => {
-            for (i, (from, to)) in phases {
-                let count = samples_in_phase(p, durations, i);
+            (Layout::Samples(_), _)
+            | (Layout::Formulation, Formulation::PointsPerPhase(_) | Formulation::TimeStep(_)) => {
+                let count = match layout {
+                    Layout::Samples(plan) => plan.count_in_phase(i).saturating_mul(d + 1),
+                    _ => samples_in_phase(p, durations, i),
+                };
                 for j in 0..count {
-                    let sj = *from + (*to - *from) * sample_fraction(p, durations, i, j, count);
+                    let fraction = match layout {
+                        // Sample `j % (d + 1)` of the plan's piece `j / (d + 1)`:
+                        // its Greville abscissae `a + (b - a) k / d`.
+                        Layout::Samples(plan) => {
+                            let (a, b) = plan
+                                .in_phase(i)
+                                .nth(j / (d + 1))
+                                .map_or((F::ZERO, F::ONE), |piece| piece.span(F::ZERO, F::ONE));
+                            a + (b - a) * (F::from_usize(j % (d + 1)) / F::from_usize(d))
+                        }
+                        _ => sample_fraction(p, durations, i, j, count),
+                    };
+                    let sj = from + (to - from) * fraction;
                     sample_rows(p, i, sj, j, &forms, scratch, asm);
                 }
             }
-        }
-        (Layout::Formulation, _) => {
-            let pieces = subdivisions(p.formulation);
-            for (i, (from, to)) in phases {
-                for piece in 0..pieces {
-                    let span = sub_span(*from, *to, piece, pieces);
-                    piece_rows(p, i, span, piece, &forms, scratch, asm);
+            _ => {
+                let count = match layout {
+                    Layout::Pieces(plan) => plan.count_in_phase(i),
+                    _ => subdivisions(p.formulation),
+                };
+                for q in 0..count {
+                    let span = match layout {
+                        Layout::Pieces(plan) => plan
+                            .in_phase(i)
+                            .nth(q)
+                            .map_or((from, to), |piece| piece.span(from, to)),
+                        _ => sub_span(from, to, q, count),
+                    };
+                    piece_rows(p, i, span, q, &forms, scratch, asm);
                 }
             }
         }
@@ -883,11 +891,65 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize>(
             dc: dcp.len(),
             ddc: ddcp.len(),
         };
-        for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
-            let stride = counts.of(o.kind).saturating_mul(ordinal);
-            o.point =
-                u16::try_from(usize::from(o.point).saturating_add(stride)).unwrap_or(u16::MAX);
-        }
+        renumber(asm, before, |o| {
+            usize::from(o.point).saturating_add(counts.of(o.kind).saturating_mul(ordinal))
+        });
+    }
+}
+
+/// The rows of phase `i` on its piece `(a, b)`: the wrench rows at each
+/// control point of the piece elevated by `r` degrees, formed one point at
+/// a time (no larger buffer), the other rows at the piece's own points.
+// Not inlined: its frame (the elevated point, the pieces of c) would add to
+// every formulation's.
+#[inline(never)]
+fn elevated_rows<F: Real, V: Variant, const ROWS: usize>(
+    p: &Problem<'_, F, V>,
+    i: usize,
+    (a, b): (F, F),
+    r: usize,
+    forms: &Forms<F>,
+    scratch: &mut CurveScratch<F>,
+    asm: &mut Assembler<'_, F, ROWS>,
+) {
+    let (cp, dcp, ddcp) = (
+        forms.c.segment(a, b),
+        forms.dc.segment(a, b),
+        forms.ddc.segment(a, b),
+    );
+    let at = PointConstraints {
+        w: Wrenches::Forms(&[]),
+        c: &cp,
+        dc: &dcp,
+        ddc: &ddcp,
+    };
+    phase_rows(p, i, &at, &forms.scales, asm);
+    let Some(Support::Contact(cone)) = p.phases.get(i).map(|ph| ph.support) else {
+        return;
+    };
+    let points = if forms.structured {
+        scratch.form_piece = scratch.forms;
+        scratch.form_piece.restrict(a, b);
+        scratch.form_piece.len()
+    } else {
+        scratch.piece = scratch.w;
+        scratch.piece.restrict(a, b);
+        scratch.piece.len()
+    };
+    for k in 0..points.saturating_add(r) {
+        let origin = RowOrigin::at(i, RowKind::Dynamic, 0);
+        let before = asm.rows.len;
+        let (form, general);
+        let w = if forms.structured {
+            form = scratch.form_piece.elevated_point(r, k);
+            Wrenches::Forms(core::slice::from_ref(&form))
+        } else {
+            general = scratch.piece.elevated_point(r, k);
+            Wrenches::General(core::slice::from_ref(&general))
+        };
+        asm.wrench(p, &cone, w, &forms.scales.w, origin);
+        // The rows of this elevated point are numbered by it.
+        renumber(asm, before, |_| k);
     }
 }
 
@@ -926,8 +988,17 @@ fn sample_rows<F: Real, V: Variant, const ROWS: usize>(
     let before = asm.rows.len;
     phase_rows(p, i, &at, &forms.scales, asm);
     // The rows of this sample are numbered by the sample.
+    renumber(asm, before, |_| index);
+}
+
+/// Sets the point of every row assembled since `before` to `point(origin)`.
+fn renumber<F, const ROWS: usize>(
+    asm: &mut Assembler<'_, F, ROWS>,
+    before: usize,
+    point: impl Fn(&RowOrigin) -> usize,
+) {
     for o in asm.rows.origin.iter_mut().take(asm.rows.len).skip(before) {
-        o.point = u16::try_from(index).unwrap_or(u16::MAX);
+        o.point = u16::try_from(point(o)).unwrap_or(u16::MAX);
     }
 }
 
@@ -982,9 +1053,10 @@ fn samples_in_phase<F: Real, V: Variant>(
     i: usize,
 ) -> usize {
     match p.formulation {
-        Formulation::Continuous | Formulation::Subdivided(_) | Formulation::Adaptive { .. } => {
-            p.variant.info().wrench_degree + 1
-        }
+        Formulation::Continuous
+        | Formulation::Subdivided(_)
+        | Formulation::Elevated(_)
+        | Formulation::Adaptive { .. } => p.variant.info().wrench_degree + 1,
         Formulation::PointsPerPhase(k) => k,
         Formulation::TimeStep(dt) => time_steps(durations.get(i).copied(), dt).saturating_add(1),
     }
@@ -1034,6 +1106,9 @@ pub enum Sampling {
     Continuous,
     /// The continuous formulation on this many sub-pieces per phase.
     Subdivided(usize),
+    /// The continuous formulation, its wrench piece elevated by this many
+    /// degrees.
+    Elevated(usize),
     /// This many samples in the phase (`PointsPerPhase(k)`: `k`;
     /// `TimeStep(dt)` over a duration `d`: `ceil(d / dt) + 1`).
     Samples(usize),
@@ -1078,15 +1153,18 @@ pub const fn rows_for(shape: &Shape<'_>) -> usize {
         // Continuous: w has wrench_degree + 1 points, c degree + 1, dc
         // degree, ddc degree - 1 (one point, zero, for a line).
         let (w_points, c_points, dc_points, ddc_points) = match phase.sampling {
-            Sampling::Continuous | Sampling::Subdivided(_) => {
+            Sampling::Continuous | Sampling::Subdivided(_) | Sampling::Elevated(_) => {
                 // Per sub-piece, times the sub-pieces.
-                let k = match phase.sampling {
-                    Sampling::Subdivided(k) => k,
-                    _ => 1,
+                let (k, r) = match phase.sampling {
+                    Sampling::Subdivided(k) => (k, 0),
+                    Sampling::Elevated(r) => (1, r),
+                    _ => (1, 0),
                 };
                 let ddc = if n > 1 { n - 1 } else { 1 };
                 (
-                    (shape.variant.wrench_degree + 1).saturating_mul(k),
+                    (shape.variant.wrench_degree + 1)
+                        .saturating_add(r)
+                        .saturating_mul(k),
                     (n + 1).saturating_mul(k),
                     n.saturating_mul(k),
                     ddc.saturating_mul(k),
@@ -1125,6 +1203,7 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
     rows_with(problem, |i| match problem.formulation {
         Formulation::Continuous => Sampling::Continuous,
         Formulation::Subdivided(k) => Sampling::Subdivided(k),
+        Formulation::Elevated(r) => Sampling::Elevated(r),
         _ => Sampling::Samples(samples_in_phase(problem, durations, i)),
     })
 }

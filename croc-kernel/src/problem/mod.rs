@@ -163,6 +163,15 @@ pub enum Formulation<F> {
     /// so whatever `k` accepts, `2 k` accepts too. It costs `k` times the
     /// rows. At most [`MAX_SUBDIVISIONS`].
     Subdivided(usize),
+    /// The continuous formulation with each phase's piece of the wrench
+    /// curve written at this many degrees more (degree elevation: `d + 1 +
+    /// r` control points, convex combinations of the `d + 1`, converging
+    /// to the curve as `r` grows). Still sufficient; less conservative
+    /// than [`Self::Continuous`], at `r` more wrench points per phase. The
+    /// reference implementation elevates its zero-step cubic by one.
+    /// Kinematic and bound rows keep their control points. 1 to
+    /// [`MAX_ELEVATION`].
+    Elevated(usize),
     /// A decision, not a bound: the continuous formulation refined where
     /// it binds. Each round constrains the control points of the current
     /// pieces (feasible: proved at every `t`); if they are infeasible, the
@@ -188,6 +197,9 @@ pub enum Formulation<F> {
 
 /// Most sub-pieces per phase [`Formulation::Subdivided`] takes.
 pub const MAX_SUBDIVISIONS: usize = 64;
+
+/// Most degrees [`Formulation::Elevated`] adds.
+pub const MAX_ELEVATION: usize = 16;
 
 /// What to minimise among feasible curves.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -16,7 +16,6 @@ use super::solve::assemble_and_solve;
 use super::{
     Formulation, Problem, ProblemError, RowKind, RowOrigin, Sampling, Solution, Status, MAX_PHASES,
 };
-use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
 use crate::variant::Variant;
 
@@ -94,7 +93,19 @@ impl Plan {
     /// One piece per phase: the paper's continuous formulation.
     pub fn whole(phases: usize) -> Plan {
         let mut plan = Plan::EMPTY;
-        for (phase, slot) in plan
+        plan.reset(phases);
+        plan
+    }
+
+    /// No piece, in place.
+    pub(super) fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    /// [`Self::whole`] in place (no plan built on the stack).
+    pub(super) fn reset(&mut self, phases: usize) {
+        self.len = 0;
+        for (phase, slot) in self
             .pieces
             .iter_mut()
             .take(phases.min(MAX_PHASES))
@@ -105,9 +116,8 @@ impl Plan {
                 level: 0,
                 index: 0,
             };
-            plan.len += 1;
+            self.len += 1;
         }
-        plan
     }
 
     /// The pieces, phase by phase in time order.
@@ -213,12 +223,10 @@ fn family_points(degree: usize, wrench_degree: usize, kind: RowKind) -> usize {
 /// `max_rounds` rounds. The answer is left in `solution`, with the rows of
 /// the round's last formulation in `rows` (the control points when
 /// feasible, the samples otherwise) and the pieces in `plan`.
-#[allow(clippy::too_many_arguments)]
+#[inline(never)]
 pub(super) fn solve_adaptive<F: Real, V: Variant, const ROWS: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    bc: &BoundaryConditions<F>,
-    points: &ControlPoints<F>,
     rows: &mut RowStore<F, ROWS>,
     curve: &mut CurveScratch<F>,
     plan: &mut Plan,
@@ -233,39 +241,39 @@ pub(super) fn solve_adaptive<F: Real, V: Variant, const ROWS: usize>(
     };
     let info = problem.variant.info();
     let phases = problem.phases.len().min(MAX_PHASES);
-    *plan = Plan::whole(phases);
+    plan.reset(phases);
     let mut report = Refinement::default();
     loop {
         report.rounds += 1;
         report.pieces = plan.len;
-        let layout = Layout::Pieces(plan);
-        assemble_and_solve(
-            problem, durations, bc, points, layout, rows, curve, solution,
-        )?;
-        report.sufficient_rows = solution.rows;
         report.necessary_rows = 0;
-        if solution.status != Status::Infeasible {
-            // Proved feasible at every time, or no verdict from the solver.
-            solution.refinement = Some(report);
-            return Ok(());
-        }
-        let blamed = solution.certificate.map(|c| (c.len, c.origins));
-        assemble_and_solve(
-            problem,
-            durations,
-            bc,
-            points,
-            Layout::Samples(plan),
-            rows,
-            curve,
-            solution,
-        )?;
-        report.necessary_rows = solution.rows;
-        solution.refinement = Some(report);
-        if solution.status != Status::Feasible {
-            // Infeasible at the samples: proved (the certificate is on
-            // these rows); or no verdict from the solver.
-            return Ok(());
+        let mut blamed = None;
+        // The control points, then (if they fail) the samples, through one
+        // call site: the solve's frame is inlined here once.
+        for sampled in [false, true] {
+            let layout = if sampled {
+                Layout::Samples(plan)
+            } else {
+                Layout::Pieces(plan)
+            };
+            assemble_and_solve(problem, durations, layout, rows, curve, solution)?;
+            if sampled {
+                report.necessary_rows = solution.rows;
+                solution.refinement = Some(report);
+                if solution.status != Status::Feasible {
+                    // Infeasible at the samples: proved (the certificate is
+                    // on these rows); or no verdict from the solver.
+                    return Ok(());
+                }
+            } else {
+                report.sufficient_rows = solution.rows;
+                if solution.status != Status::Infeasible {
+                    // Proved feasible at every time, or no verdict.
+                    solution.refinement = Some(report);
+                    return Ok(());
+                }
+                blamed = solution.certificate.map(|c| (c.len, c.origins));
+            }
         }
         // Feasible at the samples, not proved at every time: undecided
         // unless the plan can be refined within the budgets.

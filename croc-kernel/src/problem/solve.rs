@@ -4,7 +4,7 @@
 use super::assembly::{
     assemble, boundary, phase_spans, y_scale, Assembler, CurveScratch, Layout, RowStore,
 };
-use super::refine::{solve_adaptive, Plan};
+use super::refine::solve_adaptive;
 use super::validate::validate;
 use super::{
     curve_piece, rows_needed, Cost, Formulation, Infeasibility, Problem, ProblemError, RowKind,
@@ -34,7 +34,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     // Whatever happens next, no answer of an earlier problem stays behind.
     rows.len = 0;
     *solution = Solution::EMPTY;
-    *plan = Plan::EMPTY;
+    plan.clear();
     validate(problem, durations)?;
     let needed = rows_needed(problem, durations);
     if needed > ROWS {
@@ -43,18 +43,16 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
             capacity: ROWS,
         });
     }
-    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
-    let bc = boundary(problem, total);
-    let mut points = ControlPoints::EMPTY;
-    problem.variant.control_points_into(&bc, &mut points);
     if let Formulation::Adaptive { .. } = problem.formulation {
-        solve_adaptive(
-            problem, durations, &bc, &points, rows, curve, plan, solution,
-        )?;
+        solve_adaptive(problem, durations, rows, curve, plan, solution)?;
     } else {
-        let layout = Layout::Formulation;
         assemble_and_solve(
-            problem, durations, &bc, &points, layout, rows, curve, solution,
+            problem,
+            durations,
+            Layout::Formulation,
+            rows,
+            curve,
+            solution,
         )?;
     }
     Ok(solution)
@@ -62,13 +60,12 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
 
 /// Assembles the rows of `layout` into `rows` and solves them, the answer
 /// written into `solution` field by field (it is built in place, not on
-/// the stack).
-#[allow(clippy::too_many_arguments)]
+/// the stack). Inlined into its two callers (the one-round solve and the
+/// adaptive rounds), so that a solve is one frame, as firmware budgets it.
+#[inline(always)]
 pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    bc: &BoundaryConditions<F>,
-    points: &ControlPoints<F>,
     layout: Layout<'_>,
     rows: &mut RowStore<F, ROWS>,
     curve: &mut CurveScratch<F>,
@@ -76,7 +73,11 @@ pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
 ) -> Result<(), ProblemError> {
     rows.len = 0;
     rows.margin = problem.margin;
-    let total = bc.duration;
+    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
+    let bc = &boundary(problem, total);
+    let mut points = ControlPoints::EMPTY;
+    problem.variant.control_points_into(bc, &mut points);
+    let points = &points;
     let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
     assemble(problem, durations, bc, layout, curve, &mut asm);
     let (needed, contradiction) = (asm.needed, asm.contradiction);

@@ -168,6 +168,7 @@ pub(super) fn validate<F: Real, V: Variant>(
     match p.formulation {
         Formulation::Continuous => Ok(()),
         Formulation::Subdivided(k) if (1..=super::MAX_SUBDIVISIONS).contains(&k) => Ok(()),
+        Formulation::Elevated(r) if (1..=super::MAX_ELEVATION).contains(&r) => Ok(()),
         Formulation::Adaptive {
             max_rows,
             max_rounds,
