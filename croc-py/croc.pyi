@@ -79,6 +79,11 @@ class Solution:
         """For an infeasible answer: `terms` (row, weight, phase, kind,
         point, index), `residual` and `gap`."""
     @property
+    def refinement(self) -> dict[str, Any] | None:
+        """For `refine = "adaptive"`: `rounds`, `pieces`, `sufficient_rows`,
+        `necessary_rows` and `candidate` (the free point feasible at the
+        samples when the status is "undecided")."""
+    @property
     def control_points(self) -> npt.NDArray[np.float64]:
         """The whole curve's control points, `(n + 1, 3)` (empty unless feasible)."""
     @property

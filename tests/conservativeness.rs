@@ -23,7 +23,7 @@ use croc_tests::{kernel_phases, rng, verify_answer};
 
 const CASES: usize = 3000;
 const SAMPLES: usize = 1000;
-const ROWS: usize = 1 << 18;
+const ROWS: usize = 1 << 20;
 
 /// The formulations measured, with the name the table gives them.
 fn formulations() -> Vec<(String, Formulation<f64>)> {
@@ -71,12 +71,12 @@ fn kind_slot(kind: ProblemKind) -> usize {
 }
 
 #[test]
-#[ignore = "a measurement (about a minute in release); writes tests/results/CONSERVATIVENESS.md"]
+#[ignore = "a measurement (about three minutes in release); writes tests/results/CONSERVATIVENESS.md"]
 fn conservativeness_results() {
     // The workspace for a thousand samples per phase is built on the stack
     // before it is boxed: tens of megabytes, past a test thread's stack.
     std::thread::Builder::new()
-        .stack_size(256 << 20)
+        .stack_size(1 << 30)
         .spawn(measure)
         .unwrap()
         .join()

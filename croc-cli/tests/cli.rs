@@ -687,21 +687,24 @@ fn nearly_dependent_sampled_rows_give_a_valid_certificate() {
     assert!(v["certificate"]["gap"].as_f64().unwrap() < -1e-3);
 }
 
+/// The walking step solved with `formulation` in place of its own (exit 0).
+fn walking_step_with(formulation: &str) -> Value {
+    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("walking.toml");
+    std::fs::write(
+        &path,
+        text.replacen("formulation = \"continuous\"", formulation, 1),
+    )
+    .unwrap();
+    let (code, v) = solve_json(&path);
+    assert_eq!(code, 0, "{v}");
+    v
+}
+
 #[test]
 fn sub_pieces_per_phase_are_a_formulation_of_their_own() {
-    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
-    let solve = |formulation: &str| {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("walking.toml");
-        std::fs::write(
-            &path,
-            text.replacen("formulation = \"continuous\"", formulation, 1),
-        )
-        .unwrap();
-        let (code, v) = solve_json(&path);
-        assert_eq!(code, 0, "{v}");
-        v
-    };
+    let solve = walking_step_with;
     let one = solve("formulation = { continuous = { subdivisions = 1 } }");
     let plain = solve("formulation = \"continuous\"");
     // One sub-piece is the continuous formulation, reported as such.
@@ -767,19 +770,7 @@ fn jerk_constraints_fix_the_third_derivative_at_the_ends() {
 
 #[test]
 fn elevation_and_adaptive_refinement_are_formulations_with_their_reports() {
-    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
-    let solve = |formulation: &str| {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("walking.toml");
-        std::fs::write(
-            &path,
-            text.replacen("formulation = \"continuous\"", formulation, 1),
-        )
-        .unwrap();
-        let (code, v) = solve_json(&path);
-        assert_eq!(code, 0, "{v}");
-        v
-    };
+    let solve = walking_step_with;
     let plain = solve("formulation = \"continuous\"");
     assert_eq!(plain["refinement"], Value::Null);
     // No elevation is the continuous formulation.

@@ -82,6 +82,22 @@ static int run_f64(void) {
     printf("walking_step f64 %s %.17g %.17g %.17g\n", status_name(s.status), s.y[0], s.y[1],
            s.y[2]);
 
+    /* The same step with the wrench elevated by two degrees, then refined
+     * adaptively (at most the solver's rows, 16 rounds). */
+    p.formulation = CROC_FORMULATION_ELEVATED;
+    p.elevation = 2;
+    if (croc_solve_f64(solver, &p, step, &s, &error) != CROC_ERROR_OK) return 1;
+    printf("walking_step_elevated f64 %s %.17g %.17g %.17g\n", status_name(s.status), s.y[0],
+           s.y[1], s.y[2]);
+    p.formulation = CROC_FORMULATION_ADAPTIVE;
+    p.max_rows = 0;
+    p.max_rounds = 16;
+    if (croc_solve_f64(solver, &p, step, &s, &error) != CROC_ERROR_OK) return 1;
+    printf("walking_step_adaptive f64 %s %.17g %.17g %.17g\n", status_name(s.status), s.y[0],
+           s.y[1], s.y[2]);
+    printf("#   %u round(s), %u piece(s)\n", s.rounds, s.pieces);
+    p.formulation = CROC_FORMULATION_CONTINUOUS;
+
     /* 0-step capture on the first double support. */
     p.kind = CROC_KIND_ZERO_STEP;
     p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1");

@@ -105,6 +105,21 @@ fn rust_answers<F: Real>(precision: &str) -> Vec<(String, Status, [f64; 3])> {
         let step = [F::from_f64(0.6); 3];
         let s = solve(&p, &step, &mut ws).unwrap();
         out.push(("walking_step".to_string(), s.status, y(s)));
+        for (name, formulation) in [
+            ("walking_step_elevated", Formulation::Elevated(2)),
+            (
+                "walking_step_adaptive",
+                Formulation::Adaptive {
+                    max_rows: croc_ffi::CROC_MAX_ROWS,
+                    max_rounds: 16,
+                },
+            ),
+        ] {
+            p.formulation = formulation;
+            let s = solve(&p, &step, &mut ws).unwrap();
+            out.push((name.to_string(), s.status, y(s)));
+        }
+        p.formulation = Formulation::Continuous;
     }
     p.kind = ProblemKind::ZeroStep;
     p.variant = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
@@ -135,7 +150,7 @@ fn the_c_example_gives_the_rust_answers() {
         .collect();
     let mut expected = rust_answers::<f64>("f64");
     expected.extend(rust_answers::<f32>("f32"));
-    let precisions = ["f64", "f64", "f64", "f32", "f32"];
+    let precisions = ["f64", "f64", "f64", "f64", "f64", "f32", "f32"];
     assert_eq!(lines.len(), expected.len(), "{stdout}");
     for ((line, (name, status, y)), precision) in lines.iter().zip(&expected).zip(precisions) {
         assert_eq!(line[0], name, "{stdout}");
@@ -164,6 +179,8 @@ fn the_c_example_gives_the_rust_answers() {
     assert_eq!(
         statuses,
         [
+            "feasible",
+            "feasible",
             "feasible",
             "feasible",
             "infeasible",

@@ -190,6 +190,14 @@ impl Solution {
         self.python(py, self.field("certificate"))
     }
 
+    /// For the adaptive formulation, how it went (a dict: `rounds`,
+    /// `pieces`, `sufficient_rows`, `necessary_rows`, and `candidate`, the
+    /// free point feasible at the samples when undecided), else None.
+    #[getter]
+    fn refinement<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.python(py, self.field("refinement"))
+    }
+
     /// The whole curve's control points, an `(n + 1, 3)` array (empty
     /// unless feasible).
     #[getter]

@@ -222,3 +222,32 @@ def test_the_readme_python_example_runs():
         )
         assert run.returncode == 0, run.stderr
         assert "robot.mass | robot.mass: must be positive" in run.stdout
+
+
+def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_them(croc_bin):
+    path = ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml"
+    table = tomllib.loads(path.read_text())
+    table["problem"]["constraints"] = ["init_pos", "init_vel", "init_acc", "init_jerk"]
+    table["init"]["dddc"] = np.array([-0.5, 0.2, 0.0])
+    table["problem"]["formulation"] = {"continuous": {"refine": "adaptive", "max_rounds": 4}}
+    s = croc.solve(croc.Scenario.from_dict(table))
+    assert s.feasible
+    assert croc.Scenario.from_dict(table).variant == "c0_dc0_ddc0_dddc0_dc1_ddc1"
+    # The jerk at the start is the one asked for: 6 5 4 / T^3 times the
+    # third difference of the first control points.
+    p, total = s.control_points, s.durations.sum()
+    jerk = 120.0 / total**3 * (p[3] - 3 * p[2] + 3 * p[1] - p[0])
+    assert np.allclose(jerk, [-0.5, 0.2, 0.0], atol=1e-9)
+    assert s.refinement == {
+        "rounds": 1,
+        "pieces": 1,
+        "sufficient_rows": s.rows,
+        "necessary_rows": 0,
+        "candidate": None,
+    }
+    # The same answer as the command's.
+    table["init"]["dddc"] = [-0.5, 0.2, 0.0]
+    scenario = ROOT / "target" / "jerk_adaptive.json"
+    scenario.write_text(json.dumps(table))
+    out = cli(croc_bin, "solve", str(scenario), "--json")
+    assert json.loads(out.stdout) == json.loads(s.to_json())

@@ -892,20 +892,7 @@ fn solve_in<F: FuzzReal>(
         phases: &phases,
         start: st(input.start),
         goal: st(input.goal),
-        formulation: match input.formulation {
-            Formulation::Continuous => Formulation::Continuous,
-            Formulation::Subdivided(k) => Formulation::Subdivided(k),
-            Formulation::Elevated(r) => Formulation::Elevated(r),
-            Formulation::Adaptive {
-                max_rows,
-                max_rounds,
-            } => Formulation::Adaptive {
-                max_rows,
-                max_rounds,
-            },
-            Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
-            Formulation::TimeStep(dt) => Formulation::TimeStep(to(dt)),
-        },
+        formulation: crate::precision::formulation_in(input.formulation, &to),
         cost: match input.cost {
             Cost::None => Cost::None,
             Cost::Acceleration => Cost::Acceleration,

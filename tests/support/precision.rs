@@ -119,6 +119,11 @@ pub fn cone_f32(contacts: &[ContactSpec]) -> Option<Vec<[f32; 6]>> {
 
 /// A formulation rounded to f32.
 pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
+    formulation_in(f, |dt| dt as f32)
+}
+
+/// A formulation in another float type, its time step converted by `to`.
+pub fn formulation_in<F>(f: Formulation<f64>, to: impl Fn(f64) -> F) -> Formulation<F> {
     match f {
         Formulation::Continuous => Formulation::Continuous,
         Formulation::Subdivided(k) => Formulation::Subdivided(k),
@@ -131,7 +136,7 @@ pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
             max_rounds,
         },
         Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
-        Formulation::TimeStep(dt) => Formulation::TimeStep(dt as f32),
+        Formulation::TimeStep(dt) => Formulation::TimeStep(to(dt)),
     }
 }
 

@@ -183,7 +183,8 @@ pub enum Formulation<F> {
     /// [`MAX_PIECES`] pieces or [`MAX_LEVEL`] halvings run out first.
     /// [`Solution::refinement`] says how it went.
     Adaptive {
-        /// Most rows a round may assemble.
+        /// Most rows a refined round may assemble (the first, one piece
+        /// per phase, always runs; the workspace's capacity bounds it).
         max_rows: usize,
         /// Most rounds (at least 1).
         max_rounds: usize,
