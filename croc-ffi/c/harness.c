@@ -225,11 +225,11 @@ typedef struct {
  * measured peak (x86-64, rustc 1.95, opt-level 3, fat LTO) with about 20%
  * of headroom; README.md ("Embedding") lists the figures. The "steps"
  * entries of the harness include its own frames (contact lists, a problem
- * per phase). The solve's aim of 4 KiB in f32 was met (3552 B) until the
- * solve gained the elevated and adaptive formulations (issue 12): 4600 B
- * since, on every formulation, the frame of the one solve path holding
- * them; its budget, and the f64 solves', are the measured peak with about
- * 10% of headroom until that frame is split again. */
+ * per phase). The f64 solves of a walking step and of a capture grew past
+ * 10 KiB (about 10.3 KiB) with the jerk fields, the elevated formulation
+ * and the adaptive one's dispatch (issue 12; the adaptive rounds have a
+ * frame of their own, so the other formulations do not carry them): their
+ * budget is that peak with about 10% of headroom. */
 static const entry entries[] = {
     {"variants (every variant), f32", variants_f32, -99, 8192},
     {"variants (every variant), f64", variants_f64, -99, 8192},
@@ -243,7 +243,7 @@ static const entry entries[] = {
     {"cone by steps (points, generators, facets), two feet, f64", steps_two_f64, 38, 16384},
     {"qp, box, f32", qp_f32, 0, 2048},
     {"qp, box, f64", qp_f64, 0, 2048},
-    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 5120},
+    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 4096},
     {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f64", solve_static_f64, 0, 8192},
     {"solve, 0-step, VariantId, f32", solve_dynamic_f32, 0, 7168},
     {"solve, 0-step, VariantId, f64", solve_dynamic_f64, 0, 12288},

@@ -4,7 +4,7 @@
 use super::assembly::{
     assemble, boundary, phase_spans, y_scale, Assembler, CurveScratch, Layout, RowStore,
 };
-use super::refine::solve_adaptive;
+use super::refine::{solve_adaptive, Plan};
 use super::validate::validate;
 use super::{
     curve_piece, rows_needed, Cost, Formulation, Infeasibility, Problem, ProblemError, RowKind,
@@ -20,18 +20,73 @@ use crate::variant::Variant;
 /// into the workspace, which also keeps the assembled rows (for
 /// inspection, and for the certificate's row indices); the reference
 /// returned points there.
+#[inline(always)]
 pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
     workspace: &'w mut Workspace<F, ROWS>,
 ) -> Result<&'w Solution<F>, ProblemError> {
+    // The adaptive rounds in a function of their own: a solve of any other
+    // formulation keeps the one frame it had before they existed.
+    if let Formulation::Adaptive { .. } = problem.formulation {
+        solve_refined(problem, durations, workspace)
+    } else {
+        solve_once(problem, durations, workspace)
+    }
+}
+
+/// [`solve`] on the problem's own formulation, in one round.
+fn solve_once<'w, F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    workspace: &'w mut Workspace<F, ROWS>,
+) -> Result<&'w Solution<F>, ProblemError> {
+    let (rows, curve, solution, _) = prepare(problem, durations, workspace)?;
+    assemble_and_solve(
+        problem,
+        durations,
+        Layout::Formulation,
+        rows,
+        curve,
+        solution,
+    )?;
+    Ok(solution)
+}
+
+/// [`solve`] for [`Formulation::Adaptive`].
+#[inline(never)]
+fn solve_refined<'w, F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    workspace: &'w mut Workspace<F, ROWS>,
+) -> Result<&'w Solution<F>, ProblemError> {
+    let (rows, curve, solution, plan) = prepare(problem, durations, workspace)?;
+    solve_adaptive(problem, durations, rows, curve, plan, solution)?;
+    Ok(solution)
+}
+
+/// The workspace's parts, emptied (no answer of an earlier problem stays
+/// behind), once the problem is valid and fits.
+#[allow(clippy::type_complexity)]
+fn prepare<'w, F: Real, V: Variant, const ROWS: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    workspace: &'w mut Workspace<F, ROWS>,
+) -> Result<
+    (
+        &'w mut RowStore<F, ROWS>,
+        &'w mut CurveScratch<F>,
+        &'w mut Solution<F>,
+        &'w mut Plan,
+    ),
+    ProblemError,
+> {
     let Workspace {
         rows,
         curve,
         solution,
         plan,
     } = workspace;
-    // Whatever happens next, no answer of an earlier problem stays behind.
     rows.len = 0;
     *solution = Solution::EMPTY;
     plan.clear();
@@ -43,19 +98,7 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
             capacity: ROWS,
         });
     }
-    if let Formulation::Adaptive { .. } = problem.formulation {
-        solve_adaptive(problem, durations, rows, curve, plan, solution)?;
-    } else {
-        assemble_and_solve(
-            problem,
-            durations,
-            Layout::Formulation,
-            rows,
-            curve,
-            solution,
-        )?;
-    }
-    Ok(solution)
+    Ok((rows, curve, solution, plan))
 }
 
 /// Assembles the rows of `layout` into `rows` and solves them, the answer
