@@ -5,8 +5,8 @@ use std::time::{Duration, Instant};
 
 use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace, Contact};
 use croc_kernel::problem::{
-    rows_needed, solve_best, solve_first_feasible, Kinematics, Phase, Problem, Solution, Support,
-    Workspace, WrenchCone,
+    rows_needed, solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Problem,
+    Solution, Support, Workspace, WrenchCone,
 };
 
 use crate::scenario::{ContactSpec, Scenario, ScenarioError, Search, SupportSpec};
@@ -159,7 +159,11 @@ impl Runner {
             region: s.region,
             settings: s.settings,
         };
-        let mut workspace_rows = 0;
+        // The adaptive formulation may use its whole row budget.
+        let mut workspace_rows = match s.formulation {
+            Formulation::Adaptive { max_rows, .. } => max_rows.min(MAX_ROWS),
+            _ => 0,
+        };
         for (i, d) in s.durations.iter().enumerate() {
             let needed = rows_needed(&problem, d);
             workspace_rows = workspace_rows.max(needed);

@@ -57,6 +57,7 @@ fn verify(file: &Path, result: &Value) -> (i32, String) {
 fn shipped_scenarios_have_their_expected_status() {
     let expected = [
         ("walking_step.toml", 0, "feasible"),
+        ("quick_step.toml", 0, "feasible"),
         ("free_end_step.toml", 0, "feasible"),
         ("zero_step_capturable.toml", 0, "feasible"),
         ("zero_step_too_fast.toml", 1, "infeasible"),
@@ -628,7 +629,7 @@ fn batch_runs_a_folder_and_summarises() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
-        text.contains("11 scenarios: 9 feasible, 2 infeasible, 0 other, 0 errors"),
+        text.contains("12 scenarios: 10 feasible, 2 infeasible, 0 other, 0 errors"),
         "{text}"
     );
     let dir = tempfile::tempdir().unwrap();
@@ -666,7 +667,7 @@ fn batch_answers_are_the_same_on_any_number_of_threads() {
             .collect::<Vec<_>>()
     };
     let one = answers("1");
-    assert_eq!(one.len(), 22);
+    assert_eq!(one.len(), 24);
     assert_eq!(one, answers("3"));
     let out = croc()
         .args(["batch", "--threads", "0"])
@@ -841,6 +842,36 @@ fn the_gap_is_crossed_dynamically_and_only_fast_enough() {
     let slow = dir.path().join("slow.toml");
     std::fs::write(&slow, text).unwrap();
     let (code, v) = solve_json(&slow);
+    assert_eq!(
+        (code, &v["status"]),
+        (1, &serde_json::json!("infeasible")),
+        "{v}"
+    );
+}
+
+#[test]
+fn adaptive_refinement_proves_what_the_continuous_formulation_cannot() {
+    let path = scenarios().join("quick_step.toml");
+    let (code, v) = solve_json(&path);
+    assert_eq!(code, 0, "{v}");
+    let r = &v["refinement"];
+    assert_eq!(r["rounds"], 2, "{v}");
+    // The workspace it asks for is its row budget.
+    assert_eq!(v["workspace_rows"], 4000, "{v}");
+    assert!(r["pieces"].as_u64().unwrap() > 3, "{v}");
+    // The independent verifier, at dense samples of every phase.
+    let (code, out) = verify(&path, &v);
+    assert_eq!(code, 0, "{out}");
+    // The paper's formulation on the same step: infeasible.
+    let text = std::fs::read_to_string(&path).unwrap().replacen(
+        "formulation = { continuous = { refine = \"adaptive\", max_rows = 4000 } }",
+        "formulation = \"continuous\"",
+        1,
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let plain = dir.path().join("plain.toml");
+    std::fs::write(&plain, text).unwrap();
+    let (code, v) = solve_json(&plain);
     assert_eq!(
         (code, &v["status"]),
         (1, &serde_json::json!("infeasible")),

@@ -300,7 +300,11 @@ macro_rules! side {
                 cone_cases(want, &mut out);
                 for path in scenarios {
                     let name = path.file_stem().unwrap().to_string_lossy().into_owned();
-                    let s: &'static Scenario = Box::leak(Box::new(load(path).unwrap()));
+                    // A scenario newer than this side's schema (the baseline
+                    // predates the refined formulations) has nothing to
+                    // compare.
+                    let Ok(s) = load(path) else { continue };
+                    let s: &'static Scenario = Box::leak(Box::new(s));
                     scenario_cases(&name, s, want, &mut out);
                     let label = format!("{name}, 6 points per phase");
                     if DISCRETIZED.contains(&name.as_str())
