@@ -644,3 +644,72 @@ fn more_stances_than_phases_is_an_error() {
         ConeError::TooManyStances { capacity: 8 }
     );
 }
+
+/// Two feet tilted about 15 degrees in different directions, with their own
+/// friction (found by the 10^5-problem cross-check, case 69463 of seed
+/// 2026): the double description once polished a ray into one that cut an
+/// inserted generator by 1.3%, because its safeguard compared maxima over
+/// every generator, inserted or not; the cone then failed its final check
+/// (`ConeError::Numerical`) for a stance a robot can stand on. Now a cone of
+/// facets only, admitting nothing the contacts cannot push.
+#[test]
+fn two_feet_tilted_apart_have_their_cone() {
+    let feet = [
+        Contact::Rectangle {
+            center: [
+                -0.0036403581197735693,
+                0.10722989941569755,
+                -0.02018165495190576,
+            ],
+            orientation: Orientation::Rotation([
+                [
+                    0.987821068261676,
+                    -0.04359689033363344,
+                    -0.14936146843010836,
+                ],
+                [
+                    -5.6960102339751436e-5,
+                    0.959841358070482,
+                    -0.2805433372813536,
+                ],
+                [0.15559413181064335, 0.27713512677148977, 0.9481490324075864],
+            ]),
+            length: 0.21155696797383639,
+            width: 0.09902340514751642,
+            mu: 0.7202115183975927,
+        },
+        Contact::Rectangle {
+            center: [
+                -0.046087396048785804,
+                -0.1071256429155711,
+                -0.0005090189220605668,
+            ],
+            orientation: Orientation::Rotation([
+                [0.9651619129858983, 0.05925806982098736, -0.2548547878351366],
+                [
+                    -0.056363720109409404,
+                    0.998236070375955,
+                    0.01865151081816055,
+                ],
+                [
+                    0.25551049445537394,
+                    -0.0036371639312504575,
+                    0.9667994405571962,
+                ],
+            ]),
+            length: 0.19240250734188985,
+            width: 0.12652347227769162,
+            mu: 0.6109847745593392,
+        },
+    ];
+    let h = facets(&feet);
+    let points = contact_points(&feet).unwrap();
+    let g: Vec<[f64; 6]> = generators(&points).as_slice().to_vec();
+    assert_eq!(g.len(), 32);
+    check_facets(&h, &g);
+    let worst = worst_admitted(h.rows(), &g, &mut rng(69463));
+    assert!(
+        worst <= 1e-9,
+        "admits a wrench {worst} outside the contacts' cone"
+    );
+}

@@ -476,7 +476,7 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
                     if error <= accurate {
                         (ray, error)
                     } else {
-                        match polish(&ray, common | bit, coords, r) {
+                        match polish(&ray, common | bit, coords, r, inserted) {
                             Some(exact_ray) => (exact_ray, exact),
                             None => (ray, error),
                         }
@@ -602,7 +602,13 @@ pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<
 /// their Gram matrix from the ray itself (its smallest eigenvalue is ~0,
 /// the next ones of order 1); a singular system means the ray is already
 /// exact. `None` where the ray stays as it is.
-fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> Option<[F; 6]> {
+fn polish<F: Real>(
+    ray: &[F; 6],
+    tight: u128,
+    coords: &[[F; 6]],
+    r: usize,
+    inserted: u128,
+) -> Option<[F; 6]> {
     // The upper triangle, then mirrored: the Gram matrix is symmetric.
     let mut gram = [[F::ZERO; 6]; 6];
     let mut bits = tight;
@@ -639,16 +645,26 @@ fn polish<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], r: usize) -> Op
     for _ in 0..2 {
         x = lu.solve(&x).and_then(unit)?;
     }
-    // Same orientation as the ray, and no generator further outside: where
-    // the set does not pin the direction down (nearly dependent in f32),
-    // the step may wander, and the ray stays as it was.
+    // Same orientation as the ray, and no inserted generator further
+    // outside: where the set does not pin the direction down (nearly
+    // dependent in f32), the step may wander, and the ray stays as it was.
+    // Only the inserted generators count: the others are outside many rays
+    // by far more, and a maximum over them all once hid a polished ray
+    // cutting an inserted generator by 1.3% (two tilted feet, 32
+    // generators; the cone then failed its final check).
     let sign = if greater(F::ZERO, dot(&x, ray)) {
         -F::ONE
     } else {
         F::ONE
     };
     let x = x.map(|v| v * sign);
-    let worst = |v: &[F; 6]| coords.iter().fold(F::ZERO, |m, c| m.max(dot(c, v)));
+    let worst = |v: &[F; 6]| {
+        coords
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| inserted & (1u128 << j) != 0)
+            .fold(F::ZERO, |m, (_, c)| m.max(dot(c, v)))
+    };
     (worst(&x) <= worst(ray)).then_some(x)
 }
 
