@@ -84,6 +84,11 @@ class Solution:
         `necessary_rows` and `candidate` (the free point feasible at the
         samples when the status is "undecided")."""
     @property
+    def angular_momentum(self) -> npt.NDArray[np.float64] | None:
+        """With `init_am`: the control points of the angular momentum about
+        the CoM, `(3, 3)` in kg m^2/s (`L(0)`, the solved middle point,
+        `L(T)`); None otherwise or unless feasible."""
+    @property
     def control_points(self) -> npt.NDArray[np.float64]:
         """The whole curve's control points, `(n + 1, 3)` (empty unless feasible)."""
     @property

@@ -12,7 +12,13 @@ and exact rationals only:
   term dominates for n <= 2);
 * the power-basis (polynomial in ``s = t / T``) forms of ``c``, ``dc``,
   ``ddc`` and ``w``, for sampled (discretized) constraints;
-* the exact cost ``integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r``.
+* the exact cost ``integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r``;
+* for variants with ``init_am`` and ``end_am``, the angular momentum about the
+  CoM, ``L``, a Bezier curve of degree 2 with points ``L0``, a free point
+  ``z`` and ``L1`` (docs/MATH.md section 9): its control points, the Bezier
+  points of ``dL/dt`` at the wrench degree as ``mu_i z + nu_i`` (what the
+  torque rows add, divided by the mass) and the exact cost
+  ``integral_0^T |dL/dt|^2 dt = z^T Q z + q^T z + r``.
 
 Conventions are those of ``docs/MATH.md`` (sections 2 and 4).
 
@@ -91,11 +97,14 @@ if sp.__version__ != pinned_sympy_version():
 
 INIT = ["init_pos", "init_vel", "init_acc", "init_jerk"]
 END = ["end_pos", "end_vel", "end_acc", "end_jerk"]
-KNOWN = set(INIT + END)
+# The angular momentum's boundary values: both or neither (section 9).
+ANGULAR = ["init_am", "end_am"]
+KNOWN = set(INIT + END + ANGULAR)
 # The boundary vector each constraint fixes. Their order is the order of the
 # kernel's BoundaryConditions fields and of the output's input vectors.
 BOUNDARY = {"init_pos": "c0", "init_vel": "dc0", "init_acc": "ddc0", "init_jerk": "dddc0",
-            "end_pos": "c1", "end_vel": "dc1", "end_acc": "ddc1", "end_jerk": "dddc1"}
+            "end_pos": "c1", "end_vel": "dc1", "end_acc": "ddc1", "end_jerk": "dddc1",
+            "init_am": "l0", "end_am": "l1"}
 # The derivative of c each constraint fixes (0 for the position).
 ORDER = {"init_pos": 0, "init_vel": 1, "init_acc": 2, "init_jerk": 3,
          "end_pos": 0, "end_vel": 1, "end_acc": 2, "end_jerk": 3}
@@ -111,7 +120,14 @@ class Variant:
             raise ValueError(f"unknown constraint(s) {unknown}; known: {sorted(KNOWN)}")
         if len(set(constraints)) != len(constraints):
             raise ValueError(f"repeated constraint in {constraints}")
-        self.constraints = [c for c in INIT + END if c in constraints]
+        self.constraints = [c for c in INIT + END + ANGULAR if c in constraints]
+        # The constraints on the CoM curve (the others are on L).
+        self.com = [c for c in INIT + END if c in constraints]
+        angular = [c for c in ANGULAR if c in constraints]
+        if angular not in ([], ANGULAR):
+            raise ValueError(f"{constraints}: the angular momentum needs both init_am and end_am "
+                             "(L(0) and L(T) given, one free point between)")
+        self.angular = bool(angular)
         init = [c for c in INIT if c in constraints]
         if init != INIT[: len(init)] or not init:
             raise ValueError(
@@ -126,7 +142,7 @@ class Variant:
         # Smallest degree leaving exactly one free control point.
         self.degree = self.n_init + len(self.end_derivs) + (1 if self.end_pos else 0)
         # A derivative of order k exists only on a curve of degree >= k.
-        highest = max(ORDER[c] for c in constraints)
+        highest = max(ORDER[c] for c in self.com)
         if self.degree < highest:
             raise ValueError(f"{constraints}: a degree-{self.degree} curve has no derivative "
                              f"of order {highest}")
@@ -143,6 +159,7 @@ class Variant:
             parts += [BOUNDARY[c] for c in reversed(END) if c in self.constraints]
         else:
             parts += [BOUNDARY[c] for c in END if c in self.constraints]
+        parts += [BOUNDARY[c] for c in ANGULAR if c in self.constraints]
         return "_".join(parts)
 
     def uses(self, vector: str) -> bool:
@@ -214,7 +231,7 @@ def scalar_control_points(v: Variant) -> list[sp.Expr]:
     # The k-th derivative at s = 0 is n!/(n-k)! / T^k times the k-th forward
     # difference of P0..Pk; at s = 1, of P(n-k)..Pn. Each constraint fixes
     # that difference (docs/MATH.md section 4).
-    for name in v.constraints:
+    for name in v.com:
         k = ORDER[name]
         value = scalar[BOUNDARY[name]] * T**k / sp.ff(n, k)
         points = P[: k + 1] if name in INIT else P[n - k:]
@@ -282,8 +299,8 @@ class Curve:
         v, sub = self.v, self.substitute_p
         derivatives = [self.c, self.dc, self.ddc, self.dddc]
         checks = {name: (derivatives[ORDER[name]], 0 if name in INIT else 1, BOUNDARY[name])
-                  for name in KNOWN}
-        for name in v.constraints:
+                  for name in INIT + END}
+        for name in v.com:
             curve, s_val, vector = checks[name]
             diff = (curve.subs(s, s_val).applyfunc(sub) - BOUNDARY_VECS[vector]).applyfunc(sp.expand)
             if diff != sp.zeros(3, 1):
@@ -390,7 +407,68 @@ def derive(v: Variant):
         "curve_polynomial": curve_polynomial,
         "acceleration_cost": acceleration_cost,
     }
+    if v.angular:
+        functions.update(derive_angular(v))
     return curve, functions, curve.p_defs + cost_defs
+
+
+Z = vec("z")
+
+
+def derive_angular(v: Variant):
+    """The angular momentum's functions (docs/MATH.md section 9): L is the
+    degree-2 Bezier curve L0, z, L1 over the whole motion, so dL/dt is
+    affine in z with a scalar coefficient, like the CoM in y."""
+    d = v.wrench_degree
+    L0, L1 = BOUNDARY_VECS["l0"], BOUNDARY_VECS["l1"]
+    points = [L0, Z, L1]
+    L = sp.zeros(3, 1)
+    for i, p in enumerate(points):
+        L += bernstein(i, 2, s) * p
+    L = L.applyfunc(sp.expand)
+    for s_val, value in ((0, L0), (1, L1)):
+        if (L.subs(s, s_val) - value).applyfunc(sp.expand) != sp.zeros(3, 1):
+            raise SystemExit(f"{v.name}: L does not meet its boundary value at s = {s_val}")
+    rate = (sp.diff(L, s) / T).applyfunc(sp.expand)
+    jacobian = rate.jacobian(Z).applyfunc(sp.expand)
+    mu = jacobian[0, 0]
+    if jacobian != mu * sp.eye(3) or mu.has(*Z):
+        raise SystemExit(f"{v.name}: dL/dt is not mu z + nu with a scalar mu")
+    nu = (rate - mu * Z).applyfunc(sp.expand)
+    if d < 1:
+        raise SystemExit(f"{v.name}: a wrench curve of degree {d} cannot hold dL/dt (degree 1)")
+    mu_bez = bernstein_from_power(power_coefficients(mu, d))
+    nu_bez = [bernstein_from_power(power_coefficients(nu[k], d)) for k in range(3)]
+    check_bernstein(mu_bez, mu)
+    for k in range(3):
+        check_bernstein(nu_bez[k], nu[k])
+    angular_points = {
+        "alpha": [sp.S.Zero, sp.S.One, sp.S.Zero],
+        "b": [list(L0), [sp.S.Zero] * 3, list(L1)],
+    }
+    angular_rate_points = {
+        "alpha": mu_bez,
+        "b": [[nu_bez[k][i] for k in range(3)] for i in range(d + 1)],
+    }
+    # integral_0^T |dL/dt|^2 dt = T integral_0^1 |rate|^2 ds, as z^T Q z + q^T z + r.
+    integral = sp.expand(T * integrate_unit(sp.expand((rate.T * rate)[0, 0])))
+    hessian = sp.hessian(integral, Z).applyfunc(sp.expand)
+    q_vector = [sp.expand(sp.diff(integral, zk).xreplace({zj: 0 for zj in Z})) for zk in Z]
+    r = sp.expand(integral.xreplace({zj: 0 for zj in Z}))
+    cost = {
+        "q_matrix": [[sp.expand(hessian[j, k] / 2) for k in range(3)] for j in range(3)],
+        "q_vector": q_vector,
+        "r": r,
+    }
+    rebuilt = sum((cost["q_matrix"][j][k] * Z[j] * Z[k] for j in range(3) for k in range(3)), sp.S.Zero)
+    rebuilt += sum((q_vector[j] * Z[j] for j in range(3)), sp.S.Zero) + r
+    if sp.expand(rebuilt - integral) != 0:
+        raise SystemExit(f"{v.name}: the angular cost is not the integral of |dL/dt|^2")
+    return {
+        "angular_points": angular_points,
+        "angular_rate_points": angular_rate_points,
+        "angular_cost": cost,
+    }
 
 
 def derive_cost(curve: Curve):
@@ -510,13 +588,21 @@ def emit_function(outputs, definitions):
 # --------------------------------------------------------------------------
 
 
-def random_inputs(rng: random.Random) -> dict[str, Fraction]:
-    """Dyadic rationals, so the floats the fixture stores are the exact inputs."""
+def random_inputs(rng: random.Random, v: Variant) -> dict[str, Fraction]:
+    """Dyadic rationals, so the floats the fixture stores are the exact inputs.
+    The angular momentum's are drawn last, and only for the variants that
+    read them, so adding them left every other case as it was."""
     vals = {}
-    for name in list(BOUNDARY.values()) + ["g"]:
+    com = [BOUNDARY[c] for c in INIT + END]
+    for name in com + ["g"]:
         for a in AXES:
             vals[f"{name}{a}"] = Fraction(rng.randint(-1024, 1024), 1024)
     vals["T"] = Fraction(rng.randint(103, 3072), 1024)
+    if v.angular:
+        # kg m^2/s: a few units, as a walking robot's.
+        for name in (BOUNDARY[c] for c in ANGULAR):
+            for a in AXES:
+                vals[f"{name}{a}"] = Fraction(rng.randint(-4096, 4096), 1024)
     return vals
 
 
@@ -564,7 +650,7 @@ def build(variants_file: Path) -> tuple[str, str]:
         })
         cases = []
         for _ in range(3):
-            inputs = random_inputs(rng)
+            inputs = random_inputs(rng, v)
             cases.append({
                 "inputs": {k: float(x) for k, x in inputs.items()},
                 "outputs": {name: evaluate(definitions, outs, inputs) for name, outs in functions.items()},

@@ -93,6 +93,8 @@ fn check<F: Real>() {
             ddc1: to_f([6.0, -7.0, 8.0]),
             dddc0: to_f([1.0, -3.0, 2.0]),
             dddc1: to_f([-4.0, 5.0, 1.5]),
+            l0: to_f([3.0, -1.0, 2.5]),
+            l1: to_f([-2.0, 0.5, 4.0]),
         };
         // The reference starts from the inputs as rounded to F.
         let (c0, c1, t, gv) = (
@@ -117,6 +119,10 @@ fn check<F: Real>() {
                 Some(info.constraints)
             );
             let n = if id == VariantId::C0 { 1 } else { 2 };
+            // No angular momentum in these variants: the trait's defaults.
+            assert!(!info.angular_momentum(), "{}", info.name);
+            assert!(id.angular_points(&bc).is_empty(), "{}", info.name);
+            assert!(id.angular_rate_points(&bc).is_empty(), "{}", info.name);
             assert_eq!(
                 (info.degree, info.free_index, info.wrench_degree),
                 (n, 1, n),

@@ -108,10 +108,10 @@ fn status_in_f32(file: &str) -> (Status, Option<String>) {
         .collect();
     let req = verify::requirements(&s, &s.durations[i]);
     let report = match s.formulation {
-        Formulation::Continuous => verify::check(&req, &points, 1000),
+        Formulation::Continuous => verify::check(&req, verify::Motion::com(&points), 1000),
         f => {
             let times = move |_: usize, d: f64| verify::formulation_times(f, d).unwrap_or_default();
-            verify::check_at(&req, &points, &times, 0)
+            verify::check_at(&req, verify::Motion::com(&points), &times, 0)
         }
     };
     let f32_precision = verify::Tolerances {

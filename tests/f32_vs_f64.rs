@@ -25,6 +25,8 @@ fn f32_agrees_with_f64() {
                 ddc1: to_f32(bc64.ddc1),
                 dddc0: to_f32(bc64.dddc0),
                 dddc1: to_f32(bc64.dddc1),
+                l0: to_f32(bc64.l0),
+                l1: to_f32(bc64.l1),
                 duration: bc64.duration as f32,
             };
             let widen = |v: [f32; 3]| v.map(f64::from);
@@ -37,6 +39,8 @@ fn f32_agrees_with_f64() {
                 ddc1: widen(bc32.ddc1),
                 dddc0: widen(bc32.dddc0),
                 dddc1: widen(bc32.dddc1),
+                l0: widen(bc32.l0),
+                l1: widen(bc32.l1),
                 duration: f64::from(bc32.duration),
             };
             let g32 = to_f32(random_vec(&mut rng, -10.0, 10.0));
@@ -74,6 +78,24 @@ fn f32_agrees_with_f64() {
                 &flatten_cost(&v.acceleration_cost(&bc)),
                 tol,
                 &what("acceleration_cost"),
+            );
+            assert_close_to_largest(
+                &flatten_points(&v.angular_points(&bc32)),
+                &flatten_points(&v.angular_points(&bc)),
+                tol,
+                &what("angular_points"),
+            );
+            assert_close_to_largest(
+                &flatten_points(&v.angular_rate_points(&bc32)),
+                &flatten_points(&v.angular_rate_points(&bc)),
+                tol,
+                &what("angular_rate_points"),
+            );
+            assert_close_to_largest(
+                &flatten_cost(&v.angular_cost(&bc32)),
+                &flatten_cost(&v.angular_cost(&bc)),
+                tol,
+                &what("angular_cost"),
             );
         }
     }

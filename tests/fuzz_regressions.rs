@@ -282,7 +282,7 @@ fn the_checks_reject_wrong_answers() {
     check_solution(&s, &ws, &"");
     let mut weak = s;
     let cert = weak.certificate.as_mut().unwrap();
-    cert.weights = [1.0, 0.0, 0.0, 0.0];
+    cert.weights = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
     assert!(catch_unwind(|| check_solution(&weak, &ws, &"weak")).is_err());
     let mut uncertified = s;
     uncertified.certificate = None;

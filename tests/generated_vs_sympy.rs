@@ -34,6 +34,10 @@ struct Outputs {
     wrench_polynomial: Wrench,
     curve_polynomial: CurvePolynomial,
     acceleration_cost: Cost,
+    /// Only for the variants with angular momentum.
+    angular_points: Option<Points>,
+    angular_rate_points: Option<Points>,
+    angular_cost: Option<Cost>,
 }
 
 #[derive(Deserialize)]
@@ -66,6 +70,21 @@ fn vector(inputs: &HashMap<String, f64>, name: &str) -> [f64; 3] {
     ["x", "y", "z"].map(|a| inputs[&format!("{name}{a}")])
 }
 
+/// A vector only the variants that read it are given (the angular momentum's).
+fn vector_if_given(inputs: &HashMap<String, f64>, name: &str) -> [f64; 3] {
+    ["x", "y", "z"].map(|a| inputs.get(&format!("{name}{a}")).copied().unwrap_or(0.0))
+}
+
+fn flat_cost(c: &Cost) -> Vec<f64> {
+    c.q_matrix
+        .iter()
+        .flatten()
+        .copied()
+        .chain(c.q_vector)
+        .chain([c.r])
+        .collect()
+}
+
 fn expected_points(p: &Points) -> Vec<f64> {
     p.alpha
         .iter()
@@ -96,6 +115,7 @@ fn every_generated_function_matches_sympy() {
         "one fixture entry per variant"
     );
     let mut checked = 0;
+    let mut angular_checked = 0;
     for fv in &fixture.variants {
         let v =
             VariantId::from_name(&fv.name).unwrap_or_else(|| panic!("{} not generated", fv.name));
@@ -112,6 +132,8 @@ fn every_generated_function_matches_sympy() {
                 dc1: vector(inp, "dc1"),
                 ddc1: vector(inp, "ddc1"),
                 dddc1: vector(inp, "dddc1"),
+                l0: vector_if_given(inp, "l0"),
+                l1: vector_if_given(inp, "l1"),
                 duration: inp["T"],
             };
             let g = vector(inp, "g");
@@ -150,22 +172,49 @@ fn every_generated_function_matches_sympy() {
                 &what("acceleration"),
             );
             let cost = v.acceleration_cost(&bc);
-            let ec = &out.acceleration_cost;
-            let expected_cost: Vec<f64> = ec
-                .q_matrix
-                .iter()
-                .flatten()
-                .copied()
-                .chain(ec.q_vector)
-                .chain([ec.r])
-                .collect();
             check(
                 &flatten_cost(&cost),
-                &expected_cost,
+                &flat_cost(&out.acceleration_cost),
                 &what("acceleration_cost"),
             );
+            // The angular momentum's functions: given exactly for the
+            // variants that have it, and then equal to sympy's.
+            let angular = v.info().angular_momentum();
+            match (
+                &out.angular_points,
+                &out.angular_rate_points,
+                &out.angular_cost,
+            ) {
+                (Some(points), Some(rates), Some(cost)) => {
+                    assert!(angular, "{}: angular outputs without init_am", fv.name);
+                    check(
+                        &flatten_points(&v.angular_points(&bc)),
+                        &expected_points(points),
+                        &what("angular_points"),
+                    );
+                    check(
+                        &flatten_points(&v.angular_rate_points(&bc)),
+                        &expected_points(rates),
+                        &what("angular_rate_points"),
+                    );
+                    check(
+                        &flatten_cost(&v.angular_cost(&bc)),
+                        &flat_cost(cost),
+                        &what("angular_cost"),
+                    );
+                    angular_checked += 1;
+                }
+                (None, None, None) => {
+                    assert!(!angular, "{}: no angular outputs in the fixture", fv.name);
+                    assert!(v.angular_points(&bc).is_empty());
+                    assert!(v.angular_rate_points(&bc).is_empty());
+                    assert_eq!(flatten_cost(&v.angular_cost(&bc)), vec![0.0; 13]);
+                }
+                _ => panic!("{}: some angular outputs but not all", fv.name),
+            }
             checked += 1;
         }
     }
+    assert!(angular_checked >= 4, "the angular variants were checked");
     assert!(checked >= VariantId::ALL.len());
 }

@@ -4,7 +4,6 @@
 use croc_kernel::problem::{
     solve, Cost, Formulation, Phase, Problem, ProblemKind, Status, Workspace,
 };
-use croc_kernel::VariantId;
 use croc_tests::*;
 
 /// Standing on one foot, then on both after stepping 0.4 m ahead; the
@@ -75,7 +74,7 @@ fn every_at_rest_variant_gives_a_checked_answer() {
     let phases = kernel_phases(&stances);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
     let mut feasible = 0;
-    for v in VariantId::ALL.into_iter().filter(|v| {
+    for v in variants_without_angular_momentum().filter(|v| {
         v.info().free_end()
             && v.info()
                 .constraints

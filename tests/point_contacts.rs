@@ -7,7 +7,7 @@
 //! that holds on rows rebuilt independently of the kernel.
 
 use croc_kernel::problem::{solve, Cost, Formulation, ProblemKind, State, Status, Workspace};
-use croc_kernel::{Constraint, VariantId};
+use croc_kernel::Constraint;
 use croc_tests::*;
 use rand::Rng;
 
@@ -109,7 +109,7 @@ fn standing_still_above_a_point_is_feasible_for_every_kind_variant_and_formulati
             ..Default::default()
         };
         for formulation in FORMULATIONS {
-            for v in VariantId::ALL {
+            for v in variants_without_angular_momentum() {
                 let c = v.info().constraints;
                 let kinds: &[ProblemKind] =
                     if !c.contains(Constraint::EndPos) && c.contains(Constraint::EndVel) {
@@ -248,7 +248,7 @@ fn standing_still_above_a_point_is_feasible_in_f32_too() {
             Formulation::PointsPerPhase(5),
             Formulation::TimeStep(0.1),
         ] {
-            for v in VariantId::ALL {
+            for v in croc_tests::variants_without_angular_momentum() {
                 let c = v.info().constraints;
                 let kind = if !c.contains(Constraint::EndPos) && c.contains(Constraint::EndVel) {
                     ProblemKind::ZeroStep

@@ -73,8 +73,72 @@ fn every_variant_type_answers_as_its_variant_id() {
         assert_eq!(fixed, dynamic, "case {index} ({})", p.variant.name());
         seen.insert(p.variant.name());
     }
-    // The random cases reach every variant.
-    assert_eq!(seen.len(), VariantId::ALL.len());
+    // The random cases reach every variant on three unknowns (those with
+    // angular momentum: below).
+    assert_eq!(
+        seen.len(),
+        croc_tests::variants_without_angular_momentum().count()
+    );
+}
+
+/// The same for the variants with angular momentum, in a six-column
+/// workspace: capturability pushes on one foot and a walking step.
+#[test]
+fn every_angular_variant_type_answers_as_its_variant_id() {
+    use croc_kernel::problem::{AngularWorkspace, Cost, Formulation, ProblemKind};
+    use croc_tests::{foot, kernel_phases, TestPhase};
+    let one = [TestPhase::contacts(vec![foot([0.0, 0.0, 0.0])])];
+    let step = [
+        TestPhase::contacts(vec![foot([0.0, 0.1, 0.0]), foot([0.0, -0.1, 0.0])]),
+        TestPhase::contacts(vec![foot([0.0, 0.1, 0.0])]),
+        TestPhase::contacts(vec![foot([0.0, 0.1, 0.0]), foot([0.3, -0.1, 0.0])]),
+    ];
+    let (one_phases, step_phases) = (kernel_phases(&one), kernel_phases(&step));
+    let mut ws: Box<AngularWorkspace<f64, 4096>> = Box::default();
+    let mut seen = 0;
+    for v in VariantId::ALL
+        .into_iter()
+        .filter(|v| v.info().angular_momentum())
+    {
+        let transition = !v.info().free_end();
+        for (speed, formulation) in [
+            (0.1, Formulation::Continuous),
+            (0.35, Formulation::Subdivided(2)),
+            (1.5, Formulation::PointsPerPhase(6)),
+        ] {
+            let (phases, kind, durations): (&[_], _, &[f64]) = if transition {
+                (&step_phases, ProblemKind::Transition, &[0.5, 0.5, 0.5])
+            } else {
+                (&one_phases, ProblemKind::ZeroStep, &[0.8])
+            };
+            let mut p = croc_tests::problem(phases, kind, v.name());
+            p.start.dc = [speed, 0.0, 0.0];
+            p.start.l = [0.0, 1.0, 0.0];
+            p.goal.c = [0.15, 0.0, 0.8];
+            p.formulation = formulation;
+            p.cost = Cost::Acceleration;
+            let dynamic = *solve(&p, durations, &mut ws).unwrap();
+            macro_rules! by_type {
+                ($($t:ident),* $(,)?) => {
+                    $(
+                        if v.name() == <$t as croc_kernel::CurveVariant>::INFO.name {
+                            Some(*solve(&p.with_variant($t), durations, &mut ws).unwrap())
+                        } else
+                    )* { None }
+                };
+            }
+            let fixed = by_type!(
+                C0Dc0Dc1Ddc1L0L1,
+                C0Dc0Ddc0Dc1Ddc1L0L1,
+                C0Dc0Dc1C1L0L1,
+                C0Dc0Ddc0Ddc1Dc1C1L0L1,
+            )
+            .unwrap_or_else(|| panic!("{} has no type listed here", v.name()));
+            assert_eq!(fixed, dynamic, "{} {speed} {formulation:?}", v.name());
+        }
+        seen += 1;
+    }
+    assert_eq!(seen, 4);
 }
 
 #[test]

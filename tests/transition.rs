@@ -7,7 +7,7 @@ use croc_kernel::problem::{
     solve, solve_first_feasible, Cost, Formulation, Phase, Problem, ProblemKind, RowKind, Status,
     Workspace,
 };
-use croc_kernel::{Constraint, VariantId};
+use croc_kernel::Constraint;
 use croc_tests::*;
 
 /// The flat-ground step of `croc-cli/scenarios/walking_step.toml`: both
@@ -242,7 +242,7 @@ fn every_variant_answers_the_step_with_a_checked_answer() {
     let phases = kernel_phases(&step);
     let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     let mut feasible = 0;
-    for v in VariantId::ALL {
+    for v in variants_without_angular_momentum() {
         for formulation in FORMULATIONS {
             let mut p = problem(&phases, v.name(), formulation);
             p.cost = Cost::Acceleration;
@@ -272,7 +272,7 @@ fn a_free_end_step_ends_at_the_free_point() {
     let phases = kernel_phases(&step);
     let mut ws: Box<Workspace<f64, 8192>> = Box::default();
     let target = [0.15, 0.0, 0.8];
-    let free_end = VariantId::ALL.into_iter().filter(|v| {
+    let free_end = variants_without_angular_momentum().filter(|v| {
         let c = v.info().constraints;
         !c.contains(Constraint::EndPos) && c.contains(Constraint::InitVel)
     });

@@ -54,8 +54,11 @@ fn combinations(jerk: bool) -> Vec<ConstraintSet> {
 /// every axis): the k-th forward difference of `P_0..P_k` for a derivative
 /// of order k at the start, mirrored at the end. `None` when a degree-`n`
 /// curve cannot meet one (an acceleration on a line).
+///
+/// The angular momentum's constraints (`init_am`, `end_am`) are on `L`,
+/// not on the CoM points: they add no row.
 fn constraint_matrix(set: ConstraintSet, n: usize) -> Option<DMatrix<f64>> {
-    let rows: Vec<Constraint> = set.iter().collect();
+    let rows: Vec<Constraint> = set.iter().filter(|c| !is_angular(*c)).collect();
     let mut a = DMatrix::zeros(rows.len(), n + 1);
     for (i, c) in rows.iter().enumerate() {
         let (order, at_end) = match c {
@@ -67,6 +70,7 @@ fn constraint_matrix(set: ConstraintSet, n: usize) -> Option<DMatrix<f64>> {
             EndVel => (1, true),
             EndAcc => (2, true),
             EndJerk => (3, true),
+            InitAm | EndAm => unreachable!("filtered out"),
         };
         if order > n {
             return None;
@@ -94,6 +98,17 @@ fn degree(set: ConstraintSet) -> usize {
         .unwrap()
 }
 
+fn is_angular(c: Constraint) -> bool {
+    matches!(c, InitAm | EndAm)
+}
+
+/// The set without the angular momentum's constraints.
+fn com_part(set: ConstraintSet) -> ConstraintSet {
+    set.iter()
+        .filter(|c| !is_angular(*c))
+        .fold(ConstraintSet::EMPTY, |s, c| s.with(c))
+}
+
 fn names(set: ConstraintSet) -> Vec<&'static str> {
     set.iter().map(Constraint::name).collect()
 }
@@ -112,7 +127,13 @@ fn every_initial_prefix_with_every_end_subset_is_a_variant() {
     let expected: HashSet<ConstraintSet> = combinations(false).into_iter().collect();
     let allowed: HashSet<ConstraintSet> = combinations(true).into_iter().collect();
     let missing: Vec<_> = expected.difference(&kernel).map(|s| names(*s)).collect();
-    let extra: Vec<_> = kernel.difference(&allowed).map(|s| names(*s)).collect();
+    // A variant with angular momentum has both of its constraints and a
+    // CoM part docs/MATH.md allows.
+    let extra: Vec<_> = kernel
+        .iter()
+        .filter(|s| !allowed.contains(&com_part(**s)) || s.contains(InitAm) != s.contains(EndAm))
+        .map(|s| names(*s))
+        .collect();
     assert!(missing.is_empty(), "missing from the kernel: {missing:?}");
     assert!(
         extra.is_empty(),
@@ -123,6 +144,8 @@ fn every_initial_prefix_with_every_end_subset_is_a_variant() {
         .filter(|s| s.contains(InitJerk) || s.contains(EndJerk))
         .count();
     assert!(jerk > 0, "no variant with a jerk constraint is shipped");
+    let angular = kernel.iter().filter(|s| s.contains(InitAm)).count();
+    assert!(angular > 0, "no variant with angular momentum is shipped");
 }
 
 #[test]

@@ -132,8 +132,7 @@ fn every_at_rest_variant_captures_a_slow_robot() {
     let stance = stance();
     let phases = kernel_phases(&stance);
     let mut ws: Box<Workspace<f64, 2048>> = Box::default();
-    let stopping: Vec<VariantId> = VariantId::ALL
-        .into_iter()
+    let stopping: Vec<VariantId> = variants_without_angular_momentum()
         .filter(|v| {
             v.info().free_end()
                 && v.info()

@@ -179,9 +179,23 @@ fn signature(kind: FunctionKind) -> Signature {
             quote!(#k::QuadraticCost<F>),
             "Exact `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.",
         ),
+        FunctionKind::AngularPoints => (
+            quote!(#k::ControlPoints<F>),
+            "Control points `L_i = alpha_i z + b_i` of the angular momentum about the CoM (degree 2, on [0, T]; empty without it).",
+        ),
+        FunctionKind::AngularRatePoints => (
+            quote!(#k::RatePoints<F>),
+            "Bezier points `mu_i z + nu_i` of `dL/dt` written at the wrench degree (empty without angular momentum).",
+        ),
+        FunctionKind::AngularCost => (
+            quote!(#k::QuadraticCost<F>),
+            "Exact `integral_0^T |dL/dt|^2 dt = z^T Q z + q^T z + r` (zero without angular momentum).",
+        ),
     };
     let (name, by_value) = match kind {
-        FunctionKind::AccelerationCost => (format_ident!("{}", kind.name()), None),
+        FunctionKind::AccelerationCost | FunctionKind::AngularCost => {
+            (format_ident!("{}", kind.name()), None)
+        }
         _ => (
             format_ident!("{}_into", kind.name()),
             Some(format_ident!("{}", kind.name())),
@@ -271,6 +285,15 @@ pub fn variant_type(v: &Variant) -> TokenStream {
         function(v, FunctionKind::CurvePolynomial, &v.curve_polynomial),
         function(v, FunctionKind::AccelerationCost, &v.acceleration_cost),
     ];
+    // The angular functions of a variant without angular momentum are the
+    // trait's defaults (nothing to write).
+    let angular = v.angular.iter().flat_map(|a| {
+        [
+            function(v, FunctionKind::AngularPoints, &a.points),
+            function(v, FunctionKind::AngularRatePoints, &a.rate_points),
+            function(v, FunctionKind::AngularCost, &a.cost),
+        ]
+    });
     let (degree, free_index, wrench_degree) = (int(degree), int(free_index), int(wrench_degree));
     quote! {
         #[doc = #doc]
@@ -287,6 +310,7 @@ pub fn variant_type(v: &Variant) -> TokenStream {
             };
 
             #(#fns)*
+            #(#angular)*
         }
     }
 }
@@ -294,17 +318,22 @@ pub fn variant_type(v: &Variant) -> TokenStream {
 /// Outputs that know how to build their kernel value: statements writing
 /// curves into `out`, or the cost as an expression.
 trait EmitOutputs: Outputs {
-    fn value(&self) -> TokenStream;
+    fn value(&self, kind: FunctionKind) -> TokenStream;
 }
 
 impl EmitOutputs for Vec<AffinePoint> {
-    fn value(&self) -> TokenStream {
-        write_points(&quote!(out), self, &quote!(::croc_kernel::MAX_CURVE_POINTS))
+    fn value(&self, kind: FunctionKind) -> TokenStream {
+        // Points at the wrench degree (dL/dt) fill a wrench-sized buffer.
+        let cap = match kind {
+            FunctionKind::AngularRatePoints => quote!(::croc_kernel::MAX_WRENCH_POINTS),
+            _ => quote!(::croc_kernel::MAX_CURVE_POINTS),
+        };
+        write_points(&quote!(out), self, &cap)
     }
 }
 
 impl EmitOutputs for Vec<AffineWrench> {
-    fn value(&self) -> TokenStream {
+    fn value(&self, _: FunctionKind) -> TokenStream {
         let items: Vec<TokenStream> = self
             .iter()
             .map(|w| {
@@ -325,7 +354,7 @@ impl EmitOutputs for Vec<AffineWrench> {
 }
 
 impl EmitOutputs for CurvePolynomial {
-    fn value(&self) -> TokenStream {
+    fn value(&self, _: FunctionKind) -> TokenStream {
         let cap = quote!(::croc_kernel::MAX_CURVE_POINTS);
         let position = write_points(&quote!(out.position), &self.position, &cap);
         let velocity = write_points(&quote!(out.velocity), &self.velocity, &cap);
@@ -335,7 +364,7 @@ impl EmitOutputs for CurvePolynomial {
 }
 
 impl EmitOutputs for QuadraticCost {
-    fn value(&self) -> TokenStream {
+    fn value(&self, _: FunctionKind) -> TokenStream {
         let rows = self.q_matrix.iter().map(|row| {
             let row = row.iter().map(Expr::to_tokens);
             quote!([#(#row),*])
@@ -387,7 +416,7 @@ fn function<O: EmitOutputs>(v: &Variant, kind: FunctionKind, f: &Function<O>) ->
         let e = e.to_tokens();
         quote!(let #ident = #e;)
     });
-    let value = f.outputs.value();
+    let value = f.outputs.value(kind);
     // `T` keeps the derivation's name; a function whose outputs are all
     // constants (the zero cost of a line) reads none of its arguments, which
     // only a proc-macro expansion would not warn about. Never inlined: a

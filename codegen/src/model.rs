@@ -34,11 +34,15 @@ pub enum Constraint {
     InitJerk,
     /// `dddc(T) = dddc1`
     EndJerk,
+    /// `L(0) = l0`: the angular momentum about the CoM (section 9).
+    InitAm,
+    /// `L(T) = l1`.
+    EndAm,
 }
 
 impl Constraint {
     /// Every constraint, in the order of the kernel's bit flags.
-    pub const ALL: [Constraint; 8] = [
+    pub const ALL: [Constraint; 10] = [
         Constraint::InitPos,
         Constraint::InitVel,
         Constraint::InitAcc,
@@ -47,6 +51,8 @@ impl Constraint {
         Constraint::EndAcc,
         Constraint::InitJerk,
         Constraint::EndJerk,
+        Constraint::InitAm,
+        Constraint::EndAm,
     ];
 
     /// The name used in the derivation and in scenario files.
@@ -60,6 +66,8 @@ impl Constraint {
             Constraint::EndAcc => "end_acc",
             Constraint::InitJerk => "init_jerk",
             Constraint::EndJerk => "end_jerk",
+            Constraint::InitAm => "init_am",
+            Constraint::EndAm => "end_am",
         }
     }
 
@@ -74,6 +82,8 @@ impl Constraint {
             Constraint::EndAcc => "EndAcc",
             Constraint::InitJerk => "InitJerk",
             Constraint::EndJerk => "EndJerk",
+            Constraint::InitAm => "InitAm",
+            Constraint::EndAm => "EndAm",
         }
     }
 
@@ -135,6 +145,22 @@ pub struct Variant {
     pub curve_polynomial: Function<CurvePolynomial>,
     /// `integral_0^T |ddc|^2 dt = y^T Q y + q^T y + r`.
     pub acceleration_cost: Function<QuadraticCost>,
+    /// The angular momentum's functions, for a variant with `init_am` and
+    /// `end_am` (none otherwise).
+    pub angular: Option<Angular>,
+}
+
+/// The angular momentum `L` about the CoM of a variant that has it: a
+/// degree-2 Bezier curve `l0, z, l1` with a free point `z` (docs/MATH.md
+/// section 9).
+#[derive(Clone, Debug)]
+pub struct Angular {
+    /// Control points `L_i = alpha_i z + b_i`.
+    pub points: Function<Vec<AffinePoint>>,
+    /// Bezier points `mu_i z + nu_i` of `dL/dt` at the wrench degree.
+    pub rate_points: Function<Vec<AffinePoint>>,
+    /// `integral_0^T |dL/dt|^2 dt = z^T Q z + q^T z + r`.
+    pub cost: Function<QuadraticCost>,
 }
 
 /// The kinds of generated function, each with its inputs and outputs.
@@ -150,16 +176,25 @@ pub enum FunctionKind {
     CurvePolynomial,
     /// See [`Variant::acceleration_cost`].
     AccelerationCost,
+    /// See [`Angular::points`].
+    AngularPoints,
+    /// See [`Angular::rate_points`].
+    AngularRatePoints,
+    /// See [`Angular::cost`].
+    AngularCost,
 }
 
 impl FunctionKind {
     /// Every kind, in emission order.
-    pub const ALL: [FunctionKind; 5] = [
+    pub const ALL: [FunctionKind; 8] = [
         FunctionKind::ControlPoints,
         FunctionKind::WrenchPoints,
         FunctionKind::WrenchPolynomial,
         FunctionKind::CurvePolynomial,
         FunctionKind::AccelerationCost,
+        FunctionKind::AngularPoints,
+        FunctionKind::AngularRatePoints,
+        FunctionKind::AngularCost,
     ];
 
     /// The key in the derivation output, also the Rust function name.
@@ -170,6 +205,9 @@ impl FunctionKind {
             FunctionKind::WrenchPolynomial => "wrench_polynomial",
             FunctionKind::CurvePolynomial => "curve_polynomial",
             FunctionKind::AccelerationCost => "acceleration_cost",
+            FunctionKind::AngularPoints => "angular_points",
+            FunctionKind::AngularRatePoints => "angular_rate_points",
+            FunctionKind::AngularCost => "angular_cost",
         }
     }
 
@@ -303,8 +341,9 @@ impl Outputs for QuadraticCost {
 }
 
 /// The boundary vectors the kernel's `BoundaryConditions` holds, in order.
-pub const BOUNDARY_VECTORS: [&str; 8] =
-    ["c0", "dc0", "ddc0", "dddc0", "c1", "dc1", "ddc1", "dddc1"];
+pub const BOUNDARY_VECTORS: [&str; 10] = [
+    "c0", "dc0", "ddc0", "dddc0", "c1", "dc1", "ddc1", "dddc1", "l0", "l1",
+];
 /// The gravity vector, an argument of the wrench functions.
 pub const GRAVITY: &str = "g";
 /// The total duration `T`, `BoundaryConditions::duration` in the kernel.
@@ -563,17 +602,9 @@ fn variant(cx: &mut Checker, path: &str, rv: &raw::Variant) -> Option<Variant> {
         &fp(FunctionKind::AccelerationCost),
         FunctionKind::AccelerationCost,
         &f.acceleration_cost,
-        |cx, p, o| {
-            let q_matrix = matrix::<3, 3>(cx, &format!("{p}.q_matrix"), &o.q_matrix);
-            let q_vector = array::<3>(cx, &format!("{p}.q_vector"), &o.q_vector);
-            let r = expr(cx, &format!("{p}.r"), &o.r);
-            Some(QuadraticCost {
-                q_matrix: q_matrix?,
-                q_vector: q_vector?,
-                r: r?,
-            })
-        },
+        quadratic_cost,
     );
+    let angular = angular(cx, path, rv, &constraints, d);
     if cx.problems.len() != before {
         return None;
     }
@@ -588,6 +619,91 @@ fn variant(cx: &mut Checker, path: &str, rv: &raw::Variant) -> Option<Variant> {
         wrench_polynomial: wrench_polynomial?,
         curve_polynomial: curve_polynomial?,
         acceleration_cost: acceleration_cost?,
+        angular: angular?,
+    })
+}
+
+/// The angular functions: present exactly when the variant has both
+/// `init_am` and `end_am`. `Some(None)`: none, as it should be.
+fn angular(
+    cx: &mut Checker,
+    path: &str,
+    rv: &raw::Variant,
+    constraints: &[Constraint],
+    wrench_degree: usize,
+) -> Option<Option<Angular>> {
+    let has = |c| constraints.contains(&c);
+    let f = &rv.functions;
+    let fp = |kind: FunctionKind| format!("{path}.{}", kind.name());
+    if has(Constraint::InitAm) != has(Constraint::EndAm) {
+        cx.problem(
+            &format!("{path}.constraints"),
+            "init_am and end_am come together (L(0) and L(T) given, one free point)".into(),
+        );
+        return None;
+    }
+    let wanted = has(Constraint::InitAm);
+    let given = [
+        (FunctionKind::AngularPoints, f.angular_points.is_some()),
+        (
+            FunctionKind::AngularRatePoints,
+            f.angular_rate_points.is_some(),
+        ),
+        (FunctionKind::AngularCost, f.angular_cost.is_some()),
+    ];
+    let before = cx.problems.len();
+    for (kind, present) in given.into_iter().filter(|(_, p)| *p != wanted) {
+        let why = if present {
+            "given for a variant without init_am and end_am"
+        } else {
+            "missing: the variant has init_am and end_am"
+        };
+        cx.problem(&fp(kind), why.into());
+    }
+    if cx.problems.len() != before {
+        return None;
+    }
+    let (Some(points), Some(rate_points), Some(cost)) =
+        (&f.angular_points, &f.angular_rate_points, &f.angular_cost)
+    else {
+        return Some(None);
+    };
+    let points = function(
+        cx,
+        &fp(FunctionKind::AngularPoints),
+        FunctionKind::AngularPoints,
+        points,
+        |cx, p, o| affine_points(cx, p, &o.alpha, &o.b, 3),
+    );
+    let rate_points = function(
+        cx,
+        &fp(FunctionKind::AngularRatePoints),
+        FunctionKind::AngularRatePoints,
+        rate_points,
+        |cx, p, o| affine_points(cx, p, &o.alpha, &o.b, wrench_degree + 1),
+    );
+    let cost = function(
+        cx,
+        &fp(FunctionKind::AngularCost),
+        FunctionKind::AngularCost,
+        cost,
+        quadratic_cost,
+    );
+    Some(Some(Angular {
+        points: points?,
+        rate_points: rate_points?,
+        cost: cost?,
+    }))
+}
+
+fn quadratic_cost(cx: &mut Checker, p: &str, o: &raw::Cost) -> Option<QuadraticCost> {
+    let q_matrix = matrix::<3, 3>(cx, &format!("{p}.q_matrix"), &o.q_matrix);
+    let q_vector = array::<3>(cx, &format!("{p}.q_vector"), &o.q_vector);
+    let r = expr(cx, &format!("{p}.r"), &o.r);
+    Some(QuadraticCost {
+        q_matrix: q_matrix?,
+        q_vector: q_vector?,
+        r: r?,
     })
 }
 
@@ -841,6 +957,12 @@ mod raw {
         pub wrench_polynomial: Function<Wrench>,
         pub curve_polynomial: Function<CurvePolynomial>,
         pub acceleration_cost: Function<Cost>,
+        #[serde(default)]
+        pub angular_points: Option<Function<Points>>,
+        #[serde(default)]
+        pub angular_rate_points: Option<Function<Points>>,
+        #[serde(default)]
+        pub angular_cost: Option<Function<Cost>>,
     }
 
     #[derive(Deserialize)]

@@ -105,6 +105,17 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
             Vec::new()
         },
         "unbounded_margin": if feasible { json!(sol.unbounded_margin) } else { Value::Null },
+        // With angular momentum: L(t) about the CoM, a Bezier curve on
+        // [0, T] (kg m^2/s), its middle point the second free point.
+        "angular_momentum": match sol.angular {
+            Some(points) if feasible => json!({
+                "degree": 2,
+                "t_min": sol.curve.t_min,
+                "t_max": sol.curve.t_max,
+                "control_points": points,
+            }),
+            _ => Value::Null,
+        },
         "rows": sol.rows,
         "workspace_rows": o.workspace_rows,
         "iterations": sol.iterations,
@@ -182,6 +193,14 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     out += &format!("durations   {:?} s ({which})\n", o.durations);
     if sol.status == Status::Feasible {
         out += &format!("free point  {}\n", vec3(&sol.y));
+        if let Some([l0, z, l1]) = sol.angular {
+            out += &format!(
+                "angular     L: {} -> {} -> {} kg m^2/s (middle point free)\n",
+                vec3(&l0),
+                vec3(&z),
+                vec3(&l1)
+            );
+        }
         if let Some(c) = sol.cost {
             out += &format!("cost        {c:.6e} {}\n", cost_unit(s.cost));
         }
@@ -257,11 +276,25 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         sol.iterations,
         o.elapsed.as_secs_f64() * 1e6
     );
+    // Six columns with angular momentum (an AngularWorkspace), else three.
+    let (f64_bytes, f32_bytes, columns) = if s.variant.info().angular_momentum() {
+        let r = o.workspace_rows;
+        (
+            workspace_bytes::<f64, 6>(r),
+            workspace_bytes::<f32, 6>(r),
+            6,
+        )
+    } else {
+        let r = o.workspace_rows;
+        (
+            workspace_bytes::<f64, 3>(r),
+            workspace_bytes::<f32, 3>(r),
+            3,
+        )
+    };
     out += &format!(
-        "workspace   {} rows: {} bytes in f64, {} in f32\n",
+        "workspace   {} rows of {columns} columns: {f64_bytes} bytes in f64, {f32_bytes} in f32\n",
         o.workspace_rows,
-        workspace_bytes::<f64>(o.workspace_rows),
-        workspace_bytes::<f32>(o.workspace_rows)
     );
     out
 }

@@ -5,14 +5,18 @@ use std::time::{Duration, Instant};
 
 use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace, Contact};
 use croc_kernel::problem::{
-    rows_needed, solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Problem,
-    Solution, Support, Workspace, WrenchCone,
+    rows_needed, solve_best, solve_first_feasible, AngularWorkspace, Formulation, Kinematics,
+    Phase, Problem, Solution, Support, Workspace, WrenchCone,
 };
 
 use crate::scenario::{ContactSpec, Scenario, ScenarioError, Search, SupportSpec};
 
 /// Rows the command's workspace holds.
 pub const MAX_ROWS: usize = 32_768;
+
+/// Rows the workspace of the variants with angular momentum holds (six
+/// columns: a megabyte).
+pub const MAX_ANGULAR_ROWS: usize = 16_384;
 
 /// Reusable state: the cone cache (shared by every scenario of a batch)
 /// and the kernel's workspaces, on the heap.
@@ -21,6 +25,9 @@ pub struct Runner {
     cones: Box<ConeCache<f64, 32, 1024>>,
     cone_workspace: Box<ConeWorkspace<f64, 4096>>,
     workspace: Box<Workspace<f64, MAX_ROWS>>,
+    /// For the variants with angular momentum (six unknowns), made when
+    /// the first such scenario runs.
+    angular_workspace: Option<Box<AngularWorkspace<f64, MAX_ANGULAR_ROWS>>>,
 }
 
 /// A phase's cone as rows `H` and right-hand sides `h`.
@@ -159,27 +166,38 @@ impl Runner {
             region: s.region,
             settings: s.settings,
         };
+        let angular = s.variant.info().angular_momentum();
+        let capacity = if angular { MAX_ANGULAR_ROWS } else { MAX_ROWS };
         // The adaptive formulation may use its whole row budget.
         let mut workspace_rows = match s.formulation {
-            Formulation::Adaptive { max_rows, .. } => max_rows.min(MAX_ROWS),
+            Formulation::Adaptive { max_rows, .. } => max_rows.min(capacity),
             _ => 0,
         };
         for (i, d) in s.durations.iter().enumerate() {
             let needed = rows_needed(&problem, d);
             workspace_rows = workspace_rows.max(needed);
-            if needed > MAX_ROWS {
+            if needed > capacity {
                 return Err(ScenarioError {
                     field: format!("problem.durations[{i}]"),
                     message: format!(
-                        "needs {needed} constraint rows, at most {MAX_ROWS}: use fewer samples"
+                        "needs {needed} constraint rows, at most {capacity}: use fewer samples"
                     ),
                 });
             }
         }
         let candidates: Vec<&[f64]> = s.durations.iter().map(Vec::as_slice).collect();
-        let result = match s.search {
-            Search::First => solve_first_feasible(&problem, &candidates, &mut self.workspace),
-            Search::Best => solve_best(&problem, &candidates, &mut self.workspace),
+        let result = if angular {
+            let ws = self.angular_workspace.get_or_insert_with(Box::default);
+            match s.search {
+                Search::First => solve_first_feasible(&problem, &candidates, ws),
+                Search::Best => solve_best(&problem, &candidates, ws),
+            }
+        } else {
+            let ws = &mut self.workspace;
+            match s.search {
+                Search::First => solve_first_feasible(&problem, &candidates, ws),
+                Search::Best => solve_best(&problem, &candidates, ws),
+            }
         };
         let (solution, winner) = result.map_err(|e| ScenarioError {
             field: "problem".into(),

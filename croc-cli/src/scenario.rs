@@ -268,6 +268,9 @@ mod raw {
         pub dc: Option<[f64; 3]>,
         pub ddc: Option<[f64; 3]>,
         pub dddc: Option<[f64; 3]>,
+        /// Angular momentum about the CoM (kg m^2/s).
+        #[serde(rename = "L")]
+        pub l: Option<[f64; 3]>,
     }
 
     #[derive(Deserialize)]
@@ -510,6 +513,7 @@ fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioEr
         dc: s.dc.unwrap_or([0.0; 3]),
         ddc: s.ddc.unwrap_or([0.0; 3]),
         dddc: s.dddc.unwrap_or([0.0; 3]),
+        l: s.l.unwrap_or([0.0; 3]),
     };
     let speed = Range::magnitude(limits::SPEED);
     let acceleration = Range::magnitude(limits::ACCELERATION);
@@ -517,6 +521,8 @@ fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioEr
     in_range(&format!("{field}.dc"), &state.dc, speed, "m/s")?;
     in_range(&format!("{field}.ddc"), &state.ddc, acceleration, "m/s^2")?;
     in_range(&format!("{field}.dddc"), &state.dddc, jerk, "m/s^3")?;
+    let angular = Range::magnitude(limits::ANGULAR_MOMENTUM);
+    in_range(&format!("{field}.L"), &state.l, angular, "kg m^2/s")?;
     Ok((s.c, state))
 }
 
@@ -527,6 +533,7 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
         dc: None,
         ddc: None,
         dddc: None,
+        l: None,
     };
     let g = g.unwrap_or(&empty);
     for (given, constraint, part) in [
@@ -534,6 +541,7 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
         (g.dc.is_some(), Constraint::EndVel, "dc"),
         (g.ddc.is_some(), Constraint::EndAcc, "ddc"),
         (g.dddc.is_some(), Constraint::EndJerk, "dddc"),
+        (g.l.is_some(), Constraint::EndAm, "L"),
     ] {
         if given && !set.contains(constraint) {
             return Err(ScenarioError::new(
@@ -728,6 +736,8 @@ fn variant_of(set: ConstraintSet) -> Result<VariantId, ScenarioError> {
         "init_jerk needs init_acc".to_string()
     } else if set.contains(Constraint::EndJerk) && !set.contains(Constraint::EndAcc) {
         "end_jerk needs end_acc".to_string()
+    } else if set.contains(Constraint::InitAm) != set.contains(Constraint::EndAm) {
+        "init_am and end_am come together (L(0) and L(T) given, one free point)".to_string()
     } else {
         let known: Vec<&str> = VariantId::ALL.iter().map(|v| v.name()).collect();
         format!("the generated variants are {}", known.join(", "))
@@ -965,8 +975,11 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     }
     if kind != ProblemKind::Transition {
         // End at rest: dc = ddc = 0 (and dddc = 0 with end_jerk) at the
-        // free end point.
+        // free end point, and L = 0 with angular momentum.
         set = set.with(Constraint::EndVel).with(Constraint::EndAcc);
+        if set.contains(Constraint::InitAm) {
+            set = set.with(Constraint::EndAm);
+        }
     }
     let variant = variant_of(set)?;
     let formulation = formulation(p.formulation.as_ref())?;
@@ -1013,6 +1026,12 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     }
 
     let (c0, start) = state_parts("init", &raw.init)?;
+    if raw.init.l.is_some() && !set.contains(Constraint::InitAm) {
+        return Err(ScenarioError::new(
+            "init.L",
+            "the constraints have no init_am, so nothing uses it: remove init.L or add init_am",
+        ));
+    }
     let start = State {
         c: c0.ok_or_else(|| ScenarioError::new("init.c", "missing"))?,
         ..start

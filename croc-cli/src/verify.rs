@@ -3,8 +3,9 @@
 //!
 //! Nothing here uses the kernel's assembled rows or its cones. The curve is
 //! evaluated from its control points; the dynamics are checked against the
-//! *contacts*: the total contact wrench `m (ddc - g)`, `m c x (ddc - g)` must
-//! be a non-negative combination of the friction-pyramid generators (docs/MATH.md
+//! *contacts*: the total contact wrench `m (ddc - g)`, `m c x (ddc - g) +
+//! dL/dt` (`L` the angular momentum about the CoM, when the answer has one)
+//! must be a non-negative combination of the friction-pyramid generators (docs/MATH.md
 //! section 3, written here again from the definition on purpose: a check
 //! must not share code with what it checks), decided by non-negative least
 //! squares ([`nnls`]). Phases given as rows `H w <= h` are checked
@@ -442,33 +443,55 @@ pub fn nnls(a: &DMatrix<f64>, b: &DVector<f64>) -> f64 {
     (b - a * &x).norm()
 }
 
-/// Checks `points` (a Bezier curve on `[0, T]`, `T` the sum of the
-/// durations) at `samples` evenly spaced times in each phase, ends included.
-pub fn check(req: &Requirements, points: &[[f64; 3]], samples: usize) -> Report {
+/// A returned motion: the CoM curve and, for a variant with angular
+/// momentum, the curve of `L` about the CoM, both Bezier curves on `[0,
+/// T]`, `T` the sum of the durations.
+#[derive(Debug, Clone, Copy)]
+pub struct Motion<'a> {
+    /// The CoM curve's control points.
+    pub com: &'a [[f64; 3]],
+    /// `L`'s control points (kg m^2/s); empty without angular momentum.
+    pub angular: &'a [[f64; 3]],
+}
+
+impl<'a> Motion<'a> {
+    /// A CoM curve alone.
+    pub fn com(points: &'a [[f64; 3]]) -> Self {
+        Motion {
+            com: points,
+            angular: &[],
+        }
+    }
+}
+
+/// Checks `motion` at `samples` evenly spaced times in each phase, ends
+/// included.
+pub fn check(req: &Requirements, motion: Motion<'_>, samples: usize) -> Report {
     let times = |d: f64| -> Vec<f64> {
         let n = samples.max(2);
         (0..n).map(|j| d * j as f64 / (n - 1) as f64).collect()
     };
-    check_at(req, points, &|_, d| times(d), samples)
+    check_at(req, motion, &|_, d| times(d), samples)
 }
 
 /// Checks at the times `times(phase, duration)` returns in each phase
 /// (relative to the phase's start).
 pub fn check_at(
     req: &Requirements,
-    points: &[[f64; 3]],
+    motion: Motion<'_>,
     times: &dyn Fn(usize, f64) -> Vec<f64>,
     samples: usize,
 ) -> Report {
     let total: f64 = req.phases.iter().map(|p| p.duration).sum();
-    let curve = Curve::new(points, total);
+    let curve = Curve::new(motion.com, total);
+    let rate = derivative(motion.angular, total);
     let mut report = Report {
         dynamics: Worst::none(),
         kinematics: Worst::none(),
         region: Worst::none(),
         velocity: Worst::none(),
         acceleration: Worst::none(),
-        boundary: boundary_error(req, &curve),
+        boundary: boundary_error(req, &curve, motion.angular),
         samples,
     };
     let m = req.mass;
@@ -479,7 +502,11 @@ pub fn check_at(
             let t = start + local;
             let (c, dc, ddc) = curve.at(t);
             let f: [f64; 3] = std::array::from_fn(|k| m * (ddc[k] - g[k]));
-            let tau = cross(c, f);
+            let mut tau = cross(c, f);
+            if !rate.is_empty() {
+                let dl = casteljau(&rate, (t / total).clamp(0.0, 1.0));
+                tau = std::array::from_fn(|k| tau[k] + dl[k]);
+            }
             let w = [f[0], f[1], f[2], tau[0], tau[1], tau[2]];
             let dynamic = match &ph.support {
                 Support::Generators { columns, centre } => {
@@ -528,7 +555,7 @@ pub fn check_at(
     report
 }
 
-fn boundary_error(req: &Requirements, curve: &Curve) -> f64 {
+fn boundary_error(req: &Requirements, curve: &Curve, angular: &[[f64; 3]]) -> f64 {
     let (c0, dc0, ddc0) = curve.at(0.0);
     let (c1, dc1, ddc1) = curve.at(curve.duration);
     let (dddc0, dddc1) = (casteljau(&curve.dddc, 0.0), casteljau(&curve.dddc, 1.0));
@@ -547,6 +574,17 @@ fn boundary_error(req: &Requirements, curve: &Curve) -> f64 {
         if req.constraints.contains(constraint) {
             worst = worst.max(diff(got, want));
         }
+    }
+    // L(0) and L(T), in kg m^2/s: relative to the robot's mass, so that
+    // one tolerance in metres serves both.
+    if req.constraints.contains(Constraint::InitAm) {
+        let (first, last) = match (angular.first(), angular.last()) {
+            (Some(a), Some(b)) => (*a, *b),
+            _ => return f64::INFINITY,
+        };
+        let m = req.mass.max(1e-300);
+        worst = worst.max(diff(first, req.start.l) / m);
+        worst = worst.max(diff(last, req.goal.l) / m);
     }
     worst
 }
@@ -620,6 +658,8 @@ pub struct Answer {
     pub control_points: Vec<[f64; 3]>,
     /// `phases`: each piece's `t_min`, `t_max` and control points.
     pub pieces: Vec<(f64, f64, Vec<[f64; 3]>)>,
+    /// `angular_momentum.control_points` (empty without it).
+    pub angular: Vec<[f64; 3]>,
 }
 
 /// Reads a result file written by `croc solve --json`.
@@ -643,6 +683,11 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
         c => serde_json::from_value(c["control_points"].clone())
             .map_err(|e| format!("{name}: curve.control_points: {e}"))?,
     };
+    let angular: Vec<[f64; 3]> = match v.get("angular_momentum") {
+        None | Some(serde_json::Value::Null) => Vec::new(),
+        Some(l) => serde_json::from_value(l["control_points"].clone())
+            .map_err(|e| format!("{name}: angular_momentum.control_points: {e}"))?,
+    };
     let mut pieces = Vec::new();
     if let Some(list) = v.get("phases").and_then(|p| p.as_array()) {
         for (i, p) in list.iter().enumerate() {
@@ -660,6 +705,7 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
         durations,
         control_points,
         pieces,
+        angular,
     })
 }
 
@@ -708,7 +754,11 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
     }
     let req = requirements(s, &a.durations);
     let tol = Tolerances::default();
-    let dense = check(&req, &a.control_points, samples);
+    let motion = Motion {
+        com: &a.control_points,
+        angular: &a.angular,
+    };
+    let dense = check(&req, motion, samples);
     let total: f64 = a.durations.iter().sum();
     let pieces = piece_deviation(a, total);
     let mut text = String::new();
@@ -720,7 +770,7 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
         }
         Some(_) => {
             let at = |_: usize, d: f64| formulation_times(s.formulation, d).unwrap_or_default();
-            let sampled = check_at(&req, &a.control_points, &at, 0);
+            let sampled = check_at(&req, motion, &at, 0);
             text += "at the formulation's samples (discretized formulation: these count)\n";
             text += &sampled.to_string();
             text += &format!(

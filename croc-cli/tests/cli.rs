@@ -61,6 +61,7 @@ fn shipped_scenarios_have_their_expected_status() {
         ("free_end_step.toml", 0, "feasible"),
         ("zero_step_capturable.toml", 0, "feasible"),
         ("zero_step_too_fast.toml", 1, "infeasible"),
+        ("zero_step_angular_momentum.toml", 0, "feasible"),
         ("standing_on_a_point.toml", 0, "feasible"),
         ("one_step.toml", 0, "feasible"),
         ("one_step_margin.toml", 0, "feasible"),
@@ -157,6 +158,47 @@ fn the_gap_is_crossed_dynamically_not_quasi_statically() {
 }
 
 #[test]
+fn a_push_only_the_angular_momentum_captures() {
+    let path = scenarios().join("zero_step_angular_momentum.toml");
+    let (code, v) = solve_json(&path);
+    assert_eq!((code, v["status"].as_str()), (0, Some("feasible")));
+    assert_eq!(v["variant"], "c0_dc0_dc1_ddc1_l0_l1");
+    let l: Vec<[f64; 3]> =
+        serde_json::from_value(v["angular_momentum"]["control_points"].clone()).unwrap();
+    // From L = 0 out to the free point and back to rest.
+    assert_eq!((l.len(), l[0], l[2]), (3, [0.0; 3], [0.0; 3]));
+    assert!(l[1].iter().any(|x| x.abs() > 0.1), "{l:?}");
+    // The verifier adds dL/dt to the torque; with L = 0 throughout (its
+    // boundary values still met) the same CoM curve fails the contacts.
+    let (vc, text) = verify(&path, &v);
+    assert_eq!(vc, 0, "{text}");
+    let mut still = v.clone();
+    still["angular_momentum"]["control_points"] =
+        serde_json::json!([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]);
+    let (vc, text) = verify(&path, &still);
+    assert_eq!(vc, 1, "{text}");
+    assert!(text.contains("VIOLATED"), "{text}");
+    // The same push without angular momentum: no duration captures it.
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace(r#", "init_am"]"#, "]")
+        .replace("L = [0.0, 0.0, 0.0]", "");
+    let dir = tempfile::tempdir().unwrap();
+    let plain = dir.path().join("plain.toml");
+    std::fs::write(&plain, text).unwrap();
+    let (code, v) = solve_json(&plain);
+    assert_eq!((code, v["status"].as_str()), (1, Some("infeasible")));
+    // L without init_am is a mistake, named.
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace(r#", "init_am"]"#, "]");
+    std::fs::write(&plain, text).unwrap();
+    let out = croc().arg("solve").arg(&plain).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("init.L"));
+}
+
+#[test]
 fn solve_without_a_file_runs_the_walking_step() {
     let out = croc().arg("solve").output().unwrap();
     assert_eq!(out.status.code(), Some(0));
@@ -237,7 +279,7 @@ fn bad_files_exit_2_naming_the_field() {
         (
             "\"end_acc\"]",
             "\"end_snap\"]",
-            "problem.constraints[5]: unknown constraint `end_snap` (known: init_pos, init_vel, init_acc, end_pos, end_vel, end_acc, init_jerk, end_jerk)",
+            "problem.constraints[5]: unknown constraint `end_snap` (known: init_pos, init_vel, init_acc, end_pos, end_vel, end_acc, init_jerk, end_jerk, init_am, end_am)",
         ),
         (
             "\"end_acc\"]",
@@ -629,7 +671,7 @@ fn batch_runs_a_folder_and_summarises() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
-        text.contains("12 scenarios: 10 feasible, 2 infeasible, 0 other, 0 errors"),
+        text.contains("13 scenarios: 11 feasible, 2 infeasible, 0 other, 0 errors"),
         "{text}"
     );
     let dir = tempfile::tempdir().unwrap();
@@ -667,7 +709,7 @@ fn batch_answers_are_the_same_on_any_number_of_threads() {
             .collect::<Vec<_>>()
     };
     let one = answers("1");
-    assert_eq!(one.len(), 24);
+    assert_eq!(one.len(), 26);
     assert_eq!(one, answers("3"));
     let out = croc()
         .args(["batch", "--threads", "0"])

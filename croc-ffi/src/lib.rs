@@ -451,6 +451,12 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
         ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
         ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
+        // The C ABI's workspaces have three columns: angular momentum
+        // (six unknowns) is not offered there yet.
+        ProblemError::Unknowns { variant, .. } => {
+            info(E::VariantMismatch, variant, "angular_momentum")
+        }
+        ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
     }
 }
 
@@ -666,6 +672,8 @@ fn kernel_problem<'a, F: Real>(
         dc: s.dc,
         ddc: s.ddc,
         dddc: s.dddc,
+        // The C ABI solves three unknowns: no variant with angular momentum.
+        l: [F::ZERO; 3],
     };
     let mut settings = Settings::new();
     settings.max_iterations = usize::try_from(p.max_iterations).unwrap_or(usize::MAX);

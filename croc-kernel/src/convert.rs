@@ -35,13 +35,14 @@ impl<F: Real + RealField> Orientation<F> {
 
 impl<F: Real + RealField> State<F> {
     /// A CoM state from position, velocity and acceleration vectors, at
-    /// zero jerk.
+    /// zero jerk and angular momentum.
     pub fn from_vectors(c: &Vector3<F>, dc: &Vector3<F>, ddc: &Vector3<F>) -> Self {
         State {
             c: [c.x, c.y, c.z],
             dc: [dc.x, dc.y, dc.z],
             ddc: [ddc.x, ddc.y, ddc.z],
             dddc: [F::zero(); 3],
+            l: [F::zero(); 3],
         }
     }
 }

@@ -28,6 +28,11 @@ pub struct BoundaryConditions<F> {
     pub ddc1: [F; 3],
     /// Final jerk `dddc1`.
     pub dddc1: [F; 3],
+    /// Initial angular momentum about the CoM `l0` (kg m^2/s), read by
+    /// variants with `init_am`.
+    pub l0: [F; 3],
+    /// Final angular momentum `l1`, read by variants with `end_am`.
+    pub l1: [F; 3],
     /// Total duration `T > 0`.
     pub duration: F,
 }
@@ -145,6 +150,10 @@ impl<F: Real> Affine<F> for AffineWrench<F> {
 /// m c x (ddc - g)]` has force part `beta y` and torque part `(beta b -
 /// alpha (d - g)) x y`. Ten numbers instead of twenty-four: the assembly
 /// cuts pieces and forms rows from these.
+///
+/// With angular momentum (docs/MATH.md section 9) the torque part also
+/// gains `dL/dt / m = (mu_i z + nu_i) / m`: `mu` holds `mu_i / m`, the
+/// coefficient of the second free point `z`, and `s` the constant part.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WrenchForm<F> {
     /// `a`.
@@ -153,6 +162,8 @@ pub struct WrenchForm<F> {
     pub v: [F; 3],
     /// `s`.
     pub s: [F; 6],
+    /// The coefficient of `z` in the torque part (0 without angular momentum).
+    pub mu: F,
 }
 
 impl<F: Real> WrenchForm<F> {
@@ -174,6 +185,7 @@ impl<F: Real> WrenchForm<F> {
             a,
             v: [vx, vy, vz],
             s: w.ws,
+            mu: F::ZERO,
         })
     }
 }
@@ -183,6 +195,7 @@ impl<F: Real> Affine<F> for WrenchForm<F> {
     fn mul_add(self, k: F, other: Self) -> Self {
         let mut out = other;
         out.a += self.a * k;
+        out.mu += self.mu * k;
         for (o, s) in out.v.iter_mut().zip(self.v) {
             *o += s * k;
         }
@@ -199,6 +212,7 @@ impl<F: Real> Affine<F> for WrenchForm<F> {
         let step = |a: F, b: F| a * one_minus + b * s;
         let mut out = self;
         out.a = step(out.a, other.a);
+        out.mu = step(out.mu, other.mu);
         for (o, b) in out.v.iter_mut().zip(other.v) {
             *o = step(*o, b);
         }
@@ -272,6 +286,12 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     #[inline]
     pub fn as_slice(&self) -> &[T] {
         self.items.get(..self.len).unwrap_or(&[])
+    }
+
+    /// The values, in order, to change in place.
+    #[inline]
+    pub fn as_mut_slice(&mut self) -> &mut [T] {
+        self.items.get_mut(..self.len).unwrap_or(&mut [])
     }
 
     /// How many values there are.
@@ -471,6 +491,7 @@ impl<F: Real, const CAP: usize> Points<WrenchForm<F>, CAP> {
             a: F::ZERO,
             v: [F::ZERO; 3],
             s: [F::ZERO; 6],
+            mu: F::ZERO,
         }; CAP],
     };
 }
@@ -493,6 +514,8 @@ pub type ControlPoints<F> = Points<AffinePoint<F>, MAX_CURVE_POINTS>;
 pub type WrenchPoints<F> = Points<AffineWrench<F>, MAX_WRENCH_POINTS>;
 /// The control points of a wrench curve, each a [`WrenchForm`].
 pub type WrenchForms<F> = Points<WrenchForm<F>, MAX_WRENCH_POINTS>;
+/// Points `mu_i z + nu_i` of a curve written at the wrench degree (`dL/dt`).
+pub type RatePoints<F> = Points<AffinePoint<F>, MAX_WRENCH_POINTS>;
 
 /// Power-basis coefficients in `s = t / T` of the CoM curve and its time
 /// derivatives (`dc/dt`, `d2c/dt2`, not `d/ds`).

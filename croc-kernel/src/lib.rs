@@ -63,7 +63,7 @@ pub mod variants {
 
 pub use curve::{
     Affine, AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, CurvePolynomial, Points,
-    QuadraticCost, WrenchPoints, MAX_CURVE_POINTS, MAX_WRENCH_POINTS,
+    QuadraticCost, RatePoints, WrenchPoints, MAX_CURVE_POINTS, MAX_WRENCH_POINTS,
 };
 pub use real::Real;
 pub use solver::{Settings, Status};

@@ -198,6 +198,21 @@ impl Solution {
         self.python(py, self.field("refinement"))
     }
 
+    /// With angular momentum (constraints `init_am`, `end_am`): the
+    /// control points of `L(t)` about the CoM, a `(3, 3)` array in kg m^2/s
+    /// (`L(0)`, the solved middle point, `L(T)`); `None` otherwise or
+    /// unless feasible.
+    #[getter]
+    fn angular_momentum<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
+        match self.field("angular_momentum") {
+            Value::Null => Ok(None),
+            l => matrix(py, &points(&l["control_points"])).map(Some),
+        }
+    }
+
     /// The whole curve's control points, an `(n + 1, 3)` array (empty
     /// unless feasible).
     #[getter]

@@ -251,3 +251,17 @@ def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_
     scenario.write_text(json.dumps(table))
     out = cli(croc_bin, "solve", str(scenario), "--json")
     assert json.loads(out.stdout) == json.loads(s.to_json())
+
+
+def test_the_angular_momentum_comes_back_as_an_array(croc_bin):
+    path = ROOT / "croc-cli" / "scenarios" / "zero_step_angular_momentum.toml"
+    s = croc.solve(croc.Scenario.load(path))
+    assert s.feasible
+    l = s.angular_momentum
+    assert l.shape == (3, 3) and l.dtype == np.float64
+    assert np.array_equal(l[0], np.zeros(3)) and np.array_equal(l[2], np.zeros(3))
+    out = cli(croc_bin, "solve", str(path), "--json")
+    assert np.array_equal(l, np.array(json.loads(out.stdout)["angular_momentum"]["control_points"]))
+    # Without angular momentum there is none.
+    other = croc.solve(croc.Scenario.load(ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml"))
+    assert other.angular_momentum is None

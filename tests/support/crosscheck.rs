@@ -134,6 +134,7 @@ pub fn random_case(rng: &mut ChaCha8Rng, index: usize) -> Case {
         dc: std::array::from_fn(|_| rng.gen_range(-0.3..0.3)),
         ddc: std::array::from_fn(|_| rng.gen_range(-0.5..0.5)),
         dddc: std::array::from_fn(|_| rng.gen_range(-2.0..2.0)),
+        l: [0.0; 3],
     };
     let start = near(rng, 0.0);
     let goal = near(rng, x);
@@ -144,6 +145,10 @@ pub fn random_case(rng: &mut ChaCha8Rng, index: usize) -> Case {
     };
     let fitting: Vec<VariantId> = VariantId::ALL
         .into_iter()
+        // Three unknowns: the rebuilt rows and the oracle are written for
+        // `y` (angular momentum has its own tests, `angular_momentum.rs`).
+        // The list, and so the stream of cases, is that of earlier runs.
+        .filter(|v| !v.info().angular_momentum())
         .filter(|v| {
             let c = v.info().constraints;
             kind == ProblemKind::Transition

@@ -696,6 +696,8 @@ fn state(u: &mut Unstructured<'_>) -> State<f64> {
             dc: vec3(u),
             ddc: vec3(u),
             dddc: vec3(u),
+            // No variant the fuzzer picks reads it.
+            l: [0.0; 3],
         },
     }
 }
@@ -847,6 +849,7 @@ fn solve_in<F: FuzzReal>(
         dc: v3(s.dc),
         ddc: v3(s.ddc),
         dddc: v3(s.dddc),
+        l: v3(s.l),
     };
     type Owned<F> = (Option<(Vec<[F; 6]>, Vec<F>)>, Option<(Vec<[F; 3]>, Vec<F>)>);
     let owned: Vec<Owned<F>> = input

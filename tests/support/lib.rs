@@ -51,6 +51,8 @@ pub fn random_boundary(rng: &mut ChaCha8Rng) -> BoundaryConditions<f64> {
         duration: rng.gen_range(0.1..=3.0),
         dddc0: random_vec(rng, -3.0, 3.0),
         dddc1: random_vec(rng, -3.0, 3.0),
+        l0: random_vec(rng, -5.0, 5.0),
+        l1: random_vec(rng, -5.0, 5.0),
     }
 }
 
@@ -357,6 +359,15 @@ pub fn problem<'a>(
         region: None,
         settings: Default::default(),
     }
+}
+
+/// Every variant on three unknowns (`y` alone): those whose rows the
+/// tests rebuild independently. The variants with angular momentum (six
+/// unknowns) have their own tests, `angular_momentum.rs`.
+pub fn variants_without_angular_momentum() -> impl Iterator<Item = croc_kernel::VariantId> {
+    croc_kernel::VariantId::ALL
+        .into_iter()
+        .filter(|v| !v.info().angular_momentum())
 }
 
 /// The README's Rust snippets, compiled and run by `cargo test` as this

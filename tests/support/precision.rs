@@ -158,6 +158,7 @@ pub fn state32(s: &State<f64>) -> State<f32> {
         dc: f32s(s.dc),
         ddc: f32s(s.ddc),
         dddc: f32s(s.dddc),
+        l: f32s(s.l),
     }
 }
 

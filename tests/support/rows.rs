@@ -36,6 +36,8 @@ pub fn boundary(p: &Problem<'_, f64>, durations: &[f64]) -> BoundaryConditions<f
         ddc1: if rest { [0.0; 3] } else { p.goal.ddc },
         dddc0: p.start.dddc,
         dddc1: if rest { [0.0; 3] } else { p.goal.dddc },
+        l0: p.start.l,
+        l1: if rest { [0.0; 3] } else { p.goal.l },
         duration: durations.iter().sum(),
     }
 }

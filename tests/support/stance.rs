@@ -181,15 +181,19 @@ pub fn verify_answer(
     samples: usize,
 ) -> Result<Report, String> {
     let req = requirements(p, phases, durations);
-    let points = s.curve.control_points();
+    let angular = s.angular.map(Vec::from).unwrap_or_default();
+    let motion = verify::Motion {
+        com: s.curve.control_points(),
+        angular: &angular,
+    };
     let report = match p.formulation {
         Formulation::Continuous
         | Formulation::Subdivided(_)
         | Formulation::Elevated(_)
-        | Formulation::Adaptive { .. } => verify::check(&req, points, samples),
+        | Formulation::Adaptive { .. } => verify::check(&req, motion, samples),
         f => {
             let times = move |_: usize, d: f64| verify::formulation_times(f, d).unwrap_or_default();
-            verify::check_at(&req, points, &times, 0)
+            verify::check_at(&req, motion, &times, 0)
         }
     };
     if report.passes(&Tolerances::default()) {

@@ -117,15 +117,22 @@ fn summary(d: &Derivation) {
             "{:<28} {:>2} {:>5} {:>3}",
             v.name, v.degree, free, v.wrench_degree
         );
+        let angular = v.angular.as_ref();
         let ops = [
-            v.control_points.op_count(),
-            v.wrench_points.op_count(),
-            v.wrench_polynomial.op_count(),
-            v.curve_polynomial.op_count(),
-            v.acceleration_cost.op_count(),
+            Some(v.control_points.op_count()),
+            Some(v.wrench_points.op_count()),
+            Some(v.wrench_polynomial.op_count()),
+            Some(v.curve_polynomial.op_count()),
+            Some(v.acceleration_cost.op_count()),
+            angular.map(|a| a.points.op_count()),
+            angular.map(|a| a.rate_points.op_count()),
+            angular.map(|a| a.cost.op_count()),
         ];
         for o in ops {
-            print!(" {:>14} ops", o.total());
+            match o {
+                Some(o) => print!(" {:>14} ops", o.total()),
+                None => print!(" {:>18}", "-"),
+            }
         }
         println!();
     }

@@ -725,6 +725,69 @@ Returned by value (see `curve_polynomial_into`).*/
             }
         }
     }
+    ///Control points `L_i = alpha_i z + b_i` of the angular momentum about the CoM (degree 2, on [0, T]; empty without it).
+    #[inline]
+    pub fn angular_points_into<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+        out: &mut ::croc_kernel::ControlPoints<F>,
+    ) {
+        match self {
+            VariantId::C0 => {
+                <C0 as ::croc_kernel::CurveVariant>::angular_points_into(bc, out)
+            }
+            VariantId::C0C1 => {
+                <C0C1 as ::croc_kernel::CurveVariant>::angular_points_into(bc, out)
+            }
+        }
+    }
+    /**Control points `L_i = alpha_i z + b_i` of the angular momentum about the CoM (degree 2, on [0, T]; empty without it).
+
+Returned by value (see `angular_points_into`).*/
+    #[inline]
+    pub fn angular_points<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::ControlPoints<F> {
+        <Self as ::croc_kernel::Variant>::angular_points(self, bc)
+    }
+    ///Bezier points `mu_i z + nu_i` of `dL/dt` written at the wrench degree (empty without angular momentum).
+    #[inline]
+    pub fn angular_rate_points_into<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+        out: &mut ::croc_kernel::RatePoints<F>,
+    ) {
+        match self {
+            VariantId::C0 => {
+                <C0 as ::croc_kernel::CurveVariant>::angular_rate_points_into(bc, out)
+            }
+            VariantId::C0C1 => {
+                <C0C1 as ::croc_kernel::CurveVariant>::angular_rate_points_into(bc, out)
+            }
+        }
+    }
+    /**Bezier points `mu_i z + nu_i` of `dL/dt` written at the wrench degree (empty without angular momentum).
+
+Returned by value (see `angular_rate_points_into`).*/
+    #[inline]
+    pub fn angular_rate_points<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::RatePoints<F> {
+        <Self as ::croc_kernel::Variant>::angular_rate_points(self, bc)
+    }
+    ///Exact `integral_0^T |dL/dt|^2 dt = z^T Q z + q^T z + r` (zero without angular momentum).
+    #[inline]
+    pub fn angular_cost<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::QuadraticCost<F> {
+        match self {
+            VariantId::C0 => <C0 as ::croc_kernel::CurveVariant>::angular_cost(bc),
+            VariantId::C0C1 => <C0C1 as ::croc_kernel::CurveVariant>::angular_cost(bc),
+        }
+    }
 }
 impl ::croc_kernel::Variant for VariantId {
     #[inline]
@@ -771,5 +834,28 @@ impl ::croc_kernel::Variant for VariantId {
         bc: &::croc_kernel::BoundaryConditions<F>,
     ) -> ::croc_kernel::QuadraticCost<F> {
         VariantId::acceleration_cost(self, bc)
+    }
+    #[inline]
+    fn angular_points_into<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+        out: &mut ::croc_kernel::ControlPoints<F>,
+    ) {
+        VariantId::angular_points_into(self, bc, out)
+    }
+    #[inline]
+    fn angular_rate_points_into<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+        out: &mut ::croc_kernel::RatePoints<F>,
+    ) {
+        VariantId::angular_rate_points_into(self, bc, out)
+    }
+    #[inline]
+    fn angular_cost<F: ::croc_kernel::Real>(
+        self,
+        bc: &::croc_kernel::BoundaryConditions<F>,
+    ) -> ::croc_kernel::QuadraticCost<F> {
+        VariantId::angular_cost(self, bc)
     }
 }

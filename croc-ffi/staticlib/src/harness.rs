@@ -184,6 +184,7 @@ fn capture<F: Real>(speed: F, static_variant: bool, s: &mut Storage<F>) -> i32 {
         dc: [speed, F::ZERO, F::ZERO],
         ddc: [F::ZERO; 3],
         dddc: [F::ZERO; 3],
+        l: [F::ZERO; 3],
     };
     let problem = Problem {
         mass: F::from_f64(50.0),
@@ -440,6 +441,7 @@ macro_rules! exports {
                 dc: s[1],
                 ddc: s[2],
                 dddc: [0.0; 3],
+                l: [0.0; 3],
             };
             // SAFETY: one entry point runs at a time.
             let s = unsafe { $storage.get() };

@@ -18,8 +18,8 @@ use super::{
     WrenchCone, MAX_PHASES,
 };
 use crate::curve::{
-    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchForm, WrenchForms,
-    WrenchPoints,
+    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, RatePoints, WrenchForm,
+    WrenchForms, WrenchPoints,
 };
 use crate::real::Real;
 use crate::solver::dense::greater;
@@ -29,22 +29,31 @@ use crate::variant::{Variant, VariantInfo};
 /// assembled rows `E y <= e` (normalised, with their origins), the wrench
 /// curve being cut into rows, and the answer. A `const fn` builds it, so it
 /// can be a `static`; its size is fixed by the row capacity `ROWS`.
-pub struct Workspace<F, const ROWS: usize> {
-    pub(super) rows: RowStore<F, ROWS>,
+///
+/// `N` is the number of unknowns, the rows' columns: 3 (`y`), or 6 (`y`
+/// and the angular momentum's `z`) for a variant with angular momentum,
+/// in an [`AngularWorkspace`]. `K = N + 1` sizes the solver's certificates
+/// (stable Rust cannot write `N + 1` in a type); any other pair does not
+/// compile.
+pub struct Workspace<F, const ROWS: usize, const N: usize = 3, const K: usize = 4> {
+    pub(super) rows: RowStore<F, ROWS, N>,
     pub(super) curve: CurveScratch<F>,
     pub(super) solution: Solution<F>,
     /// The pieces of the last adaptive solve.
     pub(super) plan: Plan,
 }
 
+/// A workspace for the variants with angular momentum: six unknowns.
+pub type AngularWorkspace<F, const ROWS: usize> = Workspace<F, ROWS, 6, 7>;
+
 /// The rows of the last solve, column by column (`e[k][j]` is entry `k` of
 /// row `j`): the passes over every row (normalising, the QP's scans) then
 /// read contiguous arrays the compiler can vectorise.
-pub(super) struct RowStore<F, const ROWS: usize> {
+pub(super) struct RowStore<F, const ROWS: usize, const N: usize> {
     pub(super) len: usize,
     /// The problem's margin, subtracted from every dynamic row.
     pub(super) margin: F,
-    pub(super) e: [[F; ROWS]; 3],
+    pub(super) e: [[F; ROWS]; N],
     pub(super) rhs: [F; ROWS],
     pub(super) origin: [RowOrigin; ROWS],
 }
@@ -57,19 +66,28 @@ pub(super) struct CurveScratch<F> {
     pub(super) piece: WrenchPoints<F>,
     pub(super) forms: WrenchForms<F>,
     pub(super) form_piece: WrenchForms<F>,
+    /// `dL/dt` at the wrench degree, for a variant with angular momentum.
+    pub(super) rates: RatePoints<F>,
 }
 
-impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
+impl<F: Real, const ROWS: usize, const N: usize, const K: usize> Workspace<F, ROWS, N, K> {
     /// Bytes this workspace occupies.
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
+    /// Three unknowns or six, and certificates of one row more.
+    const SHAPE: () = assert!(
+        (N == 3 || N == 6) && K == N + 1,
+        "a workspace has 3 or 6 columns and K = N + 1"
+    );
+
     /// An empty workspace (a `const fn`: it can be a `static`).
     pub const fn new() -> Self {
+        let () = Self::SHAPE;
         Workspace {
             rows: RowStore {
                 len: 0,
                 margin: F::ZERO,
-                e: [[F::ZERO; ROWS]; 3],
+                e: [[F::ZERO; ROWS]; N],
                 rhs: [F::ZERO; ROWS],
                 origin: [RowOrigin::NONE; ROWS],
             },
@@ -78,6 +96,7 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
                 piece: WrenchPoints::EMPTY,
                 forms: WrenchForms::EMPTY,
                 form_piece: WrenchForms::EMPTY,
+                rates: RatePoints::EMPTY,
             },
             solution: Solution::EMPTY,
             plan: Plan::EMPTY,
@@ -85,12 +104,12 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
     }
 
     /// The rows assembled by the last solve, in order.
-    pub fn rows(&self) -> impl ExactSizeIterator<Item = [F; 3]> + '_ {
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = [F; N]> + '_ {
         self.rows.rows()
     }
 
     /// Row `j` of the last solve.
-    pub fn row(&self, j: usize) -> Option<[F; 3]> {
+    pub fn row(&self, j: usize) -> Option<[F; N]> {
         self.rows.row(j)
     }
 
@@ -123,32 +142,37 @@ impl<F: Real, const ROWS: usize> Workspace<F, ROWS> {
 /// Bytes of a [`Workspace`] holding `rows` rows (to within alignment
 /// padding): what `Workspace::<F, ROWS>::BYTES` gives, for a row count
 /// known only at run time.
-pub const fn workspace_bytes<F: Real>(rows: usize) -> usize {
-    let per_row = core::mem::size_of::<[F; 3]>()
+pub const fn workspace_bytes<F: Real, const N: usize>(rows: usize) -> usize {
+    let per_row = core::mem::size_of::<[F; N]>()
         + core::mem::size_of::<F>()
         + core::mem::size_of::<RowOrigin>();
-    core::mem::size_of::<Workspace<F, 0>>().saturating_add(rows.saturating_mul(per_row))
+    core::mem::size_of::<Workspace<F, 0, N>>().saturating_add(rows.saturating_mul(per_row))
 }
 
-impl<F: Real, const ROWS: usize> RowStore<F, ROWS> {
-    /// The three columns of the rows in use.
-    pub(super) fn columns(&self) -> [&[F]; 3] {
-        let [x, y, z] = &self.e;
+impl<F: Real, const ROWS: usize, const N: usize> RowStore<F, ROWS, N> {
+    /// The columns of the rows in use.
+    pub(super) fn columns(&self) -> [&[F]; N] {
         let n = self.len;
-        [x, y, z].map(|c| c.get(..n).unwrap_or(&[]))
+        let mut out: [&[F]; N] = [&[]; N];
+        for (o, c) in out.iter_mut().zip(&self.e) {
+            *o = c.get(..n).unwrap_or(&[]);
+        }
+        out
     }
 
-    pub(super) fn rows(&self) -> impl ExactSizeIterator<Item = [F; 3]> + '_ {
-        let [x, y, z] = self.columns();
-        x.iter().zip(y).zip(z).map(|((a, b), c)| [*a, *b, *c])
+    pub(super) fn rows(&self) -> impl ExactSizeIterator<Item = [F; N]> + '_ {
+        (0..self.len).map(|j| self.row(j).unwrap_or([F::ZERO; N]))
     }
 
-    pub(super) fn row(&self, j: usize) -> Option<[F; 3]> {
+    pub(super) fn row(&self, j: usize) -> Option<[F; N]> {
         if j >= self.len {
             return None;
         }
-        let [x, y, z] = &self.e;
-        Some([*x.get(j)?, *y.get(j)?, *z.get(j)?])
+        let mut out = [F::ZERO; N];
+        for (o, c) in out.iter_mut().zip(&self.e) {
+            *o = *c.get(j)?;
+        }
+        Some(out)
     }
 
     pub(super) fn rhs(&self) -> &[F] {
@@ -160,7 +184,9 @@ impl<F: Real, const ROWS: usize> RowStore<F, ROWS> {
     }
 }
 
-impl<F: Real, const ROWS: usize> Default for Workspace<F, ROWS> {
+impl<F: Real, const ROWS: usize, const N: usize, const K: usize> Default
+    for Workspace<F, ROWS, N, K>
+{
     fn default() -> Self {
         Self::new()
     }
@@ -182,6 +208,9 @@ pub(super) fn boundary<F: Real, V: Variant>(
         dc1: if rest { [F::ZERO; 3] } else { p.goal.dc },
         ddc1: if rest { [F::ZERO; 3] } else { p.goal.ddc },
         dddc1: if rest { [F::ZERO; 3] } else { p.goal.dddc },
+        l0: p.start.l,
+        // At rest, the angular momentum too.
+        l1: if rest { [F::ZERO; 3] } else { p.goal.l },
         duration: total,
     }
 }
@@ -207,8 +236,8 @@ fn degenerate<F: Real>() -> F {
 
 /// Appends rows, normalising each and dropping those that carry no
 /// information about `y` (see the module documentation).
-pub(super) struct Assembler<'w, F, const ROWS: usize> {
-    pub(super) rows: &'w mut RowStore<F, ROWS>,
+pub(super) struct Assembler<'w, F, const ROWS: usize, const N: usize> {
+    pub(super) rows: &'w mut RowStore<F, ROWS, N>,
     pub(super) needed: usize,
     /// The first row violated whatever `y` (stored as `0 y <= -1`).
     pub(super) contradiction: Option<usize>,
@@ -222,8 +251,26 @@ pub(super) struct Assembler<'w, F, const ROWS: usize> {
     tau: F,
 }
 
-impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
-    pub(super) fn new(rows: &'w mut RowStore<F, ROWS>, y_scale: F, tolerance: F) -> Self {
+/// A row (or point) on `y` alone as one on all `N` unknowns (zero on `z`).
+pub(super) fn widen<F: Real, const N: usize>(row: [F; 3]) -> [F; N] {
+    let mut out = [F::ZERO; N];
+    for (o, v) in out.iter_mut().zip(row) {
+        *o = v;
+    }
+    out
+}
+
+/// The `y` part of a row (or point) on `N` unknowns: its first three entries.
+pub(super) fn first_three<F: Real, const N: usize>(x: &[F; N]) -> [F; 3] {
+    [x.first(), x.get(1), x.get(2)].map(|v| v.copied().unwrap_or(F::ZERO))
+}
+
+fn squared_norm<F: Real, const N: usize>(row: &[F; N]) -> F {
+    row.iter().fold(F::ZERO, |a, v| a + *v * *v)
+}
+
+impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
+    pub(super) fn new(rows: &'w mut RowStore<F, ROWS, N>, y_scale: F, tolerance: F) -> Self {
         Assembler {
             rows,
             needed: 0,
@@ -256,8 +303,8 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     /// pushes rows ends with [`Self::normalise`] over the rows it pushed.
     /// (Two passes: the normalising one is a branch-free loop over the
     /// stored columns, with one square root and one division per row.)
-    fn push(&mut self, row: [F; 3], rhs: F, origin: RowOrigin, scale: Scale<F>) {
-        let squared = row[0] * row[0] + row[1] * row[1] + row[2] * row[2];
+    fn push(&mut self, row: [F; N], rhs: F, origin: RowOrigin, scale: Scale<F>) {
+        let squared = squared_norm(&row);
         if !(squared.is_finite() && rhs.is_finite()) {
             // Kept as it is: the solver reports the breakdown.
             self.store(row, rhs, origin);
@@ -286,7 +333,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
             if greater(violation, tau.max(self.tolerance)) {
                 // Stored as `0 y <= -violation`: the certificate's gap says
                 // by how much (relative, at most 1) the row fails.
-                let stored = self.store([F::ZERO; 3], -violation, origin);
+                let stored = self.store([F::ZERO; N], -violation, origin);
                 if self.contradiction.is_none() {
                     self.contradiction = stored;
                 }
@@ -307,13 +354,43 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     /// row independent of `y`; not finite: a breakdown) stay so. Without a
     /// branch per row, so that the compiler vectorises the loop.
     fn normalise(&mut self, start: usize, dynamic: bool) {
+        if N == 3 {
+            return self.normalise_three(start, dynamic);
+        }
+        let end = self.rows.len;
+        let margin = if dynamic { self.rows.margin } else { F::ZERO };
+        for j in start..end {
+            let (Some(row), Some(b)) = (self.rows.row(j), self.rows.rhs.get_mut(j)) else {
+                return;
+            };
+            let squared = squared_norm(&row);
+            let normal = greater(squared, F::ZERO) && squared.is_finite() && b.is_finite();
+            if !normal {
+                continue;
+            }
+            let inverse = F::ONE / squared.sqrt();
+            *b = *b * inverse - margin;
+            for column in self.rows.e.iter_mut() {
+                if let Some(v) = column.get_mut(j) {
+                    *v *= inverse;
+                }
+            }
+        }
+    }
+
+    /// [`Self::normalise`] for three columns, without a branch per row, so
+    /// that the compiler vectorises the loop.
+    fn normalise_three(&mut self, start: usize, dynamic: bool) {
         let RowStore {
             len,
             margin,
-            e: [x, y, z],
+            e,
             rhs,
             ..
         } = &mut *self.rows;
+        let [x, y, z, ..] = e.as_mut_slice() else {
+            return;
+        };
         let end = *len;
         let margin = if dynamic { *margin } else { F::ZERO };
         let (Some(x), Some(y), Some(z), Some(rhs)) = (
@@ -341,18 +418,14 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
     }
 
     /// Appends a row; past the capacity only counts it. Returns its index.
-    fn store(&mut self, row: [F; 3], rhs: F, origin: RowOrigin) -> Option<usize> {
+    fn store(&mut self, row: [F; N], rhs: F, origin: RowOrigin) -> Option<usize> {
         self.needed += 1;
         let i = self.rows.len;
-        let [x, y, z] = &mut self.rows.e;
-        let (x, y, z, e, o) = (
-            x.get_mut(i)?,
-            y.get_mut(i)?,
-            z.get_mut(i)?,
-            self.rows.rhs.get_mut(i)?,
-            self.rows.origin.get_mut(i)?,
-        );
-        (*x, *y, *z, *e, *o) = (row[0], row[1], row[2], rhs, origin);
+        let (e, o) = (self.rows.rhs.get_mut(i)?, self.rows.origin.get_mut(i)?);
+        (*e, *o) = (rhs, origin);
+        for (column, v) in self.rows.e.iter_mut().zip(row) {
+            *column.get_mut(i)? = v;
+        }
         self.rows.len += 1;
         Some(i)
     }
@@ -385,7 +458,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
                     let start = self.rows.len;
                     for (i, w) in points.iter().enumerate() {
                         let (e, rhs) = row.at(w);
-                        self.push(e, rhs, row.origin.at_point(i), row.scale);
+                        self.push(widen(e), rhs, row.origin.at_point(i), row.scale);
                     }
                     self.normalise(start, true);
                 }
@@ -403,12 +476,12 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
         let rounding = self.rounding(&row.scale);
         let margin = self.rows.margin;
         for (i, form) in forms.iter().enumerate() {
-            let (e, raw) = row.at_form(form);
-            let squared = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+            let (e, raw) = row.at_form::<N>(form);
+            let squared = squared_norm(&e);
             let origin = row.origin.at_point(i);
             if squared.is_finite() && raw.is_finite() && squared > threshold {
                 let inverse = F::ONE / squared.sqrt();
-                let e = [e[0] * inverse, e[1] * inverse, e[2] * inverse];
+                let e = e.map(|v| v * inverse);
                 self.store(e, (raw + rounding) * inverse - margin, origin);
             } else {
                 // Stored, if at all, as a row `normalise` leaves as it is.
@@ -431,7 +504,7 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
             // As for cone rows: every entry known to within its largest.
             let weight = F::from_f64(3.0) * row[0].abs().max(row[1].abs()).max(row[2].abs());
             self.push(
-                row.map(|v| v * c.alpha),
+                widen(row.map(|v| v * c.alpha)),
                 *rhs - kb,
                 at.numbered(j),
                 Scale {
@@ -466,8 +539,13 @@ impl<'w, F: Real, const ROWS: usize> Assembler<'w, F, ROWS> {
                 coef: scale.alpha,
                 rhs: bound.abs() + scale.b,
             };
-            self.push(e, hi - b, at.numbered(2 * k), rhs(hi));
-            self.push(e.map(|v| -v), b - lo, at.numbered(2 * k + 1), rhs(lo));
+            self.push(widen(e), hi - b, at.numbered(2 * k), rhs(hi));
+            self.push(
+                widen(e.map(|v| -v)),
+                b - lo,
+                at.numbered(2 * k + 1),
+                rhs(lo),
+            );
         }
         self.normalise(start, false);
     }
@@ -509,16 +587,20 @@ impl<F: Real> ConeRow<F> {
     }
 
     /// The same at a wrench in [`WrenchForm`]: `m H_j W = a m h_f + m h_t
-    /// x v`, 15 flops instead of 33.
+    /// x v`, 15 flops instead of 33; with six unknowns, `mu m h_t` on `z`.
     #[inline(always)]
-    fn at_form(&self, w: &WrenchForm<F>) -> ([F; 3], F) {
+    fn at_form<const N: usize>(&self, w: &WrenchForm<F>) -> ([F; N], F) {
         let [m0, m1, m2, m3, m4, m5] = self.mh;
         let (a, [vx, vy, vz], s) = (w.a, w.v, &w.s);
-        let e = [
+        let mut e: [F; N] = widen([
             a * m0 + (m4 * vz - m5 * vy),
             a * m1 + (m5 * vx - m3 * vz),
             a * m2 + (m3 * vy - m4 * vx),
-        ];
+        ]);
+        // Compiled out for three columns.
+        if let [_, _, _, z0, z1, z2, ..] = e.as_mut_slice() {
+            (*z0, *z1, *z2) = (w.mu * m3, w.mu * m4, w.mu * m5);
+        }
         let ms = m0 * s[0] + m1 * s[1] + m2 * s[2] + m3 * s[3] + m4 * s[4] + m5 * s[5];
         (e, self.constant - ms)
     }
@@ -578,6 +660,14 @@ pub(super) struct WrenchScale<F> {
 }
 
 impl<F: Real> WrenchScale<F> {
+    /// Adds the magnitudes of `dL/dt / m`: the largest `|mu_i / m|` (on
+    /// each of the three torque components) and `|nu_i / m|`.
+    fn add_rates(&mut self, mu: F, nu: F) {
+        let three = F::from_f64(3.0);
+        self.w += three * mu;
+        self.s += three * nu;
+    }
+
     pub(super) fn of(points: &WrenchPoints<F>, gravity: &[F; 3]) -> Self {
         let mut w = [F::ZERO; 6];
         let mut s = [F::ZERO; 6];
@@ -667,12 +757,12 @@ struct Scales<F> {
     ddc: PointScale<F>,
 }
 
-fn phase_rows<F: Real, V: Variant, const ROWS: usize>(
+fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     p: &Problem<'_, F, V>,
     i: usize,
     at: &PointConstraints<'_, F>,
     scales: &Scales<F>,
-    asm: &mut Assembler<'_, F, ROWS>,
+    asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
     let Some(ph) = p.phases.get(i) else { return };
     match &ph.support {
@@ -746,14 +836,14 @@ struct Forms<F> {
     structured: bool,
 }
 
-pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
+pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     p: &Problem<'_, F, V>,
     durations: &[F],
     bc: &BoundaryConditions<F>,
     layout: Layout<'_>,
     scratch: &mut CurveScratch<F>,
-    asm: &mut Assembler<'_, F, ROWS>,
-) {
+    asm: &mut Assembler<'_, F, ROWS, N>,
+) -> bool {
     let v = p.variant;
     let total = bc.duration;
     let spans = phase_spans(durations, total);
@@ -775,7 +865,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
     } else {
         ddc
     };
-    let scales = Scales {
+    let mut scales = Scales {
         w: WrenchScale::of(&scratch.w, &p.gravity),
         c: PointScale::of(&c),
         dc: PointScale::of(&dc),
@@ -788,6 +878,34 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
         .w
         .iter()
         .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)));
+    // With angular momentum the torque gains dL/dt / m at each point
+    // (docs/MATH.md section 9): its `z` part and its constant part. The
+    // generated variants' points always have the form that carries it.
+    if v.info().angular_momentum() {
+        if !structured {
+            return false;
+        }
+        v.angular_rate_points_into(bc, &mut scratch.rates);
+        if scratch.rates.len() != scratch.forms.len() {
+            return false;
+        }
+        let inverse_mass = F::ONE / p.mass;
+        let (mut mu_max, mut nu_max) = (F::ZERO, F::ZERO);
+        for (form, rate) in scratch
+            .forms
+            .as_mut_slice()
+            .iter_mut()
+            .zip(scratch.rates.iter())
+        {
+            form.mu = rate.alpha * inverse_mass;
+            for (s, nu) in form.s.iter_mut().skip(3).zip(rate.b) {
+                *s += nu * inverse_mass;
+                nu_max = nu_max.max((nu * inverse_mass).abs());
+            }
+            mu_max = mu_max.max(form.mu.abs());
+        }
+        scales.w.add_rates(mu_max, nu_max);
+    }
     let forms = Forms {
         c,
         dc,
@@ -845,18 +963,19 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize>(
             }
         }
     }
+    true
 }
 
 /// The rows of phase `i` at every control point of its piece on the span
 /// `(a, b)` (fractions of the whole curve), the phase's `ordinal`-th piece.
-fn piece_rows<F: Real, V: Variant, const ROWS: usize>(
+fn piece_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     p: &Problem<'_, F, V>,
     i: usize,
     (a, b): (F, F),
     ordinal: usize,
     forms: &Forms<F>,
     scratch: &mut CurveScratch<F>,
-    asm: &mut Assembler<'_, F, ROWS>,
+    asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
     let before = asm.rows.len;
     // The piece is cut in place, in the workspace: a wrench curve is a
@@ -903,14 +1022,14 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize>(
 // Not inlined: its frame (the elevated point, the pieces of c) would add to
 // every formulation's.
 #[inline(never)]
-fn elevated_rows<F: Real, V: Variant, const ROWS: usize>(
+fn elevated_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     p: &Problem<'_, F, V>,
     i: usize,
     (a, b): (F, F),
     r: usize,
     forms: &Forms<F>,
     scratch: &mut CurveScratch<F>,
-    asm: &mut Assembler<'_, F, ROWS>,
+    asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
     let (cp, dcp, ddcp) = (
         forms.c.segment(a, b),
@@ -955,14 +1074,14 @@ fn elevated_rows<F: Real, V: Variant, const ROWS: usize>(
 
 /// The rows of phase `i` at the curve's value at `sj` (a fraction of the
 /// whole curve), numbered as sample `index` of the phase.
-fn sample_rows<F: Real, V: Variant, const ROWS: usize>(
+fn sample_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     p: &Problem<'_, F, V>,
     i: usize,
     sj: F,
     index: usize,
     forms: &Forms<F>,
     scratch: &mut CurveScratch<F>,
-    asm: &mut Assembler<'_, F, ROWS>,
+    asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
     let (form, general);
     let w = if forms.structured {
@@ -992,8 +1111,8 @@ fn sample_rows<F: Real, V: Variant, const ROWS: usize>(
 }
 
 /// Sets the point of every row assembled since `before` to `point(origin)`.
-fn renumber<F, const ROWS: usize>(
-    asm: &mut Assembler<'_, F, ROWS>,
+fn renumber<F, const ROWS: usize, const N: usize>(
+    asm: &mut Assembler<'_, F, ROWS, N>,
     before: usize,
     point: impl Fn(&RowOrigin) -> usize,
 ) {
@@ -1240,7 +1359,7 @@ pub(super) fn rows_with<F: Real, V: Variant>(
 
 #[cfg(test)]
 mod tests {
-    use super::{workspace_bytes, Workspace};
+    use super::{workspace_bytes, AngularWorkspace, Workspace};
     use crate::curve::{BoundaryConditions, WrenchForm, WrenchForms, WrenchPoints};
     use crate::VariantId;
 
@@ -1261,6 +1380,8 @@ mod tests {
             dc1: [0.2, -0.1, 0.02],
             ddc1: [-0.3, 0.1, 0.05],
             dddc1: [-0.7, 1.1, 0.3],
+            l0: [2.0, -1.5, 0.5],
+            l1: [-0.5, 1.0, 3.0],
             duration: 1.3,
         };
         let (g, y) = ([0.0, 0.0, -9.81], [0.37, -1.3, 0.52]);
@@ -1306,12 +1427,18 @@ mod tests {
     #[test]
     fn workspace_bytes_is_the_size_of_the_workspace() {
         fn check<F: crate::Real, const ROWS: usize>() {
-            let exact = Workspace::<F, ROWS>::BYTES;
-            let computed = workspace_bytes::<F>(ROWS);
-            assert!(
-                exact.abs_diff(computed) < 16,
-                "{ROWS}: {exact} vs {computed}"
-            );
+            for (exact, computed) in [
+                (Workspace::<F, ROWS>::BYTES, workspace_bytes::<F, 3>(ROWS)),
+                (
+                    AngularWorkspace::<F, ROWS>::BYTES,
+                    workspace_bytes::<F, 6>(ROWS),
+                ),
+            ] {
+                assert!(
+                    exact.abs_diff(computed) < 16,
+                    "{ROWS}: {exact} vs {computed}"
+                );
+            }
         }
         check::<f64, 0>();
         check::<f64, 1>();

@@ -3,7 +3,10 @@
 //! `E y <= e` and solved by the dual active-set QP.
 //!
 //! Everything lives in a caller-provided [`Workspace`] whose row capacity is
-//! a const generic: no heap, and running out of rows is an error value.
+//! a const generic: no heap, and running out of rows is an error value. A
+//! variant with angular momentum (docs/MATH.md section 9) adds the middle
+//! point `z` of `L(t)` to the unknowns, `x = (y, z)`, and solves in an
+//! [`AngularWorkspace`] (six columns).
 //!
 //! - this module: the problem and answer types;
 //! - `validate`: input checks, each failure a [`ProblemError`];
@@ -18,7 +21,8 @@ mod validate;
 
 pub use crate::solver::{Settings, Status};
 pub use assembly::{
-    rows_for, rows_needed, workspace_bytes, PhaseShape, Sampling, Shape, Workspace,
+    rows_for, rows_needed, workspace_bytes, AngularWorkspace, PhaseShape, Sampling, Shape,
+    Workspace,
 };
 pub use refine::{Piece, Plan, Refinement, MAX_LEVEL, MAX_PIECES};
 pub use solve::{solve, solve_best, solve_first_feasible};
@@ -33,7 +37,8 @@ use crate::MAX_CURVE_POINTS;
 pub const MAX_PHASES: usize = 8;
 
 /// A CoM state. A variant reads the derivatives its constraints name
-/// (`dddc` only with `init_jerk` / `end_jerk`); the others are ignored.
+/// (`dddc` only with `init_jerk` / `end_jerk`, `l` only with `init_am` /
+/// `end_am`); the others are ignored.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct State<F> {
     /// Position.
@@ -44,6 +49,8 @@ pub struct State<F> {
     pub ddc: [F; 3],
     /// Jerk.
     pub dddc: [F; 3],
+    /// Angular momentum about the CoM, kg m^2/s (docs/MATH.md section 9).
+    pub l: [F; 3],
 }
 
 /// Rows `H w_full <= h` of a phase's contact wrench cone (`w_full` the total
@@ -350,6 +357,18 @@ pub enum ProblemError {
         /// Rows the workspace holds.
         capacity: usize,
     },
+    /// The variant's unknowns and the workspace's columns differ: a
+    /// variant with angular momentum has six (`y` and `z`) and needs an
+    /// [`AngularWorkspace`]; the others have three and need a [`Workspace`].
+    Unknowns {
+        /// The variant's unknowns.
+        variant: usize,
+        /// The workspace's columns.
+        workspace: usize,
+    },
+    /// [`Cost::RobustMargin`] with angular momentum: its margin LP is
+    /// written for the three unknowns of `y`.
+    MarginNeedsThreeUnknowns,
 }
 
 impl core::fmt::Display for ProblemError {
@@ -415,6 +434,14 @@ impl core::fmt::Display for ProblemError {
             ProblemError::Capacity { needed, capacity } => {
                 write!(f, "needs more than {capacity} rows (at least {needed})")
             }
+            ProblemError::Unknowns { variant, workspace } => write!(
+                f,
+                "the variant has {variant} unknowns but the workspace {workspace} columns \
+                 (angular momentum: 6, an AngularWorkspace; otherwise 3)"
+            ),
+            ProblemError::MarginNeedsThreeUnknowns => f.write_str(
+                "robust_margin is not available with angular momentum (three unknowns only)",
+            ),
         }
     }
 }
@@ -465,18 +492,23 @@ pub enum RowKind {
     Region,
 }
 
+/// Most rows a certificate combines: one more than the unknowns (six with
+/// angular momentum).
+pub const MAX_CERTIFICATE_ROWS: usize = 7;
+
 /// A Farkas certificate on the assembled rows (indices into
-/// [`Workspace::rows`]), with where each row came from.
+/// [`Workspace::rows`]), with where each row came from: at most `N + 1`
+/// rows for `N` unknowns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Infeasibility<F> {
     /// How many terms.
     pub len: usize,
     /// Row indices.
-    pub rows: [usize; 4],
+    pub rows: [usize; MAX_CERTIFICATE_ROWS],
     /// Non-negative weights, summing to 1.
-    pub weights: [F; 4],
+    pub weights: [F; MAX_CERTIFICATE_ROWS],
     /// Origins of the rows.
-    pub origins: [RowOrigin; 4],
+    pub origins: [RowOrigin; MAX_CERTIFICATE_ROWS],
     /// `|sum u_j E_j|_inf`, recomputed.
     pub residual: F,
     /// `sum u_j e_j`, recomputed (negative: no `y` exists).
@@ -520,6 +552,9 @@ pub struct Solution<F> {
     pub status: Status,
     /// The free control point (meaningful when feasible).
     pub y: [F; 3],
+    /// With angular momentum: the control points `l0, z, l1` of `L(t)`
+    /// on `[0, T]`, `z` the second free point (kg m^2/s).
+    pub angular: Option<[[F; 3]; 3]>,
     /// The whole CoM curve on `[0, T]`.
     pub curve: CurvePiece<F>,
     /// Number of phases ([`Solution::piece`] splits the curve at their
@@ -564,6 +599,7 @@ impl<F: Real> Solution<F> {
     pub const EMPTY: Self = Solution {
         status: Status::NumericalError,
         y: [F::ZERO; 3],
+        angular: None,
         curve: CurvePiece::EMPTY,
         phase_count: 0,
         cost: None,

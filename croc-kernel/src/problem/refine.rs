@@ -224,10 +224,16 @@ fn family_points(degree: usize, wrench_degree: usize, kind: RowKind) -> usize {
 /// the round's last formulation in `rows` (the control points when
 /// feasible, the samples otherwise) and the pieces in `plan`.
 #[inline(never)]
-pub(super) fn solve_adaptive<F: Real, V: Variant, const ROWS: usize>(
+pub(super) fn solve_adaptive<
+    F: Real,
+    V: Variant,
+    const ROWS: usize,
+    const N: usize,
+    const K: usize,
+>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    rows: &mut RowStore<F, ROWS>,
+    rows: &mut RowStore<F, ROWS, N>,
     curve: &mut CurveScratch<F>,
     plan: &mut Plan,
     solution: &mut Solution<F>,
@@ -256,7 +262,9 @@ pub(super) fn solve_adaptive<F: Real, V: Variant, const ROWS: usize>(
             } else {
                 Layout::Pieces(plan)
             };
-            assemble_and_solve(problem, durations, layout, rows, curve, solution)?;
+            assemble_and_solve::<F, V, ROWS, N, K>(
+                problem, durations, layout, rows, curve, solution,
+            )?;
             if sampled {
                 report.necessary_rows = solution.rows;
                 solution.refinement = Some(report);

@@ -2,17 +2,18 @@
 //! margin LP, certificates, and the search over duration combinations.
 
 use super::assembly::{
-    assemble, boundary, phase_spans, y_scale, Assembler, CurveScratch, Layout, RowStore,
+    assemble, boundary, first_three, phase_spans, widen, y_scale, Assembler, CurveScratch, Layout,
+    RowStore,
 };
 use super::refine::{solve_adaptive, Plan};
 use super::validate::validate;
 use super::{
     curve_piece, rows_needed, Cost, Formulation, Infeasibility, Problem, ProblemError, RowKind,
-    RowOrigin, Solution, Status, Workspace,
+    RowOrigin, Solution, Status, Workspace, MAX_CERTIFICATE_ROWS,
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
-use crate::solver::dense::solve_square;
+use crate::solver::dense::{dot, solve_square};
 use crate::solver::{scan_columns, solve_qp, DenseRows, QpSolution, RowSet, Scan, Settings};
 use crate::variant::Variant;
 
@@ -21,10 +22,10 @@ use crate::variant::Variant;
 /// inspection, and for the certificate's row indices); the reference
 /// returned points there.
 #[inline(always)]
-pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
+pub fn solve<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    workspace: &'w mut Workspace<F, ROWS>,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<&'w Solution<F>, ProblemError> {
     // The adaptive rounds in a function of their own: a solve of any other
     // formulation keeps the one frame it had before they existed.
@@ -36,13 +37,13 @@ pub fn solve<'w, F: Real, V: Variant, const ROWS: usize>(
 }
 
 /// [`solve`] on the problem's own formulation, in one round.
-fn solve_once<'w, F: Real, V: Variant, const ROWS: usize>(
+fn solve_once<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    workspace: &'w mut Workspace<F, ROWS>,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<&'w Solution<F>, ProblemError> {
     let (rows, curve, solution, _) = prepare(problem, durations, workspace)?;
-    assemble_and_solve(
+    assemble_and_solve::<F, V, ROWS, N, K>(
         problem,
         durations,
         Layout::Formulation,
@@ -55,26 +56,26 @@ fn solve_once<'w, F: Real, V: Variant, const ROWS: usize>(
 
 /// [`solve`] for [`Formulation::Adaptive`].
 #[inline(never)]
-fn solve_refined<'w, F: Real, V: Variant, const ROWS: usize>(
+fn solve_refined<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    workspace: &'w mut Workspace<F, ROWS>,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<&'w Solution<F>, ProblemError> {
     let (rows, curve, solution, plan) = prepare(problem, durations, workspace)?;
-    solve_adaptive(problem, durations, rows, curve, plan, solution)?;
+    solve_adaptive::<F, V, ROWS, N, K>(problem, durations, rows, curve, plan, solution)?;
     Ok(solution)
 }
 
 /// The workspace's parts, emptied (no answer of an earlier problem stays
 /// behind), once the problem is valid and fits.
 #[allow(clippy::type_complexity)]
-fn prepare<'w, F: Real, V: Variant, const ROWS: usize>(
+fn prepare<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
-    workspace: &'w mut Workspace<F, ROWS>,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<
     (
-        &'w mut RowStore<F, ROWS>,
+        &'w mut RowStore<F, ROWS, N>,
         &'w mut CurveScratch<F>,
         &'w mut Solution<F>,
         &'w mut Plan,
@@ -91,6 +92,19 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize>(
     *solution = Solution::EMPTY;
     plan.clear();
     validate(problem, durations)?;
+    // Six unknowns with angular momentum, three without: the workspace's
+    // columns must match (a zero z block would leave the QP singular).
+    let angular = problem.variant.info().angular_momentum();
+    let unknowns = if angular { 6 } else { 3 };
+    if unknowns != N {
+        return Err(ProblemError::Unknowns {
+            variant: unknowns,
+            workspace: N,
+        });
+    }
+    if angular && problem.cost == Cost::RobustMargin {
+        return Err(ProblemError::MarginNeedsThreeUnknowns);
+    }
     let needed = rows_needed(problem, durations);
     if needed > ROWS {
         return Err(ProblemError::Capacity {
@@ -106,11 +120,17 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize>(
 /// the stack). Inlined into its two callers (the one-round solve and the
 /// adaptive rounds), so that a solve is one frame, as firmware budgets it.
 #[inline(always)]
-pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
+pub(super) fn assemble_and_solve<
+    F: Real,
+    V: Variant,
+    const ROWS: usize,
+    const N: usize,
+    const K: usize,
+>(
     problem: &Problem<'_, F, V>,
     durations: &[F],
     layout: Layout<'_>,
-    rows: &mut RowStore<F, ROWS>,
+    rows: &mut RowStore<F, ROWS, N>,
     curve: &mut CurveScratch<F>,
     solution: &mut Solution<F>,
 ) -> Result<(), ProblemError> {
@@ -122,7 +142,7 @@ pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
     problem.variant.control_points_into(bc, &mut points);
     let points = &points;
     let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
-    assemble(problem, durations, bc, layout, curve, &mut asm);
+    let assembled = assemble(problem, durations, bc, layout, curve, &mut asm);
     let (needed, contradiction) = (asm.needed, asm.contradiction);
     if needed > ROWS {
         rows.len = 0;
@@ -131,12 +151,12 @@ pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
             capacity: ROWS,
         });
     }
-    let rows: &RowStore<F, ROWS> = rows;
+    let rows: &RowStore<F, ROWS, N> = rows;
 
-    // The QP: cost y^T G y / 2 + a^T y.
-    let (hessian, linear, constant) = objective(problem, bc, points);
+    // The QP: cost x^T G x / 2 + a^T x, x = y (or (y, z)).
+    let (hessian, linear, constant) = objective::<F, V, N>(problem, bc, points);
     let settings = problem.settings;
-    let mut qp: QpSolution<F, 3, 4> = if contradiction.is_some() {
+    let mut qp: QpSolution<F, N, K> = if contradiction.is_some() {
         // Infeasible whatever y: report the unconstrained minimiser.
         let none = DenseRows {
             rows: &[],
@@ -151,23 +171,33 @@ pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
     };
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
-        let margin = max_margin(rows, qp.x, &settings);
+        let margin = max_margin(rows, first_three(&qp.x), &settings);
         qp.iterations += margin.iterations;
         match margin.outcome {
             MarginOutcome::Maximum(y) => {
-                qp.x = y;
-                qp.max_violation = max_violation(rows, &y);
+                qp.x = widen(y);
+                qp.max_violation = max_violation(rows, &qp.x);
             }
             MarginOutcome::Unbounded(d) => unbounded_margin = Some(d),
             MarginOutcome::NoDynamicRows => {}
             MarginOutcome::Failed(status) => qp.status = status,
         }
     }
-    let y = qp.x;
+    let x = qp.x;
+    let y = first_three(&x);
     // Field by field: the answer is built in place, not on the stack.
     let s = solution;
-    s.status = qp.status;
+    s.status = if assembled {
+        qp.status
+    } else {
+        Status::NumericalError
+    };
     s.y = y;
+    // L's points are l0, z, l1 (docs/MATH.md section 9).
+    s.angular = match x.as_slice() {
+        [_, _, _, z0, z1, z2, ..] => Some([bc.l0, [*z0, *z1, *z2], bc.l1]),
+        _ => None,
+    };
     s.curve = curve_piece(points, &y, F::ZERO, total);
     s.phase_count = problem.phases.len();
     // Every cost is a squared norm or an integral of one: rounding in
@@ -176,11 +206,11 @@ pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
         Cost::None | Cost::RobustMargin => None,
         _ => Some((qp.objective + constant).max(F::ZERO)),
     };
-    s.margin = dynamic_margin(rows, &y);
+    s.margin = dynamic_margin(rows, &x);
     s.unbounded_margin = unbounded_margin;
     // Measured by the QP at its answer (and again after the margin moved it).
     s.max_violation = if contradiction.is_some() {
-        max_violation(rows, &y)
+        max_violation(rows, &x)
     } else {
         qp.max_violation
     };
@@ -208,8 +238,8 @@ pub(super) fn assemble_and_solve<F: Real, V: Variant, const ROWS: usize>(
 
 /// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j < 0`
 /// (minus its relative violation).
-fn single_row_certificate<F: Real, const ROWS: usize>(
-    ws: &RowStore<F, ROWS>,
+fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>(
+    ws: &RowStore<F, ROWS, N>,
     row: usize,
 ) -> Infeasibility<F> {
     let residual = ws
@@ -217,9 +247,9 @@ fn single_row_certificate<F: Real, const ROWS: usize>(
         .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
     Infeasibility {
         len: 1,
-        rows: [row; 4],
-        weights: [F::ONE, F::ZERO, F::ZERO, F::ZERO],
-        origins: [ws.origins().get(row).copied().unwrap_or_default(); 4],
+        rows: [row; MAX_CERTIFICATE_ROWS],
+        weights: core::array::from_fn(|k| if k == 0 { F::ONE } else { F::ZERO }),
+        origins: [ws.origins().get(row).copied().unwrap_or_default(); MAX_CERTIFICATE_ROWS],
         residual,
         gap: ws.rhs().get(row).copied().unwrap_or(-F::ONE),
     }
@@ -227,15 +257,15 @@ fn single_row_certificate<F: Real, const ROWS: usize>(
 
 /// The QP's Farkas combination, with the rows' origins and its residual
 /// and gap recomputed on the assembled rows.
-fn infeasibility<F: Real, const ROWS: usize>(
-    ws: &RowStore<F, ROWS>,
-    cert: &crate::solver::Certificate<F, 4>,
+fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    ws: &RowStore<F, ROWS, N>,
+    cert: &crate::solver::Certificate<F, K>,
 ) -> Infeasibility<F> {
     let mut out = Infeasibility {
         len: 0,
-        rows: [0; 4],
-        weights: [F::ZERO; 4],
-        origins: [RowOrigin::default(); 4],
+        rows: [0; MAX_CERTIFICATE_ROWS],
+        weights: [F::ZERO; MAX_CERTIFICATE_ROWS],
+        origins: [RowOrigin::default(); MAX_CERTIFICATE_ROWS],
         // Until recomputed: a certificate that cannot be evaluated does not check.
         residual: F::ONE,
         gap: F::ZERO,
@@ -269,8 +299,45 @@ fn reference_point<F: Real, V: Variant>(p: &Problem<'_, F, V>) -> [F; 3] {
     }
 }
 
-/// `(G, a, constant)` with cost `y^T G y / 2 + a^T y + constant`.
-fn objective<F: Real, V: Variant>(
+/// `(G, a, constant)` with cost `x^T G x / 2 + a^T x + constant`: the
+/// cost on `y` in the first three unknowns and, with angular momentum,
+/// `integral_0^T |dL/dt / m|^2 dt` on `z` in the next three (a strictly
+/// convex term whatever the cost: the smoothest angular momentum).
+fn objective<F: Real, V: Variant, const N: usize>(
+    p: &Problem<'_, F, V>,
+    bc: &BoundaryConditions<F>,
+    points: &ControlPoints<F>,
+) -> ([[F; N]; N], [F; N], F) {
+    let (g3, a3, c3) = objective_y(p, bc, points);
+    let mut g = [[F::ZERO; N]; N];
+    let mut a = [F::ZERO; N];
+    for ((row, row3), (ai, a3i)) in g.iter_mut().zip(g3).zip(a.iter_mut().zip(a3)) {
+        for (v, v3) in row.iter_mut().zip(row3) {
+            *v = v3;
+        }
+        *ai = a3i;
+    }
+    if N < 6 {
+        return (g, a, c3);
+    }
+    let two = F::from_f64(2.0);
+    let weight = F::ONE / (p.mass * p.mass);
+    let q = p.variant.angular_cost(bc);
+    for (i, (qrow, qv)) in q.q_matrix.iter().zip(q.q_vector).enumerate() {
+        if let Some(row) = g.get_mut(i + 3) {
+            for (v, qij) in row.iter_mut().skip(3).zip(qrow) {
+                *v = two * weight * *qij;
+            }
+        }
+        if let Some(ai) = a.get_mut(i + 3) {
+            *ai = weight * qv;
+        }
+    }
+    (g, a, c3 + weight * q.r)
+}
+
+/// The cost on `y`: `(G, a, constant)` with cost `y^T G y / 2 + a^T y + constant`.
+fn objective_y<F: Real, V: Variant>(
     p: &Problem<'_, F, V>,
     bc: &BoundaryConditions<F>,
     points: &ControlPoints<F>,
@@ -319,52 +386,90 @@ fn objective<F: Real, V: Variant>(
 }
 
 /// The assembled rows as the QP reads them.
-impl<F: Real, const ROWS: usize> RowSet<F, 3> for RowStore<F, ROWS> {
+impl<F: Real, const ROWS: usize, const N: usize> RowSet<F, N> for RowStore<F, ROWS, N> {
     fn count(&self) -> usize {
         self.len
     }
 
-    fn row(&self, j: usize) -> Option<([F; 3], F)> {
+    fn row(&self, j: usize) -> Option<([F; N], F)> {
         Some((RowStore::row(self, j)?, *self.rhs.get(j)?))
     }
 
-    fn scan(&self, x: &[F; 3], tolerance: F) -> Option<Scan<F>> {
-        let [a, b, c] = self.columns();
-        scan_columns([a, b, c], self.rhs.get(..self.len)?, x, tolerance)
+    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
+        let columns = self.columns();
+        let rhs = self.rhs.get(..self.len)?;
+        // Three columns: the pass over contiguous columns the compiler
+        // vectorises; six: row by row.
+        match (
+            <[&[F]; 3]>::try_from(&columns[..]),
+            <&[F; 3]>::try_from(&x[..]),
+        ) {
+            (Ok(three), Ok(x)) => scan_columns(three, rhs, x, tolerance),
+            _ => {
+                let mut scan = Scan::new();
+                for j in 0..self.len {
+                    let n = self.row(j)?;
+                    scan.offer(j, dot(&n, x) - *rhs.get(j)?, tolerance)?;
+                }
+                Some(scan)
+            }
+        }
     }
 }
 
-fn max_violation<F: Real>(rows: &impl RowSet<F, 3>, y: &[F; 3]) -> F {
+fn max_violation<F: Real, const N: usize>(rows: &impl RowSet<F, N>, x: &[F; N]) -> F {
     (0..rows.count())
         .filter_map(|j| rows.row(j))
-        .fold(F::ZERO, |m, (n, e)| {
-            m.max(n[0] * y[0] + n[1] * y[1] + n[2] * y[2] - e)
-        })
+        .fold(F::ZERO, |m, (n, e)| m.max(dot(&n, x) - e))
 }
 
 /// Smallest slack over the dynamic rows (the margin already subtracted from
 /// their right-hand sides is added back, so this is the distance to the cone).
-fn dynamic_margin<F: Real, const ROWS: usize>(ws: &RowStore<F, ROWS>, y: &[F; 3]) -> Option<F> {
+fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
+    ws: &RowStore<F, ROWS, N>,
+    x: &[F; N],
+) -> Option<F> {
+    let slack = |e: F, product: F| e + ws.margin - product;
+    let dynamic = ws.origins().iter().map(|o| o.kind == RowKind::Dynamic);
+    // Three columns: one pass over the contiguous columns (every row is
+    // read once per solve); six: row by row.
+    if let (Ok([a, b, c]), Ok([x0, x1, x2])) = (
+        <[&[F]; 3]>::try_from(&ws.columns()[..]),
+        <[F; 3]>::try_from(&x[..]),
+    ) {
+        return a
+            .iter()
+            .zip(b)
+            .zip(c)
+            .zip(ws.rhs())
+            .zip(dynamic)
+            .filter(|(_, d)| *d)
+            .map(|((((a, b), c), e), _)| slack(*e, *a * x0 + *b * x1 + *c * x2))
+            .reduce(|p, q| p.min(q));
+    }
     ws.rows()
         .zip(ws.rhs())
-        .zip(ws.origins())
-        .filter(|(_, o)| o.kind == RowKind::Dynamic)
-        .map(|((n, e), _)| *e + ws.margin - (n[0] * y[0] + n[1] * y[1] + n[2] * y[2]))
-        .reduce(|a, b| a.min(b))
+        .zip(dynamic)
+        .filter(|(_, d)| *d)
+        .map(|((n, e), _)| slack(*e, dot(&n, x)))
+        .reduce(|p, q| p.min(q))
 }
 
 /// The assembled rows with a margin column: dynamic rows read
 /// `E_j y + t <= e_j`, the others `E_j y <= e_j`.
-struct MarginRows<'a, F, const ROWS: usize> {
-    ws: &'a RowStore<F, ROWS>,
+///
+/// Written for three unknowns (validation keeps the margin from a problem
+/// with angular momentum); the rows' `y` part is read.
+struct MarginRows<'a, F, const ROWS: usize, const N: usize> {
+    ws: &'a RowStore<F, ROWS, N>,
 }
 
-impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
+impl<F: Real, const ROWS: usize, const N: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS, N> {
     fn count(&self) -> usize {
         self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 4], F)> {
-        let n = self.ws.row(j)?;
+        let n = first_three(&self.ws.row(j)?);
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
         let t = if dynamic { F::ONE } else { F::ZERO };
         Some(([n[0], n[1], n[2], t], *self.ws.rhs.get(j)?))
@@ -373,16 +478,16 @@ impl<F: Real, const ROWS: usize> RowSet<F, 4> for MarginRows<'_, F, ROWS> {
 
 /// The rows a direction `d` of unbounded margin satisfies: every dynamic
 /// slack grows (`E_j d <= -1`), no other row gets closer (`E_j d <= 0`).
-struct RecessionRows<'a, F, const ROWS: usize> {
-    ws: &'a RowStore<F, ROWS>,
+struct RecessionRows<'a, F, const ROWS: usize, const N: usize> {
+    ws: &'a RowStore<F, ROWS, N>,
 }
 
-impl<F: Real, const ROWS: usize> RowSet<F, 3> for RecessionRows<'_, F, ROWS> {
+impl<F: Real, const ROWS: usize, const N: usize> RowSet<F, 3> for RecessionRows<'_, F, ROWS, N> {
     fn count(&self) -> usize {
         self.ws.len
     }
     fn row(&self, j: usize) -> Option<([F; 3], F)> {
-        let n = self.ws.row(j)?;
+        let n = first_three(&self.ws.row(j)?);
         let dynamic = self.ws.origin.get(j)?.kind == RowKind::Dynamic;
         Some((n, if dynamic { -F::ONE } else { F::ZERO }))
     }
@@ -414,8 +519,8 @@ struct MarginAnswer<F> {
 /// steps from `y_start` (the feasible answer), each a strictly convex QP
 /// for the same active-set method, polished to the exact LP vertex its
 /// active set defines when that vertex is feasible and at least as good.
-fn max_margin<F: Real, const ROWS: usize>(
-    ws: &RowStore<F, ROWS>,
+fn max_margin<F: Real, const ROWS: usize, const N: usize>(
+    ws: &RowStore<F, ROWS, N>,
     y_start: [F; 3],
     settings: &Settings<F>,
 ) -> MarginAnswer<F> {
@@ -466,7 +571,7 @@ fn max_margin<F: Real, const ROWS: usize>(
         }
     }
     let rows = MarginRows { ws };
-    let t0 = dynamic_margin(ws, &y_start).map_or(F::ZERO, |m| m - ws.margin);
+    let t0 = dynamic_margin(ws, &widen(y_start)).map_or(F::ZERO, |m| m - ws.margin);
     let mut best = [y_start[0], y_start[1], y_start[2], t0];
     for _ in 0..PROXIMAL_STEPS {
         let a4 = [
@@ -511,8 +616,8 @@ const PROXIMAL_STEPS: usize = 8;
 
 /// The point where the LP's four active rows meet, when they define one and
 /// it satisfies every row.
-fn vertex_of<F: Real, const ROWS: usize>(
-    rows: &MarginRows<'_, F, ROWS>,
+fn vertex_of<F: Real, const ROWS: usize, const N: usize>(
+    rows: &MarginRows<'_, F, ROWS, N>,
     lp: &QpSolution<F, 4, 5>,
     tolerance: F,
 ) -> Option<[F; 4]> {
@@ -544,10 +649,17 @@ fn combine<F: Copy>(a: [F; 3], b: [F; 3], f: impl Fn(F, F) -> F) -> [F; 3] {
 /// answer, with the index of the combination that won (or the last answer
 /// and `None` when none is feasible). The answer lives in the workspace, as
 /// for [`solve`].
-pub fn solve_first_feasible<'w, F: Real, V: Variant, const ROWS: usize>(
+pub fn solve_first_feasible<
+    'w,
+    F: Real,
+    V: Variant,
+    const ROWS: usize,
+    const N: usize,
+    const K: usize,
+>(
     problem: &Problem<'_, F, V>,
     candidates: &[&[F]],
-    workspace: &'w mut Workspace<F, ROWS>,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<(&'w Solution<F>, Option<usize>), ProblemError> {
     let mut winner = None;
     for (i, durations) in candidates.iter().enumerate() {
@@ -571,10 +683,10 @@ pub fn solve_first_feasible<'w, F: Real, V: Variant, const ROWS: usize>(
 /// tried, its combination is solved again at the end (solves are
 /// deterministic, so the answer is the same), which costs at most one
 /// solve and no storage for a second answer.
-pub fn solve_best<'w, F: Real, V: Variant, const ROWS: usize>(
+pub fn solve_best<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
     problem: &Problem<'_, F, V>,
     candidates: &[&[F]],
-    workspace: &'w mut Workspace<F, ROWS>,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<(&'w Solution<F>, Option<usize>), ProblemError> {
     // Lower is better; an unbounded margin beats every finite one.
     let score = |s: &Solution<F>| match problem.cost {

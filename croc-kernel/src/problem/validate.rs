@@ -111,6 +111,9 @@ pub(super) fn validate<F: Real, V: Variant>(
     check_range(&p.goal.dc, speed, "goal.dc")?;
     check_range(&p.goal.ddc, acceleration, "goal.ddc")?;
     check_range(&p.goal.dddc, jerk, "goal.dddc")?;
+    let angular = Range::magnitude(limits::ANGULAR_MOMENTUM);
+    check_range(&p.start.l, angular, "start.l")?;
+    check_range(&p.goal.l, angular, "goal.l")?;
     let n = p.phases.len();
     if n == 0 {
         return Err(ProblemError::NoPhase);

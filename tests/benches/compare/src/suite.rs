@@ -215,6 +215,13 @@ macro_rules! side {
                     .map(Vec::as_slice)
                     .collect::<Vec<_>>()
                     .leak();
+                // A scenario this side's three-column workspace does not
+                // take (angular momentum: six unknowns) would time an
+                // input error: it has no case here.
+                let mut probe: Box<Rows> = Box::default();
+                if solve(&problem(s, phases), &winning(s), &mut probe).is_err() {
+                    return;
+                }
                 let one = format!("solve from H: {name}");
                 if want(&one) {
                     let durations = winning(s);
