@@ -119,7 +119,7 @@ fn objective(p: &Problem<'_, f64>, bc: &BoundaryConditions<f64>) -> (Vec<Vec<f64
     let mut linear = vec![0.0; 6];
     // y: the acceleration integral, or the distance to the reference.
     match p.cost {
-        Cost::Acceleration => {
+        Cost::Acceleration | Cost::Effort { .. } => {
             let q = p.variant.acceleration_cost(bc);
             for i in 0..3 {
                 for j in 0..3 {
@@ -140,9 +140,13 @@ fn objective(p: &Problem<'_, f64>, bc: &BoundaryConditions<f64>) -> (Vec<Vec<f64
             }
         }
     }
-    // z: the integral of |dL/dt / m|^2.
+    // z: the integral of |dL/dt / m|^2, weighed.
     let q = p.variant.angular_cost(bc);
-    let w = 1.0 / (p.mass * p.mass);
+    let weight = match p.cost {
+        Cost::Effort { angular_weight } => angular_weight,
+        _ => 1.0,
+    };
+    let w = weight / (p.mass * p.mass);
     for i in 0..3 {
         for j in 0..3 {
             hessian[3 + i][3 + j] = 2.0 * w * q.q_matrix[i][j];
@@ -275,10 +279,12 @@ fn capturability_with_angular_momentum_agrees_with_clarabel() {
         p.start.dc = [rng.gen_range(0.0..1.2), rng.gen_range(-0.3..0.3), 0.0];
         p.start.l = random_vec(&mut rng, -8.0, 8.0);
         p.formulation = FORMULATIONS[case % FORMULATIONS.len()];
-        p.cost = if case % 2 == 0 {
-            Cost::Acceleration
-        } else {
-            Cost::Distance
+        p.cost = match case % 4 {
+            0 => Cost::Acceleration,
+            1 => Cost::Effort {
+                angular_weight: 10f64.powf(rng.gen_range(-3.0..3.0)),
+            },
+            _ => Cost::Distance,
         };
         let duration = [0.5, 1.0, 1.5][case % 3];
         let what = format!("zero-step case {case} {:?}", p.formulation);
@@ -298,16 +304,18 @@ fn a_step_with_angular_momentum_agrees_with_clarabel() {
     let mut tally = Tally::default();
     for case in 0..100 {
         let mut p = croc_tests::problem(&phases, ProblemKind::Transition, TRANSITION);
-        p.goal.c = [rng.gen_range(0.05..0.3), rng.gen_range(-0.05..0.05), 0.8];
+        p.goal.c = [rng.gen_range(0.05..0.45), rng.gen_range(-0.05..0.05), 0.8];
         p.start.dc = [rng.gen_range(-0.2..0.5), 0.0, 0.0];
         p.goal.dc = [rng.gen_range(-0.2..0.5), 0.0, 0.0];
         p.start.l = random_vec(&mut rng, -4.0, 4.0);
         p.goal.l = random_vec(&mut rng, -4.0, 4.0);
         p.formulation = FORMULATIONS[case % FORMULATIONS.len()];
-        p.cost = if case % 2 == 0 {
-            Cost::Acceleration
-        } else {
-            Cost::None
+        p.cost = match case % 4 {
+            0 => Cost::Acceleration,
+            1 => Cost::Effort {
+                angular_weight: 10f64.powf(rng.gen_range(-3.0..3.0)),
+            },
+            _ => Cost::None,
         };
         let d = rng.gen_range(0.2..0.8);
         let durations = [d, d, d];
@@ -347,6 +355,56 @@ fn angular_momentum_only_adds_freedom() {
     eprintln!("feasible with and without L: {both}; only with L: {only_with}; {tally:?}");
     assert!(both > 10, "{both}");
     assert!(only_with > 0, "angular momentum never helped");
+}
+
+/// A heavier weight on the rate of `L` buys a quieter `L` with a
+/// harder-working CoM: along increasing weights the angular integral never
+/// grows and the acceleration integral never shrinks (the two terms of a
+/// weighted sum of convex costs over one feasible set).
+#[test]
+fn the_angular_weight_trades_the_rate_of_l_against_the_acceleration() {
+    let stance = one_foot();
+    let phases = kernel_phases(&stance);
+    let mut ws: Box<AngularWorkspace<f64, 1024>> = Box::default();
+    let mut p = croc_tests::problem(&phases, ProblemKind::ZeroStep, ZERO_STEP);
+    p.start.dc = [0.33, 0.0, 0.0];
+    let d = [0.8];
+    let bc = kernel_boundary(&p, &d);
+    let mut last: Option<(f64, f64)> = None;
+    for weight in [1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0] {
+        p.cost = Cost::Effort {
+            angular_weight: weight,
+        };
+        let s = *solve(&p, &d, &mut ws).unwrap();
+        assert_eq!(s.status, Status::Feasible, "{weight}");
+        let [_, z, _] = s.angular.unwrap();
+        let acceleration = p.variant.acceleration_cost(&bc).at(&s.y);
+        let angular = p.variant.angular_cost(&bc).at(&z) / (p.mass * p.mass);
+        let total = acceleration + weight * angular;
+        assert!(
+            (s.cost.unwrap() - total).abs() <= 1e-9 * (1.0 + total),
+            "{weight}"
+        );
+        if let Some((a, l)) = last {
+            assert!(
+                acceleration >= a - 1e-9 * (1.0 + a),
+                "{weight}: {acceleration} < {a}"
+            );
+            assert!(angular <= l + 1e-9 * (1.0 + l), "{weight}: {angular} > {l}");
+        }
+        last = Some((acceleration, angular));
+    }
+    // A weight out of range is named.
+    p.cost = Cost::Effort {
+        angular_weight: 0.0,
+    };
+    assert!(matches!(
+        solve(&p, &d, &mut ws).unwrap_err(),
+        ProblemError::OutOfRange {
+            what: "cost.angular_weight",
+            ..
+        }
+    ));
 }
 
 #[test]

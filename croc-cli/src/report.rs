@@ -146,6 +146,7 @@ fn display_margin(m: f64, tolerance: f64) -> f64 {
 fn cost_unit(cost: Cost<f64>) -> &'static str {
     match cost {
         Cost::Acceleration => "m^2/s^3 (integral of |ddc|^2 dt)",
+        Cost::Effort { .. } => "m^2/s^3 (integral of |ddc|^2 + w |dL/dt / m|^2 dt)",
         Cost::Distance | Cost::EndTarget(_) => "m^2",
         Cost::None | Cost::RobustMargin => "",
     }

@@ -212,7 +212,7 @@ mod raw {
         pub kind: String,
         pub constraints: Vec<String>,
         pub formulation: Option<NameOr<FormulationTable>>,
-        pub cost: Option<NameOr<EndTarget>>,
+        pub cost: Option<NameOr<CostTable>>,
         pub durations: Vec<Vec<f64>>,
         pub search: Option<String>,
         pub margin: Option<f64>,
@@ -248,10 +248,18 @@ mod raw {
         pub time_step: Option<f64>,
     }
 
+    /// `{ end_target = [x, y, z] }` or `{ acceleration = { angular_weight = w } }`.
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
-    pub struct EndTarget {
-        pub end_target: [f64; 3],
+    pub struct CostTable {
+        pub end_target: Option<[f64; 3]>,
+        pub acceleration: Option<Acceleration>,
+    }
+
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct Acceleration {
+        pub angular_weight: f64,
     }
 
     #[derive(Deserialize)]
@@ -871,8 +879,9 @@ pub const DEFAULT_ROUNDS: usize = 16;
 pub const MAX_ROUNDS: usize = 256;
 
 fn cost(
-    c: Option<&raw::NameOr<raw::EndTarget>>,
+    c: Option<&raw::NameOr<raw::CostTable>>,
     free_end: bool,
+    angular: bool,
 ) -> Result<Cost<f64>, ScenarioError> {
     match c {
         None => Ok(Cost::None),
@@ -883,10 +892,13 @@ fn cost(
             "margin" => Ok(Cost::RobustMargin),
             other => Err(ScenarioError::new(
                 "problem.cost",
-                format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }})"),
+                format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }}, {{ acceleration = {{ angular_weight = w }} }})"),
             )),
         },
-        Some(raw::NameOr::Table(raw::EndTarget { end_target })) => {
+        Some(raw::NameOr::Table(raw::CostTable {
+            end_target: Some(end_target),
+            acceleration: None,
+        })) => {
             in_range("problem.cost.end_target", end_target, LENGTH, "m")?;
             if !free_end {
                 return Err(ScenarioError::new(
@@ -896,6 +908,30 @@ fn cost(
             }
             Ok(Cost::EndTarget(*end_target))
         }
+        Some(raw::NameOr::Table(raw::CostTable {
+            end_target: None,
+            acceleration: Some(raw::Acceleration { angular_weight }),
+        })) => {
+            let field = "problem.cost.acceleration.angular_weight";
+            if !angular {
+                return Err(ScenarioError::new(
+                    field,
+                    "weighs the angular momentum, which these constraints do not have: add init_am",
+                ));
+            }
+            let w = positive(field, *angular_weight, limits::WEIGHT.1, "")?;
+            in_range(
+                field,
+                &[w],
+                Range::positive(limits::WEIGHT.0, limits::WEIGHT.1),
+                "",
+            )?;
+            Ok(Cost::Effort { angular_weight: w })
+        }
+        Some(raw::NameOr::Table(_)) => Err(ScenarioError::new(
+            "problem.cost",
+            "a cost table holds one of `end_target` or `acceleration`",
+        )),
     }
 }
 
@@ -983,7 +1019,11 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     }
     let variant = variant_of(set)?;
     let formulation = formulation(p.formulation.as_ref())?;
-    let cost = cost(p.cost.as_ref(), variant.info().free_end())?;
+    let cost = cost(
+        p.cost.as_ref(),
+        variant.info().free_end(),
+        variant.info().angular_momentum(),
+    )?;
     let search = match p.search.as_deref() {
         None | Some("first") => Search::First,
         Some("best") => Search::Best,

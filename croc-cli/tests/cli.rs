@@ -188,6 +188,36 @@ fn a_push_only_the_angular_momentum_captures() {
     std::fs::write(&plain, text).unwrap();
     let (code, v) = solve_json(&plain);
     assert_eq!((code, v["status"].as_str()), (1, Some("infeasible")));
+    // The weight of the rate of L against the acceleration: a heavier one
+    // keeps L quieter.
+    let weighted = |w: f64| {
+        let text = std::fs::read_to_string(&path).unwrap().replace(
+            r#"cost = "acceleration""#,
+            &format!("cost = {{ acceleration = {{ angular_weight = {w} }} }}"),
+        );
+        std::fs::write(&plain, text).unwrap();
+        let (code, v) = solve_json(&plain);
+        assert_eq!(code, 0, "{w}");
+        let l: Vec<[f64; 3]> =
+            serde_json::from_value(v["angular_momentum"]["control_points"].clone()).unwrap();
+        l[1][1].abs()
+    };
+    assert!(weighted(10.0) < weighted(1.0) && weighted(1.0) < weighted(0.1));
+    // ... and a mistake without angular momentum, named.
+    let text = std::fs::read_to_string(scenarios().join("zero_step_capturable.toml"))
+        .unwrap()
+        .replace(
+            r#"cost = "acceleration""#,
+            "cost = { acceleration = { angular_weight = 2.0 } }",
+        );
+    std::fs::write(&plain, text).unwrap();
+    let out = croc().arg("solve").arg(&plain).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("problem.cost.acceleration.angular_weight"),
+        "{stderr}"
+    );
     // L without init_am is a mistake, named.
     let text = std::fs::read_to_string(&path)
         .unwrap()

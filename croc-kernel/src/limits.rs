@@ -29,6 +29,9 @@ pub const FRICTION: f64 = 1.0e3;
 /// (about 1e-6 m in f32) may not be met, and the solve then ends in
 /// `NumericalError`.
 pub const TOLERANCE: (f64, f64) = (1.0e-12, 1.0e-2);
+/// The weight of the angular momentum's rate against the acceleration in
+/// [`crate::problem::Cost::Effort`]: 10^-6 to 10^6.
+pub const WEIGHT: (f64, f64) = (1.0e-6, 1.0e6);
 /// Entries of given cone rows `H`, `h` and kinematic rows `K`, `k`.
 pub const COEFFICIENT: f64 = 1.0e9;
 

@@ -142,11 +142,19 @@ pub fn formulation_in<F>(f: Formulation<f64>, to: impl Fn(f64) -> F) -> Formulat
 
 /// A cost rounded to f32.
 pub fn cost32(c: Cost<f64>) -> Cost<f32> {
+    cost_in(c, |v| v as f32)
+}
+
+/// A cost in another float type, each number converted by `to`.
+pub fn cost_in<F>(c: Cost<f64>, to: impl Fn(f64) -> F) -> Cost<F> {
     match c {
         Cost::None => Cost::None,
         Cost::Acceleration => Cost::Acceleration,
+        Cost::Effort { angular_weight } => Cost::Effort {
+            angular_weight: to(angular_weight),
+        },
         Cost::Distance => Cost::Distance,
-        Cost::EndTarget(t) => Cost::EndTarget(f32s(t)),
+        Cost::EndTarget(t) => Cost::EndTarget(t.map(to)),
         Cost::RobustMargin => Cost::RobustMargin,
     }
 }

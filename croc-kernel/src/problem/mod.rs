@@ -214,8 +214,18 @@ pub const MAX_ELEVATION: usize = 16;
 pub enum Cost<F> {
     /// Feasibility only (the answer is the feasible `y` nearest a reference).
     None,
-    /// The exact `integral_0^T |ddc|^2 dt`.
+    /// The exact `integral_0^T |ddc|^2 dt` (with angular momentum, plus
+    /// `integral_0^T |dL/dt / m|^2 dt`: [`Cost::Effort`] with weight 1).
     Acceleration,
+    /// With angular momentum: `integral_0^T (|ddc|^2 + angular_weight
+    /// |dL/dt / m|^2) dt`, the CoM's acceleration weighed against the rate
+    /// of the angular momentum (the torque per unit mass it asks of the
+    /// contacts). A larger weight keeps `L` quieter at the price of a
+    /// harder-working CoM. Without angular momentum: [`Cost::Acceleration`].
+    Effort {
+        /// `> 0` ([`crate::limits::WEIGHT`]).
+        angular_weight: F,
+    },
     /// `|y - (c0 + c1) / 2|^2`, or `|y - c0|^2` when the end point is free.
     Distance,
     /// `|c(T) - target|^2` (variants without `end_pos` only).

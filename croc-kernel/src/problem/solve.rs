@@ -301,8 +301,9 @@ fn reference_point<F: Real, V: Variant>(p: &Problem<'_, F, V>) -> [F; 3] {
 
 /// `(G, a, constant)` with cost `x^T G x / 2 + a^T x + constant`: the
 /// cost on `y` in the first three unknowns and, with angular momentum,
-/// `integral_0^T |dL/dt / m|^2 dt` on `z` in the next three (a strictly
-/// convex term whatever the cost: the smoothest angular momentum).
+/// `integral_0^T |dL/dt / m|^2 dt` on `z` in the next three, weighed by
+/// [`Cost::Effort`]'s `angular_weight` (1 otherwise): a strictly convex
+/// term whatever the cost, the smoothest angular momentum.
 fn objective<F: Real, V: Variant, const N: usize>(
     p: &Problem<'_, F, V>,
     bc: &BoundaryConditions<F>,
@@ -321,7 +322,11 @@ fn objective<F: Real, V: Variant, const N: usize>(
         return (g, a, c3);
     }
     let two = F::from_f64(2.0);
-    let weight = F::ONE / (p.mass * p.mass);
+    let angular_weight = match p.cost {
+        Cost::Effort { angular_weight } => angular_weight,
+        _ => F::ONE,
+    };
+    let weight = angular_weight / (p.mass * p.mass);
     let q = p.variant.angular_cost(bc);
     for (i, (qrow, qv)) in q.q_matrix.iter().zip(q.q_vector).enumerate() {
         if let Some(row) = g.get_mut(i + 3) {
@@ -371,7 +376,7 @@ fn objective_y<F: Real, V: Variant>(
             let shifted = combine(target, end.b, |t, b| (t - b) / alpha);
             distance(shifted, alpha * alpha)
         }
-        Cost::Acceleration => {
+        Cost::Acceleration | Cost::Effort { .. } => {
             let q = p.variant.acceleration_cost(bc);
             let g = q.q_matrix.map(|row| row.map(|v| two * v));
             if g.iter().flatten().all(|v| *v == F::ZERO) {

@@ -150,6 +150,14 @@ pub(super) fn validate<F: Real, V: Variant>(
     check_variant(p)?;
     check_bound(p.max_velocity, speed, "max_velocity")?;
     check_bound(p.max_acceleration, acceleration, "max_acceleration")?;
+    if let Cost::Effort { angular_weight } = p.cost {
+        let (min, max) = limits::WEIGHT;
+        check_range(
+            &[angular_weight],
+            Range::positive(min, max),
+            "cost.angular_weight",
+        )?;
+    }
     if let Cost::EndTarget(t) = p.cost {
         check_range(&t, length, "cost.end_target")?;
         if !p.variant.info().free_end() {
