@@ -156,24 +156,6 @@ fn objective(p: &Problem<'_, f64>, bc: &BoundaryConditions<f64>) -> (Vec<Vec<f64
     (hessian, linear)
 }
 
-fn kernel_boundary(p: &Problem<'_, f64>, durations: &[f64]) -> BoundaryConditions<f64> {
-    let rest = p.kind != ProblemKind::Transition;
-    let zero = [0.0; 3];
-    BoundaryConditions {
-        c0: p.start.c,
-        dc0: p.start.dc,
-        ddc0: p.start.ddc,
-        dddc0: p.start.dddc,
-        c1: p.goal.c,
-        dc1: if rest { zero } else { p.goal.dc },
-        ddc1: if rest { zero } else { p.goal.ddc },
-        dddc1: if rest { zero } else { p.goal.dddc },
-        l0: p.start.l,
-        l1: if rest { zero } else { p.goal.l },
-        duration: durations.iter().sum(),
-    }
-}
-
 /// What a case ended as, for the tallies.
 #[derive(Debug, Default)]
 struct Tally {
@@ -195,7 +177,7 @@ fn solve_and_check(
     let rows: Vec<Vec<f64>> = ws.rows().map(|r| r.to_vec()).collect();
     let rhs = ws.rhs().to_vec();
     assert_eq!(rows.len(), s.rows, "{what}");
-    let (hessian, linear) = objective(p, &kernel_boundary(p, durations));
+    let (hessian, linear) = objective(p, &croc_tests::rows::boundary(p, durations));
     let (status, x) = clarabel_qp(&hessian, &linear, &rows, &rhs);
     match s.status {
         Status::Feasible => {
@@ -205,7 +187,10 @@ fn solve_and_check(
                 "{what}: kernel feasible, clarabel {status:?}"
             );
             let [l0, z, l1] = s.angular.expect("six unknowns: L is in the answer");
-            assert_eq!((l0, l1), (p.start.l, kernel_boundary(p, durations).l1));
+            assert_eq!(
+                (l0, l1),
+                (p.start.l, croc_tests::rows::boundary(p, durations).l1)
+            );
             let ours = [s.y, z].concat();
             let value = |x: &[f64]| {
                 let mut v = 0.0;
@@ -369,7 +354,7 @@ fn the_angular_weight_trades_the_rate_of_l_against_the_acceleration() {
     let mut p = croc_tests::problem(&phases, ProblemKind::ZeroStep, ZERO_STEP);
     p.start.dc = [0.33, 0.0, 0.0];
     let d = [0.8];
-    let bc = kernel_boundary(&p, &d);
+    let bc = croc_tests::rows::boundary(&p, &d);
     let mut last: Option<(f64, f64)> = None;
     for weight in [1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0] {
         p.cost = Cost::Effort {

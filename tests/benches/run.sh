@@ -35,6 +35,10 @@ dir=target/baseline
 rm -rf "$dir" && mkdir -p "$dir" "$out"
 git archive "$base" | tar -x -C "$dir"
 find "$dir" -name Cargo.toml -exec sed -i 's/"0\.1\.0"/"0.1.0-base"/g' {} +
+# The archive's files carry the commit's times, older than a build of
+# another baseline at the same path: cargo would keep that build. Fresh
+# times make it rebuild what changed.
+find "$dir" -type f -exec touch {} +
 
 cargo build --release --manifest-path tests/benches/compare/Cargo.toml --target-dir "$out"
 bin=$out/release/croc-compare
