@@ -156,6 +156,43 @@ fn wrong_shapes_are_reported() {
 }
 
 #[test]
+fn angular_functions_come_exactly_with_the_angular_constraints() {
+    // Missing from a variant with init_am and end_am.
+    let mut v = with_variants(&["c0_dc0_dc1_c1_l0_l1"]);
+    let f = first_variant(&mut v)["functions"].as_object_mut().unwrap();
+    let rates = f.remove("angular_rate_points").unwrap();
+    let e = errors_of(v);
+    assert!(
+        e.contains("angular_rate_points: missing: the variant has init_am and end_am"),
+        "{e}"
+    );
+    // Given to a variant without them.
+    let mut v = with_variants(&["c0_dc0_dc1_c1"]);
+    first_variant(&mut v)["functions"]["angular_rate_points"] = rates.clone();
+    let e = errors_of(v);
+    assert!(
+        e.contains("angular_rate_points: given for a variant without init_am and end_am"),
+        "{e}"
+    );
+    // One of the two constraints alone.
+    let mut v = with_variants(&["c0_dc0_dc1_c1_l0_l1"]);
+    let constraints = first_variant(&mut v)["constraints"].as_array_mut().unwrap();
+    constraints.retain(|c| c != "end_am");
+    let e = errors_of(v);
+    assert!(e.contains("init_am and end_am come together"), "{e}");
+    // The rate points are sized by the wrench degree (5: six points).
+    let mut v = with_variants(&["c0_dc0_dc1_c1_l0_l1"]);
+    let out = &mut first_variant(&mut v)["functions"]["angular_rate_points"]["outputs"];
+    out["alpha"].as_array_mut().unwrap().pop();
+    out["b"].as_array_mut().unwrap().pop();
+    let e = errors_of(v);
+    assert!(
+        e.contains("angular_rate_points.outputs: expected 6 points"),
+        "{e}"
+    );
+}
+
+#[test]
 fn duplicate_variants_are_rejected() {
     let e = errors_of(with_variants(&["c0_dc0_c1", "c0", "c0_dc0_c1"]));
     assert!(
