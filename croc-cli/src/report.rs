@@ -9,15 +9,9 @@ use serde_json::{json, Value};
 use crate::run::Outcome;
 use crate::scenario::Scenario;
 
-/// The status word used in output.
+/// The status word used in output ([`Status::name`]).
 pub fn status_name(status: Status) -> &'static str {
-    match status {
-        Status::Feasible => "feasible",
-        Status::Infeasible => "infeasible",
-        Status::IterationLimit => "iteration_limit",
-        Status::NumericalError => "numerical_error",
-        Status::Undecided => "undecided",
-    }
+    status.name()
 }
 
 /// The schema name of a problem kind (`"transition"`, ...).

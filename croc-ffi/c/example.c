@@ -23,11 +23,6 @@ static void *reserve(size_t bytes) {
     return aligned_alloc(align, (bytes + align - 1) / align * align);
 }
 
-static const char *status_name(uint32_t status) {
-    static const char *names[] = {"feasible", "infeasible", "iteration_limit",
-                                  "numerical_error", "undecided"};
-    return status < 5 ? names[status] : "?";
-}
 
 /* ---- f64 ------------------------------------------------------------ */
 
@@ -79,7 +74,7 @@ static int run_f64(void) {
         fprintf(stderr, "walking step: error %d (%s)\n", (int)error.code, error.what);
         return 1;
     }
-    printf("walking_step f64 %s %.17g %.17g %.17g\n", status_name(s.status), s.y[0], s.y[1],
+    printf("walking_step f64 %s %.17g %.17g %.17g\n", croc_status_name(s.status), s.y[0], s.y[1],
            s.y[2]);
 
     /* The same step with the wrench elevated by two degrees, then refined
@@ -87,13 +82,13 @@ static int run_f64(void) {
     p.formulation = CROC_FORMULATION_ELEVATED;
     p.elevation = 2;
     if (croc_solve_f64(solver, &p, step, &s, &error) != CROC_ERROR_OK) return 1;
-    printf("walking_step_elevated f64 %s %.17g %.17g %.17g\n", status_name(s.status), s.y[0],
+    printf("walking_step_elevated f64 %s %.17g %.17g %.17g\n", croc_status_name(s.status), s.y[0],
            s.y[1], s.y[2]);
     p.formulation = CROC_FORMULATION_ADAPTIVE;
     p.max_rows = 0;
     p.max_rounds = 16;
     if (croc_solve_f64(solver, &p, step, &s, &error) != CROC_ERROR_OK) return 1;
-    printf("walking_step_adaptive f64 %s %.17g %.17g %.17g\n", status_name(s.status), s.y[0],
+    printf("walking_step_adaptive f64 %s %.17g %.17g %.17g\n", croc_status_name(s.status), s.y[0],
            s.y[1], s.y[2]);
     printf("#   %u round(s), %u piece(s)\n", s.rounds, s.pieces);
     p.formulation = CROC_FORMULATION_CONTINUOUS;
@@ -108,9 +103,9 @@ static int run_f64(void) {
     for (int k = 0; k < 2; k++) {
         p.start.dc[0] = speeds[k];
         if (croc_solve_f64(solver, &p, one, &s, &error) != CROC_ERROR_OK) return 1;
-        printf("%s f64 %s %.17g %.17g %.17g\n", names[k], status_name(s.status), s.y[0],
+        printf("%s f64 %s %.17g %.17g %.17g\n", names[k], croc_status_name(s.status), s.y[0],
                s.y[1], s.y[2]);
-        if (s.status == 1)
+        if (s.status == CROC_STATUS_INFEASIBLE)
             printf("#   certificate: %u rows, gap %g\n", s.certificate_len, s.certificate_gap);
     }
 
@@ -169,7 +164,7 @@ static int run_f32(void) {
             fprintf(stderr, "%s: error %d (%s)\n", names[k], (int)error.code, error.what);
             return 1;
         }
-        printf("%s f32 %s %.9g %.9g %.9g\n", names[k], status_name(s.status), s.y[0], s.y[1],
+        printf("%s f32 %s %.9g %.9g %.9g\n", names[k], croc_status_name(s.status), s.y[0], s.y[1],
                s.y[2]);
     }
     free(memory);
@@ -177,7 +172,8 @@ static int run_f32(void) {
 }
 
 int main(void) {
-    printf("# %zu bytes per f32 solver, %zu per f64 solver, %u variants\n",
-           croc_solver_bytes_f32(), croc_solver_bytes_f64(), croc_variant_count());
+    printf("# croc %s: %zu bytes per f32 solver, %zu per f64 solver, %u variants\n",
+           croc_version(), croc_solver_bytes_f32(), croc_solver_bytes_f64(),
+           croc_variant_count());
     return run_f64() || run_f32();
 }

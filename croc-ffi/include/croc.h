@@ -26,6 +26,22 @@
 // Control points of a returned curve (its degree plus one, at most).
 #define CROC_MAX_CURVE_POINTS 7
 
+// `CrocSolution*.status`: a feasible curve, optimal for its cost.
+#define CROC_STATUS_FEASIBLE 0
+
+// `CrocSolution*.status`: no curve exists; the certificate proves it.
+#define CROC_STATUS_INFEASIBLE 1
+
+// `CrocSolution*.status`: the iteration budget ran out first (no verdict).
+#define CROC_STATUS_ITERATION_LIMIT 2
+
+// `CrocSolution*.status`: numerical breakdown (no verdict).
+#define CROC_STATUS_NUMERICAL_ERROR 3
+
+// `CrocSolution*.status`: `CROC_FORMULATION_ADAPTIVE` ran out of budget
+// with the curve feasible at the samples but not yet proved (no verdict).
+#define CROC_STATUS_UNDECIDED 4
+
 // `CrocProblem*.kind`: start in the first phase, goal in the last.
 #define CROC_KIND_TRANSITION 0
 
@@ -543,8 +559,10 @@ uint32_t croc_variant_count(void);
 int32_t croc_variant_by_name(const char *name);
 
 // Copies the canonical name of variant `id` into `buffer` (`capacity`
-// bytes, NUL-terminated); returns the name's length, or 0 for an unknown
-// id or a buffer too small.
+// bytes, NUL-terminated) and returns the name's length without the NUL,
+// as `snprintf` does: a result `>= capacity` means nothing was written,
+// and a buffer of the result plus one bytes holds it (a null `buffer`
+// with `capacity` 0 asks for the length alone). 0 for an unknown id.
 //
 // # Safety
 // `buffer` is null or valid for `capacity` writes.
@@ -552,5 +570,15 @@ size_t croc_variant_name(uint32_t id, char *buffer, size_t capacity);
 
 // The default iteration budget per QP.
 uint32_t croc_default_max_iterations(void);
+
+// The word for a `CROC_STATUS_*` number (`"feasible"`, `"infeasible"`,
+// `"iteration_limit"`, `"numerical_error"`, `"undecided"`: the words of
+// the `croc` command and its JSON), NUL-terminated and static; `"unknown"`
+// for any other number.
+const char *croc_status_name(uint32_t status);
+
+// This library's version (`"0.1.0"`), NUL-terminated and static: the
+// croc-ffi crate's, which moves with the kernel's.
+const char *croc_version(void);
 
 #endif  /* CROC_H */

@@ -56,6 +56,18 @@ pub const CROC_MAX_CURVE_POINTS: usize = 7;
 // crate's constants); the kernel's values, checked here.
 const _: () = assert!(CROC_MAX_PHASES == MAX_PHASES && CROC_MAX_CURVE_POINTS == MAX_CURVE_POINTS);
 
+/// `CrocSolution*.status`: a feasible curve, optimal for its cost.
+pub const CROC_STATUS_FEASIBLE: u32 = 0;
+/// `CrocSolution*.status`: no curve exists; the certificate proves it.
+pub const CROC_STATUS_INFEASIBLE: u32 = 1;
+/// `CrocSolution*.status`: the iteration budget ran out first (no verdict).
+pub const CROC_STATUS_ITERATION_LIMIT: u32 = 2;
+/// `CrocSolution*.status`: numerical breakdown (no verdict).
+pub const CROC_STATUS_NUMERICAL_ERROR: u32 = 3;
+/// `CrocSolution*.status`: `CROC_FORMULATION_ADAPTIVE` ran out of budget
+/// with the curve feasible at the samples but not yet proved (no verdict).
+pub const CROC_STATUS_UNDECIDED: u32 = 4;
+
 /// `CrocProblem*.kind`: start in the first phase, goal in the last.
 pub const CROC_KIND_TRANSITION: u32 = 0;
 /// `CrocProblem*.kind`: one phase, end at rest at a free point.
@@ -701,14 +713,28 @@ fn kernel_problem<'a, F: Real>(
     })
 }
 
+/// The C ABI's number of a status (`CROC_STATUS_*`).
+pub fn status_code(status: Status) -> u32 {
+    match status {
+        Status::Feasible => CROC_STATUS_FEASIBLE,
+        Status::Infeasible => CROC_STATUS_INFEASIBLE,
+        Status::IterationLimit => CROC_STATUS_ITERATION_LIMIT,
+        Status::NumericalError => CROC_STATUS_NUMERICAL_ERROR,
+        Status::Undecided => CROC_STATUS_UNDECIDED,
+    }
+}
+
+/// Every status, in the order of its `CROC_STATUS_*` number.
+const STATUSES: [Status; 5] = [
+    Status::Feasible,
+    Status::Infeasible,
+    Status::IterationLimit,
+    Status::NumericalError,
+    Status::Undecided,
+];
+
 fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) {
-    out.status = match s.status {
-        Status::Feasible => 0,
-        Status::Infeasible => 1,
-        Status::IterationLimit => 2,
-        Status::NumericalError => 3,
-        Status::Undecided => 4,
-    };
+    out.status = status_code(s.status);
     out.y = s.y;
     out.duration = s.curve.t_max;
     out.point_count = s.curve.len;
@@ -862,8 +888,10 @@ pub unsafe extern "C" fn croc_variant_by_name(name: *const c_char) -> i32 {
 }
 
 /// Copies the canonical name of variant `id` into `buffer` (`capacity`
-/// bytes, NUL-terminated); returns the name's length, or 0 for an unknown
-/// id or a buffer too small.
+/// bytes, NUL-terminated) and returns the name's length without the NUL,
+/// as `snprintf` does: a result `>= capacity` means nothing was written,
+/// and a buffer of the result plus one bytes holds it (a null `buffer`
+/// with `capacity` 0 asks for the length alone). 0 for an unknown id.
 ///
 /// # Safety
 /// `buffer` is null or valid for `capacity` writes.
@@ -874,7 +902,7 @@ pub unsafe extern "C" fn croc_variant_name(id: u32, buffer: *mut c_char, capacit
     };
     let name = v.name().as_bytes();
     if buffer.is_null() || capacity <= name.len() {
-        return 0;
+        return name.len();
     }
     // SAFETY: `buffer` is valid for `capacity > name.len()` writes.
     let out = unsafe { core::slice::from_raw_parts_mut(buffer, capacity) };
@@ -888,4 +916,34 @@ pub unsafe extern "C" fn croc_variant_name(id: u32, buffer: *mut c_char, capacit
 #[no_mangle]
 pub extern "C" fn croc_default_max_iterations() -> u32 {
     u32::try_from(Settings::<f64>::new().max_iterations).unwrap_or(u32::MAX)
+}
+
+/// The word for a `CROC_STATUS_*` number (`"feasible"`, `"infeasible"`,
+/// `"iteration_limit"`, `"numerical_error"`, `"undecided"`: the words of
+/// the `croc` command and its JSON), NUL-terminated and static; `"unknown"`
+/// for any other number.
+#[no_mangle]
+pub extern "C" fn croc_status_name(status: u32) -> *const c_char {
+    let name = match STATUSES.iter().find(|s| status_code(**s) == status) {
+        Some(Status::Feasible) => c"feasible",
+        Some(Status::Infeasible) => c"infeasible",
+        Some(Status::IterationLimit) => c"iteration_limit",
+        Some(Status::NumericalError) => c"numerical_error",
+        Some(Status::Undecided) => c"undecided",
+        None => c"unknown",
+    };
+    name.as_ptr()
+}
+
+/// This library's version (`"0.1.0"`), NUL-terminated and static: the
+/// croc-ffi crate's, which moves with the kernel's.
+#[no_mangle]
+pub extern "C" fn croc_version() -> *const c_char {
+    const VERSION: &core::ffi::CStr = match core::ffi::CStr::from_bytes_with_nul(
+        concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes(),
+    ) {
+        Ok(v) => v,
+        Err(_) => c"unknown",
+    };
+    VERSION.as_ptr()
 }

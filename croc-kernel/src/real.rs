@@ -6,7 +6,7 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 /// A real number type the kernel computes with (`f32` or `f64`).
 ///
 /// The square root goes through `libm`, since `core` has no `sqrt` without
-/// std. `abs`, `max` and `min` are `core`'s own: they inline to a few
+/// std (on an Arm FPU, through its `vsqrt` instruction). `abs`, `max` and `min` are `core`'s own: they inline to a few
 /// instructions, where `libm::fmax` is an out-of-line call (a quarter of
 /// a transition's time went to it).
 pub trait Real:
@@ -120,9 +120,69 @@ impl_real!(
     f64,
     6.055_454_452_393_343e-6,
     1.490_116_119_384_765_7e-9,
-    libm::sqrt
+    sqrt_f64
 );
-impl_real!(f32, 3.452_669_8e-5, 3.452_67e-5, libm::sqrtf);
+impl_real!(f32, 3.452_669_8e-5, 3.452_67e-5, sqrt_f32);
+
+/// `sqrt` in f32: `libm`'s, except on an Arm FPU with the hard-float ABI,
+/// where it is the `vsqrt.f32` instruction. `libm` has no 32-bit Arm path
+/// and computes it in software (7% of the instructions of the firmware
+/// cases on a Cortex-M4F: `croc-ffi/qemu`); both are correctly rounded, so
+/// the bits are the same.
+#[inline(always)]
+fn sqrt_f32(x: f32) -> f32 {
+    #[cfg(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf"))]
+    {
+        // SAFETY: `croc_kernel_vsqrtf` below: an AAPCS-VFP function of one
+        // f32 in s0 returning s0, touching nothing else.
+        unsafe { croc_kernel_vsqrtf(x) }
+    }
+    #[cfg(not(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf")))]
+    {
+        libm::sqrtf(x)
+    }
+}
+
+// A function, not inline `asm!`: the compiler accepts single-precision
+// registers as asm operands only with double precision (`vfp2`), which a
+// Cortex-M4F's FPv4-SP lacks. Every Arm FPU (`fpregs`) has `vsqrt.f32`.
+#[cfg(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf"))]
+core::arch::global_asm!(
+    ".section .text.croc_kernel_vsqrtf,\"ax\",%progbits",
+    ".global croc_kernel_vsqrtf",
+    ".type croc_kernel_vsqrtf,%function",
+    ".thumb_func",
+    // The assembler of module-level asm is not told the target's FPU.
+    ".fpu fpv4-sp-d16",
+    "croc_kernel_vsqrtf:",
+    "    vsqrt.f32 s0, s0",
+    "    bx lr",
+);
+
+#[cfg(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf"))]
+extern "C" {
+    fn croc_kernel_vsqrtf(x: f32) -> f32;
+}
+
+/// `sqrt` in f64: `libm`'s, except on an Arm FPU with double precision
+/// (a Cortex-M7's FPv5-D16), where it is `vsqrt.f64` (see [`sqrt_f32`]).
+#[inline(always)]
+fn sqrt_f64(x: f64) -> f64 {
+    #[cfg(all(target_arch = "arm", target_feature = "vfp2"))]
+    {
+        let root: f64;
+        // SAFETY: a register-only instruction of double-precision FPUs.
+        unsafe {
+            core::arch::asm!("vsqrt.f64 {0}, {1}", out(dreg) root, in(dreg) x,
+                options(pure, nomem, nostack, preserves_flags));
+        }
+        root
+    }
+    #[cfg(not(all(target_arch = "arm", target_feature = "vfp2")))]
+    {
+        libm::sqrt(x)
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -12,6 +12,7 @@ use rand_chacha::ChaCha8Rng;
 
 pub mod crosscheck;
 pub mod fuzz;
+pub mod on_target;
 pub mod precision;
 pub mod rows;
 pub mod stance;

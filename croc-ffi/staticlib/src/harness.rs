@@ -208,7 +208,7 @@ fn capture<F: Real>(speed: F, static_variant: bool, s: &mut Storage<F>) -> i32 {
         let by_id = problem.with_variant(VariantId::C0Dc0Dc1Ddc1);
         solve(&by_id, &[F::ONE], &mut s.problem).map(|a| a.status)
     };
-    answer.map_or(-1, |status| status as i32)
+    answer.map_or(-1, |status| croc_ffi::status_code(status) as i32)
 }
 
 /// The QP alone: nearest point to `target` in the box `|x| <= 1`.
@@ -233,7 +233,7 @@ fn qp<F: Real>(target: [F; 3]) -> i32 {
         rhs: &rhs,
     };
     let s: QpSolution<F, 3, 4> = solve_qp(&identity, &linear, &dense, &Settings::new());
-    s.status as i32
+    croc_ffi::status_code(s.status) as i32
 }
 
 /// A walking-step query: the cones of `stances` (1 or 2 feet each) from
@@ -311,7 +311,7 @@ fn step<F: Real>(
             match solve(&problem, durations, &mut s.problem) {
                 Ok(answer) => {
                     if formulation == Formulation::Continuous && cost == Cost::None {
-                        status = answer.status as i32;
+                        status = croc_ffi::status_code(answer.status) as i32;
                     }
                     // Pieces are computed on demand: every phase's, once.
                     if answer.pieces().count() != answer.phase_count {

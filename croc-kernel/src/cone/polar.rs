@@ -296,11 +296,14 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     }
     // What a ray solved or polished to working precision is off by, and
     // how far off a ray may be and still need no polishing: far below the
-    // classification tolerance and the rows' accuracy (1e4 eps = 2.2e-12 in
-    // f64; in f32, 1e-3 of the tolerance is below rounding, so every new
-    // ray is polished).
+    // classification tolerance, so that no generator is classified
+    // differently than on the exact ray (1e4 eps = 2.2e-12 in f64; in f32,
+    // whose tolerance is only 290 eps, a sixteenth of it: 2.2e-6, 18 eps.
+    // A bound of 1e-3 of the tolerance, as f64's margin would have it, lies
+    // below f32's rounding and had every new ray polished: most of an f32
+    // cone's instructions on a Cortex-M4F).
     let exact = F::from_f64(8.0) * F::EPSILON;
-    let accurate = (F::from_f64(1e4) * F::EPSILON).min(F::from_f64(1e-3) * tol);
+    let accurate = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
     let mut len = 0;
     let mut inserted: u128 = 0;
     for &j in chosen.iter().take(r) {

@@ -523,6 +523,21 @@ pub struct Infeasibility<F> {
     pub residual: F,
     /// `sum u_j e_j`, recomputed (negative: no `y` exists).
     pub gap: F,
+    /// Layout only: see [`Present`].
+    pub(crate) present: Present,
+}
+
+/// A byte that is never zero, in every [`Infeasibility`]. Without it the
+/// largest niche of `Option<Infeasibility>` would be a [`RowKind`] byte,
+/// and `None` would be stored as an invalid kind (6), not as zero; with it
+/// (a larger niche, whose nearest free value is 0) `None` is zero bytes,
+/// so an empty [`Solution`], and the [`Workspace`] holding one, is all
+/// zeros and a `static` workspace lands in `.bss` (`croc-ffi/qemu`'s
+/// budgets check the firmware's `.data` stays empty).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub(crate) enum Present {
+    Yes = 1,
 }
 
 /// A curve piece on `[t_min, t_max]`, as ndcurves rebuilds it.

@@ -8,8 +8,8 @@ use super::assembly::{
 use super::refine::{solve_adaptive, Plan};
 use super::validate::validate;
 use super::{
-    curve_piece, rows_needed, Cost, Formulation, Infeasibility, Problem, ProblemError, RowKind,
-    RowOrigin, Solution, Status, Workspace, MAX_CERTIFICATE_ROWS,
+    curve_piece, rows_needed, Cost, Formulation, Infeasibility, Present, Problem, ProblemError,
+    RowKind, RowOrigin, Solution, Status, Workspace, MAX_CERTIFICATE_ROWS,
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
@@ -252,6 +252,7 @@ fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>(
         origins: [ws.origins().get(row).copied().unwrap_or_default(); MAX_CERTIFICATE_ROWS],
         residual,
         gap: ws.rhs().get(row).copied().unwrap_or(-F::ONE),
+        present: Present::Yes,
     }
 }
 
@@ -269,6 +270,7 @@ fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K: usize>(
         // Until recomputed: a certificate that cannot be evaluated does not check.
         residual: F::ONE,
         gap: F::ZERO,
+        present: Present::Yes,
     };
     for (slot, (j, u)) in cert.terms().enumerate() {
         if let (Some(r), Some(w), Some(o)) = (

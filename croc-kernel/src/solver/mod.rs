@@ -21,9 +21,18 @@ use crate::real::Real;
 
 /// How a solve ended: the one status a caller reads, from the QP as from
 /// a whole problem.
+///
+/// [`Status::NumericalError`] comes first, so that "no verdict" is the
+/// value zero: an answer that was never written (an empty
+/// [`crate::problem::Workspace`]) says so, and a workspace built by its
+/// `const fn new` is all zero bytes, which puts a `static` one in `.bss`
+/// rather than in `.data` copied from flash at start-up. The C ABI numbers
+/// statuses itself (`croc-ffi`), not by this order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[repr(C)]
 pub enum Status {
+    /// Breakdown (a non-finite value, a dependent active set): no verdict.
+    NumericalError,
     /// A point satisfying every row to the tolerance (for a problem: a
     /// feasible curve, optimal for its cost).
     Feasible,
@@ -32,13 +41,25 @@ pub enum Status {
     Infeasible,
     /// [`Settings::max_iterations`] ran out first: no verdict.
     IterationLimit,
-    /// Breakdown (a non-finite value, a dependent active set): no verdict.
-    NumericalError,
     /// Only from [`crate::problem::Formulation::Adaptive`]: its budget ran
     /// out with the curve feasible at the samples (necessary conditions)
     /// but not yet proved at every time (sufficient ones): no verdict,
     /// the sampled answer returned.
     Undecided,
+}
+
+impl Status {
+    /// The status as a word (`"feasible"`, `"iteration_limit"`, ...): what
+    /// the command, the JSON output, Python and C (`croc_status_name`) say.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Status::NumericalError => "numerical_error",
+            Status::Feasible => "feasible",
+            Status::Infeasible => "infeasible",
+            Status::IterationLimit => "iteration_limit",
+            Status::Undecided => "undecided",
+        }
+    }
 }
 
 /// Solver settings, given per call (a problem carries them in

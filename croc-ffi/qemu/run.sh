@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# The kernel on an emulated Cortex-M4F (QEMU mps2-an386, thumbv7em-none-eabihf):
+#
+#   bash croc-ffi/qemu/run.sh             build, run in QEMU, compare the answers
+#                                         with the host's, check croc-ffi/qemu/budgets
+#   bash croc-ffi/qemu/run.sh --install   the same, apt-get installing what is missing
+#   bash croc-ffi/qemu/run.sh --profile   also the PC-sampling profile, rewriting
+#                                         tests/results/TARGET_PROFILE.md
+#
+# The target's `core` is built from source (-Z build-std) by Debian's rustc-web
+# and cargo-web 1.96 with rust-web-src (rustup cannot download the target here),
+# in a CARGO_HOME of their own; QEMU runs with -icount shift=0, so every count
+# is the same on any machine under any load. Writes target/qemu/{host,target}.txt
+# and target/qemu/figures.md.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+install=false profile=false
+for arg in "$@"; do
+    case $arg in
+        --install) install=true ;;
+        --profile) profile=true ;;
+        *) echo "usage: $0 [--install] [--profile]" >&2; exit 2 ;;
+    esac
+done
+
+packages="rustc-web cargo-web rust-web-src qemu-system-arm binutils-arm-none-eabi"
+missing=$(for p in $packages; do dpkg -s "$p" > /dev/null 2>&1 || echo "$p"; done)
+if [ -n "$missing" ]; then
+    if ! $install; then
+        echo "missing Debian packages: $missing (run with --install, as root)" >&2
+        exit 1
+    fi
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $missing > /dev/null
+fi
+
+out=target/qemu
+mkdir -p "$out"
+target=thumbv7em-none-eabihf
+# Debian's toolchain, not rustup's shims on PATH.
+thumb_cargo() {
+    CARGO_HOME="${XDG_CACHE_HOME:-$HOME/.cache}/croc-thumbv7em-cargo" \
+    RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C linker-flavor=ld" \
+        /usr/bin/cargo build --release -q -Z build-std=core --target "$target" "$@"
+}
+qemu() {
+    timeout 600 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -icount shift=0 \
+        -nographic -monitor none -serial none \
+        -semihosting-config enable=on,target=native -kernel "$1"
+}
+
+echo "host: the answers of the cases in f32"
+cargo run --release -q --manifest-path croc-ffi/qemu/Cargo.toml --target-dir target/qemu-host > "$out/host.txt"
+
+echo "target: the image (croc-ffi/qemu) for $target"
+# One target directory for every thumb build: the `core` they build from
+# source is shared between those of one profile.
+thumb="$out/thumb"
+thumb_cargo --manifest-path croc-ffi/qemu/Cargo.toml --target-dir "$thumb"
+image="$thumb/$target/release/croc-qemu"
+qemu "$image" > "$out/target.txt" || { cat "$out/target.txt"; echo "the image failed in QEMU" >&2; exit 1; }
+
+# The answers: cones (a digest of every bit of their rows) and solves.
+grep -E '^(cone|answer) ' "$out/host.txt" > "$out/host.answers"
+grep -E '^(cone|answer) ' "$out/target.txt" > "$out/target.answers"
+if ! diff -u "$out/host.answers" "$out/target.answers"; then
+    echo "the target's answers differ from the host's" >&2; exit 1
+fi
+echo "target and host agree bit for bit on $(wc -l < "$out/host.answers") cones and answers"
+
+echo "sizes: the firmware example and the C library for $target"
+sizes="$out/sizes.txt"
+: > "$sizes"
+# Bytes of each kind of section in the object of crate $2 inside archive $1.
+section_sizes() {
+    local lib=$1 name=$2 label=$3 dir
+    dir=$(mktemp -d)
+    (cd "$dir" && ar x "$OLDPWD/$lib" && arm-none-eabi-size -A ./*"$name"*.o) | awk -v label="$label" '
+        $1 ~ /^\.text/ { text += $2 } $1 ~ /^\.rodata/ { rodata += $2 }
+        $1 ~ /^\.data/ { data += $2 } $1 ~ /^\.bss/ { bss += $2 }
+        END { printf "figure size/%s text=%d rodata=%d data=%d bss=%d\n", label, text, rodata, data, bss }' >> "$sizes"
+    rm -rf "$dir"
+}
+for features in "" contacts; do
+    thumb_cargo --manifest-path croc-ffi/firmware/Cargo.toml ${features:+--features $features} --target-dir "$thumb"
+    lib="$thumb/$target/release/libcroc_firmware.a"
+    section_sizes "$lib" croc_firmware "firmware/${features:-rows}"
+    # f32 all the way: a double-precision operation on this FPU is a call
+    # to the soft-float library (__aeabi_dadd, __aeabi_dmul, ...).
+    if arm-none-eabi-nm -u "$lib" 2> /dev/null | grep -E '__aeabi_(d[a-z]+|f2d|d2f)\b'; then
+        echo "double-precision arithmetic in the f32 firmware example (${features:-rows})" >&2; exit 1
+    fi
+done
+thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml --target-dir "$thumb"
+section_sizes "$thumb/$target/release/libcroc.a" croc "libcroc/everything"
+cat "$sizes"
+
+# Budgets: every line of croc-ffi/qemu/budgets names a figure that must have
+# been measured, and its limits.
+grep -hE '^figure ' "$out/target.txt" "$sizes" > "$out/figures.txt"
+awk '
+    NR == FNR {
+        key = $2
+        for (i = 3; i <= NF; i++) { split($i, kv, "="); got[key, kv[1]] = kv[2] }
+        seen[key] = 1
+        next
+    }
+    /^#/ || NF == 0 { next }
+    {
+        key = $1
+        if (!(key in seen)) { printf "budget %s: no such figure was measured\n", key; bad = 1; next }
+        for (i = 2; i <= NF; i++) {
+            split($i, kv, "<=")
+            if (!((key, kv[1]) in got)) { printf "budget %s: no %s measured\n", key, kv[1]; bad = 1 }
+            else if (got[key, kv[1]] + 0 > kv[2] + 0) {
+                printf "over budget: %s %s = %d > %d\n", key, kv[1], got[key, kv[1]], kv[2]; bad = 1
+            }
+        }
+        checked++
+    }
+    END { if (bad) exit 1; printf "%d budgets met\n", checked }
+' "$out/figures.txt" croc-ffi/qemu/budgets
+
+if $profile; then
+    echo "profile: PC samples of every measured call"
+    thumb_cargo --manifest-path croc-ffi/qemu/Cargo.toml --features profile --target-dir "$out/thumb-profile"
+    pimage="$out/thumb-profile/$target/release/croc-qemu"
+    qemu "$pimage" > "$out/profile.txt"
+    bash croc-ffi/qemu/profile.sh "$pimage" "$out/profile.txt" > tests/results/TARGET_PROFILE.md
+    echo "wrote tests/results/TARGET_PROFILE.md"
+fi

@@ -1,0 +1,312 @@
+//! The cases and what is printed of them, the same on the host and on the
+//! target: the answers (compared line by line between the two) and, where
+//! a [`Meter`] measures, what each call cost (checked against `budgets`).
+
+use core::fmt;
+
+use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces};
+use croc_kernel::problem::{
+    solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, Settings, State, Status,
+    Support, WrenchCone, MAX_PHASES,
+};
+use croc_kernel::variants::C0Dc0Dc1C1;
+use croc_kernel::Variant;
+
+/// Rows of the workspace (the walking step with its kinematics needs 742).
+pub const ROWS: usize = 1024;
+/// Rays of the cone workspace.
+pub const RAYS: usize = 512;
+/// Rows of one phase's cone.
+pub const CONE_ROWS: usize = 192;
+
+/// The workspace type of every solve here.
+pub type Workspace = croc_kernel::problem::Workspace<f32, ROWS>;
+
+/// One phase of a case: contacts (none: flight) and optional kinematics.
+pub struct CasePhase {
+    /// The stance; empty in flight.
+    pub contacts: &'static [Contact<'static, f32>],
+    /// `A c <= b`.
+    pub kinematics: Option<Kinematics<'static, f32>>,
+}
+
+/// A shipped scenario in f32, as `src/cases.rs` (generated) writes it.
+pub struct Case {
+    /// The scenario's file name without `.toml`.
+    pub name: &'static str,
+    /// Robot mass.
+    pub mass: f32,
+    /// Gravity.
+    pub gravity: [f32; 3],
+    /// The question.
+    pub kind: ProblemKind,
+    /// Start state.
+    pub start: State<f32>,
+    /// Goal state.
+    pub goal: State<f32>,
+    /// What to minimise.
+    pub cost: Cost<f32>,
+    /// How the curve becomes rows.
+    pub formulation: Formulation<f32>,
+    /// Subtracted from each normalised dynamic row.
+    pub margin: f32,
+    /// Componentwise velocity bound.
+    pub max_velocity: Option<f32>,
+    /// Componentwise acceleration bound.
+    pub max_acceleration: Option<f32>,
+    /// The phases.
+    pub phases: &'static [CasePhase],
+    /// The candidate durations, one per phase each.
+    pub durations: &'static [&'static [f32]],
+}
+
+/// What one measured call cost on the target.
+#[derive(Clone, Copy, Debug)]
+pub struct Figures {
+    /// Instructions retired, to the counter's resolution.
+    pub instructions: u32,
+    /// Peak stack below the caller's frame, bytes.
+    pub stack: u32,
+}
+
+/// Runs a call and says what it cost (nothing on the host).
+pub trait Meter {
+    /// `f()`, with its figures where they can be measured.
+    fn measure<R>(&mut self, f: impl FnOnce() -> R) -> (R, Option<Figures>);
+}
+
+/// Where lines go (semihosting on the target, stdout on the host).
+pub trait Out {
+    /// One line.
+    fn line(&mut self, args: fmt::Arguments<'_>);
+}
+
+/// Everything the cases run in: a firmware keeps these in `static`s.
+pub struct Memory {
+    /// The solver's workspace.
+    pub workspace: Workspace,
+    /// The double description's rays.
+    pub rays: ConeWorkspace<f32, RAYS>,
+    /// One cone per phase.
+    pub cones: [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+}
+
+impl Memory {
+    /// Empty.
+    pub const fn new() -> Self {
+        const EMPTY: HalfSpaces<f32, CONE_ROWS> = HalfSpaces::new();
+        Memory {
+            workspace: Workspace::new(),
+            rays: ConeWorkspace::new(),
+            cones: [EMPTY; MAX_PHASES],
+        }
+    }
+}
+
+/// Zeros for the cones' right-hand sides (contact cones have `h = 0`).
+static ZEROS: [f32; CONE_ROWS] = [0.0; CONE_ROWS];
+
+/// How a case is posed: as its scenario says, or in the firmware example's
+/// configuration (`croc-ffi/firmware`: no cost, no kinematics).
+#[derive(Clone, Copy)]
+struct Setup<'a> {
+    label: &'a str,
+    cost: Cost<f32>,
+    kinematics: bool,
+}
+
+/// The phases of `case` on `cones` (the first `case.phases.len()` in use).
+fn phases_of<'c>(
+    case: &'c Case,
+    cones: &'c [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+    setup: Setup<'_>,
+) -> [Phase<'c, f32>; MAX_PHASES] {
+    core::array::from_fn(|p| {
+        let rows = cones.get(p).map_or(&[][..], |c| c.rows());
+        let phase = case.phases.get(p);
+        Phase {
+            support: match phase {
+                Some(ph) if !ph.contacts.is_empty() => Support::Contact(WrenchCone {
+                    h_rows: rows,
+                    h_rhs: ZEROS.get(..rows.len()).unwrap_or(&[]),
+                }),
+                _ => Support::Flight,
+            },
+            kinematics: phase.and_then(|ph| ph.kinematics.filter(|_| setup.kinematics)),
+        }
+    })
+}
+
+/// The problem of `case` over `phases`.
+fn problem_of<'p, V>(
+    case: &Case,
+    variant: V,
+    phases: &'p [Phase<'p, f32>],
+    setup: Setup<'_>,
+) -> Problem<'p, f32, V> {
+    Problem {
+        mass: case.mass,
+        gravity: case.gravity,
+        kind: case.kind,
+        variant,
+        phases: phases.get(..case.phases.len()).unwrap_or(&[]),
+        start: case.start,
+        goal: case.goal,
+        formulation: case.formulation,
+        cost: setup.cost,
+        max_velocity: case.max_velocity,
+        max_acceleration: case.max_acceleration,
+        margin: case.margin,
+        region: None,
+        settings: Settings::new(),
+    }
+}
+
+/// Every contact phase's cone into `cones`; false if one is refused.
+fn compute_cones(
+    case: &Case,
+    rays: &mut ConeWorkspace<f32, RAYS>,
+    cones: &mut [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+) -> bool {
+    case.phases
+        .iter()
+        .zip(cones.iter_mut())
+        .all(|(phase, cone)| {
+            phase.contacts.is_empty() || wrench_cone(phase.contacts, rays, cone).is_ok()
+        })
+}
+
+/// FNV-1a over the bits of `values`: one number that differs when any bit
+/// of a cone differs between the host and the target.
+fn digest<'a>(values: impl Iterator<Item = &'a f32>) -> u64 {
+    values.fold(0xcbf2_9ce4_8422_2325, |h, v| {
+        v.to_bits()
+            .to_le_bytes()
+            .iter()
+            .fold(h, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3))
+    })
+}
+
+/// Runs the cases and prints their answers and figures.
+pub struct Runner<'m, M, O> {
+    /// Where the cases run.
+    pub memory: &'m mut Memory,
+    /// How calls are measured.
+    pub meter: M,
+    /// Where lines go.
+    pub out: O,
+}
+
+impl<M: Meter, O: Out> Runner<'_, M, O> {
+    fn figure(&mut self, name: fmt::Arguments<'_>, figures: Option<Figures>) {
+        if let Some(f) = figures {
+            self.out.line(format_args!(
+                "figure {name} instructions={} stack={}",
+                f.instructions, f.stack
+            ));
+        }
+    }
+
+    /// Every phase's cone, each measured alone and printed (its rows as a
+    /// digest of their bits); false if one is refused.
+    fn cones(&mut self, case: &Case) -> bool {
+        for (p, phase) in case.phases.iter().enumerate() {
+            if phase.contacts.is_empty() {
+                continue;
+            }
+            let Some(cone) = self.memory.cones.get_mut(p) else {
+                return false;
+            };
+            let rays = &mut self.memory.rays;
+            let (result, figures) = self
+                .meter
+                .measure(|| wrench_cone(phase.contacts, rays, cone).is_ok());
+            if !result {
+                self.out
+                    .line(format_args!("cone {} phase={p} refused", case.name));
+                return false;
+            }
+            self.out.line(format_args!(
+                "cone {} phase={p} rows={} dimension={} digest={:016x}",
+                case.name,
+                cone.rows().len(),
+                cone.dimension,
+                digest(cone.rows().iter().flatten())
+            ));
+            self.figure(format_args!("cone/{}/phase{p}", case.name), figures);
+        }
+        true
+    }
+
+    /// Solves `case` at every candidate duration from the cones
+    /// [`Self::cones`] left (figures `solve/...`), then at the first
+    /// candidate with the cones computed in the same call
+    /// (`end_to_end/...`: what a firmware given only contacts pays).
+    fn solve_case<V: Variant + Copy>(&mut self, case: &Case, variant: V, setup: Setup<'_>) {
+        let label = setup.label;
+        for (k, durations) in case.durations.iter().enumerate() {
+            let memory = &mut *self.memory;
+            let phases = phases_of(case, &memory.cones, setup);
+            let problem = problem_of(case, variant, &phases, setup);
+            let workspace = &mut memory.workspace;
+            let (answer, figures) = self.meter.measure(|| {
+                solve(&problem, durations, workspace)
+                    .map(|s| (s.status, s.y, s.rows, s.iterations))
+                    .ok()
+            });
+            match answer {
+                Some((status, y, rows, iterations)) => self.out.line(format_args!(
+                    "answer {label} durations={k} {} y=[{:e}, {:e}, {:e}] bits=[{:08x} {:08x} {:08x}] rows={rows} iterations={iterations}",
+                    status.name(),
+                    y[0], y[1], y[2],
+                    y[0].to_bits(), y[1].to_bits(), y[2].to_bits(),
+                )),
+                None => self
+                    .out
+                    .line(format_args!("answer {label} durations={k} input error")),
+            }
+            self.figure(format_args!("solve/{label}/{k}"), figures);
+        }
+        let Some(durations) = case.durations.first() else {
+            return;
+        };
+        let memory = &mut *self.memory;
+        let (status, figures) = self.meter.measure(|| {
+            if !compute_cones(case, &mut memory.rays, &mut memory.cones) {
+                return None;
+            }
+            let phases = phases_of(case, &memory.cones, setup);
+            let problem = problem_of(case, variant, &phases, setup);
+            solve(&problem, durations, &mut memory.workspace)
+                .ok()
+                .map(|s| s.status)
+        });
+        self.out.line(format_args!(
+            "answer {label} end_to_end durations=0 {}",
+            status.map_or("error", Status::name)
+        ));
+        self.figure(format_args!("end_to_end/{label}/0"), figures);
+    }
+
+    /// One shipped scenario: its cones, its solves, end to end; the
+    /// walking step also in the firmware example's configuration.
+    pub fn run<V: Variant + Copy>(&mut self, case: &Case, variant: V) {
+        if !self.cones(case) {
+            return;
+        }
+        let setup = Setup {
+            label: case.name,
+            cost: case.cost,
+            kinematics: true,
+        };
+        self.solve_case(case, variant, setup);
+        if case.name == "walking_step" {
+            let firmware = Setup {
+                label: "walking_step_firmware",
+                cost: Cost::None,
+                kinematics: false,
+            };
+            self.solve_case(case, C0Dc0Dc1C1, firmware);
+        }
+    }
+}

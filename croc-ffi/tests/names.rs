@@ -1,0 +1,69 @@
+//! The C ABI's words and numbers: status names as the kernel (and so the
+//! command) spells them, variant names with `snprintf`'s length rule, the
+//! version.
+
+use std::ffi::CStr;
+
+use croc_ffi::{
+    croc_status_name, croc_variant_count, croc_variant_name, croc_version, status_code,
+};
+use croc_kernel::problem::Status;
+use croc_kernel::VariantId;
+
+fn text(p: *const std::ffi::c_char) -> String {
+    // SAFETY: the functions return static NUL-terminated strings.
+    unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
+}
+
+#[test]
+fn every_status_has_the_kernels_name_and_its_own_number() {
+    let all = [
+        Status::Feasible,
+        Status::Infeasible,
+        Status::IterationLimit,
+        Status::NumericalError,
+        Status::Undecided,
+    ];
+    let mut numbers: Vec<u32> = all.iter().map(|s| status_code(*s)).collect();
+    for s in all {
+        assert_eq!(text(croc_status_name(status_code(s))), s.name());
+    }
+    numbers.sort_unstable();
+    numbers.dedup();
+    assert_eq!(numbers, [0, 1, 2, 3, 4]);
+    assert_eq!(text(croc_status_name(5)), "unknown");
+    assert_eq!(text(croc_status_name(u32::MAX)), "unknown");
+}
+
+#[test]
+fn a_variant_name_says_the_length_it_needs() {
+    let name = VariantId::ALL[0].name();
+    // SAFETY: a null buffer of capacity 0, and buffers of their length.
+    unsafe {
+        assert_eq!(croc_variant_name(0, std::ptr::null_mut(), 0), name.len());
+        let mut short = vec![0x55 as std::ffi::c_char; name.len()];
+        assert_eq!(
+            croc_variant_name(0, short.as_mut_ptr(), short.len()),
+            name.len()
+        );
+        assert!(
+            short.iter().all(|c| *c == 0x55),
+            "a short buffer is left alone"
+        );
+        let mut fits = vec![0 as std::ffi::c_char; name.len() + 1];
+        assert_eq!(
+            croc_variant_name(0, fits.as_mut_ptr(), fits.len()),
+            name.len()
+        );
+        assert_eq!(text(fits.as_ptr()), name);
+        assert_eq!(
+            croc_variant_name(croc_variant_count(), fits.as_mut_ptr(), fits.len()),
+            0
+        );
+    }
+}
+
+#[test]
+fn the_version_is_the_crates() {
+    assert_eq!(text(croc_version()), env!("CARGO_PKG_VERSION"));
+}
