@@ -713,3 +713,105 @@ fn two_feet_tilted_apart_have_their_cone() {
         "admits a wrench {worst} outside the contacts' cone"
     );
 }
+
+/// Stances whose contact points are one rectangle lined up with their
+/// pyramids (two feet side by side, a foot given as its corners, with
+/// points inside) take the closed form (no ray of the double description)
+/// and give the general algorithm's cone on the same generators; so do
+/// staggered feet through the double description on their hull, on
+/// slopes to 45 degrees.
+#[test]
+fn a_stance_whose_hull_is_a_lined_up_rectangle_has_the_closed_form() {
+    let mut rng = rng(21);
+    let mut ws: Box<ConeWorkspace<f64, 4096>> = Box::default();
+    let mut general: Box<HalfSpaces<f64, 1024>> = Box::default();
+    for case in 0..200 {
+        let tilt = if case < 3 {
+            0.0
+        } else {
+            rng.gen_range(0.0..std::f64::consts::FRAC_PI_4)
+        };
+        let heading = rng.gen_range(0.0..std::f64::consts::TAU);
+        let n = [
+            tilt.sin() * heading.cos(),
+            tilt.sin() * heading.sin(),
+            tilt.cos(),
+        ];
+        // The pyramids' tangents (docs/MATH.md section 3): t1 = n x e_y.
+        let t1 = {
+            let v = [-n[2], 0.0, n[0]];
+            let l = (v[0] * v[0] + v[2] * v[2]).sqrt();
+            v.map(|x| x / l)
+        };
+        let t2 = [
+            n[1] * t1[2] - n[2] * t1[1],
+            n[2] * t1[0] - n[0] * t1[2],
+            n[0] * t1[1] - n[1] * t1[0],
+        ];
+        let at = |o: [f64; 3], a: f64, b: f64| [0, 1, 2].map(|k| o[k] + a * t1[k] + b * t2[k]);
+        let origin = [
+            rng.gen_range(-0.5..0.5),
+            rng.gen_range(-0.5..0.5),
+            rng.gen_range(0.0..0.3),
+        ];
+        let (length, width) = (rng.gen_range(0.05..0.3), rng.gen_range(0.05..0.2));
+        let gap = rng.gen_range(0.0..0.3);
+        let mu = rng.gen_range(0.2..1.0);
+        let feet = [-1.0, 1.0].map(|side| Contact::Rectangle {
+            center: at(origin, 0.0, side * (width + gap) / 2.0),
+            orientation: Orientation::Normal(n),
+            length,
+            width,
+            mu,
+        });
+        let (hl, hw) = (length / 2.0, width / 2.0);
+        let corners = [
+            at(origin, -hl, -hw),
+            at(origin, hl, -hw),
+            at(origin, hl, hw),
+            at(origin, -hl, hw),
+            at(origin, 0.3 * hl, -0.2 * hw),
+        ];
+        let points = [Contact::Points {
+            points: &corners,
+            normal: n,
+            mu,
+        }];
+        // One foot half a length ahead: a hexagonal hull, the double
+        // description (whose hull once dropped a corner on such slopes:
+        // corners' x a rounding apart sorted the wrong way).
+        let staggered = [-1.0, 1.0].map(|side| Contact::Rectangle {
+            center: at(origin, side * length / 4.0, side * (width + gap) / 2.0),
+            orientation: Orientation::Normal(n),
+            length,
+            width,
+            mu,
+        });
+        for (stance, closed_form) in [
+            (&feet[..], true),
+            (&points[..], true),
+            (&staggered[..], false),
+        ] {
+            let fast = facets(stance);
+            if closed_form {
+                assert_eq!(fast.peak_rays, 0, "case {case}: not the closed form");
+            }
+            let g = generators(&contact_points(stance).unwrap());
+            croc_kernel::cone::cone_facets(g.as_slice(), &mut ws, &mut general).unwrap();
+            assert_eq!(fast.rows().len(), general.rows().len(), "case {case}");
+            for row in fast.rows() {
+                let nearest = general
+                    .rows()
+                    .iter()
+                    .map(|g| {
+                        g.iter()
+                            .zip(row)
+                            .map(|(a, b)| (a - b).abs())
+                            .fold(0.0, f64::max)
+                    })
+                    .fold(f64::MAX, f64::min);
+                assert!(nearest < 1e-9, "case {case}: row {row:?} off by {nearest}");
+            }
+        }
+    }
+}

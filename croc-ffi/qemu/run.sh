@@ -69,6 +69,15 @@ if ! diff -u "$out/host.answers" "$out/target.answers"; then
     echo "the target's answers differ from the host's" >&2; exit 1
 fi
 echo "target and host agree bit for bit on $(wc -l < "$out/host.answers") cones and answers"
+# The C ABI answers as the Rust API does, bit for bit.
+awk '
+    $3 == "end_to_end" { rust[$2] = $5 " " $6 " " $7 " " $8 }
+    $3 == "c_abi" { c[$2] = $5 " " $6 " " $7 " " $8 }
+    END {
+        for (k in c) { n++; if (!(k in rust) || rust[k] != c[k]) { printf "%s: C ABI %s, Rust %s\n", k, c[k], rust[k]; bad = 1 } }
+        if (bad || n == 0) exit 1
+        printf "the C ABI answers as the Rust API on %d cases\n", n
+    }' "$out/target.answers" || { echo "the C ABI and the Rust API disagree" >&2; exit 1; }
 
 echo "sizes: the firmware example and the C library for $target"
 sizes="$out/sizes.txt"
@@ -83,15 +92,22 @@ section_sizes() {
         END { printf "figure size/%s text=%d rodata=%d data=%d bss=%d\n", label, text, rodata, data, bss }' >> "$sizes"
     rm -rf "$dir"
 }
-for features in "" contacts; do
-    thumb_cargo --manifest-path croc-ffi/firmware/Cargo.toml ${features:+--features $features} --target-dir "$thumb"
+# The firmware example at its own opt-level ("s": small) and at the
+# image's (2: fast), rows given and cones from contacts.
+for opt in s 2; do
+  for features in "" contacts; do
+    label="firmware/${features:-rows}"
+    if [ "$opt" = 2 ]; then label="$label/o2"; fi
+    # (Each build replaces the archive, which is measured before the next.)
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=$opt thumb_cargo --manifest-path croc-ffi/firmware/Cargo.toml ${features:+--features $features} --target-dir "$thumb"
     lib="$thumb/$target/release/libcroc_firmware.a"
-    section_sizes "$lib" croc_firmware "firmware/${features:-rows}"
+    section_sizes "$lib" croc_firmware "$label"
     # f32 all the way: a double-precision operation on this FPU is a call
     # to the soft-float library (__aeabi_dadd, __aeabi_dmul, ...).
     if arm-none-eabi-nm -u "$lib" 2> /dev/null | grep -E '__aeabi_(d[a-z]+|f2d|d2f)\b'; then
-        echo "double-precision arithmetic in the f32 firmware example (${features:-rows})" >&2; exit 1
+        echo "double-precision arithmetic in the f32 firmware example ($label)" >&2; exit 1
     fi
+  done
 done
 thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml --target-dir "$thumb"
 section_sizes "$thumb/$target/release/libcroc.a" croc "libcroc/everything"

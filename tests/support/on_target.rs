@@ -142,8 +142,39 @@ fn case(name: &str, s: &Scenario) -> Result<String, String> {
     Ok(out)
 }
 
-/// The whole generated file, from the scenarios under `root`.
+/// The whole generated file, from the scenarios under `root`, formatted
+/// by rustfmt as `cargo fmt` would (the image's crate is checked with it).
 pub fn render(root: &std::path::Path) -> Result<String, String> {
+    rustfmt(&unformatted(root)?)
+}
+
+/// `code` through `rustfmt --edition 2021` (standard input to output).
+fn rustfmt(code: &str) -> Result<String, String> {
+    use std::io::Write as _;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new("rustfmt")
+        .args(["--edition", "2021"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot run rustfmt: {e}"))?;
+    child
+        .stdin
+        .take()
+        .ok_or("rustfmt has no standard input")?
+        .write_all(code.as_bytes())
+        .map_err(|e| format!("cannot write to rustfmt: {e}"))?;
+    let out = child
+        .wait_with_output()
+        .map_err(|e| format!("rustfmt failed: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("rustfmt: {}", String::from_utf8_lossy(&out.stderr)));
+    }
+    String::from_utf8(out.stdout).map_err(|e| format!("rustfmt wrote no text: {e}"))
+}
+
+fn unformatted(root: &std::path::Path) -> Result<String, String> {
     let mut statics = String::new();
     let mut calls = String::new();
     for name in SCENARIOS {

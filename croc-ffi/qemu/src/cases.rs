@@ -14,8 +14,20 @@ pub static WALKING_STEP: Case = Case {
     mass: 50.0,
     gravity: [0.0, 0.0, -9.81],
     kind: ProblemKind::Transition,
-    start: State { c: [0.0, 0.0, 0.8], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
-    goal: State { c: [0.15, 0.0, 0.8], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
+    start: State {
+        c: [0.0, 0.0, 0.8],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
+    goal: State {
+        c: [0.15, 0.0, 0.8],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
     cost: Cost::Acceleration,
     formulation: Formulation::Continuous,
     margin: 0.0,
@@ -23,16 +35,61 @@ pub static WALKING_STEP: Case = Case {
     max_acceleration: None,
     phases: &[
         CasePhase {
-            contacts: &[Contact::Rectangle { center: [0.0, 0.1, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }, Contact::Rectangle { center: [0.0, -0.1, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }],
-            kinematics: Some(Kinematics { rows: &[[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]], rhs: &[0.9, -0.6] }),
+            contacts: &[
+                Contact::Rectangle {
+                    center: [0.0, 0.1, 0.0],
+                    orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+                    length: 0.2172,
+                    width: 0.138,
+                    mu: 0.5,
+                },
+                Contact::Rectangle {
+                    center: [0.0, -0.1, 0.0],
+                    orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+                    length: 0.2172,
+                    width: 0.138,
+                    mu: 0.5,
+                },
+            ],
+            kinematics: Some(Kinematics {
+                rows: &[[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]],
+                rhs: &[0.9, -0.6],
+            }),
         },
         CasePhase {
-            contacts: &[Contact::Rectangle { center: [0.0, 0.1, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }],
-            kinematics: Some(Kinematics { rows: &[[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]], rhs: &[0.9, -0.6] }),
+            contacts: &[Contact::Rectangle {
+                center: [0.0, 0.1, 0.0],
+                orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+                length: 0.2172,
+                width: 0.138,
+                mu: 0.5,
+            }],
+            kinematics: Some(Kinematics {
+                rows: &[[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]],
+                rhs: &[0.9, -0.6],
+            }),
         },
         CasePhase {
-            contacts: &[Contact::Rectangle { center: [0.0, 0.1, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }, Contact::Rectangle { center: [0.3, -0.1, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }],
-            kinematics: Some(Kinematics { rows: &[[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]], rhs: &[0.9, -0.6] }),
+            contacts: &[
+                Contact::Rectangle {
+                    center: [0.0, 0.1, 0.0],
+                    orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+                    length: 0.2172,
+                    width: 0.138,
+                    mu: 0.5,
+                },
+                Contact::Rectangle {
+                    center: [0.3, -0.1, 0.0],
+                    orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+                    length: 0.2172,
+                    width: 0.138,
+                    mu: 0.5,
+                },
+            ],
+            kinematics: Some(Kinematics {
+                rows: &[[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]],
+                rhs: &[0.9, -0.6],
+            }),
         },
     ],
     durations: &[&[0.3, 0.3, 0.3], &[0.6, 0.6, 0.6], &[0.8, 0.8, 0.8]],
@@ -44,19 +101,35 @@ pub static ZERO_STEP_CAPTURABLE: Case = Case {
     mass: 50.0,
     gravity: [0.0, 0.0, -9.81],
     kind: ProblemKind::ZeroStep,
-    start: State { c: [0.0, 0.0, 0.8], dc: [0.1, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
-    goal: State { c: [0.0, 0.0, 0.0], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
+    start: State {
+        c: [0.0, 0.0, 0.8],
+        dc: [0.1, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
+    goal: State {
+        c: [0.0, 0.0, 0.0],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
     cost: Cost::Acceleration,
     formulation: Formulation::Continuous,
     margin: 0.0,
     max_velocity: None,
     max_acceleration: None,
-    phases: &[
-        CasePhase {
-            contacts: &[Contact::Rectangle { center: [0.0, 0.0, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }],
-            kinematics: None,
-        },
-    ],
+    phases: &[CasePhase {
+        contacts: &[Contact::Rectangle {
+            center: [0.0, 0.0, 0.0],
+            orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+            length: 0.2172,
+            width: 0.138,
+            mu: 0.5,
+        }],
+        kinematics: None,
+    }],
     durations: &[&[0.5], &[1.0], &[1.5]],
 };
 
@@ -66,19 +139,35 @@ pub static ZERO_STEP_TOO_FAST: Case = Case {
     mass: 50.0,
     gravity: [0.0, 0.0, -9.81],
     kind: ProblemKind::ZeroStep,
-    start: State { c: [0.0, 0.0, 0.8], dc: [1.5, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
-    goal: State { c: [0.0, 0.0, 0.0], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
+    start: State {
+        c: [0.0, 0.0, 0.8],
+        dc: [1.5, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
+    goal: State {
+        c: [0.0, 0.0, 0.0],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
     cost: Cost::Acceleration,
     formulation: Formulation::Continuous,
     margin: 0.0,
     max_velocity: None,
     max_acceleration: None,
-    phases: &[
-        CasePhase {
-            contacts: &[Contact::Rectangle { center: [0.0, 0.0, 0.0], orientation: Orientation::Normal([0.0, 0.0, 1.0]), length: 0.2172, width: 0.138, mu: 0.5 }],
-            kinematics: None,
-        },
-    ],
+    phases: &[CasePhase {
+        contacts: &[Contact::Rectangle {
+            center: [0.0, 0.0, 0.0],
+            orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+            length: 0.2172,
+            width: 0.138,
+            mu: 0.5,
+        }],
+        kinematics: None,
+    }],
     durations: &[&[0.5], &[1.0], &[1.5], &[2.0]],
 };
 
@@ -88,19 +177,33 @@ pub static STANDING_ON_A_POINT: Case = Case {
     mass: 50.0,
     gravity: [0.0, 0.0, -9.81],
     kind: ProblemKind::ZeroStep,
-    start: State { c: [0.1, 0.1, 0.8], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
-    goal: State { c: [0.0, 0.0, 0.0], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
+    start: State {
+        c: [0.1, 0.1, 0.8],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
+    goal: State {
+        c: [0.0, 0.0, 0.0],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
     cost: Cost::Acceleration,
     formulation: Formulation::Continuous,
     margin: 0.0,
     max_velocity: None,
     max_acceleration: None,
-    phases: &[
-        CasePhase {
-            contacts: &[Contact::Points { points: &[[0.1, 0.1, 0.0]], normal: [0.0, 0.0, 1.0], mu: 0.5 }],
-            kinematics: None,
-        },
-    ],
+    phases: &[CasePhase {
+        contacts: &[Contact::Points {
+            points: &[[0.1, 0.1, 0.0]],
+            normal: [0.0, 0.0, 1.0],
+            mu: 0.5,
+        }],
+        kinematics: None,
+    }],
     durations: &[&[0.5], &[1.0]],
 };
 
@@ -110,19 +213,29 @@ pub static FLIGHT_ARC: Case = Case {
     mass: 50.0,
     gravity: [0.0, 0.0, -9.81],
     kind: ProblemKind::Transition,
-    start: State { c: [0.0, 0.0, 1.0], dc: [1.2, 0.0, 2.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
-    goal: State { c: [0.0, 0.0, 0.0], dc: [0.0, 0.0, 0.0], ddc: [0.0, 0.0, 0.0], dddc: [0.0, 0.0, 0.0], l: [0.0, 0.0, 0.0] },
+    start: State {
+        c: [0.0, 0.0, 1.0],
+        dc: [1.2, 0.0, 2.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
+    goal: State {
+        c: [0.0, 0.0, 0.0],
+        dc: [0.0, 0.0, 0.0],
+        ddc: [0.0, 0.0, 0.0],
+        dddc: [0.0, 0.0, 0.0],
+        l: [0.0, 0.0, 0.0],
+    },
     cost: Cost::None,
     formulation: Formulation::Continuous,
     margin: 0.0,
     max_velocity: None,
     max_acceleration: None,
-    phases: &[
-        CasePhase {
-            contacts: &[],
-            kinematics: None,
-        },
-    ],
+    phases: &[CasePhase {
+        contacts: &[],
+        kinematics: None,
+    }],
     durations: &[&[0.4]],
 };
 

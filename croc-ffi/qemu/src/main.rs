@@ -7,6 +7,7 @@
 #![cfg_attr(target_os = "none", no_std, no_main)]
 
 #[rustfmt::skip] // generated
+mod c_abi;
 mod cases;
 mod run;
 #[cfg(target_os = "none")]
@@ -14,12 +15,12 @@ mod target;
 
 #[cfg(not(target_os = "none"))]
 fn main() {
-    use run::{Figures, Memory, Meter, Out, Runner};
+    use run::{Call, Figures, Memory, Meter, Out, Runner};
 
     /// The host measures nothing: its lines are the answers alone.
     struct Unmeasured;
     impl Meter for Unmeasured {
-        fn measure<R>(&mut self, f: impl FnOnce() -> R) -> (R, Option<Figures>) {
+        fn measure<R>(&mut self, _: Call, f: impl FnOnce() -> R) -> (R, Option<Figures>) {
             (f(), None)
         }
     }

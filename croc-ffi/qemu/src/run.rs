@@ -6,11 +6,13 @@ use core::fmt;
 
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces};
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, Settings, State, Status,
-    Support, WrenchCone, MAX_PHASES,
+    solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, Settings, State, Support,
+    WrenchCone, MAX_PHASES,
 };
 use croc_kernel::variants::C0Dc0Dc1C1;
 use croc_kernel::Variant;
+
+use crate::c_abi;
 
 /// Rows of the workspace (the walking step with its kinematics needs 742).
 pub const ROWS: usize = 1024;
@@ -69,10 +71,38 @@ pub struct Figures {
     pub stack: u32,
 }
 
+/// What kind of call is measured (the profile is split by it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    /// One stance's cone.
+    Cone,
+    /// A solve from given cone rows.
+    Solve,
+    /// The cones and a solve in one call.
+    EndToEnd,
+}
+
+// Read by the target's profile build only.
+#[cfg_attr(not(all(target_os = "none", feature = "profile")), allow(dead_code))]
+impl Call {
+    /// Every kind, in the order of their numbers.
+    pub const ALL: [Call; 3] = [Call::Cone, Call::Solve, Call::EndToEnd];
+
+    /// The name a profile gives it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Call::Cone => "cone",
+            Call::Solve => "solve",
+            Call::EndToEnd => "end_to_end",
+        }
+    }
+}
+
 /// Runs a call and says what it cost (nothing on the host).
 pub trait Meter {
-    /// `f()`, with its figures where they can be measured.
-    fn measure<R>(&mut self, f: impl FnOnce() -> R) -> (R, Option<Figures>);
+    /// `f()`, a call of kind `call`, with its figures where they can be
+    /// measured.
+    fn measure<R>(&mut self, call: Call, f: impl FnOnce() -> R) -> (R, Option<Figures>);
 }
 
 /// Where lines go (semihosting on the target, stdout on the host).
@@ -89,6 +119,8 @@ pub struct Memory {
     pub rays: ConeWorkspace<f32, RAYS>,
     /// One cone per phase.
     pub cones: [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+    /// A C ABI solver's memory.
+    pub c_solver: c_abi::SolverMemory,
 }
 
 impl Memory {
@@ -99,6 +131,7 @@ impl Memory {
             workspace: Workspace::new(),
             rays: ConeWorkspace::new(),
             cones: [EMPTY; MAX_PHASES],
+            c_solver: c_abi::SolverMemory::uninit(),
         }
     }
 }
@@ -218,9 +251,9 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                 return false;
             };
             let rays = &mut self.memory.rays;
-            let (result, figures) = self
-                .meter
-                .measure(|| wrench_cone(phase.contacts, rays, cone).is_ok());
+            let (result, figures) = self.meter.measure(Call::Cone, || {
+                wrench_cone(phase.contacts, rays, cone).is_ok()
+            });
             if !result {
                 self.out
                     .line(format_args!("cone {} phase={p} refused", case.name));
@@ -249,7 +282,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             let phases = phases_of(case, &memory.cones, setup);
             let problem = problem_of(case, variant, &phases, setup);
             let workspace = &mut memory.workspace;
-            let (answer, figures) = self.meter.measure(|| {
+            let (answer, figures) = self.meter.measure(Call::Solve, || {
                 solve(&problem, durations, workspace)
                     .map(|s| (s.status, s.y, s.rows, s.iterations))
                     .ok()
@@ -271,7 +304,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             return;
         };
         let memory = &mut *self.memory;
-        let (status, figures) = self.meter.measure(|| {
+        let (status, figures) = self.meter.measure(Call::EndToEnd, || {
             if !compute_cones(case, &mut memory.rays, &mut memory.cones) {
                 return None;
             }
@@ -279,17 +312,62 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             let problem = problem_of(case, variant, &phases, setup);
             solve(&problem, durations, &mut memory.workspace)
                 .ok()
-                .map(|s| s.status)
+                .map(|s| (s.status, s.y))
         });
-        self.out.line(format_args!(
-            "answer {label} end_to_end durations=0 {}",
-            status.map_or("error", Status::name)
-        ));
+        match status {
+            Some((status, y)) => self.out.line(format_args!(
+                "answer {label} end_to_end durations=0 {} bits=[{:08x} {:08x} {:08x}]",
+                status.name(),
+                y[0].to_bits(),
+                y[1].to_bits(),
+                y[2].to_bits(),
+            )),
+            None => self
+                .out
+                .line(format_args!("answer {label} end_to_end durations=0 error")),
+        }
         self.figure(format_args!("end_to_end/{label}/0"), figures);
     }
 
-    /// One shipped scenario: its cones, its solves, end to end; the
-    /// walking step also in the firmware example's configuration.
+    /// `case` at its first candidate through the C ABI (`c_abi/...`):
+    /// contacts in, the variant by name; the status and free point must be
+    /// the Rust call's (`end_to_end`) on both machines.
+    fn through_c(&mut self, case: &Case, variant: &str) {
+        let mut inputs = c_abi::Inputs::new();
+        let (Some(solver), Some(problem), Some(durations)) = (
+            c_abi::solver(&mut self.memory.c_solver),
+            inputs.pose(case, variant),
+            case.durations.first(),
+        ) else {
+            self.out
+                .line(format_args!("answer {} c_abi not posed", case.name));
+            return;
+        };
+        let (answer, figures) = self
+            .meter
+            .measure(Call::EndToEnd, || c_abi::solve(solver, &problem, durations));
+        match answer {
+            Some((status, y)) => self.out.line(format_args!(
+                "answer {} c_abi durations=0 {} bits=[{:08x} {:08x} {:08x}]",
+                case.name,
+                // SAFETY: a static NUL-terminated string.
+                unsafe { core::ffi::CStr::from_ptr(croc_ffi::croc_status_name(status)) }
+                    .to_str()
+                    .unwrap_or("?"),
+                y[0].to_bits(),
+                y[1].to_bits(),
+                y[2].to_bits(),
+            )),
+            None => self
+                .out
+                .line(format_args!("answer {} c_abi error", case.name)),
+        }
+        self.figure(format_args!("c_abi/{}/0", case.name), figures);
+    }
+
+    /// One shipped scenario: its cones, its solves, end to end, through the
+    /// C ABI; the walking step also in the firmware example's
+    /// configuration.
     pub fn run<V: Variant + Copy>(&mut self, case: &Case, variant: V) {
         if !self.cones(case) {
             return;
@@ -300,6 +378,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             kinematics: true,
         };
         self.solve_case(case, variant, setup);
+        self.through_c(case, variant.info().name);
         if case.name == "walking_step" {
             let firmware = Setup {
                 label: "walking_step_firmware",

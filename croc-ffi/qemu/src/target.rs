@@ -18,7 +18,7 @@ use core::ptr::{addr_of_mut, read_volatile, write_volatile};
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 
-use crate::run::{Figures, Memory, Meter, Out, Runner};
+use crate::run::{Call, Figures, Memory, Meter, Out, Runner};
 
 const SYST_CSR: *mut u32 = 0xE000_E010 as *mut u32;
 const SYST_RVR: *mut u32 = 0xE000_E014 as *mut u32;
@@ -117,7 +117,7 @@ fn stack_pointer() -> usize {
 
 impl Meter for Counted {
     #[inline(never)]
-    fn measure<R>(&mut self, f: impl FnOnce() -> R) -> (R, Option<Figures>) {
+    fn measure<R>(&mut self, _: Call, f: impl FnOnce() -> R) -> (R, Option<Figures>) {
         let top = stack_pointer() & !3;
         let bottom = top - STACK_WINDOW;
         // SAFETY: the window is below the stack pointer, free stack that
@@ -182,15 +182,15 @@ fn main() -> ! {
 
 /// PC sampling: every measured call of the cases runs with SysTick
 /// interrupting each [`SAMPLE_TICKS`] ticks; the handler records the
-/// program counter the exception stacked. Printed as `pc <address>
-/// <samples>` lines, most sampled first.
+/// program counter the exception stacked, tagged with the kind of call
+/// ([`Call`]). Printed as `pc <call> <address> <samples>` lines.
 #[cfg(feature = "profile")]
 mod profile {
     use core::ptr::{addr_of, addr_of_mut, write_volatile};
 
     use cortex_m_semihosting::hprintln;
 
-    use super::{Figures, Memory, Meter, Out, Runner};
+    use super::{Call, Figures, Memory, Meter, Out, Runner};
     use super::{ENABLE_PROCESSOR_CLOCK, RELOAD_MAX, SYST_CSR, SYST_CVR, SYST_RVR, TICKINT};
 
     /// One sample per 25 ticks: about every 1,000 instructions.
@@ -199,6 +199,10 @@ mod profile {
 
     static mut SAMPLES: [u32; CAPACITY] = [0; CAPACITY];
     static mut TAKEN: usize = 0;
+    /// The kind of the call being sampled, in the top bits of each sample
+    /// (addresses of the image are below 4 MiB).
+    static mut TAG: u32 = 0;
+    const TAG_SHIFT: u32 = 28;
 
     /// Called by the SysTick handler with the exception frame (r0-r3,
     /// r12, lr, pc, xpsr): the interrupted pc is its seventh word.
@@ -207,7 +211,7 @@ mod profile {
         // SAFETY: the handler passes the stacked frame; SAMPLES and TAKEN
         // are touched only here while sampling runs.
         unsafe {
-            let pc = frame.add(6).read_volatile();
+            let pc = frame.add(6).read_volatile() | *addr_of!(TAG);
             let taken = &mut *addr_of_mut!(TAKEN);
             if let Some(slot) = (*addr_of_mut!(SAMPLES)).get_mut(*taken) {
                 *slot = pc;
@@ -231,9 +235,12 @@ mod profile {
     /// Samples inside each measured call only.
     struct Sampled;
     impl Meter for Sampled {
-        fn measure<R>(&mut self, f: impl FnOnce() -> R) -> (R, Option<Figures>) {
-            // SAFETY: SysTick's registers.
+        fn measure<R>(&mut self, call: Call, f: impl FnOnce() -> R) -> (R, Option<Figures>) {
+            let number = Call::ALL.iter().position(|c| *c == call).unwrap_or(0) as u32;
+            // SAFETY: SysTick's registers; TAG is read only by the handler,
+            // which is not enabled yet.
             unsafe {
+                *addr_of_mut!(TAG) = number << TAG_SHIFT;
                 write_volatile(SYST_RVR, SAMPLE_TICKS - 1);
                 write_volatile(SYST_CVR, 0);
                 write_volatile(SYST_CSR, ENABLE_PROCESSOR_CLOCK | TICKINT);
@@ -267,9 +274,12 @@ mod profile {
         hprintln!("samples {} every {} ticks", samples.len(), SAMPLE_TICKS);
         samples.sort_unstable();
         let mut rest = &samples[..];
-        while let Some(&pc) = rest.first() {
-            let n = rest.iter().take_while(|&&p| p == pc).count();
-            hprintln!("pc {:08x} {}", pc, n);
+        while let Some(&sample) = rest.first() {
+            let n = rest.iter().take_while(|&&p| p == sample).count();
+            let call = Call::ALL
+                .get((sample >> TAG_SHIFT) as usize)
+                .map_or("?", |c| c.name());
+            hprintln!("pc {} {:08x} {}", call, sample & ((1 << TAG_SHIFT) - 1), n);
             rest = rest.get(n..).unwrap_or(&[]);
         }
     }

@@ -395,6 +395,81 @@ pub(crate) fn hull_vertices<F: Real>(points: &ContactPoints<F>) -> u32 {
     keep
 }
 
+/// The stance as one rectangle lined up with its friction pyramids, when
+/// it is one: every point of one normal and friction, the hull of their
+/// positions ([`hull_vertices`]) four coplanar points at the corners of a
+/// box along the tangents `t1, t2` of the normal. Two feet side by side
+/// and a foot given as its corners are such stances; their cone is then
+/// the closed form's ([`super::rectangle_cone`]) instead of a double
+/// description's (interior points and points on an edge generate nothing
+/// new, so the hull's corners give the whole cone).
+pub(crate) fn lined_up_rectangle<F: Real>(
+    points: &ContactPoints<F>,
+    hull: u32,
+) -> Option<Contact<'static, F>> {
+    let all = points.as_slice();
+    let &(_, n, mu) = all.first()?;
+    if hull.count_ones() != 4 || all.iter().any(|(_, nj, muj)| *nj != n || *muj != mu) {
+        return None;
+    }
+    let (t1, t2) = tangents(n);
+    // The corners in the plane's coordinates (x along t1, y along t2) and
+    // their heights along n.
+    let mut corners = [[F::ZERO; 3]; 4];
+    let mut size = F::ONE;
+    let mut k = 0;
+    for (i, (p, _, _)) in all.iter().enumerate() {
+        if hull & point_bit(i) != 0 {
+            *corners.get_mut(k)? = [dot3(*p, t1), dot3(*p, t2), dot3(*p, n)];
+            size = size.max(norm3(*p));
+            k += 1;
+        }
+    }
+    let [first, ..] = corners;
+    let (mut low, mut high) = (first, first);
+    for c in &corners {
+        for ((l, h), v) in low.iter_mut().zip(high.iter_mut()).zip(c) {
+            (*l, *h) = (l.min(*v), h.max(*v));
+        }
+    }
+    // Rounding of coordinates of this size, as the hull judges it.
+    let tolerance = F::from_f64(64.0) * F::EPSILON * size;
+    let at = |v: F, bound: F| !greater((v - bound).abs(), tolerance);
+    let [x0, y0, h0] = low;
+    let [x1, y1, h1] = high;
+    if greater(h1 - h0, tolerance) {
+        return None;
+    }
+    // Each corner of the box exactly once.
+    let mut seen = 0u8;
+    for [x, y, _] in corners {
+        let bit = match ((at(x, x0), at(x, x1)), (at(y, y0), at(y, y1))) {
+            ((true, false), (true, false)) => 1,
+            ((true, false), (false, true)) => 2,
+            ((false, true), (true, false)) => 4,
+            ((false, true), (false, true)) => 8,
+            _ => return None,
+        };
+        seen |= bit;
+    }
+    if seen != 15 {
+        return None;
+    }
+    let half = F::from_f64(0.5);
+    let (x, y, h) = ((x0 + x1) * half, (y0 + y1) * half, (h0 + h1) * half);
+    let center = core::array::from_fn(|i| {
+        let part = |v: [F; 3]| v.get(i).copied().unwrap_or(F::ZERO);
+        x * part(t1) + y * part(t2) + h * part(n)
+    });
+    Some(Contact::Rectangle {
+        center,
+        orientation: Orientation::Normal(n),
+        length: x1 - x0,
+        width: y1 - y0,
+        mu,
+    })
+}
+
 /// Bit `i` of a set of points (none past [`MAX_POINTS`]).
 fn point_bit(i: usize) -> u32 {
     u32::try_from(i)
@@ -445,7 +520,12 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
         all.get(usize::from(i))
             .map(|(p, _, _)| (dot3(*p, t1), dot3(*p, t2)))
     };
-    // Insertion sort by (x, y): a few dozen points at most.
+    // Insertion sort by (x, y), x equal to within rounding counting as
+    // equal: a few dozen points at most. The chain below starts and ends
+    // at the first and last point, which must be corners; sorted on exact
+    // x, a point inside an edge across x (two feet side by side on a
+    // slope, their corners' x a rounding apart) could come first and a
+    // true corner be dropped.
     for k in 1..at.len() {
         let mut j = k;
         while j > 0 {
@@ -455,7 +535,8 @@ fn planar_hull<F: Real>(all: &[([F; 3], [F; 3], F)], kind: u32, n: [F; 3]) -> u3
             let (Some(a), Some(b)) = (xy(*a), xy(*b)) else {
                 break;
             };
-            if a.0 < b.0 || (a.0 == b.0 && a.1 <= b.1) {
+            let same_x = !greater((a.0 - b.0).abs(), tolerance);
+            if (!same_x && a.0 < b.0) || (same_x && a.1 <= b.1) {
                 break;
             }
             if let Some([a, b]) = at.get_mut(j - 1..=j) {

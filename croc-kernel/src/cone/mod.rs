@@ -148,8 +148,26 @@ impl core::fmt::Display for ConeError {
 
 impl core::error::Error for ConeError {}
 
+/// The closed-form cone of `rectangle` into `out`, if it is lined up with
+/// its pyramids and its rows hold every generator of the stance; false
+/// (nothing decided) otherwise. A frame of its own, so that its rows are
+/// not on the double description's stack.
+#[inline(never)]
+fn closed_form<F: Real, const ROWS: usize>(
+    rectangle: &Contact<'_, F>,
+    generators: &contact::Generators<F>,
+    out: &mut HalfSpaces<F, ROWS>,
+) -> Result<bool, ConeError> {
+    let Ok(Some(rows)) = rectangle_cone(rectangle) else {
+        return Ok(false);
+    };
+    out.set_facets(&rows, 6)?;
+    Ok(polar::verify(out.rows(), generators.as_slice()).is_ok())
+}
+
 /// The rows `H w_full <= 0` of the contact wrench cone of `contacts`: the
-/// closed form for a single lined-up rectangle, the double description
+/// closed form for a single lined-up rectangle, or for contacts whose
+/// points make one (two feet side by side), the double description
 /// otherwise. Both paths accept exactly the stances [`contact_points`]
 /// accepts (a rectangle too small for its distance from the origin has
 /// coinciding corners, [`ConeError::DuplicatePoint`], either way).
@@ -165,16 +183,29 @@ pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     } = workspace;
     contact::list_points(contacts, points)?;
     contact::list_generators(points, generators);
-    if let [single] = contacts {
-        if let Some(rows) = rectangle_cone(single)? {
-            out.set_facets(&rows, 6)?;
-            return polar::verify(out.rows(), generators.as_slice());
+    // One rectangle lined up with its pyramids, given as such or made by
+    // the points of several contacts (two feet side by side): the closed
+    // form, if its rows hold every generator.
+    let hull = match contacts {
+        [single @ Contact::Rectangle { .. }] => {
+            if closed_form(single, generators, out)? {
+                return Ok(());
+            }
+            contact::hull_vertices(points)
         }
-    }
+        _ => {
+            let hull = contact::hull_vertices(points);
+            if let Some(rectangle) = contact::lined_up_rectangle(points, hull) {
+                if closed_form(&rectangle, generators, out)? {
+                    return Ok(());
+                }
+            }
+            hull
+        }
+    };
     // The double description on the generators of the points that can
     // generate something new, its rows checked against every generator.
-    let keep = contact::hull_vertices(points);
-    let front = contact::front_generators(generators, keep);
+    let front = contact::front_generators(generators, hull);
     let all = generators.as_slice();
     polar::facets(all.get(..front).unwrap_or(all), dd, out)?;
     if front < all.len() {

@@ -295,15 +295,24 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         };
     }
     // What a ray solved or polished to working precision is off by, and
-    // how far off a ray may be and still need no polishing: far below the
-    // classification tolerance, so that no generator is classified
-    // differently than on the exact ray (1e4 eps = 2.2e-12 in f64; in f32,
-    // whose tolerance is only 290 eps, a sixteenth of it: 2.2e-6, 18 eps.
-    // A bound of 1e-3 of the tolerance, as f64's margin would have it, lies
-    // below f32's rounding and had every new ray polished: most of an f32
-    // cone's instructions on a Cortex-M4F).
+    // how far off a ray may be and still need no polishing: well below the
+    // classification tolerance, so that a generator is classified
+    // differently than on the exact ray only within a quarter of the
+    // tolerance of its edge (which the tolerance itself blurs), and the
+    // rows are checked against every generator in the end. 1e4 eps =
+    // 2.2e-12 in f64. In f32, whose tolerance is only 290 eps, a quarter of
+    // it: 8.6e-6, 72 eps. A bound of 1e-3 of the tolerance, as f64's margin
+    // would have it, lies below f32's rounding; even a sixteenth had 104 of
+    // the 127 new rays of two staggered feet polished (6 at a quarter), the
+    // most of an f32 cone's instructions on a Cortex-M4F.
     let exact = F::from_f64(8.0) * F::EPSILON;
-    let accurate = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
+    let accurate = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(4.0));
+    // The rows themselves are polished past a sixteenth of the tolerance
+    // (2.2e-6 in f32): in f32 a problem's certificate is checked on them,
+    // and rows off by a quarter of the tolerance cost a verdict in 10^4
+    // random f32 problems (`tests/f32_verdicts.rs --ignored`). So the 38
+    // rows of two staggered feet are polished, not their 127 rays.
+    let final_accuracy = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
     let mut len = 0;
     let mut inserted: u128 = 0;
     for &j in chosen.iter().take(r) {
@@ -522,7 +531,14 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     }
 
     // Back to 6-D: facets, then the pairs confining the span.
-    for ray in ws.rays.iter().take(len) {
+    let coords = coords.get(..m).unwrap_or(&[]);
+    for ((ray, tight), error) in ws.rays.iter().zip(&ws.tight).zip(&ws.error).take(len) {
+        let polished = if greater(*error, final_accuracy) {
+            polish(ray, *tight, coords, r, inserted)
+        } else {
+            None
+        };
+        let ray = polished.as_ref().unwrap_or(ray);
         let mut h = [F::ZERO; 6];
         for (k, q) in basis.iter().enumerate().take(r) {
             let c = ray.get(k).copied().unwrap_or(F::ZERO);

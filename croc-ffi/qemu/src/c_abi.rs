@@ -1,0 +1,210 @@
+//! The cases through the C ABI (`croc_solve_f32`), as a C firmware calls
+//! it: contacts in, the cones computed inside, the variant chosen by name
+//! at run time.
+
+use core::mem::MaybeUninit;
+
+use croc_ffi::{
+    croc_solve_f32, croc_solver_init_f32, croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo,
+    CrocPhase, CrocProblem, CrocSolution, CrocSolverF32, CrocState, CROC_CONTACT_POINT,
+    CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_COST_ACCELERATION,
+    CROC_COST_DISTANCE, CROC_COST_NONE, CROC_FORMULATION_CONTINUOUS,
+    CROC_KIND_ONE_STEP, CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP, CROC_MAX_CONTACTS,
+    CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
+};
+use croc_kernel::cone::{Contact, Orientation};
+use croc_kernel::problem::{Cost, Formulation, ProblemKind, State, MAX_PHASES};
+
+use crate::run::Case;
+
+/// A C solver's memory (`croc_solver_bytes_f32` bytes, aligned).
+pub type SolverMemory = MaybeUninit<CrocSolverF32>;
+
+/// The C problem of `case`, its phases and contacts in `phases` and
+/// `contacts`; `None` for what the cases here do not pose through C.
+fn problem<'a>(
+    case: &Case,
+    variant: &str,
+    phases: &'a mut [CrocPhase<f32>; MAX_PHASES],
+    contacts: &'a mut [[CrocContact<f32>; CROC_MAX_CONTACTS]; MAX_PHASES],
+) -> Option<CrocProblem<f32>> {
+    let mut name = [0u8; 64];
+    name.get_mut(..variant.len())?.copy_from_slice(variant.as_bytes());
+    // SAFETY: `name` is NUL-terminated (its last bytes stay zero).
+    let id = unsafe { croc_variant_by_name(name.as_ptr().cast()) };
+    let variant = u32::try_from(id).ok()?;
+    let empty = CrocContact {
+        kind: CROC_CONTACT_POINT,
+        position: [0.0; 3],
+        normal: [0.0; 3],
+        rotation: [[0.0; 3]; 3],
+        length: 0.0,
+        width: 0.0,
+        mu: 0.0,
+    };
+    for ((phase, slots), spec) in phases.iter_mut().zip(contacts.iter_mut()).zip(case.phases) {
+        let mut count = 0;
+        for contact in spec.contacts {
+            let mut put = |c: CrocContact<f32>| -> Option<()> {
+                *slots.get_mut(count)? = c;
+                count += 1;
+                Some(())
+            };
+            match *contact {
+                Contact::Point { position, normal, mu } => put(CrocContact { position, normal, mu, ..empty })?,
+                Contact::Points { points, normal, mu } => {
+                    for &position in points {
+                        put(CrocContact { position, normal, mu, ..empty })?;
+                    }
+                }
+                Contact::Rectangle { center, orientation, length, width, mu } => {
+                    let (kind, normal, rotation) = match orientation {
+                        Orientation::Normal(n) => (CROC_CONTACT_RECTANGLE, n, [[0.0; 3]; 3]),
+                        Orientation::Rotation(r) => (CROC_CONTACT_RECTANGLE_ROTATED, [0.0; 3], r),
+                    };
+                    put(CrocContact { kind, position: center, normal, rotation, length, width, mu })?;
+                }
+            }
+        }
+        let (rows, rhs, kinematic_count) = spec
+            .kinematics
+            .map_or((core::ptr::null(), core::ptr::null(), 0), |k| {
+                (k.rows.as_ptr(), k.rhs.as_ptr(), k.rows.len())
+            });
+        *phase = CrocPhase {
+            support: if count == 0 { CROC_SUPPORT_FLIGHT } else { CROC_SUPPORT_CONTACTS },
+            contacts: slots.as_ptr(),
+            contact_count: count,
+            cone_rows: core::ptr::null(),
+            cone_rhs: core::ptr::null(),
+            cone_count: 0,
+            kinematic_rows: rows,
+            kinematic_rhs: rhs,
+            kinematic_count,
+        };
+    }
+    let state = |s: &State<f32>| CrocState { c: s.c, dc: s.dc, ddc: s.ddc, dddc: s.dddc };
+    let cost = match case.cost {
+        Cost::None => CROC_COST_NONE,
+        Cost::Acceleration => CROC_COST_ACCELERATION,
+        Cost::Distance => CROC_COST_DISTANCE,
+        _ => return None,
+    };
+    if case.formulation != Formulation::Continuous
+        || case.max_velocity.is_some()
+        || case.max_acceleration.is_some()
+    {
+        return None;
+    }
+    Some(CrocProblem {
+        mass: case.mass,
+        gravity: case.gravity,
+        kind: match case.kind {
+            ProblemKind::Transition => CROC_KIND_TRANSITION,
+            ProblemKind::ZeroStep => CROC_KIND_ZERO_STEP,
+            ProblemKind::OneStep => CROC_KIND_ONE_STEP,
+        },
+        variant,
+        phases: phases.as_ptr(),
+        phase_count: case.phases.len(),
+        start: state(&case.start),
+        goal: state(&case.goal),
+        formulation: CROC_FORMULATION_CONTINUOUS,
+        points_per_phase: 0,
+        time_step: 0.0,
+        subdivisions: 0,
+        elevation: 0,
+        max_rows: 0,
+        max_rounds: 0,
+        cost,
+        end_target: [0.0; 3],
+        max_velocity: 0.0,
+        max_acceleration: 0.0,
+        margin: case.margin,
+        has_region: false,
+        region_min: [0.0; 3],
+        region_max: [0.0; 3],
+        max_iterations: croc_ffi::croc_default_max_iterations(),
+        tolerance: 0.0,
+    })
+}
+
+/// A C solver laid out in `memory` (once).
+pub fn solver(memory: &mut SolverMemory) -> Option<&mut CrocSolverF32> {
+    // SAFETY: `memory` is valid for its size and aligned for a solver.
+    let solver = unsafe {
+        croc_solver_init_f32(memory.as_mut_ptr().cast(), core::mem::size_of::<SolverMemory>())
+    };
+    // SAFETY: a non-null result points into `memory`, borrowed mutably here.
+    unsafe { solver.as_mut() }
+}
+
+/// What a C caller fills in before a solve: phases and their contacts.
+pub struct Inputs {
+    phases: [CrocPhase<f32>; MAX_PHASES],
+    contacts: [[CrocContact<f32>; CROC_MAX_CONTACTS]; MAX_PHASES],
+}
+
+impl Inputs {
+    /// Empty.
+    pub fn new() -> Self {
+        let contact = CrocContact {
+            kind: CROC_CONTACT_POINT,
+            position: [0.0; 3],
+            normal: [0.0; 3],
+            rotation: [[0.0; 3]; 3],
+            length: 0.0,
+            width: 0.0,
+            mu: 0.0,
+        };
+        let phase = CrocPhase {
+            support: CROC_SUPPORT_FLIGHT,
+            contacts: core::ptr::null(),
+            contact_count: 0,
+            cone_rows: core::ptr::null(),
+            cone_rhs: core::ptr::null(),
+            cone_count: 0,
+            kinematic_rows: core::ptr::null(),
+            kinematic_rhs: core::ptr::null(),
+            kinematic_count: 0,
+        };
+        Inputs {
+            phases: [phase; MAX_PHASES],
+            contacts: [[contact; CROC_MAX_CONTACTS]; MAX_PHASES],
+        }
+    }
+
+    /// The C problem of `case` over the variant named `variant`, its
+    /// phases here; `None` for what the cases do not pose through C.
+    pub fn pose(&mut self, case: &Case, variant: &str) -> Option<CrocProblem<f32>> {
+        problem(case, variant, &mut self.phases, &mut self.contacts)
+    }
+}
+
+/// `problem` at `durations` through `croc_solve_f32`, as a C firmware
+/// calls it: the status and the free point, or `None` on an error.
+pub fn solve(
+    solver: &mut CrocSolverF32,
+    problem: &CrocProblem<f32>,
+    durations: &[f32],
+) -> Option<(u32, [f32; 3])> {
+    let mut out = MaybeUninit::<CrocSolution<f32>>::uninit();
+    let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
+    // SAFETY: every pointer is valid for what it describes, `durations`
+    // for one duration per phase.
+    let code = unsafe {
+        croc_solve_f32(
+            solver,
+            problem,
+            durations.as_ptr(),
+            out.as_mut_ptr(),
+            error.as_mut_ptr(),
+        )
+    };
+    if code != CrocError::Ok || durations.len() != problem.phase_count {
+        return None;
+    }
+    // SAFETY: written by a successful solve.
+    let out = unsafe { out.assume_init() };
+    Some((out.status, out.y))
+}
