@@ -329,12 +329,36 @@ typedef struct {
 // f32 answer.
 typedef CrocSolution_f32 CrocSolutionF32;
 
-// Which input an error is about: `what` names it (a NUL-terminated copy of
-// the kernel's name, e.g. `"start.c"`), `index` the phase (or contact).
+// Which input an error is about.
+//
+// `what` names it by its path in the C problem, NUL-terminated:
+// - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
+//   `.normal`, `.position`, `.rotation` or `.size` (length or width);
+//   nothing more for a non-finite number (`index` is `p * 256 + c`);
+// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
+//   `"max_velocity"`, `"max_acceleration"`, `"time_step"`, `"tolerance"`,
+//   `"end_target"`, `"region_min"`, `"region_max"` (`index`: the axis of
+//   an empty region), `"start.c"`, `"start.dc"`, `"start.ddc"`,
+//   `"start.dddc"`, `"goal.c"` ... `"goal.dddc"`, `"kind"`, `"variant"`,
+//   `"formulation"`, `"cost"`;
+// - per phase (`index`: the phase): `"support"`, `"contacts"`,
+//   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
+//   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
+//   of space), `"phases"` (`index`: the count given or found);
+// - `"durations"` (`index`: the first non-positive one), `"sampling"`
+//   (the formulation's parameter: `points_per_phase`, `time_step`,
+//   `subdivisions`, `elevation` or `max_rounds`);
+// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
+//   constraint name such as `"end_vel"`, or `"end_target"`,
+//   `"robust_margin"`, `"angular_momentum"` (`index`: the variant);
+// - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
+//   problem needs, against `CROC_MAX_ROWS`);
+// - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
 typedef struct {
   // The code also returned.
   CrocError code;
-  // Phase (for contact errors: phase * 256 + contact), or 0.
+  // Which one: a phase, a contact (`phase * 256 + contact`), an axis, a
+  // count or the rows needed, as `what` says; 0 when none applies.
   uint32_t index;
   // The input at fault, NUL-terminated (empty when none applies).
   char what[32];

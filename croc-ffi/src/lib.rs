@@ -153,14 +153,38 @@ pub enum CrocError {
     Cone = 10,
 }
 
-/// Which input an error is about: `what` names it (a NUL-terminated copy of
-/// the kernel's name, e.g. `"start.c"`), `index` the phase (or contact).
+/// Which input an error is about.
+///
+/// `what` names it by its path in the C problem, NUL-terminated:
+/// - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
+///   `.normal`, `.position`, `.rotation` or `.size` (length or width);
+///   nothing more for a non-finite number (`index` is `p * 256 + c`);
+/// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
+///   `"max_velocity"`, `"max_acceleration"`, `"time_step"`, `"tolerance"`,
+///   `"end_target"`, `"region_min"`, `"region_max"` (`index`: the axis of
+///   an empty region), `"start.c"`, `"start.dc"`, `"start.ddc"`,
+///   `"start.dddc"`, `"goal.c"` ... `"goal.dddc"`, `"kind"`, `"variant"`,
+///   `"formulation"`, `"cost"`;
+/// - per phase (`index`: the phase): `"support"`, `"contacts"`,
+///   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
+///   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
+///   of space), `"phases"` (`index`: the count given or found);
+/// - `"durations"` (`index`: the first non-positive one), `"sampling"`
+///   (the formulation's parameter: `points_per_phase`, `time_step`,
+///   `subdivisions`, `elevation` or `max_rounds`);
+/// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
+///   constraint name such as `"end_vel"`, or `"end_target"`,
+///   `"robust_margin"`, `"angular_momentum"` (`index`: the variant);
+/// - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
+///   problem needs, against `CROC_MAX_ROWS`);
+/// - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct CrocErrorInfo {
     /// The code also returned.
     pub code: CrocError,
-    /// Phase (for contact errors: phase * 256 + contact), or 0.
+    /// Which one: a phase, a contact (`phase * 256 + contact`), an axis, a
+    /// count or the rows needed, as `what` says; 0 when none applies.
     pub index: u32,
     /// The input at fault, NUL-terminated (empty when none applies).
     pub what: [c_char; 32],
@@ -442,11 +466,25 @@ fn info(code: CrocError, index: usize, what: &str) -> CrocErrorInfo {
     out
 }
 
+/// The C name of a field the kernel names (`CrocProblem*`'s, where they
+/// differ from the kernel's `Problem`).
+fn c_field(kernel: &'static str) -> &'static str {
+    match kernel {
+        "settings.tolerance" => "tolerance",
+        "cost.end_target" => "end_target",
+        "region.min" => "region_min",
+        "region.max" => "region_max",
+        "kinematics.b" => "kinematic_rhs",
+        "cone.h" => "cone_rhs",
+        other => other,
+    }
+}
+
 fn problem_error(e: &ProblemError) -> CrocErrorInfo {
     use CrocError as E;
     match *e {
-        ProblemError::NonFinite(what) => info(E::NonFinite, 0, what),
-        ProblemError::OutOfRange { what, .. } => info(E::OutOfRange, 0, what),
+        ProblemError::NonFinite(what) => info(E::NonFinite, 0, c_field(what)),
+        ProblemError::OutOfRange { what, .. } => info(E::OutOfRange, 0, c_field(what)),
         ProblemError::NonPositiveMass => info(E::OutOfRange, 0, "mass"),
         ProblemError::NonPositiveDuration(i) => info(E::OutOfRange, i, "durations"),
         ProblemError::NoPhase => info(E::BadCount, 0, "phases"),
@@ -458,7 +496,7 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         }
         ProblemError::RowLengthMismatch(i) => info(E::BadCount, i, "cone"),
         ProblemError::BadSampling => info(E::OutOfRange, 0, "sampling"),
-        ProblemError::NonPositiveBound(what) => info(E::OutOfRange, 0, what),
+        ProblemError::NonPositiveBound(what) => info(E::OutOfRange, 0, c_field(what)),
         ProblemError::NoDurations => info(E::BadCount, 0, "durations"),
         ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
         ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
@@ -472,19 +510,64 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
     }
 }
 
+/// `what` for contact `contact` of phase `phase`: its path in the C
+/// problem, `phases[p].contacts[c]`, and the field at fault (`.mu`,
+/// `.normal`, `.position`, `.rotation`, `.size` for length or width; none
+/// when the kernel does not say which, as for a non-finite number).
+fn contact_info(code: CrocError, phase: usize, contact: usize, field: &str) -> CrocErrorInfo {
+    /// The `what` buffer as a `fmt::Write` (a name too long is cut short).
+    struct Name {
+        bytes: [c_char; 32],
+        len: usize,
+    }
+    impl core::fmt::Write for Name {
+        fn write_str(&mut self, s: &str) -> core::fmt::Result {
+            for b in s.bytes() {
+                // The last byte stays 0.
+                if let Some(slot) = self.bytes.get_mut(self.len).filter(|_| self.len < 31) {
+                    *slot = b as c_char;
+                    self.len += 1;
+                }
+            }
+            Ok(())
+        }
+    }
+    let mut name = Name {
+        bytes: [0; 32],
+        len: 0,
+    };
+    let _ = core::fmt::write(
+        &mut name,
+        format_args!("phases[{phase}].contacts[{contact}]{field}"),
+    );
+    CrocErrorInfo {
+        code,
+        index: u32::try_from(phase.saturating_mul(256).saturating_add(contact)).unwrap_or(u32::MAX),
+        what: name.bytes,
+    }
+}
+
 fn cone_error(phase: usize, e: &ConeError) -> CrocErrorInfo {
     use CrocError as E;
-    let at = |contact: usize| phase.saturating_mul(256).saturating_add(contact);
+    let bad = |contact, field| contact_info(E::BadContact, phase, contact, field);
     match *e {
-        ConeError::NonFinite { contact } => info(E::NonFinite, at(contact), "contact"),
-        ConeError::OutOfRange { contact, what } => info(E::OutOfRange, at(contact), what),
+        ConeError::NonFinite { contact } => contact_info(E::NonFinite, phase, contact, ""),
+        ConeError::OutOfRange { contact, what } => {
+            let field = match what {
+                "mu" => ".mu",
+                "size" => ".size",
+                _ => ".position",
+            };
+            contact_info(E::OutOfRange, phase, contact, field)
+        }
         ConeError::NoContact => info(E::BadCount, phase, "contacts"),
-        ConeError::ZeroNormal { contact }
-        | ConeError::NonUnitNormal { contact }
-        | ConeError::NonPositiveFriction { contact }
-        | ConeError::NonPositiveSize { contact }
-        | ConeError::NotARotation { contact }
-        | ConeError::DuplicatePoint { contact } => info(E::BadContact, at(contact), "contact"),
+        ConeError::ZeroNormal { contact } | ConeError::NonUnitNormal { contact } => {
+            bad(contact, ".normal")
+        }
+        ConeError::NonPositiveFriction { contact } => bad(contact, ".mu"),
+        ConeError::NonPositiveSize { contact } => bad(contact, ".size"),
+        ConeError::NotARotation { contact } => bad(contact, ".rotation"),
+        ConeError::DuplicatePoint { contact } => bad(contact, ".position"),
         ConeError::TooManyPoints { .. } => info(E::BadCount, phase, "contacts"),
         _ => info(E::Cone, phase, "cone"),
     }
