@@ -6,9 +6,10 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 /// A real number type the kernel computes with (`f32` or `f64`).
 ///
 /// The square root goes through `libm`, since `core` has no `sqrt` without
-/// std (on an Arm FPU, through its `vsqrt` instruction). `abs`, `max` and `min` are `core`'s own: they inline to a few
-/// instructions, where `libm::fmax` is an out-of-line call (a quarter of
-/// a transition's time went to it).
+/// std (on an Arm FPU, through its `vsqrt` instruction). `abs`, `max` and
+/// `min` are `core`'s own: they inline to a few instructions, where
+/// `libm::fmax` is an out-of-line call (a quarter of a transition's time
+/// went to it).
 pub trait Real:
     Copy
     + Default

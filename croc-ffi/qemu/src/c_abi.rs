@@ -20,6 +20,30 @@ use crate::run::Case;
 /// A C solver's memory (`croc_solver_bytes_f32` bytes, aligned).
 pub type SolverMemory = MaybeUninit<CrocSolverF32>;
 
+/// An unused contact slot.
+const NO_CONTACT: CrocContact<f32> = CrocContact {
+    kind: CROC_CONTACT_POINT,
+    position: [0.0; 3],
+    normal: [0.0; 3],
+    rotation: [[0.0; 3]; 3],
+    length: 0.0,
+    width: 0.0,
+    mu: 0.0,
+};
+
+/// An unused phase slot.
+const NO_PHASE: CrocPhase<f32> = CrocPhase {
+    support: CROC_SUPPORT_FLIGHT,
+    contacts: core::ptr::null(),
+    contact_count: 0,
+    cone_rows: core::ptr::null(),
+    cone_rhs: core::ptr::null(),
+    cone_count: 0,
+    kinematic_rows: core::ptr::null(),
+    kinematic_rhs: core::ptr::null(),
+    kinematic_count: 0,
+};
+
 /// The C problem of `case`, its phases and contacts in `phases` and
 /// `contacts`; `None` for what the cases here do not pose through C.
 fn problem<'a>(
@@ -28,20 +52,15 @@ fn problem<'a>(
     phases: &'a mut [CrocPhase<f32>; MAX_PHASES],
     contacts: &'a mut [[CrocContact<f32>; CROC_MAX_CONTACTS]; MAX_PHASES],
 ) -> Option<CrocProblem<f32>> {
+    // The name, NUL-terminated.
     let mut name = [0u8; 64];
+    if variant.len() >= name.len() {
+        return None;
+    }
     name.get_mut(..variant.len())?.copy_from_slice(variant.as_bytes());
     // SAFETY: `name` is NUL-terminated (its last bytes stay zero).
     let id = unsafe { croc_variant_by_name(name.as_ptr().cast()) };
     let variant = u32::try_from(id).ok()?;
-    let empty = CrocContact {
-        kind: CROC_CONTACT_POINT,
-        position: [0.0; 3],
-        normal: [0.0; 3],
-        rotation: [[0.0; 3]; 3],
-        length: 0.0,
-        width: 0.0,
-        mu: 0.0,
-    };
     for ((phase, slots), spec) in phases.iter_mut().zip(contacts.iter_mut()).zip(case.phases) {
         let mut count = 0;
         for contact in spec.contacts {
@@ -51,10 +70,10 @@ fn problem<'a>(
                 Some(())
             };
             match *contact {
-                Contact::Point { position, normal, mu } => put(CrocContact { position, normal, mu, ..empty })?,
+                Contact::Point { position, normal, mu } => put(CrocContact { position, normal, mu, ..NO_CONTACT })?,
                 Contact::Points { points, normal, mu } => {
                     for &position in points {
-                        put(CrocContact { position, normal, mu, ..empty })?;
+                        put(CrocContact { position, normal, mu, ..NO_CONTACT })?;
                     }
                 }
                 Contact::Rectangle { center, orientation, length, width, mu } => {
@@ -148,29 +167,9 @@ pub struct Inputs {
 impl Inputs {
     /// Empty.
     pub fn new() -> Self {
-        let contact = CrocContact {
-            kind: CROC_CONTACT_POINT,
-            position: [0.0; 3],
-            normal: [0.0; 3],
-            rotation: [[0.0; 3]; 3],
-            length: 0.0,
-            width: 0.0,
-            mu: 0.0,
-        };
-        let phase = CrocPhase {
-            support: CROC_SUPPORT_FLIGHT,
-            contacts: core::ptr::null(),
-            contact_count: 0,
-            cone_rows: core::ptr::null(),
-            cone_rhs: core::ptr::null(),
-            cone_count: 0,
-            kinematic_rows: core::ptr::null(),
-            kinematic_rhs: core::ptr::null(),
-            kinematic_count: 0,
-        };
         Inputs {
-            phases: [phase; MAX_PHASES],
-            contacts: [[contact; CROC_MAX_CONTACTS]; MAX_PHASES],
+            phases: [NO_PHASE; MAX_PHASES],
+            contacts: [[NO_CONTACT; CROC_MAX_CONTACTS]; MAX_PHASES],
         }
     }
 
