@@ -328,11 +328,14 @@ fn bad_contacts_are_typed_errors() {
             foot([0.0; 3]),
             Contact::Point {
                 position: [1.0; 3],
-                normal: [0.0, 0.0, 2.0],
+                normal: [0.0, 0.0, 2e9],
                 mu: 0.5
             }
         ]),
-        ConeError::NonUnitNormal { contact: 1 }
+        ConeError::OutOfRange {
+            contact: 1,
+            what: "normal"
+        }
     );
     assert_eq!(
         run(&[Contact::Point {

@@ -79,7 +79,6 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
     let field = match e {
         ConeError::NonFinite { contact }
         | ConeError::ZeroNormal { contact }
-        | ConeError::NonUnitNormal { contact }
         | ConeError::NonPositiveFriction { contact }
         | ConeError::NonPositiveSize { contact }
         | ConeError::NotARotation { contact }
@@ -90,17 +89,12 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
     let message = match e {
         ConeError::NonFinite { .. } => "not a finite number".to_string(),
         ConeError::ZeroNormal { .. } => "zero normal".to_string(),
-        ConeError::NonUnitNormal { .. } => "normal is not unit length".to_string(),
         ConeError::NonPositiveFriction { .. } => "mu must be positive".to_string(),
         ConeError::NonPositiveSize { .. } => "length and width must be positive".to_string(),
         ConeError::NotARotation { .. } => "rotation is not a rotation".to_string(),
         ConeError::DuplicatePoint { .. } => "two contact points at the same place".to_string(),
         ConeError::OutOfRange { what, .. } => {
-            let max = if what == "mu" {
-                croc_kernel::limits::FRICTION
-            } else {
-                croc_kernel::limits::LENGTH
-            };
+            let max = ConeError::accepted_magnitude(what);
             format!("{what} out of range (accepted: magnitude at most {max:e})")
         }
         other => other.to_string(),

@@ -476,7 +476,9 @@ fn unit(field: &str, n: [f64; 3]) -> Result<[f64; 3], ScenarioError> {
     if len < 1e-12 {
         return Err(ScenarioError::new(field, "zero vector"));
     }
-    // People write normals like [0.42, 0, 0.906]: normalise them.
+    // People write normals like [0.42, 0, 0.906]: normalised, as the kernel
+    // normalises a normal of any length (one rule for the command, C and
+    // Python); the verifier reads the unit normal from here.
     Ok(n.map(|v| v / len))
 }
 

@@ -109,6 +109,26 @@ static int run_f64(void) {
             printf("#   certificate: %u rows, gap %g\n", s.certificate_len, s.certificate_gap);
     }
 
+    /* On the single support, pushed at 0.35 m/s: captured only by also
+     * swinging the upper body, with the angular momentum about the CoM
+     * part of the curve (L(0) = start.l, L(T) = 0), its rate weighed
+     * against the CoM's acceleration. The solver's memory is laid out
+     * again, for six unknowns. */
+    solver = croc_solver_init_angular_f64(memory, bytes);
+    if (!solver) return 1;
+    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1_l0_l1");
+    p.phases = phases + 1;
+    p.start.c[1] = 0.1;
+    p.start.dc[0] = 0.35;
+    p.cost = CROC_COST_EFFORT;
+    p.angular_weight = 1;
+    if (croc_solve_f64(solver, &p, one, &s, &error) != CROC_ERROR_OK) return 1;
+    printf("capture_angular f64 %s %.17g %.17g %.17g\n", croc_status_name(s.status), s.y[0],
+           s.y[1], s.y[2]);
+    if (s.has_angular)
+        printf("#   L(T/2) control point z = (%g, %g, %g) kg m^2/s\n", s.angular[1][0],
+               s.angular[1][1], s.angular[1][2]);
+
     /* A bad input is an error code naming the field, not a crash. */
     p.mass = -1;
     if (croc_solve_f64(solver, &p, one, &s, &error) != CROC_ERROR_OUT_OF_RANGE ||

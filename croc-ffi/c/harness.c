@@ -199,6 +199,68 @@ static void abi_capture_f32(void) {
     result = croc_solve_f32(solver32, &p, one, &s, NULL) == CROC_ERROR_OK ? (int)s.status : -1;
 }
 
+/* Angular momentum: the same memory laid out for six unknowns, and the
+ * scenario zero_step_angular_momentum's capture (pushed at 0.35 m/s on
+ * one foot: captured only with L in the curve). */
+static void init_angular_f32(void) {
+    solver32 = croc_solver_init_angular_f32(solver_memory32, sizeof solver_memory32);
+    result = solver32 ? 0 : -1;
+}
+static void init_angular_f64(void) {
+    solver64 = croc_solver_init_angular_f64(solver_memory64, sizeof solver_memory64);
+    result = solver64 ? 0 : -1;
+}
+static void abi_angular_f32(void) {
+    CrocPhase_f32 phase = {0};
+    phase.support = CROC_SUPPORT_CONTACTS;
+    phase.contacts = abi_feet32;
+    phase.contact_count = 1;
+    CrocProblem_f32 p = {0};
+    p.mass = 50;
+    p.gravity[2] = -9.81f;
+    p.kind = CROC_KIND_ZERO_STEP;
+    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1_l0_l1");
+    p.phases = &phase;
+    p.phase_count = 1;
+    p.start.c[0] = abi_feet32[0].position[0];
+    p.start.c[1] = abi_feet32[0].position[1];
+    p.start.c[2] = 0.8f;
+    p.start.dc[0] = 0.35f;
+    p.cost = CROC_COST_EFFORT;
+    p.angular_weight = 1;
+    p.max_iterations = croc_default_max_iterations();
+    static CrocSolution_f32 s;
+    const float one[1] = {1.0f};
+    result = croc_solve_f32(solver32, &p, one, &s, NULL) == CROC_ERROR_OK && s.has_angular
+                 ? (int)s.status
+                 : -1;
+}
+static void abi_angular_f64(void) {
+    CrocPhase_f64 phase = {0};
+    phase.support = CROC_SUPPORT_CONTACTS;
+    phase.contacts = abi_feet64;
+    phase.contact_count = 1;
+    CrocProblem_f64 p = {0};
+    p.mass = 50;
+    p.gravity[2] = -9.81;
+    p.kind = CROC_KIND_ZERO_STEP;
+    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1_l0_l1");
+    p.phases = &phase;
+    p.phase_count = 1;
+    p.start.c[0] = abi_feet64[0].position[0];
+    p.start.c[1] = abi_feet64[0].position[1];
+    p.start.c[2] = 0.8;
+    p.start.dc[0] = 0.35;
+    p.cost = CROC_COST_EFFORT;
+    p.angular_weight = 1;
+    p.max_iterations = croc_default_max_iterations();
+    static CrocSolution_f64 s;
+    const double one[1] = {1.0};
+    result = croc_solve_f64(solver64, &p, one, &s, NULL) == CROC_ERROR_OK && s.has_angular
+                 ? (int)s.status
+                 : -1;
+}
+
 /* `solve` alone on the two-feet cone (computed first, not measured). */
 static void solve_static_f32(void) { result = croc_harness_capture_f32(0.1f, true); }
 static void solve_static_f64(void) { result = croc_harness_capture_f64(0.1, true); }
@@ -251,6 +313,10 @@ static const entry entries[] = {
     {"C ABI: croc_solver_init, f64", init_f64, 0, 16384},
     {"C ABI: croc_solve, 0-step from contacts, robust margin, f32", abi_capture_f32, 0, 8192},
     {"C ABI: croc_solve, 0-step from contacts, robust margin, f64", abi_capture_f64, 0, 12288},
+    {"C ABI: croc_solver_init_angular, f32", init_angular_f32, 0, 16384},
+    {"C ABI: croc_solver_init_angular, f64", init_angular_f64, 0, 16384},
+    {"C ABI: croc_solve, 0-step with angular momentum, f32", abi_angular_f32, 0, 8192},
+    {"C ABI: croc_solve, 0-step with angular momentum, f64", abi_angular_f64, 0, 12288},
     {"solve, walking step (transition, 3 phases), f32", step_f32, 0, 7168},
     {"solve, walking step (transition, 3 phases), f64", step_f64, 0, 11264},
     {"solve, 0-step capture at 0.1 m/s, f32", slow_f32, 0, 7168},

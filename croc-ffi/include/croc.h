@@ -11,6 +11,10 @@
 // Rows a solver's workspace holds (the constraint rows of one problem).
 #define CROC_MAX_ROWS 2048
 
+// Rows it holds for a variant with angular momentum (six unknowns, so
+// longer rows in the same memory).
+#define CROC_MAX_ANGULAR_ROWS 1024
+
 // Intermediate rays of a cone computation.
 #define CROC_MAX_RAYS 512
 
@@ -25,6 +29,9 @@
 
 // Control points of a returned curve (its degree plus one, at most).
 #define CROC_MAX_CURVE_POINTS 7
+
+// Rows of an infeasibility certificate: one more than the unknowns.
+#define CROC_MAX_CERTIFICATE_ROWS 7
 
 // `CrocSolution*.status`: a feasible curve, optimal for its cost.
 #define CROC_STATUS_FEASIBLE 0
@@ -76,7 +83,8 @@
 // `CrocProblem*.cost`: feasibility only.
 #define CROC_COST_NONE 0
 
-// `CrocProblem*.cost`: the integral of the squared acceleration.
+// `CrocProblem*.cost`: the integral of the squared acceleration (with
+// angular momentum, plus that of `|dL/dt / m|^2`).
 #define CROC_COST_ACCELERATION 1
 
 // `CrocProblem*.cost`: distance of the free point to its reference.
@@ -85,8 +93,13 @@
 // `CrocProblem*.cost`: distance of the end point to `end_target`.
 #define CROC_COST_END_TARGET 3
 
-// `CrocProblem*.cost`: the largest robust margin.
+// `CrocProblem*.cost`: the largest robust margin (three unknowns only).
 #define CROC_COST_MARGIN 4
+
+// `CrocProblem*.cost`: with angular momentum, the integral of
+// `|ddc|^2 + angular_weight |dL/dt / m|^2`; without, as
+// `CROC_COST_ACCELERATION`.
+#define CROC_COST_EFFORT 5
 
 // `CrocPhase*.support`: the phase's contacts (its cone is computed).
 #define CROC_SUPPORT_CONTACTS 0
@@ -129,7 +142,8 @@ typedef enum {
   CROC_ERROR_OUT_OF_RANGE = 5,
   // Counts that do not fit: phases, durations, samples, contacts.
   CROC_ERROR_BAD_COUNT = 6,
-  // The variant does not fit the problem kind or the cost.
+  // The variant does not fit the problem kind, the cost or the solver's
+  // layout (angular momentum or not).
   CROC_ERROR_VARIANT_MISMATCH = 7,
   // The problem needs more rows than the solver holds.
   CROC_ERROR_CAPACITY = 8,
@@ -160,7 +174,9 @@ typedef struct {
   uint32_t kind;
   // The point, or the rectangle's centre.
   float position[3];
-  // Unit normal (ignored by `CROC_CONTACT_RECTANGLE_ROTATED`).
+  // Normal, into the robot: any non-zero length, normalised by the
+  // library as by the `croc` command (ignored by
+  // `CROC_CONTACT_RECTANGLE_ROTATED`).
   float normal[3];
   // Rotation matrix, row by row; its columns are the rectangle's length
   // axis, width axis and normal (`CROC_CONTACT_RECTANGLE_ROTATED` only).
@@ -205,6 +221,9 @@ typedef struct {
   float ddc[3];
   // Jerk (read by variants with `init_jerk` / `end_jerk` only).
   float dddc[3];
+  // Angular momentum about the CoM, kg m^2/s (read by variants with
+  // `init_am` / `end_am` only).
+  float l[3];
 } CrocState_f32;
 
 // A whole problem (see croc-kernel's `Problem` for each field's meaning).
@@ -243,6 +262,8 @@ typedef struct {
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
   float end_target[3];
+  // The weight of `CROC_COST_EFFORT`, > 0.
+  float angular_weight;
   // Componentwise velocity bound, m/s; 0 for none.
   float max_velocity;
   // Componentwise acceleration bound, m/s^2; 0 for none.
@@ -290,6 +311,11 @@ typedef struct {
   size_t point_count;
   // The CoM curve's Bezier control points on `[0, duration]`.
   float points[CROC_MAX_CURVE_POINTS][3];
+  // Whether `angular` holds the angular momentum (variants with it).
+  bool has_angular;
+  // The control points `l0, z, l1` of the angular momentum about the
+  // CoM on `[0, duration]`, `z` its free point (kg m^2/s).
+  float angular[3][3];
   // Whether `cost` holds a value.
   bool has_cost;
   // The cost at `y`.
@@ -310,12 +336,13 @@ typedef struct {
   uint32_t iterations;
   // Rows assembled.
   uint32_t rows;
-  // Rows in the certificate (infeasible: 1 to 4; otherwise 0).
+  // Rows in the certificate (infeasible: 1 to 4, or to 7 with angular
+  // momentum; otherwise 0).
   uint32_t certificate_len;
   // Their origins.
-  CrocRowOrigin certificate_rows[4];
+  CrocRowOrigin certificate_rows[CROC_MAX_CERTIFICATE_ROWS];
   // Their non-negative weights, summing to 1.
-  float certificate_weights[4];
+  float certificate_weights[CROC_MAX_CERTIFICATE_ROWS];
   // `|sum u_j E_j|_inf`.
   float certificate_residual;
   // `sum u_j e_j` (negative).
@@ -337,10 +364,10 @@ typedef CrocSolution_f32 CrocSolutionF32;
 //   nothing more for a non-finite number (`index` is `p * 256 + c`);
 // - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 //   `"max_velocity"`, `"max_acceleration"`, `"time_step"`, `"tolerance"`,
-//   `"end_target"`, `"region_min"`, `"region_max"` (`index`: the axis of
-//   an empty region), `"start.c"`, `"start.dc"`, `"start.ddc"`,
-//   `"start.dddc"`, `"goal.c"` ... `"goal.dddc"`, `"kind"`, `"variant"`,
-//   `"formulation"`, `"cost"`;
+//   `"end_target"`, `"angular_weight"`, `"region_min"`, `"region_max"`
+//   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
+//   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
+//   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
 // - per phase (`index`: the phase): `"support"`, `"contacts"`,
 //   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
 //   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
@@ -350,9 +377,13 @@ typedef CrocSolution_f32 CrocSolutionF32;
 //   `subdivisions`, `elevation` or `max_rounds`);
 // - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 //   constraint name such as `"end_vel"`, or `"end_target"`,
-//   `"robust_margin"`, `"angular_momentum"` (`index`: the variant);
+//   `"robust_margin"`, or `"angular_momentum"` (`index`: the variant)
+//   when a variant with angular momentum meets a solver laid out by
+//   `croc_solver_init_*`, or one without it a solver laid out by
+//   `croc_solver_init_angular_*`;
 // - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
-//   problem needs, against `CROC_MAX_ROWS`);
+//   problem needs, against `CROC_MAX_ROWS`, or `CROC_MAX_ANGULAR_ROWS`
+//   for a variant with angular momentum);
 // - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
 typedef struct {
   // The code also returned.
@@ -370,7 +401,9 @@ typedef struct {
   uint32_t kind;
   // The point, or the rectangle's centre.
   double position[3];
-  // Unit normal (ignored by `CROC_CONTACT_RECTANGLE_ROTATED`).
+  // Normal, into the robot: any non-zero length, normalised by the
+  // library as by the `croc` command (ignored by
+  // `CROC_CONTACT_RECTANGLE_ROTATED`).
   double normal[3];
   // Rotation matrix, row by row; its columns are the rectangle's length
   // axis, width axis and normal (`CROC_CONTACT_RECTANGLE_ROTATED` only).
@@ -415,6 +448,9 @@ typedef struct {
   double ddc[3];
   // Jerk (read by variants with `init_jerk` / `end_jerk` only).
   double dddc[3];
+  // Angular momentum about the CoM, kg m^2/s (read by variants with
+  // `init_am` / `end_am` only).
+  double l[3];
 } CrocState_f64;
 
 // A whole problem (see croc-kernel's `Problem` for each field's meaning).
@@ -453,6 +489,8 @@ typedef struct {
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
   double end_target[3];
+  // The weight of `CROC_COST_EFFORT`, > 0.
+  double angular_weight;
   // Componentwise velocity bound, m/s; 0 for none.
   double max_velocity;
   // Componentwise acceleration bound, m/s^2; 0 for none.
@@ -487,6 +525,11 @@ typedef struct {
   size_t point_count;
   // The CoM curve's Bezier control points on `[0, duration]`.
   double points[CROC_MAX_CURVE_POINTS][3];
+  // Whether `angular` holds the angular momentum (variants with it).
+  bool has_angular;
+  // The control points `l0, z, l1` of the angular momentum about the
+  // CoM on `[0, duration]`, `z` its free point (kg m^2/s).
+  double angular[3][3];
   // Whether `cost` holds a value.
   bool has_cost;
   // The cost at `y`.
@@ -507,12 +550,13 @@ typedef struct {
   uint32_t iterations;
   // Rows assembled.
   uint32_t rows;
-  // Rows in the certificate (infeasible: 1 to 4; otherwise 0).
+  // Rows in the certificate (infeasible: 1 to 4, or to 7 with angular
+  // momentum; otherwise 0).
   uint32_t certificate_len;
   // Their origins.
-  CrocRowOrigin certificate_rows[4];
+  CrocRowOrigin certificate_rows[CROC_MAX_CERTIFICATE_ROWS];
   // Their non-negative weights, summing to 1.
-  double certificate_weights[4];
+  double certificate_weights[CROC_MAX_CERTIFICATE_ROWS];
   // `|sum u_j E_j|_inf`.
   double certificate_residual;
   // `sum u_j e_j` (negative).
@@ -536,8 +580,10 @@ size_t croc_solver_bytes_f64(void);
 size_t croc_solver_align(void);
 
 // Lays an f32 solver out in `memory` (`croc_solver_bytes_f32()` bytes,
-// aligned to `croc_solver_align()`); null when it is too small or
-// misaligned.
+// aligned to `croc_solver_align()`) for the variants without angular
+// momentum; null when it is too small or misaligned. Laying the same
+// memory out again (with this or `croc_solver_init_angular_f32`) is how
+// a program switches.
 //
 // # Safety
 // `memory` is null or valid for `bytes` writes, used by the solver alone.
@@ -548,6 +594,23 @@ CrocSolverF32 *croc_solver_init_f32(uint8_t *memory, size_t bytes);
 // # Safety
 // `memory` is null or valid for `bytes` writes, used by the solver alone.
 CrocSolverF64 *croc_solver_init_f64(uint8_t *memory, size_t bytes);
+
+// Lays an f32 solver out in `memory` (the same bytes as
+// `croc_solver_init_f32`) for the variants with angular momentum: six
+// unknowns, at most `CROC_MAX_ANGULAR_ROWS` rows. The other variants
+// then fail with `CROC_ERROR_VARIANT_MISMATCH` (`"angular_momentum"`),
+// as these fail on a solver from `croc_solver_init_f32`.
+//
+// # Safety
+// `memory` is null or valid for `bytes` writes, used by the solver alone.
+CrocSolverF32 *croc_solver_init_angular_f32(uint8_t *memory, size_t bytes);
+
+// Lays an f64 solver out for angular momentum (see
+// `croc_solver_init_angular_f32`).
+//
+// # Safety
+// `memory` is null or valid for `bytes` writes, used by the solver alone.
+CrocSolverF64 *croc_solver_init_angular_f64(uint8_t *memory, size_t bytes);
 
 // Solves `problem` (one duration per phase) in f32 and writes the answer
 // to `out`. Returns `CROC_ERROR_OK` or the error, also written to `error`

@@ -109,8 +109,35 @@ for opt in s 2; do
     fi
   done
 done
+# The C library as a firmware links it: the sections ld keeps (--gc-sections)
+# from the entry points a program calls, for three builds of libcroc.a.
+linked_sizes() {
+    local lib=$1 label=$2 dir roots=()
+    shift 2
+    for symbol in "$@"; do roots+=(-u "$symbol"); done
+    dir=$(mktemp -d)
+    arm-none-eabi-ld --gc-sections -e "$1" "${roots[@]}" "$lib" -o "$dir/linked.elf"
+    arm-none-eabi-size -A "$dir/linked.elf" | awk -v label="$label" '
+        $1 ~ /^\.text/ { text += $2 } $1 ~ /^\.rodata/ { rodata += $2 }
+        $1 ~ /^\.data/ { data += $2 } $1 ~ /^\.bss/ { bss += $2 }
+        END { printf "figure size/%s text=%d rodata=%d data=%d bss=%d\n", label, text, rodata, data, bss }' >> "$sizes"
+    rm -rf "$dir"
+}
+f32_calls="croc_solve_f32 croc_solver_init_f32 croc_solver_bytes_f32 croc_solver_align croc_variant_by_name croc_status_name"
+lib="$thumb/$target/release/libcroc.a"
+for features in f32 f32,contacts; do
+    CROC_VARIANTS=c0_dc0_dc1_c1 thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml \
+        --no-default-features --features "$features" --target-dir "$thumb"
+    label="libcroc/one_variant_f32_$([ "$features" = f32 ] && echo rows || echo contacts)"
+    # shellcheck disable=SC2086
+    linked_sizes "$lib" "$label" $f32_calls
+done
 thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml --target-dir "$thumb"
-section_sizes "$thumb/$target/release/libcroc.a" croc "libcroc/everything"
+# Everything: every entry point of the default build (34 variants, f32
+# and f64, contacts, angular momentum).
+# shellcheck disable=SC2046
+linked_sizes "$lib" libcroc/everything $(arm-none-eabi-nm --defined-only --format=just-symbols "$lib" 2> /dev/null | grep -E '^croc_' | sort -u)
+section_sizes "$lib" croc "libcroc/archive"
 cat "$sizes"
 
 # Budgets: every line of croc-ffi/qemu/budgets names a figure that must have

@@ -6,7 +6,8 @@
 //!   value a C caller writes can be an invalid Rust enum.
 //! - **The caller provides all memory:** `croc_solver_bytes_*` and
 //!   `croc_solver_align` say how much; `croc_solver_init_*` lays a solver
-//!   out in it (capacities: [`CROC_MAX_ROWS`] rows, [`CROC_MAX_RAYS`] rays,
+//!   out in it (capacities: [`CROC_MAX_ROWS`] rows of three unknowns or
+//!   [`CROC_MAX_ANGULAR_ROWS`] of six, [`CROC_MAX_RAYS`] rays,
 //!   [`CROC_MAX_CONE_ROWS`] rows per contact cone). No allocation, no
 //!   global state: one solver per thread.
 //! - **No panic, no unwinding:** every function returns a [`CrocError`]
@@ -29,18 +30,38 @@
     clippy::unimplemented
 )]
 
-use core::ffi::c_char;
-use core::mem::{align_of, size_of, MaybeUninit};
+mod contacts;
 
-use croc_kernel::cone::{wrench_cone, ConeError, ConeWorkspace, Contact, HalfSpaces, Orientation};
+#[cfg(not(any(feature = "f32", feature = "f64")))]
+compile_error!(
+    "croc-ffi: enable the `f32` or the `f64` feature (or both): a C library needs a float type"
+);
+
+use core::ffi::c_char;
+use core::mem::{align_of, size_of, ManuallyDrop, MaybeUninit};
+
+use contacts::Cones;
+
 use croc_kernel::problem::{
-    self, Cost, Formulation, Kinematics, Phase, Problem, ProblemError, ProblemKind, Region,
-    RowKind, Settings, State, Status, Support, WrenchCone, MAX_PHASES,
+    self, AngularWorkspace, Cost, Formulation, Kinematics, Phase, Problem, ProblemError,
+    ProblemKind, Region, RowKind, Settings, State, Status, Support, Workspace, WrenchCone,
+    MAX_CERTIFICATE_ROWS, MAX_PHASES,
 };
-use croc_kernel::{Real, VariantId, MAX_CURVE_POINTS};
+use croc_kernel::{ConstraintSet, Real, MAX_CURVE_POINTS};
+
+/// The variants this library offers (`build.rs`): the kernel's
+/// `VariantId`, or one expanded for the variants named in `CROC_VARIANTS`.
+#[allow(missing_docs)]
+mod built {
+    include!(concat!(env!("OUT_DIR"), "/variants.rs"));
+}
+use built::VariantId;
 
 /// Rows a solver's workspace holds (the constraint rows of one problem).
 pub const CROC_MAX_ROWS: usize = 2048;
+/// Rows it holds for a variant with angular momentum (six unknowns, so
+/// longer rows in the same memory).
+pub const CROC_MAX_ANGULAR_ROWS: usize = 1024;
 /// Intermediate rays of a cone computation.
 pub const CROC_MAX_RAYS: usize = 512;
 /// Rows of the wrench cone of one phase given by contacts.
@@ -51,10 +72,22 @@ pub const CROC_MAX_CONTACTS: usize = 8;
 pub const CROC_MAX_PHASES: usize = 8;
 /// Control points of a returned curve (its degree plus one, at most).
 pub const CROC_MAX_CURVE_POINTS: usize = 7;
+/// Rows of an infeasibility certificate: one more than the unknowns.
+pub const CROC_MAX_CERTIFICATE_ROWS: usize = 7;
 
 // Written as literals for the header (cbindgen does not evaluate another
 // crate's constants); the kernel's values, checked here.
-const _: () = assert!(CROC_MAX_PHASES == MAX_PHASES && CROC_MAX_CURVE_POINTS == MAX_CURVE_POINTS);
+const _: () = assert!(
+    CROC_MAX_PHASES == MAX_PHASES
+        && CROC_MAX_CURVE_POINTS == MAX_CURVE_POINTS
+        && CROC_MAX_CERTIFICATE_ROWS == MAX_CERTIFICATE_ROWS
+);
+// Six unknowns take no more memory than three: a solver is one size.
+const _: () = assert!(
+    AngularWorkspace::<f32, CROC_MAX_ANGULAR_ROWS>::BYTES <= Workspace::<f32, CROC_MAX_ROWS>::BYTES
+        && AngularWorkspace::<f64, CROC_MAX_ANGULAR_ROWS>::BYTES
+            <= Workspace::<f64, CROC_MAX_ROWS>::BYTES
+);
 
 /// `CrocSolution*.status`: a feasible curve, optimal for its cost.
 pub const CROC_STATUS_FEASIBLE: u32 = 0;
@@ -94,14 +127,19 @@ pub const CROC_FORMULATION_ELEVATED: u32 = 5;
 
 /// `CrocProblem*.cost`: feasibility only.
 pub const CROC_COST_NONE: u32 = 0;
-/// `CrocProblem*.cost`: the integral of the squared acceleration.
+/// `CrocProblem*.cost`: the integral of the squared acceleration (with
+/// angular momentum, plus that of `|dL/dt / m|^2`).
 pub const CROC_COST_ACCELERATION: u32 = 1;
 /// `CrocProblem*.cost`: distance of the free point to its reference.
 pub const CROC_COST_DISTANCE: u32 = 2;
 /// `CrocProblem*.cost`: distance of the end point to `end_target`.
 pub const CROC_COST_END_TARGET: u32 = 3;
-/// `CrocProblem*.cost`: the largest robust margin.
+/// `CrocProblem*.cost`: the largest robust margin (three unknowns only).
 pub const CROC_COST_MARGIN: u32 = 4;
+/// `CrocProblem*.cost`: with angular momentum, the integral of
+/// `|ddc|^2 + angular_weight |dL/dt / m|^2`; without, as
+/// `CROC_COST_ACCELERATION`.
+pub const CROC_COST_EFFORT: u32 = 5;
 
 /// `CrocPhase*.support`: the phase's contacts (its cone is computed).
 pub const CROC_SUPPORT_CONTACTS: u32 = 0;
@@ -142,7 +180,8 @@ pub enum CrocError {
     OutOfRange = 5,
     /// Counts that do not fit: phases, durations, samples, contacts.
     BadCount = 6,
-    /// The variant does not fit the problem kind or the cost.
+    /// The variant does not fit the problem kind, the cost or the solver's
+    /// layout (angular momentum or not).
     VariantMismatch = 7,
     /// The problem needs more rows than the solver holds.
     Capacity = 8,
@@ -161,10 +200,10 @@ pub enum CrocError {
 ///   nothing more for a non-finite number (`index` is `p * 256 + c`);
 /// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 ///   `"max_velocity"`, `"max_acceleration"`, `"time_step"`, `"tolerance"`,
-///   `"end_target"`, `"region_min"`, `"region_max"` (`index`: the axis of
-///   an empty region), `"start.c"`, `"start.dc"`, `"start.ddc"`,
-///   `"start.dddc"`, `"goal.c"` ... `"goal.dddc"`, `"kind"`, `"variant"`,
-///   `"formulation"`, `"cost"`;
+///   `"end_target"`, `"angular_weight"`, `"region_min"`, `"region_max"`
+///   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
+///   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
+///   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
 /// - per phase (`index`: the phase): `"support"`, `"contacts"`,
 ///   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
 ///   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
@@ -174,9 +213,13 @@ pub enum CrocError {
 ///   `subdivisions`, `elevation` or `max_rounds`);
 /// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 ///   constraint name such as `"end_vel"`, or `"end_target"`,
-///   `"robust_margin"`, `"angular_momentum"` (`index`: the variant);
+///   `"robust_margin"`, or `"angular_momentum"` (`index`: the variant)
+///   when a variant with angular momentum meets a solver laid out by
+///   `croc_solver_init_*`, or one without it a solver laid out by
+///   `croc_solver_init_angular_*`;
 /// - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
-///   problem needs, against `CROC_MAX_ROWS`);
+///   problem needs, against `CROC_MAX_ROWS`, or `CROC_MAX_ANGULAR_ROWS`
+///   for a variant with angular momentum);
 /// - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -198,7 +241,9 @@ pub struct CrocContact<F> {
     pub kind: u32,
     /// The point, or the rectangle's centre.
     pub position: [F; 3],
-    /// Unit normal (ignored by `CROC_CONTACT_RECTANGLE_ROTATED`).
+    /// Normal, into the robot: any non-zero length, normalised by the
+    /// library as by the `croc` command (ignored by
+    /// `CROC_CONTACT_RECTANGLE_ROTATED`).
     pub normal: [F; 3],
     /// Rotation matrix, row by row; its columns are the rectangle's length
     /// axis, width axis and normal (`CROC_CONTACT_RECTANGLE_ROTATED` only).
@@ -247,6 +292,9 @@ pub struct CrocState<F> {
     pub ddc: [F; 3],
     /// Jerk (read by variants with `init_jerk` / `end_jerk` only).
     pub dddc: [F; 3],
+    /// Angular momentum about the CoM, kg m^2/s (read by variants with
+    /// `init_am` / `end_am` only).
+    pub l: [F; 3],
 }
 
 /// A whole problem (see croc-kernel's `Problem` for each field's meaning).
@@ -287,6 +335,8 @@ pub struct CrocProblem<F> {
     pub cost: u32,
     /// The target of `CROC_COST_END_TARGET`.
     pub end_target: [F; 3],
+    /// The weight of `CROC_COST_EFFORT`, > 0.
+    pub angular_weight: F,
     /// Componentwise velocity bound, m/s; 0 for none.
     pub max_velocity: F,
     /// Componentwise acceleration bound, m/s^2; 0 for none.
@@ -303,6 +353,42 @@ pub struct CrocProblem<F> {
     pub max_iterations: u32,
     /// Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
     pub tolerance: F,
+}
+
+impl<F: Real> Default for CrocProblem<F> {
+    /// What `= {0}` gives in C (no phases, every choice its 0, every bound
+    /// off), with the default iteration budget: Rust callers then set only
+    /// what they use.
+    fn default() -> Self {
+        CrocProblem {
+            mass: F::ZERO,
+            gravity: [F::ZERO; 3],
+            kind: CROC_KIND_TRANSITION,
+            variant: 0,
+            phases: core::ptr::null(),
+            phase_count: 0,
+            start: CrocState::default(),
+            goal: CrocState::default(),
+            formulation: CROC_FORMULATION_CONTINUOUS,
+            points_per_phase: 0,
+            time_step: F::ZERO,
+            subdivisions: 0,
+            elevation: 0,
+            max_rows: 0,
+            max_rounds: 0,
+            cost: CROC_COST_NONE,
+            end_target: [F::ZERO; 3],
+            angular_weight: F::ZERO,
+            max_velocity: F::ZERO,
+            max_acceleration: F::ZERO,
+            margin: F::ZERO,
+            has_region: false,
+            region_min: [F::ZERO; 3],
+            region_max: [F::ZERO; 3],
+            max_iterations: croc_default_max_iterations(),
+            tolerance: F::ZERO,
+        }
+    }
 }
 
 /// One row of an infeasibility certificate: where it came from.
@@ -335,6 +421,11 @@ pub struct CrocSolution<F> {
     pub point_count: usize,
     /// The CoM curve's Bezier control points on `[0, duration]`.
     pub points: [[F; 3]; CROC_MAX_CURVE_POINTS],
+    /// Whether `angular` holds the angular momentum (variants with it).
+    pub has_angular: bool,
+    /// The control points `l0, z, l1` of the angular momentum about the
+    /// CoM on `[0, duration]`, `z` its free point (kg m^2/s).
+    pub angular: [[F; 3]; 3],
     /// Whether `cost` holds a value.
     pub has_cost: bool,
     /// The cost at `y`.
@@ -355,12 +446,13 @@ pub struct CrocSolution<F> {
     pub iterations: u32,
     /// Rows assembled.
     pub rows: u32,
-    /// Rows in the certificate (infeasible: 1 to 4; otherwise 0).
+    /// Rows in the certificate (infeasible: 1 to 4, or to 7 with angular
+    /// momentum; otherwise 0).
     pub certificate_len: u32,
     /// Their origins.
-    pub certificate_rows: [CrocRowOrigin; 4],
+    pub certificate_rows: [CrocRowOrigin; CROC_MAX_CERTIFICATE_ROWS],
     /// Their non-negative weights, summing to 1.
-    pub certificate_weights: [F; 4],
+    pub certificate_weights: [F; CROC_MAX_CERTIFICATE_ROWS],
     /// `|sum u_j E_j|_inf`.
     pub certificate_residual: F,
     /// `sum u_j e_j` (negative).
@@ -374,10 +466,93 @@ pub struct CrocSolution<F> {
 /// A solver: the workspace of a problem and of its cones, in memory the
 /// caller provides (opaque to C).
 pub struct CrocSolver<F> {
-    workspace: problem::Workspace<F, CROC_MAX_ROWS>,
-    rays: ConeWorkspace<F, CROC_MAX_RAYS>,
-    cones: [HalfSpaces<F, CROC_MAX_CONE_ROWS>; MAX_PHASES],
-    zeros: [F; CROC_MAX_CONE_ROWS],
+    workspace: Rows<F>,
+    cones: Cones<F>,
+}
+
+/// The problem's workspace, for three unknowns or for six (a variant with
+/// angular momentum) in the same memory, as the solver was laid out
+/// (`croc_solver_init_*` or `croc_solver_init_angular_*`).
+///
+/// A union with its own tag, chosen once when the memory is laid out: a
+/// workspace built anywhere but straight into the caller's memory is built
+/// on the stack first (tens of kilobytes, which firmware does not have).
+struct Rows<F> {
+    #[cfg(feature = "angular")]
+    six: bool,
+    storage: RowStorage<F>,
+}
+
+union RowStorage<F> {
+    three: ManuallyDrop<Workspace<F, CROC_MAX_ROWS>>,
+    #[cfg(feature = "angular")]
+    six: ManuallyDrop<AngularWorkspace<F, CROC_MAX_ANGULAR_ROWS>>,
+}
+
+/// The workspace of one solve.
+enum RowsOf<'w, F> {
+    Three(&'w mut Workspace<F, CROC_MAX_ROWS>),
+    #[cfg(feature = "angular")]
+    Six(&'w mut AngularWorkspace<F, CROC_MAX_ANGULAR_ROWS>),
+}
+
+impl<F: Real> Rows<F> {
+    const THREE: Self = Rows {
+        #[cfg(feature = "angular")]
+        six: false,
+        storage: RowStorage {
+            three: ManuallyDrop::new(Workspace::new()),
+        },
+    };
+    #[cfg(feature = "angular")]
+    const SIX: Self = Rows {
+        six: true,
+        storage: RowStorage {
+            six: ManuallyDrop::new(AngularWorkspace::new()),
+        },
+    };
+
+    /// For six unknowns (`SIX`, with the `angular` feature) or three.
+    const fn laid_out<const SIX: bool>() -> Self {
+        #[cfg(feature = "angular")]
+        if SIX {
+            return Self::SIX;
+        }
+        Self::THREE
+    }
+
+    /// The workspace, as laid out.
+    fn get(&mut self) -> RowsOf<'_, F> {
+        // SAFETY: `six` names the field written when the memory was laid
+        // out (`THREE` or `SIX`), the only write to the union.
+        unsafe {
+            #[cfg(feature = "angular")]
+            if self.six {
+                return RowsOf::Six(&mut self.storage.six);
+            }
+            RowsOf::Three(&mut self.storage.three)
+        }
+    }
+}
+
+impl<F> RowsOf<'_, F> {
+    /// Whether it has six unknowns.
+    fn six(&self) -> bool {
+        match self {
+            RowsOf::Three(_) => false,
+            #[cfg(feature = "angular")]
+            RowsOf::Six(_) => true,
+        }
+    }
+
+    /// The rows it holds.
+    fn capacity(&self) -> usize {
+        match self {
+            RowsOf::Three(_) => CROC_MAX_ROWS,
+            #[cfg(feature = "angular")]
+            RowsOf::Six(_) => CROC_MAX_ANGULAR_ROWS,
+        }
+    }
 }
 
 /// f32 contact.
@@ -406,15 +581,13 @@ pub type CrocSolverF32 = CrocSolver<f32>;
 pub type CrocSolverF64 = CrocSolver<f64>;
 
 impl<F: Real> CrocSolver<F> {
-    const EMPTY_CONE: HalfSpaces<F, CROC_MAX_CONE_ROWS> = HalfSpaces::new();
-
-    /// Lays a solver out in `memory`; `None` when it is too small or
-    /// misaligned.
+    /// Lays a solver out in `memory`, for six unknowns (angular momentum)
+    /// or three; `None` when it is too small or misaligned.
     ///
     /// # Safety
     /// `memory` is null or valid for `bytes` writes, and not used otherwise
     /// while the solver lives.
-    unsafe fn init<'m>(memory: *mut u8, bytes: usize) -> Option<&'m mut Self> {
+    unsafe fn init<'m, const SIX: bool>(memory: *mut u8, bytes: usize) -> Option<&'m mut Self> {
         if memory.is_null()
             || bytes < size_of::<Self>()
             || (memory as usize) % align_of::<Self>() != 0
@@ -428,10 +601,8 @@ impl<F: Real> CrocSolver<F> {
         unsafe {
             let slot = &mut *slot;
             Some(slot.write(CrocSolver {
-                workspace: problem::Workspace::new(),
-                rays: ConeWorkspace::new(),
-                cones: [Self::EMPTY_CONE; MAX_PHASES],
-                zeros: [F::ZERO; CROC_MAX_CONE_ROWS],
+                workspace: Rows::laid_out::<SIX>(),
+                cones: Cones::NEW,
             }))
         }
     }
@@ -472,6 +643,7 @@ fn c_field(kernel: &'static str) -> &'static str {
     match kernel {
         "settings.tolerance" => "tolerance",
         "cost.end_target" => "end_target",
+        "cost.angular_weight" => "angular_weight",
         "region.min" => "region_min",
         "region.max" => "region_max",
         "kinematics.b" => "kinematic_rhs",
@@ -501,98 +673,12 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
         ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
         ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
-        // The C ABI's workspaces have three columns: angular momentum
-        // (six unknowns) is not offered there yet.
+        // Not reached: a solve lays out the workspace its variant needs.
         ProblemError::Unknowns { variant, .. } => {
             info(E::VariantMismatch, variant, "angular_momentum")
         }
         ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
     }
-}
-
-/// `what` for contact `contact` of phase `phase`: its path in the C
-/// problem, `phases[p].contacts[c]`, and the field at fault (`.mu`,
-/// `.normal`, `.position`, `.rotation`, `.size` for length or width; none
-/// when the kernel does not say which, as for a non-finite number).
-fn contact_info(code: CrocError, phase: usize, contact: usize, field: &str) -> CrocErrorInfo {
-    /// The `what` buffer as a `fmt::Write` (a name too long is cut short).
-    struct Name {
-        bytes: [c_char; 32],
-        len: usize,
-    }
-    impl core::fmt::Write for Name {
-        fn write_str(&mut self, s: &str) -> core::fmt::Result {
-            for b in s.bytes() {
-                // The last byte stays 0.
-                if let Some(slot) = self.bytes.get_mut(self.len).filter(|_| self.len < 31) {
-                    *slot = b as c_char;
-                    self.len += 1;
-                }
-            }
-            Ok(())
-        }
-    }
-    let mut name = Name {
-        bytes: [0; 32],
-        len: 0,
-    };
-    let _ = core::fmt::write(
-        &mut name,
-        format_args!("phases[{phase}].contacts[{contact}]{field}"),
-    );
-    CrocErrorInfo {
-        code,
-        index: u32::try_from(phase.saturating_mul(256).saturating_add(contact)).unwrap_or(u32::MAX),
-        what: name.bytes,
-    }
-}
-
-fn cone_error(phase: usize, e: &ConeError) -> CrocErrorInfo {
-    use CrocError as E;
-    let bad = |contact, field| contact_info(E::BadContact, phase, contact, field);
-    match *e {
-        ConeError::NonFinite { contact } => contact_info(E::NonFinite, phase, contact, ""),
-        ConeError::OutOfRange { contact, what } => {
-            let field = match what {
-                "mu" => ".mu",
-                "size" => ".size",
-                _ => ".position",
-            };
-            contact_info(E::OutOfRange, phase, contact, field)
-        }
-        ConeError::NoContact => info(E::BadCount, phase, "contacts"),
-        ConeError::ZeroNormal { contact } | ConeError::NonUnitNormal { contact } => {
-            bad(contact, ".normal")
-        }
-        ConeError::NonPositiveFriction { contact } => bad(contact, ".mu"),
-        ConeError::NonPositiveSize { contact } => bad(contact, ".size"),
-        ConeError::NotARotation { contact } => bad(contact, ".rotation"),
-        ConeError::DuplicatePoint { contact } => bad(contact, ".position"),
-        ConeError::TooManyPoints { .. } => info(E::BadCount, phase, "contacts"),
-        _ => info(E::Cone, phase, "cone"),
-    }
-}
-
-fn contact<F: Real>(c: &CrocContact<F>) -> Option<Contact<'static, F>> {
-    Some(match c.kind {
-        CROC_CONTACT_POINT => Contact::Point {
-            position: c.position,
-            normal: c.normal,
-            mu: c.mu,
-        },
-        CROC_CONTACT_RECTANGLE | CROC_CONTACT_RECTANGLE_ROTATED => Contact::Rectangle {
-            center: c.position,
-            orientation: if c.kind == CROC_CONTACT_RECTANGLE {
-                Orientation::Normal(c.normal)
-            } else {
-                Orientation::Rotation(c.rotation)
-            },
-            length: c.length,
-            width: c.width,
-            mu: c.mu,
-        },
-        _ => return None,
-    })
 }
 
 /// The kernel's problem for `p`; cones of contact phases are computed
@@ -631,45 +717,15 @@ unsafe fn solve<F: Real>(
             0,
             "durations",
         ))?;
-        let CrocSolver {
-            workspace,
-            rays,
-            cones,
-            zeros,
-        } = solver;
-        // The cones of the contact phases first (they borrow the solver's
-        // cone storage, which the phases below then read).
-        for (i, (ph, cone)) in phases.iter().zip(cones.iter_mut()).enumerate() {
-            if ph.support != CROC_SUPPORT_CONTACTS {
-                continue;
-            }
-            if ph.contact_count > CROC_MAX_CONTACTS {
-                return Err(info(CrocError::BadCount, i, "contacts"));
-            }
-            // SAFETY: as documented.
-            let given = unsafe { slice(ph.contacts, ph.contact_count) }.ok_or(info(
-                CrocError::NullPointer,
-                i,
-                "contacts",
-            ))?;
-            let mut list = [Contact::Point {
-                position: [F::ZERO; 3],
-                normal: [F::ZERO; 3],
-                mu: F::ZERO,
-            }; CROC_MAX_CONTACTS];
-            for (slot, c) in list.iter_mut().zip(given) {
-                *slot = contact(c).ok_or(info(CrocError::BadChoice, i, "contact.kind"))?;
-            }
-            let list = list.get(..given.len()).unwrap_or(&[]);
-            wrench_cone(list, rays, cone).map_err(|e| cone_error(i, &e))?;
-        }
+        let CrocSolver { workspace, cones } = solver;
+        // The cones of the contact phases first, into the solver's cone
+        // storage, which the phases below then read.
+        // SAFETY: as documented.
+        unsafe { cones.compute(phases) }?;
         let mut kernel = [Phase::flight(); MAX_PHASES];
-        for (i, ((slot, ph), cone)) in kernel.iter_mut().zip(phases).zip(cones.iter()).enumerate() {
+        for (i, (slot, ph)) in kernel.iter_mut().zip(phases).enumerate() {
             let support = match ph.support {
-                CROC_SUPPORT_CONTACTS => Support::Contact(WrenchCone {
-                    h_rows: cone.rows(),
-                    h_rhs: zeros.get(..cone.rows().len()).unwrap_or(&[]),
-                }),
+                CROC_SUPPORT_CONTACTS => cones.support(i)?,
                 CROC_SUPPORT_CONE_ROWS => {
                     // SAFETY: as documented.
                     let (rows, rhs) = unsafe {
@@ -704,9 +760,26 @@ unsafe fn solve<F: Real>(
                 }),
             };
         }
-        let problem = kernel_problem(p, kernel.get(..phases.len()).unwrap_or(&[]))?;
-        let answer =
-            problem::solve(&problem, durations, workspace).map_err(|e| problem_error(&e))?;
+        let variant = usize::try_from(p.variant)
+            .ok()
+            .and_then(|i| VariantId::ALL.get(i).copied())
+            .ok_or(info(CrocError::BadChoice, 0, "variant"))?;
+        let workspace = workspace.get();
+        if variant.info().angular_momentum() != RowsOf::six(&workspace) {
+            return Err(info(
+                CrocError::VariantMismatch,
+                p.variant as usize,
+                "angular_momentum",
+            ));
+        }
+        let phases = kernel.get(..phases.len()).unwrap_or(&[]);
+        let problem = kernel_problem(p, variant, workspace.capacity(), phases)?;
+        let answer = match workspace {
+            RowsOf::Three(w) => problem::solve(&problem, durations, w),
+            #[cfg(feature = "angular")]
+            RowsOf::Six(w) => problem::solve(&problem, durations, w),
+        }
+        .map_err(|e| problem_error(&e))?;
         // SAFETY: `out` is non-null (checked) and valid, as documented.
         unsafe { write_solution(answer, &mut *out) };
         Ok(())
@@ -722,10 +795,14 @@ unsafe fn solve<F: Real>(
     report.code
 }
 
+/// The kernel's problem for `p` over `variant`, in a workspace of
+/// `capacity` rows.
 fn kernel_problem<'a, F: Real>(
     p: &CrocProblem<F>,
+    variant: VariantId,
+    capacity: usize,
     phases: &'a [Phase<'a, F>],
-) -> Result<Problem<'a, F>, CrocErrorInfo> {
+) -> Result<Problem<'a, F, VariantId>, CrocErrorInfo> {
     let choice = |what| info(CrocError::BadChoice, 0, what);
     let kind = match p.kind {
         CROC_KIND_TRANSITION => ProblemKind::Transition,
@@ -733,10 +810,6 @@ fn kernel_problem<'a, F: Real>(
         CROC_KIND_ONE_STEP => ProblemKind::OneStep,
         _ => return Err(choice("kind")),
     };
-    let variant = usize::try_from(p.variant)
-        .ok()
-        .and_then(|i| VariantId::ALL.get(i).copied())
-        .ok_or(choice("variant"))?;
     let formulation = match p.formulation {
         CROC_FORMULATION_CONTINUOUS => Formulation::Continuous,
         CROC_FORMULATION_POINTS_PER_PHASE => Formulation::PointsPerPhase(p.points_per_phase),
@@ -745,7 +818,7 @@ fn kernel_problem<'a, F: Real>(
         CROC_FORMULATION_ELEVATED => Formulation::Elevated(p.elevation),
         CROC_FORMULATION_ADAPTIVE => Formulation::Adaptive {
             max_rows: if p.max_rows == 0 {
-                CROC_MAX_ROWS
+                capacity
             } else {
                 p.max_rows
             },
@@ -759,6 +832,9 @@ fn kernel_problem<'a, F: Real>(
         CROC_COST_DISTANCE => Cost::Distance,
         CROC_COST_END_TARGET => Cost::EndTarget(p.end_target),
         CROC_COST_MARGIN => Cost::RobustMargin,
+        CROC_COST_EFFORT => Cost::Effort {
+            angular_weight: p.angular_weight,
+        },
         _ => return Err(choice("cost")),
     };
     let bound = |v: F| (v != F::ZERO).then_some(v);
@@ -767,8 +843,7 @@ fn kernel_problem<'a, F: Real>(
         dc: s.dc,
         ddc: s.ddc,
         dddc: s.dddc,
-        // The C ABI solves three unknowns: no variant with angular momentum.
-        l: [F::ZERO; 3],
+        l: s.l,
     };
     let mut settings = Settings::new();
     settings.max_iterations = usize::try_from(p.max_iterations).unwrap_or(usize::MAX);
@@ -822,6 +897,8 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
     out.duration = s.curve.t_max;
     out.point_count = s.curve.len;
     out.points = s.curve.points;
+    out.has_angular = s.angular.is_some();
+    out.angular = s.angular.unwrap_or([[F::ZERO; 3]; 3]);
     out.has_cost = s.cost.is_some();
     out.cost = s.cost.unwrap_or(F::ZERO);
     out.has_margin = s.margin.is_some();
@@ -833,8 +910,8 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
     out.iterations = u32::try_from(s.iterations).unwrap_or(u32::MAX);
     out.rows = u32::try_from(s.rows).unwrap_or(u32::MAX);
     out.certificate_len = 0;
-    out.certificate_rows = [CrocRowOrigin::default(); 4];
-    out.certificate_weights = [F::ZERO; 4];
+    out.certificate_rows = [CrocRowOrigin::default(); CROC_MAX_CERTIFICATE_ROWS];
+    out.certificate_weights = [F::ZERO; CROC_MAX_CERTIFICATE_ROWS];
     out.certificate_residual = F::ZERO;
     out.certificate_gap = F::ZERO;
     let refinement = s.refinement.unwrap_or_default();
@@ -871,12 +948,14 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
 }
 
 /// Bytes of memory an f32 solver needs.
+#[cfg(feature = "f32")]
 #[no_mangle]
 pub extern "C" fn croc_solver_bytes_f32() -> usize {
     size_of::<CrocSolverF32>()
 }
 
 /// Bytes of memory an f64 solver needs.
+#[cfg(feature = "f64")]
 #[no_mangle]
 pub extern "C" fn croc_solver_bytes_f64() -> usize {
     size_of::<CrocSolverF64>()
@@ -889,25 +968,62 @@ pub extern "C" fn croc_solver_align() -> usize {
 }
 
 /// Lays an f32 solver out in `memory` (`croc_solver_bytes_f32()` bytes,
-/// aligned to `croc_solver_align()`); null when it is too small or
-/// misaligned.
+/// aligned to `croc_solver_align()`) for the variants without angular
+/// momentum; null when it is too small or misaligned. Laying the same
+/// memory out again (with this or `croc_solver_init_angular_f32`) is how
+/// a program switches.
 ///
 /// # Safety
 /// `memory` is null or valid for `bytes` writes, used by the solver alone.
+#[cfg(feature = "f32")]
 #[no_mangle]
 pub unsafe extern "C" fn croc_solver_init_f32(memory: *mut u8, bytes: usize) -> *mut CrocSolverF32 {
     // SAFETY: as documented.
-    unsafe { CrocSolver::init(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+    unsafe { CrocSolver::init::<false>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
 }
 
 /// Lays an f64 solver out in `memory` (see `croc_solver_init_f32`).
 ///
 /// # Safety
 /// `memory` is null or valid for `bytes` writes, used by the solver alone.
+#[cfg(feature = "f64")]
 #[no_mangle]
 pub unsafe extern "C" fn croc_solver_init_f64(memory: *mut u8, bytes: usize) -> *mut CrocSolverF64 {
     // SAFETY: as documented.
-    unsafe { CrocSolver::init(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+    unsafe { CrocSolver::init::<false>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+}
+
+/// Lays an f32 solver out in `memory` (the same bytes as
+/// `croc_solver_init_f32`) for the variants with angular momentum: six
+/// unknowns, at most `CROC_MAX_ANGULAR_ROWS` rows. The other variants
+/// then fail with `CROC_ERROR_VARIANT_MISMATCH` (`"angular_momentum"`),
+/// as these fail on a solver from `croc_solver_init_f32`.
+///
+/// # Safety
+/// `memory` is null or valid for `bytes` writes, used by the solver alone.
+#[cfg(all(feature = "f32", feature = "angular"))]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solver_init_angular_f32(
+    memory: *mut u8,
+    bytes: usize,
+) -> *mut CrocSolverF32 {
+    // SAFETY: as documented.
+    unsafe { CrocSolver::init::<true>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+}
+
+/// Lays an f64 solver out for angular momentum (see
+/// `croc_solver_init_angular_f32`).
+///
+/// # Safety
+/// `memory` is null or valid for `bytes` writes, used by the solver alone.
+#[cfg(all(feature = "f64", feature = "angular"))]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solver_init_angular_f64(
+    memory: *mut u8,
+    bytes: usize,
+) -> *mut CrocSolverF64 {
+    // SAFETY: as documented.
+    unsafe { CrocSolver::init::<true>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
 }
 
 /// Solves `problem` (one duration per phase) in f32 and writes the answer
@@ -917,6 +1033,7 @@ pub unsafe extern "C" fn croc_solver_init_f64(memory: *mut u8, bytes: usize) -> 
 /// # Safety
 /// `solver` comes from `croc_solver_init_f32`; every pointer is null or
 /// valid for its count; `out` is valid for one write.
+#[cfg(feature = "f32")]
 #[no_mangle]
 pub unsafe extern "C" fn croc_solve_f32(
     solver: *mut CrocSolverF32,
@@ -933,6 +1050,7 @@ pub unsafe extern "C" fn croc_solve_f32(
 ///
 /// # Safety
 /// As for `croc_solve_f32`.
+#[cfg(feature = "f64")]
 #[no_mangle]
 pub unsafe extern "C" fn croc_solve_f64(
     solver: *mut CrocSolverF64,
@@ -964,8 +1082,12 @@ pub unsafe extern "C" fn croc_variant_by_name(name: *const c_char) -> i32 {
     // SAFETY: as documented.
     let name = unsafe { core::ffi::CStr::from_ptr(name) };
     let Ok(name) = name.to_str() else { return -1 };
-    VariantId::from_name(name)
-        .and_then(|v| VariantId::ALL.iter().position(|w| *w == v))
+    ConstraintSet::from_variant_name(name)
+        .and_then(|set| {
+            VariantId::ALL
+                .iter()
+                .position(|v| v.info().constraints == set)
+        })
         .and_then(|i| i32::try_from(i).ok())
         .unwrap_or(-1)
 }
@@ -983,7 +1105,7 @@ pub unsafe extern "C" fn croc_variant_name(id: u32, buffer: *mut c_char, capacit
     let Some(v) = usize::try_from(id).ok().and_then(|i| VariantId::ALL.get(i)) else {
         return 0;
     };
-    let name = v.name().as_bytes();
+    let name = v.info().name.as_bytes();
     if buffer.is_null() || capacity <= name.len() {
         return name.len();
     }

@@ -8,7 +8,8 @@ use std::process::Command;
 
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Phase, Problem, ProblemKind, Settings, State, Status, Workspace,
+    solve, AngularWorkspace, Cost, Formulation, Phase, Problem, ProblemKind, Settings, State,
+    Status, Workspace,
 };
 use croc_kernel::{Real, VariantId};
 
@@ -130,6 +131,18 @@ fn rust_answers<F: Real>(precision: &str) -> Vec<(String, Status, [f64; 3])> {
         let s = solve(&p, &[F::ONE], &mut ws).unwrap();
         out.push((name.to_string(), s.status, y(s)));
     }
+    if precision == "f64" {
+        p.variant = VariantId::from_name("c0_dc0_dc1_ddc1_l0_l1").unwrap();
+        p.phases = &phases[1..2];
+        p.start.c[1] = F::from_f64(0.1);
+        p.start.dc[0] = F::from_f64(0.35);
+        p.cost = Cost::Effort {
+            angular_weight: F::ONE,
+        };
+        let mut six: Box<AngularWorkspace<F, { croc_ffi::CROC_MAX_ANGULAR_ROWS }>> = Box::default();
+        let s = solve(&p, &[F::ONE], &mut six).unwrap();
+        out.push(("capture_angular".to_string(), s.status, y(s)));
+    }
     out
 }
 
@@ -148,21 +161,22 @@ fn the_c_example_gives_the_rust_answers() {
         .filter(|l| !l.starts_with('#'))
         .map(|l| l.split_whitespace().collect())
         .collect();
-    let mut expected = rust_answers::<f64>("f64");
-    expected.extend(rust_answers::<f32>("f32"));
-    let precisions = ["f64", "f64", "f64", "f64", "f64", "f32", "f32"];
+    let expected: Vec<_> = ["f64", "f32"]
+        .into_iter()
+        .flat_map(|precision| {
+            let answers = match precision {
+                "f64" => rust_answers::<f64>(precision),
+                _ => rust_answers::<f32>(precision),
+            };
+            answers.into_iter().map(move |a| (precision, a))
+        })
+        .collect();
     assert_eq!(lines.len(), expected.len(), "{stdout}");
-    for ((line, (name, status, y)), precision) in lines.iter().zip(&expected).zip(precisions) {
+    for (line, (precision, (name, status, y))) in lines.iter().zip(&expected) {
+        let precision = *precision;
         assert_eq!(line[0], name, "{stdout}");
         assert_eq!(line[1], precision, "{stdout}");
-        let status_name = match status {
-            Status::Feasible => "feasible",
-            Status::Infeasible => "infeasible",
-            Status::IterationLimit => "iteration_limit",
-            Status::NumericalError => "numerical_error",
-            Status::Undecided => "undecided",
-        };
-        assert_eq!(line[2], status_name, "{name} {precision}");
+        assert_eq!(line[2], status.name(), "{name} {precision}");
         // The same code on the same numbers: the same answer, to the last
         // digit printed (the C side prints every digit of its type).
         for (k, printed) in line[3..6].iter().enumerate() {
@@ -184,6 +198,7 @@ fn the_c_example_gives_the_rust_answers() {
             "feasible",
             "feasible",
             "infeasible",
+            "feasible",
             "feasible",
             "infeasible"
         ]

@@ -32,30 +32,13 @@ fn what(edit: impl Fn(&mut CrocProblemF64, &mut CrocContact<f64>)) -> (String, u
         gravity: [0.0, 0.0, -9.81],
         kind: CROC_KIND_ZERO_STEP,
         variant,
-        phases: std::ptr::null(),
         phase_count: 1,
         start: CrocState {
             c: [0.0, 0.0, 0.8],
             ..Default::default()
         },
-        goal: CrocState::default(),
-        formulation: CROC_FORMULATION_CONTINUOUS,
-        points_per_phase: 0,
-        time_step: 0.0,
-        subdivisions: 0,
-        elevation: 0,
-        max_rows: 0,
-        max_rounds: 0,
         cost: CROC_COST_ACCELERATION,
-        end_target: [0.0; 3],
-        max_velocity: 0.0,
-        max_acceleration: 0.0,
-        margin: 0.0,
-        has_region: false,
-        region_min: [0.0; 3],
-        region_max: [0.0; 3],
-        max_iterations: croc_default_max_iterations(),
-        tolerance: 0.0,
+        ..Default::default()
     };
     edit(&mut p, &mut foot);
     let phase = CrocPhase {
@@ -109,8 +92,10 @@ fn a_bad_contact_is_named_by_its_path_and_field() {
         what(|_, f| f.normal = [0.0; 3]),
         ("phases[0].contacts[0].normal".into(), 0)
     );
+    // A normal is a direction: any length is normalised, as the command does.
+    assert_eq!(what(|_, f| f.normal = [0.0, 0.0, 2.0]).0, "ok");
     assert_eq!(
-        what(|_, f| f.normal = [0.0, 0.0, 2.0]),
+        what(|_, f| f.normal = [0.0, 0.0, 2e9]),
         ("phases[0].contacts[0].normal".into(), 0)
     );
     assert_eq!(
@@ -133,4 +118,13 @@ fn a_bad_problem_field_is_named_as_in_the_c_problem() {
     assert_eq!(what(|p, _| p.start.c[2] = f64::INFINITY).0, "start.c");
     assert_eq!(what(|p, _| p.mass = -1.0).0, "mass");
     assert_eq!(what(|p, _| p.cost = 99).0, "cost");
+    assert_eq!(what(|p, _| p.start.l[0] = f64::NAN).0, "start.l");
+    assert_eq!(
+        what(|p, _| {
+            p.cost = CROC_COST_EFFORT;
+            p.angular_weight = -1.0;
+        })
+        .0,
+        "angular_weight"
+    );
 }

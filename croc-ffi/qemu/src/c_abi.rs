@@ -8,7 +8,7 @@ use croc_ffi::{
     croc_solve_f32, croc_solver_init_f32, croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo,
     CrocPhase, CrocProblem, CrocSolution, CrocSolverF32, CrocState, CROC_CONTACT_POINT,
     CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_COST_ACCELERATION,
-    CROC_COST_DISTANCE, CROC_COST_NONE, CROC_FORMULATION_CONTINUOUS,
+    CROC_COST_DISTANCE, CROC_COST_NONE,
     CROC_KIND_ONE_STEP, CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP, CROC_MAX_CONTACTS,
     CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
 };
@@ -102,7 +102,7 @@ fn problem<'a>(
             kinematic_count,
         };
     }
-    let state = |s: &State<f32>| CrocState { c: s.c, dc: s.dc, ddc: s.ddc, dddc: s.dddc };
+    let state = |s: &State<f32>| CrocState { c: s.c, dc: s.dc, ddc: s.ddc, dddc: s.dddc, l: s.l };
     let cost = match case.cost {
         Cost::None => CROC_COST_NONE,
         Cost::Acceleration => CROC_COST_ACCELERATION,
@@ -128,23 +128,9 @@ fn problem<'a>(
         phase_count: case.phases.len(),
         start: state(&case.start),
         goal: state(&case.goal),
-        formulation: CROC_FORMULATION_CONTINUOUS,
-        points_per_phase: 0,
-        time_step: 0.0,
-        subdivisions: 0,
-        elevation: 0,
-        max_rows: 0,
-        max_rounds: 0,
         cost,
-        end_target: [0.0; 3],
-        max_velocity: 0.0,
-        max_acceleration: 0.0,
         margin: case.margin,
-        has_region: false,
-        region_min: [0.0; 3],
-        region_max: [0.0; 3],
-        max_iterations: croc_ffi::croc_default_max_iterations(),
-        tolerance: 0.0,
+        ..CrocProblem::default()
     })
 }
 

@@ -9,7 +9,7 @@ use crate::solver::dense::greater;
 /// How a rectangular patch is oriented.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Orientation<F> {
-    /// Only the (unit) normal; the length axis is then the first friction
+    /// Only the normal (any non-zero length: it is normalised); the length axis is then the first friction
     /// tangent `t1 = normalise(n x e_y)` (docs/MATH.md section 3): the world x
     /// axis on flat ground.
     Normal([F; 3]),
@@ -21,11 +21,13 @@ pub enum Orientation<F> {
 /// One contact of a stance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Contact<'a, F> {
-    /// A point with a unit normal and a friction coefficient.
+    /// A point with a normal and a friction coefficient.
     Point {
         /// Position.
         position: [F; 3],
-        /// Unit normal (pointing out of the surface, into the robot).
+        /// Normal, pointing out of the surface into the robot: a direction,
+        /// normalised here (non-zero, each component at most
+        /// [`limits::COEFFICIENT`] in magnitude).
         normal: [F; 3],
         /// Friction coefficient, > 0.
         mu: F,
@@ -47,7 +49,7 @@ pub enum Contact<'a, F> {
     Points {
         /// The points.
         points: &'a [[F; 3]],
-        /// Their unit normal.
+        /// Their normal (normalised here, as for [`Contact::Point`]).
         normal: [F; 3],
         /// Friction coefficient, > 0.
         mu: F,
@@ -135,10 +137,6 @@ fn add<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
-/// How far from 1 a normal's length may be and still be accepted (it is
-/// then normalised).
-const UNIT_TOLERANCE: f64 = 1e-6;
-
 pub(crate) fn finite3<F: Real>(v: [F; 3]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -147,13 +145,21 @@ pub(crate) fn unit_normal<F: Real>(n: [F; 3], contact: usize) -> Result<[F; 3], 
     if !finite3(n) {
         return Err(ConeError::NonFinite { contact });
     }
+    if n.iter()
+        .any(|x| greater(x.abs(), F::from_f64(limits::COEFFICIENT)))
+    {
+        // Bounded so that its squared length cannot overflow, even in f32.
+        return Err(ConeError::OutOfRange {
+            contact,
+            what: "normal",
+        });
+    }
     let len = norm3(n);
     if !greater(len, F::from_f64(1e-12)) {
         return Err(ConeError::ZeroNormal { contact });
     }
-    if greater((len - F::ONE).abs(), F::from_f64(UNIT_TOLERANCE)) {
-        return Err(ConeError::NonUnitNormal { contact });
-    }
+    // One rule for every front end (the command, C, Python): a normal is a
+    // direction, given at any length; people write [0.42, 0, 0.906].
     Ok(scale(n, F::ONE / len))
 }
 
@@ -239,6 +245,10 @@ fn patch_axes<F: Real>(n: [F; 3]) -> ([F; 3], [F; 3]) {
 /// A patch's length axis, width axis and normal.
 pub(crate) type Axes<F> = ([F; 3], [F; 3], [F; 3]);
 
+/// How far from orthonormal a rotation's columns may be and still be
+/// accepted.
+const ROTATION_TOLERANCE: f64 = 1e-6;
+
 pub(crate) fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<Axes<F>, ConeError> {
     if !r.iter().all(|row| finite3(*row)) {
         return Err(ConeError::NonFinite { contact });
@@ -249,7 +259,7 @@ pub(crate) fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<A
         [r0[1], r1[1], r2[1]],
         [r0[2], r1[2], r2[2]],
     );
-    let tol = F::from_f64(UNIT_TOLERANCE);
+    let tol = F::from_f64(ROTATION_TOLERANCE);
     let unit = |v: [F; 3]| !greater((norm3(v) - F::ONE).abs(), tol);
     let orthogonal = |a: [F; 3], b: [F; 3]| !greater(dot3(a, b).abs(), tol);
     let right_handed = !greater(norm3(add(cross(x, y), scale(n, -F::ONE))), tol);

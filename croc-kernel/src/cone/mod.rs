@@ -32,11 +32,6 @@ pub enum ConeError {
         /// Index of the contact.
         contact: usize,
     },
-    /// A normal whose length is not 1 (to within 1e-6).
-    NonUnitNormal {
-        /// Index of the contact.
-        contact: usize,
-    },
     /// `mu <= 0`.
     NonPositiveFriction {
         /// Index of the contact.
@@ -90,12 +85,25 @@ pub enum ConeError {
     OutOfRange {
         /// Index of the contact.
         contact: usize,
-        /// Which input: `"position"`, `"center"`, `"size"` or `"mu"`.
+        /// Which input: `"position"`, `"center"`, `"size"`, `"normal"` or
+        /// `"mu"`.
         what: &'static str,
     },
     /// A numerical breakdown (singular start, non-finite ray, or rows that
     /// cut off one of the stance's own generators).
     Numerical,
+}
+
+impl ConeError {
+    /// The largest magnitude accepted for the input `what` of
+    /// [`ConeError::OutOfRange`] (the limits of [`crate::limits`]).
+    pub fn accepted_magnitude(what: &str) -> f64 {
+        match what {
+            "mu" => crate::limits::FRICTION,
+            "normal" => crate::limits::COEFFICIENT,
+            _ => crate::limits::LENGTH,
+        }
+    }
 }
 
 impl core::fmt::Display for ConeError {
@@ -104,9 +112,6 @@ impl core::fmt::Display for ConeError {
             ConeError::NoContact => f.write_str("no contact point"),
             ConeError::NonFinite { contact } => write!(f, "contact {contact}: not a finite number"),
             ConeError::ZeroNormal { contact } => write!(f, "contact {contact}: zero normal"),
-            ConeError::NonUnitNormal { contact } => {
-                write!(f, "contact {contact}: normal is not unit length")
-            }
             ConeError::NonPositiveFriction { contact } => {
                 write!(f, "contact {contact}: mu must be positive")
             }
@@ -131,11 +136,7 @@ impl core::fmt::Display for ConeError {
             }
             ConeError::TooManyStances { capacity } => write!(f, "more than {capacity} stances"),
             ConeError::OutOfRange { contact, what } => {
-                let max = if *what == "mu" {
-                    crate::limits::FRICTION
-                } else {
-                    crate::limits::LENGTH
-                };
+                let max = ConeError::accepted_magnitude(what);
                 write!(
                     f,
                     "contact {contact}: {what} out of range (accepted: magnitude at most {max:e})"

@@ -933,11 +933,15 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
                         // Sample `j % (d + 1)` of the plan's piece `j / (d + 1)`:
                         // its Greville abscissae `a + (b - a) k / d`.
                         Layout::Samples(plan) => {
+                            // (Checked: no division-by-zero path for the
+                            // optimiser to keep, though `d + 1 >= 2`.)
+                            let per_piece = d.saturating_add(1);
                             let (a, b) = plan
                                 .in_phase(i)
-                                .nth(j / (d + 1))
+                                .nth(j.checked_div(per_piece).unwrap_or(0))
                                 .map_or((F::ZERO, F::ONE), |piece| piece.span(F::ZERO, F::ONE));
-                            a + (b - a) * (F::from_usize(j % (d + 1)) / F::from_usize(d))
+                            let k = j.checked_rem(per_piece).unwrap_or(0);
+                            a + (b - a) * (F::from_usize(k) / F::from_usize(d))
                         }
                         _ => sample_fraction(p, durations, i, j, count),
                     };

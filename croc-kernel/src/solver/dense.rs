@@ -102,6 +102,17 @@ pub(crate) fn cholesky_solve<F: Real, const N: usize>(
     backward(l, q, &forward(l, q, b)?)
 }
 
+/// `s.swap(i, j)` for `i <= j`, `None` out of bounds: no panic path, which
+/// `<[T]>::swap` keeps wherever the optimiser cannot bound the indices.
+fn swap<T>(s: &mut [T], i: usize, j: usize) -> Option<()> {
+    if i == j {
+        return s.get(i).map(|_| ());
+    }
+    let (head, tail) = s.split_at_mut_checked(j)?;
+    core::mem::swap(head.get_mut(i)?, tail.first_mut()?);
+    Some(())
+}
+
 /// `P A = L U` by Gaussian elimination with partial pivoting, stored in
 /// one matrix (`U` on and above the diagonal, `L`'s multipliers below it)
 /// with the row order; factor once, solve with [`Lu::solve`] as often as
@@ -129,8 +140,8 @@ impl<F: Real, const N: usize> Lu<F, N> {
             if !greater(at(&m, pivot, col)?.abs(), tiny) {
                 return None;
             }
-            m.swap(col, pivot);
-            order.swap(col, pivot);
+            swap(&mut m, col, pivot)?;
+            swap(&mut order, col, pivot)?;
             // Rows below the pivot row, eliminated with it (slices instead
             // of an index check per entry).
             let (done, below) = m.split_at_mut(col + 1);

@@ -1,0 +1,309 @@
+//! Angular momentum through the C ABI: `L` in the states, the effort cost,
+//! the `L` curve and certificates of up to seven rows in the answer, all
+//! equal to the Rust API's on the same problem; solver memory laid out for
+//! six unknowns or three, and laid out again to switch.
+
+use std::alloc::{alloc_zeroed, dealloc, Layout};
+
+use croc_ffi::*;
+use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
+use croc_kernel::problem::{
+    self, AngularWorkspace, Cost, Formulation, Phase, Problem, ProblemKind, Settings, State,
+    Status, Support, WrenchCone,
+};
+use croc_kernel::VariantId;
+
+/// The shipped scenario `zero_step_angular_momentum`'s foot.
+const FOOT: CrocContactF64 = CrocContact {
+    kind: CROC_CONTACT_RECTANGLE,
+    position: [0.0; 3],
+    normal: [0.0, 0.0, 1.0],
+    rotation: [[0.0; 3]; 3],
+    length: 0.2172,
+    width: 0.138,
+    mu: 0.5,
+};
+
+/// Solver memory from the heap, freed on drop.
+struct Memory {
+    ptr: *mut u8,
+    layout: Layout,
+    solver: *mut CrocSolverF64,
+}
+
+impl Memory {
+    /// A solver for six unknowns (`angular`) or three.
+    fn new(angular: bool) -> Memory {
+        let layout = Layout::from_size_align(croc_solver_bytes_f64(), croc_solver_align()).unwrap();
+        // SAFETY: a non-zero layout; freed in `drop`.
+        let ptr = unsafe { alloc_zeroed(layout) };
+        let mut memory = Memory {
+            ptr,
+            layout,
+            solver: std::ptr::null_mut(),
+        };
+        memory.lay_out(angular);
+        memory
+    }
+
+    /// Lays the memory out again, for six unknowns or three.
+    fn lay_out(&mut self, angular: bool) {
+        let init = if angular {
+            croc_solver_init_angular_f64
+        } else {
+            croc_solver_init_f64
+        };
+        // SAFETY: `ptr` holds the solver's bytes, aligned.
+        self.solver = unsafe { init(self.ptr, self.layout.size()) };
+        assert!(!self.solver.is_null());
+    }
+
+    /// `p` on one foot for `duration`: the answer, or the error's `what`
+    /// and `index`.
+    fn solve(
+        &mut self,
+        p: &CrocProblemF64,
+        duration: f64,
+    ) -> Result<CrocSolutionF64, (String, u32)> {
+        let phase = CrocPhase {
+            support: CROC_SUPPORT_CONTACTS,
+            contacts: &FOOT,
+            contact_count: 1,
+            cone_rows: std::ptr::null(),
+            cone_rhs: std::ptr::null(),
+            cone_count: 0,
+            kinematic_rows: std::ptr::null(),
+            kinematic_rhs: std::ptr::null(),
+            kinematic_count: 0,
+        };
+        let p = CrocProblem {
+            phases: &phase,
+            phase_count: 1,
+            ..*p
+        };
+        let mut out = std::mem::MaybeUninit::<CrocSolutionF64>::uninit();
+        let mut error = std::mem::MaybeUninit::<CrocErrorInfo>::uninit();
+        // SAFETY: every pointer is valid for what it describes.
+        let code = unsafe {
+            croc_solve_f64(
+                self.solver,
+                &p,
+                &duration,
+                out.as_mut_ptr(),
+                error.as_mut_ptr(),
+            )
+        };
+        // SAFETY: the call fills the error in.
+        let error = unsafe { error.assume_init() };
+        if code != CrocError::Ok {
+            // SAFETY: `what` is NUL-terminated.
+            let what = unsafe { std::ffi::CStr::from_ptr(error.what.as_ptr()) };
+            return Err((what.to_str().unwrap().to_string(), error.index));
+        }
+        // SAFETY: `CROC_ERROR_OK`: the answer is written.
+        Ok(unsafe { out.assume_init() })
+    }
+}
+
+impl Drop for Memory {
+    fn drop(&mut self) {
+        // SAFETY: allocated in `new` with this layout.
+        unsafe { dealloc(self.ptr, self.layout) };
+    }
+}
+
+fn variant(name: &std::ffi::CStr) -> u32 {
+    // SAFETY: a NUL-terminated name.
+    u32::try_from(unsafe { croc_variant_by_name(name.as_ptr()) }).unwrap()
+}
+
+/// The scenario's zero-step, pushed at `speed` m/s, with `cost`.
+fn capture(speed: f64, cost: u32) -> CrocProblemF64 {
+    CrocProblemF64 {
+        mass: 50.0,
+        gravity: [0.0, 0.0, -9.81],
+        kind: CROC_KIND_ZERO_STEP,
+        variant: variant(c"c0_dc0_dc1_ddc1_l0_l1"),
+        start: CrocState {
+            c: [0.0, 0.0, 0.8],
+            dc: [speed, 0.0, 0.0],
+            l: [0.0, 0.0, 0.0],
+            ..Default::default()
+        },
+        cost,
+        angular_weight: 0.25,
+        ..Default::default()
+    }
+}
+
+/// The same problem through the Rust API: the kernel's answer.
+fn rust_answer(p: &CrocProblemF64, duration: f64) -> problem::Solution<f64> {
+    let mut rays: Box<ConeWorkspace<f64, CROC_MAX_RAYS>> = Box::default();
+    let mut cone: Box<HalfSpaces<f64, CROC_MAX_CONE_ROWS>> = Box::default();
+    let foot = Contact::Rectangle {
+        center: FOOT.position,
+        orientation: Orientation::Normal(FOOT.normal),
+        length: FOOT.length,
+        width: FOOT.width,
+        mu: FOOT.mu,
+    };
+    wrench_cone(&[foot], &mut rays, &mut cone).unwrap();
+    let zeros = vec![0.0; cone.rows().len()];
+    let phases = [Phase {
+        support: Support::Contact(WrenchCone {
+            h_rows: cone.rows(),
+            h_rhs: &zeros,
+        }),
+        kinematics: None,
+    }];
+    let state = |s: &CrocStateF64| State {
+        c: s.c,
+        dc: s.dc,
+        ddc: s.ddc,
+        dddc: s.dddc,
+        l: s.l,
+    };
+    let problem = Problem {
+        mass: p.mass,
+        gravity: p.gravity,
+        kind: ProblemKind::ZeroStep,
+        variant: VariantId::ALL[p.variant as usize],
+        phases: &phases,
+        start: state(&p.start),
+        goal: State::default(),
+        formulation: Formulation::Continuous,
+        cost: match p.cost {
+            CROC_COST_ACCELERATION => Cost::Acceleration,
+            CROC_COST_EFFORT => Cost::Effort {
+                angular_weight: p.angular_weight,
+            },
+            CROC_COST_NONE => Cost::None,
+            other => panic!("cost {other}"),
+        },
+        max_velocity: None,
+        max_acceleration: None,
+        margin: 0.0,
+        region: None,
+        settings: Settings::new(),
+    };
+    let mut ws: Box<AngularWorkspace<f64, CROC_MAX_ANGULAR_ROWS>> = Box::default();
+    *problem::solve(&problem, &[duration], &mut ws).unwrap()
+}
+
+fn status(s: Status) -> u32 {
+    status_code(s)
+}
+
+#[test]
+fn angular_momentum_answers_are_the_rust_apis() {
+    let mut memory = Memory::new(true);
+    let mut three = Memory::new(false);
+    let mut infeasible = 0;
+    for speed in [0.35, 0.6, 3.0] {
+        for cost in [CROC_COST_NONE, CROC_COST_ACCELERATION, CROC_COST_EFFORT] {
+            for duration in [0.5, 1.0, 1.5] {
+                let p = capture(speed, cost);
+                let c = memory.solve(&p, duration).unwrap();
+                let r = rust_answer(&p, duration);
+                let at = format!("speed {speed} cost {cost} duration {duration}");
+                assert_eq!(c.status, status(r.status), "{at}");
+                assert_eq!(c.y, r.y, "{at}");
+                assert_eq!(c.has_angular, r.angular.is_some(), "{at}");
+                if c.status == CROC_STATUS_FEASIBLE {
+                    let l = r.angular.unwrap();
+                    assert_eq!(c.angular, l, "{at}");
+                    // L(0) = start.l and, at rest, L(T) = 0.
+                    assert_eq!(c.angular[0], p.start.l, "{at}");
+                    assert_eq!(c.angular[2], [0.0; 3], "{at}");
+                    assert_eq!(c.certificate_len, 0, "{at}");
+                }
+                if c.status == CROC_STATUS_INFEASIBLE {
+                    infeasible += 1;
+                    let k = r.certificate.unwrap();
+                    assert_eq!(c.certificate_len as usize, k.len, "{at}");
+                    assert!((1..=CROC_MAX_CERTIFICATE_ROWS).contains(&k.len), "{at}");
+                    assert_eq!(&c.certificate_weights[..k.len], &k.weights[..k.len], "{at}");
+                    let sum: f64 = c.certificate_weights.iter().sum();
+                    assert!((sum - 1.0).abs() < 1e-12, "{at}: {sum}");
+                    assert!(c.certificate_gap < 0.0, "{at}");
+                    for (o, ko) in c.certificate_rows.iter().zip(&k.origins).take(k.len) {
+                        assert_eq!(
+                            (o.phase, o.point, o.row),
+                            (ko.phase.into(), ko.point.into(), ko.row.into())
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // 3 m/s is more than swinging the upper body can absorb.
+    assert!(infeasible >= 3, "{infeasible}");
+    // And at 0.35 m/s only swinging it captures the push.
+    let without = CrocProblemF64 {
+        variant: variant(c"c0_dc0_dc1_ddc1"),
+        ..capture(0.35, CROC_COST_ACCELERATION)
+    };
+    for duration in [0.5, 1.0, 1.5] {
+        let s = three.solve(&without, duration).unwrap();
+        assert_eq!(s.status, CROC_STATUS_INFEASIBLE, "{duration}");
+        let s = memory
+            .solve(&capture(0.35, CROC_COST_ACCELERATION), duration)
+            .unwrap();
+        assert_eq!(s.status, CROC_STATUS_FEASIBLE, "{duration}");
+    }
+}
+
+#[test]
+fn memory_is_laid_out_for_six_unknowns_or_three() {
+    let three = CrocProblemF64 {
+        variant: variant(c"c0_dc0_dc1_ddc1"),
+        ..capture(0.2, CROC_COST_ACCELERATION)
+    };
+    let six = capture(0.35, CROC_COST_ACCELERATION);
+    let alone3 = Memory::new(false).solve(&three, 1.0).unwrap();
+    let alone6 = Memory::new(true).solve(&six, 1.0).unwrap();
+    assert!(!alone3.has_angular && alone6.has_angular);
+    // Each layout refuses the other's variants, naming the reason and the
+    // variant.
+    let mut memory = Memory::new(false);
+    assert_eq!(
+        memory.solve(&six, 1.0).unwrap_err(),
+        ("angular_momentum".to_string(), six.variant)
+    );
+    assert_eq!(
+        Memory::new(true).solve(&three, 1.0).unwrap_err(),
+        ("angular_momentum".to_string(), three.variant)
+    );
+    // Laid out again, the same memory switches, and answers as fresh.
+    for p in [&three, &six, &six, &three, &six, &three] {
+        let angular = p.variant == six.variant;
+        memory.lay_out(angular);
+        let s = memory.solve(p, 1.0).unwrap();
+        let alone = if angular { &alone6 } else { &alone3 };
+        assert_eq!(
+            (s.status, s.y, s.angular),
+            (alone.status, alone.y, alone.angular)
+        );
+    }
+}
+
+#[test]
+fn six_unknowns_have_their_own_row_capacity() {
+    let mut memory = Memory::new(true);
+    let mut p = capture(0.35, CROC_COST_ACCELERATION);
+    p.formulation = CROC_FORMULATION_POINTS_PER_PHASE;
+    // 16 cone rows per sample: past CROC_MAX_ANGULAR_ROWS, though within
+    // CROC_MAX_ROWS.
+    p.points_per_phase = CROC_MAX_ANGULAR_ROWS / 16 + 8;
+    let (what, needed) = memory.solve(&p, 1.0).unwrap_err();
+    assert_eq!(what, "rows");
+    assert!(needed as usize > CROC_MAX_ANGULAR_ROWS, "{needed}");
+    assert!((needed as usize) <= CROC_MAX_ROWS, "{needed}");
+    p.variant = variant(c"c0_dc0_dc1_ddc1");
+    assert!(Memory::new(false).solve(&p, 1.0).is_ok());
+    // The robust margin is written for three unknowns.
+    let mut p = capture(0.35, CROC_COST_MARGIN);
+    assert_eq!(memory.solve(&p, 1.0).unwrap_err().0, "robust_margin");
+    p.variant = variant(c"c0_dc0_dc1_ddc1");
+    assert!(Memory::new(false).solve(&p, 1.0).is_ok());
+}
