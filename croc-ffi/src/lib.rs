@@ -504,22 +504,17 @@ impl<F: Real> Rows<F> {
             three: ManuallyDrop::new(Workspace::new()),
         },
     };
+    /// The six-unknown workspace with its tag still `false`: zero bytes,
+    /// as `THREE`, so either is written in place by one `memset` (a value
+    /// with one byte set is built on the stack and copied: 154 KB in f32).
+    /// [`CrocSolver::init`] sets the tag after.
     #[cfg(feature = "angular")]
-    const SIX: Self = Rows {
-        six: true,
+    const SIX_UNTAGGED: Self = Rows {
+        six: false,
         storage: RowStorage {
             six: ManuallyDrop::new(AngularWorkspace::new()),
         },
     };
-
-    /// For six unknowns (`SIX`, with the `angular` feature) or three.
-    const fn laid_out<const SIX: bool>() -> Self {
-        #[cfg(feature = "angular")]
-        if SIX {
-            return Self::SIX;
-        }
-        Self::THREE
-    }
 
     /// The workspace, as laid out.
     fn get(&mut self) -> RowsOf<'_, F> {
@@ -600,10 +595,23 @@ impl<F: Real> CrocSolver<F> {
         // constant built by `const fn`s, written in place.
         unsafe {
             let slot = &mut *slot;
-            Some(slot.write(CrocSolver {
-                workspace: Rows::laid_out::<SIX>(),
+            let solver = slot.write(CrocSolver {
+                #[cfg(feature = "angular")]
+                workspace: if SIX {
+                    Rows::SIX_UNTAGGED
+                } else {
+                    Rows::THREE
+                },
+                #[cfg(not(feature = "angular"))]
+                workspace: Rows::THREE,
                 cones: Cones::NEW,
-            }))
+            });
+            // The union holds the field of six unknowns exactly when `SIX`.
+            #[cfg(feature = "angular")]
+            {
+                solver.workspace.six = SIX;
+            }
+            Some(solver)
         }
     }
 }
