@@ -597,11 +597,7 @@ impl<F: Real> CrocSolver<F> {
             let slot = &mut *slot;
             let solver = slot.write(CrocSolver {
                 #[cfg(feature = "angular")]
-                workspace: if SIX {
-                    Rows::SIX_UNTAGGED
-                } else {
-                    Rows::THREE
-                },
+                workspace: if SIX { Rows::SIX_UNTAGGED } else { Rows::THREE },
                 #[cfg(not(feature = "angular"))]
                 workspace: Rows::THREE,
                 cones: Cones::NEW,
