@@ -11,7 +11,6 @@ use croc_kernel::problem::Status;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
-use crate::report::status_name;
 use crate::run::Runner;
 use crate::scenario;
 
@@ -169,8 +168,12 @@ pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
         let items: Vec<_> = rows
             .iter()
             .map(|r| match &r.status {
-                Ok((s, w)) => json!({ "file": r.file, "status": status_name(*s), "winner": w, "time_us": r.micros }),
-                Err(e) => json!({ "file": r.file, "status": "error", "error": e, "time_us": r.micros }),
+                Ok((s, w)) => {
+                    json!({ "file": r.file, "status": s.name(), "winner": w, "time_us": r.micros })
+                }
+                Err(e) => {
+                    json!({ "file": r.file, "status": "error", "error": e, "time_us": r.micros })
+                }
             })
             .collect();
         let summary = json!({ "feasible": feasible, "infeasible": infeasible, "other": other, "errors": errors });
@@ -189,7 +192,7 @@ pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
         for r in &rows {
             let (status, winner) = match &r.status {
                 Ok((s, w)) => (
-                    status_name(*s).to_string(),
+                    s.name().to_string(),
                     w.map_or("-".to_string(), |w| (w + 1).to_string()),
                 ),
                 Err(e) => (format!("error: {e}"), "-".into()),

@@ -70,7 +70,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     let title = format!(
         "{} - {}{} - durations {:?} s",
         s.variant.name(),
-        crate::report::status_name(sol.status),
+        sol.status.name(),
         if feasible { "" } else { " (no curve)" },
         o.durations
     );

@@ -9,11 +9,6 @@ use serde_json::{json, Value};
 use crate::run::Outcome;
 use crate::scenario::Scenario;
 
-/// The status word used in output ([`Status::name`]).
-pub fn status_name(status: Status) -> &'static str {
-    status.name()
-}
-
 /// The schema name of a problem kind (`"transition"`, ...).
 pub fn kind_name(kind: ProblemKind) -> &'static str {
     match kind {
@@ -74,7 +69,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         json!({ "terms": terms, "residual": c.residual, "gap": c.gap })
     });
     json!({
-        "status": status_name(sol.status),
+        "status": sol.status.name(),
         "problem": kind_name(s.kind),
         "variant": s.variant.name(),
         "formulation": formulation_json(s.formulation),
@@ -177,7 +172,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         info.name,
         info.degree
     );
-    out += &format!("status      {}\n", status_name(sol.status));
+    out += &format!("status      {}\n", sol.status.name());
     let which = match o.winner {
         Some(i) => format!("combination {} of {}", i + 1, s.durations.len()),
         None => format!(

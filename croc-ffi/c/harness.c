@@ -202,64 +202,38 @@ static void abi_capture_f32(void) {
 /* Angular momentum: the same memory laid out for six unknowns, and the
  * scenario zero_step_angular_momentum's capture (pushed at 0.35 m/s on
  * one foot: captured only with L in the curve). */
-static void init_angular_f32(void) {
-    solver32 = croc_solver_init_angular_f32(solver_memory32, sizeof solver_memory32);
-    result = solver32 ? 0 : -1;
-}
-static void init_angular_f64(void) {
-    solver64 = croc_solver_init_angular_f64(solver_memory64, sizeof solver_memory64);
-    result = solver64 ? 0 : -1;
-}
-static void abi_angular_f32(void) {
-    CrocPhase_f32 phase = {0};
-    phase.support = CROC_SUPPORT_CONTACTS;
-    phase.contacts = abi_feet32;
-    phase.contact_count = 1;
-    CrocProblem_f32 p = {0};
-    p.mass = 50;
-    p.gravity[2] = -9.81f;
-    p.kind = CROC_KIND_ZERO_STEP;
-    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1_l0_l1");
-    p.phases = &phase;
-    p.phase_count = 1;
-    p.start.c[0] = abi_feet32[0].position[0];
-    p.start.c[1] = abi_feet32[0].position[1];
-    p.start.c[2] = 0.8f;
-    p.start.dc[0] = 0.35f;
-    p.cost = CROC_COST_EFFORT;
-    p.angular_weight = 1;
-    p.max_iterations = croc_default_max_iterations();
-    static CrocSolution_f32 s;
-    const float one[1] = {1.0f};
-    result = croc_solve_f32(solver32, &p, one, &s, NULL) == CROC_ERROR_OK && s.has_angular
-                 ? (int)s.status
-                 : -1;
-}
-static void abi_angular_f64(void) {
-    CrocPhase_f64 phase = {0};
-    phase.support = CROC_SUPPORT_CONTACTS;
-    phase.contacts = abi_feet64;
-    phase.contact_count = 1;
-    CrocProblem_f64 p = {0};
-    p.mass = 50;
-    p.gravity[2] = -9.81;
-    p.kind = CROC_KIND_ZERO_STEP;
-    p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1_l0_l1");
-    p.phases = &phase;
-    p.phase_count = 1;
-    p.start.c[0] = abi_feet64[0].position[0];
-    p.start.c[1] = abi_feet64[0].position[1];
-    p.start.c[2] = 0.8;
-    p.start.dc[0] = 0.35;
-    p.cost = CROC_COST_EFFORT;
-    p.angular_weight = 1;
-    p.max_iterations = croc_default_max_iterations();
-    static CrocSolution_f64 s;
-    const double one[1] = {1.0};
-    result = croc_solve_f64(solver64, &p, one, &s, NULL) == CROC_ERROR_OK && s.has_angular
-                 ? (int)s.status
-                 : -1;
-}
+#define ANGULAR(S, N, T)                                                                    \
+    static void init_angular_##S(void) {                                                    \
+        solver##N = croc_solver_init_angular_##S(solver_memory##N, sizeof solver_memory##N); \
+        result = solver##N ? 0 : -1;                                                        \
+    }                                                                                       \
+    static void abi_angular_##S(void) {                                                     \
+        CrocPhase_##S phase = {0};                                                          \
+        phase.support = CROC_SUPPORT_CONTACTS;                                              \
+        phase.contacts = abi_feet##N;                                                       \
+        phase.contact_count = 1;                                                            \
+        CrocProblem_##S p = {0};                                                            \
+        p.mass = 50;                                                                        \
+        p.gravity[2] = (T)-9.81;                                                            \
+        p.kind = CROC_KIND_ZERO_STEP;                                                       \
+        p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1_l0_l1");                \
+        p.phases = &phase;                                                                  \
+        p.phase_count = 1;                                                                  \
+        p.start.c[0] = abi_feet##N[0].position[0];                                          \
+        p.start.c[1] = abi_feet##N[0].position[1];                                          \
+        p.start.c[2] = (T)0.8;                                                              \
+        p.start.dc[0] = (T)0.35;                                                            \
+        p.cost = CROC_COST_EFFORT;                                                          \
+        p.angular_weight = 1;                                                               \
+        p.max_iterations = croc_default_max_iterations();                                   \
+        static CrocSolution_##S s;                                                          \
+        const T one[1] = {1};                                                               \
+        result = croc_solve_##S(solver##N, &p, one, &s, NULL) == CROC_ERROR_OK && s.has_angular \
+                     ? (int)s.status                                                        \
+                     : -1;                                                                  \
+    }
+ANGULAR(f32, 32, float)
+ANGULAR(f64, 64, double)
 
 /* `solve` alone on the two-feet cone (computed first, not measured). */
 static void solve_static_f32(void) { result = croc_harness_capture_f32(0.1f, true); }

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The kernel on an emulated Cortex-M4F (QEMU mps2-an386, thumbv7em-none-eabihf):
+# The kernel on an emulated Cortex-M4F (QEMU mps2-an386, thumbv7em-none-eabihf)
+# in f32, and on an emulated Cortex-M7 (mps2-an500, its double-precision FPU)
+# in f64:
 #
 #   bash croc-ffi/qemu/run.sh             build, run in QEMU, compare the answers
 #                                         with the host's, check croc-ffi/qemu/budgets
@@ -42,11 +44,12 @@ thumb_cargo() {
     CARGO_HOME="${XDG_CACHE_HOME:-$HOME/.cache}/croc-thumbv7em-cargo" \
     RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc \
     CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
-    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C linker-flavor=ld" \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C linker-flavor=ld ${THUMB_RUSTFLAGS:-}" \
         /usr/bin/cargo build --release -q -Z build-std=core --target "$target" "$@"
 }
+# qemu IMAGE [MACHINE CPU]
 qemu() {
-    timeout 600 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -icount shift=0 \
+    timeout 600 qemu-system-arm -M "${2:-mps2-an386}" -cpu "${3:-cortex-m4}" -icount shift=0 \
         -nographic -monitor none -serial none \
         -semihosting-config enable=on,target=native -kernel "$1"
 }
@@ -78,6 +81,27 @@ awk '
         if (bad || n == 0) exit 1
         printf "the C ABI answers as the Rust API on %d cases\n", n
     }' "$out/target.answers" || { echo "the C ABI and the Rust API disagree" >&2; exit 1; }
+
+echo "Cortex-M7 (mps2-an500): the cases in f64 on its double-precision FPU"
+cargo run --release -q --manifest-path croc-ffi/qemu/Cargo.toml --features f64 --target-dir target/qemu-host > "$out/host-f64.txt"
+# target-cpu=cortex-m7: the FPv5 double-precision FPU (the target's default
+# is the M4F's single-precision one). Its own target directory: other flags.
+THUMB_RUSTFLAGS="-C target-cpu=cortex-m7" thumb_cargo --manifest-path croc-ffi/qemu/Cargo.toml \
+    --features f64 --target-dir "$out/thumb-m7"
+image_m7="$out/thumb-m7/$target/release/croc-qemu"
+# Double precision on the FPU: no soft-float routine is linked.
+if arm-none-eabi-nm "$image_m7" | grep -E '__aeabi_(d[a-z]+|f2d|d2f)\b'; then
+    echo "the f64 image calls soft-float double-precision routines" >&2; exit 1
+fi
+qemu "$image_m7" mps2-an500 cortex-m7 > "$out/target-m7.txt" || { cat "$out/target-m7.txt"; echo "the f64 image failed in QEMU" >&2; exit 1; }
+grep -E '^(cone|answer) ' "$out/host-f64.txt" > "$out/host-f64.answers"
+grep -E '^(cone|answer) ' "$out/target-m7.txt" > "$out/target-m7.answers"
+if ! diff -u "$out/host-f64.answers" "$out/target-m7.answers"; then
+    echo "the Cortex-M7's f64 answers differ from the host's" >&2; exit 1
+fi
+echo "target (M7, f64) and host agree bit for bit on $(wc -l < "$out/host-f64.answers") cones and answers"
+# The f64 figures, named m7/...
+sed -n 's/^figure /figure m7\//p' "$out/target-m7.txt" > "$out/figures-m7.txt"
 
 echo "sizes: the firmware example and the C library for $target"
 sizes="$out/sizes.txt"
@@ -142,7 +166,7 @@ cat "$sizes"
 
 # Budgets: every line of croc-ffi/qemu/budgets names a figure that must have
 # been measured, and its limits.
-grep -hE '^figure ' "$out/target.txt" "$sizes" > "$out/figures.txt"
+grep -hE '^figure ' "$out/target.txt" "$out/figures-m7.txt" "$sizes" > "$out/figures.txt"
 awk '
     NR == FNR {
         key = $2

@@ -3,8 +3,9 @@
 //! equal to the Rust API's on the same problem; solver memory laid out for
 //! six unknowns or three, and laid out again to switch.
 
-use std::alloc::{alloc_zeroed, dealloc, Layout};
+mod common;
 
+use common::{variant, Memory, FOOT};
 use croc_ffi::*;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{
@@ -12,110 +13,6 @@ use croc_kernel::problem::{
     Status, Support, WrenchCone,
 };
 use croc_kernel::VariantId;
-
-/// The shipped scenario `zero_step_angular_momentum`'s foot.
-const FOOT: CrocContactF64 = CrocContact {
-    kind: CROC_CONTACT_RECTANGLE,
-    position: [0.0; 3],
-    normal: [0.0, 0.0, 1.0],
-    rotation: [[0.0; 3]; 3],
-    length: 0.2172,
-    width: 0.138,
-    mu: 0.5,
-};
-
-/// Solver memory from the heap, freed on drop.
-struct Memory {
-    ptr: *mut u8,
-    layout: Layout,
-    solver: *mut CrocSolverF64,
-}
-
-impl Memory {
-    /// A solver for six unknowns (`angular`) or three.
-    fn new(angular: bool) -> Memory {
-        let layout = Layout::from_size_align(croc_solver_bytes_f64(), croc_solver_align()).unwrap();
-        // SAFETY: a non-zero layout; freed in `drop`.
-        let ptr = unsafe { alloc_zeroed(layout) };
-        let mut memory = Memory {
-            ptr,
-            layout,
-            solver: std::ptr::null_mut(),
-        };
-        memory.lay_out(angular);
-        memory
-    }
-
-    /// Lays the memory out again, for six unknowns or three.
-    fn lay_out(&mut self, angular: bool) {
-        let init = if angular {
-            croc_solver_init_angular_f64
-        } else {
-            croc_solver_init_f64
-        };
-        // SAFETY: `ptr` holds the solver's bytes, aligned.
-        self.solver = unsafe { init(self.ptr, self.layout.size()) };
-        assert!(!self.solver.is_null());
-    }
-
-    /// `p` on one foot for `duration`: the answer, or the error's `what`
-    /// and `index`.
-    fn solve(
-        &mut self,
-        p: &CrocProblemF64,
-        duration: f64,
-    ) -> Result<CrocSolutionF64, (String, u32)> {
-        let phase = CrocPhase {
-            support: CROC_SUPPORT_CONTACTS,
-            contacts: &FOOT,
-            contact_count: 1,
-            cone_rows: std::ptr::null(),
-            cone_rhs: std::ptr::null(),
-            cone_count: 0,
-            kinematic_rows: std::ptr::null(),
-            kinematic_rhs: std::ptr::null(),
-            kinematic_count: 0,
-        };
-        let p = CrocProblem {
-            phases: &phase,
-            phase_count: 1,
-            ..*p
-        };
-        let mut out = std::mem::MaybeUninit::<CrocSolutionF64>::uninit();
-        let mut error = std::mem::MaybeUninit::<CrocErrorInfo>::uninit();
-        // SAFETY: every pointer is valid for what it describes.
-        let code = unsafe {
-            croc_solve_f64(
-                self.solver,
-                &p,
-                &duration,
-                out.as_mut_ptr(),
-                error.as_mut_ptr(),
-            )
-        };
-        // SAFETY: the call fills the error in.
-        let error = unsafe { error.assume_init() };
-        if code != CrocError::Ok {
-            // SAFETY: `what` is NUL-terminated.
-            let what = unsafe { std::ffi::CStr::from_ptr(error.what.as_ptr()) };
-            return Err((what.to_str().unwrap().to_string(), error.index));
-        }
-        // SAFETY: `CROC_ERROR_OK`: the answer is written.
-        Ok(unsafe { out.assume_init() })
-    }
-}
-
-impl Drop for Memory {
-    fn drop(&mut self) {
-        // SAFETY: allocated in `new` with this layout.
-        unsafe { dealloc(self.ptr, self.layout) };
-    }
-}
-
-fn variant(name: &std::ffi::CStr) -> u32 {
-    // SAFETY: a NUL-terminated name.
-    u32::try_from(unsafe { croc_variant_by_name(name.as_ptr()) }).unwrap()
-}
 
 /// The scenario's zero-step, pushed at `speed` m/s, with `cost`.
 fn capture(speed: f64, cost: u32) -> CrocProblemF64 {

@@ -3,6 +3,8 @@
 //! offers exactly that variant, refuses phases given by contacts, and
 //! defines no f64 or angular-momentum entry point; what it offers works.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -99,21 +101,7 @@ fn a_library_of_one_variant_in_f32_from_given_rows() {
     let source = target.join("one_variant.c");
     std::fs::write(&source, PROGRAM).unwrap();
     let exe = target.join("one-variant");
-    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    let out = Command::new(cc)
-        .args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-I"])
-        .arg(root.join("croc-ffi/include"))
-        .arg(&source)
-        .arg(&lib)
-        .args(["-lm", "-o"])
-        .arg(&exe)
-        .output()
-        .expect("a C compiler runs");
-    assert!(
-        out.status.success(),
-        "compiling against the one-variant library failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::compile_c(&source, &lib, &exe);
     let run = Command::new(&exe).output().expect("the program runs");
     assert!(
         run.status.success(),

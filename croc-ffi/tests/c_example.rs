@@ -3,6 +3,8 @@
 //! profile: LTO, panic = "abort", the panic handler that cannot link), run,
 //! and its answers compared with the Rust kernel's on the same problems.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -30,20 +32,10 @@ fn build_example() -> PathBuf {
         .expect("cargo runs");
     assert!(status.success(), "building libcroc.a failed");
     let exe = target.join("c-example");
-    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    let out = Command::new(cc)
-        .args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-I"])
-        .arg(root.join("croc-ffi/include"))
-        .arg(root.join("croc-ffi/c/example.c"))
-        .arg(target.join("release/libcroc.a"))
-        .args(["-lm", "-o"])
-        .arg(&exe)
-        .output()
-        .expect("a C compiler runs");
-    assert!(
-        out.status.success(),
-        "compiling the C example failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
+    common::compile_c(
+        &root.join("croc-ffi/c/example.c"),
+        &target.join("release/libcroc.a"),
+        &exe,
     );
     exe
 }

@@ -174,7 +174,8 @@ fn sqrt_f64(x: f64) -> f64 {
         let root: f64;
         // SAFETY: a register-only instruction of double-precision FPUs.
         unsafe {
-            core::arch::asm!("vsqrt.f64 {0}, {1}", out(dreg) root, in(dreg) x,
+            // d0-d15: a D16 FPU has no more (`dreg` wants d32).
+            core::arch::asm!("vsqrt.f64 {0}, {1}", out(dreg_low16) root, in(dreg_low16) x,
                 options(pure, nomem, nostack, preserves_flags));
         }
         root

@@ -193,7 +193,8 @@ fn unformatted(root: &std::path::Path) -> Result<String, String> {
         "//! Generated from the shipped scenarios by `tests/support/on_target.rs`;\n\
          //! do not edit. Rewrite it with\n\
          //! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test on_target_cases`.\n\
-         //! Every number is the scenario's, rounded once to f32.\n\n\
+         //! Every number is the scenario's, rounded once to f32 (the f64 image\n\
+         //! reads the same literals as f64).\n\n\
          use croc_kernel::cone::{{Contact, Orientation}};\n\
          use croc_kernel::problem::{{Cost, Formulation, Kinematics, ProblemKind, State}};\n\n\
          use crate::run::{{Case, CasePhase, Meter, Out, Runner}};\n\n\

@@ -1,12 +1,23 @@
-//! The cases through the C ABI (`croc_solve_f32`), as a C firmware calls
+//! The cases through the C ABI (`croc_solve_f32`, or `croc_solve_f64` in
+//! the f64 image), as a C firmware calls
 //! it: contacts in, the cones computed inside, the variant chosen by name
 //! at run time.
 
 use core::mem::MaybeUninit;
 
+#[cfg(not(feature = "f64"))]
 use croc_ffi::{
-    croc_solve_f32, croc_solver_init_f32, croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo,
-    CrocPhase, CrocProblem, CrocSolution, CrocSolverF32, CrocState, CROC_CONTACT_POINT,
+    croc_solve_f32 as croc_solve, croc_solver_init_f32 as croc_solver_init,
+    CrocSolverF32 as CrocSolverR,
+};
+#[cfg(feature = "f64")]
+use croc_ffi::{
+    croc_solve_f64 as croc_solve, croc_solver_init_f64 as croc_solver_init,
+    CrocSolverF64 as CrocSolverR,
+};
+use croc_ffi::{
+    croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo,
+    CrocPhase, CrocProblem, CrocSolution, CrocState, CROC_CONTACT_POINT,
     CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_COST_ACCELERATION,
     CROC_COST_DISTANCE, CROC_COST_NONE,
     CROC_KIND_ONE_STEP, CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP, CROC_MAX_CONTACTS,
@@ -15,13 +26,13 @@ use croc_ffi::{
 use croc_kernel::cone::{Contact, Orientation};
 use croc_kernel::problem::{Cost, Formulation, ProblemKind, State, MAX_PHASES};
 
-use crate::run::Case;
+use crate::run::{Case, R};
 
 /// A C solver's memory (`croc_solver_bytes_f32` bytes, aligned).
-pub type SolverMemory = MaybeUninit<CrocSolverF32>;
+pub type SolverMemory = MaybeUninit<CrocSolverR>;
 
 /// An unused contact slot.
-const NO_CONTACT: CrocContact<f32> = CrocContact {
+const NO_CONTACT: CrocContact<R> = CrocContact {
     kind: CROC_CONTACT_POINT,
     position: [0.0; 3],
     normal: [0.0; 3],
@@ -32,7 +43,7 @@ const NO_CONTACT: CrocContact<f32> = CrocContact {
 };
 
 /// An unused phase slot.
-const NO_PHASE: CrocPhase<f32> = CrocPhase {
+const NO_PHASE: CrocPhase<R> = CrocPhase {
     support: CROC_SUPPORT_FLIGHT,
     contacts: core::ptr::null(),
     contact_count: 0,
@@ -49,9 +60,9 @@ const NO_PHASE: CrocPhase<f32> = CrocPhase {
 fn problem<'a>(
     case: &Case,
     variant: &str,
-    phases: &'a mut [CrocPhase<f32>; MAX_PHASES],
-    contacts: &'a mut [[CrocContact<f32>; CROC_MAX_CONTACTS]; MAX_PHASES],
-) -> Option<CrocProblem<f32>> {
+    phases: &'a mut [CrocPhase<R>; MAX_PHASES],
+    contacts: &'a mut [[CrocContact<R>; CROC_MAX_CONTACTS]; MAX_PHASES],
+) -> Option<CrocProblem<R>> {
     // The name, NUL-terminated.
     let mut name = [0u8; 64];
     if variant.len() >= name.len() {
@@ -64,7 +75,7 @@ fn problem<'a>(
     for ((phase, slots), spec) in phases.iter_mut().zip(contacts.iter_mut()).zip(case.phases) {
         let mut count = 0;
         for contact in spec.contacts {
-            let mut put = |c: CrocContact<f32>| -> Option<()> {
+            let mut put = |c: CrocContact<R>| -> Option<()> {
                 *slots.get_mut(count)? = c;
                 count += 1;
                 Some(())
@@ -102,7 +113,7 @@ fn problem<'a>(
             kinematic_count,
         };
     }
-    let state = |s: &State<f32>| CrocState { c: s.c, dc: s.dc, ddc: s.ddc, dddc: s.dddc, l: s.l };
+    let state = |s: &State<R>| CrocState { c: s.c, dc: s.dc, ddc: s.ddc, dddc: s.dddc, l: s.l };
     let cost = match case.cost {
         Cost::None => CROC_COST_NONE,
         Cost::Acceleration => CROC_COST_ACCELERATION,
@@ -135,10 +146,10 @@ fn problem<'a>(
 }
 
 /// A C solver laid out in `memory` (once).
-pub fn solver(memory: &mut SolverMemory) -> Option<&mut CrocSolverF32> {
+pub fn solver(memory: &mut SolverMemory) -> Option<&mut CrocSolverR> {
     // SAFETY: `memory` is valid for its size and aligned for a solver.
     let solver = unsafe {
-        croc_solver_init_f32(memory.as_mut_ptr().cast(), core::mem::size_of::<SolverMemory>())
+        croc_solver_init(memory.as_mut_ptr().cast(), core::mem::size_of::<SolverMemory>())
     };
     // SAFETY: a non-null result points into `memory`, borrowed mutably here.
     unsafe { solver.as_mut() }
@@ -146,8 +157,8 @@ pub fn solver(memory: &mut SolverMemory) -> Option<&mut CrocSolverF32> {
 
 /// What a C caller fills in before a solve: phases and their contacts.
 pub struct Inputs {
-    phases: [CrocPhase<f32>; MAX_PHASES],
-    contacts: [[CrocContact<f32>; CROC_MAX_CONTACTS]; MAX_PHASES],
+    phases: [CrocPhase<R>; MAX_PHASES],
+    contacts: [[CrocContact<R>; CROC_MAX_CONTACTS]; MAX_PHASES],
 }
 
 impl Inputs {
@@ -161,7 +172,7 @@ impl Inputs {
 
     /// The C problem of `case` over the variant named `variant`, its
     /// phases here; `None` for what the cases do not pose through C.
-    pub fn pose(&mut self, case: &Case, variant: &str) -> Option<CrocProblem<f32>> {
+    pub fn pose(&mut self, case: &Case, variant: &str) -> Option<CrocProblem<R>> {
         problem(case, variant, &mut self.phases, &mut self.contacts)
     }
 }
@@ -169,16 +180,16 @@ impl Inputs {
 /// `problem` at `durations` through `croc_solve_f32`, as a C firmware
 /// calls it: the status and the free point, or `None` on an error.
 pub fn solve(
-    solver: &mut CrocSolverF32,
-    problem: &CrocProblem<f32>,
-    durations: &[f32],
-) -> Option<(u32, [f32; 3])> {
-    let mut out = MaybeUninit::<CrocSolution<f32>>::uninit();
+    solver: &mut CrocSolverR,
+    problem: &CrocProblem<R>,
+    durations: &[R],
+) -> Option<(u32, [R; 3])> {
+    let mut out = MaybeUninit::<CrocSolution<R>>::uninit();
     let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
     // SAFETY: every pointer is valid for what it describes, `durations`
     // for one duration per phase.
     let code = unsafe {
-        croc_solve_f32(
+        croc_solve(
             solver,
             problem,
             durations.as_ptr(),

@@ -1,7 +1,8 @@
 //! Generated from the shipped scenarios by `tests/support/on_target.rs`;
 //! do not edit. Rewrite it with
 //! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test on_target_cases`.
-//! Every number is the scenario's, rounded once to f32.
+//! Every number is the scenario's, rounded once to f32 (the f64 image
+//! reads the same literals as f64).
 
 use croc_kernel::cone::{Contact, Orientation};
 use croc_kernel::problem::{Cost, Formulation, Kinematics, ProblemKind, State};

@@ -1,8 +1,9 @@
 //! The firmware-sized cases (`cases.rs`, generated from the shipped
-//! scenarios) solved in f32. On the host it prints their answers; built for
-//! `thumbv7em-none-eabihf` and run in QEMU (`run.sh`) it prints the same
-//! answers computed on the target, with the instructions and the peak
-//! stack of every call (`target.rs`).
+//! scenarios) solved in f32, or in f64 with the `f64` feature. On the host
+//! it prints their answers; built for `thumbv7em-none-eabihf` and run in
+//! QEMU (`run.sh`: f32 on the Cortex-M4F, f64 on the Cortex-M7) it prints
+//! the same answers computed on the target, with the instructions and the
+//! peak stack of every call (`target.rs`).
 
 #![cfg_attr(target_os = "none", no_std, no_main)]
 

@@ -14,6 +14,14 @@ use croc_kernel::Variant;
 
 use crate::c_abi;
 
+/// The float type of every case here: f32 (the Cortex-M4F image) or, with
+/// the `f64` feature, f64 (the Cortex-M7 image, on its double-precision FPU).
+#[cfg(not(feature = "f64"))]
+pub type R = f32;
+/// The float type of every case here (see above).
+#[cfg(feature = "f64")]
+pub type R = f64;
+
 /// Rows of the workspace (the walking step with its kinematics needs 742).
 pub const ROWS: usize = 1024;
 /// Rays of the cone workspace.
@@ -22,44 +30,44 @@ pub const RAYS: usize = 512;
 pub const CONE_ROWS: usize = 192;
 
 /// The workspace type of every solve here.
-pub type Workspace = croc_kernel::problem::Workspace<f32, ROWS>;
+pub type Workspace = croc_kernel::problem::Workspace<R, ROWS>;
 
 /// One phase of a case: contacts (none: flight) and optional kinematics.
 pub struct CasePhase {
     /// The stance; empty in flight.
-    pub contacts: &'static [Contact<'static, f32>],
+    pub contacts: &'static [Contact<'static, R>],
     /// `A c <= b`.
-    pub kinematics: Option<Kinematics<'static, f32>>,
+    pub kinematics: Option<Kinematics<'static, R>>,
 }
 
-/// A shipped scenario in f32, as `src/cases.rs` (generated) writes it.
+/// A shipped scenario, as `src/cases.rs` (generated) writes it.
 pub struct Case {
     /// The scenario's file name without `.toml`.
     pub name: &'static str,
     /// Robot mass.
-    pub mass: f32,
+    pub mass: R,
     /// Gravity.
-    pub gravity: [f32; 3],
+    pub gravity: [R; 3],
     /// The question.
     pub kind: ProblemKind,
     /// Start state.
-    pub start: State<f32>,
+    pub start: State<R>,
     /// Goal state.
-    pub goal: State<f32>,
+    pub goal: State<R>,
     /// What to minimise.
-    pub cost: Cost<f32>,
+    pub cost: Cost<R>,
     /// How the curve becomes rows.
-    pub formulation: Formulation<f32>,
+    pub formulation: Formulation<R>,
     /// Subtracted from each normalised dynamic row.
-    pub margin: f32,
+    pub margin: R,
     /// Componentwise velocity bound.
-    pub max_velocity: Option<f32>,
+    pub max_velocity: Option<R>,
     /// Componentwise acceleration bound.
-    pub max_acceleration: Option<f32>,
+    pub max_acceleration: Option<R>,
     /// The phases.
     pub phases: &'static [CasePhase],
     /// The candidate durations, one per phase each.
-    pub durations: &'static [&'static [f32]],
+    pub durations: &'static [&'static [R]],
 }
 
 /// What one measured call cost on the target.
@@ -116,9 +124,9 @@ pub struct Memory {
     /// The solver's workspace.
     pub workspace: Workspace,
     /// The double description's rays.
-    pub rays: ConeWorkspace<f32, RAYS>,
+    pub rays: ConeWorkspace<R, RAYS>,
     /// One cone per phase.
-    pub cones: [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+    pub cones: [HalfSpaces<R, CONE_ROWS>; MAX_PHASES],
     /// A C ABI solver's memory.
     pub c_solver: c_abi::SolverMemory,
 }
@@ -126,7 +134,7 @@ pub struct Memory {
 impl Memory {
     /// Empty.
     pub const fn new() -> Self {
-        const EMPTY: HalfSpaces<f32, CONE_ROWS> = HalfSpaces::new();
+        const EMPTY: HalfSpaces<R, CONE_ROWS> = HalfSpaces::new();
         Memory {
             workspace: Workspace::new(),
             rays: ConeWorkspace::new(),
@@ -137,23 +145,23 @@ impl Memory {
 }
 
 /// Zeros for the cones' right-hand sides (contact cones have `h = 0`).
-static ZEROS: [f32; CONE_ROWS] = [0.0; CONE_ROWS];
+static ZEROS: [R; CONE_ROWS] = [0.0; CONE_ROWS];
 
 /// How a case is posed: as its scenario says, or in the firmware example's
 /// configuration (`croc-ffi/firmware`: no cost, no kinematics).
 #[derive(Clone, Copy)]
 struct Setup<'a> {
     label: &'a str,
-    cost: Cost<f32>,
+    cost: Cost<R>,
     kinematics: bool,
 }
 
 /// The phases of `case` on `cones` (the first `case.phases.len()` in use).
 fn phases_of<'c>(
     case: &'c Case,
-    cones: &'c [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+    cones: &'c [HalfSpaces<R, CONE_ROWS>; MAX_PHASES],
     setup: Setup<'_>,
-) -> [Phase<'c, f32>; MAX_PHASES] {
+) -> [Phase<'c, R>; MAX_PHASES] {
     core::array::from_fn(|p| {
         let rows = cones.get(p).map_or(&[][..], |c| c.rows());
         let phase = case.phases.get(p);
@@ -174,9 +182,9 @@ fn phases_of<'c>(
 fn problem_of<'p, V>(
     case: &Case,
     variant: V,
-    phases: &'p [Phase<'p, f32>],
+    phases: &'p [Phase<'p, R>],
     setup: Setup<'_>,
-) -> Problem<'p, f32, V> {
+) -> Problem<'p, R, V> {
     Problem {
         mass: case.mass,
         gravity: case.gravity,
@@ -198,8 +206,8 @@ fn problem_of<'p, V>(
 /// Every contact phase's cone into `cones`; false if one is refused.
 fn compute_cones(
     case: &Case,
-    rays: &mut ConeWorkspace<f32, RAYS>,
-    cones: &mut [HalfSpaces<f32, CONE_ROWS>; MAX_PHASES],
+    rays: &mut ConeWorkspace<R, RAYS>,
+    cones: &mut [HalfSpaces<R, CONE_ROWS>; MAX_PHASES],
 ) -> bool {
     case.phases
         .iter()
@@ -211,7 +219,7 @@ fn compute_cones(
 
 /// FNV-1a over the bits of `values`: one number that differs when any bit
 /// of a cone differs between the host and the target.
-fn digest<'a>(values: impl Iterator<Item = &'a f32>) -> u64 {
+fn digest<'a>(values: impl Iterator<Item = &'a R>) -> u64 {
     values.fold(0xcbf2_9ce4_8422_2325, |h, v| {
         v.to_bits()
             .to_le_bytes()
