@@ -235,6 +235,46 @@ static void abi_capture_f32(void) {
 ANGULAR(f32, 32, float)
 ANGULAR(f64, 64, double)
 
+/* A stance's cone alone (two feet side by side), and the best of three
+ * durations of the 0-step capture, on the solver laid out for three
+ * unknowns again. */
+#define CONE_AND_SEARCH(S, N, T)                                                            \
+    static void abi_cone_##S(void) {                                                        \
+        static T rows[CROC_MAX_CONE_ROWS][6];                                               \
+        size_t count = 0;                                                                   \
+        solver##N = croc_solver_init_##S(solver_memory##N, sizeof solver_memory##N);        \
+        result = croc_cone_##S(solver##N, abi_feet##N, 2, rows, CROC_MAX_CONE_ROWS, &count, \
+                               NULL) == CROC_ERROR_OK && count == 16                         \
+                     ? 0                                                                    \
+                     : -1;                                                                  \
+    }                                                                                       \
+    static void abi_best_##S(void) {                                                        \
+        CrocPhase_##S phase = {0};                                                          \
+        phase.support = CROC_SUPPORT_CONTACTS;                                              \
+        phase.contacts = abi_feet##N;                                                       \
+        phase.contact_count = 2;                                                            \
+        CrocProblem_##S p = {0};                                                            \
+        p.mass = 50;                                                                        \
+        p.gravity[2] = (T)-9.81;                                                            \
+        p.kind = CROC_KIND_ZERO_STEP;                                                       \
+        p.variant = (uint32_t)croc_variant_by_name("c0_dc0_dc1_ddc1");                      \
+        p.phases = &phase;                                                                  \
+        p.phase_count = 1;                                                                  \
+        p.start.c[2] = (T)0.8;                                                              \
+        p.start.dc[0] = (T)0.1;                                                             \
+        p.cost = CROC_COST_ACCELERATION;                                                    \
+        p.max_iterations = croc_default_max_iterations();                                   \
+        static CrocSolution_##S s;                                                          \
+        const T candidates[3] = {(T)0.5, 1, (T)1.5};                                        \
+        int32_t winner = -2;                                                                \
+        result = croc_solve_best_##S(solver##N, &p, candidates, 3, &s, &winner, NULL) ==    \
+                             CROC_ERROR_OK && winner >= 0                                   \
+                     ? (int)s.status                                                        \
+                     : -1;                                                                  \
+    }
+CONE_AND_SEARCH(f32, 32, float)
+CONE_AND_SEARCH(f64, 64, double)
+
 /* `solve` alone on the two-feet cone (computed first, not measured). */
 static void solve_static_f32(void) { result = croc_harness_capture_f32(0.1f, true); }
 static void solve_static_f64(void) { result = croc_harness_capture_f64(0.1, true); }
@@ -291,6 +331,10 @@ static const entry entries[] = {
     {"C ABI: croc_solver_init_angular, f64", init_angular_f64, 0, 1024},
     {"C ABI: croc_solve, 0-step with angular momentum, f32", abi_angular_f32, 0, 8192},
     {"C ABI: croc_solve, 0-step with angular momentum, f64", abi_angular_f64, 0, 12288},
+    {"C ABI: croc_cone, two feet side by side, f32", abi_cone_f32, 0, 4096},
+    {"C ABI: croc_cone, two feet side by side, f64", abi_cone_f64, 0, 6656},
+    {"C ABI: croc_solve_best, 0-step, 3 durations, f32", abi_best_f32, 0, 8192},
+    {"C ABI: croc_solve_best, 0-step, 3 durations, f64", abi_best_f64, 0, 12288},
     {"solve, walking step (transition, 3 phases), f32", step_f32, 0, 7168},
     {"solve, walking step (transition, 3 phases), f64", step_f64, 0, 11264},
     {"solve, 0-step capture at 0.1 m/s, f32", slow_f32, 0, 7168},

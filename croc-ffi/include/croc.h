@@ -30,6 +30,9 @@
 // Control points of a returned curve (its degree plus one, at most).
 #define CROC_MAX_CURVE_POINTS 7
 
+// Duration candidates of one `croc_solve_best_*` / `croc_solve_first_feasible_*`.
+#define CROC_MAX_CANDIDATES 32
+
 // Rows of an infeasibility certificate: one more than the unknowns.
 #define CROC_MAX_CERTIFICATE_ROWS 7
 
@@ -372,6 +375,10 @@ typedef CrocSolution_f32 CrocSolutionF32;
 //   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
 //   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
 //   of space), `"phases"` (`index`: the count given or found);
+// - `"candidates"` (`index`: the count given, past
+//   `CROC_MAX_CANDIDATES`);
+// - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
+//   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
 // - `"durations"` (`index`: the first non-positive one), `"sampling"`
 //   (the formulation's parameter: `points_per_phase`, `time_step`,
 //   `subdivisions`, `elevation` or `max_rounds`);
@@ -570,6 +577,12 @@ typedef struct {
 // f64 answer.
 typedef CrocSolution_f64 CrocSolutionF64;
 
+// f32 contact.
+typedef CrocContact_f32 CrocContactF32;
+
+// f64 contact.
+typedef CrocContact_f64 CrocContactF64;
+
 // Bytes of memory an f32 solver needs.
 size_t croc_solver_bytes_f32(void);
 
@@ -634,6 +647,93 @@ CrocError croc_solve_f64(CrocSolverF64 *solver,
                          const double *durations,
                          CrocSolutionF64 *out,
                          CrocErrorInfo *error);
+
+// Solves `problem` at each of `candidate_count` duration sets (`durations`
+// holds `candidate_count * phase_count` numbers, one set after another;
+// at most `CROC_MAX_CANDIDATES`) and writes the feasible answer of lowest
+// cost (for `CROC_COST_MARGIN`, of largest margin) to `out`, its index to
+// `winner`; -1 and the last answer when none is feasible. The kernel's
+// `solve_best`.
+//
+// # Safety
+// As for `croc_solve_f32`; `winner` is null or valid for one write.
+CrocError croc_solve_best_f32(CrocSolverF32 *solver,
+                              const CrocProblemF32 *problem,
+                              const float *durations,
+                              size_t candidate_count,
+                              CrocSolutionF32 *out,
+                              int32_t *winner,
+                              CrocErrorInfo *error);
+
+// As `croc_solve_best_f32`, but stops at the first feasible candidate
+// (the kernel's `solve_first_feasible`).
+//
+// # Safety
+// As for `croc_solve_best_f32`.
+CrocError croc_solve_first_feasible_f32(CrocSolverF32 *solver,
+                                        const CrocProblemF32 *problem,
+                                        const float *durations,
+                                        size_t candidate_count,
+                                        CrocSolutionF32 *out,
+                                        int32_t *winner,
+                                        CrocErrorInfo *error);
+
+// `croc_solve_best_f32` in f64.
+//
+// # Safety
+// As for `croc_solve_best_f32`.
+CrocError croc_solve_best_f64(CrocSolverF64 *solver,
+                              const CrocProblemF64 *problem,
+                              const double *durations,
+                              size_t candidate_count,
+                              CrocSolutionF64 *out,
+                              int32_t *winner,
+                              CrocErrorInfo *error);
+
+// `croc_solve_first_feasible_f32` in f64.
+//
+// # Safety
+// As for `croc_solve_best_f32`.
+CrocError croc_solve_first_feasible_f64(CrocSolverF64 *solver,
+                                        const CrocProblemF64 *problem,
+                                        const double *durations,
+                                        size_t candidate_count,
+                                        CrocSolutionF64 *out,
+                                        int32_t *winner,
+                                        CrocErrorInfo *error);
+
+// The contact wrench cone of `contact_count` contacts (at most
+// `CROC_MAX_CONTACTS`), as a solve computes it for a phase given by
+// contacts: its rows `H` of `H w <= 0`, six numbers each, on the total
+// wrench `w = (f, tau)` about the world origin, written to `rows`
+// (`capacity` rows) and their number to `row_count`. A planner computes
+// a stance's cone once and passes it as `CROC_SUPPORT_CONE_ROWS` to many
+// solves. Errors name the contacts as `phases[0].contacts[c]`; a cone of
+// more rows than `capacity` is `CROC_ERROR_CAPACITY` (`index`: the rows).
+//
+// # Safety
+// `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
+// `contact_count` contacts, `rows` for `capacity` rows, `row_count` for
+// one write; `error` is null or valid.
+CrocError croc_cone_f32(CrocSolverF32 *solver,
+                        const CrocContactF32 *contacts,
+                        size_t contact_count,
+                        float (*rows)[6],
+                        size_t capacity,
+                        size_t *row_count,
+                        CrocErrorInfo *error);
+
+// `croc_cone_f32` in f64.
+//
+// # Safety
+// As for `croc_cone_f32`.
+CrocError croc_cone_f64(CrocSolverF64 *solver,
+                        const CrocContactF64 *contacts,
+                        size_t contact_count,
+                        double (*rows)[6],
+                        size_t capacity,
+                        size_t *row_count,
+                        CrocErrorInfo *error);
 
 // How many curve variants there are (ids `0..count`).
 uint32_t croc_variant_count(void);

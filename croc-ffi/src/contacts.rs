@@ -54,27 +54,29 @@ mod computed {
                 if ph.support != CROC_SUPPORT_CONTACTS {
                     continue;
                 }
-                if ph.contact_count > CROC_MAX_CONTACTS {
-                    return Err(info(CrocError::BadCount, i, "contacts"));
-                }
                 // SAFETY: as documented.
-                let given = unsafe { slice(ph.contacts, ph.contact_count) }.ok_or(info(
-                    CrocError::NullPointer,
-                    i,
-                    "contacts",
-                ))?;
-                let mut list = [Contact::Point {
-                    position: [F::ZERO; 3],
-                    normal: [F::ZERO; 3],
-                    mu: F::ZERO,
-                }; CROC_MAX_CONTACTS];
-                for (slot, c) in list.iter_mut().zip(given) {
-                    *slot = contact(c).ok_or(info(CrocError::BadChoice, i, "contact.kind"))?;
-                }
-                let list = list.get(..given.len()).unwrap_or(&[]);
-                wrench_cone(list, &mut self.rays, cone).map_err(|e| cone_error(i, &e))?;
+                unsafe { cone_into(&mut self.rays, cone, ph.contacts, ph.contact_count, i) }?;
             }
             Ok(())
+        }
+
+        /// The cone of `count` contacts at `contacts` alone (`croc_cone_*`),
+        /// computed into the first phase's storage: its rows.
+        ///
+        /// # Safety
+        /// `contacts` is null or valid for `count` contacts.
+        pub(crate) unsafe fn alone(
+            &mut self,
+            contacts: *const CrocContact<F>,
+            count: usize,
+        ) -> Result<&[[F; 6]], CrocErrorInfo> {
+            let cone = self
+                .cones
+                .first_mut()
+                .ok_or(info(CrocError::Cone, 0, "cone"))?;
+            // SAFETY: as documented.
+            unsafe { cone_into(&mut self.rays, cone, contacts, count, 0) }?;
+            Ok(cone.rows())
         }
 
         /// The support of phase `i`, given by contacts: the cone
@@ -89,6 +91,39 @@ mod computed {
                 h_rhs: self.zeros.get(..cone.rows().len()).unwrap_or(&[]),
             }))
         }
+    }
+
+    /// The cone of the `count` contacts at `contacts` (phase `phase`'s, for
+    /// the errors' names) into `cone`.
+    ///
+    /// # Safety
+    /// `contacts` is null or valid for `count` contacts.
+    unsafe fn cone_into<F: Real>(
+        rays: &mut ConeWorkspace<F, CROC_MAX_RAYS>,
+        cone: &mut HalfSpaces<F, CROC_MAX_CONE_ROWS>,
+        contacts: *const CrocContact<F>,
+        count: usize,
+        phase: usize,
+    ) -> Result<(), CrocErrorInfo> {
+        if count > CROC_MAX_CONTACTS {
+            return Err(info(CrocError::BadCount, phase, "contacts"));
+        }
+        // SAFETY: as documented.
+        let given = unsafe { slice(contacts, count) }.ok_or(info(
+            CrocError::NullPointer,
+            phase,
+            "contacts",
+        ))?;
+        let mut list = [Contact::Point {
+            position: [F::ZERO; 3],
+            normal: [F::ZERO; 3],
+            mu: F::ZERO,
+        }; CROC_MAX_CONTACTS];
+        for (slot, c) in list.iter_mut().zip(given) {
+            *slot = contact(c).ok_or(info(CrocError::BadChoice, phase, "contact.kind"))?;
+        }
+        let list = list.get(..given.len()).unwrap_or(&[]);
+        wrench_cone(list, rays, cone).map_err(|e| cone_error(phase, &e))
     }
 
     /// `what` for contact `contact` of phase `phase`: its path in the C

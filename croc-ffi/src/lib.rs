@@ -72,6 +72,8 @@ pub const CROC_MAX_CONTACTS: usize = 8;
 pub const CROC_MAX_PHASES: usize = 8;
 /// Control points of a returned curve (its degree plus one, at most).
 pub const CROC_MAX_CURVE_POINTS: usize = 7;
+/// Duration candidates of one `croc_solve_best_*` / `croc_solve_first_feasible_*`.
+pub const CROC_MAX_CANDIDATES: usize = 32;
 /// Rows of an infeasibility certificate: one more than the unknowns.
 pub const CROC_MAX_CERTIFICATE_ROWS: usize = 7;
 
@@ -208,6 +210,10 @@ pub enum CrocError {
 ///   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
 ///   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
 ///   of space), `"phases"` (`index`: the count given or found);
+/// - `"candidates"` (`index`: the count given, past
+///   `CROC_MAX_CANDIDATES`);
+/// - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
+///   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
 /// - `"durations"` (`index`: the first non-positive one), `"sampling"`
 ///   (the formulation's parameter: `points_per_phase`, `time_step`,
 ///   `subdivisions`, `elevation` or `max_rounds`);
@@ -694,7 +700,9 @@ unsafe fn solve<F: Real>(
     solver: *mut CrocSolver<F>,
     p: *const CrocProblem<F>,
     durations: *const F,
+    search: Search,
     out: *mut CrocSolution<F>,
+    winner: *mut i32,
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let result = (|| {
@@ -715,12 +723,17 @@ unsafe fn solve<F: Real>(
             0,
             "phases",
         ))?;
-        // SAFETY: as documented.
-        let durations = unsafe { slice(durations, p.phase_count) }.ok_or(info(
-            CrocError::NullPointer,
-            0,
-            "durations",
-        ))?;
+        let count = match search {
+            Search::One => 1,
+            Search::Best(n) | Search::FirstFeasible(n) => n,
+        };
+        if count > CROC_MAX_CANDIDATES {
+            return Err(info(CrocError::BadCount, count, "candidates"));
+        }
+        // SAFETY: as documented (`count` candidates of one duration per
+        // phase).
+        let durations = unsafe { slice(durations, p.phase_count.saturating_mul(count)) }
+            .ok_or(info(CrocError::NullPointer, 0, "durations"))?;
         let CrocSolver { workspace, cones } = solver;
         // The cones of the contact phases first, into the solver's cone
         // storage, which the phases below then read.
@@ -778,25 +791,70 @@ unsafe fn solve<F: Real>(
         }
         let phases = kernel.get(..phases.len()).unwrap_or(&[]);
         let problem = kernel_problem(p, variant, workspace.capacity(), phases)?;
-        let answer = match workspace {
-            RowsOf::Three(w) => problem::solve(&problem, durations, w),
+        let (answer, won) = match workspace {
+            RowsOf::Three(w) => run(&problem, durations, search, w),
             #[cfg(feature = "angular")]
-            RowsOf::Six(w) => problem::solve(&problem, durations, w),
+            RowsOf::Six(w) => run(&problem, durations, search, w),
         }
         .map_err(|e| problem_error(&e))?;
         // SAFETY: `out` is non-null (checked) and valid, as documented.
         unsafe { write_solution(answer, &mut *out) };
+        // SAFETY: `winner` is null or valid, as documented.
+        if let Some(slot) = unsafe { winner.as_mut() } {
+            *slot = won.and_then(|i| i32::try_from(i).ok()).unwrap_or(-1);
+        }
         Ok(())
     })();
-    let report = match result {
-        Ok(()) => info(CrocError::Ok, 0, ""),
-        Err(e) => e,
-    };
     // SAFETY: `error` is null or valid, as documented.
-    if let Some(slot) = unsafe { error.as_mut() } {
-        *slot = report;
+    unsafe { report(result, error) }
+}
+
+/// How a solve picks its durations: the one set given, or the best or
+/// first feasible of `n` candidates.
+#[derive(Clone, Copy)]
+enum Search {
+    One,
+    Best(usize),
+    FirstFeasible(usize),
+}
+
+/// `problem` solved as `search` says over `durations` (one set, or the
+/// candidates one after another): the answer and the winning candidate.
+fn run<'w, F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, F, VariantId>,
+    durations: &[F],
+    search: Search,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
+) -> Result<(&'w problem::Solution<F>, Option<usize>), ProblemError> {
+    match search {
+        Search::One => problem::solve(problem, durations, workspace).map(|s| (s, Some(0))),
+        Search::Best(_) | Search::FirstFeasible(_) => {
+            candidates(problem, durations, search, workspace)
+        }
     }
-    report.code
+}
+
+/// The searches over candidates, in a frame of their own (their list of
+/// slices stays off a single solve's stack).
+#[inline(never)]
+fn candidates<'w, F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, F, VariantId>,
+    durations: &[F],
+    search: Search,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
+) -> Result<(&'w problem::Solution<F>, Option<usize>), ProblemError> {
+    let per = problem.phases.len().max(1);
+    let mut list: [&[F]; CROC_MAX_CANDIDATES] = [&[]; CROC_MAX_CANDIDATES];
+    let mut count = 0;
+    for (slot, chunk) in list.iter_mut().zip(durations.chunks_exact(per)) {
+        *slot = chunk;
+        count += 1;
+    }
+    let list = list.get(..count).unwrap_or(&[]);
+    match search {
+        Search::FirstFeasible(_) => problem::solve_first_feasible(problem, list, workspace),
+        _ => problem::solve_best(problem, list, workspace),
+    }
 }
 
 /// The kernel's problem for `p` over `variant`, in a workspace of
@@ -1047,7 +1105,17 @@ pub unsafe extern "C" fn croc_solve_f32(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     // SAFETY: as documented.
-    unsafe { solve(solver, problem, durations, out, error) }
+    unsafe {
+        solve(
+            solver,
+            problem,
+            durations,
+            Search::One,
+            out,
+            core::ptr::null_mut(),
+            error,
+        )
+    }
 }
 
 /// Solves `problem` in f64 (see `croc_solve_f32`).
@@ -1064,7 +1132,225 @@ pub unsafe extern "C" fn croc_solve_f64(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     // SAFETY: as documented.
-    unsafe { solve(solver, problem, durations, out, error) }
+    unsafe {
+        solve(
+            solver,
+            problem,
+            durations,
+            Search::One,
+            out,
+            core::ptr::null_mut(),
+            error,
+        )
+    }
+}
+
+/// Solves `problem` at each of `candidate_count` duration sets (`durations`
+/// holds `candidate_count * phase_count` numbers, one set after another;
+/// at most `CROC_MAX_CANDIDATES`) and writes the feasible answer of lowest
+/// cost (for `CROC_COST_MARGIN`, of largest margin) to `out`, its index to
+/// `winner`; -1 and the last answer when none is feasible. The kernel's
+/// `solve_best`.
+///
+/// # Safety
+/// As for `croc_solve_f32`; `winner` is null or valid for one write.
+#[cfg(feature = "f32")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_best_f32(
+    solver: *mut CrocSolverF32,
+    problem: *const CrocProblemF32,
+    durations: *const f32,
+    candidate_count: usize,
+    out: *mut CrocSolutionF32,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::Best(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// As `croc_solve_best_f32`, but stops at the first feasible candidate
+/// (the kernel's `solve_first_feasible`).
+///
+/// # Safety
+/// As for `croc_solve_best_f32`.
+#[cfg(feature = "f32")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_first_feasible_f32(
+    solver: *mut CrocSolverF32,
+    problem: *const CrocProblemF32,
+    durations: *const f32,
+    candidate_count: usize,
+    out: *mut CrocSolutionF32,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::FirstFeasible(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// `croc_solve_best_f32` in f64.
+///
+/// # Safety
+/// As for `croc_solve_best_f32`.
+#[cfg(feature = "f64")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_best_f64(
+    solver: *mut CrocSolverF64,
+    problem: *const CrocProblemF64,
+    durations: *const f64,
+    candidate_count: usize,
+    out: *mut CrocSolutionF64,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::Best(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// `croc_solve_first_feasible_f32` in f64.
+///
+/// # Safety
+/// As for `croc_solve_best_f32`.
+#[cfg(feature = "f64")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_first_feasible_f64(
+    solver: *mut CrocSolverF64,
+    problem: *const CrocProblemF64,
+    durations: *const f64,
+    candidate_count: usize,
+    out: *mut CrocSolutionF64,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::FirstFeasible(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// The contact wrench cone of `contact_count` contacts (at most
+/// `CROC_MAX_CONTACTS`), as a solve computes it for a phase given by
+/// contacts: its rows `H` of `H w <= 0`, six numbers each, on the total
+/// wrench `w = (f, tau)` about the world origin, written to `rows`
+/// (`capacity` rows) and their number to `row_count`. A planner computes
+/// a stance's cone once and passes it as `CROC_SUPPORT_CONE_ROWS` to many
+/// solves. Errors name the contacts as `phases[0].contacts[c]`; a cone of
+/// more rows than `capacity` is `CROC_ERROR_CAPACITY` (`index`: the rows).
+///
+/// # Safety
+/// `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
+/// `contact_count` contacts, `rows` for `capacity` rows, `row_count` for
+/// one write; `error` is null or valid.
+#[cfg(all(feature = "f32", feature = "contacts"))]
+#[no_mangle]
+pub unsafe extern "C" fn croc_cone_f32(
+    solver: *mut CrocSolverF32,
+    contacts: *const CrocContactF32,
+    contact_count: usize,
+    rows: *mut [f32; 6],
+    capacity: usize,
+    row_count: *mut usize,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    // SAFETY: as documented.
+    unsafe {
+        cone(
+            solver,
+            contacts,
+            contact_count,
+            rows,
+            capacity,
+            row_count,
+            error,
+        )
+    }
+}
+
+/// `croc_cone_f32` in f64.
+///
+/// # Safety
+/// As for `croc_cone_f32`.
+#[cfg(all(feature = "f64", feature = "contacts"))]
+#[no_mangle]
+pub unsafe extern "C" fn croc_cone_f64(
+    solver: *mut CrocSolverF64,
+    contacts: *const CrocContactF64,
+    contact_count: usize,
+    rows: *mut [f64; 6],
+    capacity: usize,
+    row_count: *mut usize,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    // SAFETY: as documented.
+    unsafe {
+        cone(
+            solver,
+            contacts,
+            contact_count,
+            rows,
+            capacity,
+            row_count,
+            error,
+        )
+    }
+}
+
+/// [`croc_cone_f32`] for either float type.
+///
+/// # Safety
+/// As for `croc_cone_f32`.
+#[cfg(feature = "contacts")]
+unsafe fn cone<F: Real>(
+    solver: *mut CrocSolver<F>,
+    contacts: *const CrocContact<F>,
+    contact_count: usize,
+    rows: *mut [F; 6],
+    capacity: usize,
+    row_count: *mut usize,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let result = (|| {
+        // SAFETY: the caller passes a valid solver or null.
+        let solver = unsafe { solver.as_mut() }.ok_or(info(CrocError::NullPointer, 0, "solver"))?;
+        if row_count.is_null() {
+            return Err(info(CrocError::NullPointer, 0, "row_count"));
+        }
+        // SAFETY: as documented.
+        let computed = unsafe { solver.cones.alone(contacts, contact_count) }?;
+        if computed.len() > capacity {
+            return Err(info(CrocError::Capacity, computed.len(), "rows"));
+        }
+        if !computed.is_empty() && (rows.is_null() || (rows as usize) % align_of::<[F; 6]>() != 0) {
+            return Err(info(CrocError::NullPointer, 0, "rows"));
+        }
+        for (k, row) in computed.iter().enumerate() {
+            // SAFETY: `rows` is valid for `capacity >= computed.len()` rows.
+            unsafe { rows.add(k).write(*row) };
+        }
+        // SAFETY: checked non-null, valid as documented.
+        unsafe { row_count.write(computed.len()) };
+        Ok(())
+    })();
+    report(result, error)
+}
+
+/// The code of `result`, also written to `error` when it is not null.
+///
+/// # Safety
+/// `error` is null or valid for one write.
+unsafe fn report(result: Result<(), CrocErrorInfo>, error: *mut CrocErrorInfo) -> CrocError {
+    let report = match result {
+        Ok(()) => info(CrocError::Ok, 0, ""),
+        Err(e) => e,
+    };
+    // SAFETY: as documented.
+    if let Some(slot) = unsafe { error.as_mut() } {
+        *slot = report;
+    }
+    report.code
 }
 
 /// How many curve variants there are (ids `0..count`).

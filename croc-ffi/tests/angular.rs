@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{variant, Memory, FOOT};
+use common::{variant, zero_step, Memory, FOOT};
 use croc_ffi::*;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{
@@ -17,19 +17,8 @@ use croc_kernel::VariantId;
 /// The scenario's zero-step, pushed at `speed` m/s, with `cost`.
 fn capture(speed: f64, cost: u32) -> CrocProblemF64 {
     CrocProblemF64 {
-        mass: 50.0,
-        gravity: [0.0, 0.0, -9.81],
-        kind: CROC_KIND_ZERO_STEP,
-        variant: variant(c"c0_dc0_dc1_ddc1_l0_l1"),
-        start: CrocState {
-            c: [0.0, 0.0, 0.8],
-            dc: [speed, 0.0, 0.0],
-            l: [0.0, 0.0, 0.0],
-            ..Default::default()
-        },
-        cost,
         angular_weight: 0.25,
-        ..Default::default()
+        ..zero_step(c"c0_dc0_dc1_ddc1_l0_l1", speed, cost)
     }
 }
 

@@ -3,25 +3,14 @@
 
 mod common;
 
-use common::{variant, Memory, FOOT};
+use common::{zero_step, Memory, FOOT};
 use croc_ffi::*;
 
 /// A zero-step on one flat foot, with `edit` applied; the error's `what`
 /// and `index` (or "ok").
 fn what(edit: impl Fn(&mut CrocProblemF64, &mut CrocContact<f64>)) -> (String, u32) {
     let mut foot = FOOT;
-    let mut p = CrocProblemF64 {
-        mass: 50.0,
-        gravity: [0.0, 0.0, -9.81],
-        kind: CROC_KIND_ZERO_STEP,
-        variant: variant(c"c0_dc0_dc1_ddc1"),
-        start: CrocState {
-            c: [0.0, 0.0, 0.8],
-            ..Default::default()
-        },
-        cost: CROC_COST_ACCELERATION,
-        ..Default::default()
-    };
+    let mut p = zero_step(c"c0_dc0_dc1_ddc1", 0.0, CROC_COST_ACCELERATION);
     edit(&mut p, &mut foot);
     match Memory::new(false).solve_on(&p, &foot, 1.0) {
         Ok(_) => ("ok".into(), 0),

@@ -23,7 +23,8 @@ pub const FOOT: CrocContactF64 = CrocContact {
 pub struct Memory {
     ptr: *mut u8,
     layout: Layout,
-    solver: *mut CrocSolverF64,
+    /// The solver laid out in it.
+    pub solver: *mut CrocSolverF64,
 }
 
 impl Memory {
@@ -63,6 +64,61 @@ impl Memory {
         self.solve_on(p, &FOOT, duration)
     }
 
+    /// `p` as given (its phases) at one duration per phase.
+    pub fn solve_phases(
+        &mut self,
+        p: &CrocProblemF64,
+        durations: &[f64],
+    ) -> Result<CrocSolutionF64, (String, u32)> {
+        assert_eq!(durations.len(), p.phase_count);
+        let mut out = std::mem::MaybeUninit::<CrocSolutionF64>::uninit();
+        let mut error = std::mem::MaybeUninit::<CrocErrorInfo>::uninit();
+        // SAFETY: every pointer is valid for what it describes.
+        let code = unsafe {
+            croc_solve_f64(
+                self.solver,
+                p,
+                durations.as_ptr(),
+                out.as_mut_ptr(),
+                error.as_mut_ptr(),
+            )
+        };
+        // SAFETY: the call fills the error in; the answer on success.
+        unsafe { answer(code, out, error) }
+    }
+
+    /// `croc_solve_best_f64` (`best`) or `croc_solve_first_feasible_f64`
+    /// over one-phase candidates: the answer and the winner.
+    pub fn search(
+        &mut self,
+        p: &CrocProblemF64,
+        candidates: &[f64],
+        best: bool,
+    ) -> Result<(CrocSolutionF64, i32), (String, u32)> {
+        let search = if best {
+            croc_solve_best_f64
+        } else {
+            croc_solve_first_feasible_f64
+        };
+        let mut out = std::mem::MaybeUninit::<CrocSolutionF64>::uninit();
+        let mut error = std::mem::MaybeUninit::<CrocErrorInfo>::uninit();
+        let mut winner = -2;
+        // SAFETY: every pointer is valid for what it describes.
+        let code = unsafe {
+            search(
+                self.solver,
+                p,
+                candidates.as_ptr(),
+                candidates.len() / p.phase_count.max(1),
+                out.as_mut_ptr(),
+                &mut winner,
+                error.as_mut_ptr(),
+            )
+        };
+        // SAFETY: as above.
+        unsafe { answer(code, out, error) }.map(|s| (s, winner))
+    }
+
     /// `p` on the contact `foot` for `duration`.
     pub fn solve_on(
         &mut self,
@@ -70,50 +126,74 @@ impl Memory {
         foot: &CrocContactF64,
         duration: f64,
     ) -> Result<CrocSolutionF64, (String, u32)> {
-        let phase = CrocPhase {
-            support: CROC_SUPPORT_CONTACTS,
-            contacts: foot,
-            contact_count: 1,
-            cone_rows: std::ptr::null(),
-            cone_rhs: std::ptr::null(),
-            cone_count: 0,
-            kinematic_rows: std::ptr::null(),
-            kinematic_rhs: std::ptr::null(),
-            kinematic_count: 0,
-        };
+        let phase = contact_phase(foot, 1);
         let p = CrocProblem {
             phases: &phase,
             phase_count: 1,
             ..*p
         };
-        let mut out = std::mem::MaybeUninit::<CrocSolutionF64>::uninit();
-        let mut error = std::mem::MaybeUninit::<CrocErrorInfo>::uninit();
-        // SAFETY: every pointer is valid for what it describes.
-        let code = unsafe {
-            croc_solve_f64(
-                self.solver,
-                &p,
-                &duration,
-                out.as_mut_ptr(),
-                error.as_mut_ptr(),
-            )
-        };
-        // SAFETY: the call fills the error in.
-        let error = unsafe { error.assume_init() };
-        if code != CrocError::Ok {
-            // SAFETY: `what` is NUL-terminated.
-            let what = unsafe { std::ffi::CStr::from_ptr(error.what.as_ptr()) };
-            return Err((what.to_str().unwrap().to_string(), error.index));
-        }
-        // SAFETY: `CROC_ERROR_OK`: the answer is written.
-        Ok(unsafe { out.assume_init() })
+        self.solve_phases(&p, &[duration])
     }
+}
+
+/// The answer of a call that returned `code`, or its error's `what` and
+/// `index`.
+///
+/// # Safety
+/// The call wrote `error`, and `out` when `code` is `CROC_ERROR_OK`.
+unsafe fn answer(
+    code: CrocError,
+    out: std::mem::MaybeUninit<CrocSolutionF64>,
+    error: std::mem::MaybeUninit<CrocErrorInfo>,
+) -> Result<CrocSolutionF64, (String, u32)> {
+    // SAFETY: as documented.
+    let error = unsafe { error.assume_init() };
+    if code != CrocError::Ok {
+        // SAFETY: `what` is NUL-terminated.
+        let what = unsafe { std::ffi::CStr::from_ptr(error.what.as_ptr()) };
+        return Err((what.to_str().unwrap().to_string(), error.index));
+    }
+    // SAFETY: as documented.
+    Ok(unsafe { out.assume_init() })
 }
 
 impl Drop for Memory {
     fn drop(&mut self) {
         // SAFETY: allocated in `new` with this layout.
         unsafe { dealloc(self.ptr, self.layout) };
+    }
+}
+
+/// The zero-step of a 50 kg robot at 0.8 m over the origin, pushed at
+/// `speed` m/s along x, over `variant` with `cost` (no phases yet).
+pub fn zero_step(variant_name: &std::ffi::CStr, speed: f64, cost: u32) -> CrocProblemF64 {
+    CrocProblemF64 {
+        mass: 50.0,
+        gravity: [0.0, 0.0, -9.81],
+        kind: CROC_KIND_ZERO_STEP,
+        variant: variant(variant_name),
+        start: CrocState {
+            c: [0.0, 0.0, 0.8],
+            dc: [speed, 0.0, 0.0],
+            ..Default::default()
+        },
+        cost,
+        ..Default::default()
+    }
+}
+
+/// A phase standing on the `count` contacts at `contacts`.
+pub fn contact_phase(contacts: *const CrocContactF64, count: usize) -> CrocPhaseF64 {
+    CrocPhase {
+        support: CROC_SUPPORT_CONTACTS,
+        contacts,
+        contact_count: count,
+        cone_rows: std::ptr::null(),
+        cone_rhs: std::ptr::null(),
+        cone_count: 0,
+        kinematic_rows: std::ptr::null(),
+        kinematic_rhs: std::ptr::null(),
+        kinematic_count: 0,
     }
 }
 
