@@ -654,6 +654,8 @@ pub struct Answer {
     pub status: String,
     /// `durations`.
     pub durations: Vec<f64>,
+    /// `free_point`, the free control point `y` (none when not feasible).
+    pub free_point: Option<[f64; 3]>,
     /// `curve.control_points` (empty when not feasible).
     pub control_points: Vec<[f64; 3]>,
     /// `phases`: each piece's `t_min`, `t_max` and control points.
@@ -683,6 +685,8 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
         c => serde_json::from_value(c["control_points"].clone())
             .map_err(|e| format!("{name}: curve.control_points: {e}"))?,
     };
+    let free_point: Option<[f64; 3]> = serde_json::from_value(field("free_point")?.clone())
+        .map_err(|e| format!("{name}: free_point: {e}"))?;
     let angular: Vec<[f64; 3]> = match v.get("angular_momentum") {
         None | Some(serde_json::Value::Null) => Vec::new(),
         Some(l) => serde_json::from_value(l["control_points"].clone())
@@ -703,6 +707,7 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
     Ok(Answer {
         status,
         durations,
+        free_point,
         control_points,
         pieces,
         angular,
@@ -730,12 +735,26 @@ fn piece_deviation(answer: &Answer, total: f64) -> f64 {
     worst
 }
 
+/// How far the result's `free_point` is from the curve's control point it
+/// names (the variant's free index: the result must agree with itself);
+/// infinite when it is missing or has no such point.
+fn free_point_deviation(s: &Scenario, a: &Answer) -> f64 {
+    let index = s.variant.info().free_index;
+    match (a.free_point, a.control_points.get(index)) {
+        (Some(y), Some(p)) => (0..3).fold(0.0, |m: f64, k| m.max((y[k] - p[k]).abs())),
+        _ => f64::INFINITY,
+    }
+}
+
 /// Checks a feasible answer against its scenario: the text `croc verify`
 /// prints and whether the curve passes. The continuous formulation
 /// promises every constraint at every time, so it is checked at `samples`
 /// times per phase; the discretized one only at its samples, which decide
 /// (the dense check is printed as well, for information).
 pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String, bool), String> {
+    if samples == 0 {
+        return Err("--samples 0 checks no time: give at least 1".into());
+    }
     if a.status != "feasible" {
         return Err(format!(
             "the result is {}: there is no curve to verify",
@@ -761,6 +780,7 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
     let dense = check(&req, motion, samples);
     let total: f64 = a.durations.iter().sum();
     let pieces = piece_deviation(a, total);
+    let free = free_point_deviation(s, a);
     let mut text = String::new();
     let strict = match formulation_times(s.formulation, 1.0) {
         None => {
@@ -784,7 +804,11 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
         "{:<13}{pieces:.3e} m (per-phase pieces against the whole curve)\n",
         "pieces"
     );
-    let passes = strict.passes(&tol) && pieces <= tol.absolute;
+    text += &format!(
+        "{:<13}{free:.3e} m (the result's free_point against its curve's control point)\n",
+        "free point"
+    );
+    let passes = strict.passes(&tol) && pieces <= tol.absolute && free <= tol.absolute;
     text += if passes {
         "verdict      the curve satisfies the scenario\n"
     } else {

@@ -38,11 +38,16 @@ fn close(a: [f64; 3], b: [f64; 3]) -> bool {
 
 /// `croc verify FILE RESULT` on a result written to a temporary file.
 fn verify(file: &Path, result: &Value) -> (i32, String) {
+    verify_at(file, result, 2000)
+}
+
+/// [`verify`] at `samples` times per phase.
+fn verify_at(file: &Path, result: &Value, samples: usize) -> (i32, String) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("result.json");
     std::fs::write(&path, result.to_string()).unwrap();
     let out = croc()
-        .args(["verify", "--samples", "2000"])
+        .args(["verify", "--samples", &samples.to_string()])
         .arg(file)
         .arg(&path)
         .output()
@@ -121,6 +126,25 @@ fn verify_rejects_a_tampered_curve() {
     let (code, text) = verify(&scenarios().join("zero_step_too_fast.toml"), &v);
     assert_eq!(code, 2, "{text}");
     assert!(text.contains("no curve to verify"), "{text}");
+}
+
+#[test]
+fn verify_rejects_a_result_that_disagrees_with_itself_and_zero_samples() {
+    for file in ["walking_step.toml", "zero_step_capturable.toml"] {
+        let path = scenarios().join(file);
+        let (_, mut v) = solve_json(&path);
+        assert_eq!(verify(&path, &v).0, 0, "{file}");
+        // The curve untouched, its free point moved 1 mm.
+        let x = v["free_point"][0].as_f64().unwrap();
+        v["free_point"][0] = serde_json::json!(x + 1e-3);
+        let (code, text) = verify(&path, &v);
+        assert_eq!(code, 1, "{file}: {text}");
+        assert!(text.contains("free point   1.000e-3 m"), "{file}: {text}");
+        // No time checked is no verdict: bad input.
+        let (code, text) = verify_at(&path, &v, 0);
+        assert_eq!(code, 2, "{file}: {text}");
+        assert!(text.contains("--samples 0"), "{text}");
+    }
 }
 
 #[test]
