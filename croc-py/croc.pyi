@@ -81,8 +81,9 @@ class Solution:
     @property
     def refinement(self) -> dict[str, Any] | None:
         """For `refine = "adaptive"`: `rounds`, `pieces`, `sufficient_rows`,
-        `necessary_rows` and `candidate` (the free point feasible at the
-        samples when the status is "undecided")."""
+        `necessary_rows` and, when the status is "undecided", `candidate`
+        (the free point feasible at the samples), `candidate_curve` and
+        `candidate_angular_momentum`."""
     @property
     def angular_momentum(self) -> npt.NDArray[np.float64] | None:
         """With `init_am`: the control points of the angular momentum about

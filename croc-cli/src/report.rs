@@ -118,6 +118,22 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
             // Undecided: the answer feasible at the samples, not proved
             // between them.
             "candidate": if sol.status == Status::Undecided { json!(sol.y) } else { Value::Null },
+            // Its curve (and L), for `croc verify` to check between the
+            // samples: a candidate, not a proof.
+            "candidate_curve": if sol.status == Status::Undecided {
+                json!({
+                    "degree": sol.curve.len - 1,
+                    "t_min": sol.curve.t_min,
+                    "t_max": sol.curve.t_max,
+                    "control_points": sol.curve.control_points(),
+                })
+            } else {
+                Value::Null
+            },
+            "candidate_angular_momentum": match sol.angular {
+                Some(points) if sol.status == Status::Undecided => json!(points),
+                _ => Value::Null,
+            },
         })),
     })
 }

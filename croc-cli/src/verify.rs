@@ -680,18 +680,30 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
         .to_string();
     let durations: Vec<f64> = serde_json::from_value(field("durations")?.clone())
         .map_err(|e| format!("{name}: durations: {e}"))?;
-    let control_points: Vec<[f64; 3]> = match field("curve")? {
+    // An undecided answer's candidate stands in for the curve (it has
+    // no per-phase pieces).
+    let (free_key, curve_key, angular_key) = if status == "undecided" {
+        (
+            "/refinement/candidate",
+            "/refinement/candidate_curve",
+            "/refinement/candidate_angular_momentum",
+        )
+    } else {
+        field("free_point")?;
+        field("curve")?;
+        ("/free_point", "/curve", "/angular_momentum/control_points")
+    };
+    let read = |pointer: &str| v.pointer(pointer).cloned().unwrap_or_default();
+    let free_point: Option<[f64; 3]> =
+        serde_json::from_value(read(free_key)).map_err(|e| format!("{name}: {free_key}: {e}"))?;
+    let control_points: Vec<[f64; 3]> = match read(curve_key) {
         serde_json::Value::Null => Vec::new(),
         c => serde_json::from_value(c["control_points"].clone())
-            .map_err(|e| format!("{name}: curve.control_points: {e}"))?,
+            .map_err(|e| format!("{name}: {curve_key}/control_points: {e}"))?,
     };
-    let free_point: Option<[f64; 3]> = serde_json::from_value(field("free_point")?.clone())
-        .map_err(|e| format!("{name}: free_point: {e}"))?;
-    let angular: Vec<[f64; 3]> = match v.get("angular_momentum") {
-        None | Some(serde_json::Value::Null) => Vec::new(),
-        Some(l) => serde_json::from_value(l["control_points"].clone())
-            .map_err(|e| format!("{name}: angular_momentum.control_points: {e}"))?,
-    };
+    let angular: Vec<[f64; 3]> = serde_json::from_value::<Option<Vec<[f64; 3]>>>(read(angular_key))
+        .map_err(|e| format!("{name}: {angular_key}: {e}"))?
+        .unwrap_or_default();
     let mut pieces = Vec::new();
     if let Some(list) = v.get("phases").and_then(|p| p.as_array()) {
         for (i, p) in list.iter().enumerate() {
@@ -755,7 +767,7 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
     if samples == 0 {
         return Err("--samples 0 checks no time: give at least 1".into());
     }
-    if a.status != "feasible" {
+    if a.status != "feasible" && a.status != "undecided" {
         return Err(format!(
             "the result is {}: there is no curve to verify",
             a.status
@@ -782,6 +794,9 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
     let pieces = piece_deviation(a, total);
     let free = free_point_deviation(s, a);
     let mut text = String::new();
+    if a.status == "undecided" {
+        text += "the candidate of an undecided answer (feasible at the adaptive samples, not proved between them)\n";
+    }
     let strict = match formulation_times(s.formulation, 1.0) {
         None => {
             text += &format!("checked at {samples} times per phase (continuous formulation: every time counts)\n");

@@ -148,6 +148,38 @@ fn verify_rejects_a_result_that_disagrees_with_itself_and_zero_samples() {
 }
 
 #[test]
+fn verify_checks_the_candidate_of_an_undecided_answer() {
+    // The quick step, refined adaptively for one round only: undecided.
+    let text = std::fs::read_to_string(scenarios().join("quick_step.toml")).unwrap();
+    let one_round = text.replace(
+        "refine = \"adaptive\", max_rows = 4000 }",
+        "refine = \"adaptive\", max_rows = 4000, max_rounds = 1 }",
+    );
+    assert_ne!(one_round, text, "the shipped formulation line changed");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("quick_step_one_round.toml");
+    std::fs::write(&path, one_round).unwrap();
+    let (code, v) = solve_json(&path);
+    assert_eq!(v["status"], "undecided", "{v}");
+    assert_eq!(code, 3, "undecided is no verdict");
+    assert!(v["curve"].is_null(), "no proof, no curve");
+    let candidate = &v["refinement"]["candidate_curve"]["control_points"];
+    assert_eq!(candidate[3], v["refinement"]["candidate"]);
+    // The candidate is checked between the samples, as a curve is.
+    let (code, text) = verify(&path, &v);
+    assert!(
+        text.contains("the candidate of an undecided answer"),
+        "{text}"
+    );
+    assert!(text.contains("verdict"), "{text}");
+    assert_eq!(code, 0, "{text}");
+    // And a moved candidate point is caught.
+    let mut moved = v.clone();
+    moved["refinement"]["candidate_curve"]["control_points"][3][2] = serde_json::json!(1.4);
+    assert_eq!(verify(&path, &moved).0, 1);
+}
+
+#[test]
 fn the_same_input_gives_the_same_json_in_fresh_processes() {
     for entry in std::fs::read_dir(scenarios()).unwrap() {
         let path = entry.unwrap().path();
@@ -900,6 +932,8 @@ fn elevation_and_adaptive_refinement_are_formulations_with_their_reports() {
             "sufficient_rows": plain["rows"],
             "necessary_rows": 0,
             "candidate": null,
+            "candidate_curve": null,
+            "candidate_angular_momentum": null,
         })
     );
 }

@@ -191,8 +191,9 @@ impl Solution {
     }
 
     /// For the adaptive formulation, how it went (a dict: `rounds`,
-    /// `pieces`, `sufficient_rows`, `necessary_rows`, and `candidate`, the
-    /// free point feasible at the samples when undecided), else None.
+    /// `pieces`, `sufficient_rows`, `necessary_rows`, and when undecided
+    /// `candidate`, the free point feasible at the samples, with
+    /// `candidate_curve` and `candidate_angular_momentum`), else None.
     #[getter]
     fn refinement<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.python(py, self.field("refinement"))

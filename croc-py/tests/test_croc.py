@@ -244,6 +244,8 @@ def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_
         "sufficient_rows": s.rows,
         "necessary_rows": 0,
         "candidate": None,
+        "candidate_curve": None,
+        "candidate_angular_momentum": None,
     }
     # The same answer as the command's.
     table["init"]["dddc"] = [-0.5, 0.2, 0.0]
