@@ -49,6 +49,16 @@ fn piece_json(p: &CurvePiece<f64>) -> Value {
     json!({ "t_min": p.t_min, "t_max": p.t_max, "control_points": p.control_points() })
 }
 
+/// A Bezier curve as the JSON writes it (degree, span, control points).
+fn curve_json(curve: &CurvePiece<f64>) -> Value {
+    json!({
+        "degree": curve.len - 1,
+        "t_min": curve.t_min,
+        "t_max": curve.t_max,
+        "control_points": curve.control_points(),
+    })
+}
+
 /// The `--json` object.
 pub fn json(s: &Scenario, o: &Outcome) -> Value {
     let sol = &o.solution;
@@ -78,16 +88,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         "free_point": if feasible { json!(sol.y) } else { Value::Null },
         "cost": if feasible { json!(sol.cost) } else { Value::Null },
         "margin": if feasible { json!(sol.margin.map(|m| display_margin(m, sol.tolerance))) } else { Value::Null },
-        "curve": if feasible {
-            json!({
-                "degree": sol.curve.len - 1,
-                "t_min": sol.curve.t_min,
-                "t_max": sol.curve.t_max,
-                "control_points": sol.curve.control_points(),
-            })
-        } else {
-            Value::Null
-        },
+        "curve": if feasible { curve_json(&sol.curve) } else { Value::Null },
         "phases": if feasible {
             sol.pieces().map(|p| piece_json(&p)).collect::<Vec<_>>()
         } else {
@@ -121,12 +122,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
             // Its curve (and L), for `croc verify` to check between the
             // samples: a candidate, not a proof.
             "candidate_curve": if sol.status == Status::Undecided {
-                json!({
-                    "degree": sol.curve.len - 1,
-                    "t_min": sol.curve.t_min,
-                    "t_max": sol.curve.t_max,
-                    "control_points": sol.curve.control_points(),
-                })
+                curve_json(&sol.curve)
             } else {
                 Value::Null
             },
