@@ -536,6 +536,39 @@ fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioEr
     Ok((s.c, state))
 }
 
+/// One rule for both ends: a part of `init` or `goal` that no constraint
+/// uses is refused, naming the constraint that would use it (a value that
+/// is silently ignored looks constrained). `uses` pairs the parts `c`,
+/// `dc`, `ddc`, `dddc`, `L` with their constraints at this end.
+fn refuse_unused(
+    end: &str,
+    spec: &raw::StateSpec,
+    uses: [Constraint; 5],
+    set: ConstraintSet,
+) -> Result<(), ScenarioError> {
+    let given = [
+        spec.c.is_some(),
+        spec.dc.is_some(),
+        spec.ddc.is_some(),
+        spec.dddc.is_some(),
+        spec.l.is_some(),
+    ];
+    let parts = ["c", "dc", "ddc", "dddc", "L"];
+    for ((given, constraint), part) in given.into_iter().zip(uses).zip(parts) {
+        if given && !set.contains(constraint) {
+            return Err(ScenarioError::new(
+                format!("{end}.{part}"),
+                format!(
+                    "the constraints have no {}, so nothing uses it: remove {end}.{part} or add {}",
+                    constraint.name(),
+                    constraint.name()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The goal of a transition: exactly the parts its end constraints use.
 fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f64>, ScenarioError> {
     let empty = raw::StateSpec {
@@ -546,24 +579,18 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
         l: None,
     };
     let g = g.unwrap_or(&empty);
-    for (given, constraint, part) in [
-        (g.c.is_some(), Constraint::EndPos, "c"),
-        (g.dc.is_some(), Constraint::EndVel, "dc"),
-        (g.ddc.is_some(), Constraint::EndAcc, "ddc"),
-        (g.dddc.is_some(), Constraint::EndJerk, "dddc"),
-        (g.l.is_some(), Constraint::EndAm, "L"),
-    ] {
-        if given && !set.contains(constraint) {
-            return Err(ScenarioError::new(
-                format!("goal.{part}"),
-                format!(
-                    "the constraints have no {}, so nothing uses it: remove goal.{part} or add {}",
-                    constraint.name(),
-                    constraint.name()
-                ),
-            ));
-        }
-    }
+    refuse_unused(
+        "goal",
+        g,
+        [
+            Constraint::EndPos,
+            Constraint::EndVel,
+            Constraint::EndAcc,
+            Constraint::EndJerk,
+            Constraint::EndAm,
+        ],
+        set,
+    )?;
     let (c, state) = state_parts("goal", g)?;
     let c = match (c, set.contains(Constraint::EndPos)) {
         (Some(c), _) => c,
@@ -1067,13 +1094,19 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         settings.tolerance = t;
     }
 
+    refuse_unused(
+        "init",
+        &raw.init,
+        [
+            Constraint::InitPos,
+            Constraint::InitVel,
+            Constraint::InitAcc,
+            Constraint::InitJerk,
+            Constraint::InitAm,
+        ],
+        set,
+    )?;
     let (c0, start) = state_parts("init", &raw.init)?;
-    if raw.init.l.is_some() && !set.contains(Constraint::InitAm) {
-        return Err(ScenarioError::new(
-            "init.L",
-            "the constraints have no init_am, so nothing uses it: remove init.L or add init_am",
-        ));
-    }
     let start = State {
         c: c0.ok_or_else(|| ScenarioError::new("init.c", "missing"))?,
         ..start

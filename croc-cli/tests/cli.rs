@@ -379,8 +379,14 @@ fn bad_files_exit_2_naming_the_field() {
         ),
         (
             "c = [0.0, 0.0, 0.8]",
-            "c = [0.0, 0.0, 0.8]\ndddc = [0.0, 0.0, 2e6]",
-            "init.dddc: 2e6 is out of range (accepted: magnitude at most 1e6 m/s^3)",
+            "c = [0.0, 0.0, 0.8]\nddc = [0.0, 0.0, 2e4]",
+            "init.ddc: 2e4 is out of range (accepted: magnitude at most 1e4 m/s^2)",
+        ),
+        // One rule at both ends: a part no constraint uses is refused.
+        (
+            "c = [0.0, 0.0, 0.8]",
+            "c = [0.0, 0.0, 0.8]\ndddc = [0.0, 0.0, 1.0]",
+            "init.dddc: the constraints have no init_jerk, so nothing uses it",
         ),
         (
             "kind = \"transition\"",
