@@ -468,16 +468,7 @@ fn the_closed_form_rectangle_equals_the_general_algorithm() {
         croc_kernel::cone::cone_facets(g.as_slice(), &mut ws, &mut general).unwrap();
         assert_eq!(general.facets, 16, "case {case}");
         for row in &closed {
-            let nearest = general
-                .rows()
-                .iter()
-                .map(|g| {
-                    g.iter()
-                        .zip(row)
-                        .map(|(a, b)| (a - b).abs())
-                        .fold(0.0, f64::max)
-                })
-                .fold(f64::MAX, f64::min);
+            let nearest = nearest_row(general.rows(), row);
             assert!(
                 nearest < 1e-9,
                 "case {case}: closed-form row {row:?} not in the general cone ({nearest})"
@@ -803,18 +794,21 @@ fn a_stance_whose_hull_is_a_lined_up_rectangle_has_the_closed_form() {
             croc_kernel::cone::cone_facets(g.as_slice(), &mut ws, &mut general).unwrap();
             assert_eq!(fast.rows().len(), general.rows().len(), "case {case}");
             for row in fast.rows() {
-                let nearest = general
-                    .rows()
-                    .iter()
-                    .map(|g| {
-                        g.iter()
-                            .zip(row)
-                            .map(|(a, b)| (a - b).abs())
-                            .fold(0.0, f64::max)
-                    })
-                    .fold(f64::MAX, f64::min);
+                let nearest = nearest_row(general.rows(), row);
                 assert!(nearest < 1e-9, "case {case}: row {row:?} off by {nearest}");
             }
         }
     }
+}
+
+/// The largest-entry distance from `row` to the nearest of `rows`.
+fn nearest_row(rows: &[[f64; 6]], row: &[f64; 6]) -> f64 {
+    rows.iter()
+        .map(|g| {
+            g.iter()
+                .zip(row)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+        })
+        .fold(f64::MAX, f64::min)
 }

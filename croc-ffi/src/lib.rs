@@ -683,7 +683,7 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
         ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
         ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
-        // Not reached: a solve lays out the workspace its variant needs.
+        // Not reached: the solve checks the layout against the variant first.
         ProblemError::Unknowns { variant, .. } => {
             info(E::VariantMismatch, variant, "angular_momentum")
         }
