@@ -209,8 +209,5 @@ pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     let front = contact::front_generators(generators, hull);
     let all = generators.as_slice();
     polar::facets(all.get(..front).unwrap_or(all), dd, out)?;
-    if front < all.len() {
-        polar::verify(out.rows(), all)?;
-    }
-    Ok(())
+    polar::verify(out.rows(), all)
 }

@@ -21,7 +21,7 @@
 use super::contact::{ContactPoints, Generators, MAX_GENERATORS};
 use super::ConeError;
 use crate::real::Real;
-use crate::solver::dense::{dot, greater, solve_square, Lu};
+use crate::solver::dense::{dot, greater, Lu};
 
 /// Scratch space for a cone computation: the stance's points and
 /// generators, and the double description's rays (the current ones and the
@@ -33,39 +33,144 @@ pub struct ConeWorkspace<F, const RAYS: usize> {
     pub(crate) dd: Scratch<F, RAYS>,
 }
 
-/// Words of a row of [`Scratch::incidence`].
+/// Words of a row of [`Rays::incidence`].
 const INCIDENCE_WORDS: usize = 8;
 /// Rays the incidence rows cover; beyond, the adjacency test scans the rays.
 const INCIDENCE_RAYS: usize = 64 * INCIDENCE_WORDS;
-/// Rays from which the incidence rows are built: below, a scan of the rays
-/// is cheaper than building them (measured on the benchmark stances).
-const INDEXED_FROM: usize = 64;
 
 /// The double description's arrays.
 pub(crate) struct Scratch<F, const RAYS: usize> {
-    rays: [[F; 6]; RAYS],
-    tight: [u128; RAYS],
-    /// A bound on how far each ray is from orthogonal to its tight
-    /// generators (see `facets`: where it stays small, a new ray needs no
-    /// polishing).
-    error: [F; RAYS],
-    next: [[F; 6]; RAYS],
-    next_tight: [u128; RAYS],
-    next_error: [F; RAYS],
-    /// The rays on the wrong side of the generator being inserted, by index
-    /// (the inner loop of the pairing reads only these).
-    negative: [u32; RAYS],
-    values: [F; RAYS],
-    /// Which rays each generator is tight on (bit `i` of row `j`: ray `i`
-    /// is tight on generator `j`), for the first [`INCIDENCE_RAYS`] rays:
-    /// the adjacency test's "is a third ray tight on all of these" becomes
-    /// a few word-wide ANDs instead of a pass over every ray.
-    incidence: [[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    rays: Rays<F, RAYS>,
     /// The unit generators.
     unit: [[F; 6]; MAX_GENERATORS],
     /// First their residuals during Gram-Schmidt, then their coordinates
     /// in the span's basis.
     coords: [[F; 6]; MAX_GENERATORS],
+}
+
+/// The tight set of a slot that holds no ray (no ray is tight on every
+/// generator: it would be orthogonal to their span, which holds it).
+const FREE: u128 = u128::MAX;
+
+/// The current rays, each in a slot that it keeps while it lives: a ray
+/// cut off by a new generator leaves its slot free for a later new ray,
+/// and the incidence rows are updated for the rays that come and go only
+/// (moving the kept rays together after each insertion, and building the
+/// rows again, was a fifth of a cone's instructions).
+pub(crate) struct Rays<F, const RAYS: usize> {
+    ray: [[F; 6]; RAYS],
+    /// The inserted generators each ray is tight on, or [`FREE`].
+    tight: [u128; RAYS],
+    /// A bound on how far each ray is from orthogonal to its tight
+    /// generators (see `facets`: where it stays small, a new ray needs no
+    /// polishing).
+    error: [F; RAYS],
+    /// Each ray's product with the generator being inserted.
+    value: [F; RAYS],
+    /// The free slots below `slots`, as a stack.
+    free: [u32; RAYS],
+    /// The rays on the good and the wrong side of the generator being
+    /// inserted, by slot.
+    positive: [u32; RAYS],
+    negative: [u32; RAYS],
+    /// Which rays each generator is tight on (bit `i` of row `j`: the ray
+    /// in slot `i` is tight on generator `j`), for the first
+    /// [`INCIDENCE_RAYS`] slots: finding the pairs to join, and the
+    /// adjacency test's "is a third ray tight on all of these", become a
+    /// few word-wide operations instead of a pass over every ray.
+    incidence: [[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    /// Slots in use (holding a ray, or free).
+    slots: usize,
+    /// Entries of `free`.
+    free_len: usize,
+}
+
+impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
+    const fn new() -> Self {
+        Rays {
+            ray: [[F::ZERO; 6]; RAYS],
+            tight: [0; RAYS],
+            error: [F::ZERO; RAYS],
+            value: [F::ZERO; RAYS],
+            free: [0; RAYS],
+            positive: [0; RAYS],
+            negative: [0; RAYS],
+            incidence: [[0; INCIDENCE_WORDS]; MAX_GENERATORS],
+            slots: 0,
+            free_len: 0,
+        }
+    }
+
+    /// No ray, and clear incidence rows for `m` generators.
+    fn reset(&mut self, m: usize) {
+        self.slots = 0;
+        self.free_len = 0;
+        for row in self.incidence.iter_mut().take(m) {
+            *row = [0; INCIDENCE_WORDS];
+        }
+    }
+
+    /// Sets (or clears) the incidence bits of `slot` for the generators in
+    /// `set`.
+    fn mark(&mut self, slot: usize, set: u128, on: bool) {
+        if slot >= INCIDENCE_RAYS {
+            return;
+        }
+        let (word, mask) = (slot / 64, 1u64 << (slot % 64));
+        for j in members(set) {
+            if let Some(w) = self.incidence.get_mut(j).and_then(|row| row.get_mut(word)) {
+                if on {
+                    *w |= mask;
+                } else {
+                    *w &= !mask;
+                }
+            }
+        }
+    }
+
+    /// Puts a ray in `slot` (a free one, or the first past the used ones).
+    fn put(&mut self, slot: usize, ray: [F; 6], tight: u128, error: F) -> Result<(), ConeError> {
+        match (
+            self.ray.get_mut(slot),
+            self.tight.get_mut(slot),
+            self.error.get_mut(slot),
+        ) {
+            (Some(r), Some(t), Some(e)) => {
+                (*r, *t, *e) = (ray, tight, error);
+                Ok(())
+            }
+            _ => Err(ConeError::TooManyRays { capacity: RAYS }),
+        }
+    }
+
+    /// The rays that are held, with their tight sets and errors.
+    fn held(&self) -> impl Iterator<Item = (&[F; 6], u128, F)> {
+        self.ray
+            .iter()
+            .zip(&self.tight)
+            .zip(&self.error)
+            .take(self.slots)
+            .filter(|((_, t), _)| **t != FREE)
+            .map(|((r, t), e)| (r, *t, *e))
+    }
+}
+
+/// What an insertion needs to know besides the rays.
+struct Insertion<'a, F> {
+    /// The generators' coordinates in the span's basis.
+    coords: &'a [[F; 6]],
+    /// The span's dimension.
+    r: usize,
+    /// The generators inserted so far, the new one included.
+    inserted: u128,
+    /// Tight sets of adjacent rays share at least this many generators.
+    need: u32,
+    /// A generator this close to a ray's plane is on it.
+    tol: F,
+    /// How far off a new ray may be and still need no polishing.
+    accurate: F,
+    /// What a polished ray is off by.
+    exact: F,
 }
 
 impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
@@ -78,15 +183,7 @@ impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
             points: ContactPoints::new(),
             generators: Generators::new(),
             dd: Scratch {
-                rays: [[F::ZERO; 6]; RAYS],
-                tight: [0; RAYS],
-                error: [F::ZERO; RAYS],
-                next: [[F::ZERO; 6]; RAYS],
-                next_tight: [0; RAYS],
-                next_error: [F::ZERO; RAYS],
-                negative: [0; RAYS],
-                values: [F::ZERO; RAYS],
-                incidence: [[0; INCIDENCE_WORDS]; MAX_GENERATORS],
+                rays: Rays::new(),
                 unit: [[F::ZERO; 6]; MAX_GENERATORS],
                 coords: [[F::ZERO; 6]; MAX_GENERATORS],
             },
@@ -198,11 +295,14 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     ws: &mut ConeWorkspace<F, RAYS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
-    facets(generators, &mut ws.dd, out)
+    facets(generators, &mut ws.dd, out)?;
+    verify(out.rows(), generators)
 }
 
 /// [`cone_facets`] on the double description's own arrays (the generators
-/// may live in the same workspace).
+/// may live in the same workspace), without the final check: the caller
+/// runs [`verify`] on every generator of the stance (which may be more than
+/// the ones given here).
 pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     generators: &[[F; 6]],
     ws: &mut Scratch<F, RAYS>,
@@ -313,228 +413,49 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     // random f32 problems (`tests/f32_verdicts.rs --ignored`). So the 38
     // rows of two staggered feet are polished, not their 127 rays.
     let final_accuracy = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
-    let mut len = 0;
+    let rays = &mut ws.rays;
+    rays.reset(m);
     let mut inserted: u128 = 0;
     for &j in chosen.iter().take(r) {
         inserted |= 1u128 << j;
     }
+    let start = Lu::new(&b, F::EPSILON).ok_or(ConeError::Numerical)?;
     for k in 0..r {
         let mut rhs = [F::ZERO; 6];
         *rhs.get_mut(k).ok_or(ConeError::Numerical)? = -F::ONE;
-        let ray = solve_square(&b, &rhs, F::EPSILON).ok_or(ConeError::Numerical)?;
+        let ray = start.solve(&rhs).ok_or(ConeError::Numerical)?;
         let ray = unit(ray).ok_or(ConeError::Numerical)?;
         let own = 1u128 << *chosen.get(k).ok_or(ConeError::Numerical)?;
-        *ws.rays
-            .get_mut(len)
-            .ok_or(ConeError::TooManyRays { capacity: RAYS })? = ray;
-        *ws.tight
-            .get_mut(len)
-            .ok_or(ConeError::TooManyRays { capacity: RAYS })? = inserted & !own;
-        *ws.error
-            .get_mut(len)
-            .ok_or(ConeError::TooManyRays { capacity: RAYS })? = exact;
-        len += 1;
+        rays.put(k, ray, inserted & !own, exact)?;
+        rays.mark(k, inserted & !own, true);
+        rays.slots = k + 1;
     }
 
     // Add the remaining generators one at a time.
-    let need = r.saturating_sub(2) as u32;
-    for j in 0..m {
+    let coords = coords.get(..m).unwrap_or(&[]);
+    for (j, gj) in coords.iter().enumerate() {
         let bit = 1u128 << j;
         if inserted & bit != 0 {
             continue;
         }
         inserted |= bit;
-        let gj = *coords.get(j).ok_or(ConeError::Numerical)?;
-        let values = &mut ws.values;
-        let mut any_positive = false;
-        for ((v, ray), e) in values.iter_mut().zip(&ws.rays).zip(&mut ws.error).take(len) {
-            let x = dot(&gj, ray);
-            *v = if x.abs() <= tol {
-                // On the ray's plane, to within the tolerance: the ray
-                // counts as tight on it, and is off by as much.
-                *e = e.max(x.abs());
-                F::ZERO
-            } else {
-                x
-            };
-            any_positive |= greater(*v, F::ZERO);
-        }
-        if !any_positive {
-            for (t, v) in ws.tight.iter_mut().zip(values.iter()).take(len) {
-                if *v == F::ZERO {
-                    *t |= bit;
-                }
-            }
-            continue;
-        }
-        // The incidence rows of the current rays, for the adjacency test
-        // (where there are enough rays for them to pay their building).
-        let indexed = (INDEXED_FROM..=INCIDENCE_RAYS).contains(&len);
-        if indexed {
-            let words = len.div_ceil(64);
-            for row in ws.incidence.iter_mut().take(m) {
-                for w in row.iter_mut().take(words) {
-                    *w = 0;
-                }
-            }
-            for (i, t) in ws.tight.iter().take(len).enumerate() {
-                let mut bits = *t;
-                while bits != 0 {
-                    let j = bits.trailing_zeros() as usize;
-                    bits &= bits - 1;
-                    if let Some(w) = ws.incidence.get_mut(j).and_then(|row| row.get_mut(i / 64)) {
-                        *w |= 1u64 << (i % 64);
-                    }
-                }
-            }
-        }
-        let mut next_len = 0;
-        let mut keep = |ray: [F; 6],
-                        tight: u128,
-                        error: F,
-                        ws_next: &mut [[F; 6]; RAYS],
-                        ws_tight: &mut [u128; RAYS],
-                        ws_error: &mut [F; RAYS]| {
-            match (
-                ws_next.get_mut(next_len),
-                ws_tight.get_mut(next_len),
-                ws_error.get_mut(next_len),
-            ) {
-                (Some(r), Some(t), Some(e)) => {
-                    (*r, *t, *e) = (ray, tight, error);
-                    next_len += 1;
-                    Ok(())
-                }
-                _ => Err(ConeError::TooManyRays { capacity: RAYS }),
-            }
+        let step = Insertion {
+            coords,
+            r,
+            inserted,
+            need: r.saturating_sub(2) as u32,
+            tol,
+            accurate,
+            exact,
         };
-        for i in 0..len {
-            let v = *values.get(i).ok_or(ConeError::Numerical)?;
-            if !greater(v, F::ZERO) {
-                let t = *ws.tight.get(i).ok_or(ConeError::Numerical)?;
-                let ray = *ws.rays.get(i).ok_or(ConeError::Numerical)?;
-                let e = *ws.error.get(i).ok_or(ConeError::Numerical)?;
-                keep(
-                    ray,
-                    if v == F::ZERO { t | bit } else { t },
-                    e,
-                    &mut ws.next,
-                    &mut ws.next_tight,
-                    &mut ws.next_error,
-                )?;
-            }
-        }
-        let mut negatives = 0;
-        for (i, v) in values.iter().enumerate().take(len) {
-            if greater(F::ZERO, *v) {
-                if let (Some(slot), Ok(i)) = (ws.negative.get_mut(negatives), u32::try_from(i)) {
-                    *slot = i;
-                    negatives += 1;
-                }
-            }
-        }
-        let negative = ws.negative.get(..negatives).unwrap_or(&[]);
-        for p in 0..len {
-            let vp = *values.get(p).ok_or(ConeError::Numerical)?;
-            if !greater(vp, F::ZERO) {
-                continue;
-            }
-            let tp = *ws.tight.get(p).ok_or(ConeError::Numerical)?;
-            for &n in negative {
-                let n = n as usize;
-                let vn = *values.get(n).ok_or(ConeError::Numerical)?;
-                let common = tp & *ws.tight.get(n).ok_or(ConeError::Numerical)?;
-                if !at_least(common, need) {
-                    continue;
-                }
-                // Adjacent unless a third ray is tight on all of `common`
-                // (p and n are).
-                let containing = if indexed {
-                    rays_tight_on(&ws.incidence, common, len)
-                } else {
-                    ws.tight
-                        .iter()
-                        .take(len)
-                        .fold(0usize, |c, t| c + usize::from(t & common == common))
-                };
-                if containing > 2 {
-                    continue;
-                }
-                let (rp, rn) = (
-                    *ws.rays.get(p).ok_or(ConeError::Numerical)?,
-                    *ws.rays.get(n).ok_or(ConeError::Numerical)?,
-                );
-                let (ep, en) = (
-                    *ws.error.get(p).ok_or(ConeError::Numerical)?,
-                    *ws.error.get(n).ok_or(ConeError::Numerical)?,
-                );
-                let mut ray = [F::ZERO; 6];
-                for ((x, a), b) in ray.iter_mut().zip(&rn).zip(&rp) {
-                    *x = vp * *a - vn * *b;
-                }
-                // The combination is off (from orthogonal to `common` and
-                // the new generator) by its parents' errors and its own
-                // rounding, each magnified by (|vp| + |vn|) / |ray|, and
-                // later generators are classified on it. While that stays
-                // far below what matters (`accurate`) it is kept as it is;
-                // beyond (two rays nearly cancel, or errors piled up), the
-                // ray is recomputed as the direction orthogonal to those
-                // generators, exact to working precision. (Polishing every
-                // new ray was most of a cone's time.)
-                let norm = dot(&ray, &ray).sqrt();
-                let error = (vp * en - vn * ep + F::from_f64(4.0) * F::EPSILON * (vp - vn)) / norm;
-                let coords = coords.get(..m).unwrap_or(&[]);
-                let polished = unit(ray).map(|ray| {
-                    if error <= accurate {
-                        (ray, error)
-                    } else {
-                        match polish(&ray, common | bit, coords, r, inserted) {
-                            Some(exact_ray) => (exact_ray, exact),
-                            None => (ray, error),
-                        }
-                    }
-                });
-                if let Some((ray, error)) = polished {
-                    // Its tight set, inferred, not measured: an inserted
-                    // generator satisfied by both rays vanishes on their
-                    // positive combination exactly when it vanishes on
-                    // both, so the set is `common` and the new generator,
-                    // exactly. Measuring it on the rounded ray instead adds
-                    // or drops members near the tolerance, and the
-                    // combinatorial adjacency test then joins the wrong
-                    // rays (on near-degenerate stances: missing facets,
-                    // a cone far larger than the contacts allow).
-                    let tight = bit | common;
-                    keep(
-                        ray,
-                        tight,
-                        error,
-                        &mut ws.next,
-                        &mut ws.next_tight,
-                        &mut ws.next_error,
-                    )?;
-                }
-            }
-        }
-        // Only the live rays move (swapping whole buffers would copy all RAYS).
-        for (dst, src) in ws.rays.iter_mut().zip(&ws.next).take(next_len) {
-            *dst = *src;
-        }
-        for (dst, src) in ws.tight.iter_mut().zip(&ws.next_tight).take(next_len) {
-            *dst = *src;
-        }
-        for (dst, src) in ws.error.iter_mut().zip(&ws.next_error).take(next_len) {
-            *dst = *src;
-        }
-        len = next_len;
-        out.peak_rays = out.peak_rays.max(len);
+        let peak = rays.insert(j, gj, &step)?;
+        out.peak_rays = out.peak_rays.max(peak);
     }
 
     // Back to 6-D: facets, then the pairs confining the span.
-    let coords = coords.get(..m).unwrap_or(&[]);
-    for ((ray, tight), error) in ws.rays.iter().zip(&ws.tight).zip(&ws.error).take(len) {
-        let polished = if greater(*error, final_accuracy) {
-            polish(ray, *tight, coords, r, inserted)
+    for (ray, tight, error) in rays.held() {
+        let polished = if greater(error, final_accuracy) {
+            polish(ray, tight, coords, r, inserted)
         } else {
             None
         };
@@ -587,7 +508,231 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
         sort_rows(rows);
     }
-    verify(out.rows(), g.get(..m).unwrap_or(&[]))
+    Ok(())
+}
+
+impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
+    /// Inserts generator `j` (coordinates `gj`): the rays on its wrong
+    /// side leave, each adjacent pair across its plane gives a new ray, and
+    /// the rays on its plane become tight on it. Returns the most slots the
+    /// insertion used (the new rays are held apart until the old ones
+    /// have left).
+    #[inline(never)]
+    fn insert(
+        &mut self,
+        j: usize,
+        gj: &[F; 6],
+        step: &Insertion<'_, F>,
+    ) -> Result<usize, ConeError> {
+        let bit = 1u128 << j;
+        let old = self.slots;
+        // One pass over the rays: each one's side of the new generator's
+        // plane. The rays on the plane become tight on it (no pair below
+        // looks at that: neither ray of a pair is on the plane); the others
+        // are listed by side.
+        let (mut positives, mut negatives) = (0, 0);
+        for i in 0..old {
+            let (Some(ray), Some(t), Some(e), Some(v)) = (
+                self.ray.get(i),
+                self.tight.get_mut(i),
+                self.error.get_mut(i),
+                self.value.get_mut(i),
+            ) else {
+                break;
+            };
+            if *t == FREE {
+                continue;
+            }
+            let x = dot(gj, ray);
+            let Ok(slot) = u32::try_from(i) else { break };
+            if x.abs() <= step.tol {
+                // On the plane to within the tolerance: the ray counts as
+                // tight on it, and is off by as much.
+                *e = e.max(x.abs());
+                *v = F::ZERO;
+                *t |= bit;
+                if let Some(w) = self
+                    .incidence
+                    .get_mut(j)
+                    .and_then(|row| row.get_mut(i / 64))
+                {
+                    *w |= 1u64 << (i % 64);
+                }
+            } else if greater(x, F::ZERO) {
+                *v = x;
+                if let Some(p) = self.positive.get_mut(positives) {
+                    *p = slot;
+                    positives += 1;
+                }
+            } else if greater(F::ZERO, x) {
+                *v = x;
+                if let Some(n) = self.negative.get_mut(negatives) {
+                    *n = slot;
+                    negatives += 1;
+                }
+            } else {
+                // NaN: on neither side; kept, and joined to nothing.
+                *v = x;
+            }
+        }
+        if positives == 0 {
+            return Ok(old);
+        }
+        // The rays on the wrong side as a bit set, for the incidence rows
+        // (where the slots fit in them).
+        let indexed = old <= INCIDENCE_RAYS;
+        let words = width(old);
+        let mut wrong_side = [0u64; INCIDENCE_WORDS];
+        if indexed {
+            for n in self.negative.iter().take(negatives) {
+                let n = *n as usize;
+                if let Some(w) = wrong_side.get_mut(n / 64) {
+                    *w |= 1u64 << (n % 64);
+                }
+            }
+        }
+        // New rays go past the old ones until the pairing is done.
+        let mut tail = old;
+        for k in 0..positives {
+            let p = *self.positive.get(k).ok_or(ConeError::Numerical)? as usize;
+            let tp = *self.tight.get(p).ok_or(ConeError::Numerical)?;
+            // Candidates: the negative rays sharing at least `r - 2` tight
+            // generators with `p`, in increasing order either way.
+            if indexed {
+                let shared = sharing(&self.incidence, tp, &wrong_side, words, step.need);
+                for (w, word) in shared.iter().enumerate() {
+                    let mut bits = *word;
+                    while bits != 0 {
+                        let n = 64 * w + bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        let common = tp & *self.tight.get(n).ok_or(ConeError::Numerical)?;
+                        // Adjacent unless a third ray is tight on all of
+                        // `common` (p and n are).
+                        if !third_ray_tight_on(&self.incidence, common, words) {
+                            tail = self.join(p, n, bit | common, tail, step)?;
+                        }
+                    }
+                }
+            } else {
+                for k in 0..negatives {
+                    let n = *self.negative.get(k).ok_or(ConeError::Numerical)? as usize;
+                    let common = tp & *self.tight.get(n).ok_or(ConeError::Numerical)?;
+                    if !at_least(common, step.need) {
+                        continue;
+                    }
+                    let containing = self.tight.iter().take(old).fold(0usize, |c, t| {
+                        c + usize::from(*t != FREE && t & common == common)
+                    });
+                    if containing <= 2 {
+                        tail = self.join(p, n, bit | common, tail, step)?;
+                    }
+                }
+            }
+        }
+        let peak = tail;
+        // The rays on the wrong side leave.
+        for k in 0..positives {
+            let p = *self.positive.get(k).ok_or(ConeError::Numerical)?;
+            let t = *self.tight.get(p as usize).ok_or(ConeError::Numerical)?;
+            self.mark(p as usize, t, false);
+            if let Some(slot) = self.tight.get_mut(p as usize) {
+                *slot = FREE;
+            }
+            let slot = self
+                .free
+                .get_mut(self.free_len)
+                .ok_or(ConeError::Numerical)?;
+            *slot = p;
+            self.free_len += 1;
+        }
+        // The new rays move down into free slots, the last first, so that
+        // those left stay together after the old ones.
+        while tail > old && self.free_len > 0 {
+            self.free_len -= 1;
+            let slot = *self.free.get(self.free_len).ok_or(ConeError::Numerical)? as usize;
+            tail -= 1;
+            let (Some(ray), Some(t), Some(e)) = (
+                self.ray.get(tail).copied(),
+                self.tight.get(tail).copied(),
+                self.error.get(tail).copied(),
+            ) else {
+                return Err(ConeError::Numerical);
+            };
+            self.put(slot, ray, t, e)?;
+            self.mark(slot, t, true);
+        }
+        for slot in old..tail {
+            let t = *self.tight.get(slot).ok_or(ConeError::Numerical)?;
+            self.mark(slot, t, true);
+        }
+        self.slots = tail;
+        Ok(peak)
+    }
+
+    /// The ray between the positive ray `p` and the negative ray `n`
+    /// (adjacent), tight on `tight`, into slot `tail`; returns the next
+    /// free slot past the used ones.
+    fn join(
+        &mut self,
+        p: usize,
+        n: usize,
+        tight: u128,
+        tail: usize,
+        step: &Insertion<'_, F>,
+    ) -> Result<usize, ConeError> {
+        let (Some(vp), Some(vn), Some(rp), Some(rn), Some(ep), Some(en)) = (
+            self.value.get(p).copied(),
+            self.value.get(n).copied(),
+            self.ray.get(p).copied(),
+            self.ray.get(n).copied(),
+            self.error.get(p).copied(),
+            self.error.get(n).copied(),
+        ) else {
+            return Err(ConeError::Numerical);
+        };
+        let mut ray = [F::ZERO; 6];
+        for ((x, a), b) in ray.iter_mut().zip(&rn).zip(&rp) {
+            *x = vp * *a - vn * *b;
+        }
+        // The combination is off (from orthogonal to its tight generators)
+        // by its parents' errors and its own rounding, each magnified by
+        // (|vp| + |vn|) / |ray|, and later generators are classified on
+        // it. While that stays far below what matters (`accurate`) it is
+        // kept as it is; beyond (two rays nearly cancel, or errors piled
+        // up), the ray is recomputed as the direction orthogonal to those
+        // generators, exact to working precision. (Polishing every new ray
+        // was most of a cone's time.)
+        let norm = dot(&ray, &ray).sqrt();
+        let error = (vp * en - vn * ep + F::from_f64(4.0) * F::EPSILON * (vp - vn)) / norm;
+        // `unit(ray)`, reusing its norm where that is its plain formula.
+        let ray =
+            if greater(norm, F::EPSILON) && norm.is_finite() && ray.iter().all(|x| x.is_finite()) {
+                ray.map(|x| x / norm)
+            } else {
+                let Some(ray) = unit(ray) else {
+                    return Ok(tail);
+                };
+                ray
+            };
+        let (ray, error) = if error <= step.accurate {
+            (ray, error)
+        } else {
+            match polish(&ray, tight, step.coords, step.r, step.inserted) {
+                Some(exact_ray) => (exact_ray, step.exact),
+                None => (ray, error),
+            }
+        };
+        // Its tight set is inferred, not measured: an inserted generator
+        // satisfied by both rays vanishes on their positive combination
+        // exactly when it vanishes on both, so the set is the pair's common
+        // set and the new generator, exactly. Measuring it on the rounded
+        // ray instead adds or drops members near the tolerance, and the
+        // combinatorial adjacency test then joins the wrong rays (on
+        // near-degenerate stances: missing facets, a cone far larger than
+        // the contacts allow).
+        self.put(tail, ray, tight, error)?;
+        Ok(tail + 1)
+    }
 }
 
 /// Every generator (normalised) satisfies every row to four times
@@ -600,11 +745,25 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// an error instead of a wrong answer.
 pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<(), ConeError> {
     let tol = (F::from_f64(4.0) * F::DEGENERACY).max(F::EPSILON.sqrt());
-    // Every row against every generator, without a branch per pair (the
-    // compiler vectorises the pass; a cone that passes reads them all anyway).
+    // Every row against every generator, without a branch per pair (a cone
+    // that passes reads them all anyway), four rows at a time: four
+    // independent sums.
     let mut outside = false;
+    let fours = rows.chunks_exact(4);
+    let rest = fours.remainder();
     for u in generators.iter().filter_map(|g| unit(*g)) {
-        for row in rows {
+        for four in fours.clone() {
+            let mut v = [F::ZERO; 4];
+            for (i, ui) in u.iter().enumerate() {
+                for (vk, row) in v.iter_mut().zip(four) {
+                    *vk += row.get(i).copied().unwrap_or(F::ZERO) * *ui;
+                }
+            }
+            for vk in v {
+                outside |= !(vk <= tol && vk.is_finite());
+            }
+        }
+        for row in rest {
             let v = dot(row, &u);
             outside |= !(v <= tol && v.is_finite());
         }
@@ -630,10 +789,7 @@ fn polish<F: Real>(
 ) -> Option<[F; 6]> {
     // The upper triangle, then mirrored: the Gram matrix is symmetric.
     let mut gram = [[F::ZERO; 6]; 6];
-    let mut bits = tight;
-    while bits != 0 {
-        let i = bits.trailing_zeros() as usize;
-        bits &= bits - 1;
+    for i in members(tight) {
         let Some(c) = coords.get(i) else { break };
         for (k, (row, ci)) in gram.iter_mut().zip(c).take(r).enumerate() {
             let (Some(row), Some(c)) = (row.get_mut(k..r), c.get(k..r)) else {
@@ -687,30 +843,146 @@ fn polish<F: Real>(
     (worst(&x) <= worst(ray)).then_some(x)
 }
 
-/// How many of the first `len` rays are tight on every generator of
-/// `common` (a non-empty set): the AND of their incidence rows.
-fn rays_tight_on(
+/// Words of the incidence rows an insertion over `len` rays works on: the
+/// words the rays need, rounded up to a power of two, so that the loops
+/// over them are unrolled (one instance per width).
+fn width(len: usize) -> usize {
+    match len.div_ceil(64) {
+        0 | 1 => 1,
+        2 => 2,
+        3 | 4 => 4,
+        _ => INCIDENCE_WORDS,
+    }
+}
+
+/// The rays among `among` (a bit set over the rays, `width` words) tight
+/// on at least `need` of the generators in `set`: their incidence rows
+/// added up bit-sliced, 64 rays per word, in counters that saturate at four
+/// (`need = r - 2` is at most 4). This replaces a test per pair of rays
+/// (an AND and a count of two 128-bit sets), of which about 95% fail on
+/// the benchmark stances, by a few word operations per generator of `set`.
+fn sharing(
+    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    set: u128,
+    among: &[u64; INCIDENCE_WORDS],
+    width: usize,
+    need: u32,
+) -> [u64; INCIDENCE_WORDS] {
+    match width {
+        1 => sharing_in::<1>(incidence, set, among, need),
+        2 => sharing_in::<2>(incidence, set, among, need),
+        4 => sharing_in::<4>(incidence, set, among, need),
+        _ => sharing_in::<INCIDENCE_WORDS>(incidence, set, among, need),
+    }
+}
+
+/// [`sharing`] over the first `W` words.
+fn sharing_in<const W: usize>(
+    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    set: u128,
+    among: &[u64; INCIDENCE_WORDS],
+    need: u32,
+) -> [u64; INCIDENCE_WORDS] {
+    let mut out = [0u64; INCIDENCE_WORDS];
+    let Some(among) = among.first_chunk::<W>() else {
+        return out;
+    };
+    // Bit i of `ones`, `twos`: the count for ray i, modulo 4; of `fours`:
+    // whether it reached 4.
+    let mut ones = [0u64; W];
+    let mut twos = [0u64; W];
+    let mut fours = [0u64; W];
+    for j in members(set) {
+        let Some(row) = incidence.get(j).and_then(|row| row.first_chunk::<W>()) else {
+            break;
+        };
+        for ((((o, t), f), r), a) in ones
+            .iter_mut()
+            .zip(&mut twos)
+            .zip(&mut fours)
+            .zip(row)
+            .zip(among)
+        {
+            let x = *r & *a;
+            let carry = *o & x;
+            *o ^= x;
+            *f |= *t & carry;
+            *t ^= carry;
+        }
+    }
+    for ((((slot, a), o), t), f) in out.iter_mut().zip(among).zip(&ones).zip(&twos).zip(&fours) {
+        *slot = match need {
+            0 => *a,
+            1 => *o | *t | *f,
+            2 => *t | *f,
+            3 => (*t & *o) | *f,
+            _ => *f,
+        };
+    }
+    out
+}
+
+/// Whether more than two rays (the pair being tested) are tight on every
+/// generator of `common`: the AND of their incidence rows, `width` words
+/// of them.
+fn third_ray_tight_on(
     incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
     common: u128,
-    len: usize,
-) -> usize {
-    let words = len.div_ceil(64).min(INCIDENCE_WORDS);
-    let mut all = [u64::MAX; INCIDENCE_WORDS];
-    let mut bits = common;
-    while bits != 0 {
-        let j = bits.trailing_zeros() as usize;
-        bits &= bits - 1;
-        if let Some(row) = incidence.get(j) {
-            for (a, r) in all.iter_mut().zip(row).take(words) {
+    width: usize,
+) -> bool {
+    match width {
+        1 => third_ray_tight_on_in::<1>(incidence, common),
+        2 => third_ray_tight_on_in::<2>(incidence, common),
+        4 => third_ray_tight_on_in::<4>(incidence, common),
+        _ => third_ray_tight_on_in::<INCIDENCE_WORDS>(incidence, common),
+    }
+}
+
+/// [`third_ray_tight_on`] over the first `W` words.
+fn third_ray_tight_on_in<const W: usize>(
+    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    common: u128,
+) -> bool {
+    let mut all = [u64::MAX; W];
+    for j in members(common) {
+        if let Some(row) = incidence.get(j).and_then(|row| row.first_chunk::<W>()) {
+            for (a, r) in all.iter_mut().zip(row) {
                 *a &= *r;
             }
         }
     }
-    // Bits past `len` in the last word are clear in every row.
-    all.iter()
-        .take(words)
-        .map(|w| w.count_ones() as usize)
-        .sum()
+    // Bits past the rays are clear in every row. Counting up to three
+    // (no popcount instruction on baseline x86-64 or Cortex-M).
+    let mut seen = 0;
+    for word in all {
+        let mut x = word;
+        while x != 0 {
+            seen += 1;
+            if seen > 2 {
+                return true;
+            }
+            x &= x - 1;
+        }
+    }
+    false
+}
+
+/// The members of a set of generators, in increasing order: a word at a
+/// time (a 128-bit `trailing_zeros` and `x & (x - 1)` cost twice the
+/// instructions on x86-64, four times on a Cortex-M).
+#[inline(always)]
+fn members(set: u128) -> impl Iterator<Item = usize> {
+    let bits = |mut word: u64, offset: usize| {
+        core::iter::from_fn(move || {
+            if word == 0 {
+                return None;
+            }
+            let j = word.trailing_zeros() as usize;
+            word &= word - 1;
+            Some(offset + j)
+        })
+    };
+    bits(set as u64, 0).chain(bits((set >> 64) as u64, 64))
 }
 
 /// Whether `bits` has at least `k` members (`k` is at most 4 here: `r - 2`);
@@ -749,23 +1021,40 @@ pub(crate) fn sort_rows<F: Real>(rows: &mut [[F; 6]]) {
     const GAPS: [usize; 8] = [701, 301, 132, 57, 23, 10, 4, 1];
     for gap in GAPS {
         for i in gap..rows.len() {
+            // Row `i` held aside while the greater ones `gap` apart move up.
+            let Some(held) = rows.get(i).copied() else {
+                break;
+            };
             let mut j = i;
             while j >= gap {
-                // The pair `j - gap`, `j` as the two ends of one slice.
-                let Some(span) = rows.get_mut(j - gap..=j) else {
+                let Some(before) = rows.get(j - gap).copied() else {
                     break;
                 };
-                let Some((a, rest)) = span.split_first_mut() else {
-                    break;
-                };
-                let Some(b) = rest.last_mut() else { break };
-                if lexicographic(a, b) != core::cmp::Ordering::Greater {
+                if before_or_equal(&before, &held) {
                     break;
                 }
-                core::mem::swap(a, b);
+                if let Some(slot) = rows.get_mut(j) {
+                    *slot = before;
+                }
                 j -= gap;
             }
+            if let Some(slot) = rows.get_mut(j) {
+                *slot = held;
+            }
         }
+    }
+}
+
+/// `a <= b` in [`lexicographic`] order, decided on the first entries where
+/// they differ as numbers (nearly always), by the full order otherwise.
+#[inline(always)]
+fn before_or_equal<F: Real>(a: &[F; 6], b: &[F; 6]) -> bool {
+    if a[0] < b[0] {
+        true
+    } else if a[0] > b[0] {
+        false
+    } else {
+        lexicographic(a, b) != core::cmp::Ordering::Greater
     }
 }
 
