@@ -79,6 +79,12 @@ pub(crate) struct Rays<F, const RAYS: usize> {
     /// adjacency test's "is a third ray tight on all of these", become a
     /// few word-wide operations instead of a pass over every ray.
     incidence: [[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    /// The rays on the wrong side of the generator being inserted, as a
+    /// bit set over the slots (the first [`INCIDENCE_RAYS`]).
+    wrong_side: [u64; INCIDENCE_WORDS],
+    /// Those of them that share enough tight generators with the ray
+    /// being paired (see [`sharing`]).
+    shared: [u64; INCIDENCE_WORDS],
     /// Slots in use (holding a ray, or free).
     slots: usize,
     /// Entries of `free`.
@@ -96,6 +102,8 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
             positive: [0; RAYS],
             negative: [0; RAYS],
             incidence: [[0; INCIDENCE_WORDS]; MAX_GENERATORS],
+            wrong_side: [0; INCIDENCE_WORDS],
+            shared: [0; INCIDENCE_WORDS],
             slots: 0,
             free_len: 0,
         }
@@ -454,7 +462,9 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
 
     // Back to 6-D: facets, then the pairs confining the span.
     for (ray, tight, error) in rays.held() {
-        let polished = if greater(error, final_accuracy) {
+        let polished = if greater(error, final_accuracy)
+            && greater(measured_error(ray, tight, coords, exact), final_accuracy)
+        {
             polish(ray, tight, coords, r, inserted)
         } else {
             None
@@ -582,11 +592,11 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
         // (where the slots fit in them).
         let indexed = old <= INCIDENCE_RAYS;
         let words = width(old);
-        let mut wrong_side = [0u64; INCIDENCE_WORDS];
+        self.wrong_side = [0; INCIDENCE_WORDS];
         if indexed {
             for n in self.negative.iter().take(negatives) {
                 let n = *n as usize;
-                if let Some(w) = wrong_side.get_mut(n / 64) {
+                if let Some(w) = self.wrong_side.get_mut(n / 64) {
                     *w |= 1u64 << (n % 64);
                 }
             }
@@ -599,9 +609,16 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
             // Candidates: the negative rays sharing at least `r - 2` tight
             // generators with `p`, in increasing order either way.
             if indexed {
-                let shared = sharing(&self.incidence, tp, &wrong_side, words, step.need);
-                for (w, word) in shared.iter().enumerate() {
-                    let mut bits = *word;
+                sharing(
+                    &self.incidence,
+                    tp,
+                    &self.wrong_side,
+                    words,
+                    step.need,
+                    &mut self.shared,
+                );
+                for w in 0..words {
+                    let mut bits = self.shared.get(w).copied().unwrap_or(0);
                     while bits != 0 {
                         let n = 64 * w + bits.trailing_zeros() as usize;
                         bits &= bits - 1;
@@ -717,9 +734,16 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
         let (ray, error) = if error <= step.accurate {
             (ray, error)
         } else {
-            match polish(&ray, tight, step.coords, step.r, step.inserted) {
-                Some(exact_ray) => (exact_ray, step.exact),
-                None => (ray, error),
+            // The bound is pessimistic: measure first (a few products
+            // against some 3,000 instructions for a polish).
+            let measured = measured_error(&ray, tight, step.coords, step.exact);
+            if measured <= step.accurate {
+                (ray, measured)
+            } else {
+                match polish(&ray, tight, step.coords, step.r, step.inserted) {
+                    Some(exact_ray) => (exact_ray, step.exact),
+                    None => (ray, error),
+                }
             }
         };
         // Its tight set is inferred, not measured: an inserted generator
@@ -746,26 +770,33 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
 pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<(), ConeError> {
     let tol = (F::from_f64(4.0) * F::DEGENERACY).max(F::EPSILON.sqrt());
     // Every row against every generator, without a branch per pair (a cone
-    // that passes reads them all anyway), four rows at a time: four
-    // independent sums.
-    let mut outside = false;
-    let fours = rows.chunks_exact(4);
-    let rest = fours.remainder();
-    for u in generators.iter().filter_map(|g| unit(*g)) {
-        for four in fours.clone() {
+    // that passes reads them all anyway). Rows and unit generators are
+    // finite, so one comparison per pair decides (a NaN fails it too).
+    // Four generators at a time, laid out by coordinate, so that each
+    // entry of a row multiplies four of them side by side.
+    let mut outside = !rows.iter().flatten().all(|x| x.is_finite());
+    let mut units = generators.iter().filter_map(|g| unit(*g)).peekable();
+    while units.peek().is_some() {
+        let mut lanes = [[F::ZERO; 4]; 6];
+        for lane in 0..4 {
+            let Some(u) = units.next() else { break };
+            for (column, x) in lanes.iter_mut().zip(u) {
+                if let Some(slot) = column.get_mut(lane) {
+                    *slot = x;
+                }
+            }
+        }
+        // Unused lanes stay zero: a product of 0, inside every row.
+        for row in rows {
             let mut v = [F::ZERO; 4];
-            for (i, ui) in u.iter().enumerate() {
-                for (vk, row) in v.iter_mut().zip(four) {
-                    *vk += row.get(i).copied().unwrap_or(F::ZERO) * *ui;
+            for (x, column) in row.iter().zip(&lanes) {
+                for (vk, c) in v.iter_mut().zip(column) {
+                    *vk += *x * *c;
                 }
             }
             for vk in v {
-                outside |= !(vk <= tol && vk.is_finite());
+                outside |= !(vk <= tol);
             }
-        }
-        for row in rest {
-            let v = dot(row, &u);
-            outside |= !(v <= tol && v.is_finite());
         }
     }
     if outside {
@@ -773,6 +804,18 @@ pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<
     } else {
         Ok(())
     }
+}
+
+/// How far `ray` is from orthogonal to the generators in `tight`, measured:
+/// the largest product with one of them, plus `rounding` for the rounding
+/// of the products themselves. What an error bound of a ray bounds, where
+/// the bound has grown past a threshold, is often still far below it.
+fn measured_error<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], rounding: F) -> F {
+    let mut worst = F::ZERO;
+    for c in members(tight).map_while(|j| coords.get(j)) {
+        worst = worst.max(dot(c, ray).abs());
+    }
+    worst + rounding
 }
 
 /// The direction orthogonal to the generators in `tight` (rank `r - 1`),
@@ -787,25 +830,14 @@ fn polish<F: Real>(
     r: usize,
     inserted: u128,
 ) -> Option<[F; 6]> {
-    // The upper triangle, then mirrored: the Gram matrix is symmetric.
+    // The whole matrix, in fixed loops the compiler unrolls (the
+    // coordinates beyond the span are zero, and so are their entries).
     let mut gram = [[F::ZERO; 6]; 6];
     for i in members(tight) {
         let Some(c) = coords.get(i) else { break };
-        for (k, (row, ci)) in gram.iter_mut().zip(c).take(r).enumerate() {
-            let (Some(row), Some(c)) = (row.get_mut(k..r), c.get(k..r)) else {
-                break;
-            };
+        for (row, ci) in gram.iter_mut().zip(c) {
             for (g, cj) in row.iter_mut().zip(c) {
                 *g += *ci * *cj;
-            }
-        }
-    }
-    for i in 0..6 {
-        for j in 0..i {
-            if let Some(v) = gram.get(j).and_then(|row| row.get(i)).copied() {
-                if let Some(slot) = gram.get_mut(i).and_then(|row| row.get_mut(j)) {
-                    *slot = v;
-                }
             }
         }
     }
@@ -833,25 +865,23 @@ fn polish<F: Real>(
         F::ONE
     };
     let x = x.map(|v| v * sign);
-    let worst = |v: &[F; 6]| {
-        coords
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| inserted & (1u128 << j) != 0)
-            .fold(F::ZERO, |m, (_, c)| m.max(dot(c, v)))
-    };
-    (worst(&x) <= worst(ray)).then_some(x)
+    let (mut worst_x, mut worst_ray) = (F::ZERO, F::ZERO);
+    for c in members(inserted).map_while(|j| coords.get(j)) {
+        worst_x = worst_x.max(dot(c, &x));
+        worst_ray = worst_ray.max(dot(c, ray));
+    }
+    (worst_x <= worst_ray).then_some(x)
 }
 
-/// Words of the incidence rows an insertion over `len` rays works on: the
-/// words the rays need, rounded up to a power of two, so that the loops
-/// over them are unrolled (one instance per width).
+/// Words of the incidence rows an insertion over `len` rays works on: two
+/// (the stances of two or three contacts) or all of them, so that the
+/// loops over them are unrolled (one instance per width: more instances
+/// saved little and cost code a firmware pays for).
 fn width(len: usize) -> usize {
-    match len.div_ceil(64) {
-        0 | 1 => 1,
-        2 => 2,
-        3 | 4 => 4,
-        _ => INCIDENCE_WORDS,
+    if len <= 128 {
+        2
+    } else {
+        INCIDENCE_WORDS
     }
 }
 
@@ -867,12 +897,11 @@ fn sharing(
     among: &[u64; INCIDENCE_WORDS],
     width: usize,
     need: u32,
-) -> [u64; INCIDENCE_WORDS] {
+    out: &mut [u64; INCIDENCE_WORDS],
+) {
     match width {
-        1 => sharing_in::<1>(incidence, set, among, need),
-        2 => sharing_in::<2>(incidence, set, among, need),
-        4 => sharing_in::<4>(incidence, set, among, need),
-        _ => sharing_in::<INCIDENCE_WORDS>(incidence, set, among, need),
+        2 => sharing_in::<2>(incidence, set, among, need, out),
+        _ => sharing_in::<INCIDENCE_WORDS>(incidence, set, among, need, out),
     }
 }
 
@@ -882,10 +911,10 @@ fn sharing_in<const W: usize>(
     set: u128,
     among: &[u64; INCIDENCE_WORDS],
     need: u32,
-) -> [u64; INCIDENCE_WORDS] {
-    let mut out = [0u64; INCIDENCE_WORDS];
+    out: &mut [u64; INCIDENCE_WORDS],
+) {
     let Some(among) = among.first_chunk::<W>() else {
-        return out;
+        return;
     };
     // Bit i of `ones`, `twos`: the count for ray i, modulo 4; of `fours`:
     // whether it reached 4.
@@ -919,7 +948,6 @@ fn sharing_in<const W: usize>(
             _ => *f,
         };
     }
-    out
 }
 
 /// Whether more than two rays (the pair being tested) are tight on every
@@ -931,9 +959,7 @@ fn third_ray_tight_on(
     width: usize,
 ) -> bool {
     match width {
-        1 => third_ray_tight_on_in::<1>(incidence, common),
         2 => third_ray_tight_on_in::<2>(incidence, common),
-        4 => third_ray_tight_on_in::<4>(incidence, common),
         _ => third_ray_tight_on_in::<INCIDENCE_WORDS>(incidence, common),
     }
 }
