@@ -795,7 +795,12 @@ pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<
                 }
             }
             for vk in v {
-                outside |= !(vk <= tol);
+                // Not `vk > tol`: a NaN must fail too (and this form
+                // compiles to one vector comparison).
+                #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                {
+                    outside |= !(vk <= tol);
+                }
             }
         }
     }
