@@ -85,6 +85,57 @@ def group(name):
     return "Other"
 
 
+# Issue 20's aims, in instructions per call (x86-64, f64): they do not
+# depend on the machine's load. The end-to-end aim is 15x the reference's
+# count on its own platform step (14,343,797 instructions, measured with
+# callgrind on the reference rebuilt from source, issue 20).
+INSTRUCTION_AIMS = [
+    ("cone: two flat feet", "cone: two flat feet", 40_000),
+    ("cone: two feet offset in x", "cone: two feet offset in x", 100_000),
+    ("cone: 25-degree incline + flat foot", "cone: inclined 25 deg + flat foot", 500_000),
+    ("cone: four contacts", "cone: four contacts (two feet, two hands)", 600_000),
+    ("walking step from H", "solve from H: walking_step", 50_000),
+    ("platform step from H", "solve from H: inclined_platform", 100_000),
+    ("zero-step from H", "solve from H: zero_step_capturable", 10_000),
+    ("platform step end to end from contacts (>= 15x the reference)",
+     "end to end (cones + search): inclined_platform", 14_343_797 // 15),
+]
+
+# The rows of each cone case (fixed by its stance: the algorithms must
+# keep them exact), for the per-row figures.
+CONE_ROWS = {
+    "cone: two flat feet": 16,
+    "cone: two feet offset in x": 38,
+    "cone: inclined 25 deg + flat foot": 129,
+    "cone: four contacts (two feet, two hands)": 153,
+}
+
+
+def instruction_targets(w, counts):
+    """Issue 20's aims against this run's instruction counts."""
+    w("## Instruction targets (issue 20)")
+    w("")
+    w("| target | aim (instructions) | baseline | this tree | met |")
+    w("| --- | ---: | ---: | ---: | --- |")
+    for label, name, aim in INSTRUCTION_AIMS:
+        values = counts.get(name, [])
+        base = num(values[0]) if len(values) > 0 else None
+        new = num(values[1]) if len(values) > 1 else None
+        met = new is not None and new <= aim
+        cells = [label, f"<= {aim:,}", f"{base:,.0f}" if base else "-", f"{new:,.0f}" if new else "-",
+                 "yes" if met else "**no**"]
+        w("| " + " | ".join(cells) + " |")
+    w("")
+    w("Per row of each cone (this tree):")
+    w("")
+    for name, rows in CONE_ROWS.items():
+        values = counts.get(name, [])
+        new = num(values[1]) if len(values) > 1 else None
+        if new:
+            w(f"- {name}: {rows} rows, {new / rows:,.0f} instructions per row")
+    w("")
+
+
 def targets(w, times):
     """The issue's targets against this run's measurements."""
 
@@ -135,7 +186,7 @@ def targets(w, times):
         a, b = t(batch[0]), t(batch[1])
         r = a / b if a and b else None
         rows.append(("croc batch, every core against one", ">= 1.8x", f"{r:.2f}x" if r else "-", r is not None and r >= 1.8))
-    w("## Targets (issue 9)")
+    w("## Time targets (issue 9)")
     w("")
     w("| target | aim | measured | met |")
     w("| --- | --- | ---: | --- |")
@@ -188,13 +239,34 @@ def limits(w, times, counts):
   maximum per row, vectorised; the count of passes is the number of
   active-set changes. Halving it needs a warm start (the previous
   duration's active set in a search), not tried.
-- **Cones:** the double description's pair loop (an incidence test per
-  pair of rays, about 24,000 pairs for the inclined stance) and the
-  incidence rebuild after each insertion dominate. Coplanar points of one
-  normal and friction are first reduced to the vertices of their hull
-  (two flat feet side by side: 8 points to 4), which leaves stances whose
-  contacts differ in normal (the inclined step, the four contacts) at
-  full size.
+- **Cones (issue 20):** the double description now finds the pairs of
+  rays to join by a bit-sliced count over the incidence rows (64 rays per
+  word operation, instead of a 128-bit test per positive-negative pair, of
+  which 95% failed), keeps each ray in its slot (the incidence rows change
+  for the rays that come and go; no copy of the kept rays, no second ray
+  buffer), measures a ray whose error bound passed a threshold before
+  polishing it (in f32 no row of two staggered feet is polished now), and
+  checks its rows once against every generator of the stance. What is left
+  is spread: per insertion a pass over every ray (a product with the new
+  generator), per new ray its combination, adjacency test and bookkeeping
+  (about 250 instructions), and at the end the soundness check (every row
+  against every generator, about 16 instructions per pair vectorised) and
+  the sort (about 240 instructions per row). The work is fixed by the
+  stance: every generator of these stances is extreme, so each costs an
+  insertion, and the rays peak at the final row count. Orders of insertion
+  were measured (index, reversed, interleaved, round robin by contact,
+  farthest first, random): the best order for one stance is among the
+  worst for another, and the index order is best or near it on three of
+  the four, so it stays. Two feet offset in x (coplanar, one normal) would
+  need a closed form for a convex polygon, which no published derivation
+  gives beyond the rectangle.
+- **Transitions from H (issue 20):** a solve is the rows' assembly
+  (forming, normalising and storing each row: the per-row figures above)
+  and the QP's passes over every row; at 676 and 1,468 rows the aims leave
+  about 75 instructions per row for both, against about 140 for forming a
+  row alone. Meeting them needs not forming most rows, which the dual
+  active set (the most violated of all rows at each step) does not allow
+  without a bound on where the free point can be.
 - **Zero-step (0.7 µs):** a fixed cost per call of about 20,000
   instructions (validation, the curve and its cost, about 100 rows at
   the per-row cost above) for a single phase.
@@ -226,6 +298,7 @@ def main():
     w(f"- machine: {cpu()}, {os.cpu_count()} cores, {memory_gib()}; {sh('rustc', '-V')}")
     w(f"- {sh('date', '-u', '+%Y-%m-%d %H:%M UTC')}")
     w("")
+    instruction_targets(w, counts)
     targets(w, times)
     limits(w, times, counts)
     groups = {}
