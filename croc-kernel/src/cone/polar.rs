@@ -24,9 +24,10 @@ use crate::real::Real;
 use crate::solver::dense::{dot, greater, Lu};
 
 /// Scratch space for a cone computation: the stance's points and
-/// generators, and the double description's rays (the current ones and the
-/// next ones, each with its tight set). Everything a cone needs beyond a
-/// few hundred bytes lives here, not on the stack.
+/// generators, and the double description's rays, each with its tight set.
+/// `RAYS` bounds the rays held at once: during an insertion, the current
+/// ones and the new ones. Everything a cone needs beyond a few hundred
+/// bytes lives here, not on the stack.
 pub struct ConeWorkspace<F, const RAYS: usize> {
     pub(crate) points: ContactPoints<F>,
     pub(crate) generators: Generators<F>,
@@ -526,7 +527,8 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
     /// side leave, each adjacent pair across its plane gives a new ray, and
     /// the rays on its plane become tight on it. Returns the most slots the
     /// insertion used (the new rays are held apart until the old ones
-    /// have left).
+    /// have left). Not inlined: measured, the loop over insertions then
+    /// keeps its registers, 2% fewer instructions on the benchmark cones.
     #[inline(never)]
     fn insert(
         &mut self,
@@ -601,6 +603,8 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
                 }
             }
         }
+        // The rays held: the slots in use but the free ones.
+        let held = old.saturating_sub(self.free_len);
         // New rays go past the old ones until the pairing is done.
         let mut tail = old;
         for k in 0..positives {
@@ -625,7 +629,7 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
                         let common = tp & *self.tight.get(n).ok_or(ConeError::Numerical)?;
                         // Adjacent unless a third ray is tight on all of
                         // `common` (p and n are).
-                        if !third_ray_tight_on(&self.incidence, common, words) {
+                        if !third_ray_tight_on(&self.incidence, common, words, held) {
                             tail = self.join(p, n, bit | common, tail, step)?;
                         }
                     }
@@ -721,16 +725,16 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
         // was most of a cone's time.)
         let norm = dot(&ray, &ray).sqrt();
         let error = (vp * en - vn * ep + F::from_f64(4.0) * F::EPSILON * (vp - vn)) / norm;
-        // `unit(ray)`, reusing its norm where that is its plain formula.
-        let ray =
-            if greater(norm, F::EPSILON) && norm.is_finite() && ray.iter().all(|x| x.is_finite()) {
-                ray.map(|x| x / norm)
-            } else {
-                let Some(ray) = unit(ray) else {
-                    return Ok(tail);
-                };
-                ray
+        // `unit(ray)`, reusing its norm where that is its plain formula (a
+        // finite norm means finite entries).
+        let ray = if greater(norm, F::EPSILON) && norm.is_finite() {
+            ray.map(|x| x / norm)
+        } else {
+            let Some(ray) = unit(ray) else {
+                return Ok(tail);
             };
+            ray
+        };
         let (ray, error) = if error <= step.accurate {
             (ray, error)
         } else {
@@ -955,14 +959,19 @@ fn sharing_in<const W: usize>(
     }
 }
 
-/// Whether more than two rays (the pair being tested) are tight on every
-/// generator of `common`: the AND of their incidence rows, `width` words
-/// of them.
+/// Whether a ray besides the pair being tested (both tight on `common`) is
+/// tight on every generator of `common`: the AND of their incidence rows,
+/// `width` words of them. `held` is the number of rays: with an empty
+/// `common` (a cone of rank 2 at most) every ray qualifies.
 fn third_ray_tight_on(
     incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
     common: u128,
     width: usize,
+    held: usize,
 ) -> bool {
+    if common == 0 {
+        return held > 2;
+    }
     match width {
         2 => third_ray_tight_on_in::<2>(incidence, common),
         _ => third_ray_tight_on_in::<INCIDENCE_WORDS>(incidence, common),
@@ -982,8 +991,10 @@ fn third_ray_tight_on_in<const W: usize>(
             }
         }
     }
-    // Bits past the rays are clear in every row. Counting up to three
-    // (no popcount instruction on baseline x86-64 or Cortex-M).
+    // Bits past the rays are clear in every row (`common` is not empty).
+    // More than the pair: counting up to three (no popcount instruction
+    // on baseline x86-64 or Cortex-M; this was measured cheaper than
+    // clearing the pair's bits and testing for any left).
     let mut seen = 0;
     for word in all {
         let mut x = word;
@@ -1135,6 +1146,26 @@ mod tests {
             verify(&rows32, &[[0.0, 0.0, -1e-3, 1.0, 0.0, 0.0]]),
             Err(ConeError::Numerical)
         );
+    }
+
+    /// A cone of rank 2 (the tight sets of its two rays share no
+    /// generator): its two facets in the span, and the pairs confining it.
+    #[test]
+    fn a_cone_of_rank_two() {
+        use super::{cone_facets, ConeWorkspace, HalfSpaces};
+        let generators = [
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [2.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        ];
+        let mut ws = ConeWorkspace::<f64, 16>::new();
+        let mut out = HalfSpaces::<f64, 16>::new();
+        cone_facets(&generators, &mut ws, &mut out).unwrap();
+        assert_eq!((out.dimension, out.facets, out.rows().len()), (2, 2, 10));
+        let facets = &out.rows()[..2];
+        assert!(facets.contains(&[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+        assert!(facets.contains(&[0.0, -1.0, 0.0, 0.0, 0.0, 0.0]));
     }
 
     /// NaN entries give a total order: consistent on every triple, so
