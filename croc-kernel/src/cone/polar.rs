@@ -312,6 +312,7 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// may live in the same workspace), without the final check: the caller
 /// runs [`verify`] on every generator of the stance (which may be more than
 /// the ones given here).
+#[inline(never)]
 pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     generators: &[[F; 6]],
     ws: &mut Scratch<F, RAYS>,
