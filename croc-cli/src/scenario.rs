@@ -442,28 +442,46 @@ fn in_range(field: &str, values: &[f64], range: Range, unit: &str) -> Result<(),
     finite(field, values)?;
     limits::check(values, range).map_err(|v| {
         let accepted = if range.signed {
-            format!("magnitude at most {:e} {unit}", range.max)
+            format!("magnitude at most {:e}", range.max)
         } else {
-            format!("{:e} to {:e} {unit}", range.min, range.max)
+            format!("{:e} to {:e}", range.min, range.max)
         };
-        ScenarioError::new(
-            field,
-            format!("{v:e} is out of range (accepted: {accepted})"),
-        )
+        out_of_range(field, v, &accepted, unit)
     })
 }
 
+/// "`v` is out of range (accepted: `accepted` `unit`)", without a space
+/// where the quantity has no unit.
+fn out_of_range(field: &str, v: f64, accepted: &str, unit: &str) -> ScenarioError {
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    ScenarioError::new(
+        field,
+        format!("{v:e} is out of range (accepted: {accepted}{unit})"),
+    )
+}
+
+/// Finite, above 0 (0 itself refused) and at most `max`.
 fn positive(field: &str, v: f64, max: f64, unit: &str) -> Result<f64, ScenarioError> {
     finite(field, &[v])?;
-    if v > 0.0 {
-        in_range(field, &[v], Range::positive(0.0, max), unit)?;
-        Ok(v)
-    } else {
-        Err(ScenarioError::new(
+    if v <= 0.0 {
+        return Err(ScenarioError::new(
             field,
             format!("must be positive, found {v}"),
-        ))
+        ));
     }
+    if v > max {
+        return Err(out_of_range(
+            field,
+            v,
+            &format!("above 0, at most {max:e}"),
+            unit,
+        ));
+    }
+    Ok(v)
 }
 
 const LENGTH: Range = Range::magnitude(limits::LENGTH);

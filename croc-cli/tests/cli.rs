@@ -434,6 +434,13 @@ fn bad_files_exit_2_naming_the_field() {
             "mass = 1e9",
             "robot.mass: 1e9 is out of range (accepted: 1e-3 to 1e6 kg)",
         ),
+        // A positive quantity: 0 is not offered as accepted, and a
+        // quantity without a unit ends without a space.
+        (
+            "}, mu = 0.5 }",
+            "}, mu = 1e6 }",
+            "phase[0].contacts[0].mu: 1e6 is out of range (accepted: above 0, at most 1e3)",
+        ),
         (
             "margin = 0.0",
             "margin = 0.0\ntolerance = 0.5",
