@@ -171,12 +171,7 @@ impl Runner {
             let needed = rows_needed(&problem, d);
             workspace_rows = workspace_rows.max(needed);
             if needed > capacity {
-                return Err(ScenarioError {
-                    field: format!("problem.durations[{i}]"),
-                    message: format!(
-                        "needs {needed} constraint rows, at most {capacity}: use fewer samples"
-                    ),
-                });
+                return Err(too_many_rows(&problem, d, i, needed, capacity));
             }
         }
         let candidates: Vec<&[f64]> = s.durations.iter().map(Vec::as_slice).collect();
@@ -217,4 +212,41 @@ pub fn generators(contacts: &[ContactSpec]) -> Result<Vec<[f64; 6]>, ConeError> 
     let contacts = kernel_contacts(contacts);
     let points = croc_kernel::cone::contact_points(&contacts)?;
     Ok(croc_kernel::cone::generators(&points).as_slice().to_vec())
+}
+
+/// The error for a problem of more rows than the workspace holds, naming
+/// what sets the count: the durations where they set the sampling (a time
+/// step), else the phase with the most rows (its cone and kinematic rows
+/// at each point the formulation constrains).
+fn too_many_rows<V: croc_kernel::Variant>(
+    problem: &Problem<'_, f64, V>,
+    durations: &[f64],
+    candidate: usize,
+    needed: usize,
+    capacity: usize,
+) -> ScenarioError {
+    if let Formulation::TimeStep(_) = problem.formulation {
+        return ScenarioError {
+            field: format!("problem.durations[{candidate}]"),
+            message: format!(
+                "needs {needed} constraint rows, at most {capacity}: use a longer time step"
+            ),
+        };
+    }
+    let phase_rows = |k: usize| {
+        let (Some(phases), Some(d)) = (problem.phases.get(k..=k), durations.get(k..=k)) else {
+            return 0;
+        };
+        rows_needed(&Problem { phases, ..*problem }, d)
+    };
+    let heaviest = (0..problem.phases.len())
+        .max_by_key(|&k| phase_rows(k))
+        .unwrap_or(0);
+    ScenarioError {
+        field: format!("phase[{heaviest}]"),
+        message: format!(
+            "the problem needs {needed} constraint rows, at most {capacity}; this phase needs {} of them (its cone and kinematic rows at every constrained point)",
+            phase_rows(heaviest)
+        ),
+    }
 }

@@ -306,6 +306,23 @@ fn json_scenarios_read_like_toml_ones() {
 }
 
 /// Writes the walking step with `edit` applied and runs `croc solve` on it.
+/// Too many rows for the workspace: blamed on what sets their count. In a
+/// continuous problem that is a phase's rows, not the durations (whose
+/// message once said "use fewer samples" where nothing is sampled).
+#[test]
+fn too_many_rows_name_the_phase_that_has_them() {
+    let rows = vec!["[0.0, 0.0, 1.0]"; 12_000].join(", ");
+    let bounds = vec!["2.0"; 12_000].join(", ");
+    let heavy = format!("kinematics = {{ A = [{rows}], b = [{bounds}] }}");
+    // The first phase's kinematics, the only ones made heavy.
+    let light = "kinematics = { A = [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]], b = [0.9, -0.6] }";
+    let (code, stdout, stderr) = malformed(|t| t.replacen(light, &heavy, 1), "heavy.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stdout.is_empty(), "{stdout}");
+    assert!(stderr.contains("phase[0]: the problem needs"), "{stderr}");
+    assert!(!stderr.contains("durations"), "{stderr}");
+}
+
 fn malformed(edit: impl Fn(String) -> String, name: &str) -> (Option<i32>, String, String) {
     let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
     let dir = tempfile::tempdir().unwrap();
