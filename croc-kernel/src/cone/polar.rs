@@ -564,12 +564,8 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
                 *e = e.max(x.abs());
                 *v = F::ZERO;
                 *t |= bit;
-                if let Some(w) = self
-                    .incidence
-                    .get_mut(j)
-                    .and_then(|row| row.get_mut(i / 64))
-                {
-                    *w |= 1u64 << (i % 64);
+                if let Some(row) = self.incidence.get_mut(j) {
+                    set_bit(row, i);
                 }
             } else if greater(x, F::ZERO) {
                 *v = x;
@@ -598,10 +594,7 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
         self.wrong_side = [0; INCIDENCE_WORDS];
         if indexed {
             for n in self.negative.iter().take(negatives) {
-                let n = *n as usize;
-                if let Some(w) = self.wrong_side.get_mut(n / 64) {
-                    *w |= 1u64 << (n % 64);
-                }
+                set_bit(&mut self.wrong_side, *n as usize);
             }
         }
         // The rays held: the slots in use but the free ones.
@@ -883,6 +876,13 @@ fn polish<F: Real>(
     (worst_x <= worst_ray).then_some(x)
 }
 
+/// Sets bit `i` of a bit set over the slots (nothing past its words).
+fn set_bit(words: &mut [u64; INCIDENCE_WORDS], i: usize) {
+    if let Some(w) = words.get_mut(i / 64) {
+        *w |= 1u64 << (i % 64);
+    }
+}
+
 /// Words of the incidence rows an insertion over `len` rays works on: two
 /// (the stances of two or three contacts) or all of them, so that the
 /// loops over them are unrolled (one instance per width: more instances
@@ -1149,24 +1149,38 @@ mod tests {
         );
     }
 
-    /// A cone of rank 2 (the tight sets of its two rays share no
-    /// generator): its two facets in the span, and the pairs confining it.
+    /// A cone of rank 2: the simplicial start (the first two generators)
+    /// leaves the third outside, and the pair of rays across its plane
+    /// share no tight generator, so only the count of rays held says they
+    /// are adjacent. The cone is that of `e1` and `(-1, 1)` (`e2` lies
+    /// between them), plus the pairs confining it to its plane.
     #[test]
     fn a_cone_of_rank_two() {
         use super::{cone_facets, ConeWorkspace, HalfSpaces};
         let generators = [
             [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
             [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            [2.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [-1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
         ];
         let mut ws = ConeWorkspace::<f64, 16>::new();
         let mut out = HalfSpaces::<f64, 16>::new();
         cone_facets(&generators, &mut ws, &mut out).unwrap();
         assert_eq!((out.dimension, out.facets, out.rows().len()), (2, 2, 10));
         let facets = &out.rows()[..2];
-        assert!(facets.contains(&[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
-        assert!(facets.contains(&[0.0, -1.0, 0.0, 0.0, 0.0, 0.0]));
+        let near = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+        let h = core::f64::consts::FRAC_1_SQRT_2;
+        assert!(
+            facets
+                .iter()
+                .any(|f| near(f, &[0.0, -1.0, 0.0, 0.0, 0.0, 0.0])),
+            "{facets:?}"
+        );
+        assert!(
+            facets
+                .iter()
+                .any(|f| near(f, &[-h, -h, 0.0, 0.0, 0.0, 0.0])),
+            "{facets:?}"
+        );
     }
 
     /// NaN entries give a total order: consistent on every triple, so
