@@ -75,9 +75,15 @@ class Solution:
         """How far (m) `y` can move before a contact constraint breaks
         (exactly 0 on the boundary)."""
     @property
+    def warnings(self) -> list[str]:
+        """What a feasible answer should not say silently (a CoM more than a
+        metre below the lowest contact); empty otherwise."""
+    @property
     def certificate(self) -> dict[str, Any] | None:
         """For an infeasible answer: `terms` (row, weight, phase, kind,
-        point, index), `residual` and `gap`."""
+        point, index), `residual`, `gap` and `reach` (metres from the
+        cost's unconstrained optimum within which no free point satisfies
+        the rows; None where none does anywhere)."""
     @property
     def refinement(self) -> dict[str, Any] | None:
         """For `refine = "adaptive"`: `rounds`, `pieces`, `sufficient_rows`,

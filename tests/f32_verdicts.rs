@@ -21,8 +21,10 @@ fn check(seed: u64, cases: usize) {
         disagreements.len(),
         disagreements.join("\n")
     );
-    // It may give none, rarely (see tests/results/f32_verdicts.md).
-    assert!(counts.no_verdict * 100 <= 2 * counts.cases, "{counts:?}");
+    // And never none (tests/results/f32_verdicts.md: 83 of 10^4 once, 61
+    // of them certificates of nearly antiparallel f32 rows that reach tens
+    // of metres but did not cancel to the tolerance).
+    assert_eq!(counts.no_verdict, 0, "{counts:?}");
     // The band is a band, not the whole run.
     assert!(counts.near * 100 < 15 * counts.cases, "{counts:?}");
     assert!(counts.feasible > counts.cases / 5 && counts.infeasible > counts.cases / 5);

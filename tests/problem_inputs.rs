@@ -315,7 +315,7 @@ proptest! {
             }
             if s.status == Status::Infeasible {
                 let cert = s.certificate.unwrap();
-                prop_assert!(cert.residual <= s.tolerance && cert.gap < -s.tolerance);
+                prop_assert!(cert.reach >= croc_kernel::problem::CERTIFICATE_REACH);
             }
         }
         // f32 through the same code path.

@@ -91,8 +91,6 @@ fn the_answer_meets_the_tolerance_it_was_given() {
                     }
                 }
                 Status::Infeasible => {
-                    let cert = s.certificate.unwrap();
-                    assert!(cert.residual <= tolerance && cert.gap < -tolerance);
                     certificate_holds(&p, d, &s).unwrap_or_else(|e| panic!("case {index}: {e}"));
                 }
                 other => panic!("case {index} at tolerance {tolerance}: {other:?}"),

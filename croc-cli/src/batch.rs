@@ -45,6 +45,9 @@ pub struct Row {
     pub status: Result<(Status, Option<usize>), String>,
     /// Time to read and solve it, in microseconds.
     pub micros: f64,
+    /// The whole answer as `croc solve --json` prints it (curves
+    /// included), when asked for.
+    pub result: Option<serde_json::Value>,
 }
 
 /// Stack of each worker: the kernel's workspaces are built by value before
@@ -54,20 +57,31 @@ pub const WORKER_STACK: usize = 64 << 20;
 /// Solves every scenario file on `threads` workers (each with its own
 /// workspaces and cone cache), the answers in the order of `files`.
 /// Scenarios are handed out one at a time, so a slow one does not hold
-/// back a worker's share. `done` is called after each.
-pub fn solve_all(files: &[PathBuf], threads: usize, done: &(dyn Fn(&Path) + Sync)) -> Vec<Row> {
+/// back a worker's share. `done` is called after each. With `results`,
+/// each row keeps the whole answer ([`Row::result`]).
+pub fn solve_all(
+    files: &[PathBuf],
+    threads: usize,
+    results: bool,
+    done: &(dyn Fn(&Path) + Sync),
+) -> Vec<Row> {
     let rows = on_workers(files, threads, |runner, file| {
         let started = Instant::now();
-        let status = scenario::load(file)
-            .and_then(|s| runner.run(&s))
-            .map(|o| (o.solution.status, o.winner))
-            .map_err(|e| e.to_string());
+        let answer = scenario::load(file).and_then(|s| runner.run(&s).map(|o| (s, o)));
         let micros = started.elapsed().as_secs_f64() * 1e6;
+        let result = match &answer {
+            Ok((s, o)) if results => Some(crate::report::json(s, o)),
+            _ => None,
+        };
+        let status = answer
+            .map(|(_, o)| (o.solution.status, o.winner))
+            .map_err(|e| e.to_string());
         done(file);
         Row {
             file: file.clone(),
             status,
             micros,
+            result,
         }
     });
     rows.into_iter()
@@ -77,6 +91,7 @@ pub fn solve_all(files: &[PathBuf], threads: usize, done: &(dyn Fn(&Path) + Sync
                 file: file.clone(),
                 status: Err("internal error: its worker did not finish".into()),
                 micros: 0.0,
+                result: None,
             })
         })
         .collect()
@@ -134,8 +149,9 @@ pub fn cores() -> usize {
 }
 
 /// Runs every scenario on `threads` workers; exit 0 when all could be read
-/// (whatever their status), 2 when one was bad input.
-pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
+/// (whatever their status), 2 when one was bad input. With `results` (and
+/// `json`), each item carries its whole answer as `result`.
+pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> ExitCode {
     let files = match scenario_files(paths) {
         Ok(f) => f,
         Err(e) => {
@@ -151,7 +167,7 @@ pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
     if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} {wide_msg}") {
         bar.set_style(style);
     }
-    let rows = solve_all(&files, threads, &|file| {
+    let rows = solve_all(&files, threads, json && results, &|file| {
         bar.set_message(file.display().to_string());
         bar.inc(1);
     });
@@ -169,7 +185,11 @@ pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
             .iter()
             .map(|r| match &r.status {
                 Ok((s, w)) => {
-                    json!({ "file": r.file, "status": s.name(), "winner": w, "time_us": r.micros })
+                    let mut item = json!({ "file": r.file, "status": s.name(), "winner": w, "time_us": r.micros });
+                    if let Some(result) = &r.result {
+                        item["result"] = result.clone();
+                    }
+                    item
                 }
                 Err(e) => {
                     json!({ "file": r.file, "status": "error", "error": e, "time_us": r.micros })
@@ -193,7 +213,8 @@ pub fn run(paths: &[PathBuf], json: bool, threads: usize) -> ExitCode {
             let (status, winner) = match &r.status {
                 Ok((s, w)) => (
                     s.name().to_string(),
-                    w.map_or("-".to_string(), |w| (w + 1).to_string()),
+                    // The JSON's index into problem.durations.
+                    w.map_or("-".to_string(), |w| w.to_string()),
                 ),
                 Err(e) => (format!("error: {e}"), "-".into()),
             };

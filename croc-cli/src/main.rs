@@ -1,11 +1,11 @@
 //! `croc`: CROC feasibility from scenario files.
 //!
 //! ```text
-//! croc solve [FILE] [--json]     solve a scenario (the shipped walking step without FILE)
+//! croc solve [FILE] [--json]     solve a scenario (the shipped walking step without FILE; `-`: stdin)
 //! croc solve FILE --plot OUT.svg  ... and draw it
 //! croc plot FILE -o OUT.svg      draw the answer (CoM path over the contacts, c/dc/ddc)
 //! croc verify FILE RESULT.json   check a returned curve against the contacts, independently
-//! croc batch DIR|FILES... [--json] [--threads N]   many scenarios, a summary table
+//! croc batch DIR|FILES... [--json [--results]] [--threads N]   many scenarios, a summary table
 //! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
 //! croc derive                    rerun the sympy derivation (pinned sympy)
 //! croc expand VARIANT            the Rust generated for one curve variant
@@ -37,7 +37,7 @@ struct Cli {
 enum Command {
     /// Solve a scenario (TOML, or JSON with a .json extension).
     Solve {
-        /// Scenario file; the shipped walking step when absent.
+        /// Scenario file (`-`: standard input, JSON or TOML); the shipped walking step when absent.
         file: Option<PathBuf>,
         /// Print one JSON object instead of the summary.
         #[arg(long)]
@@ -77,6 +77,10 @@ enum Command {
         /// Print one JSON object instead of the table.
         #[arg(long)]
         json: bool,
+        /// With --json: each scenario's whole answer (curves included) as
+        /// `result`, as `croc solve --json` prints it.
+        #[arg(long, requires = "json")]
+        results: bool,
         /// Worker threads (default: one per core).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
         threads: Option<u32>,
@@ -94,12 +98,18 @@ enum Command {
     },
     /// Rerun the sympy derivation and rewrite croc-kernel/curves.json.
     Derive,
-    /// Pretty-print the Rust generated for one curve variant.
+    /// Pretty-print the Rust generated for one curve variant: from the
+    /// checkout's croc-kernel/curves.json (CROC_ROOT, or the current
+    /// directory's), else from the derivation this binary was built with.
     Expand {
         /// Variant name, e.g. c0_dc0_ddc0_ddc1_dc1_c1 (parts in any order).
         variant: String,
     },
 }
+
+/// The derivation output the kernel in this binary was generated from, for
+/// `croc expand` outside a checkout.
+const BUILT_IN_DERIVATION: &str = include_str!("../../croc-kernel/curves.json");
 
 const BAD_INPUT: u8 = 2;
 const INTERNAL: u8 = 4;
@@ -137,10 +147,11 @@ fn dispatch(cli: Cli) -> ExitCode {
         Command::Batch {
             paths,
             json,
+            results,
             threads,
         } => {
             let threads = threads.map_or_else(batch::cores, |n| n as usize);
-            batch::run(&paths, json, threads)
+            batch::run(&paths, json, results, threads)
         }
         Command::Cone { file, phase, json } => cone(file, phase, json),
         Command::Derive => derive(),
@@ -272,9 +283,18 @@ fn cone(file: PathBuf, phase: usize, json: bool) -> ExitCode {
             },
             generators.len()
         );
+        let cells = |v: &[f64; 6]| {
+            let c: Vec<String> = v.iter().map(|v| format!("{v:>9.5}")).collect();
+            c.join(" ")
+        };
         for (row, b) in rows.iter().zip(rhs) {
-            let cells: Vec<String> = row.iter().map(|v| format!("{v:>9.5}")).collect();
-            t += &format!("  [{}] <= {b}\n", cells.join(" "));
+            t += &format!("  [{}] <= {b}\n", cells(row));
+        }
+        if !generators.is_empty() {
+            t += "generators (the unit edges u of each point p's friction pyramid, as [u; p x u]):\n";
+            for g in &generators {
+                t += &format!("  [{}]\n", cells(g));
+            }
         }
         t
     };
@@ -303,9 +323,16 @@ fn expand(name: &str) -> ExitCode {
     let Some(id) = croc_kernel::VariantId::from_name(name) else {
         return fail(format!("unknown variant `{name}` (known: {})", known()));
     };
+    // A checkout's derivation output (fresh after `croc derive`, before a
+    // rebuild), else the one built in: outside a checkout there is no
+    // path to get wrong.
     let path = croc_codegen::python::curves_path();
-    let text = match std::fs::read_to_string(&path) {
-        Ok(t) => t,
+    let (text, source) = match std::fs::read_to_string(&path) {
+        Ok(t) => (std::borrow::Cow::Owned(t), path.display().to_string()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => (
+            std::borrow::Cow::Borrowed(BUILT_IN_DERIVATION),
+            "the derivation built into croc".to_string(),
+        ),
         Err(e) => return fail(format!("{}: {e}", path.display())),
     };
     let derivation = match croc_codegen::load(&text) {
@@ -314,9 +341,8 @@ fn expand(name: &str) -> ExitCode {
     };
     let Some(v) = derivation.variant(id.name()) else {
         return fail(format!(
-            "variant `{}` is not in {} (known: {})",
+            "variant `{}` is not in {source} (known: {})",
             id.name(),
-            path.display(),
             known()
         ));
     };

@@ -7,7 +7,60 @@ use croc_kernel::problem::{Cost, CurvePiece, Formulation, ProblemKind, RowKind, 
 use serde_json::{json, Value};
 
 use crate::run::Outcome;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, Search, SupportSpec};
+
+/// How far below the lowest contact the CoM may go before the answer says
+/// so: a metre, more than any leg of a robot standing on those contacts.
+const BELOW_CONTACTS: f64 = 1.0;
+
+/// What a feasible answer should not say silently: nothing in a scenario
+/// without kinematics or a region keeps the CoM above the ground, and a
+/// free end or a margin maximum can go anywhere the cones allow (the
+/// cones bound the CoM's acceleration, not its height).
+pub fn warnings(s: &Scenario, o: &Outcome) -> Vec<String> {
+    let sol = &o.solution;
+    if sol.status != Status::Feasible {
+        return Vec::new();
+    }
+    let lowest_contact = s
+        .phases
+        .iter()
+        .filter_map(|ph| match &ph.support {
+            SupportSpec::Contacts(c) => Some(crate::run::kernel_contacts(c)),
+            _ => None,
+        })
+        .filter_map(|c| croc_kernel::cone::contact_points(&c).ok())
+        .flat_map(|points| {
+            points
+                .as_slice()
+                .iter()
+                .map(|(p, _, _)| p[2])
+                .collect::<Vec<_>>()
+        })
+        .reduce(f64::min);
+    let Some(ground) = lowest_contact else {
+        return Vec::new();
+    };
+    // The curve's lowest point, sampled finely (and at both ends).
+    const SAMPLES: usize = 256;
+    let (t0, t1) = (sol.curve.t_min, sol.curve.t_max);
+    let (t, z) = (0..=SAMPLES)
+        .map(|k| t0 + (t1 - t0) * k as f64 / SAMPLES as f64)
+        .map(|t| (t, sol.curve.position(t)[2]))
+        .fold(
+            (t0, f64::INFINITY),
+            |low, at| if at.1 < low.1 { at } else { low },
+        );
+    if z < ground - BELOW_CONTACTS {
+        vec![format!(
+            "the CoM goes {:.2} m below the lowest contact (z = {z:.3} m at t = {t:.3} s): \
+             nothing in the scenario bounds its height; add kinematics or problem.region",
+            ground - z
+        )]
+    } else {
+        Vec::new()
+    }
+}
 
 /// The schema name of a problem kind (`"transition"`, ...).
 pub fn kind_name(kind: ProblemKind) -> &'static str {
@@ -76,7 +129,9 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
                 })
             })
             .collect();
-        json!({ "terms": terms, "residual": c.residual, "gap": c.gap })
+        // `reach` is null where it is infinite (rows inconsistent exactly).
+        let reach = c.reach.is_finite().then_some(c.reach);
+        json!({ "terms": terms, "residual": c.residual, "gap": c.gap, "reach": reach })
     });
     json!({
         "status": sol.status.name(),
@@ -110,6 +165,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
         "workspace_rows": o.workspace_rows,
         "iterations": sol.iterations,
         "max_violation": sol.max_violation,
+        "warnings": warnings(s, o),
         "certificate": certificate,
         "refinement": sol.refinement.map(|r| json!({
             "rounds": r.rounds,
@@ -185,14 +241,23 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         info.degree
     );
     out += &format!("status      {}\n", sol.status.name());
+    // The same index as the JSON's `winner`: into problem.durations.
+    let n = s.durations.len();
     let which = match o.winner {
-        Some(i) => format!("combination {} of {}", i + 1, s.durations.len()),
+        Some(_) | None if n == 1 => "problem.durations[0]".to_string(),
+        Some(i) if s.search == Search::Best => format!("problem.durations[{i}], the best of {n}"),
+        Some(i) => format!("problem.durations[{i}], the first feasible of {n}"),
+        // (An earlier one may have ended without a verdict: "none is
+        // feasible" would claim more than the search knows.)
         None => format!(
-            "none of {} combinations is feasible; the last tried",
-            s.durations.len()
+            "none of {n} proved feasible; the last tried, problem.durations[{}]",
+            n - 1
         ),
     };
     out += &format!("durations   {:?} s ({which})\n", o.durations);
+    for w in warnings(s, o) {
+        out += &format!("warning     {w}\n");
+    }
     if sol.status == Status::Feasible {
         out += &format!("free point  {}\n", vec3(&sol.y));
         if let Some([l0, z, l1]) = sol.angular {
@@ -250,8 +315,16 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
                 )
             })
             .collect();
+        let reach = if c.reach.is_finite() {
+            format!(
+                "no free point within {:.1e} m of the unconstrained optimum",
+                c.reach
+            )
+        } else {
+            "no free point at all".to_string()
+        };
         out += &format!(
-            "certificate {} (combination gap {:.3e}, residual {:.1e})\n",
+            "certificate {} (combination gap {:.3e}, residual {:.1e}: {reach})\n",
             terms.join(" + "),
             c.gap,
             c.residual

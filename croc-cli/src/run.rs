@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace, Contact};
 use croc_kernel::problem::{
     rows_needed, solve_best, solve_first_feasible, AngularWorkspace, Formulation, Kinematics,
-    Phase, Problem, Solution, Support, Workspace, WrenchCone,
+    Phase, Problem, ProblemError, Solution, Support, Workspace, WrenchCone,
 };
 
 use crate::scenario::{ContactSpec, Scenario, ScenarioError, Search, SupportSpec};
@@ -71,7 +71,8 @@ pub fn kernel_contact(c: &ContactSpec) -> Contact<'_, f64> {
     }
 }
 
-fn kernel_contacts(contacts: &[ContactSpec]) -> Vec<Contact<'_, f64>> {
+/// The kernel's contacts for a phase's contact specs.
+pub fn kernel_contacts(contacts: &[ContactSpec]) -> Vec<Contact<'_, f64>> {
     contacts.iter().map(kernel_contact).collect()
 }
 
@@ -189,7 +190,13 @@ impl Runner {
             }
         };
         let (solution, winner) = result.map_err(|e| ScenarioError {
-            field: "problem".into(),
+            // The field where the scenario can name it; else the problem.
+            field: match e {
+                ProblemError::AdaptiveBudget { .. } => "problem.formulation.continuous.max_rows",
+                ProblemError::MarginWithoutContactRows => "problem.cost",
+                _ => "problem",
+            }
+            .into(),
             message: e.to_string(),
         })?;
         let durations = s

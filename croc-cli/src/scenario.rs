@@ -327,8 +327,12 @@ mod raw {
     }
 }
 
-/// Reads and validates a scenario file (`.json` as JSON, anything else as TOML).
+/// Reads and validates a scenario file (`.json` as JSON, anything else as
+/// TOML; `-` reads standard input).
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+    if path == Path::new("-") {
+        return load_stdin();
+    }
     let file = path.display().to_string();
     let text =
         std::fs::read_to_string(path).map_err(|e| ScenarioError::new(&file, e.to_string()))?;
@@ -336,6 +340,20 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
     parse(&text, is_json, &file)
+}
+
+/// A scenario piped in (the path `-`): JSON when it starts with `{` (a
+/// TOML document cannot: it starts with a key, a table header or a
+/// comment), TOML otherwise; errors name `<stdin>`.
+fn load_stdin() -> Result<Scenario, ScenarioError> {
+    use std::io::Read as _;
+    const STDIN: &str = "<stdin>";
+    let mut text = String::new();
+    std::io::stdin()
+        .read_to_string(&mut text)
+        .map_err(|e| ScenarioError::new(STDIN, e.to_string()))?;
+    let is_json = text.trim_start().starts_with('{');
+    parse(&text, is_json, STDIN)
 }
 
 /// `file:line:column` of a byte offset in `text`.

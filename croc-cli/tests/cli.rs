@@ -683,6 +683,28 @@ fn cone_prints_rows_that_contain_the_generators() {
             assert!(row.iter().zip(col).map(|(a, b)| a * b).sum::<f64>() <= 1e-8);
         }
     }
+    // The text prints what it counts: 38 rows, then 32 generators.
+    let out = croc()
+        .args(["cone", "--phase", "2"])
+        .arg(scenarios().join("walking_step.toml"))
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.starts_with("phase 2: 38 rows H w_full <= h, 32 generators\n"),
+        "{text}"
+    );
+    let (rows, generators) = text.split_once("generators (").unwrap();
+    assert_eq!(
+        rows.lines().filter(|l| l.ends_with("<= 0")).count(),
+        38,
+        "{text}"
+    );
+    assert_eq!(
+        generators.lines().filter(|l| l.starts_with("  [")).count(),
+        32,
+        "{text}"
+    );
     let out = croc()
         .args(["cone", "--phase", "7"])
         .arg(scenarios().join("walking_step.toml"))
@@ -695,9 +717,23 @@ fn cone_prints_rows_that_contain_the_generators() {
 fn expand_shows_the_generated_rust() {
     let out = croc().args(["expand", "c0_dc0_c1"]).output().unwrap();
     assert_eq!(out.status.code(), Some(0));
-    assert!(String::from_utf8(out.stdout)
-        .unwrap()
-        .contains("impl ::croc_kernel::CurveVariant for C0Dc0C1"));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("impl ::croc_kernel::CurveVariant for C0Dc0C1"));
+    // Outside a checkout: the derivation built in, the same code.
+    let elsewhere = tempfile::tempdir().unwrap();
+    let out = croc()
+        .args(["expand", "c0_dc0_c1"])
+        .current_dir(elsewhere.path())
+        .env_remove("CROC_ROOT")
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(String::from_utf8(out.stdout).unwrap(), text);
     assert_eq!(
         croc()
             .args(["expand", "c9"])
@@ -1037,4 +1073,158 @@ fn adaptive_refinement_proves_what_the_continuous_formulation_cannot() {
         (1, &serde_json::json!("infeasible")),
         "{v}"
     );
+}
+
+/// Issue 23's lost verdict: a clearly infeasible transition (a sampled LP
+/// has slack -31 m for |y| <= 1e4 m) that once ended in `numerical_error`
+/// at every duration from 0.175 to 0.325 s, continuous and adaptive: the
+/// dual active set stopped on two nearly antiparallel rows whose
+/// combination did not cancel to the tolerance. Now infeasible, with a
+/// certificate that reaches beyond 10 m.
+#[test]
+fn the_lost_verdict_of_nearly_antiparallel_rows_is_infeasible() {
+    let scenario = r#"{"schema":1,"robot":{"mass":88.771,"gravity":[0.0,0.0,-9.81]},"problem":{"kind":"transition","constraints":["init_pos","init_vel","init_acc","end_pos","end_vel"],"cost":"none","durations":[[DURATION]],"margin":0.0,"formulation":FORMULATION},"goal":{"c":[-0.00234,-0.15165,1.15399],"dc":[0.0224,0.0461,0.0]},"init":{"c":[-0.04379,-0.13389,0.91802],"dc":[0.13377,0.05171,0.01184],"ddc":[-0.1098,-0.002,0.1007]},"phase":[{"contacts":[{"points":[[-0.12578,-0.22108,0.21868],[-0.14311,-0.10193,0.21868],[0.08915,-0.06816,0.21868],[0.10647,-0.18731,0.21868]],"normal":[0.0,0.0,1.0],"mu":0.878}]}]}"#;
+    let dir = tempfile::tempdir().unwrap();
+    for formulation in [r#""continuous""#, r#"{"continuous":{"refine":"adaptive"}}"#] {
+        for duration in ["0.175", "0.2", "0.25", "0.3", "0.325"] {
+            let path = dir.path().join("lost.json");
+            let text = scenario
+                .replace("DURATION", duration)
+                .replace("FORMULATION", formulation);
+            std::fs::write(&path, text).unwrap();
+            let (code, v) = solve_json(&path);
+            let what = format!("{formulation} at {duration} s");
+            assert_eq!(code, 1, "{what}");
+            assert_eq!(v["status"], "infeasible", "{what}: {v}");
+            let reach = &v["certificate"]["reach"];
+            assert!(
+                reach.is_null() || reach.as_f64().unwrap() >= 10.0,
+                "{what}: {reach}"
+            );
+        }
+    }
+}
+
+/// A margin needs contact rows to be kept from: with every phase
+/// unconstrained the answer was feasible with `margin` and
+/// `unbounded_margin` both null (issue 23, item 5); now it is bad input
+/// that says why.
+#[test]
+fn a_margin_without_contact_rows_is_refused() {
+    let text = std::fs::read_to_string(scenarios().join("zero_step_capturable.toml")).unwrap();
+    let stance = text.find("contacts = [").unwrap();
+    let text = format!(
+        "{}cone = \"unconstrained\"\n",
+        &text[..stance].replace("cost = \"acceleration\"", "cost = \"margin\"")
+    );
+    refused(
+        &text,
+        "problem.cost: robust_margin: no phase has contact rows",
+    );
+}
+
+/// `text` is bad input (exit 2, nothing on stdout) with `message` on stderr.
+fn refused(text: &str, message: &str) {
+    let (code, stdout, stderr) = solve_text(text, "refused.toml");
+    assert_eq!(code, Some(2), "{stdout}{stderr}");
+    assert!(stdout.is_empty(), "{stdout}");
+    assert!(stderr.contains(message), "{stderr}");
+}
+
+/// An adaptive budget below the first round's rows bounds nothing: bad
+/// input naming it (it once assembled 702 rows at `max_rows = 10`).
+#[test]
+fn an_adaptive_budget_below_the_first_round_is_refused() {
+    let text = std::fs::read_to_string(scenarios().join("quick_step.toml")).unwrap();
+    refused(
+        &text.replace("max_rows = 4000", "max_rows = 10"),
+        "problem.formulation.continuous.max_rows: 10 rows cannot hold",
+    );
+}
+
+/// `croc solve -` reads the scenario from standard input, TOML or JSON,
+/// and answers as it does for the file.
+#[test]
+fn solve_reads_standard_input() {
+    let path = scenarios().join("walking_step.toml");
+    let (_, from_file) = solve_json(&path);
+    let toml = std::fs::read_to_string(&path).unwrap();
+    let json = serde_json::to_string(&toml::from_str::<Value>(&toml).unwrap()).unwrap();
+    for text in [toml, json] {
+        let out = croc()
+            .args(["solve", "-", "--json"])
+            .write_stdin(text)
+            .output()
+            .unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v, from_file);
+    }
+    let out = croc()
+        .args(["solve", "-"])
+        .write_stdin("mass = ")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).starts_with("croc: <stdin>:1:"));
+}
+
+/// `croc batch --json --results` carries each whole answer, curves
+/// included, the same object `croc solve --json` prints.
+#[test]
+fn batch_results_are_the_answers_solve_prints() {
+    let file = scenarios().join("one_step.toml");
+    let out = croc()
+        .args(["batch", "--json", "--results"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (_, solved) = solve_json(&file);
+    assert_eq!(v["scenarios"][0]["result"], solved);
+    assert!(solved["curve"]["control_points"].is_array());
+    // Without --json there is nothing to carry them.
+    let out = croc()
+        .args(["batch", "--results"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
+
+/// A free end the scenario does not bound can fall below the feet: the
+/// answer says so (issue 23, item 5), in the text and the JSON, and says
+/// nothing for a curve that stays up.
+#[test]
+fn a_com_far_below_the_contacts_is_a_warning() {
+    let text = std::fs::read_to_string(scenarios().join("zero_step_capturable.toml")).unwrap();
+    let falling = text
+        .replace("dc = [0.1, 0.0, 0.0]", "dc = [0.1, 0.0, -3.0]")
+        .replace("durations = [[0.5], [1.0], [1.5]]", "durations = [[2.0]]");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("falling.toml");
+    std::fs::write(&path, falling).unwrap();
+    let (code, v) = solve_json(&path);
+    assert_eq!(code, 0);
+    let warnings = v["warnings"].as_array().unwrap();
+    assert_eq!(warnings.len(), 1, "{v}");
+    assert!(
+        warnings[0]
+            .as_str()
+            .unwrap()
+            .starts_with("the CoM goes 1.82 m below the lowest contact"),
+        "{warnings:?}"
+    );
+    let out = croc().arg("solve").arg(&path).output().unwrap();
+    assert!(String::from_utf8(out.stdout)
+        .unwrap()
+        .contains("\nwarning     the CoM goes"));
+    let (_, standing) = solve_json(&scenarios().join("zero_step_capturable.toml"));
+    assert_eq!(standing["warnings"], serde_json::json!([]));
 }

@@ -41,6 +41,9 @@
 // Rows of an infeasibility certificate: one more than the unknowns.
 #define CROC_MAX_CERTIFICATE_ROWS 7
 
+// Metres an infeasibility certificate must reach (`certificate_reach`).
+#define CROC_CERTIFICATE_REACH 10.0
+
 // `CrocSolution*.status`: a feasible curve, optimal for its cost.
 #define CROC_STATUS_FEASIBLE 0
 
@@ -142,7 +145,9 @@ typedef enum {
   CROC_ERROR_NULL_POINTER = 1,
   // The solver memory is too small or misaligned.
   CROC_ERROR_MEMORY = 2,
-  // A `kind`, `support`, `formulation`, `cost` or variant id out of range.
+  // A `kind`, `support`, `formulation`, `cost` or variant id out of
+  // range, or a cost the phases cannot have (`"cost"`: the robust
+  // margin with no contact rows in any phase).
   CROC_ERROR_BAD_CHOICE = 3,
   // A NaN or infinite number.
   CROC_ERROR_NON_FINITE = 4,
@@ -355,6 +360,11 @@ typedef struct {
   float certificate_residual;
   // `sum u_j e_j` (negative).
   float certificate_gap;
+  // What the certificate proves: no free point within this many metres
+  // of the cost's unconstrained optimum satisfies its rows (at least
+  // `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for
+  // rows inconsistent exactly).
+  float certificate_reach;
   // Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
   uint32_t rounds;
   // Pieces of its last round, over all phases.
@@ -386,7 +396,9 @@ typedef CrocSolution_f32 CrocSolutionF32;
 //   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
 // - `"durations"` (`index`: the first non-positive one), `"sampling"`
 //   (the formulation's parameter: `points_per_phase`, `time_step`,
-//   `subdivisions`, `elevation` or `max_rounds`);
+//   `subdivisions`, `elevation` or `max_rounds`), `"max_rows"`
+//   (`CROC_ERROR_OUT_OF_RANGE`: an adaptive budget below its first
+//   round's rows, given as `index`);
 // - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 //   constraint name such as `"end_vel"`, or `"end_target"`,
 //   `"robust_margin"`, or `"angular_momentum"` (`index`: the variant)
@@ -573,6 +585,11 @@ typedef struct {
   double certificate_residual;
   // `sum u_j e_j` (negative).
   double certificate_gap;
+  // What the certificate proves: no free point within this many metres
+  // of the cost's unconstrained optimum satisfies its rows (at least
+  // `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for
+  // rows inconsistent exactly).
+  double certificate_reach;
   // Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
   uint32_t rounds;
   // Pieces of its last round, over all phases.

@@ -45,7 +45,7 @@ use contacts::Cones;
 use croc_kernel::problem::{
     self, AngularWorkspace, Cost, Formulation, Kinematics, Phase, Problem, ProblemError,
     ProblemKind, Region, RowKind, Settings, State, Status, Support, Workspace, WrenchCone,
-    MAX_CERTIFICATE_ROWS, MAX_PHASES,
+    CERTIFICATE_REACH, MAX_CERTIFICATE_ROWS, MAX_PHASES,
 };
 use croc_kernel::{ConstraintSet, Real, MAX_CURVE_POINTS};
 
@@ -81,6 +81,8 @@ pub const CROC_MAX_CURVE_POINTS: usize = 7;
 pub const CROC_MAX_CANDIDATES: usize = 32;
 /// Rows of an infeasibility certificate: one more than the unknowns.
 pub const CROC_MAX_CERTIFICATE_ROWS: usize = 7;
+/// Metres an infeasibility certificate must reach (`certificate_reach`).
+pub const CROC_CERTIFICATE_REACH: f64 = 10.0;
 
 // Written as literals for the header (cbindgen does not evaluate another
 // crate's constants); the kernel's values, checked here.
@@ -88,6 +90,7 @@ const _: () = assert!(
     CROC_MAX_PHASES == MAX_PHASES
         && CROC_MAX_CURVE_POINTS == MAX_CURVE_POINTS
         && CROC_MAX_CERTIFICATE_ROWS == MAX_CERTIFICATE_ROWS
+        && CROC_CERTIFICATE_REACH == CERTIFICATE_REACH
 );
 // Six unknowns take no more memory than three: a solver is one size.
 const _: () = assert!(
@@ -179,7 +182,9 @@ pub enum CrocError {
     NullPointer = 1,
     /// The solver memory is too small or misaligned.
     Memory = 2,
-    /// A `kind`, `support`, `formulation`, `cost` or variant id out of range.
+    /// A `kind`, `support`, `formulation`, `cost` or variant id out of
+    /// range, or a cost the phases cannot have (`"cost"`: the robust
+    /// margin with no contact rows in any phase).
     BadChoice = 3,
     /// A NaN or infinite number.
     NonFinite = 4,
@@ -221,7 +226,9 @@ pub enum CrocError {
 ///   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
 /// - `"durations"` (`index`: the first non-positive one), `"sampling"`
 ///   (the formulation's parameter: `points_per_phase`, `time_step`,
-///   `subdivisions`, `elevation` or `max_rounds`);
+///   `subdivisions`, `elevation` or `max_rounds`), `"max_rows"`
+///   (`CROC_ERROR_OUT_OF_RANGE`: an adaptive budget below its first
+///   round's rows, given as `index`);
 /// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 ///   constraint name such as `"end_vel"`, or `"end_target"`,
 ///   `"robust_margin"`, or `"angular_momentum"` (`index`: the variant)
@@ -468,6 +475,11 @@ pub struct CrocSolution<F> {
     pub certificate_residual: F,
     /// `sum u_j e_j` (negative).
     pub certificate_gap: F,
+    /// What the certificate proves: no free point within this many metres
+    /// of the cost's unconstrained optimum satisfies its rows (at least
+    /// `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for
+    /// rows inconsistent exactly).
+    pub certificate_reach: F,
     /// Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
     pub rounds: u32,
     /// Pieces of its last round, over all phases.
@@ -688,11 +700,13 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
         ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
         ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
+        ProblemError::AdaptiveBudget { needed, .. } => info(E::OutOfRange, needed, "max_rows"),
         // Not reached: the solve checks the layout against the variant first.
         ProblemError::Unknowns { variant, .. } => {
             info(E::VariantMismatch, variant, "angular_momentum")
         }
         ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
+        ProblemError::MarginWithoutContactRows => info(E::BadChoice, 0, "cost"),
     }
 }
 
@@ -981,6 +995,7 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
     out.certificate_weights = [F::ZERO; CROC_MAX_CERTIFICATE_ROWS];
     out.certificate_residual = F::ZERO;
     out.certificate_gap = F::ZERO;
+    out.certificate_reach = F::ZERO;
     let refinement = s.refinement.unwrap_or_default();
     out.rounds = u32::try_from(refinement.rounds).unwrap_or(u32::MAX);
     out.pieces = u32::try_from(refinement.pieces).unwrap_or(u32::MAX);
@@ -1011,6 +1026,7 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
         }
         out.certificate_residual = c.residual;
         out.certificate_gap = c.gap;
+        out.certificate_reach = c.reach;
     }
 }
 

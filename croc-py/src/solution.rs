@@ -183,11 +183,26 @@ impl Solution {
     }
 
     /// For an infeasible answer, the Farkas certificate as a dict (`terms`:
-    /// rows with weight, phase, kind, point and index; `residual`; `gap`),
+    /// rows with weight, phase, kind, point and index; `residual`; `gap`;
+    /// `reach`),
     /// else None.
     #[getter]
     fn certificate<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.python(py, self.field("certificate"))
+    }
+
+    /// What a feasible answer should not say silently (a CoM more than a
+    /// metre below the lowest contact), as sentences; empty otherwise.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.field("warnings")
+            .as_array()
+            .map(|w| {
+                w.iter()
+                    .filter_map(|s| s.as_str().map(String::from))
+                    .collect()
+            })
+            .unwrap_or_default()
     }
 
     /// For the adaptive formulation, how it went (a dict: `rounds`,

@@ -46,6 +46,7 @@ def test_every_shipped_scenario_answers_as_the_command_does(croc_bin, path):
     assert answer.status == expected["status"]
     assert answer.feasible == (expected["status"] == "feasible")
     assert list(answer.durations) == expected["durations"]
+    assert answer.warnings == expected["warnings"]
     if answer.feasible:
         np.testing.assert_array_equal(answer.free_point, expected["free_point"])
         np.testing.assert_array_equal(

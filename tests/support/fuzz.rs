@@ -508,8 +508,8 @@ macro_rules! ensure {
 
 /// What every answer must satisfy, from its own fields: a feasible answer
 /// has a finite `y` and curve and `max_violation <= tolerance`; an
-/// infeasible one a certificate with `residual <= tolerance` and
-/// `gap < -tolerance`. Panics with the solution otherwise.
+/// infeasible one a certificate that reaches at least
+/// `CERTIFICATE_REACH`. Panics with the solution otherwise.
 pub fn check_outcome<F: Real>(s: &Solution<F>) {
     if let Err(message) = outcome_fault(s) {
         panic!("{message}\nsolution: {s:?}");
@@ -545,10 +545,11 @@ fn outcome_fault<F: Real>(s: &Solution<F>) -> Result<(), String> {
                 return Err("an infeasible answer without a certificate".into());
             };
             ensure!(
-                cert.residual <= s.tolerance && cert.gap < -s.tolerance,
-                "certificate residual {:?} gap {:?} tolerance {:?}",
+                cert.reach >= F::from_f64(croc_kernel::problem::CERTIFICATE_REACH),
+                "certificate residual {:?} gap {:?} reach {:?} tolerance {:?}",
                 cert.residual,
                 cert.gap,
+                cert.reach,
                 s.tolerance
             );
         }
@@ -998,16 +999,21 @@ fn solution_fault<F: Real, const ROWS: usize>(
                 gap_size += (w * e).abs();
             }
             ensure!((sum - 1.0).abs() <= 8.0 * eps * 4.0, "weights sum to {sum}");
-            for k in 0..3 {
-                ensure!(
-                    combo[k].abs() <= tol + 8.0 * eps * size[k],
-                    "certificate residual {:e} on axis {k} (tolerance {tol:e})",
-                    combo[k]
-                );
-            }
+            // What the recomputed combination proves around the kernel's
+            // centre, each sum's rounding counted against it.
+            let centre: [f64; 3] = std::array::from_fn(|k| cert.centre[k].to_f64());
+            let rounding =
+                8.0 * eps * (gap_size + (0..3).map(|k| size[k] * centre[k].abs()).sum::<f64>());
+            let excess = (0..3).map(|k| combo[k] * centre[k]).sum::<f64>() - gap - tol - rounding;
+            let spread = (0..3)
+                .map(|k| combo[k].abs() + 8.0 * eps * size[k])
+                .sum::<f64>();
+            let reach = if excess <= 0.0 { 0.0 } else { excess / spread };
             ensure!(
-                gap < -tol + 8.0 * eps * gap_size,
-                "certificate gap {gap:e} (tolerance {tol:e})"
+                reach >= 0.99 * croc_kernel::problem::CERTIFICATE_REACH,
+                "the certificate reaches {reach:e} m (combination {combo:?}, gap {gap:e}, \
+                 tolerance {tol:e}; the kernel says {:?})",
+                cert.reach
             );
         }
         Status::IterationLimit | Status::NumericalError => {}

@@ -376,3 +376,25 @@ pub fn variants_without_angular_momentum() -> impl Iterator<Item = croc_kernel::
 #[cfg(doctest)]
 #[doc = include_str!("../../README.md")]
 pub struct ReadmeSnippets;
+
+/// How far around `centre` a Farkas combination (`combo . x <= gap` for
+/// every point satisfying its rows, to `tolerance`) excludes every point:
+/// the largest `R` such that no `x` with `|x_k - centre_k| <= R widths_k`
+/// has `combo . x <= gap + tolerance` (the minimum of `combo . x` over
+/// that box is `combo . centre - R sum |combo_k| widths_k`); infinite for
+/// a zero combination with a negative gap, 0 if `centre` is not excluded.
+pub fn excluded_box(
+    combo: &[f64],
+    gap: f64,
+    centre: &[f64],
+    widths: &[f64],
+    tolerance: f64,
+) -> f64 {
+    let at_centre: f64 = combo.iter().zip(centre).map(|(c, x)| c * x).sum();
+    let excess = at_centre - gap - tolerance;
+    if excess <= 0.0 {
+        return 0.0;
+    }
+    let spread: f64 = combo.iter().zip(widths).map(|(c, w)| c.abs() * w).sum();
+    excess / spread
+}

@@ -7,6 +7,7 @@
 
 use croc_kernel::problem::{
     Formulation, Infeasibility, Problem, ProblemKind, RowKind, RowOrigin, Support,
+    CERTIFICATE_REACH,
 };
 use croc_kernel::BoundaryConditions;
 use nalgebra::{DMatrix, DVector};
@@ -281,13 +282,13 @@ pub fn rebuild(p: &Problem<'_, f64>, durations: &[f64], origin: RowOrigin) -> Op
 /// Re-checks a certificate on rows rebuilt here: each term's row,
 /// normalised as the kernel normalises (dynamic rows less the margin),
 /// combined with the certificate's weights, must cancel in `y` and give a
-/// negative right-hand side. Returns `(residual, gap)` of the rebuilt
-/// combination; panics if a term names no row.
+/// negative right-hand side. Returns `(sum u_j E_j, sum u_j e_j)` of the
+/// rebuilt combination; panics if a term names no row.
 pub fn recheck_certificate(
     p: &Problem<'_, f64>,
     durations: &[f64],
     cert: &Infeasibility<f64>,
-) -> (f64, f64) {
+) -> ([f64; 3], f64) {
     recheck_certificate_at(p, durations, cert, None)
 }
 
@@ -298,7 +299,7 @@ pub fn recheck_certificate_at(
     durations: &[f64],
     cert: &Infeasibility<f64>,
     samples: Samples<'_>,
-) -> (f64, f64) {
+) -> ([f64; 3], f64) {
     let data = affine_data(p, durations, samples);
     let mut combo = [0.0; 3];
     let mut gap = 0.0;
@@ -335,7 +336,7 @@ pub fn recheck_certificate_at(
         }
         gap += u * rhs;
     }
-    (combo.iter().fold(0.0, |m: f64, v| m.max(v.abs())), gap)
+    (combo, gap)
 }
 
 /// Whether an infeasible answer's certificate holds on rebuilt rows (why
@@ -358,18 +359,25 @@ pub fn certificate_holds_at(
     let cert = s
         .certificate
         .ok_or("an infeasible answer without a certificate")?;
-    if !(cert.residual <= s.tolerance && cert.gap < -s.tolerance) {
-        return Err(format!("the certificate does not check: {cert:?}"));
+    if cert.reach.is_nan() || cert.reach < CERTIFICATE_REACH {
+        return Err(format!(
+            "the certificate does not reach far enough: {cert:?}"
+        ));
     }
-    let (residual, gap) = recheck_certificate_at(p, durations, &cert, samples);
-    if residual <= 1e-7 && gap < -s.tolerance && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs())
-    {
+    let (combo, gap) = recheck_certificate_at(p, durations, &cert, samples);
+    let residual = combo.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+    // What the rebuilt rows prove, around the kernel's centre: a box of
+    // free points none of which satisfies them (the rows have three
+    // columns here: no angular momentum).
+    let centre = [cert.centre[0], cert.centre[1], cert.centre[2]];
+    let reach = crate::excluded_box(&combo, gap, &centre, &[1.0; 3], s.tolerance);
+    if reach >= 0.99 * CERTIFICATE_REACH && (gap - cert.gap).abs() <= 1e-6 * (1.0 + gap.abs()) {
         Ok(())
     } else {
         Err(format!(
-            "the certificate does not hold on rebuilt rows: residual {residual:e}, gap {gap:e} \
-             (kernel: {:e}, {:e}) for {cert:?}",
-            cert.residual, cert.gap
+            "the certificate does not hold on rebuilt rows: residual {residual:e}, gap {gap:e}, \
+             reach {reach:e} m (kernel: {:e}, {:e}, {:e}) for {cert:?}",
+            cert.residual, cert.gap, cert.reach
         ))
     }
 }

@@ -379,6 +379,20 @@ pub enum ProblemError {
     /// [`Cost::RobustMargin`] with angular momentum: its margin LP is
     /// written for the three unknowns of `y`.
     MarginNeedsThreeUnknowns,
+    /// [`Cost::RobustMargin`] where no phase has contact rows (every one
+    /// is in flight or has a cone without rows): there is no contact
+    /// constraint to keep a margin from.
+    MarginWithoutContactRows,
+    /// [`Formulation::Adaptive`] with a `max_rows` below the rows its
+    /// first round assembled (every phase one piece: its control points,
+    /// then its samples): the budget could bound nothing.
+    AdaptiveBudget {
+        /// Rows the first round assembled (its control points', or its
+        /// samples').
+        needed: usize,
+        /// The budget given.
+        max_rows: usize,
+    },
 }
 
 impl core::fmt::Display for ProblemError {
@@ -452,6 +466,15 @@ impl core::fmt::Display for ProblemError {
             ProblemError::MarginNeedsThreeUnknowns => f.write_str(
                 "robust_margin is not available with angular momentum (three unknowns only)",
             ),
+            ProblemError::AdaptiveBudget { needed, max_rows } => write!(
+                f,
+                "{max_rows} rows cannot hold the first round of adaptive refinement, \
+                 which takes {needed} (one piece per phase)"
+            ),
+            ProblemError::MarginWithoutContactRows => f.write_str(
+                "robust_margin: no phase has contact rows to keep a margin from \
+                 (every phase is in flight or its cone allows every wrench)",
+            ),
         }
     }
 }
@@ -502,6 +525,23 @@ pub enum RowKind {
     Region,
 }
 
+/// How far an infeasibility proof must reach, in metres: an answer is
+/// [`Status::Infeasible`] only when its certificate excludes every free
+/// point `y` within this distance of the cost's unconstrained optimum (the
+/// reference point, for a feasibility problem), coordinate by coordinate
+/// (and every angular-momentum point within this distance times the mass
+/// at 1 m/s of its own optimum). Ten metres is far beyond where the centre
+/// of mass of a robot in contact can be: the curve passes within a third
+/// of `y`'s distance, and its legs are a metre long. A criterion in metres
+/// means the same in f32 and f64, wherever the robot stands.
+///
+/// It replaces a tolerance on the residual `|sum u_j E_j|_inf`, which
+/// refused the proofs of nearly antiparallel rows (their residual is their
+/// angle, although they meet only hundreds of metres away: f64 lost such
+/// verdicts, f32 more), and accepted proofs that reach less than a metre
+/// (a gap just below the tolerance) or, far from the origin, nothing.
+pub const CERTIFICATE_REACH: f64 = 10.0;
+
 /// Most rows a certificate combines: one more than the unknowns (six with
 /// angular momentum).
 pub const MAX_CERTIFICATE_ROWS: usize = 7;
@@ -523,6 +563,16 @@ pub struct Infeasibility<F> {
     pub residual: F,
     /// `sum u_j e_j`, recomputed (negative: no `y` exists).
     pub gap: F,
+    /// What the certificate proves, in metres: no free point within this
+    /// distance of the cost's unconstrained optimum satisfies its rows to
+    /// the tolerance (see [`CERTIFICATE_REACH`], [`crate::solver::reach`];
+    /// infinite for rows inconsistent exactly, as `0 y <= -1`). An answer
+    /// is infeasible only when this is at least [`CERTIFICATE_REACH`].
+    pub reach: F,
+    /// The centre [`Self::reach`] is measured from: the cost's
+    /// unconstrained optimum, `y` then (with angular momentum) `z`; zero
+    /// past the unknowns.
+    pub centre: [F; MAX_CERTIFICATE_ROWS - 1],
     /// Layout only: see [`Present`].
     pub(crate) present: Present,
 }
@@ -566,6 +616,26 @@ impl<F: Real> CurvePiece<F> {
     pub fn control_points(&self) -> &[[F; 3]] {
         self.points.get(..self.len).unwrap_or(&[])
     }
+
+    /// The position at time `t`, clamped to `[t_min, t_max]` (the origin
+    /// for [`Self::EMPTY`]), by the de Casteljau steps the kernel samples
+    /// its constraints with.
+    pub fn position(&self, t: F) -> [F; 3] {
+        let span = self.t_max - self.t_min;
+        let s = if crate::solver::dense::greater(span, F::ZERO) {
+            ((t - self.t_min) / span).max(F::ZERO).min(F::ONE)
+        } else {
+            F::ZERO
+        };
+        let mut points = crate::curve::ControlPoints::EMPTY;
+        for p in self.control_points() {
+            points.push(crate::curve::AffinePoint {
+                alpha: F::ZERO,
+                b: *p,
+            });
+        }
+        points.bezier_at(s).b
+    }
 }
 
 /// The answer to one problem with one set of durations. It lives in the
@@ -601,7 +671,8 @@ pub struct Solution<F> {
     /// Largest `E_j y - e_j` over the rows (normalised, so a distance).
     pub max_violation: F,
     /// The tolerance the answer meets: `max_violation <= tolerance` when
-    /// feasible; a certificate has `residual <= tolerance` and `gap < -tolerance`.
+    /// feasible; when infeasible, no free point within
+    /// [`CERTIFICATE_REACH`] satisfies the certificate's rows to it.
     pub tolerance: F,
     /// Active-set iterations.
     pub iterations: usize,

@@ -265,6 +265,16 @@ pub(super) fn solve_adaptive<
             assemble_and_solve::<F, V, ROWS, N, K>(
                 problem, durations, layout, rows, curve, solution,
             )?;
+            // Later rounds are split only within the budget (by the rows
+            // a plan can take, before any is found independent of y); the
+            // first one is what it is, and a budget it exceeds bounds
+            // nothing.
+            if report.rounds == 1 && solution.rows > budget {
+                return Err(ProblemError::AdaptiveBudget {
+                    needed: solution.rows,
+                    max_rows: budget,
+                });
+            }
             if sampled {
                 report.necessary_rows = solution.rows;
                 solution.refinement = Some(report);
@@ -275,12 +285,19 @@ pub(super) fn solve_adaptive<
                 }
             } else {
                 report.sufficient_rows = solution.rows;
-                if solution.status != Status::Infeasible {
-                    // Proved feasible at every time, or no verdict.
+                if solution.status == Status::Feasible {
+                    // Proved feasible at every time.
                     solution.refinement = Some(report);
                     return Ok(());
                 }
-                blamed = solution.certificate.map(|c| (c.len, c.origins));
+                // Infeasible at the control points (blamed on the pieces
+                // of its certificate), or no verdict there (no piece
+                // blamed: each is split): the samples may still prove
+                // infeasibility, since they are necessary conditions.
+                blamed = match solution.status {
+                    Status::Infeasible => solution.certificate.map(|c| (c.len, c.origins)),
+                    _ => None,
+                };
             }
         }
         // Feasible at the samples, not proved at every time: undecided
@@ -289,25 +306,24 @@ pub(super) fn solve_adaptive<
         if report.rounds >= max_rounds {
             return Ok(());
         }
-        let mut marked = [usize::MAX; 4];
-        if let Some((len, origins)) = blamed {
-            for (slot, o) in marked.iter_mut().zip(origins.iter().take(len)) {
-                *slot = locate(plan, o, info.degree, info.wrench_degree).unwrap_or(usize::MAX);
-            }
-        }
-        // Each piece once, the last first (so earlier indices stay valid).
-        marked.sort_unstable_by(|a, b| b.cmp(a));
+        // The pieces to split, one bit each: those of the control-point
+        // certificate, or every piece when that round gave no verdict.
+        let marked: u64 = match blamed {
+            Some((len, origins)) => origins.iter().take(len).fold(0, |bits, o| {
+                match locate(plan, o, info.degree, info.wrench_degree) {
+                    Some(k) if k < MAX_PIECES => bits | 1 << k,
+                    _ => bits,
+                }
+            }),
+            None if plan.len >= MAX_PIECES => u64::MAX,
+            None => (1 << plan.len) - 1,
+        };
         let mut counts = [0usize; MAX_PHASES];
         for (i, c) in counts.iter_mut().enumerate().take(phases) {
             *c = plan.count_in_phase(i);
         }
         let mut splits = 0;
-        let mut last = usize::MAX;
-        for &k in marked.iter().filter(|k| **k != usize::MAX) {
-            if k == last {
-                continue;
-            }
-            last = k;
+        for k in pieces_of(marked) {
             let Some(piece) = plan.pieces().get(k) else {
                 continue;
             };
@@ -323,15 +339,22 @@ pub(super) fn solve_adaptive<
         if splits == 0 || over {
             return Ok(());
         }
-        last = usize::MAX;
-        for &k in marked.iter().filter(|k| **k != usize::MAX) {
-            if k != last {
-                plan.split(k);
-                last = k;
-            }
+        for k in pieces_of(marked) {
+            plan.split(k);
         }
     }
 }
+
+/// The pieces whose bits are set, the last first (so that splitting one
+/// keeps the earlier indices valid).
+fn pieces_of(bits: u64) -> impl Iterator<Item = usize> {
+    (0..MAX_PIECES).rev().filter(move |k| bits >> k & 1 == 1)
+}
+
+const _: () = assert!(
+    MAX_PIECES <= 64,
+    "the pieces to split are the bits of a u64"
+);
 
 /// The plan index of the piece a control-point row came from.
 fn locate(plan: &Plan, o: &RowOrigin, degree: usize, wrench_degree: usize) -> Option<usize> {

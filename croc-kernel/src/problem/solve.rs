@@ -9,12 +9,13 @@ use super::refine::{solve_adaptive, Plan};
 use super::validate::validate;
 use super::{
     curve_piece, rows_needed, Cost, Formulation, Infeasibility, Present, Problem, ProblemError,
-    RowKind, RowOrigin, Solution, Status, Workspace, MAX_CERTIFICATE_ROWS,
+    RowKind, RowOrigin, Solution, Status, Workspace, CERTIFICATE_REACH, MAX_CERTIFICATE_ROWS,
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
 use crate::solver::dense::{dot, solve_square};
-use crate::solver::{scan_columns, solve_qp, DenseRows, QpSolution, RowSet, Scan, Settings};
+use crate::solver::qp::largest_magnitude;
+use crate::solver::{reach, scan_columns, solve_qp, DenseRows, QpSolution, RowSet, Scan, Settings};
 use crate::variant::Variant;
 
 /// Solves `problem` with one duration per phase. The answer is written
@@ -222,18 +223,52 @@ pub(super) fn assemble_and_solve<
     if s.status == Status::Feasible && s.max_violation > settings.tolerance {
         s.status = Status::NumericalError;
     }
+    let proof = Proof {
+        centre: qp.start,
+        widths: reach_widths(problem.mass),
+        tolerance: settings.tolerance,
+    };
     s.certificate = match (contradiction, qp.certificate) {
-        (Some(row), _) => Some(single_row_certificate(rows, row)),
-        (None, Some(cert)) => Some(infeasibility(rows, &cert)),
+        (Some(row), _) => Some(single_row_certificate(rows, row, &proof)),
+        (None, Some(cert)) => Some(infeasibility(rows, &cert, &proof)),
         (None, None) => None,
     };
-    // An infeasibility claim stands only with a certificate that checks.
+    // An infeasibility claim stands only with a certificate that reaches
+    // far enough.
     if let Some(cert) = &s.certificate {
-        if !(cert.residual <= settings.tolerance && cert.gap < -settings.tolerance) {
+        let proved = cert.reach >= F::from_f64(CERTIFICATE_REACH);
+        if !proved {
             s.status = Status::NumericalError;
         }
     }
     Ok(())
+}
+
+/// Where a certificate's [`Infeasibility::reach`] is measured from, and
+/// how: the QP's start (the cost's unconstrained optimum), a box as wide
+/// in each unknown as [`reach_widths`] says, at the solve's tolerance.
+struct Proof<F, const N: usize> {
+    centre: [F; N],
+    widths: [F; N],
+    tolerance: F,
+}
+
+impl<F: Real, const N: usize> Proof<F, N> {
+    fn reach(&self, combo: &[F; N], gap: F) -> F {
+        reach(combo, gap, &self.centre, &self.widths, self.tolerance)
+    }
+
+    fn centre_padded(&self) -> [F; MAX_CERTIFICATE_ROWS - 1] {
+        core::array::from_fn(|k| self.centre.get(k).copied().unwrap_or(F::ZERO))
+    }
+}
+
+/// The box of [`CERTIFICATE_REACH`]: `R` metres on the free point, and on
+/// an angular-momentum point `R` times the mass at 1 m/s (the angular
+/// momentum of the whole robot moving at walking speed `R` metres from
+/// its centre of mass: far beyond any a robot reaches).
+fn reach_widths<F: Real, const N: usize>(mass: F) -> [F; N] {
+    core::array::from_fn(|k| if k < 3 { F::ONE } else { mass })
 }
 
 /// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j < 0`
@@ -241,35 +276,40 @@ pub(super) fn assemble_and_solve<
 fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>(
     ws: &RowStore<F, ROWS, N>,
     row: usize,
+    proof: &Proof<F, N>,
 ) -> Infeasibility<F> {
-    let residual = ws
-        .row(row)
-        .map_or(F::ZERO, |r| r.iter().fold(F::ZERO, |m, v| m.max(v.abs())));
+    let combo = ws.row(row).unwrap_or([F::ZERO; N]);
+    let gap = ws.rhs().get(row).copied().unwrap_or(-F::ONE);
     Infeasibility {
         len: 1,
         rows: [row; MAX_CERTIFICATE_ROWS],
         weights: core::array::from_fn(|k| if k == 0 { F::ONE } else { F::ZERO }),
         origins: [ws.origins().get(row).copied().unwrap_or_default(); MAX_CERTIFICATE_ROWS],
-        residual,
-        gap: ws.rhs().get(row).copied().unwrap_or(-F::ONE),
+        residual: largest_magnitude(&combo),
+        gap,
+        reach: proof.reach(&combo, gap),
+        centre: proof.centre_padded(),
         present: Present::Yes,
     }
 }
 
-/// The QP's Farkas combination, with the rows' origins and its residual
-/// and gap recomputed on the assembled rows.
+/// The QP's Farkas combination, with the rows' origins and its residual,
+/// gap and reach recomputed on the assembled rows.
 fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K: usize>(
     ws: &RowStore<F, ROWS, N>,
     cert: &crate::solver::Certificate<F, K>,
+    proof: &Proof<F, N>,
 ) -> Infeasibility<F> {
     let mut out = Infeasibility {
         len: 0,
         rows: [0; MAX_CERTIFICATE_ROWS],
         weights: [F::ZERO; MAX_CERTIFICATE_ROWS],
         origins: [RowOrigin::default(); MAX_CERTIFICATE_ROWS],
-        // Until recomputed: a certificate that cannot be evaluated does not check.
+        // Until recomputed: a certificate that cannot be evaluated proves nothing.
         residual: F::ONE,
         gap: F::ZERO,
+        reach: F::ZERO,
+        centre: proof.centre_padded(),
         present: Present::Yes,
     };
     for (slot, (j, u)) in cert.terms().enumerate() {
@@ -284,9 +324,10 @@ fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K: usize>(
             out.len += 1;
         }
     }
-    if let Some((residual, gap)) = cert.evaluate(ws) {
-        out.residual = residual;
+    if let Some((combo, gap)) = cert.combination(ws) {
+        out.residual = largest_magnitude(&combo);
         out.gap = gap;
+        out.reach = proof.reach(&combo, gap);
     }
     out
 }

@@ -158,6 +158,9 @@ pub(super) fn validate<F: Real, V: Variant>(
             "cost.angular_weight",
         )?;
     }
+    if p.cost == Cost::RobustMargin && !p.phases.iter().any(has_contact_rows) {
+        return Err(ProblemError::MarginWithoutContactRows);
+    }
     if let Cost::EndTarget(t) = p.cost {
         check_range(&t, length, "cost.end_target")?;
         if !p.variant.info().free_end() {
@@ -190,6 +193,11 @@ pub(super) fn validate<F: Real, V: Variant>(
         }
         _ => Err(ProblemError::BadSampling),
     }
+}
+
+/// Whether a phase's cone has rows (the dynamic rows a margin is kept from).
+fn has_contact_rows<F>(phase: &super::Phase<'_, F>) -> bool {
+    matches!(&phase.support, Support::Contact(cone) if !cone.h_rows.is_empty())
 }
 
 /// Capturability ends at rest at a free point: its variant needs `end_vel`

@@ -15,7 +15,7 @@ pub(crate) mod dense;
 pub mod qp;
 
 pub(crate) use qp::scan_columns;
-pub use qp::{solve_qp, Certificate, DenseRows, QpSolution, RowSet, Scan};
+pub use qp::{reach, solve_qp, Certificate, DenseRows, QpSolution, RowSet, Scan};
 
 use crate::real::Real;
 

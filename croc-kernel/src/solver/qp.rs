@@ -247,9 +247,9 @@ impl<F: Real, const K: usize> Certificate<F, K> {
             .take(self.len)
     }
 
-    /// `(|sum u_j n_j|_inf, sum u_j b_j)` recomputed from the rows: a valid
-    /// certificate has the first near zero and the second clearly negative.
-    pub fn evaluate<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<(F, F)> {
+    /// `(sum u_j n_j, sum u_j b_j)` recomputed from the rows; `None` if a
+    /// weight is negative or not finite, or a row is missing.
+    pub fn combination<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<([F; N], F)> {
         let mut combo = [F::ZERO; N];
         let mut gap = F::ZERO;
         for (j, u) in self.terms() {
@@ -262,14 +262,75 @@ impl<F: Real, const K: usize> Certificate<F, K> {
             }
             gap += u * b;
         }
-        let residual = combo.iter().fold(F::ZERO, |m, c| m.max(c.abs()));
-        Some((residual, gap))
+        Some((combo, gap))
+    }
+
+    /// `(|sum u_j n_j|_inf, sum u_j b_j)` recomputed from the rows: a valid
+    /// certificate has the first near zero and the second clearly negative.
+    pub fn evaluate<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<(F, F)> {
+        let (combo, gap) = self.combination(rows)?;
+        Some((largest_magnitude(&combo), gap))
     }
 
     /// Whether it proves infeasibility: residual `<= tolerance` and
     /// `sum u_j b_j < -tolerance`.
     pub fn verify<const N: usize>(&self, rows: &impl RowSet<F, N>, tolerance: F) -> bool {
         matches!(self.evaluate(rows), Some((r, g)) if r <= tolerance && g < -tolerance)
+    }
+
+    /// How far from `centre` the certificate excludes every point (see
+    /// [`reach`]).
+    pub fn reach<const N: usize>(
+        &self,
+        rows: &impl RowSet<F, N>,
+        centre: &[F; N],
+        widths: &[F; N],
+        tolerance: F,
+    ) -> Option<F> {
+        let (combo, gap) = self.combination(rows)?;
+        Some(reach(&combo, gap, centre, widths, tolerance))
+    }
+}
+
+/// `|v|_inf`.
+pub(crate) fn largest_magnitude<F: Real, const N: usize>(v: &[F; N]) -> F {
+    v.iter().fold(F::ZERO, |m, c| m.max(c.abs()))
+}
+
+/// The reach of a Farkas combination `c = sum u_j n_j`, `g = sum u_j b_j`
+/// (`u >= 0`, summing to 1) around `centre`, in a box whose half-widths are
+/// `R widths`: the largest `R` such that no point of the box satisfies the
+/// rows to `tolerance` (infinite when `c` is exactly zero, 0 when `centre`
+/// itself is not excluded).
+///
+/// Every `x` satisfying the rows to `tolerance` has `c^T x <= g +
+/// tolerance`, while every `x` in the box has `c^T x >= c^T centre - R
+/// sum_k |c_k| widths_k`. So no point of the box satisfies the rows when
+/// `g - c^T centre + tolerance + R sum_k |c_k| widths_k < 0`. Rows that
+/// are inconsistent exactly combine to `c` at rounding level and reach
+/// billions of times a problem's size; two nearly antiparallel rows,
+/// which meet only far away, reach as far as that.
+pub fn reach<F: Real, const N: usize>(
+    combo: &[F; N],
+    gap: F,
+    centre: &[F; N],
+    widths: &[F; N],
+    tolerance: F,
+) -> F {
+    let slack = gap - dot(combo, centre) + tolerance;
+    let excludes_centre = slack < F::ZERO;
+    if !excludes_centre {
+        // (Also a NaN.)
+        return F::ZERO;
+    }
+    let size = combo
+        .iter()
+        .zip(widths)
+        .fold(F::ZERO, |s, (c, w)| s + c.abs() * *w);
+    if size == F::ZERO {
+        F::from_f64(f64::INFINITY)
+    } else {
+        -slack / size
     }
 }
 
@@ -280,6 +341,10 @@ pub struct QpSolution<F, const N: usize, const K: usize> {
     pub status: Status,
     /// The minimiser (or last iterate).
     pub x: [F; N],
+    /// The unconstrained minimiser `-G^-1 a`, where the dual method
+    /// starts (zeros if `G` could not be factored): the centre of an
+    /// infeasibility certificate's [`Certificate::reach`].
+    pub start: [F; N],
     /// `1/2 x^T G x + a^T x` at `x`.
     pub objective: F,
     /// Active-set steps taken.
@@ -354,6 +419,7 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
     let mut out = QpSolution {
         status: Status::NumericalError,
         x: [F::ZERO; N],
+        start: [F::ZERO; N],
         objective: F::ZERO,
         iterations: 0,
         max_violation: F::ZERO,
@@ -407,6 +473,7 @@ fn run<F: Real, const N: usize, const K: usize>(
         }
     }
     let mut x = mat_vec(&g_inv, linear).map(|v| -v);
+    out.start = x;
     let mut active = Active::<F, N> {
         len: 0,
         rows: [0; N],
@@ -504,7 +571,17 @@ fn run<F: Real, const N: usize, const K: usize>(
                 }
             }
             let violation = dot(&n_p, &x) - b_p;
-            let full = if primal_zero {
+            // Numerically dependent on the active rows, but not in exact
+            // arithmetic (a nearly antiparallel row): if the combination
+            // does not cancel to the tolerance, it proves little, and the
+            // step (long, along a direction known to a few digits) may
+            // still lead to the rows that prove it.
+            let stepping = primal_zero
+                && q < N
+                && partial.is_none()
+                && greater(descent, F::ZERO)
+                && !cancels(&active, &r, &n_p, tol);
+            let full = if primal_zero && !stepping {
                 None
             } else {
                 Some(violation / descent)
@@ -552,6 +629,25 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
         }
     }
+}
+
+/// Whether `n_p - sum r_i n_i` over the active rows, divided by the
+/// certificate's total weight `1 + sum -r_i`, is within `tolerance`.
+fn cancels<F: Real, const N: usize>(
+    active: &Active<F, N>,
+    r: &[F; N],
+    n_p: &[F; N],
+    tolerance: F,
+) -> bool {
+    let mut combo = *n_p;
+    let mut total = F::ONE;
+    for ((n, ri), _) in active.normals.iter().zip(r).zip(0..active.len) {
+        for (c, v) in combo.iter_mut().zip(n) {
+            *c -= *ri * *v;
+        }
+        total += (-*ri).max(F::ZERO);
+    }
+    !greater(largest_magnitude(&combo), tolerance * total)
 }
 
 /// Weights `(-r, 1)` on the active rows and `p`, normalised to sum 1.

@@ -165,7 +165,7 @@ fn batch_cases(want: &dyn Fn(&str) -> bool) -> Vec<Case> {
         out.push(Case {
             name,
             run: Box::new(move || {
-                let rows = croc_cli::batch::solve_all(&files, n, &|_| {});
+                let rows = croc_cli::batch::solve_all(&files, n, false, &|_| {});
                 rows.iter().filter(|r| r.status.is_ok()).count() as u64
             }),
         });
