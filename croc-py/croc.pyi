@@ -129,9 +129,9 @@ def solve(scenario: Scenario) -> Solution:
     """Solves one scenario: its cones, its duration search, the kernel."""
 
 def solve_all(scenarios: Sequence[Scenario], threads: int | None = None) -> list[Solution]:
-    """Solves many on `threads` workers (every core by default), without
-    the GIL; answers in order. Raises `ScenarioError` naming
-    `scenarios[i]` for one that cannot be solved."""
+    """Solves many on `threads` workers (every core by default; 1 to 1024,
+    else `ValueError`), without the GIL; answers in order. Raises
+    `ScenarioError` naming `scenarios[i]` for one that cannot be solved."""
 
 def cone(
     contacts: Sequence[dict[str, Any]],

@@ -84,10 +84,20 @@ fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
 fn solve_all(
     py: Python<'_>,
     scenarios: Vec<PyRef<'_, Scenario>>,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<Vec<Solution>> {
     let inner: Vec<_> = scenarios.iter().map(|s| s.inner().clone()).collect();
-    let threads = threads.unwrap_or_else(batch::cores).max(1);
+    let threads = match threads {
+        None => batch::cores(),
+        Some(n) => usize::try_from(n)
+            .ok()
+            .filter(|n| (1..=1024).contains(n))
+            .ok_or_else(|| {
+                pyo3::exceptions::PyValueError::new_err(format!(
+                    "threads: from 1 to 1024, found {n}"
+                ))
+            })?,
+    };
     let outcomes = py.detach(|| batch::on_workers(&inner, threads, |runner, s| runner.run(s)));
     let mut out = Vec::with_capacity(inner.len());
     for (i, (s, outcome)) in inner.iter().zip(outcomes).enumerate() {
@@ -143,7 +153,13 @@ type ConeArrays<'py> = (
     Bound<'py, PyArray2<f64>>,
 );
 
-/// The module.
+/// CROC: is there a dynamically feasible centre-of-mass motion between
+/// two contact states of a legged robot? `Scenario` reads a problem (a
+/// TOML or JSON file or text, a dict, keywords), exactly as the `croc`
+/// command does; `solve` answers it with a `Solution` (status, Bezier
+/// curve as numpy arrays, cost, margin, certificate); `solve_all` answers
+/// many on every core without the GIL; `cone` gives a stance's contact
+/// wrench cone. Bad input raises `ScenarioError`, naming the field.
 #[pymodule]
 fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;

@@ -46,7 +46,7 @@ pub(crate) fn to_json(value: &Bound<'_, PyAny>) -> PyResult<String> {
     let kwargs = PyDict::new(py);
     kwargs.set_item("default", wrap_pyfunction!(tolist, py)?)?;
     let text = json.call_method("dumps", (value,), Some(&kwargs))?;
-    Ok(text.cast::<PyString>()?.to_str()?.to_string())
+    Ok(text.cast::<PyString>()?.to_cow()?.into_owned())
 }
 
 /// `json.dumps`' fallback: `o.tolist()` where it exists.

@@ -6,7 +6,11 @@ import os
 import pathlib
 import subprocess
 import sys
-import tomllib
+
+try:  # Python 3.11+
+    import tomllib
+except ModuleNotFoundError:  # 3.9 and 3.10: the same parser, as a package
+    import tomli as tomllib
 
 import numpy as np
 import pytest
@@ -198,6 +202,14 @@ def test_a_batch_of_a_thousand_answers_as_one_by_one_on_any_number_of_threads():
     assert [a.to_json() for a in one_thread] == [a.to_json() for a in answers]
     for i in range(0, 1000, 97):
         assert croc.solve(scenarios[i]).to_json() == answers[i].to_json()
+    # A thread count that is none says so (0 once meant 1, -1 overflowed).
+    for bad in (0, -1, 10**6):
+        with pytest.raises(ValueError, match="threads: from 1 to 1024"):
+            croc.solve_all(scenarios[:2], threads=bad)
+
+
+def test_help_says_what_the_module_is():
+    assert croc.__doc__.startswith("CROC: is there a dynamically feasible")
 
 
 def test_a_batch_names_the_scenario_that_cannot_be_solved():
