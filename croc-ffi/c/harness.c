@@ -319,7 +319,8 @@ static const entry entries[] = {
     {"cone by steps (points, generators, facets), two feet, f64", steps_two_f64, 38, 16384},
     {"qp, box, f32", qp_f32, 0, 2048},
     {"qp, box, f64", qp_f64, 0, 2048},
-    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 4096},
+    /* 4096 until the certificates carried their reach and centre (4080 -> 4108). */
+    {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 4608},
     {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f64", solve_static_f64, 0, 8192},
     {"solve, 0-step, VariantId, f32", solve_dynamic_f32, 0, 7168},
     {"solve, 0-step, VariantId, f64", solve_dynamic_f64, 0, 12288},

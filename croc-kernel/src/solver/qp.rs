@@ -632,7 +632,9 @@ fn run<F: Real, const N: usize, const K: usize>(
 }
 
 /// Whether `n_p - sum r_i n_i` over the active rows, divided by the
-/// certificate's total weight `1 + sum -r_i`, is within `tolerance`.
+/// certificate's total weight `1 + sum -r_i`, is within `tolerance`. (Out
+/// of line: rarely called, it would only add to the solve's frame.)
+#[inline(never)]
 fn cancels<F: Real, const N: usize>(
     active: &Active<F, N>,
     r: &[F; N],
