@@ -3,7 +3,7 @@ between two contact states? Scenarios follow the `croc` command's schema
 (see the repository's README); every answer carries its certificate."""
 
 from os import PathLike
-from typing import Any, Sequence, overload
+from typing import Any, Iterable, Sequence, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -128,7 +128,7 @@ class Solution:
 def solve(scenario: Scenario) -> Solution:
     """Solves one scenario: its cones, its duration search, the kernel."""
 
-def solve_all(scenarios: Sequence[Scenario], threads: int | None = None) -> list[Solution]:
+def solve_all(scenarios: Iterable[Scenario], threads: int | None = None) -> list[Solution]:
     """Solves many on `threads` workers (every core by default; 1 to 1024,
     else `ValueError`), without the GIL; answers in order. Raises
     `ScenarioError` naming `scenarios[i]` for one that cannot be solved."""

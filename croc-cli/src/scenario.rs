@@ -425,6 +425,24 @@ pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, Scenario
     validate(raw)
 }
 
+/// Validates a scenario given as a JSON value (what a host language builds
+/// from its own dicts and arrays, without writing text first); errors name
+/// the field, or `file` for the top level.
+pub fn from_value(value: serde_json::Value, file: &str) -> Result<Scenario, ScenarioError> {
+    if !value.is_object() {
+        return Err(ScenarioError::new(
+            file,
+            format!(
+                "the top level must be an object {{ \"schema\": 1, ... }}, found {}",
+                json_kind(&value)
+            ),
+        ));
+    }
+    let raw: raw::Scenario = serde_path_to_error::deserialize(value)
+        .map_err(|e| path_error(file, e.path().to_string(), e.inner().to_string()))?;
+    validate(raw)
+}
+
 fn json_kind(v: &serde_json::Value) -> &'static str {
     match v {
         serde_json::Value::Null => "null",
@@ -438,11 +456,21 @@ fn json_kind(v: &serde_json::Value) -> &'static str {
 
 /// The field path when there is one (`problem.kind`), with where it is
 /// (`file:line:column`) otherwise.
+///
+/// A missing field is named itself (`problem.durations`, or `schema` at the
+/// top level), not the table or place it is missing from.
 fn path_error(at: &str, path: String, message: String) -> ScenarioError {
-    let field = if path.is_empty() || path == "." || path == "?" {
-        at.to_string()
-    } else {
-        path
+    let root = path.is_empty() || path == "." || path == "?";
+    let missing = message
+        .trim()
+        .strip_prefix("missing field `")
+        .and_then(|m| m.split_once('`'))
+        .map(|(name, _)| name);
+    let field = match (missing, root) {
+        (Some(name), true) => name.to_string(),
+        (Some(name), false) => format!("{path}.{name}"),
+        (None, true) => at.to_string(),
+        (None, false) => path,
     };
     ScenarioError::new(field, message.trim().to_string())
 }

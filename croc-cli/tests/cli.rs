@@ -1228,3 +1228,27 @@ fn a_com_far_below_the_contacts_is_a_warning() {
     let (_, standing) = solve_json(&scenarios().join("zero_step_capturable.toml"));
     assert_eq!(standing["warnings"], serde_json::json!([]));
 }
+
+/// A missing table or field is named itself, not the place it is missing
+/// from (a JSON scenario without `schema` was `file:1:340`).
+#[test]
+fn a_missing_field_is_named() {
+    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let start = text.find("durations = ").unwrap();
+    let end = start + text[start..].find('\n').unwrap();
+    refused(
+        &format!("{}{}", &text[..start], &text[end..]),
+        "croc: problem.durations: missing field `durations`",
+    );
+    let mut table: Value = toml::from_str(&text).unwrap();
+    table.as_object_mut().unwrap().remove("schema");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("no_schema.json");
+    std::fs::write(&path, table.to_string()).unwrap();
+    let out = croc().arg("solve").arg(&path).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8(out.stderr).unwrap(),
+        "croc: schema: missing field `schema`\n"
+    );
+}

@@ -83,10 +83,23 @@ fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
 #[pyo3(signature = (scenarios, threads = None))]
 fn solve_all(
     py: Python<'_>,
-    scenarios: Vec<PyRef<'_, Scenario>>,
+    scenarios: &Bound<'_, PyAny>,
     threads: Option<i64>,
 ) -> PyResult<Vec<Solution>> {
-    let inner: Vec<_> = scenarios.iter().map(|s| s.inner().clone()).collect();
+    // Any iterable of scenarios (a list, a generator, ...).
+    let mut inner = Vec::new();
+    for (i, item) in scenarios.try_iter()?.enumerate() {
+        let item = item?;
+        let s = item.cast::<Scenario>().map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "scenarios[{i}]: a {} is not a croc.Scenario",
+                item.get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string())
+            ))
+        })?;
+        inner.push(s.get().inner().clone());
+    }
     let threads = match threads {
         None => batch::cores(),
         Some(n) => usize::try_from(n)

@@ -11,6 +11,7 @@ use croc_cli::scenario::{self, ScenarioError as BadScenario, SupportSpec};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
+use serde_json::Value;
 
 use crate::scenario_error;
 
@@ -37,27 +38,110 @@ impl Scenario {
     }
 }
 
-/// `value` as JSON text by Python's `json` module; numpy arrays and
-/// scalars (anything with `tolist`) become lists and numbers. A value JSON
-/// cannot hold raises `TypeError`.
-pub(crate) fn to_json(value: &Bound<'_, PyAny>) -> PyResult<String> {
-    let py = value.py();
-    let json = py.import("json")?;
-    let kwargs = PyDict::new(py);
-    kwargs.set_item("default", wrap_pyfunction!(tolist, py)?)?;
-    let text = json.call_method("dumps", (value,), Some(&kwargs))?;
-    Ok(text.cast::<PyString>()?.to_cow()?.into_owned())
+/// Why a Python value is not a scenario value.
+pub(crate) enum NotAValue {
+    /// A number that is NaN or infinite, at the field named.
+    NonFinite(String),
+    /// A value of no scenario type (a Python error, raised as it is).
+    Other(PyErr),
 }
 
-/// `json.dumps`' fallback: `o.tolist()` where it exists.
-#[pyfunction]
-fn tolist<'py>(o: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    match o.getattr("tolist") {
-        Ok(method) => method.call0(),
-        Err(_) => Err(PyTypeError::new_err(format!(
-            "a {} is not a scenario value (numbers, strings, lists, dicts, numpy arrays)",
-            o.get_type().name()?
-        ))),
+impl NotAValue {
+    pub(crate) fn into_py_err(self, py: Python<'_>) -> PyErr {
+        match self {
+            NotAValue::NonFinite(field) => scenario_error(
+                py,
+                &BadScenario::new(field, "not a finite number (NaN or infinite)"),
+            ),
+            NotAValue::Other(e) => e,
+        }
+    }
+}
+
+impl From<PyErr> for NotAValue {
+    fn from(e: PyErr) -> Self {
+        NotAValue::Other(e)
+    }
+}
+
+/// `value` as the JSON value the command's parser reads, built directly
+/// (no text in between, so that a NaN or an infinity is named by its
+/// field, `field`, instead of failing at an offset into text nobody
+/// wrote). Dicts, lists, tuples, other iterables, numbers, strings,
+/// booleans and None; numpy arrays and scalars (anything with `tolist`)
+/// as their lists and numbers. Anything else is a `TypeError`.
+pub(crate) fn to_value(value: &Bound<'_, PyAny>, field: &str) -> Result<Value, NotAValue> {
+    use pyo3::types::{PyBool, PyFloat, PyInt};
+    let at = |key: &dyn std::fmt::Display, index: bool| match (field.is_empty(), index) {
+        (_, true) => format!("{field}[{key}]"),
+        (true, false) => key.to_string(),
+        (false, false) => format!("{field}.{key}"),
+    };
+    if value.is_none() {
+        return Ok(Value::Null);
+    }
+    // (A bool is an int in Python: asked first.)
+    if let Ok(b) = value.cast::<PyBool>() {
+        return Ok(Value::Bool(b.is_true()));
+    }
+    if value.cast::<PyInt>().is_ok() {
+        return match (value.extract::<i64>(), value.extract::<u64>()) {
+            (Ok(i), _) => Ok(Value::from(i)),
+            (_, Ok(u)) => Ok(Value::from(u)),
+            _ => Ok(Value::from(value.extract::<f64>()?)),
+        };
+    }
+    if let Ok(f) = value.cast::<PyFloat>() {
+        let v = f.value();
+        return serde_json::Number::from_f64(v)
+            .map(Value::Number)
+            .ok_or_else(|| NotAValue::NonFinite(field_or_top(field)));
+    }
+    if let Ok(s) = value.cast::<PyString>() {
+        return Ok(Value::String(s.to_cow()?.into_owned()));
+    }
+    if let Ok(d) = value.cast::<PyDict>() {
+        let mut map = serde_json::Map::new();
+        for (k, v) in d.iter() {
+            let key = k.cast::<PyString>().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "{}: keys are strings, found a {}",
+                    field_or_top(field),
+                    k.get_type()
+                        .name()
+                        .map_or_else(|_| "?".into(), |n| n.to_string())
+                ))
+            })?;
+            let key = key.to_cow()?.into_owned();
+            let item = to_value(&v, &at(&key, false))?;
+            map.insert(key, item);
+        }
+        return Ok(Value::Object(map));
+    }
+    // numpy arrays and scalars: their Python lists and numbers.
+    if let Ok(tolist) = value.getattr("tolist") {
+        return to_value(&tolist.call0()?, field);
+    }
+    if let Ok(items) = value.try_iter() {
+        let mut out = Vec::new();
+        for (i, item) in items.enumerate() {
+            out.push(to_value(&item?, &at(&i, true))?);
+        }
+        return Ok(Value::Array(out));
+    }
+    Err(NotAValue::Other(PyTypeError::new_err(format!(
+        "{}: a {} is not a scenario value (numbers, strings, lists, dicts, numpy arrays)",
+        field_or_top(field),
+        value.get_type().name()?
+    ))))
+}
+
+/// The field, or "the scenario" for the top level.
+fn field_or_top(field: &str) -> String {
+    if field.is_empty() {
+        "the scenario".to_string()
+    } else {
+        field.to_string()
     }
 }
 
@@ -107,8 +191,14 @@ impl Scenario {
     /// (numpy arrays allowed wherever a list of numbers is).
     #[staticmethod]
     fn from_dict(py: Python<'_>, scenario: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let text = to_json(scenario.as_any())?;
-        Self::parse(py, &text, true, "<dict>")
+        let value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
+        let source = "<dict>";
+        scenario::from_value(value, source)
+            .map(|inner| Scenario {
+                inner,
+                source: source.to_string(),
+            })
+            .map_err(|e| scenario_error(py, &e))
     }
 
     /// The question: `"transition"`, `"zero_step"` or `"one_step"`.
@@ -167,14 +257,15 @@ pub(crate) struct StanceCone {
 /// The cone of a contact list, through a one-phase scenario holding it
 /// (the command's own validation; its errors name `contacts[...]`).
 pub(crate) fn cone(py: Python<'_>, contacts: &Bound<'_, PyAny>) -> PyResult<StanceCone> {
-    let contacts = to_json(contacts)?;
-    let text = format!(
-        r#"{{"schema": {}, "robot": {{"mass": 1.0}},
-            "problem": {{"kind": "zero_step", "constraints": ["init_pos", "init_vel"], "durations": [[1.0]]}},
-            "init": {{"c": [0.0, 0.0, 1.0], "dc": [0.0, 0.0, 0.0]}},
-            "phase": [{{"contacts": {contacts}}}]}}"#,
-        scenario::SCHEMA
-    );
+    // Named as the caller gave them: `contacts[...]`.
+    let contacts = to_value(contacts, "contacts").map_err(|e| e.into_py_err(py))?;
+    let value = serde_json::json!({
+        "schema": scenario::SCHEMA,
+        "robot": { "mass": 1.0 },
+        "problem": { "kind": "zero_step", "constraints": ["init_pos", "init_vel"], "durations": [[1.0]] },
+        "init": { "c": [0.0, 0.0, 1.0], "dc": [0.0, 0.0, 0.0] },
+        "phase": [{ "contacts": contacts }],
+    });
     let unwrap = |e: BadScenario| BadScenario {
         field: e
             .field
@@ -183,7 +274,7 @@ pub(crate) fn cone(py: Python<'_>, contacts: &Bound<'_, PyAny>) -> PyResult<Stan
         message: e.message,
     };
     let s =
-        scenario::parse(&text, true, "<contacts>").map_err(|e| scenario_error(py, &unwrap(e)))?;
+        scenario::from_value(value, "<contacts>").map_err(|e| scenario_error(py, &unwrap(e)))?;
     let Some(phase) = s.phases.first() else {
         return Err(scenario_error(
             py,

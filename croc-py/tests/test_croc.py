@@ -30,7 +30,9 @@ def croc_bin():
     subprocess.run(
         ["cargo", "build", "--release", "-q", "-p", "croc-cli"], cwd=ROOT, check=True
     )
-    return str(ROOT / "target" / "release" / "croc")
+    # Where cargo put it: $CARGO_TARGET_DIR when set.
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    return str(target / "release" / "croc")
 
 
 def cli(croc_bin, *args):
@@ -133,6 +135,37 @@ def test_a_bad_field_raises_scenario_error_naming_it_as_the_command_does(
     assert str(from_dict.value) == str(from_file.value)
 
 
+def test_nan_inf_and_missing_tables_are_named_by_their_field():
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
+    nan = json.loads(json.dumps(table))
+    nan["phase"][1]["contacts"][0]["mu"] = float("nan")
+    with pytest.raises(croc.ScenarioError) as e:
+        croc.Scenario.from_dict(nan)
+    assert e.value.field == "phase[1].contacts[0].mu"
+    assert "not a finite number" in str(e.value)
+    inf = json.loads(json.dumps(table))
+    inf["init"]["c"] = np.array([0.0, np.inf, 0.8])
+    with pytest.raises(croc.ScenarioError) as e:
+        croc.Scenario.from_dict(inf)
+    assert e.value.field == "init.c[1]"
+    for missing, field in [("schema", "schema"), ("robot", "robot")]:
+        table_without = {k: v for k, v in table.items() if k != missing}
+        with pytest.raises(croc.ScenarioError) as e:
+            croc.Scenario.from_dict(table_without)
+        assert e.value.field == field, str(e.value)
+    with pytest.raises(croc.ScenarioError) as e:
+        croc.cone([{"points": [[0.0, 0.0, float("nan")]], "normal": [0, 0, 1], "mu": 0.5}])
+    assert e.value.field == "contacts[0].points[0][2]"
+
+
+def test_a_batch_takes_any_iterable_of_scenarios():
+    scenarios = [capture(v) for v in (0.1, 0.2, 0.3)]
+    answers = croc.solve_all(s for s in scenarios)
+    assert [a.to_json() for a in answers] == [croc.solve(s).to_json() for s in scenarios]
+    with pytest.raises(TypeError, match=r"scenarios\[1\]: a int is not a croc.Scenario"):
+        croc.solve_all([scenarios[0], 3])
+
+
 def test_values_json_cannot_hold_are_a_type_error():
     with pytest.raises(TypeError, match="not a scenario value"):
         croc.Scenario.from_dict({"schema": 1, "robot": {"mass": object()}})
@@ -179,9 +212,12 @@ def test_the_cone_contains_its_generators_and_has_the_fixture_facets():
     assert (np.abs(H @ G).min(axis=0) <= 1e-9).all()
     H1, _, G1 = croc.cone([foot([0.0, 0.0, 0.0])])
     assert H1.shape == (16, 6) and G1.shape == (6, 16)
+    # A zero normal, in a contact that is otherwise well formed (this test
+    # once passed on a schema error instead).
     with pytest.raises(croc.ScenarioError) as bad:
-        croc.cone([{"point": {"position": [0, 0, 0], "normal": [0, 0, 0]}, "mu": 0.5}])
-    assert bad.value.field.startswith("contacts[0]")
+        croc.cone([{"point": [0, 0, 0], "normal": [0, 0, 0], "mu": 0.5}])
+    assert bad.value.field == "contacts[0].normal"
+    assert str(bad.value) == "contacts[0].normal: zero vector"
 
 
 def capture(speed):
@@ -237,7 +273,7 @@ def test_the_readme_python_example_runs():
         assert "robot.mass | robot.mass: must be positive" in run.stdout
 
 
-def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_them(croc_bin):
+def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_them(croc_bin, tmp_path):
     path = ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml"
     table = tomllib.loads(path.read_text())
     table["problem"]["constraints"] = ["init_pos", "init_vel", "init_acc", "init_jerk"]
@@ -262,7 +298,7 @@ def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_
     }
     # The same answer as the command's.
     table["init"]["dddc"] = [-0.5, 0.2, 0.0]
-    scenario = ROOT / "target" / "jerk_adaptive.json"
+    scenario = tmp_path / "jerk_adaptive.json"
     scenario.write_text(json.dumps(table))
     out = cli(croc_bin, "solve", str(scenario), "--json")
     assert json.loads(out.stdout) == json.loads(s.to_json())
