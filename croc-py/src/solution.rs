@@ -298,11 +298,16 @@ impl Solution {
     }
 
     fn __repr__(&self) -> String {
+        // `{:?}` of an f64 is the shortest that reads back, as Python's
+        // repr; `{:e}` wrote 1.8921717378944471e0.
+        let python_float = |v: f64| format!("{v:?}");
         match (self.cost(), self.feasible()) {
             (Some(cost), true) => format!(
-                "Solution({}, durations {:?}, cost {cost:e})",
+                // Python's own float repr: the shortest that reads back.
+                "Solution({}, durations {:?}, cost {})",
                 self.status(),
-                floats(self.field("durations"))
+                floats(self.field("durations")),
+                python_float(cost)
             ),
             _ => format!(
                 "Solution({}, durations {:?})",

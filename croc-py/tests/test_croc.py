@@ -316,3 +316,8 @@ def test_the_angular_momentum_comes_back_as_an_array(croc_bin):
     # Without angular momentum there is none.
     other = croc.solve(croc.Scenario.load(ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml"))
     assert other.angular_momentum is None
+
+
+def test_the_repr_reads_as_python_writes_numbers():
+    answer = croc.solve(croc.Scenario())
+    assert repr(answer) == f"Solution(feasible, durations [0.3, 0.3, 0.3], cost {answer.cost!r})"
