@@ -50,7 +50,7 @@ enum Command {
         #[arg(long, value_name = "OUT.svg")]
         plot: Option<PathBuf>,
     },
-    /// Draw a scenario's answer: the CoM path over the contacts, and c, dc, ddc against time.
+    /// Draw a scenario's answer: the CoM path over each phase's contacts (top and side views), c, dc, ddc against time, a summary.
     Plot {
         /// Scenario file.
         file: PathBuf,

@@ -1,6 +1,7 @@
-//! `croc plot`: an SVG of the answer: the CoM path over the contacts (top
-//! view) with the curve's control points, and c, dc, ddc against time with
-//! the phase boundaries marked.
+//! `croc plot`: an SVG of the answer: the CoM path over each phase's
+//! contacts (coloured and labelled by phase) from above and from the side,
+//! with the curve's control points; c, dc, ddc against time with the phase
+//! boundaries marked; and what the answer says, phase by phase.
 
 use std::path::Path;
 
@@ -11,15 +12,11 @@ use crate::scenario::{ContactSpec, Scenario, SupportSpec};
 
 use crate::verify::{casteljau as bezier, derivative};
 
-/// The outline of a contact in the x-y plane: rectangle corners or points.
-fn outline(c: &ContactSpec) -> Vec<(f64, f64)> {
+/// The corners or points of a contact, in space (the views project them).
+fn outline(c: &ContactSpec) -> Vec<[f64; 3]> {
     let contacts = [crate::run::kernel_contact(c)];
     match croc_kernel::cone::contact_points(&contacts) {
-        Ok(points) => points
-            .as_slice()
-            .iter()
-            .map(|(p, _, _)| (p[0], p[1]))
-            .collect(),
+        Ok(points) => points.as_slice().iter().map(|(p, _, _)| *p).collect(),
         Err(_) => Vec::new(),
     }
 }
@@ -65,7 +62,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     let (c, dc, ddc) = (sample(&points), sample(&dp), sample(&ddp));
     let boundaries: Vec<f64> = sol.pieces().map(|p| p.t_max).collect();
 
-    let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
+    let root = SVGBackend::new(path, (1200, 1300)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let title = format!(
         "{} - {}{} - durations {:?} s",
@@ -75,20 +72,12 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         o.durations
     );
     let root = root.titled(&title, ("sans-serif", 22)).map_err(err)?;
-    let panels = root.split_evenly((2, 2));
+    let panels = root.split_evenly((3, 2));
 
-    // Top view: contacts of every phase, the CoM path and control points.
-    let mut xs: Vec<f64> = c
-        .iter()
-        .map(|p| p[0])
-        .chain(points.iter().map(|p| p[0]))
-        .collect();
-    let mut ys: Vec<f64> = c
-        .iter()
-        .map(|p| p[1])
-        .chain(points.iter().map(|p| p[1]))
-        .collect();
-    let outlines: Vec<(usize, Vec<(f64, f64)>)> = s
+    // Every phase's contacts, the CoM path and the control points, from
+    // above (x, y) and from the side (x, z): the contacts of phase i in
+    // colour i, labelled once.
+    let outlines: Vec<(usize, Vec<[f64; 3]>)> = s
         .phases
         .iter()
         .enumerate()
@@ -97,10 +86,6 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
             SupportSpec::Rows { .. } | SupportSpec::Flight => Vec::new(),
         })
         .collect();
-    for (_, o) in &outlines {
-        xs.extend(o.iter().map(|p| p.0));
-        ys.extend(o.iter().map(|p| p.1));
-    }
     let range = |v: &[f64]| {
         if v.is_empty() {
             return -1.0..1.0;
@@ -111,53 +96,93 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         let pad = ((hi - lo) * 0.1).max(0.05);
         (lo - pad)..(hi + pad)
     };
-    let mut top = ChartBuilder::on(&panels[0])
-        .caption("top view: CoM path over the contacts", ("sans-serif", 16))
-        .margin(10)
-        .x_label_area_size(30)
-        .y_label_area_size(45)
-        .build_cartesian_2d(range(&xs), range(&ys))
-        .map_err(err)?;
-    top.configure_mesh()
-        .x_desc("x (m)")
-        .y_desc("y (m)")
-        .draw()
-        .map_err(err)?;
-    for (phase, o) in &outlines {
-        let color = Palette99::pick(*phase).mix(0.8);
-        let mut closed = o.clone();
-        if o.len() > 2 {
-            closed.push(o[0]);
-        }
-        top.draw_series(LineSeries::new(closed, color.stroke_width(2)))
+    let views = [
+        ("top view: CoM path over the contacts", 0, 1),
+        ("side view: CoM height over the contacts", 0, 2),
+    ];
+    for (panel, (caption, a, b)) in panels.iter().zip(views) {
+        let along = |k: usize| -> Vec<f64> {
+            c.iter()
+                .map(|p| p[k])
+                .chain(points.iter().map(|p| p[k]))
+                .chain(
+                    outlines
+                        .iter()
+                        .flat_map(|(_, o)| o.iter().map(move |p| p[k])),
+                )
+                .collect()
+        };
+        let mut view = ChartBuilder::on(panel)
+            .caption(caption, ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(45)
+            .build_cartesian_2d(range(&along(a)), range(&along(b)))
             .map_err(err)?;
-        top.draw_series(o.iter().map(|p| Circle::new(*p, 3, color.filled())))
+        view.configure_mesh()
+            .x_desc(format!("{} (m)", AXES[a]))
+            .y_desc(format!("{} (m)", AXES[b]))
+            .draw()
+            .map_err(err)?;
+        let mut labelled = Vec::new();
+        for (k, (phase, o)) in outlines.iter().enumerate() {
+            let color = Palette99::pick(*phase).mix(0.8);
+            // A contact held over several phases is drawn once per phase,
+            // each later phase's outline a little inside the one before,
+            // so that none hides another (a contact of one phase keeps
+            // its true size).
+            let earlier = outlines[..k].iter().filter(|(_, e)| e == o).count();
+            let flat: Vec<(f64, f64)> = o.iter().map(|p| (p[a], p[b])).collect();
+            let n = flat.len().max(1) as f64;
+            let (ca, cb) = flat
+                .iter()
+                .fold((0.0, 0.0), |(x, y), p| (x + p.0 / n, y + p.1 / n));
+            let shrink = 1.0 - 0.06 * earlier.min(8) as f64;
+            let flat: Vec<(f64, f64)> = flat
+                .iter()
+                .map(|p| (ca + (p.0 - ca) * shrink, cb + (p.1 - cb) * shrink))
+                .collect();
+            let mut closed = flat.clone();
+            if flat.len() > 2 {
+                closed.push(flat[0]);
+            }
+            let series = view
+                .draw_series(LineSeries::new(closed, color.stroke_width(2)))
+                .map_err(err)?;
+            if !labelled.contains(phase) {
+                labelled.push(*phase);
+                series
+                    .label(format!("phase {phase} contacts"))
+                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], color));
+            }
+            view.draw_series(flat.iter().map(|p| Circle::new(*p, 3, color.filled())))
+                .map_err(err)?;
+        }
+        view.draw_series(LineSeries::new(
+            c.iter().map(|p| (p[a], p[b])),
+            BLACK.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label("CoM path")
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 15, y)], BLACK));
+        view.draw_series(
+            points
+                .iter()
+                .map(|p| Cross::new((p[a], p[b]), 5, RED.stroke_width(2))),
+        )
+        .map_err(err)?
+        .label("control points")
+        .legend(|(x, y)| Cross::new((x + 7, y), 4, RED));
+        view.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
             .map_err(err)?;
     }
-    top.draw_series(LineSeries::new(
-        c.iter().map(|p| (p[0], p[1])),
-        BLACK.stroke_width(2),
-    ))
-    .map_err(err)?
-    .label("CoM path")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 15, y)], BLACK));
-    top.draw_series(
-        points
-            .iter()
-            .map(|p| Cross::new((p[0], p[1]), 5, RED.stroke_width(2))),
-    )
-    .map_err(err)?
-    .label("control points")
-    .legend(|(x, y)| Cross::new((x + 7, y), 4, RED));
-    top.configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
 
     // c, dc, ddc against time.
     for (panel, (name, unit, data)) in
-        panels[1..]
+        panels[2..]
             .iter()
             .zip([("c", "m", &c), ("dc", "m/s", &dc), ("ddc", "m/s^2", &ddc)])
     {
@@ -205,6 +230,37 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
             .border_style(BLACK)
             .draw()
             .map_err(err)?;
+    }
+    // The last panel: what the answer says, phase by phase.
+    if let Some(panel) = panels.get(5) {
+        let mut lines = vec![
+            format!("status: {}", sol.status.name()),
+            format!("durations: {:?} s", o.durations),
+        ];
+        for (i, piece) in sol.pieces().enumerate() {
+            let support = match s.phases.get(i).map(|ph| &ph.support) {
+                Some(SupportSpec::Contacts(list)) => format!("{} contact(s)", list.len()),
+                Some(SupportSpec::Rows { .. }) => "given cone rows".to_string(),
+                Some(SupportSpec::Flight) | None => "flight".to_string(),
+            };
+            lines.push(format!(
+                "phase {i}: t in [{:.3}, {:.3}] s, {support}",
+                piece.t_min, piece.t_max
+            ));
+        }
+        if let Some(cost) = sol.cost {
+            lines.push(format!("cost: {cost:.6}"));
+        }
+        if let Some(m) = sol.margin {
+            let m = crate::report::display_margin(m, sol.tolerance);
+            lines.push(format!("margin: {m:.6} m"));
+        }
+        for (k, line) in lines.iter().enumerate() {
+            let y = 30 + 26 * i32::try_from(k).unwrap_or(0);
+            panel
+                .draw(&Text::new(line.as_str(), (30, y), ("sans-serif", 18)))
+                .map_err(err)?;
+        }
     }
     root.present().map_err(err)
 }

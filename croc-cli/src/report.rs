@@ -192,7 +192,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
 
 /// A margin within the solver's tolerance of zero is zero: the answer is
 /// on the boundary (never printed as `-0.000000`).
-fn display_margin(m: f64, tolerance: f64) -> f64 {
+pub fn display_margin(m: f64, tolerance: f64) -> f64 {
     if m.abs() <= tolerance {
         0.0
     } else {

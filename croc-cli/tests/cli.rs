@@ -787,9 +787,13 @@ fn plot_writes_an_svg_of_the_step() {
     assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
     for needle in [
         "top view",
+        "side view",
         "CoM path",
         "control points",
+        "phase 0 contacts",
+        "phase 2 contacts",
         "ddc against time",
+        "phase 1: t in [0.300, 0.600] s, 1 contact(s)",
         "c0_dc0_ddc0_ddc1_dc1_c1",
     ] {
         assert!(text.contains(needle), "{needle}");
