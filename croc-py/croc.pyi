@@ -3,12 +3,19 @@ between two contact states? Scenarios follow the `croc` command's schema
 (see the repository's README); every answer carries its certificate."""
 
 from os import PathLike
-from typing import Any, Iterable, Sequence, overload
+from typing import Any, Iterable, Literal, Sequence, overload
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = ["Scenario", "ScenarioError", "Solution", "Status", "cone", "solve", "solve_all"]
 __version__: str
+
+Status = Literal["feasible", "infeasible", "iteration_limit", "numerical_error", "undecided"]
+"""How a solve ended: feasible and infeasible are verdicts (a curve, a
+certificate); the other three are not (an iteration budget spent, a
+numerical breakdown, an adaptive budget spent with the candidate feasible
+at the samples only)."""
 
 class ScenarioError(ValueError):
     """A scenario (or contact list) the command would reject."""
@@ -54,8 +61,9 @@ class Solution:
     """The answer to a scenario: the values of `croc solve --json`."""
 
     @property
-    def status(self) -> str:
-        """`"feasible"`, `"infeasible"`, `"iteration_limit"` or `"numerical_error"`."""
+    def status(self) -> Status:
+        """`"feasible"`, `"infeasible"`, `"iteration_limit"`, `"numerical_error"`
+        or `"undecided"` (see `Status`)."""
     @property
     def feasible(self) -> bool: ...
     @property
@@ -111,17 +119,22 @@ class Solution:
     @property
     def max_violation(self) -> float | None: ...
     @overload
-    def curve(self, t: float) -> npt.NDArray[np.float64]: ...
+    def curve(self, t: float) -> npt.NDArray[np.float64]:
+        """`c(t)` (m): a 3-vector for one time, `(n, 3)` for a 1-D
+        array-like of times (a list, any float array). Raises `ValueError`
+        outside `[0, duration]` or when there is no curve."""
     @overload
-    def curve(self, t: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
-    def curve(self, t: Any) -> npt.NDArray[np.float64]:
-        """`c(t)` (m): a 3-vector for one time, `(n, 3)` for an array of
-        times. Raises `ValueError` outside `[0, duration]` or when there is
-        no curve."""
-    def dcurve(self, t: Any) -> npt.NDArray[np.float64]:
+    def curve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
+    @overload
+    def dcurve(self, t: float) -> npt.NDArray[np.float64]:
         """`dc/dt` (m/s), as `curve`."""
-    def ddcurve(self, t: Any) -> npt.NDArray[np.float64]:
+    @overload
+    def dcurve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
+    @overload
+    def ddcurve(self, t: float) -> npt.NDArray[np.float64]:
         """`d2c/dt2` (m/s^2), as `curve`."""
+    @overload
+    def ddcurve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     def to_json(self) -> str:
         """The answer exactly as `croc solve --json` prints it."""
 

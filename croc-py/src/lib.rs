@@ -17,6 +17,7 @@ use std::sync::Mutex;
 use croc_cli::batch;
 use croc_cli::run::Runner;
 use croc_cli::scenario::ScenarioError as BadScenario;
+use croc_kernel::problem::Status;
 use numpy::{PyArray1, PyArray2, ToPyArray};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
@@ -182,5 +183,35 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_all, m)?)?;
     m.add_function(wrap_pyfunction!(cone, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // `Solution.status`'s values, as a type (typing.Literal).
+    let names = pyo3::types::PyTuple::new(
+        m.py(),
+        [
+            Status::Feasible,
+            Status::Infeasible,
+            Status::IterationLimit,
+            Status::NumericalError,
+            Status::Undecided,
+        ]
+        .map(Status::name),
+    )?;
+    let status = m
+        .py()
+        .import("typing")?
+        .getattr("Literal")?
+        .get_item(names)?;
+    m.add("Status", status)?;
+    m.add(
+        "__all__",
+        [
+            "Scenario",
+            "ScenarioError",
+            "Solution",
+            "Status",
+            "cone",
+            "solve",
+            "solve_all",
+        ],
+    )?;
     Ok(())
 }

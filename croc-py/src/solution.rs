@@ -84,12 +84,32 @@ impl Solution {
             }
             Ok(casteljau(&points, (t / self.duration).clamp(0.0, 1.0)))
         };
-        if let Ok(one) = t.extract::<f64>() {
-            return Ok(at(one)?.to_pyarray(py).into_any());
+        // One time: a number, or a 0-d array (an array of one time is an
+        // array, whatever numpy's float() of it says).
+        let array_of_times = t
+            .cast::<numpy::PyUntypedArray>()
+            .is_ok_and(|a| numpy::PyUntypedArrayMethods::ndim(a) > 0);
+        if !array_of_times {
+            if let Ok(one) = t.extract::<f64>() {
+                return Ok(at(one)?.to_pyarray(py).into_any());
+            }
         }
-        let times: PyReadonlyArray1<'py, f64> = t
-            .extract()
-            .map_err(|_| PyValueError::new_err("t must be a float or a 1-D array of floats"))?;
+        // Any 1-D array-like of times (a list, a float32 array, ...), as
+        // numpy reads it in float64.
+        let bad = || PyValueError::new_err("t must be a time or a 1-D array-like of times");
+        let array = match t.extract::<PyReadonlyArray1<'py, f64>>() {
+            Ok(a) => a,
+            Err(_) => {
+                let kwargs = pyo3::types::PyDict::new(py);
+                kwargs.set_item("dtype", "float64")?;
+                py.import("numpy")?
+                    .call_method("asarray", (t,), Some(&kwargs))
+                    .map_err(|_| bad())?
+                    .extract::<PyReadonlyArray1<'py, f64>>()
+                    .map_err(|_| bad())?
+            }
+        };
+        let times = array;
         let rows = times
             .as_array()
             .iter()

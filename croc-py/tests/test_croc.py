@@ -321,3 +321,25 @@ def test_the_angular_momentum_comes_back_as_an_array(croc_bin):
 def test_the_repr_reads_as_python_writes_numbers():
     answer = croc.solve(croc.Scenario())
     assert repr(answer) == f"Solution(feasible, durations [0.3, 0.3, 0.3], cost {answer.cost!r})"
+
+
+def test_times_come_as_any_1d_array_like_and_status_is_a_literal():
+    import typing
+
+    answer = croc.solve(croc.Scenario())
+    expected = answer.curve(np.array([0.1, 0.2]))
+    for times in ([0.1, 0.2], (0.1, 0.2)):
+        np.testing.assert_array_equal(answer.curve(times), expected)
+    # float32 times are the float32 values, widened.
+    np.testing.assert_array_equal(
+        answer.dcurve(np.array([0.25], dtype=np.float32)), answer.dcurve([float(np.float32(0.25))])
+    )
+    with pytest.raises(ValueError, match="1-D array-like of times"):
+        answer.curve([[0.1, 0.2]])
+    assert typing.get_args(croc.Status) == (
+        "feasible", "infeasible", "iteration_limit", "numerical_error", "undecided"
+    )
+    assert answer.status in typing.get_args(croc.Status)
+    assert sorted(croc.__all__) == sorted(
+        ["Scenario", "ScenarioError", "Solution", "Status", "cone", "solve", "solve_all"]
+    )
