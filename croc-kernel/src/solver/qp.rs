@@ -277,19 +277,6 @@ impl<F: Real, const K: usize> Certificate<F, K> {
     pub fn verify<const N: usize>(&self, rows: &impl RowSet<F, N>, tolerance: F) -> bool {
         matches!(self.evaluate(rows), Some((r, g)) if r <= tolerance && g < -tolerance)
     }
-
-    /// How far from `centre` the certificate excludes every point (see
-    /// [`reach`]).
-    pub fn reach<const N: usize>(
-        &self,
-        rows: &impl RowSet<F, N>,
-        centre: &[F; N],
-        widths: &[F; N],
-        tolerance: F,
-    ) -> Option<F> {
-        let (combo, gap) = self.combination(rows)?;
-        Some(reach(&combo, gap, centre, widths, tolerance))
-    }
 }
 
 /// `|v|_inf`.
@@ -343,7 +330,7 @@ pub struct QpSolution<F, const N: usize, const K: usize> {
     pub x: [F; N],
     /// The unconstrained minimiser `-G^-1 a`, where the dual method
     /// starts (zeros if `G` could not be factored): the centre of an
-    /// infeasibility certificate's [`Certificate::reach`].
+    /// infeasibility certificate's [`reach`].
     pub start: [F; N],
     /// `1/2 x^T G x + a^T x` at `x`.
     pub objective: F,
