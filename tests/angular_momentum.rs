@@ -456,6 +456,8 @@ fn f32_gives_the_verdicts_of_f64() {
             cost: Cost::Acceleration,
             max_velocity: None,
             max_acceleration: None,
+            max_angular_momentum: None,
+            max_angular_rate: None,
             margin: F::ZERO,
             region: None,
             settings: Default::default(),
@@ -479,4 +481,203 @@ fn f32_gives_the_verdicts_of_f64() {
             "{speed} {l:?}"
         );
     }
+}
+
+/// Rows that bound `|L_k(s_i)|` and `|dL_k/dt|` at the given normalised
+/// times, written here from `L = (1-s)^2 l0 + 2 s (1-s) z + s^2 l1` and its
+/// derivative (not the kernel's closed form): six columns, zero on `y`.
+fn sampled_bounds(
+    l0: [f64; 3],
+    l1: [f64; 3],
+    total: f64,
+    momentum: f64,
+    rate: f64,
+    samples: usize,
+) -> (Vec<Vec<f64>>, Vec<f64>) {
+    let (mut rows, mut rhs) = (Vec::new(), Vec::new());
+    let mut push = |k: usize, coef: f64, constant: f64, bound: f64| {
+        for sign in [1.0, -1.0] {
+            let mut row = vec![0.0; 6];
+            row[3 + k] = sign * coef;
+            rows.push(row);
+            rhs.push(bound - sign * constant);
+        }
+    };
+    for i in 0..samples {
+        let s = i as f64 / (samples - 1) as f64;
+        for k in 0..3 {
+            let constant = (1.0 - s).powi(2) * l0[k] + s * s * l1[k];
+            push(k, 2.0 * s * (1.0 - s), constant, momentum);
+        }
+    }
+    for k in 0..3 {
+        // dL/dt = 2 (z - l0) / T at the start, 2 (l1 - z) / T at the end.
+        push(k, 2.0 / total, -2.0 * l0[k] / total, rate);
+        push(k, -2.0 / total, 2.0 * l1[k] / total, rate);
+    }
+    (rows, rhs)
+}
+
+/// `|L(t)| <= M` and `|dL/dt| <= D`, componentwise, are exact at every
+/// `t` in every formulation: between a relaxation (the bounds sampled at
+/// 401 times, clarabel) and a restriction (the same, 1e-4 tighter: the
+/// curve cannot rise past the tightened bound between samples) that
+/// clarabel solves with the kernel's contact rows. A feasible answer passes
+/// the verifier (which samples `L` and `dL/dt` 1000 times per phase) and
+/// is no worse than the restriction's optimum, no better than the
+/// relaxation's; an infeasible one leaves the restriction infeasible.
+#[test]
+fn bounds_on_the_angular_momentum_are_exact_at_every_time() {
+    let mut rng = rng(31);
+    let stance = one_foot();
+    let step = step();
+    let (stance_phases, step_phases) = (kernel_phases(&stance), kernel_phases(&step));
+    let mut ws: Box<AngularWorkspace<f64, 8192>> = Box::default();
+    let (mut feasible, mut infeasible, mut binding) = (0, 0, 0);
+    for case in 0..160 {
+        let zero_step = case % 2 == 0;
+        let (phases, test_phases) = if zero_step {
+            (&stance_phases, &stance)
+        } else {
+            (&step_phases, &step)
+        };
+        let mut p = if zero_step {
+            let mut p = croc_tests::problem(phases, ProblemKind::ZeroStep, ZERO_STEP);
+            p.start.dc = [rng.gen_range(0.0..1.0), rng.gen_range(-0.3..0.3), 0.0];
+            p
+        } else {
+            let mut p = croc_tests::problem(phases, ProblemKind::Transition, TRANSITION);
+            p.goal.c = [rng.gen_range(0.05..0.4), rng.gen_range(-0.05..0.05), 0.8];
+            p.goal.l = random_vec(&mut rng, -4.0, 4.0);
+            p
+        };
+        p.start.l = random_vec(&mut rng, -6.0, 6.0);
+        p.formulation = [Formulation::Continuous, Formulation::PointsPerPhase(8)][case / 2 % 2];
+        p.cost = Cost::Acceleration;
+        let durations: Vec<f64> = if zero_step {
+            vec![[0.6, 1.0, 1.4][case % 3]]
+        } else {
+            vec![rng.gen_range(0.3..0.7); 3]
+        };
+        let total: f64 = durations.iter().sum();
+        let what = format!("case {case} {:?}", p.formulation);
+        // The free answer: the contact rows (the bounds come after them)
+        // and the size of its L, which the bounds then cut into.
+        let free = *solve(&p, &durations, &mut ws).unwrap_or_else(|e| panic!("{what}: {e}"));
+        if free.status != Status::Feasible {
+            continue;
+        }
+        let contact_rows: Vec<Vec<f64>> = ws.rows().map(|r| r.to_vec()).collect();
+        let contact_rhs = ws.rhs().to_vec();
+        let [l0, z, l1] = free.angular.unwrap();
+        // Mostly above the ends (else infeasible at once), some below.
+        let ends = max_abs(l0.into_iter().chain(l1));
+        let largest = max_abs(l0.into_iter().chain(z).chain(l1));
+        let momentum = (ends + (largest - ends) * rng.gen_range(-0.1..1.2)).max(1e-3);
+        let rate = 2.0 / total
+            * max_abs(
+                (0..3)
+                    .map(|k| z[k] - l0[k])
+                    .chain((0..3).map(|k| l1[k] - z[k])),
+            );
+        let rate = (rate * rng.gen_range(0.6..1.6)).max(1e-3);
+        p.max_angular_momentum = Some(momentum);
+        p.max_angular_rate = Some(rate);
+        let s = *solve(&p, &durations, &mut ws).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let (hessian, linear) = objective(&p, &croc_tests::rows::boundary(&p, &durations));
+        let reference = |m: f64, d: f64, samples: usize| {
+            let (mut rows, mut rhs) = (contact_rows.clone(), contact_rhs.clone());
+            let (extra, extra_rhs) = sampled_bounds(l0, l1, total, m, d, samples);
+            rows.extend(extra);
+            rhs.extend(extra_rhs);
+            clarabel_qp(&hessian, &linear, &rows, &rhs)
+        };
+        let value = |x: &[f64]| {
+            let mut v = 0.0;
+            for i in 0..6 {
+                v += linear[i] * x[i];
+                for j in 0..6 {
+                    v += 0.5 * x[i] * hessian[i][j] * x[j];
+                }
+            }
+            v
+        };
+        let (relaxed, x_relaxed) = reference(momentum, rate, 401);
+        let (restricted, x_restricted) =
+            reference(momentum * (1.0 - 1e-4), rate * (1.0 - 1e-4), 401);
+        match s.status {
+            Status::Feasible => {
+                feasible += 1;
+                assert_verified(&p, test_phases, &durations, &s, 1000);
+                let ours = [s.y, s.angular.unwrap()[1]].concat();
+                assert!(
+                    matches!(relaxed, SolverStatus::Solved | SolverStatus::AlmostSolved),
+                    "{what}: kernel feasible, the relaxation {relaxed:?}"
+                );
+                let v = value(&ours);
+                let scale = 1e-6 * (1.0 + v.abs());
+                assert!(
+                    v >= value(&x_relaxed) - scale,
+                    "{what}: below the relaxation"
+                );
+                if matches!(restricted, SolverStatus::Solved) {
+                    assert!(
+                        v <= value(&x_restricted) + scale,
+                        "{what}: above the restriction"
+                    );
+                }
+                if max_abs((0..3).map(|k| s.angular.unwrap()[1][k] - z[k])) > 1e-6 {
+                    binding += 1;
+                }
+            }
+            Status::Infeasible => {
+                infeasible += 1;
+                assert!(
+                    !matches!(restricted, SolverStatus::Solved),
+                    "{what}: kernel infeasible, the restriction solved at {x_restricted:?}"
+                );
+                assert!(s.certificate.is_some(), "{what}");
+            }
+            other => panic!("{what}: {other:?}"),
+        }
+    }
+    eprintln!(
+        "bounded: {feasible} feasible ({binding} where a bound binds), {infeasible} infeasible"
+    );
+    assert!(
+        binding >= 20 && infeasible >= 10,
+        "{feasible} / {binding} / {infeasible}"
+    );
+}
+
+/// A start or goal momentum outside the bound is infeasible whatever the
+/// contacts, with a one-row certificate naming the bound; the bounds need
+/// a variant with angular momentum.
+#[test]
+fn a_momentum_given_outside_its_bound_is_infeasible() {
+    let stance = one_foot();
+    let phases = kernel_phases(&stance);
+    let mut ws: Box<AngularWorkspace<f64, 8192>> = Box::default();
+    let mut p = croc_tests::problem(&phases, ProblemKind::ZeroStep, ZERO_STEP);
+    p.start.l = [0.0, 3.0, 0.0];
+    p.max_angular_momentum = Some(2.5);
+    let s = *solve(&p, &[1.0], &mut ws).unwrap();
+    assert_eq!(s.status, Status::Infeasible);
+    let cert = s.certificate.unwrap();
+    assert_eq!(cert.len, 1);
+    assert_eq!(
+        cert.origins[0].kind,
+        croc_kernel::problem::RowKind::AngularMomentum
+    );
+    assert_eq!((cert.origins[0].point, cert.origins[0].row), (1, 2));
+    p.max_angular_momentum = Some(3.5);
+    assert_eq!(solve(&p, &[1.0], &mut ws).unwrap().status, Status::Feasible);
+
+    let mut three: Box<Workspace<f64, 1024>> = Box::default();
+    let mut p = croc_tests::problem(&phases, ProblemKind::ZeroStep, "c0_dc0_dc1_ddc1");
+    p.max_angular_rate = Some(1.0);
+    assert_eq!(
+        solve(&p, &[1.0], &mut three).unwrap_err(),
+        ProblemError::BoundNeedsAngularMomentum("max_angular_rate")
+    );
 }

@@ -78,6 +78,8 @@ fn status_in_f32(file: &str) -> (Status, Option<String>) {
         cost: cost32(s.cost),
         max_velocity: s.max_velocity.map(|v| v as f32),
         max_acceleration: s.max_acceleration.map(|v| v as f32),
+        max_angular_momentum: s.max_angular_momentum.map(|v| v as f32),
+        max_angular_rate: s.max_angular_rate.map(|v| v as f32),
         margin: s.margin as f32,
         region: s.region.map(|r| Region {
             min: f32s(r.min),

@@ -90,6 +90,8 @@ fn the_robust_margin_works_in_f32() {
             cost: Cost::RobustMargin,
             max_velocity: None,
             max_acceleration: None,
+            max_angular_momentum: None,
+            max_angular_rate: None,
             margin: 0.0,
             region: None,
             settings: Settings::new(),

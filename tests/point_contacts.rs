@@ -267,6 +267,8 @@ fn standing_still_above_a_point_is_feasible_in_f32_too() {
                     cost: Cost::Acceleration,
                     max_velocity: None,
                     max_acceleration: None,
+                    max_angular_momentum: None,
+                    max_angular_rate: None,
                     margin: 0.0,
                     region: None,
                     settings: Settings::new(),

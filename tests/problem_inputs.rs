@@ -151,6 +151,16 @@ fn every_bad_input_has_its_error() {
     let mut p = base(&one);
     p.cost = Cost::EndTarget([0.0; 3]);
     check(p, &[1.0], &mut ws, ProblemError::CostNeedsFreeEnd);
+    p.cost = Cost::EndVelocity([0.1, 0.0, 0.0]);
+    check(p, &[1.0], &mut ws, ProblemError::CostNeedsFreeEndVelocity);
+    p.variant = VariantId::from_name("c0_dc0_c1").unwrap();
+    p.cost = Cost::EndVelocity([f64::NAN, 0.0, 0.0]);
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::NonFinite("cost.end_velocity"),
+    );
     let mut p = base(&one);
     p.max_acceleration = Some(-1.0);
     check(
@@ -303,6 +313,8 @@ proptest! {
             cost: [Cost::None, Cost::Acceleration, Cost::Distance, Cost::EndTarget([0.0, 0.0, 1.0]), Cost::RobustMargin][cost],
             max_velocity: None,
             max_acceleration: Some(5.0),
+            max_angular_momentum: None,
+            max_angular_rate: None,
             margin,
             region: None,
             settings: Default::default(),
@@ -338,6 +350,8 @@ proptest! {
             cost: Cost::Acceleration,
             max_velocity: Some(3.0),
             max_acceleration: None,
+            max_angular_momentum: None,
+            max_angular_rate: None,
             margin: margin as f32,
             region: None,
             settings: Default::default(),

@@ -336,3 +336,67 @@ fn a_free_end_velocity_is_met_at_the_end() {
         assert!(report.boundary <= 1e-9, "{report}");
     }
 }
+
+/// The end velocity of a curve, from its last two control points (`n / T
+/// (P_n - P_{n-1})`), not from the kernel's cost.
+fn end_velocity(s: &croc_kernel::problem::Solution<f64>) -> [f64; 3] {
+    let piece = &s.curve;
+    let points = piece.control_points();
+    let n = points.len() - 1;
+    let factor = n as f64 / (piece.t_max - piece.t_min);
+    std::array::from_fn(|k| factor * (points[n][k] - points[n - 1][k]))
+}
+
+/// The reference's `TARGET_END_VELOCITY`: every variant whose end velocity
+/// is free, in every formulation. A target the plain answer already meets
+/// gives that answer back (the cost's minimiser is unique and feasible);
+/// a far one pulls the end velocity towards it, and the cost is the
+/// squared distance the curve itself shows.
+#[test]
+fn an_end_velocity_target_is_approached_where_the_end_velocity_is_free() {
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    let free_velocity = variants_without_angular_momentum().filter(|v| {
+        let c = v.info().constraints;
+        !c.contains(Constraint::EndVel) && c.contains(Constraint::InitVel)
+    });
+    let far = [0.6, -0.2, 0.1];
+    let squared = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>();
+    let (mut met, mut pulled) = (0, 0);
+    for v in free_velocity {
+        for formulation in FORMULATIONS {
+            let mut p = problem(&phases, v.name(), formulation);
+            if v.info().free_end() {
+                p.goal = Default::default();
+            }
+            let what = format!("{} {formulation:?}", v.name());
+            let plain = *solve(&p, &DURATIONS, &mut ws).unwrap();
+            if plain.status != Status::Feasible {
+                continue;
+            }
+            let reached = end_velocity(&plain);
+            p.cost = Cost::EndVelocity(reached);
+            let again = *solve(&p, &DURATIONS, &mut ws).unwrap();
+            assert_eq!(again.status, Status::Feasible, "{what}");
+            assert_close(&again.y, &plain.y, 1e-7, 1.0, &what);
+            assert!(again.cost.unwrap() <= 1e-12, "{what}: {:?}", again.cost);
+            met += 1;
+
+            p.cost = Cost::EndVelocity(far);
+            let aimed = *solve(&p, &DURATIONS, &mut ws).unwrap();
+            assert_eq!(aimed.status, Status::Feasible, "{what}");
+            assert_verified(&p, &step, &DURATIONS, &aimed, 500);
+            let arrived = end_velocity(&aimed);
+            let cost = aimed.cost.unwrap();
+            assert!(
+                (cost - squared(arrived, far)).abs() <= 1e-9 * (1.0 + cost),
+                "{what}: cost {cost} against {}",
+                squared(arrived, far)
+            );
+            assert!(squared(arrived, far) < squared(reached, far), "{what}");
+            pulled += 1;
+        }
+    }
+    assert!(met >= 6 && pulled >= 6, "only {met} / {pulled} answers");
+}

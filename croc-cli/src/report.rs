@@ -79,6 +79,8 @@ fn row_kind(kind: RowKind) -> &'static str {
         RowKind::Acceleration => "acceleration",
         RowKind::Flight => "flight",
         RowKind::Region => "region",
+        RowKind::AngularMomentum => "angular_momentum",
+        RowKind::AngularRate => "angular_rate",
     }
 }
 
@@ -205,6 +207,7 @@ fn cost_unit(cost: Cost<f64>) -> &'static str {
         Cost::Acceleration => "m^2/s^3 (integral of |ddc|^2 dt)",
         Cost::Effort { .. } => "m^2/s^3 (integral of |ddc|^2 + w |dL/dt / m|^2 dt)",
         Cost::Distance | Cost::EndTarget(_) => "m^2",
+        Cost::EndVelocity(_) => "m^2/s^2",
         Cost::None | Cost::RobustMargin => "",
     }
 }

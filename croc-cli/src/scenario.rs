@@ -15,7 +15,7 @@ use croc_kernel::limits::{self, Range};
 use croc_kernel::problem::{
     Cost, Formulation, ProblemKind, Region, State, MAX_ELEVATION, MAX_SUBDIVISIONS,
 };
-use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId};
+use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId, VariantInfo};
 
 /// The schema version this command reads.
 pub const SCHEMA: u32 = 1;
@@ -141,6 +141,10 @@ pub struct Scenario {
     pub max_velocity: Option<f64>,
     /// Optional componentwise bounds.
     pub max_acceleration: Option<f64>,
+    /// Optional componentwise bound on the angular momentum, kg m^2/s.
+    pub max_angular_momentum: Option<f64>,
+    /// Optional componentwise bound on its rate, kg m^2/s^2.
+    pub max_angular_rate: Option<f64>,
     /// Start state.
     pub start: State<f64>,
     /// Goal state (transition only; the parts the constraints use).
@@ -218,6 +222,8 @@ mod raw {
         pub margin: Option<f64>,
         pub max_velocity: Option<f64>,
         pub max_acceleration: Option<f64>,
+        pub max_angular_momentum: Option<f64>,
+        pub max_angular_rate: Option<f64>,
         pub region: Option<Region>,
         pub max_iterations: Option<usize>,
         pub tolerance: Option<f64>,
@@ -248,11 +254,13 @@ mod raw {
         pub time_step: Option<f64>,
     }
 
-    /// `{ end_target = [x, y, z] }` or `{ acceleration = { angular_weight = w } }`.
+    /// `{ end_target = [x, y, z] }`, `{ end_velocity = [vx, vy, vz] }` or
+    /// `{ acceleration = { angular_weight = w } }`.
     #[derive(Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct CostTable {
         pub end_target: Option<[f64; 3]>,
+        pub end_velocity: Option<[f64; 3]>,
         pub acceleration: Option<Acceleration>,
     }
 
@@ -973,9 +981,9 @@ pub const MAX_ROUNDS: usize = 256;
 
 fn cost(
     c: Option<&raw::NameOr<raw::CostTable>>,
-    free_end: bool,
-    angular: bool,
+    variant: &VariantInfo,
 ) -> Result<Cost<f64>, ScenarioError> {
+    let (free_end, angular) = (variant.free_end(), variant.angular_momentum());
     match c {
         None => Ok(Cost::None),
         Some(raw::NameOr::Name(n)) => match n.as_str() {
@@ -985,11 +993,12 @@ fn cost(
             "margin" => Ok(Cost::RobustMargin),
             other => Err(ScenarioError::new(
                 "problem.cost",
-                format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }}, {{ acceleration = {{ angular_weight = w }} }})"),
+                format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }}, {{ end_velocity = [vx, vy, vz] }}, {{ acceleration = {{ angular_weight = w }} }})"),
             )),
         },
         Some(raw::NameOr::Table(raw::CostTable {
             end_target: Some(end_target),
+            end_velocity: None,
             acceleration: None,
         })) => {
             in_range("problem.cost.end_target", end_target, LENGTH, "m")?;
@@ -1003,6 +1012,22 @@ fn cost(
         }
         Some(raw::NameOr::Table(raw::CostTable {
             end_target: None,
+            end_velocity: Some(end_velocity),
+            acceleration: None,
+        })) => {
+            let field = "problem.cost.end_velocity";
+            in_range(field, end_velocity, Range::magnitude(limits::SPEED), "m/s")?;
+            if variant.constraints.contains(Constraint::EndVel) {
+                return Err(ScenarioError::new(
+                    field,
+                    "the end velocity is fixed by end_vel: an end-velocity target needs constraints without end_vel",
+                ));
+            }
+            Ok(Cost::EndVelocity(*end_velocity))
+        }
+        Some(raw::NameOr::Table(raw::CostTable {
+            end_target: None,
+            end_velocity: None,
             acceleration: Some(raw::Acceleration { angular_weight }),
         })) => {
             let field = "problem.cost.acceleration.angular_weight";
@@ -1023,7 +1048,7 @@ fn cost(
         }
         Some(raw::NameOr::Table(_)) => Err(ScenarioError::new(
             "problem.cost",
-            "a cost table holds one of `end_target` or `acceleration`",
+            "a cost table holds one of `end_target`, `end_velocity` or `acceleration`",
         )),
     }
 }
@@ -1112,11 +1137,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     }
     let variant = variant_of(set)?;
     let formulation = formulation(p.formulation.as_ref())?;
-    let cost = cost(
-        p.cost.as_ref(),
-        variant.info().free_end(),
-        variant.info().angular_momentum(),
-    )?;
+    let cost = cost(p.cost.as_ref(), &variant.info())?;
     let search = match p.search.as_deref() {
         None | Some("first") => Search::First,
         Some("best") => Search::Best,
@@ -1142,6 +1163,29 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         .max_acceleration
         .map(|v| positive("problem.max_acceleration", v, limits::ACCELERATION, "m/s^2"))
         .transpose()?;
+    let angular = |field: &str, bound: Option<f64>, max: f64, unit: &str| {
+        let Some(v) = bound else { return Ok(None) };
+        let v = positive(field, v, max, unit)?;
+        if !variant.info().angular_momentum() {
+            return Err(ScenarioError::new(
+                field,
+                "bounds the angular momentum, which these constraints do not have: add init_am",
+            ));
+        }
+        Ok(Some(v))
+    };
+    let max_angular_momentum = angular(
+        "problem.max_angular_momentum",
+        p.max_angular_momentum,
+        limits::ANGULAR_MOMENTUM,
+        "kg m^2/s",
+    )?;
+    let max_angular_rate = angular(
+        "problem.max_angular_rate",
+        p.max_angular_rate,
+        limits::ANGULAR_RATE,
+        "kg m^2/s^2",
+    )?;
     let region = region(p.region.as_ref())?;
     let mut settings = Settings::default();
     if let Some(n) = p.max_iterations {
@@ -1245,6 +1289,8 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         margin,
         max_velocity,
         max_acceleration,
+        max_angular_momentum,
+        max_angular_rate,
         start,
         goal,
         region,

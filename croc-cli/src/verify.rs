@@ -74,6 +74,10 @@ pub struct Requirements {
     pub max_velocity: Option<f64>,
     /// `|ddc_k| <= max_acceleration`.
     pub max_acceleration: Option<f64>,
+    /// `|L_k| <= max_angular_momentum` (with angular momentum).
+    pub max_angular_momentum: Option<f64>,
+    /// `|dL_k/dt| <= max_angular_rate` (with angular momentum).
+    pub max_angular_rate: Option<f64>,
     /// The CoM box.
     pub region: Option<Region<f64>>,
 }
@@ -122,6 +126,10 @@ pub struct Report {
     pub velocity: Worst,
     /// `|ddc_k| - max_acceleration` (m/s^2).
     pub acceleration: Worst,
+    /// `|L_k| - max_angular_momentum` (kg m^2/s).
+    pub angular_momentum: Worst,
+    /// `|dL_k/dt| - max_angular_rate` (kg m^2/s^2).
+    pub angular_rate: Worst,
     /// Largest error of a boundary condition (in its unit).
     pub boundary: f64,
     /// Times checked in each phase.
@@ -133,7 +141,8 @@ pub struct Report {
 pub struct Tolerances {
     /// Relative residual of the wrench.
     pub dynamics: f64,
-    /// Metres, m/s, m/s^2 (kinematics, region, bounds, boundary conditions).
+    /// Metres, m/s, m/s^2, kg m^2/s, kg m^2/s^2 (kinematics, region,
+    /// bounds, boundary conditions).
     pub absolute: f64,
 }
 
@@ -159,6 +168,8 @@ impl Report {
             && within(&self.region, tol.absolute)
             && within(&self.velocity, tol.absolute)
             && within(&self.acceleration, tol.absolute)
+            && within(&self.angular_momentum, tol.absolute)
+            && within(&self.angular_rate, tol.absolute)
             && self.boundary <= tol.absolute
     }
 
@@ -170,6 +181,8 @@ impl Report {
             self.region.value,
             self.velocity.value,
             self.acceleration.value,
+            self.angular_momentum.value,
+            self.angular_rate.value,
             self.boundary,
         ]
         .into_iter()
@@ -191,6 +204,8 @@ impl fmt::Display for Report {
         line(f, "region", &self.region, "m")?;
         line(f, "velocity", &self.velocity, "m/s")?;
         line(f, "acceleration", &self.acceleration, "m/s^2")?;
+        line(f, "ang_momentum", &self.angular_momentum, "kg m^2/s")?;
+        line(f, "ang_rate", &self.angular_rate, "kg m^2/s^2")?;
         writeln!(f, "{:<13}{:.3e}", "boundary", self.boundary)
     }
 }
@@ -491,6 +506,8 @@ pub fn check_at(
         region: Worst::none(),
         velocity: Worst::none(),
         acceleration: Worst::none(),
+        angular_momentum: Worst::none(),
+        angular_rate: Worst::none(),
         boundary: boundary_error(req, &curve, motion.angular),
         samples,
     };
@@ -504,8 +521,20 @@ pub fn check_at(
             let f: [f64; 3] = std::array::from_fn(|k| m * (ddc[k] - g[k]));
             let mut tau = cross(c, f);
             if !rate.is_empty() {
-                let dl = casteljau(&rate, (t / total).clamp(0.0, 1.0));
+                let s = (t / total).clamp(0.0, 1.0);
+                let dl = casteljau(&rate, s);
                 tau = std::array::from_fn(|k| tau[k] + dl[k]);
+                let l = casteljau(motion.angular, s);
+                for (bound, value, worst) in [
+                    (req.max_angular_momentum, l, &mut report.angular_momentum),
+                    (req.max_angular_rate, dl, &mut report.angular_rate),
+                ] {
+                    if let Some(bound) = bound {
+                        for x in value {
+                            worst.update(x.abs() - bound, i, t);
+                        }
+                    }
+                }
             }
             let w = [f[0], f[1], f[2], tau[0], tau[1], tau[2]];
             let dynamic = match &ph.support {
@@ -617,6 +646,8 @@ pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
         goal: if at_rest { State::default() } else { s.goal },
         max_velocity: s.max_velocity,
         max_acceleration: s.max_acceleration,
+        max_angular_momentum: s.max_angular_momentum,
+        max_angular_rate: s.max_angular_rate,
         region: s.region,
     }
 }

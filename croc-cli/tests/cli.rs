@@ -1256,3 +1256,98 @@ fn a_missing_field_is_named() {
         "croc: schema: missing field `schema`\n"
     );
 }
+
+#[test]
+fn a_bound_on_the_angular_momentum_takes_a_slower_capture() {
+    let path = scenarios().join("zero_step_angular_momentum.toml");
+    let bounded = std::fs::read_to_string(&path).unwrap().replace(
+        "durations = [[0.5], [1.0], [1.5]]",
+        "durations = [[0.5], [1.0], [1.5]]\nmax_angular_momentum = 1.5\nmax_angular_rate = 5.0",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("bounded.toml");
+    std::fs::write(&file, &bounded).unwrap();
+    let (code, v) = solve_json(&file);
+    // Unbounded, half a second captures the push with L up to 2 kg m^2/s;
+    // at most 1.5 (and 5 kg m^2/s^2), it takes a second.
+    assert_eq!((code, v["winner"].as_u64()), (0, Some(1)), "{v}");
+    let l: Vec<[f64; 3]> =
+        serde_json::from_value(v["angular_momentum"]["control_points"].clone()).unwrap();
+    // From l0 = 0 to l1 = 0 the rate binds first: 2 z / T <= 5 at T = 1 s,
+    // so z = 2.5 and L peaks at z / 2 = 1.25, within its own bound.
+    assert!((l[1][1].abs() - 2.5).abs() < 1e-6, "{l:?}");
+    let (vc, text) = verify(&file, &v);
+    assert_eq!(vc, 0, "{text}");
+    // The verifier samples L and dL/dt itself: a tighter bound, the same
+    // answer, a violation.
+    std::fs::write(
+        &file,
+        bounded.replace("max_angular_momentum = 1.5", "max_angular_momentum = 1.2"),
+    )
+    .unwrap();
+    let (vc, text) = verify(&file, &v);
+    assert_eq!(vc, 1, "{text}");
+    assert!(
+        text.contains("ang_momentum") && text.contains("VIOLATED"),
+        "{text}"
+    );
+    // A bound where there is no angular momentum is a mistake, named.
+    let plain = std::fs::read_to_string(scenarios().join("zero_step_capturable.toml"))
+        .unwrap()
+        .replace(
+            "kind = \"zero_step\"",
+            "kind = \"zero_step\"\nmax_angular_rate = 1.0",
+        );
+    let (code, _, stderr) = solve_text(&plain, "plain.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("problem.max_angular_rate") && stderr.contains("init_am"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn an_end_velocity_target_is_a_cost_where_end_vel_is_not_a_constraint() {
+    let walking = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let aimed = walking
+        .replace(
+            r#"["init_pos", "init_vel", "init_acc", "end_pos", "end_vel", "end_acc"]"#,
+            r#"["init_pos", "init_vel", "end_pos"]"#,
+        )
+        .replace(
+            r#"cost = "acceleration""#,
+            "cost = { end_velocity = [0.3, 0.0, 0.0] }",
+        );
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("aimed.toml");
+    std::fs::write(&file, &aimed).unwrap();
+    let (code, v) = solve_json(&file);
+    assert_eq!((code, v["status"].as_str()), (0, Some("feasible")), "{v}");
+    // The cost is the squared distance of the curve's own end velocity.
+    let pts = points(&v);
+    let t = v["curve"]["t_max"].as_f64().unwrap();
+    let n = pts.len() - 1;
+    let end: Vec<f64> = (0..3)
+        .map(|k| n as f64 / t * (pts[n][k] - pts[n - 1][k]))
+        .collect();
+    let squared = (end[0] - 0.3).powi(2) + end[1].powi(2) + end[2].powi(2);
+    let cost = v["cost"].as_f64().unwrap();
+    assert!(
+        (cost - squared).abs() <= 1e-9 * (1.0 + squared),
+        "{cost} {squared}"
+    );
+    assert!(end[0] > 0.05, "the end velocity is pulled forward: {end:?}");
+    let (vc, text) = verify(&file, &v);
+    assert_eq!(vc, 0, "{text}");
+    // With end_vel the end velocity is given: the target would do nothing.
+    let fixed = walking.replace(
+        r#"cost = "acceleration""#,
+        "cost = { end_velocity = [0.3, 0.0, 0.0] }",
+    );
+    let (code, _, stderr) = solve_text(&fixed, "fixed.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("problem.cost.end_velocity") && stderr.contains("end_vel"),
+        "{stderr}"
+    );
+}

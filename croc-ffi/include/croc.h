@@ -112,6 +112,10 @@
 // `CROC_COST_ACCELERATION`.
 #define CROC_COST_EFFORT 5
 
+// `CrocProblem*.cost`: distance of the end velocity to `end_velocity`
+// (constraints without `end_vel`).
+#define CROC_COST_END_VELOCITY 6
+
 // `CrocPhase*.support`: the phase's contacts (its cone is computed).
 #define CROC_SUPPORT_CONTACTS 0
 
@@ -275,12 +279,19 @@ typedef struct {
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
   float end_target[3];
+  // The target of `CROC_COST_END_VELOCITY`, m/s.
+  float end_velocity[3];
   // The weight of `CROC_COST_EFFORT`, > 0.
   float angular_weight;
   // Componentwise velocity bound, m/s; 0 for none.
   float max_velocity;
   // Componentwise acceleration bound, m/s^2; 0 for none.
   float max_acceleration;
+  // Componentwise bound on the angular momentum about the CoM, kg
+  // m^2/s, at every `t` (angular-momentum variants); 0 for none.
+  float max_angular_momentum;
+  // Componentwise bound on its rate, kg m^2/s^2; 0 for none.
+  float max_angular_rate;
   // Robustness margin, m (>= 0).
   float margin;
   // Whether `region_min`/`region_max` bound the CoM.
@@ -303,7 +314,8 @@ typedef struct {
   // Phase index.
   uint32_t phase;
   // 0 dynamic (cone), 1 kinematic, 2 velocity, 3 acceleration, 4
-  // flight, 5 region.
+  // flight, 5 region, 6 angular momentum, 7 its rate (these two for
+  // the whole motion: phase 0).
   uint32_t kind;
   // Control point (continuous) or sample (discretized).
   uint32_t point;
@@ -381,8 +393,9 @@ typedef CrocSolution_f32 CrocSolutionF32;
 //   `.normal`, `.position`, `.rotation` or `.size` (length or width);
 //   nothing more for a non-finite number (`index` is `p * 256 + c`);
 // - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
-//   `"max_velocity"`, `"max_acceleration"`, `"time_step"`, `"tolerance"`,
-//   `"end_target"`, `"angular_weight"`, `"region_min"`, `"region_max"`
+//   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
+//   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
+//   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`
 //   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
 //   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
 //   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
@@ -401,7 +414,8 @@ typedef CrocSolution_f32 CrocSolutionF32;
 //   round's rows, given as `index`);
 // - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 //   constraint name such as `"end_vel"`, or `"end_target"`,
-//   `"robust_margin"`, or `"angular_momentum"` (`index`: the variant)
+//   `"end_velocity"`, `"robust_margin"`, `"max_angular_momentum"`,
+//   `"max_angular_rate"` (a bound without angular momentum), or `"angular_momentum"` (`index`: the variant)
 //   when a variant with angular momentum meets a solver laid out by
 //   `croc_solver_init_*`, or one without it a solver laid out by
 //   `croc_solver_init_angular_*`;
@@ -513,12 +527,19 @@ typedef struct {
   uint32_t cost;
   // The target of `CROC_COST_END_TARGET`.
   double end_target[3];
+  // The target of `CROC_COST_END_VELOCITY`, m/s.
+  double end_velocity[3];
   // The weight of `CROC_COST_EFFORT`, > 0.
   double angular_weight;
   // Componentwise velocity bound, m/s; 0 for none.
   double max_velocity;
   // Componentwise acceleration bound, m/s^2; 0 for none.
   double max_acceleration;
+  // Componentwise bound on the angular momentum about the CoM, kg
+  // m^2/s, at every `t` (angular-momentum variants); 0 for none.
+  double max_angular_momentum;
+  // Componentwise bound on its rate, kg m^2/s^2; 0 for none.
+  double max_angular_rate;
   // Robustness margin, m (>= 0).
   double margin;
   // Whether `region_min`/`region_max` bound the CoM.

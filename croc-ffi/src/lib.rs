@@ -150,6 +150,9 @@ pub const CROC_COST_MARGIN: u32 = 4;
 /// `|ddc|^2 + angular_weight |dL/dt / m|^2`; without, as
 /// `CROC_COST_ACCELERATION`.
 pub const CROC_COST_EFFORT: u32 = 5;
+/// `CrocProblem*.cost`: distance of the end velocity to `end_velocity`
+/// (constraints without `end_vel`).
+pub const CROC_COST_END_VELOCITY: u32 = 6;
 
 /// `CrocPhase*.support`: the phase's contacts (its cone is computed).
 pub const CROC_SUPPORT_CONTACTS: u32 = 0;
@@ -211,8 +214,9 @@ pub enum CrocError {
 ///   `.normal`, `.position`, `.rotation` or `.size` (length or width);
 ///   nothing more for a non-finite number (`index` is `p * 256 + c`);
 /// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
-///   `"max_velocity"`, `"max_acceleration"`, `"time_step"`, `"tolerance"`,
-///   `"end_target"`, `"angular_weight"`, `"region_min"`, `"region_max"`
+///   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
+///   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
+///   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`
 ///   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
 ///   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
 ///   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
@@ -231,7 +235,8 @@ pub enum CrocError {
 ///   round's rows, given as `index`);
 /// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 ///   constraint name such as `"end_vel"`, or `"end_target"`,
-///   `"robust_margin"`, or `"angular_momentum"` (`index`: the variant)
+///   `"end_velocity"`, `"robust_margin"`, `"max_angular_momentum"`,
+///   `"max_angular_rate"` (a bound without angular momentum), or `"angular_momentum"` (`index`: the variant)
 ///   when a variant with angular momentum meets a solver laid out by
 ///   `croc_solver_init_*`, or one without it a solver laid out by
 ///   `croc_solver_init_angular_*`;
@@ -353,12 +358,19 @@ pub struct CrocProblem<F> {
     pub cost: u32,
     /// The target of `CROC_COST_END_TARGET`.
     pub end_target: [F; 3],
+    /// The target of `CROC_COST_END_VELOCITY`, m/s.
+    pub end_velocity: [F; 3],
     /// The weight of `CROC_COST_EFFORT`, > 0.
     pub angular_weight: F,
     /// Componentwise velocity bound, m/s; 0 for none.
     pub max_velocity: F,
     /// Componentwise acceleration bound, m/s^2; 0 for none.
     pub max_acceleration: F,
+    /// Componentwise bound on the angular momentum about the CoM, kg
+    /// m^2/s, at every `t` (angular-momentum variants); 0 for none.
+    pub max_angular_momentum: F,
+    /// Componentwise bound on its rate, kg m^2/s^2; 0 for none.
+    pub max_angular_rate: F,
     /// Robustness margin, m (>= 0).
     pub margin: F,
     /// Whether `region_min`/`region_max` bound the CoM.
@@ -396,9 +408,12 @@ impl<F: Real> Default for CrocProblem<F> {
             max_rounds: 0,
             cost: CROC_COST_NONE,
             end_target: [F::ZERO; 3],
+            end_velocity: [F::ZERO; 3],
             angular_weight: F::ZERO,
             max_velocity: F::ZERO,
             max_acceleration: F::ZERO,
+            max_angular_momentum: F::ZERO,
+            max_angular_rate: F::ZERO,
             margin: F::ZERO,
             has_region: false,
             region_min: [F::ZERO; 3],
@@ -416,7 +431,8 @@ pub struct CrocRowOrigin {
     /// Phase index.
     pub phase: u32,
     /// 0 dynamic (cone), 1 kinematic, 2 velocity, 3 acceleration, 4
-    /// flight, 5 region.
+    /// flight, 5 region, 6 angular momentum, 7 its rate (these two for
+    /// the whole motion: phase 0).
     pub kind: u32,
     /// Control point (continuous) or sample (discretized).
     pub point: u32,
@@ -670,6 +686,7 @@ fn c_field(kernel: &'static str) -> &'static str {
     match kernel {
         "settings.tolerance" => "tolerance",
         "cost.end_target" => "end_target",
+        "cost.end_velocity" => "end_velocity",
         "cost.angular_weight" => "angular_weight",
         "region.min" => "region_min",
         "region.max" => "region_max",
@@ -698,6 +715,8 @@ fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         ProblemError::NonPositiveBound(what) => info(E::OutOfRange, 0, c_field(what)),
         ProblemError::NoDurations => info(E::BadCount, 0, "durations"),
         ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
+        ProblemError::CostNeedsFreeEndVelocity => info(E::VariantMismatch, 0, "end_velocity"),
+        ProblemError::BoundNeedsAngularMomentum(what) => info(E::VariantMismatch, 0, what),
         ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
         ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
         ProblemError::AdaptiveBudget { needed, .. } => info(E::OutOfRange, needed, "max_rows"),
@@ -912,6 +931,7 @@ fn kernel_problem<'a, F: Real>(
         CROC_COST_ACCELERATION => Cost::Acceleration,
         CROC_COST_DISTANCE => Cost::Distance,
         CROC_COST_END_TARGET => Cost::EndTarget(p.end_target),
+        CROC_COST_END_VELOCITY => Cost::EndVelocity(p.end_velocity),
         CROC_COST_MARGIN => Cost::RobustMargin,
         CROC_COST_EFFORT => Cost::Effort {
             angular_weight: p.angular_weight,
@@ -943,6 +963,8 @@ fn kernel_problem<'a, F: Real>(
         cost,
         max_velocity: bound(p.max_velocity),
         max_acceleration: bound(p.max_acceleration),
+        max_angular_momentum: bound(p.max_angular_momentum),
+        max_angular_rate: bound(p.max_angular_rate),
         margin: p.margin,
         region: p.has_region.then_some(Region {
             min: p.region_min,
@@ -1011,6 +1033,8 @@ fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSolution<F>) 
                     RowKind::Acceleration => 3,
                     RowKind::Flight => 4,
                     RowKind::Region => 5,
+                    RowKind::AngularMomentum => 6,
+                    RowKind::AngularRate => 7,
                 },
                 point: u32::from(o.point),
                 row: u32::from(o.row),

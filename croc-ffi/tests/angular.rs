@@ -68,6 +68,8 @@ fn rust_answer(p: &CrocProblemF64, duration: f64) -> problem::Solution<f64> {
         },
         max_velocity: None,
         max_acceleration: None,
+        max_angular_momentum: (p.max_angular_momentum != 0.0).then_some(p.max_angular_momentum),
+        max_angular_rate: (p.max_angular_rate != 0.0).then_some(p.max_angular_rate),
         margin: 0.0,
         region: None,
         settings: Settings::new(),
@@ -84,14 +86,21 @@ fn status(s: Status) -> u32 {
 fn angular_momentum_answers_are_the_rust_apis() {
     let mut memory = Memory::new(true);
     let mut three = Memory::new(false);
-    let mut infeasible = 0;
+    let (mut infeasible, mut by_bounds) = (0, 0);
     for speed in [0.35, 0.6, 3.0] {
         for cost in [CROC_COST_NONE, CROC_COST_ACCELERATION, CROC_COST_EFFORT] {
-            for duration in [0.5, 1.0, 1.5] {
-                let p = capture(speed, cost);
+            for (duration, bounds) in [0.5, 1.0, 1.5].into_iter().flat_map(|d| {
+                // Unbounded, and L within 1.5 kg m^2/s, its rate within 5.
+                [(d, (0.0, 0.0)), (d, (1.5, 5.0))]
+            }) {
+                let p = CrocProblemF64 {
+                    max_angular_momentum: bounds.0,
+                    max_angular_rate: bounds.1,
+                    ..capture(speed, cost)
+                };
                 let c = memory.solve(&p, duration).unwrap();
                 let r = rust_answer(&p, duration);
-                let at = format!("speed {speed} cost {cost} duration {duration}");
+                let at = format!("speed {speed} cost {cost} duration {duration} {bounds:?}");
                 assert_eq!(c.status, status(r.status), "{at}");
                 assert_eq!(c.y, r.y, "{at}");
                 assert_eq!(c.has_angular, r.angular.is_some(), "{at}");
@@ -117,13 +126,22 @@ fn angular_momentum_answers_are_the_rust_apis() {
                             (o.phase, o.point, o.row),
                             (ko.phase.into(), ko.point.into(), ko.row.into())
                         );
+                        let whole_motion = [
+                            (6, problem::RowKind::AngularMomentum),
+                            (7, problem::RowKind::AngularRate),
+                        ];
+                        for (code, kind) in whole_motion {
+                            assert_eq!(o.kind == code, ko.kind == kind, "{at}");
+                            by_bounds += usize::from(o.kind == code);
+                        }
                     }
                 }
             }
         }
     }
-    // 3 m/s is more than swinging the upper body can absorb.
-    assert!(infeasible >= 3, "{infeasible}");
+    // 3 m/s is more than swinging the upper body can absorb; bounded, the
+    // body cannot swing as much, and the certificates say so.
+    assert!(infeasible >= 3 && by_bounds >= 3, "{infeasible} {by_bounds}");
     // And at 0.35 m/s only swinging it captures the push.
     let without = CrocProblemF64 {
         variant: variant(c"c0_dc0_dc1_ddc1"),

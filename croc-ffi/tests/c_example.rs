@@ -87,6 +87,8 @@ fn rust_answers<F: Real>(precision: &str) -> Vec<(String, Status, [f64; 3])> {
         cost: Cost::Acceleration,
         max_velocity: None,
         max_acceleration: None,
+        max_angular_momentum: None,
+        max_angular_rate: None,
         margin: F::ZERO,
         region: None,
         settings: Settings::new(),

@@ -18,6 +18,9 @@ pub const JERK: f64 = 1.0e6;
 /// Angular momenta about the CoM: at most 10^6 kg m^2/s (a tonne spinning
 /// at a thousand metres per second, squared).
 pub const ANGULAR_MOMENTUM: f64 = 1.0e6;
+/// Rates of the angular momentum (torques about the CoM): at most 10^7
+/// kg m^2/s^2.
+pub const ANGULAR_RATE: f64 = 1.0e7;
 /// Phase durations and time steps: 1 ms to 1000 s.
 pub const DURATION: (f64, f64) = (1.0e-3, 1.0e3);
 /// Robot mass: 1 g to 1000 t.

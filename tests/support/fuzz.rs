@@ -470,6 +470,8 @@ pub fn run_small(s: &Scenario) -> Reading {
         cost: s.cost,
         max_velocity: s.max_velocity,
         max_acceleration: s.max_acceleration,
+        max_angular_momentum: s.max_angular_momentum,
+        max_angular_rate: s.max_angular_rate,
         margin: s.margin,
         region: s.region,
         settings: s.settings,
@@ -793,11 +795,12 @@ pub fn problem_input(u: &mut Unstructured<'_>) -> ProblemInput {
         3 => Formulation::PointsPerPhase(pick(u, 12)),
         _ => Formulation::TimeStep(float(u)),
     };
-    let cost = match byte(u) % 5 {
+    let cost = match byte(u) % 6 {
         0 => Cost::None,
         1 => Cost::Acceleration,
         2 => Cost::Distance,
         3 => Cost::EndTarget(vec3(u)),
+        4 => Cost::EndVelocity(vec3(u)),
         _ => Cost::RobustMargin,
     };
     let max_velocity = optional(u);
@@ -900,6 +903,8 @@ fn solve_in<F: FuzzReal>(
         cost: crate::precision::cost_in(input.cost, &to),
         max_velocity: input.max_velocity.map(&to),
         max_acceleration: input.max_acceleration.map(&to),
+        max_angular_momentum: None,
+        max_angular_rate: None,
         margin: to(input.margin),
         region: input.region.map(|r| Region {
             min: v3(r.min),

@@ -356,6 +356,8 @@ pub fn problem<'a>(
         cost: Cost::None,
         max_velocity: None,
         max_acceleration: None,
+        max_angular_momentum: None,
+        max_angular_rate: None,
         margin: 0.0,
         region: None,
         settings: Default::default(),

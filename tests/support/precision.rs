@@ -155,6 +155,7 @@ pub fn cost_in<F>(c: Cost<f64>, to: impl Fn(f64) -> F) -> Cost<F> {
         },
         Cost::Distance => Cost::Distance,
         Cost::EndTarget(t) => Cost::EndTarget(t.map(to)),
+        Cost::EndVelocity(v) => Cost::EndVelocity(v.map(to)),
         Cost::RobustMargin => Cost::RobustMargin,
     }
 }
@@ -196,6 +197,8 @@ pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
         cost: cost32(cost),
         max_velocity: None,
         max_acceleration: None,
+        max_angular_momentum: None,
+        max_angular_rate: None,
         margin: 0.0,
         region: None,
         settings: Settings::new(),

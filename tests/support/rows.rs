@@ -235,6 +235,8 @@ fn row_value(p: &Problem<'_, f64>, data: &[PhaseData], origin: RowOrigin) -> Opt
             let g = *p.gravity.get(axis)?;
             interval(*d.ddc.get(j)?.get(axis)?, g, g)
         }
+        // Rows on `z`: these rebuilt rows have the three columns of `y`.
+        RowKind::AngularMomentum | RowKind::AngularRate => return None,
     })
 }
 

@@ -165,6 +165,8 @@ pub fn requirements(p: &Problem<'_, f64>, phases: &[TestPhase], durations: &[f64
         },
         max_velocity: p.max_velocity,
         max_acceleration: p.max_acceleration,
+        max_angular_momentum: p.max_angular_momentum,
+        max_angular_rate: p.max_angular_rate,
         region: p.region,
     }
 }

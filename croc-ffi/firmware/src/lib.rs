@@ -33,6 +33,8 @@ const SHAPE: Shape<'static> = Shape {
     region: false,
     max_velocity: false,
     max_acceleration: false,
+    max_angular_momentum: false,
+    max_angular_rate: false,
 };
 const ROWS: usize = rows_for(&SHAPE);
 
@@ -161,6 +163,8 @@ pub unsafe extern "C" fn step_is_feasible(
         cost: Cost::None,
         max_velocity: None,
         max_acceleration: None,
+        max_angular_momentum: None,
+        max_angular_rate: None,
         margin: 0.0,
         region: None,
         settings: Settings::new(),

@@ -197,6 +197,8 @@ fn problem_of<'p, V>(
         cost: setup.cost,
         max_velocity: case.max_velocity,
         max_acceleration: case.max_acceleration,
+        max_angular_momentum: None,
+        max_angular_rate: None,
         margin: case.margin,
         region: None,
         settings: Settings::new(),

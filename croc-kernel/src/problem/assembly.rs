@@ -554,6 +554,82 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
     fn bound(&mut self, bound: F, a: &AffinePoint<F>, scale: &PointScale<F>, at: RowOrigin) {
         self.interval([-bound; 3], [bound; 3], a, scale, at);
     }
+
+    /// `lower_k <= z_k <= upper_k` on each axis of the angular momentum's
+    /// free point `z` (columns 3 to 5): rows `2 k` (upper) and `2 k + 1`.
+    /// Nothing without those columns (validation refuses the bounds).
+    fn z_interval(&mut self, lower: [F; 3], upper: [F; 3], at: RowOrigin) {
+        if N < 6 {
+            return;
+        }
+        let start = self.rows.len;
+        for (k, (lo, hi)) in lower.into_iter().zip(upper).enumerate() {
+            for (row, sign, bound) in [(2 * k, F::ONE, hi), (2 * k + 1, -F::ONE, -lo)] {
+                let mut e = [F::ZERO; N];
+                if let Some(v) = e.get_mut(3 + k) {
+                    *v = sign;
+                }
+                let scale = Scale {
+                    coef: F::ONE,
+                    rhs: bound.abs(),
+                };
+                self.push(e, bound, at.numbered(row), scale);
+            }
+        }
+        self.normalise(start, false);
+    }
+
+    /// `|v_k| <= bound` for a given value `v` (no unknown): stored only when
+    /// violated, as a row independent of the unknowns.
+    fn fixed_bound(&mut self, bound: F, v: [F; 3], at: RowOrigin) {
+        for (k, v) in v.into_iter().enumerate() {
+            for (row, slack) in [(2 * k, bound - v), (2 * k + 1, bound + v)] {
+                let scale = Scale {
+                    coef: F::ZERO,
+                    rhs: bound + v.abs(),
+                };
+                self.push([F::ZERO; N], slack, at.numbered(row), scale);
+            }
+        }
+    }
+}
+
+/// The bounds on the angular momentum `L(t)`, the quadratic Bezier curve
+/// `l0, z, l1` over the whole motion, and on its rate, the segment from
+/// `2 (z - l0) / T` to `2 (l1 - z) / T` (docs/MATH.md section 9). Both are
+/// exact at every `t`, so they are the same rows in every formulation.
+///
+/// On one axis, with `|l0|, |l1| <= M`: the curve's largest value exceeds
+/// its ends only when `z > max(l0, l1)`, and is then
+/// `(z^2 - l0 l1) / (2 z - l0 - l1)`; that is at most `M` exactly when
+/// `z <= M + sqrt((M - l0) (M - l1))`. The lower bound is the same for `-L`.
+fn angular_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    p: &Problem<'_, F, V>,
+    bc: &BoundaryConditions<F>,
+    asm: &mut Assembler<'_, F, ROWS, N>,
+) {
+    let (l0, l1) = (bc.l0, bc.l1);
+    if let Some(m) = p.max_angular_momentum {
+        let at = |point| RowOrigin::at(0, RowKind::AngularMomentum, point);
+        asm.fixed_bound(m, l0, at(1));
+        asm.fixed_bound(m, l1, at(2));
+        // With an end out of the bound (stored above as a contradiction),
+        // the product may be negative: clamped, the rows stay finite.
+        let reach = |a: F, b: F| ((m - a) * (m - b)).max(F::ZERO).sqrt();
+        let (mut lower, mut upper) = ([F::ZERO; 3], [F::ZERO; 3]);
+        for (((lo, hi), a), b) in lower.iter_mut().zip(upper.iter_mut()).zip(l0).zip(l1) {
+            *hi = m + reach(a, b);
+            *lo = -(m + reach(-a, -b));
+        }
+        asm.z_interval(lower, upper, at(0));
+    }
+    if let Some(rate) = p.max_angular_rate {
+        let half = rate * bc.duration * F::from_f64(0.5);
+        let at = |point| RowOrigin::at(0, RowKind::AngularRate, point);
+        // |2 (z - l0) / T| <= rate, then |2 (l1 - z) / T| <= rate.
+        asm.z_interval(l0.map(|v| v - half), l0.map(|v| v + half), at(0));
+        asm.z_interval(l1.map(|v| v - half), l1.map(|v| v + half), at(1));
+    }
 }
 
 /// One cone row `H_j` as the wrench rows need it.
@@ -967,6 +1043,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
             }
         }
     }
+    angular_rows(p, bc, asm);
     true
 }
 
@@ -1163,6 +1240,8 @@ impl PieceCounts {
             RowKind::Kinematic | RowKind::Region => self.c,
             RowKind::Velocity => self.dc,
             RowKind::Acceleration | RowKind::Flight => self.ddc,
+            // Not per piece: numbered by their own points.
+            RowKind::AngularMomentum | RowKind::AngularRate => 0,
         }
     }
 }
@@ -1262,6 +1341,10 @@ pub struct Shape<'a> {
     pub max_velocity: bool,
     /// Whether it bounds the acceleration.
     pub max_acceleration: bool,
+    /// Whether it bounds the angular momentum.
+    pub max_angular_momentum: bool,
+    /// Whether it bounds the rate of the angular momentum.
+    pub max_angular_rate: bool,
 }
 
 /// An upper bound on the rows a problem of this shape assembles, as a
@@ -1317,6 +1400,14 @@ pub const fn rows_for(shape: &Shape<'_>) -> usize {
             .saturating_add(velocity)
             .saturating_add(acceleration);
     }
+    // Once for the whole motion: six rows on `z`, and six at each end
+    // stored only when violated; six at each end of the rate.
+    if shape.max_angular_momentum {
+        total = total.saturating_add(18);
+    }
+    if shape.max_angular_rate {
+        total = total.saturating_add(12);
+    }
     total
 }
 
@@ -1358,6 +1449,8 @@ pub(super) fn rows_with<F: Real, V: Variant>(
         region: problem.region.is_some(),
         max_velocity: problem.max_velocity.is_some(),
         max_acceleration: problem.max_acceleration.is_some(),
+        max_angular_momentum: problem.max_angular_momentum.is_some(),
+        max_angular_rate: problem.max_angular_rate.is_some(),
     })
 }
 

@@ -230,6 +230,11 @@ pub enum Cost<F> {
     Distance,
     /// `|c(T) - target|^2` (variants without `end_pos` only).
     EndTarget([F; 3]),
+    /// `|dc(T) - target|^2`, m^2/s^2 (variants without `end_vel` only):
+    /// the reference implementation's `TARGET_END_VELOCITY`, for a planner
+    /// that knows the velocity it wants to arrive with but would rather
+    /// approach it than impose it.
+    EndVelocity([F; 3]),
     /// Robust feasibility: maximise the smallest slack of the normalised
     /// dynamic rows (paper Sec. V-A), reported as [`Solution::margin`].
     RobustMargin,
@@ -265,6 +270,16 @@ pub struct Problem<'a, F, V = VariantId> {
     pub max_velocity: Option<F>,
     /// Optional componentwise bound `|ddc| <= max_acceleration`.
     pub max_acceleration: Option<F>,
+    /// Optional componentwise bound `|L(t)| <= max_angular_momentum` at
+    /// every `t` (kg m^2/s; variants with angular momentum only). Exact,
+    /// not sampled: `L` is a quadratic Bezier curve `l0, z, l1`, and the
+    /// `z` whose curve stays in the bound form an interval per axis
+    /// (docs/MATH.md section 9).
+    pub max_angular_momentum: Option<F>,
+    /// Optional componentwise bound `|dL/dt| <= max_angular_rate` at
+    /// every `t` (kg m^2/s^2, the torque about the CoM the contacts must
+    /// add; with angular momentum only). Exact: `dL/dt` is a segment.
+    pub max_angular_rate: Option<F>,
     /// Subtracted from every normalised dynamic row (robustness margin, a
     /// distance in metres of `y`-space, `>= 0`).
     pub margin: F,
@@ -291,6 +306,8 @@ impl<'a, F: Copy, V> Problem<'a, F, V> {
             cost: self.cost,
             max_velocity: self.max_velocity,
             max_acceleration: self.max_acceleration,
+            max_angular_momentum: self.max_angular_momentum,
+            max_angular_rate: self.max_angular_rate,
             margin: self.margin,
             region: self.region,
             settings: self.settings,
@@ -358,6 +375,11 @@ pub enum ProblemError {
     NoDurations,
     /// `EndTarget` on a problem whose end point is fixed.
     CostNeedsFreeEnd,
+    /// `EndVelocity` on a problem whose end velocity is fixed (`end_vel`).
+    CostNeedsFreeEndVelocity,
+    /// A bound on the angular momentum or its rate (which one) with a
+    /// variant that has no angular momentum.
+    BoundNeedsAngularMomentum(&'static str),
     /// A region whose lower corner exceeds its upper corner (axis index).
     EmptyRegion(usize),
     /// The rows do not fit the workspace.
@@ -452,6 +474,14 @@ impl core::fmt::Display for ProblemError {
             ProblemError::CostNeedsFreeEnd => {
                 f.write_str("end_target needs a free end point (constraints without end_pos)")
             }
+            ProblemError::BoundNeedsAngularMomentum(what) => write!(
+                f,
+                "{what} bounds the angular momentum, which this variant does not have \
+                 (constraints init_am, end_am)"
+            ),
+            ProblemError::CostNeedsFreeEndVelocity => {
+                f.write_str("end_velocity needs a free end velocity (constraints without end_vel)")
+            }
             ProblemError::EmptyRegion(axis) => {
                 write!(f, "region: min exceeds max on axis {axis}")
             }
@@ -523,6 +553,22 @@ pub enum RowKind {
     Flight,
     /// The problem's [`Region`] at a point of `c`.
     Region,
+    /// `|L(t)| <= max_angular_momentum`, once for the whole motion (phase
+    /// 0): rows `2 k` (upper) and `2 k + 1` (lower) on axis `k` bound `z`
+    /// (point 0), the same at `l0` (point 1) and `l1` (point 2) are rows
+    /// independent of the unknowns, stored only when violated.
+    AngularMomentum,
+    /// `|dL/dt| <= max_angular_rate`, once for the whole motion (phase 0),
+    /// at the start (point 0) and the end (point 1) of the segment `dL/dt`.
+    AngularRate,
+}
+
+impl RowKind {
+    /// Whether the rows of this kind hold for the whole motion at once
+    /// (they belong to no phase's piece, and refining cannot change them).
+    pub const fn whole_motion(self) -> bool {
+        matches!(self, RowKind::AngularMomentum | RowKind::AngularRate)
+    }
 }
 
 /// How far an infeasibility proof must reach, in metres: an answer is

@@ -215,6 +215,8 @@ fn family_points(degree: usize, wrench_degree: usize, kind: RowKind) -> usize {
         RowKind::Kinematic | RowKind::Region => degree + 1,
         RowKind::Velocity => degree.max(1),
         RowKind::Acceleration | RowKind::Flight => degree.saturating_sub(1).max(1),
+        // Rows of the whole motion: in no piece (see `locate`).
+        RowKind::AngularMomentum | RowKind::AngularRate => 1,
     }
 }
 
@@ -358,6 +360,10 @@ const _: () = assert!(
 
 /// The plan index of the piece a control-point row came from.
 fn locate(plan: &Plan, o: &RowOrigin, degree: usize, wrench_degree: usize) -> Option<usize> {
+    if o.kind.whole_motion() {
+        // Exact at every `t`: no piece to halve.
+        return None;
+    }
     let per_piece = family_points(degree, wrench_degree, o.kind);
     let ordinal = usize::from(o.point) / per_piece.max(1);
     plan.index_of(usize::from(o.phase), ordinal)

@@ -419,6 +419,21 @@ fn objective_y<F: Real, V: Variant>(
             let shifted = combine(target, end.b, |t, b| (t - b) / alpha);
             distance(shifted, alpha * alpha)
         }
+        Cost::EndVelocity(target) => {
+            // dc(T) = n / T (P_n - P_{n-1}) = beta y + d, the same square.
+            // `beta != 0` without end_vel: P_{n-1} is then fixed and P_n
+            // the free point, or the other way round (validated).
+            let last = points.as_slice().len().saturating_sub(1);
+            let (Some(before), Some(end)) = (points.get(last.wrapping_sub(1)), points.get(last))
+            else {
+                return distance(reference, F::ONE);
+            };
+            let factor = F::from_usize(last) / bc.duration;
+            let beta = factor * (end.alpha - before.alpha);
+            let d = combine(end.b, before.b, |e, b| factor * (e - b));
+            let shifted = combine(target, d, |t, d| (t - d) / beta);
+            distance(shifted, beta * beta)
+        }
         Cost::Acceleration | Cost::Effort { .. } => {
             let q = p.variant.acceleration_cost(bc);
             let g = q.q_matrix.map(|row| row.map(|v| two * v));

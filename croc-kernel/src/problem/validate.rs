@@ -150,6 +150,20 @@ pub(super) fn validate<F: Real, V: Variant>(
     check_variant(p)?;
     check_bound(p.max_velocity, speed, "max_velocity")?;
     check_bound(p.max_acceleration, acceleration, "max_acceleration")?;
+    let angular = p.variant.info().angular_momentum();
+    for (bound, limit, what) in [
+        (
+            p.max_angular_momentum,
+            limits::ANGULAR_MOMENTUM,
+            "max_angular_momentum",
+        ),
+        (p.max_angular_rate, limits::ANGULAR_RATE, "max_angular_rate"),
+    ] {
+        check_bound(bound, Range::magnitude(limit), what)?;
+        if bound.is_some() && !angular {
+            return Err(ProblemError::BoundNeedsAngularMomentum(what));
+        }
+    }
     if let Cost::Effort { angular_weight } = p.cost {
         let (min, max) = limits::WEIGHT;
         check_range(
@@ -165,6 +179,12 @@ pub(super) fn validate<F: Real, V: Variant>(
         check_range(&t, length, "cost.end_target")?;
         if !p.variant.info().free_end() {
             return Err(ProblemError::CostNeedsFreeEnd);
+        }
+    }
+    if let Cost::EndVelocity(v) = p.cost {
+        check_range(&v, speed, "cost.end_velocity")?;
+        if p.variant.info().constraints.contains(Constraint::EndVel) {
+            return Err(ProblemError::CostNeedsFreeEndVelocity);
         }
     }
     if let Some(region) = p.region {

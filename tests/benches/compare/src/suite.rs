@@ -165,6 +165,8 @@ macro_rules! side {
                     cost: s.cost,
                     max_velocity: s.max_velocity,
                     max_acceleration: s.max_acceleration,
+                    max_angular_momentum: s.max_angular_momentum,
+                    max_angular_rate: s.max_angular_rate,
                     margin: s.margin,
                     region: s.region,
                     settings: s.settings,
