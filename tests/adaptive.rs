@@ -166,3 +166,77 @@ fn a_spent_budget_is_undecided_not_a_verdict() {
     }
     assert!(seen > 0, "no case was undecided after one round");
 }
+
+/// The row budget bounds the rows a round assembles, not an upper bound on
+/// them (which counts rows the assembly drops, at the curve's fixed ends).
+/// With `max_rows` one below the rows of the round that proved feasibility
+/// the answer is undecided, never another verdict, and it is the answer of
+/// the round before, rows and all, as a round count stopping there gives;
+/// with the rows of the whole refinement's largest round, the same answer.
+#[test]
+fn the_row_budget_is_the_rows_a_round_assembles() {
+    let mut rng = rng(0x5b3);
+    let mut ws: Box<Workspace<f64, ROWS>> = Box::default();
+    let (mut checked, mut exact) = (0, 0);
+    for index in 0..CASES {
+        let case = random_case(&mut rng, index);
+        let phases = kernel_phases(&case.phases);
+        let mut p = case.problem(&phases);
+        p.formulation = Formulation::Continuous;
+        if rows_needed(&p, &case.durations) > ROWS / 8 {
+            continue;
+        }
+        p.formulation = Formulation::Adaptive {
+            max_rows: ROWS,
+            max_rounds: 16,
+        };
+        let full = *solve(&p, &case.durations, &mut ws).unwrap();
+        let r = full.refinement.unwrap();
+        if full.status != Status::Feasible || r.rounds < 2 {
+            continue;
+        }
+        let what = format!("case {index} ({r:?})");
+        checked += 1;
+        // One row short of the deciding round: the round before stands.
+        p.formulation = Formulation::Adaptive {
+            max_rows: r.sufficient_rows - 1,
+            max_rounds: 16,
+        };
+        let short = *solve(&p, &case.durations, &mut ws).unwrap();
+        let short_rows: Vec<([f64; 3], f64)> = ws.rows().zip(ws.rhs().iter().copied()).collect();
+        assert_eq!(short.status, Status::Undecided, "{what}");
+        let rounds = short.refinement.unwrap().rounds;
+        assert!(rounds < r.rounds, "{what}");
+        p.formulation = Formulation::Adaptive {
+            max_rows: ROWS,
+            max_rounds: rounds,
+        };
+        let stopped = *solve(&p, &case.durations, &mut ws).unwrap();
+        let stopped_rows: Vec<([f64; 3], f64)> = ws.rows().zip(ws.rhs().iter().copied()).collect();
+        assert_eq!(short, stopped, "{what}");
+        assert_eq!(short_rows, stopped_rows, "{what}");
+        // The largest round's rows: found by halving the budget's range,
+        // they decide as the whole workspace does, at most the bound.
+        let (mut lo, mut hi) = (r.sufficient_rows - 1, ROWS);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            p.formulation = Formulation::Adaptive {
+                max_rows: mid,
+                max_rounds: 16,
+            };
+            match solve(&p, &case.durations, &mut ws).unwrap().status {
+                Status::Feasible => hi = mid,
+                _ => lo = mid,
+            }
+        }
+        p.formulation = Formulation::Adaptive {
+            max_rows: hi,
+            max_rounds: 16,
+        };
+        let tight = *solve(&p, &case.durations, &mut ws).unwrap();
+        assert_eq!(tight, full, "{what}");
+        exact += usize::from(hi == r.sufficient_rows);
+    }
+    eprintln!("{checked} refined feasible cases, {exact} decided at the rows of their last round");
+    assert!(checked >= 8 && exact * 2 >= checked, "{checked} / {exact}");
+}

@@ -1146,6 +1146,29 @@ fn an_adaptive_budget_below_the_first_round_is_refused() {
     );
 }
 
+/// A budget is the rows a round assembles: the quick step's refined plan
+/// takes 1,418 (its upper bound, 1,500 and more, once left it undecided).
+#[test]
+fn an_adaptive_budget_counts_the_rows_assembled() {
+    let text = std::fs::read_to_string(scenarios().join("quick_step.toml")).unwrap();
+    let status = |rows: usize| {
+        let (_, stdout, stderr) = solve_text(
+            &text.replace("max_rows = 4000", &format!("max_rows = {rows}")),
+            "budget.toml",
+        );
+        let line = stdout.lines().nth(1).unwrap_or_default().to_string();
+        (
+            line.split_whitespace()
+                .last()
+                .unwrap_or_default()
+                .to_string(),
+            stderr,
+        )
+    };
+    assert_eq!(status(1418).0, "feasible", "{:?}", status(1418));
+    assert_eq!(status(1417).0, "undecided", "{:?}", status(1417));
+}
+
 /// `croc solve -` reads the scenario from standard input, TOML or JSON,
 /// and answers as it does for the file.
 #[test]

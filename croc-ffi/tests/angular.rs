@@ -141,7 +141,10 @@ fn angular_momentum_answers_are_the_rust_apis() {
     }
     // 3 m/s is more than swinging the upper body can absorb; bounded, the
     // body cannot swing as much, and the certificates say so.
-    assert!(infeasible >= 3 && by_bounds >= 3, "{infeasible} {by_bounds}");
+    assert!(
+        infeasible >= 3 && by_bounds >= 3,
+        "{infeasible} {by_bounds}"
+    );
     // And at 0.35 m/s only swinging it captures the push.
     let without = CrocProblemF64 {
         variant: variant(c"c0_dc0_dc1_ddc1"),

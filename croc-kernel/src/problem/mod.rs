@@ -190,8 +190,12 @@ pub enum Formulation<F> {
     /// [`MAX_PIECES`] pieces or [`MAX_LEVEL`] halvings run out first.
     /// [`Solution::refinement`] says how it went.
     Adaptive {
-        /// Most rows a refined round may assemble (the first, one piece
-        /// per phase, always runs; the workspace's capacity bounds it).
+        /// Most rows a refined round may assemble, counted as assembled
+        /// (without the rows independent of the unknowns): its control
+        /// points and, when it needs them, its samples. A round past it
+        /// does not run, and the last one that did answers. The first
+        /// round, one piece per phase, must fit ([`ProblemError::AdaptiveBudget`]);
+        /// the workspace's capacity bounds the budget.
         max_rows: usize,
         /// Most rounds (at least 1).
         max_rounds: usize,

@@ -12,7 +12,7 @@
 //! them is [`Status::Undecided`].
 
 use super::assembly::{rows_with, CurveScratch, Layout, RowStore};
-use super::solve::assemble_and_solve;
+use super::solve::{assemble_and_solve, rows_assembled};
 use super::{
     Formulation, Problem, ProblemError, RowKind, RowOrigin, Sampling, Solution, Status, MAX_PHASES,
 };
@@ -251,6 +251,9 @@ pub(super) fn solve_adaptive<
     let phases = problem.phases.len().min(MAX_PHASES);
     plan.reset(phases);
     let mut report = Refinement::default();
+    // The plan of the last round that ran in full, and how it went: the
+    // answer stands on it when the next round's rows exceed the budget.
+    let mut previous = (*plan, report);
     loop {
         report.rounds += 1;
         report.pieces = plan.len;
@@ -264,12 +267,27 @@ pub(super) fn solve_adaptive<
             } else {
                 Layout::Pieces(plan)
             };
+            if report.rounds > 1 && !fits(problem, durations, plan, sampled, budget, rows, curve) {
+                // Past the budget: the last full round's answer stands,
+                // assembled and solved again (the same rows, the same
+                // answer) since this round's first layout overwrote it.
+                (*plan, report) = previous;
+                assemble_and_solve::<F, V, ROWS, N, K>(
+                    problem,
+                    durations,
+                    Layout::Samples(plan),
+                    rows,
+                    curve,
+                    solution,
+                )?;
+                solution.refinement = Some(report);
+                solution.status = Status::Undecided;
+                return Ok(());
+            }
             assemble_and_solve::<F, V, ROWS, N, K>(
                 problem, durations, layout, rows, curve, solution,
             )?;
-            // Later rounds are split only within the budget (by the rows
-            // a plan can take, before any is found independent of y); the
-            // first one is what it is, and a budget it exceeds bounds
+            // The first round is what it is: a budget it exceeds bounds
             // nothing.
             if report.rounds == 1 && solution.rows > budget {
                 return Err(ProblemError::AdaptiveBudget {
@@ -320,31 +338,43 @@ pub(super) fn solve_adaptive<
             None if plan.len >= MAX_PIECES => u64::MAX,
             None => (1 << plan.len) - 1,
         };
-        let mut counts = [0usize; MAX_PHASES];
-        for (i, c) in counts.iter_mut().enumerate().take(phases) {
-            *c = plan.count_in_phase(i);
-        }
+        previous = (*plan, report);
         let mut splits = 0;
         for k in pieces_of(marked) {
-            let Some(piece) = plan.pieces().get(k) else {
-                continue;
-            };
-            if piece.level < MAX_LEVEL && plan.len + splits < MAX_PIECES {
-                if let Some(c) = counts.get_mut(usize::from(piece.phase)) {
-                    *c += 1;
-                }
-                splits += 1;
-            }
+            splits += usize::from(plan.split(k));
         }
-        let over =
-            plan_rows(problem, &counts, false).max(plan_rows(problem, &counts, true)) > budget;
-        if splits == 0 || over {
+        if splits == 0 {
             return Ok(());
         }
-        for k in pieces_of(marked) {
-            plan.split(k);
-        }
     }
+}
+
+/// Whether a layout of `plan` stays within `budget` rows: by the rows it
+/// can take ([`plan_rows`]) or, when that bound exceeds the budget, by the
+/// rows it does take once those independent of `y` (at the curve's fixed
+/// ends) are dropped, counted by assembling them into `rows`.
+fn fits<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    plan: &Plan,
+    sampled: bool,
+    budget: usize,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+) -> bool {
+    let mut counts = [0usize; MAX_PHASES];
+    for (i, c) in counts.iter_mut().enumerate() {
+        *c = plan.count_in_phase(i);
+    }
+    if plan_rows(problem, &counts, sampled) <= budget {
+        return true;
+    }
+    let layout = if sampled {
+        Layout::Samples(plan)
+    } else {
+        Layout::Pieces(plan)
+    };
+    rows_assembled(problem, durations, layout, rows, curve) <= budget
 }
 
 /// The pieces whose bits are set, the last first (so that splitting one

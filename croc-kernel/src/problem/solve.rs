@@ -116,6 +116,60 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: 
     Ok((rows, curve, solution, plan))
 }
 
+/// What [`fill_rows`] did.
+struct Filled<F> {
+    bc: BoundaryConditions<F>,
+    total: F,
+    /// The rows the layout needs (those past the capacity only counted).
+    needed: usize,
+    /// The first row violated whatever the unknowns.
+    contradiction: Option<usize>,
+    /// Whether every point had the form the assembly needs.
+    assembled: bool,
+}
+
+/// Assembles the rows of `layout` into `rows` (past their capacity, only
+/// counted), the curve's control points into `points`.
+#[inline(always)]
+fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+    points: &mut ControlPoints<F>,
+) -> Filled<F> {
+    rows.len = 0;
+    rows.margin = problem.margin;
+    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
+    let bc = boundary(problem, total);
+    problem.variant.control_points_into(&bc, points);
+    let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
+    let assembled = assemble(problem, durations, &bc, layout, curve, &mut asm);
+    Filled {
+        bc,
+        total,
+        needed: asm.needed,
+        contradiction: asm.contradiction,
+        assembled,
+    }
+}
+
+/// The rows `layout` assembles, after those independent of the unknowns
+/// are dropped (what [`super::rows_for`] cannot know), counted by
+/// assembling them into `rows`: their content is then `layout`'s.
+#[inline(never)]
+pub(super) fn rows_assembled<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+) -> usize {
+    let mut points = ControlPoints::EMPTY;
+    fill_rows(problem, durations, layout, rows, curve, &mut points).needed
+}
+
 /// Assembles the rows of `layout` into `rows` and solves them, the answer
 /// written into `solution` field by field (it is built in place, not on
 /// the stack). Inlined into its two callers (the one-round solve and the
@@ -135,16 +189,15 @@ pub(super) fn assemble_and_solve<
     curve: &mut CurveScratch<F>,
     solution: &mut Solution<F>,
 ) -> Result<(), ProblemError> {
-    rows.len = 0;
-    rows.margin = problem.margin;
-    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
-    let bc = &boundary(problem, total);
     let mut points = ControlPoints::EMPTY;
-    problem.variant.control_points_into(bc, &mut points);
-    let points = &points;
-    let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
-    let assembled = assemble(problem, durations, bc, layout, curve, &mut asm);
-    let (needed, contradiction) = (asm.needed, asm.contradiction);
+    let Filled {
+        bc,
+        total,
+        needed,
+        contradiction,
+        assembled,
+    } = fill_rows(problem, durations, layout, rows, curve, &mut points);
+    let (bc, points) = (&bc, &points);
     if needed > ROWS {
         rows.len = 0;
         return Err(ProblemError::Capacity {
