@@ -141,10 +141,30 @@ class Solution:
 def solve(scenario: Scenario) -> Solution:
     """Solves one scenario: its cones, its duration search, the kernel."""
 
-def solve_all(scenarios: Iterable[Scenario], threads: int | None = None) -> list[Solution]:
+@overload
+def solve_all(
+    scenarios: Iterable[Scenario],
+    threads: int | None = None,
+    errors: Literal["raise"] = "raise",
+) -> list[Solution]: ...
+@overload
+def solve_all(
+    scenarios: Iterable[Scenario],
+    threads: int | None = None,
+    *,
+    errors: Literal["return"],
+) -> list[Solution | ScenarioError]: ...
+def solve_all(
+    scenarios: Iterable[Scenario],
+    threads: int | None = None,
+    errors: Literal["raise", "return"] = "raise",
+) -> list[Solution] | list[Solution | ScenarioError]:
     """Solves many on `threads` workers (every core by default; 1 to 1024,
-    else `ValueError`), without the GIL; answers in order. Raises
-    `ScenarioError` naming `scenarios[i]` for one that cannot be solved."""
+    else `ValueError`), without the GIL; answers in order. The workers
+    stay between calls, so a small batch costs about its solves. Raises
+    `ScenarioError` naming `scenarios[i]` for one that cannot be solved,
+    or, with `errors="return"`, puts that error in its place. Ctrl-C stops
+    the batch."""
 
 def cone(
     contacts: Sequence[dict[str, Any]],

@@ -143,9 +143,12 @@ where
     out
 }
 
-/// The cores this machine offers (1 if it cannot tell).
+/// The cores this machine offers (1 if it cannot tell), asked once: on
+/// Linux the answer reads the cgroup's quota from files, which costs more
+/// than a small solve.
 pub fn cores() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 /// Runs every scenario on `threads` workers; exit 0 when all could be read

@@ -104,6 +104,17 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
 }
 
 impl Runner {
+    /// A runner with every workspace made, the one for angular momentum
+    /// too (a megabyte, built by value before it is boxed: call this on a
+    /// thread with a large stack, and later solves on any thread never
+    /// build one).
+    pub fn complete() -> Runner {
+        Runner {
+            angular_workspace: Some(Box::default()),
+            ..Runner::default()
+        }
+    }
+
     /// The rows `H w_full <= h` of every phase (`None` in flight).
     pub fn cones(&mut self, s: &Scenario) -> Result<Vec<Option<ConeRows>>, ScenarioError> {
         s.phases

@@ -9,13 +9,13 @@
 //! `croc.solve_all` runs many on every core with the GIL released;
 //! `croc.cone` gives a stance's wrench cone and generators.
 
+mod pool;
 mod scenario;
 mod solution;
 
-use std::sync::Mutex;
+use std::time::Duration;
 
 use croc_cli::batch;
-use croc_cli::run::Runner;
 use croc_cli::scenario::ScenarioError as BadScenario;
 use croc_kernel::problem::Status;
 use numpy::{PyArray1, PyArray2, ToPyArray};
@@ -43,28 +43,7 @@ pub(crate) fn scenario_error(py: Python<'_>, e: &BadScenario) -> PyErr {
     err
 }
 
-/// The runner single solves reuse (its cone cache and workspaces are a few
-/// megabytes: built once, on a thread with a stack large enough for them).
-static RUNNER: Mutex<Option<Box<Runner>>> = Mutex::new(None);
-
-/// Runs `job` with the shared runner, building it on first use.
-fn with_runner<R>(job: impl FnOnce(&mut Runner) -> R) -> Result<R, String> {
-    let mut slot = RUNNER
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner());
-    if slot.is_none() {
-        let built = std::thread::Builder::new()
-            .stack_size(batch::WORKER_STACK)
-            .spawn(|| Box::new(Runner::default()))
-            .ok()
-            .and_then(|worker| worker.join().ok());
-        *slot = Some(built.ok_or("internal error: no worker thread could build the runner")?);
-    }
-    match slot.as_mut() {
-        Some(runner) => Ok(job(runner)),
-        None => Err("internal error: no runner".into()),
-    }
-}
+pub(crate) use pool::with_runner;
 
 /// Solves one scenario: its cones, its duration search, the kernel.
 #[pyfunction]
@@ -78,15 +57,28 @@ fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
 }
 
 /// Solves many scenarios on `threads` workers (every core by default),
-/// without the GIL; the answers in order. A scenario that cannot be solved
-/// (a bad cone) raises `ScenarioError` naming it (`scenarios[i]...`).
+/// without the GIL; the answers in order. The workers and their runners
+/// are kept between calls. A scenario that cannot be solved (a bad cone)
+/// raises `ScenarioError` naming it (`scenarios[i]...`), or with
+/// `errors="return"` takes that error's place in the list. Ctrl-C (any
+/// signal whose handler raises) stops the batch within a tenth of a second.
 #[pyfunction]
-#[pyo3(signature = (scenarios, threads = None))]
+#[pyo3(signature = (scenarios, threads = None, errors = "raise"))]
 fn solve_all(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
     threads: Option<i64>,
-) -> PyResult<Vec<Solution>> {
+    errors: &str,
+) -> PyResult<Vec<Py<PyAny>>> {
+    let keep_errors = match errors {
+        "raise" => false,
+        "return" => true,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "errors: \"raise\" or \"return\", found {other:?}"
+            )))
+        }
+    };
     // Any iterable of scenarios (a list, a generator, ...).
     let mut inner = Vec::new();
     for (i, item) in scenarios.try_iter()?.enumerate() {
@@ -99,39 +91,80 @@ fn solve_all(
                     .map_or_else(|_| "?".into(), |n| n.to_string())
             ))
         })?;
-        inner.push(s.get().inner().clone());
+        inner.push(s.get().shared());
     }
     let threads = match threads {
         None => batch::cores(),
         Some(n) => usize::try_from(n)
             .ok()
             .filter(|n| (1..=1024).contains(n))
-            .ok_or_else(|| {
-                pyo3::exceptions::PyValueError::new_err(format!(
-                    "threads: from 1 to 1024, found {n}"
-                ))
-            })?,
+            .ok_or_else(|| PyValueError::new_err(format!("threads: from 1 to 1024, found {n}")))?,
     };
-    let outcomes = py.detach(|| batch::on_workers(&inner, threads, |runner, s| runner.run(s)));
-    let mut out = Vec::with_capacity(inner.len());
-    for (i, (s, outcome)) in inner.iter().zip(outcomes).enumerate() {
-        match outcome {
-            Some(Ok(o)) => out.push(Solution::new(s, o)),
-            Some(Err(e)) => {
+    let count = inner.len();
+    if let [only] = inner.as_slice() {
+        // One item: solved on this thread, as `solve` does (no hand-off).
+        let outcome = py
+            .detach(|| with_runner(|runner| runner.run(only)))
+            .map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
+        return Ok(vec![match outcome {
+            Ok(o) => Py::new(py, Solution::new(only, o))?.into_any(),
+            Err(e) => {
                 let e = BadScenario {
-                    field: format!("scenarios[{i}].{}", e.field),
+                    field: format!("scenarios[0].{}", e.field),
                     message: e.message,
                 };
-                return Err(scenario_error(py, &e));
+                if !keep_errors {
+                    return Err(scenario_error(py, &e));
+                }
+                scenario_error(py, &e).into_value(py).into_any()
             }
-            None => {
-                return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-                    "internal error: the worker of scenarios[{i}] did not finish"
-                )))
+        }]);
+    }
+    let mut running =
+        pool::start(inner, threads).map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
+    let mut out: Vec<Option<Py<PyAny>>> = (0..count).map(|_| None).collect();
+    let mut received = 0;
+    while received < count {
+        // Without the GIL while waiting; with it, between waits, to turn
+        // the answers into Python objects and to let a signal handler
+        // (Ctrl-C) raise, which drops the batch and so stops it.
+        // (Moved in and out: the answers' receiver is not `Sync`.)
+        let (answers, back) = py.detach(move || {
+            let answers = running.wait(Duration::from_millis(100), 256);
+            (answers, running)
+        });
+        running = back;
+        py.check_signals()?;
+        let Ok(answers) = answers else { break };
+        for (i, answer) in answers {
+            let error = |e: BadScenario| BadScenario {
+                field: format!("scenarios[{i}].{}", e.field),
+                message: e.message,
+            };
+            let object = match (answer, running.items().get(i)) {
+                (Some(Ok(o)), Some(s)) => Py::new(py, Solution::new(s, o))?.into_any(),
+                (Some(Err(e)), _) if keep_errors => {
+                    scenario_error(py, &error(e)).into_value(py).into_any()
+                }
+                (Some(Err(e)), _) => return Err(scenario_error(py, &error(e))),
+                (None, _) | (_, None) => return Err(unfinished(i)),
+            };
+            if let Some(slot) = out.get_mut(i) {
+                *slot = Some(object);
+                received += 1;
             }
         }
     }
-    Ok(out)
+    out.into_iter()
+        .enumerate()
+        .map(|(i, o)| o.ok_or_else(|| unfinished(i)))
+        .collect()
+}
+
+fn unfinished(i: usize) -> PyErr {
+    pyo3::exceptions::PyRuntimeError::new_err(format!(
+        "internal error: the worker of scenarios[{i}] did not finish"
+    ))
 }
 
 /// The contact wrench cone of a stance, given as the `contacts` list of a

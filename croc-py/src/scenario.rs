@@ -4,6 +4,7 @@
 //! accepted, and every error message, is the same.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use croc_cli::report;
 use croc_cli::run::{generators, ConeRows, Runner};
@@ -18,7 +19,8 @@ use crate::scenario_error;
 /// A validated scenario (see the README's scenario schema).
 #[pyclass(module = "croc", frozen)]
 pub struct Scenario {
-    inner: scenario::Scenario,
+    /// Shared with the batches that solve it (no copy per item).
+    inner: Arc<scenario::Scenario>,
     /// Where it came from, for `repr`.
     source: String,
 }
@@ -28,10 +30,15 @@ impl Scenario {
         &self.inner
     }
 
+    /// The scenario, shared.
+    pub(crate) fn shared(&self) -> Arc<scenario::Scenario> {
+        Arc::clone(&self.inner)
+    }
+
     fn parse(py: Python<'_>, text: &str, json: bool, source: &str) -> PyResult<Self> {
         scenario::parse(text, json, source)
             .map(|inner| Scenario {
-                inner,
+                inner: Arc::new(inner),
                 source: source.to_string(),
             })
             .map_err(|e| scenario_error(py, &e))
@@ -169,7 +176,10 @@ impl Scenario {
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let source = path.display().to_string();
         scenario::load(&path)
-            .map(|inner| Scenario { inner, source })
+            .map(|inner| Scenario {
+                inner: Arc::new(inner),
+                source,
+            })
             .map_err(|e| scenario_error(py, &e))
     }
 
@@ -195,7 +205,7 @@ impl Scenario {
         let source = "<dict>";
         scenario::from_value(value, source)
             .map(|inner| Scenario {
-                inner,
+                inner: Arc::new(inner),
                 source: source.to_string(),
             })
             .map_err(|e| scenario_error(py, &e))

@@ -259,6 +259,82 @@ def test_a_batch_names_the_scenario_that_cannot_be_solved():
     assert e.value.field.startswith("scenarios[2].phase[0].contacts")
 
 
+def test_a_batch_can_return_each_error_in_its_place():
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
+    good = croc.Scenario.from_dict(table)
+    table["phase"][0]["contacts"][0]["rectangle"].update(length=1e-12, width=1e-12)
+    bad = croc.Scenario.from_dict(table)
+    answers = croc.solve_all([good, bad, good, bad], errors="return")
+    assert [type(a).__name__ for a in answers] == ["Solution", "ScenarioError"] * 2
+    assert answers[0].to_json() == croc.solve(good).to_json()
+    assert answers[1].field.startswith("scenarios[1].phase[0].contacts")
+    assert answers[3].field.startswith("scenarios[3].")
+    with pytest.raises(ValueError, match='errors: "raise" or "return"'):
+        croc.solve_all([good], errors="ignore")
+
+
+def test_solves_from_several_threads_answer_as_one_thread_does():
+    from concurrent.futures import ThreadPoolExecutor
+
+    scenarios = [capture(v) for v in np.linspace(0.0, 2.0, 200)]
+    alone = [croc.solve(s).to_json() for s in scenarios]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        together = list(pool.map(lambda s: croc.solve(s).to_json(), scenarios))
+    assert together == alone
+    # Batches from several threads at once share the workers.
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        batches = list(pool.map(lambda k: croc.solve_all(scenarios[k::3]), range(3)))
+    for k, batch in enumerate(batches):
+        assert [a.to_json() for a in batch] == alone[k::3]
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="no fork here")
+def test_a_forked_child_solves_batches_on_workers_of_its_own(tmp_path):
+    # The parent's workers are threads the child does not have: the child
+    # starts its own, and answers as the parent does.
+    scenarios = [capture(v) for v in (0.1, 0.5, 3.0)]
+    expected = [a.to_json() for a in croc.solve_all(scenarios)]
+    out = tmp_path / "child.json"
+    script = (
+        "import json, os, sys, croc\n"
+        "sys.path.insert(0, %r)\n"
+        "import test_croc\n"
+        "scenarios = [test_croc.capture(v) for v in (0.1, 0.5, 3.0)]\n"
+        "croc.solve_all(scenarios)\n"
+        "pid = os.fork()\n"
+        "if pid == 0:\n"
+        "    answers = [a.to_json() for a in croc.solve_all(scenarios)]\n"
+        "    open(%r, 'w').write(json.dumps(answers))\n"
+        "    os._exit(0)\n"
+        "_, status = os.waitpid(pid, 0)\n"
+        "sys.exit(os.waitstatus_to_exitcode(status))\n"
+    ) % (str(pathlib.Path(__file__).parent), str(out))
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert json.loads(out.read_text()) == expected
+
+
+def test_a_batch_stops_on_ctrl_c(tmp_path):
+    # A batch far longer than the wait, interrupted: KeyboardInterrupt
+    # well before it could have ended.
+    script = tmp_path / "interrupted.py"
+    script.write_text(
+        "import signal, threading, time, croc\n"
+        "s = croc.Scenario.load(%r)\n"
+        "threading.Timer(1.0, lambda: signal.raise_signal(signal.SIGINT)).start()\n"
+        "start = time.monotonic()\n"
+        "try:\n"
+        "    croc.solve_all([s] * 2_000_000)\n"
+        "    print('finished')\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted after %%.1f s' %% (time.monotonic() - start))\n"
+        % str(ROOT / "croc-cli" / "scenarios" / "walking_step.toml")
+    )
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    assert out.stdout.startswith("interrupted after"), out.stdout + out.stderr
+    assert float(out.stdout.split()[2]) < 10.0, out.stdout
+
+
 def test_the_readme_python_example_runs():
     readme = (ROOT / "README.md").read_text()
     blocks = readme.split("```python\n")[1:]
