@@ -3,7 +3,7 @@ between two contact states? Scenarios follow the `croc` command's schema
 (see the repository's README); every answer carries its certificate."""
 
 from os import PathLike
-from typing import Any, Iterable, Literal, Sequence, overload
+from typing import Any, Iterable, Literal, Sequence, final, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -24,10 +24,11 @@ class ScenarioError(ValueError):
     """The field at fault, named as `croc solve` names it (`robot.mass`,
     `phase[1].contacts[0].mu`, or `file:line:column` for syntax)."""
 
+@final
 class Scenario:
     """A validated scenario."""
 
-    def __init__(self, **tables: Any) -> None:
+    def __new__(cls, **tables: Any) -> Scenario:
         """From keyword arguments, one per top-level table (`schema`,
         `robot`, `problem`, `init`, `goal`, `phase`, ...); with none, the
         shipped flat-ground walking step."""
@@ -56,7 +57,19 @@ class Scenario:
     @property
     def mass(self) -> float: ...
     def solve(self) -> Solution: ...
+    def to_dict(self) -> dict[str, Any]:
+        """The scenario as it was given, in the JSON form of the schema
+        (`Scenario.from_dict` reads it back)."""
+    def to_json(self) -> str:
+        """The same as JSON text (`Scenario.from_json` reads it back)."""
+    def __eq__(self, other: object) -> bool:
+        """Whether both validate to the same problem. Scenarios pickle
+        (as their JSON), and a copy is the scenario itself."""
+    def __copy__(self) -> Scenario: ...
+    def __deepcopy__(self, memo: Any) -> Scenario: ...
+    def __reduce__(self) -> tuple[Any, tuple[str, str]]: ...
 
+@final
 class Solution:
     """The answer to a scenario: the values of `croc solve --json`."""
 
@@ -137,6 +150,16 @@ class Solution:
     def ddcurve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     def to_json(self) -> str:
         """The answer exactly as `croc solve --json` prints it."""
+    @staticmethod
+    def from_json(text: str) -> Solution:
+        """An answer from `to_json`'s (or `croc solve --json`'s) text;
+        `ValueError` for text that is not one."""
+    def __eq__(self, other: object) -> bool:
+        """Whether every value of both answers is the same. Answers
+        pickle (as their JSON), and a copy is the answer itself."""
+    def __copy__(self) -> Solution: ...
+    def __deepcopy__(self, memo: Any) -> Solution: ...
+    def __reduce__(self) -> tuple[Any, tuple[str]]: ...
 
 def solve(scenario: Scenario) -> Solution:
     """Solves one scenario: its cones, its duration search, the kernel."""
@@ -146,7 +169,13 @@ def solve_all(
     scenarios: Iterable[Scenario],
     threads: int | None = None,
     errors: Literal["raise"] = "raise",
-) -> list[Solution]: ...
+) -> list[Solution]:
+    """Solves many on `threads` workers (every core by default; 1 to 1024,
+    else `ValueError`), without the GIL; answers in order. The workers
+    stay between calls, so a small batch costs about its solves. Raises
+    `ScenarioError` naming `scenarios[i]` for one that cannot be solved,
+    or, with `errors="return"`, puts that error in its place. Ctrl-C stops
+    the batch."""
 @overload
 def solve_all(
     scenarios: Iterable[Scenario],
@@ -154,17 +183,6 @@ def solve_all(
     *,
     errors: Literal["return"],
 ) -> list[Solution | ScenarioError]: ...
-def solve_all(
-    scenarios: Iterable[Scenario],
-    threads: int | None = None,
-    errors: Literal["raise", "return"] = "raise",
-) -> list[Solution] | list[Solution | ScenarioError]:
-    """Solves many on `threads` workers (every core by default; 1 to 1024,
-    else `ValueError`), without the GIL; answers in order. The workers
-    stay between calls, so a small batch costs about its solves. Raises
-    `ScenarioError` naming `scenarios[i]` for one that cannot be solved,
-    or, with `errors="return"`, puts that error in its place. Ctrl-C stops
-    the batch."""
 
 def cone(
     contacts: Sequence[dict[str, Any]],

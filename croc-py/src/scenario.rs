@@ -23,6 +23,28 @@ pub struct Scenario {
     inner: Arc<scenario::Scenario>,
     /// Where it came from, for `repr`.
     source: String,
+    /// What it was read from, for `to_dict`, `to_json` and pickling.
+    document: Document,
+}
+
+/// A scenario as it was given: text (read again when asked for as a
+/// dict), or the JSON value a dict became.
+enum Document {
+    Text { text: String, json: bool },
+    Value(Value),
+}
+
+impl Document {
+    /// The document as a JSON value.
+    fn value(&self) -> Result<Value, String> {
+        match self {
+            Document::Value(v) => Ok(v.clone()),
+            Document::Text { text, json: true } => {
+                serde_json::from_str(text).map_err(|e| e.to_string())
+            }
+            Document::Text { text, json: false } => toml::from_str(text).map_err(|e| e.to_string()),
+        }
+    }
 }
 
 impl Scenario {
@@ -40,8 +62,20 @@ impl Scenario {
             .map(|inner| Scenario {
                 inner: Arc::new(inner),
                 source: source.to_string(),
+                document: Document::Text {
+                    text: text.to_string(),
+                    json,
+                },
             })
             .map_err(|e| scenario_error(py, &e))
+    }
+
+    fn document_value(&self) -> PyResult<Value> {
+        self.document.value().map_err(|e| {
+            pyo3::exceptions::PyRuntimeError::new_err(format!(
+                "internal error: the scenario's own text reads back as {e}"
+            ))
+        })
     }
 }
 
@@ -175,12 +209,12 @@ impl Scenario {
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let source = path.display().to_string();
-        scenario::load(&path)
-            .map(|inner| Scenario {
-                inner: Arc::new(inner),
-                source,
-            })
-            .map_err(|e| scenario_error(py, &e))
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| scenario_error(py, &BadScenario::new(&source, e.to_string())))?;
+        let json = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        Self::parse(py, &text, json, &source)
     }
 
     /// A scenario from TOML text.
@@ -203,12 +237,48 @@ impl Scenario {
     fn from_dict(py: Python<'_>, scenario: &Bound<'_, PyDict>) -> PyResult<Self> {
         let value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
         let source = "<dict>";
-        scenario::from_value(value, source)
+        scenario::from_value(value.clone(), source)
             .map(|inner| Scenario {
                 inner: Arc::new(inner),
                 source: source.to_string(),
+                document: Document::Value(value),
             })
             .map_err(|e| scenario_error(py, &e))
+    }
+
+    /// The scenario as a dict in the JSON form of the schema, as it was
+    /// given (`Scenario.from_dict(s.to_dict())` is the same scenario).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let text = self.document_value()?.to_string();
+        py.import("json")?.call_method1("loads", (text,))
+    }
+
+    /// The scenario as JSON text in the schema (`Scenario.from_json`
+    /// reads it back).
+    fn to_json(&self) -> PyResult<String> {
+        Ok(self.document_value()?.to_string())
+    }
+
+    /// Pickled as its JSON text and its source.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+        let from_json = py.get_type::<Scenario>().getattr("from_json")?;
+        Ok((from_json, (self.to_json()?, self.source.clone())))
+    }
+
+    /// A scenario cannot change: a copy is itself.
+    fn __copy__(slf: Py<Self>) -> Py<Self> {
+        slf
+    }
+
+    fn __deepcopy__(slf: Py<Self>, _memo: &Bound<'_, PyAny>) -> Py<Self> {
+        slf
+    }
+
+    /// Equal when they validate to the same problem (however written).
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Scenario>()
+            .is_ok_and(|o| *o.get().inner == *self.inner)
     }
 
     /// The question: `"transition"`, `"zero_step"` or `"one_step"`.

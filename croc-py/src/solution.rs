@@ -317,6 +317,67 @@ impl Solution {
         self.report.to_string()
     }
 
+    /// An answer from the text `to_json` (or `croc solve --json`) gives.
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<Self> {
+        let report: Value = serde_json::from_str(text)
+            .map_err(|e| PyValueError::new_err(format!("not the JSON of an answer: {e}")))?;
+        let status = report.get("status").and_then(Value::as_str).unwrap_or("");
+        if !report.is_object() || status.is_empty() {
+            return Err(PyValueError::new_err(
+                "not the JSON of an answer: no `status`",
+            ));
+        }
+        let feasible = status == croc_kernel::problem::Status::Feasible.name();
+        let curve = report.get("curve").unwrap_or(&Value::Null);
+        let points = if feasible {
+            points(curve.get("control_points").unwrap_or(&Value::Null))
+        } else {
+            Vec::new()
+        };
+        // The curve's span, or (without a curve) the durations' sum, added
+        // in order as the kernel adds them.
+        let duration = match curve.get("t_max").and_then(Value::as_f64) {
+            Some(t) => t,
+            None => floats(report.get("durations").unwrap_or(&Value::Null))
+                .iter()
+                .fold(0.0, |a, d| a + d),
+        };
+        if feasible && points.is_empty() {
+            return Err(PyValueError::new_err(
+                "not the JSON of an answer: feasible without `curve.control_points`",
+            ));
+        }
+        Ok(Solution {
+            report,
+            points,
+            duration,
+        })
+    }
+
+    /// Pickled as its JSON text.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let from_json = py.get_type::<Solution>().getattr("from_json")?;
+        Ok((from_json, (self.to_json(),)))
+    }
+
+    /// An answer cannot change: a copy is itself.
+    fn __copy__(slf: Py<Self>) -> Py<Self> {
+        slf
+    }
+
+    fn __deepcopy__(slf: Py<Self>, _memo: &Bound<'_, PyAny>) -> Py<Self> {
+        slf
+    }
+
+    /// Equal when every value of the answer is.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Solution>().is_ok_and(|o| {
+            let o = o.get();
+            o.report == self.report && o.points == self.points && o.duration == self.duration
+        })
+    }
+
     fn __repr__(&self) -> String {
         // `{:?}` of an f64 is the shortest that reads back, as Python's
         // repr; `{:e}` wrote 1.8921717378944471e0.

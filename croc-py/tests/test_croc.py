@@ -314,6 +314,48 @@ def test_a_forked_child_solves_batches_on_workers_of_its_own(tmp_path):
     assert json.loads(out.read_text()) == expected
 
 
+def test_scenarios_and_answers_pickle_copy_and_compare(croc_bin):
+    import copy
+    import pickle
+
+    path = ROOT / "croc-cli" / "scenarios" / "walking_step.toml"
+    s = croc.Scenario.load(path)
+    table = tomllib.loads(path.read_text())
+    # As given: the TOML's own tables, as a dict and as JSON.
+    assert s.to_dict() == table
+    assert json.loads(s.to_json()) == table
+    assert croc.Scenario.from_dict(s.to_dict()) == s
+    assert croc.Scenario.from_json(s.to_json()) == s
+    assert capture(0.1) != capture(0.2) and capture(0.1) == capture(0.1)
+    a = croc.solve(s)
+    for obj in (s, a):
+        again = pickle.loads(pickle.dumps(obj))
+        assert again == obj and type(again) is type(obj)
+        assert copy.copy(obj) is obj and copy.deepcopy(obj) is obj
+    assert repr(pickle.loads(pickle.dumps(s))) == repr(s)
+    b = pickle.loads(pickle.dumps(a))
+    t = np.linspace(0.0, a.duration, 7)
+    assert np.array_equal(b.curve(t), a.curve(t)) and b.to_json() == a.to_json()
+    # An answer read back from the command's own JSON.
+    out = cli(croc_bin, "solve", str(path), "--json")
+    assert croc.Solution.from_json(out.stdout) == a
+    infeasible = croc.solve(capture(3.0))
+    assert croc.Solution.from_json(infeasible.to_json()) == infeasible
+    assert croc.Solution.from_json(infeasible.to_json()).duration == infeasible.duration
+    for bad in ("[]", "{}", "not json"):
+        with pytest.raises(ValueError, match="not the JSON of an answer"):
+            croc.Solution.from_json(bad)
+
+
+def test_scenarios_go_to_other_processes():
+    import multiprocessing
+
+    scenarios = [capture(v) for v in (0.1, 0.5, 3.0)]
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        answers = pool.map(croc.solve, scenarios)
+    assert answers == [croc.solve(s) for s in scenarios]
+
+
 def test_a_batch_stops_on_ctrl_c(tmp_path):
     # A batch far longer than the wait, interrupted: KeyboardInterrupt
     # well before it could have ended.
