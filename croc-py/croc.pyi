@@ -62,6 +62,12 @@ class Scenario:
         (`Scenario.from_dict` reads it back)."""
     def to_json(self) -> str:
         """The same as JSON text (`Scenario.from_json` reads it back)."""
+    def replace(self, **tables: Any) -> Scenario:
+        """The same scenario with some tables changed, as a JSON merge patch
+        (RFC 7396): a dict merges into the table it names key by key, any
+        other value replaces it, `None` removes it
+        (`s.replace(init={"dc": [0.3, 0, 0]})` keeps `init.c`). Validated as
+        a new scenario; errors name the field."""
     def __eq__(self, other: object) -> bool:
         """Whether both validate to the same problem. Scenarios pickle
         (as their JSON), and a copy is the scenario itself."""

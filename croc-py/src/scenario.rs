@@ -23,8 +23,11 @@ pub struct Scenario {
     inner: Arc<scenario::Scenario>,
     /// Where it came from, for `repr`.
     source: String,
-    /// What it was read from, for `to_dict`, `to_json` and pickling.
+    /// What it was read from, for `to_dict`, `to_json`, `replace` and
+    /// pickling.
     document: Document,
+    /// The document as a JSON value, once asked for.
+    value: std::sync::OnceLock<Value>,
 }
 
 /// A scenario as it was given: text (read again when asked for as a
@@ -66,16 +69,34 @@ impl Scenario {
                     text: text.to_string(),
                     json,
                 },
+                value: std::sync::OnceLock::new(),
             })
             .map_err(|e| scenario_error(py, &e))
     }
 
-    fn document_value(&self) -> PyResult<Value> {
-        self.document.value().map_err(|e| {
+    fn document_value(&self) -> PyResult<&Value> {
+        if let Some(v) = self.value.get() {
+            return Ok(v);
+        }
+        let v = self.document.value().map_err(|e| {
             pyo3::exceptions::PyRuntimeError::new_err(format!(
                 "internal error: the scenario's own text reads back as {e}"
             ))
-        })
+        })?;
+        Ok(self.value.get_or_init(|| v))
+    }
+
+    /// A scenario from a JSON value (a dict converted, or a document
+    /// changed).
+    fn from_value(py: Python<'_>, value: Value, source: &str) -> PyResult<Self> {
+        scenario::from_value(value.clone(), source)
+            .map(|inner| Scenario {
+                inner: Arc::new(inner),
+                source: source.to_string(),
+                document: Document::Value(value),
+                value: std::sync::OnceLock::new(),
+            })
+            .map_err(|e| scenario_error(py, &e))
     }
 }
 
@@ -105,19 +126,67 @@ impl From<PyErr> for NotAValue {
     }
 }
 
-/// `value` as the JSON value the command's parser reads, built directly
-/// (no text in between, so that a NaN or an infinity is named by its
-/// field, `field`, instead of failing at an offset into text nobody
-/// wrote). Dicts, lists, tuples, other iterables, numbers, strings,
-/// booleans and None; numpy arrays and scalars (anything with `tolist`)
-/// as their lists and numbers. Anything else is a `TypeError`.
+/// Where a value sits in the scenario, written out only when an error
+/// names it (a path string per element cost more than the conversion).
+#[derive(Clone, Copy)]
+enum Path<'a> {
+    /// A field given as text: the top level (`""`) or a named one.
+    Root(&'a str),
+    Key(&'a Path<'a>, &'a str),
+    Index(&'a Path<'a>, usize),
+}
+
+impl std::fmt::Display for Path<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Path::Root(name) => f.write_str(name),
+            Path::Key(Path::Root(""), key) => f.write_str(key),
+            Path::Key(parent, key) => write!(f, "{parent}.{key}"),
+            Path::Index(parent, i) => write!(f, "{parent}[{i}]"),
+        }
+    }
+}
+
+/// A Python value (dicts, lists, tuples, numbers, strings, numpy arrays
+/// and scalars) as a JSON value, or why not: a NaN or infinity names its
+/// field (`field` is the path of `value`, empty at the top level).
 pub(crate) fn to_value(value: &Bound<'_, PyAny>, field: &str) -> Result<Value, NotAValue> {
-    use pyo3::types::{PyBool, PyFloat, PyInt};
-    let at = |key: &dyn std::fmt::Display, index: bool| match (field.is_empty(), index) {
-        (_, true) => format!("{field}[{key}]"),
-        (true, false) => key.to_string(),
-        (false, false) => format!("{field}.{key}"),
-    };
+    convert(value, &Path::Root(field))
+}
+
+fn convert(value: &Bound<'_, PyAny>, path: &Path<'_>) -> Result<Value, NotAValue> {
+    use pyo3::types::{PyBool, PyFloat, PyInt, PyList, PyTuple};
+    let named = |path: &Path<'_>| field_or_top(&path.to_string());
+    // The common types first, each by an exact check: a list must not be
+    // asked for `tolist` (the failed lookup raises, and costs a microsecond).
+    if let Ok(f) = value.cast_exact::<PyFloat>() {
+        return number(f.value(), path);
+    }
+    if let Ok(list) = value.cast_exact::<PyList>() {
+        let mut out = Vec::with_capacity(list.len());
+        for (i, item) in list.iter().enumerate() {
+            out.push(convert(&item, &Path::Index(path, i))?);
+        }
+        return Ok(Value::Array(out));
+    }
+    if let Ok(d) = value.cast::<PyDict>() {
+        let mut map = serde_json::Map::new();
+        for (k, v) in d.iter() {
+            let key = k.cast::<PyString>().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "{}: keys are strings, found a {}",
+                    named(path),
+                    k.get_type()
+                        .name()
+                        .map_or_else(|_| "?".into(), |n| n.to_string())
+                ))
+            })?;
+            let key = key.to_cow()?;
+            let item = convert(&v, &Path::Key(path, &key))?;
+            map.insert(key.into_owned(), item);
+        }
+        return Ok(Value::Object(map));
+    }
     if value.is_none() {
         return Ok(Value::Null);
     }
@@ -133,48 +202,61 @@ pub(crate) fn to_value(value: &Bound<'_, PyAny>, field: &str) -> Result<Value, N
         };
     }
     if let Ok(f) = value.cast::<PyFloat>() {
-        let v = f.value();
-        return serde_json::Number::from_f64(v)
-            .map(Value::Number)
-            .ok_or_else(|| NotAValue::NonFinite(field_or_top(field)));
+        return number(f.value(), path);
     }
     if let Ok(s) = value.cast::<PyString>() {
         return Ok(Value::String(s.to_cow()?.into_owned()));
     }
-    if let Ok(d) = value.cast::<PyDict>() {
-        let mut map = serde_json::Map::new();
-        for (k, v) in d.iter() {
-            let key = k.cast::<PyString>().map_err(|_| {
-                PyTypeError::new_err(format!(
-                    "{}: keys are strings, found a {}",
-                    field_or_top(field),
-                    k.get_type()
-                        .name()
-                        .map_or_else(|_| "?".into(), |n| n.to_string())
-                ))
-            })?;
-            let key = key.to_cow()?.into_owned();
-            let item = to_value(&v, &at(&key, false))?;
-            map.insert(key, item);
+    if let Ok(t) = value.cast::<PyTuple>() {
+        let mut out = Vec::with_capacity(t.len());
+        for (i, item) in t.iter().enumerate() {
+            out.push(convert(&item, &Path::Index(path, i))?);
         }
-        return Ok(Value::Object(map));
+        return Ok(Value::Array(out));
     }
     // numpy arrays and scalars: their Python lists and numbers.
     if let Ok(tolist) = value.getattr("tolist") {
-        return to_value(&tolist.call0()?, field);
+        return convert(&tolist.call0()?, path);
     }
     if let Ok(items) = value.try_iter() {
         let mut out = Vec::new();
         for (i, item) in items.enumerate() {
-            out.push(to_value(&item?, &at(&i, true))?);
+            out.push(convert(&item?, &Path::Index(path, i))?);
         }
         return Ok(Value::Array(out));
     }
     Err(NotAValue::Other(PyTypeError::new_err(format!(
         "{}: a {} is not a scenario value (numbers, strings, lists, dicts, numpy arrays)",
-        field_or_top(field),
+        named(path),
         value.get_type().name()?
     ))))
+}
+
+/// Applies a JSON merge patch (RFC 7396) to `target`.
+fn merge_patch(target: &mut Value, patch: Value) {
+    let Value::Object(patch) = patch else {
+        *target = patch;
+        return;
+    };
+    if !target.is_object() {
+        *target = Value::Object(serde_json::Map::new());
+    }
+    if let Value::Object(map) = target {
+        for (key, value) in patch {
+            if value.is_null() {
+                map.remove(&key);
+            } else {
+                merge_patch(map.entry(key).or_insert(Value::Null), value);
+            }
+        }
+    }
+}
+
+/// A finite float as a JSON number; NaN and infinities name their field.
+fn number(v: f64, path: &Path<'_>) -> Result<Value, NotAValue> {
+    serde_json::Number::from_f64(v)
+        .map(Value::Number)
+        .ok_or_else(|| NotAValue::NonFinite(field_or_top(&path.to_string())))
 }
 
 /// The field, or "the scenario" for the top level.
@@ -236,14 +318,29 @@ impl Scenario {
     #[staticmethod]
     fn from_dict(py: Python<'_>, scenario: &Bound<'_, PyDict>) -> PyResult<Self> {
         let value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
-        let source = "<dict>";
-        scenario::from_value(value.clone(), source)
-            .map(|inner| Scenario {
-                inner: Arc::new(inner),
-                source: source.to_string(),
-                document: Document::Value(value),
-            })
-            .map_err(|e| scenario_error(py, &e))
+        Self::from_value(py, value, "<dict>")
+    }
+
+    /// The same scenario with some of its tables changed, as a JSON merge
+    /// patch (RFC 7396) changes a document: a dict merges into the table
+    /// it names, key by key, any other value replaces it, and `None`
+    /// removes it. `s.replace(init={"dc": [0.3, 0, 0]})` keeps `init.c`;
+    /// `s.replace(problem={"durations": [[0.5]]})` the rest of `problem`.
+    /// Validated as a new scenario (the parts unchanged are not converted
+    /// again), errors naming the field.
+    #[pyo3(signature = (**tables))]
+    fn replace(&self, py: Python<'_>, tables: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut document = self.document_value()?.clone();
+        if let Some(tables) = tables {
+            let patch = to_value(tables.as_any(), "").map_err(|e| e.into_py_err(py))?;
+            merge_patch(&mut document, patch);
+        }
+        let source = if self.source.ends_with(" (replaced)") {
+            self.source.clone()
+        } else {
+            format!("{} (replaced)", self.source)
+        };
+        Self::from_value(py, document, &source)
     }
 
     /// The scenario as a dict in the JSON form of the schema, as it was

@@ -347,6 +347,27 @@ def test_scenarios_and_answers_pickle_copy_and_compare(croc_bin):
             croc.Solution.from_json(bad)
 
 
+def test_a_variant_of_a_scenario_changes_only_what_it_names():
+    path = ROOT / "croc-cli" / "scenarios" / "walking_step.toml"
+    s = croc.Scenario.load(path)
+    table = tomllib.loads(path.read_text())
+    faster = s.replace(init={"dc": np.array([0.3, 0.0, 0.0])}, problem={"durations": [[0.5, 0.5, 0.5]]})
+    table["init"]["dc"] = [0.3, 0.0, 0.0]
+    table["problem"]["durations"] = [[0.5, 0.5, 0.5]]
+    assert faster == croc.Scenario.from_dict(table) and faster.to_dict() == table
+    assert croc.solve(faster) == croc.solve(croc.Scenario.from_dict(table))
+    assert s.replace() == s and s.to_dict() == tomllib.loads(path.read_text())
+    # None removes a key (margin back to its default, 0).
+    assert s.replace(problem={"margin": None}).to_dict()["problem"].get("margin") is None
+    # Errors name the field, as from_dict's do.
+    with pytest.raises(croc.ScenarioError) as e:
+        s.replace(robot={"mass": -1.0})
+    assert e.value.field == "robot.mass"
+    with pytest.raises(croc.ScenarioError) as e:
+        s.replace(init={"c": [0.0, float("nan"), 0.8]})
+    assert e.value.field == "init.c[1]"
+
+
 def test_scenarios_go_to_other_processes():
     import multiprocessing
 
