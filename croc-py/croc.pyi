@@ -154,6 +154,24 @@ class Solution:
         """`d2c/dt2` (m/s^2), as `curve`."""
     @overload
     def ddcurve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
+    @overload
+    def angular(self, t: float) -> npt.NDArray[np.float64]:
+        """The angular momentum about the CoM `L(t)` (kg m^2/s), for a
+        variant with angular momentum (else `ValueError`); times as for
+        `curve`."""
+    @overload
+    def angular(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
+    @overload
+    def dangular(self, t: float) -> npt.NDArray[np.float64]:
+        """Its rate `dL/dt (t)` (kg m^2/s^2), the reference's `dL_of_t`."""
+    @overload
+    def dangular(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
+    def to_ndcurves(self, per_phase: bool = False) -> Any:
+        """The curve as an `ndcurves.bezier` on `[0, duration]`, or with
+        `per_phase=True` an `ndcurves.piecewise` of one piece per phase
+        (needs ndcurves). ndcurves reads points as columns; this transposes
+        (`ndcurves.bezier(control_points, ...)` would build a curve of
+        `n + 1` dimensions)."""
     def to_json(self) -> str:
         """The answer exactly as `croc solve --json` prints it."""
     @staticmethod

@@ -48,16 +48,25 @@ impl Solution {
             .call_method1("loads", (value.to_string(),))
     }
 
-    /// The curve's control points differentiated `order` times, or why
-    /// there is no curve.
-    fn derived(&self, order: usize) -> PyResult<Vec<[f64; 3]>> {
+    /// The control points of the CoM curve or of `L(t)`, differentiated
+    /// `order` times, or why there is no such curve.
+    fn derived(&self, which: Curve, order: usize) -> PyResult<Vec<[f64; 3]>> {
         if self.points.is_empty() {
             return Err(PyValueError::new_err(format!(
                 "no curve: the answer is {}",
                 self.status()
             )));
         }
-        let mut points = self.points.clone();
+        let mut points =
+            match which {
+                Curve::Com => self.points.clone(),
+                Curve::AngularMomentum => match self.field("angular_momentum") {
+                    Value::Null => return Err(PyValueError::new_err(
+                        "no angular momentum: its variant has none (constraints init_am, end_am)",
+                    )),
+                    l => points(&l["control_points"]),
+                },
+            };
         for _ in 0..order {
             points = derivative(&points, self.duration);
         }
@@ -71,9 +80,10 @@ impl Solution {
         &self,
         py: Python<'py>,
         t: &Bound<'py, PyAny>,
+        which: Curve,
         order: usize,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let points = self.derived(order)?;
+        let points = self.derived(which, order)?;
         let at = |t: f64| -> PyResult<[f64; 3]> {
             let slack = 1e-12 * self.duration.max(1.0);
             if !(t >= -slack && t <= self.duration + slack) {
@@ -120,6 +130,15 @@ impl Solution {
         }
         Ok(PyArray2::from_vec2(py, &rows)?.into_any())
     }
+}
+
+/// Which curve of an answer.
+#[derive(Clone, Copy)]
+enum Curve {
+    /// The centre of mass, `c(t)`.
+    Com,
+    /// The angular momentum about it, `L(t)`.
+    AngularMomentum,
 }
 
 /// `rows` as an `(n, 3)` array.
@@ -299,17 +318,66 @@ impl Solution {
 
     /// The CoM `c(t)` (m).
     fn curve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.evaluate(py, t, 0)
+        self.evaluate(py, t, Curve::Com, 0)
     }
 
     /// Its velocity `dc/dt (t)` (m/s).
     fn dcurve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.evaluate(py, t, 1)
+        self.evaluate(py, t, Curve::Com, 1)
     }
 
     /// Its acceleration `d2c/dt2 (t)` (m/s^2).
     fn ddcurve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.evaluate(py, t, 2)
+        self.evaluate(py, t, Curve::Com, 2)
+    }
+
+    /// The angular momentum about the CoM `L(t)` (kg m^2/s), for a variant
+    /// with angular momentum; times as for `curve`.
+    fn angular<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.evaluate(py, t, Curve::AngularMomentum, 0)
+    }
+
+    /// Its rate `dL/dt (t)` (kg m^2/s^2): the torque about the CoM the
+    /// contacts add (the reference's `dL_of_t`).
+    fn dangular<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.evaluate(py, t, Curve::AngularMomentum, 1)
+    }
+
+    /// The curve as ndcurves objects (needs `pip install ndcurves`): an
+    /// `ndcurves.bezier` on `[0, duration]`, or with `per_phase=True` an
+    /// `ndcurves.piecewise` of one Bezier piece per phase. ndcurves takes
+    /// points as the *columns* of a `(3, n + 1)` array: passing
+    /// `control_points` (rows are points) would build an `(n + 1)`-dimensional
+    /// curve; this does the transposition.
+    #[pyo3(signature = (per_phase = false))]
+    fn to_ndcurves<'py>(&self, py: Python<'py>, per_phase: bool) -> PyResult<Bound<'py, PyAny>> {
+        if self.points.is_empty() {
+            return Err(PyValueError::new_err(format!(
+                "no curve: the answer is {}",
+                self.status()
+            )));
+        }
+        let ndcurves = py.import("ndcurves").map_err(|e| {
+            pyo3::exceptions::PyImportError::new_err(format!(
+                "to_ndcurves needs ndcurves (pip install ndcurves): {e}"
+            ))
+        })?;
+        let bezier = |points: &[[f64; 3]], from: f64, to: f64| -> PyResult<Bound<'py, PyAny>> {
+            let columns: Vec<Vec<f64>> = (0..3)
+                .map(|k| points.iter().map(|p| p[k]).collect())
+                .collect();
+            ndcurves.call_method1("bezier", (PyArray2::from_vec2(py, &columns)?, from, to))
+        };
+        if !per_phase {
+            return bezier(&self.points, 0.0, self.duration);
+        }
+        let whole = ndcurves.call_method0("piecewise")?;
+        for piece in self.field("phases").as_array().into_iter().flatten() {
+            let at = |key: &str| piece.get(key).and_then(Value::as_f64).unwrap_or(f64::NAN);
+            let cp = points(piece.get("control_points").unwrap_or(&Value::Null));
+            whole.call_method1("append", (bezier(&cp, at("t_min"), at("t_max"))?,))?;
+        }
+        Ok(whole)
     }
 
     /// The answer as `croc solve --json` prints it.

@@ -368,6 +368,39 @@ def test_a_variant_of_a_scenario_changes_only_what_it_names():
     assert e.value.field == "init.c[1]"
 
 
+def test_the_curve_goes_to_ndcurves_as_three_dimensional_beziers():
+    ndcurves = pytest.importorskip("ndcurves")
+    a = croc.solve(croc.Scenario())
+    whole, pieces = a.to_ndcurves(), a.to_ndcurves(per_phase=True)
+    # Points are ndcurves' columns: a 3-D curve, not a (degree + 1)-D one.
+    assert whole.dim() == 3 and whole.degree == len(a.control_points) - 1
+    assert isinstance(pieces, ndcurves.piecewise) and pieces.num_curves() == len(a.phases)
+    assert (whole.min(), whole.max()) == (0.0, a.duration)
+    for t in np.linspace(0.0, a.duration, 23):
+        assert np.allclose(whole(t), a.curve(t), atol=1e-12)
+        assert np.allclose(pieces(t), a.curve(t), atol=1e-12)
+        assert np.allclose(whole.derivate(t, 1), a.dcurve(t), atol=1e-9)
+        assert np.allclose(whole.derivate(t, 2), a.ddcurve(t), atol=1e-8)
+    with pytest.raises(ValueError, match="no curve: the answer is infeasible"):
+        croc.solve(capture(3.0)).to_ndcurves()
+
+
+def test_the_angular_momentum_and_its_rate_are_curves_of_time():
+    a = croc.solve(croc.Scenario.load(ROOT / "croc-cli" / "scenarios" / "zero_step_angular_momentum.toml"))
+    l0, z, l1 = a.angular_momentum
+    assert np.array_equal(a.angular(0.0), l0) and np.allclose(a.angular(a.duration), l1)
+    t = np.linspace(0.0, a.duration, 101)
+    L, dL = a.angular(t), a.dangular(t)
+    assert L.shape == dL.shape == (101, 3)
+    # A quadratic Bezier curve: its middle value, and its rate by differences.
+    assert np.allclose(a.angular(a.duration / 2), (l0 + 2 * z + l1) / 4)
+    h = 1e-6
+    inner = t[1:-1]
+    assert np.allclose((a.angular(inner + h) - a.angular(inner - h)) / (2 * h), a.dangular(inner), atol=1e-5)
+    with pytest.raises(ValueError, match="no angular momentum"):
+        croc.solve(croc.Scenario()).angular(0.1)
+
+
 def test_scenarios_go_to_other_processes():
     import multiprocessing
 
