@@ -57,6 +57,10 @@ class Scenario:
     @property
     def mass(self) -> float: ...
     def solve(self) -> Solution: ...
+    def contacts(self, phase: int) -> list[npt.NDArray[np.float64]]:
+        """The contacts of phase `phase` as `(k, 3)` arrays: a rectangle's
+        corners in order around it, or a contact's points; empty in flight
+        or for a cone given by its rows. `IndexError` past the last phase."""
     def to_dict(self) -> dict[str, Any]:
         """The scenario as it was given, in the JSON form of the schema
         (`Scenario.from_dict` reads it back)."""

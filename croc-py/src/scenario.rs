@@ -408,6 +408,34 @@ impl Scenario {
         self.inner.mass
     }
 
+    /// The contacts of phase `phase`, each as its corners (a rectangle's,
+    /// in order around it) or its points: a list of `(k, 3)` arrays, empty
+    /// for a phase in flight or given by its cone's rows.
+    fn contacts<'py>(
+        &self,
+        py: Python<'py>,
+        phase: usize,
+    ) -> PyResult<Vec<Bound<'py, numpy::PyArray2<f64>>>> {
+        let spec = self.inner.phases.get(phase).ok_or_else(|| {
+            pyo3::exceptions::PyIndexError::new_err(format!(
+                "phase {phase}: the scenario has {} phase(s)",
+                self.inner.phases.len()
+            ))
+        })?;
+        let SupportSpec::Contacts(list) = &spec.support else {
+            return Ok(Vec::new());
+        };
+        list.iter()
+            .map(|c| {
+                let rows: Vec<Vec<f64>> = croc_cli::plot::outline(c)
+                    .iter()
+                    .map(|p| p.to_vec())
+                    .collect();
+                Ok(numpy::PyArray2::from_vec2(py, &rows)?)
+            })
+            .collect()
+    }
+
     /// Solves it (as `croc.solve(self)`).
     fn solve(&self, py: Python<'_>) -> PyResult<crate::Solution> {
         crate::solve(py, self)

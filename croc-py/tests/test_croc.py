@@ -401,6 +401,22 @@ def test_the_angular_momentum_and_its_rate_are_curves_of_time():
         croc.solve(croc.Scenario()).angular(0.1)
 
 
+def test_a_phase_gives_its_contacts_corners():
+    s = croc.Scenario()  # the walking step: both feet, the left one, both
+    feet = s.contacts(0)
+    assert len(feet) == 2 and len(s.contacts(1)) == 1 and all(f.shape == (4, 3) for f in feet)
+    left = feet[0]
+    # The rectangle's corners, in order: its centre and its sizes.
+    table = s.to_dict()["phase"][0]["contacts"][0]["rectangle"]
+    assert np.allclose(left.mean(axis=0), table["center"])
+    sides = sorted(np.linalg.norm(np.roll(left, -1, axis=0) - left, axis=1))
+    assert np.allclose(sides, sorted([table["width"]] * 2 + [table["length"]] * 2))
+    flight = croc.Scenario.load(ROOT / "croc-cli" / "scenarios" / "flight_arc.toml")
+    assert any(flight.contacts(i) == [] for i in range(flight.phases))
+    with pytest.raises(IndexError, match="phase 3: the scenario has 3 phase"):
+        s.contacts(3)
+
+
 def test_scenarios_go_to_other_processes():
     import multiprocessing
 
