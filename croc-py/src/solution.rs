@@ -299,18 +299,20 @@ impl Solution {
             .collect()
     }
 
-    /// Rows the kernel assembled, QP iterations, and the largest row
-    /// violation at the answer.
+    /// Rows the kernel assembled.
     #[getter]
     fn rows(&self) -> Option<u64> {
         self.field("rows").as_u64()
     }
 
+    /// Iterations of the QP (and of the margin's LP, with that cost).
     #[getter]
     fn iterations(&self) -> Option<u64> {
         self.field("iterations").as_u64()
     }
 
+    /// The largest violation of a row at the answer (m, in the rows'
+    /// normalised units; within the tolerance when feasible).
     #[getter]
     fn max_violation(&self) -> Option<f64> {
         self.field("max_violation").as_f64()

@@ -244,6 +244,19 @@ def test_a_batch_of_a_thousand_answers_as_one_by_one_on_any_number_of_threads():
             croc.solve_all(scenarios[:2], threads=bad)
 
 
+def test_every_public_name_has_a_docstring_at_run_time():
+    missing = []
+    for name in croc.__all__:
+        obj = getattr(croc, name)
+        if name != "Status" and not (obj.__doc__ or "").strip():
+            missing.append(name)
+        if isinstance(obj, type) and not issubclass(obj, Exception):
+            for attr in dir(obj):
+                if not attr.startswith("_") and not (getattr(obj, attr).__doc__ or "").strip():
+                    missing.append(f"{name}.{attr}")
+    assert missing == []
+
+
 def test_help_says_what_the_module_is():
     assert croc.__doc__.startswith("CROC: is there a dynamically feasible")
 
