@@ -66,7 +66,7 @@ int main(void) {
 #[test]
 fn a_library_of_one_variant_in_f32_from_given_rows() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let target = root.join("target/staticlib-one-variant");
+    let target = common::in_target_dir("staticlib-one-variant");
     let status = Command::new(env!("CARGO"))
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(root.join("croc-ffi/staticlib/Cargo.toml"))

@@ -22,7 +22,7 @@ fn root() -> PathBuf {
 /// Builds the static library and the example; the example's path.
 fn build_example() -> PathBuf {
     let root = root();
-    let target = root.join("target/staticlib");
+    let target = common::in_target_dir("staticlib");
     let status = Command::new(env!("CARGO"))
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(root.join("croc-ffi/staticlib/Cargo.toml"))

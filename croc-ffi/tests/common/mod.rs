@@ -203,6 +203,15 @@ pub fn variant(name: &std::ffi::CStr) -> u32 {
     u32::try_from(unsafe { croc_variant_by_name(name.as_ptr()) }).unwrap()
 }
 
+/// `name` in this build's target directory, wherever `CARGO_TARGET_DIR`
+/// puts it (`CARGO_TARGET_TMPDIR` is `<target>/tmp`).
+pub fn in_target_dir(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .unwrap_or(Path::new("target"))
+        .join(name)
+}
+
 /// Compiles the C program `source` against `lib` into `exe` (C11, every
 /// warning an error), with the repository's `croc.h`.
 pub fn compile_c(source: &Path, lib: &Path, exe: &Path) {

@@ -1,3 +1,3 @@
-croc_macros::curve_variants!(path = "../../../../croc-kernel/curves.json", variants = [c0_c1, c0_c1]);
+croc_macros::curve_variants!(path = "curves.json", variants = [c0_c1, c0_c1]);
 
 fn main() {}

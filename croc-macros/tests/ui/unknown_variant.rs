@@ -1,5 +1,5 @@
 croc_macros::curve_variants!(
-    path = "../../../../croc-kernel/curves.json",
+    path = "curves.json",
     variants = [c0_dc0_c1, c0_dc0_jump, c0_c2]
 );
 
