@@ -3,7 +3,7 @@
 //! `control_points`).
 
 use croc_kernel::problem::workspace_bytes;
-use croc_kernel::problem::{Cost, CurvePiece, Formulation, ProblemKind, RowKind, Status};
+use croc_kernel::problem::{Cost, CurvePiece, Formulation, RowKind, Status};
 use serde_json::{json, Value};
 
 use crate::run::Outcome;
@@ -59,15 +59,6 @@ pub fn warnings(s: &Scenario, o: &Outcome) -> Vec<String> {
         )]
     } else {
         Vec::new()
-    }
-}
-
-/// The schema name of a problem kind (`"transition"`, ...).
-pub fn kind_name(kind: ProblemKind) -> &'static str {
-    match kind {
-        ProblemKind::Transition => "transition",
-        ProblemKind::ZeroStep => "zero_step",
-        ProblemKind::OneStep => "one_step",
     }
 }
 
@@ -137,7 +128,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
     });
     json!({
         "status": sol.status.name(),
-        "problem": kind_name(s.kind),
+        "problem": s.kind.name(),
         "variant": s.variant.name(),
         "formulation": formulation_json(s.formulation),
         "durations": o.durations,
@@ -238,7 +229,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     };
     out += &format!(
         "{} with {} phase(s), curve {} (degree {}), {formulation}\n",
-        kind_name(s.kind),
+        s.kind.name(),
         s.phases.len(),
         info.name,
         info.degree

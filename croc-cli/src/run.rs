@@ -103,6 +103,49 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
     ScenarioError { field, message }
 }
 
+/// The kernel's phases of a scenario, over its cones' rows ([`Runner::cones`]).
+pub fn kernel_phases<'a>(s: &'a Scenario, cones: &'a [Option<ConeRows>]) -> Vec<Phase<'a, f64>> {
+    cones
+        .iter()
+        .zip(&s.phases)
+        .map(|(cone, spec)| Phase {
+            support: match cone {
+                Some((h, rhs)) => Support::Contact(WrenchCone {
+                    h_rows: h,
+                    h_rhs: rhs,
+                }),
+                None => Support::Flight,
+            },
+            kinematics: spec
+                .kinematics
+                .as_ref()
+                .map(|(a, b)| Kinematics { rows: a, rhs: b }),
+        })
+        .collect()
+}
+
+/// The kernel's problem of a scenario, over its phases ([`kernel_phases`]).
+pub fn kernel_problem<'a>(s: &Scenario, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
+    Problem {
+        mass: s.mass,
+        gravity: s.gravity,
+        kind: s.kind,
+        variant: s.variant,
+        phases,
+        start: s.start,
+        goal: s.goal,
+        formulation: s.formulation,
+        cost: s.cost,
+        max_velocity: s.max_velocity,
+        max_acceleration: s.max_acceleration,
+        max_angular_momentum: s.max_angular_momentum,
+        max_angular_rate: s.max_angular_rate,
+        margin: s.margin,
+        region: s.region,
+        settings: s.settings,
+    }
+}
+
 impl Runner {
     /// A runner with every workspace made, the one for angular momentum
     /// too (a megabyte, built by value before it is boxed: call this on a
@@ -139,41 +182,8 @@ impl Runner {
     pub fn run(&mut self, s: &Scenario) -> Result<Outcome, ScenarioError> {
         let started = Instant::now();
         let cones = self.cones(s)?;
-        let phases: Vec<Phase<'_, f64>> = cones
-            .iter()
-            .zip(&s.phases)
-            .map(|(cone, spec)| Phase {
-                support: match cone {
-                    Some((h, rhs)) => Support::Contact(WrenchCone {
-                        h_rows: h,
-                        h_rhs: rhs,
-                    }),
-                    None => Support::Flight,
-                },
-                kinematics: spec
-                    .kinematics
-                    .as_ref()
-                    .map(|(a, b)| Kinematics { rows: a, rhs: b }),
-            })
-            .collect();
-        let problem = Problem {
-            mass: s.mass,
-            gravity: s.gravity,
-            kind: s.kind,
-            variant: s.variant,
-            phases: &phases,
-            start: s.start,
-            goal: s.goal,
-            formulation: s.formulation,
-            cost: s.cost,
-            max_velocity: s.max_velocity,
-            max_acceleration: s.max_acceleration,
-            max_angular_momentum: s.max_angular_momentum,
-            max_angular_rate: s.max_angular_rate,
-            margin: s.margin,
-            region: s.region,
-            settings: s.settings,
-        };
+        let phases = kernel_phases(s, &cones);
+        let problem = kernel_problem(s, &phases);
         let angular = s.variant.info().angular_momentum();
         let capacity = if angular { MAX_ANGULAR_ROWS } else { MAX_ROWS };
         // The adaptive formulation may use its whole row budget.

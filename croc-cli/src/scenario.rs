@@ -1095,17 +1095,13 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     let acceleration = Range::magnitude(limits::ACCELERATION);
     in_range("robot.gravity", &gravity, acceleration, "m/s^2")?;
     let p = &raw.problem;
-    let kind = match p.kind.as_str() {
-        "transition" => ProblemKind::Transition,
-        "zero_step" => ProblemKind::ZeroStep,
-        "one_step" => ProblemKind::OneStep,
-        other => {
-            return Err(ScenarioError::new(
-                "problem.kind",
-                format!("unknown kind `{other}` (transition, zero_step, one_step)"),
-            ))
-        }
-    };
+    let kind = ProblemKind::from_name(&p.kind).ok_or_else(|| {
+        let known: Vec<&str> = ProblemKind::ALL.iter().map(|k| k.name()).collect();
+        ScenarioError::new(
+            "problem.kind",
+            format!("unknown kind `{}` ({})", p.kind, known.join(", ")),
+        )
+    })?;
     let mut set = ConstraintSet::EMPTY;
     for (i, name) in p.constraints.iter().enumerate() {
         let field = format!("problem.constraints[{i}]");

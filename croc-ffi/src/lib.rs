@@ -1465,11 +1465,7 @@ pub extern "C" fn croc_default_max_iterations() -> u32 {
 #[no_mangle]
 pub extern "C" fn croc_status_name(status: u32) -> *const c_char {
     let name = match STATUSES.iter().find(|s| status_code(**s) == status) {
-        Some(Status::Feasible) => c"feasible",
-        Some(Status::Infeasible) => c"infeasible",
-        Some(Status::IterationLimit) => c"iteration_limit",
-        Some(Status::NumericalError) => c"numerical_error",
-        Some(Status::Undecided) => c"undecided",
+        Some(s) => s.c_name(),
         None => c"unknown",
     };
     name.as_ptr()

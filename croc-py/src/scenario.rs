@@ -6,7 +6,6 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use croc_cli::report;
 use croc_cli::run::{generators, ConeRows, Runner};
 use croc_cli::scenario::{self, ScenarioError as BadScenario, SupportSpec};
 use pyo3::exceptions::PyTypeError;
@@ -381,7 +380,7 @@ impl Scenario {
     /// The question: `"transition"`, `"zero_step"` or `"one_step"`.
     #[getter]
     fn kind(&self) -> &'static str {
-        report::kind_name(self.inner.kind)
+        self.inner.kind.name()
     }
 
     /// The curve variant its constraints select (`"c0_dc0_ddc0_ddc1_dc1_c1"`).
@@ -445,7 +444,7 @@ impl Scenario {
         format!(
             "Scenario({}, {} with {} phase(s), curve {})",
             self.source,
-            report::kind_name(self.inner.kind),
+            self.inner.kind.name(),
             self.inner.phases.len(),
             self.inner.variant.name()
         )

@@ -441,41 +441,8 @@ pub fn run_small(s: &Scenario) -> Reading {
         Ok(cones) => cones,
         Err(e) => return Reading::Ran(Err(e.to_string())), // `run` reports the same
     };
-    let phases: Vec<Phase<'_, f64>> = cones
-        .iter()
-        .zip(&s.phases)
-        .map(|(cone, spec)| Phase {
-            support: match cone {
-                Some((h, rhs)) => Support::Contact(WrenchCone {
-                    h_rows: h,
-                    h_rhs: rhs,
-                }),
-                None => Support::Flight,
-            },
-            kinematics: spec
-                .kinematics
-                .as_ref()
-                .map(|(a, b)| Kinematics { rows: a, rhs: b }),
-        })
-        .collect();
-    let problem = Problem {
-        mass: s.mass,
-        gravity: s.gravity,
-        kind: s.kind,
-        variant: s.variant,
-        phases: &phases,
-        start: s.start,
-        goal: s.goal,
-        formulation: s.formulation,
-        cost: s.cost,
-        max_velocity: s.max_velocity,
-        max_acceleration: s.max_acceleration,
-        max_angular_momentum: s.max_angular_momentum,
-        max_angular_rate: s.max_angular_rate,
-        margin: s.margin,
-        region: s.region,
-        settings: s.settings,
-    };
+    let phases = croc_cli::run::kernel_phases(s, &cones);
+    let problem = croc_cli::run::kernel_problem(s, &phases);
     let rows = s
         .durations
         .iter()

@@ -146,6 +146,18 @@ pub enum ProblemKind {
 }
 
 impl ProblemKind {
+    /// Every kind, in the order the documentation lists them.
+    pub const ALL: [ProblemKind; 3] = [
+        ProblemKind::Transition,
+        ProblemKind::ZeroStep,
+        ProblemKind::OneStep,
+    ];
+
+    /// The kind named `name` (as [`Self::name`] spells it).
+    pub fn from_name(name: &str) -> Option<ProblemKind> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+
     /// The kind's name in scenario files (`transition`, `zero_step`, `one_step`).
     pub const fn name(self) -> &'static str {
         match self {

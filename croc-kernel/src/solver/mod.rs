@@ -52,12 +52,20 @@ impl Status {
     /// The status as a word (`"feasible"`, `"iteration_limit"`, ...): what
     /// the command, the JSON output, Python and C (`croc_status_name`) say.
     pub const fn name(self) -> &'static str {
+        match core::str::from_utf8(self.c_name().to_bytes()) {
+            Ok(name) => name,
+            Err(_) => "",
+        }
+    }
+
+    /// [`Self::name`], NUL-terminated (for C).
+    pub const fn c_name(self) -> &'static core::ffi::CStr {
         match self {
-            Status::NumericalError => "numerical_error",
-            Status::Feasible => "feasible",
-            Status::Infeasible => "infeasible",
-            Status::IterationLimit => "iteration_limit",
-            Status::Undecided => "undecided",
+            Status::NumericalError => c"numerical_error",
+            Status::Feasible => c"feasible",
+            Status::Infeasible => c"infeasible",
+            Status::IterationLimit => c"iteration_limit",
+            Status::Undecided => c"undecided",
         }
     }
 }
