@@ -445,22 +445,10 @@ fn f32_gives_the_verdicts_of_f64() {
         let phases = [Phase::contact(&rows, &zeros)];
         let p64 = croc_tests::problem(&[], ProblemKind::ZeroStep, ZERO_STEP);
         let mut p = Problem {
-            mass: F::from_f64(p64.mass),
             gravity: p64.gravity.map(F::from_f64),
-            kind: p64.kind,
-            variant: p64.variant,
-            phases: &phases,
-            start: Default::default(),
-            goal: Default::default(),
-            formulation: Formulation::Continuous,
             cost: Cost::Acceleration,
-            max_velocity: None,
-            max_acceleration: None,
-            max_angular_momentum: None,
-            max_angular_rate: None,
             margin: F::ZERO,
-            region: None,
-            settings: Default::default(),
+            ..Problem::new(F::from_f64(p64.mass), p64.kind, p64.variant, &phases)
         };
         p.start.c = [0.0, 0.0, 0.8].map(F::from_f64);
         p.start.dc = [speed, 0.0, 0.0].map(F::from_f64);

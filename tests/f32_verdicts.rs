@@ -48,7 +48,7 @@ fn f32_gives_the_f64_verdict_outside_the_band_long_run() {
 #[test]
 fn the_robust_margin_works_in_f32() {
     use croc_kernel::problem::{
-        solve, Cost, Phase, Problem, ProblemKind, Settings, State, Status, Workspace,
+        solve, Cost, Phase, Problem, ProblemKind, State, Status, Workspace,
     };
     use croc_kernel::VariantId;
     use rand::Rng;
@@ -75,26 +75,19 @@ fn the_robust_margin_works_in_f32() {
         p.cost = Cost::RobustMargin;
         let s64 = *solve(&p, &[t], &mut ws64).unwrap();
         let p32 = Problem {
-            mass: 50.0f32,
-            gravity: [0.0, 0.0, -9.81],
-            kind: ProblemKind::ZeroStep,
-            variant: VariantId::from_name("c0_dc0_dc1_ddc1").unwrap(),
-            phases: &kernel32,
             start: State {
                 c: p.start.c.map(|x| x as f32),
                 dc: dc.map(|x| x as f32),
                 ..State::default()
             },
-            goal: State::default(),
             formulation: croc_kernel::problem::Formulation::Continuous,
             cost: Cost::RobustMargin,
-            max_velocity: None,
-            max_acceleration: None,
-            max_angular_momentum: None,
-            max_angular_rate: None,
-            margin: 0.0,
-            region: None,
-            settings: Settings::new(),
+            ..Problem::new(
+                50.0f32,
+                ProblemKind::ZeroStep,
+                VariantId::from_name("c0_dc0_dc1_ddc1").unwrap(),
+                &kernel32,
+            )
         };
         let s32 = solve(&p32, &[t as f32], &mut ws32).unwrap();
         match s64.status {

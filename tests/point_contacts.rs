@@ -227,7 +227,7 @@ fn moving_across_the_point_is_infeasible_with_a_certificate_on_real_rows() {
 /// `f32_verdicts.rs`).
 #[test]
 fn standing_still_above_a_point_is_feasible_in_f32_too() {
-    use croc_kernel::problem::{Formulation, Phase, Problem, Settings};
+    use croc_kernel::problem::{Formulation, Phase, Problem};
     let mut rng = rng(12);
     let mut ws: Box<Workspace<f32, 4096>> = Box::default();
     let mut answers = 0;
@@ -256,22 +256,11 @@ fn standing_still_above_a_point_is_feasible_in_f32_too() {
                     ProblemKind::Transition
                 };
                 let p = Problem {
-                    mass: 50.0f32,
-                    gravity: [0.0, 0.0, -9.81],
-                    kind,
-                    variant: v,
-                    phases: &phases,
                     start: at_rest,
                     goal: at_rest,
                     formulation,
                     cost: Cost::Acceleration,
-                    max_velocity: None,
-                    max_acceleration: None,
-                    max_angular_momentum: None,
-                    max_angular_rate: None,
-                    margin: 0.0,
-                    region: None,
-                    settings: Settings::new(),
+                    ..Problem::new(50.0f32, kind, v, &phases)
                 };
                 let s = solve(&p, &[0.8], &mut ws).unwrap();
                 assert_eq!(

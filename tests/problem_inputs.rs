@@ -302,22 +302,14 @@ proptest! {
             .map(|_| Phase::contact(&h, &rhs))
             .collect();
         let p = Problem {
-            mass,
             gravity: G,
-            kind: [ProblemKind::Transition, ProblemKind::ZeroStep, ProblemKind::OneStep][kind],
-            variant: VariantId::ALL[variant],
-            phases: &phases,
             start: State { c: [state[0], state[1], state[2]], dc: [state[3], state[4], state[5]], ddc: [state[6], state[7], state[8]], dddc: [state[8], state[6], state[7]], l: [0.0; 3] },
             goal: State { c: [state[2], state[0], state[1]], ..Default::default() },
             formulation: [Formulation::Continuous, Formulation::PointsPerPhase(4), Formulation::TimeStep(0.1)][formulation],
             cost: [Cost::None, Cost::Acceleration, Cost::Distance, Cost::EndTarget([0.0, 0.0, 1.0]), Cost::RobustMargin][cost],
-            max_velocity: None,
             max_acceleration: Some(5.0),
-            max_angular_momentum: None,
-            max_angular_rate: None,
             margin,
-            region: None,
-            settings: Default::default(),
+            ..Problem::new(mass, [ProblemKind::Transition, ProblemKind::ZeroStep, ProblemKind::OneStep][kind], VariantId::ALL[variant], &phases)
         };
         let mut ws: Box<Workspace<f64, 2048>> = Box::default();
         if let Ok(s) = solve(&p, &durations, &mut ws) {
@@ -339,22 +331,14 @@ proptest! {
             .collect();
         let to32 = |v: [f64; 3]| v.map(|x| x as f32);
         let p32 = Problem {
-            mass: mass as f32,
             gravity: to32(G),
-            kind: p.kind,
-            variant: p.variant,
-            phases: &phases32,
             start: State { c: to32(p.start.c), dc: to32(p.start.dc), ddc: to32(p.start.ddc), dddc: to32(p.start.dddc), l: to32(p.start.l) },
             goal: State { c: to32(p.goal.c), ..Default::default() },
             formulation: Formulation::PointsPerPhase(4),
             cost: Cost::Acceleration,
             max_velocity: Some(3.0),
-            max_acceleration: None,
-            max_angular_momentum: None,
-            max_angular_rate: None,
             margin: margin as f32,
-            region: None,
-            settings: Default::default(),
+            ..Problem::new(mass as f32, p.kind, p.variant, &phases32)
         };
         let d32: Vec<f32> = durations.iter().map(|v| *v as f32).collect();
         let mut ws32: Box<Workspace<f32, 2048>> = Box::default();

@@ -9,8 +9,7 @@ use common::{variant, zero_step, Memory, FOOT};
 use croc_ffi::*;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{
-    self, AngularWorkspace, Cost, Formulation, Phase, Problem, ProblemKind, Settings, State,
-    Status, Support, WrenchCone,
+    self, AngularWorkspace, Cost, Phase, Problem, ProblemKind, State, Status, Support, WrenchCone,
 };
 use croc_kernel::VariantId;
 
@@ -50,14 +49,8 @@ fn rust_answer(p: &CrocProblemF64, duration: f64) -> problem::Solution<f64> {
         l: s.l,
     };
     let problem = Problem {
-        mass: p.mass,
         gravity: p.gravity,
-        kind: ProblemKind::ZeroStep,
-        variant: VariantId::ALL[p.variant as usize],
-        phases: &phases,
         start: state(&p.start),
-        goal: State::default(),
-        formulation: Formulation::Continuous,
         cost: match p.cost {
             CROC_COST_ACCELERATION => Cost::Acceleration,
             CROC_COST_EFFORT => Cost::Effort {
@@ -66,13 +59,14 @@ fn rust_answer(p: &CrocProblemF64, duration: f64) -> problem::Solution<f64> {
             CROC_COST_NONE => Cost::None,
             other => panic!("cost {other}"),
         },
-        max_velocity: None,
-        max_acceleration: None,
         max_angular_momentum: (p.max_angular_momentum != 0.0).then_some(p.max_angular_momentum),
         max_angular_rate: (p.max_angular_rate != 0.0).then_some(p.max_angular_rate),
-        margin: 0.0,
-        region: None,
-        settings: Settings::new(),
+        ..Problem::new(
+            p.mass,
+            ProblemKind::ZeroStep,
+            VariantId::ALL[p.variant as usize],
+            &phases,
+        )
     };
     let mut ws: Box<AngularWorkspace<f64, CROC_MAX_ANGULAR_ROWS>> = Box::default();
     *problem::solve(&problem, &[duration], &mut ws).unwrap()

@@ -10,8 +10,8 @@ use std::process::Command;
 
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{
-    solve, AngularWorkspace, Cost, Formulation, Phase, Problem, ProblemKind, Settings, State,
-    Status, Workspace,
+    solve, AngularWorkspace, Cost, Formulation, Phase, Problem, ProblemKind, State, Status,
+    Workspace,
 };
 use croc_kernel::{Real, VariantId};
 
@@ -76,22 +76,17 @@ fn rust_answers<F: Real>(precision: &str) -> Vec<(String, Status, [f64; 3])> {
         ..Default::default()
     };
     let mut p = Problem {
-        mass: F::from_f64(50.0),
         gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
-        kind: ProblemKind::Transition,
-        variant: VariantId::from_name("c0_dc0_dc1_c1").unwrap(),
-        phases: &phases,
         start: at(0.0),
         goal: at(0.15),
-        formulation: Formulation::Continuous,
         cost: Cost::Acceleration,
-        max_velocity: None,
-        max_acceleration: None,
-        max_angular_momentum: None,
-        max_angular_rate: None,
         margin: F::ZERO,
-        region: None,
-        settings: Settings::new(),
+        ..Problem::new(
+            F::from_f64(50.0),
+            ProblemKind::Transition,
+            VariantId::from_name("c0_dc0_dc1_c1").unwrap(),
+            &phases,
+        )
     };
     let mut ws: Box<Workspace<F, 2048>> = Box::default();
     let y = |s: &croc_kernel::problem::Solution<F>| s.y.map(F::to_f64);

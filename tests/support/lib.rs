@@ -338,29 +338,22 @@ pub fn problem<'a>(
     kind: croc_kernel::problem::ProblemKind,
     variant: &str,
 ) -> croc_kernel::problem::Problem<'a, f64> {
-    use croc_kernel::problem::{Cost, Formulation, Problem, State};
+    use croc_kernel::problem::{Problem, State};
     let at_rest = State {
         c: [0.0, 0.0, 0.8],
         ..Default::default()
     };
     Problem {
-        mass: MASS,
         gravity: GRAVITY,
-        kind,
-        variant: croc_kernel::VariantId::from_name(variant)
-            .unwrap_or_else(|| panic!("no variant {variant}")),
-        phases,
         start: at_rest,
         goal: at_rest,
-        formulation: Formulation::Continuous,
-        cost: Cost::None,
-        max_velocity: None,
-        max_acceleration: None,
-        max_angular_momentum: None,
-        max_angular_rate: None,
-        margin: 0.0,
-        region: None,
-        settings: Default::default(),
+        ..Problem::new(
+            MASS,
+            kind,
+            croc_kernel::VariantId::from_name(variant)
+                .unwrap_or_else(|| panic!("no variant {variant}")),
+            phases,
+        )
     }
 }
 

@@ -6,9 +6,7 @@
 
 use croc_cli::scenario::ContactSpec;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
-use croc_kernel::problem::{
-    solve, Cost, Formulation, Phase, Problem, Settings, State, Status, Workspace,
-};
+use croc_kernel::problem::{solve, Cost, Formulation, Phase, Problem, State, Status, Workspace};
 use rand_chacha::ChaCha8Rng;
 
 use crate::crosscheck::{random_case, Case};
@@ -186,22 +184,12 @@ pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
         .map(|c| Phase::contact(c, &zeros[..c.len()]))
         .collect();
     let p = Problem {
-        mass: crate::MASS as f32,
         gravity: f32s(crate::GRAVITY),
-        kind: case.kind,
-        variant: case.variant,
-        phases: &phases,
         start: state32(&case.start),
         goal: state32(&case.goal),
         formulation: formulation32(case.formulation),
         cost: cost32(cost),
-        max_velocity: None,
-        max_acceleration: None,
-        max_angular_momentum: None,
-        max_angular_rate: None,
-        margin: 0.0,
-        region: None,
-        settings: Settings::new(),
+        ..Problem::new(crate::MASS as f32, case.kind, case.variant, &phases)
     };
     let durations: Vec<f32> = case.durations.iter().map(|d| *d as f32).collect();
     let mut ws: Box<Workspace<f32, 16384>> = Box::default();

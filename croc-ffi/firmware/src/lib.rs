@@ -13,8 +13,8 @@
 use core::cell::UnsafeCell;
 
 use croc_kernel::problem::{
-    rows_for, solve, Cost, Formulation, Phase, PhaseShape, Problem, ProblemKind, Sampling,
-    Settings, Shape, State, Status, Workspace,
+    rows_for, solve, Phase, PhaseShape, Problem, ProblemKind, Sampling, Shape, State, Status,
+    Workspace,
 };
 use croc_kernel::variants::C0Dc0Dc1C1;
 use croc_kernel::CurveVariant;
@@ -152,22 +152,9 @@ pub unsafe extern "C" fn step_is_feasible(
         ..Default::default()
     };
     let problem = Problem {
-        mass: 50.0,
-        gravity: [0.0, 0.0, -9.81],
-        kind: ProblemKind::Transition,
-        variant: C0Dc0Dc1C1,
-        phases: &phases,
         start: at_rest(*start),
         goal: at_rest(*goal),
-        formulation: Formulation::Continuous,
-        cost: Cost::None,
-        max_velocity: None,
-        max_acceleration: None,
-        max_angular_momentum: None,
-        max_angular_rate: None,
-        margin: 0.0,
-        region: None,
-        settings: Settings::new(),
+        ..Problem::new(50.0, ProblemKind::Transition, C0Dc0Dc1C1, &phases)
     };
     // SAFETY: one call at a time (see `Static`).
     let workspace = unsafe { &mut *WORKSPACE.0.get() };

@@ -187,22 +187,16 @@ fn capture<F: Real>(speed: F, static_variant: bool, s: &mut Storage<F>) -> i32 {
         l: [F::ZERO; 3],
     };
     let problem = Problem {
-        mass: F::from_f64(50.0),
         gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
-        kind: ProblemKind::ZeroStep,
-        variant: C0Dc0Dc1Ddc1,
-        phases: &phases,
         start,
-        goal: State::default(),
-        formulation: Formulation::Continuous,
         cost: Cost::Acceleration,
-        max_velocity: None,
-        max_acceleration: None,
-        max_angular_momentum: None,
-        max_angular_rate: None,
         margin: F::ZERO,
-        region: None,
-        settings: Settings::new(),
+        ..Problem::new(
+            F::from_f64(50.0),
+            ProblemKind::ZeroStep,
+            C0Dc0Dc1Ddc1,
+            &phases,
+        )
     };
     let answer = if static_variant {
         solve(&problem, &[F::ONE], &mut s.problem).map(|a| a.status)
@@ -273,22 +267,11 @@ fn step<F: Real>(
     };
     let Some(variant) = variant else { return -3 };
     let mut problem = Problem {
-        mass: F::from_f64(50.0),
         gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
-        kind,
-        variant,
-        phases: phases.as_slice(),
         start,
         goal,
-        formulation: Formulation::Continuous,
-        cost: Cost::None,
-        max_velocity: None,
-        max_acceleration: None,
-        max_angular_momentum: None,
-        max_angular_rate: None,
         margin: F::ZERO,
-        region: None,
-        settings: Settings::new(),
+        ..Problem::new(F::from_f64(50.0), kind, variant, phases.as_slice())
     };
     if rows_needed(&problem, durations) > ROWS {
         return -4;

@@ -306,6 +306,35 @@ pub struct Problem<'a, F, V = VariantId> {
     pub settings: Settings<F>,
 }
 
+impl<'a, F: Real, V> Problem<'a, F, V> {
+    /// The problem of `kind` on `phases` for a robot of `mass`, everything
+    /// else at its default: Earth's gravity `[0, 0, -9.81]`, start and goal
+    /// at rest at the origin (set the parts the variant reads), the
+    /// continuous formulation, no cost, no bound, no margin, no region, the
+    /// default settings. Change the rest with struct update syntax:
+    /// `Problem { start, goal, cost: Cost::Acceleration, ..Problem::new(m, kind, v, &phases) }`.
+    pub fn new(mass: F, kind: ProblemKind, variant: V, phases: &'a [Phase<'a, F>]) -> Self {
+        Problem {
+            mass,
+            gravity: [F::ZERO, F::ZERO, F::from_f64(-9.81)],
+            kind,
+            variant,
+            phases,
+            start: State::default(),
+            goal: State::default(),
+            formulation: Formulation::Continuous,
+            cost: Cost::None,
+            max_velocity: None,
+            max_acceleration: None,
+            max_angular_momentum: None,
+            max_angular_rate: None,
+            margin: F::ZERO,
+            region: None,
+            settings: Settings::new(),
+        }
+    }
+}
+
 impl<'a, F: Copy, V> Problem<'a, F, V> {
     /// The same problem over another variant (e.g. a generated type in
     /// place of the `VariantId` it names, or the other way round).
