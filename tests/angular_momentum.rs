@@ -156,6 +156,18 @@ fn objective(p: &Problem<'_, f64>, bc: &BoundaryConditions<f64>) -> (Vec<Vec<f64
     (hessian, linear)
 }
 
+/// `x^T P x / 2 + q^T x`.
+fn qp_value(hessian: &[Vec<f64>], linear: &[f64], x: &[f64]) -> f64 {
+    let mut v = 0.0;
+    for i in 0..x.len() {
+        v += linear[i] * x[i];
+        for j in 0..x.len() {
+            v += 0.5 * x[i] * hessian[i][j] * x[j];
+        }
+    }
+    v
+}
+
 /// What a case ended as, for the tallies.
 #[derive(Debug, Default)]
 struct Tally {
@@ -192,16 +204,7 @@ fn solve_and_check(
                 (p.start.l, croc_tests::rows::boundary(p, durations).l1)
             );
             let ours = [s.y, z].concat();
-            let value = |x: &[f64]| {
-                let mut v = 0.0;
-                for i in 0..6 {
-                    v += linear[i] * x[i];
-                    for j in 0..6 {
-                        v += 0.5 * x[i] * hessian[i][j] * x[j];
-                    }
-                }
-                v
-            };
+            let value = |x: &[f64]| qp_value(&hessian, &linear, x);
             // The same optimum (a strictly convex QP: the same point).
             let (a, b) = (value(&ours), value(&x));
             assert!(
@@ -580,16 +583,7 @@ fn bounds_on_the_angular_momentum_are_exact_at_every_time() {
             rhs.extend(extra_rhs);
             clarabel_qp(&hessian, &linear, &rows, &rhs)
         };
-        let value = |x: &[f64]| {
-            let mut v = 0.0;
-            for i in 0..6 {
-                v += linear[i] * x[i];
-                for j in 0..6 {
-                    v += 0.5 * x[i] * hessian[i][j] * x[j];
-                }
-            }
-            v
-        };
+        let value = |x: &[f64]| qp_value(&hessian, &linear, x);
         let (relaxed, x_relaxed) = reference(momentum, rate, 401);
         let (restricted, x_restricted) =
             reference(momentum * (1.0 - 1e-4), rate * (1.0 - 1e-4), 401);

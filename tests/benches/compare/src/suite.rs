@@ -125,9 +125,10 @@ macro_rules! side {
                 }
             }
 
-            /// The kernel's phases over given cone rows. (What the CLI's
-            /// `Runner::run` does, written here because the baseline's CLI
-            /// offers it as no function of its own.)
+            /// The kernel's phases over given cone rows. (What
+            /// `croc_cli::run::kernel_phases` does, written here because
+            /// the baseline's CLI has no such function; once the baseline
+            /// is a revision that has it, these two go.)
             pub fn phases<'a>(
                 s: &'a Scenario,
                 cones: &'a [Option<(Vec<[f64; 6]>, Vec<f64>)>],
