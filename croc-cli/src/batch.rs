@@ -1,19 +1,24 @@
 //! `croc batch`: many scenarios on every core, a progress bar on a
 //! terminal, a summary.
 
+#[cfg(feature = "command")]
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+#[cfg(feature = "command")]
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use croc_kernel::problem::Status;
+#[cfg(feature = "command")]
 use indicatif::{ProgressBar, ProgressStyle};
+#[cfg(feature = "command")]
 use serde_json::json;
 
 use crate::run::Runner;
 use crate::scenario;
 
+#[cfg(feature = "command")]
 fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     let mut files = Vec::new();
     for p in paths {
@@ -154,6 +159,7 @@ pub fn cores() -> usize {
 /// Runs every scenario on `threads` workers; exit 0 when all could be read
 /// (whatever their status), 2 when one was bad input. With `results` (and
 /// `json`), each item carries its whole answer as `result`.
+#[cfg(feature = "command")]
 pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> ExitCode {
     let files = match scenario_files(paths) {
         Ok(f) => f,
@@ -238,6 +244,7 @@ pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> Exit
     }
 }
 
+#[cfg(feature = "command")]
 fn short(p: &Path) -> String {
     p.file_name().map_or_else(
         || p.display().to_string(),

@@ -8,19 +8,11 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use crate::run::Outcome;
-use crate::scenario::{ContactSpec, Scenario, SupportSpec};
+use crate::scenario::{Scenario, SupportSpec};
 
 use crate::verify::{casteljau as bezier, derivative};
 
-/// The corners or points of a contact, in space (the views project them;
-/// a rectangle's corners in order around it).
-pub fn outline(c: &ContactSpec) -> Vec<[f64; 3]> {
-    let contacts = [crate::run::kernel_contact(c)];
-    match croc_kernel::cone::contact_points(&contacts) {
-        Ok(points) => points.as_slice().iter().map(|(p, _, _)| *p).collect(),
-        Err(_) => Vec::new(),
-    }
-}
+use crate::run::outline;
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()

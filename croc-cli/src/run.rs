@@ -103,6 +103,16 @@ fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
     ScenarioError { field, message }
 }
 
+/// The corners or points of a contact, in space (a rectangle's corners in
+/// order around it), as the kernel places them.
+pub fn outline(c: &ContactSpec) -> Vec<[f64; 3]> {
+    let contacts = [kernel_contact(c)];
+    match croc_kernel::cone::contact_points(&contacts) {
+        Ok(points) => points.as_slice().iter().map(|(p, _, _)| *p).collect(),
+        Err(_) => Vec::new(),
+    }
+}
+
 /// The kernel's phases of a scenario, over its cones' rows ([`Runner::cones`]).
 pub fn kernel_phases<'a>(s: &'a Scenario, cones: &'a [Option<ConeRows>]) -> Vec<Phase<'a, f64>> {
     cones

@@ -426,7 +426,7 @@ impl Scenario {
         };
         list.iter()
             .map(|c| {
-                let rows: Vec<Vec<f64>> = croc_cli::plot::outline(c)
+                let rows: Vec<Vec<f64>> = croc_cli::run::outline(c)
                     .iter()
                     .map(|p| p.to_vec())
                     .collect();
