@@ -22,8 +22,11 @@ pub struct QpRows {
 /// Scenarios whose discretized variant (6 points per phase) is a case too.
 pub const DISCRETIZED: &[&str] = &["walking_step", "inclined_platform"];
 
+/// One side of the comparison: the kernel and command crates it is built
+/// on, and the fields of a `Problem` the other side does not have (taken
+/// from the scenario of the same name).
 macro_rules! side {
-    ($module:ident, $kernel:ident, $cli:ident) => {
+    ($module:ident, $kernel:ident, $cli:ident, [$($field:ident),*]) => {
         pub mod $module {
             use std::hint::black_box;
             use std::path::PathBuf;
@@ -166,8 +169,7 @@ macro_rules! side {
                     cost: s.cost,
                     max_velocity: s.max_velocity,
                     max_acceleration: s.max_acceleration,
-                    max_angular_momentum: s.max_angular_momentum,
-                    max_angular_rate: s.max_angular_rate,
+                    $($field: s.$field,)*
                     margin: s.margin,
                     region: s.region,
                     settings: s.settings,
@@ -353,5 +355,10 @@ macro_rules! side {
     };
 }
 
-side!(new, croc_kernel, croc_cli);
-side!(base, base_kernel, base_cli);
+side!(
+    new,
+    croc_kernel,
+    croc_cli,
+    [max_angular_momentum, max_angular_rate]
+);
+side!(base, base_kernel, base_cli, []);
