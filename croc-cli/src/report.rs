@@ -41,6 +41,18 @@ pub fn warnings(s: &Scenario, o: &Outcome) -> Vec<String> {
     let Some(ground) = lowest_contact else {
         return Vec::new();
     };
+    // A Bezier curve stays within its control points' hull: when none of
+    // them is that low, neither is the curve (the common case, without
+    // sampling: the samples cost a zero-step solve's time).
+    let hull_low = sol
+        .curve
+        .control_points()
+        .iter()
+        .map(|p| p[2])
+        .fold(f64::INFINITY, f64::min);
+    if hull_low >= ground - BELOW_CONTACTS {
+        return Vec::new();
+    }
     // The curve's lowest point, sampled finely (and at both ends).
     const SAMPLES: usize = 256;
     let (t0, t1) = (sol.curve.t_min, sol.curve.t_max);

@@ -395,7 +395,7 @@ def us(ns):
 
 
 def versions():
-    names = ["hpp-bezier-com-traj", "hpp-centroidal-dynamics", "cmeel-cddlib", "croc", "numpy"]
+    names = ["hpp-bezier-com-traj", "hpp-centroidal-dynamics", "cmeel-cddlib", "croc-centroidal", "numpy"]
     return ", ".join(f"{n} {importlib.metadata.version(n)}" for n in names)
 
 
