@@ -13,184 +13,17 @@
 //! constraints with arbitrary directions.
 
 use super::refine::Plan;
+use super::workspace::{CurveScratch, RowStore};
 use super::{
-    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Solution, Support,
-    WrenchCone, MAX_PHASES,
+    Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Support, WrenchCone,
+    MAX_PHASES,
 };
 use crate::curve::{
-    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, RatePoints, WrenchForm,
-    WrenchForms, WrenchPoints,
+    AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, Points, WrenchForm, WrenchPoints,
 };
 use crate::real::Real;
 use crate::solver::dense::greater;
-use crate::variant::{Variant, VariantInfo};
-
-/// Everything a solve needs beyond a few hundred bytes of stack: the
-/// assembled rows `E y <= e` (normalised, with their origins), the wrench
-/// curve being cut into rows, and the answer. A `const fn` builds it, so it
-/// can be a `static`; its size is fixed by the row capacity `ROWS`.
-///
-/// `N` is the number of unknowns, the rows' columns: 3 (`y`), or 6 (`y`
-/// and the angular momentum's `z`) for a variant with angular momentum,
-/// in an [`AngularWorkspace`]. `K = N + 1` sizes the solver's certificates
-/// (stable Rust cannot write `N + 1` in a type); any other pair does not
-/// compile.
-pub struct Workspace<F, const ROWS: usize, const N: usize = 3, const K: usize = 4> {
-    pub(super) rows: RowStore<F, ROWS, N>,
-    pub(super) curve: CurveScratch<F>,
-    pub(super) solution: Solution<F>,
-    /// The pieces of the last adaptive solve.
-    pub(super) plan: Plan,
-}
-
-/// A workspace for the variants with angular momentum: six unknowns.
-pub type AngularWorkspace<F, const ROWS: usize> = Workspace<F, ROWS, 6, 7>;
-
-/// The rows of the last solve, column by column (`e[k][j]` is entry `k` of
-/// row `j`): the passes over every row (normalising, the QP's scans) then
-/// read contiguous arrays the compiler can vectorise.
-pub(super) struct RowStore<F, const ROWS: usize, const N: usize> {
-    pub(super) len: usize,
-    /// The problem's margin, subtracted from every dynamic row.
-    pub(super) margin: F,
-    pub(super) e: [[F; ROWS]; N],
-    pub(super) rhs: [F; ROWS],
-    pub(super) origin: [RowOrigin; ROWS],
-}
-
-/// The wrench curve of the problem and the piece of it a phase constrains,
-/// as general points and, when every point has it, in [`WrenchForm`]
-/// (what the assembly then cuts and reads: 10 numbers a point, not 24).
-pub(super) struct CurveScratch<F> {
-    pub(super) w: WrenchPoints<F>,
-    pub(super) piece: WrenchPoints<F>,
-    pub(super) forms: WrenchForms<F>,
-    pub(super) form_piece: WrenchForms<F>,
-    /// `dL/dt` at the wrench degree, for a variant with angular momentum.
-    pub(super) rates: RatePoints<F>,
-}
-
-impl<F: Real, const ROWS: usize, const N: usize, const K: usize> Workspace<F, ROWS, N, K> {
-    /// Bytes this workspace occupies.
-    pub const BYTES: usize = core::mem::size_of::<Self>();
-
-    /// Three unknowns or six, and certificates of one row more.
-    const SHAPE: () = assert!(
-        (N == 3 || N == 6) && K == N + 1,
-        "a workspace has 3 or 6 columns and K = N + 1"
-    );
-
-    /// An empty workspace (a `const fn`: it can be a `static`).
-    pub const fn new() -> Self {
-        let () = Self::SHAPE;
-        Workspace {
-            rows: RowStore {
-                len: 0,
-                margin: F::ZERO,
-                e: [[F::ZERO; ROWS]; N],
-                rhs: [F::ZERO; ROWS],
-                origin: [RowOrigin::NONE; ROWS],
-            },
-            curve: CurveScratch {
-                w: WrenchPoints::EMPTY,
-                piece: WrenchPoints::EMPTY,
-                forms: WrenchForms::EMPTY,
-                form_piece: WrenchForms::EMPTY,
-                rates: RatePoints::EMPTY,
-            },
-            solution: Solution::EMPTY,
-            plan: Plan::EMPTY,
-        }
-    }
-
-    /// The rows assembled by the last solve, in order.
-    pub fn rows(&self) -> impl ExactSizeIterator<Item = [F; N]> + '_ {
-        self.rows.rows()
-    }
-
-    /// Row `j` of the last solve.
-    pub fn row(&self, j: usize) -> Option<[F; N]> {
-        self.rows.row(j)
-    }
-
-    /// Their right-hand sides.
-    pub fn rhs(&self) -> &[F] {
-        self.rows.rhs()
-    }
-
-    /// Their origins.
-    pub fn origins(&self) -> &[RowOrigin] {
-        self.rows.origins()
-    }
-
-    /// The answer of the last solve (empty before the first).
-    pub fn solution(&self) -> &Solution<F> {
-        &self.solution
-    }
-
-    /// The pieces of the last [`super::Formulation::Adaptive`] solve (empty
-    /// after any other): the rows' origins number points through them,
-    /// piece `q` of a phase holding points `q n .. q n + n - 1` of a family
-    /// of `n` points per piece (`d + 1` samples per piece for sampled rows,
-    /// `d` the wrench degree, at the piece's Greville abscissae
-    /// `a + (b - a) j / d`).
-    pub fn plan(&self) -> &Plan {
-        &self.plan
-    }
-}
-
-/// Bytes of a [`Workspace`] holding `rows` rows (to within alignment
-/// padding): what `Workspace::<F, ROWS>::BYTES` gives, for a row count
-/// known only at run time.
-pub const fn workspace_bytes<F: Real, const N: usize>(rows: usize) -> usize {
-    let per_row = core::mem::size_of::<[F; N]>()
-        + core::mem::size_of::<F>()
-        + core::mem::size_of::<RowOrigin>();
-    core::mem::size_of::<Workspace<F, 0, N>>().saturating_add(rows.saturating_mul(per_row))
-}
-
-impl<F: Real, const ROWS: usize, const N: usize> RowStore<F, ROWS, N> {
-    /// The columns of the rows in use.
-    pub(super) fn columns(&self) -> [&[F]; N] {
-        let n = self.len;
-        let mut out: [&[F]; N] = [&[]; N];
-        for (o, c) in out.iter_mut().zip(&self.e) {
-            *o = c.get(..n).unwrap_or(&[]);
-        }
-        out
-    }
-
-    pub(super) fn rows(&self) -> impl ExactSizeIterator<Item = [F; N]> + '_ {
-        (0..self.len).map(|j| self.row(j).unwrap_or([F::ZERO; N]))
-    }
-
-    pub(super) fn row(&self, j: usize) -> Option<[F; N]> {
-        if j >= self.len {
-            return None;
-        }
-        let mut out = [F::ZERO; N];
-        for (o, c) in out.iter_mut().zip(&self.e) {
-            *o = *c.get(j)?;
-        }
-        Some(out)
-    }
-
-    pub(super) fn rhs(&self) -> &[F] {
-        self.rhs.get(..self.len).unwrap_or(&[])
-    }
-
-    pub(super) fn origins(&self) -> &[RowOrigin] {
-        self.origin.get(..self.len).unwrap_or(&[])
-    }
-}
-
-impl<F: Real, const ROWS: usize, const N: usize, const K: usize> Default
-    for Workspace<F, ROWS, N, K>
-{
-    fn default() -> Self {
-        Self::new()
-    }
-}
+use crate::variant::Variant;
 
 /// Boundary conditions of the curve. Capturability ends at rest, so its end
 /// velocity, acceleration and jerk are zero whatever `goal` says.
@@ -1249,7 +1082,7 @@ impl PieceCounts {
 /// Evaluation points in phase `i`: the samples, both ends included.
 /// `PointsPerPhase(k)` takes `k` evenly spaced ones; `TimeStep(dt)` the
 /// phase's start, every `dt` after it and the phase's end.
-fn samples_in_phase<F: Real, V: Variant>(
+pub(super) fn samples_in_phase<F: Real, V: Variant>(
     p: &Problem<'_, F, V>,
     durations: &[F],
     i: usize,
@@ -1301,162 +1134,8 @@ fn sample_fraction<F: Real, V: Variant>(
     }
 }
 
-/// How one phase is sampled, for [`rows_for`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Sampling {
-    /// The continuous formulation: every control point of the phase's pieces.
-    Continuous,
-    /// The continuous formulation on this many sub-pieces per phase.
-    Subdivided(usize),
-    /// The continuous formulation, its wrench piece elevated by this many
-    /// degrees.
-    Elevated(usize),
-    /// This many samples in the phase (`PointsPerPhase(k)`: `k`;
-    /// `TimeStep(dt)` over a duration `d`: `ceil(d / dt) + 1`).
-    Samples(usize),
-}
-
-/// What decides the rows of one phase.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct PhaseShape {
-    /// Rows of its wrench cone, or `None` for flight.
-    pub cone_rows: Option<usize>,
-    /// Rows of its kinematic constraints (0 without).
-    pub kinematic_rows: usize,
-    /// How it is sampled.
-    pub sampling: Sampling,
-}
-
-/// What decides the rows a problem assembles, without its numbers: enough
-/// to size a [`Workspace`] at compile time with [`rows_for`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Shape<'a> {
-    /// The curve variant (`V::INFO` for a generated type).
-    pub variant: VariantInfo,
-    /// The phases.
-    pub phases: &'a [PhaseShape],
-    /// Whether the problem has a [`Region`].
-    pub region: bool,
-    /// Whether it bounds the velocity.
-    pub max_velocity: bool,
-    /// Whether it bounds the acceleration.
-    pub max_acceleration: bool,
-    /// Whether it bounds the angular momentum.
-    pub max_angular_momentum: bool,
-    /// Whether it bounds the rate of the angular momentum.
-    pub max_angular_rate: bool,
-}
-
-/// An upper bound on the rows a problem of this shape assembles, as a
-/// `const fn`: `Workspace<F, { rows_for(&SHAPE) }>` fits the problem by
-/// construction. [`rows_needed`] is this function on a problem's shape.
-pub const fn rows_for(shape: &Shape<'_>) -> usize {
-    let n = shape.variant.degree;
-    let mut total: usize = 0;
-    let mut rest = shape.phases;
-    while let [phase, tail @ ..] = rest {
-        rest = tail;
-        // Continuous: w has wrench_degree + 1 points, c degree + 1, dc
-        // degree, ddc degree - 1 (one point, zero, for a line).
-        let (w_points, c_points, dc_points, ddc_points) = match phase.sampling {
-            Sampling::Continuous | Sampling::Subdivided(_) | Sampling::Elevated(_) => {
-                // Per sub-piece, times the sub-pieces.
-                let (k, r) = match phase.sampling {
-                    Sampling::Subdivided(k) => (k, 0),
-                    Sampling::Elevated(r) => (1, r),
-                    _ => (1, 0),
-                };
-                let ddc = if n > 1 { n - 1 } else { 1 };
-                (
-                    (shape.variant.wrench_degree + 1)
-                        .saturating_add(r)
-                        .saturating_mul(k),
-                    (n + 1).saturating_mul(k),
-                    n.saturating_mul(k),
-                    ddc.saturating_mul(k),
-                )
-            }
-            Sampling::Samples(k) => (k, k, k, k),
-        };
-        let support = match phase.cone_rows {
-            Some(rows) => w_points.saturating_mul(rows),
-            None => ddc_points.saturating_mul(6),
-        };
-        let region = if shape.region { 6 } else { 0 };
-        let per_position = phase.kinematic_rows.saturating_add(region);
-        let velocity = if shape.max_velocity {
-            dc_points.saturating_mul(6)
-        } else {
-            0
-        };
-        let acceleration = if shape.max_acceleration {
-            ddc_points.saturating_mul(6)
-        } else {
-            0
-        };
-        total = total
-            .saturating_add(support)
-            .saturating_add(c_points.saturating_mul(per_position))
-            .saturating_add(velocity)
-            .saturating_add(acceleration);
-    }
-    // Once for the whole motion: six rows on `z`, and six at each end
-    // stored only when violated; six at each end of the rate.
-    if shape.max_angular_momentum {
-        total = total.saturating_add(18);
-    }
-    if shape.max_angular_rate {
-        total = total.saturating_add(12);
-    }
-    total
-}
-
-/// An upper bound on the rows `problem` assembles, known before assembling
-/// (for [`Formulation::Adaptive`]: its first round).
-pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: &[F]) -> usize {
-    rows_with(problem, |i| match problem.formulation {
-        Formulation::Continuous => Sampling::Continuous,
-        Formulation::Subdivided(k) => Sampling::Subdivided(k),
-        Formulation::Elevated(r) => Sampling::Elevated(r),
-        _ => Sampling::Samples(samples_in_phase(problem, durations, i)),
-    })
-}
-
-/// [`rows_for`] on the problem's shape, phase `i` sampled as `sampling(i)`.
-pub(super) fn rows_with<F: Real, V: Variant>(
-    problem: &Problem<'_, F, V>,
-    sampling: impl Fn(usize) -> Sampling,
-) -> usize {
-    let mut phases = [PhaseShape {
-        cone_rows: None,
-        kinematic_rows: 0,
-        sampling: Sampling::Continuous,
-    }; MAX_PHASES];
-    let count = problem.phases.len().min(MAX_PHASES);
-    for (i, (slot, ph)) in phases.iter_mut().zip(problem.phases).enumerate() {
-        *slot = PhaseShape {
-            cone_rows: match ph.support {
-                Support::Contact(cone) => Some(cone.h_rows.len()),
-                Support::Flight => None,
-            },
-            kinematic_rows: ph.kinematics.map_or(0, |k| k.rows.len()),
-            sampling: sampling(i),
-        };
-    }
-    rows_for(&Shape {
-        variant: problem.variant.info(),
-        phases: phases.get(..count).unwrap_or(&[]),
-        region: problem.region.is_some(),
-        max_velocity: problem.max_velocity.is_some(),
-        max_acceleration: problem.max_acceleration.is_some(),
-        max_angular_momentum: problem.max_angular_momentum.is_some(),
-        max_angular_rate: problem.max_angular_rate.is_some(),
-    })
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{workspace_bytes, AngularWorkspace, Workspace};
     use crate::curve::{BoundaryConditions, WrenchForm, WrenchForms, WrenchPoints};
     use crate::VariantId;
 
@@ -1519,28 +1198,5 @@ mod tests {
                 }
             }
         }
-    }
-
-    #[test]
-    fn workspace_bytes_is_the_size_of_the_workspace() {
-        fn check<F: crate::Real, const ROWS: usize>() {
-            for (exact, computed) in [
-                (Workspace::<F, ROWS>::BYTES, workspace_bytes::<F, 3>(ROWS)),
-                (
-                    AngularWorkspace::<F, ROWS>::BYTES,
-                    workspace_bytes::<F, 6>(ROWS),
-                ),
-            ] {
-                assert!(
-                    exact.abs_diff(computed) < 16,
-                    "{ROWS}: {exact} vs {computed}"
-                );
-            }
-        }
-        check::<f64, 0>();
-        check::<f64, 1>();
-        check::<f64, 777>();
-        check::<f32, 3>();
-        check::<f32, 2048>();
     }
 }

@@ -11,21 +11,23 @@
 //! - this module: the problem and answer types;
 //! - `validate`: input checks, each failure a [`ProblemError`];
 //! - `assembly`: rows from the curve, the cones and the bounds;
+//! - `sizing`: how many rows a problem's shape can assemble (`rows_for`);
+//! - `workspace`: the caller's storage for rows, curves and the answer;
 //! - `solve`: costs, the QP, the robust margin, duration search;
 //! - `refine`: the adaptive formulation's rounds of refinement.
 
 mod assembly;
 mod refine;
+mod sizing;
 mod solve;
 mod validate;
+mod workspace;
 
 pub use crate::solver::{Settings, Status};
-pub use assembly::{
-    rows_for, rows_needed, workspace_bytes, AngularWorkspace, PhaseShape, Sampling, Shape,
-    Workspace,
-};
 pub use refine::{Piece, Plan, Refinement, MAX_LEVEL, MAX_PIECES};
+pub use sizing::{rows_for, rows_needed, PhaseShape, Sampling, Shape};
 pub use solve::{solve, solve_best, solve_first_feasible};
+pub use workspace::{workspace_bytes, AngularWorkspace, Workspace};
 
 use crate::curve::ControlPoints;
 use crate::real::Real;

@@ -11,8 +11,10 @@
 //! rounds, [`MAX_PIECES`], [`MAX_LEVEL`]) bound the work; running out of
 //! them is [`Status::Undecided`].
 
-use super::assembly::{rows_with, CurveScratch, Layout, RowStore};
+use super::assembly::Layout;
+use super::sizing::rows_with;
 use super::solve::{assemble_and_solve, rows_assembled};
+use super::workspace::{CurveScratch, RowStore};
 use super::{
     Formulation, Problem, ProblemError, RowKind, RowOrigin, Sampling, Solution, Status, MAX_PHASES,
 };

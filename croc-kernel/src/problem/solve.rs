@@ -2,11 +2,11 @@
 //! margin LP, certificates, and the search over duration combinations.
 
 use super::assembly::{
-    assemble, boundary, first_three, phase_spans, widen, y_scale, Assembler, CurveScratch, Layout,
-    RowStore,
+    assemble, boundary, first_three, phase_spans, widen, y_scale, Assembler, Layout,
 };
 use super::refine::{solve_adaptive, Plan};
 use super::validate::validate;
+use super::workspace::{CurveScratch, RowStore};
 use super::{
     curve_piece, rows_needed, Cost, Formulation, Infeasibility, Present, Problem, ProblemError,
     RowKind, RowOrigin, Solution, Status, Workspace, CERTIFICATE_REACH, MAX_CERTIFICATE_ROWS,
