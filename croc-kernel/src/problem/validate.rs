@@ -150,18 +150,21 @@ pub(super) fn validate<F: Real, V: Variant>(
     check_variant(p)?;
     check_bound(p.max_velocity, speed, "max_velocity")?;
     check_bound(p.max_acceleration, acceleration, "max_acceleration")?;
-    let angular = p.variant.info().angular_momentum();
-    for (bound, limit, what) in [
-        (
-            p.max_angular_momentum,
-            limits::ANGULAR_MOMENTUM,
-            "max_angular_momentum",
-        ),
-        (p.max_angular_rate, limits::ANGULAR_RATE, "max_angular_rate"),
-    ] {
-        check_bound(bound, Range::magnitude(limit), what)?;
-        if bound.is_some() && !angular {
-            return Err(ProblemError::BoundNeedsAngularMomentum(what));
+    // One call per bound, each with its constant range: in a loop over
+    // them the f64 limit would be converted at run time (a soft-float call
+    // on an f32-only FPU).
+    let momentum = Range::magnitude(limits::ANGULAR_MOMENTUM);
+    let rate = Range::magnitude(limits::ANGULAR_RATE);
+    check_bound(p.max_angular_momentum, momentum, "max_angular_momentum")?;
+    check_bound(p.max_angular_rate, rate, "max_angular_rate")?;
+    if !p.variant.info().angular_momentum() {
+        if p.max_angular_momentum.is_some() {
+            return Err(ProblemError::BoundNeedsAngularMomentum(
+                "max_angular_momentum",
+            ));
+        }
+        if p.max_angular_rate.is_some() {
+            return Err(ProblemError::BoundNeedsAngularMomentum("max_angular_rate"));
         }
     }
     if let Cost::Effort { angular_weight } = p.cost {
