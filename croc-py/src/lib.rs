@@ -106,19 +106,7 @@ fn solve_all(
         let outcome = py
             .detach(|| with_runner(|runner| runner.run(only)))
             .map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
-        return Ok(vec![match outcome {
-            Ok(o) => Py::new(py, Solution::new(only, o))?.into_any(),
-            Err(e) => {
-                let e = BadScenario {
-                    field: format!("scenarios[0].{}", e.field),
-                    message: e.message,
-                };
-                if !keep_errors {
-                    return Err(scenario_error(py, &e));
-                }
-                scenario_error(py, &e).into_value(py).into_any()
-            }
-        }]);
+        return Ok(vec![item(py, 0, only, outcome, keep_errors)?]);
     }
     let mut running =
         pool::start(inner, threads).map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
@@ -137,16 +125,8 @@ fn solve_all(
         py.check_signals()?;
         let Ok(answers) = answers else { break };
         for (i, answer) in answers {
-            let error = |e: BadScenario| BadScenario {
-                field: format!("scenarios[{i}].{}", e.field),
-                message: e.message,
-            };
             let object = match (answer, running.items().get(i)) {
-                (Some(Ok(o)), Some(s)) => Py::new(py, Solution::new(s, o))?.into_any(),
-                (Some(Err(e)), _) if keep_errors => {
-                    scenario_error(py, &error(e)).into_value(py).into_any()
-                }
-                (Some(Err(e)), _) => return Err(scenario_error(py, &error(e))),
+                (Some(outcome), Some(s)) => item(py, i, s, outcome, keep_errors)?,
                 (None, _) | (_, None) => return Err(unfinished(i)),
             };
             if let Some(slot) = out.get_mut(i) {
@@ -159,6 +139,31 @@ fn solve_all(
         .enumerate()
         .map(|(i, o)| o.ok_or_else(|| unfinished(i)))
         .collect()
+}
+
+/// Item `i`'s answer as a Python object: its `Solution`, or its error
+/// (named `scenarios[i]...`) raised or, with `keep_errors`, returned.
+fn item(
+    py: Python<'_>,
+    i: usize,
+    s: &croc_cli::scenario::Scenario,
+    outcome: Result<croc_cli::run::Outcome, BadScenario>,
+    keep_errors: bool,
+) -> PyResult<Py<PyAny>> {
+    match outcome {
+        Ok(o) => Ok(Py::new(py, Solution::new(s, o))?.into_any()),
+        Err(e) => {
+            let e = BadScenario {
+                field: format!("scenarios[{i}].{}", e.field),
+                message: e.message,
+            };
+            if keep_errors {
+                Ok(scenario_error(py, &e).into_value(py).into_any())
+            } else {
+                Err(scenario_error(py, &e))
+            }
+        }
+    }
 }
 
 fn unfinished(i: usize) -> PyErr {

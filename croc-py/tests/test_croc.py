@@ -282,6 +282,13 @@ def test_a_batch_can_return_each_error_in_its_place():
     assert answers[0].to_json() == croc.solve(good).to_json()
     assert answers[1].field.startswith("scenarios[1].phase[0].contacts")
     assert answers[3].field.startswith("scenarios[3].")
+    # One item is solved on the calling thread: the same answers, the same errors.
+    (alone,) = croc.solve_all([bad], errors="return")
+    assert type(alone).__name__ == "ScenarioError" and alone.field.startswith("scenarios[0].phase[0].contacts")
+    with pytest.raises(croc.ScenarioError) as e:
+        croc.solve_all([bad])
+    assert e.value.field == alone.field
+    assert croc.solve_all([good])[0] == croc.solve(good)
     with pytest.raises(ValueError, match='errors: "raise" or "return"'):
         croc.solve_all([good], errors="ignore")
 
