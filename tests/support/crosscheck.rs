@@ -1,8 +1,8 @@
 //! Random whole problems on physical stances, each solved by the kernel and
 //! by clarabel on rows rebuilt independently ([`crate::rows`]), the kernel's
 //! feasible answers checked by the verifier and its certificates on rebuilt
-//! rows. Shared by `problems_vs_clarabel.rs` (a few thousand cases in the
-//! default run) and the long run behind `--ignored`.
+//! rows. Shared by `crosscheck/problems.rs` (a few thousand cases in the
+//! suite) and the long run (`measure cross-check`).
 
 use clarabel::solver::SolverStatus;
 use croc_cli::scenario::ContactSpec;

@@ -1,6 +1,6 @@
 //! The bodies of the cargo-fuzz targets (`tests/fuzz/`), as plain functions
 //! so that the stable test suite replays every stored input through the
-//! same code (`tests/fuzz_regressions.rs`).
+//! same code (`tests/problems/fuzz_regressions.rs`).
 //!
 //! Each body decodes its bytes and asserts properties; a failed assertion
 //! or any other panic is what the fuzzer reports as a crash.

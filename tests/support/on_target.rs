@@ -192,7 +192,7 @@ fn unformatted(root: &std::path::Path) -> Result<String, String> {
     Ok(format!(
         "//! Generated from the shipped scenarios by `tests/support/on_target.rs`;\n\
          //! do not edit. Rewrite it with\n\
-         //! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test on_target_cases`.\n\
+         //! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test problems -- on_target_cases`.\n\
          //! Every number is the scenario's, rounded once to f32 (the f64 image\n\
          //! reads the same literals as f64).\n\n\
          use croc_kernel::cone::{{Contact, Orientation}};\n\

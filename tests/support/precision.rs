@@ -1,8 +1,8 @@
 //! The same random problems in f32 and in f64: contacts rounded to f32,
 //! cones computed in f32 by the kernel, every number of the problem rounded
 //! once, then the two verdicts compared outside a band around the boundary
-//! decided in f64 ([`Band`]). Shared by `f32_verdicts.rs` (the default run)
-//! and its long run behind `--ignored`.
+//! decided in f64 ([`Band`]). Shared by `crosscheck/f32_verdicts.rs` (the
+//! default run) and its long run (`measure f32-verdicts`).
 
 use croc_cli::scenario::ContactSpec;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
@@ -260,4 +260,29 @@ pub fn run(rng: &mut ChaCha8Rng, cases: usize) -> (Counts, Vec<String>, Vec<Stri
         }
     }
     (counts, disagreements, no_verdict)
+}
+
+/// [`run`] on `cases` problems from `seed`, with what a run must show: f32
+/// never gives the opposite verdict outside the band, and never none; the
+/// band is a band, not the whole run; both outcomes are exercised. Prints
+/// the counts (recorded in `tests/results/f32_verdicts.md` for the long
+/// run) and panics on a failure.
+pub fn check(seed: u64, cases: usize) {
+    let (counts, disagreements, no_verdict) = run(&mut crate::rng(seed), cases);
+    println!("{counts:?}");
+    for line in &no_verdict {
+        println!("no f32 verdict: {line}");
+    }
+    assert!(
+        disagreements.is_empty(),
+        "{} wrong f32 verdicts:\n{}",
+        disagreements.len(),
+        disagreements.join("\n")
+    );
+    // Never none (tests/results/f32_verdicts.md: 83 of 10^4 once, 61 of
+    // them certificates of nearly antiparallel f32 rows that reach tens of
+    // metres but did not cancel to the tolerance).
+    assert_eq!(counts.no_verdict, 0, "{counts:?}");
+    assert!(counts.near * 100 < 15 * counts.cases, "{counts:?}");
+    assert!(counts.feasible > counts.cases / 5 && counts.infeasible > counts.cases / 5);
 }

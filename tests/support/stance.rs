@@ -1,6 +1,6 @@
 //! Test phases built the way a user builds them: from contacts, whose cone
 //! the kernel computes (checked against an independent computation in
-//! `cones.rs` and `cones_vs_cdd.rs`), and every answer checked by the
+//! `cones/rows.rs` and `cones/cdd.rs`), and every answer checked by the
 //! independent verifier of `croc_cli::verify` against the contacts' own
 //! friction-pyramid generators, never against the kernel's rows.
 

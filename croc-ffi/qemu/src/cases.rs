@@ -1,6 +1,6 @@
 //! Generated from the shipped scenarios by `tests/support/on_target.rs`;
 //! do not edit. Rewrite it with
-//! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test on_target_cases`.
+//! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test problems -- on_target_cases`.
 //! Every number is the scenario's, rounded once to f32 (the f64 image
 //! reads the same literals as f64).
 

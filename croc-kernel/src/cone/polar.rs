@@ -420,7 +420,7 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     // The rows themselves are polished past a sixteenth of the tolerance
     // (2.2e-6 in f32): in f32 a problem's certificate is checked on them,
     // and rows off by a quarter of the tolerance cost a verdict in 10^4
-    // random f32 problems (`tests/f32_verdicts.rs --ignored`). So the 38
+    // random f32 problems (`tests/crosscheck/f32_verdicts.rs --ignored`). So the 38
     // rows of two staggered feet are polished, not their 127 rays.
     let final_accuracy = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
     let rays = &mut ws.rays;

@@ -1,5 +1,5 @@
 //! Fuzz target `cone`: the body is [`croc_tests::fuzz::contacts`], which the
-//! stable test `tests/fuzz_regressions.rs` also runs on every stored input.
+//! stable test `tests/problems/fuzz_regressions.rs` also runs on every stored input.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;

@@ -17,7 +17,7 @@ fn committed_target_cases_are_fresh() {
     if committed != fresh {
         let diff = similar::TextDiff::from_lines(&committed, &fresh);
         panic!(
-            "{PATH} is stale; rewrite it with `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test on_target_cases`\n{}",
+            "{PATH} is stale; rewrite it with `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-tests --test problems -- on_target_cases`\n{}",
             diff.unified_diff().header("committed", "fresh")
         );
     }

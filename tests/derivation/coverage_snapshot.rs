@@ -18,7 +18,7 @@
 //! `CROC_UPDATE_SNAPSHOTS=1 cargo test -p croc-codegen` rewrites the snapshot.
 
 mod coverage {
-    include!("../codegen/tests/snapshots/coverage.rs");
+    include!("../../codegen/tests/snapshots/coverage.rs");
 }
 
 use coverage::{VariantId, C0};

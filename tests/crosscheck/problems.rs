@@ -6,8 +6,8 @@
 //! `support/rows.rs`, never the kernel's: same status, `|y - y_clarabel| <=
 //! 1e-6`; every feasible answer passes the independent verifier, every
 //! certificate holds on rebuilt rows. The long run (10^5 cases) is
-//! `cargo test --release -p croc-tests --test problems_vs_clarabel -- --ignored`;
-//! its result is recorded in `tests/results/cross_check.md`.
+//! `cargo run --release -p croc-tests --bin measure -- cross-check`; its
+//! result is recorded in `tests/results/cross_check.md`.
 
 use croc_tests::crosscheck;
 
@@ -20,17 +20,4 @@ fn random_problems_agree_with_clarabel() {
         "the generator must exercise both outcomes: {counts:?}"
     );
     assert!(counts.inconclusive + counts.borderline < 30, "{counts:?}");
-}
-
-/// 10^5 cases; prints the counts recorded in tests/results/cross_check.md.
-#[test]
-#[ignore = "long run: about ten minutes in release"]
-fn a_hundred_thousand_random_problems_agree_with_clarabel() {
-    let started = std::time::Instant::now();
-    let counts = crosscheck::run(2026, 100_000, 100);
-    eprintln!(
-        "100000 cases in {:.0} s: {counts:?}",
-        started.elapsed().as_secs_f64()
-    );
-    assert!(counts.inconclusive + counts.borderline < 1000, "{counts:?}");
 }

@@ -10,7 +10,7 @@
 //! Python; `committed_fixture_is_fresh` (ignored: it builds pycddlib) reruns
 //! the script with `--check`:
 //!
-//! `cargo test -p croc-tests --test cones_vs_cdd -- --ignored`
+//! `cargo test -p croc-tests --test cones -- cdd --ignored`
 
 use std::path::PathBuf;
 

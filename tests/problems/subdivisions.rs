@@ -8,7 +8,7 @@
 //! the rows grow `k`-fold; and the same for elevation (an elevated
 //! curve's control points are convex combinations of the original's, so
 //! more degrees accept at least what fewer accept). (Against clarabel on independently rebuilt rows,
-//! subdivided cases run in `problems_vs_clarabel.rs` with the others.)
+//! subdivided cases run in `crosscheck/problems.rs` with the others.)
 
 use croc_kernel::problem::{rows_needed, solve, Formulation, Status, Workspace};
 use croc_tests::crosscheck::random_case;

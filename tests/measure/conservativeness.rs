@@ -10,9 +10,9 @@
 //! samples, so the table counts proofs, not claims.
 //!
 //! Writes `tests/results/CONSERVATIVENESS.md` (committed; the README
-//! summarises it). Command (release build; ignored in the default suite):
+//! summarises it):
 //!
-//!     cargo test --release -p croc-tests --test conservativeness -- --ignored --nocapture
+//!     cargo run --release -p croc-tests --bin measure -- conservativeness
 
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -70,17 +70,16 @@ fn kind_slot(kind: ProblemKind) -> usize {
     }
 }
 
-#[test]
-#[ignore = "a measurement (about three minutes in release); writes tests/results/CONSERVATIVENESS.md"]
-fn conservativeness_results() {
+/// Runs the measurement and rewrites the results file.
+pub fn run() {
     // The workspace for a thousand samples per phase is built on the stack
-    // before it is boxed: tens of megabytes, past a test thread's stack.
+    // before it is boxed: tens of megabytes, past a thread's usual stack.
     std::thread::Builder::new()
         .stack_size(1 << 30)
         .spawn(measure)
-        .unwrap()
+        .expect("a thread for the measurement")
         .join()
-        .unwrap();
+        .expect("the measurement finished");
 }
 
 fn measure() {
@@ -143,8 +142,8 @@ fn measure() {
     let _ = writeln!(
         out,
         "# Conservativeness of the continuous formulation, measured\n\n\
-         Written by `tests/conservativeness.rs` (release build, ignored in the default suite):\n\n    \
-         cargo test --release -p croc-tests --test conservativeness -- --ignored --nocapture\n\n\
+         Written by `tests/measure/conservativeness.rs` (a release build, not part of the test suite):\n\n    \
+         cargo run --release -p croc-tests --bin measure -- conservativeness\n\n\
          {total} random physical problems (seed `0xc0175`, `tests/support/crosscheck.rs`: one to \
          three phases of one or two tilted, yawed feet, sometimes a hand on a wall; every problem \
          kind and curve variant; acceleration cost), {skipped} more skipped for needing over \

@@ -1,0 +1,7 @@
+//! Contact wrench cones: the kernel's rows from contacts, point contacts
+//! (equality pairs), and the cones against cdd in exact arithmetic. One
+//! module per aspect.
+
+mod cdd;
+mod point_contacts;
+mod rows;

@@ -1,0 +1,42 @@
+//! The measurements behind `tests/results`: long runs that print or
+//! rewrite what the results files record. Not part of the test suite (each
+//! takes minutes in a release build); the suite runs the same checks on
+//! fewer cases.
+//!
+//! ```text
+//! cargo run --release -p croc-tests --bin measure -- conservativeness   # rewrites CONSERVATIVENESS.md (about 3 min)
+//! cargo run --release -p croc-tests --bin measure -- f32-verdicts       # 10^4 cases, counts for f32_verdicts.md
+//! cargo run --release -p croc-tests --bin measure -- cross-check        # 10^5 cases, counts for cross_check.md (about 10 min)
+//! ```
+
+mod conservativeness;
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+const USAGE: &str = "usage: measure conservativeness | f32-verdicts | cross-check";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let started = Instant::now();
+    match args
+        .iter()
+        .map(String::as_str)
+        .collect::<Vec<_>>()
+        .as_slice()
+    {
+        ["conservativeness"] => conservativeness::run(),
+        ["f32-verdicts"] => croc_tests::precision::check(3233, 10_000),
+        ["cross-check"] => {
+            let counts = croc_tests::crosscheck::run(2026, 100_000, 100);
+            println!("100000 cases: {counts:?}");
+            assert!(counts.inconclusive + counts.borderline < 1000, "{counts:?}");
+        }
+        _ => {
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    }
+    eprintln!("done in {:.0} s", started.elapsed().as_secs_f64());
+    ExitCode::SUCCESS
+}
