@@ -7,6 +7,7 @@
 //! generator behind `croc derive` / `croc expand`. croc-py builds without it.
 
 pub mod batch;
+pub mod capacity;
 #[cfg(feature = "command")]
 pub mod plot;
 pub mod report;

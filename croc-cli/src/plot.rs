@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use crate::run::Outcome;
 use crate::scenario::{Scenario, SupportSpec};
 
-use crate::verify::{casteljau as bezier, derivative};
+use croc_kernel::problem::CurvePiece;
 
 use crate::run::outline;
 
@@ -36,9 +36,14 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     } else {
         Vec::new()
     };
+    // The kernel's own evaluation of its curve (the verifier keeps an
+    // independent one).
     let total = sol.curve.t_max;
-    let dp = derivative(&points, total);
-    let ddp = derivative(&dp, total);
+    let (c, dc, ddc) = (
+        sol.curve,
+        sol.curve.derivative(),
+        sol.curve.derivative().derivative(),
+    );
     let times: Vec<f64> = if feasible {
         (0..=SAMPLES)
             .map(|j| total * j as f64 / SAMPLES as f64)
@@ -46,13 +51,9 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     } else {
         Vec::new()
     };
-    let sample = |cp: &[[f64; 3]]| {
-        times
-            .iter()
-            .map(|t| bezier(cp, t / total))
-            .collect::<Vec<_>>()
-    };
-    let (c, dc, ddc) = (sample(&points), sample(&dp), sample(&ddp));
+    let sample =
+        |piece: &CurvePiece<f64>| times.iter().map(|t| piece.position(*t)).collect::<Vec<_>>();
+    let (c, dc, ddc) = (sample(&c), sample(&dc), sample(&ddc));
     let boundaries: Vec<f64> = sol.pieces().map(|p| p.t_max).collect();
 
     let root = SVGBackend::new(path, (1200, 1300)).into_drawing_area();

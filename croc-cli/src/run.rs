@@ -9,14 +9,8 @@ use croc_kernel::problem::{
     Phase, Problem, ProblemError, Solution, Support, Workspace, WrenchCone,
 };
 
+use crate::capacity::{MAX_ANGULAR_ROWS, MAX_ROWS};
 use crate::scenario::{ContactSpec, Scenario, ScenarioError, Search, SupportSpec};
-
-/// Rows the command's workspace holds.
-pub const MAX_ROWS: usize = 32_768;
-
-/// Rows the workspace of the variants with angular momentum holds (six
-/// columns: a megabyte).
-pub const MAX_ANGULAR_ROWS: usize = 16_384;
 
 /// Reusable state: the cone cache (shared by every scenario of a batch)
 /// and the kernel's workspaces, on the heap.

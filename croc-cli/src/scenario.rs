@@ -9,7 +9,7 @@
 use std::fmt;
 use std::path::Path;
 
-use crate::run::MAX_ROWS;
+use crate::capacity::MAX_ROWS;
 use croc_kernel::cone::Orientation;
 use croc_kernel::limits::{self, Range};
 use croc_kernel::problem::{

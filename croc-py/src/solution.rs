@@ -5,7 +5,7 @@
 use croc_cli::report;
 use croc_cli::run::Outcome;
 use croc_cli::scenario;
-use croc_cli::verify::{casteljau, derivative};
+use croc_kernel::problem::CurvePiece;
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1, ToPyArray};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -48,16 +48,17 @@ impl Solution {
             .call_method1("loads", (value.to_string(),))
     }
 
-    /// The control points of the CoM curve or of `L(t)`, differentiated
-    /// `order` times, or why there is no such curve.
-    fn derived(&self, which: Curve, order: usize) -> PyResult<Vec<[f64; 3]>> {
+    /// The CoM curve or `L(t)` on `[0, duration]`, differentiated `order`
+    /// times, or why there is no such curve. Evaluated by the kernel (the
+    /// verifier keeps an independent evaluation).
+    fn derived(&self, which: Curve, order: usize) -> PyResult<CurvePiece<f64>> {
         if self.points.is_empty() {
             return Err(PyValueError::new_err(format!(
                 "no curve: the answer is {}",
                 self.status()
             )));
         }
-        let mut points =
+        let points =
             match which {
                 Curve::Com => self.points.clone(),
                 Curve::AngularMomentum => match self.field("angular_momentum") {
@@ -67,10 +68,16 @@ impl Solution {
                     l => points(&l["control_points"]),
                 },
             };
+        let mut piece = CurvePiece::new(0.0, self.duration, &points).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "{} control points: more than the kernel's curves have",
+                points.len()
+            ))
+        })?;
         for _ in 0..order {
-            points = derivative(&points, self.duration);
+            piece = piece.derivative();
         }
-        Ok(points)
+        Ok(piece)
     }
 
     /// The curve (or a derivative) at `t`: one time (a float) gives a
@@ -83,7 +90,7 @@ impl Solution {
         which: Curve,
         order: usize,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let points = self.derived(which, order)?;
+        let piece = self.derived(which, order)?;
         let at = |t: f64| -> PyResult<[f64; 3]> {
             let slack = 1e-12 * self.duration.max(1.0);
             if !(t >= -slack && t <= self.duration + slack) {
@@ -92,7 +99,7 @@ impl Solution {
                     self.duration
                 )));
             }
-            Ok(casteljau(&points, (t / self.duration).clamp(0.0, 1.0)))
+            Ok(piece.position(t))
         };
         // One time: a number, or a 0-d array (an array of one time is an
         // array, whatever numpy's float() of it says).

@@ -12,7 +12,7 @@
 //! plain relative threshold does, would turn cancellation noise into
 //! constraints with arbitrary directions.
 
-use super::refine::Plan;
+use super::plan::Plan;
 use super::workspace::{CurveScratch, RowStore};
 use super::{
     Formulation, Kinematics, Problem, ProblemKind, Region, RowKind, RowOrigin, Support, WrenchCone,

@@ -10,21 +10,36 @@
 //!
 //! - this module: the problem and answer types;
 //! - `validate`: input checks, each failure a [`ProblemError`];
+//! - `plan`: the pieces a continuous formulation constrains;
 //! - `assembly`: rows from the curve, the cones and the bounds;
 //! - `sizing`: how many rows a problem's shape can assemble (`rows_for`);
 //! - `workspace`: the caller's storage for rows, curves and the answer;
-//! - `solve`: costs, the QP, the robust margin, duration search;
-//! - `refine`: the adaptive formulation's rounds of refinement.
+//! - `cost`: the cost as the QP's objective;
+//! - `margin`: the robust margin, measured and maximised;
+//! - `certificate`: certificates of infeasibility, recomputed on the rows;
+//! - `round`: one round, rows assembled and solved, the answer written;
+//! - `refine`: the adaptive formulation's rounds of refinement;
+//! - `solve`: the entry points and the searches over durations.
+//!
+//! Imports go one way, down this list's pipeline: `solve` calls `refine`
+//! and `round`, `refine` calls `round`, `round` calls `assembly`, `cost`,
+//! `margin` and `certificate`; none calls back.
 
 mod assembly;
+mod certificate;
+mod cost;
+mod margin;
+mod plan;
 mod refine;
+mod round;
 mod sizing;
 mod solve;
 mod validate;
 mod workspace;
 
 pub use crate::solver::{Settings, Status};
-pub use refine::{Piece, Plan, Refinement, MAX_LEVEL, MAX_PIECES};
+pub use plan::{Piece, Plan, MAX_LEVEL, MAX_PIECES};
+pub use refine::Refinement;
 pub use sizing::{rows_for, rows_needed, PhaseShape, Sampling, Shape};
 pub use solve::{solve, solve_best, solve_first_feasible};
 pub use workspace::{workspace_bytes, AngularWorkspace, Workspace};
@@ -705,9 +720,50 @@ impl<F: Real> CurvePiece<F> {
         points: [[F::ZERO; 3]; MAX_CURVE_POINTS],
     };
 
+    /// The piece of Bezier curve with control points `points` on
+    /// `[t_min, t_max]`; `None` with more than [`MAX_CURVE_POINTS`].
+    pub fn new(t_min: F, t_max: F, points: &[[F; 3]]) -> Option<Self> {
+        let mut out = CurvePiece {
+            t_min,
+            t_max,
+            ..Self::EMPTY
+        };
+        out.points.get_mut(..points.len())?.copy_from_slice(points);
+        out.len = points.len();
+        Some(out)
+    }
+
     /// The control points in use.
     pub fn control_points(&self) -> &[[F; 3]] {
         self.points.get(..self.len).unwrap_or(&[])
+    }
+
+    /// The derivative with respect to time, on the same span: the
+    /// differences of consecutive control points times `degree / span`
+    /// (one degree lower; a constant's derivative is the zero point).
+    pub fn derivative(&self) -> Self {
+        let mut out = CurvePiece {
+            t_min: self.t_min,
+            t_max: self.t_max,
+            ..Self::EMPTY
+        };
+        let points = self.control_points();
+        if points.len() < 2 {
+            out.len = 1;
+            return out;
+        }
+        let factor = F::from_usize(points.len() - 1) / (self.t_max - self.t_min);
+        for (slot, pair) in out.points.iter_mut().zip(points.windows(2)) {
+            if let [a, b] = pair {
+                *slot = core::array::from_fn(|k| {
+                    factor
+                        * (b.get(k).copied().unwrap_or(F::ZERO)
+                            - a.get(k).copied().unwrap_or(F::ZERO))
+                });
+                out.len += 1;
+            }
+        }
+        out
     }
 
     /// The position at time `t`, clamped to `[t_min, t_max]` (the origin

@@ -2,7 +2,7 @@
 //! (column by column), the curve being cut into rows, the answer and the
 //! adaptive plan; sized at compile time, built by a `const fn`.
 
-use super::refine::Plan;
+use super::plan::Plan;
 use super::{RowOrigin, Solution};
 use crate::curve::{RatePoints, WrenchForms, WrenchPoints};
 use crate::real::Real;

@@ -1,0 +1,236 @@
+//! One round: the rows of a layout assembled into the workspace, the QP
+//! on them, and the answer written in place (status, curve, cost, margin,
+//! certificate).
+
+use super::assembly::{
+    assemble, boundary, first_three, phase_spans, widen, y_scale, Assembler, Layout,
+};
+use super::certificate::{infeasibility, reach_widths, single_row_certificate, Proof};
+use super::cost::objective;
+use super::margin::{dynamic_margin, max_margin, MarginOutcome};
+use super::workspace::{CurveScratch, RowStore};
+use super::{curve_piece, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH};
+use crate::curve::{BoundaryConditions, ControlPoints};
+use crate::real::Real;
+use crate::solver::dense::dot;
+use crate::solver::{scan_columns, solve_qp, DenseRows, QpSolution, RowSet, Scan};
+use crate::variant::Variant;
+
+/// What [`fill_rows`] did.
+struct Filled<F> {
+    bc: BoundaryConditions<F>,
+    total: F,
+    /// The rows the layout needs (those past the capacity only counted).
+    needed: usize,
+    /// The first row violated whatever the unknowns.
+    contradiction: Option<usize>,
+    /// Whether every point had the form the assembly needs.
+    assembled: bool,
+}
+
+/// Assembles the rows of `layout` into `rows` (past their capacity, only
+/// counted), the curve's control points into `points`.
+#[inline(always)]
+fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+    points: &mut ControlPoints<F>,
+) -> Filled<F> {
+    rows.len = 0;
+    rows.margin = problem.margin;
+    let total = durations.iter().fold(F::ZERO, |a, d| a + *d);
+    let bc = boundary(problem, total);
+    problem.variant.control_points_into(&bc, points);
+    let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
+    let assembled = assemble(problem, durations, &bc, layout, curve, &mut asm);
+    Filled {
+        bc,
+        total,
+        needed: asm.needed,
+        contradiction: asm.contradiction,
+        assembled,
+    }
+}
+
+/// The rows `layout` assembles, after those independent of the unknowns
+/// are dropped (what [`super::rows_for`] cannot know), counted by
+/// assembling them into `rows`: their content is then `layout`'s.
+#[inline(never)]
+pub(super) fn rows_assembled<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+) -> usize {
+    let mut points = ControlPoints::EMPTY;
+    fill_rows(problem, durations, layout, rows, curve, &mut points).needed
+}
+
+/// Assembles the rows of `layout` into `rows` and solves them, the answer
+/// written into `solution` field by field (it is built in place, not on
+/// the stack). Inlined into its two callers (the one-round solve and the
+/// adaptive rounds), so that a solve is one frame, as firmware budgets it.
+#[inline(always)]
+pub(super) fn assemble_and_solve<
+    F: Real,
+    V: Variant,
+    const ROWS: usize,
+    const N: usize,
+    const K: usize,
+>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+    solution: &mut Solution<F>,
+) -> Result<(), ProblemError> {
+    let mut points = ControlPoints::EMPTY;
+    let Filled {
+        bc,
+        total,
+        needed,
+        contradiction,
+        assembled,
+    } = fill_rows(problem, durations, layout, rows, curve, &mut points);
+    let (bc, points) = (&bc, &points);
+    if needed > ROWS {
+        rows.len = 0;
+        return Err(ProblemError::Capacity {
+            needed,
+            capacity: ROWS,
+        });
+    }
+    let rows: &RowStore<F, ROWS, N> = rows;
+
+    // The QP: cost x^T G x / 2 + a^T x, x = y (or (y, z)).
+    let (hessian, linear, constant) = objective::<F, V, N>(problem, bc, points);
+    let settings = problem.settings;
+    let mut qp: QpSolution<F, N, K> = if contradiction.is_some() {
+        // Infeasible whatever y: report the unconstrained minimiser.
+        let none = DenseRows {
+            rows: &[],
+            rhs: &[],
+        };
+        QpSolution {
+            status: Status::Infeasible,
+            ..solve_qp(&hessian, &linear, &none, &settings)
+        }
+    } else {
+        solve_qp(&hessian, &linear, rows, &settings)
+    };
+    let mut unbounded_margin = None;
+    if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
+        let margin = max_margin(rows, first_three(&qp.x), &settings);
+        qp.iterations += margin.iterations;
+        match margin.outcome {
+            MarginOutcome::Maximum(y) => {
+                qp.x = widen(y);
+                qp.max_violation = max_violation(rows, &qp.x);
+            }
+            MarginOutcome::Unbounded(d) => unbounded_margin = Some(d),
+            MarginOutcome::NoDynamicRows => {}
+            MarginOutcome::Failed(status) => qp.status = status,
+        }
+    }
+    let x = qp.x;
+    let y = first_three(&x);
+    // Field by field: the answer is built in place, not on the stack.
+    let s = solution;
+    s.status = if assembled {
+        qp.status
+    } else {
+        Status::NumericalError
+    };
+    s.y = y;
+    // L's points are l0, z, l1 (docs/MATH.md section 9).
+    s.angular = match x.as_slice() {
+        [_, _, _, z0, z1, z2, ..] => Some([bc.l0, [*z0, *z1, *z2], bc.l1]),
+        _ => None,
+    };
+    s.curve = curve_piece(points, &y, F::ZERO, total);
+    s.phase_count = problem.phases.len();
+    // Every cost is a squared norm or an integral of one: rounding in
+    // `y^T G y / 2 + a^T y + c` below zero carries no information.
+    s.cost = match problem.cost {
+        Cost::None | Cost::RobustMargin => None,
+        _ => Some((qp.objective + constant).max(F::ZERO)),
+    };
+    s.margin = dynamic_margin(rows, &x);
+    s.unbounded_margin = unbounded_margin;
+    // Measured by the QP at its answer (and again after the margin moved it).
+    s.max_violation = if contradiction.is_some() {
+        max_violation(rows, &x)
+    } else {
+        qp.max_violation
+    };
+    s.tolerance = settings.tolerance;
+    s.iterations = qp.iterations;
+    s.rows = rows.len;
+    s.points = *points;
+    s.spans = phase_spans(durations, total);
+    if s.status == Status::Feasible && s.max_violation > settings.tolerance {
+        s.status = Status::NumericalError;
+    }
+    let proof = Proof {
+        centre: qp.start,
+        widths: reach_widths(problem.mass),
+        tolerance: settings.tolerance,
+    };
+    s.certificate = match (contradiction, qp.certificate) {
+        (Some(row), _) => Some(single_row_certificate(rows, row, &proof)),
+        (None, Some(cert)) => Some(infeasibility(rows, &cert, &proof)),
+        (None, None) => None,
+    };
+    // An infeasibility claim stands only with a certificate that reaches
+    // far enough.
+    if let Some(cert) = &s.certificate {
+        let proved = cert.reach >= F::from_f64(CERTIFICATE_REACH);
+        if !proved {
+            s.status = Status::NumericalError;
+        }
+    }
+    Ok(())
+}
+
+/// The assembled rows as the QP reads them.
+impl<F: Real, const ROWS: usize, const N: usize> RowSet<F, N> for RowStore<F, ROWS, N> {
+    fn count(&self) -> usize {
+        self.len
+    }
+
+    fn row(&self, j: usize) -> Option<([F; N], F)> {
+        Some((RowStore::row(self, j)?, *self.rhs.get(j)?))
+    }
+
+    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
+        let columns = self.columns();
+        let rhs = self.rhs.get(..self.len)?;
+        // Three columns: the pass over contiguous columns the compiler
+        // vectorises; six: row by row.
+        match (
+            <[&[F]; 3]>::try_from(&columns[..]),
+            <&[F; 3]>::try_from(&x[..]),
+        ) {
+            (Ok(three), Ok(x)) => scan_columns(three, rhs, x, tolerance),
+            _ => {
+                let mut scan = Scan::new();
+                for j in 0..self.len {
+                    let n = self.row(j)?;
+                    scan.offer(j, dot(&n, x) - *rhs.get(j)?, tolerance)?;
+                }
+                Some(scan)
+            }
+        }
+    }
+}
+
+fn max_violation<F: Real, const N: usize>(rows: &impl RowSet<F, N>, x: &[F; N]) -> F {
+    (0..rows.count())
+        .filter_map(|j| rows.row(j))
+        .fold(F::ZERO, |m, (n, e)| m.max(dot(&n, x) - e))
+}
