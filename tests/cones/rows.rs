@@ -490,7 +490,8 @@ fn the_closed_form_rectangle_equals_the_general_algorithm() {
 
 #[test]
 fn the_cache_serves_repeated_stances_and_a_step_is_specified_from_contacts() {
-    use croc_kernel::cone::{ConeCache, Stance};
+    use croc_kernel::cone::ConeCache;
+    use croc_kernel::problem::Stance;
     use croc_kernel::problem::{
         solve_first_feasible, Cost, ProblemKind, Status, Support, Workspace,
     };
@@ -625,7 +626,8 @@ fn a_yawed_foot_goes_through_the_general_algorithm() {
 
 #[test]
 fn more_stances_than_phases_is_an_error() {
-    use croc_kernel::cone::{ConeCache, Stance};
+    use croc_kernel::cone::ConeCache;
+    use croc_kernel::problem::Stance;
     let one = [foot([0.0; 3])];
     let stances = [Stance {
         contacts: &one,

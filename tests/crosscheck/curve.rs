@@ -51,6 +51,11 @@ fn a_piece_holds_at_most_the_kernel_s_control_points() {
     let piece = CurvePiece::new(0.0, 2.0, &points[..3]).unwrap();
     assert_eq!(piece.control_points(), &points[..3]);
     // A constant's derivative is the zero point, on the same span.
-    let d = CurvePiece::new(0.5, 2.0, &points[..1]).unwrap().derivative();
-    assert_eq!((d.control_points(), d.t_min, d.t_max), (&[[0.0; 3]][..], 0.5, 2.0));
+    let d = CurvePiece::new(0.5, 2.0, &points[..1])
+        .unwrap()
+        .derivative();
+    assert_eq!(
+        (d.control_points(), d.t_min, d.t_max),
+        (&[[0.0; 3]][..], 0.5, 2.0)
+    );
 }

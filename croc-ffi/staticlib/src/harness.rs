@@ -14,11 +14,11 @@ use core::cell::UnsafeCell;
 
 use croc_kernel::cone::{
     cone_facets, contact_points, generators, rectangle_cone, wrench_cone, ConeCache, ConeWorkspace,
-    Contact, HalfSpaces, Orientation, Stance,
+    Contact, HalfSpaces, Orientation,
 };
 use croc_kernel::problem::{
     rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Phase, Problem,
-    ProblemKind, Region, Settings, State, Workspace,
+    ProblemKind, Region, Settings, Stance, State, Workspace,
 };
 use croc_kernel::solver::{solve_qp, DenseRows, QpSolution};
 use croc_kernel::variants::C0Dc0Dc1Ddc1;

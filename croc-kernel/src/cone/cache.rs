@@ -8,7 +8,6 @@
 use super::contact::{Contact, ContactPoints};
 use super::polar::{ConeWorkspace, HalfSpaces};
 use super::{wrench_cone, ConeError};
-use crate::problem::{Kinematics, Phase, MAX_PHASES};
 use crate::real::Real;
 
 struct Entry<F, const ROWS: usize> {
@@ -35,29 +34,6 @@ pub struct ConeCache<F, const ENTRIES: usize, const ROWS: usize> {
     clock: u64,
     hits: u64,
     misses: u64,
-}
-
-/// A stance and the kinematic constraints of its phase.
-#[derive(Clone, Copy, Debug)]
-pub struct Stance<'a, F> {
-    /// The active contacts.
-    pub contacts: &'a [Contact<'a, F>],
-    /// Optional `K c <= k`.
-    pub kinematics: Option<Kinematics<'a, F>>,
-}
-
-/// Phases whose cones live in a [`ConeCache`].
-#[derive(Clone, Copy, Debug)]
-pub struct CachedPhases<'c, F> {
-    len: usize,
-    phases: [Phase<'c, F>; MAX_PHASES],
-}
-
-impl<'c, F> CachedPhases<'c, F> {
-    /// The phases, in stance order, ready for a [`crate::problem::Problem`].
-    pub fn as_slice(&self) -> &[Phase<'c, F>] {
-        self.phases.get(..self.len).unwrap_or(&[])
-    }
 }
 
 fn fnv<F: Real>(points: &ContactPoints<F>) -> u64 {
@@ -158,43 +134,30 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
             .ok_or(ConeError::CacheFull { capacity: ENTRIES })
     }
 
-    /// The phases of a contact sequence, each cone from the cache: a
-    /// problem specified from contacts alone. All stances of one call stay
-    /// in the cache together (`CacheFull` when they do not fit).
-    pub fn phases<'c, const RAYS: usize>(
-        &'c mut self,
-        stances: &[Stance<'c, F>],
+    /// The slots of the cones of `sets`, computed on a miss, all kept in
+    /// the cache together (`CacheFull` when they do not fit): what
+    /// [`Self::rows_of`] then reads, for the phases of a contact sequence.
+    pub(crate) fn pin_all<'a, const RAYS: usize, const M: usize>(
+        &mut self,
+        sets: impl Iterator<Item = &'a [Contact<'a, F>]>,
         workspace: &mut ConeWorkspace<F, RAYS>,
-    ) -> Result<CachedPhases<'c, F>, ConeError> {
-        if stances.len() > MAX_PHASES {
-            return Err(ConeError::TooManyStances {
-                capacity: MAX_PHASES,
-            });
-        }
-        let mut slots = [0usize; MAX_PHASES];
+    ) -> Result<[usize; M], ConeError> {
+        let mut slots = [0usize; M];
         let mut pinned = 0u64;
-        for (slot, stance) in slots.iter_mut().zip(stances) {
-            *slot = self.slot(stance.contacts, workspace, pinned)?;
+        for (slot, contacts) in slots.iter_mut().zip(sets) {
+            *slot = self.slot(contacts, workspace, pinned)?;
             if *slot < 64 {
                 pinned |= 1u64 << *slot;
             }
         }
-        let this: &'c Self = self;
-        let empty = Phase::contact(&[], &[]);
-        let mut out = CachedPhases {
-            len: 0,
-            phases: [empty; MAX_PHASES],
-        };
-        for ((phase, slot), stance) in out.phases.iter_mut().zip(slots).zip(stances) {
-            let rows = this.entries.get(slot).map(|e| e.cone.rows()).unwrap_or(&[]);
-            let zeros = this.zeros.get(..rows.len()).unwrap_or(&[]);
-            *phase = Phase {
-                kinematics: stance.kinematics,
-                ..Phase::contact(rows, zeros)
-            };
-            out.len += 1;
-        }
-        Ok(out)
+        Ok(slots)
+    }
+
+    /// The rows of slot `slot`'s cone and as many zeros (its right-hand
+    /// sides: a cone of contacts is `H w <= 0`).
+    pub(crate) fn rows_of(&self, slot: usize) -> (&[[F; 6]], &[F]) {
+        let rows = self.entries.get(slot).map(|e| e.cone.rows()).unwrap_or(&[]);
+        (rows, self.zeros.get(..rows.len()).unwrap_or(&[]))
     }
 }
 

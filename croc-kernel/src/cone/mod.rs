@@ -7,7 +7,7 @@ pub mod contact;
 pub mod polar;
 pub mod rectangle;
 
-pub use cache::{CachedPhases, ConeCache, Stance};
+pub use cache::ConeCache;
 pub use contact::{
     contact_points, generators, Contact, ContactPoints, Generators, Orientation, MAX_GENERATORS,
     MAX_POINTS,

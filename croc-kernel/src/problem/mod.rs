@@ -19,7 +19,8 @@
 //! - `certificate`: certificates of infeasibility, recomputed on the rows;
 //! - `round`: one round, rows assembled and solved, the answer written;
 //! - `refine`: the adaptive formulation's rounds of refinement;
-//! - `solve`: the entry points and the searches over durations.
+//! - `solve`: the entry points and the searches over durations;
+//! - `stance`: phases from contacts, their cones from a cone cache.
 //!
 //! Imports go one way, down this list's pipeline: `solve` calls `refine`
 //! and `round`, `refine` calls `round`, `round` calls `assembly`, `cost`,
@@ -34,6 +35,7 @@ mod refine;
 mod round;
 mod sizing;
 mod solve;
+mod stance;
 mod validate;
 mod workspace;
 
@@ -42,6 +44,7 @@ pub use plan::{Piece, Plan, MAX_LEVEL, MAX_PIECES};
 pub use refine::Refinement;
 pub use sizing::{rows_for, rows_needed, PhaseShape, Sampling, Shape};
 pub use solve::{solve, solve_best, solve_first_feasible};
+pub use stance::{CachedPhases, Stance};
 pub use workspace::{workspace_bytes, AngularWorkspace, Workspace};
 
 use crate::curve::ControlPoints;
