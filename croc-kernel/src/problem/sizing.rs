@@ -7,7 +7,7 @@ use super::{Formulation, Problem, Support, MAX_PHASES};
 use crate::real::Real;
 use crate::variant::{Variant, VariantInfo};
 
-/// How one phase is sampled, for [`rows_for`].
+/// How one phase is sampled, for [`rows_for`](super::rows_for).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Sampling {
     /// The continuous formulation: every control point of the phase's pieces.
@@ -34,14 +34,14 @@ pub struct PhaseShape {
 }
 
 /// What decides the rows a problem assembles, without its numbers: enough
-/// to size a [`Workspace`] at compile time with [`rows_for`].
+/// to size a [`Workspace`](super::Workspace) at compile time with [`rows_for`](super::rows_for).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shape<'a> {
     /// The curve variant (`V::INFO` for a generated type).
     pub variant: VariantInfo,
     /// The phases.
     pub phases: &'a [PhaseShape],
-    /// Whether the problem has a [`Region`].
+    /// Whether the problem has a [`Region`](super::Region).
     pub region: bool,
     /// Whether it bounds the velocity.
     pub max_velocity: bool,
@@ -118,7 +118,7 @@ pub const fn rows_for(shape: &Shape<'_>) -> usize {
 }
 
 /// An upper bound on the rows `problem` assembles, known before assembling
-/// (for [`Formulation::Adaptive`]: its first round).
+/// (for [`Formulation::Adaptive`](super::Formulation::Adaptive): its first round).
 pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: &[F]) -> usize {
     rows_with(problem, |i| match problem.formulation {
         Formulation::Continuous => Sampling::Continuous,
@@ -128,7 +128,7 @@ pub fn rows_needed<F: Real, V: Variant>(problem: &Problem<'_, F, V>, durations: 
     })
 }
 
-/// [`rows_for`] on the problem's shape, phase `i` sampled as `sampling(i)`.
+/// [`rows_for`](super::rows_for) on the problem's shape, phase `i` sampled as `sampling(i)`.
 pub(super) fn rows_with<F: Real, V: Variant>(
     problem: &Problem<'_, F, V>,
     sampling: impl Fn(usize) -> Sampling,
