@@ -3,7 +3,7 @@
 //! recession test (is the margin unbounded?), then proximal steps of the
 //! LP in `(y, t)` polished to its vertex.
 
-use super::assembly::{first_three, widen};
+use super::rows::{first_three, widen};
 use super::workspace::RowStore;
 use super::{RowKind, Status};
 use crate::real::Real;

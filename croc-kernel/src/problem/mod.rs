@@ -13,7 +13,9 @@
 //! - `answer`: the [`Solution`] and its certificate;
 //! - `validate`: input checks, each failure a [`ProblemError`];
 //! - `plan`: the pieces a continuous formulation constrains;
-//! - `assembly`: rows from the curve, the cones and the bounds;
+//! - `rows`: a row stored normalised, or dropped when independent of `y`;
+//! - `assembly`: the rows' layout by formulation, from the curve, the
+//!   cones and the bounds;
 //! - `sizing`: how many rows a problem's shape can assemble (`rows_for`);
 //! - `workspace`: the caller's storage for rows, curves and the answer;
 //! - `cost`: the cost as the QP's objective;
@@ -38,6 +40,7 @@ mod margin;
 mod plan;
 mod refine;
 mod round;
+mod rows;
 mod sizing;
 mod solve;
 mod stance;

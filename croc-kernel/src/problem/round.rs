@@ -2,12 +2,11 @@
 //! on them, and the answer written in place (status, curve, cost, margin,
 //! certificate).
 
-use super::assembly::{
-    assemble, boundary, first_three, phase_spans, widen, y_scale, Assembler, Layout,
-};
+use super::assembly::{assemble, boundary, phase_spans, y_scale, Layout};
 use super::certificate::{infeasibility, reach_widths, single_row_certificate, Proof};
 use super::cost::objective;
 use super::margin::{dynamic_margin, max_margin, MarginOutcome};
+use super::rows::{first_three, widen, Assembler};
 use super::workspace::{CurveScratch, RowStore};
 use super::{curve_piece, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH};
 use crate::curve::{BoundaryConditions, ControlPoints};
