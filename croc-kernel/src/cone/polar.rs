@@ -312,6 +312,11 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// may live in the same workspace), without the final check: the caller
 /// runs [`verify`] on every generator of the stance (which may be more than
 /// the ones given here).
+///
+/// The phases: unit generators; an orthonormal basis of their span and
+/// their coordinates in it; the simplicial start on `r` chosen generators;
+/// the double description, one generator at a time; its rays back in 6-D
+/// as the facets; the pairs of rows confining the span; the facets sorted.
 #[inline(never)]
 pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     generators: &[[F; 6]],
@@ -330,80 +335,12 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     // near-degenerate stances into slivers the arithmetic cannot follow,
     // and the cone came out far larger than the contacts allow.
     let tol = F::DEGENERACY;
-
-    // Unit generators (zero ones generate nothing).
-    let g = &mut ws.unit;
-    let mut m = 0;
-    for col in generators {
-        if !col.iter().all(|v| v.is_finite()) {
-            return Err(ConeError::NonFinite { contact: m / 4 });
-        }
-        if let (Some(u), Some(slot)) = (unit(*col), g.get_mut(m)) {
-            *slot = u;
-            m += 1;
-        }
-    }
-    if m == 0 {
-        return Err(ConeError::NoContact);
-    }
-    let g = &ws.unit;
-
-    // Orthonormal basis of span(G): Gram-Schmidt, largest residual first.
-    let mut basis = [[F::ZERO; 6]; 6];
-    let mut chosen = [0usize; 6];
-    let mut r = 0;
-    let residual = &mut ws.coords;
-    for (res, gj) in residual.iter_mut().zip(g.iter()).take(m) {
-        *res = *gj;
-    }
-    while r < 6 {
-        let mut best: Option<(usize, F)> = None;
-        for (j, res) in residual.iter().enumerate().take(m) {
-            let n = dot(res, res).sqrt();
-            if greater(n, tol) && best.is_none_or(|(_, b)| greater(n, b)) {
-                best = Some((j, n));
-            }
-        }
-        let Some((j, n)) = best else { break };
-        let q = residual.get(j).ok_or(ConeError::Numerical)?.map(|v| v / n);
-        for res in residual.iter_mut().take(m) {
-            let k = dot(res, &q);
-            for (a, b) in res.iter_mut().zip(&q) {
-                *a -= k * *b;
-            }
-        }
-        *basis.get_mut(r).ok_or(ConeError::Numerical)? = q;
-        *chosen.get_mut(r).ok_or(ConeError::Numerical)? = j;
-        r += 1;
-    }
+    let m = unit_generators(generators, &mut ws.unit)?;
+    let Span { basis, chosen, r } = span_of(&ws.unit, m, &mut ws.coords, tol)?;
     out.dimension = r;
+    coordinates(&ws.unit, m, &basis, r, &mut ws.coords);
+    let coords = ws.coords.get(..m).unwrap_or(&[]);
 
-    // Generators in that basis (coordinates beyond r are zero), over the
-    // residuals, which are no longer needed.
-    let coords = &mut ws.coords;
-    for (c, gj) in coords.iter_mut().zip(g.iter()).take(m) {
-        *c = [F::ZERO; 6];
-        for (k, q) in basis.iter().enumerate().take(r) {
-            if let Some(v) = c.get_mut(k) {
-                *v = dot(gj, q);
-            }
-        }
-    }
-    let coords = &ws.coords;
-
-    // The simplicial start: rays with b_i . ray_k = -delta_ik on the chosen generators.
-    let mut b = [[F::ZERO; 6]; 6];
-    for (k, row) in b.iter_mut().enumerate() {
-        *row = if k < r {
-            *coords
-                .get(*chosen.get(k).ok_or(ConeError::Numerical)?)
-                .ok_or(ConeError::Numerical)?
-        } else {
-            let mut e = [F::ZERO; 6];
-            *e.get_mut(k).ok_or(ConeError::Numerical)? = F::ONE;
-            e
-        };
-    }
     // What a ray solved or polished to working precision is off by, and
     // how far off a ray may be and still need no polishing: well below the
     // classification tolerance, so that a generator is classified
@@ -420,29 +357,13 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     // The rows themselves are polished past a sixteenth of the tolerance
     // (2.2e-6 in f32): in f32 a problem's certificate is checked on them,
     // and rows off by a quarter of the tolerance cost a verdict in 10^4
-    // random f32 problems (`tests/crosscheck/f32_verdicts.rs --ignored`). So the 38
-    // rows of two staggered feet are polished, not their 127 rays.
+    // random f32 problems (`measure f32-verdicts`). So the 38 rows of two
+    // staggered feet are polished, not their 127 rays.
     let final_accuracy = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
     let rays = &mut ws.rays;
-    rays.reset(m);
-    let mut inserted: u128 = 0;
-    for &j in chosen.iter().take(r) {
-        inserted |= 1u128 << j;
-    }
-    let start = Lu::new(&b, F::EPSILON).ok_or(ConeError::Numerical)?;
-    for k in 0..r {
-        let mut rhs = [F::ZERO; 6];
-        *rhs.get_mut(k).ok_or(ConeError::Numerical)? = -F::ONE;
-        let ray = start.solve(&rhs).ok_or(ConeError::Numerical)?;
-        let ray = unit(ray).ok_or(ConeError::Numerical)?;
-        let own = 1u128 << *chosen.get(k).ok_or(ConeError::Numerical)?;
-        rays.put(k, ray, inserted & !own, exact)?;
-        rays.mark(k, inserted & !own, true);
-        rays.slots = k + 1;
-    }
+    let mut inserted = simplicial_start(rays, coords, m, &chosen, r, exact)?;
 
     // Add the remaining generators one at a time.
-    let coords = coords.get(..m).unwrap_or(&[]);
     for (j, gj) in coords.iter().enumerate() {
         let bit = 1u128 << j;
         if inserted & bit != 0 {
@@ -482,11 +403,154 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         out.push(unit(h).ok_or(ConeError::Numerical)?)?;
     }
     out.facets = out.rows.len();
-    // Each pair confines one more direction: the coordinate axis farthest
-    // from the span so far (its residual is at least sqrt((6 - dims) / 6),
-    // so one always qualifies; a fixed threshold of 0.5 left a
-    // 5-dimensional cone whose normal spreads over all six axes without
-    // its pair, found by the cone fuzz target).
+    confine_span(basis, r, out)?;
+    let facets = out.facets;
+    if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
+        sort_rows(rows);
+    }
+    Ok(())
+}
+
+/// The finite generators scaled to unit length into `unit` (zero ones
+/// generate nothing); how many there are.
+fn unit_generators<F: Real>(
+    generators: &[[F; 6]],
+    unit_out: &mut [[F; 6]; MAX_GENERATORS],
+) -> Result<usize, ConeError> {
+    let mut m = 0;
+    for col in generators {
+        if !col.iter().all(|v| v.is_finite()) {
+            return Err(ConeError::NonFinite { contact: m / 4 });
+        }
+        if let (Some(u), Some(slot)) = (unit(*col), unit_out.get_mut(m)) {
+            *slot = u;
+            m += 1;
+        }
+    }
+    if m == 0 {
+        return Err(ConeError::NoContact);
+    }
+    Ok(m)
+}
+
+/// An orthonormal basis of the generators' span, and the generator each
+/// basis vector came from.
+struct Span<F> {
+    basis: [[F; 6]; 6],
+    chosen: [usize; 6],
+    /// The span's dimension: the basis vectors in use.
+    r: usize,
+}
+
+/// [`Span`] of the first `m` unit generators `g`: Gram-Schmidt, largest
+/// residual first, the residuals in `residual`.
+fn span_of<F: Real>(
+    g: &[[F; 6]; MAX_GENERATORS],
+    m: usize,
+    residual: &mut [[F; 6]; MAX_GENERATORS],
+    tol: F,
+) -> Result<Span<F>, ConeError> {
+    let mut basis = [[F::ZERO; 6]; 6];
+    let mut chosen = [0usize; 6];
+    let mut r = 0;
+    for (res, gj) in residual.iter_mut().zip(g.iter()).take(m) {
+        *res = *gj;
+    }
+    while r < 6 {
+        let mut best: Option<(usize, F)> = None;
+        for (j, res) in residual.iter().enumerate().take(m) {
+            let n = dot(res, res).sqrt();
+            if greater(n, tol) && best.is_none_or(|(_, b)| greater(n, b)) {
+                best = Some((j, n));
+            }
+        }
+        let Some((j, n)) = best else { break };
+        let q = residual.get(j).ok_or(ConeError::Numerical)?.map(|v| v / n);
+        for res in residual.iter_mut().take(m) {
+            let k = dot(res, &q);
+            for (a, b) in res.iter_mut().zip(&q) {
+                *a -= k * *b;
+            }
+        }
+        *basis.get_mut(r).ok_or(ConeError::Numerical)? = q;
+        *chosen.get_mut(r).ok_or(ConeError::Numerical)? = j;
+        r += 1;
+    }
+    Ok(Span { basis, chosen, r })
+}
+
+/// The first `m` generators in the span's basis (coordinates beyond `r`
+/// are zero), written over the residuals, which are no longer needed.
+fn coordinates<F: Real>(
+    g: &[[F; 6]; MAX_GENERATORS],
+    m: usize,
+    basis: &[[F; 6]; 6],
+    r: usize,
+    coords: &mut [[F; 6]; MAX_GENERATORS],
+) {
+    for (c, gj) in coords.iter_mut().zip(g.iter()).take(m) {
+        *c = [F::ZERO; 6];
+        for (k, q) in basis.iter().enumerate().take(r) {
+            if let Some(v) = c.get_mut(k) {
+                *v = dot(gj, q);
+            }
+        }
+    }
+}
+
+/// The simplicial start: rays with `b_i . ray_k = -delta_ik` on the `r`
+/// chosen generators, each tight on the others. Returns the generators
+/// inserted (the chosen ones).
+fn simplicial_start<F: Real, const RAYS: usize>(
+    rays: &mut Rays<F, RAYS>,
+    coords: &[[F; 6]],
+    m: usize,
+    chosen: &[usize; 6],
+    r: usize,
+    exact: F,
+) -> Result<u128, ConeError> {
+    let mut b = [[F::ZERO; 6]; 6];
+    for (k, row) in b.iter_mut().enumerate() {
+        *row = if k < r {
+            *coords
+                .get(*chosen.get(k).ok_or(ConeError::Numerical)?)
+                .ok_or(ConeError::Numerical)?
+        } else {
+            let mut e = [F::ZERO; 6];
+            *e.get_mut(k).ok_or(ConeError::Numerical)? = F::ONE;
+            e
+        };
+    }
+    rays.reset(m);
+    let mut inserted: u128 = 0;
+    for &j in chosen.iter().take(r) {
+        inserted |= 1u128 << j;
+    }
+    let start = Lu::new(&b, F::EPSILON).ok_or(ConeError::Numerical)?;
+    for k in 0..r {
+        let mut rhs = [F::ZERO; 6];
+        *rhs.get_mut(k).ok_or(ConeError::Numerical)? = -F::ONE;
+        let ray = start.solve(&rhs).ok_or(ConeError::Numerical)?;
+        let ray = unit(ray).ok_or(ConeError::Numerical)?;
+        let own = 1u128 << *chosen.get(k).ok_or(ConeError::Numerical)?;
+        rays.put(k, ray, inserted & !own, exact)?;
+        rays.mark(k, inserted & !own, true);
+        rays.slots = k + 1;
+    }
+    Ok(inserted)
+}
+
+/// The pairs of rows `c w <= 0`, `-c w <= 0` confining a cone of dimension
+/// `r < 6` to its span. Each pair confines one more direction: the
+/// coordinate axis farthest from the span so far (its residual is at
+/// least `sqrt((6 - dims) / 6)`, so one always qualifies; a fixed
+/// threshold of 0.5 left a 5-dimensional cone whose normal spreads over
+/// all six axes without its pair, found by the cone fuzz target).
+fn confine_span<F: Real, const ROWS: usize>(
+    basis: [[F; 6]; 6],
+    r: usize,
+    out: &mut HalfSpaces<F, ROWS>,
+) -> Result<(), ConeError> {
     let mut complement = basis;
     let mut dims = r;
     while dims < 6 {
@@ -515,10 +579,6 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         dims += 1;
         out.push(c)?;
         out.push(c.map(|v| -v))?;
-    }
-    let facets = out.facets;
-    if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
-        sort_rows(rows);
     }
     Ok(())
 }
