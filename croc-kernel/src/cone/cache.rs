@@ -6,7 +6,8 @@
 //! Least recently used entries are replaced. Fixed capacity, no heap.
 
 use super::contact::{Contact, ContactPoints};
-use super::polar::{ConeWorkspace, HalfSpaces};
+use super::halfspaces::HalfSpaces;
+use super::polar::ConeWorkspace;
 use super::{wrench_cone, ConeError};
 use crate::real::Real;
 

@@ -4,15 +4,19 @@
 
 pub mod cache;
 pub mod contact;
+mod halfspaces;
+mod incidence;
 pub mod polar;
 pub mod rectangle;
+mod span;
 
 pub use cache::ConeCache;
 pub use contact::{
     contact_points, generators, Contact, ContactPoints, Generators, Orientation, MAX_GENERATORS,
     MAX_POINTS,
 };
-pub use polar::{cone_facets, ConeWorkspace, HalfSpaces};
+pub use halfspaces::HalfSpaces;
+pub use polar::{cone_facets, ConeWorkspace};
 pub use rectangle::rectangle_cone;
 
 use crate::real::Real;
@@ -163,7 +167,7 @@ fn closed_form<F: Real, const ROWS: usize>(
         return Ok(false);
     };
     out.set_facets(&rows, 6)?;
-    Ok(polar::verify(out.rows(), generators.as_slice()).is_ok())
+    Ok(halfspaces::verify(out.rows(), generators.as_slice()).is_ok())
 }
 
 /// The rows `H w_full <= 0` of the contact wrench cone of `contacts`: the
@@ -209,5 +213,5 @@ pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     let front = contact::front_generators(generators, hull);
     let all = generators.as_slice();
     polar::facets(all.get(..front).unwrap_or(all), dd, out)?;
-    polar::verify(out.rows(), all)
+    halfspaces::verify(out.rows(), all)
 }

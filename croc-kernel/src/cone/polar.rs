@@ -19,6 +19,11 @@
 //! overflow is an error.
 
 use super::contact::{ContactPoints, Generators, MAX_GENERATORS};
+use super::halfspaces::{sort_rows, unit, verify, HalfSpaces};
+use super::incidence::{
+    at_least, members, set_bit, sharing, third_ray_tight_on, width, INCIDENCE_RAYS, INCIDENCE_WORDS,
+};
+use super::span::{confine_span, coordinates, span_of, unit_generators, Span};
 use super::ConeError;
 use crate::real::Real;
 use crate::solver::dense::{dot, greater, Lu};
@@ -33,11 +38,6 @@ pub struct ConeWorkspace<F, const RAYS: usize> {
     pub(crate) generators: Generators<F>,
     pub(crate) dd: Scratch<F, RAYS>,
 }
-
-/// Words of a row of [`Rays::incidence`].
-const INCIDENCE_WORDS: usize = 8;
-/// Rays the incidence rows cover; beyond, the adjacency test scans the rays.
-const INCIDENCE_RAYS: usize = 64 * INCIDENCE_WORDS;
 
 /// The double description's arrays.
 pub(crate) struct Scratch<F, const RAYS: usize> {
@@ -206,98 +206,6 @@ impl<F: Real, const RAYS: usize> Default for ConeWorkspace<F, RAYS> {
     }
 }
 
-/// Rows `H w <= 0` of a cone, unit norm, in lexicographic order.
-#[derive(Clone, Debug)]
-pub struct HalfSpaces<F, const ROWS: usize> {
-    rows: heapless::Vec<[F; 6], ROWS>,
-    /// Dimension of the cone (6 when full-dimensional).
-    pub dimension: usize,
-    /// How many of the rows are facets; the rest come in pairs `c, -c`
-    /// that confine a lower-dimensional cone to its span.
-    pub facets: usize,
-    /// Most rays the double description held at once (size `RAYS` from it);
-    /// 0 for the closed form.
-    pub peak_rays: usize,
-}
-
-impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
-    /// No rows (a `const fn`: it can be a `static`).
-    pub const fn new() -> Self {
-        HalfSpaces {
-            rows: heapless::Vec::new(),
-            dimension: 0,
-            facets: 0,
-            peak_rays: 0,
-        }
-    }
-
-    /// The rows.
-    pub fn rows(&self) -> &[[F; 6]] {
-        self.rows.as_slice()
-    }
-
-    /// Empties it (the storage is kept as it is).
-    pub(crate) fn clear(&mut self) {
-        self.rows.clear();
-        self.dimension = 0;
-        self.facets = 0;
-        self.peak_rays = 0;
-    }
-
-    /// Replaces the content with `rows`, all facets of a `dimension`-D cone.
-    pub(crate) fn set_facets(
-        &mut self,
-        rows: &[[F; 6]],
-        dimension: usize,
-    ) -> Result<(), ConeError> {
-        self.clear();
-        for row in rows {
-            self.push(*row)?;
-        }
-        self.facets = self.rows.len();
-        self.dimension = dimension;
-        Ok(())
-    }
-
-    fn push(&mut self, row: [F; 6]) -> Result<(), ConeError> {
-        self.rows
-            .push(row)
-            .map_err(|_| ConeError::TooManyFacets { capacity: ROWS })
-    }
-}
-
-impl<F: Real, const ROWS: usize> Default for HalfSpaces<F, ROWS> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-/// `v / |v|`, or `None` for a zero or non-finite `v`. When `|v|^2`
-/// overflows or underflows (entries beyond 1e154, or 1e19 in f32, or tiny
-/// ones), `v` is scaled by its largest entry first, so that such a vector
-/// is a direction like any other; otherwise the plain formula, whose
-/// rounding every cone so far was computed with.
-pub(crate) fn unit<F: Real>(v: [F; 6]) -> Option<[F; 6]> {
-    if !v.iter().all(|x| x.is_finite()) {
-        return None;
-    }
-    let n = dot(&v, &v).sqrt();
-    if greater(n, F::EPSILON) && n.is_finite() {
-        return Some(v.map(|x| x / n));
-    }
-    let largest = v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
-    if !greater(largest, F::ZERO) {
-        return None;
-    }
-    let w = v.map(|x| x / largest);
-    let n = dot(&w, &w).sqrt();
-    if greater(n, F::ZERO) && n.is_finite() {
-        Some(w.map(|x| x / n))
-    } else {
-        None
-    }
-}
-
 /// Computes the rows `H w <= 0` of `cone(generators)`.
 pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
     generators: &[[F; 6]],
@@ -411,93 +319,6 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
     Ok(())
 }
 
-/// The finite generators scaled to unit length into `unit` (zero ones
-/// generate nothing); how many there are.
-fn unit_generators<F: Real>(
-    generators: &[[F; 6]],
-    unit_out: &mut [[F; 6]; MAX_GENERATORS],
-) -> Result<usize, ConeError> {
-    let mut m = 0;
-    for col in generators {
-        if !col.iter().all(|v| v.is_finite()) {
-            return Err(ConeError::NonFinite { contact: m / 4 });
-        }
-        if let (Some(u), Some(slot)) = (unit(*col), unit_out.get_mut(m)) {
-            *slot = u;
-            m += 1;
-        }
-    }
-    if m == 0 {
-        return Err(ConeError::NoContact);
-    }
-    Ok(m)
-}
-
-/// An orthonormal basis of the generators' span, and the generator each
-/// basis vector came from.
-struct Span<F> {
-    basis: [[F; 6]; 6],
-    chosen: [usize; 6],
-    /// The span's dimension: the basis vectors in use.
-    r: usize,
-}
-
-/// [`Span`] of the first `m` unit generators `g`: Gram-Schmidt, largest
-/// residual first, the residuals in `residual`.
-fn span_of<F: Real>(
-    g: &[[F; 6]; MAX_GENERATORS],
-    m: usize,
-    residual: &mut [[F; 6]; MAX_GENERATORS],
-    tol: F,
-) -> Result<Span<F>, ConeError> {
-    let mut basis = [[F::ZERO; 6]; 6];
-    let mut chosen = [0usize; 6];
-    let mut r = 0;
-    for (res, gj) in residual.iter_mut().zip(g.iter()).take(m) {
-        *res = *gj;
-    }
-    while r < 6 {
-        let mut best: Option<(usize, F)> = None;
-        for (j, res) in residual.iter().enumerate().take(m) {
-            let n = dot(res, res).sqrt();
-            if greater(n, tol) && best.is_none_or(|(_, b)| greater(n, b)) {
-                best = Some((j, n));
-            }
-        }
-        let Some((j, n)) = best else { break };
-        let q = residual.get(j).ok_or(ConeError::Numerical)?.map(|v| v / n);
-        for res in residual.iter_mut().take(m) {
-            let k = dot(res, &q);
-            for (a, b) in res.iter_mut().zip(&q) {
-                *a -= k * *b;
-            }
-        }
-        *basis.get_mut(r).ok_or(ConeError::Numerical)? = q;
-        *chosen.get_mut(r).ok_or(ConeError::Numerical)? = j;
-        r += 1;
-    }
-    Ok(Span { basis, chosen, r })
-}
-
-/// The first `m` generators in the span's basis (coordinates beyond `r`
-/// are zero), written over the residuals, which are no longer needed.
-fn coordinates<F: Real>(
-    g: &[[F; 6]; MAX_GENERATORS],
-    m: usize,
-    basis: &[[F; 6]; 6],
-    r: usize,
-    coords: &mut [[F; 6]; MAX_GENERATORS],
-) {
-    for (c, gj) in coords.iter_mut().zip(g.iter()).take(m) {
-        *c = [F::ZERO; 6];
-        for (k, q) in basis.iter().enumerate().take(r) {
-            if let Some(v) = c.get_mut(k) {
-                *v = dot(gj, q);
-            }
-        }
-    }
-}
-
 /// The simplicial start: rays with `b_i . ray_k = -delta_ik` on the `r`
 /// chosen generators, each tight on the others. Returns the generators
 /// inserted (the chosen ones).
@@ -538,49 +359,6 @@ fn simplicial_start<F: Real, const RAYS: usize>(
         rays.slots = k + 1;
     }
     Ok(inserted)
-}
-
-/// The pairs of rows `c w <= 0`, `-c w <= 0` confining a cone of dimension
-/// `r < 6` to its span. Each pair confines one more direction: the
-/// coordinate axis farthest from the span so far (its residual is at
-/// least `sqrt((6 - dims) / 6)`, so one always qualifies; a fixed
-/// threshold of 0.5 left a 5-dimensional cone whose normal spreads over
-/// all six axes without its pair, found by the cone fuzz target).
-fn confine_span<F: Real, const ROWS: usize>(
-    basis: [[F; 6]; 6],
-    r: usize,
-    out: &mut HalfSpaces<F, ROWS>,
-) -> Result<(), ConeError> {
-    let mut complement = basis;
-    let mut dims = r;
-    while dims < 6 {
-        let mut best: Option<([F; 6], F)> = None;
-        for axis in 0..6 {
-            let mut e = [F::ZERO; 6];
-            *e.get_mut(axis).ok_or(ConeError::Numerical)? = F::ONE;
-            // Twice, so that the residual is orthogonal to working precision.
-            for _ in 0..2 {
-                for q in complement.iter().take(dims) {
-                    let k = dot(&e, q);
-                    for (a, b) in e.iter_mut().zip(q) {
-                        *a -= k * *b;
-                    }
-                }
-            }
-            let n = dot(&e, &e).sqrt();
-            if best.is_none_or(|(_, b)| greater(n, b)) {
-                best = Some((e, n));
-            }
-        }
-        let c = best
-            .and_then(|(e, _)| unit(e))
-            .ok_or(ConeError::Numerical)?;
-        *complement.get_mut(dims).ok_or(ConeError::Numerical)? = c;
-        dims += 1;
-        out.push(c)?;
-        out.push(c.map(|v| -v))?;
-    }
-    Ok(())
 }
 
 impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
@@ -817,58 +595,6 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
     }
 }
 
-/// Every generator (normalised) satisfies every row to four times
-/// [`Real::DEGENERACY`] (a generator that close to a facet counts as on it,
-/// so a row may cut it by about that much) or `sqrt(eps)`, whichever is
-/// larger (2.4e-5 in f64, 3.5e-4 in f32), or [`ConeError::Numerical`]. On
-/// nearly degenerate stances (a friction coefficient of 0.003, in f32) the
-/// double description can misjudge which generators a ray is tight on and
-/// return rows that cut generators off; this check turns such a cone into
-/// an error instead of a wrong answer.
-pub(crate) fn verify<F: Real>(rows: &[[F; 6]], generators: &[[F; 6]]) -> Result<(), ConeError> {
-    let tol = (F::from_f64(4.0) * F::DEGENERACY).max(F::EPSILON.sqrt());
-    // Every row against every generator, without a branch per pair (a cone
-    // that passes reads them all anyway). Rows and unit generators are
-    // finite, so one comparison per pair decides (a NaN fails it too).
-    // Four generators at a time, laid out by coordinate, so that each
-    // entry of a row multiplies four of them side by side.
-    let mut outside = !rows.iter().flatten().all(|x| x.is_finite());
-    let mut units = generators.iter().filter_map(|g| unit(*g)).peekable();
-    while units.peek().is_some() {
-        let mut lanes = [[F::ZERO; 4]; 6];
-        for lane in 0..4 {
-            let Some(u) = units.next() else { break };
-            for (column, x) in lanes.iter_mut().zip(u) {
-                if let Some(slot) = column.get_mut(lane) {
-                    *slot = x;
-                }
-            }
-        }
-        // Unused lanes stay zero: a product of 0, inside every row.
-        for row in rows {
-            let mut v = [F::ZERO; 4];
-            for (x, column) in row.iter().zip(&lanes) {
-                for (vk, c) in v.iter_mut().zip(column) {
-                    *vk += *x * *c;
-                }
-            }
-            for vk in v {
-                // Not `vk > tol`: a NaN must fail too (and this form
-                // compiles to one vector comparison).
-                #[allow(clippy::neg_cmp_op_on_partial_ord)]
-                {
-                    outside |= !(vk <= tol);
-                }
-            }
-        }
-    }
-    if outside {
-        Err(ConeError::Numerical)
-    } else {
-        Ok(())
-    }
-}
-
 /// How far `ray` is from orthogonal to the generators in `tight`, measured:
 /// the largest product with one of them, plus `rounding` for the rounding
 /// of the products themselves. What an error bound of a ray bounds, where
@@ -936,278 +662,9 @@ fn polish<F: Real>(
     (worst_x <= worst_ray).then_some(x)
 }
 
-/// Sets bit `i` of a bit set over the slots (nothing past its words).
-fn set_bit(words: &mut [u64; INCIDENCE_WORDS], i: usize) {
-    if let Some(w) = words.get_mut(i / 64) {
-        *w |= 1u64 << (i % 64);
-    }
-}
-
-/// Words of the incidence rows an insertion over `len` rays works on: two
-/// (the stances of two or three contacts) or all of them, so that the
-/// loops over them are unrolled (one instance per width: more instances
-/// saved little and cost code a firmware pays for).
-fn width(len: usize) -> usize {
-    if len <= 128 {
-        2
-    } else {
-        INCIDENCE_WORDS
-    }
-}
-
-/// The rays among `among` (a bit set over the rays, `width` words) tight
-/// on at least `need` of the generators in `set`: their incidence rows
-/// added up bit-sliced, 64 rays per word, in counters that saturate at four
-/// (`need = r - 2` is at most 4). This replaces a test per pair of rays
-/// (an AND and a count of two 128-bit sets), of which about 95% fail on
-/// the benchmark stances, by a few word operations per generator of `set`.
-fn sharing(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
-    set: u128,
-    among: &[u64; INCIDENCE_WORDS],
-    width: usize,
-    need: u32,
-    out: &mut [u64; INCIDENCE_WORDS],
-) {
-    match width {
-        2 => sharing_in::<2>(incidence, set, among, need, out),
-        _ => sharing_in::<INCIDENCE_WORDS>(incidence, set, among, need, out),
-    }
-}
-
-/// [`sharing`] over the first `W` words.
-fn sharing_in<const W: usize>(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
-    set: u128,
-    among: &[u64; INCIDENCE_WORDS],
-    need: u32,
-    out: &mut [u64; INCIDENCE_WORDS],
-) {
-    let Some(among) = among.first_chunk::<W>() else {
-        return;
-    };
-    // Bit i of `ones`, `twos`: the count for ray i, modulo 4; of `fours`:
-    // whether it reached 4.
-    let mut ones = [0u64; W];
-    let mut twos = [0u64; W];
-    let mut fours = [0u64; W];
-    for j in members(set) {
-        let Some(row) = incidence.get(j).and_then(|row| row.first_chunk::<W>()) else {
-            break;
-        };
-        for ((((o, t), f), r), a) in ones
-            .iter_mut()
-            .zip(&mut twos)
-            .zip(&mut fours)
-            .zip(row)
-            .zip(among)
-        {
-            let x = *r & *a;
-            let carry = *o & x;
-            *o ^= x;
-            *f |= *t & carry;
-            *t ^= carry;
-        }
-    }
-    for ((((slot, a), o), t), f) in out.iter_mut().zip(among).zip(&ones).zip(&twos).zip(&fours) {
-        *slot = match need {
-            0 => *a,
-            1 => *o | *t | *f,
-            2 => *t | *f,
-            3 => (*t & *o) | *f,
-            _ => *f,
-        };
-    }
-}
-
-/// Whether a ray besides the pair being tested (both tight on `common`) is
-/// tight on every generator of `common`: the AND of their incidence rows,
-/// `width` words of them. `held` is the number of rays: with an empty
-/// `common` (a cone of rank 2 at most) every ray qualifies.
-fn third_ray_tight_on(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
-    common: u128,
-    width: usize,
-    held: usize,
-) -> bool {
-    if common == 0 {
-        return held > 2;
-    }
-    match width {
-        2 => third_ray_tight_on_in::<2>(incidence, common),
-        _ => third_ray_tight_on_in::<INCIDENCE_WORDS>(incidence, common),
-    }
-}
-
-/// [`third_ray_tight_on`] over the first `W` words.
-fn third_ray_tight_on_in<const W: usize>(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
-    common: u128,
-) -> bool {
-    let mut all = [u64::MAX; W];
-    for j in members(common) {
-        if let Some(row) = incidence.get(j).and_then(|row| row.first_chunk::<W>()) {
-            for (a, r) in all.iter_mut().zip(row) {
-                *a &= *r;
-            }
-        }
-    }
-    // Bits past the rays are clear in every row (`common` is not empty).
-    // More than the pair: counting up to three (no popcount instruction
-    // on baseline x86-64 or Cortex-M; this was measured cheaper than
-    // clearing the pair's bits and testing for any left).
-    let mut seen = 0;
-    for word in all {
-        let mut x = word;
-        while x != 0 {
-            seen += 1;
-            if seen > 2 {
-                return true;
-            }
-            x &= x - 1;
-        }
-    }
-    false
-}
-
-/// The members of a set of generators, in increasing order: a word at a
-/// time (a 128-bit `trailing_zeros` and `x & (x - 1)` cost twice the
-/// instructions on x86-64, four times on a Cortex-M).
-#[inline(always)]
-fn members(set: u128) -> impl Iterator<Item = usize> {
-    let bits = |mut word: u64, offset: usize| {
-        core::iter::from_fn(move || {
-            if word == 0 {
-                return None;
-            }
-            let j = word.trailing_zeros() as usize;
-            word &= word - 1;
-            Some(offset + j)
-        })
-    };
-    bits(set as u64, 0).chain(bits((set >> 64) as u64, 64))
-}
-
-/// Whether `bits` has at least `k` members (`k` is at most 4 here: `r - 2`);
-/// cheaper than counting them all, which has no instruction on the
-/// targets without `popcnt` (baseline x86-64, Cortex-M).
-#[inline(always)]
-fn at_least(bits: u128, k: u32) -> bool {
-    let drop = |b: u128| b & b.wrapping_sub(1);
-    match k {
-        0 => true,
-        1 => bits != 0,
-        2 => drop(bits) != 0,
-        3 => drop(drop(bits)) != 0,
-        4 => drop(drop(drop(bits))) != 0,
-        _ => {
-            let mut rest = bits;
-            for _ in 1..k {
-                rest = drop(rest);
-            }
-            rest != 0
-        }
-    }
-}
-
-/// Sorts rows into [`lexicographic`] order, in place: insertion sort over
-/// shrinking gaps (Shell's method, Ciura's gaps), so a few hundred rows
-/// take a few thousand comparisons, not tens of thousands. Rows that
-/// compare equal are equal in every entry but the sign of zero (and NaN
-/// payloads), so the order of equals is of no consequence.
-///
-/// Written here because `core`'s sorts keep a panic path
-/// (`panic_on_ord_violation`, for comparators that are not total orders)
-/// that the optimiser cannot remove even when the order is total, and the
-/// kernel must link with no reachable panic.
-pub(crate) fn sort_rows<F: Real>(rows: &mut [[F; 6]]) {
-    const GAPS: [usize; 8] = [701, 301, 132, 57, 23, 10, 4, 1];
-    for gap in GAPS {
-        for i in gap..rows.len() {
-            // Row `i` held aside while the greater ones `gap` apart move up.
-            let Some(held) = rows.get(i).copied() else {
-                break;
-            };
-            let mut j = i;
-            while j >= gap {
-                let Some(before) = rows.get(j - gap).copied() else {
-                    break;
-                };
-                if before_or_equal(&before, &held) {
-                    break;
-                }
-                if let Some(slot) = rows.get_mut(j) {
-                    *slot = before;
-                }
-                j -= gap;
-            }
-            if let Some(slot) = rows.get_mut(j) {
-                *slot = held;
-            }
-        }
-    }
-}
-
-/// `a <= b` in [`lexicographic`] order, decided on the first entries where
-/// they differ as numbers (nearly always), by the full order otherwise.
-#[inline(always)]
-fn before_or_equal<F: Real>(a: &[F; 6], b: &[F; 6]) -> bool {
-    if a[0] < b[0] {
-        true
-    } else if a[0] > b[0] {
-        false
-    } else {
-        lexicographic(a, b) != core::cmp::Ordering::Greater
-    }
-}
-
-/// Lexicographic order on rows, a total order even with NaN entries (they
-/// sort after every number, equal to each other). Numbers compare as
-/// `partial_cmp` does (`-0 = 0`).
-pub(crate) fn lexicographic<F: Real>(a: &[F; 6], b: &[F; 6]) -> core::cmp::Ordering {
-    use core::cmp::Ordering;
-    for (x, y) in a.iter().zip(b) {
-        let order = match (x.partial_cmp(x).is_none(), y.partial_cmp(y).is_none()) {
-            (false, false) => x.partial_cmp(y).unwrap_or(Ordering::Equal),
-            (true, true) => Ordering::Equal,
-            (true, false) => Ordering::Greater,
-            (false, true) => Ordering::Less,
-        };
-        if order != Ordering::Equal {
-            return order;
-        }
-    }
-    Ordering::Equal
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{lexicographic, sort_rows, verify};
-    use crate::cone::ConeError;
-    use core::cmp::Ordering;
-
-    /// A row that cuts a generator off (beyond `verify`'s tolerance) makes
-    /// the cone an error; generators on or inside the rows do not.
-    #[test]
-    fn rows_cutting_a_generator_are_an_error() {
-        let rows = [[0.0, 0.0, -1.0, 0.0, 0.0, 0.0]];
-        let inside = [
-            [0.0, 0.0, 2.0, 1.0, 0.0, 0.0],
-            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        ];
-        assert_eq!(verify(&rows, &inside), Ok(()));
-        let outside = [
-            [0.0, 0.0, 2.0, 0.0, 0.0, 0.0],
-            [0.0, 0.0, -1e-3, 1.0, 0.0, 0.0],
-        ];
-        assert_eq!(verify(&rows, &outside), Err(ConeError::Numerical));
-        let rows32 = [[0.0f32, 0.0, -1.0, 0.0, 0.0, 0.0]];
-        assert_eq!(verify(&rows32, &[[0.0, 0.0, -1e-4, 1.0, 0.0, 0.0]]), Ok(()));
-        assert_eq!(
-            verify(&rows32, &[[0.0, 0.0, -1e-3, 1.0, 0.0, 0.0]]),
-            Err(ConeError::Numerical)
-        );
-    }
+    use super::{cone_facets, ConeWorkspace, HalfSpaces};
 
     /// A cone of rank 2: the simplicial start (the first two generators)
     /// leaves the third outside, and the pair of rays across its plane
@@ -1216,7 +673,6 @@ mod tests {
     /// between them), plus the pairs confining it to its plane.
     #[test]
     fn a_cone_of_rank_two() {
-        use super::{cone_facets, ConeWorkspace, HalfSpaces};
         let generators = [
             [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
@@ -1241,46 +697,5 @@ mod tests {
                 .any(|f| near(f, &[-h, -h, 0.0, 0.0, 0.0, 0.0])),
             "{facets:?}"
         );
-    }
-
-    /// NaN entries give a total order: consistent on every triple, so
-    /// sorting never sees a contradiction.
-    #[test]
-    fn lexicographic_is_total_with_nan() {
-        let n = f64::NAN;
-        let rows = [
-            [n, 0.0, 0.0, 0.0, 0.0, 0.0],
-            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            [2.0, -1.0, 0.0, 0.0, 0.0, 0.0],
-            [n, 3.0, 0.0, 0.0, 0.0, 0.0],
-            [0.0, n, 0.0, 0.0, 0.0, 0.0],
-            [-0.0, 2.0, n, 0.0, 0.0, 0.0],
-            [n, n, n, n, n, n],
-        ];
-        for a in &rows {
-            assert_eq!(lexicographic(a, a), Ordering::Equal);
-            for b in &rows {
-                assert_eq!(lexicographic(a, b), lexicographic(b, a).reverse());
-                for c in &rows {
-                    if lexicographic(a, b) != Ordering::Greater
-                        && lexicographic(b, c) != Ordering::Greater
-                    {
-                        assert_ne!(lexicographic(a, c), Ordering::Greater, "{a:?} {b:?} {c:?}");
-                    }
-                }
-            }
-        }
-        let mut many: [[f64; 6]; 70] = core::array::from_fn(|i| rows[(i * 5) % rows.len()]);
-        let mut reference = many;
-        sort_rows(&mut many);
-        for w in many.windows(2) {
-            assert_ne!(lexicographic(&w[0], &w[1]), Ordering::Greater);
-        }
-        // The same rows as core's sort gives, in an order equal row for row.
-        reference.sort_by(lexicographic);
-        assert!(many
-            .iter()
-            .zip(&reference)
-            .all(|(a, b)| lexicographic(a, b) == Ordering::Equal));
     }
 }

@@ -94,8 +94,8 @@ pub fn rectangle_cone<F: Real>(
             rb[1],
             rb[2],
         ];
-        *row = super::polar::unit(full).ok_or(ConeError::Numerical)?;
+        *row = super::halfspaces::unit(full).ok_or(ConeError::Numerical)?;
     }
-    super::polar::sort_rows(&mut rows);
+    super::halfspaces::sort_rows(&mut rows);
     Ok(Some(rows))
 }
