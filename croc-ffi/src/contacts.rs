@@ -19,8 +19,10 @@ mod computed {
     use croc_kernel::problem::{Support, WrenchCone, MAX_PHASES};
     use croc_kernel::Real;
 
+    use crate::error::info;
+    use crate::solver::slice;
     use crate::{
-        info, slice, CrocContact, CrocError, CrocErrorInfo, CrocPhase, CROC_CONTACT_POINT,
+        CrocContact, CrocError, CrocErrorInfo, CrocPhase, CROC_CONTACT_POINT,
         CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_MAX_CONE_ROWS,
         CROC_MAX_CONTACTS, CROC_MAX_RAYS, CROC_SUPPORT_CONTACTS,
     };
@@ -218,7 +220,8 @@ mod refused {
 
     use croc_kernel::problem::Support;
 
-    use crate::{info, CrocError, CrocErrorInfo, CrocPhase, CROC_SUPPORT_CONTACTS};
+    use crate::error::info;
+    use crate::{CrocError, CrocErrorInfo, CrocPhase, CROC_SUPPORT_CONTACTS};
 
     /// No cone storage: a library built without the `contacts` feature.
     pub(crate) struct Cones<F>(PhantomData<F>);

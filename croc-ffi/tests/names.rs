@@ -1,11 +1,12 @@
 //! The C ABI's words and numbers: status names as the kernel (and so the
-//! command) spells them, variant names with `snprintf`'s length rule, the
-//! version.
+//! command) spells them, error names as the header spells the codes,
+//! variant names with `snprintf`'s length rule, the version.
 
 use std::ffi::CStr;
 
 use croc_ffi::{
-    croc_status_name, croc_variant_count, croc_variant_name, croc_version, status_code,
+    croc_error_name, croc_status_name, croc_variant_count, croc_variant_name, croc_version,
+    status_code,
 };
 use croc_kernel::problem::Status;
 use croc_kernel::VariantId;
@@ -33,6 +34,26 @@ fn every_status_has_the_kernels_name_and_its_own_number() {
     assert_eq!(numbers, [0, 1, 2, 3, 4]);
     assert_eq!(text(croc_status_name(5)), "unknown");
     assert_eq!(text(croc_status_name(u32::MAX)), "unknown");
+}
+
+/// Read from the committed header, not from the Rust enum: each
+/// `CROC_ERROR_<NAME> = <n>` line gives code `n` the name `<name>`.
+#[test]
+fn every_error_code_has_the_name_of_its_constant() {
+    let header = include_str!("../include/croc.h");
+    let mut seen = 0;
+    for line in header.lines() {
+        let Some(rest) = line.trim().strip_prefix("CROC_ERROR_") else {
+            continue;
+        };
+        let (name, number) = rest.trim_end_matches(',').split_once(" = ").unwrap();
+        let code: u32 = number.parse().unwrap();
+        assert_eq!(text(croc_error_name(code)), name.to_lowercase(), "{line}");
+        seen += 1;
+    }
+    assert_eq!(seen, croc_ffi::CrocError::ALL.len());
+    assert_eq!(text(croc_error_name(seen as u32)), "unknown");
+    assert_eq!(text(croc_error_name(u32::MAX)), "unknown");
 }
 
 #[test]

@@ -1,0 +1,123 @@
+//! A phase's contact wrench cone, for C.
+
+use core::mem::align_of;
+
+use croc_kernel::Real;
+
+use crate::error::{info, report, CrocError, CrocErrorInfo};
+use crate::problem::CrocContact;
+#[cfg(feature = "f32")]
+use crate::problem::CrocContactF32;
+#[cfg(feature = "f64")]
+use crate::problem::CrocContactF64;
+use crate::solver::CrocSolver;
+#[cfg(feature = "f32")]
+use crate::solver::CrocSolverF32;
+#[cfg(feature = "f64")]
+use crate::solver::CrocSolverF64;
+
+/// The contact wrench cone of `contact_count` contacts (at most
+/// `CROC_MAX_CONTACTS`), as a solve computes it for a phase given by
+/// contacts: its rows `H` of `H w <= 0`, six numbers each, on the total
+/// wrench `w = (f, tau)` about the world origin, written to `rows`
+/// (`capacity` rows) and their number to `row_count`. A planner computes
+/// a stance's cone once and passes it as `CROC_SUPPORT_CONE_ROWS` to many
+/// solves. Errors name the contacts as `phases[0].contacts[c]`; a cone of
+/// more rows than `capacity` is `CROC_ERROR_CAPACITY` (`index`: the rows).
+///
+/// # Safety
+/// `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
+/// `contact_count` contacts, `rows` for `capacity` rows, `row_count` for
+/// one write; `error` is null or valid.
+#[cfg(all(feature = "f32", feature = "contacts"))]
+#[no_mangle]
+pub unsafe extern "C" fn croc_cone_f32(
+    solver: *mut CrocSolverF32,
+    contacts: *const CrocContactF32,
+    contact_count: usize,
+    rows: *mut [f32; 6],
+    capacity: usize,
+    row_count: *mut usize,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    // SAFETY: as documented.
+    unsafe {
+        cone(
+            solver,
+            contacts,
+            contact_count,
+            rows,
+            capacity,
+            row_count,
+            error,
+        )
+    }
+}
+
+/// `croc_cone_f32` in f64.
+///
+/// # Safety
+/// As for `croc_cone_f32`.
+#[cfg(all(feature = "f64", feature = "contacts"))]
+#[no_mangle]
+pub unsafe extern "C" fn croc_cone_f64(
+    solver: *mut CrocSolverF64,
+    contacts: *const CrocContactF64,
+    contact_count: usize,
+    rows: *mut [f64; 6],
+    capacity: usize,
+    row_count: *mut usize,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    // SAFETY: as documented.
+    unsafe {
+        cone(
+            solver,
+            contacts,
+            contact_count,
+            rows,
+            capacity,
+            row_count,
+            error,
+        )
+    }
+}
+
+/// [`croc_cone_f32`] for either float type.
+///
+/// # Safety
+/// As for `croc_cone_f32`.
+#[cfg(feature = "contacts")]
+pub(crate) unsafe fn cone<F: Real>(
+    solver: *mut CrocSolver<F>,
+    contacts: *const CrocContact<F>,
+    contact_count: usize,
+    rows: *mut [F; 6],
+    capacity: usize,
+    row_count: *mut usize,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let result = (|| {
+        // SAFETY: the caller passes a valid solver or null.
+        let solver = unsafe { solver.as_mut() }.ok_or(info(CrocError::NullPointer, 0, "solver"))?;
+        if row_count.is_null() {
+            return Err(info(CrocError::NullPointer, 0, "row_count"));
+        }
+        // SAFETY: as documented.
+        let computed = unsafe { solver.cones.alone(contacts, contact_count) }?;
+        if computed.len() > capacity {
+            return Err(info(CrocError::Capacity, computed.len(), "rows"));
+        }
+        if !computed.is_empty() && (rows.is_null() || (rows as usize) % align_of::<[F; 6]>() != 0) {
+            return Err(info(CrocError::NullPointer, 0, "rows"));
+        }
+        for (k, row) in computed.iter().enumerate() {
+            // SAFETY: `rows` is valid for `capacity >= computed.len()` rows.
+            unsafe { rows.add(k).write(*row) };
+        }
+        // SAFETY: checked non-null, valid as documented.
+        unsafe { row_count.write(computed.len()) };
+        Ok(())
+    })();
+    report(result, error)
+}

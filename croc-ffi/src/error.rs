@@ -1,0 +1,220 @@
+//! What a call returned ([`CrocError`]) and, for bad input, which field
+//! was wrong ([`CrocErrorInfo`]).
+
+use core::ffi::c_char;
+
+use croc_kernel::problem::ProblemError;
+
+/// What a call returned. `CROC_ERROR_OK` means the answer was written (its
+/// `status` says feasible, infeasible, ...); any other code means bad input
+/// or memory, named in the `CrocErrorInfo` the call filled, and nothing
+/// else was written.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CrocError {
+    /// Done: the answer is written.
+    Ok = 0,
+    /// A required pointer is null (or a count is positive with a null
+    /// pointer).
+    NullPointer = 1,
+    /// The solver memory is too small or misaligned.
+    Memory = 2,
+    /// A `kind`, `support`, `formulation`, `cost` or variant id out of
+    /// range, or a cost the phases cannot have (`"cost"`: the robust
+    /// margin with no contact rows in any phase).
+    BadChoice = 3,
+    /// A NaN or infinite number.
+    NonFinite = 4,
+    /// A number outside the accepted range, or of the wrong sign.
+    OutOfRange = 5,
+    /// Counts that do not fit: phases, durations, samples, contacts.
+    BadCount = 6,
+    /// The variant does not fit the problem kind, the cost or the solver's
+    /// layout (angular momentum or not).
+    VariantMismatch = 7,
+    /// The problem needs more rows than the solver holds.
+    Capacity = 8,
+    /// The contacts of a phase are invalid (duplicate points, zero normal,
+    /// bad friction or size, not a rotation).
+    BadContact = 9,
+    /// A cone computation broke down or ran out of space.
+    Cone = 10,
+}
+
+impl CrocError {
+    /// Every code, in order.
+    pub const ALL: [CrocError; 11] = [
+        CrocError::Ok,
+        CrocError::NullPointer,
+        CrocError::Memory,
+        CrocError::BadChoice,
+        CrocError::NonFinite,
+        CrocError::OutOfRange,
+        CrocError::BadCount,
+        CrocError::VariantMismatch,
+        CrocError::Capacity,
+        CrocError::BadContact,
+        CrocError::Cone,
+    ];
+
+    /// The code's name as C spells the constant, lower case and without
+    /// its prefix (`"ok"`, `"null_pointer"`, ...), NUL-terminated.
+    pub const fn c_name(self) -> &'static core::ffi::CStr {
+        match self {
+            CrocError::Ok => c"ok",
+            CrocError::NullPointer => c"null_pointer",
+            CrocError::Memory => c"memory",
+            CrocError::BadChoice => c"bad_choice",
+            CrocError::NonFinite => c"non_finite",
+            CrocError::OutOfRange => c"out_of_range",
+            CrocError::BadCount => c"bad_count",
+            CrocError::VariantMismatch => c"variant_mismatch",
+            CrocError::Capacity => c"capacity",
+            CrocError::BadContact => c"bad_contact",
+            CrocError::Cone => c"cone",
+        }
+    }
+}
+
+/// The name of a `CrocError` code (`"ok"`, `"null_pointer"`, ...: the
+/// constant's name, lower case, without `CROC_ERROR_`), NUL-terminated and
+/// static; `"unknown"` for any other number. With
+/// `CrocErrorInfo::field`, what a log line says about a failed call.
+#[no_mangle]
+pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
+    let name = match CrocError::ALL.iter().find(|e| **e as u32 == code) {
+        Some(e) => e.c_name(),
+        None => c"unknown",
+    };
+    name.as_ptr()
+}
+
+/// Which input an error is about.
+///
+/// `what` names it by its path in the C problem, NUL-terminated:
+/// - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
+///   `.normal`, `.position`, `.rotation` or `.size` (length or width);
+///   nothing more for a non-finite number (`index` is `p * 256 + c`);
+/// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
+///   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
+///   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
+///   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`
+///   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
+///   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
+///   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
+/// - per phase (`index`: the phase): `"support"`, `"contacts"`,
+///   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
+///   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
+///   of space), `"phases"` (`index`: the count given or found);
+/// - `"candidates"` (`index`: the count given, past
+///   `CROC_MAX_CANDIDATES`);
+/// - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
+///   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
+/// - `"durations"` (`index`: the first non-positive one), `"sampling"`
+///   (the formulation's parameter: `points_per_phase`, `time_step`,
+///   `subdivisions`, `elevation` or `max_rounds`), `"max_rows"`
+///   (`CROC_ERROR_OUT_OF_RANGE`: an adaptive budget below its first
+///   round's rows, given as `index`);
+/// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
+///   constraint name such as `"end_vel"`, or `"end_target"`,
+///   `"end_velocity"`, `"robust_margin"`, `"max_angular_momentum"`,
+///   `"max_angular_rate"` (a bound without angular momentum), or `"angular_momentum"` (`index`: the variant)
+///   when a variant with angular momentum meets a solver laid out by
+///   `croc_solver_init_*`, or one without it a solver laid out by
+///   `croc_solver_init_angular_*`;
+/// - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
+///   problem needs, against `CROC_MAX_ROWS`, or `CROC_MAX_ANGULAR_ROWS`
+///   for a variant with angular momentum);
+/// - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct CrocErrorInfo {
+    /// The code also returned.
+    pub code: CrocError,
+    /// Which one: a phase, a contact (`phase * 256 + contact`), an axis, a
+    /// count or the rows needed, as `what` says; 0 when none applies.
+    pub index: u32,
+    /// The input at fault, NUL-terminated (empty when none applies).
+    pub what: [c_char; 32],
+}
+
+pub(crate) fn info(code: CrocError, index: usize, what: &str) -> CrocErrorInfo {
+    let mut out = CrocErrorInfo {
+        code,
+        index: u32::try_from(index).unwrap_or(u32::MAX),
+        what: [0; 32],
+    };
+    // The last byte stays 0: a NUL-terminated, possibly shortened name.
+    for (dst, src) in out.what.iter_mut().take(31).zip(what.bytes()) {
+        *dst = src as c_char;
+    }
+    out
+}
+
+/// The C name of a field the kernel names (`CrocProblem*`'s, where they
+/// differ from the kernel's `Problem`).
+pub(crate) fn c_field(kernel: &'static str) -> &'static str {
+    match kernel {
+        "settings.tolerance" => "tolerance",
+        "cost.end_target" => "end_target",
+        "cost.end_velocity" => "end_velocity",
+        "cost.angular_weight" => "angular_weight",
+        "region.min" => "region_min",
+        "region.max" => "region_max",
+        "kinematics.b" => "kinematic_rhs",
+        "cone.h" => "cone_rhs",
+        other => other,
+    }
+}
+
+pub(crate) fn problem_error(e: &ProblemError) -> CrocErrorInfo {
+    use CrocError as E;
+    match *e {
+        ProblemError::NonFinite(what) => info(E::NonFinite, 0, c_field(what)),
+        ProblemError::OutOfRange { what, .. } => info(E::OutOfRange, 0, c_field(what)),
+        ProblemError::NonPositiveMass => info(E::OutOfRange, 0, "mass"),
+        ProblemError::NonPositiveDuration(i) => info(E::OutOfRange, i, "durations"),
+        ProblemError::NoPhase => info(E::BadCount, 0, "phases"),
+        ProblemError::TooManyPhases(n) => info(E::BadCount, n, "phases"),
+        ProblemError::DurationCount { .. } => info(E::BadCount, 0, "durations"),
+        ProblemError::PhaseCount { found, .. } => info(E::BadCount, found, "phases"),
+        ProblemError::VariantMismatch { constraint, .. } => {
+            info(E::VariantMismatch, 0, constraint.name())
+        }
+        ProblemError::RowLengthMismatch(i) => info(E::BadCount, i, "cone"),
+        ProblemError::BadSampling => info(E::OutOfRange, 0, "sampling"),
+        ProblemError::NonPositiveBound(what) => info(E::OutOfRange, 0, c_field(what)),
+        ProblemError::NoDurations => info(E::BadCount, 0, "durations"),
+        ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
+        ProblemError::CostNeedsFreeEndVelocity => info(E::VariantMismatch, 0, "end_velocity"),
+        ProblemError::BoundNeedsAngularMomentum(what) => info(E::VariantMismatch, 0, what),
+        ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
+        ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
+        ProblemError::AdaptiveBudget { needed, .. } => info(E::OutOfRange, needed, "max_rows"),
+        // Not reached: the solve checks the layout against the variant first.
+        ProblemError::Unknowns { variant, .. } => {
+            info(E::VariantMismatch, variant, "angular_momentum")
+        }
+        ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
+        ProblemError::MarginWithoutContactRows => info(E::BadChoice, 0, "cost"),
+    }
+}
+
+/// The code of `result`, also written to `error` when it is not null.
+///
+/// # Safety
+/// `error` is null or valid for one write.
+pub(crate) unsafe fn report(
+    result: Result<(), CrocErrorInfo>,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let report = match result {
+        Ok(()) => info(CrocError::Ok, 0, ""),
+        Err(e) => e,
+    };
+    // SAFETY: as documented.
+    if let Some(slot) = unsafe { error.as_mut() } {
+        *slot = report;
+    }
+    report.code
+}

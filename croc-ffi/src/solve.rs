@@ -1,0 +1,337 @@
+//! The solve entry points: one set of durations, the best of several, the
+//! first feasible.
+
+use croc_kernel::problem::{
+    self, Kinematics, Phase, Problem, ProblemError, Support, Workspace, WrenchCone, MAX_PHASES,
+};
+use croc_kernel::Real;
+
+use crate::built::VariantId;
+use crate::error::{info, problem_error, report, CrocError, CrocErrorInfo};
+use crate::limits::CROC_MAX_CANDIDATES;
+#[cfg(feature = "f32")]
+use crate::problem::CrocProblemF32;
+#[cfg(feature = "f64")]
+use crate::problem::CrocProblemF64;
+use crate::problem::{
+    kernel_problem, CrocProblem, CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
+};
+#[cfg(feature = "f32")]
+use crate::solution::CrocSolutionF32;
+#[cfg(feature = "f64")]
+use crate::solution::CrocSolutionF64;
+use crate::solution::{write_solution, CrocSolution};
+#[cfg(feature = "f32")]
+use crate::solver::CrocSolverF32;
+#[cfg(feature = "f64")]
+use crate::solver::CrocSolverF64;
+use crate::solver::{slice, CrocSolver, RowsOf};
+
+/// The kernel's problem for `p`; cones of contact phases are computed
+/// into the solver.
+///
+/// # Safety
+/// Every pointer of `p` is null or valid for its count.
+pub(crate) unsafe fn solve<F: Real>(
+    solver: *mut CrocSolver<F>,
+    p: *const CrocProblem<F>,
+    durations: *const F,
+    search: Search,
+    out: *mut CrocSolution<F>,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let result = (|| {
+        // SAFETY: the caller passes valid pointers or null.
+        let (solver, p) = unsafe { (solver.as_mut(), p.as_ref()) };
+        let (Some(solver), Some(p)) = (solver, p) else {
+            return Err(info(CrocError::NullPointer, 0, "solver or problem"));
+        };
+        if out.is_null() {
+            return Err(info(CrocError::NullPointer, 0, "out"));
+        }
+        if p.phase_count > MAX_PHASES {
+            return Err(info(CrocError::BadCount, p.phase_count, "phases"));
+        }
+        // SAFETY: as documented.
+        let phases = unsafe { slice(p.phases, p.phase_count) }.ok_or(info(
+            CrocError::NullPointer,
+            0,
+            "phases",
+        ))?;
+        let count = match search {
+            Search::One => 1,
+            Search::Best(n) | Search::FirstFeasible(n) => n,
+        };
+        if count > CROC_MAX_CANDIDATES {
+            return Err(info(CrocError::BadCount, count, "candidates"));
+        }
+        // SAFETY: as documented (`count` candidates of one duration per
+        // phase).
+        let durations = unsafe { slice(durations, p.phase_count.saturating_mul(count)) }
+            .ok_or(info(CrocError::NullPointer, 0, "durations"))?;
+        let CrocSolver { workspace, cones } = solver;
+        // The cones of the contact phases first, into the solver's cone
+        // storage, which the phases below then read.
+        // SAFETY: as documented.
+        unsafe { cones.compute(phases) }?;
+        let mut kernel = [Phase::flight(); MAX_PHASES];
+        for (i, (slot, ph)) in kernel.iter_mut().zip(phases).enumerate() {
+            let support = match ph.support {
+                CROC_SUPPORT_CONTACTS => cones.support(i)?,
+                CROC_SUPPORT_CONE_ROWS => {
+                    // SAFETY: as documented.
+                    let (rows, rhs) = unsafe {
+                        (
+                            slice(ph.cone_rows, ph.cone_count),
+                            slice(ph.cone_rhs, ph.cone_count),
+                        )
+                    };
+                    let (Some(h_rows), Some(h_rhs)) = (rows, rhs) else {
+                        return Err(info(CrocError::NullPointer, i, "cone rows"));
+                    };
+                    Support::Contact(WrenchCone { h_rows, h_rhs })
+                }
+                CROC_SUPPORT_FLIGHT => Support::Flight,
+                _ => return Err(info(CrocError::BadChoice, i, "support")),
+            };
+            // SAFETY: as documented.
+            let (rows, rhs) = unsafe {
+                (
+                    slice(ph.kinematic_rows, ph.kinematic_count),
+                    slice(ph.kinematic_rhs, ph.kinematic_count),
+                )
+            };
+            let (Some(k_rows), Some(k_rhs)) = (rows, rhs) else {
+                return Err(info(CrocError::NullPointer, i, "kinematic rows"));
+            };
+            *slot = Phase {
+                support,
+                kinematics: (!k_rows.is_empty()).then_some(Kinematics {
+                    rows: k_rows,
+                    rhs: k_rhs,
+                }),
+            };
+        }
+        let variant = usize::try_from(p.variant)
+            .ok()
+            .and_then(|i| VariantId::ALL.get(i).copied())
+            .ok_or(info(CrocError::BadChoice, 0, "variant"))?;
+        let workspace = workspace.get();
+        if variant.info().angular_momentum() != RowsOf::six(&workspace) {
+            return Err(info(
+                CrocError::VariantMismatch,
+                p.variant as usize,
+                "angular_momentum",
+            ));
+        }
+        let phases = kernel.get(..phases.len()).unwrap_or(&[]);
+        let problem = kernel_problem(p, variant, workspace.capacity(), phases)?;
+        let (answer, won) = match workspace {
+            RowsOf::Three(w) => run(&problem, durations, search, w),
+            #[cfg(feature = "angular")]
+            RowsOf::Six(w) => run(&problem, durations, search, w),
+        }
+        .map_err(|e| problem_error(&e))?;
+        // SAFETY: `out` is non-null (checked) and valid, as documented.
+        unsafe { write_solution(answer, &mut *out) };
+        // SAFETY: `winner` is null or valid, as documented.
+        if let Some(slot) = unsafe { winner.as_mut() } {
+            *slot = won.and_then(|i| i32::try_from(i).ok()).unwrap_or(-1);
+        }
+        Ok(())
+    })();
+    // SAFETY: `error` is null or valid, as documented.
+    unsafe { report(result, error) }
+}
+
+/// How a solve picks its durations: the one set given, or the best or
+/// first feasible of `n` candidates.
+#[derive(Clone, Copy)]
+pub(crate) enum Search {
+    One,
+    Best(usize),
+    FirstFeasible(usize),
+}
+
+/// `problem` solved as `search` says over `durations` (one set, or the
+/// candidates one after another): the answer and the winning candidate.
+pub(crate) fn run<'w, F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, F, VariantId>,
+    durations: &[F],
+    search: Search,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
+) -> Result<(&'w problem::Solution<F>, Option<usize>), ProblemError> {
+    match search {
+        Search::One => problem::solve(problem, durations, workspace).map(|s| (s, Some(0))),
+        Search::Best(_) | Search::FirstFeasible(_) => {
+            candidates(problem, durations, search, workspace)
+        }
+    }
+}
+
+/// The searches over candidates, in a frame of their own (their list of
+/// slices stays off a single solve's stack).
+#[inline(never)]
+pub(crate) fn candidates<'w, F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, F, VariantId>,
+    durations: &[F],
+    search: Search,
+    workspace: &'w mut Workspace<F, ROWS, N, K>,
+) -> Result<(&'w problem::Solution<F>, Option<usize>), ProblemError> {
+    let per = problem.phases.len().max(1);
+    let mut list: [&[F]; CROC_MAX_CANDIDATES] = [&[]; CROC_MAX_CANDIDATES];
+    let mut count = 0;
+    for (slot, chunk) in list.iter_mut().zip(durations.chunks_exact(per)) {
+        *slot = chunk;
+        count += 1;
+    }
+    let list = list.get(..count).unwrap_or(&[]);
+    match search {
+        Search::FirstFeasible(_) => problem::solve_first_feasible(problem, list, workspace),
+        _ => problem::solve_best(problem, list, workspace),
+    }
+}
+
+/// Solves `problem` (one duration per phase) in f32 and writes the answer
+/// to `out`. Returns `CROC_ERROR_OK` or the error, also written to `error`
+/// when it is not null.
+///
+/// # Safety
+/// `solver` comes from `croc_solver_init_f32`; every pointer is null or
+/// valid for its count; `out` is valid for one write.
+#[cfg(feature = "f32")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_f32(
+    solver: *mut CrocSolverF32,
+    problem: *const CrocProblemF32,
+    durations: *const f32,
+    out: *mut CrocSolutionF32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    // SAFETY: as documented.
+    unsafe {
+        solve(
+            solver,
+            problem,
+            durations,
+            Search::One,
+            out,
+            core::ptr::null_mut(),
+            error,
+        )
+    }
+}
+
+/// Solves `problem` in f64 (see `croc_solve_f32`).
+///
+/// # Safety
+/// As for `croc_solve_f32`.
+#[cfg(feature = "f64")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_f64(
+    solver: *mut CrocSolverF64,
+    problem: *const CrocProblemF64,
+    durations: *const f64,
+    out: *mut CrocSolutionF64,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    // SAFETY: as documented.
+    unsafe {
+        solve(
+            solver,
+            problem,
+            durations,
+            Search::One,
+            out,
+            core::ptr::null_mut(),
+            error,
+        )
+    }
+}
+
+/// Solves `problem` at each of `candidate_count` duration sets (`durations`
+/// holds `candidate_count * phase_count` numbers, one set after another;
+/// at most `CROC_MAX_CANDIDATES`) and writes the feasible answer of lowest
+/// cost (for `CROC_COST_MARGIN`, of largest margin) to `out`, its index to
+/// `winner`; -1 and the last answer when none is feasible. The kernel's
+/// `solve_best`.
+///
+/// # Safety
+/// As for `croc_solve_f32`; `winner` is null or valid for one write.
+#[cfg(feature = "f32")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_best_f32(
+    solver: *mut CrocSolverF32,
+    problem: *const CrocProblemF32,
+    durations: *const f32,
+    candidate_count: usize,
+    out: *mut CrocSolutionF32,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::Best(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// As `croc_solve_best_f32`, but stops at the first feasible candidate
+/// (the kernel's `solve_first_feasible`).
+///
+/// # Safety
+/// As for `croc_solve_best_f32`.
+#[cfg(feature = "f32")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_first_feasible_f32(
+    solver: *mut CrocSolverF32,
+    problem: *const CrocProblemF32,
+    durations: *const f32,
+    candidate_count: usize,
+    out: *mut CrocSolutionF32,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::FirstFeasible(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// `croc_solve_best_f32` in f64.
+///
+/// # Safety
+/// As for `croc_solve_best_f32`.
+#[cfg(feature = "f64")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_best_f64(
+    solver: *mut CrocSolverF64,
+    problem: *const CrocProblemF64,
+    durations: *const f64,
+    candidate_count: usize,
+    out: *mut CrocSolutionF64,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::Best(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
+
+/// `croc_solve_first_feasible_f32` in f64.
+///
+/// # Safety
+/// As for `croc_solve_best_f32`.
+#[cfg(feature = "f64")]
+#[no_mangle]
+pub unsafe extern "C" fn croc_solve_first_feasible_f64(
+    solver: *mut CrocSolverF64,
+    problem: *const CrocProblemF64,
+    durations: *const f64,
+    candidate_count: usize,
+    out: *mut CrocSolutionF64,
+    winner: *mut i32,
+    error: *mut CrocErrorInfo,
+) -> CrocError {
+    let search = Search::FirstFeasible(candidate_count);
+    // SAFETY: as documented.
+    unsafe { solve(solver, problem, durations, search, out, winner, error) }
+}
