@@ -746,13 +746,13 @@ fn expand_shows_the_generated_rust() {
 }
 
 #[test]
-fn the_readme_example_scenario_is_valid() {
+fn the_schema_example_scenario_is_valid() {
     let readme =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/COMMAND.md"))
             .unwrap();
     let start = readme
         .find("```toml\n")
-        .expect("a toml example in the README")
+        .expect("a toml example in docs/COMMAND.md")
         + 8;
     let end = start + readme[start..].find("```").unwrap();
     let dir = tempfile::tempdir().unwrap();
@@ -762,7 +762,7 @@ fn the_readme_example_scenario_is_valid() {
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert!(
         matches!(out.status.code(), Some(0 | 1)),
-        "the README example is rejected: {stderr}"
+        "the schema example is rejected: {stderr}"
     );
 }
 

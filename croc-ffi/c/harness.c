@@ -71,7 +71,7 @@ static CrocContact_f32 abi_feet32[2];
 static CrocContact_f64 abi_feet64[2];
 
 static void make_feet(void) {
-    /* Double support, left foot ahead: the walking step of the README. */
+    /* Double support, left foot ahead: the shipped walking step. */
     const double centers[5][3] = {
         {0.0, 0.1, 0.0}, {0.0, -0.1, 0.0},   /* double support */
         {0.0, 0.1, 0.0},                     /* single support, left */
@@ -299,7 +299,7 @@ typedef struct {
  * Budgets: the aims of the firmware issue (4 KiB for a cone and for solve
  * in f32, on a variant fixed at compile time) where they are met, else the
  * measured peak (x86-64, rustc 1.95, opt-level 3, fat LTO) with about 20%
- * of headroom; README.md ("Embedding") lists the figures. The "steps"
+ * of headroom; docs/EMBEDDING.md lists the figures. The "steps"
  * entries of the harness include its own frames (contact lists, a problem
  * per phase). The f64 solves of a walking step and of a capture grew past
  * 10 KiB (about 10.3 KiB) with the jerk fields, the elevated formulation

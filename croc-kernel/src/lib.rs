@@ -49,6 +49,14 @@ pub mod cone;
 pub mod convert;
 pub mod curve;
 pub mod limits;
+
+/// The formulation the kernel implements, in the project's own words:
+/// `MATH.md`, shipped inside this crate (the repository links it as
+/// `docs/MATH.md`). Every "docs/MATH.md section N" in these docs is a
+/// section of this page.
+#[doc = include_str!("../MATH.md")]
+pub mod math {}
+
 pub mod problem;
 pub mod real;
 pub mod solver;

@@ -15,7 +15,7 @@ use serde_json::Value;
 
 use crate::scenario_error;
 
-/// A validated scenario (see the README's scenario schema).
+/// A validated scenario (see the scenario schema in docs/COMMAND.md).
 #[pyclass(module = "croc", frozen)]
 pub struct Scenario {
     /// Shared with the batches that solve it (no copy per item).

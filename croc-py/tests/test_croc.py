@@ -467,18 +467,24 @@ def test_a_batch_stops_on_ctrl_c(tmp_path):
     assert float(out.stdout.split()[2]) < 10.0, out.stdout
 
 
-def test_the_readme_python_example_runs():
-    readme = (ROOT / "README.md").read_text()
-    blocks = readme.split("```python\n")[1:]
-    assert blocks, "README.md has no Python example"
-    for block in blocks:
-        code = block.split("```", 1)[0]
-        run = subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True, text=True, cwd=ROOT,
-        )
-        assert run.returncode == 0, run.stderr
-        assert "robot.mass | robot.mass: must be positive" in run.stdout
+def test_the_readme_python_examples_run():
+    # The README's example, and those of croc-py/README.md that read the
+    # checkout's scenarios (the others name a file of the reader's).
+    outputs = []
+    for readme, every in ((ROOT / "README.md", True), (ROOT / "croc-py" / "README.md", False)):
+        blocks = readme.read_text().split("```python\n")[1:]
+        assert blocks, f"{readme} has no Python example"
+        for block in blocks:
+            code = block.split("```", 1)[0]
+            if not every and "croc-cli/scenarios" not in code:
+                continue
+            run = subprocess.run(
+                [sys.executable, "-c", code],
+                capture_output=True, text=True, cwd=ROOT,
+            )
+            assert run.returncode == 0, run.stderr
+            outputs.append(run.stdout)
+    assert any("robot.mass | robot.mass: must be positive" in out for out in outputs), outputs
 
 
 def test_jerk_states_and_refined_formulations_pass_through_as_the_command_reads_them(croc_bin, tmp_path):

@@ -9,7 +9,7 @@
 //! feasible answer is checked by the independent verifier at dense
 //! samples, so the table counts proofs, not claims.
 //!
-//! Writes `tests/results/CONSERVATIVENESS.md` (committed; the README
+//! Writes `tests/results/CONSERVATIVENESS.md` (committed; docs/RUST.md
 //! summarises it):
 //!
 //!     cargo run --release -p croc-tests --bin measure -- conservativeness

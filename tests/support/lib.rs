@@ -372,6 +372,16 @@ pub fn variants_without_angular_momentum() -> impl Iterator<Item = croc_kernel::
 #[doc = include_str!("../../README.md")]
 pub struct ReadmeSnippets;
 
+/// The Rust snippets of `docs/RUST.md` (the API tour), compiled and run.
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/RUST.md")]
+pub struct RustTourSnippets;
+
+/// The Rust snippets of `docs/EMBEDDING.md` (firmware), compiled and run.
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/EMBEDDING.md")]
+pub struct EmbeddingSnippets;
+
 /// How far around `centre` a Farkas combination (`combo . x <= gap` for
 /// every point satisfying its rows, to `tolerance`) excludes every point:
 /// the largest `R` such that no `x` with `|x_k - centre_k| <= R widths_k`
