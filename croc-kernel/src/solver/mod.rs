@@ -1,5 +1,6 @@
-//! The tiny dense optimisation the kernel solves: 3 (or 4, with a margin)
-//! unknowns and hundreds to thousands of rows.
+//! The tiny dense optimisation the kernel solves: 3 unknowns (4 for the
+//! robust margin, 6 with angular momentum) and hundreds to thousands of
+//! rows.
 //!
 //! One method serves every problem: the dual active-set QP of [`qp`].
 //! Feasibility is solved as the QP "nearest feasible `y` to a reference
@@ -80,7 +81,7 @@ impl Status {
 /// rows of `N` unknowns), and each iteration solves in the active set
 /// (modified Gram-Schmidt, at most `N` rows: under `4 N^3` flops). So one
 /// QP costs at most `max_iterations (m (2N + 1) + 4 N^3)` flops plus
-/// `O(N^3)` set-up, with `N = 3` (curve) or `4` (robust margin), and no
+/// `O(N^3)` set-up, with `N = 3` (curve), `4` (robust margin) or `6` (angular momentum), and no
 /// allocation. A problem solve runs one QP, and with
 /// `Cost::RobustMargin` up to nine more (the recession test with `N = 3`
 /// and at most eight proximal steps of the margin LP with `N = 4`, usually

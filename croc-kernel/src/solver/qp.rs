@@ -15,7 +15,8 @@
 //!
 //! The active-set linear algebra is recomputed from `G^-1` at every step
 //! instead of being updated (as the original QR-update scheme does): for
-//! `N <= 4` that is a few dozen flops, simpler and just as stable.
+//! `N <= 6` that is at most a few hundred flops, simpler and just as
+//! stable.
 
 use super::dense::{at, backward, cholesky, cholesky_solve, dot, forward, greater, set};
 use super::{Settings, Status};
