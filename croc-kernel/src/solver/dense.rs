@@ -1,4 +1,4 @@
-//! Tiny dense linear algebra on `N x N` arrays (N <= 7 in practice: six unknowns and a certificate row), as the
+//! Tiny dense linear algebra on `N x N` arrays (N <= 6 in practice), as the
 //! QP needs it: Cholesky factorisation of a leading `q x q` block and the
 //! triangular solves. Hand-written because the sizes are fixed and tiny and
 //! the kernel must not panic: every access goes through `get`, and any
