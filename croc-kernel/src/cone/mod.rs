@@ -176,6 +176,28 @@ fn closed_form<F: Real, const ROWS: usize>(
 /// otherwise. Both paths accept exactly the stances [`contact_points`]
 /// accepts (a rectangle too small for its distance from the origin has
 /// coinciding corners, [`ConeError::DuplicatePoint`], either way).
+///
+/// ```
+/// use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
+///
+/// let foot = |x: f64, y: f64| Contact::Rectangle {
+///     center: [x, y, 0.0],
+///     orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+///     length: 0.2172,
+///     width: 0.138,
+///     mu: 0.5,
+/// };
+/// let mut workspace = Box::new(ConeWorkspace::<f64, 1024>::new());
+/// let mut cone = Box::new(HalfSpaces::<f64, 512>::new());
+/// wrench_cone(&[foot(0.3, 0.1), foot(0.0, -0.1)], &mut workspace, &mut cone)?;
+/// assert_eq!((cone.dimension, cone.facets), (6, 38));
+/// // Standing still over the feet: the weight of 50 kg at (0.15, 0, 0.8)
+/// // is a wrench the contacts can make.
+/// let (m, g, c) = (50.0, 9.81, [0.15, 0.0, 0.8]);
+/// let w = [0.0, 0.0, m * g, m * g * c[1], -m * g * c[0], 0.0];
+/// assert!(cone.rows().iter().all(|h| h.iter().zip(&w).map(|(a, b)| a * b).sum::<f64>() <= 1e-9));
+/// # Ok::<(), croc_kernel::cone::ConeError>(())
+/// ```
 pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
     contacts: &[Contact<'_, F>],
     workspace: &mut ConeWorkspace<F, RAYS>,

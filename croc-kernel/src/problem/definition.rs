@@ -283,8 +283,24 @@ impl<'a, F: Real, V> Problem<'a, F, V> {
     /// else at its default: Earth's gravity `[0, 0, -9.81]`, start and goal
     /// at rest at the origin (set the parts the variant reads), the
     /// continuous formulation, no cost, no bound, no margin, no region, the
-    /// default settings. Change the rest with struct update syntax:
-    /// `Problem { start, goal, cost: Cost::Acceleration, ..Problem::new(m, kind, v, &phases) }`.
+    /// default settings. Change the rest with the `with_*` setters,
+    /// `Problem::new(m, kind, v, &phases).with_start(start).with_cost(Cost::Acceleration)`,
+    /// or with struct update syntax.
+    ///
+    /// ```
+    /// use croc_kernel::problem::{Cost, Phase, Problem, ProblemKind, State};
+    /// use croc_kernel::VariantId;
+    ///
+    /// let phases = [Phase::flight()];
+    /// let variant = VariantId::from_name("c0_dc0_c1").unwrap();
+    /// let problem = Problem::new(50.0, ProblemKind::Transition, variant, &phases)
+    ///     .with_start(State { c: [0.0, 0.0, 1.0], dc: [1.0, 0.0, 2.0], ..State::default() })
+    ///     .with_goal(State { c: [0.5, 0.0, 1.0], ..State::default() })
+    ///     .with_cost(Cost::Acceleration)
+    ///     .with_max_velocity(5.0);
+    /// assert_eq!(problem.max_velocity, Some(5.0));
+    /// assert_eq!(problem.gravity, [0.0, 0.0, -9.81]);
+    /// ```
     pub fn new(mass: F, kind: ProblemKind, variant: V, phases: &'a [Phase<'a, F>]) -> Self {
         Problem {
             mass,
@@ -303,6 +319,114 @@ impl<'a, F: Real, V> Problem<'a, F, V> {
             margin: F::ZERO,
             region: None,
             settings: Settings::new(),
+        }
+    }
+
+    /// The gravity vector (m/s^2).
+    #[must_use]
+    pub fn with_gravity(self, value: [F; 3]) -> Self {
+        Problem {
+            gravity: value,
+            ..self
+        }
+    }
+
+    /// The start state (the parts the variant fixes).
+    #[must_use]
+    pub fn with_start(self, value: State<F>) -> Self {
+        Problem {
+            start: value,
+            ..self
+        }
+    }
+
+    /// The goal state (the parts the variant fixes).
+    #[must_use]
+    pub fn with_goal(self, value: State<F>) -> Self {
+        Problem {
+            goal: value,
+            ..self
+        }
+    }
+
+    /// How the wrench constraints are imposed along the curve.
+    #[must_use]
+    pub fn with_formulation(self, value: Formulation<F>) -> Self {
+        Problem {
+            formulation: value,
+            ..self
+        }
+    }
+
+    /// What the answer minimises.
+    #[must_use]
+    pub fn with_cost(self, value: Cost<F>) -> Self {
+        Problem {
+            cost: value,
+            ..self
+        }
+    }
+
+    /// A componentwise bound on the CoM velocity at every time (m/s).
+    #[must_use]
+    pub fn with_max_velocity(self, value: F) -> Self {
+        Problem {
+            max_velocity: Some(value),
+            ..self
+        }
+    }
+
+    /// A componentwise bound on the CoM acceleration at every time (m/s^2).
+    #[must_use]
+    pub fn with_max_acceleration(self, value: F) -> Self {
+        Problem {
+            max_acceleration: Some(value),
+            ..self
+        }
+    }
+
+    /// A componentwise bound on the angular momentum (with angular momentum only).
+    #[must_use]
+    pub fn with_max_angular_momentum(self, value: F) -> Self {
+        Problem {
+            max_angular_momentum: Some(value),
+            ..self
+        }
+    }
+
+    /// A componentwise bound on its rate (with angular momentum only).
+    #[must_use]
+    pub fn with_max_angular_rate(self, value: F) -> Self {
+        Problem {
+            max_angular_rate: Some(value),
+            ..self
+        }
+    }
+
+    /// The robustness margin subtracted from every normalised dynamic row (m).
+    #[must_use]
+    pub fn with_margin(self, value: F) -> Self {
+        Problem {
+            margin: value,
+            ..self
+        }
+    }
+
+    /// A box the CoM stays in.
+    #[must_use]
+    pub fn with_region(self, value: Region<F>) -> Self {
+        Problem {
+            region: Some(value),
+            ..self
+        }
+    }
+
+    /// The solver's iteration budget and tolerance.
+    #[must_use]
+    pub fn with_settings(self, value: Settings<F>) -> Self {
+        Problem {
+            settings: value,
+            ..self
         }
     }
 }

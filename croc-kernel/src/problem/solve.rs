@@ -16,6 +16,34 @@ use crate::variant::Variant;
 /// into the workspace, which also keeps the assembled rows (for
 /// inspection, and for the certificate's row indices); the reference
 /// returned points there.
+///
+/// ```
+/// use croc_kernel::cone::{rectangle_cone, Contact, Orientation};
+/// use croc_kernel::problem::{solve, Phase, Problem, ProblemKind, State, Status, Workspace};
+/// use croc_kernel::VariantId;
+///
+/// // One flat foot's cone, as its 16 rows `H w <= 0` (the closed form).
+/// let foot = Contact::Rectangle {
+///     center: [0.0; 3],
+///     orientation: Orientation::Normal([0.0, 0.0, 1.0]),
+///     length: 0.2172,
+///     width: 0.138,
+///     mu: 0.5,
+/// };
+/// let rows = rectangle_cone(&foot)?.ok_or("not a lined-up rectangle")?;
+/// let phases = [Phase::contact(&rows, &[0.0; 16])];
+/// let variant = VariantId::from_name("c0_dc0_dc1_ddc1").unwrap();
+/// let mut workspace = Box::new(Workspace::<f64, 1024>::new());
+/// for (speed, expected) in [(0.1, Status::Feasible), (3.0, Status::Infeasible)] {
+///     let problem = Problem::new(50.0, ProblemKind::ZeroStep, variant, &phases)
+///         .with_start(State { c: [0.0, 0.0, 0.8], dc: [speed, 0.0, 0.0], ..State::default() });
+///     let answer = solve(&problem, &[1.0], &mut workspace)?;
+///     assert_eq!(answer.status, expected);
+///     // Infeasible: a certificate whose rows name where they came from.
+///     assert_eq!(answer.certificate.is_some(), expected == Status::Infeasible);
+/// }
+/// # Ok::<(), Box<dyn core::error::Error>>(())
+/// ```
 #[inline(always)]
 pub fn solve<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
     problem: &Problem<'_, F, V>,
