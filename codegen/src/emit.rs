@@ -489,3 +489,19 @@ pub fn pretty(tokens: &TokenStream) -> Result<String, syn::Error> {
     let file: syn::File = syn::parse2(tokens.clone())?;
     Ok(prettyplease::unparse(&file))
 }
+
+#[cfg(feature = "pretty")]
+/// The Rust generated for the variant `name` of `derivation`, pretty-printed:
+/// what `croc expand` and `croc-codegen expand` print. An unknown name is an
+/// error listing the known ones.
+pub fn expand_variant(derivation: &crate::Derivation, name: &str) -> Result<String, String> {
+    let v = derivation.variant(name).ok_or_else(|| {
+        let names: Vec<&str> = derivation
+            .variants
+            .iter()
+            .map(|v| v.name.as_str())
+            .collect();
+        format!("unknown variant `{name}`; known: {}", names.join(", "))
+    })?;
+    pretty(&variant_type(v)).map_err(|e| e.to_string())
+}

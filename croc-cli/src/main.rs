@@ -339,15 +339,8 @@ fn expand(name: &str) -> ExitCode {
         Ok(d) => d,
         Err(e) => return fail(e),
     };
-    let Some(v) = derivation.variant(id.name()) else {
-        return fail(format!(
-            "variant `{}` is not in {source} (known: {})",
-            id.name(),
-            known()
-        ));
-    };
-    match croc_codegen::emit::pretty(&croc_codegen::emit::variant_type(v)) {
+    match croc_codegen::emit::expand_variant(&derivation, id.name()) {
         Ok(text) => print(&text, ExitCode::SUCCESS),
-        Err(e) => fail(e),
+        Err(e) => fail(format!("{source}: {e}")),
     }
 }

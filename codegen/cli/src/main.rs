@@ -83,13 +83,7 @@ fn run(cmd: Cmd) -> Result<ExitCode, String> {
             Ok(ExitCode::SUCCESS)
         }
         Cmd::Expand { variant } => {
-            let d = committed()?;
-            let v = d.variant(&variant).ok_or_else(|| {
-                let names: Vec<&str> = d.variants.iter().map(|v| v.name.as_str()).collect();
-                format!("unknown variant `{variant}`; known: {}", names.join(", "))
-            })?;
-            let text = emit::pretty(&emit::variant_type(v)).map_err(|e| e.to_string())?;
-            print!("{text}");
+            print!("{}", emit::expand_variant(&committed()?, &variant)?);
             Ok(ExitCode::SUCCESS)
         }
     }

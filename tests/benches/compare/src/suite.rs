@@ -23,10 +23,9 @@ pub struct QpRows {
 pub const DISCRETIZED: &[&str] = &["walking_step", "inclined_platform"];
 
 /// One side of the comparison: the kernel and command crates it is built
-/// on, and the fields of a `Problem` the other side does not have (taken
-/// from the scenario of the same name).
+/// on.
 macro_rules! side {
-    ($module:ident, $kernel:ident, $cli:ident, [$($field:ident),*]) => {
+    ($module:ident, $kernel:ident, $cli:ident) => {
         pub mod $module {
             use std::hint::black_box;
             use std::path::PathBuf;
@@ -39,8 +38,8 @@ macro_rules! side {
                 HalfSpaces, Orientation,
             };
             use $kernel::problem::{
-                solve, solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Problem,
-                Status, Support, Workspace, WrenchCone,
+                solve, solve_best, solve_first_feasible, Formulation, Phase, Problem, Status,
+                Support, Workspace, WrenchCone,
             };
             use $kernel::solver::{solve_qp, DenseRows, Settings};
 
@@ -128,53 +127,9 @@ macro_rules! side {
                 }
             }
 
-            /// The kernel's phases over given cone rows. (What
-            /// `croc_cli::run::kernel_phases` does, written here because
-            /// the baseline's CLI has no such function; once the baseline
-            /// is a revision that has it, these two go.)
-            pub fn phases<'a>(
-                s: &'a Scenario,
-                cones: &'a [Option<(Vec<[f64; 6]>, Vec<f64>)>],
-            ) -> Vec<Phase<'a, f64>> {
-                cones
-                    .iter()
-                    .zip(&s.phases)
-                    .map(|(cone, spec)| Phase {
-                        support: match cone {
-                            Some((h, rhs)) => Support::Contact(WrenchCone {
-                                h_rows: h,
-                                h_rhs: rhs,
-                            }),
-                            None => Support::Flight,
-                        },
-                        kinematics: spec
-                            .kinematics
-                            .as_ref()
-                            .map(|(a, b)| Kinematics { rows: a, rhs: b }),
-                    })
-                    .collect()
-            }
-
-            /// The kernel's problem for a scenario over `phases`.
-            pub fn problem<'a>(s: &'a Scenario, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
-                Problem {
-                    mass: s.mass,
-                    gravity: s.gravity,
-                    kind: s.kind,
-                    variant: s.variant,
-                    phases,
-                    start: s.start,
-                    goal: s.goal,
-                    formulation: s.formulation,
-                    cost: s.cost,
-                    max_velocity: s.max_velocity,
-                    max_acceleration: s.max_acceleration,
-                    $($field: s.$field,)*
-                    margin: s.margin,
-                    region: s.region,
-                    settings: s.settings,
-                }
-            }
+            /// The kernel's phases over given cone rows and the problem of a
+            /// scenario over them: the command's own conversion.
+            pub use $cli::run::{kernel_phases as phases, kernel_problem as problem};
 
             /// The scenario's winning durations (the last tried if none wins).
             fn winning(s: &Scenario) -> Vec<f64> {
@@ -355,10 +310,5 @@ macro_rules! side {
     };
 }
 
-side!(
-    new,
-    croc_kernel,
-    croc_cli,
-    [max_angular_momentum, max_angular_rate]
-);
-side!(base, base_kernel, base_cli, []);
+side!(new, croc_kernel, croc_cli);
+side!(base, base_kernel, base_cli);
