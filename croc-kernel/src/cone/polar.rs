@@ -322,6 +322,7 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// The simplicial start: rays with `b_i . ray_k = -delta_ik` on the `r`
 /// chosen generators, each tight on the others. Returns the generators
 /// inserted (the chosen ones).
+#[inline(always)]
 fn simplicial_start<F: Real, const RAYS: usize>(
     rays: &mut Rays<F, RAYS>,
     coords: &[[F; 6]],

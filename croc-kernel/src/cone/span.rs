@@ -2,6 +2,11 @@
 //! span and their coordinates in it (the double description works in
 //! `r` dimensions), and the pairs of rows confining a cone of lower
 //! dimension to its span.
+//!
+//! Each runs once per cone, from `polar::facets`, and is inlined into it,
+//! as the code was when it was one function: on a Cortex-M4F the calls
+//! showed on a small cone (a point contact's: 17,600 instructions against
+//! 17,300).
 
 use super::contact::MAX_GENERATORS;
 use super::halfspaces::{unit, HalfSpaces};
@@ -11,6 +16,7 @@ use crate::solver::dense::{dot, greater};
 
 /// The finite generators scaled to unit length into `unit` (zero ones
 /// generate nothing); how many there are.
+#[inline(always)]
 pub(super) fn unit_generators<F: Real>(
     generators: &[[F; 6]],
     unit_out: &mut [[F; 6]; MAX_GENERATORS],
@@ -42,6 +48,7 @@ pub(super) struct Span<F> {
 
 /// [`Span`] of the first `m` unit generators `g`: Gram-Schmidt, largest
 /// residual first, the residuals in `residual`.
+#[inline(always)]
 pub(super) fn span_of<F: Real>(
     g: &[[F; 6]; MAX_GENERATORS],
     m: usize,
@@ -79,6 +86,7 @@ pub(super) fn span_of<F: Real>(
 
 /// The first `m` generators in the span's basis (coordinates beyond `r`
 /// are zero), written over the residuals, which are no longer needed.
+#[inline(always)]
 pub(super) fn coordinates<F: Real>(
     g: &[[F; 6]; MAX_GENERATORS],
     m: usize,
@@ -102,6 +110,7 @@ pub(super) fn coordinates<F: Real>(
 /// least `sqrt((6 - dims) / 6)`, so one always qualifies; a fixed
 /// threshold of 0.5 left a 5-dimensional cone whose normal spreads over
 /// all six axes without its pair, found by the cone fuzz target).
+#[inline(always)]
 pub(super) fn confine_span<F: Real, const ROWS: usize>(
     basis: [[F; 6]; 6],
     r: usize,
