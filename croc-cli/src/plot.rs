@@ -39,11 +39,8 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     // The kernel's own evaluation of its curve (the verifier keeps an
     // independent one).
     let total = sol.curve.t_max;
-    let (c, dc, ddc) = (
-        sol.curve,
-        sol.curve.derivative(),
-        sol.curve.derivative().derivative(),
-    );
+    let dc = sol.curve.derivative();
+    let (c, ddc) = (sol.curve, dc.derivative());
     let times: Vec<f64> = if feasible {
         (0..=SAMPLES)
             .map(|j| total * j as f64 / SAMPLES as f64)

@@ -23,10 +23,10 @@ fn the_kernel_evaluates_its_curves_as_the_verifier_does() {
         let mut piece = answer.curve;
         let mut points = piece.control_points().to_vec();
         for order in 0..3 {
+            let scale = points.iter().flatten().fold(1.0f64, |m, v| m.max(v.abs()));
             for j in 0..=50 {
                 let t = total * j as f64 / 50.0;
                 let (kernel, verifier) = (piece.position(t), casteljau(&points, t / total));
-                let scale = points.iter().flatten().fold(1.0f64, |m, v| m.max(v.abs()));
                 for (a, b) in kernel.iter().zip(verifier) {
                     assert!(
                         (a - b).abs() <= 1e-12 * scale,

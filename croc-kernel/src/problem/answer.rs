@@ -161,7 +161,12 @@ impl<F: Real> CurvePiece<F> {
             t_max,
             ..Self::EMPTY
         };
-        out.points.get_mut(..points.len())?.copy_from_slice(points);
+        if points.len() > out.points.len() {
+            return None;
+        }
+        for (slot, p) in out.points.iter_mut().zip(points) {
+            *slot = *p;
+        }
         out.len = points.len();
         Some(out)
     }
@@ -186,15 +191,12 @@ impl<F: Real> CurvePiece<F> {
             return out;
         }
         let factor = F::from_usize(points.len() - 1) / (self.t_max - self.t_min);
-        for (slot, pair) in out.points.iter_mut().zip(points.windows(2)) {
-            if let [a, b] = pair {
-                *slot = core::array::from_fn(|k| {
-                    factor
-                        * (b.get(k).copied().unwrap_or(F::ZERO)
-                            - a.get(k).copied().unwrap_or(F::ZERO))
-                });
-                out.len += 1;
+        for ((slot, a), b) in out.points.iter_mut().zip(points).zip(points.iter().skip(1)) {
+            *slot = *b;
+            for (d, a) in slot.iter_mut().zip(a) {
+                *d = factor * (*d - *a);
             }
+            out.len += 1;
         }
         out
     }
