@@ -11,8 +11,8 @@ use quote::{format_ident, quote};
 
 use crate::expr::Expr;
 use crate::model::{
-    input_symbol, AffinePoint, AffineWrench, CurvePolynomial, Derivation, Function, FunctionKind,
-    Input, Outputs, QuadraticCost, Variant, AXES, BOUNDARY_VECTORS,
+    input_symbol, AffinePoint, AffineWrench, Constraint, CurvePolynomial, Derivation, Function,
+    FunctionKind, Input, Outputs, QuadraticCost, Variant, AXES, BOUNDARY_VECTORS,
 };
 
 /// The Rust type name of a variant: `c0_dc0_c1` -> `C0Dc0C1`.
@@ -27,6 +27,50 @@ pub fn type_name(variant: &str) -> String {
             }
         })
         .collect()
+}
+
+/// The kernel's `Constraint` enum, from [`Constraint::ALL`]: its variants
+/// (numbered in that order, the bits of `ConstraintSet`), their names in
+/// scenario files and the derivation, and their symbols in variant names.
+pub fn constraint_type() -> TokenStream {
+    let idents: Vec<_> = Constraint::ALL
+        .iter()
+        .map(|c| format_ident!("{}", c.rust_name()))
+        .collect();
+    let docs = Constraint::ALL.map(Constraint::doc);
+    let names = Constraint::ALL.map(Constraint::name);
+    let symbols = Constraint::ALL.map(Constraint::symbol);
+    let numbers: Vec<_> = (0..Constraint::ALL.len()).map(int).collect();
+    let count = int(Constraint::ALL.len());
+    quote! {
+        /// A boundary constraint on the CoM curve. Emitted by croc-codegen
+        /// from its model, the one list of constraints.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        #[repr(u8)]
+        pub enum Constraint {
+            #( #[doc = #docs] #idents = #numbers, )*
+        }
+
+        impl Constraint {
+            /// Every constraint.
+            pub const ALL: [Constraint; #count] = [ #( Constraint::#idents ),* ];
+
+            /// The constraint's name (`init_pos`, ... as in scenario files).
+            pub const fn name(self) -> &'static str {
+                match self { #( Constraint::#idents => #names, )* }
+            }
+
+            /// The boundary quantity it fixes, as it appears in variant names (`dc0`).
+            pub const fn symbol(self) -> &'static str {
+                match self { #( Constraint::#idents => #symbols, )* }
+            }
+
+            /// The constraint called `name` (`init_vel`).
+            pub fn from_name(name: &str) -> Option<Constraint> {
+                Constraint::ALL.into_iter().find(|c| c.name() == name)
+            }
+        }
+    }
 }
 
 /// Everything the kernel needs for the given variants of `derivation`:

@@ -15,7 +15,10 @@ use crate::expr::{Expr, OpCount};
 /// The derivation output format this crate reads.
 pub const FORMAT_VERSION: u32 = 1;
 
-/// A boundary constraint on the CoM curve (docs/MATH.md section 4).
+/// A boundary constraint on the CoM curve (docs/MATH.md section 4). The
+/// one list of them: the kernel's `Constraint` type is emitted from it
+/// ([`crate::emit::constraint_type`]), and the derivation's names are read
+/// against it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Constraint {
     /// `c(0) = c0`
@@ -84,6 +87,41 @@ impl Constraint {
             Constraint::EndJerk => "EndJerk",
             Constraint::InitAm => "InitAm",
             Constraint::EndAm => "EndAm",
+        }
+    }
+
+    /// The boundary quantity it fixes, as variant names spell it (`dc0`).
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Constraint::InitPos => "c0",
+            Constraint::InitVel => "dc0",
+            Constraint::InitAcc => "ddc0",
+            Constraint::EndPos => "c1",
+            Constraint::EndVel => "dc1",
+            Constraint::EndAcc => "ddc1",
+            Constraint::InitJerk => "dddc0",
+            Constraint::EndJerk => "dddc1",
+            Constraint::InitAm => "l0",
+            Constraint::EndAm => "l1",
+        }
+    }
+
+    /// What it says, as the kernel's documentation of the variant.
+    pub fn doc(self) -> &'static str {
+        match self {
+            Constraint::InitPos => "`c(0) = c0`",
+            Constraint::InitVel => "`dc(0) = dc0`",
+            Constraint::InitAcc => "`ddc(0) = ddc0`",
+            Constraint::EndPos => "`c(T) = c1`",
+            Constraint::EndVel => "`dc(T) = dc1`",
+            Constraint::EndAcc => "`ddc(T) = ddc1`",
+            Constraint::InitJerk => "`dddc(0) = dddc0`",
+            Constraint::EndJerk => "`dddc(T) = dddc1`",
+            Constraint::InitAm => {
+                "`L(0) = l0`: the angular momentum about the CoM starts at `l0` \
+                 (docs/MATH.md section 9). Comes with [`Constraint::EndAm`]."
+            }
+            Constraint::EndAm => "`L(T) = l1`.",
         }
     }
 

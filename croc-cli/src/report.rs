@@ -3,7 +3,7 @@
 //! `control_points`).
 
 use croc_kernel::problem::workspace_bytes;
-use croc_kernel::problem::{Cost, CurvePiece, Formulation, RowKind, Status};
+use croc_kernel::problem::{CurvePiece, Formulation, RowKind, Status};
 use serde_json::{json, Value};
 
 use crate::run::Outcome;
@@ -205,16 +205,6 @@ pub fn display_margin(m: f64, tolerance: f64) -> f64 {
     }
 }
 
-fn cost_unit(cost: Cost<f64>) -> &'static str {
-    match cost {
-        Cost::Acceleration => "m^2/s^3 (integral of |ddc|^2 dt)",
-        Cost::Effort { .. } => "m^2/s^3 (integral of |ddc|^2 + w |dL/dt / m|^2 dt)",
-        Cost::Distance | Cost::EndTarget(_) => "m^2",
-        Cost::EndVelocity(_) => "m^2/s^2",
-        Cost::None | Cost::RobustMargin => "",
-    }
-}
-
 fn vec3(v: &[f64; 3]) -> String {
     // Four decimals; what rounds to zero is printed as 0, never -0.
     let f = |x: f64| if x.abs() < 5e-5 { 0.0 } else { x };
@@ -275,7 +265,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
             );
         }
         if let Some(c) = sol.cost {
-            out += &format!("cost        {c:.6e} {}\n", cost_unit(s.cost));
+            out += &format!("cost        {c:.6e} {}\n", s.cost.unit());
         }
         if let Some(m) = sol.margin {
             let m = display_margin(m, sol.tolerance);

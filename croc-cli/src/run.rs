@@ -3,13 +3,18 @@
 
 use std::time::{Duration, Instant};
 
-use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace, Contact};
+use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace};
 use croc_kernel::problem::{
-    rows_needed, solve_best, solve_first_feasible, AngularWorkspace, Formulation, Kinematics,
-    Phase, Problem, ProblemError, Solution, Support, Workspace, WrenchCone,
+    rows_needed, solve_best, solve_first_feasible, AngularWorkspace, Formulation, Problem,
+    Solution, Workspace,
 };
 
 use crate::capacity::{MAX_ANGULAR_ROWS, MAX_ROWS};
+use crate::scenario::kernel::{cone_error, problem_error};
+/// The scenario in the kernel's terms, where the runner uses it.
+pub use crate::scenario::kernel::{
+    kernel_contact, kernel_contacts, kernel_phases, kernel_problem, ConeRows,
+};
 use crate::scenario::{ContactSpec, Scenario, ScenarioError, Search, SupportSpec};
 
 /// Reusable state: the cone cache (shared by every scenario of a batch)
@@ -23,9 +28,6 @@ pub struct Runner {
     /// the first such scenario runs.
     angular_workspace: Option<Box<AngularWorkspace<f64, MAX_ANGULAR_ROWS>>>,
 }
-
-/// A phase's cone as rows `H` and right-hand sides `h`.
-pub type ConeRows = (Vec<[f64; 6]>, Vec<f64>);
 
 /// The answer to a scenario.
 pub struct Outcome {
@@ -41,62 +43,6 @@ pub struct Outcome {
     pub workspace_rows: usize,
 }
 
-/// The kernel's view of a validated contact (points borrowed).
-pub fn kernel_contact(c: &ContactSpec) -> Contact<'_, f64> {
-    match c {
-        ContactSpec::Rectangle {
-            center,
-            orientation,
-            length,
-            width,
-            mu,
-        } => Contact::Rectangle {
-            center: *center,
-            orientation: *orientation,
-            length: *length,
-            width: *width,
-            mu: *mu,
-        },
-        ContactSpec::Points { points, normal, mu } => Contact::Points {
-            points,
-            normal: *normal,
-            mu: *mu,
-        },
-    }
-}
-
-/// The kernel's contacts for a phase's contact specs.
-pub fn kernel_contacts(contacts: &[ContactSpec]) -> Vec<Contact<'_, f64>> {
-    contacts.iter().map(kernel_contact).collect()
-}
-
-fn cone_error(phase: usize, e: ConeError) -> ScenarioError {
-    let field = match e {
-        ConeError::NonFinite { contact }
-        | ConeError::ZeroNormal { contact }
-        | ConeError::NonPositiveFriction { contact }
-        | ConeError::NonPositiveSize { contact }
-        | ConeError::NotARotation { contact }
-        | ConeError::OutOfRange { contact, .. }
-        | ConeError::DuplicatePoint { contact } => format!("phase[{phase}].contacts[{contact}]"),
-        _ => format!("phase[{phase}].contacts"),
-    };
-    let message = match e {
-        ConeError::NonFinite { .. } => "not a finite number".to_string(),
-        ConeError::ZeroNormal { .. } => "zero normal".to_string(),
-        ConeError::NonPositiveFriction { .. } => "mu must be positive".to_string(),
-        ConeError::NonPositiveSize { .. } => "length and width must be positive".to_string(),
-        ConeError::NotARotation { .. } => "rotation is not a rotation".to_string(),
-        ConeError::DuplicatePoint { .. } => "two contact points at the same place".to_string(),
-        ConeError::OutOfRange { what, .. } => {
-            let max = ConeError::accepted_magnitude(what);
-            format!("{what} out of range (accepted: magnitude at most {max:e})")
-        }
-        other => other.to_string(),
-    };
-    ScenarioError { field, message }
-}
-
 /// The corners or points of a contact, in space (a rectangle's corners in
 /// order around it), as the kernel places them.
 pub fn outline(c: &ContactSpec) -> Vec<[f64; 3]> {
@@ -104,49 +50,6 @@ pub fn outline(c: &ContactSpec) -> Vec<[f64; 3]> {
     match croc_kernel::cone::contact_points(&contacts) {
         Ok(points) => points.as_slice().iter().map(|(p, _, _)| *p).collect(),
         Err(_) => Vec::new(),
-    }
-}
-
-/// The kernel's phases of a scenario, over its cones' rows ([`Runner::cones`]).
-pub fn kernel_phases<'a>(s: &'a Scenario, cones: &'a [Option<ConeRows>]) -> Vec<Phase<'a, f64>> {
-    cones
-        .iter()
-        .zip(&s.phases)
-        .map(|(cone, spec)| Phase {
-            support: match cone {
-                Some((h, rhs)) => Support::Contact(WrenchCone {
-                    h_rows: h,
-                    h_rhs: rhs,
-                }),
-                None => Support::Flight,
-            },
-            kinematics: spec
-                .kinematics
-                .as_ref()
-                .map(|(a, b)| Kinematics { rows: a, rhs: b }),
-        })
-        .collect()
-}
-
-/// The kernel's problem of a scenario, over its phases ([`kernel_phases`]).
-pub fn kernel_problem<'a>(s: &Scenario, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
-    Problem {
-        mass: s.mass,
-        gravity: s.gravity,
-        kind: s.kind,
-        variant: s.variant,
-        phases,
-        start: s.start,
-        goal: s.goal,
-        formulation: s.formulation,
-        cost: s.cost,
-        max_velocity: s.max_velocity,
-        max_acceleration: s.max_acceleration,
-        max_angular_momentum: s.max_angular_momentum,
-        max_angular_rate: s.max_angular_rate,
-        margin: s.margin,
-        region: s.region,
-        settings: s.settings,
     }
 }
 
@@ -170,12 +73,12 @@ impl Runner {
             .map(|(i, ph)| match &ph.support {
                 SupportSpec::Rows { h, rhs } => Ok(Some((h.clone(), rhs.clone()))),
                 SupportSpec::Flight => Ok(None),
-                SupportSpec::Contacts(contacts) => {
-                    let contacts = kernel_contacts(contacts);
+                SupportSpec::Contacts(specs) => {
+                    let contacts = kernel_contacts(specs);
                     let cone = self
                         .cones
                         .cone(&contacts, &mut self.cone_workspace)
-                        .map_err(|e| cone_error(i, e))?;
+                        .map_err(|e| cone_error(i, specs, e))?;
                     Ok(Some((cone.rows().to_vec(), vec![0.0; cone.rows().len()])))
                 }
             })
@@ -216,16 +119,10 @@ impl Runner {
                 Search::Best => solve_best(&problem, &candidates, ws),
             }
         };
-        let (solution, winner) = result.map_err(|e| ScenarioError {
-            // The field where the scenario can name it; else the problem.
-            field: match e {
-                ProblemError::AdaptiveBudget { .. } => "problem.formulation.continuous.max_rows",
-                ProblemError::MarginWithoutContactRows => "problem.cost",
-                _ => "problem",
-            }
-            .into(),
-            message: e.to_string(),
-        })?;
+        // Reading the scenario checked its numbers: what is left to fail
+        // depends on the cones (a margin without rows) or the rows (the
+        // adaptive budget, the capacity).
+        let (solution, winner) = result.map_err(|e| problem_error(&e, None))?;
         let durations = s
             .durations
             .get(winner.unwrap_or(s.durations.len() - 1))

@@ -439,7 +439,7 @@ fn bad_files_exit_2_naming_the_field() {
         (
             "center = [0.0, 0.1, 0.0]",
             "center = [1e200, 0.1, 0.0]",
-            "phase[0].contacts[0].rectangle.center: 1e200 is out of range (accepted: magnitude at most 1e4 m)",
+            "phase[0].contacts[0].rectangle.center: out of range (accepted: magnitude at most 1e4 m)",
         ),
         (
             "c = [0.0, 0.0, 0.8]",

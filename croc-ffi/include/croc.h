@@ -210,7 +210,7 @@ typedef CrocContact_f32 CrocContactF32;
 //
 // `what` names it by its path in the C problem, NUL-terminated:
 // - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
-//   `.normal`, `.position`, `.rotation` or `.size` (length or width);
+//   `.normal`, `.position`, `.rotation`, `.length` or `.width`;
 //   nothing more for a non-finite number (`index` is `p * 256 + c`);
 // - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 //   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
@@ -220,14 +220,17 @@ typedef CrocContact_f32 CrocContactF32;
 //   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
 //   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
 // - per phase (`index`: the phase): `"support"`, `"contacts"`,
-//   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
-//   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
-//   of space), `"phases"` (`index`: the count given or found);
+//   `"contact.kind"`, `"cone_rows"`, `"kinematic_rows"`, `"cone_rhs"`,
+//   `"kinematic_rhs"` (a number out of range; `"cone rows"` and
+//   `"kinematic rows"` for a null pointer), `"cone"` (the cone
+//   computation failed or ran out of space), `"phases"` (`index`: the
+//   count given or found);
 // - `"candidates"` (`index`: the count given, past
 //   `CROC_MAX_CANDIDATES`);
 // - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
 //   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
-// - `"durations"` (`index`: the first non-positive one), `"sampling"`
+// - `"durations"` (`index`: the phase of the duration at fault),
+//   `"sampling"`
 //   (the formulation's parameter: `points_per_phase`, `time_step`,
 //   `subdivisions`, `elevation` or `max_rounds`), `"max_rows"`
 //   (`CROC_ERROR_OUT_OF_RANGE`: an adaptive budget below its first

@@ -20,7 +20,7 @@ mod computed {
     use croc_kernel::Real;
 
     use crate::error::info;
-    use crate::solver::slice;
+    use crate::pointer::slice;
     use crate::{
         CrocContact, CrocError, CrocErrorInfo, CrocPhase, CROC_CONTACT_POINT,
         CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_MAX_CONE_ROWS,
@@ -171,10 +171,11 @@ mod computed {
         let bad = |contact, field| contact_info(E::BadContact, phase, contact, field);
         match *e {
             ConeError::NonFinite { contact } => contact_info(E::NonFinite, phase, contact, ""),
-            ConeError::OutOfRange { contact, what } => {
+            ConeError::OutOfRange { contact, what, .. } => {
                 let field = match what {
                     "mu" => ".mu",
-                    "size" => ".size",
+                    "length" => ".length",
+                    "width" => ".width",
                     "normal" => ".normal",
                     _ => ".position",
                 };
@@ -183,7 +184,10 @@ mod computed {
             ConeError::NoContact => info(E::BadCount, phase, "contacts"),
             ConeError::ZeroNormal { contact } => bad(contact, ".normal"),
             ConeError::NonPositiveFriction { contact } => bad(contact, ".mu"),
-            ConeError::NonPositiveSize { contact } => bad(contact, ".size"),
+            ConeError::NonPositiveSize { contact, what } => match what {
+                "length" => bad(contact, ".length"),
+                _ => bad(contact, ".width"),
+            },
             ConeError::NotARotation { contact } => bad(contact, ".rotation"),
             ConeError::DuplicatePoint { contact } => bad(contact, ".position"),
             ConeError::TooManyPoints { .. } => info(E::BadCount, phase, "contacts"),

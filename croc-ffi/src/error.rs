@@ -3,7 +3,7 @@
 
 use core::ffi::c_char;
 
-use croc_kernel::problem::ProblemError;
+use croc_kernel::problem::{Field, ProblemError, StatePart};
 
 /// What a call returned. `CROC_ERROR_OK` means the answer was written (its
 /// `status` says feasible, infeasible, ...); any other code means bad input
@@ -93,7 +93,7 @@ pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
 ///
 /// `what` names it by its path in the C problem, NUL-terminated:
 /// - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
-///   `.normal`, `.position`, `.rotation` or `.size` (length or width);
+///   `.normal`, `.position`, `.rotation`, `.length` or `.width`;
 ///   nothing more for a non-finite number (`index` is `p * 256 + c`);
 /// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 ///   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
@@ -103,14 +103,17 @@ pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
 ///   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
 ///   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
 /// - per phase (`index`: the phase): `"support"`, `"contacts"`,
-///   `"contact.kind"`, `"cone rows"`, `"kinematic rows"`, `"cone_rhs"`,
-///   `"kinematic_rhs"`, `"cone"` (the cone computation failed or ran out
-///   of space), `"phases"` (`index`: the count given or found);
+///   `"contact.kind"`, `"cone_rows"`, `"kinematic_rows"`, `"cone_rhs"`,
+///   `"kinematic_rhs"` (a number out of range; `"cone rows"` and
+///   `"kinematic rows"` for a null pointer), `"cone"` (the cone
+///   computation failed or ran out of space), `"phases"` (`index`: the
+///   count given or found);
 /// - `"candidates"` (`index`: the count given, past
 ///   `CROC_MAX_CANDIDATES`);
 /// - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
 ///   `CROC_ERROR_CAPACITY` with the rows of the cone as `index`);
-/// - `"durations"` (`index`: the first non-positive one), `"sampling"`
+/// - `"durations"` (`index`: the phase of the duration at fault),
+///   `"sampling"`
 ///   (the formulation's parameter: `points_per_phase`, `time_step`,
 ///   `subdivisions`, `elevation` or `max_rounds`), `"max_rows"`
 ///   (`CROC_ERROR_OUT_OF_RANGE`: an adaptive budget below its first
@@ -151,52 +154,93 @@ pub(crate) fn info(code: CrocError, index: usize, what: &str) -> CrocErrorInfo {
     out
 }
 
-/// The C name of a field the kernel names (`CrocProblem*`'s, where they
-/// differ from the kernel's `Problem`).
-pub(crate) fn c_field(kernel: &'static str) -> &'static str {
-    match kernel {
-        "settings.tolerance" => "tolerance",
-        "cost.end_target" => "end_target",
-        "cost.end_velocity" => "end_velocity",
-        "cost.angular_weight" => "angular_weight",
-        "region.min" => "region_min",
-        "region.max" => "region_max",
-        "kinematics.b" => "kinematic_rhs",
-        "cone.h" => "cone_rhs",
-        other => other,
+/// The C name of a kernel [`Field`] (a `CrocProblem*` or `CrocPhase`
+/// field), and the index `CrocErrorInfo` gives with it: the phase of a
+/// phase's rows, the phase of a duration, 0 otherwise.
+pub(crate) fn c_field(field: Field) -> (&'static str, usize) {
+    let name = match field {
+        Field::Start(part) => return (state_name("start", part), 0),
+        Field::Goal(part) => return (state_name("goal", part), 0),
+        Field::Duration(i) => return ("durations", i),
+        Field::ConeRows { phase, .. } => return ("cone_rows", phase),
+        Field::ConeRhs(i) => return ("cone_rhs", i),
+        Field::KinematicRows { phase, .. } => return ("kinematic_rows", phase),
+        Field::KinematicRhs(i) => return ("kinematic_rhs", i),
+        Field::Mass => "mass",
+        Field::Gravity => "gravity",
+        Field::Margin => "margin",
+        Field::Tolerance => "tolerance",
+        Field::Phases => "phases",
+        Field::Durations => "durations",
+        Field::Variant => "variant",
+        Field::MaxVelocity => "max_velocity",
+        Field::MaxAcceleration => "max_acceleration",
+        Field::MaxAngularMomentum => "max_angular_momentum",
+        Field::MaxAngularRate => "max_angular_rate",
+        Field::Cost => "cost",
+        Field::EndTarget => "end_target",
+        Field::EndVelocity => "end_velocity",
+        Field::AngularWeight => "angular_weight",
+        Field::Region => "region",
+        Field::RegionMin => "region_min",
+        Field::RegionMax => "region_max",
+        Field::Formulation => "sampling",
+        Field::TimeStep => "time_step",
+        Field::MaxRows => "max_rows",
+        Field::Workspace => "rows",
+    };
+    (name, 0)
+}
+
+/// `CrocState`'s field `part` at `end` (`"start.dc"`).
+fn state_name(end: &'static str, part: StatePart) -> &'static str {
+    use StatePart as P;
+    match (end, part) {
+        ("start", P::Position) => "start.c",
+        ("start", P::Velocity) => "start.dc",
+        ("start", P::Acceleration) => "start.ddc",
+        ("start", P::Jerk) => "start.dddc",
+        ("start", P::AngularMomentum) => "start.l",
+        (_, P::Position) => "goal.c",
+        (_, P::Velocity) => "goal.dc",
+        (_, P::Acceleration) => "goal.ddc",
+        (_, P::Jerk) => "goal.dddc",
+        (_, P::AngularMomentum) => "goal.l",
     }
 }
 
+/// The kernel's error as C reports it: its code, and the field in C's
+/// names ([`c_field`]), with the index its code documents.
 pub(crate) fn problem_error(e: &ProblemError) -> CrocErrorInfo {
     use CrocError as E;
+    let (what, index) = c_field(e.field());
     match *e {
-        ProblemError::NonFinite(what) => info(E::NonFinite, 0, c_field(what)),
-        ProblemError::OutOfRange { what, .. } => info(E::OutOfRange, 0, c_field(what)),
-        ProblemError::NonPositiveMass => info(E::OutOfRange, 0, "mass"),
-        ProblemError::NonPositiveDuration(i) => info(E::OutOfRange, i, "durations"),
-        ProblemError::NoPhase => info(E::BadCount, 0, "phases"),
-        ProblemError::TooManyPhases(n) => info(E::BadCount, n, "phases"),
-        ProblemError::DurationCount { .. } => info(E::BadCount, 0, "durations"),
-        ProblemError::PhaseCount { found, .. } => info(E::BadCount, found, "phases"),
+        ProblemError::NonFinite(_) => info(E::NonFinite, index, what),
+        ProblemError::OutOfRange { .. }
+        | ProblemError::NonPositive { .. }
+        | ProblemError::BadSampling => info(E::OutOfRange, index, what),
+        ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, what),
+        ProblemError::AdaptiveBudget { needed, .. } => info(E::OutOfRange, needed, what),
+        ProblemError::NoPhase
+        | ProblemError::DurationCount { .. }
+        | ProblemError::NoDurations
+        | ProblemError::RowLengthMismatch(_) => info(E::BadCount, index, what),
+        ProblemError::TooManyPhases(n) => info(E::BadCount, n, what),
+        ProblemError::PhaseCount { found, .. } => info(E::BadCount, found, what),
+        // C names the constraint at fault, which `variant` only points to.
         ProblemError::VariantMismatch { constraint, .. } => {
             info(E::VariantMismatch, 0, constraint.name())
         }
-        ProblemError::RowLengthMismatch(i) => info(E::BadCount, i, "cone"),
-        ProblemError::BadSampling => info(E::OutOfRange, 0, "sampling"),
-        ProblemError::NonPositiveBound(what) => info(E::OutOfRange, 0, c_field(what)),
-        ProblemError::NoDurations => info(E::BadCount, 0, "durations"),
-        ProblemError::CostNeedsFreeEnd => info(E::VariantMismatch, 0, "end_target"),
-        ProblemError::CostNeedsFreeEndVelocity => info(E::VariantMismatch, 0, "end_velocity"),
-        ProblemError::BoundNeedsAngularMomentum(what) => info(E::VariantMismatch, 0, what),
-        ProblemError::EmptyRegion(axis) => info(E::OutOfRange, axis, "region"),
-        ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, "rows"),
-        ProblemError::AdaptiveBudget { needed, .. } => info(E::OutOfRange, needed, "max_rows"),
+        ProblemError::CostNeedsFreeEnd
+        | ProblemError::CostNeedsFreeEndVelocity
+        | ProblemError::BoundNeedsAngularMomentum(_) => info(E::VariantMismatch, index, what),
+        ProblemError::Capacity { needed, .. } => info(E::Capacity, needed, what),
         // Not reached: the solve checks the layout against the variant first.
         ProblemError::Unknowns { variant, .. } => {
             info(E::VariantMismatch, variant, "angular_momentum")
         }
         ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
-        ProblemError::MarginWithoutContactRows => info(E::BadChoice, 0, "cost"),
+        ProblemError::MarginWithoutContactRows => info(E::BadChoice, index, what),
     }
 }
 

@@ -36,6 +36,7 @@ mod contacts;
 mod error;
 mod library;
 mod limits;
+mod pointer;
 mod problem;
 mod solution;
 mod solve;

@@ -9,6 +9,7 @@ use croc_kernel::Real;
 use crate::built::VariantId;
 use crate::error::{info, problem_error, report, CrocError, CrocErrorInfo};
 use crate::limits::CROC_MAX_CANDIDATES;
+use crate::pointer::slice;
 #[cfg(feature = "f32")]
 use crate::problem::CrocProblemF32;
 #[cfg(feature = "f64")]
@@ -25,7 +26,7 @@ use crate::solution::{write_solution, CrocSolution};
 use crate::solver::CrocSolverF32;
 #[cfg(feature = "f64")]
 use crate::solver::CrocSolverF64;
-use crate::solver::{slice, CrocSolver, RowsOf};
+use crate::solver::{CrocSolver, RowsOf};
 
 /// The kernel's problem for `p`; cones of contact phases are computed
 /// into the solver.

@@ -143,22 +143,6 @@ impl<F: Real> CrocSolver<F> {
     }
 }
 
-/// A slice from a C pointer and count: empty for count 0 (any pointer),
-/// `None` for a null pointer with a positive count.
-///
-/// # Safety
-/// A non-null `ptr` points to `count` valid, aligned values that outlive `'a`.
-pub(crate) unsafe fn slice<'a, T>(ptr: *const T, count: usize) -> Option<&'a [T]> {
-    if count == 0 {
-        Some(&[])
-    } else if ptr.is_null() || (ptr as usize) % align_of::<T>() != 0 {
-        None
-    } else {
-        // SAFETY: as documented by the caller.
-        Some(unsafe { core::slice::from_raw_parts(ptr, count) })
-    }
-}
-
 /// Bytes of memory an f32 solver needs.
 #[cfg(feature = "f32")]
 #[no_mangle]

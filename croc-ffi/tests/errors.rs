@@ -41,7 +41,11 @@ fn a_bad_contact_is_named_by_its_path_and_field() {
     );
     assert_eq!(
         what(|_, f| f.width = 0.0),
-        ("phases[0].contacts[0].size".into(), 0)
+        ("phases[0].contacts[0].width".into(), 0)
+    );
+    assert_eq!(
+        what(|_, f| f.length = 1e9),
+        ("phases[0].contacts[0].length".into(), 0)
     );
     assert_eq!(
         what(|_, f| f.position[0] = f64::NAN),
@@ -67,5 +71,13 @@ fn a_bad_problem_field_is_named_as_in_the_c_problem() {
         })
         .0,
         "angular_weight"
+    );
+    assert_eq!(
+        what(|p, _| {
+            p.formulation = CROC_FORMULATION_TIME_STEP;
+            p.time_step = 1e9;
+        })
+        .0,
+        "time_step"
     );
 }

@@ -85,3 +85,98 @@ pub fn check(values: &[f64], range: Range) -> Result<(), f64> {
         None => Ok(()),
     }
 }
+
+/// A number of the input, kept as it was given (f32 or f64) for an error
+/// to show. Kept as bits, not widened: an f32 build on a single-precision
+/// FPU converts it to f64 (a double-precision library call) only if it
+/// prints it ([`InputValue::to_f64`], `Display`).
+///
+/// 12 bytes, aligned to 4 (two words, not a `u64`): errors carry it by
+/// value, and on a 32-bit target an 8-byte alignment would widen every
+/// `Result` that can hold one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct InputValue {
+    /// The bit pattern, low word first (an f32's in `bits[0]`).
+    bits: [u32; 2],
+    single: bool,
+}
+
+impl InputValue {
+    /// The value `v` of the input.
+    pub fn of<F: crate::real::Real>(v: F) -> InputValue {
+        let bits = v.to_bits_u64();
+        InputValue {
+            bits: [bits as u32, (bits >> 32) as u32],
+            single: core::mem::size_of::<F>() == 4,
+        }
+    }
+
+    /// The value, widened to f64.
+    pub fn to_f64(self) -> f64 {
+        if self.single {
+            f64::from(self.single_value())
+        } else {
+            self.double_value()
+        }
+    }
+
+    fn single_value(self) -> f32 {
+        f32::from_bits(self.bits[0])
+    }
+
+    fn double_value(self) -> f64 {
+        f64::from_bits(u64::from(self.bits[0]) | (u64::from(self.bits[1]) << 32))
+    }
+}
+
+impl From<f64> for InputValue {
+    fn from(v: f64) -> InputValue {
+        InputValue::of(v)
+    }
+}
+
+impl From<f32> for InputValue {
+    fn from(v: f32) -> InputValue {
+        InputValue::of(v)
+    }
+}
+
+/// The number in its own width (`0.1`, not the widened
+/// `0.10000000149011612` of an f32): `{}` and `{:e}` format it.
+impl core::fmt::Display for InputValue {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.single {
+            true => core::fmt::Display::fmt(&self.single_value(), f),
+            false => core::fmt::Display::fmt(&self.double_value(), f),
+        }
+    }
+}
+
+impl core::fmt::LowerExp for InputValue {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.single {
+            true => core::fmt::LowerExp::fmt(&self.single_value(), f),
+            false => core::fmt::LowerExp::fmt(&self.double_value(), f),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::InputValue;
+
+    #[test]
+    fn an_input_value_is_the_number_given_in_either_width() {
+        assert_eq!(InputValue::of(0.1f32).to_f64(), f64::from(0.1f32));
+        assert_eq!(InputValue::of(-1e300f64).to_f64(), -1e300);
+        // The same number in f32 and f64 is two values: the error says
+        // what was given.
+        assert_ne!(InputValue::of(0.5f32), InputValue::of(0.5f64));
+        assert!(InputValue::of(f32::NAN).to_f64().is_nan());
+        // Shown as written, in its own width.
+        extern crate std;
+        use std::format;
+        assert_eq!(format!("{}", InputValue::of(0.1f32)), "0.1");
+        assert_eq!(format!("{:e}", InputValue::of(2.5e6f64)), "2.5e6");
+    }
+}

@@ -7,85 +7,9 @@ use crate::curve::{
 use crate::real::Real;
 use crate::variants::VariantId;
 
-/// A boundary constraint on the CoM curve.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-#[repr(u8)]
-pub enum Constraint {
-    /// `c(0) = c0`
-    InitPos = 0,
-    /// `dc(0) = dc0`
-    InitVel = 1,
-    /// `ddc(0) = ddc0`
-    InitAcc = 2,
-    /// `c(T) = c1`
-    EndPos = 3,
-    /// `dc(T) = dc1`
-    EndVel = 4,
-    /// `ddc(T) = ddc1`
-    EndAcc = 5,
-    /// `dddc(0) = dddc0`
-    InitJerk = 6,
-    /// `dddc(T) = dddc1`
-    EndJerk = 7,
-    /// `L(0) = l0`: the angular momentum about the CoM starts at `l0`
-    /// (docs/MATH.md section 9). Comes with [`Constraint::EndAm`].
-    InitAm = 8,
-    /// `L(T) = l1`.
-    EndAm = 9,
-}
-
-impl Constraint {
-    /// Every constraint.
-    pub const ALL: [Constraint; 10] = [
-        Constraint::InitPos,
-        Constraint::InitVel,
-        Constraint::InitAcc,
-        Constraint::EndPos,
-        Constraint::EndVel,
-        Constraint::EndAcc,
-        Constraint::InitJerk,
-        Constraint::EndJerk,
-        Constraint::InitAm,
-        Constraint::EndAm,
-    ];
-
-    /// The constraint's name (`init_pos`, ... as in scenario files).
-    pub const fn name(self) -> &'static str {
-        match self {
-            Constraint::InitPos => "init_pos",
-            Constraint::InitVel => "init_vel",
-            Constraint::InitAcc => "init_acc",
-            Constraint::EndPos => "end_pos",
-            Constraint::EndVel => "end_vel",
-            Constraint::EndAcc => "end_acc",
-            Constraint::InitJerk => "init_jerk",
-            Constraint::EndJerk => "end_jerk",
-            Constraint::InitAm => "init_am",
-            Constraint::EndAm => "end_am",
-        }
-    }
-
-    /// The boundary quantity it fixes, as it appears in variant names (`dc0`).
-    pub const fn symbol(self) -> &'static str {
-        match self {
-            Constraint::InitPos => "c0",
-            Constraint::InitVel => "dc0",
-            Constraint::InitAcc => "ddc0",
-            Constraint::EndPos => "c1",
-            Constraint::EndVel => "dc1",
-            Constraint::EndAcc => "ddc1",
-            Constraint::InitJerk => "dddc0",
-            Constraint::EndJerk => "dddc1",
-            Constraint::InitAm => "l0",
-            Constraint::EndAm => "l1",
-        }
-    }
-
-    /// The constraint called `name` (`init_vel`).
-    pub fn from_name(name: &str) -> Option<Constraint> {
-        Constraint::ALL.into_iter().find(|c| c.name() == name)
-    }
-}
+// `Constraint`: the boundary constraints, emitted from croc-codegen's model
+// (its one list; the derivation's names are read against the same list).
+croc_macros::constraint_type!();
 
 /// A set of [`Constraint`]s.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

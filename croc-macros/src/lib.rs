@@ -33,6 +33,20 @@ pub fn curve_variants(input: proc_macro::TokenStream) -> proc_macro::TokenStream
     }
 }
 
+/// Expands into the kernel's `Constraint` enum, emitted from croc-codegen's
+/// model (the one list of constraints: names, symbols, order). Takes no
+/// arguments.
+#[proc_macro]
+pub fn constraint_type(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    if !input.is_empty() {
+        let message = "`constraint_type!` takes no arguments";
+        return syn::Error::new(Span::call_site(), message)
+            .to_compile_error()
+            .into();
+    }
+    croc_codegen::emit::constraint_type().into()
+}
+
 struct Args {
     path: LitStr,
     variants: Option<Vec<Ident>>,

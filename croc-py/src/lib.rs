@@ -9,6 +9,7 @@
 //! `croc.solve_all` runs many on every core with the GIL released;
 //! `croc.cone` gives a stance's wrench cone and generators.
 
+mod error;
 mod pool;
 mod scenario;
 mod solution;
@@ -19,41 +20,19 @@ use croc_cli::batch;
 use croc_cli::scenario::ScenarioError as BadScenario;
 use croc_kernel::problem::Status;
 use numpy::{PyArray1, PyArray2, ToPyArray};
-use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+use error::{scenario_error, ScenarioError};
 use scenario::Scenario;
 use solution::Solution;
 
-create_exception!(
-    croc,
-    ScenarioError,
-    PyValueError,
-    "A scenario (or contact list) the command would reject: `field` names the \
-     field exactly as `croc solve` does, the message says what is wrong."
-);
-
-/// The Python exception for a bad scenario, with its `field` attribute.
-pub(crate) fn scenario_error(py: Python<'_>, e: &BadScenario) -> PyErr {
-    let err = ScenarioError::new_err(e.to_string());
-    // Setting an attribute on a fresh exception object cannot fail in
-    // practice; if it did, the message still names the field.
-    let _ = err.value(py).setattr("field", e.field.clone());
-    err
-}
-
-pub(crate) use pool::with_runner;
+use pool::with_runner;
 
 /// Solves one scenario: its cones, its duration search, the kernel.
 #[pyfunction]
 fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
-    let s = scenario.inner();
-    let outcome = py
-        .detach(|| with_runner(|runner| runner.run(s)))
-        .map_err(pyo3::exceptions::PyRuntimeError::new_err)?
-        .map_err(|e| scenario_error(py, &e))?;
-    Ok(Solution::new(s, outcome))
+    scenario.solve(py)
 }
 
 /// Solves many scenarios on `threads` workers (every core by default),

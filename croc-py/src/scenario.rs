@@ -13,7 +13,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use serde_json::Value;
 
-use crate::scenario_error;
+use crate::error::scenario_error;
+use crate::solution::Solution;
 
 /// A validated scenario (see the scenario schema in docs/COMMAND.md).
 #[pyclass(module = "croc", frozen)]
@@ -435,9 +436,15 @@ impl Scenario {
             .collect()
     }
 
-    /// Solves it (as `croc.solve(self)`).
-    fn solve(&self, py: Python<'_>) -> PyResult<crate::Solution> {
-        crate::solve(py, self)
+    /// Solves it: its cones, its duration search, the kernel (as
+    /// `croc.solve(self)`).
+    pub(crate) fn solve(&self, py: Python<'_>) -> PyResult<Solution> {
+        let s = self.inner();
+        let outcome = py
+            .detach(|| crate::pool::with_runner(|runner| runner.run(s)))
+            .map_err(pyo3::exceptions::PyRuntimeError::new_err)?
+            .map_err(|e| scenario_error(py, &e))?;
+        Ok(Solution::new(s, outcome))
     }
 
     fn __repr__(&self) -> String {
@@ -492,7 +499,7 @@ pub(crate) fn cone(py: Python<'_>, contacts: &Bound<'_, PyAny>) -> PyResult<Stan
         ));
     };
     let cones: Vec<Option<ConeRows>> = py
-        .detach(|| crate::with_runner(|runner: &mut Runner| runner.cones(&s)))
+        .detach(|| crate::pool::with_runner(|runner: &mut Runner| runner.cones(&s)))
         .map_err(pyo3::exceptions::PyRuntimeError::new_err)?
         .map_err(|e| scenario_error(py, &unwrap(e)))?;
     let (h, rhs) = cones.into_iter().flatten().next().unwrap_or_default();

@@ -264,27 +264,39 @@ def test_help_says_what_the_module_is():
 def test_a_batch_names_the_scenario_that_cannot_be_solved():
     table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
     good = croc.Scenario.from_dict(table)
-    # Coinciding corners: valid fields, but no cone.
-    table["phase"][0]["contacts"][0]["rectangle"].update(length=1e-12, width=1e-12)
+    # Every number valid, but a millisecond step over 100 s needs more rows
+    # than the workspace holds: found when it runs.
+    table["problem"].update(durations=[[100.0]], formulation={"discretized": {"time_step": 1e-3}})
     bad = croc.Scenario.from_dict(table)
     with pytest.raises(croc.ScenarioError) as e:
         croc.solve_all([good, good, bad])
-    assert e.value.field.startswith("scenarios[2].phase[0].contacts")
+    assert e.value.field == "scenarios[2].problem.durations[0]"
+
+
+def test_contacts_the_cone_cannot_take_are_found_on_reading():
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
+    # Coinciding corners: each number valid, but no cone; the kernel's
+    # contact rules are asked when the scenario is read.
+    table["phase"][0]["contacts"][0]["rectangle"].update(length=1e-12, width=1e-12)
+    with pytest.raises(croc.ScenarioError) as e:
+        croc.Scenario.from_dict(table)
+    assert e.value.field == "phase[0].contacts[0]"
+    assert "two contact points at the same place" in str(e.value)
 
 
 def test_a_batch_can_return_each_error_in_its_place():
     table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
     good = croc.Scenario.from_dict(table)
-    table["phase"][0]["contacts"][0]["rectangle"].update(length=1e-12, width=1e-12)
+    table["problem"].update(durations=[[100.0]], formulation={"discretized": {"time_step": 1e-3}})
     bad = croc.Scenario.from_dict(table)
     answers = croc.solve_all([good, bad, good, bad], errors="return")
     assert [type(a).__name__ for a in answers] == ["Solution", "ScenarioError"] * 2
     assert answers[0].to_json() == croc.solve(good).to_json()
-    assert answers[1].field.startswith("scenarios[1].phase[0].contacts")
-    assert answers[3].field.startswith("scenarios[3].")
+    assert answers[1].field == "scenarios[1].problem.durations[0]"
+    assert answers[3].field == "scenarios[3].problem.durations[0]"
     # One item is solved on the calling thread: the same answers, the same errors.
     (alone,) = croc.solve_all([bad], errors="return")
-    assert type(alone).__name__ == "ScenarioError" and alone.field.startswith("scenarios[0].phase[0].contacts")
+    assert type(alone).__name__ == "ScenarioError" and alone.field == "scenarios[0].problem.durations[0]"
     with pytest.raises(croc.ScenarioError) as e:
         croc.solve_all([bad])
     assert e.value.field == alone.field

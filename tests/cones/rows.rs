@@ -368,7 +368,13 @@ fn bad_contacts_are_typed_errors() {
         width: 0.1,
         mu: 0.5,
     };
-    assert_eq!(run(&[rect(0.0)]), ConeError::NonPositiveSize { contact: 0 });
+    assert_eq!(
+        run(&[rect(0.0)]),
+        ConeError::NonPositiveSize {
+            contact: 0,
+            what: "length"
+        }
+    );
     let skew = Contact::Rectangle {
         center: [0.0; 3],
         orientation: Orientation::Rotation([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
@@ -403,7 +409,7 @@ fn bad_contacts_are_typed_errors() {
         mu: 0.5,
     };
     assert_eq!(run(&[placed([0.0, 2e4, 0.0], 0.1)]), out_of_range("center"));
-    assert_eq!(run(&[rect(1e5)]), out_of_range("size"));
+    assert_eq!(run(&[rect(1e5)]), out_of_range("length"));
     // The closed form accepts what the corners do: a rectangle too small
     // for its distance from the origin has coinciding corners (found by
     // the cone fuzz target).

@@ -17,9 +17,10 @@
 #![allow(clippy::needless_range_loop)]
 
 use clarabel::solver::SolverStatus;
+use croc_kernel::limits::InputValue;
 use croc_kernel::problem::{
-    solve, AngularWorkspace, Cost, Formulation, Phase, Problem, ProblemError, ProblemKind,
-    Solution, Status, Workspace,
+    solve, AngularWorkspace, Cost, Field, Formulation, Phase, Problem, ProblemError, ProblemKind,
+    Solution, StatePart, Status, Workspace,
 };
 use croc_kernel::{BoundaryConditions, Real, VariantId};
 use croc_tests::*;
@@ -386,13 +387,13 @@ fn the_angular_weight_trades_the_rate_of_l_against_the_acceleration() {
     p.cost = Cost::Effort {
         angular_weight: 0.0,
     };
-    assert!(matches!(
+    assert_eq!(
         solve(&p, &d, &mut ws).unwrap_err(),
-        ProblemError::OutOfRange {
-            what: "cost.angular_weight",
-            ..
+        ProblemError::NonPositive {
+            field: Field::AngularWeight,
+            value: InputValue::from(0.0)
         }
-    ));
+    );
 }
 
 #[test]
@@ -429,7 +430,7 @@ fn workspaces_and_variants_agree_on_the_unknowns() {
     assert!(matches!(
         solve(&spinning, &[1.0], &mut six).unwrap_err(),
         ProblemError::OutOfRange {
-            what: "start.l",
+            field: Field::Start(StatePart::AngularMomentum),
             ..
         }
     ));
@@ -660,6 +661,6 @@ fn a_momentum_given_outside_its_bound_is_infeasible() {
     p.max_angular_rate = Some(1.0);
     assert_eq!(
         solve(&p, &[1.0], &mut three).unwrap_err(),
-        ProblemError::BoundNeedsAngularMomentum("max_angular_rate")
+        ProblemError::BoundNeedsAngularMomentum(Field::MaxAngularRate)
     );
 }

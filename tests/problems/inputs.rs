@@ -3,9 +3,10 @@
 
 use croc_cli::scenario::ContactSpec;
 use croc_kernel::cone::Orientation;
+use croc_kernel::limits::{InputValue, Range};
 use croc_kernel::problem::{
-    rows_needed, solve, solve_best, solve_first_feasible, Cost, Formulation, Phase, Problem,
-    ProblemError, ProblemKind, Region, RowKind, State, Status, Workspace,
+    rows_needed, solve, solve_best, solve_first_feasible, Cost, Field, Formulation, Phase, Problem,
+    ProblemError, ProblemKind, Region, RowKind, State, StatePart, Status, Workspace,
 };
 use croc_kernel::{Constraint, VariantId};
 use croc_tests::*;
@@ -43,17 +44,27 @@ fn every_bad_input_has_its_error() {
     };
     let mut p = base(&one);
     p.mass = 0.0;
-    check(p, &[1.0], &mut ws, ProblemError::NonPositiveMass);
+    let zero_mass = ProblemError::NonPositive {
+        field: Field::Mass,
+        value: InputValue::from(0.0),
+    };
+    check(p, &[1.0], &mut ws, zero_mass);
+    assert_eq!(zero_mass.to_string(), "mass: must be positive, found 0");
     p.mass = f64::NAN;
-    check(p, &[1.0], &mut ws, ProblemError::NonFinite("mass"));
+    check(p, &[1.0], &mut ws, ProblemError::NonFinite(Field::Mass));
     let mut p = base(&one);
     p.start.dc[1] = f64::INFINITY;
-    check(p, &[1.0], &mut ws, ProblemError::NonFinite("start.dc"));
+    let velocity = Field::Start(StatePart::Velocity);
+    check(p, &[1.0], &mut ws, ProblemError::NonFinite(velocity));
+    assert_eq!(velocity.to_string(), "start.dc");
     check(
         base(&one),
         &[0.0],
         &mut ws,
-        ProblemError::NonPositiveDuration(0),
+        ProblemError::NonPositive {
+            field: Field::Duration(0),
+            value: InputValue::from(0.0),
+        },
     );
     check(
         base(&one),
@@ -72,7 +83,27 @@ fn every_bad_input_has_its_error() {
         &mut ws,
         ProblemError::TooManyPhases(9),
     );
-    // Out of the accepted ranges (crate::limits): named, with the range.
+    // Out of the accepted ranges (crate::limits): named, with the value;
+    // the field holds its range, which the message states.
+    assert_eq!(Field::Mass.accepted(), Some(Range::positive(1e-3, 1e6)));
+    assert_eq!(
+        Field::Start(StatePart::Position).accepted(),
+        Some(Range::magnitude(1e4))
+    );
+    assert_eq!(
+        Field::Duration(3).accepted(),
+        Some(Range::positive(1e-3, 1e3))
+    );
+    assert_eq!(Field::Margin.accepted(), Some(Range::positive(0.0, 1e4)));
+    assert_eq!(Field::Cost.accepted(), None);
+    let heavy = ProblemError::OutOfRange {
+        field: Field::Mass,
+        value: InputValue::from(1e7),
+    };
+    assert_eq!(
+        heavy.to_string(),
+        "mass: 1e7 is out of range (accepted: 1e-3 to 1e6 kg)"
+    );
     let mut p = base(&one);
     p.mass = 1e7;
     check(
@@ -80,9 +111,8 @@ fn every_bad_input_has_its_error() {
         &[1.0],
         &mut ws,
         ProblemError::OutOfRange {
-            what: "mass",
-            min: 1e-3,
-            max: 1e6,
+            field: Field::Mass,
+            value: InputValue::from(1e7),
         },
     );
     let mut p = base(&one);
@@ -92,9 +122,8 @@ fn every_bad_input_has_its_error() {
         &[1.0],
         &mut ws,
         ProblemError::OutOfRange {
-            what: "start.c",
-            min: 0.0,
-            max: 1e4,
+            field: Field::Start(StatePart::Position),
+            value: InputValue::from(1e200),
         },
     );
     check(
@@ -102,9 +131,8 @@ fn every_bad_input_has_its_error() {
         &[5e-324],
         &mut ws,
         ProblemError::OutOfRange {
-            what: "durations",
-            min: 1e-3,
-            max: 1e3,
+            field: Field::Duration(0),
+            value: InputValue::from(5e-324),
         },
     );
     for margin in [1e308, -0.1] {
@@ -115,9 +143,8 @@ fn every_bad_input_has_its_error() {
             &[1.0],
             &mut ws,
             ProblemError::OutOfRange {
-                what: "margin",
-                min: 0.0,
-                max: 1e4,
+                field: Field::Margin,
+                value: InputValue::from(margin),
             },
         );
     }
@@ -159,7 +186,7 @@ fn every_bad_input_has_its_error() {
         p,
         &[1.0],
         &mut ws,
-        ProblemError::NonFinite("cost.end_velocity"),
+        ProblemError::NonFinite(Field::EndVelocity),
     );
     let mut p = base(&one);
     p.max_acceleration = Some(-1.0);
@@ -167,23 +194,27 @@ fn every_bad_input_has_its_error() {
         p,
         &[1.0],
         &mut ws,
-        ProblemError::NonPositiveBound("max_acceleration"),
+        ProblemError::NonPositive {
+            field: Field::MaxAcceleration,
+            value: InputValue::from(-1.0),
+        },
     );
     let short = [Phase::contact(&h, &z[..3])];
     check(
         base(&short),
         &[1.0],
         &mut ws,
-        ProblemError::RowLengthMismatch(0),
+        ProblemError::RowLengthMismatch(Field::ConeRhs(0)),
     );
     let mut bad_h = h.clone();
     bad_h[2][4] = f64::NAN;
     let nan = [Phase::contact(&bad_h, &z)];
-    check(
-        base(&nan),
-        &[1.0],
-        &mut ws,
-        ProblemError::NonFinite("cone.H"),
+    let nan_row = ProblemError::NonFinite(Field::ConeRows { phase: 0, row: 2 });
+    check(base(&nan), &[1.0], &mut ws, nan_row);
+    // The error names the phase and the row, by its path in the problem.
+    assert_eq!(
+        nan_row.to_string(),
+        "phases[0].cone.h_rows[2]: not a finite number"
     );
     let none: [&[f64]; 0] = [];
     assert_eq!(

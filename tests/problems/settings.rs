@@ -116,7 +116,7 @@ fn a_tolerance_outside_its_range_is_bad_input() {
             matches!(
                 solve(&p, &[1.0], &mut ws),
                 Err(ProblemError::OutOfRange {
-                    what: "settings.tolerance",
+                    field: croc_kernel::problem::Field::Tolerance,
                     ..
                 })
             ),

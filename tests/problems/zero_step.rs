@@ -86,6 +86,7 @@ fn capturability_needs_one_phase_and_an_at_rest_variant() {
         )
         .unwrap_err(),
         ProblemError::PhaseCount {
+            kind: ProblemKind::ZeroStep,
             expected: 1,
             found: 2
         }

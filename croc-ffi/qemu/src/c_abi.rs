@@ -26,7 +26,7 @@ use croc_ffi::{
 use croc_kernel::cone::{Contact, Orientation};
 use croc_kernel::problem::{Cost, Formulation, ProblemKind, State, MAX_PHASES};
 
-use crate::run::{Case, R};
+use crate::case::{Case, R};
 
 /// A C solver's memory (`croc_solver_bytes_f32` bytes, aligned).
 pub type SolverMemory = MaybeUninit<CrocSolverR>;

@@ -9,6 +9,7 @@
 
 #[rustfmt::skip] // generated
 mod c_abi;
+mod case;
 mod cases;
 mod run;
 #[cfg(target_os = "none")]

@@ -4,23 +4,15 @@
 
 use core::fmt;
 
-use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces};
+use croc_kernel::cone::{wrench_cone, ConeWorkspace, HalfSpaces};
 use croc_kernel::problem::{
-    solve, Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, Settings, State, Support,
-    WrenchCone, MAX_PHASES,
+    solve, Cost, Phase, Problem, Settings, Support, WrenchCone, MAX_PHASES,
 };
 use croc_kernel::variants::C0Dc0Dc1C1;
 use croc_kernel::Variant;
 
 use crate::c_abi;
-
-/// The float type of every case here: f32 (the Cortex-M4F image) or, with
-/// the `f64` feature, f64 (the Cortex-M7 image, on its double-precision FPU).
-#[cfg(not(feature = "f64"))]
-pub type R = f32;
-/// The float type of every case here (see above).
-#[cfg(feature = "f64")]
-pub type R = f64;
+pub use crate::case::{Case, CasePhase, R};
 
 /// Rows of the workspace (the walking step with its kinematics needs 742).
 pub const ROWS: usize = 1024;
@@ -31,44 +23,6 @@ pub const CONE_ROWS: usize = 192;
 
 /// The workspace type of every solve here.
 pub type Workspace = croc_kernel::problem::Workspace<R, ROWS>;
-
-/// One phase of a case: contacts (none: flight) and optional kinematics.
-pub struct CasePhase {
-    /// The stance; empty in flight.
-    pub contacts: &'static [Contact<'static, R>],
-    /// `A c <= b`.
-    pub kinematics: Option<Kinematics<'static, R>>,
-}
-
-/// A shipped scenario, as `src/cases.rs` (generated) writes it.
-pub struct Case {
-    /// The scenario's file name without `.toml`.
-    pub name: &'static str,
-    /// Robot mass.
-    pub mass: R,
-    /// Gravity.
-    pub gravity: [R; 3],
-    /// The question.
-    pub kind: ProblemKind,
-    /// Start state.
-    pub start: State<R>,
-    /// Goal state.
-    pub goal: State<R>,
-    /// What to minimise.
-    pub cost: Cost<R>,
-    /// How the curve becomes rows.
-    pub formulation: Formulation<R>,
-    /// Subtracted from each normalised dynamic row.
-    pub margin: R,
-    /// Componentwise velocity bound.
-    pub max_velocity: Option<R>,
-    /// Componentwise acceleration bound.
-    pub max_acceleration: Option<R>,
-    /// The phases.
-    pub phases: &'static [CasePhase],
-    /// The candidate durations, one per phase each.
-    pub durations: &'static [&'static [R]],
-}
 
 /// What one measured call cost on the target.
 #[derive(Clone, Copy, Debug)]

@@ -207,15 +207,14 @@ pub(crate) fn rectangle_extent<F: Real>(
         return Err(ConeError::NonFinite { contact });
     }
     length3(center, contact, "center")?;
-    if !greater(length, F::ZERO) || !greater(width, F::ZERO) {
-        return Err(ConeError::NonPositiveSize { contact });
-    }
     let max = F::from_f64(limits::LENGTH);
-    if greater(length, max) || greater(width, max) {
-        return Err(ConeError::OutOfRange {
-            contact,
-            what: "size",
-        });
+    for (size, what) in [(length, "length"), (width, "width")] {
+        if !greater(size, F::ZERO) {
+            return Err(ConeError::NonPositiveSize { contact, what });
+        }
+        if greater(size, max) {
+            return Err(ConeError::OutOfRange { contact, what });
+        }
     }
     Ok(())
 }

@@ -1,10 +1,24 @@
 //! The answer to a problem: the status, the curve, the cost, the margin
 //! and, when infeasible, the certificate with its rows' origins.
 
-use super::{Refinement, Status, MAX_PHASES};
+use super::{Status, MAX_PHASES};
 use crate::curve::ControlPoints;
 use crate::real::Real;
 use crate::MAX_CURVE_POINTS;
+
+/// How an adaptive solve went.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Refinement {
+    /// Rounds solved (each: control points, then samples if needed).
+    pub rounds: usize,
+    /// Pieces of the last round, over all phases.
+    pub pieces: usize,
+    /// Rows of the last round's control-point (sufficient) formulation.
+    pub sufficient_rows: usize,
+    /// Rows of its sampled (necessary) formulation; 0 when the control
+    /// points already proved feasibility.
+    pub necessary_rows: usize,
+}
 
 /// What a row of `E y <= e` came from: enough to rebuild it from the curve
 /// and the phase's constraints.

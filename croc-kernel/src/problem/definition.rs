@@ -228,6 +228,63 @@ pub enum Cost<F> {
     RobustMargin,
 }
 
+impl<F> Formulation<F> {
+    /// The formulation's name: `"continuous"`, `"subdivided"`,
+    /// `"elevated"`, `"adaptive"`, `"points_per_phase"` or `"time_step"`.
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Formulation::Continuous => "continuous",
+            Formulation::Subdivided(_) => "subdivided",
+            Formulation::Elevated(_) => "elevated",
+            Formulation::Adaptive { .. } => "adaptive",
+            Formulation::PointsPerPhase(_) => "points_per_phase",
+            Formulation::TimeStep(_) => "time_step",
+        }
+    }
+}
+
+impl<F> Cost<F> {
+    /// The costs without a parameter, by [`Cost::name`].
+    pub const UNPARAMETERISED: [Cost<F>; 4] = [
+        Cost::None,
+        Cost::Acceleration,
+        Cost::Distance,
+        Cost::RobustMargin,
+    ];
+
+    /// The cost's name: `"none"`, `"acceleration"`, `"effort"`,
+    /// `"distance"`, `"end_target"`, `"end_velocity"` or `"margin"`.
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Cost::None => "none",
+            Cost::Acceleration => "acceleration",
+            Cost::Effort { .. } => "effort",
+            Cost::Distance => "distance",
+            Cost::EndTarget(_) => "end_target",
+            Cost::EndVelocity(_) => "end_velocity",
+            Cost::RobustMargin => "margin",
+        }
+    }
+
+    /// The cost without a parameter called `name` (`"distance"`).
+    pub fn from_name(name: &str) -> Option<Cost<F>> {
+        Cost::UNPARAMETERISED.into_iter().find(|c| c.name() == name)
+    }
+
+    /// The unit of [`Solution::cost`](super::Solution::cost) under this
+    /// cost, with what it integrates (`""` when it has no value: no cost,
+    /// or the margin, reported as [`Solution::margin`](super::Solution::margin)).
+    pub const fn unit(&self) -> &'static str {
+        match self {
+            Cost::Acceleration => "m^2/s^3 (integral of |ddc|^2 dt)",
+            Cost::Effort { .. } => "m^2/s^3 (integral of |ddc|^2 + w |dL/dt / m|^2 dt)",
+            Cost::Distance | Cost::EndTarget(_) => "m^2",
+            Cost::EndVelocity(_) => "m^2/s^2",
+            Cost::None | Cost::RobustMargin => "",
+        }
+    }
+}
+
 /// A whole problem; durations are given separately (see [`solve`](super::solve)).
 ///
 /// `V` is the curve variant: [`VariantId`] to choose it at run time (every

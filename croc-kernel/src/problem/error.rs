@@ -1,29 +1,32 @@
 //! [`ProblemError`](super::ProblemError): what was wrong with the input, each a typed value
 //! naming it. Infeasibility is a status, not an error.
 
-use super::{ProblemKind, MAX_PHASES};
+use super::{Field, ProblemKind, MAX_PHASES};
+use crate::limits::{InputValue, Range};
 use crate::variant::Constraint;
 
 /// What went wrong with the input. Infeasibility is not an error: see
 /// [`Status`](super::Status).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ProblemError {
-    /// A NaN or infinite number in the named input.
-    NonFinite(&'static str),
-    /// A finite number outside the range the kernel accepts
-    /// ([`crate::limits`]): the input named, and the range.
+    /// A NaN or infinite number in the field.
+    NonFinite(Field),
+    /// A finite number outside the range the kernel accepts for the
+    /// field ([`Field::accepted`]): the field, and the first value outside.
     OutOfRange {
         /// Which input.
-        what: &'static str,
-        /// Smallest accepted magnitude.
-        min: f64,
-        /// Largest accepted magnitude.
-        max: f64,
+        field: Field,
+        /// The first value outside the range.
+        value: InputValue,
     },
-    /// `mass <= 0`.
-    NonPositiveMass,
-    /// A phase duration `<= 0` (index given).
-    NonPositiveDuration(usize),
+    /// A number that must be positive is not (the mass, a duration, a
+    /// bound).
+    NonPositive {
+        /// Which input.
+        field: Field,
+        /// The value given.
+        value: InputValue,
+    },
     /// No phase.
     NoPhase,
     /// More than [`MAX_PHASES`].
@@ -37,6 +40,8 @@ pub enum ProblemError {
     },
     /// The problem kind needs another number of phases.
     PhaseCount {
+        /// The problem kind.
+        kind: ProblemKind,
         /// What the kind needs.
         expected: usize,
         /// What was given.
@@ -53,13 +58,12 @@ pub enum ProblemError {
         /// Whether it is missing (`true`) or must go (`false`).
         missing: bool,
     },
-    /// A row list and its right-hand side differ in length (phase index).
-    RowLengthMismatch(usize),
+    /// A row list and its right-hand side differ in length (the
+    /// right-hand side named: [`Field::ConeRhs`] or [`Field::KinematicRhs`]).
+    RowLengthMismatch(Field),
     /// `points_per_phase < 2`, `time_step <= 0`, or subdivisions outside
     /// `1..=MAX_SUBDIVISIONS`.
     BadSampling,
-    /// A velocity or acceleration bound `<= 0` (which one).
-    NonPositiveBound(&'static str),
     /// An empty list of duration combinations.
     NoDurations,
     /// `EndTarget` on a problem whose end point is fixed.
@@ -68,7 +72,7 @@ pub enum ProblemError {
     CostNeedsFreeEndVelocity,
     /// A bound on the angular momentum or its rate (which one) with a
     /// variant that has no angular momentum.
-    BoundNeedsAngularMomentum(&'static str),
+    BoundNeedsAngularMomentum(Field),
     /// A region whose lower corner exceeds its upper corner (axis index).
     EmptyRegion(usize),
     /// The rows do not fit the workspace.
@@ -106,31 +110,94 @@ pub enum ProblemError {
     },
 }
 
-impl core::fmt::Display for ProblemError {
+impl ProblemError {
+    /// The input the error is about. The command, Python and C print it
+    /// in their own names for the same input, beside [`Self::reason`].
+    pub const fn field(&self) -> Field {
+        match *self {
+            ProblemError::NonFinite(field)
+            | ProblemError::OutOfRange { field, .. }
+            | ProblemError::NonPositive { field, .. }
+            | ProblemError::RowLengthMismatch(field)
+            | ProblemError::BoundNeedsAngularMomentum(field) => field,
+            ProblemError::NoPhase
+            | ProblemError::TooManyPhases(_)
+            | ProblemError::PhaseCount { .. } => Field::Phases,
+            ProblemError::DurationCount { .. } | ProblemError::NoDurations => Field::Durations,
+            ProblemError::VariantMismatch { .. } => Field::Variant,
+            ProblemError::BadSampling => Field::Formulation,
+            ProblemError::CostNeedsFreeEnd => Field::EndTarget,
+            ProblemError::CostNeedsFreeEndVelocity => Field::EndVelocity,
+            ProblemError::EmptyRegion(_) => Field::Region,
+            ProblemError::Capacity { .. } | ProblemError::Unknowns { .. } => Field::Workspace,
+            ProblemError::MarginNeedsThreeUnknowns | ProblemError::MarginWithoutContactRows => {
+                Field::Cost
+            }
+            ProblemError::AdaptiveBudget { .. } => Field::MaxRows,
+        }
+    }
+
+    /// What is wrong with [`Self::field`], without naming it: an edge
+    /// prints its own name for the field, then this.
+    pub const fn reason(&self) -> Reason<'_> {
+        Reason(self)
+    }
+}
+
+/// [`ProblemError::reason`]: the message without the field.
+#[derive(Clone, Copy, Debug)]
+pub struct Reason<'a>(&'a ProblemError);
+
+/// " `unit`", or nothing for a number without unit.
+struct Unit(&'static str);
+
+impl core::fmt::Display for Unit {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            ProblemError::NonFinite(what) => write!(f, "{what}: not a finite number"),
-            ProblemError::OutOfRange { what, min, max } if *min > 0.0 => {
-                write!(f, "{what}: out of range (accepted: {min:e} to {max:e})")
+        if self.0.is_empty() {
+            Ok(())
+        } else {
+            write!(f, " {}", self.0)
+        }
+    }
+}
+
+impl core::fmt::Display for Reason<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self.0 {
+            ProblemError::NonFinite(_) => f.write_str("not a finite number"),
+            ProblemError::OutOfRange { field, value } => {
+                let unit = Unit(field.unit());
+                let accepted = field.accepted().unwrap_or(Range::magnitude(0.0));
+                let (min, max) = (accepted.min, accepted.max);
+                if accepted.signed {
+                    write!(
+                        f,
+                        "{value:e} is out of range (accepted: magnitude at most {max:e}{unit})"
+                    )
+                } else {
+                    write!(
+                        f,
+                        "{value:e} is out of range (accepted: {min:e} to {max:e}{unit})"
+                    )
+                }
             }
-            ProblemError::OutOfRange { what, max, .. } => {
-                write!(
-                    f,
-                    "{what}: out of range (accepted: magnitude at most {max:e})"
-                )
+            ProblemError::NonPositive { value, .. } => {
+                write!(f, "must be positive, found {value}")
             }
-            ProblemError::NonPositiveMass => f.write_str("mass must be positive"),
-            ProblemError::NonPositiveDuration(i) => {
-                write!(f, "phase {i}: duration must be positive")
-            }
-            ProblemError::NoPhase => f.write_str("no contact phase"),
+            ProblemError::NoPhase => f.write_str("no phase"),
             ProblemError::TooManyPhases(n) => write!(f, "{n} phases, at most {MAX_PHASES}"),
             ProblemError::DurationCount { phases, durations } => {
                 write!(f, "{durations} durations for {phases} phases")
             }
-            ProblemError::PhaseCount { expected, found } => {
-                write!(f, "this problem needs {expected} phase(s), found {found}")
-            }
+            ProblemError::PhaseCount {
+                kind,
+                expected,
+                found,
+            } => write!(
+                f,
+                "{found} phase(s) for a {} problem, needs {expected}",
+                kind.name()
+            ),
             ProblemError::VariantMismatch {
                 kind,
                 constraint,
@@ -151,28 +218,26 @@ impl core::fmt::Display for ProblemError {
                 kind.name(),
                 constraint.name()
             ),
-            ProblemError::RowLengthMismatch(i) => {
-                write!(f, "phase {i}: rows and right-hand side differ in length")
+            ProblemError::RowLengthMismatch(_) => {
+                f.write_str("rows and right-hand side differ in length")
             }
             ProblemError::BadSampling => f.write_str(
                 "sampling needs >= 2 points per phase, a positive time step, \
                      or 1 to 64 subdivisions per phase",
             ),
-            ProblemError::NonPositiveBound(what) => write!(f, "{what} must be positive"),
             ProblemError::NoDurations => f.write_str("no duration combination to try"),
-            ProblemError::CostNeedsFreeEnd => {
-                f.write_str("end_target needs a free end point (constraints without end_pos)")
-            }
-            ProblemError::BoundNeedsAngularMomentum(what) => write!(
-                f,
-                "{what} bounds the angular momentum, which this variant does not have \
-                 (constraints init_am, end_am)"
+            ProblemError::CostNeedsFreeEnd => f.write_str(
+                "the end point is fixed by end_pos: an end target needs constraints without end_pos",
             ),
-            ProblemError::CostNeedsFreeEndVelocity => {
-                f.write_str("end_velocity needs a free end velocity (constraints without end_vel)")
-            }
+            ProblemError::CostNeedsFreeEndVelocity => f.write_str(
+                "the end velocity is fixed by end_vel: an end-velocity target needs constraints without end_vel",
+            ),
+            ProblemError::BoundNeedsAngularMomentum(_) => f.write_str(
+                "bounds the angular momentum, which these constraints do not have \
+                 (init_am, end_am)",
+            ),
             ProblemError::EmptyRegion(axis) => {
-                write!(f, "region: min exceeds max on axis {axis}")
+                write!(f, "min exceeds max on axis {axis}")
             }
             ProblemError::Capacity { needed, capacity } => {
                 write!(f, "needs more than {capacity} rows (at least {needed})")
@@ -195,6 +260,13 @@ impl core::fmt::Display for ProblemError {
                  (every phase is in flight or its cone allows every wrench)",
             ),
         }
+    }
+}
+
+/// `field: reason`, the field by its path in [`Problem`](super::Problem).
+impl core::fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{}: {}", self.field(), self.reason())
     }
 }
 

@@ -10,6 +10,7 @@
 //!
 //! - `definition`: the problem: phases, states, kind, formulation, cost;
 //! - `error`: [`ProblemError`], each bad input a typed value;
+//! - `field`: [`Field`], the input an error names, as a typed path;
 //! - `answer`: the [`Solution`] and its certificate;
 //! - `validate`: input checks, each failure a [`ProblemError`];
 //! - `plan`: the pieces a continuous formulation constrains;
@@ -36,6 +37,7 @@ mod certificate;
 mod cost;
 mod definition;
 mod error;
+mod field;
 mod margin;
 mod plan;
 mod refine;
@@ -50,16 +52,16 @@ mod workspace;
 pub use crate::solver::{Settings, Status};
 pub(crate) use answer::{curve_piece, Present};
 pub use answer::{
-    CurvePiece, Infeasibility, RowKind, RowOrigin, Solution, CERTIFICATE_REACH,
+    CurvePiece, Infeasibility, Refinement, RowKind, RowOrigin, Solution, CERTIFICATE_REACH,
     MAX_CERTIFICATE_ROWS,
 };
 pub use definition::{
     Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, Region, State, Support, WrenchCone,
     MAX_ELEVATION, MAX_PHASES, MAX_SUBDIVISIONS,
 };
-pub use error::ProblemError;
+pub use error::{ProblemError, Reason};
+pub use field::{Field, StatePart};
 pub use plan::{Piece, Plan, MAX_LEVEL, MAX_PIECES};
-pub use refine::Refinement;
 pub use sizing::{rows_for, rows_needed, PhaseShape, Sampling, Shape};
 pub use solve::{solve, solve_best, solve_first_feasible};
 pub use stance::{CachedPhases, Stance};

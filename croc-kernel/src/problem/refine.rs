@@ -17,24 +17,11 @@ use super::round::{assemble_and_solve, rows_assembled};
 use super::sizing::rows_with;
 use super::workspace::{CurveScratch, RowStore};
 use super::{
-    Formulation, Problem, ProblemError, RowKind, RowOrigin, Sampling, Solution, Status, MAX_PHASES,
+    Formulation, Problem, ProblemError, Refinement, RowKind, RowOrigin, Sampling, Solution, Status,
+    MAX_PHASES,
 };
 use crate::real::Real;
 use crate::variant::Variant;
-
-/// How an adaptive solve went.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Refinement {
-    /// Rounds solved (each: control points, then samples if needed).
-    pub rounds: usize,
-    /// Pieces of the last round, over all phases.
-    pub pieces: usize,
-    /// Rows of the last round's control-point (sufficient) formulation.
-    pub sufficient_rows: usize,
-    /// Rows of its sampled (necessary) formulation; 0 when the control
-    /// points already proved feasibility.
-    pub necessary_rows: usize,
-}
 
 /// The rows a plan's layout assembles, as [`super::rows_for`] bounds them.
 fn plan_rows<F: Real, V: Variant>(

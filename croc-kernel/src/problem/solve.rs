@@ -125,9 +125,6 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: 
             workspace: N,
         });
     }
-    if angular && problem.cost == Cost::RobustMargin {
-        return Err(ProblemError::MarginNeedsThreeUnknowns);
-    }
     let needed = rows_needed(problem, durations);
     if needed > ROWS {
         return Err(ProblemError::Capacity {

@@ -1,119 +1,124 @@
 //! Input checks: every bad input is a typed [`ProblemError`] naming it.
 
-use super::{Cost, Formulation, Problem, ProblemError, ProblemKind, Support, MAX_PHASES};
-use crate::limits::{self, Range};
+use super::{
+    Cost, Field, Formulation, Problem, ProblemError, ProblemKind, StatePart, Support, MAX_PHASES,
+};
+use crate::limits::InputValue;
 use crate::real::Real;
 use crate::solver::dense::greater;
 use crate::variant::Constraint;
 use crate::variant::Variant;
 
-fn check_finite<F: Real>(values: &[F], what: &'static str) -> Result<(), ProblemError> {
+fn check_finite<F: Real>(values: &[F], field: Field) -> Result<(), ProblemError> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(ProblemError::NonFinite(what))
+        Err(ProblemError::NonFinite(field))
     }
 }
 
-/// Finite and within `range` ([`crate::limits`]). Compared in `F`: the
-/// limits are constants, converted at compile time once this is inlined,
-/// so an f32 problem is checked without double-precision work.
+/// Finite and within the field's range ([`Field::accepted`]). Compared in
+/// `F`: the range is a constant once this is inlined (the field is), so an
+/// f32 problem is checked without double-precision work. One pass: a NaN
+/// or an infinity is outside every range, and only a failure looks again
+/// to tell the two errors apart.
 #[inline(always)]
-fn check_range<F: Real>(
-    values: &[F],
-    range: Range,
-    what: &'static str,
-) -> Result<(), ProblemError> {
-    check_finite(values, what)?;
+fn check_range<F: Real>(values: &[F], field: Field) -> Result<(), ProblemError> {
+    let Some(range) = field.accepted() else {
+        return check_finite(values, field);
+    };
     let (min, max) = (F::from_f64(range.min), F::from_f64(range.max));
-    let inside = |v: F| {
+    let inside = |v: &F| {
         if range.signed {
             v.abs() <= max
         } else {
-            v >= min && v <= max
+            *v >= min && *v <= max
         }
     };
-    if values.iter().copied().all(inside) {
-        Ok(())
-    } else {
-        Err(ProblemError::OutOfRange {
-            what,
-            min: range.min,
-            max: range.max,
-        })
+    match values.iter().find(|v| !inside(v)) {
+        None => Ok(()),
+        Some(v) => {
+            check_finite(values, field)?;
+            Err(ProblemError::OutOfRange {
+                field,
+                value: InputValue::of(*v),
+            })
+        }
     }
 }
 
-/// An optional positive bound within `range`.
+/// Finite, above 0 and within the field's range.
 #[inline(always)]
-fn check_bound<F: Real>(
-    bound: Option<F>,
-    range: Range,
-    what: &'static str,
-) -> Result<(), ProblemError> {
-    let Some(b) = bound else { return Ok(()) };
-    check_finite(&[b], what)?;
-    if !greater(b, F::ZERO) {
-        return Err(ProblemError::NonPositiveBound(what));
+fn check_positive<F: Real>(value: F, field: Field) -> Result<(), ProblemError> {
+    check_finite(&[value], field)?;
+    if !greater(value, F::ZERO) {
+        return Err(ProblemError::NonPositive {
+            field,
+            value: InputValue::of(value),
+        });
     }
-    check_range(&[b], range, what)
+    check_range(&[value], field)
 }
 
+/// An optional positive bound within the field's range.
+#[inline(always)]
+fn check_bound<F: Real>(bound: Option<F>, field: Field) -> Result<(), ProblemError> {
+    match bound {
+        Some(b) => check_positive(b, field),
+        None => Ok(()),
+    }
+}
+
+/// Rows and their right-hand side: one entry each, every number within
+/// [`crate::limits::COEFFICIENT`]. `row_field` names row `r`.
 #[inline(always)]
 fn check_rows<F: Real, const N: usize>(
     rows: &[[F; N]],
     rhs: &[F],
-    what: (&'static str, &'static str),
+    row_field: impl Fn(usize) -> Field,
+    rhs_field: Field,
 ) -> Result<(), ProblemError> {
-    let range = Range::magnitude(limits::COEFFICIENT);
-    for row in rows {
-        check_range(row, range, what.0)?;
+    if rows.len() != rhs.len() {
+        return Err(ProblemError::RowLengthMismatch(rhs_field));
     }
-    check_range(rhs, range, what.1)
+    for (r, row) in rows.iter().enumerate() {
+        check_range(row, row_field(r))?;
+    }
+    check_range(rhs, rhs_field)
+}
+
+impl<F: Real, V: Variant> Problem<'_, F, V> {
+    /// Checks the problem for `durations` as every solve does first,
+    /// without solving: each bad input is a [`ProblemError`] naming its
+    /// [`Field`]. A front end calls it when it reads a problem, to report
+    /// bad input before any work; a phase whose cone is still to be
+    /// computed can stand in with one row `0 <= 1`.
+    pub fn validate(&self, durations: &[F]) -> Result<(), ProblemError> {
+        validate(self, durations)
+    }
 }
 
 pub(super) fn validate<F: Real, V: Variant>(
     p: &Problem<'_, F, V>,
     durations: &[F],
 ) -> Result<(), ProblemError> {
-    check_finite(&[p.mass], "mass")?;
-    if !greater(p.mass, F::ZERO) {
-        return Err(ProblemError::NonPositiveMass);
-    }
-    let (mass_min, mass_max) = limits::MASS;
-    check_range(&[p.mass], Range::positive(mass_min, mass_max), "mass")?;
-    let acceleration = Range::magnitude(limits::ACCELERATION);
-    let length = Range::magnitude(limits::LENGTH);
-    let speed = Range::magnitude(limits::SPEED);
-    let jerk = Range::magnitude(limits::JERK);
-    check_range(&p.gravity, acceleration, "gravity")?;
-    check_range(&[p.margin], length, "margin")?;
-    let (tolerance_min, tolerance_max) = limits::TOLERANCE;
-    check_range(
-        &[p.settings.tolerance],
-        Range::positive(tolerance_min, tolerance_max),
-        "settings.tolerance",
-    )?;
-    if p.margin < F::ZERO {
-        return Err(ProblemError::OutOfRange {
-            what: "margin",
-            min: 0.0,
-            max: limits::LENGTH,
-        });
-    }
+    check_positive(p.mass, Field::Mass)?;
+    check_range(&p.gravity, Field::Gravity)?;
+    check_range(&[p.margin], Field::Margin)?;
+    check_range(&[p.settings.tolerance], Field::Tolerance)?;
     // One call per range (not a loop over them), so each range is a
     // constant where `check_range` is inlined.
-    check_range(&p.start.c, length, "start.c")?;
-    check_range(&p.start.dc, speed, "start.dc")?;
-    check_range(&p.start.ddc, acceleration, "start.ddc")?;
-    check_range(&p.start.dddc, jerk, "start.dddc")?;
-    check_range(&p.goal.c, length, "goal.c")?;
-    check_range(&p.goal.dc, speed, "goal.dc")?;
-    check_range(&p.goal.ddc, acceleration, "goal.ddc")?;
-    check_range(&p.goal.dddc, jerk, "goal.dddc")?;
-    let angular = Range::magnitude(limits::ANGULAR_MOMENTUM);
-    check_range(&p.start.l, angular, "start.l")?;
-    check_range(&p.goal.l, angular, "goal.l")?;
+    use StatePart::{Acceleration, AngularMomentum, Jerk, Position, Velocity};
+    check_range(&p.start.c, Field::Start(Position))?;
+    check_range(&p.start.dc, Field::Start(Velocity))?;
+    check_range(&p.start.ddc, Field::Start(Acceleration))?;
+    check_range(&p.start.dddc, Field::Start(Jerk))?;
+    check_range(&p.goal.c, Field::Goal(Position))?;
+    check_range(&p.goal.dc, Field::Goal(Velocity))?;
+    check_range(&p.goal.ddc, Field::Goal(Acceleration))?;
+    check_range(&p.goal.dddc, Field::Goal(Jerk))?;
+    check_range(&p.start.l, Field::Start(AngularMomentum))?;
+    check_range(&p.goal.l, Field::Goal(AngularMomentum))?;
     let n = p.phases.len();
     if n == 0 {
         return Err(ProblemError::NoPhase);
@@ -121,78 +126,69 @@ pub(super) fn validate<F: Real, V: Variant>(
     if n > MAX_PHASES {
         return Err(ProblemError::TooManyPhases(n));
     }
+    check_variant(p)?;
     if durations.len() != n {
         return Err(ProblemError::DurationCount {
             phases: n,
             durations: durations.len(),
         });
     }
-    check_finite(durations, "durations")?;
-    if let Some(i) = durations.iter().position(|d| !greater(*d, F::ZERO)) {
-        return Err(ProblemError::NonPositiveDuration(i));
+    for (i, d) in durations.iter().enumerate() {
+        check_positive(*d, Field::Duration(i))?;
     }
-    let (d_min, d_max) = limits::DURATION;
-    check_range(durations, Range::positive(d_min, d_max), "durations")?;
     for (i, ph) in p.phases.iter().enumerate() {
         if let Support::Contact(cone) = &ph.support {
-            if cone.h_rows.len() != cone.h_rhs.len() {
-                return Err(ProblemError::RowLengthMismatch(i));
-            }
-            check_rows(cone.h_rows, cone.h_rhs, ("cone.H", "cone.h"))?;
+            let row = |row| Field::ConeRows { phase: i, row };
+            check_rows(cone.h_rows, cone.h_rhs, row, Field::ConeRhs(i))?;
         }
         if let Some(k) = ph.kinematics {
-            if k.rows.len() != k.rhs.len() {
-                return Err(ProblemError::RowLengthMismatch(i));
-            }
-            check_rows(k.rows, k.rhs, ("kinematics.A", "kinematics.b"))?;
+            let row = |row| Field::KinematicRows { phase: i, row };
+            check_rows(k.rows, k.rhs, row, Field::KinematicRhs(i))?;
         }
     }
-    check_variant(p)?;
-    check_bound(p.max_velocity, speed, "max_velocity")?;
-    check_bound(p.max_acceleration, acceleration, "max_acceleration")?;
     // One call per bound, each with its constant range: in a loop over
     // them the f64 limit would be converted at run time (a soft-float call
     // on an f32-only FPU).
-    let momentum = Range::magnitude(limits::ANGULAR_MOMENTUM);
-    let rate = Range::magnitude(limits::ANGULAR_RATE);
-    check_bound(p.max_angular_momentum, momentum, "max_angular_momentum")?;
-    check_bound(p.max_angular_rate, rate, "max_angular_rate")?;
+    check_bound(p.max_velocity, Field::MaxVelocity)?;
+    check_bound(p.max_acceleration, Field::MaxAcceleration)?;
+    check_bound(p.max_angular_momentum, Field::MaxAngularMomentum)?;
+    check_bound(p.max_angular_rate, Field::MaxAngularRate)?;
     if !p.variant.info().angular_momentum() {
         if p.max_angular_momentum.is_some() {
             return Err(ProblemError::BoundNeedsAngularMomentum(
-                "max_angular_momentum",
+                Field::MaxAngularMomentum,
             ));
         }
         if p.max_angular_rate.is_some() {
-            return Err(ProblemError::BoundNeedsAngularMomentum("max_angular_rate"));
+            return Err(ProblemError::BoundNeedsAngularMomentum(
+                Field::MaxAngularRate,
+            ));
         }
     }
     if let Cost::Effort { angular_weight } = p.cost {
-        let (min, max) = limits::WEIGHT;
-        check_range(
-            &[angular_weight],
-            Range::positive(min, max),
-            "cost.angular_weight",
-        )?;
+        check_positive(angular_weight, Field::AngularWeight)?;
+    }
+    if p.cost == Cost::RobustMargin && p.variant.info().angular_momentum() {
+        return Err(ProblemError::MarginNeedsThreeUnknowns);
     }
     if p.cost == Cost::RobustMargin && !p.phases.iter().any(has_contact_rows) {
         return Err(ProblemError::MarginWithoutContactRows);
     }
     if let Cost::EndTarget(t) = p.cost {
-        check_range(&t, length, "cost.end_target")?;
+        check_range(&t, Field::EndTarget)?;
         if !p.variant.info().free_end() {
             return Err(ProblemError::CostNeedsFreeEnd);
         }
     }
     if let Cost::EndVelocity(v) = p.cost {
-        check_range(&v, speed, "cost.end_velocity")?;
+        check_range(&v, Field::EndVelocity)?;
         if p.variant.info().constraints.contains(Constraint::EndVel) {
             return Err(ProblemError::CostNeedsFreeEndVelocity);
         }
     }
     if let Some(region) = p.region {
-        check_range(&region.min, length, "region.min")?;
-        check_range(&region.max, length, "region.max")?;
+        check_range(&region.min, Field::RegionMin)?;
+        check_range(&region.max, Field::RegionMax)?;
         let empty = region
             .min
             .iter()
@@ -212,7 +208,7 @@ pub(super) fn validate<F: Real, V: Variant>(
         } if max_rows > 0 && max_rounds > 0 => Ok(()),
         Formulation::PointsPerPhase(k) if k >= 2 => Ok(()),
         Formulation::TimeStep(dt) if greater(dt, F::ZERO) && dt.is_finite() => {
-            check_range(&[dt], Range::positive(d_min, d_max), "time_step")
+            check_range(&[dt], Field::TimeStep)
         }
         _ => Err(ProblemError::BadSampling),
     }
@@ -246,7 +242,11 @@ fn check_variant<F: Real, V: Variant>(p: &Problem<'_, F, V>) -> Result<(), Probl
         return Err(mismatch(Constraint::EndVel, true));
     }
     if n != expected {
-        return Err(ProblemError::PhaseCount { expected, found: n });
+        return Err(ProblemError::PhaseCount {
+            kind: p.kind,
+            expected,
+            found: n,
+        });
     }
     Ok(())
 }

@@ -1,9 +1,11 @@
 //! Scenario files: one schema, TOML for people and JSON for machines.
 //!
-//! Reading is two steps. Serde reads the file into the raw types below
+//! Reading is three steps. Serde reads the file into the types of `raw`
 //! (unknown fields and wrong types are errors, with their path, thanks to
-//! `serde_path_to_error`); [`validate`] then checks every value and builds
-//! the typed [`Scenario`], naming the offending field in each error
+//! `serde_path_to_error`); `validate` then checks its structure (names,
+//! one-of choices, what is missing) and builds the typed [`Scenario`];
+//! [`kernel::check`] last asks the kernel, which owns the rules for
+//! numbers, about every number. Each error names the offending field
 //! (`phase[2].contacts[0].normal: zero vector`).
 
 use std::fmt;
@@ -22,7 +24,7 @@ pub const SCHEMA: u32 = 1;
 
 /// The shipped flat-ground walking step (`scenarios/walking_step.toml`),
 /// what `croc solve` solves without a file.
-pub const DEFAULT_SCENARIO: &str = include_str!("../scenarios/walking_step.toml");
+pub const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/walking_step.toml");
 
 /// The name [`DEFAULT_SCENARIO`] is reported under.
 pub const DEFAULT_SCENARIO_FILE: &str = "scenarios/walking_step.toml";
@@ -157,183 +159,8 @@ pub struct Scenario {
     pub phases: Vec<PhaseSpec>,
 }
 
-mod raw {
-    use std::fmt;
-    use std::marker::PhantomData;
-
-    use serde::de::{self, Deserializer, MapAccess, Visitor};
-    use serde::Deserialize;
-
-    /// A value written either as a name (`"continuous"`) or as a table.
-    /// Hand-written instead of `#[serde(untagged)]` so that an error inside
-    /// the table keeps its field path and message.
-    pub enum NameOr<T> {
-        Name(String),
-        Table(T),
-    }
-
-    impl<'de, T: Deserialize<'de>> Deserialize<'de> for NameOr<T> {
-        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-            struct V<T>(PhantomData<T>);
-            impl<'de, T: Deserialize<'de>> Visitor<'de> for V<T> {
-                type Value = NameOr<T>;
-                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                    f.write_str("a name in quotes or a table")
-                }
-                fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
-                    Ok(NameOr::Name(v.to_string()))
-                }
-                fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
-                    T::deserialize(de::value::MapAccessDeserializer::new(map)).map(NameOr::Table)
-                }
-            }
-            d.deserialize_any(V(PhantomData))
-        }
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Scenario {
-        pub schema: u32,
-        pub robot: Robot,
-        pub problem: Problem,
-        pub init: StateSpec,
-        pub goal: Option<StateSpec>,
-        #[serde(rename = "phase", default)]
-        pub phases: Vec<Phase>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Robot {
-        pub mass: f64,
-        pub gravity: Option<[f64; 3]>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Problem {
-        pub kind: String,
-        pub constraints: Vec<String>,
-        pub formulation: Option<NameOr<FormulationTable>>,
-        pub cost: Option<NameOr<CostTable>>,
-        pub durations: Vec<Vec<f64>>,
-        pub search: Option<String>,
-        pub margin: Option<f64>,
-        pub max_velocity: Option<f64>,
-        pub max_acceleration: Option<f64>,
-        pub max_angular_momentum: Option<f64>,
-        pub max_angular_rate: Option<f64>,
-        pub region: Option<Region>,
-        pub max_iterations: Option<usize>,
-        pub tolerance: Option<f64>,
-    }
-
-    /// `{ discretized = { ... } }` or `{ continuous = { ... } }`.
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct FormulationTable {
-        pub discretized: Option<Sampling>,
-        pub continuous: Option<Pieces>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Pieces {
-        pub subdivisions: Option<usize>,
-        pub elevation: Option<usize>,
-        pub refine: Option<String>,
-        pub max_rows: Option<usize>,
-        pub max_rounds: Option<usize>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Sampling {
-        pub points_per_phase: Option<usize>,
-        pub time_step: Option<f64>,
-    }
-
-    /// `{ end_target = [x, y, z] }`, `{ end_velocity = [vx, vy, vz] }` or
-    /// `{ acceleration = { angular_weight = w } }`.
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct CostTable {
-        pub end_target: Option<[f64; 3]>,
-        pub end_velocity: Option<[f64; 3]>,
-        pub acceleration: Option<Acceleration>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Acceleration {
-        pub angular_weight: f64,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Region {
-        pub min: [f64; 3],
-        pub max: [f64; 3],
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct StateSpec {
-        pub c: Option<[f64; 3]>,
-        pub dc: Option<[f64; 3]>,
-        pub ddc: Option<[f64; 3]>,
-        pub dddc: Option<[f64; 3]>,
-        /// Angular momentum about the CoM (kg m^2/s).
-        #[serde(rename = "L")]
-        pub l: Option<[f64; 3]>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Phase {
-        pub contacts: Option<Vec<Contact>>,
-        pub cone: Option<NameOr<Cone>>,
-        pub flight: Option<bool>,
-        pub kinematics: Option<Kinematics>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Contact {
-        pub rectangle: Option<Rectangle>,
-        pub points: Option<Vec<[f64; 3]>>,
-        pub point: Option<[f64; 3]>,
-        pub normal: Option<[f64; 3]>,
-        pub mu: f64,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Rectangle {
-        pub center: [f64; 3],
-        pub normal: Option<[f64; 3]>,
-        pub rotation: Option<[f64; 4]>,
-        pub length: f64,
-        pub width: f64,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Cone {
-        #[serde(rename = "H")]
-        pub h_rows: Vec<[f64; 6]>,
-        pub h: Vec<f64>,
-    }
-
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Kinematics {
-        #[serde(rename = "A")]
-        pub a: Vec<[f64; 3]>,
-        pub b: Vec<f64>,
-    }
-}
+pub mod kernel;
+mod raw;
 
 /// Reads and validates a scenario file (`.json` as JSON, anything else as
 /// TOML; `-` reads standard input).
@@ -518,29 +345,7 @@ fn out_of_range(field: &str, v: f64, accepted: &str, unit: &str) -> ScenarioErro
     )
 }
 
-/// Finite, above 0 (0 itself refused) and at most `max`.
-fn positive(field: &str, v: f64, max: f64, unit: &str) -> Result<f64, ScenarioError> {
-    finite(field, &[v])?;
-    if v <= 0.0 {
-        return Err(ScenarioError::new(
-            field,
-            format!("must be positive, found {v}"),
-        ));
-    }
-    if v > max {
-        return Err(out_of_range(
-            field,
-            v,
-            &format!("above 0, at most {max:e}"),
-            unit,
-        ));
-    }
-    Ok(v)
-}
-
-const LENGTH: Range = Range::magnitude(limits::LENGTH);
 const COEFFICIENT: Range = Range::magnitude(limits::COEFFICIENT);
-const DURATION: Range = Range::positive(limits::DURATION.0, limits::DURATION.1);
 
 fn unit(field: &str, n: [f64; 3]) -> Result<[f64; 3], ScenarioError> {
     in_range(field, &n, COEFFICIENT, "")?;
@@ -585,11 +390,9 @@ fn rotation(field: &str, q: [f64; 4]) -> Result<[[f64; 3]; 3], ScenarioError> {
 /// where not written) and a zero position.
 type StateParts = (Option<[f64; 3]>, State<f64>);
 
-/// The parts of a state that were written, each checked against its range.
-fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioError> {
-    if let Some(c) = &s.c {
-        in_range(&format!("{field}.c"), c, LENGTH, "m")?;
-    }
+/// The parts of a state that were written (their numbers are the
+/// kernel's to check, [`kernel::check`]).
+fn state_parts(s: &raw::StateSpec) -> StateParts {
     let state = State {
         c: [0.0; 3],
         dc: s.dc.unwrap_or([0.0; 3]),
@@ -597,15 +400,7 @@ fn state_parts(field: &str, s: &raw::StateSpec) -> Result<StateParts, ScenarioEr
         dddc: s.dddc.unwrap_or([0.0; 3]),
         l: s.l.unwrap_or([0.0; 3]),
     };
-    let speed = Range::magnitude(limits::SPEED);
-    let acceleration = Range::magnitude(limits::ACCELERATION);
-    let jerk = Range::magnitude(limits::JERK);
-    in_range(&format!("{field}.dc"), &state.dc, speed, "m/s")?;
-    in_range(&format!("{field}.ddc"), &state.ddc, acceleration, "m/s^2")?;
-    in_range(&format!("{field}.dddc"), &state.dddc, jerk, "m/s^3")?;
-    let angular = Range::magnitude(limits::ANGULAR_MOMENTUM);
-    in_range(&format!("{field}.L"), &state.l, angular, "kg m^2/s")?;
-    Ok((s.c, state))
+    (s.c, state)
 }
 
 /// One rule for both ends: a part of `init` or `goal` that no constraint
@@ -663,7 +458,7 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
         ],
         set,
     )?;
-    let (c, state) = state_parts("goal", g)?;
+    let (c, state) = state_parts(g);
     let c = match (c, set.contains(Constraint::EndPos)) {
         (Some(c), _) => c,
         (None, false) => [0.0; 3],
@@ -678,7 +473,7 @@ fn goal_state(g: Option<&raw::StateSpec>, set: ConstraintSet) -> Result<State<f6
 }
 
 fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> {
-    let mu = positive(&format!("{field}.mu"), c.mu, limits::FRICTION, "")?;
+    let mu = c.mu;
     let kinds = [c.rectangle.is_some(), c.points.is_some(), c.point.is_some()];
     if kinds.iter().filter(|k| **k).count() != 1 {
         return Err(ScenarioError::new(
@@ -694,7 +489,6 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
             ));
         }
         let rf = format!("{field}.rectangle");
-        in_range(&format!("{rf}.center"), &r.center, LENGTH, "m")?;
         let orientation = match (r.normal, r.rotation) {
             (Some(n), None) => Orientation::Normal(unit(&format!("{rf}.normal"), n)?),
             (None, Some(q)) => Orientation::Rotation(rotation(&format!("{rf}.rotation"), q)?),
@@ -708,8 +502,8 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
         return Ok(ContactSpec::Rectangle {
             center: r.center,
             orientation,
-            length: positive(&format!("{rf}.length"), r.length, limits::LENGTH, "m")?,
-            width: positive(&format!("{rf}.width"), r.width, limits::LENGTH, "m")?,
+            length: r.length,
+            width: r.width,
             mu,
         });
     }
@@ -725,13 +519,6 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
     };
     if points.is_empty() {
         return Err(ScenarioError::new(format!("{field}.points"), "empty list"));
-    }
-    for (k, p) in points.iter().enumerate() {
-        let name = match c.point {
-            Some(_) => format!("{field}.point"),
-            None => format!("{field}.points[{k}]"),
-        };
-        in_range(&name, p, LENGTH, "m")?;
     }
     Ok(ContactSpec::Points { points, normal, mu })
 }
@@ -784,20 +571,6 @@ fn support(field: &str, p: &raw::Phase) -> Result<SupportSpec, ScenarioError> {
                      or `flight = true` for a phase without contact",
                 ));
             }
-            if c.h_rows.len() != c.h.len() {
-                return Err(ScenarioError::new(
-                    format!("{field}.cone"),
-                    format!(
-                        "{} rows in H but {} entries in h",
-                        c.h_rows.len(),
-                        c.h.len()
-                    ),
-                ));
-            }
-            for (i, row) in c.h_rows.iter().enumerate() {
-                in_range(&format!("{field}.cone.H[{i}]"), row, COEFFICIENT, "")?;
-            }
-            in_range(&format!("{field}.cone.h"), &c.h, COEFFICIENT, "")?;
             Ok(SupportSpec::Rows {
                 h: c.h_rows.clone(),
                 rhs: c.h.clone(),
@@ -809,22 +582,7 @@ fn support(field: &str, p: &raw::Phase) -> Result<SupportSpec, ScenarioError> {
 
 fn phase(field: &str, p: &raw::Phase) -> Result<PhaseSpec, ScenarioError> {
     let support = support(field, p)?;
-    let kinematics = match &p.kinematics {
-        None => None,
-        Some(k) => {
-            if k.a.len() != k.b.len() {
-                return Err(ScenarioError::new(
-                    format!("{field}.kinematics"),
-                    format!("{} rows in A but {} entries in b", k.a.len(), k.b.len()),
-                ));
-            }
-            for (i, row) in k.a.iter().enumerate() {
-                in_range(&format!("{field}.kinematics.A[{i}]"), row, COEFFICIENT, "")?;
-            }
-            in_range(&format!("{field}.kinematics.b"), &k.b, COEFFICIENT, "")?;
-            Some((k.a.clone(), k.b.clone()))
-        }
-    };
+    let kinematics = p.kinematics.as_ref().map(|k| (k.a.clone(), k.b.clone()));
     Ok(PhaseSpec {
         support,
         kinematics,
@@ -884,11 +642,7 @@ fn formulation(
                     "problem.formulation.discretized.points_per_phase",
                     "at least 2",
                 )),
-                (None, Some(dt)) => {
-                    let field = "problem.formulation.discretized.time_step";
-                    in_range(field, &[dt], DURATION, "s")?;
-                    Ok(Formulation::TimeStep(dt))
-                }
+                (None, Some(dt)) => Ok(Formulation::TimeStep(dt)),
                 _ => Err(ScenarioError::new(
                     "problem.formulation.discretized",
                     "needs exactly one of `points_per_phase` or `time_step`",
@@ -983,68 +737,42 @@ fn cost(
     c: Option<&raw::NameOr<raw::CostTable>>,
     variant: &VariantInfo,
 ) -> Result<Cost<f64>, ScenarioError> {
-    let (free_end, angular) = (variant.free_end(), variant.angular_momentum());
+    let angular = variant.angular_momentum();
     match c {
         None => Ok(Cost::None),
-        Some(raw::NameOr::Name(n)) => match n.as_str() {
-            "none" => Ok(Cost::None),
-            "acceleration" => Ok(Cost::Acceleration),
-            "distance" => Ok(Cost::Distance),
-            "margin" => Ok(Cost::RobustMargin),
-            other => Err(ScenarioError::new(
+        Some(raw::NameOr::Name(n)) => Cost::from_name(n).ok_or_else(|| {
+            let named: Vec<&str> = Cost::<f64>::UNPARAMETERISED.iter().map(Cost::name).collect();
+            ScenarioError::new(
                 "problem.cost",
-                format!("unknown cost `{other}` (none, acceleration, distance, margin, {{ end_target = [x, y, z] }}, {{ end_velocity = [vx, vy, vz] }}, {{ acceleration = {{ angular_weight = w }} }})"),
-            )),
-        },
+                format!("unknown cost `{n}` ({}, {{ end_target = [x, y, z] }}, {{ end_velocity = [vx, vy, vz] }}, {{ acceleration = {{ angular_weight = w }} }})", named.join(", ")),
+            )
+        }),
         Some(raw::NameOr::Table(raw::CostTable {
             end_target: Some(end_target),
             end_velocity: None,
             acceleration: None,
-        })) => {
-            in_range("problem.cost.end_target", end_target, LENGTH, "m")?;
-            if !free_end {
-                return Err(ScenarioError::new(
-                    "problem.cost.end_target",
-                    "the end point is fixed by end_pos: an end target needs constraints without end_pos",
-                ));
-            }
-            Ok(Cost::EndTarget(*end_target))
-        }
+        })) => Ok(Cost::EndTarget(*end_target)),
         Some(raw::NameOr::Table(raw::CostTable {
             end_target: None,
             end_velocity: Some(end_velocity),
             acceleration: None,
-        })) => {
-            let field = "problem.cost.end_velocity";
-            in_range(field, end_velocity, Range::magnitude(limits::SPEED), "m/s")?;
-            if variant.constraints.contains(Constraint::EndVel) {
-                return Err(ScenarioError::new(
-                    field,
-                    "the end velocity is fixed by end_vel: an end-velocity target needs constraints without end_vel",
-                ));
-            }
-            Ok(Cost::EndVelocity(*end_velocity))
-        }
+        })) => Ok(Cost::EndVelocity(*end_velocity)),
         Some(raw::NameOr::Table(raw::CostTable {
             end_target: None,
             end_velocity: None,
             acceleration: Some(raw::Acceleration { angular_weight }),
         })) => {
-            let field = "problem.cost.acceleration.angular_weight";
+            // The kernel accepts a weight a variant without angular
+            // momentum ignores; a scenario says it is ignored.
             if !angular {
                 return Err(ScenarioError::new(
-                    field,
+                    "problem.cost.acceleration.angular_weight",
                     "weighs the angular momentum, which these constraints do not have: add init_am",
                 ));
             }
-            let w = positive(field, *angular_weight, limits::WEIGHT.1, "")?;
-            in_range(
-                field,
-                &[w],
-                Range::positive(limits::WEIGHT.0, limits::WEIGHT.1),
-                "",
-            )?;
-            Ok(Cost::Effort { angular_weight: w })
+            Ok(Cost::Effort {
+                angular_weight: *angular_weight,
+            })
         }
         Some(raw::NameOr::Table(_)) => Err(ScenarioError::new(
             "problem.cost",
@@ -1053,20 +781,11 @@ fn cost(
     }
 }
 
-fn region(r: Option<&raw::Region>) -> Result<Option<Region<f64>>, ScenarioError> {
-    let Some(r) = r else { return Ok(None) };
-    in_range("problem.region.min", &r.min, LENGTH, "m")?;
-    in_range("problem.region.max", &r.max, LENGTH, "m")?;
-    if let Some(k) = (0..3).find(|k| r.min[*k] > r.max[*k]) {
-        return Err(ScenarioError::new(
-            "problem.region",
-            format!("min[{k}] = {} exceeds max[{k}] = {}", r.min[k], r.max[k]),
-        ));
-    }
-    Ok(Some(Region {
+fn region(r: Option<&raw::Region>) -> Option<Region<f64>> {
+    r.map(|r| Region {
         min: r.min,
         max: r.max,
-    }))
+    })
 }
 
 fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
@@ -1076,24 +795,8 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
             format!("version {} is not the supported {SCHEMA}", raw.schema),
         ));
     }
-    let (mass_min, mass_max) = limits::MASS;
-    finite("robot.mass", &[raw.robot.mass])?;
-    if raw.robot.mass <= 0.0 {
-        return Err(ScenarioError::new(
-            "robot.mass",
-            format!("must be positive, found {}", raw.robot.mass),
-        ));
-    }
-    in_range(
-        "robot.mass",
-        &[raw.robot.mass],
-        Range::positive(mass_min, mass_max),
-        "kg",
-    )?;
     let mass = raw.robot.mass;
     let gravity = raw.robot.gravity.unwrap_or([0.0, 0.0, -9.81]);
-    let acceleration = Range::magnitude(limits::ACCELERATION);
-    in_range("robot.gravity", &gravity, acceleration, "m/s^2")?;
     let p = &raw.problem;
     let kind = ProblemKind::from_name(&p.kind).ok_or_else(|| {
         let known: Vec<&str> = ProblemKind::ALL.iter().map(|k| k.name()).collect();
@@ -1145,56 +848,12 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         }
     };
     let margin = p.margin.unwrap_or(0.0);
-    in_range(
-        "problem.margin",
-        &[margin],
-        Range::positive(0.0, limits::LENGTH),
-        "m",
-    )?;
-    let max_velocity = p
-        .max_velocity
-        .map(|v| positive("problem.max_velocity", v, limits::SPEED, "m/s"))
-        .transpose()?;
-    let max_acceleration = p
-        .max_acceleration
-        .map(|v| positive("problem.max_acceleration", v, limits::ACCELERATION, "m/s^2"))
-        .transpose()?;
-    let angular = |field: &str, bound: Option<f64>, max: f64, unit: &str| {
-        let Some(v) = bound else { return Ok(None) };
-        let v = positive(field, v, max, unit)?;
-        if !variant.info().angular_momentum() {
-            return Err(ScenarioError::new(
-                field,
-                "bounds the angular momentum, which these constraints do not have: add init_am",
-            ));
-        }
-        Ok(Some(v))
-    };
-    let max_angular_momentum = angular(
-        "problem.max_angular_momentum",
-        p.max_angular_momentum,
-        limits::ANGULAR_MOMENTUM,
-        "kg m^2/s",
-    )?;
-    let max_angular_rate = angular(
-        "problem.max_angular_rate",
-        p.max_angular_rate,
-        limits::ANGULAR_RATE,
-        "kg m^2/s^2",
-    )?;
-    let region = region(p.region.as_ref())?;
+    let region = region(p.region.as_ref());
     let mut settings = Settings::default();
     if let Some(n) = p.max_iterations {
         settings.max_iterations = n;
     }
     if let Some(t) = p.tolerance {
-        finite("problem.tolerance", &[t])?;
-        in_range(
-            "problem.tolerance",
-            &[t],
-            Range::positive(limits::TOLERANCE.0, limits::TOLERANCE.1),
-            "m",
-        )?;
         settings.tolerance = t;
     }
 
@@ -1210,7 +869,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         ],
         set,
     )?;
-    let (c0, start) = state_parts("init", &raw.init)?;
+    let (c0, start) = state_parts(&raw.init);
     let start = State {
         c: c0.ok_or_else(|| ScenarioError::new("init.c", "missing"))?,
         ..start
@@ -1231,49 +890,13 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         .enumerate()
         .map(|(i, ph)| phase(&format!("phase[{i}]"), ph))
         .collect::<Result<Vec<_>, _>>()?;
-    let expected = match kind {
-        ProblemKind::Transition => None,
-        ProblemKind::ZeroStep => Some(1),
-        ProblemKind::OneStep => Some(2),
-    };
-    if phases.is_empty() || expected.is_some_and(|n| n != phases.len()) {
-        let want = expected.map_or("at least 1".to_string(), |n| n.to_string());
-        return Err(ScenarioError::new(
-            "phase",
-            format!(
-                "{} phase(s) for a {} problem, needs {want}",
-                phases.len(),
-                p.kind
-            ),
-        ));
-    }
-    if phases.len() > croc_kernel::problem::MAX_PHASES {
-        return Err(ScenarioError::new(
-            "phase",
-            format!("at most {} phases", croc_kernel::problem::MAX_PHASES),
-        ));
-    }
     if p.durations.is_empty() {
         return Err(ScenarioError::new(
             "problem.durations",
             "no duration combination",
         ));
     }
-    for (i, combo) in p.durations.iter().enumerate() {
-        let field = format!("problem.durations[{i}]");
-        if combo.len() != phases.len() {
-            return Err(ScenarioError::new(
-                &field,
-                format!("{} durations for {} phases", combo.len(), phases.len()),
-            ));
-        }
-        for (k, d) in combo.iter().enumerate() {
-            let field = format!("{field}[{k}]");
-            positive(&field, *d, limits::DURATION.1, "s")?;
-            in_range(&field, &[*d], DURATION, "s")?;
-        }
-    }
-    Ok(Scenario {
+    let scenario = Scenario {
         mass,
         gravity,
         kind,
@@ -1283,14 +906,16 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         durations: p.durations.clone(),
         search,
         margin,
-        max_velocity,
-        max_acceleration,
-        max_angular_momentum,
-        max_angular_rate,
+        max_velocity: p.max_velocity,
+        max_acceleration: p.max_acceleration,
+        max_angular_momentum: p.max_angular_momentum,
+        max_angular_rate: p.max_angular_rate,
         start,
         goal,
         region,
         settings,
         phases,
-    })
+    };
+    kernel::check(&scenario)?;
+    Ok(scenario)
 }

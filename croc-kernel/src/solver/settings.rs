@@ -1,0 +1,100 @@
+//! What a solve is told (its [`Settings`]: iteration budget, tolerance)
+//! and how it ended (its [`Status`]), shared by the QP and every problem.
+
+use crate::real::Real;
+
+/// How a solve ended: the one status a caller reads, from the QP as from
+/// a whole problem.
+///
+/// [`Status::NumericalError`] comes first, so that "no verdict" is the
+/// value zero: an answer that was never written (an empty
+/// [`crate::problem::Workspace`]) says so, and a workspace built by its
+/// `const fn new` is all zero bytes, which puts a `static` one in `.bss`
+/// rather than in `.data` copied from flash at start-up. The C ABI numbers
+/// statuses itself (`croc-ffi`), not by this order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(C)]
+pub enum Status {
+    /// Breakdown (a non-finite value, a dependent active set): no verdict.
+    NumericalError,
+    /// A point satisfying every row to the tolerance (for a problem: a
+    /// feasible curve, optimal for its cost).
+    Feasible,
+    /// No point satisfies the rows; a certificate (a Farkas combination of
+    /// at most `N + 1` rows) proves it.
+    Infeasible,
+    /// [`Settings::max_iterations`] ran out first: no verdict.
+    IterationLimit,
+    /// Only from [`crate::problem::Formulation::Adaptive`]: its budget ran
+    /// out with the curve feasible at the samples (necessary conditions)
+    /// but not yet proved at every time (sufficient ones): no verdict,
+    /// the sampled answer returned.
+    Undecided,
+}
+
+impl Status {
+    /// The status as a word (`"feasible"`, `"iteration_limit"`, ...): what
+    /// the command, the JSON output, Python and C (`croc_status_name`) say.
+    pub const fn name(self) -> &'static str {
+        match core::str::from_utf8(self.c_name().to_bytes()) {
+            Ok(name) => name,
+            Err(_) => "",
+        }
+    }
+
+    /// [`Self::name`], NUL-terminated (for C).
+    pub const fn c_name(self) -> &'static core::ffi::CStr {
+        match self {
+            Status::NumericalError => c"numerical_error",
+            Status::Feasible => c"feasible",
+            Status::Infeasible => c"infeasible",
+            Status::IterationLimit => c"iteration_limit",
+            Status::Undecided => c"undecided",
+        }
+    }
+}
+
+/// Solver settings, given per call (a problem carries them in
+/// `Problem::settings`).
+///
+/// # Worst-case work
+///
+/// One iteration of the active-set method adds or drops one row. Each add
+/// scans every row once for the most violated (`m (2N + 1)` flops for `m`
+/// rows of `N` unknowns), and each iteration solves in the active set
+/// (modified Gram-Schmidt, at most `N` rows: under `4 N^3` flops). So one
+/// QP costs at most `max_iterations (m (2N + 1) + 4 N^3)` flops plus
+/// `O(N^3)` set-up, with `N = 3` (curve), `4` (robust margin) or `6` (angular momentum), and no
+/// allocation. A problem solve runs one QP, and with
+/// `Cost::RobustMargin` up to nine more (the recession test with `N = 3`
+/// and at most eight proximal steps of the margin LP with `N = 4`, usually
+/// two or three): at most `10 max_iterations` iterations in all,
+/// `Solution::iterations` reporting how many were used. The assembly
+/// before it is linear in the rows it produces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings<F> {
+    /// Hard cap on active-set steps (adds and drops) per QP. Reaching it
+    /// ends the solve with [`Status::IterationLimit`].
+    pub max_iterations: usize,
+    /// A row counts as satisfied when `n_j^T x - b_j <= tolerance` (rows are
+    /// normalised, so this is a distance in the unknowns' units, metres for
+    /// a problem). A certificate must reach a gap below `-tolerance`.
+    pub tolerance: F,
+}
+
+impl<F: Real> Settings<F> {
+    /// 200 iterations, tolerance `sqrt(eps) / 10` (1.5e-9 in f64, 3.5e-5 in
+    /// f32).
+    pub const fn new() -> Self {
+        Settings {
+            max_iterations: 200,
+            tolerance: F::TOLERANCE,
+        }
+    }
+}
+
+impl<F: Real> Default for Settings<F> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
