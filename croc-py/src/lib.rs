@@ -14,6 +14,7 @@ mod pool;
 mod scenario;
 mod solution;
 
+use std::sync::Arc;
 use std::time::Duration;
 
 use croc_cli::batch;
@@ -85,7 +86,7 @@ fn solve_all(
         let outcome = py
             .detach(|| with_runner(|runner| runner.run(only)))
             .map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
-        return Ok(vec![item(py, 0, only, outcome, keep_errors)?]);
+        return Ok(vec![item(py, 0, Arc::clone(only), outcome, keep_errors)?]);
     }
     let mut running =
         pool::start(inner, threads).map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
@@ -105,7 +106,7 @@ fn solve_all(
         let Ok(answers) = answers else { break };
         for (i, answer) in answers {
             let object = match (answer, running.items().get(i)) {
-                (Some(outcome), Some(s)) => item(py, i, s, outcome, keep_errors)?,
+                (Some(outcome), Some(s)) => item(py, i, Arc::clone(s), outcome, keep_errors)?,
                 (None, _) | (_, None) => return Err(unfinished(i)),
             };
             if let Some(slot) = out.get_mut(i) {
@@ -125,7 +126,7 @@ fn solve_all(
 fn item(
     py: Python<'_>,
     i: usize,
-    s: &croc_cli::scenario::Scenario,
+    s: Arc<croc_cli::scenario::Scenario>,
     outcome: Result<croc_cli::run::Outcome, BadScenario>,
     keep_errors: bool,
 ) -> PyResult<Py<PyAny>> {

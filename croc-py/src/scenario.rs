@@ -444,7 +444,7 @@ impl Scenario {
             .detach(|| crate::pool::with_runner(|runner| runner.run(s)))
             .map_err(pyo3::exceptions::PyRuntimeError::new_err)?
             .map_err(|e| scenario_error(py, &e))?;
-        Ok(Solution::new(s, outcome))
+        Ok(Solution::new(self.shared(), outcome))
     }
 
     fn __repr__(&self) -> String {

@@ -11,35 +11,61 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::Value;
+use std::sync::{Arc, OnceLock};
 
 /// The answer to a scenario.
 #[pyclass(module = "croc", frozen)]
 pub struct Solution {
-    /// `croc solve --json`'s object.
-    report: Value,
+    /// `croc solve --json`'s object, built when first read: a solve whose
+    /// caller reads only the status does not pay for it (building and
+    /// dropping it cost a zero-step twice the kernel's instructions).
+    report: OnceLock<Value>,
+    /// What the report is built from (`None` when read from JSON, whose
+    /// report is set at once).
+    answer: Option<Answer>,
+    /// The status's name, as the report has it.
+    status: String,
     /// The whole curve (empty unless feasible), on `[0, duration]`.
     points: Vec<[f64; 3]>,
     duration: f64,
 }
 
+/// A scenario and the kernel's answer to it.
+struct Answer {
+    scenario: Arc<scenario::Scenario>,
+    outcome: Outcome,
+}
+
 impl Solution {
-    pub(crate) fn new(s: &scenario::Scenario, o: Outcome) -> Self {
-        let report = report::json(s, &o);
+    pub(crate) fn new(s: Arc<scenario::Scenario>, o: Outcome) -> Self {
         let curve = &o.solution.curve;
         let feasible = o.solution.status == croc_kernel::problem::Status::Feasible;
         Solution {
-            report,
+            report: OnceLock::new(),
+            status: o.solution.status.name().to_string(),
             points: if feasible {
                 curve.control_points().to_vec()
             } else {
                 Vec::new()
             },
             duration: curve.t_max,
+            answer: Some(Answer {
+                scenario: s,
+                outcome: o,
+            }),
         }
     }
 
+    /// `croc solve --json`'s object.
+    fn report(&self) -> &Value {
+        self.report.get_or_init(|| match &self.answer {
+            Some(a) => report::json(&a.scenario, &a.outcome),
+            None => Value::Null,
+        })
+    }
+
     fn field(&self, name: &str) -> &Value {
-        self.report.get(name).unwrap_or(&Value::Null)
+        self.report().get(name).unwrap_or(&Value::Null)
     }
 
     /// A JSON value of the report as a Python object (through `json`).
@@ -186,13 +212,13 @@ impl Solution {
     /// `"numerical_error"`.
     #[getter]
     fn status(&self) -> String {
-        self.field("status").as_str().unwrap_or("").to_string()
+        self.status.clone()
     }
 
     /// Whether a feasible curve was found.
     #[getter]
     fn feasible(&self) -> bool {
-        self.status() == "feasible"
+        self.status == croc_kernel::problem::Status::Feasible.name()
     }
 
     /// The durations of the answer (s), one per phase.
@@ -391,7 +417,7 @@ impl Solution {
 
     /// The answer as `croc solve --json` prints it.
     fn to_json(&self) -> String {
-        self.report.to_string()
+        self.report().to_string()
     }
 
     /// An answer from the text `to_json` (or `croc solve --json`) gives.
@@ -426,7 +452,9 @@ impl Solution {
             ));
         }
         Ok(Solution {
-            report,
+            status: status.to_string(),
+            report: OnceLock::from(report),
+            answer: None,
             points,
             duration,
         })
@@ -451,7 +479,7 @@ impl Solution {
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other.cast::<Solution>().is_ok_and(|o| {
             let o = o.get();
-            o.report == self.report && o.points == self.points && o.duration == self.duration
+            o.report() == self.report() && o.points == self.points && o.duration == self.duration
         })
     }
 

@@ -47,10 +47,16 @@ def test_the_shipped_scenarios_are_here():
 def test_every_shipped_scenario_answers_as_the_command_does(croc_bin, path):
     expected = json.loads(cli(croc_bin, "solve", "--json", str(path)).stdout)
     answer = croc.solve(croc.Scenario.load(path))
-    # The same object, byte for byte (the command's JSON has no timing).
-    assert json.loads(answer.to_json()) == expected
+    # Read first what an answer holds without its JSON (which is built
+    # when first asked for): the status and the curve.
     assert answer.status == expected["status"]
     assert answer.feasible == (expected["status"] == "feasible")
+    np.testing.assert_array_equal(
+        answer.control_points.reshape(-1, 3),
+        np.array(expected["curve"]["control_points"] if answer.feasible else []).reshape(-1, 3),
+    )
+    # The same object, byte for byte (the command's JSON has no timing).
+    assert json.loads(answer.to_json()) == expected
     assert list(answer.durations) == expected["durations"]
     assert answer.warnings == expected["warnings"]
     if answer.feasible:
