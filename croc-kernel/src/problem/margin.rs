@@ -20,10 +20,15 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
     let dynamic = ws.origins().iter().map(|o| o.kind == RowKind::Dynamic);
     // Three columns: one pass over the contiguous columns (every row is
     // read once per solve); six: row by row.
-    if let (Ok([a, b, c]), Ok([x0, x1, x2])) = (
+    if let (Ok(columns), Ok(x)) = (
         <[&[F]; 3]>::try_from(&ws.columns()[..]),
         <[F; 3]>::try_from(&x[..]),
     ) {
+        if let Some(m) = smallest_dynamic_slack(columns, ws.rhs(), ws.origins(), x, ws.margin) {
+            return Some(m);
+        }
+        let [a, b, c] = columns;
+        let [x0, x1, x2] = x;
         return a
             .iter()
             .zip(b)
@@ -40,6 +45,73 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
         .filter(|(_, d)| *d)
         .map(|((n, e), _)| slack(*e, dot(&n, x)))
         .reduce(|p, q| p.min(q))
+}
+
+/// [`dynamic_margin`]'s value over three columns by four running minima,
+/// without a branch per row (a row of another kind counts as an infinite
+/// slack), so that no comparison waits for the previous row's: a third of
+/// the in-order pass's instructions. `None` where the in-order pass could
+/// answer otherwise: no finite slack, or a smallest slack of zero (whose
+/// sign the order of comparisons decides). Any other smallest value is the
+/// same number whatever the order; NaN slacks are passed over by both.
+fn smallest_dynamic_slack<F: Real>(
+    [a, b, c]: [&[F]; 3],
+    rhs: &[F],
+    origins: &[super::RowOrigin],
+    [x0, x1, x2]: [F; 3],
+    margin: F,
+) -> Option<F> {
+    let infinity = F::from_f64(f64::INFINITY);
+    let slack = |a: F, b: F, c: F, e: F, o: &super::RowOrigin| {
+        let s = e + margin - (a * x0 + b * x1 + c * x2);
+        if o.kind == RowKind::Dynamic {
+            s
+        } else {
+            infinity
+        }
+    };
+    let smaller = |m: F, s: F| if s < m { s } else { m };
+    let n = a
+        .len()
+        .min(b.len())
+        .min(c.len())
+        .min(rhs.len())
+        .min(origins.len());
+    let (a, b, c, e, o) = (
+        a.get(..n)?,
+        b.get(..n)?,
+        c.get(..n)?,
+        rhs.get(..n)?,
+        origins.get(..n)?,
+    );
+    let mut lanes = [infinity; 4];
+    let quads = a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(c.chunks_exact(4))
+        .zip(e.chunks_exact(4))
+        .zip(o.chunks_exact(4));
+    for ((((a, b), c), e), o) in quads {
+        for (k, best) in lanes.iter_mut().enumerate() {
+            if let (Some(a), Some(b), Some(c), Some(e), Some(o)) =
+                (a.get(k), b.get(k), c.get(k), e.get(k), o.get(k))
+            {
+                *best = smaller(*best, slack(*a, *b, *c, *e, o));
+            }
+        }
+    }
+    let whole = n / 4 * 4;
+    let tail = (whole..n).filter_map(|j| {
+        Some(slack(
+            *a.get(j)?,
+            *b.get(j)?,
+            *c.get(j)?,
+            *e.get(j)?,
+            o.get(j)?,
+        ))
+    });
+    let smallest = tail.chain(lanes).fold(infinity, smaller);
+    (smallest.is_finite() && smallest != F::ZERO).then_some(smallest)
 }
 
 /// Row `j`'s `y` part, right-hand side, and whether it is dynamic (a
@@ -235,4 +307,86 @@ fn vertex_of<F: Real, const ROWS: usize, const N: usize>(
             m.max(n[0] * vertex[0] + n[1] * vertex[1] + n[2] * vertex[2] + n[3] * vertex[3] - e)
         });
     (violation <= tolerance).then_some(vertex)
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::super::RowOrigin;
+    use super::*;
+    use std::vec::Vec;
+
+    /// The in-order pass [`smallest_dynamic_slack`] stands in for.
+    fn in_order(
+        columns: [&[f64]; 3],
+        rhs: &[f64],
+        kinds: &[RowKind],
+        x: [f64; 3],
+        m: f64,
+    ) -> Option<f64> {
+        (0..rhs.len())
+            .filter(|&j| kinds[j] == RowKind::Dynamic)
+            .map(|j| {
+                rhs[j] + m - (columns[0][j] * x[0] + columns[1][j] * x[1] + columns[2][j] * x[2])
+            })
+            .reduce(f64::min)
+    }
+
+    #[test]
+    fn the_four_lane_smallest_slack_is_the_in_order_one_whenever_it_answers() {
+        // A fixed pseudo-random sequence (no dependency in the kernel).
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+        let (mut answered, cases) = (0, 4000);
+        for case in 0..cases {
+            let n = case % 14;
+            let mut value = |special: bool| match (special, (unit() * 8.0) as u32) {
+                (true, 0) => f64::NAN,
+                (true, 1) => 0.0,
+                (true, 2) => f64::INFINITY,
+                _ => unit() * 2.0 - 1.0,
+            };
+            let special = case % 5 == 0;
+            let col =
+                |v: &mut dyn FnMut(bool) -> f64| (0..n).map(|_| v(special)).collect::<Vec<_>>();
+            let (a, b, c, e) = (
+                col(&mut value),
+                col(&mut value),
+                col(&mut value),
+                col(&mut value),
+            );
+            let kinds: Vec<RowKind> = (0..n)
+                .map(|_| {
+                    if unit() < 0.7 {
+                        RowKind::Dynamic
+                    } else {
+                        RowKind::Kinematic
+                    }
+                })
+                .collect();
+            let origins: Vec<RowOrigin> = kinds
+                .iter()
+                .map(|&kind| RowOrigin {
+                    kind,
+                    ..RowOrigin::default()
+                })
+                .collect();
+            let x = [unit(), unit(), unit()];
+            let margin = if case % 3 == 0 { 0.0 } else { unit() * 0.01 };
+            let fast = smallest_dynamic_slack([&a, &b, &c], &e, &origins, x, margin);
+            let slow = in_order([&a, &b, &c], &e, &kinds, x, margin);
+            if let Some(v) = fast {
+                answered += 1;
+                assert_eq!(slow.map(f64::to_bits), Some(v.to_bits()), "case {case}");
+            }
+        }
+        // It answers nearly every case without a zero or an infinity.
+        assert!(answered > cases / 2, "answered {answered} of {cases}");
+    }
 }
