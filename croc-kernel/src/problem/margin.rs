@@ -49,11 +49,13 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
 
 /// [`dynamic_margin`]'s value over three columns by four running minima,
 /// without a branch per row (a row of another kind counts as an infinite
-/// slack), so that no comparison waits for the previous row's: a third of
-/// the in-order pass's instructions. `None` where the in-order pass could
-/// answer otherwise: no finite slack, or a smallest slack of zero (whose
-/// sign the order of comparisons decides). Any other smallest value is the
-/// same number whatever the order; NaN slacks are passed over by both.
+/// slack), so that no comparison waits for the previous row's: half the
+/// in-order pass's instructions. `None` where the in-order pass could
+/// answer otherwise: no finite slack, or a smallest slack of zero with a
+/// margin of `-0.0`. (A slack `(e + margin) - product` is `-0.0` only when
+/// `e + margin` is, which needs both `-0.0`: otherwise every zero slack is
+/// `+0.0`, and the smallest value is the same number whatever the order of
+/// comparisons. NaN slacks are passed over by both.)
 fn smallest_dynamic_slack<F: Real>(
     [a, b, c]: [&[F]; 3],
     rhs: &[F],
@@ -111,7 +113,8 @@ fn smallest_dynamic_slack<F: Real>(
         ))
     });
     let smallest = tail.chain(lanes).fold(infinity, smaller);
-    (smallest.is_finite() && smallest != F::ZERO).then_some(smallest)
+    let signed_zero = smallest == F::ZERO && margin.to_f64().is_sign_negative();
+    (smallest.is_finite() && !signed_zero).then_some(smallest)
 }
 
 /// Row `j`'s `y` part, right-hand side, and whether it is dynamic (a
@@ -343,24 +346,32 @@ mod tests {
             state
         };
         let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
-        let (mut answered, cases) = (0, 4000);
+        let (mut answered, mut zeros, cases) = (0, 0, 4000);
         for case in 0..cases {
             let n = case % 14;
             let mut value = |special: bool| match (special, (unit() * 8.0) as u32) {
                 (true, 0) => f64::NAN,
                 (true, 1) => 0.0,
                 (true, 2) => f64::INFINITY,
+                (true, 3) => -0.0,
                 _ => unit() * 2.0 - 1.0,
             };
             let special = case % 5 == 0;
             let col =
                 |v: &mut dyn FnMut(bool) -> f64| (0..n).map(|_| v(special)).collect::<Vec<_>>();
-            let (a, b, c, e) = (
+            let (mut a, mut b, mut c, mut e) = (
                 col(&mut value),
                 col(&mut value),
                 col(&mut value),
                 col(&mut value),
             );
+            // Now and then a row of zeros (its slack is the margin; zero,
+            // of either sign, with a zero margin).
+            if case % 4 == 1 && n > 0 {
+                let j = (unit() * n as f64) as usize % n;
+                let e_j = if case % 8 == 1 { -0.0 } else { 0.0 };
+                (a[j], b[j], c[j], e[j]) = (0.0, 0.0, 0.0, e_j);
+            }
             let kinds: Vec<RowKind> = (0..n)
                 .map(|_| {
                     if unit() < 0.7 {
@@ -378,15 +389,21 @@ mod tests {
                 })
                 .collect();
             let x = [unit(), unit(), unit()];
-            let margin = if case % 3 == 0 { 0.0 } else { unit() * 0.01 };
+            let margin = match case % 7 {
+                0 => -0.0,
+                1..=3 => 0.0,
+                _ => unit() * 0.01,
+            };
             let fast = smallest_dynamic_slack([&a, &b, &c], &e, &origins, x, margin);
             let slow = in_order([&a, &b, &c], &e, &kinds, x, margin);
             if let Some(v) = fast {
                 answered += 1;
+                zeros += usize::from(v == 0.0);
                 assert_eq!(slow.map(f64::to_bits), Some(v.to_bits()), "case {case}");
             }
         }
-        // It answers nearly every case without a zero or an infinity.
+        // It answers every case with a finite slack and a margin other than -0.0.
         assert!(answered > cases / 2, "answered {answered} of {cases}");
+        assert!(zeros > 0, "no case had a smallest slack of zero");
     }
 }
