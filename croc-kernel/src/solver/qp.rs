@@ -91,27 +91,38 @@ impl<F: Real> Scan<F> {
 /// Each of the four lanes keeps its own largest violation and where it is,
 /// so that no comparison waits for the previous row's (one running maximum
 /// made every row wait for the last), and a quad is computed in registers
-/// (the compiler vectorises it). Finiteness is checked once at the end.
+/// (the compiler vectorises it). Finiteness is checked through one sum per
+/// lane, tested at the end.
 /// The lanes' answers merge to what one pass in order finds: the largest,
 /// the first of equals.
 pub(crate) fn scan_quads<F: Real>(
-    quads: impl Iterator<Item = [F; 4]>,
+    quads: impl Iterator<Item = [F; 4]> + Clone,
     tail: impl Iterator<Item = F>,
     tolerance: F,
 ) -> Option<Scan<F>> {
     let mut best = [F::ZERO; 4];
     let mut at = [0usize; 4];
-    let mut finite = true;
+    // Every violation finite, checked by one addition per row instead of a
+    // test per row: a sum stays finite only if every term is. (A sum of
+    // finite terms can overflow: then the terms are tested one by one.)
+    let mut sums = [F::ZERO; 4];
     let mut count = 0;
-    for (k, quad) in quads.enumerate() {
-        for (lane, ((v, b), a)) in quad.iter().zip(&mut best).zip(&mut at).enumerate() {
-            finite &= v.is_finite();
+    for (k, quad) in quads.clone().enumerate() {
+        for (lane, (((v, b), a), sum)) in quad
+            .iter()
+            .zip(&mut best)
+            .zip(&mut at)
+            .zip(&mut sums)
+            .enumerate()
+        {
+            *sum += *v;
             if *v > *b {
                 (*b, *a) = (*v, 4 * k + lane);
             }
         }
         count = 4 * k + 4;
     }
+    let finite = sums.iter().all(|s| s.is_finite()) || quads.flatten().all(|v| v.is_finite());
     if !finite {
         return None;
     }
@@ -678,6 +689,54 @@ mod tests {
 
     fn solve(rows: &[[f64; 3]], rhs: &[f64], linear: [f64; 3]) -> QpSolution<f64, 3, 4> {
         solve_qp(&I3, &linear, &DenseRows { rows, rhs }, &Settings::default())
+    }
+
+    /// One pass in order, testing every violation: what the lanes of
+    /// [`scan_columns`] stand in for.
+    fn scan_in_order(
+        columns: [&[f64]; 3],
+        rhs: &[f64],
+        x: &[f64; 3],
+        tolerance: f64,
+    ) -> Option<Scan<f64>> {
+        let mut scan = Scan::new();
+        for (j, b) in rhs.iter().enumerate() {
+            let v = columns[0][j] * x[0] + columns[1][j] * x[1] + columns[2][j] * x[2] - b;
+            scan.offer(j, v, tolerance)?;
+        }
+        Some(scan)
+    }
+
+    #[test]
+    fn the_four_lane_scan_finds_what_a_pass_in_order_does_breakdowns_included() {
+        extern crate std;
+        use std::{vec, vec::Vec};
+        let big = f64::MAX / 4.0;
+        let specials = [f64::NAN, f64::INFINITY, -f64::INFINITY, big, -big, 0.0];
+        // Up to six rows a lane, so that four of them overflow a lane's sum.
+        for n in 0..23 {
+            for (special, value) in specials.iter().enumerate() {
+                for at in 0..n {
+                    let a: Vec<f64> = (0..n).map(|j| ((j * 7 + 3) % 5) as f64 - 2.0).collect();
+                    let b: Vec<f64> = (0..n).map(|j| ((j * 3 + 1) % 4) as f64 - 1.5).collect();
+                    let c = vec![0.5; n];
+                    // Huge but finite right-hand sides whose violations sum
+                    // past the largest float: no breakdown.
+                    let mut rhs: Vec<f64> = if special >= 3 {
+                        vec![-big; n]
+                    } else {
+                        vec![0.25; n]
+                    };
+                    rhs[at] = *value;
+                    let x = [0.3, -0.2, 0.1];
+                    let fast = scan_columns([&a, &b, &c], &rhs, &x, 1e-9);
+                    let slow = scan_in_order([&a, &b, &c], &rhs, &x, 1e-9);
+                    let key =
+                        |s: Option<Scan<f64>>| s.map(|s| (s.most_violated, s.largest.to_bits()));
+                    assert_eq!(key(fast), key(slow), "n {n}, special {special} at {at}");
+                }
+            }
+        }
     }
 
     #[test]
