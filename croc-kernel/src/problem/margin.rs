@@ -18,8 +18,8 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
 ) -> Option<F> {
     let slack = |e: F, product: F| e + ws.margin - product;
     let dynamic = ws.origins().iter().map(|o| o.kind == RowKind::Dynamic);
-    // Three columns: one pass over the contiguous columns (every row is
-    // read once per solve); six: row by row.
+    // Three columns: four lanes over the contiguous columns (every row is
+    // read once per solve); six, and what the lanes leave, row by row.
     if let (Ok(columns), Ok(x)) = (
         <[&[F]; 3]>::try_from(&ws.columns()[..]),
         <[F; 3]>::try_from(&x[..]),
@@ -27,17 +27,6 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
         if let Some(m) = smallest_dynamic_slack(columns, ws.rhs(), ws.origins(), x, ws.margin) {
             return Some(m);
         }
-        let [a, b, c] = columns;
-        let [x0, x1, x2] = x;
-        return a
-            .iter()
-            .zip(b)
-            .zip(c)
-            .zip(ws.rhs())
-            .zip(dynamic)
-            .filter(|(_, d)| *d)
-            .map(|((((a, b), c), e), _)| slack(*e, *a * x0 + *b * x1 + *c * x2))
-            .reduce(|p, q| p.min(q));
     }
     ws.rows()
         .zip(ws.rhs())

@@ -91,38 +91,27 @@ impl<F: Real> Scan<F> {
 /// Each of the four lanes keeps its own largest violation and where it is,
 /// so that no comparison waits for the previous row's (one running maximum
 /// made every row wait for the last), and a quad is computed in registers
-/// (the compiler vectorises it). Finiteness is checked through one sum per
-/// lane, tested at the end.
+/// (the compiler vectorises it). Finiteness is checked once at the end.
 /// The lanes' answers merge to what one pass in order finds: the largest,
 /// the first of equals.
 pub(crate) fn scan_quads<F: Real>(
-    quads: impl Iterator<Item = [F; 4]> + Clone,
+    quads: impl Iterator<Item = [F; 4]>,
     tail: impl Iterator<Item = F>,
     tolerance: F,
 ) -> Option<Scan<F>> {
     let mut best = [F::ZERO; 4];
     let mut at = [0usize; 4];
-    // Every violation finite, checked by one addition per row instead of a
-    // test per row: a sum stays finite only if every term is. (A sum of
-    // finite terms can overflow: then the terms are tested one by one.)
-    let mut sums = [F::ZERO; 4];
+    let mut finite = true;
     let mut count = 0;
-    for (k, quad) in quads.clone().enumerate() {
-        for (lane, (((v, b), a), sum)) in quad
-            .iter()
-            .zip(&mut best)
-            .zip(&mut at)
-            .zip(&mut sums)
-            .enumerate()
-        {
-            *sum += *v;
+    for (k, quad) in quads.enumerate() {
+        for (lane, ((v, b), a)) in quad.iter().zip(&mut best).zip(&mut at).enumerate() {
+            finite &= v.is_finite();
             if *v > *b {
                 (*b, *a) = (*v, 4 * k + lane);
             }
         }
         count = 4 * k + 4;
     }
-    let finite = sums.iter().all(|s| s.is_finite()) || quads.flatten().all(|v| v.is_finite());
     if !finite {
         return None;
     }
@@ -713,7 +702,8 @@ mod tests {
         use std::{vec, vec::Vec};
         let big = f64::MAX / 4.0;
         let specials = [f64::NAN, f64::INFINITY, -f64::INFINITY, big, -big, 0.0];
-        // Up to six rows a lane, so that four of them overflow a lane's sum.
+        // Up to six rows a lane (a sum of four of their violations would
+        // overflow: finiteness is a property of each).
         for n in 0..23 {
             for (special, value) in specials.iter().enumerate() {
                 for at in 0..n {
