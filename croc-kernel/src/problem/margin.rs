@@ -24,8 +24,9 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
         <[&[F]; 3]>::try_from(&ws.columns()[..]),
         <[F; 3]>::try_from(&x[..]),
     ) {
-        if let Some(m) = smallest_dynamic_slack(columns, ws.rhs(), ws.origins(), x, ws.margin) {
-            return Some(m);
+        if let Some(answer) = smallest_dynamic_slack(columns, ws.rhs(), ws.origins(), x, ws.margin)
+        {
+            return answer;
         }
     }
     ws.rows()
@@ -39,9 +40,10 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
 /// [`dynamic_margin`]'s value over three columns by four running minima,
 /// without a branch per row (a row of another kind counts as an infinite
 /// slack), so that no comparison waits for the previous row's: half the
-/// in-order pass's instructions. `None` where the in-order pass could
-/// answer otherwise: no finite slack, or a smallest slack of zero with a
-/// margin of `-0.0`. (A slack `(e + margin) - product` is `-0.0` only when
+/// in-order pass's instructions. `Some(None)` without dynamic rows; `None`
+/// where the in-order pass could answer otherwise: dynamic rows but no
+/// finite slack, or a smallest slack of zero with a margin of `-0.0`. (A
+/// slack `(e + margin) - product` is `-0.0` only when
 /// `e + margin` is, which needs both `-0.0`: otherwise every zero slack is
 /// `+0.0`, and the smallest value is the same number whatever the order of
 /// comparisons. NaN slacks are passed over by both.)
@@ -51,7 +53,7 @@ fn smallest_dynamic_slack<F: Real>(
     origins: &[super::RowOrigin],
     [x0, x1, x2]: [F; 3],
     margin: F,
-) -> Option<F> {
+) -> Option<Option<F>> {
     let infinity = F::from_f64(f64::INFINITY);
     let slack = |a: F, b: F, c: F, e: F, o: &super::RowOrigin| {
         let s = e + margin - (a * x0 + b * x1 + c * x2);
@@ -102,8 +104,12 @@ fn smallest_dynamic_slack<F: Real>(
         ))
     });
     let smallest = tail.chain(lanes).fold(infinity, smaller);
+    if smallest == infinity && !origins.iter().any(|o| o.kind == RowKind::Dynamic) {
+        // No contact rows (a flight phase alone): no margin.
+        return Some(None);
+    }
     let signed_zero = smallest == F::ZERO && margin.to_f64().is_sign_negative();
-    (smallest.is_finite() && !signed_zero).then_some(smallest)
+    (smallest.is_finite() && !signed_zero).then_some(Some(smallest))
 }
 
 /// Row `j`'s `y` part, right-hand side, and whether it is dynamic (a
@@ -387,8 +393,8 @@ mod tests {
             let slow = in_order([&a, &b, &c], &e, &kinds, x, margin);
             if let Some(v) = fast {
                 answered += 1;
-                zeros += usize::from(v == 0.0);
-                assert_eq!(slow.map(f64::to_bits), Some(v.to_bits()), "case {case}");
+                zeros += usize::from(v == Some(0.0));
+                assert_eq!(slow.map(f64::to_bits), v.map(f64::to_bits), "case {case}");
             }
         }
         // It answers every case with a finite slack and a margin other than -0.0.
