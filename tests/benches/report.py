@@ -255,10 +255,19 @@ def limits(w, times, counts):
 - **Transitions from H (issue 20):** a solve is the rows' assembly
   (forming, normalising and storing each row: the per-row figures above)
   and the QP's passes over every row; at 676 and 1,468 rows the aims leave
-  about 75 instructions per row for both, against about 140 for forming a
-  row alone. Meeting them needs not forming most rows, which the dual
-  active set (the most violated of all rows at each step) does not allow
-  without a bound on where the free point can be.
+  about 75 instructions per row for both. Measured by callgrind on the
+  walking step (2026-12-22, 159,905 in all): forming the 676 wrench rows
+  68,400 (101 per row: 45 flops, the loads of the wrench point, the
+  checks, five stores), the QP's six scans 45,200 (11 per row and pass),
+  the answer's margin 9,300 (14 per row, four lanes), the curve's pieces
+  and restrictions about 8,000, validation 3,700. Forming a run of rows
+  with one capacity check (no bounds check per row) measured 2% worse and
+  was not kept. Meeting the aims needs not forming most rows, which the
+  dual active set (the most violated of all rows at each step) does not
+  allow without a bound on where the free point can be, and which the
+  answer's margin (the smallest normalised slack of *every* contact row)
+  and the workspace's rows (public, and read by the certificates) would
+  have to do without too.
 - **Zero-step (0.7 µs):** a fixed cost per call of about 20,000
   instructions (validation, the curve and its cost, about 100 rows at
   the per-row cost above) for a single phase.
