@@ -43,10 +43,10 @@ pub(super) fn dynamic_margin<F: Real, const ROWS: usize, const N: usize>(
 /// in-order pass's instructions. `Some(None)` without dynamic rows; `None`
 /// where the in-order pass could answer otherwise: dynamic rows but no
 /// finite slack, or a smallest slack of zero with a margin of `-0.0`. (A
-/// slack `(e + margin) - product` is `-0.0` only when
-/// `e + margin` is, which needs both `-0.0`: otherwise every zero slack is
-/// `+0.0`, and the smallest value is the same number whatever the order of
-/// comparisons. NaN slacks are passed over by both.)
+/// slack `(e + margin) - product` is `-0.0` only when `e + margin` is,
+/// which needs both `-0.0`: otherwise every zero slack is `+0.0`, and the
+/// smallest value is the same number whatever the order of comparisons.
+/// NaN slacks are passed over by both.)
 fn smallest_dynamic_slack<F: Real>(
     [a, b, c]: [&[F]; 3],
     rhs: &[F],
