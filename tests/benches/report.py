@@ -260,9 +260,28 @@ def limits(w, times, counts):
   68,400 (101 per row: 45 flops, the loads of the wrench point, the
   checks, five stores), the QP's six scans 45,200 (11 per row and pass),
   the answer's margin 9,300 (14 per row, four lanes), the curve's pieces
-  and restrictions about 8,000, validation 3,700. Forming a run of rows
-  with one capacity check (no bounds check per row) measured 2% worse and
-  was not kept. Meeting the aims needs not forming most rows, which the
+  and restrictions about 8,000, validation 3,700. Tried and not kept
+  (walking step, instructions per solve against 160,540, the same answers
+  on every scenario):
+  - forming a run of rows with one capacity check (no bounds check per
+    row): 2% worse;
+  - forming a run of a phase's points field by field, so that the
+    products vectorise: 183,800. libm's square root on x86-64 is an
+    inline `sqrtsd` the vectoriser cannot see through (through the SSE2
+    intrinsic it can), and a run is one phase's points, about ten rows,
+    too few to repay a vector loop's set-up; two points side by side:
+    164,600;
+  - screening the QP's passes with each row's violation kept from the
+    last full pass (a row whose kept violation plus `|n_j| |x - x0|` and
+    rounding cannot beat the largest so far is skipped; the same choices
+    bit for bit): the passes after the first compute 14% of the rows,
+    but keeping the violations, the rows' largest norm and right-hand
+    side costs 27 instructions per row and a screened pass 7: 158,100
+    (-1.5%), the platform -2.2%, the zero-step +8%, for 4 bytes more per
+    row of workspace. With the norms taken as 1 instead of measured,
+    -7% and -9% at best.
+
+  Meeting the aims needs not forming most rows, which the
   dual active set (the most violated of all rows at each step) does not
   allow without a bound on where the free point can be, and which the
   answer's margin (the smallest normalised slack of *every* contact row)

@@ -155,8 +155,8 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
 
     /// Normalises the rows from `start` on to `|E_j| = 1`, and subtracts
     /// the margin if they are dynamic rows. Rows kept as they are (zero: a
-    /// row independent of `y`; not finite: a breakdown) stay so. Without a
-    /// branch per row, so that the compiler vectorises the loop.
+    /// row independent of `y`; not finite: a breakdown) stay so. Three
+    /// columns go through [`Self::normalise_three`].
     fn normalise(&mut self, start: usize, dynamic: bool) {
         if N == 3 {
             return self.normalise_three(start, dynamic);
@@ -182,8 +182,11 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         }
     }
 
-    /// [`Self::normalise`] for three columns, without a branch per row, so
-    /// that the compiler vectorises the loop.
+    /// [`Self::normalise`] for three columns, without a branch per row: one
+    /// square root and one division a row. (The loop stays scalar: on
+    /// x86-64 libm's square root is an inline `sqrtsd` the vectoriser
+    /// cannot see through. Through the SSE2 intrinsic it vectorises, and
+    /// the solves measured no faster.)
     fn normalise_three(&mut self, start: usize, dynamic: bool) {
         let RowStore {
             len,
