@@ -65,6 +65,23 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
 }
 
+/// The largest `|v|` over `values`, or 0 if there is none: a NaN is
+/// passed over, as a fold of [`Real::max`] passes it over, but by one
+/// comparison and select per value. `max`'s NaN rule costs several
+/// instructions more where the FPU has no `vmaxnm` (a Cortex-M4F's), and
+/// the magnitudes of every wrench point and cone row are taken this way.
+#[inline(always)]
+pub(crate) fn largest_abs<F: Real>(values: impl IntoIterator<Item = F>) -> F {
+    values.into_iter().fold(F::ZERO, |m, v| {
+        let a = v.abs();
+        if a > m {
+            a
+        } else {
+            m
+        }
+    })
+}
+
 macro_rules! impl_real {
     ($t:ty, $degeneracy:expr, $tolerance:expr, $sqrt:path) => {
         impl Real for $t {
@@ -188,6 +205,7 @@ fn sqrt_f64(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::Real;
 
     #[test]
@@ -203,5 +221,54 @@ mod tests {
         }
         assert_eq!(computed::<f64>().to_bits(), f64::TOLERANCE.to_bits());
         assert_eq!(computed::<f32>().to_bits(), f32::TOLERANCE.to_bits());
+    }
+
+    #[test]
+    fn largest_abs_is_the_fold_of_max_nan_and_signed_zeros_included() {
+        // Awkward values, in every order of up to four of them, and runs
+        // of a small generator's values: the same bits as folding `max`.
+        let awkward = [
+            0.0,
+            -0.0,
+            1.5,
+            -2.5,
+            f64::NAN,
+            -f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MIN_POSITIVE / 4.0,
+            -1e300,
+        ];
+        let by_max = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut sets: std::vec::Vec<std::vec::Vec<f64>> = std::vec::Vec::new();
+        for a in awkward {
+            sets.push(std::vec![a]);
+            for b in awkward {
+                sets.push(std::vec![a, b]);
+                for c in awkward {
+                    sets.push(std::vec![a, b, c, 0.25]);
+                }
+            }
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..1000 {
+            let run = (0..7)
+                .map(|_| {
+                    state = state
+                        .wrapping_mul(6_364_136_223_846_793_005)
+                        .wrapping_add(1);
+                    f64::from_bits(state) // any bits: NaNs, infinities, subnormals
+                })
+                .collect();
+            sets.push(run);
+        }
+        sets.push(std::vec::Vec::new());
+        for v in &sets {
+            let ours = super::largest_abs(v.iter().copied());
+            assert_eq!(ours.to_bits(), by_max(v).to_bits(), "{v:?}");
+            let ours32 = super::largest_abs(v.iter().map(|x| *x as f32));
+            let max32 = v.iter().fold(0.0f32, |m, x| m.max((*x as f32).abs()));
+            assert_eq!(ours32.to_bits(), max32.to_bits(), "{v:?}");
+        }
     }
 }

@@ -25,7 +25,7 @@ use super::incidence::{
 };
 use super::span::{confine_span, coordinates, span_of, unit_generators, Span};
 use super::ConeError;
-use crate::real::Real;
+use crate::real::{largest_abs, Real};
 use crate::solver::dense::{dot, greater, Lu};
 
 /// Scratch space for a cone computation: the stance's points and
@@ -400,7 +400,7 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
             if x.abs() <= step.tol {
                 // On the plane to within the tolerance: the ray counts as
                 // tight on it, and is off by as much.
-                *e = e.max(x.abs());
+                *e = largest_abs([*e, x]);
                 *v = F::ZERO;
                 *t |= bit;
                 if let Some(row) = self.incidence.get_mut(j) {
@@ -601,11 +601,10 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
 /// of the products themselves. What an error bound of a ray bounds, where
 /// the bound has grown past a threshold, is often still far below it.
 fn measured_error<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], rounding: F) -> F {
-    let mut worst = F::ZERO;
-    for c in members(tight).map_while(|j| coords.get(j)) {
-        worst = worst.max(dot(c, ray).abs());
-    }
-    worst + rounding
+    let products = members(tight)
+        .map_while(|j| coords.get(j))
+        .map(|c| dot(c, ray));
+    largest_abs(products) + rounding
 }
 
 /// The direction orthogonal to the generators in `tight` (rank `r - 1`),

@@ -8,7 +8,7 @@ use super::rows::{Assembler, PointScale, WrenchScale, Wrenches};
 use super::workspace::CurveScratch;
 use super::{Formulation, Problem, ProblemKind, Region, RowKind, RowOrigin, Support, MAX_PHASES};
 use crate::curve::{AffinePoint, BoundaryConditions, ControlPoints, Points, WrenchForm};
-use crate::real::Real;
+use crate::real::{largest_abs, Real};
 use crate::solver::dense::greater;
 use crate::variant::Variant;
 
@@ -127,7 +127,7 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
                 let origin = RowOrigin::at(i, RowKind::Flight, j);
                 let flight = PointScale {
                     alpha: scales.ddc.alpha,
-                    b: scales.ddc.b + p.gravity.iter().fold(F::ZERO, |m, g| m.max(g.abs())),
+                    b: scales.ddc.b + largest_abs(p.gravity),
                 };
                 asm.interval(p.gravity, p.gravity, ai, &flight, origin);
             }
@@ -158,9 +158,7 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
 
 /// A typical magnitude of `y`: the largest fixed part of a control point.
 pub(super) fn y_scale<F: Real>(points: &ControlPoints<F>) -> F {
-    points.iter().fold(F::ZERO, |m, p| {
-        m.max(p.b[0].abs()).max(p.b[1].abs()).max(p.b[2].abs())
-    })
+    largest_abs(points.iter().flat_map(|p| p.b))
 }
 
 /// Where the rows are taken: as the problem's formulation says, or on the

@@ -15,7 +15,7 @@
 use super::workspace::RowStore;
 use super::{Kinematics, Problem, RowKind, RowOrigin, WrenchCone};
 use crate::curve::{AffinePoint, AffineWrench, ControlPoints, WrenchForm, WrenchPoints};
-use crate::real::Real;
+use crate::real::{largest_abs, Real};
 use crate::solver::dense::greater;
 use crate::variant::Variant;
 
@@ -309,7 +309,7 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         for (j, (row, rhs)) in k.rows.iter().zip(k.rhs).enumerate() {
             let kb = row[0] * c.b[0] + row[1] * c.b[1] + row[2] * c.b[2];
             // As for cone rows: every entry known to within its largest.
-            let weight = F::from_f64(3.0) * row[0].abs().max(row[1].abs()).max(row[2].abs());
+            let weight = F::from_f64(3.0) * largest_abs(*row);
             self.push(
                 widen(row.map(|v| v * c.alpha)),
                 *rhs - kb,
@@ -524,9 +524,11 @@ impl<F: Real> WrenchScale<F> {
         let mut s = [F::ZERO; 6];
         for p in points.iter() {
             for (c, (row, sc)) in p.wy.iter().zip(&p.ws).enumerate() {
-                let wc = row[0].abs().max(row[1].abs()).max(row[2].abs());
                 if let (Some(ow), Some(os)) = (w.get_mut(c), s.get_mut(c)) {
-                    (*ow, *os) = ((*ow).max(wc), (*os).max(sc.abs()));
+                    (*ow, *os) = (
+                        largest_abs([*ow, row[0], row[1], row[2]]),
+                        largest_abs([*os, *sc]),
+                    );
                 }
             }
         }
@@ -543,7 +545,7 @@ impl<F: Real> WrenchScale<F> {
     /// is weighed with `|H_j|_inf`, not with its own entry: an entry that
     /// should be 0 but is 1e-17 still meets wrench components of hundreds.
     fn row(&self, mass: F, h: &[F; 6], hr: F) -> Scale<F> {
-        let weight = mass * h.iter().fold(F::ZERO, |m, v| m.max(v.abs()));
+        let weight = mass * largest_abs(*h);
         Scale {
             coef: weight * self.w,
             rhs: hr.abs() + weight * self.s,
@@ -565,9 +567,8 @@ impl<F: Real> PointScale<F> {
             b: F::ZERO,
         };
         for p in points.iter() {
-            let b = p.b[0].abs().max(p.b[1].abs()).max(p.b[2].abs());
-            out.alpha = out.alpha.max(p.alpha.abs());
-            out.b = out.b.max(b);
+            out.alpha = largest_abs([out.alpha, p.alpha]);
+            out.b = largest_abs([out.b, p.b[0], p.b[1], p.b[2]]);
         }
         out
     }
