@@ -7,7 +7,7 @@ use super::workspace::RowStore;
 use super::{Infeasibility, Present, RowOrigin, MAX_CERTIFICATE_ROWS};
 use crate::real::Real;
 use crate::solver::qp::largest_magnitude;
-use crate::solver::reach;
+use crate::solver::{reach, Combination};
 
 /// Where a certificate's [`Infeasibility::reach`] is measured from, and
 /// how: the QP's start (the cost's unconstrained optimum), a box as wide
@@ -19,8 +19,8 @@ pub(super) struct Proof<F, const N: usize> {
 }
 
 impl<F: Real, const N: usize> Proof<F, N> {
-    fn reach(&self, combo: &[F; N], gap: F) -> F {
-        reach(combo, gap, &self.centre, &self.widths, self.tolerance)
+    fn reach(&self, combination: &Combination<F, N>) -> F {
+        reach(combination, &self.centre, &self.widths, self.tolerance)
     }
 
     fn centre_padded(&self) -> [F; MAX_CERTIFICATE_ROWS - 1] {
@@ -37,7 +37,8 @@ pub(super) fn reach_widths<F: Real, const N: usize>(mass: F) -> [F; N] {
 }
 
 /// One row independent of `y` that can never hold: `E_j ~ 0`, `e_j < 0`
-/// (minus its relative violation).
+/// (minus its relative violation). (Out of line, as [`infeasibility`].)
+#[inline(never)]
 pub(super) fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>(
     ws: &RowStore<F, ROWS, N>,
     row: usize,
@@ -45,6 +46,13 @@ pub(super) fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>
 ) -> Infeasibility<F> {
     let combo = ws.row(row).unwrap_or([F::ZERO; N]);
     let gap = ws.rhs().get(row).copied().unwrap_or(-F::ONE);
+    let combination = Combination {
+        combo,
+        gap,
+        magnitudes: combo.map(F::abs),
+        gap_magnitude: gap.abs(),
+        weight: F::ONE,
+    };
     Infeasibility {
         len: 1,
         rows: [row; MAX_CERTIFICATE_ROWS],
@@ -52,14 +60,16 @@ pub(super) fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>
         origins: [ws.origins().get(row).copied().unwrap_or_default(); MAX_CERTIFICATE_ROWS],
         residual: largest_magnitude(&combo),
         gap,
-        reach: proof.reach(&combo, gap),
+        reach: proof.reach(&combination),
         centre: proof.centre_padded(),
         present: Present::Yes,
     }
 }
 
 /// The QP's Farkas combination, with the rows' origins and its residual,
-/// gap and reach recomputed on the assembled rows.
+/// gap and reach recomputed on the assembled rows. (Out of line: called
+/// only for an infeasible answer, it would only add to the solve's frame.)
+#[inline(never)]
 pub(super) fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K: usize>(
     ws: &RowStore<F, ROWS, N>,
     cert: &crate::solver::Certificate<F, K>,
@@ -89,10 +99,10 @@ pub(super) fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K:
             out.len += 1;
         }
     }
-    if let Some((combo, gap)) = cert.combination(ws) {
-        out.residual = largest_magnitude(&combo);
-        out.gap = gap;
-        out.reach = proof.reach(&combo, gap);
+    if let Some(combination) = cert.combination_bounded(ws) {
+        out.residual = largest_magnitude(&combination.combo);
+        out.gap = combination.gap;
+        out.reach = proof.reach(&combination);
     }
     out
 }

@@ -20,7 +20,7 @@
 
 use super::dense::{at, backward, cholesky, cholesky_solve, dot, forward, greater, set};
 use super::{Settings, Status};
-use crate::real::Real;
+use crate::real::{largest_abs, Real};
 
 /// The rows `n_j^T x <= b_j` a QP reads, by index. Lets callers present
 /// rows without copying them (the margin problem appends a column).
@@ -251,19 +251,37 @@ impl<F: Real, const K: usize> Certificate<F, K> {
     /// `(sum u_j n_j, sum u_j b_j)` recomputed from the rows; `None` if a
     /// weight is negative or not finite, or a row is missing.
     pub fn combination<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<([F; N], F)> {
-        let mut combo = [F::ZERO; N];
-        let mut gap = F::ZERO;
+        let c = self.combination_bounded(rows)?;
+        Some((c.combo, c.gap))
+    }
+
+    /// [`Self::combination`] with the magnitudes that bound its rounding.
+    pub fn combination_bounded<const N: usize>(
+        &self,
+        rows: &impl RowSet<F, N>,
+    ) -> Option<Combination<F, N>> {
+        let mut out = Combination {
+            combo: [F::ZERO; N],
+            gap: F::ZERO,
+            magnitudes: [F::ZERO; N],
+            gap_magnitude: F::ZERO,
+            weight: F::ZERO,
+        };
         for (j, u) in self.terms() {
             if !(greater(u, F::ZERO) || u == F::ZERO) {
                 return None;
             }
             let (row, b) = rows.row(j)?;
-            for (c, n) in combo.iter_mut().zip(row) {
+            let terms = out.combo.iter_mut().zip(out.magnitudes.iter_mut()).zip(row);
+            for ((c, m), n) in terms {
                 *c += u * n;
+                *m += (u * n).abs();
             }
-            gap += u * b;
+            out.gap += u * b;
+            out.gap_magnitude += (u * b).abs();
+            out.weight += u;
         }
-        Some((combo, gap))
+        Some(out)
     }
 
     /// `(|sum u_j n_j|_inf, sum u_j b_j)` recomputed from the rows: a valid
@@ -282,43 +300,75 @@ impl<F: Real, const K: usize> Certificate<F, K> {
 
 /// `|v|_inf`.
 pub(crate) fn largest_magnitude<F: Real, const N: usize>(v: &[F; N]) -> F {
-    v.iter().fold(F::ZERO, |m, c| m.max(c.abs()))
+    largest_abs(*v)
 }
 
-/// The reach of a Farkas combination `c = sum u_j n_j`, `g = sum u_j b_j`
-/// (`u >= 0`, summing to 1) around `centre`, in a box whose half-widths are
-/// `R widths`: the largest `R` such that no point of the box satisfies the
-/// rows to `tolerance` (infinite when `c` is exactly zero, 0 when `centre`
-/// itself is not excluded).
+/// A Farkas combination as computed in `F`, `c = sum u_j n_j` and `g =
+/// sum u_j b_j`, with what bounds its rounding: the sums of the terms'
+/// magnitudes, and the sum of the weights.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Combination<F, const N: usize> {
+    /// `c`.
+    pub combo: [F; N],
+    /// `g`.
+    pub gap: F,
+    /// `sum_j |u_j n_jk|`, entry by entry.
+    pub magnitudes: [F; N],
+    /// `sum_j |u_j b_j|`.
+    pub gap_magnitude: F,
+    /// `sum_j u_j` (1 up to rounding).
+    pub weight: F,
+}
+
+/// The reach of a Farkas combination around `centre`, in a box whose
+/// half-widths are `R widths`: the largest `R` such that no point of the
+/// box satisfies the rows to `tolerance` (0 when `centre` itself is not
+/// excluded), for the exact combination of the rows, not only the one
+/// computed.
 ///
-/// Every `x` satisfying the rows to `tolerance` has `c^T x <= g +
-/// tolerance`, while every `x` in the box has `c^T x >= c^T centre - R
-/// sum_k |c_k| widths_k`. So no point of the box satisfies the rows when
-/// `g - c^T centre + tolerance + R sum_k |c_k| widths_k < 0`. Rows that
-/// are inconsistent exactly combine to `c` at rounding level and reach
-/// billions of times a problem's size; two nearly antiparallel rows,
-/// which meet only far away, reach as far as that.
+/// Every `x` satisfying the rows to `tolerance` has `c*^T x <= g* +
+/// tolerance sum_j u_j` (`c*`, `g*`: the exact sums), while every `x` in
+/// the box has `c*^T x >= c*^T centre - R sum_k |c*_k| widths_k`. So no
+/// point of the box satisfies the rows when `g* - c*^T centre + tolerance
+/// sum_j u_j + R sum_k |c*_k| widths_k < 0`. The computed sums are within
+/// `gamma` times their terms' magnitudes of the exact ones, `gamma` = 16
+/// eps (a sum of at most seven products is within 4 eps; the rest is room
+/// for the arithmetic of this bound and for a wider re-evaluation): each
+/// exact quantity is taken at its worst within that. In f32, where a
+/// combination of unit rows is known only to about 1e-6, a gap that clears
+/// the tolerance by 1e-5 reaches a few metres, not the hundreds a
+/// cancellation to zero in f32 would claim. Rows that are inconsistent by
+/// far reach billions of times a problem's size; two nearly antiparallel
+/// rows, which meet only far away, reach as far as that.
 pub fn reach<F: Real, const N: usize>(
-    combo: &[F; N],
-    gap: F,
+    c: &Combination<F, N>,
     centre: &[F; N],
     widths: &[F; N],
     tolerance: F,
 ) -> F {
-    let slack = gap - dot(combo, centre) + tolerance;
+    let gamma = F::from_f64(16.0) * F::EPSILON;
+    let entries = c
+        .combo
+        .iter()
+        .zip(&c.magnitudes)
+        .zip(centre.iter().zip(widths));
+    let (mut at_centre, mut rounding, mut size) = (F::ZERO, gamma * c.gap_magnitude, F::ZERO);
+    for ((ck, mk), (xk, wk)) in entries {
+        at_centre += *ck * *xk;
+        rounding += gamma * (ck.abs() + *mk) * xk.abs();
+        size += (ck.abs() + gamma * *mk) * *wk;
+    }
+    let weight = c.weight * (F::ONE + gamma);
+    let slack = c.gap - at_centre + tolerance * weight + rounding;
     let excludes_centre = slack < F::ZERO;
     if !excludes_centre {
         // (Also a NaN.)
         return F::ZERO;
     }
-    let size = combo
-        .iter()
-        .zip(widths)
-        .fold(F::ZERO, |s, (c, w)| s + c.abs() * *w);
     if size == F::ZERO {
         F::from_f64(f64::INFINITY)
     } else {
-        -slack / size
+        -slack / size * (F::ONE - gamma)
     }
 }
 
