@@ -25,7 +25,8 @@ fi
 base=$(git rev-parse --short "$base")
 # What is measured: this tree as it is now.
 tree=$(git rev-parse --short HEAD)
-if [ -n "$(git status --porcelain --untracked-files=no)" ]; then tree="$tree with uncommitted changes"; fi
+# (The file this writes does not count: a run after another changes only it.)
+if [ -n "$(git status --porcelain --untracked-files=no -- . ':!tests/results/BENCHMARKS.md')" ]; then tree="$tree with uncommitted changes"; fi
 out=target/compare
 dir=target/baseline
 

@@ -19,7 +19,8 @@ python=${PYTHON:-python3}
 
 # What is measured: this tree as it is now.
 tree=$(git rev-parse --short HEAD)
-if [ -n "$(git status --porcelain --untracked-files=no)" ]; then tree="$tree with uncommitted changes"; fi
+# (The file this writes does not count: a run after another changes only it.)
+if [ -n "$(git status --porcelain --untracked-files=no -- . ':!tests/results/REFERENCE.md')" ]; then tree="$tree with uncommitted changes"; fi
 
 [ -x "$venv/bin/python" ] || "$python" -m venv "$venv"
 "$venv/bin/pip" install --quiet --disable-pip-version-check hpp-bezier-com-traj==9.0.2 numpy
