@@ -451,8 +451,8 @@ typedef struct {
   float certificate_gap;
   // What the certificate proves: no free point within this many metres
   // of the cost's unconstrained optimum satisfies its rows (at least
-  // `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for
-  // rows inconsistent exactly).
+  // `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for a
+  // row without coefficients that cannot hold, as `0 y <= -1`).
   float certificate_reach;
   // Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
   uint32_t rounds;
@@ -617,8 +617,8 @@ typedef struct {
   double certificate_gap;
   // What the certificate proves: no free point within this many metres
   // of the cost's unconstrained optimum satisfies its rows (at least
-  // `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for
-  // rows inconsistent exactly).
+  // `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for a
+  // row without coefficients that cannot hold, as `0 y <= -1`).
   double certificate_reach;
   // Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
   uint32_t rounds;

@@ -76,8 +76,8 @@ pub struct CrocSolution<F> {
     pub certificate_gap: F,
     /// What the certificate proves: no free point within this many metres
     /// of the cost's unconstrained optimum satisfies its rows (at least
-    /// `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for
-    /// rows inconsistent exactly).
+    /// `CROC_CERTIFICATE_REACH` for an infeasible answer; infinite for a
+    /// row without coefficients that cannot hold, as `0 y <= -1`).
     pub certificate_reach: F,
     /// Rounds of `CROC_FORMULATION_ADAPTIVE` (0 for the others).
     pub rounds: u32,

@@ -121,7 +121,9 @@ pub struct Infeasibility<F> {
     /// What the certificate proves, in metres: no free point within this
     /// distance of the cost's unconstrained optimum satisfies its rows to
     /// the tolerance (see [`CERTIFICATE_REACH`], [`crate::solver::reach`];
-    /// infinite for rows inconsistent exactly, as `0 y <= -1`). An answer
+    /// infinite for a row without coefficients that cannot hold, as `0 y
+    /// <= -1`; rows that only cancel, however exactly, reach a finite
+    /// distance, since their sum is known only to rounding). An answer
     /// is infeasible only when this is at least [`CERTIFICATE_REACH`].
     pub reach: F,
     /// The centre [`Self::reach`] is measured from: the cost's
