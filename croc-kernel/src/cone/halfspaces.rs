@@ -3,7 +3,7 @@
 //! order.
 
 use super::ConeError;
-use crate::real::Real;
+use crate::real::{largest_abs, Real};
 use crate::solver::dense::{dot, greater};
 
 /// Rows `H w <= 0` of a cone, unit norm, in lexicographic order.
@@ -85,7 +85,7 @@ pub(crate) fn unit<F: Real>(v: [F; 6]) -> Option<[F; 6]> {
     if greater(n, F::EPSILON) && n.is_finite() {
         return Some(v.map(|x| x / n));
     }
-    let largest = v.iter().fold(F::ZERO, |m, x| m.max(x.abs()));
+    let largest = largest_abs(v);
     if !greater(largest, F::ZERO) {
         return None;
     }

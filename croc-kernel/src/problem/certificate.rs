@@ -5,8 +5,7 @@
 
 use super::workspace::RowStore;
 use super::{Infeasibility, Present, RowOrigin, MAX_CERTIFICATE_ROWS};
-use crate::real::Real;
-use crate::solver::qp::largest_magnitude;
+use crate::real::{largest_abs, Real};
 use crate::solver::{reach, Combination};
 
 /// Where a certificate's [`Infeasibility::reach`] is measured from, and
@@ -46,19 +45,13 @@ pub(super) fn single_row_certificate<F: Real, const ROWS: usize, const N: usize>
 ) -> Infeasibility<F> {
     let combo = ws.row(row).unwrap_or([F::ZERO; N]);
     let gap = ws.rhs().get(row).copied().unwrap_or(-F::ONE);
-    let combination = Combination {
-        combo,
-        gap,
-        magnitudes: combo.map(F::abs),
-        gap_magnitude: gap.abs(),
-        weight: F::ONE,
-    };
+    let combination = Combination::of_row(combo, gap);
     Infeasibility {
         len: 1,
         rows: [row; MAX_CERTIFICATE_ROWS],
         weights: core::array::from_fn(|k| if k == 0 { F::ONE } else { F::ZERO }),
         origins: [ws.origins().get(row).copied().unwrap_or_default(); MAX_CERTIFICATE_ROWS],
-        residual: largest_magnitude(&combo),
+        residual: largest_abs(combo),
         gap,
         reach: proof.reach(&combination),
         centre: proof.centre_padded(),
@@ -100,7 +93,7 @@ pub(super) fn infeasibility<F: Real, const ROWS: usize, const N: usize, const K:
         }
     }
     if let Some(combination) = cert.combination_bounded(ws) {
-        out.residual = largest_magnitude(&combination.combo);
+        out.residual = largest_abs(combination.combo);
         out.gap = combination.gap;
         out.reach = proof.reach(&combination);
     }

@@ -288,7 +288,7 @@ impl<F: Real, const K: usize> Certificate<F, K> {
     /// certificate has the first near zero and the second clearly negative.
     pub fn evaluate<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<(F, F)> {
         let (combo, gap) = self.combination(rows)?;
-        Some((largest_magnitude(&combo), gap))
+        Some((largest_abs(combo), gap))
     }
 
     /// Whether it proves infeasibility: residual `<= tolerance` and
@@ -296,11 +296,6 @@ impl<F: Real, const K: usize> Certificate<F, K> {
     pub fn verify<const N: usize>(&self, rows: &impl RowSet<F, N>, tolerance: F) -> bool {
         matches!(self.evaluate(rows), Some((r, g)) if r <= tolerance && g < -tolerance)
     }
-}
-
-/// `|v|_inf`.
-pub(crate) fn largest_magnitude<F: Real, const N: usize>(v: &[F; N]) -> F {
-    largest_abs(*v)
 }
 
 /// A Farkas combination as computed in `F`, `c = sum u_j n_j` and `g =
@@ -318,6 +313,19 @@ pub struct Combination<F, const N: usize> {
     pub gap_magnitude: F,
     /// `sum_j u_j` (1 up to rounding).
     pub weight: F,
+}
+
+impl<F: Real, const N: usize> Combination<F, N> {
+    /// One row with weight 1: the sums are the row itself, exact.
+    pub fn of_row(row: [F; N], rhs: F) -> Self {
+        Combination {
+            combo: row,
+            gap: rhs,
+            magnitudes: row.map(F::abs),
+            gap_magnitude: rhs.abs(),
+            weight: F::ONE,
+        }
+    }
 }
 
 /// The reach of a Farkas combination around `centre`, in a box whose
@@ -492,10 +500,7 @@ fn run<F: Real, const N: usize, const K: usize>(
     if K != N + 1 {
         return None;
     }
-    let scale = hessian
-        .iter()
-        .flatten()
-        .fold(F::ZERO, |m, h| m.max(h.abs()));
+    let scale = largest_abs(hessian.iter().flatten().copied());
     if !greater(scale, F::ZERO) || !scale.is_finite() {
         return None;
     }
@@ -687,7 +692,7 @@ fn cancels<F: Real, const N: usize>(
         }
         total += (-*ri).max(F::ZERO);
     }
-    !greater(largest_magnitude(&combo), tolerance * total)
+    !greater(largest_abs(combo), tolerance * total)
 }
 
 /// Weights `(-r, 1)` on the active rows and `p`, normalised to sum 1.
