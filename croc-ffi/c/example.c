@@ -1,12 +1,15 @@
 /* Calling CROC from C: a walking step (double support, single support on
  * the left foot, double support with the right foot 0.3 m ahead) as a
  * transition, and 0-step captures at 0.1 and 3 m/s, in f64 and in f32,
- * with the solvers in memory this program provides.
+ * with the solvers in memory this program provides: the f32 one static,
+ * sized by the build's constants, as a firmware declares it.
  *
  *     cargo build --release --manifest-path croc-ffi/staticlib/Cargo.toml \
  *         --target-dir target/staticlib
- *     cc -I croc-ffi/include croc-ffi/c/example.c \
+ *     cc -I croc-ffi/include -I target/staticlib/release croc-ffi/c/example.c \
  *         target/staticlib/release/libcroc.a -lm -o example && ./example
+ *
+ * (croc.h includes croc_config.h, which the build writes beside libcroc.a.)
  *
  * Prints one line per answer, `name precision status y0 y1 y2`, which
  * croc-ffi/tests/c_example.rs compares with the Rust kernel's answers. */
@@ -16,8 +19,12 @@
 
 #include "croc.h"
 
-/* Memory for a solver, as firmware would reserve it (a static buffer
- * there; the heap here, to keep the example short). */
+/* Memory for the f32 solver, as firmware reserves it: static, its size
+ * and alignment the build's (croc_config.h). */
+static _Alignas(CROC_SOLVER_ALIGN) unsigned char memory_f32[CROC_SOLVER_BYTES_F32];
+
+/* Memory for the f64 solver from the heap, as a program that learns the
+ * size at run time reserves it. */
 static void *reserve(size_t bytes) {
     size_t align = croc_solver_align();
     return aligned_alloc(align, (bytes + align - 1) / align * align);
@@ -143,9 +150,7 @@ static int run_f64(void) {
 /* ---- f32: the 0-step capture, on rows computed once ----------------- */
 
 static int run_f32(void) {
-    size_t bytes = croc_solver_bytes_f32();
-    void *memory = reserve(bytes);
-    CrocSolverF32 *solver = croc_solver_init_f32(memory, bytes);
+    CrocSolverF32 *solver = croc_solver_init_f32(memory_f32, sizeof memory_f32);
     if (!solver) return 1;
 
     CrocContact_f32 feet[2] = {{0}};
@@ -187,7 +192,6 @@ static int run_f32(void) {
         printf("%s f32 %s %.9g %.9g %.9g\n", names[k], croc_status_name(s.status), s.y[0], s.y[1],
                s.y[2]);
     }
-    free(memory);
     return 0;
 }
 

@@ -142,8 +142,10 @@ static void capture(int fast, int f64) {
     }
 }
 /* The C ABI: solvers in static memory, a 0-step capture from contacts. */
-static unsigned char solver_memory32[1 << 18] __attribute__((aligned(64)));
-static unsigned char solver_memory64[1 << 19] __attribute__((aligned(64)));
+static unsigned char solver_memory32[CROC_SOLVER_BYTES_F32]
+    __attribute__((aligned(CROC_SOLVER_ALIGN)));
+static unsigned char solver_memory64[CROC_SOLVER_BYTES_F64]
+    __attribute__((aligned(CROC_SOLVER_ALIGN)));
 static CrocSolverF32 *solver32;
 static CrocSolverF64 *solver64;
 static void init_f32(void) {

@@ -1,3 +1,28 @@
+/* croc.h: the C ABI of the CROC kernel (croc-ffi). It includes
+ * croc_config.h, which the library's build writes beside libcroc.a: the
+ * build's capacities (CROC_MAX_ROWS, CROC_MAX_PHASES, CROC_MAX_CONE_ROWS,
+ * CROC_MAX_RAYS), the solver memory they take (CROC_SOLVER_BYTES_F32,
+ * CROC_SOLVER_BYTES_F64, CROC_SOLVER_ALIGN) and the version (CROC_VERSION).
+ *
+ * Reentrancy: the library has no global or static state. Every call
+ * works only in the memory it is given: a solver's (croc_solver_init_*),
+ * the caller's problem, durations and outputs, and at most a few KiB of
+ * the caller's stack (croc-ffi/README.md gives each entry point's peak).
+ * Calls on different solvers may run at once, from threads, tasks or an
+ * interrupt handler, each with a solver of its own; one solver serves one
+ * call at a time (a call interrupted by another on the same solver
+ * leaves both answers undefined). The name, version and count functions
+ * (croc_*_name, croc_version, croc_variant_*, croc_solver_bytes_*,
+ * croc_solver_align, croc_default_max_iterations) read only constants and
+ * may be called from anywhere.
+ *
+ * Variants: a library holds the curve variants its build names
+ * (CROC_VARIANTS; all 34 by default). A transition takes any variant; a
+ * zero- or one-step capture needs one with end_vel and without end_pos
+ * (c0_dc0_dc1_ddc1, say), so a firmware that walks (c0_dc0_dc1_c1) and
+ * captures builds both: a capture on a walking-only library is
+ * CROC_ERROR_VARIANT_MISMATCH, "end_pos". */
+
 #ifndef CROC_H
 #define CROC_H
 
@@ -7,36 +32,22 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
-
-// Rows a solver's workspace holds (the constraint rows of one problem).
-#define CROC_MAX_ROWS 2048
-
-// Rows it holds for a variant with angular momentum (six unknowns, so
-// longer rows in the same memory).
-#define CROC_MAX_ANGULAR_ROWS 1024
-
-// Rays a cone computation holds at once: the current ones and, during an
-// insertion, the new ones. (768: the double description now holds an
-// insertion's new rays before the old ones leave, 1.2 times as many at
-// its peak on average and at most 1.5 times on 400 random stances, and a
-// ray takes 92 bytes in f64 where it took 156, so the stances 512 rays
-// held before still fit, in less memory.)
-#define CROC_MAX_RAYS 768
-
-// Rows of the wrench cone of one phase given by contacts.
-#define CROC_MAX_CONE_ROWS 192
+#include "croc_config.h"
 
 // Contacts of one phase.
 #define CROC_MAX_CONTACTS 8
-
-// Phases of a problem.
-#define CROC_MAX_PHASES 8
 
 // Control points of a returned curve (its degree plus one, at most).
 #define CROC_MAX_CURVE_POINTS 7
 
 // Duration candidates of one `croc_solve_best_*` / `croc_solve_first_feasible_*`.
 #define CROC_MAX_CANDIDATES 32
+
+// The largest iteration budget per QP a problem may ask for
+// (`CrocProblem*.max_iterations`, from 1; 0 asks for the default,
+// `croc_default_max_iterations()`). It bounds a call's work: see
+// croc-ffi/README.md, "A call's worst case".
+#define CROC_MAX_ITERATIONS 10000
 
 // Rows of an infeasibility certificate: one more than the unknowns.
 #define CROC_MAX_CERTIFICATE_ROWS 7
@@ -208,23 +219,30 @@ typedef CrocContact_f32 CrocContactF32;
 
 // Which input an error is about.
 //
-// `what` names it by its path in the C problem, NUL-terminated:
+// `what` names it by its path in the C problem, NUL-terminated, as one of
+// the names below (`croc-ffi/tests/names.rs` checks that every name the
+// library can write is listed here, and nothing else):
 // - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
 //   `.normal`, `.position`, `.rotation`, `.length` or `.width`;
 //   nothing more for a non-finite number (`index` is `p * 256 + c`);
 // - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 //   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
 //   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
-//   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`
-//   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
-//   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
+//   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
+//   `"region"` (`index`: the axis where `region_min` is above
+//   `region_max`), `"max_iterations"` (past `CROC_MAX_ITERATIONS`),
+//   `"start.c"`, `"start.dc"`, `"start.ddc"`, `"start.dddc"`, `"start.l"`,
+//   `"goal.c"`, `"goal.dc"`, `"goal.ddc"`, `"goal.dddc"`, `"goal.l"`,
 //   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
-// - per phase (`index`: the phase): `"support"`, `"contacts"`,
-//   `"contact.kind"`, `"cone_rows"`, `"kinematic_rows"`, `"cone_rhs"`,
-//   `"kinematic_rhs"` (a number out of range; `"cone rows"` and
-//   `"kinematic rows"` for a null pointer), `"cone"` (the cone
-//   computation failed or ran out of space), `"phases"` (`index`: the
-//   count given or found);
+// - per phase (`index`: the phase): `"support"`, `"contacts"` (a count
+//   of 0 or past `CROC_MAX_CONTACTS`, or a null pointer),
+//   `"contact.kind"`, `"cone_count"` (0 rows: a phase of cone rows with
+//   none would constrain nothing), `"cone_rows"`, `"cone_rhs"`,
+//   `"kinematic_rows"`, `"kinematic_rhs"` (a null pointer, or a number
+//   out of range), `"cone"` (the cone computation broke down);
+// - `"phases"` (`CROC_ERROR_BAD_COUNT`: none, or a null pointer;
+//   `CROC_ERROR_CAPACITY`: more than `CROC_MAX_PHASES`, `index` the
+//   count given);
 // - `"candidates"` (`index`: the count given, past
 //   `CROC_MAX_CANDIDATES`);
 // - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
@@ -238,14 +256,17 @@ typedef CrocContact_f32 CrocContactF32;
 // - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 //   constraint name such as `"end_vel"`, or `"end_target"`,
 //   `"end_velocity"`, `"robust_margin"`, `"max_angular_momentum"`,
-//   `"max_angular_rate"` (a bound without angular momentum), or `"angular_momentum"` (`index`: the variant)
-//   when a variant with angular momentum meets a solver laid out by
-//   `croc_solver_init_*`, or one without it a solver laid out by
-//   `croc_solver_init_angular_*`;
-// - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
-//   problem needs, against `CROC_MAX_ROWS`, or `CROC_MAX_ANGULAR_ROWS`
-//   for a variant with angular momentum);
-// - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
+//   `"max_angular_rate"` (a bound without angular momentum), or
+//   `"angular_momentum"` (`index`: the variant) when a variant with
+//   angular momentum meets a solver laid out by `croc_solver_init_*`, or
+//   one without it a solver laid out by `croc_solver_init_angular_*`;
+// - the build's capacities (`CROC_ERROR_CAPACITY`): `"rows"` (`index`:
+//   the rows the problem needs, past `CROC_MAX_ROWS`, or
+//   `CROC_MAX_ANGULAR_ROWS` for a variant with angular momentum),
+//   `"cone_rows"` (`index`: the rows of a phase's cone, past
+//   `CROC_MAX_CONE_ROWS`), `"rays"` (`index`: `CROC_MAX_RAYS`, which
+//   the double description ran past), `"phases"`;
+// - `"solver"`, `"problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
 typedef struct {
   // The code also returned.
   CrocError code;
@@ -377,7 +398,8 @@ typedef struct {
   float region_min[3];
   // Upper corner.
   float region_max[3];
-  // Iteration budget per QP (`croc_default_max_iterations()`: 200).
+  // Iteration budget per QP, 1 to `CROC_MAX_ITERATIONS`; 0 for the
+  // default (`croc_default_max_iterations()`: 200).
   uint32_t max_iterations;
   // Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
   float tolerance;
@@ -557,7 +579,8 @@ typedef struct {
   double region_min[3];
   // Upper corner.
   double region_max[3];
-  // Iteration budget per QP (`croc_default_max_iterations()`: 200).
+  // Iteration budget per QP, 1 to `CROC_MAX_ITERATIONS`; 0 for the
+  // default (`croc_default_max_iterations()`: 200).
   uint32_t max_iterations;
   // Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
   double tolerance;
@@ -629,8 +652,21 @@ typedef struct {
 // f64 answer.
 typedef CrocSolution_f64 CrocSolutionF64;
 
-// Every code, in order.
-#define CrocError_ALL { CrocError_Ok, CrocError_NullPointer, CrocError_Memory, CrocError_BadChoice, CrocError_NonFinite, CrocError_OutOfRange, CrocError_BadCount, CrocError_VariantMismatch, CrocError_Capacity, CrocError_BadContact, CrocError_Cone, }
+// f32 phase.
+typedef CrocPhase_f32 CrocPhaseF32;
+
+// f64 phase.
+typedef CrocPhase_f64 CrocPhaseF64;
+
+// f32 state.
+typedef CrocState_f32 CrocStateF32;
+
+// f64 state.
+typedef CrocState_f64 CrocStateF64;
+
+#ifdef __cplusplus
+extern "C" {
+#endif // __cplusplus
 
 // The contact wrench cone of `contact_count` contacts (at most
 // `CROC_MAX_CONTACTS`), as a solve computes it for a phase given by
@@ -668,7 +704,7 @@ CrocError croc_cone_f64(CrocSolverF64 *solver,
 // The name of a `CrocError` code (`"ok"`, `"null_pointer"`, ...: the
 // constant's name, lower case, without `CROC_ERROR_`), NUL-terminated and
 // static; `"unknown"` for any other number. With
-// `CrocErrorInfo::field`, what a log line says about a failed call.
+// `CrocErrorInfo::what`, what a log line says about a failed call.
 const char *croc_error_name(uint32_t code);
 
 // How many curve variants there are (ids `0..count`).
@@ -775,13 +811,15 @@ CrocError croc_solve_first_feasible_f64(CrocSolverF64 *solver,
                                         int32_t *winner,
                                         CrocErrorInfo *error);
 
-// Bytes of memory an f32 solver needs.
+// Bytes of memory an f32 solver needs: `CROC_SOLVER_BYTES_F32` of
+// `croc_config.h`, fixed by the build's capacities.
 size_t croc_solver_bytes_f32(void);
 
-// Bytes of memory an f64 solver needs.
+// Bytes of memory an f64 solver needs: `CROC_SOLVER_BYTES_F64`.
 size_t croc_solver_bytes_f64(void);
 
-// The alignment a solver's memory needs (both float types).
+// The alignment a solver's memory needs (both float types):
+// `CROC_SOLVER_ALIGN`.
 size_t croc_solver_align(void);
 
 // Lays an f32 solver out in `memory` (`croc_solver_bytes_f32()` bytes,
@@ -822,5 +860,9 @@ CrocSolverF64 *croc_solver_init_angular_f64(uint8_t *memory, size_t bytes);
 // the `croc` command and its JSON), NUL-terminated and static; `"unknown"`
 // for any other number.
 const char *croc_status_name(uint32_t status);
+
+#ifdef __cplusplus
+}  // extern "C"
+#endif  // __cplusplus
 
 #endif  /* CROC_H */

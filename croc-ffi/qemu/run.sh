@@ -47,6 +47,23 @@ thumb_cargo() {
     CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C linker-flavor=ld ${THUMB_RUSTFLAGS:-}" \
         /usr/bin/cargo build --release -q -Z build-std=core --target "$target" "$@"
 }
+# The same toolchain as a plain stable compiler sees it: no RUSTC_BOOTSTRAP,
+# no -Z flag, the target's `core` from a sysroot (as `rustup target add`
+# installs it; built here once by thumb_cargo, since rustup cannot download
+# it). A stable rustc shows no FPU target feature (`rustc --print cfg`), so
+# this route proves the kernel takes the FPU's square root without them.
+stable_cargo() {
+    env -u RUSTC_BOOTSTRAP \
+    CARGO_HOME="${XDG_CACHE_HOME:-$HOME/.cache}/croc-thumbv7em-cargo" \
+    RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C linker-flavor=ld --sysroot $PWD/$out/sysroot" \
+        /usr/bin/cargo build --release -q --target "$target" "$@"
+}
+# vsqrt_count IMAGE PRECISION: the FPU's square roots in the image.
+vsqrt_count() {
+    arm-none-eabi-objdump -d "$1" | grep -cE "vsqrt\.$2\b" || true
+}
 # qemu IMAGE [MACHINE CPU]
 qemu() {
     timeout 600 qemu-system-arm -M "${2:-mps2-an386}" -cpu "${3:-cortex-m4}" -icount shift=0 \
@@ -64,6 +81,9 @@ thumb="$out/thumb"
 thumb_cargo --manifest-path croc-ffi/qemu/Cargo.toml --target-dir "$thumb"
 image="$thumb/$target/release/croc-qemu"
 qemu "$image" > "$out/target.txt" || { cat "$out/target.txt"; echo "the image failed in QEMU" >&2; exit 1; }
+if [ "$(vsqrt_count "$image" f32)" -eq 0 ]; then
+    echo "the image takes no square root on the FPU (no vsqrt.f32): libm's software one is linked" >&2; exit 1
+fi
 
 # The answers: cones (a digest of every bit of their rows) and solves.
 grep -E '^(cone|answer) ' "$out/host.txt" > "$out/host.answers"
@@ -72,6 +92,41 @@ if ! diff -u "$out/host.answers" "$out/target.answers"; then
     echo "the target's answers differ from the host's" >&2; exit 1
 fi
 echo "target and host agree bit for bit on $(wc -l < "$out/host.answers") cones and answers"
+
+echo "stable route: the same image from a plain stable compiler and a sysroot"
+# The sysroot: the core and compiler_builtins thumb_cargo builds from source,
+# where `rustup target add` would put them.
+sysroot_lib="$out/sysroot/lib/rustlib/$target/lib"
+if [ ! -f "$sysroot_lib/.built" ]; then
+    # (and nothing built against an older one: cargo does not see a sysroot change)
+    rm -rf "$out/sysroot" "$out/sysroot-build" "$out/thumb-stable"
+    # With bitcode, as rustup's are: the image is linked with fat LTO.
+    THUMB_RUSTFLAGS="-C embed-bitcode=yes" thumb_cargo --manifest-path croc-kernel/Cargo.toml \
+        --target-dir "$out/sysroot-build"
+    mkdir -p "$sysroot_lib"
+    for crate in core compiler_builtins rustc_std_workspace_core; do
+        cp "$out/sysroot-build/$target/release/deps/lib$crate"-*.rlib "$sysroot_lib/" 2> /dev/null || true
+    done
+    ls "$sysroot_lib"/libcore-*.rlib > /dev/null || { echo "no core was built for the sysroot" >&2; exit 1; }
+    touch "$sysroot_lib/.built"
+fi
+shown=$(env -u RUSTC_BOOTSTRAP /usr/bin/rustc --print cfg --target "$target" | grep -c '^target_feature' || true)
+if [ "$shown" -ne 0 ]; then
+    echo "the stable route shows $shown target features: it does not test what a stable compiler sees" >&2; exit 1
+fi
+stable_cargo --manifest-path croc-ffi/qemu/Cargo.toml --target-dir "$out/thumb-stable"
+stable_image="$out/thumb-stable/$target/release/croc-qemu"
+stable_roots=$(vsqrt_count "$stable_image" f32)
+if [ "$stable_roots" -eq 0 ]; then
+    echo "the stable build takes no square root on the FPU (no vsqrt.f32): libm's software one is linked" >&2; exit 1
+fi
+qemu "$stable_image" > "$out/target-stable.txt" || { cat "$out/target-stable.txt"; echo "the stable image failed in QEMU" >&2; exit 1; }
+grep -E '^(cone|answer) ' "$out/target-stable.txt" > "$out/target-stable.answers"
+if ! diff -u "$out/host.answers" "$out/target-stable.answers"; then
+    echo "the stable build's answers differ from the host's" >&2; exit 1
+fi
+echo "the stable build: $stable_roots vsqrt.f32 in the image (the Debian route's: $(vsqrt_count "$image" f32)), the same answers"
+sed -n 's/^figure /figure stable\//p' "$out/target-stable.txt" > "$out/figures-stable.txt"
 # The C ABI answers as the Rust API does, bit for bit.
 awk '
     $3 == "end_to_end" { rust[$2] = $5 " " $6 " " $7 " " $8 }
@@ -92,6 +147,10 @@ image_m7="$out/thumb-m7/$target/release/croc-qemu"
 # Double precision on the FPU: no soft-float routine is linked.
 if arm-none-eabi-nm "$image_m7" | grep -E '__aeabi_(d[a-z]+|f2d|d2f)\b'; then
     echo "the f64 image calls soft-float double-precision routines" >&2; exit 1
+fi
+# The square root on the FPU too (vsqrt.f64, where build.rs sees the M7).
+if [ "$(vsqrt_count "$image_m7" f64)" -eq 0 ]; then
+    echo "the f64 image takes no square root on the FPU (no vsqrt.f64)" >&2; exit 1
 fi
 qemu "$image_m7" mps2-an500 cortex-m7 > "$out/target-m7.txt" || { cat "$out/target-m7.txt"; echo "the f64 image failed in QEMU" >&2; exit 1; }
 grep -E '^(cone|answer) ' "$out/host-f64.txt" > "$out/host-f64.answers"
@@ -149,14 +208,26 @@ linked_sizes() {
 }
 f32_calls="croc_solve_f32 croc_solver_init_f32 croc_solver_bytes_f32 croc_solver_align croc_variant_by_name croc_status_name"
 lib="$thumb/$target/release/libcroc.a"
+# solver_bytes LABEL: the solver memory croc_config.h (beside the library
+# just built) gives, for each float type the build has.
+solver_bytes() {
+    awk -v label="$1" '$1 == "#define" && $2 ~ /^CROC_SOLVER_BYTES_F(32|64)$/ {
+        printf "figure size/solver/%s/%s bytes=%d\n", label, tolower(substr($2, 19)), $3 }' \
+        "$thumb/$target/release/croc_config.h" >> "$sizes"
+}
+# The one-variant builds have the walking step's capacities: 512 rows,
+# 3 phases, cones of 64 rows, 96 rays.
 for features in f32 f32,contacts; do
-    CROC_VARIANTS=c0_dc0_dc1_c1 thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml \
+    CROC_VARIANTS=c0_dc0_dc1_c1 CROC_MAX_ROWS=512 CROC_MAX_PHASES=3 CROC_MAX_CONE_ROWS=64 CROC_MAX_RAYS=96 \
+        thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml \
         --no-default-features --features "$features" --target-dir "$thumb"
-    label="libcroc/one_variant_f32_$([ "$features" = f32 ] && echo rows || echo contacts)"
+    label="one_variant_f32_$([ "$features" = f32 ] && echo rows || echo contacts)"
     # shellcheck disable=SC2086
-    linked_sizes "$lib" "$label" $f32_calls
+    linked_sizes "$lib" "libcroc/$label" $f32_calls
+    solver_bytes "$label"
 done
 thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml --target-dir "$thumb"
+solver_bytes everything
 # Everything: every entry point of the default build (34 variants, f32
 # and f64, contacts, angular momentum).
 # shellcheck disable=SC2046
@@ -166,7 +237,7 @@ cat "$sizes"
 
 # Budgets: every line of croc-ffi/qemu/budgets names a figure that must have
 # been measured, and its limits.
-grep -hE '^figure ' "$out/target.txt" "$out/figures-m7.txt" "$sizes" > "$out/figures.txt"
+grep -hE '^figure ' "$out/target.txt" "$out/figures-m7.txt" "$out/figures-stable.txt" "$sizes" > "$out/figures.txt"
 awk '
     NR == FNR {
         key = $2

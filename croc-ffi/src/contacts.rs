@@ -14,24 +14,29 @@ mod computed {
     use core::ffi::c_char;
 
     use croc_kernel::cone::{
-        wrench_cone, ConeError, ConeWorkspace, Contact, HalfSpaces, Orientation,
+        check_contacts, wrench_cone, ConeError, ConeWorkspace, Contact, HalfSpaces, Orientation,
     };
-    use croc_kernel::problem::{Support, WrenchCone, MAX_PHASES};
+    use croc_kernel::problem::{Support, WrenchCone};
     use croc_kernel::Real;
 
     use crate::error::info;
+    use crate::limits::{
+        CROC_MAX_CONE_ROWS, CROC_MAX_CONTACTS, CROC_MAX_PHASES, CROC_MAX_RAYS, INCIDENCE_WORDS,
+    };
     use crate::pointer::slice;
     use crate::{
         CrocContact, CrocError, CrocErrorInfo, CrocPhase, CROC_CONTACT_POINT,
-        CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_MAX_CONE_ROWS,
-        CROC_MAX_CONTACTS, CROC_MAX_RAYS, CROC_SUPPORT_CONTACTS,
+        CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_SUPPORT_CONTACTS,
     };
+
+    /// The double description's workspace of this build.
+    pub(crate) type Rays<F> = ConeWorkspace<F, CROC_MAX_RAYS, INCIDENCE_WORDS>;
 
     /// The cone storage of a solver: the double description's rays, each
     /// phase's rows and their zero right-hand sides.
     pub(crate) struct Cones<F> {
-        rays: ConeWorkspace<F, CROC_MAX_RAYS>,
-        cones: [HalfSpaces<F, CROC_MAX_CONE_ROWS>; MAX_PHASES],
+        rays: Rays<F>,
+        cones: [HalfSpaces<F, CROC_MAX_CONE_ROWS>; CROC_MAX_PHASES],
         zeros: [F; CROC_MAX_CONE_ROWS],
     }
 
@@ -39,9 +44,31 @@ mod computed {
         const EMPTY_CONE: HalfSpaces<F, CROC_MAX_CONE_ROWS> = HalfSpaces::new();
         pub(crate) const NEW: Self = Cones {
             rays: ConeWorkspace::new(),
-            cones: [Self::EMPTY_CONE; MAX_PHASES],
+            cones: [Self::EMPTY_CONE; CROC_MAX_PHASES],
             zeros: [F::ZERO; CROC_MAX_CONE_ROWS],
         };
+
+        /// Checks the contacts of every phase given by contacts, as the
+        /// cone computation does first, without computing a cone.
+        ///
+        /// # Safety
+        /// The contact pointers of `phases` are null or valid for their
+        /// counts.
+        pub(crate) unsafe fn check(
+            &mut self,
+            phases: &[CrocPhase<F>],
+        ) -> Result<(), CrocErrorInfo> {
+            for (i, ph) in phases.iter().enumerate() {
+                if ph.support != CROC_SUPPORT_CONTACTS {
+                    continue;
+                }
+                // SAFETY: as documented.
+                let list = unsafe { read_contacts(ph.contacts, ph.contact_count, i) }?;
+                let list = list.get(..ph.contact_count).unwrap_or(&[]);
+                check_contacts(list, &mut self.rays).map_err(|e| cone_error(i, &e))?;
+            }
+            Ok(())
+        }
 
         /// The cone of every phase given by contacts.
         ///
@@ -87,7 +114,7 @@ mod computed {
             let cone = self
                 .cones
                 .get(i)
-                .ok_or(info(CrocError::BadCount, i, "phases"))?;
+                .ok_or(info(CrocError::Capacity, i, "phases"))?;
             Ok(Support::Contact(WrenchCone {
                 h_rows: cone.rows(),
                 h_rhs: self.zeros.get(..cone.rows().len()).unwrap_or(&[]),
@@ -95,19 +122,19 @@ mod computed {
         }
     }
 
-    /// The cone of the `count` contacts at `contacts` (phase `phase`'s, for
-    /// the errors' names) into `cone`.
+    /// The `count` contacts at `contacts` (phase `phase`'s, for the errors'
+    /// names) as the kernel's, in a list of [`CROC_MAX_CONTACTS`] of which
+    /// the first `count` are filled: the count, the pointer and each
+    /// contact's kind checked.
     ///
     /// # Safety
     /// `contacts` is null or valid for `count` contacts.
-    unsafe fn cone_into<F: Real>(
-        rays: &mut ConeWorkspace<F, CROC_MAX_RAYS>,
-        cone: &mut HalfSpaces<F, CROC_MAX_CONE_ROWS>,
+    unsafe fn read_contacts<F: Real>(
         contacts: *const CrocContact<F>,
         count: usize,
         phase: usize,
-    ) -> Result<(), CrocErrorInfo> {
-        if count > CROC_MAX_CONTACTS {
+    ) -> Result<[Contact<'static, F>; CROC_MAX_CONTACTS], CrocErrorInfo> {
+        if count == 0 || count > CROC_MAX_CONTACTS {
             return Err(info(CrocError::BadCount, phase, "contacts"));
         }
         // SAFETY: as documented.
@@ -124,7 +151,24 @@ mod computed {
         for (slot, c) in list.iter_mut().zip(given) {
             *slot = contact(c).ok_or(info(CrocError::BadChoice, phase, "contact.kind"))?;
         }
-        let list = list.get(..given.len()).unwrap_or(&[]);
+        Ok(list)
+    }
+
+    /// The cone of the `count` contacts at `contacts` (phase `phase`'s, for
+    /// the errors' names) into `cone`.
+    ///
+    /// # Safety
+    /// `contacts` is null or valid for `count` contacts.
+    unsafe fn cone_into<F: Real>(
+        rays: &mut Rays<F>,
+        cone: &mut HalfSpaces<F, CROC_MAX_CONE_ROWS>,
+        contacts: *const CrocContact<F>,
+        count: usize,
+        phase: usize,
+    ) -> Result<(), CrocErrorInfo> {
+        // SAFETY: as documented.
+        let list = unsafe { read_contacts(contacts, count, phase) }?;
+        let list = list.get(..count).unwrap_or(&[]);
         wrench_cone(list, rays, cone).map_err(|e| cone_error(phase, &e))
     }
 
@@ -191,6 +235,12 @@ mod computed {
             ConeError::NotARotation { contact } => bad(contact, ".rotation"),
             ConeError::DuplicatePoint { contact } => bad(contact, ".position"),
             ConeError::TooManyPoints { .. } => info(E::BadCount, phase, "contacts"),
+            // The build's capacities: `index` is the rows the cone has
+            // (more than `CROC_MAX_CONE_ROWS`), or for the rays the
+            // capacity run past (`CROC_MAX_RAYS`: how many more the
+            // double description would have held is not known).
+            ConeError::TooManyFacets { needed, .. } => info(E::Capacity, needed, "cone_rows"),
+            ConeError::TooManyRays { capacity } => info(E::Capacity, capacity, "rays"),
             _ => info(E::Cone, phase, "cone"),
         }
     }
@@ -232,6 +282,18 @@ mod refused {
 
     impl<F> Cones<F> {
         pub(crate) const NEW: Self = Cones(PhantomData);
+
+        /// Refuses the first phase given by contacts (`"support"`).
+        ///
+        /// # Safety
+        /// None needed; `unsafe` as the `contacts` build's.
+        pub(crate) unsafe fn check(
+            &mut self,
+            phases: &[CrocPhase<F>],
+        ) -> Result<(), CrocErrorInfo> {
+            // SAFETY: none needed.
+            unsafe { self.compute(phases) }
+        }
 
         /// Refuses the first phase given by contacts (`"support"`).
         ///

@@ -42,7 +42,9 @@ pub enum CrocError {
 }
 
 impl CrocError {
-    /// Every code, in order.
+    /// Every code, in order (Rust only: not a C constant).
+    ///
+    /// cbindgen:ignore
     pub const ALL: [CrocError; 11] = [
         CrocError::Ok,
         CrocError::NullPointer,
@@ -79,7 +81,7 @@ impl CrocError {
 /// The name of a `CrocError` code (`"ok"`, `"null_pointer"`, ...: the
 /// constant's name, lower case, without `CROC_ERROR_`), NUL-terminated and
 /// static; `"unknown"` for any other number. With
-/// `CrocErrorInfo::field`, what a log line says about a failed call.
+/// `CrocErrorInfo::what`, what a log line says about a failed call.
 #[no_mangle]
 pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
     let name = match CrocError::ALL.iter().find(|e| **e as u32 == code) {
@@ -91,23 +93,30 @@ pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
 
 /// Which input an error is about.
 ///
-/// `what` names it by its path in the C problem, NUL-terminated:
+/// `what` names it by its path in the C problem, NUL-terminated, as one of
+/// the names below (`croc-ffi/tests/names.rs` checks that every name the
+/// library can write is listed here, and nothing else):
 /// - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
 ///   `.normal`, `.position`, `.rotation`, `.length` or `.width`;
 ///   nothing more for a non-finite number (`index` is `p * 256 + c`);
 /// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 ///   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
 ///   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
-///   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`
-///   (`index`: the axis of an empty region), `"start.c"`, `"start.dc"`,
-///   `"start.ddc"`, `"start.dddc"`, `"start.l"`, `"goal.c"` ... `"goal.l"`,
+///   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
+///   `"region"` (`index`: the axis where `region_min` is above
+///   `region_max`), `"max_iterations"` (past `CROC_MAX_ITERATIONS`),
+///   `"start.c"`, `"start.dc"`, `"start.ddc"`, `"start.dddc"`, `"start.l"`,
+///   `"goal.c"`, `"goal.dc"`, `"goal.ddc"`, `"goal.dddc"`, `"goal.l"`,
 ///   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
-/// - per phase (`index`: the phase): `"support"`, `"contacts"`,
-///   `"contact.kind"`, `"cone_rows"`, `"kinematic_rows"`, `"cone_rhs"`,
-///   `"kinematic_rhs"` (a number out of range; `"cone rows"` and
-///   `"kinematic rows"` for a null pointer), `"cone"` (the cone
-///   computation failed or ran out of space), `"phases"` (`index`: the
-///   count given or found);
+/// - per phase (`index`: the phase): `"support"`, `"contacts"` (a count
+///   of 0 or past `CROC_MAX_CONTACTS`, or a null pointer),
+///   `"contact.kind"`, `"cone_count"` (0 rows: a phase of cone rows with
+///   none would constrain nothing), `"cone_rows"`, `"cone_rhs"`,
+///   `"kinematic_rows"`, `"kinematic_rhs"` (a null pointer, or a number
+///   out of range), `"cone"` (the cone computation broke down);
+/// - `"phases"` (`CROC_ERROR_BAD_COUNT`: none, or a null pointer;
+///   `CROC_ERROR_CAPACITY`: more than `CROC_MAX_PHASES`, `index` the
+///   count given);
 /// - `"candidates"` (`index`: the count given, past
 ///   `CROC_MAX_CANDIDATES`);
 /// - `croc_cone_*`: `"solver"`, `"row_count"`, `"rows"` (null, or
@@ -121,14 +130,17 @@ pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
 /// - the variant's constraints (`CROC_ERROR_VARIANT_MISMATCH`): a
 ///   constraint name such as `"end_vel"`, or `"end_target"`,
 ///   `"end_velocity"`, `"robust_margin"`, `"max_angular_momentum"`,
-///   `"max_angular_rate"` (a bound without angular momentum), or `"angular_momentum"` (`index`: the variant)
-///   when a variant with angular momentum meets a solver laid out by
-///   `croc_solver_init_*`, or one without it a solver laid out by
-///   `croc_solver_init_angular_*`;
-/// - `"rows"` (`CROC_ERROR_CAPACITY`: `index` is the number of rows the
-///   problem needs, against `CROC_MAX_ROWS`, or `CROC_MAX_ANGULAR_ROWS`
-///   for a variant with angular momentum);
-/// - `"solver or problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
+///   `"max_angular_rate"` (a bound without angular momentum), or
+///   `"angular_momentum"` (`index`: the variant) when a variant with
+///   angular momentum meets a solver laid out by `croc_solver_init_*`, or
+///   one without it a solver laid out by `croc_solver_init_angular_*`;
+/// - the build's capacities (`CROC_ERROR_CAPACITY`): `"rows"` (`index`:
+///   the rows the problem needs, past `CROC_MAX_ROWS`, or
+///   `CROC_MAX_ANGULAR_ROWS` for a variant with angular momentum),
+///   `"cone_rows"` (`index`: the rows of a phase's cone, past
+///   `CROC_MAX_CONE_ROWS`), `"rays"` (`index`: `CROC_MAX_RAYS`, which
+///   the double description ran past), `"phases"`;
+/// - `"solver"`, `"problem"`, `"out"` (`CROC_ERROR_NULL_POINTER`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct CrocErrorInfo {

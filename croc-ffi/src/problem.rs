@@ -9,6 +9,7 @@ use croc_kernel::Real;
 use crate::built::VariantId;
 use crate::error::{info, CrocError, CrocErrorInfo};
 use crate::library::croc_default_max_iterations;
+use crate::limits::CROC_MAX_ITERATIONS;
 
 /// `CrocProblem*.kind`: start in the first phase, goal in the last.
 pub const CROC_KIND_TRANSITION: u32 = 0;
@@ -210,7 +211,8 @@ pub struct CrocProblem<F> {
     pub region_min: [F; 3],
     /// Upper corner.
     pub region_max: [F; 3],
-    /// Iteration budget per QP (`croc_default_max_iterations()`: 200).
+    /// Iteration budget per QP, 1 to `CROC_MAX_ITERATIONS`; 0 for the
+    /// default (`croc_default_max_iterations()`: 200).
     pub max_iterations: u32,
     /// Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
     pub tolerance: F,
@@ -331,7 +333,13 @@ pub(crate) fn kernel_problem<'a, F: Real>(
         l: s.l,
     };
     let mut settings = Settings::new();
-    settings.max_iterations = usize::try_from(p.max_iterations).unwrap_or(usize::MAX);
+    match p.max_iterations {
+        0 => {}
+        n if n <= CROC_MAX_ITERATIONS => {
+            settings.max_iterations = usize::try_from(n).unwrap_or(usize::MAX);
+        }
+        _ => return Err(info(CrocError::OutOfRange, 0, "max_iterations")),
+    }
     if p.tolerance != F::ZERO {
         settings.tolerance = p.tolerance;
     }

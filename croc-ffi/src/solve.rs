@@ -8,14 +8,15 @@ use croc_kernel::Real;
 
 use crate::built::VariantId;
 use crate::error::{info, problem_error, report, CrocError, CrocErrorInfo};
-use crate::limits::CROC_MAX_CANDIDATES;
+use crate::limits::{CROC_MAX_CANDIDATES, CROC_MAX_PHASES};
 use crate::pointer::slice;
 #[cfg(feature = "f32")]
 use crate::problem::CrocProblemF32;
 #[cfg(feature = "f64")]
 use crate::problem::CrocProblemF64;
 use crate::problem::{
-    kernel_problem, CrocProblem, CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
+    kernel_problem, CrocPhase, CrocProblem, CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS,
+    CROC_SUPPORT_FLIGHT,
 };
 #[cfg(feature = "f32")]
 use crate::solution::CrocSolutionF32;
@@ -28,8 +29,16 @@ use crate::solver::CrocSolverF32;
 use crate::solver::CrocSolverF64;
 use crate::solver::{CrocSolver, RowsOf};
 
-/// The kernel's problem for `p`; cones of contact phases are computed
-/// into the solver.
+/// The kernel's problem for `p`, solved as `search` says, the answer
+/// written to `out`.
+///
+/// Every input is checked before any work: pointers and counts, the
+/// variant against the solver's layout, each phase's support and rows,
+/// every scalar of the problem and each duration (the kernel's own
+/// validation, the phases given by contacts standing in with one row
+/// `0 <= 1`), and the contacts themselves. Only then are the cones of
+/// the phases given by contacts computed into the solver, and the problem
+/// solved on them.
 ///
 /// # Safety
 /// Every pointer of `p` is null or valid for its count.
@@ -45,14 +54,17 @@ pub(crate) unsafe fn solve<F: Real>(
     let result = (|| {
         // SAFETY: the caller passes valid pointers or null.
         let (solver, p) = unsafe { (solver.as_mut(), p.as_ref()) };
-        let (Some(solver), Some(p)) = (solver, p) else {
-            return Err(info(CrocError::NullPointer, 0, "solver or problem"));
+        let Some(solver) = solver else {
+            return Err(info(CrocError::NullPointer, 0, "solver"));
+        };
+        let Some(p) = p else {
+            return Err(info(CrocError::NullPointer, 0, "problem"));
         };
         if out.is_null() {
             return Err(info(CrocError::NullPointer, 0, "out"));
         }
-        if p.phase_count > MAX_PHASES {
-            return Err(info(CrocError::BadCount, p.phase_count, "phases"));
+        if p.phase_count > CROC_MAX_PHASES {
+            return Err(info(CrocError::Capacity, p.phase_count, "phases"));
         }
         // SAFETY: as documented.
         let phases = unsafe { slice(p.phases, p.phase_count) }.ok_or(info(
@@ -71,53 +83,11 @@ pub(crate) unsafe fn solve<F: Real>(
         // phase).
         let durations = unsafe { slice(durations, p.phase_count.saturating_mul(count)) }
             .ok_or(info(CrocError::NullPointer, 0, "durations"))?;
-        let CrocSolver { workspace, cones } = solver;
-        // The cones of the contact phases first, into the solver's cone
-        // storage, which the phases below then read.
-        // SAFETY: as documented.
-        unsafe { cones.compute(phases) }?;
-        let mut kernel = [Phase::flight(); MAX_PHASES];
-        for (i, (slot, ph)) in kernel.iter_mut().zip(phases).enumerate() {
-            let support = match ph.support {
-                CROC_SUPPORT_CONTACTS => cones.support(i)?,
-                CROC_SUPPORT_CONE_ROWS => {
-                    // SAFETY: as documented.
-                    let (rows, rhs) = unsafe {
-                        (
-                            slice(ph.cone_rows, ph.cone_count),
-                            slice(ph.cone_rhs, ph.cone_count),
-                        )
-                    };
-                    let (Some(h_rows), Some(h_rhs)) = (rows, rhs) else {
-                        return Err(info(CrocError::NullPointer, i, "cone rows"));
-                    };
-                    Support::Contact(WrenchCone { h_rows, h_rhs })
-                }
-                CROC_SUPPORT_FLIGHT => Support::Flight,
-                _ => return Err(info(CrocError::BadChoice, i, "support")),
-            };
-            // SAFETY: as documented.
-            let (rows, rhs) = unsafe {
-                (
-                    slice(ph.kinematic_rows, ph.kinematic_count),
-                    slice(ph.kinematic_rhs, ph.kinematic_count),
-                )
-            };
-            let (Some(k_rows), Some(k_rhs)) = (rows, rhs) else {
-                return Err(info(CrocError::NullPointer, i, "kinematic rows"));
-            };
-            *slot = Phase {
-                support,
-                kinematics: (!k_rows.is_empty()).then_some(Kinematics {
-                    rows: k_rows,
-                    rhs: k_rhs,
-                }),
-            };
-        }
         let variant = usize::try_from(p.variant)
             .ok()
             .and_then(|i| VariantId::ALL.get(i).copied())
             .ok_or(info(CrocError::BadChoice, 0, "variant"))?;
+        let CrocSolver { workspace, cones } = solver;
         let workspace = workspace.get();
         if variant.info().angular_momentum() != RowsOf::six(&workspace) {
             return Err(info(
@@ -126,6 +96,38 @@ pub(crate) unsafe fn solve<F: Real>(
                 "angular_momentum",
             ));
         }
+        // The phases as given, the ones by contacts standing in with a
+        // row that always holds: every scalar and row checked by the
+        // kernel's validation, for each set of durations.
+        let stand_in = ([[F::ZERO; 6]], [F::ONE]);
+        let mut kernel = [Phase::flight(); MAX_PHASES];
+        // SAFETY: as documented.
+        unsafe {
+            read_phases(phases, &mut kernel, |_| {
+                Ok(Support::Contact(WrenchCone {
+                    h_rows: &stand_in.0,
+                    h_rhs: &stand_in.1,
+                }))
+            })
+        }?;
+        {
+            let given = kernel.get(..phases.len()).unwrap_or(&[]);
+            let problem = kernel_problem(p, variant, workspace.capacity(), given)?;
+            for set in durations.chunks(phases.len().max(1)) {
+                problem.validate(set).map_err(|e| problem_error(&e))?;
+            }
+            if durations.is_empty() {
+                problem.validate(&[]).map_err(|e| problem_error(&e))?;
+            }
+        }
+        // SAFETY: as documented.
+        unsafe { cones.check(phases) }?;
+        // The cones of the contact phases, into the solver's cone
+        // storage, which the phases then read.
+        // SAFETY: as documented.
+        unsafe { cones.compute(phases) }?;
+        // SAFETY: as documented (the pointers were read once already).
+        unsafe { read_phases(phases, &mut kernel, |i| cones.support(i)) }?;
         let phases = kernel.get(..phases.len()).unwrap_or(&[]);
         let problem = kernel_problem(p, variant, workspace.capacity(), phases)?;
         let (answer, won) = match workspace {
@@ -144,6 +146,66 @@ pub(crate) unsafe fn solve<F: Real>(
     })();
     // SAFETY: `error` is null or valid, as documented.
     unsafe { report(result, error) }
+}
+
+/// The kernel's phases for the C `phases` into `kernel`: each support as
+/// given (cone rows, at least one; flight), the phases given by contacts
+/// as `contacts(i)` says, and the kinematic rows.
+///
+/// # Safety
+/// Every pointer of `phases` is null or valid for its count.
+unsafe fn read_phases<'a, F: Real>(
+    phases: &'a [CrocPhase<F>],
+    kernel: &mut [Phase<'a, F>; MAX_PHASES],
+    contacts: impl Fn(usize) -> Result<Support<'a, F>, CrocErrorInfo>,
+) -> Result<(), CrocErrorInfo> {
+    for (i, (slot, ph)) in kernel.iter_mut().zip(phases).enumerate() {
+        let support = match ph.support {
+            CROC_SUPPORT_CONTACTS => contacts(i)?,
+            CROC_SUPPORT_CONE_ROWS => {
+                // No row would mean no constraint: a planner that lost its
+                // rows would be told any motion holds.
+                if ph.cone_count == 0 {
+                    return Err(info(CrocError::BadCount, i, "cone_count"));
+                }
+                // SAFETY: as documented.
+                let h_rows = unsafe { slice(ph.cone_rows, ph.cone_count) }.ok_or(info(
+                    CrocError::NullPointer,
+                    i,
+                    "cone_rows",
+                ))?;
+                // SAFETY: as documented.
+                let h_rhs = unsafe { slice(ph.cone_rhs, ph.cone_count) }.ok_or(info(
+                    CrocError::NullPointer,
+                    i,
+                    "cone_rhs",
+                ))?;
+                Support::Contact(WrenchCone { h_rows, h_rhs })
+            }
+            CROC_SUPPORT_FLIGHT => Support::Flight,
+            _ => return Err(info(CrocError::BadChoice, i, "support")),
+        };
+        // SAFETY: as documented.
+        let k_rows = unsafe { slice(ph.kinematic_rows, ph.kinematic_count) }.ok_or(info(
+            CrocError::NullPointer,
+            i,
+            "kinematic_rows",
+        ))?;
+        // SAFETY: as documented.
+        let k_rhs = unsafe { slice(ph.kinematic_rhs, ph.kinematic_count) }.ok_or(info(
+            CrocError::NullPointer,
+            i,
+            "kinematic_rhs",
+        ))?;
+        *slot = Phase {
+            support,
+            kinematics: (!k_rows.is_empty()).then_some(Kinematics {
+                rows: k_rows,
+                rhs: k_rhs,
+            }),
+        };
+    }
+    Ok(())
 }
 
 /// How a solve picks its durations: the one set given, or the best or

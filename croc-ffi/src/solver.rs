@@ -11,7 +11,11 @@ use croc_kernel::Real;
 use crate::contacts::Cones;
 #[cfg(feature = "angular")]
 use crate::limits::CROC_MAX_ANGULAR_ROWS;
-use crate::limits::CROC_MAX_ROWS;
+#[cfg(feature = "f32")]
+use crate::limits::CROC_SOLVER_BYTES_F32;
+#[cfg(feature = "f64")]
+use crate::limits::CROC_SOLVER_BYTES_F64;
+use crate::limits::{CROC_MAX_ROWS, CROC_SOLVER_ALIGN};
 
 /// A solver: the workspace of a problem and of its cones, in memory the
 /// caller provides (opaque to C).
@@ -106,6 +110,28 @@ pub type CrocSolverF32 = CrocSolver<f32>;
 /// f64 solver (opaque).
 pub type CrocSolverF64 = CrocSolver<f64>;
 
+/// The sizes `build.rs` wrote to `croc_config.h` hold the solver on this
+/// target: at least its bytes (measured on a 64-bit layout, which bounds a
+/// 32-bit one), and at least its alignment. A build whose formula fell
+/// behind the kernel's layout fails here, not in a C program.
+const _: () = {
+    #[cfg(feature = "f32")]
+    assert!(
+        size_of::<CrocSolverF32>() <= CROC_SOLVER_BYTES_F32,
+        "CROC_SOLVER_BYTES_F32 (build.rs) is smaller than the f32 solver"
+    );
+    #[cfg(feature = "f64")]
+    assert!(
+        size_of::<CrocSolverF64>() <= CROC_SOLVER_BYTES_F64,
+        "CROC_SOLVER_BYTES_F64 (build.rs) is smaller than the f64 solver"
+    );
+    assert!(
+        align_of::<CrocSolverF32>() <= CROC_SOLVER_ALIGN
+            && align_of::<CrocSolverF64>() <= CROC_SOLVER_ALIGN,
+        "CROC_SOLVER_ALIGN (build.rs) is below a solver's alignment"
+    );
+};
+
 impl<F: Real> CrocSolver<F> {
     /// Lays a solver out in `memory`, for six unknowns (angular momentum)
     /// or three; `None` when it is too small or misaligned.
@@ -113,11 +139,12 @@ impl<F: Real> CrocSolver<F> {
     /// # Safety
     /// `memory` is null or valid for `bytes` writes, and not used otherwise
     /// while the solver lives.
-    unsafe fn init<'m, const SIX: bool>(memory: *mut u8, bytes: usize) -> Option<&'m mut Self> {
-        if memory.is_null()
-            || bytes < size_of::<Self>()
-            || (memory as usize) % align_of::<Self>() != 0
-        {
+    unsafe fn init<'m, const SIX: bool>(
+        memory: *mut u8,
+        bytes: usize,
+        needed: usize,
+    ) -> Option<&'m mut Self> {
+        if memory.is_null() || bytes < needed || (memory as usize) % align_of::<Self>() != 0 {
             return None;
         }
         let slot = memory.cast::<MaybeUninit<Self>>();
@@ -143,24 +170,26 @@ impl<F: Real> CrocSolver<F> {
     }
 }
 
-/// Bytes of memory an f32 solver needs.
+/// Bytes of memory an f32 solver needs: `CROC_SOLVER_BYTES_F32` of
+/// `croc_config.h`, fixed by the build's capacities.
 #[cfg(feature = "f32")]
 #[no_mangle]
 pub extern "C" fn croc_solver_bytes_f32() -> usize {
-    size_of::<CrocSolverF32>()
+    CROC_SOLVER_BYTES_F32
 }
 
-/// Bytes of memory an f64 solver needs.
+/// Bytes of memory an f64 solver needs: `CROC_SOLVER_BYTES_F64`.
 #[cfg(feature = "f64")]
 #[no_mangle]
 pub extern "C" fn croc_solver_bytes_f64() -> usize {
-    size_of::<CrocSolverF64>()
+    CROC_SOLVER_BYTES_F64
 }
 
-/// The alignment a solver's memory needs (both float types).
+/// The alignment a solver's memory needs (both float types):
+/// `CROC_SOLVER_ALIGN`.
 #[no_mangle]
 pub extern "C" fn croc_solver_align() -> usize {
-    align_of::<CrocSolverF64>().max(align_of::<CrocSolverF32>())
+    CROC_SOLVER_ALIGN
 }
 
 /// Lays an f32 solver out in `memory` (`croc_solver_bytes_f32()` bytes,
@@ -175,7 +204,8 @@ pub extern "C" fn croc_solver_align() -> usize {
 #[no_mangle]
 pub unsafe extern "C" fn croc_solver_init_f32(memory: *mut u8, bytes: usize) -> *mut CrocSolverF32 {
     // SAFETY: as documented.
-    unsafe { CrocSolver::init::<false>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+    unsafe { CrocSolver::init::<false>(memory, bytes, CROC_SOLVER_BYTES_F32) }
+        .map_or(core::ptr::null_mut(), |s| s)
 }
 
 /// Lays an f64 solver out in `memory` (see `croc_solver_init_f32`).
@@ -186,7 +216,8 @@ pub unsafe extern "C" fn croc_solver_init_f32(memory: *mut u8, bytes: usize) -> 
 #[no_mangle]
 pub unsafe extern "C" fn croc_solver_init_f64(memory: *mut u8, bytes: usize) -> *mut CrocSolverF64 {
     // SAFETY: as documented.
-    unsafe { CrocSolver::init::<false>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+    unsafe { CrocSolver::init::<false>(memory, bytes, CROC_SOLVER_BYTES_F64) }
+        .map_or(core::ptr::null_mut(), |s| s)
 }
 
 /// Lays an f32 solver out in `memory` (the same bytes as
@@ -204,7 +235,8 @@ pub unsafe extern "C" fn croc_solver_init_angular_f32(
     bytes: usize,
 ) -> *mut CrocSolverF32 {
     // SAFETY: as documented.
-    unsafe { CrocSolver::init::<true>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+    unsafe { CrocSolver::init::<true>(memory, bytes, CROC_SOLVER_BYTES_F32) }
+        .map_or(core::ptr::null_mut(), |s| s)
 }
 
 /// Lays an f64 solver out for angular momentum (see
@@ -219,5 +251,6 @@ pub unsafe extern "C" fn croc_solver_init_angular_f64(
     bytes: usize,
 ) -> *mut CrocSolverF64 {
     // SAFETY: as documented.
-    unsafe { CrocSolver::init::<true>(memory, bytes) }.map_or(core::ptr::null_mut(), |s| s)
+    unsafe { CrocSolver::init::<true>(memory, bytes, CROC_SOLVER_BYTES_F64) }
+        .map_or(core::ptr::null_mut(), |s| s)
 }

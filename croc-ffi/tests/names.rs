@@ -88,3 +88,87 @@ fn a_variant_name_says_the_length_it_needs() {
 fn the_version_is_the_crates() {
     assert_eq!(text(croc_version()), env!("CARGO_PKG_VERSION"));
 }
+
+/// Every name the library writes to `CrocErrorInfo::what` is one the
+/// header lists, and every name the header lists is one it writes: the
+/// names are read from the source (the literal of every `info(...)` and
+/// `choice(...)` call, and of the field and state names `error.rs` maps
+/// the kernel's errors to) and from the header's list (every quoted word
+/// of `CrocErrorInfo`'s comment). The constraint names and the contact
+/// paths are the two families the list gives by example and by pattern.
+#[test]
+fn every_error_name_the_library_writes_is_the_headers_and_back() {
+    use std::collections::BTreeSet;
+    let quoted = |text: &str| -> Vec<String> {
+        let mut out = Vec::new();
+        let mut rest = text;
+        while let Some(start) = rest.find('"') {
+            let Some(len) = rest[start + 1..].find('"') else {
+                break;
+            };
+            out.push(rest[start + 1..start + 1 + len].to_string());
+            rest = &rest[start + len + 2..];
+        }
+        out
+    };
+    // The library's side.
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut written = BTreeSet::new();
+    for entry in std::fs::read_dir(&src).unwrap() {
+        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        for call in ["info(", "choice("] {
+            for (at, _) in text.match_indices(call) {
+                // The call's text up to its closing parenthesis.
+                let args = &text[at + call.len()..];
+                let args = &args[..args.find(')').unwrap_or(args.len())];
+                if let Some(name) = quoted(args).last() {
+                    written.insert(name.clone());
+                }
+            }
+        }
+    }
+    let error_rs = std::fs::read_to_string(src.join("error.rs")).unwrap();
+    let maps =
+        &error_rs[error_rs.find("fn c_field").unwrap()..error_rs.find("fn problem_error").unwrap()];
+    for name in quoted(maps) {
+        // `state_name`'s arguments ("start", "goal") are not names.
+        if name != "start" && name != "goal" {
+            written.insert(name);
+        }
+    }
+    written.remove("");
+    // The header's side: the quoted words of CrocErrorInfo's comment.
+    let header = include_str!("../include/croc.h");
+    let comment_end = header
+        .find("typedef struct {\n")
+        .and_then(|_| header.find("} CrocErrorInfo;"))
+        .unwrap();
+    let comment_start = header[..comment_end]
+        .rfind("// Which input an error is about.")
+        .unwrap();
+    let listed: BTreeSet<String> = quoted(&header[comment_start..comment_end])
+        .into_iter()
+        .filter(|n| !n.starts_with("phases[p]"))
+        .collect();
+    let constraints: BTreeSet<String> = croc_kernel::Constraint::ALL
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect();
+    let unlisted: Vec<_> = written
+        .iter()
+        .filter(|n| !listed.contains(*n) && !constraints.contains(*n))
+        .collect();
+    assert!(
+        unlisted.is_empty(),
+        "written but not in croc.h's list: {unlisted:?}"
+    );
+    let unwritten: Vec<_> = listed
+        .iter()
+        .filter(|n| !written.contains(*n) && !constraints.contains(*n))
+        .collect();
+    assert!(
+        unwritten.is_empty(),
+        "in croc.h's list but never written: {unwritten:?}"
+    );
+    assert!(written.len() > 50, "{written:?}");
+}

@@ -143,19 +143,21 @@ impl_real!(
 impl_real!(f32, 3.452_669_8e-5, 3.452_67e-5, sqrt_f32);
 
 /// `sqrt` in f32: `libm`'s, except on an Arm FPU with the hard-float ABI,
-/// where it is the `vsqrt.f32` instruction. `libm` has no 32-bit Arm path
+/// where it is the `vsqrt.f32` instruction (every hard-float Arm target
+/// has an FPU, and every Arm FPU has it; the cfg is stable, where the FPU's
+/// target features are not). `libm` has no 32-bit Arm path
 /// and computes it in software (7% of the instructions of the firmware
 /// cases on a Cortex-M4F: `croc-ffi/qemu`); both are correctly rounded, so
 /// the bits are the same.
 #[inline(always)]
 fn sqrt_f32(x: f32) -> f32 {
-    #[cfg(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf"))]
+    #[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
     {
         // SAFETY: `croc_kernel_vsqrtf` below: an AAPCS-VFP function of one
         // f32 in s0 returning s0, touching nothing else.
         unsafe { croc_kernel_vsqrtf(x) }
     }
-    #[cfg(not(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf")))]
+    #[cfg(not(all(target_arch = "arm", target_abi = "eabihf")))]
     {
         libm::sqrtf(x)
     }
@@ -163,8 +165,8 @@ fn sqrt_f32(x: f32) -> f32 {
 
 // A function, not inline `asm!`: the compiler accepts single-precision
 // registers as asm operands only with double precision (`vfp2`), which a
-// Cortex-M4F's FPv4-SP lacks. Every Arm FPU (`fpregs`) has `vsqrt.f32`.
-#[cfg(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf"))]
+// Cortex-M4F's FPv4-SP lacks. Every Arm FPU has `vsqrt.f32`.
+#[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
 core::arch::global_asm!(
     ".section .text.croc_kernel_vsqrtf,\"ax\",%progbits",
     ".global croc_kernel_vsqrtf",
@@ -177,16 +179,18 @@ core::arch::global_asm!(
     "    bx lr",
 );
 
-#[cfg(all(target_arch = "arm", target_feature = "fpregs", target_abi = "eabihf"))]
+#[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
 extern "C" {
     fn croc_kernel_vsqrtf(x: f32) -> f32;
 }
 
 /// `sqrt` in f64: `libm`'s, except on an Arm FPU with double precision
 /// (a Cortex-M7's FPv5-D16), where it is `vsqrt.f64` (see [`sqrt_f32`]).
+/// `croc_arm_fpu_f64` is set by `build.rs` from the target and its flags
+/// (`-C target-cpu=cortex-m7`), on a stable compiler as on any other.
 #[inline(always)]
 fn sqrt_f64(x: f64) -> f64 {
-    #[cfg(all(target_arch = "arm", target_feature = "vfp2"))]
+    #[cfg(all(target_arch = "arm", croc_arm_fpu_f64))]
     {
         let root: f64;
         // SAFETY: a register-only instruction of double-precision FPUs.
@@ -197,7 +201,7 @@ fn sqrt_f64(x: f64) -> f64 {
         }
         root
     }
-    #[cfg(not(all(target_arch = "arm", target_feature = "vfp2")))]
+    #[cfg(not(all(target_arch = "arm", croc_arm_fpu_f64)))]
     {
         libm::sqrt(x)
     }

@@ -428,7 +428,13 @@ fn bad_contacts_are_typed_errors() {
     );
     // Capacity of the output and of the workspace are errors too.
     let two = [foot([0.3, 0.1, 0.0]), foot([0.0, -0.1, 0.0])];
-    assert_eq!(run(&two), ConeError::TooManyFacets { capacity: 32 });
+    assert_eq!(
+        run(&two),
+        ConeError::TooManyFacets {
+            capacity: 32,
+            needed: 38
+        }
+    );
     let mut tiny_ws: Box<ConeWorkspace<f64, 8>> = Box::default();
     let mut big_out: Box<HalfSpaces<f64, 1024>> = Box::default();
     assert_eq!(
@@ -819,4 +825,76 @@ fn nearest_row(rows: &[[f64; 6]], row: &[f64; 6]) -> f64 {
                 .fold(0.0, f64::max)
         })
         .fold(f64::MAX, f64::min)
+}
+
+/// The incidence rows' width (`ConeWorkspace`'s `WORDS`) changes where the
+/// double description finds its pairs, not which: on random stances of one
+/// to four contacts, whose rays pass the narrow rows' 128 slots, every
+/// width gives the same rows bit for bit, in f64 and f32.
+#[test]
+fn narrow_incidence_rows_give_the_same_cones() {
+    fn same<F: croc_kernel::Real>(stance: &[Contact<'_, F>]) -> usize {
+        let mut wide: Box<ConeWorkspace<F, 2048>> = Box::default();
+        let mut narrow: Box<ConeWorkspace<F, 2048, 2>> = Box::default();
+        let mut three: Box<ConeWorkspace<F, 2048, 3>> = Box::default();
+        let mut a: Box<HalfSpaces<F, 1024>> = Box::default();
+        let mut b: Box<HalfSpaces<F, 1024>> = Box::default();
+        let mut c: Box<HalfSpaces<F, 1024>> = Box::default();
+        let ra = wrench_cone(stance, &mut wide, &mut a);
+        let rb = wrench_cone(stance, &mut narrow, &mut b);
+        let rc = wrench_cone(stance, &mut three, &mut c);
+        assert_eq!(ra, rb);
+        assert_eq!(ra, rc);
+        let bits = |h: &HalfSpaces<F, 1024>| -> Vec<u64> {
+            h.rows().iter().flatten().map(|v| v.to_bits_u64()).collect()
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!(bits(&a), bits(&c));
+        a.peak_rays
+    }
+    let mut rng = rng(33);
+    let mut past_narrow = 0;
+    for _ in 0..60 {
+        let n = rng.gen_range(1..=4);
+        let stance: Vec<_> = (0..n).map(|_| random_contact(&mut rng)).collect();
+        if same(&stance) > 128 {
+            past_narrow += 1;
+        }
+        let stance32: Vec<Contact<'_, f32>> = stance.iter().map(in_f32).collect();
+        same(&stance32);
+    }
+    assert!(
+        past_narrow >= 5,
+        "only {past_narrow} stances used more than 128 slots"
+    );
+}
+
+/// A contact of [`random_contact`] rounded to f32.
+fn in_f32(c: &Contact<'_, f64>) -> Contact<'static, f32> {
+    let v = |a: [f64; 3]| a.map(|x| x as f32);
+    match *c {
+        Contact::Rectangle {
+            center,
+            orientation: Orientation::Normal(normal),
+            length,
+            width,
+            mu,
+        } => Contact::Rectangle {
+            center: v(center),
+            orientation: Orientation::Normal(v(normal)),
+            length: length as f32,
+            width: width as f32,
+            mu: mu as f32,
+        },
+        Contact::Point {
+            position,
+            normal,
+            mu,
+        } => Contact::Point {
+            position: v(position),
+            normal: v(normal),
+            mu: mu as f32,
+        },
+        _ => unreachable!("random_contact makes rectangles and points"),
+    }
 }

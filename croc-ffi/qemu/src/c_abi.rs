@@ -21,15 +21,31 @@ use croc_ffi::{
     CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_COST_ACCELERATION,
     CROC_COST_DISTANCE, CROC_COST_NONE,
     CROC_KIND_ONE_STEP, CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP, CROC_MAX_CONTACTS,
-    CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
+    CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
 };
 use croc_kernel::cone::{Contact, Orientation};
 use croc_kernel::problem::{Cost, Formulation, ProblemKind, State, MAX_PHASES};
 
 use crate::case::{Case, R};
 
-/// A C solver's memory (`croc_solver_bytes_f32` bytes, aligned).
-pub type SolverMemory = MaybeUninit<CrocSolverR>;
+#[cfg(not(feature = "f64"))]
+use croc_ffi::CROC_SOLVER_BYTES_F32 as SOLVER_BYTES;
+#[cfg(feature = "f64")]
+use croc_ffi::CROC_SOLVER_BYTES_F64 as SOLVER_BYTES;
+
+/// A C solver's memory, as a C firmware declares it: the build's
+/// `CROC_SOLVER_BYTES_*` bytes, aligned to `CROC_SOLVER_ALIGN` (16).
+#[repr(C, align(16))]
+pub struct SolverMemory([MaybeUninit<u8>; SOLVER_BYTES]);
+
+const _: () = assert!(core::mem::align_of::<SolverMemory>() == croc_ffi::CROC_SOLVER_ALIGN);
+
+impl SolverMemory {
+    /// Not yet laid out.
+    pub const fn uninit() -> Self {
+        SolverMemory([MaybeUninit::uninit(); SOLVER_BYTES])
+    }
+}
 
 /// An unused contact slot.
 const NO_CONTACT: CrocContact<R> = CrocContact {
@@ -149,7 +165,7 @@ fn problem<'a>(
 pub fn solver(memory: &mut SolverMemory) -> Option<&mut CrocSolverR> {
     // SAFETY: `memory` is valid for its size and aligned for a solver.
     let solver = unsafe {
-        croc_solver_init(memory.as_mut_ptr().cast(), core::mem::size_of::<SolverMemory>())
+        croc_solver_init(memory.0.as_mut_ptr().cast(), SOLVER_BYTES)
     };
     // SAFETY: a non-null result points into `memory`, borrowed mutably here.
     unsafe { solver.as_mut() }
@@ -175,7 +191,76 @@ impl Inputs {
     pub fn pose(&mut self, case: &Case, variant: &str) -> Option<CrocProblem<R>> {
         problem(case, variant, &mut self.phases, &mut self.contacts)
     }
+
+    /// [`Self::pose`], then `edit` applied to the problem, its phases and
+    /// `durations`.
+    pub fn pose_edited(
+        &mut self,
+        case: &Case,
+        variant: &str,
+        edit: Spoil,
+        durations: &mut [R; MAX_PHASES],
+    ) -> Option<CrocProblem<R>> {
+        let mut p = self.pose(case, variant)?;
+        edit(&mut p, &mut self.phases, durations);
+        p.phases = self.phases.as_ptr();
+        Some(p)
+    }
 }
+
+/// `problem` at `durations` through `croc_solve_f32`: the error's code and
+/// name (`None` when the call succeeded).
+pub fn refusal(
+    solver: &mut CrocSolverR,
+    problem: &CrocProblem<R>,
+    durations: &[R],
+) -> Option<(u32, [u8; 32])> {
+    let mut out = MaybeUninit::<CrocSolution<R>>::uninit();
+    let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
+    // SAFETY: every pointer is valid for what it describes.
+    let code = unsafe {
+        croc_solve(solver, problem, durations.as_ptr(), out.as_mut_ptr(), error.as_mut_ptr())
+    };
+    if code == CrocError::Ok {
+        return None;
+    }
+    // SAFETY: a failed call wrote `error`.
+    let error = unsafe { error.assume_init() };
+    Some((code as u32, error.what.map(|c| c as u8)))
+}
+
+/// One edit of a good problem: of the problem, its phases, its durations.
+pub type Spoil = fn(&mut CrocProblem<R>, &mut [CrocPhase<R>; MAX_PHASES], &mut [R; MAX_PHASES]);
+
+/// Bad inputs a C firmware might pass, each one edit of a good problem
+/// (and of its durations): every one must be refused before any cone is
+/// computed (`c_abi/refused/...`, budgets of 2,000 instructions).
+pub const REFUSALS: [(&str, Spoil); 14] = [
+    ("mass", |p, _, _| p.mass = R::NAN),
+    ("gravity", |p, _, _| p.gravity[2] = R::INFINITY),
+    ("duration", |_, _, d| d[1] = -0.5),
+    ("variant", |p, _, _| p.variant = 99),
+    ("kind", |p, _, _| p.kind = 7),
+    ("formulation", |p, _, _| p.formulation = 42),
+    ("cost", |p, _, _| p.cost = 99),
+    ("margin", |p, _, _| p.margin = -1.0),
+    ("tolerance", |p, _, _| p.tolerance = R::NAN),
+    ("max_iterations", |p, _, _| p.max_iterations = u32::MAX),
+    ("start", |p, _, _| p.start.dc[0] = R::NAN),
+    ("support", |_, ph, _| ph[2].support = 9),
+    ("cone_count", |_, ph, _| {
+        ph[1].support = CROC_SUPPORT_CONE_ROWS;
+        ph[1].cone_count = 0;
+    }),
+    ("contact", |_, ph, _| {
+        // The last phase's last contact: its friction. (A cast pointer:
+        // the inputs own the contacts, the phase only points at them.)
+        let last = ph[2].contacts.cast_mut().wrapping_add(ph[2].contact_count - 1);
+        // SAFETY: `last` is the last contact of the phase's slots, which
+        // the caller's `Inputs` own and nothing else borrows now.
+        unsafe { (*last).mu = -0.5 };
+    }),
+];
 
 /// `problem` at `durations` through `croc_solve_f32`, as a C firmware
 /// calls it: the status and the free point, or `None` on an error.

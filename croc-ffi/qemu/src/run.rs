@@ -329,9 +329,53 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
         self.figure(format_args!("c_abi/{}/0", case.name), figures);
     }
 
+    /// `case` through the C ABI with each of [`c_abi::REFUSALS`]: the
+    /// error's code and name (`answer ... refused`, equal on both
+    /// machines) and what finding it cost (`c_abi/refused/...`).
+    fn refusals(&mut self, case: &Case, variant: &str) {
+        for (name, edit) in c_abi::REFUSALS {
+            let mut inputs = c_abi::Inputs::new();
+            let mut durations = [0.0; MAX_PHASES];
+            for (d, given) in durations
+                .iter_mut()
+                .zip(case.durations.first().copied().unwrap_or(&[]))
+            {
+                *d = *given;
+            }
+            let (Some(solver), Some(problem)) = (
+                c_abi::solver(&mut self.memory.c_solver),
+                inputs.pose_edited(case, variant, edit, &mut durations),
+            ) else {
+                self.out.line(format_args!(
+                    "answer {} refused/{name} not posed",
+                    case.name
+                ));
+                continue;
+            };
+            let durations = durations.get(..problem.phase_count).unwrap_or(&[]);
+            let (refused, figures) = self.meter.measure(Call::EndToEnd, || {
+                c_abi::refusal(solver, &problem, durations)
+            });
+            match refused {
+                Some((code, what)) => {
+                    let len = what.iter().position(|b| *b == 0).unwrap_or(what.len());
+                    let what = core::str::from_utf8(what.get(..len).unwrap_or(&[])).unwrap_or("?");
+                    self.out.line(format_args!(
+                        "answer {} refused/{name} code={code} what={what}",
+                        case.name
+                    ));
+                }
+                None => self
+                    .out
+                    .line(format_args!("answer {} refused/{name} accepted", case.name)),
+            }
+            self.figure(format_args!("c_abi/refused/{name}"), figures);
+        }
+    }
+
     /// One shipped scenario: its cones, its solves, end to end, through the
     /// C ABI; the walking step also in the firmware example's
-    /// configuration.
+    /// configuration, and with bad inputs.
     pub fn run<V: Variant + Copy>(&mut self, case: &Case, variant: V) {
         if !self.cones(case) {
             return;
@@ -350,6 +394,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                 kinematics: false,
             };
             self.solve_case(case, C0Dc0Dc1C1, firmware);
+            self.refusals(case, variant.info().name);
         }
     }
 }

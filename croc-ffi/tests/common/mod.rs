@@ -213,13 +213,17 @@ pub fn in_target_dir(name: &str) -> std::path::PathBuf {
 }
 
 /// Compiles the C program `source` against `lib` into `exe` (C11, every
-/// warning an error), with the repository's `croc.h`.
+/// warning an error), with the repository's `croc.h` and the build's
+/// `croc_config.h` (beside `lib`).
 pub fn compile_c(source: &Path, lib: &Path, exe: &Path) {
     let include = Path::new(env!("CARGO_MANIFEST_DIR")).join("include");
+    let config = lib.parent().expect("the library is in a directory");
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     let out = Command::new(cc)
         .args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-I"])
         .arg(include)
+        .arg("-I")
+        .arg(config)
         .arg(source)
         .arg(lib)
         .args(["-lm", "-o"])

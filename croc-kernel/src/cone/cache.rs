@@ -78,10 +78,10 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
 
     /// The slot holding the cone of `contacts`, computing it on a miss.
     /// Slots whose bit is set in `pinned` are not replaced.
-    fn slot<const RAYS: usize>(
+    fn slot<const RAYS: usize, const WORDS: usize>(
         &mut self,
         contacts: &[Contact<'_, F>],
-        workspace: &mut ConeWorkspace<F, RAYS>,
+        workspace: &mut ConeWorkspace<F, RAYS, WORDS>,
         pinned: u64,
     ) -> Result<usize, ConeError> {
         // The key is listed in the workspace (no copy on the stack);
@@ -123,10 +123,10 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
     }
 
     /// The cone of `contacts` (computed once, then served from the cache).
-    pub fn cone<const RAYS: usize>(
+    pub fn cone<const RAYS: usize, const WORDS: usize>(
         &mut self,
         contacts: &[Contact<'_, F>],
-        workspace: &mut ConeWorkspace<F, RAYS>,
+        workspace: &mut ConeWorkspace<F, RAYS, WORDS>,
     ) -> Result<&HalfSpaces<F, ROWS>, ConeError> {
         let i = self.slot(contacts, workspace, 0)?;
         self.entries
@@ -138,10 +138,10 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
     /// The slots of the cones of `sets`, computed on a miss, all kept in
     /// the cache together (`CacheFull` when they do not fit): what
     /// [`Self::rows_of`] then reads, for the phases of a contact sequence.
-    pub(crate) fn pin_all<'a, const RAYS: usize, const M: usize>(
+    pub(crate) fn pin_all<'a, const RAYS: usize, const WORDS: usize, const M: usize>(
         &mut self,
         sets: impl Iterator<Item = &'a [Contact<'a, F>]>,
-        workspace: &mut ConeWorkspace<F, RAYS>,
+        workspace: &mut ConeWorkspace<F, RAYS, WORDS>,
     ) -> Result<[usize; M], ConeError> {
         let mut slots = [0usize; M];
         let mut pinned = 0u64;

@@ -53,10 +53,14 @@ pub enum ConeError {
         /// The capacity.
         capacity: usize,
     },
-    /// More facets than the output holds.
+    /// More rows than the output holds.
     TooManyFacets {
         /// The capacity.
         capacity: usize,
+        /// The rows the cone has (its facets and the pairs confining its
+        /// span), or `capacity + 1` when a closed form ran out before
+        /// counting them.
+        needed: usize,
     },
     /// The stances of one call do not fit in the cache together.
     CacheFull {
@@ -121,7 +125,12 @@ impl core::fmt::Display for ConeError {
             ConeError::TooManyRays { capacity } => {
                 write!(f, "more than {capacity} intermediate rays")
             }
-            ConeError::TooManyFacets { capacity } => write!(f, "more than {capacity} facets"),
+            ConeError::TooManyFacets { capacity, needed } => {
+                write!(
+                    f,
+                    "{needed} rows, more than the {capacity} the output holds"
+                )
+            }
             ConeError::CacheFull { capacity } => {
                 write!(f, "the stances do not fit in a cache of {capacity}")
             }

@@ -20,6 +20,13 @@ pub struct HalfSpaces<F, const ROWS: usize> {
     pub peak_rays: usize,
 }
 
+/// Bytes of a [`HalfSpaces`] holding `rows` rows (to within alignment
+/// padding), for a row count known only at run time.
+pub const fn half_spaces_bytes<F: Real>(rows: usize) -> usize {
+    core::mem::size_of::<HalfSpaces<F, 0>>()
+        .saturating_add(rows.saturating_mul(core::mem::size_of::<[F; 6]>()))
+}
+
 impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
     /// No rows (a `const fn`: it can be a `static`).
     pub const fn new() -> Self {
@@ -60,9 +67,10 @@ impl<F: Real, const ROWS: usize> HalfSpaces<F, ROWS> {
     }
 
     pub(super) fn push(&mut self, row: [F; 6]) -> Result<(), ConeError> {
-        self.rows
-            .push(row)
-            .map_err(|_| ConeError::TooManyFacets { capacity: ROWS })
+        self.rows.push(row).map_err(|_| ConeError::TooManyFacets {
+            capacity: ROWS,
+            needed: ROWS + 1,
+        })
     }
 }
 

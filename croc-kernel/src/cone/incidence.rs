@@ -4,14 +4,13 @@
 
 use super::contact::MAX_GENERATORS;
 
-/// Words of a row of [`Rays::incidence`].
-pub(super) const INCIDENCE_WORDS: usize = 8;
-
-/// Rays the incidence rows cover; beyond, the adjacency test scans the rays.
-pub(super) const INCIDENCE_RAYS: usize = 64 * INCIDENCE_WORDS;
+/// Words of a row of the double description's incidence rows, at most
+/// and by default (a workspace may hold narrower rows: `WORDS` below;
+/// the rays past them are paired by a scan).
+pub const INCIDENCE_WORDS: usize = 8;
 
 /// Sets bit `i` of a bit set over the slots (nothing past its words).
-pub(super) fn set_bit(words: &mut [u64; INCIDENCE_WORDS], i: usize) {
+pub(super) fn set_bit<const WORDS: usize>(words: &mut [u64; WORDS], i: usize) {
     if let Some(w) = words.get_mut(i / 64) {
         *w |= 1u64 << (i % 64);
     }
@@ -21,11 +20,11 @@ pub(super) fn set_bit(words: &mut [u64; INCIDENCE_WORDS], i: usize) {
 /// (the stances of two or three contacts) or all of them, so that the
 /// loops over them are unrolled (one instance per width: more instances
 /// saved little and cost code a firmware pays for).
-pub(super) fn width(len: usize) -> usize {
+pub(super) fn width<const WORDS: usize>(len: usize) -> usize {
     if len <= 128 {
         2
     } else {
-        INCIDENCE_WORDS
+        WORDS
     }
 }
 
@@ -35,27 +34,27 @@ pub(super) fn width(len: usize) -> usize {
 /// (`need = r - 2` is at most 4). This replaces a test per pair of rays
 /// (an AND and a count of two 128-bit sets), of which about 95% fail on
 /// the benchmark stances, by a few word operations per generator of `set`.
-pub(super) fn sharing(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+pub(super) fn sharing<const WORDS: usize>(
+    incidence: &[[u64; WORDS]; MAX_GENERATORS],
     set: u128,
-    among: &[u64; INCIDENCE_WORDS],
+    among: &[u64; WORDS],
     width: usize,
     need: u32,
-    out: &mut [u64; INCIDENCE_WORDS],
+    out: &mut [u64; WORDS],
 ) {
     match width {
-        2 => sharing_in::<2>(incidence, set, among, need, out),
-        _ => sharing_in::<INCIDENCE_WORDS>(incidence, set, among, need, out),
+        2 => sharing_in::<2, WORDS>(incidence, set, among, need, out),
+        _ => sharing_in::<WORDS, WORDS>(incidence, set, among, need, out),
     }
 }
 
-/// [`sharing`] over the first `W` words.
-pub(super) fn sharing_in<const W: usize>(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+/// [`sharing`] over the first `W` words (`W <= WORDS`).
+pub(super) fn sharing_in<const W: usize, const WORDS: usize>(
+    incidence: &[[u64; WORDS]; MAX_GENERATORS],
     set: u128,
-    among: &[u64; INCIDENCE_WORDS],
+    among: &[u64; WORDS],
     need: u32,
-    out: &mut [u64; INCIDENCE_WORDS],
+    out: &mut [u64; WORDS],
 ) {
     let Some(among) = among.first_chunk::<W>() else {
         return;
@@ -98,8 +97,8 @@ pub(super) fn sharing_in<const W: usize>(
 /// tight on every generator of `common`: the AND of their incidence rows,
 /// `width` words of them. `held` is the number of rays: with an empty
 /// `common` (a cone of rank 2 at most) every ray qualifies.
-pub(super) fn third_ray_tight_on(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+pub(super) fn third_ray_tight_on<const WORDS: usize>(
+    incidence: &[[u64; WORDS]; MAX_GENERATORS],
     common: u128,
     width: usize,
     held: usize,
@@ -108,14 +107,14 @@ pub(super) fn third_ray_tight_on(
         return held > 2;
     }
     match width {
-        2 => third_ray_tight_on_in::<2>(incidence, common),
-        _ => third_ray_tight_on_in::<INCIDENCE_WORDS>(incidence, common),
+        2 => third_ray_tight_on_in::<2, WORDS>(incidence, common),
+        _ => third_ray_tight_on_in::<WORDS, WORDS>(incidence, common),
     }
 }
 
 /// [`third_ray_tight_on`] over the first `W` words.
-pub(super) fn third_ray_tight_on_in<const W: usize>(
-    incidence: &[[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+pub(super) fn third_ray_tight_on_in<const W: usize, const WORDS: usize>(
+    incidence: &[[u64; WORDS]; MAX_GENERATORS],
     common: u128,
 ) -> bool {
     let mut all = [u64::MAX; W];

@@ -18,7 +18,8 @@ pub use contact::{
     MAX_POINTS,
 };
 pub use error::ConeError;
-pub use halfspaces::HalfSpaces;
-pub use polar::{cone_facets, ConeWorkspace};
+pub use halfspaces::{half_spaces_bytes, HalfSpaces};
+pub use incidence::INCIDENCE_WORDS;
+pub use polar::{cone_facets, cone_workspace_bytes, ConeWorkspace};
 pub use rectangle::rectangle_cone;
-pub use wrench::wrench_cone;
+pub use wrench::{check_contacts, wrench_cone};

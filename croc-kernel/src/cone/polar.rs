@@ -21,7 +21,7 @@
 use super::contact::{ContactPoints, Generators, MAX_GENERATORS};
 use super::halfspaces::{sort_rows, unit, verify, HalfSpaces};
 use super::incidence::{
-    at_least, members, set_bit, sharing, third_ray_tight_on, width, INCIDENCE_RAYS, INCIDENCE_WORDS,
+    at_least, members, set_bit, sharing, third_ray_tight_on, width, INCIDENCE_WORDS,
 };
 use super::span::{confine_span, coordinates, span_of, unit_generators, Span};
 use super::ConeError;
@@ -31,17 +31,21 @@ use crate::solver::dense::{dot, greater, Lu};
 /// Scratch space for a cone computation: the stance's points and
 /// generators, and the double description's rays, each with its tight set.
 /// `RAYS` bounds the rays held at once: during an insertion, the current
-/// ones and the new ones. Everything a cone needs beyond a few hundred
-/// bytes lives here, not on the stack.
-pub struct ConeWorkspace<F, const RAYS: usize> {
+/// ones and the new ones. `WORDS` (2 to 8, 8 by default) sizes the
+/// incidence rows: the first `64 WORDS` slots are paired by word-wide bit
+/// operations, those past them by a pass over the rays (the same rays,
+/// more slowly); a small workspace takes `RAYS / 64`, rounded up, and
+/// saves `MAX_GENERATORS` words per word of width. Everything a cone needs
+/// beyond a few hundred bytes lives here, not on the stack.
+pub struct ConeWorkspace<F, const RAYS: usize, const WORDS: usize = INCIDENCE_WORDS> {
     pub(crate) points: ContactPoints<F>,
     pub(crate) generators: Generators<F>,
-    pub(crate) dd: Scratch<F, RAYS>,
+    pub(crate) dd: Scratch<F, RAYS, WORDS>,
 }
 
 /// The double description's arrays.
-pub(crate) struct Scratch<F, const RAYS: usize> {
-    rays: Rays<F, RAYS>,
+pub(crate) struct Scratch<F, const RAYS: usize, const WORDS: usize> {
+    rays: Rays<F, RAYS, WORDS>,
     /// The unit generators.
     unit: [[F; 6]; MAX_GENERATORS],
     /// First their residuals during Gram-Schmidt, then their coordinates
@@ -58,7 +62,7 @@ const FREE: u128 = u128::MAX;
 /// and the incidence rows are updated for the rays that come and go only
 /// (moving the kept rays together after each insertion, and building the
 /// rows again, was a fifth of a cone's instructions).
-pub(crate) struct Rays<F, const RAYS: usize> {
+pub(crate) struct Rays<F, const RAYS: usize, const WORDS: usize> {
     ray: [[F; 6]; RAYS],
     /// The inserted generators each ray is tight on, or [`FREE`].
     tight: [u128; RAYS],
@@ -76,24 +80,36 @@ pub(crate) struct Rays<F, const RAYS: usize> {
     negative: [u32; RAYS],
     /// Which rays each generator is tight on (bit `i` of row `j`: the ray
     /// in slot `i` is tight on generator `j`), for the first
-    /// [`INCIDENCE_RAYS`] slots: finding the pairs to join, and the
+    /// [`Self::INDEXED`] slots: finding the pairs to join, and the
     /// adjacency test's "is a third ray tight on all of these", become a
     /// few word-wide operations instead of a pass over every ray.
-    incidence: [[u64; INCIDENCE_WORDS]; MAX_GENERATORS],
+    incidence: [[u64; WORDS]; MAX_GENERATORS],
     /// The rays on the wrong side of the generator being inserted, as a
-    /// bit set over the slots (the first [`INCIDENCE_RAYS`]).
-    wrong_side: [u64; INCIDENCE_WORDS],
+    /// bit set over the slots (the first [`Self::INDEXED`]).
+    wrong_side: [u64; WORDS],
     /// Those of them that share enough tight generators with the ray
     /// being paired (see [`sharing`]).
-    shared: [u64; INCIDENCE_WORDS],
+    shared: [u64; WORDS],
     /// Slots in use (holding a ray, or free).
     slots: usize,
     /// Entries of `free`.
     free_len: usize,
 }
 
-impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
+impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
+    /// Slots the incidence rows cover; past them, pairs are found by a
+    /// pass over the rays.
+    const INDEXED: usize = 64 * WORDS;
+
+    /// Two words at least: an insertion over up to 128 rays works on two
+    /// (see [`width`]); at most [`INCIDENCE_WORDS`], the widest instance.
+    const WIDTH: () = assert!(
+        WORDS >= 2 && WORDS <= INCIDENCE_WORDS,
+        "a cone workspace's incidence rows are 2 to 8 words wide"
+    );
+
     const fn new() -> Self {
+        let () = Self::WIDTH;
         Rays {
             ray: [[F::ZERO; 6]; RAYS],
             tight: [0; RAYS],
@@ -102,9 +118,9 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
             free: [0; RAYS],
             positive: [0; RAYS],
             negative: [0; RAYS],
-            incidence: [[0; INCIDENCE_WORDS]; MAX_GENERATORS],
-            wrong_side: [0; INCIDENCE_WORDS],
-            shared: [0; INCIDENCE_WORDS],
+            incidence: [[0; WORDS]; MAX_GENERATORS],
+            wrong_side: [0; WORDS],
+            shared: [0; WORDS],
             slots: 0,
             free_len: 0,
         }
@@ -115,14 +131,14 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
         self.slots = 0;
         self.free_len = 0;
         for row in self.incidence.iter_mut().take(m) {
-            *row = [0; INCIDENCE_WORDS];
+            *row = [0; WORDS];
         }
     }
 
     /// Sets (or clears) the incidence bits of `slot` for the generators in
     /// `set`.
     fn mark(&mut self, slot: usize, set: u128, on: bool) {
-        if slot >= INCIDENCE_RAYS {
+        if slot >= Self::INDEXED {
             return;
         }
         let (word, mask) = (slot / 64, 1u64 << (slot % 64));
@@ -182,7 +198,7 @@ struct Insertion<'a, F> {
     exact: F,
 }
 
-impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
+impl<F: Real, const RAYS: usize, const WORDS: usize> ConeWorkspace<F, RAYS, WORDS> {
     /// Bytes this workspace occupies.
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
@@ -200,16 +216,28 @@ impl<F: Real, const RAYS: usize> ConeWorkspace<F, RAYS> {
     }
 }
 
-impl<F: Real, const RAYS: usize> Default for ConeWorkspace<F, RAYS> {
+/// Bytes of a [`ConeWorkspace`] holding `rays` rays with incidence rows of
+/// `WORDS` words (to within alignment padding): what
+/// `ConeWorkspace::<F, RAYS, WORDS>::BYTES` gives, for a ray count known
+/// only at run time (a C library's build sizes its solver with it).
+pub const fn cone_workspace_bytes<F: Real, const WORDS: usize>(rays: usize) -> usize {
+    let per_ray = core::mem::size_of::<[F; 6]>()
+        + core::mem::size_of::<u128>()
+        + 2 * core::mem::size_of::<F>()
+        + 3 * core::mem::size_of::<u32>();
+    core::mem::size_of::<ConeWorkspace<F, 0, WORDS>>().saturating_add(rays.saturating_mul(per_ray))
+}
+
+impl<F: Real, const RAYS: usize, const WORDS: usize> Default for ConeWorkspace<F, RAYS, WORDS> {
     fn default() -> Self {
         Self::new()
     }
 }
 
 /// Computes the rows `H w <= 0` of `cone(generators)`.
-pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
+pub fn cone_facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS: usize>(
     generators: &[[F; 6]],
-    ws: &mut ConeWorkspace<F, RAYS>,
+    ws: &mut ConeWorkspace<F, RAYS, WORDS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
     facets(generators, &mut ws.dd, out)?;
@@ -226,9 +254,9 @@ pub fn cone_facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// the double description, one generator at a time; its rays back in 6-D
 /// as the facets; the pairs of rows confining the span; the facets sorted.
 #[inline(never)]
-pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
+pub(crate) fn facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS: usize>(
     generators: &[[F; 6]],
-    ws: &mut Scratch<F, RAYS>,
+    ws: &mut Scratch<F, RAYS, WORDS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
     out.clear();
@@ -291,7 +319,16 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
         out.peak_rays = out.peak_rays.max(peak);
     }
 
-    // Back to 6-D: facets, then the pairs confining the span.
+    // Back to 6-D: facets, then the pairs confining the span. A cone too
+    // large for `out` says how large it is: its rays and pairs, counted
+    // only then.
+    let too_large = |e: ConeError| match e {
+        ConeError::TooManyFacets { capacity, .. } => ConeError::TooManyFacets {
+            capacity,
+            needed: rays.held().count() + 2 * 6usize.saturating_sub(r),
+        },
+        other => other,
+    };
     for (ray, tight, error) in rays.held() {
         let polished = if greater(error, final_accuracy)
             && greater(measured_error(ray, tight, coords, exact), final_accuracy)
@@ -308,10 +345,11 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
                 *x += c * *qi;
             }
         }
-        out.push(unit(h).ok_or(ConeError::Numerical)?)?;
+        out.push(unit(h).ok_or(ConeError::Numerical)?)
+            .map_err(too_large)?;
     }
     out.facets = out.rows.len();
-    confine_span(basis, r, out)?;
+    confine_span(basis, r, out).map_err(too_large)?;
     let facets = out.facets;
     if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
         sort_rows(rows);
@@ -323,8 +361,8 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const ROWS: usize>(
 /// chosen generators, each tight on the others. Returns the generators
 /// inserted (the chosen ones).
 #[inline(always)]
-fn simplicial_start<F: Real, const RAYS: usize>(
-    rays: &mut Rays<F, RAYS>,
+fn simplicial_start<F: Real, const RAYS: usize, const WORDS: usize>(
+    rays: &mut Rays<F, RAYS, WORDS>,
     coords: &[[F; 6]],
     m: usize,
     chosen: &[usize; 6],
@@ -362,7 +400,7 @@ fn simplicial_start<F: Real, const RAYS: usize>(
     Ok(inserted)
 }
 
-impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
+impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
     /// Inserts generator `j` (coordinates `gj`): the rays on its wrong
     /// side leave, each adjacent pair across its plane gives a new ray, and
     /// the rays on its plane become tight on it. Returns the most slots the
@@ -428,9 +466,9 @@ impl<F: Real, const RAYS: usize> Rays<F, RAYS> {
         }
         // The rays on the wrong side as a bit set, for the incidence rows
         // (where the slots fit in them).
-        let indexed = old <= INCIDENCE_RAYS;
-        let words = width(old);
-        self.wrong_side = [0; INCIDENCE_WORDS];
+        let indexed = old <= Self::INDEXED;
+        let words = width::<WORDS>(old);
+        self.wrong_side = [0; WORDS];
         if indexed {
             for n in self.negative.iter().take(negatives) {
                 set_bit(&mut self.wrong_side, *n as usize);

@@ -25,6 +25,18 @@ fn closed_form<F: Real, const ROWS: usize>(
     Ok(halfspaces::verify(out.rows(), generators.as_slice()).is_ok())
 }
 
+/// Checks `contacts` as [`wrench_cone`] does first, without computing
+/// their cone: each bad input is the [`ConeError`] the cone would return,
+/// found by listing the stance's points into the workspace (a small part
+/// of a cone's work; a front end calls it to refuse bad input before any
+/// cone is computed).
+pub fn check_contacts<F: Real, const RAYS: usize, const WORDS: usize>(
+    contacts: &[Contact<'_, F>],
+    workspace: &mut ConeWorkspace<F, RAYS, WORDS>,
+) -> Result<(), ConeError> {
+    contact::list_points(contacts, &mut workspace.points)
+}
+
 /// The rows `H w_full <= 0` of the contact wrench cone of `contacts`: the
 /// closed form for a single lined-up rectangle, or for contacts whose
 /// points make one (two feet side by side), the double description
@@ -53,9 +65,9 @@ fn closed_form<F: Real, const ROWS: usize>(
 /// assert!(cone.rows().iter().all(|h| h.iter().zip(&w).map(|(a, b)| a * b).sum::<f64>() <= 1e-9));
 /// # Ok::<(), croc_kernel::cone::ConeError>(())
 /// ```
-pub fn wrench_cone<F: Real, const RAYS: usize, const ROWS: usize>(
+pub fn wrench_cone<F: Real, const RAYS: usize, const WORDS: usize, const ROWS: usize>(
     contacts: &[Contact<'_, F>],
-    workspace: &mut ConeWorkspace<F, RAYS>,
+    workspace: &mut ConeWorkspace<F, RAYS, WORDS>,
     out: &mut HalfSpaces<F, ROWS>,
 ) -> Result<(), ConeError> {
     let ConeWorkspace {

@@ -32,10 +32,10 @@ impl<F: Real, const ENTRIES: usize, const ROWS: usize> ConeCache<F, ENTRIES, ROW
     /// The phases of a contact sequence, each cone from the cache: a
     /// problem specified from contacts alone. All stances of one call stay
     /// in the cache together (`CacheFull` when they do not fit).
-    pub fn phases<'c, const RAYS: usize>(
+    pub fn phases<'c, const RAYS: usize, const WORDS: usize>(
         &'c mut self,
         stances: &[Stance<'c, F>],
-        workspace: &mut ConeWorkspace<F, RAYS>,
+        workspace: &mut ConeWorkspace<F, RAYS, WORDS>,
     ) -> Result<CachedPhases<'c, F>, ConeError> {
         if stances.len() > MAX_PHASES {
             return Err(ConeError::TooManyStances {
