@@ -34,7 +34,7 @@ use croc_kernel::Real;
 
 /// One capacity: its environment variable, default, accepted range, and
 /// what it holds (the doc comment of its constant, in Rust and in C).
-struct Option_ {
+struct Capacity {
     name: &'static str,
     default: usize,
     min: usize,
@@ -42,7 +42,7 @@ struct Option_ {
     doc: &'static str,
 }
 
-const ROWS: Option_ = Option_ {
+const ROWS: Capacity = Capacity {
     name: "CROC_MAX_ROWS",
     default: 2048,
     min: 6,
@@ -50,7 +50,7 @@ const ROWS: Option_ = Option_ {
     doc: "Rows a solver's workspace holds (the constraint rows of one problem; \
           `croc solve` prints a scenario's).",
 };
-const ANGULAR_ROWS: Option_ = Option_ {
+const ANGULAR_ROWS: Capacity = Capacity {
     name: "CROC_MAX_ANGULAR_ROWS",
     default: 0,
     min: 6,
@@ -58,7 +58,7 @@ const ANGULAR_ROWS: Option_ = Option_ {
     doc: "Rows it holds when laid out for a variant with angular momentum (six \
           unknowns; by default half of `CROC_MAX_ROWS`, which fit in the same bytes).",
 };
-const PHASES: Option_ = Option_ {
+const PHASES: Capacity = Capacity {
     name: "CROC_MAX_PHASES",
     default: MAX_PHASES,
     min: 1,
@@ -66,14 +66,14 @@ const PHASES: Option_ = Option_ {
     doc: "Phases of a problem (each phase given by contacts has a cone of its own \
           in the solver).",
 };
-const CONE_ROWS: Option_ = Option_ {
+const CONE_ROWS: Capacity = Capacity {
     name: "CROC_MAX_CONE_ROWS",
     default: 192,
     min: 6,
     max: 1 << 16,
     doc: "Rows of the wrench cone of one phase given by contacts.",
 };
-const RAYS: Option_ = Option_ {
+const RAYS: Capacity = Capacity {
     name: "CROC_MAX_RAYS",
     default: 768,
     min: 16,
@@ -97,7 +97,7 @@ struct Capacities {
 
 /// The value of `option`'s variable, or its default; a build script
 /// reports a bad value by failing, naming the variable and the range.
-fn read(option: &Option_) -> usize {
+fn read(option: &Capacity) -> usize {
     println!("cargo::rerun-if-env-changed={}", option.name);
     let Ok(text) = std::env::var(option.name) else {
         return option.default;

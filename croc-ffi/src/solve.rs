@@ -99,17 +99,14 @@ pub(crate) unsafe fn solve<F: Real>(
         // The phases as given, the ones by contacts standing in with a
         // row that always holds: every scalar and row checked by the
         // kernel's validation, for each set of durations.
-        let stand_in = ([[F::ZERO; 6]], [F::ONE]);
+        let (row, rhs) = ([[F::ZERO; 6]], [F::ONE]);
+        let stand_in = Support::Contact(WrenchCone {
+            h_rows: &row,
+            h_rhs: &rhs,
+        });
         let mut kernel = [Phase::flight(); MAX_PHASES];
         // SAFETY: as documented.
-        unsafe {
-            read_phases(phases, &mut kernel, |_| {
-                Ok(Support::Contact(WrenchCone {
-                    h_rows: &stand_in.0,
-                    h_rhs: &stand_in.1,
-                }))
-            })
-        }?;
+        unsafe { read_phases(phases, &mut kernel, stand_in) }?;
         {
             let given = kernel.get(..phases.len()).unwrap_or(&[]);
             let problem = kernel_problem(p, variant, workspace.capacity(), given)?;
@@ -126,8 +123,13 @@ pub(crate) unsafe fn solve<F: Real>(
         // storage, which the phases then read.
         // SAFETY: as documented.
         unsafe { cones.compute(phases) }?;
-        // SAFETY: as documented (the pointers were read once already).
-        unsafe { read_phases(phases, &mut kernel, |i| cones.support(i)) }?;
+        // The phases given by contacts take their cones; the rest stay as
+        // read.
+        for (i, (slot, ph)) in kernel.iter_mut().zip(phases).enumerate() {
+            if ph.support == CROC_SUPPORT_CONTACTS {
+                slot.support = cones.support(i)?;
+            }
+        }
         let phases = kernel.get(..phases.len()).unwrap_or(&[]);
         let problem = kernel_problem(p, variant, workspace.capacity(), phases)?;
         let (answer, won) = match workspace {
@@ -149,19 +151,20 @@ pub(crate) unsafe fn solve<F: Real>(
 }
 
 /// The kernel's phases for the C `phases` into `kernel`: each support as
-/// given (cone rows, at least one; flight), the phases given by contacts
-/// as `contacts(i)` says, and the kinematic rows.
+/// given (cone rows, at least one; flight), `contacts` for the phases
+/// given by contacts (a stand-in until their cones are computed), and the
+/// kinematic rows.
 ///
 /// # Safety
 /// Every pointer of `phases` is null or valid for its count.
 unsafe fn read_phases<'a, F: Real>(
     phases: &'a [CrocPhase<F>],
     kernel: &mut [Phase<'a, F>; MAX_PHASES],
-    contacts: impl Fn(usize) -> Result<Support<'a, F>, CrocErrorInfo>,
+    contacts: Support<'a, F>,
 ) -> Result<(), CrocErrorInfo> {
     for (i, (slot, ph)) in kernel.iter_mut().zip(phases).enumerate() {
         let support = match ph.support {
-            CROC_SUPPORT_CONTACTS => contacts(i)?,
+            CROC_SUPPORT_CONTACTS => contacts,
             CROC_SUPPORT_CONE_ROWS => {
                 // No row would mean no constraint: a planner that lost its
                 // rows would be told any motion holds.

@@ -254,3 +254,27 @@ pub unsafe extern "C" fn croc_solver_init_angular_f64(
     unsafe { CrocSolver::init::<true>(memory, bytes, CROC_SOLVER_BYTES_F64) }
         .map_or(core::ptr::null_mut(), |s| s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `build.rs` computes the sizes from the kernel's byte counts, apart
+    /// from the layout; on the host they hold the solver (the compile-time
+    /// check) and waste little of the caller's memory: under a kilobyte,
+    /// one alignment per part and the padding the counts leave out.
+    #[test]
+    fn the_built_sizes_hold_the_solver_tightly() {
+        #[cfg(feature = "f32")]
+        {
+            let slack = CROC_SOLVER_BYTES_F32 - size_of::<CrocSolverF32>();
+            assert!(slack < 1024, "{slack} bytes more than the f32 solver");
+        }
+        #[cfg(feature = "f64")]
+        {
+            let slack = CROC_SOLVER_BYTES_F64 - size_of::<CrocSolverF64>();
+            assert!(slack < 1024, "{slack} bytes more than the f64 solver");
+        }
+        assert!(CROC_SOLVER_ALIGN >= align_of::<CrocSolverF64>());
+    }
+}

@@ -84,18 +84,23 @@ static void fail(const char *why) {
     failures++;
 }
 
-/* A call that did not return CROC_ERROR_OK: its code's name and the input
- * at fault. */
-static void report_error(const char *call, CrocError code) {
-    out_str("error ");
-    out_str(call);
-    out_str(" ");
+/* A call's code's name and, from `error`, the input at fault: one line,
+ * after `label`. */
+static void print_error(const char *label, CrocError code) {
+    out_str(label);
     out_str(croc_error_name((uint32_t)code));
     out_str(" what=\"");
     out_str(error.what);
     out_str("\" index=");
     out_u32(error.index);
     out_end();
+}
+
+/* A call that did not return CROC_ERROR_OK. */
+static void report_error(const char *call, CrocError code) {
+    out_str("error ");
+    out_str(call);
+    print_error(" ", code);
     failures++;
 }
 
@@ -205,12 +210,7 @@ static void captures(void) {
      * position (c1) cannot pose it. */
     problem.variant = transition;
     CrocError code = croc_solve_f32(solver, &problem, half_second, &solution, &error);
-    out_str("refused capture_on_transition_variant ");
-    out_str(croc_error_name((uint32_t)code));
-    out_str(" what=\"");
-    out_str(error.what);
-    out_str("\"");
-    out_end();
+    print_error("refused capture_on_transition_variant ", code);
     if (code != CROC_ERROR_VARIANT_MISMATCH)
         fail("a capture on c0_dc0_dc1_c1 was not refused as a variant mismatch");
 }
@@ -279,13 +279,7 @@ static bool cones(void) {
     size_t count = 0;
     CrocError code =
         croc_cone_f32(solver, feet + stance_first[1], stance_feet[1], four, 4, &count, &error);
-    out_str("refused cone_in_4_rows ");
-    out_str(croc_error_name((uint32_t)code));
-    out_str(" what=\"");
-    out_str(error.what);
-    out_str("\" index=");
-    out_u32(error.index);
-    out_end();
+    print_error("refused cone_in_4_rows ", code);
     if (code != CROC_ERROR_CAPACITY || error.index != cone_count[1])
         fail("a cone in 4 rows was not refused with the rows it needs");
     return ok;

@@ -192,8 +192,9 @@ impl Inputs {
         problem(case, variant, &mut self.phases, &mut self.contacts)
     }
 
-    /// [`Self::pose`], then `edit` applied to the problem, its phases and
-    /// `durations`.
+    /// [`Self::pose`], then `edit` applied to the problem, its phases,
+    /// their contacts and `durations`; the pointers to the phases and
+    /// contacts taken again after it.
     pub fn pose_edited(
         &mut self,
         case: &Case,
@@ -201,10 +202,18 @@ impl Inputs {
         edit: Spoil,
         durations: &mut [R; MAX_PHASES],
     ) -> Option<CrocProblem<R>> {
-        let mut p = self.pose(case, variant)?;
-        edit(&mut p, &mut self.phases, durations);
-        p.phases = self.phases.as_ptr();
-        Some(p)
+        let mut problem = self.pose(case, variant)?;
+        edit(Spoiled {
+            problem: &mut problem,
+            phases: &mut self.phases,
+            contacts: &mut self.contacts,
+            durations,
+        });
+        for (phase, slots) in self.phases.iter_mut().zip(&self.contacts) {
+            phase.contacts = slots.as_ptr();
+        }
+        problem.phases = self.phases.as_ptr();
+        Some(problem)
     }
 }
 
@@ -229,36 +238,42 @@ pub fn refusal(
     Some((code as u32, error.what.map(|c| c as u8)))
 }
 
-/// One edit of a good problem: of the problem, its phases, its durations.
-pub type Spoil = fn(&mut CrocProblem<R>, &mut [CrocPhase<R>; MAX_PHASES], &mut [R; MAX_PHASES]);
+/// What an edit of a good problem may change.
+pub struct Spoiled<'a> {
+    pub problem: &'a mut CrocProblem<R>,
+    pub phases: &'a mut [CrocPhase<R>; MAX_PHASES],
+    pub contacts: &'a mut [[CrocContact<R>; CROC_MAX_CONTACTS]; MAX_PHASES],
+    pub durations: &'a mut [R; MAX_PHASES],
+}
+
+/// One edit of a good problem.
+pub type Spoil = fn(Spoiled<'_>);
 
 /// Bad inputs a C firmware might pass, each one edit of a good problem
 /// (and of its durations): every one must be refused before any cone is
 /// computed (`c_abi/refused/...`, budgets of 2,000 instructions).
 pub const REFUSALS: [(&str, Spoil); 14] = [
-    ("mass", |p, _, _| p.mass = R::NAN),
-    ("gravity", |p, _, _| p.gravity[2] = R::INFINITY),
-    ("duration", |_, _, d| d[1] = -0.5),
-    ("variant", |p, _, _| p.variant = 99),
-    ("kind", |p, _, _| p.kind = 7),
-    ("formulation", |p, _, _| p.formulation = 42),
-    ("cost", |p, _, _| p.cost = 99),
-    ("margin", |p, _, _| p.margin = -1.0),
-    ("tolerance", |p, _, _| p.tolerance = R::NAN),
-    ("max_iterations", |p, _, _| p.max_iterations = u32::MAX),
-    ("start", |p, _, _| p.start.dc[0] = R::NAN),
-    ("support", |_, ph, _| ph[2].support = 9),
-    ("cone_count", |_, ph, _| {
-        ph[1].support = CROC_SUPPORT_CONE_ROWS;
-        ph[1].cone_count = 0;
+    ("mass", |s| s.problem.mass = R::NAN),
+    ("gravity", |s| s.problem.gravity[2] = R::INFINITY),
+    ("duration", |s| s.durations[1] = -0.5),
+    ("variant", |s| s.problem.variant = 99),
+    ("kind", |s| s.problem.kind = 7),
+    ("formulation", |s| s.problem.formulation = 42),
+    ("cost", |s| s.problem.cost = 99),
+    ("margin", |s| s.problem.margin = -1.0),
+    ("tolerance", |s| s.problem.tolerance = R::NAN),
+    ("max_iterations", |s| s.problem.max_iterations = u32::MAX),
+    ("start", |s| s.problem.start.dc[0] = R::NAN),
+    ("support", |s| s.phases[2].support = 9),
+    ("cone_count", |s| {
+        s.phases[1].support = CROC_SUPPORT_CONE_ROWS;
+        s.phases[1].cone_count = 0;
     }),
-    ("contact", |_, ph, _| {
-        // The last phase's last contact: its friction. (A cast pointer:
-        // the inputs own the contacts, the phase only points at them.)
-        let last = ph[2].contacts.cast_mut().wrapping_add(ph[2].contact_count - 1);
-        // SAFETY: `last` is the last contact of the phase's slots, which
-        // the caller's `Inputs` own and nothing else borrows now.
-        unsafe { (*last).mu = -0.5 };
+    // The last phase's last contact: its friction.
+    ("contact", |s| {
+        if let Some(last) = s.phases[2].contact_count.checked_sub(1) {
+            s.contacts[2][last].mu = -0.5;
+        }
     }),
 ];
 
