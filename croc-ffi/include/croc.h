@@ -676,6 +676,18 @@ extern "C" {
 // a stance's cone once and passes it as `CROC_SUPPORT_CONE_ROWS` to many
 // solves. Errors name the contacts as `phases[0].contacts[c]`; a cone of
 // more rows than `capacity` is `CROC_ERROR_CAPACITY` (`index`: the rows).
+// A stance that can push every way (hands braced on opposite walls, with
+// friction) has the cone of every wrench: no rows. A solve takes such a
+// phase from its contacts; as `CROC_SUPPORT_CONE_ROWS` zero rows are
+// refused (`"cone_count"`, a planner's likelier mistake).
+//
+// Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
+// their generators and rho the rays the double description holds (at
+// most `CROC_MAX_RAYS`, 0 for the closed form) (constants of
+// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
+// stances in CI; croc-ffi/README.md, "Worst case"):
+// - M4F (f32): 29500 + 810 P + 334 G rho + 0.0633 G rho^2 instructions, stack 4584 B
+// - M7 (f64): 48800 + 657 P + 421 G rho instructions, stack 7776 B
 //
 // # Safety
 // `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
@@ -689,7 +701,7 @@ CrocError croc_cone_f32(CrocSolverF32 *solver,
                         size_t *row_count,
                         CrocErrorInfo *error);
 
-// `croc_cone_f32` in f64.
+// `croc_cone_f32` in f64 (its worst case is there too).
 //
 // # Safety
 // As for `croc_cone_f32`.
@@ -738,6 +750,21 @@ const char *croc_version(void);
 // to `out`. Returns `CROC_ERROR_OK` or the error, also written to `error`
 // when it is not null.
 //
+// Worst case, with n the rows (at most `CROC_MAX_ROWS`; the answer's
+// `rows`) and k the active-set iterations (its `iterations`: at most
+// `max_iterations`, but for `CROC_COST_MARGIN`, whose margin adds LPs'),
+// for a formulation of one round (all but
+// `CROC_FORMULATION_ADAPTIVE`, which repeats it up to `max_rounds`
+// times), the variants without angular momentum (constants of
+// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
+// stances in CI; croc-ffi/README.md, "Worst case"):
+// - M4F (f32): 63000 + 859 n + 125 n k + 355 k instructions, stack 5056 B
+// - M7 (f64): 94300 + 845 n + 124 n k + 712 k instructions, stack 8728 B
+//
+// and from contacts, the cones of its phases (`croc_cone_f32`) on top:
+// - M4F (f32): cones + solve instructions, stack 6168 B
+// - M7 (f64): cones + solve instructions, stack 10176 B
+//
 // # Safety
 // `solver` comes from `croc_solver_init_f32`; every pointer is null or
 // valid for its count; `out` is valid for one write.
@@ -764,6 +791,11 @@ CrocError croc_solve_f64(CrocSolverF64 *solver,
 // `winner`; -1 and the last answer when none is feasible. The kernel's
 // `solve_best`.
 //
+// Worst case: the cones once, each candidate's solve, and the best one's
+// again (when it is not the last); as for `croc_solve_f32`:
+// - M4F (f32): cones + solves + largest solve instructions, stack 6168 B
+// - M7 (f64): cones + solves + largest solve instructions, stack 10176 B
+//
 // # Safety
 // As for `croc_solve_f32`; `winner` is null or valid for one write.
 CrocError croc_solve_best_f32(CrocSolverF32 *solver,
@@ -775,7 +807,8 @@ CrocError croc_solve_best_f32(CrocSolverF32 *solver,
                               CrocErrorInfo *error);
 
 // As `croc_solve_best_f32`, but stops at the first feasible candidate
-// (the kernel's `solve_first_feasible`).
+// (the kernel's `solve_first_feasible`): at most the cones and each
+// candidate's solve, within `croc_solve_best_f32`'s bound.
 //
 // # Safety
 // As for `croc_solve_best_f32`.

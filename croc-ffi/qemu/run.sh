@@ -8,6 +8,10 @@
 #   bash croc-ffi/qemu/run.sh --install   the same, apt-get installing what is missing
 #   bash croc-ffi/qemu/run.sh --profile   also the PC-sampling profile, rewriting
 #                                         tests/results/TARGET_PROFILE.md
+#   bash croc-ffi/qemu/run.sh --fit       also fit the worst-case bounds again on
+#                                         the fit seed's stances, rewriting
+#                                         croc-ffi/qemu/bounds (numpy and scipy,
+#                                         pinned, in a virtualenv of target/)
 #
 # The target's `core` is built from source (-Z build-std) by Debian's rustc-web
 # and cargo-web 1.96 with rust-web-src (rustup cannot download the target here),
@@ -16,12 +20,13 @@
 # and target/qemu/figures.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-install=false profile=false
+install=false profile=false fit=false
 for arg in "$@"; do
     case $arg in
         --install) install=true ;;
         --profile) profile=true ;;
-        *) echo "usage: $0 [--install] [--profile]" >&2; exit 2 ;;
+        --fit) fit=true ;;
+        *) echo "usage: $0 [--install] [--profile] [--fit]" >&2; exit 2 ;;
     esac
 done
 
@@ -93,6 +98,29 @@ if ! diff -u "$out/host.answers" "$out/target.answers"; then
 fi
 echo "target and host agree bit for bit on $(wc -l < "$out/host.answers") cones and answers"
 
+if $fit; then
+    echo "fit: the bounds on the fit seed's stances (M4F in f32, M7 in f64)"
+    thumb_cargo --manifest-path croc-ffi/qemu/Cargo.toml --features fit --target-dir "$out/thumb-fit"
+    qemu "$out/thumb-fit/$target/release/croc-qemu" > "$out/fit-m4.txt"
+    THUMB_RUSTFLAGS="-C target-cpu=cortex-m7" thumb_cargo --manifest-path croc-ffi/qemu/Cargo.toml \
+        --features fit,f64 --target-dir "$out/thumb-m7-fit"
+    qemu "$out/thumb-m7-fit/$target/release/croc-qemu" mps2-an500 cortex-m7 > "$out/fit-m7.txt"
+    venv="$out/fit-venv"
+    [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+    "$venv/bin/pip" install -q -r croc-ffi/qemu/fit-requirements.txt
+    "$venv/bin/python" croc-ffi/qemu/bounds.py fit "$out/fit-m4.txt" "$out/fit-m7.txt" > "$out/bounds"
+    mv "$out/bounds" croc-ffi/qemu/bounds
+    echo "wrote croc-ffi/qemu/bounds"
+fi
+
+# The random stances (croc-ffi/qemu/src/stances.rs): every call within
+# its bound (croc-ffi/qemu/bounds), with what they cost.
+if ! python3 croc-ffi/qemu/bounds.py check m4 "$out/target.txt" > "$out/stances-m4.md"; then
+    cat "$out/stances-m4.md"; echo "a call on the M4F is over its worst-case bound" >&2; exit 1
+fi
+echo "the random stances on the M4F (every call within its bound):"
+cat "$out/stances-m4.md"
+
 echo "stable route: the same image from a plain stable compiler and a sysroot"
 # The sysroot: the core and compiler_builtins thumb_cargo builds from source,
 # where `rustup target add` would put them.
@@ -159,6 +187,11 @@ if ! diff -u "$out/host-f64.answers" "$out/target-m7.answers"; then
     echo "the Cortex-M7's f64 answers differ from the host's" >&2; exit 1
 fi
 echo "target (M7, f64) and host agree bit for bit on $(wc -l < "$out/host-f64.answers") cones and answers"
+if ! python3 croc-ffi/qemu/bounds.py check m7 "$out/target-m7.txt" > "$out/stances-m7.md"; then
+    cat "$out/stances-m7.md"; echo "a call on the M7 is over its worst-case bound" >&2; exit 1
+fi
+echo "the random stances on the M7 (every call within its bound):"
+cat "$out/stances-m7.md"
 # The f64 figures, named m7/...
 sed -n 's/^figure /figure m7\//p' "$out/target-m7.txt" > "$out/figures-m7.txt"
 
@@ -208,25 +241,28 @@ linked_sizes() {
 }
 f32_calls="croc_solve_f32 croc_solver_init_f32 croc_solver_bytes_f32 croc_solver_align croc_variant_by_name croc_status_name"
 lib="$thumb/$target/release/libcroc.a"
-# solver_bytes LABEL: the solver memory croc_config.h (beside the library
-# just built) gives, for each float type the build has.
+# solver_bytes LABEL: the solver memory the croc_config.h of build LABEL
+# gives, for each float type the build has. Each build writes its own
+# (CROC_CONFIG_DIR): the copy beside libcroc.a is that of the last build
+# whose build script ran, and a build cargo finds fresh runs none.
+config="$PWD/$out/config"
 solver_bytes() {
     awk -v label="$1" '$1 == "#define" && $2 ~ /^CROC_SOLVER_BYTES_F(32|64)$/ {
         printf "figure size/solver/%s/%s bytes=%d\n", label, tolower(substr($2, 19)), $3 }' \
-        "$thumb/$target/release/croc_config.h" >> "$sizes"
+        "$config/$1/croc_config.h" >> "$sizes"
 }
 # The one-variant builds have the walking step's capacities: 512 rows,
 # 3 phases, cones of 64 rows, 96 rays.
 for features in f32 f32,contacts; do
-    CROC_VARIANTS=c0_dc0_dc1_c1 CROC_MAX_ROWS=512 CROC_MAX_PHASES=3 CROC_MAX_CONE_ROWS=64 CROC_MAX_RAYS=96 \
-        thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml \
-        --no-default-features --features "$features" --target-dir "$thumb"
     label="one_variant_f32_$([ "$features" = f32 ] && echo rows || echo contacts)"
+    CROC_VARIANTS=c0_dc0_dc1_c1 CROC_MAX_ROWS=512 CROC_MAX_PHASES=3 CROC_MAX_CONE_ROWS=64 CROC_MAX_RAYS=96 \
+        CROC_CONFIG_DIR="$config/$label" thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml \
+        --no-default-features --features "$features" --target-dir "$thumb"
     # shellcheck disable=SC2086
     linked_sizes "$lib" "libcroc/$label" $f32_calls
     solver_bytes "$label"
 done
-thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml --target-dir "$thumb"
+CROC_CONFIG_DIR="$config/everything" thumb_cargo --manifest-path croc-ffi/staticlib/Cargo.toml --target-dir "$thumb"
 solver_bytes everything
 # Everything: every entry point of the default build (34 variants, f32
 # and f64, contacts, angular momentum).

@@ -24,6 +24,18 @@ use crate::solver::CrocSolverF64;
 /// a stance's cone once and passes it as `CROC_SUPPORT_CONE_ROWS` to many
 /// solves. Errors name the contacts as `phases[0].contacts[c]`; a cone of
 /// more rows than `capacity` is `CROC_ERROR_CAPACITY` (`index`: the rows).
+/// A stance that can push every way (hands braced on opposite walls, with
+/// friction) has the cone of every wrench: no rows. A solve takes such a
+/// phase from its contacts; as `CROC_SUPPORT_CONE_ROWS` zero rows are
+/// refused (`"cone_count"`, a planner's likelier mistake).
+///
+/// Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
+/// their generators and rho the rays the double description holds (at
+/// most `CROC_MAX_RAYS`, 0 for the closed form) (constants of
+/// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
+/// stances in CI; croc-ffi/README.md, "Worst case"):
+/// - M4F (f32): 29500 + 810 P + 334 G rho + 0.0633 G rho^2 instructions, stack 4584 B
+/// - M7 (f64): 48800 + 657 P + 421 G rho instructions, stack 7776 B
 ///
 /// # Safety
 /// `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
@@ -54,7 +66,7 @@ pub unsafe extern "C" fn croc_cone_f32(
     }
 }
 
-/// `croc_cone_f32` in f64.
+/// `croc_cone_f32` in f64 (its worst case is there too).
 ///
 /// # Safety
 /// As for `croc_cone_f32`.

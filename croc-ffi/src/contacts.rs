@@ -14,7 +14,8 @@ mod computed {
     use core::ffi::c_char;
 
     use croc_kernel::cone::{
-        check_contacts, wrench_cone, ConeError, ConeWorkspace, Contact, HalfSpaces, Orientation,
+        check_contact_field, check_contacts, wrench_cone, ConeError, ConeWorkspace, Contact,
+        HalfSpaces, Orientation,
     };
     use croc_kernel::problem::{Support, WrenchCone};
     use croc_kernel::Real;
@@ -58,6 +59,23 @@ mod computed {
             &mut self,
             phases: &[CrocPhase<F>],
         ) -> Result<(), CrocErrorInfo> {
+            // Each contact's own fields first, every phase's, read from C
+            // one at a time (a bad field is refused in a few hundred
+            // instructions a contact), then each phase's points (their
+            // pairwise duplicate test).
+            for (i, ph) in phases.iter().enumerate() {
+                if ph.support != CROC_SUPPORT_CONTACTS {
+                    continue;
+                }
+                // SAFETY: as documented.
+                for (k, c) in unsafe { given(ph.contacts, ph.contact_count, i) }?
+                    .iter()
+                    .enumerate()
+                {
+                    let c = contact(c).ok_or(info(CrocError::BadChoice, i, "contact.kind"))?;
+                    check_contact_field(&c, k).map_err(|e| cone_error(i, &e))?;
+                }
+            }
             for (i, ph) in phases.iter().enumerate() {
                 if ph.support != CROC_SUPPORT_CONTACTS {
                     continue;
@@ -134,15 +152,8 @@ mod computed {
         count: usize,
         phase: usize,
     ) -> Result<[Contact<'static, F>; CROC_MAX_CONTACTS], CrocErrorInfo> {
-        if count == 0 || count > CROC_MAX_CONTACTS {
-            return Err(info(CrocError::BadCount, phase, "contacts"));
-        }
         // SAFETY: as documented.
-        let given = unsafe { slice(contacts, count) }.ok_or(info(
-            CrocError::NullPointer,
-            phase,
-            "contacts",
-        ))?;
+        let given = unsafe { given(contacts, count, phase) }?;
         let mut list = [Contact::Point {
             position: [F::ZERO; 3],
             normal: [F::ZERO; 3],
@@ -152,6 +163,23 @@ mod computed {
             *slot = contact(c).ok_or(info(CrocError::BadChoice, phase, "contact.kind"))?;
         }
         Ok(list)
+    }
+
+    /// The `count` contacts at `contacts` as C gave them (phase `phase`'s,
+    /// for the errors' names): the count and the pointer checked.
+    ///
+    /// # Safety
+    /// `contacts` is null or valid for `count` contacts.
+    unsafe fn given<'c, F: Real>(
+        contacts: *const CrocContact<F>,
+        count: usize,
+        phase: usize,
+    ) -> Result<&'c [CrocContact<F>], CrocErrorInfo> {
+        if count == 0 || count > CROC_MAX_CONTACTS {
+            return Err(info(CrocError::BadCount, phase, "contacts"));
+        }
+        // SAFETY: as documented.
+        unsafe { slice(contacts, count) }.ok_or(info(CrocError::NullPointer, phase, "contacts"))
     }
 
     /// The cone of the `count` contacts at `contacts` (phase `phase`'s, for
@@ -177,36 +205,60 @@ mod computed {
     /// `.normal`, `.position`, `.rotation`, `.size` for length or width; none
     /// when the kernel does not say which, as for a non-finite number).
     fn contact_info(code: CrocError, phase: usize, contact: usize, field: &str) -> CrocErrorInfo {
-        /// The `what` buffer as a `fmt::Write` (a name too long is cut short).
-        struct Name {
-            bytes: [c_char; 32],
-            len: usize,
-        }
-        impl core::fmt::Write for Name {
-            fn write_str(&mut self, s: &str) -> core::fmt::Result {
-                for b in s.bytes() {
-                    // The last byte stays 0.
-                    if let Some(slot) = self.bytes.get_mut(self.len).filter(|_| self.len < 31) {
-                        *slot = b as c_char;
-                        self.len += 1;
-                    }
-                }
-                Ok(())
+        // Written by hand, not with `core::fmt`: its machinery was most of
+        // a bad contact's refusal (some 3,000 instructions on a Cortex-M4F).
+        let mut bytes = [0 as c_char; 32];
+        let mut len = 0;
+        // The last byte stays 0; a name too long is cut short.
+        let mut put = |b: u8| {
+            if let Some(slot) = bytes.get_mut(len).filter(|_| len < 31) {
+                *slot = b as c_char;
+                len += 1;
             }
-        }
-        let mut name = Name {
-            bytes: [0; 32],
-            len: 0,
         };
-        let _ = core::fmt::write(
-            &mut name,
-            format_args!("phases[{phase}].contacts[{contact}]{field}"),
-        );
+        let (phase_digits, contact_digits) = (decimal(phase), decimal(contact));
+        b"phases["
+            .iter()
+            .chain(phase_digits.digits())
+            .chain(b"].contacts[")
+            .chain(contact_digits.digits())
+            .chain(b"]")
+            .chain(field.as_bytes())
+            .for_each(|b| put(*b));
         CrocErrorInfo {
             code,
             index: u32::try_from(phase.saturating_mul(256).saturating_add(contact))
                 .unwrap_or(u32::MAX),
-            what: name.bytes,
+            what: bytes,
+        }
+    }
+
+    /// A number's decimal digits, most significant first, from `start`.
+    struct Decimal {
+        bytes: [u8; 20],
+        start: usize,
+    }
+
+    impl Decimal {
+        fn digits(&self) -> &[u8] {
+            self.bytes.get(self.start..).unwrap_or(&[])
+        }
+    }
+
+    fn decimal(mut n: usize) -> Decimal {
+        let mut out = Decimal {
+            bytes: [b'0'; 20],
+            start: 20,
+        };
+        loop {
+            out.start -= 1;
+            if let Some(d) = out.bytes.get_mut(out.start) {
+                *d = b'0' + (n % 10) as u8;
+            }
+            n /= 10;
+            if n == 0 || out.start == 0 {
+                return out;
+            }
         }
     }
 
@@ -265,6 +317,35 @@ mod computed {
             },
             _ => return None,
         })
+    }
+
+    #[cfg(test)]
+    #[allow(clippy::indexing_slicing)]
+    mod tests {
+        use super::{contact_info, decimal};
+        use crate::CrocError;
+
+        #[test]
+        fn a_contacts_name_spells_its_indices_in_decimal() {
+            for (n, text) in [
+                (0, "0"),
+                (7, "7"),
+                (10, "10"),
+                (255, "255"),
+                (usize::MAX, "18446744073709551615"),
+            ] {
+                assert_eq!(decimal(n).digits(), text.as_bytes());
+            }
+            let e = contact_info(CrocError::BadContact, 12, 3, ".mu");
+            let expected = b"phases[12].contacts[3].mu";
+            assert!(e.what.iter().zip(expected).all(|(c, b)| *c as u8 == *b));
+            assert_eq!(e.what[expected.len()], 0);
+            assert_eq!(e.index, 12 * 256 + 3);
+            // Cut short, NUL-terminated, past 31 bytes.
+            let e = contact_info(CrocError::BadContact, 123_456_789, 987_654_321, ".position");
+            assert_eq!(e.what[31], 0);
+            assert!(e.what[..31].iter().all(|c| *c != 0));
+        }
     }
 }
 

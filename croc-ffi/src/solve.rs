@@ -263,6 +263,21 @@ pub(crate) fn candidates<'w, F: Real, const ROWS: usize, const N: usize, const K
 /// to `out`. Returns `CROC_ERROR_OK` or the error, also written to `error`
 /// when it is not null.
 ///
+/// Worst case, with n the rows (at most `CROC_MAX_ROWS`; the answer's
+/// `rows`) and k the active-set iterations (its `iterations`: at most
+/// `max_iterations`, but for `CROC_COST_MARGIN`, whose margin adds LPs'),
+/// for a formulation of one round (all but
+/// `CROC_FORMULATION_ADAPTIVE`, which repeats it up to `max_rounds`
+/// times), the variants without angular momentum (constants of
+/// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
+/// stances in CI; croc-ffi/README.md, "Worst case"):
+/// - M4F (f32): 63000 + 859 n + 125 n k + 355 k instructions, stack 5056 B
+/// - M7 (f64): 94300 + 845 n + 124 n k + 712 k instructions, stack 8728 B
+///
+/// and from contacts, the cones of its phases (`croc_cone_f32`) on top:
+/// - M4F (f32): cones + solve instructions, stack 6168 B
+/// - M7 (f64): cones + solve instructions, stack 10176 B
+///
 /// # Safety
 /// `solver` comes from `croc_solver_init_f32`; every pointer is null or
 /// valid for its count; `out` is valid for one write.
@@ -323,6 +338,11 @@ pub unsafe extern "C" fn croc_solve_f64(
 /// `winner`; -1 and the last answer when none is feasible. The kernel's
 /// `solve_best`.
 ///
+/// Worst case: the cones once, each candidate's solve, and the best one's
+/// again (when it is not the last); as for `croc_solve_f32`:
+/// - M4F (f32): cones + solves + largest solve instructions, stack 6168 B
+/// - M7 (f64): cones + solves + largest solve instructions, stack 10176 B
+///
 /// # Safety
 /// As for `croc_solve_f32`; `winner` is null or valid for one write.
 #[cfg(feature = "f32")]
@@ -342,7 +362,8 @@ pub unsafe extern "C" fn croc_solve_best_f32(
 }
 
 /// As `croc_solve_best_f32`, but stops at the first feasible candidate
-/// (the kernel's `solve_first_feasible`).
+/// (the kernel's `solve_first_feasible`): at most the cones and each
+/// candidate's solve, within `croc_solve_best_f32`'s bound.
 ///
 /// # Safety
 /// As for `croc_solve_best_f32`.

@@ -1,6 +1,8 @@
 //! Contact wrench cones computed by the kernel from contacts.
 
-use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
+use croc_kernel::cone::{
+    check_contact_fields, wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation,
+};
 
 const FOOT: (f64, f64) = (0.2172, 0.138);
 
@@ -288,7 +290,22 @@ fn rows_never_admit_wrenches_the_contacts_cannot_make() {
 fn bad_contacts_are_typed_errors() {
     let mut ws: Box<ConeWorkspace<f64, 256>> = Box::default();
     let mut out: Box<HalfSpaces<f64, 32>> = Box::default();
-    let mut run = |c: &[Contact<'_, f64>]| wrench_cone(c, &mut ws, &mut out).unwrap_err();
+    // Each error is the cone's; a bad field is also what the check of the
+    // fields alone finds (a front end's refusal before any work), which
+    // sees nothing wrong where only the points' relations or the
+    // capacities are.
+    let mut run = |c: &[Contact<'_, f64>]| {
+        let error = wrench_cone(c, &mut ws, &mut out).unwrap_err();
+        let fields = check_contact_fields(c);
+        match error {
+            ConeError::DuplicatePoint { .. }
+            | ConeError::TooManyPoints { .. }
+            | ConeError::TooManyFacets { .. }
+            | ConeError::TooManyRays { .. } => assert_eq!(fields, Ok(()), "{c:?}"),
+            _ => assert_eq!(fields, Err(error), "{c:?}"),
+        }
+        error
+    };
     let n = [0.0, 0.0, 1.0];
     assert_eq!(run(&[]), ConeError::NoContact);
     // Beyond the accepted ranges: said so, not mistaken for a duplicate.

@@ -6,13 +6,13 @@
 use core::mem::MaybeUninit;
 
 #[cfg(not(feature = "f64"))]
-use croc_ffi::{
-    croc_solve_f32 as croc_solve, croc_solver_init_f32 as croc_solver_init,
+pub(crate) use croc_ffi::{
+    croc_solve_best_f32 as croc_solve_best, croc_solve_f32 as croc_solve, croc_solver_init_f32 as croc_solver_init,
     CrocSolverF32 as CrocSolverR,
 };
 #[cfg(feature = "f64")]
-use croc_ffi::{
-    croc_solve_f64 as croc_solve, croc_solver_init_f64 as croc_solver_init,
+pub(crate) use croc_ffi::{
+    croc_solve_best_f64 as croc_solve_best, croc_solve_f64 as croc_solve, croc_solver_init_f64 as croc_solver_init,
     CrocSolverF64 as CrocSolverR,
 };
 use croc_ffi::{
@@ -48,7 +48,7 @@ impl SolverMemory {
 }
 
 /// An unused contact slot.
-const NO_CONTACT: CrocContact<R> = CrocContact {
+pub const NO_CONTACT: CrocContact<R> = CrocContact {
     kind: CROC_CONTACT_POINT,
     position: [0.0; 3],
     normal: [0.0; 3],
@@ -59,7 +59,7 @@ const NO_CONTACT: CrocContact<R> = CrocContact {
 };
 
 /// An unused phase slot.
-const NO_PHASE: CrocPhase<R> = CrocPhase {
+pub const NO_PHASE: CrocPhase<R> = CrocPhase {
     support: CROC_SUPPORT_FLIGHT,
     contacts: core::ptr::null(),
     contact_count: 0,
@@ -89,29 +89,7 @@ fn problem<'a>(
     let id = unsafe { croc_variant_by_name(name.as_ptr().cast()) };
     let variant = u32::try_from(id).ok()?;
     for ((phase, slots), spec) in phases.iter_mut().zip(contacts.iter_mut()).zip(case.phases) {
-        let mut count = 0;
-        for contact in spec.contacts {
-            let mut put = |c: CrocContact<R>| -> Option<()> {
-                *slots.get_mut(count)? = c;
-                count += 1;
-                Some(())
-            };
-            match *contact {
-                Contact::Point { position, normal, mu } => put(CrocContact { position, normal, mu, ..NO_CONTACT })?,
-                Contact::Points { points, normal, mu } => {
-                    for &position in points {
-                        put(CrocContact { position, normal, mu, ..NO_CONTACT })?;
-                    }
-                }
-                Contact::Rectangle { center, orientation, length, width, mu } => {
-                    let (kind, normal, rotation) = match orientation {
-                        Orientation::Normal(n) => (CROC_CONTACT_RECTANGLE, n, [[0.0; 3]; 3]),
-                        Orientation::Rotation(r) => (CROC_CONTACT_RECTANGLE_ROTATED, [0.0; 3], r),
-                    };
-                    put(CrocContact { kind, position: center, normal, rotation, length, width, mu })?;
-                }
-            }
-        }
+        let count = c_contacts(spec.contacts, slots)?;
         let (rows, rhs, kinematic_count) = spec
             .kinematics
             .map_or((core::ptr::null(), core::ptr::null(), 0), |k| {
@@ -159,6 +137,35 @@ fn problem<'a>(
         margin: case.margin,
         ..CrocProblem::default()
     })
+}
+
+/// `contacts` as a C caller gives them, into `slots` (a kernel contact of
+/// several points is one C contact each): how many, `None` past the slots.
+pub fn c_contacts(contacts: &[Contact<'_, R>], slots: &mut [CrocContact<R>]) -> Option<usize> {
+    let mut count = 0;
+    for contact in contacts {
+        let mut put = |c: CrocContact<R>| -> Option<()> {
+            *slots.get_mut(count)? = c;
+            count += 1;
+            Some(())
+        };
+        match *contact {
+            Contact::Point { position, normal, mu } => put(CrocContact { position, normal, mu, ..NO_CONTACT })?,
+            Contact::Points { points, normal, mu } => {
+                for &position in points {
+                    put(CrocContact { position, normal, mu, ..NO_CONTACT })?;
+                }
+            }
+            Contact::Rectangle { center, orientation, length, width, mu } => {
+                let (kind, normal, rotation) = match orientation {
+                    Orientation::Normal(n) => (CROC_CONTACT_RECTANGLE, n, [[0.0; 3]; 3]),
+                    Orientation::Rotation(r) => (CROC_CONTACT_RECTANGLE_ROTATED, [0.0; 3], r),
+                };
+                put(CrocContact { kind, position: center, normal, rotation, length, width, mu })?;
+            }
+        }
+    }
+    Some(count)
 }
 
 /// A C solver laid out in `memory` (once).
@@ -252,7 +259,7 @@ pub type Spoil = fn(Spoiled<'_>);
 /// Bad inputs a C firmware might pass, each one edit of a good problem
 /// (and of its durations): every one must be refused before any cone is
 /// computed (`c_abi/refused/...`, budgets of 2,000 instructions).
-pub const REFUSALS: [(&str, Spoil); 14] = [
+pub const REFUSALS: [(&str, Spoil); 15] = [
     ("mass", |s| s.problem.mass = R::NAN),
     ("gravity", |s| s.problem.gravity[2] = R::INFINITY),
     ("duration", |s| s.durations[1] = -0.5),
@@ -269,7 +276,9 @@ pub const REFUSALS: [(&str, Spoil); 14] = [
         s.phases[1].support = CROC_SUPPORT_CONE_ROWS;
         s.phases[1].cone_count = 0;
     }),
-    // The last phase's last contact: its friction.
+    // The first phase's first contact, and the last phase's last contact
+    // (every other contact's fields checked first): its friction.
+    ("contact_first", |s| s.contacts[0][0].mu = -0.5),
     ("contact", |s| {
         if let Some(last) = s.phases[2].contact_count.checked_sub(1) {
             s.contacts[2][last].mu = -0.5;

@@ -12,6 +12,7 @@ mod c_abi;
 mod case;
 mod cases;
 mod run;
+mod stances;
 #[cfg(target_os = "none")]
 mod target;
 
@@ -33,9 +34,11 @@ fn main() {
         }
     }
     let mut memory = Box::new(Memory::new());
-    cases::run_all(&mut Runner {
+    let mut runner = Runner {
         memory: &mut memory,
         meter: Unmeasured,
         out: Stdout,
-    });
+    };
+    cases::run_all(&mut runner);
+    runner.stances();
 }

@@ -175,7 +175,7 @@ fn compute_cones(
 
 /// FNV-1a over the bits of `values`: one number that differs when any bit
 /// of a cone differs between the host and the target.
-fn digest<'a>(values: impl Iterator<Item = &'a R>) -> u64 {
+pub fn digest<'a>(values: impl Iterator<Item = &'a R>) -> u64 {
     values.fold(0xcbf2_9ce4_8422_2325, |h, v| {
         v.to_bits()
             .to_le_bytes()

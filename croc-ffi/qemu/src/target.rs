@@ -171,11 +171,15 @@ fn main() -> ! {
         profile::run(memory);
     }
     #[cfg(not(feature = "profile"))]
-    crate::cases::run_all(&mut Runner {
-        memory,
-        meter,
-        out: Semihosting,
-    });
+    {
+        let mut runner = Runner {
+            memory,
+            meter,
+            out: Semihosting,
+        };
+        crate::cases::run_all(&mut runner);
+        runner.stances();
+    }
     debug::exit(debug::EXIT_SUCCESS);
     loop {}
 }

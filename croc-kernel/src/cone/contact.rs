@@ -276,6 +276,76 @@ pub(crate) fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<A
     }
 }
 
+/// Contact `i`'s own fields checked (friction, normal or rotation, size,
+/// positions), in the order the errors are reported: its unit normal, its
+/// friction and, for a rectangle given by a rotation, its length and width
+/// axes (a normal's are [`patch_axes`]). What relates
+/// contacts to each other (a point given twice) is [`list_points`]'s.
+fn own_fields<F: Real>(c: &Contact<'_, F>, i: usize) -> Result<Fields<F>, ConeError> {
+    match *c {
+        Contact::Point {
+            position,
+            normal,
+            mu,
+        } => {
+            let n = unit_normal(normal, i)?;
+            length3(position, i, "position")?;
+            Ok((n, friction(mu, i)?, None))
+        }
+        Contact::Points { points, normal, mu } => {
+            let n = unit_normal(normal, i)?;
+            let mu = friction(mu, i)?;
+            if points.is_empty() {
+                return Err(ConeError::NoContact);
+            }
+            for p in points {
+                length3(*p, i, "position")?;
+            }
+            Ok((n, mu, None))
+        }
+        Contact::Rectangle {
+            center,
+            orientation,
+            length,
+            width,
+            mu,
+        } => {
+            let mu = friction(mu, i)?;
+            rectangle_extent(center, length, width, i)?;
+            match orientation {
+                // Its axes follow from the normal (and cannot fail).
+                Orientation::Normal(n) => Ok((unit_normal(n, i)?, mu, None)),
+                Orientation::Rotation(r) => {
+                    let (x, y, n) = rotation_axes(r, i)?;
+                    Ok((n, mu, Some((x, y))))
+                }
+            }
+        }
+    }
+}
+
+/// A contact's unit normal, friction and (a rectangle given by a rotation)
+/// length and width axes.
+type Fields<F> = ([F; 3], F, Option<([F; 3], [F; 3])>);
+
+/// Checks each contact's own fields, as [`list_points`] does first, without
+/// listing points: a few hundred instructions a contact, so a front end
+/// refuses a bad field before it pays for anything else.
+pub(crate) fn check_fields<F: Real>(contacts: &[Contact<'_, F>]) -> Result<(), ConeError> {
+    if contacts.is_empty() {
+        return Err(ConeError::NoContact);
+    }
+    for (i, c) in contacts.iter().enumerate() {
+        own_fields(c, i)?;
+    }
+    Ok(())
+}
+
+/// [`check_fields`] of one contact, named `index` in its errors.
+pub(crate) fn check_one<F: Real>(contact: &Contact<'_, F>, index: usize) -> Result<(), ConeError> {
+    own_fields(contact, index).map(|_| ())
+}
+
 /// Validates the contacts and lists their points.
 pub fn contact_points<F: Real>(contacts: &[Contact<'_, F>]) -> Result<ContactPoints<F>, ConeError> {
     let mut out = ContactPoints::new();
@@ -310,44 +380,24 @@ pub(crate) fn list_points<F: Real>(
             })
     };
     for (i, c) in contacts.iter().enumerate() {
-        match *c {
-            Contact::Point {
-                position,
-                normal,
-                mu,
-            } => {
-                let n = unit_normal(normal, i)?;
-                length3(position, i, "position")?;
-                push(out, position, n, friction(mu, i)?, i)?;
-            }
-            Contact::Points { points, normal, mu } => {
-                let n = unit_normal(normal, i)?;
-                let mu = friction(mu, i)?;
-                if points.is_empty() {
-                    return Err(ConeError::NoContact);
-                }
+        let (n, mu, axes) = own_fields(c, i)?;
+        match (*c, axes) {
+            (Contact::Point { position, .. }, _) => push(out, position, n, mu, i)?,
+            (Contact::Points { points, .. }, _) => {
                 for p in points {
-                    length3(*p, i, "position")?;
                     push(out, *p, n, mu, i)?;
                 }
             }
-            Contact::Rectangle {
-                center,
-                orientation,
-                length,
-                width,
-                mu,
-            } => {
-                let mu = friction(mu, i)?;
-                rectangle_extent(center, length, width, i)?;
-                let (x, y, n) = match orientation {
-                    Orientation::Normal(n) => {
-                        let n = unit_normal(n, i)?;
-                        let (x, y) = patch_axes(n);
-                        (x, y, n)
-                    }
-                    Orientation::Rotation(r) => rotation_axes(r, i)?,
-                };
+            (
+                Contact::Rectangle {
+                    center,
+                    length,
+                    width,
+                    ..
+                },
+                axes,
+            ) => {
+                let (x, y) = axes.unwrap_or_else(|| patch_axes(n));
                 let half = F::from_f64(0.5);
                 let (hx, hy) = (scale(x, length * half), scale(y, width * half));
                 for (sx, sy) in [

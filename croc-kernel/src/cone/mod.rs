@@ -22,4 +22,4 @@ pub use halfspaces::{half_spaces_bytes, HalfSpaces};
 pub use incidence::INCIDENCE_WORDS;
 pub use polar::{cone_facets, cone_workspace_bytes, ConeWorkspace};
 pub use rectangle::rectangle_cone;
-pub use wrench::{check_contacts, wrench_cone};
+pub use wrench::{check_contact_field, check_contact_fields, check_contacts, wrench_cone};
