@@ -46,7 +46,7 @@
 // The largest iteration budget per QP a problem may ask for
 // (`CrocProblem*.max_iterations`, from 1; 0 asks for the default,
 // `croc_default_max_iterations()`). It bounds a call's work: see
-// croc-ffi/README.md, "A call's worst case".
+// croc-ffi/README.md, "Worst case".
 #define CROC_MAX_ITERATIONS 10000
 
 // Rows of an infeasibility certificate: one more than the unknowns.
@@ -683,11 +683,12 @@ extern "C" {
 //
 // Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
 // their generators and rho the rays the double description holds (at
-// most `CROC_MAX_RAYS`, 0 for the closed form) (constants of
-// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
-// stances in CI; croc-ffi/README.md, "Worst case"):
-// - M4F (f32): 29500 + 810 P + 334 G rho + 0.0633 G rho^2 instructions, stack 4584 B
-// - M7 (f64): 48800 + 657 P + 421 G rho instructions, stack 7776 B
+// most `CROC_MAX_RAYS`; the bound holds up to 512, where a build's
+// incidence rows end; 0 for the closed form). The constants are
+// croc-ffi/qemu/bounds', measured on QEMU in the harness image and checked
+// on 300 random stances in CI (croc-ffi/README.md, "Worst case"):
+// - M4F (f32): 36600 + 1310 P + 447 G rho instructions, stack 4584 B
+// - M7 (f64): 40900 + 821 P + 367 G rho instructions, stack 7776 B
 //
 // # Safety
 // `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
@@ -752,14 +753,15 @@ const char *croc_version(void);
 //
 // Worst case, with n the rows (at most `CROC_MAX_ROWS`; the answer's
 // `rows`) and k the active-set iterations (its `iterations`: at most
-// `max_iterations`, but for `CROC_COST_MARGIN`, whose margin adds LPs'),
-// for a formulation of one round (all but
-// `CROC_FORMULATION_ADAPTIVE`, which repeats it up to `max_rounds`
-// times), the variants without angular momentum (constants of
-// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
-// stances in CI; croc-ffi/README.md, "Worst case"):
-// - M4F (f32): 63000 + 859 n + 125 n k + 355 k instructions, stack 5056 B
-// - M7 (f64): 94300 + 845 n + 124 n k + 712 k instructions, stack 8728 B
+// `max_iterations`). Measured for the continuous, points-per-phase and
+// time-step formulations, no cost, the acceleration and the distance
+// cost, with and without kinematic rows, the variants without angular
+// momentum; not for the adaptive formulation's rounds or the margin
+// cost's LPs. The constants are croc-ffi/qemu/bounds', measured on QEMU
+// in the harness image and checked on 300 random stances in CI
+// (croc-ffi/README.md, "Worst case"):
+// - M4F (f32): 60900 + 908 n + 138 n k + 1070 k instructions, stack 5056 B
+// - M7 (f64): 63100 + 631 n + 94.8 n k + 1610 k instructions, stack 8728 B
 //
 // and from contacts, the cones of its phases (`croc_cone_f32`) on top:
 // - M4F (f32): cones + solve instructions, stack 6168 B
@@ -793,8 +795,8 @@ CrocError croc_solve_f64(CrocSolverF64 *solver,
 //
 // Worst case: the cones once, each candidate's solve, and the best one's
 // again (when it is not the last); as for `croc_solve_f32`:
-// - M4F (f32): cones + solves + largest solve instructions, stack 6168 B
-// - M7 (f64): cones + solves + largest solve instructions, stack 10176 B
+// - M4F (f32): cones + solves + largest solve instructions, stack 6208 B
+// - M7 (f64): cones + solves + largest solve + 363000 instructions, stack 10216 B
 //
 // # Safety
 // As for `croc_solve_f32`; `winner` is null or valid for one write.

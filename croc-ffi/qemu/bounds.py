@@ -7,7 +7,8 @@ fitted to measured calls, checked against others, evaluated for a build.
     python3 croc-ffi/qemu/bounds.py worst MACHINE [--rows N] [--rays N]
             [--points N] [--phases N] [--iterations N] [--candidates N]
         each entry point's bound for a build's capacities and settings
-        (the default build's capacities and iteration budget by default)
+        (by default the default build's, its 768 rays cut to the 512 the
+        bounds hold for, 200 iterations and CROC_MAX_CANDIDATES, 32)
     python3 croc-ffi/qemu/bounds.py fit M4_RUN M7_RUN > croc-ffi/qemu/bounds
         the constants again (numpy and scipy: fit-requirements.txt;
         `bash croc-ffi/qemu/run.sh --fit` runs it on the fit seed)
@@ -40,6 +41,9 @@ import collections
 import math
 import sys
 
+# The rays the double description's incidence rows index (64 x 8 words):
+# the bounds do not hold past them.
+INDEXED_RAYS = 512
 # Above the fit, for stances it has not seen.
 HEADROOM = 1.25
 # Above the deepest stack measured (the frames are fixed; which of them a
@@ -70,6 +74,7 @@ ENTRIES = {
     "solve_rows": ("solve", "`croc_solve_*` from cone rows"),
     "solve_contacts": ("contacts", "`croc_solve_*` from contacts"),
     "solve_best": ("best", "`croc_solve_best_*` from contacts, 3 candidates"),
+    "solve_first": ("best", "`croc_solve_first_feasible_*`, the same"),
 }
 
 
@@ -126,8 +131,13 @@ def bounded(calls, bounds):
             solves[stance].append(s)
             b = value(coefficients, "contacts", w) + cones[stance] + s
         else:
-            s = solves[stance] or [0.0]
+            s = solves[stance]
+            if len(s) != w["candidates"] or stance not in cones:
+                sys.exit(f"{entry} of stance {stance}: {len(s)} solves of its candidates"
+                         f" and {'some' if stance in cones else 'no'} cones before it")
             b = value(coefficients, "best", w) + cones[stance] + sum(s) + max(s)
+        if entry == "solve_contacts" and stance not in cones:
+            sys.exit(f"{entry} of stance {stance}: no cone before it")
         yield entry, w, b
 
 
@@ -167,6 +177,10 @@ def check(machine, bounds_path, run_path):
 
 def worst(machine, bounds_path, rows, rays, points, phases, iterations, candidates):
     """Each entry point's bound with every count at its cap."""
+    if rays > INDEXED_RAYS:
+        sys.exit(f"--rays {rays}: the bounds hold up to {INDEXED_RAYS} rays (the double"
+                 " description's incidence rows; past them, pairs are found by a pass over"
+                 " every ray, which no measured stance reached)")
     bounds = read_bounds(bounds_path, machine)
     cone = value(bounds["cone"][0], "cone", {"points": points, "rays": rays})
     solve = value(bounds["solve"][0], "solve", {"rows": rows, "iterations": iterations})
@@ -206,7 +220,10 @@ def fit(m4_run, m7_run):
         a, y = matrix([w for w in calls if w["error"] == 0])
         shape, _ = nnls(a / y[:, None], np.ones(len(y)))
         a, y = matrix(calls)
-        scale = (y / (a @ shape)).max()
+        fitted = a @ shape
+        if (fitted <= 0).any():
+            sys.exit("the fitted shape is zero on some calls: no bound scales above them")
+        scale = (y / fitted).max()
         return {n: round_up(c * scale * HEADROOM) for n, c in zip(terms, shape)}
 
     def stack(calls):
@@ -234,14 +251,14 @@ def fit(m4_run, m7_run):
         }
         # The solves from contacts: what their cones' and solves' bounds
         # leave over (the contacts read and checked), the most of it.
-        for entry, bound in [("solve_contacts", "contacts"), ("solve_best", "best")]:
-            left = max(w["instructions"] - b for e, w, b in bounded(calls, as_bounds(fitted)) if e == entry)
+        for entries, bound in [(["solve_contacts"], "contacts"), (["solve_best", "solve_first"], "best")]:
+            left = max(w["instructions"] - b for e, w, b in bounded(calls, as_bounds(fitted)) if e in entries)
             fitted[bound] = {"base": round_up(max(left, 0) * HEADROOM)}
         depth = {
             "cone": stack(by["cone"]),
             "solve": stack(by["solve_rows"]),
             "contacts": stack(by["solve_contacts"]),
-            "best": stack(by["solve_best"]),
+            "best": stack(by["solve_best"] + by["solve_first"]),
         }
         for bound, coefficients in fitted.items():
             terms = " ".join(f"{n}={c}" for n, c in coefficients.items())
@@ -262,11 +279,11 @@ def main():
     w = commands.add_parser("worst")
     w.add_argument("machine", choices=["m4", "m7"])
     w.add_argument("--rows", type=int, default=2048)
-    w.add_argument("--rays", type=int, default=768)
+    w.add_argument("--rays", type=int, default=INDEXED_RAYS)
     w.add_argument("--points", type=int, default=32)
     w.add_argument("--phases", type=int, default=8)
     w.add_argument("--iterations", type=int, default=200)
-    w.add_argument("--candidates", type=int, default=1)
+    w.add_argument("--candidates", type=int, default=32)
     f = commands.add_parser("fit")
     f.add_argument("m4_run")
     f.add_argument("m7_run")

@@ -97,6 +97,11 @@ if ! diff -u "$out/host.answers" "$out/target.answers"; then
     echo "the target's answers differ from the host's" >&2; exit 1
 fi
 echo "target and host agree bit for bit on $(wc -l < "$out/host.answers") cones and answers"
+# Answers that must agree within a run (stances.rs: a solve from rows and
+# from contacts, a search and the candidate it names).
+if grep -h '^mismatch ' "$out/host.txt" "$out/target.txt"; then
+    echo "answers of the random stances that must agree do not" >&2; exit 1
+fi
 
 if $fit; then
     echo "fit: the bounds on the fit seed's stances (M4F in f32, M7 in f64)"
@@ -187,6 +192,9 @@ if ! diff -u "$out/host-f64.answers" "$out/target-m7.answers"; then
     echo "the Cortex-M7's f64 answers differ from the host's" >&2; exit 1
 fi
 echo "target (M7, f64) and host agree bit for bit on $(wc -l < "$out/host-f64.answers") cones and answers"
+if grep -h '^mismatch ' "$out/host-f64.txt" "$out/target-m7.txt"; then
+    echo "answers of the random stances that must agree do not (f64)" >&2; exit 1
+fi
 if ! python3 croc-ffi/qemu/bounds.py check m7 "$out/target-m7.txt" > "$out/stances-m7.md"; then
     cat "$out/stances-m7.md"; echo "a call on the M7 is over its worst-case bound" >&2; exit 1
 fi

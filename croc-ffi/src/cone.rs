@@ -31,11 +31,12 @@ use crate::solver::CrocSolverF64;
 ///
 /// Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
 /// their generators and rho the rays the double description holds (at
-/// most `CROC_MAX_RAYS`, 0 for the closed form) (constants of
-/// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
-/// stances in CI; croc-ffi/README.md, "Worst case"):
-/// - M4F (f32): 29500 + 810 P + 334 G rho + 0.0633 G rho^2 instructions, stack 4584 B
-/// - M7 (f64): 48800 + 657 P + 421 G rho instructions, stack 7776 B
+/// most `CROC_MAX_RAYS`; the bound holds up to 512, where a build's
+/// incidence rows end; 0 for the closed form). The constants are
+/// croc-ffi/qemu/bounds', measured on QEMU in the harness image and checked
+/// on 300 random stances in CI (croc-ffi/README.md, "Worst case"):
+/// - M4F (f32): 36600 + 1310 P + 447 G rho instructions, stack 4584 B
+/// - M7 (f64): 40900 + 821 P + 367 G rho instructions, stack 7776 B
 ///
 /// # Safety
 /// `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
@@ -111,7 +112,8 @@ pub(crate) unsafe fn cone<F: Real>(
 ) -> CrocError {
     let result = (|| {
         // SAFETY: the caller passes a valid solver or null.
-        let solver = unsafe { solver.as_mut() }.ok_or(info(CrocError::NullPointer, 0, "solver"))?;
+        let solver =
+            unsafe { solver.as_mut() }.ok_or_else(|| info(CrocError::NullPointer, 0, "solver"))?;
         if row_count.is_null() {
             return Err(info(CrocError::NullPointer, 0, "row_count"));
         }

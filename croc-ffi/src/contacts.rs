@@ -60,20 +60,25 @@ mod computed {
             phases: &[CrocPhase<F>],
         ) -> Result<(), CrocErrorInfo> {
             // Each contact's own fields first, every phase's, read from C
-            // one at a time (a bad field is refused in a few hundred
-            // instructions a contact), then each phase's points (their
-            // pairwise duplicate test).
+            // one at a time (about 320 instructions a contact on a
+            // Cortex-M4F), then each phase's points (their pairwise
+            // duplicate test). Within a phase the kinds come first, as
+            // for a cone alone (`read_contacts`); across phases, a later
+            // phase's bad field is found before an earlier one's
+            // duplicate point.
             for (i, ph) in phases.iter().enumerate() {
                 if ph.support != CROC_SUPPORT_CONTACTS {
                     continue;
                 }
                 // SAFETY: as documented.
-                for (k, c) in unsafe { given(ph.contacts, ph.contact_count, i) }?
-                    .iter()
-                    .enumerate()
-                {
-                    let c = contact(c).ok_or(info(CrocError::BadChoice, i, "contact.kind"))?;
-                    check_contact_field(&c, k).map_err(|e| cone_error(i, &e))?;
+                let given = unsafe { given(ph.contacts, ph.contact_count, i) }?;
+                if given.iter().any(|c| contact(c).is_none()) {
+                    return Err(info(CrocError::BadChoice, i, "contact.kind"));
+                }
+                for (k, c) in given.iter().enumerate() {
+                    if let Some(c) = contact(c) {
+                        check_contact_field(&c, k).map_err(|e| cone_error(i, &e))?;
+                    }
                 }
             }
             for (i, ph) in phases.iter().enumerate() {
@@ -120,7 +125,7 @@ mod computed {
             let cone = self
                 .cones
                 .first_mut()
-                .ok_or(info(CrocError::Cone, 0, "cone"))?;
+                .ok_or_else(|| info(CrocError::Cone, 0, "cone"))?;
             // SAFETY: as documented.
             unsafe { cone_into(&mut self.rays, cone, contacts, count, 0) }?;
             Ok(cone.rows())
@@ -132,7 +137,7 @@ mod computed {
             let cone = self
                 .cones
                 .get(i)
-                .ok_or(info(CrocError::Capacity, i, "phases"))?;
+                .ok_or_else(|| info(CrocError::Capacity, i, "phases"))?;
             Ok(Support::Contact(WrenchCone {
                 h_rows: cone.rows(),
                 h_rhs: self.zeros.get(..cone.rows().len()).unwrap_or(&[]),
@@ -160,7 +165,7 @@ mod computed {
             mu: F::ZERO,
         }; CROC_MAX_CONTACTS];
         for (slot, c) in list.iter_mut().zip(given) {
-            *slot = contact(c).ok_or(info(CrocError::BadChoice, phase, "contact.kind"))?;
+            *slot = contact(c).ok_or_else(|| info(CrocError::BadChoice, phase, "contact.kind"))?;
         }
         Ok(list)
     }
@@ -179,7 +184,8 @@ mod computed {
             return Err(info(CrocError::BadCount, phase, "contacts"));
         }
         // SAFETY: as documented.
-        unsafe { slice(contacts, count) }.ok_or(info(CrocError::NullPointer, phase, "contacts"))
+        unsafe { slice(contacts, count) }
+            .ok_or_else(|| info(CrocError::NullPointer, phase, "contacts"))
     }
 
     /// The cone of the `count` contacts at `contacts` (phase `phase`'s, for
@@ -322,8 +328,7 @@ mod computed {
     #[cfg(test)]
     #[allow(clippy::indexing_slicing)]
     mod tests {
-        use super::{contact_info, decimal};
-        use crate::CrocError;
+        use super::{cone_error, decimal, ConeError};
 
         #[test]
         fn a_contacts_name_spells_its_indices_in_decimal() {
@@ -332,17 +337,24 @@ mod computed {
                 (7, "7"),
                 (10, "10"),
                 (255, "255"),
-                (usize::MAX, "18446744073709551615"),
+                (1 << 31, "2147483648"),
             ] {
                 assert_eq!(decimal(n).digits(), text.as_bytes());
             }
-            let e = contact_info(CrocError::BadContact, 12, 3, ".mu");
+            #[cfg(target_pointer_width = "64")]
+            assert_eq!(decimal(usize::MAX).digits(), b"18446744073709551615");
+            let e = cone_error(12, &ConeError::NonPositiveFriction { contact: 3 });
             let expected = b"phases[12].contacts[3].mu";
             assert!(e.what.iter().zip(expected).all(|(c, b)| *c as u8 == *b));
             assert_eq!(e.what[expected.len()], 0);
             assert_eq!(e.index, 12 * 256 + 3);
             // Cut short, NUL-terminated, past 31 bytes.
-            let e = contact_info(CrocError::BadContact, 123_456_789, 987_654_321, ".position");
+            let e = cone_error(
+                123_456_789,
+                &ConeError::DuplicatePoint {
+                    contact: 987_654_321,
+                },
+            );
             assert_eq!(e.what[31], 0);
             assert!(e.what[..31].iter().all(|c| *c != 0));
         }

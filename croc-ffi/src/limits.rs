@@ -21,7 +21,7 @@ pub const CROC_MAX_CANDIDATES: usize = 32;
 /// The largest iteration budget per QP a problem may ask for
 /// (`CrocProblem*.max_iterations`, from 1; 0 asks for the default,
 /// `croc_default_max_iterations()`). It bounds a call's work: see
-/// croc-ffi/README.md, "A call's worst case".
+/// croc-ffi/README.md, "Worst case".
 pub const CROC_MAX_ITERATIONS: u32 = 10_000;
 
 /// Rows of an infeasibility certificate: one more than the unknowns.

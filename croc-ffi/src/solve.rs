@@ -67,11 +67,8 @@ pub(crate) unsafe fn solve<F: Real>(
             return Err(info(CrocError::Capacity, p.phase_count, "phases"));
         }
         // SAFETY: as documented.
-        let phases = unsafe { slice(p.phases, p.phase_count) }.ok_or(info(
-            CrocError::NullPointer,
-            0,
-            "phases",
-        ))?;
+        let phases = unsafe { slice(p.phases, p.phase_count) }
+            .ok_or_else(|| info(CrocError::NullPointer, 0, "phases"))?;
         let count = match search {
             Search::One => 1,
             Search::Best(n) | Search::FirstFeasible(n) => n,
@@ -82,11 +79,11 @@ pub(crate) unsafe fn solve<F: Real>(
         // SAFETY: as documented (`count` candidates of one duration per
         // phase).
         let durations = unsafe { slice(durations, p.phase_count.saturating_mul(count)) }
-            .ok_or(info(CrocError::NullPointer, 0, "durations"))?;
+            .ok_or_else(|| info(CrocError::NullPointer, 0, "durations"))?;
         let variant = usize::try_from(p.variant)
             .ok()
             .and_then(|i| VariantId::ALL.get(i).copied())
-            .ok_or(info(CrocError::BadChoice, 0, "variant"))?;
+            .ok_or_else(|| info(CrocError::BadChoice, 0, "variant"))?;
         let CrocSolver { workspace, cones } = solver;
         let workspace = workspace.get();
         if variant.info().angular_momentum() != RowsOf::six(&workspace) {
@@ -172,34 +169,22 @@ unsafe fn read_phases<'a, F: Real>(
                     return Err(info(CrocError::BadCount, i, "cone_count"));
                 }
                 // SAFETY: as documented.
-                let h_rows = unsafe { slice(ph.cone_rows, ph.cone_count) }.ok_or(info(
-                    CrocError::NullPointer,
-                    i,
-                    "cone_rows",
-                ))?;
+                let h_rows = unsafe { slice(ph.cone_rows, ph.cone_count) }
+                    .ok_or_else(|| info(CrocError::NullPointer, i, "cone_rows"))?;
                 // SAFETY: as documented.
-                let h_rhs = unsafe { slice(ph.cone_rhs, ph.cone_count) }.ok_or(info(
-                    CrocError::NullPointer,
-                    i,
-                    "cone_rhs",
-                ))?;
+                let h_rhs = unsafe { slice(ph.cone_rhs, ph.cone_count) }
+                    .ok_or_else(|| info(CrocError::NullPointer, i, "cone_rhs"))?;
                 Support::Contact(WrenchCone { h_rows, h_rhs })
             }
             CROC_SUPPORT_FLIGHT => Support::Flight,
             _ => return Err(info(CrocError::BadChoice, i, "support")),
         };
         // SAFETY: as documented.
-        let k_rows = unsafe { slice(ph.kinematic_rows, ph.kinematic_count) }.ok_or(info(
-            CrocError::NullPointer,
-            i,
-            "kinematic_rows",
-        ))?;
+        let k_rows = unsafe { slice(ph.kinematic_rows, ph.kinematic_count) }
+            .ok_or_else(|| info(CrocError::NullPointer, i, "kinematic_rows"))?;
         // SAFETY: as documented.
-        let k_rhs = unsafe { slice(ph.kinematic_rhs, ph.kinematic_count) }.ok_or(info(
-            CrocError::NullPointer,
-            i,
-            "kinematic_rhs",
-        ))?;
+        let k_rhs = unsafe { slice(ph.kinematic_rhs, ph.kinematic_count) }
+            .ok_or_else(|| info(CrocError::NullPointer, i, "kinematic_rhs"))?;
         *slot = Phase {
             support,
             kinematics: (!k_rows.is_empty()).then_some(Kinematics {
@@ -265,14 +250,15 @@ pub(crate) fn candidates<'w, F: Real, const ROWS: usize, const N: usize, const K
 ///
 /// Worst case, with n the rows (at most `CROC_MAX_ROWS`; the answer's
 /// `rows`) and k the active-set iterations (its `iterations`: at most
-/// `max_iterations`, but for `CROC_COST_MARGIN`, whose margin adds LPs'),
-/// for a formulation of one round (all but
-/// `CROC_FORMULATION_ADAPTIVE`, which repeats it up to `max_rounds`
-/// times), the variants without angular momentum (constants of
-/// croc-ffi/qemu/bounds, measured on QEMU and checked on 300 random
-/// stances in CI; croc-ffi/README.md, "Worst case"):
-/// - M4F (f32): 63000 + 859 n + 125 n k + 355 k instructions, stack 5056 B
-/// - M7 (f64): 94300 + 845 n + 124 n k + 712 k instructions, stack 8728 B
+/// `max_iterations`). Measured for the continuous, points-per-phase and
+/// time-step formulations, no cost, the acceleration and the distance
+/// cost, with and without kinematic rows, the variants without angular
+/// momentum; not for the adaptive formulation's rounds or the margin
+/// cost's LPs. The constants are croc-ffi/qemu/bounds', measured on QEMU
+/// in the harness image and checked on 300 random stances in CI
+/// (croc-ffi/README.md, "Worst case"):
+/// - M4F (f32): 60900 + 908 n + 138 n k + 1070 k instructions, stack 5056 B
+/// - M7 (f64): 63100 + 631 n + 94.8 n k + 1610 k instructions, stack 8728 B
 ///
 /// and from contacts, the cones of its phases (`croc_cone_f32`) on top:
 /// - M4F (f32): cones + solve instructions, stack 6168 B
@@ -340,8 +326,8 @@ pub unsafe extern "C" fn croc_solve_f64(
 ///
 /// Worst case: the cones once, each candidate's solve, and the best one's
 /// again (when it is not the last); as for `croc_solve_f32`:
-/// - M4F (f32): cones + solves + largest solve instructions, stack 6168 B
-/// - M7 (f64): cones + solves + largest solve instructions, stack 10176 B
+/// - M4F (f32): cones + solves + largest solve instructions, stack 6208 B
+/// - M7 (f64): cones + solves + largest solve + 363000 instructions, stack 10216 B
 ///
 /// # Safety
 /// As for `croc_solve_f32`; `winner` is null or valid for one write.

@@ -7,12 +7,14 @@ use core::mem::MaybeUninit;
 
 #[cfg(not(feature = "f64"))]
 pub(crate) use croc_ffi::{
-    croc_solve_best_f32 as croc_solve_best, croc_solve_f32 as croc_solve, croc_solver_init_f32 as croc_solver_init,
+    croc_solve_best_f32 as croc_solve_best, croc_solve_f32 as croc_solve,
+    croc_solve_first_feasible_f32 as croc_solve_first_feasible, croc_solver_init_f32 as croc_solver_init,
     CrocSolverF32 as CrocSolverR,
 };
 #[cfg(feature = "f64")]
 pub(crate) use croc_ffi::{
-    croc_solve_best_f64 as croc_solve_best, croc_solve_f64 as croc_solve, croc_solver_init_f64 as croc_solver_init,
+    croc_solve_best_f64 as croc_solve_best, croc_solve_f64 as croc_solve,
+    croc_solve_first_feasible_f64 as croc_solve_first_feasible, croc_solver_init_f64 as croc_solver_init,
     CrocSolverF64 as CrocSolverR,
 };
 use croc_ffi::{

@@ -83,6 +83,12 @@ pub struct Memory {
     pub cones: [HalfSpaces<R, CONE_ROWS>; MAX_PHASES],
     /// A C ABI solver's memory.
     pub c_solver: c_abi::SolverMemory,
+    /// The random stances' cone rows, a phase each (`stances.rs`).
+    pub stance_rows: [[[R; 6]; CONE_ROWS]; 3],
+    /// The double description with the C library's capacity, and a cone,
+    /// for the random stances' statistics.
+    pub stance_rays: ConeWorkspace<R, { croc_ffi::CROC_MAX_RAYS }>,
+    pub stance_cone: HalfSpaces<R, CONE_ROWS>,
 }
 
 impl Memory {
@@ -94,6 +100,9 @@ impl Memory {
             rays: ConeWorkspace::new(),
             cones: [EMPTY; MAX_PHASES],
             c_solver: c_abi::SolverMemory::uninit(),
+            stance_rows: [[[0.0; 6]; CONE_ROWS]; 3],
+            stance_rays: ConeWorkspace::new(),
+            stance_cone: HalfSpaces::new(),
         }
     }
 }

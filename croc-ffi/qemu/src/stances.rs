@@ -2,14 +2,19 @@
 //! `croc-ffi/qemu/bounds`: feet offset and tilted (given by a normal or a
 //! rotation), point contacts on the ground and hands on a wall, one to
 //! four contacts a phase, durations across their range, transitions
-//! (a contact lifted and put down elsewhere) and zero-step captures.
+//! (a contact lifted and put down elsewhere) and zero-step captures, three
+//! formulations and costs, kinematic rows or none.
 //!
-//! Each stance makes three calls, each measured: `croc_cone_*` on every
-//! contact phase, `croc_solve_*` from those rows (`CROC_SUPPORT_CONE_ROWS`)
-//! and `croc_solve_*` from the contacts. Their answers are printed (and
-//! compared bit for bit with the host's by `run.sh`, the two solves with
-//! each other); on the target, a `work` line per call gives what its bound
-//! reads (points, rays, rows, iterations) beside what it cost.
+//! Each stance calls `croc_cone_*` on every contact phase, then for each
+//! of three duration candidates `croc_solve_*` from those rows
+//! (`CROC_SUPPORT_CONE_ROWS`) and from the contacts, then
+//! `croc_solve_best_*` and `croc_solve_first_feasible_*` over the three,
+//! each call measured. Their answers are printed (and compared bit for bit
+//! with the host's by `run.sh`); answers that must agree (from rows and
+//! from contacts, a search and the candidate it names) print a `mismatch`
+//! line if they do not, which fails `run.sh`. On the target, a `work` line
+//! per call gives what its bound reads (points, rays, rows, iterations)
+//! beside what it cost.
 
 use core::mem::MaybeUninit;
 
@@ -19,9 +24,9 @@ use croc_ffi::croc_cone_f32 as croc_cone;
 use croc_ffi::croc_cone_f64 as croc_cone;
 use croc_ffi::{
     croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo, CrocPhase, CrocProblem,
-    CrocSolution, CrocState, CROC_COST_ACCELERATION, CROC_COST_NONE, CROC_FORMULATION_CONTINUOUS,
-    CROC_FORMULATION_POINTS_PER_PHASE, CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP,
-    CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS,
+    CrocSolution, CrocState, CROC_COST_ACCELERATION, CROC_COST_DISTANCE, CROC_COST_NONE,
+    CROC_FORMULATION_CONTINUOUS, CROC_FORMULATION_POINTS_PER_PHASE, CROC_FORMULATION_TIME_STEP,
+    CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP, CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS,
 };
 use croc_kernel::cone::{wrench_cone, Contact, Orientation};
 
@@ -215,6 +220,11 @@ struct Stance {
     cost: u32,
     formulation: u32,
     points_per_phase: usize,
+    time_step: R,
+    /// Kinematic rows (the CoM's height) in every phase.
+    kinematics: bool,
+    /// Its contacts fitted C's slots.
+    posed: bool,
     start: [R; 6],
     goal: [R; 3],
     durations: [R; 3],
@@ -271,7 +281,12 @@ impl Stance {
         }
         let height = draw.range(0.75, 0.9);
         let start_c = above(first.get(..count).unwrap_or(&[]), height);
-        let discretized = draw.chance(0.3);
+        // Continuous half the time, else sampled by count or by time step.
+        let formulation = match draw.below(4) {
+            0 => CROC_FORMULATION_POINTS_PER_PHASE,
+            1 => CROC_FORMULATION_TIME_STEP,
+            _ => CROC_FORMULATION_CONTINUOUS,
+        };
         let mut stance = Stance {
             kernel: [first, [NONE; MOST], [NONE; MOST]],
             contacts: [[c_abi::NO_CONTACT; MOST]; 3],
@@ -279,13 +294,16 @@ impl Stance {
             phases: 1,
             kind: CROC_KIND_ZERO_STEP,
             variant: "c0_dc0_dc1_ddc1",
-            cost: CROC_COST_ACCELERATION,
-            formulation: if discretized {
-                CROC_FORMULATION_POINTS_PER_PHASE
-            } else {
-                CROC_FORMULATION_CONTINUOUS
-            },
+            cost: [CROC_COST_NONE, CROC_COST_ACCELERATION, CROC_COST_DISTANCE]
+                .get(draw.below(3))
+                .copied()
+                .unwrap_or(CROC_COST_NONE),
+            formulation,
             points_per_phase: 4 + draw.below(12),
+            time_step: draw.range(0.1, 0.3),
+            // The CoM's height kept within 0.6-0.95 m in 30% of them.
+            kinematics: draw.chance(0.3),
+            posed: false,
             start: [start_c[0], start_c[1], start_c[2], 0.0, 0.0, 0.0],
             goal: start_c,
             durations: [draw.range(0.2, 1.5), 0.0, 0.0],
@@ -340,8 +358,10 @@ impl Stance {
 
     /// With its contacts written as a C caller gives them.
     fn in_c(mut self) -> Self {
+        self.posed = true;
         for ((kernel, c), count) in self.kernel.iter().zip(&mut self.contacts).zip(self.counts) {
-            let _ = c_abi::c_contacts(kernel.get(..count).unwrap_or(&[]), c);
+            let listed = kernel.get(..count).unwrap_or(&[]);
+            self.posed &= c_abi::c_contacts(listed, c) == Some(count);
         }
         self
     }
@@ -389,11 +409,8 @@ impl Stance {
             },
             formulation: self.formulation,
             points_per_phase: self.points_per_phase,
-            cost: if self.kind == CROC_KIND_ZERO_STEP {
-                CROC_COST_NONE
-            } else {
-                self.cost
-            },
+            time_step: self.time_step,
+            cost: self.cost,
             ..CrocProblem::default()
         })
     }
@@ -418,6 +435,11 @@ fn points(c: &Contact<'_, R>) -> usize {
     }
 }
 
+/// The kinematic rows of a stance that has them: the CoM's height between
+/// 0.6 and 0.95 m.
+static KINEMATIC_ROWS: [[R; 3]; 2] = [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
+static KINEMATIC_RHS: [R; 2] = [0.95, -0.6];
+
 /// Zero right-hand sides of the cone rows.
 static ZEROS: [R; CONE_ROWS] = [0.0; CONE_ROWS];
 
@@ -425,13 +447,27 @@ static ZEROS: [R; CONE_ROWS] = [0.0; CONE_ROWS];
 /// iterations; or the error's code.
 type Answer = Result<(u32, [R; 3], u32, u32), u32>;
 
-/// `croc_solve_best_*` over `durations` (candidates one after another):
-/// the status and free point of the answer, and the winner's index.
-fn solve_best(
+/// A search over duration candidates: `croc_solve_best_*` or
+/// `croc_solve_first_feasible_*`.
+type Search = unsafe extern "C" fn(
+    *mut CrocSolverR,
+    *const CrocProblem<R>,
+    *const R,
+    usize,
+    *mut CrocSolution<R>,
+    *mut i32,
+    *mut CrocErrorInfo,
+) -> CrocError;
+
+/// `search` over `durations` (candidates one after another): the answer
+/// (status, free point, rows, iterations) and the winner's index (-1:
+/// none feasible).
+fn search(
+    search: Search,
     solver: &mut CrocSolverR,
     problem: &CrocProblem<R>,
     durations: &[R],
-) -> Result<((u32, [R; 3]), i32), u32> {
+) -> Result<(Answer, i32), u32> {
     let mut out = MaybeUninit::<CrocSolution<R>>::uninit();
     let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
     let mut winner = -1;
@@ -439,7 +475,7 @@ fn solve_best(
     // SAFETY: every pointer is valid for what it describes, `durations`
     // for `count` candidates of one duration per phase.
     let code = unsafe {
-        c_abi::croc_solve_best(
+        search(
             solver,
             problem,
             durations.as_ptr(),
@@ -454,7 +490,21 @@ fn solve_best(
     }
     // SAFETY: written by a successful solve.
     let out = unsafe { out.assume_init() };
-    Ok(((out.status, out.y), winner))
+    Ok((Ok((out.status, out.y, out.rows, out.iterations)), winner))
+}
+
+/// The same answer, bit for bit (`==` would take -0 for 0).
+fn same(a: &Answer, b: &Answer) -> bool {
+    match (a, b) {
+        (Ok((sa, ya, ra, ia)), Ok((sb, yb, rb, ib))) => {
+            sa == sb
+                && ra == rb
+                && ia == ib
+                && ya.iter().zip(yb).all(|(x, y)| x.to_bits() == y.to_bits())
+        }
+        (Err(a), Err(b)) => a == b,
+        _ => false,
+    }
 }
 
 fn solve(solver: &mut CrocSolverR, problem: &CrocProblem<R>, durations: &[R]) -> Answer {
@@ -509,26 +559,36 @@ fn answer(out: &mut impl Out, i: usize, from: core::fmt::Arguments<'_>, answer: 
     }
 }
 
+/// A line that fails the run (`run.sh` looks for them): two answers that
+/// must be equal are not.
+fn mismatch(out: &mut impl Out, i: usize, what: core::fmt::Arguments<'_>) {
+    out.line(format_args!("mismatch stance/{i} {what}"));
+}
+
 impl<M: Meter, O: Out> Runner<'_, M, O> {
-    /// The random stances, each through `croc_cone_*` and `croc_solve_*`.
+    /// The random stances: every phase's cone through `croc_cone_*`, each
+    /// candidate's solve from those rows and from the contacts (the same
+    /// answer, bit for bit), and the searches over the candidates
+    /// (`croc_solve_best_*`, `croc_solve_first_feasible_*`: the answer of
+    /// the candidate they name).
     pub fn stances(&mut self) {
         let mut draw = Draw(SEED);
-        let mut rows = [[0.0 as R; 6]; 3 * CONE_ROWS];
         for i in 0..STANCES {
             let stance = Stance::draw(&mut draw);
+            if !stance.posed {
+                mismatch(&mut self.out, i, format_args!("not posed in C"));
+                continue;
+            }
             let Some(solver) = c_abi::solver(&mut self.memory.c_solver) else {
-                self.out.line(format_args!("answer stance/{i} no solver"));
+                mismatch(&mut self.out, i, format_args!("no solver"));
                 return;
             };
-            // Each phase's cone through C, measured, into `rows`.
+            // Each phase's cone through C, measured, into the stance rows.
             let mut cones = [0usize; 3];
             let mut refused = false;
-            for p in 0..stance.phases {
+            for (p, cone) in cones.iter_mut().enumerate().take(stance.phases) {
                 let contacts = stance.phase_contacts(p);
-                let (Some(out), Some(cone)) = (
-                    rows.get_mut(p * CONE_ROWS..(p + 1) * CONE_ROWS),
-                    cones.get_mut(p),
-                ) else {
+                let Some(out) = self.memory.stance_rows.get_mut(p) else {
                     return;
                 };
                 let (code, figures) = self.meter.measure(Call::Cone, || {
@@ -547,16 +607,21 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                         )
                     }
                 });
-                let count = *cone;
                 // What the bound reads: the points, and the rays the double
                 // description held at most (0: the closed form), from the
-                // kernel's own cone of the same contacts (not measured; its
-                // peak is known when the cone is too large for its rows too).
-                let stats = &mut self.memory.cones[0];
-                let _ = wrench_cone(stance.kernel_contacts(p), &mut self.memory.rays, stats);
+                // kernel's own cone of the same contacts with the C
+                // library's capacity (not measured; its peak is known when
+                // the cone is too large for its rows too).
+                let stats = &mut self.memory.stance_cone;
+                let _ = wrench_cone(
+                    stance.kernel_contacts(p),
+                    &mut self.memory.stance_rays,
+                    stats,
+                );
                 let peak = stats.peak_rays;
                 let points: usize = stance.kernel_contacts(p).iter().map(points).sum();
                 let code = code as u32;
+                let count = *cone;
                 work(
                     &mut self.out,
                     format_args!(
@@ -593,35 +658,46 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                     .get(k * phases_n..(k + 1) * phases_n)
                     .unwrap_or(&[])
             };
-            // The solves from the cones' rows, one per candidate.
+            let kinematics = |phase: CrocPhase<R>| {
+                if stance.kinematics {
+                    CrocPhase {
+                        kinematic_rows: KINEMATIC_ROWS.as_ptr(),
+                        kinematic_rhs: KINEMATIC_RHS.as_ptr(),
+                        kinematic_count: KINEMATIC_ROWS.len(),
+                        ..phase
+                    }
+                } else {
+                    phase
+                }
+            };
+            let rows = &self.memory.stance_rows;
             let phases: [CrocPhase<R>; 3] = core::array::from_fn(|p| {
                 let count = cones.get(p).copied().unwrap_or(0);
-                let start = p * CONE_ROWS;
-                let rows = rows.get(start..start + count).unwrap_or(&[]);
-                CrocPhase {
+                let rows = rows.get(p).and_then(|r| r.get(..count)).unwrap_or(&[]);
+                kinematics(CrocPhase {
                     support: CROC_SUPPORT_CONE_ROWS,
                     cone_rows: rows.as_ptr(),
                     cone_rhs: ZEROS.as_ptr(),
                     cone_count: count,
                     ..c_abi::NO_PHASE
-                }
+                })
             });
-            let Some(problem) = stance.problem(&phases) else {
-                return;
-            };
             let phases_by_contacts: [CrocPhase<R>; 3] =
-                core::array::from_fn(|p| by_contacts(stance.phase_contacts(p)));
-            let Some(by_contacts_problem) = stance.problem(&phases_by_contacts) else {
+                core::array::from_fn(|p| kinematics(by_contacts(stance.phase_contacts(p))));
+            let (Some(from_rows_problem), Some(problem)) =
+                (stance.problem(&phases), stance.problem(&phases_by_contacts))
+            else {
                 return;
             };
             // A cone of every wrench (no rows) is refused as rows
             // (`cone_count`), not from the contacts.
             let every_wrench = cones.iter().take(phases_n).any(|c| *c == 0);
-            for k in 0..CANDIDATES {
+            let mut answers = [Err(0); CANDIDATES];
+            for (k, kept) in answers.iter_mut().enumerate() {
                 let durations = candidate(k);
                 let (from_rows, figures) = self
                     .meter
-                    .measure(Call::Solve, || solve(solver, &problem, durations));
+                    .measure(Call::Solve, || solve(solver, &from_rows_problem, durations));
                 answer(&mut self.out, i, format_args!("rows/{k}"), from_rows);
                 let (rows_used, iterations, code) = counts(from_rows);
                 work(
@@ -631,19 +707,21 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                     ),
                     figures,
                 );
-                // From the contacts: the same answer, with the cones.
-                let (from_contacts, figures) = self.meter.measure(Call::EndToEnd, || {
-                    solve(solver, &by_contacts_problem, durations)
-                });
+                let (from_contacts, figures) = self
+                    .meter
+                    .measure(Call::EndToEnd, || solve(solver, &problem, durations));
                 answer(
                     &mut self.out,
                     i,
                     format_args!("contacts/{k}"),
                     from_contacts,
                 );
-                if from_contacts != from_rows && !every_wrench {
-                    self.out
-                        .line(format_args!("answer stance/{i} the two solves differ"));
+                if !every_wrench && !same(&from_contacts, &from_rows) {
+                    mismatch(
+                        &mut self.out,
+                        i,
+                        format_args!("candidate {k}: from rows and from contacts"),
+                    );
                 }
                 let (rows_used, iterations, code) = counts(from_contacts);
                 work(
@@ -653,29 +731,53 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                     ),
                     figures,
                 );
+                *kept = from_contacts;
             }
-            let problem = by_contacts_problem;
-            // The best of the candidates, from the contacts.
-            let (best, figures) = self.meter.measure(Call::EndToEnd, || {
-                solve_best(solver, &problem, &candidates[..CANDIDATES * phases_n])
-            });
-            match best {
-                Ok((answer, winner)) => {
-                    self.out.line(format_args!(
-                    "answer stance/{i} best winner={winner} status={} bits=[{:08x} {:08x} {:08x}]",
-                    answer.0, answer.1[0].to_bits(), answer.1[1].to_bits(), answer.1[2].to_bits()
-                ))
-                }
-                Err(code) => self
-                    .out
-                    .line(format_args!("answer stance/{i} best error={code}")),
+            // The searches, from the contacts: each answers as the
+            // candidate it names (the last one tried when none is
+            // feasible: all three for the best, the first feasible's).
+            let all = candidates.get(..CANDIDATES * phases_n).unwrap_or(&[]);
+            for (name, entry, call) in [
+                ("best", "solve_best", c_abi::croc_solve_best as Search),
+                (
+                    "first",
+                    "solve_first",
+                    c_abi::croc_solve_first_feasible as Search,
+                ),
+            ] {
+                let (found, figures) = self
+                    .meter
+                    .measure(Call::EndToEnd, || search(call, solver, &problem, all));
+                let code = match found {
+                    Ok((found, winner)) => {
+                        answer(
+                            &mut self.out,
+                            i,
+                            format_args!("{name} winner={winner}"),
+                            found,
+                        );
+                        let named = usize::try_from(winner).unwrap_or(CANDIDATES - 1);
+                        if !answers.get(named).is_some_and(|a| same(a, &found)) {
+                            mismatch(
+                                &mut self.out,
+                                i,
+                                format_args!("{name}: not candidate {named}'s answer"),
+                            );
+                        }
+                        0
+                    }
+                    Err(code) => {
+                        self.out
+                            .line(format_args!("answer stance/{i} {name} error={code}"));
+                        code
+                    }
+                };
+                work(
+                    &mut self.out,
+                    format_args!("{entry} stance={i} candidates={CANDIDATES} error={code}"),
+                    figures,
+                );
             }
-            let code = best.map_or_else(|code| code, |_| 0);
-            work(
-                &mut self.out,
-                format_args!("solve_best stance={i} candidates={CANDIDATES} error={code}"),
-                figures,
-            );
         }
     }
 }

@@ -276,11 +276,13 @@ pub(crate) fn rotation_axes<F: Real>(r: [[F; 3]; 3], contact: usize) -> Result<A
     }
 }
 
-/// Contact `i`'s own fields checked (friction, normal or rotation, size,
-/// positions), in the order the errors are reported: its unit normal, its
-/// friction and, for a rectangle given by a rotation, its length and width
-/// axes (a normal's are [`patch_axes`]). What relates
-/// contacts to each other (a point given twice) is [`list_points`]'s.
+/// Contact `i`'s own fields checked: its normal or rotation, friction,
+/// size and positions (a rectangle's friction and extent first, a point's
+/// normal first), with what they give: the unit normal, the friction and,
+/// for a rectangle given by a rotation, its length and width axes (a
+/// normal's are [`patch_axes`]'s). What relates contacts to each other (a
+/// point given twice, too many points) is [`list_points`]'s. A `Points`
+/// contact's positions are all range-checked before any is listed.
 fn own_fields<F: Real>(c: &Contact<'_, F>, i: usize) -> Result<Fields<F>, ConeError> {
     match *c {
         Contact::Point {
@@ -290,7 +292,8 @@ fn own_fields<F: Real>(c: &Contact<'_, F>, i: usize) -> Result<Fields<F>, ConeEr
         } => {
             let n = unit_normal(normal, i)?;
             length3(position, i, "position")?;
-            Ok((n, friction(mu, i)?, None))
+            let mu = friction(mu, i)?;
+            Ok((n, mu, None))
         }
         Contact::Points { points, normal, mu } => {
             let n = unit_normal(normal, i)?;
@@ -313,7 +316,7 @@ fn own_fields<F: Real>(c: &Contact<'_, F>, i: usize) -> Result<Fields<F>, ConeEr
             let mu = friction(mu, i)?;
             rectangle_extent(center, length, width, i)?;
             match orientation {
-                // Its axes follow from the normal (and cannot fail).
+                // Its axes follow from the unit normal (`patch_axes`).
                 Orientation::Normal(n) => Ok((unit_normal(n, i)?, mu, None)),
                 Orientation::Rotation(r) => {
                     let (x, y, n) = rotation_axes(r, i)?;
@@ -328,10 +331,15 @@ fn own_fields<F: Real>(c: &Contact<'_, F>, i: usize) -> Result<Fields<F>, ConeEr
 /// length and width axes.
 type Fields<F> = ([F; 3], F, Option<([F; 3], [F; 3])>);
 
-/// Checks each contact's own fields, as [`list_points`] does first, without
-/// listing points: a few hundred instructions a contact, so a front end
-/// refuses a bad field before it pays for anything else.
-pub(crate) fn check_fields<F: Real>(contacts: &[Contact<'_, F>]) -> Result<(), ConeError> {
+/// Checks each contact's own fields (friction, normal or rotation, size,
+/// positions) as [`contact_points`] and
+/// [`wrench_cone`](super::wrench_cone) do first, without listing their
+/// points: a bad field is the [`ConeError`] the cone returns, unless a
+/// point given twice comes before it. A few hundred instructions a contact
+/// and no workspace, so a front end refuses a bad field before it pays for
+/// anything else; what it does not see (a point given twice, too many
+/// points) is [`check_contacts`](super::check_contacts)'.
+pub fn check_contact_fields<F: Real>(contacts: &[Contact<'_, F>]) -> Result<(), ConeError> {
     if contacts.is_empty() {
         return Err(ConeError::NoContact);
     }
@@ -341,8 +349,12 @@ pub(crate) fn check_fields<F: Real>(contacts: &[Contact<'_, F>]) -> Result<(), C
     Ok(())
 }
 
-/// [`check_fields`] of one contact, named `index` in its errors.
-pub(crate) fn check_one<F: Real>(contact: &Contact<'_, F>, index: usize) -> Result<(), ConeError> {
+/// [`check_contact_fields`] of one contact, its errors naming it as contact
+/// `index` (for a front end that reads its contacts one at a time).
+pub fn check_contact_field<F: Real>(
+    contact: &Contact<'_, F>,
+    index: usize,
+) -> Result<(), ConeError> {
     own_fields(contact, index).map(|_| ())
 }
 
@@ -380,24 +392,21 @@ pub(crate) fn list_points<F: Real>(
             })
     };
     for (i, c) in contacts.iter().enumerate() {
-        let (n, mu, axes) = own_fields(c, i)?;
-        match (*c, axes) {
-            (Contact::Point { position, .. }, _) => push(out, position, n, mu, i)?,
-            (Contact::Points { points, .. }, _) => {
+        let (n, mu, rotated) = own_fields(c, i)?;
+        match *c {
+            Contact::Point { position, .. } => push(out, position, n, mu, i)?,
+            Contact::Points { points, .. } => {
                 for p in points {
                     push(out, *p, n, mu, i)?;
                 }
             }
-            (
-                Contact::Rectangle {
-                    center,
-                    length,
-                    width,
-                    ..
-                },
-                axes,
-            ) => {
-                let (x, y) = axes.unwrap_or_else(|| patch_axes(n));
+            Contact::Rectangle {
+                center,
+                length,
+                width,
+                ..
+            } => {
+                let (x, y) = rotated.unwrap_or_else(|| patch_axes(n));
                 let half = F::from_f64(0.5);
                 let (hx, hy) = (scale(x, length * half), scale(y, width * half));
                 for (sx, sy) in [

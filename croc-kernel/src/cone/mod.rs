@@ -14,12 +14,12 @@ mod wrench;
 
 pub use cache::ConeCache;
 pub use contact::{
-    contact_points, generators, Contact, ContactPoints, Generators, Orientation, MAX_GENERATORS,
-    MAX_POINTS,
+    check_contact_field, check_contact_fields, contact_points, generators, Contact, ContactPoints,
+    Generators, Orientation, MAX_GENERATORS, MAX_POINTS,
 };
 pub use error::ConeError;
 pub use halfspaces::{half_spaces_bytes, HalfSpaces};
 pub use incidence::INCIDENCE_WORDS;
 pub use polar::{cone_facets, cone_workspace_bytes, ConeWorkspace};
 pub use rectangle::rectangle_cone;
-pub use wrench::{check_contact_field, check_contact_fields, check_contacts, wrench_cone};
+pub use wrench::{check_contacts, wrench_cone};

@@ -25,24 +25,6 @@ fn closed_form<F: Real, const ROWS: usize>(
     Ok(halfspaces::verify(out.rows(), generators.as_slice()).is_ok())
 }
 
-/// Checks each contact's own fields (friction, normal or rotation, size,
-/// positions) as [`wrench_cone`] does first, without listing their points:
-/// a bad field is the [`ConeError`] the cone would return, for a few
-/// hundred instructions a contact and no workspace. What it does not see
-/// (a point given twice, too many points) is [`check_contacts`]'.
-pub fn check_contact_fields<F: Real>(contacts: &[Contact<'_, F>]) -> Result<(), ConeError> {
-    contact::check_fields(contacts)
-}
-
-/// [`check_contact_fields`] of one contact, its errors naming it as contact
-/// `index` (for a front end that reads its contacts one at a time).
-pub fn check_contact_field<F: Real>(
-    contact: &Contact<'_, F>,
-    index: usize,
-) -> Result<(), ConeError> {
-    contact::check_one(contact, index)
-}
-
 /// Checks `contacts` as [`wrench_cone`] does first, without computing
 /// their cone: each bad input is the [`ConeError`] the cone would return,
 /// found by listing the stance's points into the workspace (a small part
