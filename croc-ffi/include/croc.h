@@ -752,16 +752,16 @@ const char *croc_version(void);
 // when it is not null.
 //
 // Worst case, with n the rows (at most `CROC_MAX_ROWS`; the answer's
-// `rows`) and k the active-set iterations (its `iterations`: at most
-// `max_iterations`). Measured for the continuous, points-per-phase and
+// `rows`), k the active-set iterations (its `iterations`: at most
+// `max_iterations`) and m the phases (at most `CROC_MAX_PHASES`). Measured for the continuous, points-per-phase and
 // time-step formulations, no cost, the acceleration and the distance
 // cost, with and without kinematic rows, the variants without angular
 // momentum; not for the adaptive formulation's rounds or the margin
 // cost's LPs. The constants are croc-ffi/qemu/bounds', measured on QEMU
 // in the harness image and checked on 300 random stances in CI
 // (croc-ffi/README.md, "Worst case"):
-// - M4F (f32): 60900 + 908 n + 138 n k + 1070 k instructions, stack 5056 B
-// - M7 (f64): 63100 + 631 n + 94.8 n k + 1610 k instructions, stack 8728 B
+// - M4F (f32): 4740 + 530 n + 76.1 n k + 548 k + 36100 m instructions, stack 5056 B
+// - M7 (f64): 17400 + 524 n + 74.3 n k + 1220 k + 42500 m instructions, stack 8728 B
 //
 // and from contacts, the cones of its phases (`croc_cone_f32`) on top:
 // - M4F (f32): cones + solve instructions, stack 6168 B
@@ -796,7 +796,7 @@ CrocError croc_solve_f64(CrocSolverF64 *solver,
 // Worst case: the cones once, each candidate's solve, and the best one's
 // again (when it is not the last); as for `croc_solve_f32`:
 // - M4F (f32): cones + solves + largest solve instructions, stack 6208 B
-// - M7 (f64): cones + solves + largest solve + 363000 instructions, stack 10216 B
+// - M7 (f64): cones + solves + largest solve instructions, stack 10216 B
 //
 // # Safety
 // As for `croc_solve_f32`; `winner` is null or valid for one write.

@@ -19,7 +19,7 @@ reads and what it cost (instructions, stack). The bounds, each a sum of
 terms that follow the loops of the code:
 
     cone(P, rho)  = base + points P + generator_rays G rho + generator_rays2 G rho^2
-    solve(n, k)   = base + rows n + row_iterations n k + iterations k
+    solve(n, k, m) = base + rows n + row_iterations n k + iterations k + phases m
     croc_solve_* from contacts = contacts.base + sum over phases of cone + solve(n, k)
     croc_solve_best_* = best.base + sum of cones + sum over candidates of solve
                         + the largest solve (the winner solved again)
@@ -27,7 +27,9 @@ terms that follow the loops of the code:
 P: a phase's contact points (a rectangle has 4), G = 4 P its generators
 (the double description inserts at most G); rho: the rays it held at most
 (at most CROC_MAX_RAYS; 0 for the closed form); n: the rows (at most
-CROC_MAX_ROWS); k: the active-set iterations (at most max_iterations).
+CROC_MAX_ROWS); k: the active-set iterations (at most max_iterations);
+m: the phases (at most CROC_MAX_PHASES; each phase's curve is cut from the
+whole one, work that does not grow with its rows).
 Each coefficient is at least zero: the shape fitted to the calls that were
 not refused (non-negative least squares on the relative error, so that a
 coefficient follows how the cost grows with its term, which is what a
@@ -62,6 +64,7 @@ TERMS = {
         "rows": lambda w: w["rows"],
         "row_iterations": lambda w: w["rows"] * w["iterations"],
         "iterations": lambda w: w["iterations"],
+        "phases": lambda w: w["phases"],
     },
     "contacts": {"base": lambda w: 1},
     "best": {"base": lambda w: 1},
@@ -183,7 +186,7 @@ def worst(machine, bounds_path, rows, rays, points, phases, iterations, candidat
                  " every ray, which no measured stance reached)")
     bounds = read_bounds(bounds_path, machine)
     cone = value(bounds["cone"][0], "cone", {"points": points, "rays": rays})
-    solve = value(bounds["solve"][0], "solve", {"rows": rows, "iterations": iterations})
+    solve = value(bounds["solve"][0], "solve", {"rows": rows, "iterations": iterations, "phases": phases})
     contacts = value(bounds["contacts"][0], "contacts", {}) + phases * cone + solve
     best = value(bounds["best"][0], "best", {}) + phases * cone + (candidates + 1) * solve
     print(f"{machine}: {rows} rows, {rays} rays, {points} points a phase, {phases} phases,"

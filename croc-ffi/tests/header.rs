@@ -68,6 +68,7 @@ fn the_documented_worst_cases_are_the_measured_bounds() {
                 ("rows", " n"),
                 ("row_iterations", " n k"),
                 ("iterations", " k"),
+                ("phases", " m"),
             ],
             "contacts" => &[("base", "")],
             "best" => &[("base", "")],

@@ -703,7 +703,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                 work(
                     &mut self.out,
                     format_args!(
-                        "solve_rows stance={i} candidate={k} rows={rows_used} iterations={iterations} error={code}"
+                        "solve_rows stance={i} candidate={k} phases={phases_n} rows={rows_used} iterations={iterations} error={code}"
                     ),
                     figures,
                 );
@@ -727,7 +727,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                 work(
                     &mut self.out,
                     format_args!(
-                        "solve_contacts stance={i} candidate={k} rows={rows_used} iterations={iterations} error={code}"
+                        "solve_contacts stance={i} candidate={k} phases={phases_n} rows={rows_used} iterations={iterations} error={code}"
                     ),
                     figures,
                 );
