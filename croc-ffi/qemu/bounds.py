@@ -154,6 +154,10 @@ def check(machine, bounds_path, run_path):
     rows = collections.defaultdict(list)
     over = 0
     for entry, w, b in bounded(read_run(run_path), bounds):
+        if w.get("rays", 0) > INDEXED_RAYS:
+            over += 1
+            print(f"outside the bounds: {entry} stance {w['stance']} held {w['rays']} rays"
+                  f" (the bounds hold up to {INDEXED_RAYS})")
         stack = bounds[ENTRIES[entry][0]][1]
         if w["instructions"] > b or w["stack"] > stack:
             over += 1
