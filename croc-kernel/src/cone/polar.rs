@@ -649,7 +649,11 @@ fn measured_error<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], roundin
 /// near `ray`, to working precision: two steps of inverse iteration on
 /// their Gram matrix from the ray itself (its smallest eigenvalue is ~0,
 /// the next ones of order 1); a singular system means the ray is already
-/// exact. `None` where the ray stays as it is.
+/// exact. `None` where the ray stays as it is. Not inlined: its Gram
+/// matrix and factors in the frame of `facets` (the final rows' polish)
+/// cost every double description 180 bytes of stack and, measured on a
+/// Cortex-M4F, 2,300 instructions.
+#[inline(never)]
 fn polish<F: Real>(
     ray: &[F; 6],
     tight: u128,
