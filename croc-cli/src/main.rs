@@ -4,7 +4,7 @@
 //! croc solve [FILE] [--json]     solve a scenario (the shipped walking step without FILE; `-`: stdin)
 //! croc solve FILE --plot OUT.svg  ... and draw it
 //! croc plot FILE -o OUT.svg      draw the answer (CoM path over the contacts, c/dc/ddc)
-//! croc verify FILE RESULT.json   check a returned curve against the contacts, independently
+//! croc verify FILE RESULT.json [--curve-only]   check a returned curve against the contacts, independently
 //! croc batch DIR|FILES... [--json [--results]] [--threads N]   many scenarios, a summary table
 //! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
 //! croc derive                    rerun the sympy derivation (pinned sympy)
@@ -68,6 +68,10 @@ enum Command {
         /// Times checked in each phase.
         #[arg(long, default_value_t = 10_000)]
         samples: usize,
+        /// Check the curve alone: its durations need not be one of the
+        /// scenario's candidates (`problem.durations`).
+        #[arg(long)]
+        curve_only: bool,
     },
     /// Solve many scenarios: every .toml/.json in a folder, or the files given.
     Batch {
@@ -143,7 +147,8 @@ fn dispatch(cli: Cli) -> ExitCode {
             file,
             result,
             samples,
-        } => verify_result(file, result, samples),
+            curve_only,
+        } => verify_result(file, result, samples, curve_only),
         Command::Batch {
             paths,
             json,
@@ -225,7 +230,7 @@ fn solve(file: Option<PathBuf>, json: bool, timing: bool, plot: Option<PathBuf>)
     print(&text, code)
 }
 
-fn verify_result(file: PathBuf, result: PathBuf, samples: usize) -> ExitCode {
+fn verify_result(file: PathBuf, result: PathBuf, samples: usize, curve_only: bool) -> ExitCode {
     let scenario = match scenario::load(&file) {
         Ok(s) => s,
         Err(e) => return fail(e),
@@ -234,7 +239,7 @@ fn verify_result(file: PathBuf, result: PathBuf, samples: usize) -> ExitCode {
         Ok(a) => a,
         Err(e) => return fail(e),
     };
-    match verify::verify_answer(&scenario, &answer, samples) {
+    match verify::verify_answer(&scenario, &answer, samples, curve_only) {
         Ok((text, passes)) => print(&text, ExitCode::from(if passes { 0 } else { 1 })),
         Err(e) => fail(e),
     }

@@ -689,6 +689,9 @@ pub struct Answer {
     pub free_point: Option<[f64; 3]>,
     /// `curve.control_points` (empty when not feasible).
     pub control_points: Vec<[f64; 3]>,
+    /// `curve.t_min` and `curve.t_max`, the span the curve claims (none
+    /// when the result has no curve, or does not say).
+    pub span: Option<(f64, f64)>,
     /// `phases`: each piece's `t_min`, `t_max` and control points.
     pub pieces: Vec<(f64, f64, Vec<[f64; 3]>)>,
     /// `angular_momentum.control_points` (empty without it).
@@ -727,10 +730,21 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
     let read = |pointer: &str| v.pointer(pointer).cloned().unwrap_or_default();
     let free_point: Option<[f64; 3]> =
         serde_json::from_value(read(free_key)).map_err(|e| format!("{name}: {free_key}: {e}"))?;
-    let control_points: Vec<[f64; 3]> = match read(curve_key) {
+    let curve = read(curve_key);
+    let control_points: Vec<[f64; 3]> = match &curve {
         serde_json::Value::Null => Vec::new(),
         c => serde_json::from_value(c["control_points"].clone())
             .map_err(|e| format!("{name}: {curve_key}/control_points: {e}"))?,
+    };
+    let span = match (curve.get("t_min"), curve.get("t_max")) {
+        (None, None) => None,
+        (t_min, t_max) => {
+            let time = |t: Option<&serde_json::Value>, key: &str| {
+                t.and_then(serde_json::Value::as_f64)
+                    .ok_or_else(|| format!("{name}: {curve_key}/{key}: not a number"))
+            };
+            Some((time(t_min, "t_min")?, time(t_max, "t_max")?))
+        }
     };
     let angular: Vec<[f64; 3]> = serde_json::from_value::<Option<Vec<[f64; 3]>>>(read(angular_key))
         .map_err(|e| format!("{name}: {angular_key}: {e}"))?
@@ -752,6 +766,7 @@ pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
         durations,
         free_point,
         control_points,
+        span,
         pieces,
         angular,
     })
@@ -789,12 +804,106 @@ fn free_point_deviation(s: &Scenario, a: &Answer) -> f64 {
     }
 }
 
+/// Whether two times agree to rounding (relative `1e-9`, the JSON's
+/// numbers being the solver's to the last digit).
+fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// Binds an answer to its scenario before its curve is checked: its
+/// durations one per phase, positive, and (unless `curve_only`) one of the
+/// scenario's candidates; the curve's span and each phase's piece those
+/// durations'. The text says which candidate; a mismatch is an error
+/// naming the field.
+fn bind(s: &Scenario, a: &Answer, curve_only: bool) -> Result<String, String> {
+    if a.durations.len() != s.phases.len() {
+        return Err(format!(
+            "durations: the result has {} for the scenario's {} phases",
+            a.durations.len(),
+            s.phases.len()
+        ));
+    }
+    if let Some((i, d)) = a
+        .durations
+        .iter()
+        .enumerate()
+        .find(|(_, d)| !(d.is_finite() && **d > 0.0))
+    {
+        return Err(format!("durations[{i}]: {d} is not a positive duration"));
+    }
+    let total: f64 = a.durations.iter().sum();
+    let (t_min, t_max) = a
+        .span
+        .ok_or("curve: no t_min and t_max (not a `croc solve --json` result?)")?;
+    if !same_time(t_min, 0.0) {
+        return Err(format!("curve.t_min: {t_min} s, but a curve starts at 0"));
+    }
+    if !same_time(t_max, total) {
+        return Err(format!(
+            "curve.t_max: {t_max} s, but the durations {:?} sum to {total} s",
+            a.durations
+        ));
+    }
+    // An undecided answer has no pieces; a feasible one has one a phase.
+    if a.status == "feasible" && a.pieces.len() != s.phases.len() {
+        return Err(format!(
+            "phases: {} pieces for the scenario's {} phases",
+            a.pieces.len(),
+            s.phases.len()
+        ));
+    }
+    let mut start = 0.0;
+    for (i, ((from, to, _), d)) in a.pieces.iter().zip(&a.durations).enumerate() {
+        let end = start + d;
+        if !same_time(*from, start) {
+            return Err(format!(
+                "phases[{i}].t_min: {from} s, but phase {i} starts at {start} s"
+            ));
+        }
+        if !same_time(*to, end) {
+            return Err(format!(
+                "phases[{i}].t_max: {to} s, but phase {i} ends at {end} s"
+            ));
+        }
+        start = end;
+    }
+    if curve_only {
+        return Ok(format!(
+            "{:<13}{:?} s (the curve alone: not matched with problem.durations, --curve-only)\n",
+            "durations", a.durations
+        ));
+    }
+    let same_set = |c: &Vec<f64>| {
+        c.len() == a.durations.len() && c.iter().zip(&a.durations).all(|(x, y)| same_time(*x, *y))
+    };
+    match s.durations.iter().position(same_set) {
+        Some(k) => Ok(format!(
+            "{:<13}{:?} s (problem.durations[{k}])\n",
+            "durations", a.durations
+        )),
+        None => Err(format!(
+            "durations: {:?} is none of the scenario's candidates (problem.durations: {:?}); \
+             --curve-only checks the curve alone",
+            a.durations, s.durations
+        )),
+    }
+}
+
 /// Checks a feasible answer against its scenario: the text `croc verify`
 /// prints and whether the curve passes. The continuous formulation
 /// promises every constraint at every time, so it is checked at `samples`
 /// times per phase; the discretized one only at its samples, which decide
 /// (the dense check is printed as well, for information).
-pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String, bool), String> {
+///
+/// The answer is bound to the scenario first (see [`bind`]): with
+/// `curve_only`, its durations need not be one of the scenario's
+/// candidates.
+pub fn verify_answer(
+    s: &Scenario,
+    a: &Answer,
+    samples: usize,
+    curve_only: bool,
+) -> Result<(String, bool), String> {
     if samples == 0 {
         return Err("--samples 0 checks no time: give at least 1".into());
     }
@@ -804,16 +913,10 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
             a.status
         ));
     }
-    if a.durations.len() != s.phases.len() {
-        return Err(format!(
-            "the result has {} durations for the scenario's {} phases",
-            a.durations.len(),
-            s.phases.len()
-        ));
-    }
     if a.control_points.is_empty() {
         return Err("the result has no control points".into());
     }
+    let bound = bind(s, a, curve_only)?;
     let req = requirements(s, &a.durations);
     let tol = Tolerances::default();
     let motion = Motion {
@@ -824,7 +927,7 @@ pub fn verify_answer(s: &Scenario, a: &Answer, samples: usize) -> Result<(String
     let total: f64 = a.durations.iter().sum();
     let pieces = piece_deviation(a, total);
     let free = free_point_deviation(s, a);
-    let mut text = String::new();
+    let mut text = bound;
     if a.status == "undecided" {
         text += "the candidate of an undecided answer (feasible at the adaptive samples, not proved between them)\n";
     }

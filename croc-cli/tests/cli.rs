@@ -43,11 +43,17 @@ fn verify(file: &Path, result: &Value) -> (i32, String) {
 
 /// [`verify`] at `samples` times per phase.
 fn verify_at(file: &Path, result: &Value, samples: usize) -> (i32, String) {
+    verify_with(file, result, &["--samples", &samples.to_string()])
+}
+
+/// `croc verify ARGS FILE RESULT` on a result written to a temporary file.
+fn verify_with(file: &Path, result: &Value, args: &[&str]) -> (i32, String) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("result.json");
     std::fs::write(&path, result.to_string()).unwrap();
     let out = croc()
-        .args(["verify", "--samples", &samples.to_string()])
+        .arg("verify")
+        .args(args)
         .arg(file)
         .arg(&path)
         .output()
@@ -145,6 +151,68 @@ fn verify_rejects_a_result_that_disagrees_with_itself_and_zero_samples() {
         assert_eq!(code, 2, "{file}: {text}");
         assert!(text.contains("--samples 0"), "{text}");
     }
+}
+
+#[test]
+fn verify_binds_a_result_to_its_scenario() {
+    let path = scenarios().join("zero_step_capturable.toml");
+    let (_, good) = solve_json(&path);
+    let (code, text) = verify(&path, &good);
+    assert_eq!(code, 0, "{text}");
+    assert!(text.contains("(problem.durations[0])"), "{text}");
+    // (what the refusal must name, an edit of the result)
+    type Edit = fn(&mut Value);
+    let edits: [(&str, Edit); 7] = [
+        ("curve.t_max", |v| {
+            v["durations"] = serde_json::json!([0.34744])
+        }),
+        ("curve.t_max", |v| v["durations"] = serde_json::json!([5.0])),
+        ("curve.t_max", |v| {
+            let t = v["curve"]["t_max"].as_f64().unwrap();
+            v["curve"]["t_max"] = serde_json::json!(2.0 * t);
+        }),
+        ("curve.t_min", |v| {
+            v["curve"]["t_min"] = serde_json::json!(0.1)
+        }),
+        ("phases[0].t_max", |v| {
+            v["phases"][0]["t_max"] = serde_json::json!(0.4)
+        }),
+        ("durations[0]", |v| {
+            v["durations"] = serde_json::json!([-0.5])
+        }),
+        ("durations: the result has 2", |v| {
+            v["durations"] = serde_json::json!([0.25, 0.25])
+        }),
+    ];
+    for (what, edit) in edits {
+        let mut v = good.clone();
+        edit(&mut v);
+        let (code, text) = verify(&path, &v);
+        assert_eq!(code, 2, "{what}: {text}");
+        assert!(text.contains(what), "expected `{what}` in: {text}");
+    }
+    // A consistent result whose durations the scenario does not list: its
+    // own scenario accepts it; one of other candidates refuses it, unless
+    // asked to check the curve alone.
+    let other = std::fs::read_to_string(&path).unwrap();
+    let moved = other.replacen(
+        "durations = [[0.5], [1.0], [1.5]]",
+        "durations = [[0.6], [0.7]]",
+        1,
+    );
+    assert_ne!(moved, other, "the shipped durations line changed");
+    let dir = tempfile::tempdir().unwrap();
+    let moved_path = dir.path().join("other_candidates.toml");
+    std::fs::write(&moved_path, moved).unwrap();
+    let (code, text) = verify(&moved_path, &good);
+    assert_eq!(code, 2, "{text}");
+    assert!(
+        text.contains("durations: [0.5] is none of the scenario's candidates"),
+        "{text}"
+    );
+    let (code, text) = verify_with(&moved_path, &good, &["--samples", "200", "--curve-only"]);
+    assert_eq!(code, 0, "{text}");
+    assert!(text.contains("the curve alone"), "{text}");
 }
 
 #[test]
@@ -514,6 +582,22 @@ fn the_iteration_budget_comes_from_the_scenario() {
     assert!(stdout.contains("iteration"), "{stdout}");
     let (code, stdout, stderr) = malformed(edit("max_iterations = 50"), "budget.toml");
     assert_eq!(code, Some(0), "{stdout}{stderr}");
+}
+
+#[test]
+fn a_warm_start_comes_from_the_scenario_and_keeps_the_answer() {
+    let (_, cold, _) = malformed(|t| t, "cold.toml");
+    let warm = |t: String| t.replacen("margin = 0.0", "margin = 0.0\nwarm_start = true", 1);
+    let (code, stdout, stderr) = malformed(warm, "warm.toml");
+    assert_eq!(code, Some(0), "{stdout}{stderr}");
+    // The same verdict, durations, free point and cost as printed (the
+    // timing on the rows line differs).
+    let answer = |out: &str| out.lines().take(5).collect::<Vec<_>>().join("\n");
+    assert_eq!(answer(&stdout), answer(&cold));
+    let bad = |t: String| t.replacen("margin = 0.0", "margin = 0.0\nwarm_start = 1", 1);
+    let (code, _, stderr) = malformed(bad, "bad.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("warm_start"), "{stderr}");
 }
 
 /// Writes `text` to `name` in a temporary folder and runs `croc solve` on it.

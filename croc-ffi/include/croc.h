@@ -403,6 +403,13 @@ typedef struct {
   uint32_t max_iterations;
   // Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
   float tolerance;
+  // Start from the rows active at this solver's last answer (a warm
+  // start): in `croc_solve_best_*` / `_first_feasible_*` each candidate
+  // from the one before, and a call from the call before on the same
+  // solver (a planner's run of near-identical problems). The verdict and
+  // the free point are a cold start's to rounding, not to the bit; the
+  // passes over every row are fewer. `false` for a cold start.
+  bool warm_start;
 } CrocProblem_f32;
 
 // f32 problem.
@@ -584,6 +591,13 @@ typedef struct {
   uint32_t max_iterations;
   // Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
   double tolerance;
+  // Start from the rows active at this solver's last answer (a warm
+  // start): in `croc_solve_best_*` / `_first_feasible_*` each candidate
+  // from the one before, and a call from the call before on the same
+  // solver (a planner's run of near-identical problems). The verdict and
+  // the free point are a cold start's to rounding, not to the bit; the
+  // passes over every row are fewer. `false` for a cold start.
+  bool warm_start;
 } CrocProblem_f64;
 
 // f64 problem.

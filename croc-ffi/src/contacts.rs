@@ -72,7 +72,7 @@ mod computed {
                 }
                 // SAFETY: as documented.
                 let given = unsafe { given(ph.contacts, ph.contact_count, i) }?;
-                if given.iter().any(|c| contact(c).is_none()) {
+                if !given.iter().all(|c| known_kind(c.kind)) {
                     return Err(info(CrocError::BadChoice, i, "contact.kind"));
                 }
                 for (k, c) in given.iter().enumerate() {
@@ -301,6 +301,14 @@ mod computed {
             ConeError::TooManyRays { capacity } => info(E::Capacity, capacity, "rays"),
             _ => info(E::Cone, phase, "cone"),
         }
+    }
+
+    /// Whether `kind` is one [`contact`] reads.
+    fn known_kind(kind: u32) -> bool {
+        matches!(
+            kind,
+            CROC_CONTACT_POINT | CROC_CONTACT_RECTANGLE | CROC_CONTACT_RECTANGLE_ROTATED
+        )
     }
 
     fn contact<F: Real>(c: &CrocContact<F>) -> Option<Contact<'static, F>> {

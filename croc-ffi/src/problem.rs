@@ -216,6 +216,13 @@ pub struct CrocProblem<F> {
     pub max_iterations: u32,
     /// Solver tolerance, m; 0 for the default (1.5e-9 in f64, 3.5e-5 in f32).
     pub tolerance: F,
+    /// Start from the rows active at this solver's last answer (a warm
+    /// start): in `croc_solve_best_*` / `_first_feasible_*` each candidate
+    /// from the one before, and a call from the call before on the same
+    /// solver (a planner's run of near-identical problems). The verdict and
+    /// the free point are a cold start's to rounding, not to the bit; the
+    /// passes over every row are fewer. `false` for a cold start.
+    pub warm_start: bool,
 }
 
 impl<F: Real> Default for CrocProblem<F> {
@@ -253,6 +260,7 @@ impl<F: Real> Default for CrocProblem<F> {
             region_max: [F::ZERO; 3],
             max_iterations: croc_default_max_iterations(),
             tolerance: F::ZERO,
+            warm_start: false,
         }
     }
 }
@@ -281,14 +289,25 @@ pub type CrocProblemF32 = CrocProblem<f32>;
 /// f64 problem.
 pub type CrocProblemF64 = CrocProblem<f64>;
 
-/// The kernel's problem for `p` over `variant`, in a workspace of
-/// `capacity` rows.
-pub(crate) fn kernel_problem<'a, F: Real>(
+/// What the C problem chooses by number, read and checked: its kind,
+/// formulation, cost and settings. Checked apart from building the
+/// [`Problem`], so that the problem is built in place: a `Result` of the
+/// whole problem was copied out once more (some 300 instructions of a bad
+/// input's refusal on a Cortex-M4F).
+#[derive(Clone, Copy)]
+pub(crate) struct Choices<F> {
+    kind: ProblemKind,
+    formulation: Formulation<F>,
+    cost: Cost<F>,
+    settings: Settings<F>,
+}
+
+/// `p`'s [`Choices`] for a workspace of `capacity` rows, or the first bad
+/// one.
+pub(crate) fn choices<F: Real>(
     p: &CrocProblem<F>,
-    variant: VariantId,
     capacity: usize,
-    phases: &'a [Phase<'a, F>],
-) -> Result<Problem<'a, F, VariantId>, CrocErrorInfo> {
+) -> Result<Choices<F>, CrocErrorInfo> {
     let choice = |what| info(CrocError::BadChoice, 0, what);
     let kind = match p.kind {
         CROC_KIND_TRANSITION => ProblemKind::Transition,
@@ -324,14 +343,6 @@ pub(crate) fn kernel_problem<'a, F: Real>(
         },
         _ => return Err(choice("cost")),
     };
-    let bound = |v: F| (v != F::ZERO).then_some(v);
-    let state = |s: &CrocState<F>| State {
-        c: s.c,
-        dc: s.dc,
-        ddc: s.ddc,
-        dddc: s.dddc,
-        l: s.l,
-    };
     let mut settings = Settings::new();
     match p.max_iterations {
         0 => {}
@@ -343,7 +354,38 @@ pub(crate) fn kernel_problem<'a, F: Real>(
     if p.tolerance != F::ZERO {
         settings.tolerance = p.tolerance;
     }
-    Ok(Problem {
+    settings.warm_start = p.warm_start;
+    Ok(Choices {
+        kind,
+        formulation,
+        cost,
+        settings,
+    })
+}
+
+/// The kernel's problem for `p` over `variant` with its checked
+/// `choices`, on `phases`.
+pub(crate) fn kernel_problem<'a, F: Real>(
+    p: &CrocProblem<F>,
+    variant: VariantId,
+    choices: Choices<F>,
+    phases: &'a [Phase<'a, F>],
+) -> Problem<'a, F, VariantId> {
+    let Choices {
+        kind,
+        formulation,
+        cost,
+        settings,
+    } = choices;
+    let bound = |v: F| (v != F::ZERO).then_some(v);
+    let state = |s: &CrocState<F>| State {
+        c: s.c,
+        dc: s.dc,
+        ddc: s.ddc,
+        dddc: s.dddc,
+        l: s.l,
+    };
+    Problem {
         mass: p.mass,
         gravity: p.gravity,
         kind,
@@ -363,5 +405,5 @@ pub(crate) fn kernel_problem<'a, F: Real>(
             max: p.region_max,
         }),
         settings,
-    })
+    }
 }

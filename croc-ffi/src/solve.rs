@@ -15,7 +15,7 @@ use crate::problem::CrocProblemF32;
 #[cfg(feature = "f64")]
 use crate::problem::CrocProblemF64;
 use crate::problem::{
-    kernel_problem, CrocPhase, CrocProblem, CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS,
+    choices, kernel_problem, CrocPhase, CrocProblem, CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS,
     CROC_SUPPORT_FLIGHT,
 };
 #[cfg(feature = "f32")]
@@ -104,9 +104,10 @@ pub(crate) unsafe fn solve<F: Real>(
         let mut kernel = [Phase::flight(); MAX_PHASES];
         // SAFETY: as documented.
         unsafe { read_phases(phases, &mut kernel, stand_in) }?;
+        let choices = choices(p, workspace.capacity())?;
         {
             let given = kernel.get(..phases.len()).unwrap_or(&[]);
-            let problem = kernel_problem(p, variant, workspace.capacity(), given)?;
+            let problem = kernel_problem(p, variant, choices, given);
             for set in durations.chunks(phases.len().max(1)) {
                 problem.validate(set).map_err(|e| problem_error(&e))?;
             }
@@ -128,7 +129,7 @@ pub(crate) unsafe fn solve<F: Real>(
             }
         }
         let phases = kernel.get(..phases.len()).unwrap_or(&[]);
-        let problem = kernel_problem(p, variant, workspace.capacity(), phases)?;
+        let problem = kernel_problem(p, variant, choices, phases);
         let (answer, won) = match workspace {
             RowsOf::Three(w) => run(&problem, durations, search, w),
             #[cfg(feature = "angular")]

@@ -187,7 +187,7 @@ int main(void) {
 
 /// A library built with the walking step's capacities (one variant, f32,
 /// cones from contacts, 512 rows, 3 phases, 64 cone rows, 96 rays) needs
-/// at most 40,000 bytes of solver memory (15,200 from given rows): what
+/// at most 40,000 bytes of solver memory (15,296 from given rows): what
 /// its `croc_config.h` says, what `croc_solver_bytes_f32()` returns, and
 /// what a C program declares statically to solve the walking step.
 #[test]

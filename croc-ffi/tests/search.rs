@@ -152,6 +152,17 @@ fn duration_searches_pick_as_single_solves_say() {
             assert_eq!(winner, expected_i32, "{search} at {speed} m/s");
             let reference = expected.map_or(single.last().unwrap(), |i| &single[i]);
             assert_eq!((s.status, s.y), (reference.status, reference.y), "{search}");
+            // Warm, each candidate from the one before: the same winner and
+            // verdict, the free point to rounding.
+            let warm = CrocProblemF64 {
+                warm_start: true,
+                ..p
+            };
+            let (w, warm_winner) = memory.search(&warm, &candidates, search == "best").unwrap();
+            assert_eq!(warm_winner, expected_i32, "warm {search} at {speed} m/s");
+            assert_eq!(w.status, reference.status, "warm {search}");
+            let apart = (0..3).map(|k| (w.y[k] - reference.y[k]).abs());
+            assert!(apart.fold(0.0, f64::max) < 1e-9, "warm {search}: {:?}", w.y);
         }
     }
     // More candidates than the library takes: a counted error.

@@ -267,6 +267,24 @@ def test_help_says_what_the_module_is():
     assert croc.__doc__.startswith("CROC: is there a dynamically feasible")
 
 
+def test_a_warm_started_sweep_answers_as_a_cold_one():
+    # The walking step, its goal moved 1 cm at a time: each problem of a
+    # worker starts from the rows active at the one before.
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
+    def moved(k, warm):
+        t = json.loads(json.dumps(table))
+        t["goal"]["c"][0] = 0.05 + 0.01 * k
+        t["problem"]["warm_start"] = warm
+        return croc.Scenario.from_dict(t)
+    cold = croc.solve_all([moved(k, False) for k in range(40)])
+    warm = croc.solve_all([moved(k, True) for k in range(40)])
+    assert [a.status for a in warm] == [a.status for a in cold]
+    assert any(a.feasible for a in cold) and not all(a.feasible for a in cold)
+    for a, b in zip(cold, warm):
+        if a.feasible:
+            np.testing.assert_allclose(b.free_point, a.free_point, atol=1e-9)
+
+
 def test_a_batch_names_the_scenario_that_cannot_be_solved():
     table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
     good = croc.Scenario.from_dict(table)

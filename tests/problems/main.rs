@@ -15,4 +15,5 @@ mod one_step;
 mod settings;
 mod subdivisions;
 mod transition;
+mod warm_start;
 mod zero_step;

@@ -856,6 +856,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     if let Some(t) = p.tolerance {
         settings.tolerance = t;
     }
+    settings.warm_start = p.warm_start.unwrap_or(false);
 
     refuse_unused(
         "init",

@@ -70,6 +70,7 @@ pub struct Problem {
     pub region: Option<Region>,
     pub max_iterations: Option<usize>,
     pub tolerance: Option<f64>,
+    pub warm_start: Option<bool>,
 }
 
 /// `{ discretized = { ... } }` or `{ continuous = { ... } }`.

@@ -8,20 +8,19 @@ use core::mem::MaybeUninit;
 #[cfg(not(feature = "f64"))]
 pub(crate) use croc_ffi::{
     croc_solve_best_f32 as croc_solve_best, croc_solve_f32 as croc_solve,
-    croc_solve_first_feasible_f32 as croc_solve_first_feasible, croc_solver_init_f32 as croc_solver_init,
-    CrocSolverF32 as CrocSolverR,
+    croc_solve_first_feasible_f32 as croc_solve_first_feasible,
+    croc_solver_init_f32 as croc_solver_init, CrocSolverF32 as CrocSolverR,
 };
 #[cfg(feature = "f64")]
 pub(crate) use croc_ffi::{
     croc_solve_best_f64 as croc_solve_best, croc_solve_f64 as croc_solve,
-    croc_solve_first_feasible_f64 as croc_solve_first_feasible, croc_solver_init_f64 as croc_solver_init,
-    CrocSolverF64 as CrocSolverR,
+    croc_solve_first_feasible_f64 as croc_solve_first_feasible,
+    croc_solver_init_f64 as croc_solver_init, CrocSolverF64 as CrocSolverR,
 };
 use croc_ffi::{
-    croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo,
-    CrocPhase, CrocProblem, CrocSolution, CrocState, CROC_CONTACT_POINT,
-    CROC_CONTACT_RECTANGLE, CROC_CONTACT_RECTANGLE_ROTATED, CROC_COST_ACCELERATION,
-    CROC_COST_DISTANCE, CROC_COST_NONE,
+    croc_variant_by_name, CrocContact, CrocError, CrocErrorInfo, CrocPhase, CrocProblem,
+    CrocSolution, CrocState, CROC_CONTACT_POINT, CROC_CONTACT_RECTANGLE,
+    CROC_CONTACT_RECTANGLE_ROTATED, CROC_COST_ACCELERATION, CROC_COST_DISTANCE, CROC_COST_NONE,
     CROC_KIND_ONE_STEP, CROC_KIND_TRANSITION, CROC_KIND_ZERO_STEP, CROC_MAX_CONTACTS,
     CROC_SUPPORT_CONE_ROWS, CROC_SUPPORT_CONTACTS, CROC_SUPPORT_FLIGHT,
 };
@@ -86,7 +85,8 @@ fn problem<'a>(
     if variant.len() >= name.len() {
         return None;
     }
-    name.get_mut(..variant.len())?.copy_from_slice(variant.as_bytes());
+    name.get_mut(..variant.len())?
+        .copy_from_slice(variant.as_bytes());
     // SAFETY: `name` is NUL-terminated (its last bytes stay zero).
     let id = unsafe { croc_variant_by_name(name.as_ptr().cast()) };
     let variant = u32::try_from(id).ok()?;
@@ -98,7 +98,11 @@ fn problem<'a>(
                 (k.rows.as_ptr(), k.rhs.as_ptr(), k.rows.len())
             });
         *phase = CrocPhase {
-            support: if count == 0 { CROC_SUPPORT_FLIGHT } else { CROC_SUPPORT_CONTACTS },
+            support: if count == 0 {
+                CROC_SUPPORT_FLIGHT
+            } else {
+                CROC_SUPPORT_CONTACTS
+            },
             contacts: slots.as_ptr(),
             contact_count: count,
             cone_rows: core::ptr::null(),
@@ -109,7 +113,13 @@ fn problem<'a>(
             kinematic_count,
         };
     }
-    let state = |s: &State<R>| CrocState { c: s.c, dc: s.dc, ddc: s.ddc, dddc: s.dddc, l: s.l };
+    let state = |s: &State<R>| CrocState {
+        c: s.c,
+        dc: s.dc,
+        ddc: s.ddc,
+        dddc: s.dddc,
+        l: s.l,
+    };
     let cost = match case.cost {
         Cost::None => CROC_COST_NONE,
         Cost::Acceleration => CROC_COST_ACCELERATION,
@@ -152,18 +162,46 @@ pub fn c_contacts(contacts: &[Contact<'_, R>], slots: &mut [CrocContact<R>]) -> 
             Some(())
         };
         match *contact {
-            Contact::Point { position, normal, mu } => put(CrocContact { position, normal, mu, ..NO_CONTACT })?,
+            Contact::Point {
+                position,
+                normal,
+                mu,
+            } => put(CrocContact {
+                position,
+                normal,
+                mu,
+                ..NO_CONTACT
+            })?,
             Contact::Points { points, normal, mu } => {
                 for &position in points {
-                    put(CrocContact { position, normal, mu, ..NO_CONTACT })?;
+                    put(CrocContact {
+                        position,
+                        normal,
+                        mu,
+                        ..NO_CONTACT
+                    })?;
                 }
             }
-            Contact::Rectangle { center, orientation, length, width, mu } => {
+            Contact::Rectangle {
+                center,
+                orientation,
+                length,
+                width,
+                mu,
+            } => {
                 let (kind, normal, rotation) = match orientation {
                     Orientation::Normal(n) => (CROC_CONTACT_RECTANGLE, n, [[0.0; 3]; 3]),
                     Orientation::Rotation(r) => (CROC_CONTACT_RECTANGLE_ROTATED, [0.0; 3], r),
                 };
-                put(CrocContact { kind, position: center, normal, rotation, length, width, mu })?;
+                put(CrocContact {
+                    kind,
+                    position: center,
+                    normal,
+                    rotation,
+                    length,
+                    width,
+                    mu,
+                })?;
             }
         }
     }
@@ -173,9 +211,7 @@ pub fn c_contacts(contacts: &[Contact<'_, R>], slots: &mut [CrocContact<R>]) -> 
 /// A C solver laid out in `memory` (once).
 pub fn solver(memory: &mut SolverMemory) -> Option<&mut CrocSolverR> {
     // SAFETY: `memory` is valid for its size and aligned for a solver.
-    let solver = unsafe {
-        croc_solver_init(memory.0.as_mut_ptr().cast(), SOLVER_BYTES)
-    };
+    let solver = unsafe { croc_solver_init(memory.0.as_mut_ptr().cast(), SOLVER_BYTES) };
     // SAFETY: a non-null result points into `memory`, borrowed mutably here.
     unsafe { solver.as_mut() }
 }
@@ -227,7 +263,8 @@ impl Inputs {
 }
 
 /// `problem` at `durations` through `croc_solve_f32`: the error's code and
-/// name (`None` when the call succeeded).
+/// name (`None` when the call succeeded). Written out, not through
+/// [`solve`]: what is measured is the call and this, nothing more.
 pub fn refusal(
     solver: &mut CrocSolverR,
     problem: &CrocProblem<R>,
@@ -237,7 +274,13 @@ pub fn refusal(
     let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
     // SAFETY: every pointer is valid for what it describes.
     let code = unsafe {
-        croc_solve(solver, problem, durations.as_ptr(), out.as_mut_ptr(), error.as_mut_ptr())
+        croc_solve(
+            solver,
+            problem,
+            durations.as_ptr(),
+            out.as_mut_ptr(),
+            error.as_mut_ptr(),
+        )
     };
     if code == CrocError::Ok {
         return None;
@@ -261,7 +304,7 @@ pub type Spoil = fn(Spoiled<'_>);
 /// Bad inputs a C firmware might pass, each one edit of a good problem
 /// (and of its durations): every one must be refused before any cone is
 /// computed (`c_abi/refused/...`, budgets of 2,000 instructions).
-pub const REFUSALS: [(&str, Spoil); 15] = [
+pub const REFUSALS: [(&str, Spoil); 16] = [
     ("mass", |s| s.problem.mass = R::NAN),
     ("gravity", |s| s.problem.gravity[2] = R::INFINITY),
     ("duration", |s| s.durations[1] = -0.5),
@@ -278,6 +321,8 @@ pub const REFUSALS: [(&str, Spoil); 15] = [
         s.phases[1].support = CROC_SUPPORT_CONE_ROWS;
         s.phases[1].cone_count = 0;
     }),
+    // A contact of a kind there is not (the first phase's first).
+    ("contact_kind", |s| s.contacts[0][0].kind = 77),
     // The first phase's first contact, and the last phase's last contact
     // (every other contact's fields checked first): its friction.
     ("contact_first", |s| s.contacts[0][0].mu = -0.5),
@@ -314,4 +359,54 @@ pub fn solve(
     // SAFETY: written by a successful solve.
     let out = unsafe { out.assume_init() };
     Some((out.status, out.y))
+}
+
+/// What a solve answered: the status, the free point, the rows and the
+/// iterations; or the error's code.
+pub(crate) type Answer = Result<(u32, [R; 3], u32, u32), u32>;
+
+/// A search over duration candidates: `croc_solve_best_*` or
+/// `croc_solve_first_feasible_*`.
+pub(crate) type Search = unsafe extern "C" fn(
+    *mut CrocSolverR,
+    *const CrocProblem<R>,
+    *const R,
+    usize,
+    *mut CrocSolution<R>,
+    *mut i32,
+    *mut CrocErrorInfo,
+) -> CrocError;
+
+/// `search` over `durations` (candidates one after another): the answer
+/// (status, free point, rows, iterations) and the winner's index (-1:
+/// none feasible).
+pub(crate) fn search(
+    search: Search,
+    solver: &mut CrocSolverR,
+    problem: &CrocProblem<R>,
+    durations: &[R],
+) -> Result<(Answer, i32), u32> {
+    let mut out = MaybeUninit::<CrocSolution<R>>::uninit();
+    let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
+    let mut winner = -1;
+    let count = durations.len() / problem.phase_count.max(1);
+    // SAFETY: every pointer is valid for what it describes, `durations`
+    // for `count` candidates of one duration per phase.
+    let code = unsafe {
+        search(
+            solver,
+            problem,
+            durations.as_ptr(),
+            count,
+            out.as_mut_ptr(),
+            &mut winner,
+            error.as_mut_ptr(),
+        )
+    };
+    if code != CrocError::Ok {
+        return Err(code as u32);
+    }
+    // SAFETY: written by a successful solve.
+    let out = unsafe { out.assume_init() };
+    Ok((Ok((out.status, out.y, out.rows, out.iterations)), winner))
 }

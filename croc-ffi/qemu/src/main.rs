@@ -7,9 +7,9 @@
 
 #![cfg_attr(target_os = "none", no_std, no_main)]
 
-#[rustfmt::skip] // generated
 mod c_abi;
 mod case;
+#[rustfmt::skip] // generated
 mod cases;
 mod run;
 mod stances;

@@ -4,6 +4,7 @@
 
 use core::fmt;
 
+use croc_ffi::CrocProblem;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, HalfSpaces};
 use croc_kernel::problem::{
     solve, Cost, Phase, Problem, Settings, Support, WrenchCone, MAX_PHASES,
@@ -302,6 +303,66 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
         self.figure(format_args!("end_to_end/{label}/0"), figures);
     }
 
+    /// `case` through `croc_solve_best_*` over five candidates (its first
+    /// durations scaled by 0.6 to 1.4), cold and warm (`warm_start`: each
+    /// candidate from the one before; `c_abi/search/{cold,warm}/...`): the
+    /// same winner and verdict, and the free point within the f32
+    /// tolerance, or a `mismatch` line.
+    fn searches(&mut self, case: &Case, variant: &str) {
+        let mut inputs = c_abi::Inputs::new();
+        let (Some(problem), Some(first)) = (inputs.pose(case, variant), case.durations.first())
+        else {
+            self.out
+                .line(format_args!("answer {} search not posed", case.name));
+            return;
+        };
+        let mut durations = [0.0; 5 * MAX_PHASES];
+        let n = first.len().min(MAX_PHASES);
+        for (k, scale) in [0.6, 0.8, 1.0, 1.2, 1.4].into_iter().enumerate() {
+            for (d, given) in durations.iter_mut().skip(k * n).zip(first.iter().take(n)) {
+                *d = *given * scale;
+            }
+        }
+        let durations = durations.get(..5 * n).unwrap_or(&[]);
+        let mut answers = [None, None];
+        for (slot, (how, warm)) in answers.iter_mut().zip([("cold", false), ("warm", true)]) {
+            let posed = CrocProblem {
+                warm_start: warm,
+                ..problem
+            };
+            let Some(solver) = c_abi::solver(&mut self.memory.c_solver) else {
+                continue;
+            };
+            let (answer, figures) = self.meter.measure(Call::EndToEnd, || {
+                c_abi::search(c_abi::croc_solve_best, solver, &posed, durations)
+            });
+            if let Ok((Ok((status, y, _, _)), winner)) = answer {
+                self.out.line(format_args!(
+                    "answer {} search/{how} winner={winner} status={status} bits=[{:08x} {:08x} {:08x}]",
+                    case.name,
+                    y[0].to_bits(),
+                    y[1].to_bits(),
+                    y[2].to_bits(),
+                ));
+                *slot = Some((status, y, winner));
+            }
+            self.figure(format_args!("c_abi/search/{how}/{}", case.name), figures);
+        }
+        let agree = match answers {
+            [Some((sc, yc, wc)), Some((sw, yw, ww))] => {
+                let tolerance = croc_kernel::Real::TOLERANCE;
+                sc == sw && wc == ww && yc.iter().zip(yw).all(|(a, b)| (*a - b).abs() <= tolerance)
+            }
+            _ => false,
+        };
+        if !agree {
+            self.out.line(format_args!(
+                "mismatch search/{}: warm and cold disagree",
+                case.name
+            ));
+        }
+    }
+
     /// `case` at its first candidate through the C ABI (`c_abi/...`):
     /// contacts in, the variant by name; the status and free point must be
     /// the Rust call's (`end_to_end`) on both machines.
@@ -404,6 +465,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             };
             self.solve_case(case, C0Dc0Dc1C1, firmware);
             self.refusals(case, variant.info().name);
+            self.searches(case, variant.info().name);
         }
     }
 }

@@ -30,7 +30,7 @@ use croc_ffi::{
 };
 use croc_kernel::cone::{wrench_cone, Contact, Orientation};
 
-use crate::c_abi::{self, CrocSolverR};
+use crate::c_abi::{self, search, Answer, CrocSolverR, Search};
 use crate::case::R;
 use crate::run::{digest, Call, Figures, Meter, Out, Runner, CONE_ROWS};
 
@@ -442,56 +442,6 @@ static KINEMATIC_RHS: [R; 2] = [0.95, -0.6];
 
 /// Zero right-hand sides of the cone rows.
 static ZEROS: [R; CONE_ROWS] = [0.0; CONE_ROWS];
-
-/// What a solve answered: the status, the free point, the rows and the
-/// iterations; or the error's code.
-type Answer = Result<(u32, [R; 3], u32, u32), u32>;
-
-/// A search over duration candidates: `croc_solve_best_*` or
-/// `croc_solve_first_feasible_*`.
-type Search = unsafe extern "C" fn(
-    *mut CrocSolverR,
-    *const CrocProblem<R>,
-    *const R,
-    usize,
-    *mut CrocSolution<R>,
-    *mut i32,
-    *mut CrocErrorInfo,
-) -> CrocError;
-
-/// `search` over `durations` (candidates one after another): the answer
-/// (status, free point, rows, iterations) and the winner's index (-1:
-/// none feasible).
-fn search(
-    search: Search,
-    solver: &mut CrocSolverR,
-    problem: &CrocProblem<R>,
-    durations: &[R],
-) -> Result<(Answer, i32), u32> {
-    let mut out = MaybeUninit::<CrocSolution<R>>::uninit();
-    let mut error = MaybeUninit::<CrocErrorInfo>::uninit();
-    let mut winner = -1;
-    let count = durations.len() / problem.phase_count.max(1);
-    // SAFETY: every pointer is valid for what it describes, `durations`
-    // for `count` candidates of one duration per phase.
-    let code = unsafe {
-        search(
-            solver,
-            problem,
-            durations.as_ptr(),
-            count,
-            out.as_mut_ptr(),
-            &mut winner,
-            error.as_mut_ptr(),
-        )
-    };
-    if code != CrocError::Ok {
-        return Err(code as u32);
-    }
-    // SAFETY: written by a successful solve.
-    let out = unsafe { out.assume_init() };
-    Ok((Ok((out.status, out.y, out.rows, out.iterations)), winner))
-}
 
 /// The same answer, bit for bit (`==` would take -0 for 0).
 fn same(a: &Answer, b: &Answer) -> bool {

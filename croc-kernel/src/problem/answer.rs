@@ -46,6 +46,83 @@ impl RowOrigin {
     };
 }
 
+/// The rows active at an answer (at most six: one per unknown; for
+/// [`Cost::RobustMargin`](super::Cost::RobustMargin), the feasibility QP's
+/// before the margin moved the point), each by its origin and its index
+/// in that solve's rows ([`Workspace::active`](super::Workspace::active)):
+/// what a warm start ([`Settings::warm_start`](super::Settings::warm_start))
+/// hands to the next solve, which finds each by its index when the rows
+/// are laid out alike, else by its origin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ActiveRows {
+    len: usize,
+    origins: [RowOrigin; MAX_ACTIVE],
+    indices: [usize; MAX_ACTIVE],
+}
+
+/// The most rows an answer can have active: one per unknown.
+pub const MAX_ACTIVE: usize = 6;
+
+impl ActiveRows {
+    /// None: a cold start.
+    pub const EMPTY: Self = ActiveRows {
+        len: 0,
+        origins: [RowOrigin::NONE; MAX_ACTIVE],
+        indices: [0; MAX_ACTIVE],
+    };
+
+    /// Records the rows at `indices` of a solve whose rows came from
+    /// `origins` (indices past them, or past [`MAX_ACTIVE`], are left out).
+    pub(crate) fn record(&mut self, indices: &[usize], origins: &[RowOrigin]) {
+        self.len = 0;
+        for &j in indices {
+            if let (Some(&origin), Some(o), Some(i)) = (
+                origins.get(j),
+                self.origins.get_mut(self.len),
+                self.indices.get_mut(self.len),
+            ) {
+                (*o, *i) = (origin, j);
+                self.len += 1;
+            }
+        }
+    }
+
+    /// Their origins, in the order the answer's active set held them.
+    pub fn origins(&self) -> &[RowOrigin] {
+        self.origins.get(..self.len).unwrap_or(&[])
+    }
+
+    /// How many.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Where each of them is among the rows from `origins` (another
+    /// solve's), into `out`: at the index it had if the origin there is
+    /// the same, else the first row of that origin; a row not found is
+    /// left out. Returns how many were found.
+    pub(crate) fn find_in(&self, origins: &[RowOrigin], out: &mut [usize; MAX_ACTIVE]) -> usize {
+        let mut found = 0;
+        for (origin, index) in self.origins().iter().zip(&self.indices) {
+            let at = if origins.get(*index) == Some(origin) {
+                Some(*index)
+            } else {
+                origins.iter().position(|o| o == origin)
+            };
+            if let (Some(at), Some(slot)) = (at, out.get_mut(found)) {
+                *slot = at;
+                found += 1;
+            }
+        }
+        found
+    }
+}
+
 /// Constraint families.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RowKind {

@@ -52,8 +52,8 @@ mod workspace;
 pub use crate::solver::{Settings, Status};
 pub(crate) use answer::{curve_piece, Present};
 pub use answer::{
-    CurvePiece, Infeasibility, Refinement, RowKind, RowOrigin, Solution, CERTIFICATE_REACH,
-    MAX_CERTIFICATE_ROWS,
+    ActiveRows, CurvePiece, Infeasibility, Refinement, RowKind, RowOrigin, Solution,
+    CERTIFICATE_REACH, MAX_ACTIVE, MAX_CERTIFICATE_ROWS,
 };
 pub use definition::{
     Cost, Formulation, Kinematics, Phase, Problem, ProblemKind, Region, State, Support, WrenchCone,

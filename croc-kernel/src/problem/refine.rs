@@ -13,12 +13,12 @@
 
 use super::assembly::Layout;
 use super::plan::{Plan, MAX_PIECES};
-use super::round::{assemble_and_solve, rows_assembled};
+use super::round::{assemble_and_solve, rows_assembled, Warm};
 use super::sizing::rows_with;
 use super::workspace::{CurveScratch, RowStore};
 use super::{
-    Formulation, Problem, ProblemError, Refinement, RowKind, RowOrigin, Sampling, Solution, Status,
-    MAX_PHASES,
+    ActiveRows, Formulation, Problem, ProblemError, Refinement, RowKind, RowOrigin, Sampling,
+    Solution, Status, MAX_PHASES,
 };
 use crate::real::Real;
 use crate::variant::Variant;
@@ -52,6 +52,16 @@ fn family_points(degree: usize, wrench_degree: usize, kind: RowKind) -> usize {
     }
 }
 
+/// A round that starts cold but records its active rows. The adaptive
+/// rounds lay their rows out anew each time and start cold, so that a
+/// round solved again (past the budget) gives the same answer.
+fn cold(active: &mut ActiveRows) -> Warm<'_> {
+    Warm {
+        active,
+        from_last: false,
+    }
+}
+
 /// The adaptive solve: rounds of control points and samples on a plan
 /// refined where the certificate points, within `budget` rows and
 /// `max_rounds` rounds. The answer is left in `solution`, with the rows of
@@ -71,6 +81,7 @@ pub(super) fn solve_adaptive<
     curve: &mut CurveScratch<F>,
     plan: &mut Plan,
     solution: &mut Solution<F>,
+    active: &mut ActiveRows,
 ) -> Result<(), ProblemError> {
     let (budget, max_rounds) = match problem.formulation {
         Formulation::Adaptive {
@@ -111,13 +122,20 @@ pub(super) fn solve_adaptive<
                     rows,
                     curve,
                     solution,
+                    cold(active),
                 )?;
                 solution.refinement = Some(report);
                 solution.status = Status::Undecided;
                 return Ok(());
             }
             assemble_and_solve::<F, V, ROWS, N, K>(
-                problem, durations, layout, rows, curve, solution,
+                problem,
+                durations,
+                layout,
+                rows,
+                curve,
+                solution,
+                cold(active),
             )?;
             // The first round is what it is: a budget it exceeds bounds
             // nothing.

@@ -8,11 +8,14 @@ use super::cost::objective;
 use super::margin::{dynamic_margin, max_margin, MarginOutcome};
 use super::rows::{first_three, widen, Assembler};
 use super::workspace::{CurveScratch, RowStore};
-use super::{curve_piece, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH};
+use super::{
+    curve_piece, ActiveRows, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH,
+    MAX_ACTIVE,
+};
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
 use crate::solver::dense::dot;
-use crate::solver::{scan_columns, solve_qp, DenseRows, QpSolution, RowSet, Scan};
+use crate::solver::{scan_columns, solve_qp, solve_qp_from, DenseRows, QpSolution, RowSet, Scan};
 use crate::variant::Variant;
 
 /// What [`fill_rows`] did.
@@ -69,6 +72,13 @@ pub(super) fn rows_assembled<F: Real, V: Variant, const ROWS: usize, const N: us
     fill_rows(problem, durations, layout, rows, curve, &mut points).needed
 }
 
+/// The rows active at the last answer, where a round records its own
+/// (`active`), and whether it starts from them (`from_last`).
+pub(super) struct Warm<'a> {
+    pub(super) active: &'a mut ActiveRows,
+    pub(super) from_last: bool,
+}
+
 /// Assembles the rows of `layout` into `rows` and solves them, the answer
 /// written into `solution` field by field (it is built in place, not on
 /// the stack). Inlined into its two callers (the one-round solve and the
@@ -87,6 +97,7 @@ pub(super) fn assemble_and_solve<
     rows: &mut RowStore<F, ROWS, N>,
     curve: &mut CurveScratch<F>,
     solution: &mut Solution<F>,
+    warm: Warm<'_>,
 ) -> Result<(), ProblemError> {
     let mut points = ControlPoints::EMPTY;
     let Filled {
@@ -120,7 +131,15 @@ pub(super) fn assemble_and_solve<
             ..solve_qp(&hessian, &linear, &none, &settings)
         }
     } else {
-        solve_qp(&hessian, &linear, rows, &settings)
+        // A warm start's rows, found among these by index or origin.
+        let mut hints = [0; MAX_ACTIVE];
+        let found = if warm.from_last {
+            warm.active.find_in(rows.origins(), &mut hints)
+        } else {
+            0
+        };
+        let hints = hints.get(..found).unwrap_or(&[]);
+        solve_qp_from(&hessian, &linear, rows, &settings, hints)
     };
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
@@ -170,6 +189,10 @@ pub(super) fn assemble_and_solve<
     s.tolerance = settings.tolerance;
     s.iterations = qp.iterations;
     s.rows = rows.len;
+    warm.active.record(
+        qp.active.get(..qp.active_len).unwrap_or(&[]),
+        rows.origins(),
+    );
     s.points = *points;
     s.spans = phase_spans(durations, total);
     if s.status == Status::Feasible && s.max_violation > settings.tolerance {

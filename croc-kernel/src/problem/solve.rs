@@ -5,10 +5,12 @@
 use super::assembly::Layout;
 use super::plan::Plan;
 use super::refine::solve_adaptive;
-use super::round::assemble_and_solve;
+use super::round::{assemble_and_solve, Warm};
 use super::validate::validate;
 use super::workspace::{CurveScratch, RowStore};
-use super::{rows_needed, Cost, Formulation, Problem, ProblemError, Solution, Status, Workspace};
+use super::{
+    rows_needed, ActiveRows, Cost, Formulation, Problem, ProblemError, Solution, Status, Workspace,
+};
 use crate::real::Real;
 use crate::variant::Variant;
 
@@ -65,7 +67,8 @@ fn solve_once<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const 
     durations: &[F],
     workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<&'w Solution<F>, ProblemError> {
-    let (rows, curve, solution, _) = prepare(problem, durations, workspace)?;
+    let from_last = problem.settings.warm_start;
+    let (rows, curve, solution, _, active) = prepare(problem, durations, workspace)?;
     assemble_and_solve::<F, V, ROWS, N, K>(
         problem,
         durations,
@@ -73,6 +76,7 @@ fn solve_once<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const 
         rows,
         curve,
         solution,
+        Warm { active, from_last },
     )?;
     Ok(solution)
 }
@@ -84,8 +88,8 @@ fn solve_refined<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, con
     durations: &[F],
     workspace: &'w mut Workspace<F, ROWS, N, K>,
 ) -> Result<&'w Solution<F>, ProblemError> {
-    let (rows, curve, solution, plan) = prepare(problem, durations, workspace)?;
-    solve_adaptive::<F, V, ROWS, N, K>(problem, durations, rows, curve, plan, solution)?;
+    let (rows, curve, solution, plan, active) = prepare(problem, durations, workspace)?;
+    solve_adaptive::<F, V, ROWS, N, K>(problem, durations, rows, curve, plan, solution, active)?;
     Ok(solution)
 }
 
@@ -102,6 +106,7 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: 
         &'w mut CurveScratch<F>,
         &'w mut Solution<F>,
         &'w mut Plan,
+        &'w mut ActiveRows,
     ),
     ProblemError,
 > {
@@ -109,6 +114,7 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: 
         rows,
         curve,
         solution,
+        active,
         plan,
     } = workspace;
     rows.len = 0;
@@ -132,7 +138,7 @@ fn prepare<'w, F: Real, V: Variant, const ROWS: usize, const N: usize, const K: 
             capacity: ROWS,
         });
     }
-    Ok((rows, curve, solution, plan))
+    Ok((rows, curve, solution, plan, active))
 }
 
 /// Tries each duration combination in order and returns the first feasible

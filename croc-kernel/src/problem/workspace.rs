@@ -3,7 +3,7 @@
 //! adaptive plan; sized at compile time, built by a `const fn`.
 
 use super::plan::Plan;
-use super::{RowOrigin, Solution};
+use super::{ActiveRows, RowOrigin, Solution};
 use crate::curve::{RatePoints, WrenchForms, WrenchPoints};
 use crate::real::Real;
 
@@ -21,6 +21,8 @@ pub struct Workspace<F, const ROWS: usize, const N: usize = 3, const K: usize = 
     pub(super) rows: RowStore<F, ROWS, N>,
     pub(super) curve: CurveScratch<F>,
     pub(super) solution: Solution<F>,
+    /// The rows active at the last answer: the next warm start's.
+    pub(super) active: ActiveRows,
     /// The pieces of the last adaptive solve.
     pub(super) plan: Plan,
 }
@@ -81,6 +83,7 @@ impl<F: Real, const ROWS: usize, const N: usize, const K: usize> Workspace<F, RO
                 rates: RatePoints::EMPTY,
             },
             solution: Solution::EMPTY,
+            active: ActiveRows::EMPTY,
             plan: Plan::EMPTY,
         }
     }
@@ -108,6 +111,19 @@ impl<F: Real, const ROWS: usize, const N: usize, const K: usize> Workspace<F, RO
     /// The answer of the last solve (empty before the first).
     pub fn solution(&self) -> &Solution<F> {
         &self.solution
+    }
+
+    /// The rows active at the last answer: what the next solve with
+    /// [`Settings::warm_start`](super::Settings::warm_start) starts from.
+    pub fn active(&self) -> &ActiveRows {
+        &self.active
+    }
+
+    /// Puts `active` in place of the last answer's active rows: another
+    /// workspace's ([`Self::active`]), for a planner that moves work
+    /// between them, or [`ActiveRows::EMPTY`] for a cold start.
+    pub fn warm_start(&mut self, active: ActiveRows) {
+        self.active = active;
     }
 
     /// The pieces of the last [`super::Formulation::Adaptive`] solve (empty

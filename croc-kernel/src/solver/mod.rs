@@ -17,5 +17,7 @@ pub mod qp;
 mod settings;
 
 pub(crate) use qp::scan_columns;
-pub use qp::{reach, solve_qp, Certificate, Combination, DenseRows, QpSolution, RowSet, Scan};
+pub use qp::{
+    reach, solve_qp, solve_qp_from, Certificate, Combination, DenseRows, QpSolution, RowSet, Scan,
+};
 pub use settings::{Settings, Status};

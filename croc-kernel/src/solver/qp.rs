@@ -462,6 +462,23 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
     rows: &impl RowSet<F, N>,
     settings: &Settings<F>,
 ) -> QpSolution<F, N, K> {
+    solve_qp_from(hessian, linear, rows, settings, &[])
+}
+
+/// [`solve_qp`], warm-started: the rows of `hints` (indices into `rows`,
+/// typically those active at a neighbouring problem's answer) are taken
+/// first, each one that is violated when its turn comes, before any pass
+/// over every row for the most violated. The dual method may add any
+/// violated row (it stays dual feasible and the objective grows), so the
+/// answer is the cold one's to rounding: only the passes saved differ.
+/// Out-of-range indices are skipped.
+pub fn solve_qp_from<F: Real, const N: usize, const K: usize>(
+    hessian: &[[F; N]; N],
+    linear: &[F; N],
+    rows: &impl RowSet<F, N>,
+    settings: &Settings<F>,
+    hints: &[usize],
+) -> QpSolution<F, N, K> {
     let mut out = QpSolution {
         status: Status::NumericalError,
         x: [F::ZERO; N],
@@ -473,7 +490,7 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
         active: [0; N],
         active_len: 0,
     };
-    match run(hessian, linear, rows, settings, &mut out) {
+    match run(hessian, linear, rows, settings, hints, &mut out) {
         Some(status) => out.status = status,
         None => out.status = Status::NumericalError,
     }
@@ -495,6 +512,7 @@ fn run<F: Real, const N: usize, const K: usize>(
     linear: &[F; N],
     rows: &impl RowSet<F, N>,
     settings: &Settings<F>,
+    hints: &[usize],
     out: &mut QpSolution<F, N, K>,
 ) -> Option<Status> {
     if K != N + 1 {
@@ -527,18 +545,27 @@ fn run<F: Real, const N: usize, const K: usize>(
     let tol = settings.tolerance;
     let dependent = F::from_f64(100.0) * F::EPSILON;
 
+    let mut hints = hints.iter();
+
     loop {
-        // The most violated row (one pass over all of them), and the
-        // largest violation, which is the answer's when none is violated.
-        let scan = rows.scan(&x, tol)?;
-        let Some(p) = scan.most_violated else {
-            out.x = x;
-            out.active_len = active.len;
-            out.active = active.rows;
-            out.max_violation = scan.largest;
-            return Some(Status::Feasible);
+        // A hinted row violated at x, if one is left; else the most
+        // violated row (one pass over all of them), and the largest
+        // violation, which is the answer's when none is violated.
+        let hinted = next_hint(&mut hints, rows, &active, &x, tol);
+        let (p, (n_p, b_p)) = match hinted {
+            Some(hint) => hint,
+            None => {
+                let scan = rows.scan(&x, tol)?;
+                let Some(p) = scan.most_violated else {
+                    out.x = x;
+                    out.active_len = active.len;
+                    out.active = active.rows;
+                    out.max_violation = scan.largest;
+                    return Some(Status::Feasible);
+                };
+                (p, rows.row(p)?)
+            }
         };
-        let (n_p, b_p) = rows.row(p)?;
         let mut u_p = F::ZERO;
 
         // Step 2: move until row p is tight, dropping rows whose multiplier hits zero.
@@ -672,6 +699,29 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
         }
     }
+}
+
+/// The next of `hints` that is violated at `x` beyond `tolerance` and not
+/// active, with its row; `None` once they run out. Each hint is looked at
+/// once: one that holds when its turn comes is passed over for good.
+fn next_hint<F: Real, const N: usize>(
+    hints: &mut core::slice::Iter<'_, usize>,
+    rows: &impl RowSet<F, N>,
+    active: &Active<F, N>,
+    x: &[F; N],
+    tolerance: F,
+) -> Option<(usize, ([F; N], F))> {
+    for &j in hints.by_ref() {
+        if active.rows.iter().take(active.len).any(|&a| a == j) {
+            continue;
+        }
+        if let Some((n, b)) = rows.row(j) {
+            if greater(dot(&n, x) - b, tolerance) {
+                return Some((j, (n, b)));
+            }
+        }
+    }
+    None
 }
 
 /// Whether `n_p - sum r_i n_i` over the active rows, divided by the

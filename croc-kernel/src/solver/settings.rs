@@ -80,15 +80,28 @@ pub struct Settings<F> {
     /// normalised, so this is a distance in the unknowns' units, metres for
     /// a problem). A certificate must reach a gap below `-tolerance`.
     pub tolerance: F,
+    /// Start from the rows active at the workspace's last answer
+    /// (`Workspace::active`, or what `Workspace::warm_start` put there):
+    /// in a search over durations each candidate from the one before, in
+    /// a planner's run each problem from its neighbour. The active-set
+    /// method then takes those rows first, each while it is violated, and
+    /// passes over every row only once they are spent, so a near-identical
+    /// problem costs one or two passes instead of one per row added. The
+    /// verdict and the free point are the cold start's, to rounding (not
+    /// to the bit: the rows are added in another order). The adaptive
+    /// formulation starts cold (its rounds lay their rows out anew), but
+    /// leaves its active rows for the next solve. Off by default.
+    pub warm_start: bool,
 }
 
 impl<F: Real> Settings<F> {
     /// 200 iterations, tolerance `sqrt(eps) / 10` (1.5e-9 in f64, 3.5e-5 in
-    /// f32).
+    /// f32), a cold start.
     pub const fn new() -> Self {
         Settings {
             max_iterations: 200,
             tolerance: F::TOLERANCE,
+            warm_start: false,
         }
     }
 }

@@ -1,0 +1,3 @@
+//! What the examples share (not an example itself).
+
+pub mod walking;
