@@ -22,7 +22,14 @@ use crate::scenario;
 fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     let mut files = Vec::new();
     for p in paths {
-        if p.is_dir() {
+        if p == Path::new("-") {
+            // A scenario piped in, as `croc solve -` reads it (once: a
+            // second `-` would find the input spent).
+            if files.iter().any(|f: &PathBuf| f == p) {
+                return Err("`-` (standard input) given twice".into());
+            }
+            files.push(p.clone());
+        } else if p.is_dir() {
             let mut found: Vec<PathBuf> = std::fs::read_dir(p)
                 .map_err(|e| format!("{}: {e}", p.display()))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
@@ -186,6 +193,7 @@ pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> Exit
             .filter(|r| matches!(r.status, Ok((s, _)) if s == want))
             .count()
     };
+    let mut out = String::new();
     let (feasible, infeasible) = (count(Status::Feasible), count(Status::Infeasible));
     let errors = rows.iter().filter(|r| r.status.is_err()).count();
     let other = rows.len() - feasible - infeasible - errors;
@@ -206,7 +214,7 @@ pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> Exit
             })
             .collect();
         let summary = json!({ "feasible": feasible, "infeasible": infeasible, "other": other, "errors": errors });
-        println!("{}", json!({ "scenarios": items, "summary": summary }));
+        out += &format!("{}\n", json!({ "scenarios": items, "summary": summary }));
     } else {
         let width = rows
             .iter()
@@ -214,10 +222,13 @@ pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> Exit
             .max()
             .unwrap_or(8)
             .max(8);
-        println!(
-            "{:<width$}  {:<16}  {:>8}  {:>10}",
+        out += &format!(
+            "{:<width$}  {:<16}  {:>8}  {:>10}\n",
             "scenario", "status", "winner", "time"
         );
+        // An error's message goes below the table, so that its row keeps
+        // the columns.
+        let mut messages = String::new();
         for r in &rows {
             let (status, winner) = match &r.status {
                 Ok((s, w)) => (
@@ -225,23 +236,30 @@ pub fn run(paths: &[PathBuf], json: bool, results: bool, threads: usize) -> Exit
                     // The JSON's index into problem.durations.
                     w.map_or("-".to_string(), |w| w.to_string()),
                 ),
-                Err(e) => (format!("error: {e}"), "-".into()),
+                Err(e) => {
+                    messages += &format!("{}: {e}\n", short(&r.file));
+                    ("error".to_string(), "-".into())
+                }
             };
-            println!(
-                "{:<width$}  {:<16}  {:>8}  {:>8.0} us",
+            out += &format!(
+                "{:<width$}  {:<16}  {:>8}  {:>8.0} us\n",
                 short(&r.file),
                 status,
                 winner,
                 r.micros
             );
         }
-        println!("\n{} scenarios: {feasible} feasible, {infeasible} infeasible, {other} other, {errors} errors", rows.len());
+        if !messages.is_empty() {
+            out += &format!("\nerrors:\n{messages}");
+        }
+        out += &format!("\n{} scenarios: {feasible} feasible, {infeasible} infeasible, {other} other, {errors} errors\n", rows.len());
     }
-    if errors > 0 {
+    let code = if errors > 0 {
         ExitCode::from(2)
     } else {
         ExitCode::SUCCESS
-    }
+    };
+    crate::output::print(&out, code)
 }
 
 #[cfg(feature = "command")]

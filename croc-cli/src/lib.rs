@@ -9,6 +9,8 @@
 pub mod batch;
 pub mod capacity;
 #[cfg(feature = "command")]
+pub mod output;
+#[cfg(feature = "command")]
 pub mod plot;
 pub mod report;
 pub mod run;

@@ -14,12 +14,11 @@
 //! a violation), 2 bad input, 3 iteration limit or numerical error, 4
 //! internal error.
 
-use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use croc_cli::{batch, plot, report, run, scenario, verify};
+use croc_cli::{batch, output, plot, report, run, scenario, verify};
 use croc_kernel::problem::Status;
 
 #[derive(Parser)]
@@ -35,7 +34,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Solve a scenario (TOML, or JSON with a .json extension).
+    /// Solve a scenario (TOML, or JSON with a .json extension; `-`: standard input).
     Solve {
         /// Scenario file (`-`: standard input, JSON or TOML); the shipped walking step when absent.
         file: Option<PathBuf>,
@@ -61,9 +60,10 @@ enum Command {
     /// Check a `croc solve --json` result against the scenario's contacts,
     /// kinematics, bounds and boundary conditions, independently of the solver.
     Verify {
-        /// Scenario file.
+        /// Scenario file (`-`: standard input).
         file: PathBuf,
-        /// The result, as `croc solve FILE --json` printed it.
+        /// The result, as `croc solve FILE --json` printed it (`-`:
+        /// standard input).
         result: PathBuf,
         /// Times checked in each phase.
         #[arg(long, default_value_t = 10_000)]
@@ -75,7 +75,7 @@ enum Command {
     },
     /// Solve many scenarios: every .toml/.json in a folder, or the files given.
     Batch {
-        /// Folders or files.
+        /// Folders or files (`-`: one scenario from standard input).
         #[arg(required = true)]
         paths: Vec<PathBuf>,
         /// Print one JSON object instead of the table.
@@ -169,15 +169,9 @@ fn fail(message: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(BAD_INPUT)
 }
 
-/// Prints `text` and ends with `code`. A closed stdout (`croc expand X |
-/// head`) is how the reader says it has seen enough: exit quietly.
+/// Prints `text` and ends with `code`, quietly on a closed stdout.
 fn print(text: &str, code: ExitCode) -> ExitCode {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Ok(()) => code,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => code,
-        Err(e) => fail(format!("writing the output: {e}")),
-    }
+    output::print(text, code)
 }
 
 fn status_code(status: Status) -> ExitCode {
@@ -231,6 +225,9 @@ fn solve(file: Option<PathBuf>, json: bool, timing: bool, plot: Option<PathBuf>)
 }
 
 fn verify_result(file: PathBuf, result: PathBuf, samples: usize, curve_only: bool) -> ExitCode {
+    if file.as_os_str() == "-" && result.as_os_str() == "-" {
+        return fail("the scenario and the result cannot both be `-` (one standard input)");
+    }
     let scenario = match scenario::load(&file) {
         Ok(s) => s,
         Err(e) => return fail(e),
@@ -307,6 +304,15 @@ fn cone(file: PathBuf, phase: usize, json: bool) -> ExitCode {
 }
 
 fn derive() -> ExitCode {
+    let root = croc_codegen::python::workspace_root();
+    let variants = croc_codegen::python::derivation_dir().join("variants.toml");
+    if !variants.is_file() {
+        return fail(format!(
+            "croc derive runs in a checkout of croc: no derivation/variants.toml in {} or above \
+             (run it inside the checkout, or set CROC_ROOT to it)",
+            root.display()
+        ));
+    }
     let status = croc_codegen::python::derivation_command(&[])
         .and_then(|mut c| c.status().map_err(Into::into));
     match status {

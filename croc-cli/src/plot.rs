@@ -26,6 +26,45 @@ const COLORS: [RGBColor; 3] = [
     RGBColor(31, 119, 180),
 ];
 
+/// A tick's label: the value to six decimals in its shortest form, and
+/// `0` for a value that rounds to zero (no `-0.0`).
+fn tick(v: &f64) -> String {
+    let rounded = (v * 1e6).round() / 1e6;
+    if rounded == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{rounded}")
+    }
+}
+
+/// How long a contact's normal is drawn, m.
+const NORMAL_LENGTH: f64 = 0.1;
+
+/// Each contact of points (a hand on a wall, a point foot) as where it
+/// touches and its normal: what its outline, a dot, does not show.
+fn normals(s: &Scenario) -> Vec<(usize, [f64; 3], [f64; 3])> {
+    s.phases
+        .iter()
+        .enumerate()
+        .flat_map(|(i, ph)| match &ph.support {
+            SupportSpec::Contacts(list) => list
+                .iter()
+                .filter_map(|c| match c {
+                    crate::scenario::ContactSpec::Points { points, normal, .. } => {
+                        let n = points.len().max(1) as f64;
+                        let at = points.iter().fold([0.0; 3], |a, p| {
+                            [a[0] + p[0] / n, a[1] + p[1] / n, a[2] + p[2] / n]
+                        });
+                        Some((i, at, *normal))
+                    }
+                    crate::scenario::ContactSpec::Rectangle { .. } => None,
+                })
+                .collect::<Vec<_>>(),
+            SupportSpec::Rows { .. } | SupportSpec::Flight => Vec::new(),
+        })
+        .collect()
+}
+
 /// Writes the SVG. Only a feasible answer has a curve to draw; otherwise
 /// the contacts are drawn and the title says why there is no curve.
 pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
@@ -87,6 +126,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         let pad = ((hi - lo) * 0.1).max(0.05);
         (lo - pad)..(hi + pad)
     };
+    let contact_normals = normals(s);
     let views = [
         ("top view: CoM path over the contacts", 0, 1),
         ("side view: CoM height over the contacts", 0, 2),
@@ -101,6 +141,11 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
                         .iter()
                         .flat_map(|(_, o)| o.iter().map(move |p| p[k])),
                 )
+                .chain(
+                    contact_normals
+                        .iter()
+                        .map(move |(_, p, n)| p[k] + NORMAL_LENGTH * n[k]),
+                )
                 .collect()
         };
         let mut view = ChartBuilder::on(panel)
@@ -113,8 +158,30 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         view.configure_mesh()
             .x_desc(format!("{} (m)", AXES[a]))
             .y_desc(format!("{} (m)", AXES[b]))
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .draw()
             .map_err(err)?;
+        // A contact of points is a dot from any side: its normal, an arrow
+        // from where it touches, shows which way it pushes.
+        let arrows: Vec<Vec<(f64, f64)>> = contact_normals
+            .iter()
+            .map(|(_, p, n)| {
+                let tip = [0, 1, 2].map(|k| p[k] + NORMAL_LENGTH * n[k]);
+                vec![(p[a], p[b]), (tip[a], tip[b])]
+            })
+            .collect();
+        for (k, arrow) in arrows.into_iter().enumerate() {
+            let color = Palette99::pick(contact_normals[k].0).mix(0.8);
+            let series = view
+                .draw_series(LineSeries::new(arrow, color.stroke_width(1)))
+                .map_err(err)?;
+            if k == 0 {
+                series
+                    .label("contact normals (points)")
+                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], color));
+            }
+        }
         let mut labelled = Vec::new();
         for (k, (phase, o)) in outlines.iter().enumerate() {
             let color = Palette99::pick(*phase).mix(0.8);
@@ -178,6 +245,12 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
             .zip([("c", "m", &c), ("dc", "m/s", &dc), ("ddc", "m/s^2", &ddc)])
     {
         let values: Vec<f64> = data.iter().flatten().copied().collect();
+        // Headroom above the curves for the legend (upper right), so that
+        // it covers none of them.
+        let y_range = {
+            let r = range(&values);
+            r.start..r.end + 0.45 * (r.end - r.start)
+        };
         let mut chart = ChartBuilder::on(panel)
             .caption(
                 format!("{name} against time (phase boundaries dashed)"),
@@ -186,15 +259,16 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
             .margin(10)
             .x_label_area_size(30)
             .y_label_area_size(55)
-            .build_cartesian_2d(0.0..total, range(&values))
+            .build_cartesian_2d(0.0..total, y_range.clone())
             .map_err(err)?;
         chart
             .configure_mesh()
             .x_desc("t (s)")
             .y_desc(format!("{name} ({unit})"))
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .draw()
             .map_err(err)?;
-        let y_range = range(&values);
         for t in &boundaries[..boundaries.len().saturating_sub(1)] {
             chart
                 .draw_series(DashedLineSeries::new(

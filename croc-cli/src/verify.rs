@@ -698,10 +698,15 @@ pub struct Answer {
     pub angular: Vec<[f64; 3]>,
 }
 
-/// Reads a result file written by `croc solve --json`.
+/// Reads a result file written by `croc solve --json` (`-`: standard
+/// input).
 pub fn read_result(path: &std::path::Path) -> Result<Answer, String> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
+    let text = if path == std::path::Path::new("-") {
+        std::io::read_to_string(std::io::stdin()).map_err(|e| format!("standard input: {e}"))?
+    } else {
+        std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?
+    };
     let v: serde_json::Value = serde_json::from_str(&text)
         .map_err(|e| format!("{name}:{}:{}: {e}", e.line(), e.column()))?;
     let field = |key: &str| {

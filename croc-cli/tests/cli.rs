@@ -11,6 +11,16 @@ fn scenarios() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")
 }
 
+/// A guide in docs/, as text.
+fn doc(name: &str) -> String {
+    std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../docs")
+            .join(name),
+    )
+    .unwrap()
+}
+
 fn croc() -> Command {
     Command::cargo_bin("croc").unwrap()
 }
@@ -536,6 +546,21 @@ fn bad_files_exit_2_naming_the_field() {
             "margin = 0.0\nmax_iterations = -3",
             "problem.max_iterations",
         ),
+        (
+            "margin = 0.0",
+            "margin = 0.0\nmax_iterations = 99999999999999999999999",
+            "number too large to fit in target type (in `problem.max_iterations`)",
+        ),
+        (
+            "mu = 0.5 }",
+            "mu = -0.5 }",
+            "phase[0].contacts[0].mu: must be positive, found -0.5",
+        ),
+        (
+            "center = [0.0, 0.1, 0.0]",
+            "center = [nan, 0.1, 0.0]",
+            "phase[0].contacts[0].rectangle.center: not a finite number",
+        ),
         // The goal holds what the constraints use, and only that.
         (
             "\"end_pos\", ",
@@ -577,9 +602,16 @@ fn the_iteration_budget_comes_from_the_scenario() {
     let edit = |budget: &'static str| {
         move |t: String| t.replacen("margin = 0.0", &format!("margin = 0.0\n{budget}"), 1)
     };
-    let (code, stdout, stderr) = malformed(edit("max_iterations = 0"), "budget.toml");
+    let (code, stdout, stderr) = malformed(edit("max_iterations = 1"), "budget.toml");
     assert_eq!(code, Some(3), "{stdout}{stderr}");
     assert!(stdout.contains("iteration"), "{stdout}");
+    // No iteration at all is no budget: refused, named.
+    let (code, _, stderr) = malformed(edit("max_iterations = 0"), "budget.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("problem.max_iterations: 0 allows no iteration"),
+        "{stderr}"
+    );
     let (code, stdout, stderr) = malformed(edit("max_iterations = 50"), "budget.toml");
     assert_eq!(code, Some(0), "{stdout}{stderr}");
 }
@@ -698,24 +730,30 @@ fn json_errors_name_the_place() {
     );
 }
 
-#[test]
-fn a_closed_stdout_ends_the_command_quietly() {
+/// `croc ARGS` into a pipe closed after 10 bytes (as `head -c 10` does)
+/// ends quietly: exit 0, nothing on stderr.
+fn ends_quietly_on_a_closed_pipe(args: &[&std::ffi::OsStr]) {
     use std::io::Read;
     use std::process::{Command as Process, Stdio};
-    // ~90 kB of generated Rust, more than a pipe holds: the writer meets
-    // the closed pipe while writing.
     let mut child = Process::new(env!("CARGO_BIN_EXE_croc"))
-        .args(["expand", "c0_dc0_ddc0_ddc1_dc1_c1"])
+        .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     let mut head = [0u8; 10];
     child.stdout.take().unwrap().read_exact(&mut head).unwrap();
-    // Dropping the read end closes it, as `head -c 10` does.
+    // Dropping the read end closes it.
     let out = child.wait_with_output().unwrap();
-    assert_eq!(out.status.code(), Some(0));
-    assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
+    assert_eq!(out.status.code(), Some(0), "{args:?}");
+    assert_eq!(String::from_utf8(out.stderr).unwrap(), "", "{args:?}");
+}
+
+#[test]
+fn a_closed_stdout_ends_the_command_quietly() {
+    // ~90 kB of generated Rust, more than a pipe holds: the writer meets
+    // the closed pipe while writing.
+    ends_quietly_on_a_closed_pipe(&["expand".as_ref(), "c0_dc0_ddc0_ddc1_dc1_c1".as_ref()]);
 }
 
 #[test]
@@ -831,9 +869,7 @@ fn expand_shows_the_generated_rust() {
 
 #[test]
 fn the_schema_example_scenario_is_valid() {
-    let readme =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/COMMAND.md"))
-            .unwrap();
+    let readme = doc("COMMAND.md");
     let start = readme
         .find("```toml\n")
         .expect("a toml example in docs/COMMAND.md")
@@ -882,6 +918,50 @@ fn plot_writes_an_svg_of_the_step() {
     ] {
         assert!(text.contains(needle), "{needle}");
     }
+    // Tick labels never read `-0` (a value that rounds to zero is `0`).
+    let labels: Vec<&str> = text
+        .split("</text>")
+        .filter_map(|t| t.rsplit('>').next())
+        .map(str::trim)
+        .collect();
+    assert!(
+        !labels.iter().any(|l| l
+            .trim_start_matches('-')
+            .trim_matches(['0', '.'])
+            .is_empty()
+            && l.starts_with('-')),
+        "a -0 tick: {labels:?}"
+    );
+    // A hand on a wall (a point contact) shows its normal.
+    let walking = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let hand =
+        "contacts = [\n  { points = [[0.1, 0.45, 1.0]], normal = [0.0, -1.0, 0.0], mu = 0.6 },";
+    let with_hand = walking.replacen("contacts = [", hand, 1);
+    assert_ne!(with_hand, walking);
+    let hand_toml = dir.path().join("hand.toml");
+    std::fs::write(&hand_toml, with_hand).unwrap();
+    let hand_svg = dir.path().join("hand.svg");
+    let out = croc()
+        .arg("plot")
+        .arg(&hand_toml)
+        .arg("-o")
+        .arg(&hand_svg)
+        .output()
+        .unwrap();
+    assert!(
+        matches!(out.status.code(), Some(0 | 1)),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let drawn = std::fs::read_to_string(&hand_svg).unwrap();
+    assert!(
+        drawn.contains("contact normals (points)"),
+        "no normal drawn"
+    );
+    assert!(
+        !text.contains("contact normals"),
+        "the step has no point contact"
+    );
     // An infeasible answer has no curve: the contacts are drawn, the title
     // says so, and the exit code is that of an infeasible answer.
     let none = dir.path().join("none.svg");
@@ -928,6 +1008,137 @@ fn batch_runs_a_folder_and_summarises() {
     assert_eq!(v["summary"]["feasible"], 1);
     assert_eq!(v["summary"]["errors"], 1);
     assert_eq!(v["scenarios"][1]["status"], "error");
+}
+
+#[test]
+fn batch_reads_standard_input_keeps_its_columns_and_ends_quietly_on_a_closed_pipe() {
+    // `-`: one scenario piped in, beside a file, and a bad file whose row
+    // keeps the table's columns (its message below the table).
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "schema = 2").unwrap();
+    let text = std::fs::read_to_string(scenarios().join("one_step.toml")).unwrap();
+    let out = croc()
+        .args(["batch", "-"])
+        .arg(&bad)
+        .arg(scenarios().join("flight_arc.toml"))
+        .write_stdin(text)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let table = String::from_utf8(out.stdout).unwrap();
+    let rows: Vec<&str> = table.lines().take(4).collect();
+    assert!(
+        rows[1].starts_with("-") && rows[1].contains("feasible"),
+        "{table}"
+    );
+    let column = |row: &str| row.find("  -  ").or_else(|| row.find(" 0 "));
+    let widths: Vec<usize> = rows[1..].iter().map(|r| r.len()).collect();
+    assert!(
+        widths.windows(2).all(|w| w[0] == w[1]),
+        "ragged rows:\n{table}"
+    );
+    assert!(
+        rows[2].contains("error") && column(rows[2]).is_some(),
+        "{table}"
+    );
+    assert!(table.contains("errors:\nbad.toml: "), "{table}");
+    let twice = croc().args(["batch", "-", "-"]).output().unwrap();
+    assert_eq!(twice.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&twice.stderr).contains("given twice"));
+    // The whole folder's answers, curves included (more than a pipe
+    // holds), into a closed pipe.
+    let folder = scenarios();
+    ends_quietly_on_a_closed_pipe(&[
+        "batch".as_ref(),
+        "--json".as_ref(),
+        "--results".as_ref(),
+        folder.as_os_str(),
+    ]);
+}
+
+#[test]
+fn derive_outside_a_checkout_names_the_place_and_croc_root() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = croc()
+        .arg("derive")
+        .current_dir(dir.path())
+        .env_remove("CROC_ROOT")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("no derivation/variants.toml in")
+            && stderr.contains(&dir.path().display().to_string())
+            && stderr.contains("CROC_ROOT"),
+        "{stderr}"
+    );
+}
+
+/// docs/EMBEDDING.md's table of workspace bytes is what `croc solve`
+/// prints for each scenario it names (`| \`a\` / \`b\` | rows | f64 | f32 |`,
+/// a pair's figures `x / y`, a list's shared).
+#[test]
+fn the_embedding_guides_workspace_bytes_are_what_solve_prints() {
+    let guide = doc("EMBEDDING.md");
+    let start = guide
+        .find("| scenario | rows | f64 | f32 |")
+        .expect("the table");
+    let mut checked = 0;
+    for line in guide[start..]
+        .lines()
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+    {
+        let cells: Vec<&str> = line.trim_matches('|').split('|').map(str::trim).collect();
+        let names: Vec<&str> = cells[0].split('`').skip(1).step_by(2).collect();
+        let figures = |cell: &str| -> Vec<String> {
+            cell.split('/').map(|v| v.trim().replace(',', "")).collect()
+        };
+        let (rows, f64s, f32s) = (figures(cells[1]), figures(cells[2]), figures(cells[3]));
+        for (k, name) in names.iter().enumerate() {
+            let pick = |v: &[String]| v.get(k).or(v.first()).cloned().unwrap();
+            let out = croc()
+                .arg("solve")
+                .arg(scenarios().join(format!("{name}.toml")))
+                .output()
+                .unwrap();
+            let text = String::from_utf8(out.stdout).unwrap();
+            let printed = text.lines().find(|l| l.starts_with("workspace")).unwrap();
+            let expected_rows = format!("{} rows", pick(&rows));
+            let expected = format!("{} bytes in f64, {} in f32", pick(&f64s), pick(&f32s));
+            assert!(
+                printed.contains(&expected_rows) && printed.contains(&expected),
+                "docs/EMBEDDING.md says {name}: {expected_rows}, {expected}; croc solve: {printed}"
+            );
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 13, "every shipped scenario is in the table");
+}
+
+#[test]
+fn verify_reads_the_result_from_standard_input() {
+    let path = scenarios().join("zero_step_capturable.toml");
+    let (_, v) = solve_json(&path);
+    let out = croc()
+        .args(["verify", "--samples", "200"])
+        .arg(&path)
+        .arg("-")
+        .write_stdin(v.to_string())
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("the curve satisfies"));
+    let out = croc().args(["verify", "-", "-"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot both be `-`"));
 }
 
 #[test]

@@ -197,3 +197,20 @@ fn a_jerk_continuous_swing_meets_its_constraints_and_its_wrench_is_the_curves() 
         }
     }
 }
+
+#[test]
+fn the_guides_example_is_this_variant_and_not_shipped() {
+    // docs/RUST.md's "Adding a variant" adds this one: a researcher who
+    // follows it adds a variant, not a duplicate.
+    let guide = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/RUST.md"),
+    )
+    .unwrap();
+    let example = r#"constraints = ["init_pos", "init_vel", "init_acc", "init_jerk", "end_pos", "end_vel", "end_acc", "end_jerk"]"#;
+    assert!(guide.contains(example), "docs/RUST.md's example changed");
+    assert!(guide.contains(SWING));
+    assert!(
+        croc_kernel::VariantId::from_name(SWING).is_none(),
+        "{SWING} is shipped now"
+    );
+}

@@ -5,6 +5,7 @@
 
 mod adaptive;
 mod angular_momentum;
+mod boundary;
 mod flight;
 mod fuzz_regressions;
 mod inputs;

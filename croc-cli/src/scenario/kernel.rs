@@ -5,7 +5,7 @@
 //! [`ConeError`] comes back under the scenario's own name for the field
 //! ([`scenario_field`]).
 
-use croc_kernel::cone::{ConeError, Contact};
+use croc_kernel::cone::{ConeError, Contact, Orientation};
 use croc_kernel::problem::{
     Field, Kinematics, Phase, Problem, ProblemError, StatePart, Support, WrenchCone,
 };
@@ -176,6 +176,50 @@ fn state_part(part: StatePart) -> &'static str {
     }
 }
 
+/// The first field of `c` that is not a finite number, as [`cone_error`]'s
+/// `part` names fields (the kernel's error names only the contact).
+fn non_finite_part(c: &ContactSpec) -> Option<&'static str> {
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    match c {
+        ContactSpec::Rectangle {
+            center,
+            orientation,
+            length,
+            width,
+            mu,
+        } => {
+            let orientation = match orientation {
+                Orientation::Normal(n) => (finite(n), "normal"),
+                Orientation::Rotation(r) => (r.iter().all(|row| finite(row)), "rotation"),
+            };
+            [
+                (mu.is_finite(), "mu"),
+                (
+                    finite(&[*length, *width]),
+                    if length.is_finite() {
+                        "width"
+                    } else {
+                        "length"
+                    },
+                ),
+                (finite(center), "center"),
+                orientation,
+            ]
+            .into_iter()
+            .find(|(ok, _)| !ok)
+            .map(|(_, what)| what)
+        }
+        ContactSpec::Points { points, normal, mu } => [
+            (finite(normal), "normal"),
+            (points.iter().all(|p| finite(p)), "position"),
+            (mu.is_finite(), "mu"),
+        ]
+        .into_iter()
+        .find(|(ok, _)| !ok)
+        .map(|(_, what)| what),
+    }
+}
+
 /// The cone's error about phase `phase`'s `contacts`, under the scenario's
 /// name for the contact's field at fault.
 pub fn cone_error(phase: usize, contacts: &[ContactSpec], e: ConeError) -> ScenarioError {
@@ -195,14 +239,34 @@ pub fn cone_error(phase: usize, contacts: &[ContactSpec], e: ConeError) -> Scena
             (part, false) => format!("{}.{part}", at(contact)),
         }
     };
+    // The number as written, where the field is one number (the kernel's
+    // error names the field, not its value).
+    let written = |contact: usize, what: &str| match (contacts.get(contact), what) {
+        (Some(ContactSpec::Rectangle { length, .. }), "length") => Some(*length),
+        (Some(ContactSpec::Rectangle { width, .. }), "width") => Some(*width),
+        (Some(ContactSpec::Rectangle { mu, .. } | ContactSpec::Points { mu, .. }), "mu") => {
+            Some(*mu)
+        }
+        _ => None,
+    };
+    let positive = |contact: usize, what: &str| match written(contact, what) {
+        Some(v) => format!("must be positive, found {v}"),
+        None => "must be positive".to_string(),
+    };
     let (field, message) = match e {
-        ConeError::NonFinite { contact } => (at(contact), "not a finite number".to_string()),
+        ConeError::NonFinite { contact } => {
+            let field = contacts
+                .get(contact)
+                .and_then(non_finite_part)
+                .map_or_else(|| at(contact), |what| part(contact, what));
+            (field, "not a finite number".to_string())
+        }
         ConeError::ZeroNormal { contact } => (part(contact, "normal"), "zero vector".to_string()),
         ConeError::NonPositiveFriction { contact } => {
-            (part(contact, "mu"), "must be positive".to_string())
+            (part(contact, "mu"), positive(contact, "mu"))
         }
         ConeError::NonPositiveSize { contact, what } => {
-            (part(contact, what), "must be positive".to_string())
+            (part(contact, what), positive(contact, what))
         }
         ConeError::NotARotation { contact } => {
             (part(contact, "rotation"), "not a rotation".to_string())
@@ -219,18 +283,7 @@ pub fn cone_error(phase: usize, contacts: &[ContactSpec], e: ConeError) -> Scena
                 "normal" => format!("magnitude at most {max:e}"),
                 _ => format!("magnitude at most {max:e} m"),
             };
-            // The number as written, where the field is one number (the
-            // kernel's error names the field, not its value).
-            let written = match (contacts.get(contact), what) {
-                (Some(ContactSpec::Rectangle { length, .. }), "length") => Some(*length),
-                (Some(ContactSpec::Rectangle { width, .. }), "width") => Some(*width),
-                (
-                    Some(ContactSpec::Rectangle { mu, .. } | ContactSpec::Points { mu, .. }),
-                    "mu",
-                ) => Some(*mu),
-                _ => None,
-            };
-            let message = match written {
+            let message = match written(contact, what) {
                 Some(v) => format!("{v:e} is out of range (accepted: {accepted})"),
                 None => format!("out of range (accepted: {accepted})"),
             };

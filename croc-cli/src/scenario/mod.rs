@@ -92,6 +92,15 @@ pub enum ContactSpec {
     },
 }
 
+impl ContactSpec {
+    /// Its friction coefficient, to change in place (a sweep over it).
+    pub fn mu_mut(&mut self) -> &mut f64 {
+        match self {
+            ContactSpec::Rectangle { mu, .. } | ContactSpec::Points { mu, .. } => mu,
+        }
+    }
+}
+
 /// What holds the robot up during a phase.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SupportSpec {
@@ -203,6 +212,51 @@ fn position(file: &str, text: &str, offset: usize) -> String {
     format!("{file}:{line}:{column}")
 }
 
+/// The field a TOML text's byte `offset` is in, as the scenario's errors
+/// name fields (`problem.max_iterations`, `phase[1].contacts`): the key
+/// written at the start of its line, under the last table header above it
+/// (an array of tables numbered by its headers so far); `None` when the
+/// line starts with no key.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let line = text.get(start..)?.lines().next()?;
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim();
+    let plain = |k: &str| {
+        !k.is_empty()
+            && k.chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+    };
+    if !plain(key) {
+        return None;
+    }
+    let mut table = String::new();
+    let mut counts: Vec<(String, usize)> = Vec::new();
+    for header in text.get(..start)?.lines().map(str::trim) {
+        if let Some(name) = header.strip_prefix("[[").and_then(|h| h.split_once("]]")) {
+            let name = name.0.trim().to_string();
+            let index = match counts.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, c)) => {
+                    *c += 1;
+                    *c - 1
+                }
+                None => {
+                    counts.push((name.clone(), 1));
+                    0
+                }
+            };
+            table = format!("{name}[{index}]");
+        } else if let Some(name) = header.strip_prefix('[').and_then(|h| h.split_once(']')) {
+            table = name.0.trim().to_string();
+        }
+    }
+    Some(if table.is_empty() {
+        key.to_string()
+    } else {
+        format!("{table}.{key}")
+    })
+}
+
 /// Parses and validates scenario text.
 pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, ScenarioError> {
     let raw: raw::Scenario = if is_json {
@@ -254,7 +308,17 @@ pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, Scenario
                 "" => "invalid TOML syntax (a control character or a lone carriage return?)",
                 m => m,
             };
-            path_error(&at, e.path().to_string(), message.to_string())
+            // An error in a value TOML itself cannot read (an integer past
+            // 64 bits) has no field path either: the key written on its
+            // line names it.
+            let key = e.inner().span().and_then(|span| key_at(text, span.start));
+            let message = match key {
+                Some(key) if e.path().to_string().is_empty() || e.path().to_string() == "." => {
+                    format!("{message} (in `{key}`)")
+                }
+                _ => message.to_string(),
+            };
+            path_error(&at, e.path().to_string(), message)
         })?
     };
     validate(raw)
@@ -851,6 +915,13 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
     let region = region(p.region.as_ref());
     let mut settings = Settings::default();
     if let Some(n) = p.max_iterations {
+        if n == 0 {
+            // Zero would end every solve at once, with no verdict.
+            return Err(ScenarioError::new(
+                "problem.max_iterations",
+                "0 allows no iteration: at least 1 (absent: 200)",
+            ));
+        }
         settings.max_iterations = n;
     }
     if let Some(t) = p.tolerance {

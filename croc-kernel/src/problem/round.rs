@@ -14,7 +14,7 @@ use super::{
 };
 use crate::curve::{BoundaryConditions, ControlPoints};
 use crate::real::Real;
-use crate::solver::dense::dot;
+use crate::solver::dense::{dot, greater};
 use crate::solver::{scan_columns, solve_qp, solve_qp_from, DenseRows, QpSolution, RowSet, Scan};
 use crate::variant::Variant;
 
@@ -139,7 +139,11 @@ pub(super) fn assemble_and_solve<
             0
         };
         let hints = hints.get(..found).unwrap_or(&[]);
-        solve_qp_from(&hessian, &linear, rows, &settings, hints)
+        let mut qp = solve_qp_from(&hessian, &linear, rows, &settings, hints);
+        if qp.status == Status::Infeasible && !proves(rows, &qp, problem.mass, &settings) {
+            within_tolerance(&hessian, &linear, rows, problem.mass, &settings, &mut qp);
+        }
+        qp
     };
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
@@ -217,6 +221,129 @@ pub(super) fn assemble_and_solve<
         }
     }
     Ok(())
+}
+
+/// Whether the QP's certificate of infeasibility proves it: it reaches
+/// [`CERTIFICATE_REACH`] (see [`infeasibility`]). (Out of line: called
+/// only for an infeasible QP, it would only add to the solve's frame.)
+#[inline(never)]
+fn proves<F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    rows: &RowStore<F, ROWS, N>,
+    qp: &QpSolution<F, N, K>,
+    mass: F,
+    settings: &crate::solver::Settings<F>,
+) -> bool {
+    let proof = Proof {
+        centre: qp.start,
+        widths: reach_widths(mass),
+        tolerance: settings.tolerance,
+    };
+    qp.certificate.is_some_and(|cert| {
+        infeasibility(rows, &cert, &proof).reach >= F::from_f64(CERTIFICATE_REACH)
+    })
+}
+
+/// An infeasible answer whose certificate proves nothing: the rows are
+/// inconsistent by less than the tolerance (its gap, `sum u_j b_j` with
+/// weights summing to 1 and `sum u_j n_j ~ 0`, is within `(-tolerance,
+/// 0)`), where the dual method, which holds its active rows exactly,
+/// stops. By the solver's own definition a point violating no row by more
+/// than the tolerance satisfies them. Every certificate bounds how far
+/// the rows are from consistent (no point violates them all by less than
+/// `-gap`): the QP is solved again on the rows relaxed by that bound, to
+/// the rest of the tolerance. Its point then violates no row by more than
+/// the tolerance (feasible); or its certificate proves the rows
+/// infeasible by more than it, or raises the bound for another round (at
+/// most four). The answer of the first round that decides replaces the
+/// QP's; else the QP's stands, with the tightest certificate found.
+/// (Out of line: rarely called, it would only add to the solve's frame.)
+#[inline(never)]
+fn within_tolerance<F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    hessian: &[[F; N]; N],
+    linear: &[F; N],
+    rows: &RowStore<F, ROWS, N>,
+    mass: F,
+    settings: &crate::solver::Settings<F>,
+    qp: &mut QpSolution<F, N, K>,
+) {
+    let tolerance = settings.tolerance;
+    let mut iterations = qp.iterations;
+    let mut lower = F::ZERO;
+    let mut certificate = qp.certificate;
+    for _ in 0..4 {
+        // The rows' inconsistency is at least the certificate's `-gap`;
+        // relaxed half-way from it to the tolerance, they keep room on
+        // both sides (relaxed by the bound alone, they would meet in a
+        // point, which the QP cannot be asked to find).
+        let bound = certificate
+            .and_then(|c| c.combination(rows))
+            .map_or(F::ZERO, |(_, gap)| -gap);
+        lower = lower.max(bound);
+        if !greater(tolerance, lower) {
+            break;
+        }
+        let shift = F::from_f64(0.5) * (lower + tolerance);
+        let relaxed = Relaxed { rows, shift };
+        let rest = crate::solver::Settings {
+            tolerance: tolerance - shift,
+            ..*settings
+        };
+        let again: QpSolution<F, N, K> = solve_qp(hessian, linear, &relaxed, &rest);
+        iterations += again.iterations;
+        match again.status {
+            Status::Feasible => {
+                *qp = QpSolution {
+                    iterations,
+                    // Measured on the rows as they are.
+                    max_violation: max_violation(rows, &again.x),
+                    ..again
+                };
+                return;
+            }
+            Status::Infeasible => {
+                if proves(rows, &again, mass, settings) {
+                    *qp = QpSolution {
+                        iterations,
+                        ..again
+                    };
+                    return;
+                }
+                certificate = again.certificate;
+            }
+            _ => break,
+        }
+    }
+    // Undecided: the QP's answer, with the tightest certificate found.
+    qp.iterations = iterations;
+    qp.certificate = certificate;
+}
+
+/// Rows with every right-hand side raised by `shift`: `n_j x <= b_j +
+/// shift` (the same indices, so a certificate names the rows as they are).
+struct Relaxed<'r, F, const ROWS: usize, const N: usize> {
+    rows: &'r RowStore<F, ROWS, N>,
+    shift: F,
+}
+
+impl<F: Real, const ROWS: usize, const N: usize> RowSet<F, N> for Relaxed<'_, F, ROWS, N> {
+    fn count(&self) -> usize {
+        self.rows.count()
+    }
+
+    fn row(&self, j: usize) -> Option<([F; N], F)> {
+        let (n, b) = RowSet::row(self.rows, j)?;
+        Some((n, b + self.shift))
+    }
+
+    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
+        // A violation `v - shift` beyond `tolerance` is `v` beyond
+        // `tolerance + shift`: the rows' own fast pass.
+        let scan = self.rows.scan(x, tolerance + self.shift)?;
+        Some(Scan {
+            most_violated: scan.most_violated,
+            largest: (scan.largest - self.shift).max(F::ZERO),
+        })
+    }
 }
 
 /// The assembled rows as the QP reads them.
