@@ -139,7 +139,7 @@ pub(super) fn assemble_and_solve<
             0
         };
         let hints = hints.get(..found).unwrap_or(&[]);
-        let mut qp = solve_qp_from(&hessian, &linear, rows, &settings, hints);
+        let mut qp = solve_qp_from(&hessian, &linear, rows, &settings, hints, F::ZERO);
         if qp.status == Status::Infeasible && !proves(rows, &qp, problem.mass, &settings) {
             within_tolerance(&hessian, &linear, rows, problem.mass, &settings, &mut qp);
         }
@@ -283,12 +283,11 @@ fn within_tolerance<F: Real, const ROWS: usize, const N: usize, const K: usize>(
             break;
         }
         let shift = F::from_f64(0.5) * (lower + tolerance);
-        let relaxed = Relaxed { rows, shift };
         let rest = crate::solver::Settings {
             tolerance: tolerance - shift,
             ..*settings
         };
-        let again: QpSolution<F, N, K> = solve_qp(hessian, linear, &relaxed, &rest);
+        let again: QpSolution<F, N, K> = solve_qp_from(hessian, linear, rows, &rest, &[], shift);
         iterations += again.iterations;
         match again.status {
             Status::Feasible => {
@@ -316,34 +315,6 @@ fn within_tolerance<F: Real, const ROWS: usize, const N: usize, const K: usize>(
     // Undecided: the QP's answer, with the tightest certificate found.
     qp.iterations = iterations;
     qp.certificate = certificate;
-}
-
-/// Rows with every right-hand side raised by `shift`: `n_j x <= b_j +
-/// shift` (the same indices, so a certificate names the rows as they are).
-struct Relaxed<'r, F, const ROWS: usize, const N: usize> {
-    rows: &'r RowStore<F, ROWS, N>,
-    shift: F,
-}
-
-impl<F: Real, const ROWS: usize, const N: usize> RowSet<F, N> for Relaxed<'_, F, ROWS, N> {
-    fn count(&self) -> usize {
-        self.rows.count()
-    }
-
-    fn row(&self, j: usize) -> Option<([F; N], F)> {
-        let (n, b) = RowSet::row(self.rows, j)?;
-        Some((n, b + self.shift))
-    }
-
-    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
-        // A violation `v - shift` beyond `tolerance` is `v` beyond
-        // `tolerance + shift`: the rows' own fast pass.
-        let scan = self.rows.scan(x, tolerance + self.shift)?;
-        Some(Scan {
-            most_violated: scan.most_violated,
-            largest: (scan.largest - self.shift).max(F::ZERO),
-        })
-    }
 }
 
 /// The assembled rows as the QP reads them.

@@ -462,7 +462,7 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
     rows: &impl RowSet<F, N>,
     settings: &Settings<F>,
 ) -> QpSolution<F, N, K> {
-    solve_qp_from(hessian, linear, rows, settings, &[])
+    solve_qp_from(hessian, linear, rows, settings, &[], F::ZERO)
 }
 
 /// [`solve_qp`], warm-started: the rows of `hints` (indices into `rows`,
@@ -472,12 +472,20 @@ pub fn solve_qp<F: Real, const N: usize, const K: usize>(
 /// violated row (it stays dual feasible and the objective grows), so the
 /// answer is the cold one's to rounding: only the passes saved differ.
 /// Out-of-range indices are skipped.
+///
+/// With `relax > 0` the rows are solved relaxed, every right-hand side
+/// raised by `relax` (`n_j x <= b_j + relax`): the same rows and indices,
+/// so a certificate names them as they are (its weights sum to 1, so its
+/// gap on them is `relax` lower). A parameter, not a wrapping row set, so
+/// that the solver is compiled once for the rows (a second copy of it was
+/// 3.4 KB of a firmware's flash).
 pub fn solve_qp_from<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
     rows: &impl RowSet<F, N>,
     settings: &Settings<F>,
     hints: &[usize],
+    relax: F,
 ) -> QpSolution<F, N, K> {
     let mut out = QpSolution {
         status: Status::NumericalError,
@@ -490,7 +498,8 @@ pub fn solve_qp_from<F: Real, const N: usize, const K: usize>(
         active: [0; N],
         active_len: 0,
     };
-    match run(hessian, linear, rows, settings, hints, &mut out) {
+    let relaxed = Relaxed { rows, relax };
+    match run(hessian, linear, &relaxed, settings, hints, &mut out) {
         Some(status) => out.status = status,
         None => out.status = Status::NumericalError,
     }
@@ -698,6 +707,36 @@ fn run<F: Real, const N: usize, const K: usize>(
                 (Some(_), None) => return Some(Status::NumericalError),
             }
         }
+    }
+}
+
+/// Rows with every right-hand side raised by `relax` (see
+/// [`solve_qp_from`]), read through the rows' own fast pass: a violation
+/// `v - relax` beyond a tolerance is `v` beyond the tolerance plus `relax`.
+struct Relaxed<'r, R, F> {
+    rows: &'r R,
+    relax: F,
+}
+
+impl<F: Real, const N: usize, R: RowSet<F, N>> RowSet<F, N> for Relaxed<'_, R, F> {
+    #[inline(always)]
+    fn count(&self) -> usize {
+        self.rows.count()
+    }
+
+    #[inline(always)]
+    fn row(&self, j: usize) -> Option<([F; N], F)> {
+        let (n, b) = self.rows.row(j)?;
+        Some((n, b + self.relax))
+    }
+
+    #[inline(always)]
+    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
+        let scan = self.rows.scan(x, tolerance + self.relax)?;
+        Some(Scan {
+            most_violated: scan.most_violated,
+            largest: (scan.largest - self.relax).max(F::ZERO),
+        })
     }
 }
 
