@@ -250,11 +250,11 @@ fn proves<F: Real, const ROWS: usize, const N: usize, const K: usize>(
 /// stops. By the solver's own definition a point violating no row by more
 /// than the tolerance satisfies them. Every certificate bounds how far
 /// the rows are from consistent (no point violates them all by less than
-/// `-gap`): the QP is solved again on the rows relaxed by that bound, to
-/// the rest of the tolerance. Its point then violates no row by more than
-/// the tolerance (feasible); or its certificate proves the rows
-/// infeasible by more than it, or raises the bound for another round (at
-/// most four). The answer of the first round that decides replaces the
+/// `-gap`): the QP is solved again on the rows relaxed half-way from that
+/// bound to the tolerance, to the rest of it. Its point then violates no
+/// row by more than the tolerance (feasible); or its certificate proves
+/// the rows infeasible by more than it, or raises the bound for another
+/// round (at most four). The answer of the first round that decides replaces the
 /// QP's; else the QP's stands, with the tightest certificate found.
 /// (Out of line: rarely called, it would only add to the solve's frame.)
 #[inline(never)]
