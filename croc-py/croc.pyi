@@ -138,6 +138,9 @@ class Solution:
     @property
     def rows(self) -> int | None: ...
     @property
+    def deferred_rows(self) -> int | None:
+        """With ``rows_on_demand``: the contact rows checked at the answer and never formed; otherwise 0."""
+    @property
     def iterations(self) -> int | None: ...
     @property
     def max_violation(self) -> float | None: ...

@@ -167,6 +167,7 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
             _ => Value::Null,
         },
         "rows": sol.rows,
+        "deferred_rows": sol.deferred_rows,
         "workspace_rows": o.workspace_rows,
         "iterations": sol.iterations,
         "max_violation": sol.max_violation,
@@ -341,8 +342,13 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
             out += &format!("candidate   {} (feasible at the samples)\n", vec3(&sol.y));
         }
     }
+    // Rows on demand: the wrench rows checked at the answer, never formed.
+    let deferred = match sol.deferred_rows {
+        0 => String::new(),
+        d => format!(" formed ({d} more checked on demand)"),
+    };
     out += &format!(
-        "rows        {}, iterations {}, {:.1} us\n",
+        "rows        {}{deferred}, iterations {}, {:.1} us\n",
         sol.rows,
         sol.iterations,
         o.elapsed.as_secs_f64() * 1e6

@@ -1669,3 +1669,59 @@ fn an_end_velocity_target_is_a_cost_where_end_vel_is_not_a_constraint() {
         "{stderr}"
     );
 }
+
+/// `rows_on_demand = true` on every shipped scenario: the same verdict and
+/// free point as every row formed, fewer rows formed (the others counted
+/// in `deferred_rows`), no margin; with the margin asked for (a margin
+/// cost), the same answer as without the setting.
+#[test]
+fn rows_on_demand_keep_every_shipped_answer() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut fewer = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let json = |text: &str| -> serde_json::Value {
+            let tmp = tempfile::tempdir().unwrap();
+            let file = tmp.path().join("s.toml");
+            std::fs::write(&file, text).unwrap();
+            let out = croc()
+                .arg("solve")
+                .arg(&file)
+                .arg("--json")
+                .output()
+                .unwrap();
+            serde_json::from_slice(&out.stdout).unwrap()
+        };
+        let full = json(&text);
+        let lazy = json(&text.replacen("[problem]", "[problem]\nrows_on_demand = true", 1));
+        let name = path.display();
+        assert_eq!(full["status"], lazy["status"], "{name}");
+        assert_eq!(full["durations"], lazy["durations"], "{name}");
+        let close =
+            |a: &serde_json::Value, b: &serde_json::Value| match (a.as_array(), b.as_array()) {
+                (Some(a), Some(b)) => a.iter().zip(b).all(|(a, b)| {
+                    let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+                    (a - b).abs() <= 1e-9 * (1.0 + a.abs())
+                }),
+                _ => a == b,
+            };
+        assert!(close(&full["free_point"], &lazy["free_point"]), "{name}");
+        let scenario: toml::Value = toml::from_str(&text).unwrap();
+        let problem = &scenario["problem"];
+        let margin_asked = problem.get("cost").and_then(|c| c.as_str()) == Some("margin")
+            || problem
+                .get("margin")
+                .and_then(|m| m.as_float())
+                .unwrap_or(0.0)
+                != 0.0;
+        if margin_asked {
+            assert_eq!(full, lazy, "{name}: the margin asked for");
+        } else if lazy["deferred_rows"].as_u64().unwrap() > 0 {
+            fewer += 1;
+            assert!(lazy["rows"].as_u64() < full["rows"].as_u64(), "{name}");
+            assert!(lazy["margin"].is_null(), "{name}");
+        }
+    }
+    assert!(fewer >= 8, "{fewer}");
+}

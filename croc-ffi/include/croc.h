@@ -410,6 +410,15 @@ typedef struct {
   // the free point are a cold start's to rounding, not to the bit; the
   // passes over every row are fewer. `false` for a cold start.
   bool warm_start;
+  // Form the contact-wrench rows on demand (docs/MATH.md section 7):
+  // each is checked at the QP's point through the wrench curve and
+  // formed only if violated there, the QP solved again until none is.
+  // The verdict, the free point (to rounding) and the certificates are
+  // the full assembly's; the answer then has no margin (`has_margin`
+  // false) and `deferred_rows` counts the rows never formed. Applies
+  // only when no margin is asked for (`CROC_COST_MARGIN` or a nonzero
+  // `margin` form every row). `false` to form every row.
+  bool rows_on_demand;
 } CrocProblem_f32;
 
 // f32 problem.
@@ -465,8 +474,11 @@ typedef struct {
   float tolerance;
   // Active-set iterations.
   uint32_t iterations;
-  // Rows assembled.
+  // Rows assembled (those the solver holds).
   uint32_t rows;
+  // With `rows_on_demand`: the contact-wrench rows checked at `y` and
+  // never formed (each satisfied there to the tolerance); otherwise 0.
+  uint32_t deferred_rows;
   // Rows in the certificate (infeasible: 1 to 4, or to 7 with angular
   // momentum; otherwise 0).
   uint32_t certificate_len;
@@ -598,6 +610,15 @@ typedef struct {
   // the free point are a cold start's to rounding, not to the bit; the
   // passes over every row are fewer. `false` for a cold start.
   bool warm_start;
+  // Form the contact-wrench rows on demand (docs/MATH.md section 7):
+  // each is checked at the QP's point through the wrench curve and
+  // formed only if violated there, the QP solved again until none is.
+  // The verdict, the free point (to rounding) and the certificates are
+  // the full assembly's; the answer then has no margin (`has_margin`
+  // false) and `deferred_rows` counts the rows never formed. Applies
+  // only when no margin is asked for (`CROC_COST_MARGIN` or a nonzero
+  // `margin` form every row). `false` to form every row.
+  bool rows_on_demand;
 } CrocProblem_f64;
 
 // f64 problem.
@@ -639,8 +660,11 @@ typedef struct {
   double tolerance;
   // Active-set iterations.
   uint32_t iterations;
-  // Rows assembled.
+  // Rows assembled (those the solver holds).
   uint32_t rows;
+  // With `rows_on_demand`: the contact-wrench rows checked at `y` and
+  // never formed (each satisfied there to the tolerance); otherwise 0.
+  uint32_t deferred_rows;
   // Rows in the certificate (infeasible: 1 to 4, or to 7 with angular
   // momentum; otherwise 0).
   uint32_t certificate_len;

@@ -223,6 +223,15 @@ pub struct CrocProblem<F> {
     /// the free point are a cold start's to rounding, not to the bit; the
     /// passes over every row are fewer. `false` for a cold start.
     pub warm_start: bool,
+    /// Form the contact-wrench rows on demand (docs/MATH.md section 7):
+    /// each is checked at the QP's point through the wrench curve and
+    /// formed only if violated there, the QP solved again until none is.
+    /// The verdict, the free point (to rounding) and the certificates are
+    /// the full assembly's; the answer then has no margin (`has_margin`
+    /// false) and `deferred_rows` counts the rows never formed. Applies
+    /// only when no margin is asked for (`CROC_COST_MARGIN` or a nonzero
+    /// `margin` form every row). `false` to form every row.
+    pub rows_on_demand: bool,
 }
 
 impl<F: Real> Default for CrocProblem<F> {
@@ -261,6 +270,7 @@ impl<F: Real> Default for CrocProblem<F> {
             max_iterations: croc_default_max_iterations(),
             tolerance: F::ZERO,
             warm_start: false,
+            rows_on_demand: false,
         }
     }
 }
@@ -355,6 +365,7 @@ pub(crate) fn choices<F: Real>(
         settings.tolerance = p.tolerance;
     }
     settings.warm_start = p.warm_start;
+    settings.rows_on_demand = p.rows_on_demand;
     Ok(Choices {
         kind,
         formulation,

@@ -61,8 +61,11 @@ pub struct CrocSolution<F> {
     pub tolerance: F,
     /// Active-set iterations.
     pub iterations: u32,
-    /// Rows assembled.
+    /// Rows assembled (those the solver holds).
     pub rows: u32,
+    /// With `rows_on_demand`: the contact-wrench rows checked at `y` and
+    /// never formed (each satisfied there to the tolerance); otherwise 0.
+    pub deferred_rows: u32,
     /// Rows in the certificate (infeasible: 1 to 4, or to 7 with angular
     /// momentum; otherwise 0).
     pub certificate_len: u32,
@@ -109,6 +112,7 @@ pub(crate) fn write_solution<F: Real>(s: &problem::Solution<F>, out: &mut CrocSo
     out.tolerance = s.tolerance;
     out.iterations = u32::try_from(s.iterations).unwrap_or(u32::MAX);
     out.rows = u32::try_from(s.rows).unwrap_or(u32::MAX);
+    out.deferred_rows = u32::try_from(s.deferred_rows).unwrap_or(u32::MAX);
     out.certificate_len = 0;
     out.certificate_rows = [CrocRowOrigin::default(); CROC_MAX_CERTIFICATE_ROWS];
     out.certificate_weights = [F::ZERO; CROC_MAX_CERTIFICATE_ROWS];

@@ -177,3 +177,32 @@ fn duration_searches_pick_as_single_solves_say() {
         ("candidates".to_string(), CROC_MAX_CANDIDATES as u32 + 1)
     );
 }
+
+/// `rows_on_demand` through the C ABI: the same verdict and free point as
+/// every row formed, fewer rows held, the others counted in
+/// `deferred_rows`, and no margin.
+#[test]
+fn rows_on_demand_answer_as_every_row_does() {
+    let mut memory = Memory::new(false);
+    let phase = contact_phase(&FOOT, 1);
+    for speed in [0.1, 0.25, 0.3, 3.0] {
+        let p = CrocProblemF64 {
+            phases: &phase,
+            phase_count: 1,
+            ..capture(speed)
+        };
+        let full = memory.solve_phases(&p, &[0.8]).unwrap();
+        let lazy = CrocProblemF64 {
+            rows_on_demand: true,
+            ..p
+        };
+        let lazy = memory.solve_phases(&lazy, &[0.8]).unwrap();
+        assert_eq!(lazy.status, full.status, "{speed} m/s");
+        let apart = (0..3).map(|k| (lazy.y[k] - full.y[k]).abs());
+        assert!(apart.fold(0.0, f64::max) < 1e-9, "{speed} m/s: {:?}", lazy.y);
+        assert_eq!(full.deferred_rows, 0);
+        assert!(lazy.deferred_rows > 0, "{speed} m/s");
+        assert!(lazy.rows < full.rows, "{speed} m/s");
+        assert!(!lazy.has_margin, "{speed} m/s");
+    }
+}

@@ -338,6 +338,13 @@ impl Solution {
         self.field("rows").as_u64()
     }
 
+    /// With `rows_on_demand`: the contact rows checked at the answer and
+    /// never formed (each satisfied there to the tolerance); otherwise 0.
+    #[getter]
+    fn deferred_rows(&self) -> Option<u64> {
+        self.field("deferred_rows").as_u64()
+    }
+
     /// Iterations of the QP (and of the margin's LP, with that cost).
     #[getter]
     fn iterations(&self) -> Option<u64> {

@@ -285,6 +285,26 @@ def test_a_warm_started_sweep_answers_as_a_cold_one():
             np.testing.assert_allclose(b.free_point, a.free_point, atol=1e-9)
 
 
+def test_rows_on_demand_answer_as_every_row_does():
+    # The walking step's sweep again, its contact rows formed on demand:
+    # the same verdicts and free points, fewer rows held, no margin.
+    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
+    def moved(k, on_demand):
+        t = json.loads(json.dumps(table))
+        t["goal"]["c"][0] = 0.05 + 0.01 * k
+        t["problem"]["rows_on_demand"] = on_demand
+        return croc.Scenario.from_dict(t)
+    full = croc.solve_all([moved(k, False) for k in range(40)])
+    lazy = croc.solve_all([moved(k, True) for k in range(40)])
+    assert [a.status for a in lazy] == [a.status for a in full]
+    for a, b in zip(full, lazy):
+        assert a.deferred_rows == 0
+        assert b.deferred_rows > 0 and b.rows < a.rows
+        if a.feasible:
+            np.testing.assert_allclose(b.free_point, a.free_point, atol=1e-9)
+            assert a.margin is not None and b.margin is None
+
+
 def test_a_batch_names_the_scenario_that_cannot_be_solved():
     table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "zero_step_capturable.toml").read_text())
     good = croc.Scenario.from_dict(table)

@@ -11,6 +11,7 @@ mod fuzz_regressions;
 mod inputs;
 mod margin;
 mod nalgebra;
+mod on_demand;
 mod on_target_cases;
 mod one_step;
 mod settings;

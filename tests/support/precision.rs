@@ -6,7 +6,9 @@
 
 use croc_cli::scenario::ContactSpec;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
-use croc_kernel::problem::{solve, Cost, Formulation, Phase, Problem, State, Status, Workspace};
+use croc_kernel::problem::{
+    solve, Cost, Formulation, Phase, Problem, Settings, Solution, State, Status, Workspace,
+};
 use rand_chacha::ChaCha8Rng;
 
 use crate::crosscheck::{random_case, Case};
@@ -171,6 +173,12 @@ pub fn state32(s: &State<f64>) -> State<f32> {
 
 /// The case solved in f32, or `None` when a cone is refused in f32.
 pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
+    Some(solve_f32(case, cost, Settings::default())?.status)
+}
+
+/// The case's answer in f32 with `settings`, or `None` when a cone is
+/// refused in f32.
+pub fn solve_f32(case: &Case, cost: Cost<f64>, settings: Settings<f32>) -> Option<Solution<f32>> {
     let mut cones = Vec::new();
     for ph in &case.phases {
         match &ph.support {
@@ -189,11 +197,12 @@ pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
         goal: state32(&case.goal),
         formulation: formulation32(case.formulation),
         cost: cost32(cost),
+        settings,
         ..Problem::new(crate::MASS as f32, case.kind, case.variant, &phases)
     };
     let durations: Vec<f32> = case.durations.iter().map(|d| *d as f32).collect();
     let mut ws: Box<Workspace<f32, 16384>> = Box::default();
-    Some(solve(&p, &durations, &mut ws).ok()?.status)
+    Some(*solve(&p, &durations, &mut ws).ok()?)
 }
 
 /// The band of a case's f64 answer.

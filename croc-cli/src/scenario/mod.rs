@@ -928,6 +928,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         settings.tolerance = t;
     }
     settings.warm_start = p.warm_start.unwrap_or(false);
+    settings.rows_on_demand = p.rows_on_demand.unwrap_or(false);
 
     refuse_unused(
         "init",

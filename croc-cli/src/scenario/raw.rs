@@ -71,6 +71,7 @@ pub struct Problem {
     pub max_iterations: Option<usize>,
     pub tolerance: Option<f64>,
     pub warm_start: Option<bool>,
+    pub rows_on_demand: Option<bool>,
 }
 
 /// `{ discretized = { ... } }` or `{ continuous = { ... } }`.

@@ -353,8 +353,14 @@ pub struct Solution<F> {
     pub tolerance: F,
     /// Active-set iterations.
     pub iterations: usize,
-    /// Rows assembled.
+    /// Rows assembled: those in the workspace.
     pub rows: usize,
+    /// With [`Settings::rows_on_demand`](super::Settings::rows_on_demand):
+    /// the wrench rows checked at the answer's point and never formed (not
+    /// in the workspace; each satisfied there to the tolerance). `rows +
+    /// deferred_rows` is the formulation's rows before those independent
+    /// of the unknowns are dropped. 0 when every row was formed.
+    pub deferred_rows: usize,
     /// For `Infeasible`: the certificate.
     pub certificate: Option<Infeasibility<F>>,
     /// For [`Formulation::Adaptive`](super::Formulation::Adaptive): the rounds, pieces and rows it used
@@ -382,6 +388,7 @@ impl<F: Real> Solution<F> {
         tolerance: F::ZERO,
         iterations: 0,
         rows: 0,
+        deferred_rows: 0,
         certificate: None,
         refinement: None,
         points: ControlPoints::EMPTY,

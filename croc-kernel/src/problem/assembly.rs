@@ -121,6 +121,7 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
             let origin = RowOrigin::at(i, RowKind::Dynamic, 0);
             asm.wrench(p, cone, at.w, &scales.w, origin);
         }
+        Support::Flight if asm.forms_only_wrench_rows() => {}
         Support::Flight => {
             // No contact wrench: m (w - [g; 0]) = 0, i.e. ddc = g.
             for (j, ai) in at.ddc.iter().enumerate() {
@@ -132,6 +133,9 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
                 asm.interval(p.gravity, p.gravity, ai, &flight, origin);
             }
         }
+    }
+    if asm.forms_only_wrench_rows() {
+        return;
     }
     for (j, ci) in at.c.iter().enumerate() {
         if let Some(k) = &ph.kinematics {
@@ -203,7 +207,12 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     // power basis, evaluated by Horner, loses the digits of its large
     // alternating coefficients: at degree 9 in f32, enough to call a
     // clearly infeasible step feasible.)
-    v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
+    // A pass of rows on demand reads the wrench curve the first pass of
+    // the same solve left in `scratch` (only its rows' cut is new).
+    let again = asm.forms_only_wrench_rows();
+    if !again {
+        v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
+    }
     let mut c = ControlPoints::EMPTY;
     v.control_points_into(bc, &mut c);
     let dc = c.differences(degree / total);
@@ -222,11 +231,16 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     };
     // The wrench points in the form the fast row product reads, if they
     // all have it (a piece or a sample of them then has it too).
-    scratch.forms.clear();
-    let structured = scratch
-        .w
-        .iter()
-        .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)));
+    let structured = if again {
+        // The first pass stopped at the first point without the form.
+        scratch.forms.len() == scratch.w.len()
+    } else {
+        scratch.forms.clear();
+        scratch
+            .w
+            .iter()
+            .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)))
+    };
     // With angular momentum the torque gains dL/dt / m at each point
     // (docs/MATH.md section 9): its `z` part and its constant part. The
     // generated variants' points always have the form that carries it.
@@ -246,12 +260,15 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
             .iter_mut()
             .zip(scratch.rates.iter())
         {
-            form.mu = rate.alpha * inverse_mass;
+            let mu = rate.alpha * inverse_mass;
             for (s, nu) in form.s.iter_mut().skip(3).zip(rate.b) {
-                *s += nu * inverse_mass;
+                if !again {
+                    *s += nu * inverse_mass;
+                }
                 nu_max = nu_max.max((nu * inverse_mass).abs());
             }
-            mu_max = mu_max.max(form.mu.abs());
+            form.mu = mu;
+            mu_max = mu_max.max(mu.abs());
         }
         scales.w.add_rates(mu_max, nu_max);
     }
@@ -316,7 +333,9 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
             }
         }
     }
-    angular_rows(p, bc, asm);
+    if !asm.forms_only_wrench_rows() {
+        angular_rows(p, bc, asm);
+    }
     true
 }
 
@@ -334,7 +353,11 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     let before = asm.rows.len;
     // The piece is cut in place, in the workspace: a wrench curve is a
     // kilobyte or two, too much to copy on the stack.
-    let w = if forms.structured {
+    let w = if forms.structured && asm.defers_wrench_rows() {
+        // Left out, not cut: the whole curve's points, as many as the
+        // piece's, only counted.
+        Wrenches::Forms(&scratch.forms)
+    } else if forms.structured {
         scratch.form_piece = scratch.forms;
         scratch.form_piece.restrict(a, b);
         Wrenches::Forms(&scratch.form_piece)
@@ -343,11 +366,7 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
         scratch.piece.restrict(a, b);
         Wrenches::General(&scratch.piece)
     };
-    let (cp, dcp, ddcp) = (
-        forms.c.segment(a, b),
-        forms.dc.segment(a, b),
-        forms.ddc.segment(a, b),
-    );
+    let (cp, dcp, ddcp) = point_pieces(forms, (a, b), asm);
     let at = PointConstraints {
         w,
         c: &cp,
@@ -370,6 +389,27 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     }
 }
 
+/// The pieces of `c`, `dc` and `ddc` on `(a, b)` (fractions of the whole
+/// curve); none when only wrench rows are formed.
+fn point_pieces<F: Real, const ROWS: usize, const N: usize>(
+    forms: &Forms<F>,
+    (a, b): (F, F),
+    asm: &Assembler<'_, F, ROWS, N>,
+) -> (ControlPoints<F>, ControlPoints<F>, ControlPoints<F>) {
+    if asm.forms_only_wrench_rows() {
+        return (
+            ControlPoints::EMPTY,
+            ControlPoints::EMPTY,
+            ControlPoints::EMPTY,
+        );
+    }
+    (
+        forms.c.segment(a, b),
+        forms.dc.segment(a, b),
+        forms.ddc.segment(a, b),
+    )
+}
+
 /// The rows of phase `i` on its piece `(a, b)`: the wrench rows at each
 /// control point of the piece elevated by `r` degrees, formed one point at
 /// a time (no larger buffer), the other rows at the piece's own points.
@@ -385,11 +425,7 @@ fn elevated_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     scratch: &mut CurveScratch<F>,
     asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
-    let (cp, dcp, ddcp) = (
-        forms.c.segment(a, b),
-        forms.dc.segment(a, b),
-        forms.ddc.segment(a, b),
-    );
+    let (cp, dcp, ddcp) = point_pieces(forms, (a, b), asm);
     let at = PointConstraints {
         w: Wrenches::Forms(&[]),
         c: &cp,
@@ -400,6 +436,11 @@ fn elevated_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     let Some(Support::Contact(cone)) = p.phases.get(i).map(|ph| ph.support) else {
         return;
     };
+    if forms.structured && asm.defers_wrench_rows() {
+        // Left out, only counted.
+        let points = scratch.forms.len().saturating_add(r);
+        return asm.defer(cone.h_rows.len().saturating_mul(points));
+    }
     let points = if forms.structured {
         scratch.form_piece = scratch.forms;
         scratch.form_piece.restrict(a, b);
@@ -438,7 +479,10 @@ fn sample_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
     let (form, general);
-    let w = if forms.structured {
+    let w = if forms.structured && asm.defers_wrench_rows() {
+        // Left out, not evaluated: one point, only counted.
+        Wrenches::Forms(scratch.forms.get(..1).unwrap_or(&[]))
+    } else if forms.structured {
         scratch.form_piece = scratch.forms;
         form = scratch.form_piece.value_in_place(sj);
         Wrenches::Forms(core::slice::from_ref(&form))

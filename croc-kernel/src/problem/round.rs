@@ -6,7 +6,7 @@ use super::assembly::{assemble, boundary, phase_spans, y_scale, Layout};
 use super::certificate::{infeasibility, reach_widths, single_row_certificate, Proof};
 use super::cost::objective;
 use super::margin::{dynamic_margin, max_margin, MarginOutcome};
-use super::rows::{first_three, widen, Assembler};
+use super::rows::{first_three, widen, Assembler, WrenchRows};
 use super::workspace::{CurveScratch, RowStore};
 use super::{
     curve_piece, ActiveRows, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH,
@@ -28,6 +28,8 @@ struct Filled<F> {
     contradiction: Option<usize>,
     /// Whether every point had the form the assembly needs.
     assembled: bool,
+    /// The wrench rows left out ([`WrenchRows::Deferred`]).
+    unformed: usize,
 }
 
 /// Assembles the rows of `layout` into `rows` (past their capacity, only
@@ -40,6 +42,7 @@ fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     rows: &mut RowStore<F, ROWS, N>,
     curve: &mut CurveScratch<F>,
     points: &mut ControlPoints<F>,
+    wrench_rows: WrenchRows<F, N>,
 ) -> Filled<F> {
     rows.len = 0;
     rows.margin = problem.margin;
@@ -47,6 +50,7 @@ fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     let bc = boundary(problem, total);
     problem.variant.control_points_into(&bc, points);
     let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
+    asm.wrench_rows = wrench_rows;
     let assembled = assemble(problem, durations, &bc, layout, curve, &mut asm);
     Filled {
         bc,
@@ -54,6 +58,7 @@ fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
         needed: asm.needed,
         contradiction: asm.contradiction,
         assembled,
+        unformed: asm.unformed,
     }
 }
 
@@ -69,7 +74,16 @@ pub(super) fn rows_assembled<F: Real, V: Variant, const ROWS: usize, const N: us
     curve: &mut CurveScratch<F>,
 ) -> usize {
     let mut points = ControlPoints::EMPTY;
-    fill_rows(problem, durations, layout, rows, curve, &mut points).needed
+    fill_rows(
+        problem,
+        durations,
+        layout,
+        rows,
+        curve,
+        &mut points,
+        WrenchRows::All,
+    )
+    .needed
 }
 
 /// The rows active at the last answer, where a round records its own
@@ -100,51 +114,88 @@ pub(super) fn assemble_and_solve<
     warm: Warm<'_>,
 ) -> Result<(), ProblemError> {
     let mut points = ControlPoints::EMPTY;
+    let settings = problem.settings;
+    // Rows on demand: a first pass without the wrench rows, then passes
+    // that form those the QP's point violates; the full assembly decides
+    // what they do not (and every solve without the setting).
+    let mut wrench_rows = if rows_on_demand(problem) {
+        WrenchRows::Deferred
+    } else {
+        WrenchRows::All
+    };
+    let (filled, objective, mut qp, unformed) = loop {
+        let filled = fill_rows(
+            problem,
+            durations,
+            layout,
+            rows,
+            curve,
+            &mut points,
+            wrench_rows,
+        );
+        if filled.needed > ROWS {
+            rows.len = 0;
+            return Err(ProblemError::Capacity {
+                needed: filled.needed,
+                capacity: ROWS,
+            });
+        }
+        // The QP: cost x^T G x / 2 + a^T x, x = y (or (y, z)).
+        let objective = objective::<F, V, N>(problem, &filled.bc, &points);
+        let (hessian, linear, _) = &objective;
+        let mut qp: QpSolution<F, N, K> = if filled.contradiction.is_some() {
+            contradicted(&objective, &settings)
+        } else {
+            // A warm start's rows, found among these by index or origin.
+            let mut hints = [0; MAX_ACTIVE];
+            let found = if warm.from_last {
+                warm.active.find_in(rows.origins(), &mut hints)
+            } else {
+                0
+            };
+            let hints = hints.get(..found).unwrap_or(&[]);
+            solve_qp_from(hessian, linear, &*rows, &settings, hints, F::ZERO)
+        };
+        if let WrenchRows::Deferred = wrench_rows {
+            let on_demand = if filled.contradiction.is_none() && filled.assembled {
+                form_on_demand(
+                    problem, durations, layout, rows, curve, &points, &filled, &objective, &mut qp,
+                )
+            } else {
+                None
+            };
+            match on_demand {
+                Some(unformed) => break (filled, objective, qp, Some(unformed)),
+                None => {
+                    wrench_rows = WrenchRows::All;
+                    continue;
+                }
+            }
+        }
+        if qp.status == Status::Infeasible
+            && filled.contradiction.is_none()
+            && !proves(rows, &qp, problem.mass, &settings)
+        {
+            within_tolerance(hessian, linear, rows, problem.mass, &settings, &mut qp);
+        }
+        break (filled, objective, qp, None);
+    };
     let Filled {
         bc,
         total,
-        needed,
         contradiction,
         assembled,
-    } = fill_rows(problem, durations, layout, rows, curve, &mut points);
-    let (bc, points) = (&bc, &points);
-    if needed > ROWS {
-        rows.len = 0;
-        return Err(ProblemError::Capacity {
-            needed,
-            capacity: ROWS,
-        });
-    }
-    let rows: &RowStore<F, ROWS, N> = rows;
-
-    // The QP: cost x^T G x / 2 + a^T x, x = y (or (y, z)).
-    let (hessian, linear, constant) = objective::<F, V, N>(problem, bc, points);
-    let settings = problem.settings;
-    let mut qp: QpSolution<F, N, K> = if contradiction.is_some() {
-        // Infeasible whatever y: report the unconstrained minimiser.
-        let none = DenseRows {
-            rows: &[],
-            rhs: &[],
-        };
-        QpSolution {
-            status: Status::Infeasible,
-            ..solve_qp(&hessian, &linear, &none, &settings)
+        ..
+    } = filled;
+    let contradiction = match unformed.and_then(|u| u.contradiction) {
+        Some(row) => {
+            qp = contradicted(&objective, &settings);
+            Some(row)
         }
-    } else {
-        // A warm start's rows, found among these by index or origin.
-        let mut hints = [0; MAX_ACTIVE];
-        let found = if warm.from_last {
-            warm.active.find_in(rows.origins(), &mut hints)
-        } else {
-            0
-        };
-        let hints = hints.get(..found).unwrap_or(&[]);
-        let mut qp = solve_qp_from(&hessian, &linear, rows, &settings, hints, F::ZERO);
-        if qp.status == Status::Infeasible && !proves(rows, &qp, problem.mass, &settings) {
-            within_tolerance(&hessian, &linear, rows, problem.mass, &settings, &mut qp);
-        }
-        qp
+        None => contradiction,
     };
+    let (bc, points) = (&bc, &points);
+    let rows: &RowStore<F, ROWS, N> = rows;
     let mut unbounded_margin = None;
     if problem.cost == Cost::RobustMargin && qp.status == Status::Feasible {
         let margin = max_margin(rows, first_three(&qp.x), &settings);
@@ -180,9 +231,13 @@ pub(super) fn assemble_and_solve<
     // `y^T G y / 2 + a^T y + c` below zero carries no information.
     s.cost = match problem.cost {
         Cost::None | Cost::RobustMargin => None,
-        _ => Some((qp.objective + constant).max(F::ZERO)),
+        _ => Some((qp.objective + objective.2).max(F::ZERO)),
     };
-    s.margin = dynamic_margin(rows, &x);
+    // On demand, the slack of the rows never formed is not known.
+    s.margin = match unformed {
+        Some(_) => None,
+        None => dynamic_margin(rows, &x),
+    };
     s.unbounded_margin = unbounded_margin;
     // Measured by the QP at its answer (and again after the margin moved it).
     s.max_violation = if contradiction.is_some() {
@@ -193,6 +248,7 @@ pub(super) fn assemble_and_solve<
     s.tolerance = settings.tolerance;
     s.iterations = qp.iterations;
     s.rows = rows.len;
+    s.deferred_rows = unformed.map_or(0, |u| u.rows);
     warm.active.record(
         qp.active.get(..qp.active_len).unwrap_or(&[]),
         rows.origins(),
@@ -221,6 +277,122 @@ pub(super) fn assemble_and_solve<
         }
     }
     Ok(())
+}
+
+/// The answer when a row is violated whatever the unknowns: infeasible,
+/// at the cost's unconstrained minimiser.
+fn contradicted<F: Real, const N: usize, const K: usize>(
+    (hessian, linear, _): &([[F; N]; N], [F; N], F),
+    settings: &crate::solver::Settings<F>,
+) -> QpSolution<F, N, K> {
+    let none = DenseRows {
+        rows: &[],
+        rhs: &[],
+    };
+    QpSolution {
+        status: Status::Infeasible,
+        ..solve_qp(hessian, linear, &none, settings)
+    }
+}
+
+/// Whether `problem` forms its wrench rows on demand: asked for
+/// ([`Settings::rows_on_demand`](crate::solver::Settings::rows_on_demand)),
+/// and no margin asked for (the margin is the smallest slack of every
+/// dynamic row).
+fn rows_on_demand<F: Real, V: Variant>(problem: &Problem<'_, F, V>) -> bool {
+    problem.settings.rows_on_demand
+        && problem.cost != Cost::RobustMargin
+        && problem.margin == F::ZERO
+}
+
+/// What the rows-on-demand passes checked and did not form.
+#[derive(Clone, Copy)]
+struct Unformed {
+    /// Wrench rows not formed: checked at the last pass's point, or left
+    /// out when the first rows proved infeasibility.
+    rows: usize,
+    /// A wrench row violated whatever the unknowns (a fixed end of the
+    /// curve outside its cone), found by a pass: the answer's proof.
+    contradiction: Option<usize>,
+}
+
+/// The most passes of rows on demand. Each pass but the last forms at
+/// least one row, so the rows themselves bound them; this bounds the work
+/// (each pass is a QP of at most `max_iterations`), and the full
+/// assembly decides a problem that needs more.
+const MAX_ON_DEMAND_PASSES: usize = 32;
+
+/// Rows on demand, once `qp` is solved on every family's rows but the
+/// wrench's: while the QP's point is feasible, each wrench row is checked
+/// at it ([`WrenchRows::ViolatedAt`]) and those it violates beyond the
+/// tolerance are formed, and the QP is solved again from its active rows
+/// with them. It ends when a point violates no row beyond the tolerance
+/// (feasible: the full assembly's QP has the same optimum, those rows
+/// being satisfied) or the QP proves the rows formed infeasible (they are
+/// some of the full assembly's: infeasible, by the same proof). `None`
+/// when the full assembly must decide: the QP ends otherwise (not proved
+/// infeasible, a breakdown, the iteration limit: the tolerance band's
+/// rounds then see every row), or the passes run out. A row independent
+/// of the unknowns found violated ends the passes: the answer is then
+/// infeasible by it alone, as in the full assembly. (Out of line: the frame of a solve
+/// without the setting stays its own.)
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn form_on_demand<F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    rows: &mut RowStore<F, ROWS, N>,
+    curve: &mut CurveScratch<F>,
+    points: &ControlPoints<F>,
+    first: &Filled<F>,
+    (hessian, linear, _): &([[F; N]; N], [F; N], F),
+    qp: &mut QpSolution<F, N, K>,
+) -> Option<Unformed> {
+    let settings = &problem.settings;
+    let bc = &first.bc;
+    let mut unformed = Unformed {
+        rows: first.unformed,
+        contradiction: None,
+    };
+    // The rows of every other family: wrench rows are formed after them.
+    let base = rows.len;
+    for _ in 0..MAX_ON_DEMAND_PASSES {
+        match qp.status {
+            Status::Feasible => {}
+            Status::Infeasible if proves(rows, qp, problem.mass, settings) => {
+                return Some(unformed)
+            }
+            _ => return None,
+        }
+        let before = rows.len;
+        let mut asm = Assembler::new(rows, y_scale(points), settings.tolerance);
+        asm.wrench_rows = WrenchRows::ViolatedAt(qp.x);
+        let assembled = assemble(problem, durations, bc, layout, curve, &mut asm);
+        let (kept, violation) = (asm.needed, asm.unformed_violation);
+        // A row an earlier pass formed is checked again, and not kept.
+        unformed.rows = asm.unformed.saturating_sub(before - base);
+        let contradiction = asm.contradiction;
+        // (Past the capacity, rows are only counted: cannot happen, since
+        // they are some of the full assembly's, which fit.)
+        if !assembled || rows.len != before + kept {
+            return None;
+        }
+        if contradiction.is_some() {
+            unformed.contradiction = contradiction;
+            return Some(unformed);
+        }
+        if kept == 0 {
+            qp.max_violation = qp.max_violation.max(violation);
+            return Some(unformed);
+        }
+        let iterations = qp.iterations;
+        let active = qp.active;
+        let hints = active.get(..qp.active_len).unwrap_or(&[]);
+        *qp = solve_qp_from(hessian, linear, &*rows, settings, hints, F::ZERO);
+        qp.iterations += iterations;
+    }
+    None
 }
 
 /// Whether the QP's certificate of infeasibility proves it: it reaches

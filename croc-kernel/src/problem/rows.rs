@@ -14,9 +14,11 @@
 
 use super::workspace::RowStore;
 use super::{Kinematics, Problem, RowKind, RowOrigin, WrenchCone};
-use crate::curve::{AffinePoint, AffineWrench, ControlPoints, WrenchForm, WrenchPoints};
+use crate::curve::{
+    AffinePoint, AffineWrench, ControlPoints, WrenchForm, WrenchPoints, MAX_WRENCH_POINTS,
+};
 use crate::real::{largest_abs, Real};
-use crate::solver::dense::greater;
+use crate::solver::dense::{dot, greater};
 use crate::variant::Variant;
 
 /// The magnitudes a row was formed from: its coefficients' rounding error
@@ -38,11 +40,35 @@ fn degenerate<F: Real>() -> F {
     root * root.sqrt()
 }
 
+/// Which contact-wrench rows an assembly forms ([`Settings::rows_on_demand`](crate::solver::Settings::rows_on_demand)).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum WrenchRows<F, const N: usize> {
+    /// Every one, with every other family's rows: the full assembly.
+    All,
+    /// None (the other families' rows only): the first pass of rows on
+    /// demand. Rows of a general (unstructured) wrench curve, which
+    /// cannot be checked through its forms, are formed all the same.
+    Deferred,
+    /// Only the wrench rows the point `x` violates beyond the tolerance
+    /// (no other family's: the first pass formed them): a later pass.
+    ViolatedAt([F; N]),
+}
+
 /// Appends rows, normalising each and dropping those that carry no
 /// information about `y` (see the module documentation).
 pub(super) struct Assembler<'w, F, const ROWS: usize, const N: usize> {
     pub(super) rows: &'w mut RowStore<F, ROWS, N>,
     pub(super) needed: usize,
+    /// Which wrench rows are formed.
+    pub(super) wrench_rows: WrenchRows<F, N>,
+    /// The wrench rows left out ([`WrenchRows::Deferred`]), or checked at
+    /// the point and not stored ([`WrenchRows::ViolatedAt`]: satisfied
+    /// there to the tolerance, or formed by an earlier pass).
+    pub(super) unformed: usize,
+    /// For [`WrenchRows::ViolatedAt`]: the largest violation at the point
+    /// of the rows formed to be checked and not stored (at most the
+    /// tolerance; 0 if none).
+    pub(super) unformed_violation: F,
     /// The first row violated whatever `y` (stored as `0 y <= -1`).
     pub(super) contradiction: Option<usize>,
     /// A typical magnitude of `y` (the curve's fixed control points), to
@@ -78,11 +104,31 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         Assembler {
             rows,
             needed: 0,
+            wrench_rows: WrenchRows::All,
+            unformed: 0,
+            unformed_violation: F::ZERO,
             contradiction: None,
             y_scale,
             tolerance,
             tau: degenerate::<F>(),
         }
+    }
+
+    /// Whether the wrench rows of structured points are left out
+    /// ([`WrenchRows::Deferred`]): the assembly need not cut them.
+    pub(super) fn defers_wrench_rows(&self) -> bool {
+        matches!(self.wrench_rows, WrenchRows::Deferred)
+    }
+
+    /// Counts `rows` wrench rows left out ([`WrenchRows::Deferred`]).
+    pub(super) fn defer(&mut self, rows: usize) {
+        self.unformed = self.unformed.saturating_add(rows);
+    }
+
+    /// Whether only wrench rows are formed ([`WrenchRows::ViolatedAt`]):
+    /// the other families' rows are in the store already.
+    pub(super) fn forms_only_wrench_rows(&self) -> bool {
+        matches!(self.wrench_rows, WrenchRows::ViolatedAt(_))
     }
 
     /// The squared norm a row of this scale must exceed to depend on `y`
@@ -250,15 +296,18 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         scale: &WrenchScale<F>,
         at: RowOrigin,
     ) {
-        let g = p.gravity;
+        match (self.wrench_rows, points) {
+            (WrenchRows::Deferred, Wrenches::Forms(forms)) => {
+                return self.defer(cone.h_rows.len().saturating_mul(forms.len()));
+            }
+            (WrenchRows::ViolatedAt(_), Wrenches::General(_)) => return,
+            (WrenchRows::ViolatedAt(x), Wrenches::Forms(forms)) => {
+                return self.violated_wrench_rows(p, cone, forms, scale, at, &x);
+            }
+            _ => {}
+        }
         for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
-            let mh = h.map(|v| p.mass * v);
-            let row = ConeRow {
-                mh,
-                constant: *hr + (mh[0] * g[0] + mh[1] * g[1] + mh[2] * g[2]),
-                scale: scale.row(p.mass, h, *hr),
-                origin: at.numbered(j),
-            };
+            let row = ConeRow::new(p, h, *hr, scale, at.numbered(j));
             match points {
                 Wrenches::Forms(forms) => self.wrench_rows(&row, forms),
                 Wrenches::General(points) => {
@@ -281,18 +330,115 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
     fn wrench_rows(&mut self, row: &ConeRow<F>, forms: &[WrenchForm<F>]) {
         let threshold = self.dependence_threshold(&row.scale);
         let rounding = self.rounding(&row.scale);
-        let margin = self.rows.margin;
         for (i, form) in forms.iter().enumerate() {
-            let (e, raw) = row.at_form::<N>(form);
-            let squared = squared_norm(&e);
-            let origin = row.origin.at_point(i);
-            if squared.is_finite() && raw.is_finite() && squared > threshold {
-                let inverse = F::ONE / squared.sqrt();
-                let e = e.map(|v| v * inverse);
-                self.store(e, (raw + rounding) * inverse - margin, origin);
-            } else {
-                // Stored, if at all, as a row `normalise` leaves as it is.
-                self.push(e, raw, origin, row.scale);
+            self.wrench_row(row, form, row.origin.at_point(i), threshold, rounding);
+        }
+    }
+
+    /// The row of one cone row at one form, stored normalised (or through
+    /// [`Self::push`] when it is special), given the row's
+    /// [`Self::dependence_threshold`] and [`Self::rounding`].
+    #[inline(always)]
+    fn wrench_row(
+        &mut self,
+        row: &ConeRow<F>,
+        form: &WrenchForm<F>,
+        origin: RowOrigin,
+        threshold: F,
+        rounding: F,
+    ) {
+        let (e, raw) = row.at_form::<N>(form);
+        let squared = squared_norm(&e);
+        if squared.is_finite() && raw.is_finite() && squared > threshold {
+            let inverse = F::ONE / squared.sqrt();
+            let e = e.map(|v| v * inverse);
+            let margin = self.rows.margin;
+            self.store(e, (raw + rounding) * inverse - margin, origin);
+        } else {
+            // Stored, if at all, as a row `normalise` leaves as it is.
+            self.push(e, raw, origin, row.scale);
+        }
+    }
+
+    /// [`WrenchRows::ViolatedAt`]: each wrench row at each point of `forms`
+    /// checked at `x` through the wrench there, `r = H_j u - h_j` with
+    /// `u = m (w(x) - [g; 0])` (the row's `E_j x - e_j` before normalising
+    /// and widening):
+    /// six multiply-adds a row and point, no norm, over the points at once
+    /// (contiguous, so vectorised). A row whose `r` exceeds its widening
+    /// (a superset of those violated beyond the tolerance once widened and
+    /// normalised) is formed exactly as the full assembly forms it, and
+    /// kept only if `x` violates it beyond the tolerance; the point's
+    /// violation of the others is recorded. Not inlined: it is the
+    /// rows-on-demand pass alone, outside the full assembly's frame.
+    #[inline(never)]
+    fn violated_wrench_rows<V: Variant>(
+        &mut self,
+        p: &Problem<'_, F, V>,
+        cone: &WrenchCone<'_, F>,
+        forms: &[WrenchForm<F>],
+        scale: &WrenchScale<F>,
+        at: RowOrigin,
+        x: &[F; N],
+    ) {
+        const { assert!(MAX_WRENCH_POINTS <= 64, "a point's bit in a u64") };
+        let n = forms.len().min(MAX_WRENCH_POINTS);
+        let live = u64::MAX >> (64 - n.max(1));
+        let u = scaled_wrenches(p, forms, x);
+        let tolerance = self.tolerance;
+        for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
+            let widening = self.rounding(&scale.row(p.mass, h, *hr));
+            let mut r = [F::ZERO; MAX_WRENCH_POINTS];
+            let [u0, u1, u2, u3, u4, u5] = &u;
+            let columns = u0.iter().zip(u1).zip(u2).zip(u3).zip(u4).zip(u5);
+            for (r, (((((u0, u1), u2), u3), u4), u5)) in r.iter_mut().zip(columns) {
+                *r = h[0] * *u0 + h[1] * *u1 + h[2] * *u2 + h[3] * *u3 + h[4] * *u4 + h[5] * *u5
+                    - *hr;
+            }
+            // Most rows hold at every point: one reduction says so (a
+            // comparison that is not a number does not hold).
+            let holds = r.iter().fold(true, |all, r| all & (*r <= widening));
+            if holds {
+                self.unformed += n;
+                continue;
+            }
+            // A bit a point whose row may be violated (or whose check is
+            // not a number: formed, and the solver reports it).
+            let mut hits = 0u64;
+            for (k, r) in r.iter().enumerate() {
+                hits |= u64::from(greater(*r, widening) || !r.is_finite()) << k;
+            }
+            hits &= live;
+            self.unformed += n - hits.count_ones() as usize;
+            if hits == 0 {
+                continue;
+            }
+            let row = ConeRow::new(p, h, *hr, scale, at.numbered(j));
+            let threshold = self.dependence_threshold(&row.scale);
+            while hits != 0 {
+                let i = hits.trailing_zeros() as usize;
+                hits &= hits - 1;
+                let Some(form) = forms.get(i) else { break };
+                let before = self.rows.len;
+                self.wrench_row(&row, form, row.origin.at_point(i), threshold, widening);
+                if self.rows.len == before {
+                    // Dropped (independent of the unknowns and holding) or
+                    // past the capacity (counted: `needed` says so).
+                    self.unformed += 1;
+                    continue;
+                }
+                let violation = self
+                    .rows
+                    .row(before)
+                    .zip(self.rows.rhs.get(before))
+                    .map_or(F::ZERO, |(n, b)| dot(&n, x) - *b);
+                if !greater(violation, tolerance) && self.contradiction != Some(before) {
+                    // Satisfied at x: not kept.
+                    self.rows.len = before;
+                    self.needed -= 1;
+                    self.unformed += 1;
+                    self.unformed_violation = self.unformed_violation.max(violation);
+                }
             }
         }
     }
@@ -407,6 +553,37 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
     }
 }
 
+/// `m (w_k(x) - [g; 0])` at each form's point, column by column (zero past
+/// the points), `w = [a y + s_f; v x y + mu z + s_t]`: what a cone row's
+/// check reads.
+fn scaled_wrenches<F: Real, V: Variant, const N: usize>(
+    p: &Problem<'_, F, V>,
+    forms: &[WrenchForm<F>],
+    x: &[F; N],
+) -> [[F; MAX_WRENCH_POINTS]; 6] {
+    let y = first_three(x);
+    let z = [x.get(3), x.get(4), x.get(5)].map(|v| v.copied().unwrap_or(F::ZERO));
+    let (m, g) = (p.mass, p.gravity);
+    let mut u = [[F::ZERO; MAX_WRENCH_POINTS]; 6];
+    for (k, form) in forms.iter().enumerate() {
+        let (a, [vx, vy, vz], s, mu) = (form.a, form.v, &form.s, form.mu);
+        let values = [
+            m * (a * y[0] + s[0] - g[0]),
+            m * (a * y[1] + s[1] - g[1]),
+            m * (a * y[2] + s[2] - g[2]),
+            m * ((vy * y[2] - vz * y[1]) + mu * z[0] + s[3]),
+            m * ((vz * y[0] - vx * y[2]) + mu * z[1] + s[4]),
+            m * ((vx * y[1] - vy * y[0]) + mu * z[2] + s[5]),
+        ];
+        for (column, v) in u.iter_mut().zip(values) {
+            if let Some(slot) = column.get_mut(k) {
+                *slot = v;
+            }
+        }
+    }
+    u
+}
+
 /// One cone row `H_j` as the wrench rows need it.
 struct ConeRow<F> {
     /// `m H_j`.
@@ -418,6 +595,26 @@ struct ConeRow<F> {
 }
 
 impl<F: Real> ConeRow<F> {
+    /// Cone row `h <= hr` (of a cone of the wrench curve of magnitudes
+    /// `scale`) as the rows of problem `p` need it.
+    #[inline(always)]
+    fn new<V: Variant>(
+        p: &Problem<'_, F, V>,
+        h: &[F; 6],
+        hr: F,
+        scale: &WrenchScale<F>,
+        origin: RowOrigin,
+    ) -> Self {
+        let g = p.gravity;
+        let mh = h.map(|v| p.mass * v);
+        ConeRow {
+            mh,
+            constant: hr + (mh[0] * g[0] + mh[1] * g[1] + mh[2] * g[2]),
+            scale: scale.row(p.mass, h, hr),
+            origin,
+        }
+    }
+
     /// `(m H_j W, h_j + m H_j [g; 0] - m H_j s)` at the affine wrench `w`,
     /// by the full product (any `W`).
     pub(super) fn at(&self, w: &AffineWrench<F>) -> ([F; 3], F) {

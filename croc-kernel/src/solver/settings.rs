@@ -92,6 +92,21 @@ pub struct Settings<F> {
     /// formulation starts cold (its rounds lay their rows out anew), but
     /// leaves its active rows for the next solve. Off by default.
     pub warm_start: bool,
+    /// Form the contact-wrench rows on demand (docs/MATH.md section 7):
+    /// the other families' rows are formed as always, the QP solved on
+    /// them, and each wrench row is checked at the QP's point through the
+    /// wrench curve (six multiply-adds a row, no norm); only the rows that
+    /// point violates beyond the tolerance are formed, normalised and
+    /// stored, and the QP solved again, until none is. The verdict, the
+    /// free point (to rounding) and every certificate are the full
+    /// assembly's; the workspace then holds only the rows formed
+    /// ([`Solution::deferred_rows`](crate::problem::Solution::deferred_rows)
+    /// counts the others), and the answer has no
+    /// [`Solution::margin`](crate::problem::Solution::margin) (the smallest
+    /// slack of rows never formed is not known). Applies only when the
+    /// margin is not asked for: with [`Cost::RobustMargin`](crate::problem::Cost::RobustMargin)
+    /// or a margin requirement every row is formed. Off by default.
+    pub rows_on_demand: bool,
 }
 
 impl<F: Real> Settings<F> {
@@ -102,6 +117,7 @@ impl<F: Real> Settings<F> {
             max_iterations: 200,
             tolerance: F::TOLERANCE,
             warm_start: false,
+            rows_on_demand: false,
         }
     }
 }
