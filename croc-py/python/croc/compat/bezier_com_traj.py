@@ -199,19 +199,13 @@ _VARIANTS: Dict[int, List[str]] = {
         "end_vel",
         "end_pos",
     ],
-    int(_F.INIT_POS | _F.INIT_VEL | _F.INIT_ACC | _F.INIT_JERK | _F.END_JERK | _F.END_ACC | _F.END_VEL | _F.END_POS): [
-        "init_pos",
-        "init_vel",
-        "init_acc",
-        "init_jerk",
-        "end_jerk",
-        "end_acc",
-        "end_vel",
-        "end_pos",
-    ],
 }
 _INIT = [("c", "c0_", "init_pos"), ("dc", "dc0_", "init_vel"), ("ddc", "ddc0_", "init_acc")]
 _GOAL = [("c", "c1_", "end_pos"), ("dc", "dc1_", "end_vel"), ("ddc", "ddc1_", "end_acc")]
+# The reference's jerk-constrained curve (degree 8): croc generates no
+# variant with both jerks.
+_JERKS = int(_F.INIT_POS | _F.INIT_VEL | _F.INIT_ACC | _F.INIT_JERK | _F.END_JERK | _F.END_ACC | _F.END_VEL | _F.END_POS)
+_CAPTURE = int(_F.INIT_POS | _F.INIT_VEL | _F.END_VEL)
 _SEVERAL_FREE = int(_F.TWO_FREE_VAR | _F.THREE_FREE_VAR | _F.FOUR_FREE_VAR | _F.FIVE_FREE_VAR)
 
 # The reference's sampling of its acceleration cost in the continuous
@@ -647,7 +641,16 @@ def computeCOMTraj(  # noqa: N802 (the reference's name)
         if constraints._constrain_acceleration:
             problem["max_acceleration"] = constraints._max_acceleration
     else:
-        problem["max_acceleration"] = constraints._max_acceleration
+        if flags == _CAPTURE:
+            # The reference writes this cubic's wrench with five control
+            # points (its degree 3 elevated by one, as in its 0-step).
+            problem["formulation"] = {"continuous": {"elevation": 1}}
+        # Always, as the reference does in its continuous formulation, and
+        # on the acceleration's control points as it forms them: in the
+        # curve's normalised time (d2c/ds2, s = t / T, ndcurves' derivative
+        # waypoints without their 1 / T^2), so the bound in m/s^2 is
+        # maxAcceleration_ / T^2.
+        problem["max_acceleration"] = constraints._max_acceleration / T**2
     s = pData._state
     scenario = {
         "schema": 1,
@@ -693,7 +696,7 @@ def zeroStepCapturability(  # noqa: N802
             "zeroStepCapturability with useAngMomentum=True: croc.compat has no counterpart of the "
             "reference's angular-momentum 0-step; croc's own `init_am` variants model it differently"
         )
-    cone = eq._contact_cone()
+    cone = eq._cone_as_lists()
     if cone is None:
         raise RuntimeError(f"{eq.getName()}: no contacts set with EQUILIBRIUM_ALGORITHM_PP")
     steps = int(duration / time_step) if time_step > 0 else -1
@@ -748,10 +751,12 @@ def _constraint_names(flags: int, pd: ProblemData) -> List[str]:
         raise NotImplementedError(
             f"flag_ {ConstraintFlag(flags)!r}: croc's curves have one free control point (ONE_FREE_VAR)"
         )
+    if flags == _JERKS:
+        raise NotImplementedError(f"flag_ {ConstraintFlag(flags)!r}: croc has no curve constraining both jerks")
     names = _VARIANTS.get(flags)
     if names is None:
         raise RuntimeError("Current constraints set are not implemented")
-    if flags == int(_F.INIT_POS | _F.INIT_VEL | _F.END_VEL) and np.linalg.norm(pd._state["dc1_"]) != 0.0:
+    if flags == _CAPTURE and np.linalg.norm(pd._state["dc1_"]) != 0.0:
         raise RuntimeError("Capturability not implemented for spped different than 0")
     return names
 
@@ -765,8 +770,11 @@ def _phase(contact: ContactData, i: int, tighten: float, mass: float) -> Dict[st
     cone = eq._contact_cone()
     if cone is None:
         raise RuntimeError(f"phase {i} ({eq.getName()}): no contacts set with EQUILIBRIUM_ALGORITHM_PP")
-    H, h = cone
-    phase: Dict[str, Any] = {"cone": {"H": H, "h": h - mass * tighten}}
+    if tighten == 0.0:
+        H, h = eq._cone_as_lists()  # type: ignore[misc]
+    else:
+        H, h = cone[0], cone[1] - mass * tighten
+    phase: Dict[str, Any] = {"cone": {"H": H, "h": h}}
     if contact._kin is not None:
         phase["kinematics"] = {"A": contact._kin[0], "b": contact._kin[1]}
     return phase

@@ -42,6 +42,7 @@ __all__ = [
     "LP_status",
     "SolverLP",
     "SOLVER_LP_QPOASES",
+    "SOLVER_LP_CLP",
     "EQUILIBRIUM_ALGORITHM_LP",
     "EQUILIBRIUM_ALGORITHM_LP2",
     "EQUILIBRIUM_ALGORITHM_DLP",
@@ -58,11 +59,12 @@ __all__ = [
 
 
 class SolverLP(enum.IntEnum):
-    """The LP solver the reference would use. Accepted and remembered;
-    croc has one solver, so it changes nothing. (The reference's wheel
-    has no CLP, hence only qpOASES.)"""
+    """The LP solver the reference would use (qpOASES, or CLP when it was
+    built with it, as its 9.0.2 wheel is). Accepted and remembered; croc's
+    robustness LP is its own simplex, so it changes nothing."""
 
     SOLVER_LP_QPOASES = 0
+    SOLVER_LP_CLP = 1
 
 
 class EquilibriumAlgorithm(enum.IntEnum):
@@ -93,6 +95,7 @@ class LP_status(enum.IntEnum):  # noqa: N801 (the reference's name)
 # The reference's boost.python enums also export their values at module
 # level (`hpp_centroidal_dynamics.EQUILIBRIUM_ALGORITHM_PP`).
 SOLVER_LP_QPOASES = SolverLP.SOLVER_LP_QPOASES
+SOLVER_LP_CLP = SolverLP.SOLVER_LP_CLP
 EQUILIBRIUM_ALGORITHM_LP = EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_LP
 EQUILIBRIUM_ALGORITHM_LP2 = EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_LP2
 EQUILIBRIUM_ALGORITHM_DLP = EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_DLP
@@ -158,23 +161,31 @@ def gravito_inertial_generators(
     points: npt.NDArray[np.float64], normals: npt.NDArray[np.float64], mu: float
 ) -> Tuple[npt.NDArray[np.float64], float]:
     """The (6, 4 k) generators of the gravito-inertial wrench, as the
-    reference builds them (`-[u; p x u]` for each pyramid edge `u`), and
-    the coefficient converting the robustness b0 to e_max (the distance
-    from the sum of one pyramid's edges to its first edge)."""
+    reference builds them (`-[u; p x u]` for each pyramid edge `u`, four a
+    contact, in its order), and the coefficient converting the robustness
+    b0 to e_max (the distance from the sum of one pyramid's edges to its
+    first edge)."""
+    if len(points) == 0:
+        return np.zeros((6, 0)), 0.0
     columns = []
-    coefficient = 0.0
+    edges = np.zeros((4, 3))
     for p, n in zip(points, normals):
         t1, t2 = tangents(n)
-        edges = []
-        for j in range(4):
-            theta = math.pi / 4 + j * math.pi / 2
-            u = mu * math.sin(theta) * t1 + mu * math.cos(theta) * t2 + n
-            edges.append(u / np.linalg.norm(u))
-        for u in edges:
-            columns.append(np.concatenate([-u, -np.cross(p, u)]))
-        f0 = np.sum(edges, axis=0)
-        coefficient = float(np.linalg.norm(np.cross(f0, edges[0])))
-    return np.array(columns).T.reshape(6, len(columns)), coefficient
+        theta = math.pi / 4 + np.arange(4) * math.pi / 2
+        edges = n + mu * np.outer(np.sin(theta), t1) + mu * np.outer(np.cos(theta), t2)
+        edges /= np.linalg.norm(edges, axis=1, keepdims=True)
+        columns.append(np.hstack([-edges, -np.cross(p, edges)]))
+    coefficient = float(np.linalg.norm(np.cross(edges.sum(axis=0), edges[0])))
+    return np.vstack(columns).T.copy(), coefficient
+
+
+def _croc_contacts(points: npt.NDArray[np.float64], normals: npt.NDArray[np.float64], mu: float) -> list:
+    """The contacts in croc's form, points sharing a normal in one entry
+    (croc reads them faster, and the cone is the same)."""
+    groups: dict = {}
+    for p, n in zip(points.tolist(), normals.tolist()):
+        groups.setdefault(tuple(n), []).append(p)
+    return [{"points": ps, "normal": list(n), "mu": mu} for n, ps in groups.items()]
 
 
 class Equilibrium:
@@ -232,8 +243,9 @@ class Equilibrium:
         # rows normalised (PP only).
         self._H: npt.NDArray[np.float64] | None = None
         self._h: npt.NDArray[np.float64] | None = None
-        self._G: npt.NDArray[np.float64] = np.zeros((6, 0))
+        self._G: npt.NDArray[np.float64] | None = None
         self._b0_to_emax = 0.0
+        self._cone_lists: Any = None
 
     # The reference's small accessors.
 
@@ -301,15 +313,21 @@ class Equilibrium:
         if np.any(np.abs(np.linalg.norm(normals, axis=1) - 1.0) > _NORMAL_TOLERANCE):
             return False
         self._points, self._normals, self._mu = points, normals, mu
-        self._G, self._b0_to_emax = gravito_inertial_generators(points, normals, mu)
+        # The generators are for the robustness LP only: built when it asks.
+        self._G = None
         self._H = self._h = None
+        self._cone_lists = None
         if algorithm == EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_PP:
             if len(points) == 0:
                 return False
-            contacts = [{"point": p.tolist(), "normal": n.tolist(), "mu": mu} for p, n in zip(points, normals)]
-            H, h, _ = _croc.cone(contacts)
+            H, h, _ = _croc.cone(_croc_contacts(points, normals, mu))
             self._H, self._h = np.asarray(H, dtype=float), np.asarray(h, dtype=float)
         return True
+
+    def _generators(self) -> Tuple[npt.NDArray[np.float64], float]:
+        if self._G is None:
+            self._G, self._b0_to_emax = gravito_inertial_generators(self._points, self._normals, self._mu)
+        return self._G, self._b0_to_emax
 
     def getPolytopeInequalities(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:  # noqa: N802
         """The cone as `(H, h)` with `H w <= h` on the gravito-inertial
@@ -327,6 +345,15 @@ class Equilibrium:
             return None
         return self._H, self._h
 
+    def _cone_as_lists(self) -> Tuple[list, list] | None:
+        """`_contact_cone` as lists, converted once (croc reads lists a
+        little faster than arrays, and a stance serves many solves)."""
+        if self._H is None or self._h is None:
+            return None
+        if self._cone_lists is None:
+            self._cone_lists = (self._H.tolist(), self._h.tolist())
+        return self._cone_lists
+
     def computeEquilibriumRobustness(  # noqa: N802
         self, com: Any, acc: Any = None
     ) -> Tuple[LP_status, float]:
@@ -339,7 +366,8 @@ class Equilibrium:
         With PP the reference does not implement it: `(LP_STATUS_ERROR, nan)`."""
         c = _vector3(com, "com")
         a = np.zeros(3) if acc is None else _vector3(acc, "acc")
-        if self._G.shape[1] == 0:
+        G, b0_to_emax = self._generators()
+        if G.shape[1] == 0:
             return LP_status.LP_STATUS_INFEASIBLE, math.nan
         if self._algorithm not in (
             EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_LP,
@@ -350,17 +378,17 @@ class Equilibrium:
         # The gravito-inertial wrench to produce: m (g - acc) and its moment.
         f = self._mass * (GRAVITY - a)
         target = np.concatenate([f, np.cross(c, f)])
-        status, b0 = _max_uniform_coefficient(self._G, target)
+        status, b0 = _max_uniform_coefficient(G, target)
         if status != LP_status.LP_STATUS_OPTIMAL:
             return status, math.nan
-        return status, b0 * self._b0_to_emax
+        return status, b0 * b0_to_emax
 
     def checkRobustEquilibrium(self, com: Any) -> Tuple[LP_status, bool]:  # noqa: N802
         """`(status, equilibrium)`: whether the CoM at rest at `com` is in
         static equilibrium, by the cone's facets (PP only, as in the
         reference; otherwise `(LP_STATUS_ERROR, False)`)."""
         c = _vector3(com, "com")
-        if self._G.shape[1] == 0:
+        if len(self._points) == 0:
             return LP_status.LP_STATUS_OPTIMAL, False
         if self._H is None or self._h is None:
             return LP_status.LP_STATUS_ERROR, False
