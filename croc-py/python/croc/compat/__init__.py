@@ -11,4 +11,6 @@ curves, cones, sampling and cost); the differences that remain are listed
 in croc-py/README.md. The results' curves are ndcurves objects when
 ndcurves is installed."""
 
+from . import bezier_com_traj, centroidal_dynamics
+
 __all__ = ["bezier_com_traj", "centroidal_dynamics"]

@@ -6,6 +6,7 @@ without it."""
 
 from __future__ import annotations
 
+import importlib
 import math
 from typing import Any
 
@@ -21,9 +22,7 @@ def ndcurves_module() -> Any:
     global _ndcurves, _looked
     if not _looked:
         try:
-            import ndcurves
-
-            _ndcurves = ndcurves
+            _ndcurves = importlib.import_module("ndcurves")
         except ImportError:
             _ndcurves = None
         _looked = True

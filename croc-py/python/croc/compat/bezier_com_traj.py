@@ -56,12 +56,14 @@ import copy
 import enum
 import math
 import operator
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
-from .. import croc as _croc
+from .. import Scenario as _Scenario
+from .. import Solution as _Solution
+from .. import solve as _solve
 from . import _curves
 from .centroidal_dynamics import Equilibrium, _rows3, _vector3
 
@@ -452,7 +454,7 @@ class ResultDataCOMTraj(ResultData):
         self._c_of_t: Any = None
         self._dL_of_t: Any = None
         #: croc's own answer behind this one (None for a failed build).
-        self.solution: Optional[_croc.Solution] = None
+        self.solution: Optional[_Solution] = None
 
     @property
     def c_of_t(self) -> Any:
@@ -485,7 +487,7 @@ def _control_points(flags: int, T: float, s: Dict[str, npt.NDArray[np.float64]])
     end = [ConstraintFlag.END_VEL in f, ConstraintFlag.END_ACC in f, ConstraintFlag.END_JERK in f]
     end_pos = ConstraintFlag.END_POS in f
     n = sum(init) + sum(end) + int(end_pos)
-    P: List[Optional[npt.NDArray[np.float64]]] = [None] * (n + 1)
+    P: List[Any] = [None] * (n + 1)
 
     def point(alpha: float, b: Any) -> npt.NDArray[np.float64]:
         return np.concatenate([[alpha], np.asarray(b, dtype=float)])
@@ -515,7 +517,7 @@ def _bernstein(n: int, s: float) -> npt.NDArray[np.float64]:
     return np.array([math.comb(n, i) * s**i * (1.0 - s) ** (n - i) for i in range(n + 1)])
 
 
-def _acceleration_at(P: npt.NDArray[np.float64], T: float, times: Sequence[float]) -> npt.NDArray[np.float64]:
+def _acceleration_at(P: npt.NDArray[np.float64], T: float, times: List[float]) -> npt.NDArray[np.float64]:
     """`ddc(t) = beta y + d` at the times, as rows `[beta, d]`."""
     n = len(P) - 1
     if n < 2:
@@ -735,7 +737,7 @@ def zeroStepCapturability(  # noqa: N802
 
 def _answer(scenario: Dict[str, Any], T: float) -> ResultDataCOMTraj:
     """Solves the scenario; a feasible answer fills the result."""
-    solution = _croc.solve(_croc.Scenario.from_dict(scenario))
+    solution = _solve(_Scenario.from_dict(scenario))
     result = ResultDataCOMTraj()
     result.solution = solution
     if solution.feasible and solution.free_point is not None:

@@ -34,7 +34,7 @@ from typing import Any, Tuple
 import numpy as np
 import numpy.typing as npt
 
-from .. import croc as _croc
+from .. import cone as _cone
 
 __all__ = [
     "Equilibrium",
@@ -320,7 +320,7 @@ class Equilibrium:
         if algorithm == EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_PP:
             if len(points) == 0:
                 return False
-            H, h, _ = _croc.cone(_croc_contacts(points, normals, mu))
+            H, h, _ = _cone(_croc_contacts(points, normals, mu))
             self._H, self._h = np.asarray(H, dtype=float), np.asarray(h, dtype=float)
         return True
 
