@@ -513,8 +513,11 @@ def _control_points(flags: int, T: float, s: Dict[str, npt.NDArray[np.float64]])
     return np.array(P)
 
 
-def _bernstein(n: int, s: float) -> npt.NDArray[np.float64]:
-    return np.array([math.comb(n, i) * s**i * (1.0 - s) ** (n - i) for i in range(n + 1)])
+def _bernstein(n: int, s: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """The degree-n Bernstein basis at the fractions s, (len(s), n + 1)."""
+    i = np.arange(n + 1)
+    comb = np.array([math.comb(n, k) for k in i], dtype=float)
+    return comb * s[:, None] ** i * (1.0 - s[:, None]) ** (n - i)
 
 
 def _acceleration_at(P: npt.NDArray[np.float64], T: float, times: List[float]) -> npt.NDArray[np.float64]:
@@ -523,7 +526,7 @@ def _acceleration_at(P: npt.NDArray[np.float64], T: float, times: List[float]) -
     if n < 2:
         return np.zeros((len(times), 4))
     D = n * (n - 1) * (P[2:] - 2 * P[1:-1] + P[:-2]) / T**2
-    return np.array([_bernstein(n - 2, min(t / T, 1.0)) @ D for t in times])
+    return _bernstein(n - 2, np.minimum(np.asarray(times) / T, 1.0)) @ D
 
 
 def _cost_samples_continuous(Ts: npt.NDArray[np.float64]) -> List[float]:
@@ -772,10 +775,7 @@ def _phase(contact: ContactData, i: int, tighten: float, mass: float) -> Dict[st
     cone = eq._contact_cone()
     if cone is None:
         raise RuntimeError(f"phase {i} ({eq.getName()}): no contacts set with EQUILIBRIUM_ALGORITHM_PP")
-    if tighten == 0.0:
-        H, h = eq._cone_as_lists()  # type: ignore[misc]
-    else:
-        H, h = cone[0], cone[1] - mass * tighten
+    H, h = eq._cone_as_lists(mass * tighten)  # type: ignore[misc]
     phase: Dict[str, Any] = {"cone": {"H": H, "h": h}}
     if contact._kin is not None:
         phase["kinematics"] = {"A": contact._kin[0], "b": contact._kin[1]}

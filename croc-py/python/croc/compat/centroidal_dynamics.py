@@ -345,14 +345,20 @@ class Equilibrium:
             return None
         return self._H, self._h
 
-    def _cone_as_lists(self) -> Tuple[list, list] | None:
-        """`_contact_cone` as lists, converted once (croc reads lists a
-        little faster than arrays, and a stance serves many solves)."""
+    def _cone_as_lists(self, lowered: float = 0.0) -> Tuple[list, list] | None:
+        """`_contact_cone` as lists, its right-hand sides lowered by
+        `lowered`, converted once per value (croc reads lists a little
+        faster than arrays, and a stance serves many solves)."""
         if self._H is None or self._h is None:
             return None
         if self._cone_lists is None:
-            self._cone_lists = (self._H.tolist(), self._h.tolist())
-        return self._cone_lists
+            self._cone_lists = (self._H.tolist(), {})
+        H, rhs = self._cone_lists
+        if lowered not in rhs:
+            if len(rhs) > 8:
+                rhs.clear()
+            rhs[lowered] = (self._h - lowered).tolist()
+        return H, rhs[lowered]
 
     def computeEquilibriumRobustness(  # noqa: N802
         self, com: Any, acc: Any = None
