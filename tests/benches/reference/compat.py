@@ -359,8 +359,9 @@ Reading the tables:
 
 - Both sides keep the reference's defaults: cone rows tightened by
   `reduce_h_` = 1e-3 (croc.compat tightens its explicit cone rows the same
-  way), the acceleration bound of 10 m/s^2 on the acceleration's control
-  points in the continuous formulation.
+  way) and, in the continuous formulation, the bound of 10 on the
+  acceleration's control points, which the reference forms in the curve's
+  normalised time (10 / T^2 m/s^2: croc.compat gives croc that bound).
 - The reference's acceleration cost is a sum of |ddc|^2 over samples, an
   isotropic quadratic in the free point; croc.compat gives croc a cost with
   the same centre when the end position or the end velocity is free, and
