@@ -256,6 +256,46 @@ def cpu_per_call(make_pairs):
     return out
 
 
+def stance_agreement(rng, n):
+    """Equilibrium itself, on n random stances (one or two feet, maybe
+    raised, random friction) and a CoM near them: the cone's rows
+    (getPolytopeInequalities: the largest distance from a normalised row
+    of either to the nearest row of the other), static equilibrium
+    (checkRobustEquilibrium) and the robustness LP (LP, LP2, DLP)."""
+    cone, static, robust, robust_status = 0.0, 0, 0.0, 0
+    algorithms = ("EQUILIBRIUM_ALGORITHM_LP", "EQUILIBRIUM_ALGORITHM_LP2", "EQUILIBRIUM_ALGORITHM_DLP")
+    for _ in range(n):
+        feet = [np.array([rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(0.0, 0.1)]) for _ in range(rng.integers(1, 3))]
+        points = np.vstack([corners(f) for f in feet])
+        normals = np.tile([0.0, 0.0, 1.0], (len(points), 1))
+        mu = float(rng.uniform(0.3, 1.0))
+        com = np.mean(feet, axis=0) + [rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15), 0.8]
+        acc = rng.uniform(-2.0, 2.0, 3)
+        rows, verdicts = [], []
+        for bct, hcd in SIDES.values():
+            eq = hcd.Equilibrium("stance", 54.0, 4)
+            eq.setNewContacts(points, normals, mu, hcd.EquilibriumAlgorithm.EQUILIBRIUM_ALGORITHM_PP)
+            H, h = eq.getPolytopeInequalities()
+            H = np.asarray(H) / np.linalg.norm(H, axis=1, keepdims=True)
+            rows.append(H)
+            verdicts.append(eq.checkRobustEquilibrium(com)[1])
+        d = np.linalg.norm(rows[0][:, None, :] - rows[1][None, :, :], axis=2)
+        cone = max(cone, d.min(axis=0).max(), d.min(axis=1).max())
+        static += verdicts[0] == verdicts[1]
+        for alg in algorithms:
+            values = []
+            for bct, hcd in SIDES.values():
+                eq = hcd.Equilibrium("stance", 54.0, 4)
+                eq.setNewContacts(points, normals, mu, getattr(hcd.EquilibriumAlgorithm, alg))
+                status, value = eq.computeEquilibriumRobustness(com, acc)
+                values.append((int(status), value))
+            if values[0][0] == values[1][0]:
+                robust_status += 1
+                if values[0][0] == 0:
+                    robust = max(robust, abs(values[0][1] - values[1][1]) / max(1.0, abs(values[0][1])))
+    return {"n": n, "cone": cone, "static": static, "robust": robust, "robust_status": robust_status, "lps": n * len(algorithms)}
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--problems", type=int, default=300, help="random problems per family")
@@ -267,6 +307,7 @@ def main():
         ("walking step", draw_walking_step, walking_step),
     ]
     rows = compare(families, rng, args.problems)
+    stances = stance_agreement(rng, 100)
 
     # Timing: a fresh draw of the same families, each side's callables built
     # beforehand (solve only: stances and ProblemData ready; end to end:
@@ -332,6 +373,19 @@ def main():
         feasible = sum(r["ref"] for r in rs)
         print(f"- {family}: {feasible}/{len(rs)} feasible for the reference.")
     print()
+    print("## Equilibrium")
+    print()
+    print(
+        f"{stances['n']} random stances (one or two feet, maybe raised, random friction), a CoM "
+        "near them and a random acceleration: the cones' rows (`getPolytopeInequalities`, the "
+        f"largest distance from a normalised row of either to the nearest row of the other): "
+        f"{stances['cone']:.1e}; static equilibrium (`checkRobustEquilibrium`) the same on "
+        f"{stances['static']}/{stances['n']}; the robustness LP (`computeEquilibriumRobustness` "
+        f"with LP, LP2 and DLP) the same status on {stances['robust_status']}/{stances['lps']}, "
+        f"values within {stances['robust']:.1e} (relative to max(1, |value|); the reference "
+        "solves it with qpOASES)."
+    )
+    print()
     print("## CPU per call")
     print()
     print(
@@ -347,6 +401,7 @@ def main():
         print(f"| {label} | {ref_us:.1f} | {croc_us:.1f} | {ref_us / croc_us:.1f}x |")
     print()
     print(NOTES)
+    disagree += stances["n"] - stances["static"] + stances["lps"] - stances["robust_status"]
     if disagree:
         print()
         print(f"**{disagree} verdicts differ.**")
