@@ -426,7 +426,12 @@ Reading the tables:
   cost does not change the feasible set), the curves differ by at most the
   distance between the two centres, as the row for that case shows.
 - The reported cost is the reference's QP objective (without its constant),
-  recomputed by croc.compat from croc's free point."""
+  recomputed by croc.compat from croc's free point.
+- The cones have the same rows but for a few stances with raised feet,
+  where one row differs by up to about 5e-5 (the reference's cdd runs in
+  floating point; croc's facets were checked against cdd in exact
+  arithmetic on its fixtures, docs/MATH.md section 3): no verdict above
+  changes with it."""
 
 
 if __name__ == "__main__":
