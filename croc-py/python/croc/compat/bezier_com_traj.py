@@ -16,10 +16,13 @@ to croc as the problem the reference solves, not a similar one:
   docs/MATH.md section 4), the phases' cones as their `Equilibrium`
   computed them, each row tightened by `reduce_h_` as the reference
   tightens it (before the rows are normalised in the free point), its
-  kinematic rows, and its acceleration bound (on the acceleration's
-  control points in the continuous formulation, whatever
-  `constrainAcceleration_` says, as in the reference; at the samples, only
-  when asked, in the discretized one). `timeStep > 0` is the reference's
+  kinematic rows, and its acceleration bound: in the continuous
+  formulation on the acceleration's control points whatever
+  `constrainAcceleration_` says, and, as the reference forms those points,
+  in the curve's normalised time (`maxAcceleration_ / T^2` in m/s^2); in
+  the discretized one at the samples, in m/s^2, only when asked. The
+  capture cubic (`INIT_POS | INIT_VEL | END_VEL`) has its wrench elevated
+  by one degree, as the reference writes it. `timeStep > 0` is the reference's
   sampling (every phase's start, every `timeStep`, its end);
   otherwise the continuous formulation (every phase's control points).
 - the cost is the reference's: its `ACCELERATION` is a *sum* of `|ddc|^2`
