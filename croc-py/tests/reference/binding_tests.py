@@ -1,10 +1,12 @@
 # Vendored from the reference implementation, hpp-bezier-com-traj:
-#   https://github.com/humanoid-path-planner/hpp-bezier-com-traj (mirror of
-#   loco-3d/hpp-bezier-com-traj), python/test/binding_tests.py, as of commit
-#   2dc1904c4d8a197079201a60ef6f8a77f6f2ee36 (2023-10-30; unchanged in v6.0.0).
+#   https://github.com/humanoid-path-planner/hpp-bezier-com-traj,
+#   python/test/binding_tests.py, as last changed by commit
+#   2dc1904c4d8a197079201a60ef6f8a77f6f2ee36 (2023-10-30; the same at the
+#   repository's v6.0.0 release commit 02786ee).
 # Changed: only its two imports, `hpp_bezier_com_traj` ->
 #   `croc.compat.bezier_com_traj` and `hpp_centroidal_dynamics` ->
-#   `croc.compat.centroidal_dynamics`. Everything below them is the original.
+#   `croc.compat.centroidal_dynamics`. Everything else after this header is
+#   the original, byte for byte.
 # Run by croc-py/tests/test_compat.py (not collected by pytest by itself).
 #
 # Its license, the reference's (BSD-2-Clause), reproduced as it requires:
