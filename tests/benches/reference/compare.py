@@ -212,11 +212,15 @@ class Case:
             # its own units, not metres); the scenarios ask for no margin.
             constraints.reduce_h_ = 0.0
             # Its continuous formulation always bounds the acceleration's
-            # control points (10 m/s^2 by default), whatever
-            # constrainAcceleration_ says; without a bound in the
-            # scenario, one no curve here comes near (croc's own input
-            # ceiling).
-            constraints.maxAcceleration_ = self.max_acceleration or 1e4
+            # control points, whatever constrainAcceleration_ says, and
+            # forms them in the curve's normalised time (d2c/ds2, s = t /
+            # T): its bound is maxAcceleration_ / T^2 in m/s^2 (10 / T^2
+            # by default; croc.compat found it, tests/results/COMPAT.md).
+            # A scenario's bound in m/s^2 is therefore handed over times
+            # T^2; without one, one no curve here comes near (croc's own
+            # input ceiling).
+            T2 = float(self.durations.sum()) ** 2
+            constraints.maxAcceleration_ = self.max_acceleration * T2 if self.max_acceleration else 1e4
         for eq, kin in zip(equilibria, self.kinematics):
             contact = bct.ContactData(eq)
             if kin is not None:
