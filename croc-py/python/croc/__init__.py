@@ -1,0 +1,17 @@
+# The package's docstring is the compiled module's (one text, kept in
+# croc-py/src/lib.rs), followed by what the package adds around it.
+from . import croc as _native
+from .croc import Scenario, ScenarioError, Solution, Status, cone, solve, solve_all
+
+__doc__ = (_native.__doc__ or "") + (
+    "\n\nThe package is that compiled module (`croc.croc`), re-exported here,"
+    " and `croc.compat`: the reference implementation's Python API"
+    " (`hpp_bezier_com_traj`, `hpp_centroidal_dynamics`) answered by croc,"
+    " for planners that would rather change an import than rewrite their"
+    " calls (imported only when asked for)."
+)
+
+# Not through `import *`: the compiled module's __all__ does not list it.
+__version__: str = _native.__version__
+
+__all__ = ["Scenario", "ScenarioError", "Solution", "Status", "cone", "solve", "solve_all"]
