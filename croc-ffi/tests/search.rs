@@ -199,7 +199,11 @@ fn rows_on_demand_answer_as_every_row_does() {
         let lazy = memory.solve_phases(&lazy, &[0.8]).unwrap();
         assert_eq!(lazy.status, full.status, "{speed} m/s");
         let apart = (0..3).map(|k| (lazy.y[k] - full.y[k]).abs());
-        assert!(apart.fold(0.0, f64::max) < 1e-9, "{speed} m/s: {:?}", lazy.y);
+        assert!(
+            apart.fold(0.0, f64::max) < 1e-9,
+            "{speed} m/s: {:?}",
+            lazy.y
+        );
         assert_eq!(full.deferred_rows, 0);
         assert!(lazy.deferred_rows > 0, "{speed} m/s");
         assert!(lazy.rows < full.rows, "{speed} m/s");

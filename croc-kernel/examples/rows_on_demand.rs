@@ -63,6 +63,17 @@ fn main() -> Result<(), Box<dyn core::error::Error>> {
     };
     match args.as_slice() {
         [what, how] if what == "solve" => show(how, &run_solve(pick(how), &mut workspace)),
+        [what, how] if what == "firmware" => {
+            // The firmware example's configuration: no cost, the curve
+            // `c0_dc0_dc1_c1`.
+            let variant = croc_kernel::VariantId::from_name("c0_dc0_dc1_c1").ok_or("no variant")?;
+            let p = Problem {
+                cost: croc_kernel::problem::Cost::None,
+                variant,
+                ..*pick(how)
+            };
+            show(how, &run_solve(&p, &mut workspace));
+        }
         [what, how] if what == "search" => show(how, &run_search(pick(how), &mut workspace)),
         [] => {
             for how in ["full", "demand"] {

@@ -118,6 +118,8 @@ struct Setup<'a> {
     label: &'a str,
     cost: Cost<R>,
     kinematics: bool,
+    /// `Settings::rows_on_demand`.
+    rows_on_demand: bool,
 }
 
 /// The phases of `case` on `cones` (the first `case.phases.len()` in use).
@@ -165,7 +167,10 @@ fn problem_of<'p, V>(
         max_angular_rate: None,
         margin: case.margin,
         region: None,
-        settings: Settings::new(),
+        settings: Settings {
+            rows_on_demand: setup.rows_on_demand,
+            ..Settings::new()
+        },
     }
 }
 
@@ -304,9 +309,10 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
     }
 
     /// `case` through `croc_solve_best_*` over five candidates (its first
-    /// durations scaled by 0.6 to 1.4), cold and warm (`warm_start`: each
-    /// candidate from the one before; `c_abi/search/{cold,warm}/...`): the
-    /// same winner and verdict, and the free point within the f32
+    /// durations scaled by 0.6 to 1.4), cold, warm (`warm_start`: each
+    /// candidate from the one before) and warm with the contact rows formed
+    /// on demand (`rows_on_demand`; `c_abi/search/{cold,warm,on_demand}/...`):
+    /// the same winner and verdict, and the free point within the f32
     /// tolerance, or a `mismatch` line.
     fn searches(&mut self, case: &Case, variant: &str) {
         let mut inputs = c_abi::Inputs::new();
@@ -324,10 +330,16 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             }
         }
         let durations = durations.get(..5 * n).unwrap_or(&[]);
-        let mut answers = [None, None];
-        for (slot, (how, warm)) in answers.iter_mut().zip([("cold", false), ("warm", true)]) {
+        let mut answers = [None, None, None];
+        let ways = [
+            ("cold", false, false),
+            ("warm", true, false),
+            ("on_demand", true, true),
+        ];
+        for (slot, (how, warm, on_demand)) in answers.iter_mut().zip(ways) {
             let posed = CrocProblem {
                 warm_start: warm,
+                rows_on_demand: on_demand,
                 ..problem
             };
             let Some(solver) = c_abi::solver(&mut self.memory.c_solver) else {
@@ -349,15 +361,16 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             self.figure(format_args!("c_abi/search/{how}/{}", case.name), figures);
         }
         let agree = match answers {
-            [Some((sc, yc, wc)), Some((sw, yw, ww))] => {
+            [Some((sc, yc, wc)), Some((sw, yw, ww)), Some((sd, yd, wd))] => {
                 let tolerance = croc_kernel::Real::TOLERANCE;
-                sc == sw && wc == ww && yc.iter().zip(yw).all(|(a, b)| (*a - b).abs() <= tolerance)
+                let close = |y: [R; 3]| yc.iter().zip(y).all(|(a, b)| (*a - b).abs() <= tolerance);
+                sc == sw && wc == ww && close(yw) && sc == sd && wc == wd && close(yd)
             }
             _ => false,
         };
         if !agree {
             self.out.line(format_args!(
-                "mismatch search/{}: warm and cold disagree",
+                "mismatch search/{}: warm, cold and on demand disagree",
                 case.name
             ));
         }
@@ -454,6 +467,7 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
             label: case.name,
             cost: case.cost,
             kinematics: true,
+            rows_on_demand: false,
         };
         self.solve_case(case, variant, setup);
         self.through_c(case, variant.info().name);
@@ -462,8 +476,22 @@ impl<M: Meter, O: Out> Runner<'_, M, O> {
                 label: "walking_step_firmware",
                 cost: Cost::None,
                 kinematics: false,
+                rows_on_demand: false,
             };
             self.solve_case(case, C0Dc0Dc1C1, firmware);
+            // Its contact rows formed on demand (the margin is not asked).
+            let on_demand = Setup {
+                label: "walking_step_firmware_on_demand",
+                rows_on_demand: true,
+                ..firmware
+            };
+            self.solve_case(case, C0Dc0Dc1C1, on_demand);
+            let scenario_on_demand = Setup {
+                label: "walking_step_on_demand",
+                rows_on_demand: true,
+                ..setup
+            };
+            self.solve_case(case, variant, scenario_on_demand);
             self.refusals(case, variant.info().name);
             self.searches(case, variant.info().name);
         }

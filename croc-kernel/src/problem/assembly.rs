@@ -121,7 +121,6 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
             let origin = RowOrigin::at(i, RowKind::Dynamic, 0);
             asm.wrench(p, cone, at.w, &scales.w, origin);
         }
-        Support::Flight if asm.forms_only_wrench_rows() => {}
         Support::Flight => {
             // No contact wrench: m (w - [g; 0]) = 0, i.e. ddc = g.
             for (j, ai) in at.ddc.iter().enumerate() {
@@ -133,9 +132,6 @@ fn phase_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
                 asm.interval(p.gravity, p.gravity, ai, &flight, origin);
             }
         }
-    }
-    if asm.forms_only_wrench_rows() {
-        return;
     }
     for (j, ci) in at.c.iter().enumerate() {
         if let Some(k) = &ph.kinematics {
@@ -196,7 +192,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     layout: Layout<'_>,
     scratch: &mut CurveScratch<F>,
     asm: &mut Assembler<'_, F, ROWS, N>,
-) -> bool {
+) -> Option<WrenchScale<F>> {
     let v = p.variant;
     let total = bc.duration;
     let spans = phase_spans(durations, total);
@@ -207,12 +203,7 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     // power basis, evaluated by Horner, loses the digits of its large
     // alternating coefficients: at degree 9 in f32, enough to call a
     // clearly infeasible step feasible.)
-    // A pass of rows on demand reads the wrench curve the first pass of
-    // the same solve left in `scratch` (only its rows' cut is new).
-    let again = asm.forms_only_wrench_rows();
-    if !again {
-        v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
-    }
+    v.wrench_points_into(bc, &p.gravity, &mut scratch.w);
     let mut c = ControlPoints::EMPTY;
     v.control_points_into(bc, &mut c);
     let dc = c.differences(degree / total);
@@ -231,26 +222,21 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     };
     // The wrench points in the form the fast row product reads, if they
     // all have it (a piece or a sample of them then has it too).
-    let structured = if again {
-        // The first pass stopped at the first point without the form.
-        scratch.forms.len() == scratch.w.len()
-    } else {
-        scratch.forms.clear();
-        scratch
-            .w
-            .iter()
-            .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)))
-    };
+    scratch.forms.clear();
+    let structured = scratch
+        .w
+        .iter()
+        .all(|w| WrenchForm::of(w).is_some_and(|form| scratch.forms.push(form)));
     // With angular momentum the torque gains dL/dt / m at each point
     // (docs/MATH.md section 9): its `z` part and its constant part. The
     // generated variants' points always have the form that carries it.
     if v.info().angular_momentum() {
         if !structured {
-            return false;
+            return None;
         }
         v.angular_rate_points_into(bc, &mut scratch.rates);
         if scratch.rates.len() != scratch.forms.len() {
-            return false;
+            return None;
         }
         let inverse_mass = F::ONE / p.mass;
         let (mut mu_max, mut nu_max) = (F::ZERO, F::ZERO);
@@ -260,15 +246,12 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
             .iter_mut()
             .zip(scratch.rates.iter())
         {
-            let mu = rate.alpha * inverse_mass;
+            form.mu = rate.alpha * inverse_mass;
             for (s, nu) in form.s.iter_mut().skip(3).zip(rate.b) {
-                if !again {
-                    *s += nu * inverse_mass;
-                }
+                *s += nu * inverse_mass;
                 nu_max = nu_max.max((nu * inverse_mass).abs());
             }
-            form.mu = mu;
-            mu_max = mu_max.max(mu.abs());
+            mu_max = mu_max.max(form.mu.abs());
         }
         scales.w.add_rates(mu_max, nu_max);
     }
@@ -281,62 +264,222 @@ pub(super) fn assemble<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     };
     // One call site for each kind of cut (pieces, samples): each inlined
     // once, so the formulations' frames do not add up.
-    let d = v.info().wrench_degree.max(1);
-    for (i, (from, to)) in spans.iter().take(p.phases.len()).enumerate() {
-        let (from, to) = (*from, *to);
-        match (layout, p.formulation) {
-            (Layout::Formulation, Formulation::Elevated(r)) => {
-                elevated_rows(p, i, (from, to), r, &forms, scratch, asm);
-            }
+    for (i, cut) in Cuts::new(p, durations, layout, &spans) {
+        match cut {
+            Cut::Piece { span, ordinal } => piece_rows(p, i, span, ordinal, &forms, scratch, asm),
+            Cut::Elevated { span, r } => elevated_rows(p, i, span, r, &forms, scratch, asm),
+            Cut::Sample { at, index } => sample_rows(p, i, at, index, &forms, scratch, asm),
+        }
+    }
+    angular_rows(p, bc, asm);
+    Some(forms.scales.w)
+}
+
+/// Where a phase's rows are taken: a cut of its span, as [`Layout`] says.
+#[derive(Clone, Copy)]
+enum Cut<F> {
+    /// The control points of the piece on `span` (fractions of the whole
+    /// curve), the phase's `ordinal`-th piece.
+    Piece { span: (F, F), ordinal: usize },
+    /// The control points of the piece on `span` elevated by `r` degrees.
+    Elevated { span: (F, F), r: usize },
+    /// The curve's value at `at` (a fraction of the whole curve), the
+    /// phase's `index`-th sample.
+    Sample { at: F, index: usize },
+}
+
+/// Every cut of every phase of a layout, in the order their rows are laid
+/// out: `(phase, cut)`. An iterator, not a visitor taking a closure, so
+/// that what each cut assembles is compiled into its caller's frame (a
+/// closure of that size is not inlined, and its frame adds to the solve's);
+/// inlined throughout, so that a formulation known at compile time (a
+/// firmware's) keeps only its own cuts' code.
+struct Cuts<'a, 'p, F, V> {
+    p: &'a Problem<'p, F, V>,
+    durations: &'a [F],
+    layout: Layout<'a>,
+    spans: &'a [(F, F); MAX_PHASES],
+    /// The phase, and the next cut in it of `count`.
+    phase: usize,
+    next: usize,
+    count: usize,
+}
+
+impl<'a, 'p, F: Real, V: Variant> Cuts<'a, 'p, F, V> {
+    #[inline(always)]
+    fn new(
+        p: &'a Problem<'p, F, V>,
+        durations: &'a [F],
+        layout: Layout<'a>,
+        spans: &'a [(F, F); MAX_PHASES],
+    ) -> Self {
+        let mut cuts = Cuts {
+            p,
+            durations,
+            layout,
+            spans,
+            phase: 0,
+            next: 0,
+            count: 0,
+        };
+        cuts.count = cuts.count_in(0);
+        cuts
+    }
+
+    /// The wrench's degree (at least 1).
+    #[inline(always)]
+    fn wrench_degree(&self) -> usize {
+        self.p.variant.info().wrench_degree.max(1)
+    }
+
+    /// Whether phase `i` is cut into samples (else pieces, or one
+    /// elevated piece).
+    #[inline(always)]
+    fn sampled(&self) -> bool {
+        matches!(
+            (self.layout, self.p.formulation),
             (Layout::Samples(_), _)
-            | (Layout::Formulation, Formulation::PointsPerPhase(_) | Formulation::TimeStep(_)) => {
-                let count = match layout {
-                    Layout::Samples(plan) => plan.count_in_phase(i).saturating_mul(d + 1),
-                    _ => samples_in_phase(p, durations, i),
+                | (
+                    Layout::Formulation,
+                    Formulation::PointsPerPhase(_) | Formulation::TimeStep(_)
+                )
+        )
+    }
+
+    /// The cuts of phase `i`.
+    #[inline(always)]
+    fn count_in(&self, i: usize) -> usize {
+        let d = self.wrench_degree();
+        match (self.layout, self.p.formulation) {
+            (Layout::Formulation, Formulation::Elevated(_)) => 1,
+            (Layout::Samples(plan), _) => plan.count_in_phase(i).saturating_mul(d + 1),
+            _ if self.sampled() => samples_in_phase(self.p, self.durations, i),
+            (Layout::Pieces(plan), _) => plan.count_in_phase(i),
+            _ => subdivisions(self.p.formulation),
+        }
+    }
+
+    /// Cut `j` of phase `i`, spanning `[from, to]`.
+    #[inline(always)]
+    fn cut(&self, i: usize, j: usize, (from, to): (F, F)) -> Cut<F> {
+        let count = self.count;
+        match (self.layout, self.p.formulation) {
+            (Layout::Formulation, Formulation::Elevated(r)) => Cut::Elevated {
+                span: (from, to),
+                r,
+            },
+            _ if self.sampled() => {
+                let fraction = match self.layout {
+                    // Sample `j % (d + 1)` of the plan's piece `j / (d + 1)`:
+                    // its Greville abscissae `a + (b - a) k / d`.
+                    Layout::Samples(plan) => {
+                        let d = self.wrench_degree();
+                        // (Checked: no division-by-zero path for the
+                        // optimiser to keep, though `d + 1 >= 2`.)
+                        let per_piece = d.saturating_add(1);
+                        let (a, b) = plan
+                            .in_phase(i)
+                            .nth(j.checked_div(per_piece).unwrap_or(0))
+                            .map_or((F::ZERO, F::ONE), |piece| piece.span(F::ZERO, F::ONE));
+                        let k = j.checked_rem(per_piece).unwrap_or(0);
+                        a + (b - a) * (F::from_usize(k) / F::from_usize(d))
+                    }
+                    _ => sample_fraction(self.p, self.durations, i, j, count),
                 };
-                for j in 0..count {
-                    let fraction = match layout {
-                        // Sample `j % (d + 1)` of the plan's piece `j / (d + 1)`:
-                        // its Greville abscissae `a + (b - a) k / d`.
-                        Layout::Samples(plan) => {
-                            // (Checked: no division-by-zero path for the
-                            // optimiser to keep, though `d + 1 >= 2`.)
-                            let per_piece = d.saturating_add(1);
-                            let (a, b) = plan
-                                .in_phase(i)
-                                .nth(j.checked_div(per_piece).unwrap_or(0))
-                                .map_or((F::ZERO, F::ONE), |piece| piece.span(F::ZERO, F::ONE));
-                            let k = j.checked_rem(per_piece).unwrap_or(0);
-                            a + (b - a) * (F::from_usize(k) / F::from_usize(d))
-                        }
-                        _ => sample_fraction(p, durations, i, j, count),
-                    };
-                    let sj = from + (to - from) * fraction;
-                    sample_rows(p, i, sj, j, &forms, scratch, asm);
+                Cut::Sample {
+                    at: from + (to - from) * fraction,
+                    index: j,
                 }
             }
-            _ => {
-                let count = match layout {
-                    Layout::Pieces(plan) => plan.count_in_phase(i),
-                    _ => subdivisions(p.formulation),
-                };
-                for q in 0..count {
-                    let span = match layout {
-                        Layout::Pieces(plan) => plan
-                            .in_phase(i)
-                            .nth(q)
-                            .map_or((from, to), |piece| piece.span(from, to)),
-                        _ => sub_span(from, to, q, count),
-                    };
-                    piece_rows(p, i, span, q, &forms, scratch, asm);
+            (Layout::Pieces(plan), _) => Cut::Piece {
+                span: plan
+                    .in_phase(i)
+                    .nth(j)
+                    .map_or((from, to), |piece| piece.span(from, to)),
+                ordinal: j,
+            },
+            _ => Cut::Piece {
+                span: sub_span(from, to, j, count),
+                ordinal: j,
+            },
+        }
+    }
+}
+
+impl<F: Real, V: Variant> Iterator for Cuts<'_, '_, F, V> {
+    type Item = (usize, Cut<F>);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<Self::Item> {
+        while self.phase < self.p.phases.len() {
+            let (i, j) = (self.phase, self.next);
+            if j < self.count {
+                self.next += 1;
+                let span = self.spans.get(i).copied().unwrap_or((F::ZERO, F::ONE));
+                return Some((i, self.cut(i, j, span)));
+            }
+            self.phase += 1;
+            self.next = 0;
+            self.count = self.count_in(self.phase);
+        }
+        None
+    }
+}
+
+/// Rows on demand: every wrench row of `layout` checked at `x` and those
+/// `x` violates formed into `asm` ([`Assembler::violated_wrench_rows`]),
+/// numbered as the full assembly numbers them. Reads the wrench curve a
+/// full pass of the same solve left in `scratch`, and its `scale`. A curve
+/// without the structured form has had every wrench row formed: nothing
+/// to check.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn violated_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
+    p: &Problem<'_, F, V>,
+    durations: &[F],
+    total: F,
+    layout: Layout<'_>,
+    scratch: &mut CurveScratch<F>,
+    scale: &WrenchScale<F>,
+    x: &[F; N],
+    asm: &mut Assembler<'_, F, ROWS, N>,
+) {
+    if scratch.forms.len() != scratch.w.len() {
+        return;
+    }
+    let spans = phase_spans(durations, total);
+    for (i, cut) in Cuts::new(p, durations, layout, &spans) {
+        let Some(Support::Contact(cone)) = p.phases.get(i).map(|ph| ph.support) else {
+            continue;
+        };
+        let at = RowOrigin::at(i, RowKind::Dynamic, 0);
+        match cut {
+            Cut::Piece {
+                span: (a, b),
+                ordinal,
+            } => {
+                scratch.form_piece = scratch.forms;
+                scratch.form_piece.restrict(a, b);
+                let forms = scratch.form_piece.as_slice();
+                let first = ordinal.saturating_mul(forms.len());
+                asm.violated_wrench_rows(p, &cone, forms, scale, at, first, x);
+            }
+            Cut::Sample { at: s, index } => {
+                scratch.form_piece = scratch.forms;
+                let form = scratch.form_piece.value_in_place(s);
+                let form = core::slice::from_ref(&form);
+                asm.violated_wrench_rows(p, &cone, form, scale, at, index, x);
+            }
+            Cut::Elevated { span: (a, b), r } => {
+                scratch.form_piece = scratch.forms;
+                scratch.form_piece.restrict(a, b);
+                for k in 0..scratch.form_piece.len().saturating_add(r) {
+                    let form = scratch.form_piece.elevated_point(r, k);
+                    let form = core::slice::from_ref(&form);
+                    asm.violated_wrench_rows(p, &cone, form, scale, at, k, x);
                 }
             }
         }
     }
-    if !asm.forms_only_wrench_rows() {
-        angular_rows(p, bc, asm);
-    }
-    true
 }
 
 /// The rows of phase `i` at every control point of its piece on the span
@@ -366,7 +509,11 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
         scratch.piece.restrict(a, b);
         Wrenches::General(&scratch.piece)
     };
-    let (cp, dcp, ddcp) = point_pieces(forms, (a, b), asm);
+    let (cp, dcp, ddcp) = (
+        forms.c.segment(a, b),
+        forms.dc.segment(a, b),
+        forms.ddc.segment(a, b),
+    );
     let at = PointConstraints {
         w,
         c: &cp,
@@ -389,27 +536,6 @@ fn piece_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     }
 }
 
-/// The pieces of `c`, `dc` and `ddc` on `(a, b)` (fractions of the whole
-/// curve); none when only wrench rows are formed.
-fn point_pieces<F: Real, const ROWS: usize, const N: usize>(
-    forms: &Forms<F>,
-    (a, b): (F, F),
-    asm: &Assembler<'_, F, ROWS, N>,
-) -> (ControlPoints<F>, ControlPoints<F>, ControlPoints<F>) {
-    if asm.forms_only_wrench_rows() {
-        return (
-            ControlPoints::EMPTY,
-            ControlPoints::EMPTY,
-            ControlPoints::EMPTY,
-        );
-    }
-    (
-        forms.c.segment(a, b),
-        forms.dc.segment(a, b),
-        forms.ddc.segment(a, b),
-    )
-}
-
 /// The rows of phase `i` on its piece `(a, b)`: the wrench rows at each
 /// control point of the piece elevated by `r` degrees, formed one point at
 /// a time (no larger buffer), the other rows at the piece's own points.
@@ -425,7 +551,11 @@ fn elevated_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     scratch: &mut CurveScratch<F>,
     asm: &mut Assembler<'_, F, ROWS, N>,
 ) {
-    let (cp, dcp, ddcp) = point_pieces(forms, (a, b), asm);
+    let (cp, dcp, ddcp) = (
+        forms.c.segment(a, b),
+        forms.dc.segment(a, b),
+        forms.ddc.segment(a, b),
+    );
     let at = PointConstraints {
         w: Wrenches::Forms(&[]),
         c: &cp,

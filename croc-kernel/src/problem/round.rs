@@ -2,11 +2,11 @@
 //! on them, and the answer written in place (status, curve, cost, margin,
 //! certificate).
 
-use super::assembly::{assemble, boundary, phase_spans, y_scale, Layout};
+use super::assembly::{assemble, boundary, phase_spans, violated_rows, y_scale, Layout};
 use super::certificate::{infeasibility, reach_widths, single_row_certificate, Proof};
 use super::cost::objective;
 use super::margin::{dynamic_margin, max_margin, MarginOutcome};
-use super::rows::{first_three, widen, Assembler, WrenchRows};
+use super::rows::{first_three, widen, Assembler, WrenchRows, WrenchScale};
 use super::workspace::{CurveScratch, RowStore};
 use super::{
     curve_piece, ActiveRows, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH,
@@ -26,8 +26,9 @@ struct Filled<F> {
     needed: usize,
     /// The first row violated whatever the unknowns.
     contradiction: Option<usize>,
-    /// Whether every point had the form the assembly needs.
-    assembled: bool,
+    /// The wrench curve's magnitudes, when every point had the form the
+    /// assembly needs (else `None`).
+    assembled: Option<WrenchScale<F>>,
     /// The wrench rows left out ([`WrenchRows::Deferred`]).
     unformed: usize,
 }
@@ -42,7 +43,7 @@ fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     rows: &mut RowStore<F, ROWS, N>,
     curve: &mut CurveScratch<F>,
     points: &mut ControlPoints<F>,
-    wrench_rows: WrenchRows<F, N>,
+    wrench_rows: WrenchRows,
 ) -> Filled<F> {
     rows.len = 0;
     rows.margin = problem.margin;
@@ -118,68 +119,56 @@ pub(super) fn assemble_and_solve<
     // Rows on demand: a first pass without the wrench rows, then passes
     // that form those the QP's point violates; the full assembly decides
     // what they do not (and every solve without the setting).
-    let mut wrench_rows = if rows_on_demand(problem) {
+    let on_demand = rows_on_demand(problem);
+    let wrench_rows = if on_demand {
         WrenchRows::Deferred
     } else {
         WrenchRows::All
     };
-    let (filled, objective, mut qp, unformed) = loop {
-        let filled = fill_rows(
-            problem,
-            durations,
-            layout,
-            rows,
-            curve,
-            &mut points,
-            wrench_rows,
+    let mut filled = fill_rows(
+        problem,
+        durations,
+        layout,
+        rows,
+        curve,
+        &mut points,
+        wrench_rows,
+    );
+    if filled.needed > ROWS {
+        rows.len = 0;
+        return Err(ProblemError::Capacity {
+            needed: filled.needed,
+            capacity: ROWS,
+        });
+    }
+    // The QP: cost x^T G x / 2 + a^T x, x = y (or (y, z)).
+    let objective = objective::<F, V, N>(problem, &filled.bc, &points);
+    let mut qp: QpSolution<F, N, K> = first_qp(&filled, &objective, rows, &settings, &warm);
+    let mut unformed = None;
+    if on_demand {
+        unformed = form_on_demand(
+            problem, durations, layout, rows, curve, &points, &filled, &objective, &mut qp,
         );
-        if filled.needed > ROWS {
-            rows.len = 0;
-            return Err(ProblemError::Capacity {
-                needed: filled.needed,
-                capacity: ROWS,
-            });
+        if unformed.is_none() {
+            every_row(
+                problem,
+                durations,
+                layout,
+                (rows, curve, &mut points),
+                &objective,
+                &warm,
+                (&mut filled, &mut qp),
+            )?;
         }
-        // The QP: cost x^T G x / 2 + a^T x, x = y (or (y, z)).
-        let objective = objective::<F, V, N>(problem, &filled.bc, &points);
+    }
+    if unformed.is_none()
+        && qp.status == Status::Infeasible
+        && filled.contradiction.is_none()
+        && !proves(rows, &qp, problem.mass, &settings)
+    {
         let (hessian, linear, _) = &objective;
-        let mut qp: QpSolution<F, N, K> = if filled.contradiction.is_some() {
-            contradicted(&objective, &settings)
-        } else {
-            // A warm start's rows, found among these by index or origin.
-            let mut hints = [0; MAX_ACTIVE];
-            let found = if warm.from_last {
-                warm.active.find_in(rows.origins(), &mut hints)
-            } else {
-                0
-            };
-            let hints = hints.get(..found).unwrap_or(&[]);
-            solve_qp_from(hessian, linear, &*rows, &settings, hints, F::ZERO)
-        };
-        if let WrenchRows::Deferred = wrench_rows {
-            let on_demand = if filled.contradiction.is_none() && filled.assembled {
-                form_on_demand(
-                    problem, durations, layout, rows, curve, &points, &filled, &objective, &mut qp,
-                )
-            } else {
-                None
-            };
-            match on_demand {
-                Some(unformed) => break (filled, objective, qp, Some(unformed)),
-                None => {
-                    wrench_rows = WrenchRows::All;
-                    continue;
-                }
-            }
-        }
-        if qp.status == Status::Infeasible
-            && filled.contradiction.is_none()
-            && !proves(rows, &qp, problem.mass, &settings)
-        {
-            within_tolerance(hessian, linear, rows, problem.mass, &settings, &mut qp);
-        }
-        break (filled, objective, qp, None);
-    };
+        within_tolerance(hessian, linear, rows, problem.mass, &settings, &mut qp);
+    }
     let Filled {
         bc,
         total,
@@ -214,7 +203,7 @@ pub(super) fn assemble_and_solve<
     let y = first_three(&x);
     // Field by field: the answer is built in place, not on the stack.
     let s = solution;
-    s.status = if assembled {
+    s.status = if assembled.is_some() {
         qp.status
     } else {
         Status::NumericalError
@@ -279,6 +268,67 @@ pub(super) fn assemble_and_solve<
     Ok(())
 }
 
+/// The QP on the rows `filled` assembled, from a warm start's rows if
+/// asked for; infeasible at once with a row violated whatever the unknowns.
+fn first_qp<F: Real, const ROWS: usize, const N: usize, const K: usize>(
+    filled: &Filled<F>,
+    objective: &([[F; N]; N], [F; N], F),
+    rows: &RowStore<F, ROWS, N>,
+    settings: &crate::solver::Settings<F>,
+    warm: &Warm<'_>,
+) -> QpSolution<F, N, K> {
+    if filled.contradiction.is_some() {
+        return contradicted(objective, settings);
+    }
+    let (hessian, linear, _) = objective;
+    // A warm start's rows, found among these by index or origin.
+    let mut hints = [0; MAX_ACTIVE];
+    let found = if warm.from_last {
+        warm.active.find_in(rows.origins(), &mut hints)
+    } else {
+        0
+    };
+    let hints = hints.get(..found).unwrap_or(&[]);
+    solve_qp_from(hessian, linear, rows, settings, hints, F::ZERO)
+}
+
+/// Rows on demand left the answer to the full assembly: every row
+/// assembled again, and the QP solved on them. (Out of line: only such a
+/// solve pays its frame.)
+#[inline(never)]
+fn every_row<F: Real, V: Variant, const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, F, V>,
+    durations: &[F],
+    layout: Layout<'_>,
+    (rows, curve, points): (
+        &mut RowStore<F, ROWS, N>,
+        &mut CurveScratch<F>,
+        &mut ControlPoints<F>,
+    ),
+    objective: &([[F; N]; N], [F; N], F),
+    warm: &Warm<'_>,
+    (filled, qp): (&mut Filled<F>, &mut QpSolution<F, N, K>),
+) -> Result<(), ProblemError> {
+    *filled = fill_rows(
+        problem,
+        durations,
+        layout,
+        rows,
+        curve,
+        points,
+        WrenchRows::All,
+    );
+    if filled.needed > ROWS {
+        rows.len = 0;
+        return Err(ProblemError::Capacity {
+            needed: filled.needed,
+            capacity: ROWS,
+        });
+    }
+    *qp = first_qp(filled, objective, rows, &problem.settings, warm);
+    Ok(())
+}
+
 /// The answer when a row is violated whatever the unknowns: infeasible,
 /// at the cost's unconstrained minimiser.
 fn contradicted<F: Real, const N: usize, const K: usize>(
@@ -324,7 +374,7 @@ const MAX_ON_DEMAND_PASSES: usize = 32;
 
 /// Rows on demand, once `qp` is solved on every family's rows but the
 /// wrench's: while the QP's point is feasible, each wrench row is checked
-/// at it ([`WrenchRows::ViolatedAt`]) and those it violates beyond the
+/// at it ([`violated_rows`]) and those it violates beyond the
 /// tolerance are formed, and the QP is solved again from its active rows
 /// with them. It ends when a point violates no row beyond the tolerance
 /// (feasible: the full assembly's QP has the same optimum, those rows
@@ -350,7 +400,7 @@ fn form_on_demand<F: Real, V: Variant, const ROWS: usize, const N: usize, const 
     qp: &mut QpSolution<F, N, K>,
 ) -> Option<Unformed> {
     let settings = &problem.settings;
-    let bc = &first.bc;
+    let (total, scale) = (first.total, first.assembled.as_ref()?);
     let mut unformed = Unformed {
         rows: first.unformed,
         contradiction: None,
@@ -367,15 +417,16 @@ fn form_on_demand<F: Real, V: Variant, const ROWS: usize, const N: usize, const 
         }
         let before = rows.len;
         let mut asm = Assembler::new(rows, y_scale(points), settings.tolerance);
-        asm.wrench_rows = WrenchRows::ViolatedAt(qp.x);
-        let assembled = assemble(problem, durations, bc, layout, curve, &mut asm);
+        violated_rows(
+            problem, durations, total, layout, curve, scale, &qp.x, &mut asm,
+        );
         let (kept, violation) = (asm.needed, asm.unformed_violation);
         // A row an earlier pass formed is checked again, and not kept.
         unformed.rows = asm.unformed.saturating_sub(before - base);
         let contradiction = asm.contradiction;
         // (Past the capacity, rows are only counted: cannot happen, since
         // they are some of the full assembly's, which fit.)
-        if !assembled || rows.len != before + kept {
+        if rows.len != before + kept {
             return None;
         }
         if contradiction.is_some() {

@@ -42,16 +42,14 @@ fn degenerate<F: Real>() -> F {
 
 /// Which contact-wrench rows an assembly forms ([`Settings::rows_on_demand`](crate::solver::Settings::rows_on_demand)).
 #[derive(Clone, Copy, Debug)]
-pub(super) enum WrenchRows<F, const N: usize> {
+pub(super) enum WrenchRows {
     /// Every one, with every other family's rows: the full assembly.
     All,
     /// None (the other families' rows only): the first pass of rows on
-    /// demand. Rows of a general (unstructured) wrench curve, which
-    /// cannot be checked through its forms, are formed all the same.
+    /// demand; [`super::assembly::violated_rows`] forms those a point
+    /// needs. Rows of a general (unstructured) wrench curve, which cannot
+    /// be checked through its forms, are formed all the same.
     Deferred,
-    /// Only the wrench rows the point `x` violates beyond the tolerance
-    /// (no other family's: the first pass formed them): a later pass.
-    ViolatedAt([F; N]),
 }
 
 /// Appends rows, normalising each and dropping those that carry no
@@ -60,13 +58,13 @@ pub(super) struct Assembler<'w, F, const ROWS: usize, const N: usize> {
     pub(super) rows: &'w mut RowStore<F, ROWS, N>,
     pub(super) needed: usize,
     /// Which wrench rows are formed.
-    pub(super) wrench_rows: WrenchRows<F, N>,
+    pub(super) wrench_rows: WrenchRows,
     /// The wrench rows left out ([`WrenchRows::Deferred`]), or checked at
-    /// the point and not stored ([`WrenchRows::ViolatedAt`]: satisfied
+    /// a point and not stored ([`Self::violated_wrench_rows`]: satisfied
     /// there to the tolerance, or formed by an earlier pass).
     pub(super) unformed: usize,
-    /// For [`WrenchRows::ViolatedAt`]: the largest violation at the point
-    /// of the rows formed to be checked and not stored (at most the
+    /// For [`Self::violated_wrench_rows`]: the largest violation at the
+    /// point of the rows formed to be checked and not stored (at most the
     /// tolerance; 0 if none).
     pub(super) unformed_violation: F,
     /// The first row violated whatever `y` (stored as `0 y <= -1`).
@@ -123,12 +121,6 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
     /// Counts `rows` wrench rows left out ([`WrenchRows::Deferred`]).
     pub(super) fn defer(&mut self, rows: usize) {
         self.unformed = self.unformed.saturating_add(rows);
-    }
-
-    /// Whether only wrench rows are formed ([`WrenchRows::ViolatedAt`]):
-    /// the other families' rows are in the store already.
-    pub(super) fn forms_only_wrench_rows(&self) -> bool {
-        matches!(self.wrench_rows, WrenchRows::ViolatedAt(_))
     }
 
     /// The squared norm a row of this scale must exceed to depend on `y`
@@ -296,15 +288,8 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         scale: &WrenchScale<F>,
         at: RowOrigin,
     ) {
-        match (self.wrench_rows, points) {
-            (WrenchRows::Deferred, Wrenches::Forms(forms)) => {
-                return self.defer(cone.h_rows.len().saturating_mul(forms.len()));
-            }
-            (WrenchRows::ViolatedAt(_), Wrenches::General(_)) => return,
-            (WrenchRows::ViolatedAt(x), Wrenches::Forms(forms)) => {
-                return self.violated_wrench_rows(p, cone, forms, scale, at, &x);
-            }
-            _ => {}
+        if let (WrenchRows::Deferred, Wrenches::Forms(forms)) = (self.wrench_rows, points) {
+            return self.defer(cone.h_rows.len().saturating_mul(forms.len()));
         }
         for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
             let row = ConeRow::new(p, h, *hr, scale, at.numbered(j));
@@ -360,7 +345,8 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         }
     }
 
-    /// [`WrenchRows::ViolatedAt`]: each wrench row at each point of `forms`
+    /// Rows on demand: each wrench row at each point of `forms` (numbered
+    /// from `first_point` on)
     /// checked at `x` through the wrench there, `r = H_j u - h_j` with
     /// `u = m (w(x) - [g; 0])` (the row's `E_j x - e_j` before normalising
     /// and widening):
@@ -372,13 +358,15 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
     /// violation of the others is recorded. Not inlined: it is the
     /// rows-on-demand pass alone, outside the full assembly's frame.
     #[inline(never)]
-    fn violated_wrench_rows<V: Variant>(
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn violated_wrench_rows<V: Variant>(
         &mut self,
         p: &Problem<'_, F, V>,
         cone: &WrenchCone<'_, F>,
         forms: &[WrenchForm<F>],
         scale: &WrenchScale<F>,
         at: RowOrigin,
+        first_point: usize,
         x: &[F; N],
     ) {
         const { assert!(MAX_WRENCH_POINTS <= 64, "a point's bit in a u64") };
@@ -387,7 +375,6 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
         let u = scaled_wrenches(p, forms, x);
         let tolerance = self.tolerance;
         for (j, (h, hr)) in cone.h_rows.iter().zip(cone.h_rhs).enumerate() {
-            let widening = self.rounding(&scale.row(p.mass, h, *hr));
             let mut r = [F::ZERO; MAX_WRENCH_POINTS];
             let [u0, u1, u2, u3, u4, u5] = &u;
             let columns = u0.iter().zip(u1).zip(u2).zip(u3).zip(u4).zip(u5);
@@ -395,13 +382,15 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
                 *r = h[0] * *u0 + h[1] * *u1 + h[2] * *u2 + h[3] * *u3 + h[4] * *u4 + h[5] * *u5
                     - *hr;
             }
-            // Most rows hold at every point: one reduction says so (a
-            // comparison that is not a number does not hold).
-            let holds = r.iter().fold(true, |all, r| all & (*r <= widening));
+            // Most rows hold at every point, with room: one reduction says
+            // so (a comparison that is not a number does not hold), before
+            // the row's widening is computed.
+            let holds = r.iter().fold(true, |all, r| all & (*r <= F::ZERO));
             if holds {
                 self.unformed += n;
                 continue;
             }
+            let widening = self.rounding(&scale.row(p.mass, h, *hr));
             // A bit a point whose row may be violated (or whose check is
             // not a number: formed, and the solver reports it).
             let mut hits = 0u64;
@@ -420,7 +409,8 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
                 hits &= hits - 1;
                 let Some(form) = forms.get(i) else { break };
                 let before = self.rows.len;
-                self.wrench_row(&row, form, row.origin.at_point(i), threshold, widening);
+                let origin = row.origin.at_point(first_point.saturating_add(i));
+                self.wrench_row(&row, form, origin, threshold, widening);
                 if self.rows.len == before {
                     // Dropped (independent of the unknowns and holding) or
                     // past the capacity (counted: `needed` says so).
@@ -555,7 +545,8 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
 
 /// `m (w_k(x) - [g; 0])` at each form's point, column by column (zero past
 /// the points), `w = [a y + s_f; v x y + mu z + s_t]`: what a cone row's
-/// check reads.
+/// check reads. (Inlined: built in its caller's frame, not copied there.)
+#[inline(always)]
 fn scaled_wrenches<F: Real, V: Variant, const N: usize>(
     p: &Problem<'_, F, V>,
     forms: &[WrenchForm<F>],
