@@ -37,6 +37,32 @@ fn tick(v: &f64) -> String {
     }
 }
 
+/// The fraction of a view's height added above its contents for the legend.
+const LEGEND_HEADROOM: f64 = 0.45;
+
+/// The ranges `x` and `y` on a plotting area of `w` by `h` pixels, the
+/// shorter widened about its middle so that a metre is as many pixels
+/// along both axes.
+fn equal_scale(
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    w: f64,
+    h: f64,
+) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+    let (dx, dy) = (x.end - x.start, y.end - y.start);
+    let widen = |r: std::ops::Range<f64>, span: f64| {
+        let mid = 0.5 * (r.start + r.end);
+        (mid - 0.5 * span)..(mid + 0.5 * span)
+    };
+    if dx / w < dy / h {
+        (widen(x, dy / h * w), y)
+    } else {
+        // Widened upwards only: the headroom stays above the contents.
+        let span = dx / w * h;
+        (x, y.start..y.start + span)
+    }
+}
+
 /// How long a contact's normal is drawn, m.
 const NORMAL_LENGTH: f64 = 0.1;
 
@@ -132,6 +158,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         ("side view: CoM height over the contacts", 0, 2),
     ];
     for (panel, (caption, a, b)) in panels.iter().zip(views) {
+        let panel = panel.titled(caption, ("sans-serif", 16)).map_err(err)?;
         let along = |k: usize| -> Vec<f64> {
             c.iter()
                 .map(|p| p[k])
@@ -148,12 +175,33 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
                 )
                 .collect()
         };
-        let mut view = ChartBuilder::on(panel)
-            .caption(caption, ("sans-serif", 16))
+        // Headroom above everything for the legend (upper right), so that
+        // it covers no contact; then both axes at one scale (metres per
+        // pixel), the shorter range widened about its middle: a side view
+        // whose x and z are stretched differently misstates the heights.
+        let (x_range, y_range) = {
+            let (x, y) = (range(&along(a)), range(&along(b)));
+            let y = y.start..y.end + LEGEND_HEADROOM * (y.end - y.start);
+            let build = |x: std::ops::Range<f64>, y: std::ops::Range<f64>| {
+                ChartBuilder::on(&panel)
+                    .margin(10)
+                    .x_label_area_size(30)
+                    .y_label_area_size(45)
+                    .build_cartesian_2d(x, y)
+            };
+            // Building a chart without a caption draws nothing: this one
+            // only measures the plotting area.
+            let (w, h) = build(x.clone(), y.clone())
+                .map_err(err)?
+                .plotting_area()
+                .dim_in_pixel();
+            equal_scale(x, y, f64::from(w.max(1)), f64::from(h.max(1)))
+        };
+        let mut view = ChartBuilder::on(&panel)
             .margin(10)
             .x_label_area_size(30)
             .y_label_area_size(45)
-            .build_cartesian_2d(range(&along(a)), range(&along(b)))
+            .build_cartesian_2d(x_range, y_range)
             .map_err(err)?;
         view.configure_mesh()
             .x_desc(format!("{} (m)", AXES[a]))
@@ -232,6 +280,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         .label("control points")
         .legend(|(x, y)| Cross::new((x + 7, y), 4, RED));
         view.configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()
@@ -328,4 +377,23 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
         }
     }
     root.present().map_err(err)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::equal_scale;
+
+    #[test]
+    fn both_axes_get_one_scale_and_the_contents_stay_in_view() {
+        // A 1 m wide, 4 m tall view on 400 x 200 pixels: x widened.
+        let (x, y) = equal_scale(0.0..1.0, 0.0..4.0, 400.0, 200.0);
+        assert_eq!(y, 0.0..4.0);
+        assert!(((x.end - x.start) / 400.0 - 4.0 / 200.0).abs() < 1e-12);
+        assert!(x.start <= 0.0 && x.end >= 1.0);
+        // 4 m wide, 1 m tall on 200 x 400: y widened upwards only.
+        let (x, y) = equal_scale(0.0..4.0, -0.5..0.5, 200.0, 400.0);
+        assert_eq!(x, 0.0..4.0);
+        assert_eq!(y.start, -0.5);
+        assert!(((y.end - y.start) / 400.0 - 4.0 / 200.0).abs() < 1e-12);
+    }
 }

@@ -29,6 +29,10 @@ if not answer.feasible:
     sys.exit(f"the scenario came out {answer.status}")
 
 PHASE_COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"][1:]
+# Support polygons of successive phases overlap (the stance foot is in all
+# three of a step): each is hatched in its own direction as well as tinted,
+# so that one drawn over another still shows both.
+PHASE_HATCHES = ["//", "\\\\", "||", "--", "xx", ".."]
 
 
 def hull(points):
@@ -75,16 +79,29 @@ for i in range(scenario.phases):
         side.plot(outline[:, 0], outline[:, 2], color=colour, lw=1.0)
     if contacts:
         polygon = hull(np.vstack(contacts)[:, :2])
-        top.fill(polygon[:, 0], polygon[:, 1], color=colour, alpha=0.15, label=f"{phase_name(i)} (support polygon)")
+        top.fill(polygon[:, 0], polygon[:, 1], facecolor=colour, alpha=0.12, edgecolor="none")
+        top.fill(
+            polygon[:, 0],
+            polygon[:, 1],
+            facecolor="none",
+            edgecolor=colour,
+            hatch=PHASE_HATCHES[i % len(PHASE_HATCHES)],
+            lw=1.5,
+            ls=(2 * i, (4, 2)),
+            label=f"{phase_name(i)} (support polygon)",
+        )
 for view, (a, b), names in [(top, (0, 1), ("x (m)", "y (m)")), (side, (0, 2), ("x (m)", "z (m)"))]:
     view.plot(c[:, a], c[:, b], color="black", lw=2, label="CoM path")
     cp = answer.control_points
     view.plot(cp[:, a], cp[:, b], "o--", color="grey", ms=4, alpha=0.7, label="control points")
     view.set(xlabel=names[0], ylabel=names[1])
-    view.set_aspect("equal", adjustable="datalim")
+    # True scale, the axes' box fitted to the data: widening the limits
+    # instead (adjustable="datalim") put a 0.5 m step in a 2 m wide side view.
+    view.set_aspect("equal", adjustable="box")
 top.set_title("from above: contacts, support polygons and the CoM")
-side.set_title("from the side")
-top.legend(fontsize=8, loc="best")
+side.set_title("from the side (true scale)")
+# Beside the views, not over them: inside, any corner may hold a foot.
+top.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.18), ncol=2, frameon=False)
 
 # Against time, the phases shaded and named.
 for ax, values, unit, title in [

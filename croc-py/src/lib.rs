@@ -36,9 +36,10 @@ fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
     scenario.solve(py)
 }
 
-/// Solves many scenarios on `threads` workers (every core by default),
-/// without the GIL; the answers in order. The workers and their runners
-/// are kept between calls. A scenario that cannot be solved (a bad cone)
+/// Solves many scenarios on `threads` workers (every core by default; 1 to
+/// 1024, else `ValueError`), without the GIL; the answers in order. The
+/// workers and their runners are kept between calls, so a small batch
+/// costs about its solves. A scenario that cannot be solved (a bad cone)
 /// raises `ScenarioError` naming it (`scenarios[i]...`), or with
 /// `errors="return"` takes that error's place in the list. Ctrl-C (any
 /// signal whose handler raises) stops the batch within a tenth of a second.
@@ -195,6 +196,10 @@ type ConeArrays<'py> = (
 #[pymodule]
 fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;
+    m.add(
+        "ScenarioFileNotFoundError",
+        error::file_not_found_type(m.py())?,
+    )?;
     m.add_class::<Scenario>()?;
     m.add_class::<Solution>()?;
     m.add_function(wrap_pyfunction!(solve, m)?)?;
@@ -224,6 +229,7 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
         [
             "Scenario",
             "ScenarioError",
+            "ScenarioFileNotFoundError",
             "Solution",
             "Status",
             "cone",

@@ -16,7 +16,12 @@ use serde_json::Value;
 use crate::error::scenario_error;
 use crate::solution::Solution;
 
-/// A validated scenario (see the scenario schema in docs/COMMAND.md).
+/// A validated scenario. `Scenario(**tables)` takes one keyword argument per
+/// top-level table of the schema (`schema`, `robot`, `problem`, `init`,
+/// `goal`, `phase`, ...; `schema` may be left out), validated as
+/// `from_dict`; with none, it is the shipped flat-ground walking step. Two
+/// are equal when both validate to the same problem, however written. A
+/// scenario cannot change: it pickles as its JSON, and a copy is itself.
 #[pyclass(module = "croc", frozen)]
 pub struct Scenario {
     /// Shared with the batches that solve it (no copy per item).
@@ -99,6 +104,9 @@ impl Scenario {
             .map_err(|e| scenario_error(py, &e))
     }
 }
+
+/// The source the shipped walking step is reported under (in `repr`).
+const SHIPPED: &str = "<the shipped walking step>";
 
 /// Why a Python value is not a scenario value.
 pub(crate) enum NotAValue {
@@ -282,42 +290,54 @@ impl Scenario {
                 py,
                 scenario::DEFAULT_SCENARIO,
                 false,
-                scenario::DEFAULT_SCENARIO_FILE,
+                // Not the file it is built from: the user has no such path.
+                SHIPPED,
             ),
         }
     }
 
-    /// Reads a scenario file (JSON with a `.json` extension, else TOML).
+    /// A scenario file: JSON with a `.json` extension, else TOML. A path
+    /// that does not exist raises `ScenarioFileNotFoundError` (a
+    /// `FileNotFoundError` and a `ScenarioError`).
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let source = path.display().to_string();
         let text = std::fs::read_to_string(&path)
-            .map_err(|e| scenario_error(py, &BadScenario::new(&source, e.to_string())))?;
+            .map_err(|e| crate::error::unreadable(py, &source, &e))?;
         let json = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("json"));
         Self::parse(py, &text, json, &source)
     }
 
-    /// A scenario from TOML text.
+    /// A scenario from TOML text; `source` names it in errors
+    /// (`source:line:column` for syntax) and in `repr`.
     #[staticmethod]
     #[pyo3(signature = (text, source = "<toml>"))]
     fn from_toml(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
         Self::parse(py, text, false, source)
     }
 
-    /// A scenario from JSON text.
+    /// A scenario from JSON text; `source` names it in errors
+    /// (`source:line:column` for syntax) and in `repr`.
     #[staticmethod]
     #[pyo3(signature = (text, source = "<json>"))]
     fn from_json(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
         Self::parse(py, text, true, source)
     }
 
-    /// A scenario from a dict shaped as the JSON form of the schema
-    /// (numpy arrays allowed wherever a list of numbers is).
+    /// The JSON form of the schema as a dict; numpy arrays are accepted
+    /// wherever a list of numbers is. `schema` may be left out: it is then
+    /// the one version this package reads, 1 (`to_dict` has it written).
     #[staticmethod]
     fn from_dict(py: Python<'_>, scenario: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
+        let mut value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
+        // A dict is written in this process, against the schema of the
+        // package that reads it: there is no older file whose version could
+        // be misread. Files keep stating theirs (the command requires it).
+        if let Value::Object(map) = &mut value {
+            map.entry("schema").or_insert(Value::from(scenario::SCHEMA));
+        }
         Self::from_value(py, value, "<dict>")
     }
 
@@ -343,8 +363,8 @@ impl Scenario {
         Self::from_value(py, document, &source)
     }
 
-    /// The scenario as a dict in the JSON form of the schema, as it was
-    /// given (`Scenario.from_dict(s.to_dict())` is the same scenario).
+    /// The scenario as it was given, in the JSON form of the schema, as a
+    /// dict (`Scenario.from_dict(s.to_dict())` is the same scenario).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let text = self.document_value()?.to_string();
         py.import("json")?.call_method1("loads", (text,))
@@ -371,7 +391,7 @@ impl Scenario {
         slf
     }
 
-    /// Equal when they validate to the same problem (however written).
+    /// Equal when both validate to the same problem, however written.
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other
             .cast::<Scenario>()
@@ -402,7 +422,7 @@ impl Scenario {
         self.inner.durations.clone()
     }
 
-    /// The robot's mass (kg).
+    /// The robot's mass `robot.mass` (kg).
     #[getter]
     fn mass(&self) -> f64 {
         self.inner.mass
@@ -410,7 +430,8 @@ impl Scenario {
 
     /// The contacts of phase `phase`, each as its corners (a rectangle's,
     /// in order around it) or its points: a list of `(k, 3)` arrays, empty
-    /// for a phase in flight or given by its cone's rows.
+    /// for a phase in flight or given by its cone's rows. `IndexError` past
+    /// the last phase.
     fn contacts<'py>(
         &self,
         py: Python<'py>,

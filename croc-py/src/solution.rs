@@ -13,7 +13,9 @@ use pyo3::types::PyDict;
 use serde_json::Value;
 use std::sync::{Arc, OnceLock};
 
-/// The answer to a scenario.
+/// The answer to a scenario: the values of `croc solve --json`. Two are
+/// equal when every value of both is the same. An answer cannot change: it
+/// pickles as its JSON, and a copy is itself.
 #[pyclass(module = "croc", frozen)]
 pub struct Solution {
     /// `croc solve --json`'s object, built when first read: a solve whose
@@ -208,8 +210,8 @@ fn points(value: &Value) -> Vec<[f64; 3]> {
 
 #[pymethods]
 impl Solution {
-    /// `"feasible"`, `"infeasible"`, `"iteration_limit"` or
-    /// `"numerical_error"`.
+    /// How the solve ended: `"feasible"`, `"infeasible"`, `"iteration_limit"`,
+    /// `"numerical_error"` or `"undecided"` (see `Status`).
     #[getter]
     fn status(&self) -> String {
         self.status.clone()
@@ -256,8 +258,9 @@ impl Solution {
 
     /// For an infeasible answer, the Farkas certificate as a dict (`terms`:
     /// rows with weight, phase, kind, point and index; `residual`; `gap`;
-    /// `reach`),
-    /// else None.
+    /// `reach`, the distance in metres from the cost's unconstrained optimum
+    /// within which no free point satisfies the rows, None where none does
+    /// anywhere), else None.
     #[getter]
     fn certificate<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.python(py, self.field("certificate"))
@@ -358,29 +361,31 @@ impl Solution {
         self.field("max_violation").as_f64()
     }
 
-    /// The CoM `c(t)` (m).
+    /// The CoM `c(t)` (m): a 3-vector for one time, an `(n, 3)` array for a
+    /// 1-D array-like of times (a list, any float array). Raises
+    /// `ValueError` outside `[0, duration]` or when there is no curve.
     fn curve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.evaluate(py, t, Curve::Com, 0)
     }
 
-    /// Its velocity `dc/dt (t)` (m/s).
+    /// Its velocity `dc/dt (t)` (m/s), times as for `curve`.
     fn dcurve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.evaluate(py, t, Curve::Com, 1)
     }
 
-    /// Its acceleration `d2c/dt2 (t)` (m/s^2).
+    /// Its acceleration `d2c/dt2 (t)` (m/s^2), times as for `curve`.
     fn ddcurve<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.evaluate(py, t, Curve::Com, 2)
     }
 
     /// The angular momentum about the CoM `L(t)` (kg m^2/s), for a variant
-    /// with angular momentum; times as for `curve`.
+    /// with angular momentum (else `ValueError`); times as for `curve`.
     fn angular<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.evaluate(py, t, Curve::AngularMomentum, 0)
     }
 
     /// Its rate `dL/dt (t)` (kg m^2/s^2): the torque about the CoM the
-    /// contacts add (the reference's `dL_of_t`).
+    /// contacts add (the reference's `dL_of_t`); times as for `curve`.
     fn dangular<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.evaluate(py, t, Curve::AngularMomentum, 1)
     }
@@ -422,12 +427,13 @@ impl Solution {
         Ok(whole)
     }
 
-    /// The answer as `croc solve --json` prints it.
+    /// The answer exactly as `croc solve --json` prints it.
     fn to_json(&self) -> String {
         self.report().to_string()
     }
 
-    /// An answer from the text `to_json` (or `croc solve --json`) gives.
+    /// An answer from the text `to_json` (or `croc solve --json`) gives;
+    /// `ValueError` for text that is not one.
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<Self> {
         let report: Value = serde_json::from_str(text)

@@ -154,7 +154,8 @@ def test_nan_inf_and_missing_tables_are_named_by_their_field():
     with pytest.raises(croc.ScenarioError) as e:
         croc.Scenario.from_dict(inf)
     assert e.value.field == "init.c[1]"
-    for missing, field in [("schema", "schema"), ("robot", "robot")]:
+    # (`schema` is not among them: a dict may leave it out, test_api.py.)
+    for missing, field in [("robot", "robot"), ("problem", "problem")]:
         table_without = {k: v for k, v in table.items() if k != missing}
         with pytest.raises(croc.ScenarioError) as e:
             croc.Scenario.from_dict(table_without)
@@ -611,5 +612,5 @@ def test_times_come_as_any_1d_array_like_and_status_is_a_literal():
     )
     assert answer.status in typing.get_args(croc.Status)
     assert sorted(croc.__all__) == sorted(
-        ["Scenario", "ScenarioError", "Solution", "Status", "cone", "solve", "solve_all"]
+        ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Status", "cone", "solve", "solve_all"]
     )

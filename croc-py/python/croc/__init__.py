@@ -1,7 +1,7 @@
 # The package's docstring is the compiled module's (one text, kept in
 # croc-py/src/lib.rs), followed by what the package adds around it.
 from . import croc as _native
-from .croc import Scenario, ScenarioError, Solution, Status, cone, solve, solve_all
+from .croc import Scenario, ScenarioError, ScenarioFileNotFoundError, Solution, Status, cone, solve, solve_all
 
 __doc__ = (_native.__doc__ or "") + (
     "\n\nThe package is that compiled module (`croc.croc`), re-exported here,"
@@ -14,4 +14,4 @@ __doc__ = (_native.__doc__ or "") + (
 # Not through `import *`: the compiled module's __all__ does not list it.
 __version__: str = _native.__version__
 
-__all__ = ["Scenario", "ScenarioError", "Solution", "Status", "cone", "solve", "solve_all"]
+__all__ = ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Status", "cone", "solve", "solve_all"]

@@ -8,7 +8,7 @@ from typing import Any, Iterable, Literal, Sequence, final, overload
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Scenario", "ScenarioError", "Solution", "Status", "cone", "solve", "solve_all"]
+__all__ = ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Status", "cone", "solve", "solve_all"]
 __version__: str
 
 Status = Literal["feasible", "infeasible", "iteration_limit", "numerical_error", "undecided"]
@@ -18,15 +18,25 @@ numerical breakdown, an adaptive budget spent with the candidate feasible
 at the samples only)."""
 
 class ScenarioError(ValueError):
-    """A scenario (or contact list) the command would reject."""
+    """A scenario (or contact list) the command would reject: `field` names the
+    field exactly as `croc solve` does, the message says what is wrong."""
 
     field: str
     """The field at fault, named as `croc solve` names it (`robot.mass`,
     `phase[1].contacts[0].mu`, or `file:line:column` for syntax)."""
 
+class ScenarioFileNotFoundError(FileNotFoundError, ScenarioError):
+    """A scenario file that does not exist: a `ScenarioError` (its `field` is
+    the path) and a `FileNotFoundError` (`errno`, `strerror`, `filename`)."""
+
 @final
 class Scenario:
-    """A validated scenario."""
+    """A validated scenario. `Scenario(**tables)` takes one keyword argument
+    per top-level table of the schema (`schema`, `robot`, `problem`, `init`,
+    `goal`, `phase`, ...; `schema` may be left out), validated as `from_dict`;
+    with none, it is the shipped flat-ground walking step. Two are equal when
+    both validate to the same problem, however written. A scenario cannot
+    change: it pickles as its JSON, and a copy is itself."""
 
     def __new__(cls, **tables: Any) -> Scenario:
         """From keyword arguments, one per top-level table (`schema`,
@@ -34,131 +44,163 @@ class Scenario:
         shipped flat-ground walking step."""
     @staticmethod
     def load(path: str | PathLike[str]) -> Scenario:
-        """A scenario file: JSON with a `.json` extension, else TOML."""
+        """A scenario file: JSON with a `.json` extension, else TOML. A path
+        that does not exist raises `ScenarioFileNotFoundError` (a
+        `FileNotFoundError` and a `ScenarioError`)."""
     @staticmethod
-    def from_toml(text: str, source: str = "<toml>") -> Scenario: ...
+    def from_toml(text: str, source: str = "<toml>") -> Scenario:
+        """A scenario from TOML text; `source` names it in errors
+        (`source:line:column` for syntax) and in `repr`."""
     @staticmethod
-    def from_json(text: str, source: str = "<json>") -> Scenario: ...
+    def from_json(text: str, source: str = "<json>") -> Scenario:
+        """A scenario from JSON text; `source` names it in errors
+        (`source:line:column` for syntax) and in `repr`."""
     @staticmethod
     def from_dict(scenario: dict[str, Any]) -> Scenario:
         """The JSON form of the schema as a dict; numpy arrays are accepted
-        wherever a list of numbers is."""
+        wherever a list of numbers is. `schema` may be left out: it is then the
+        one version this package reads, 1 (`to_dict` has it written)."""
     @property
     def kind(self) -> str:
-        """`"transition"`, `"zero_step"` or `"one_step"`."""
+        """The question: `"transition"`, `"zero_step"` or `"one_step"`."""
     @property
     def variant(self) -> str:
-        """The curve variant its constraints select."""
+        """The curve variant its constraints select
+        (`"c0_dc0_ddc0_ddc1_dc1_c1"`)."""
     @property
-    def phases(self) -> int: ...
+    def phases(self) -> int:
+        """Number of phases."""
     @property
     def durations(self) -> list[list[float]]:
         """The candidate duration combinations, in search order."""
     @property
-    def mass(self) -> float: ...
-    def solve(self) -> Solution: ...
+    def mass(self) -> float:
+        """The robot's mass `robot.mass` (kg)."""
+    def solve(self) -> Solution:
+        """Solves it: its cones, its duration search, the kernel (as
+        `croc.solve(self)`)."""
     def contacts(self, phase: int) -> list[npt.NDArray[np.float64]]:
-        """The contacts of phase `phase` as `(k, 3)` arrays: a rectangle's
-        corners in order around it, or a contact's points; empty in flight
-        or for a cone given by its rows. `IndexError` past the last phase."""
+        """The contacts of phase `phase`, each as its corners (a rectangle's,
+        in order around it) or its points: a list of `(k, 3)` arrays, empty for
+        a phase in flight or given by its cone's rows. `IndexError` past the
+        last phase."""
     def to_dict(self) -> dict[str, Any]:
-        """The scenario as it was given, in the JSON form of the schema
-        (`Scenario.from_dict` reads it back)."""
+        """The scenario as it was given, in the JSON form of the schema, as a
+        dict (`Scenario.from_dict(s.to_dict())` is the same scenario)."""
     def to_json(self) -> str:
-        """The same as JSON text (`Scenario.from_json` reads it back)."""
+        """The scenario as JSON text in the schema (`Scenario.from_json` reads
+        it back)."""
     def replace(self, **tables: Any) -> Scenario:
-        """The same scenario with some tables changed, as a JSON merge patch
-        (RFC 7396): a dict merges into the table it names key by key, any
-        other value replaces it, `None` removes it
-        (`s.replace(init={"dc": [0.3, 0, 0]})` keeps `init.c`). Validated as
-        a new scenario; errors name the field."""
-    def __eq__(self, other: object) -> bool:
+        """The same scenario with some of its tables changed, as a JSON merge
+        patch (RFC 7396) changes a document: a dict merges into the table it
+        names, key by key, any other value replaces it, and `None` removes it.
+        `s.replace(init={"dc": [0.3, 0, 0]})` keeps `init.c`;
+        `s.replace(problem={"durations": [[0.5]]})` the rest of `problem`.
+        Validated as a new scenario (the parts unchanged are not converted
+        again), errors naming the field."""
+    def __eq__(self, other: object, /) -> bool:
         """Whether both validate to the same problem. Scenarios pickle
         (as their JSON), and a copy is the scenario itself."""
-    def __copy__(self) -> Scenario: ...
+    def __copy__(self) -> Scenario:
+        """A scenario cannot change: a copy is itself."""
     def __deepcopy__(self, memo: Any) -> Scenario: ...
-    def __reduce__(self) -> tuple[Any, tuple[str, str]]: ...
+    def __reduce__(self) -> tuple[Any, tuple[str, str]]:
+        """Pickled as its JSON text and its source."""
 
 @final
 class Solution:
-    """The answer to a scenario: the values of `croc solve --json`."""
+    """The answer to a scenario: the values of `croc solve --json`. Two are
+    equal when every value of both is the same. An answer cannot change: it
+    pickles as its JSON, and a copy is itself."""
 
     @property
     def status(self) -> Status:
-        """`"feasible"`, `"infeasible"`, `"iteration_limit"`, `"numerical_error"`
-        or `"undecided"` (see `Status`)."""
+        """How the solve ended: `"feasible"`, `"infeasible"`,
+        `"iteration_limit"`, `"numerical_error"` or `"undecided"` (see
+        `Status`)."""
     @property
-    def feasible(self) -> bool: ...
+    def feasible(self) -> bool:
+        """Whether a feasible curve was found."""
     @property
     def durations(self) -> npt.NDArray[np.float64]:
-        """Durations of the answer (s), one per phase."""
+        """The durations of the answer (s), one per phase."""
     @property
     def winner(self) -> int | None:
-        """Index of the winning duration combination."""
+        """Index of the winning duration combination, or None."""
     @property
     def free_point(self) -> npt.NDArray[np.float64] | None:
-        """The free control point `y` (m), when feasible."""
+        """The free control point `y` (m), or None unless feasible."""
     @property
     def cost(self) -> float | None:
-        """m^2/s^3 for the acceleration integral, m^2 for distances."""
+        """The cost at the answer (its unit is the cost's: m^2/s^3 for the
+        acceleration integral, m^2 for distances), or None."""
     @property
     def margin(self) -> float | None:
-        """How far (m) `y` can move before a contact constraint breaks
-        (exactly 0 on the boundary)."""
+        """How far (m) the free point can move before a contact constraint
+        breaks (exactly 0 on the boundary), or None."""
     @property
     def warnings(self) -> list[str]:
         """What a feasible answer should not say silently (a CoM more than a
-        metre below the lowest contact); empty otherwise."""
+        metre below the lowest contact), as sentences; empty otherwise."""
     @property
     def certificate(self) -> dict[str, Any] | None:
-        """For an infeasible answer: `terms` (row, weight, phase, kind,
-        point, index), `residual`, `gap` and `reach` (metres from the
-        cost's unconstrained optimum within which no free point satisfies
-        the rows; None where none does anywhere)."""
+        """For an infeasible answer, the Farkas certificate as a dict (`terms`:
+        rows with weight, phase, kind, point and index; `residual`; `gap`;
+        `reach`, the distance in metres from the cost's unconstrained optimum
+        within which no free point satisfies the rows, None where none does
+        anywhere), else None."""
     @property
     def refinement(self) -> dict[str, Any] | None:
-        """For `refine = "adaptive"`: `rounds`, `pieces`, `sufficient_rows`,
-        `necessary_rows` and, when the status is "undecided", `candidate`
-        (the free point feasible at the samples), `candidate_curve` and
-        `candidate_angular_momentum`."""
+        """For the adaptive formulation, how it went (a dict: `rounds`,
+        `pieces`, `sufficient_rows`, `necessary_rows`, and when undecided
+        `candidate`, the free point feasible at the samples, with
+        `candidate_curve` and `candidate_angular_momentum`), else None."""
     @property
     def angular_momentum(self) -> npt.NDArray[np.float64] | None:
-        """With `init_am`: the control points of the angular momentum about
-        the CoM, `(3, 3)` in kg m^2/s (`L(0)`, the solved middle point,
-        `L(T)`); None otherwise or unless feasible."""
+        """With angular momentum (constraints `init_am`, `end_am`): the control
+        points of `L(t)` about the CoM, a `(3, 3)` array in kg m^2/s (`L(0)`,
+        the solved middle point, `L(T)`); `None` otherwise or unless
+        feasible."""
     @property
     def control_points(self) -> npt.NDArray[np.float64]:
-        """The whole curve's control points, `(n + 1, 3)` (empty unless feasible)."""
+        """The whole curve's control points, an `(n + 1, 3)` array (empty
+        unless feasible)."""
     @property
     def duration(self) -> float:
-        """The curve runs on `[0, duration]` (s)."""
+        """The curve's span `T` (s): it runs on `[0, T]`."""
     @property
     def phases(self) -> list[dict[str, Any]]:
-        """Each phase's piece: `t_min`, `t_max`, `control_points`."""
+        """Each phase's piece: dicts with `t_min`, `t_max` and `control_points`
+        (an `(n + 1, 3)` array on the phase's own span)."""
     @property
-    def rows(self) -> int | None: ...
+    def rows(self) -> int | None:
+        """Rows the kernel assembled."""
     @property
     def deferred_rows(self) -> int | None:
-        """With ``rows_on_demand``: the contact rows checked at the answer and never formed; otherwise 0."""
+        """With `rows_on_demand`: the contact rows checked at the answer and
+        never formed (each satisfied there to the tolerance); otherwise 0."""
     @property
-    def iterations(self) -> int | None: ...
+    def iterations(self) -> int | None:
+        """Iterations of the QP (and of the margin's LP, with that cost)."""
     @property
-    def max_violation(self) -> float | None: ...
+    def max_violation(self) -> float | None:
+        """The largest violation of a row at the answer (m, in the rows'
+        normalised units; within the tolerance when feasible)."""
     @overload
     def curve(self, t: float) -> npt.NDArray[np.float64]:
-        """`c(t)` (m): a 3-vector for one time, `(n, 3)` for a 1-D
-        array-like of times (a list, any float array). Raises `ValueError`
+        """The CoM `c(t)` (m): a 3-vector for one time, an `(n, 3)` array for a
+        1-D array-like of times (a list, any float array). Raises `ValueError`
         outside `[0, duration]` or when there is no curve."""
     @overload
     def curve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     @overload
     def dcurve(self, t: float) -> npt.NDArray[np.float64]:
-        """`dc/dt` (m/s), as `curve`."""
+        """Its velocity `dc/dt (t)` (m/s), times as for `curve`."""
     @overload
     def dcurve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     @overload
     def ddcurve(self, t: float) -> npt.NDArray[np.float64]:
-        """`d2c/dt2` (m/s^2), as `curve`."""
+        """Its acceleration `d2c/dt2 (t)` (m/s^2), times as for `curve`."""
     @overload
     def ddcurve(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     @overload
@@ -170,27 +212,31 @@ class Solution:
     def angular(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     @overload
     def dangular(self, t: float) -> npt.NDArray[np.float64]:
-        """Its rate `dL/dt (t)` (kg m^2/s^2), the reference's `dL_of_t`."""
+        """Its rate `dL/dt (t)` (kg m^2/s^2): the torque about the CoM the
+        contacts add (the reference's `dL_of_t`); times as for `curve`."""
     @overload
     def dangular(self, t: Sequence[float] | npt.NDArray[np.floating[Any]]) -> npt.NDArray[np.float64]: ...
     def to_ndcurves(self, per_phase: bool = False) -> Any:
-        """The curve as an `ndcurves.bezier` on `[0, duration]`, or with
-        `per_phase=True` an `ndcurves.piecewise` of one piece per phase
-        (needs ndcurves). ndcurves reads points as columns; this transposes
-        (`ndcurves.bezier(control_points, ...)` would build a curve of
-        `n + 1` dimensions)."""
+        """The curve as ndcurves objects (needs `pip install ndcurves`): an
+        `ndcurves.bezier` on `[0, duration]`, or with `per_phase=True` an
+        `ndcurves.piecewise` of one Bezier piece per phase. ndcurves takes
+        points as the *columns* of a `(3, n + 1)` array: passing
+        `control_points` (rows are points) would build an `(n + 1)`-dimensional
+        curve; this does the transposition."""
     def to_json(self) -> str:
         """The answer exactly as `croc solve --json` prints it."""
     @staticmethod
     def from_json(text: str) -> Solution:
-        """An answer from `to_json`'s (or `croc solve --json`'s) text;
+        """An answer from the text `to_json` (or `croc solve --json`) gives;
         `ValueError` for text that is not one."""
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other: object, /) -> bool:
         """Whether every value of both answers is the same. Answers
         pickle (as their JSON), and a copy is the answer itself."""
-    def __copy__(self) -> Solution: ...
+    def __copy__(self) -> Solution:
+        """An answer cannot change: a copy is itself."""
     def __deepcopy__(self, memo: Any) -> Solution: ...
-    def __reduce__(self) -> tuple[Any, tuple[str]]: ...
+    def __reduce__(self) -> tuple[Any, tuple[str]]:
+        """Pickled as its JSON text."""
 
 def solve(scenario: Scenario) -> Solution:
     """Solves one scenario: its cones, its duration search, the kernel."""
@@ -201,12 +247,13 @@ def solve_all(
     threads: int | None = None,
     errors: Literal["raise"] = "raise",
 ) -> list[Solution]:
-    """Solves many on `threads` workers (every core by default; 1 to 1024,
-    else `ValueError`), without the GIL; answers in order. The workers
-    stay between calls, so a small batch costs about its solves. Raises
-    `ScenarioError` naming `scenarios[i]` for one that cannot be solved,
-    or, with `errors="return"`, puts that error in its place. Ctrl-C stops
-    the batch."""
+    """Solves many scenarios on `threads` workers (every core by default; 1 to
+    1024, else `ValueError`), without the GIL; the answers in order. The
+    workers and their runners are kept between calls, so a small batch costs
+    about its solves. A scenario that cannot be solved (a bad cone) raises
+    `ScenarioError` naming it (`scenarios[i]...`), or with `errors="return"`
+    takes that error's place in the list. Ctrl-C (any signal whose handler
+    raises) stops the batch within a tenth of a second."""
 @overload
 def solve_all(
     scenarios: Iterable[Scenario],
@@ -218,6 +265,7 @@ def solve_all(
 def cone(
     contacts: Sequence[dict[str, Any]],
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    """A stance's contact wrench cone, from a phase's `contacts` list:
-    `(H, h, generators)` with `H w_full <= h` (rows normalised) and the
-    generators `[u; p x u]` as the columns of a `(6, k)` array."""
+    """The contact wrench cone of a stance, given as the `contacts` list of a
+    scenario phase (dicts such as `{"rectangle": {...}, "mu": 0.5}`): `(H, h,
+    generators)` with `H w_full <= h` (rows normalised, `h = 0`) and the
+    friction-pyramid generators `[u; p x u]` as columns of a 6 x k array."""
