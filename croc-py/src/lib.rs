@@ -9,26 +9,19 @@
 //! `croc.solve_all` runs many on every core with the GIL released;
 //! `croc.cone` gives a stance's wrench cone and generators.
 
+mod batch;
 mod error;
 mod pool;
 mod scenario;
 mod solution;
 
-use std::sync::Arc;
-use std::time::Duration;
-
-use croc_cli::batch;
-use croc_cli::scenario::ScenarioError as BadScenario;
 use croc_kernel::problem::Status;
 use numpy::{PyArray1, PyArray2, ToPyArray};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use error::{scenario_error, ScenarioError};
+use error::ScenarioError;
 use scenario::Scenario;
 use solution::Solution;
-
-use pool::with_runner;
 
 /// Solves one scenario: its cones, its duration search, the kernel.
 #[pyfunction]
@@ -37,120 +30,51 @@ fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<Solution> {
 }
 
 /// Solves many scenarios on `threads` workers (every core by default; 1 to
-/// 1024, else `ValueError`), without the GIL; the answers in order. The
-/// workers and their runners are kept between calls, so a small batch
-/// costs about its solves. A scenario that cannot be solved (a bad cone)
-/// raises `ScenarioError` naming it (`scenarios[i]...`), or with
-/// `errors="return"` takes that error's place in the list. Ctrl-C (any
-/// signal whose handler raises) stops the batch within a tenth of a second.
+/// 1024, else `ValueError`), without the GIL; the answers in order, as a
+/// `Solutions` (a sequence of them, with their statuses, free points,
+/// costs and margins as numpy arrays). `scenarios` is any iterable of
+/// scenarios, or a `Sweep`. The workers and their runners are kept between
+/// calls, so a small batch costs about its solves. A scenario that cannot
+/// be solved (a bad cone) raises `ScenarioError` naming it
+/// (`scenarios[i]...`), or with `errors="return"` takes that error's place.
+/// `callback(i, answer)`, when given, is called for each answer as it
+/// arrives (in the order the workers finish: a progress bar's update); if
+/// it raises, the batch stops. Ctrl-C (any signal whose handler raises)
+/// stops the batch within a tenth of a second.
 #[pyfunction]
-#[pyo3(signature = (scenarios, threads = None, errors = "raise"))]
+#[pyo3(signature = (scenarios, threads = None, errors = "raise", callback = None))]
 fn solve_all(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
     threads: Option<i64>,
     errors: &str,
-) -> PyResult<Vec<Py<PyAny>>> {
-    let keep_errors = match errors {
-        "raise" => false,
-        "return" => true,
-        other => {
-            return Err(PyValueError::new_err(format!(
-                "errors: \"raise\" or \"return\", found {other:?}"
-            )))
-        }
-    };
-    // Any iterable of scenarios (a list, a generator, ...).
-    let mut inner = Vec::new();
-    for (i, item) in scenarios.try_iter()?.enumerate() {
-        let item = item?;
-        let s = item.cast::<Scenario>().map_err(|_| {
-            pyo3::exceptions::PyTypeError::new_err(format!(
-                "scenarios[{i}]: a {} is not a croc.Scenario",
-                item.get_type()
-                    .name()
-                    .map_or_else(|_| "?".into(), |n| n.to_string())
-            ))
-        })?;
-        inner.push(s.get().shared());
-    }
-    let threads = match threads {
-        None => batch::cores(),
-        Some(n) => usize::try_from(n)
-            .ok()
-            .filter(|n| (1..=1024).contains(n))
-            .ok_or_else(|| PyValueError::new_err(format!("threads: from 1 to 1024, found {n}")))?,
-    };
-    let count = inner.len();
-    if let [only] = inner.as_slice() {
-        // One item: solved on this thread, as `solve` does (no hand-off).
-        let outcome = py
-            .detach(|| with_runner(|runner| runner.run(only)))
-            .map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
-        return Ok(vec![item(py, 0, Arc::clone(only), outcome, keep_errors)?]);
-    }
-    let mut running =
-        pool::start(inner, threads).map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
-    let mut out: Vec<Option<Py<PyAny>>> = (0..count).map(|_| None).collect();
-    let mut received = 0;
-    while received < count {
-        // Without the GIL while waiting; with it, between waits, to turn
-        // the answers into Python objects and to let a signal handler
-        // (Ctrl-C) raise, which drops the batch and so stops it.
-        // (Moved in and out: the answers' receiver is not `Sync`.)
-        let (answers, back) = py.detach(move || {
-            let answers = running.wait(Duration::from_millis(100), 256);
-            (answers, running)
-        });
-        running = back;
-        py.check_signals()?;
-        let Ok(answers) = answers else { break };
-        for (i, answer) in answers {
-            let object = match (answer, running.items().get(i)) {
-                (Some(outcome), Some(s)) => item(py, i, Arc::clone(s), outcome, keep_errors)?,
-                (None, _) | (_, None) => return Err(unfinished(i)),
-            };
-            if let Some(slot) = out.get_mut(i) {
-                *slot = Some(object);
-                received += 1;
-            }
-        }
-    }
-    out.into_iter()
-        .enumerate()
-        .map(|(i, o)| o.ok_or_else(|| unfinished(i)))
-        .collect()
+    callback: Option<&Bound<'_, PyAny>>,
+) -> PyResult<batch::Solutions> {
+    let keep = batch::keep_errors(errors)?;
+    let threads = batch::threads(threads)?;
+    let (inner, chunk) = batch::items(scenarios, threads)?;
+    batch::run(py, inner, threads, chunk, keep, callback)
 }
 
-/// Item `i`'s answer as a Python object: its `Solution`, or its error
-/// (named `scenarios[i]...`) raised or, with `keep_errors`, returned.
-fn item(
-    py: Python<'_>,
-    i: usize,
-    s: Arc<croc_cli::scenario::Scenario>,
-    outcome: Result<croc_cli::run::Outcome, BadScenario>,
-    keep_errors: bool,
-) -> PyResult<Py<PyAny>> {
-    match outcome {
-        Ok(o) => Ok(Py::new(py, Solution::new(s, o))?.into_any()),
-        Err(e) => {
-            let e = BadScenario {
-                field: format!("scenarios[{i}].{}", e.field),
-                message: e.message,
-            };
-            if keep_errors {
-                Ok(scenario_error(py, &e).into_value(py).into_any())
-            } else {
-                Err(scenario_error(py, &e))
-            }
-        }
-    }
-}
-
-fn unfinished(i: usize) -> PyErr {
-    pyo3::exceptions::PyRuntimeError::new_err(format!(
-        "internal error: the worker of scenarios[{i}] did not finish"
-    ))
+/// The answers to many scenarios as they come: an iterator of `(i,
+/// answer)`, `i` the item's index, in the order the workers finish (not
+/// the items'), with `len()` the batch's size, so that
+/// `tqdm(croc.solve_iter(batch))` shows its progress. Takes what
+/// `solve_all` takes; the workers solve ahead while the loop runs, and
+/// leaving the loop (dropping the iterator) stops them. With
+/// `errors="return"` an item that cannot be solved gives its
+/// `ScenarioError` as its answer.
+#[pyfunction]
+#[pyo3(signature = (scenarios, threads = None, errors = "raise"))]
+fn solve_iter(
+    scenarios: &Bound<'_, PyAny>,
+    threads: Option<i64>,
+    errors: &str,
+) -> PyResult<batch::SolveIter> {
+    let keep = batch::keep_errors(errors)?;
+    let threads = batch::threads(threads)?;
+    let (inner, chunk) = batch::items(scenarios, threads)?;
+    batch::iterate(inner, threads, chunk, keep)
 }
 
 /// The contact wrench cone of a stance, given as the `contacts` list of a
@@ -202,8 +126,12 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     )?;
     m.add_class::<Scenario>()?;
     m.add_class::<Solution>()?;
+    m.add_class::<batch::Solutions>()?;
+    m.add_class::<batch::SolveIter>()?;
+    m.add_class::<batch::Sweep>()?;
     m.add_function(wrap_pyfunction!(solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve_all, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_iter, m)?)?;
     m.add_function(wrap_pyfunction!(cone, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // `Solution.status`'s values, as a type (typing.Literal).
@@ -231,10 +159,14 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
             "ScenarioError",
             "ScenarioFileNotFoundError",
             "Solution",
+            "Solutions",
+            "SolveIter",
             "Status",
+            "Sweep",
             "cone",
             "solve",
             "solve_all",
+            "solve_iter",
         ],
     )?;
     Ok(())

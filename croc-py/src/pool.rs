@@ -98,15 +98,17 @@ pub fn with_runner<R>(job: impl FnOnce(&mut Runner) -> R) -> Result<R, String> {
     Ok(result)
 }
 
-/// One batch: its items, the next to take, and whether to stop.
+/// One batch: its items, the next to take, how many a worker takes at a
+/// time, and whether to stop.
 struct Batch {
     items: Vec<Arc<Scenario>>,
     next: AtomicUsize,
+    chunk: usize,
     cancelled: AtomicBool,
 }
 
 /// The answer to item `i` (`None`: its solve panicked).
-type Answer = (usize, Option<Result<Outcome, ScenarioError>>);
+pub type Answer = (usize, Option<Result<Outcome, ScenarioError>>);
 
 /// A batch under way: answers arrive on `answers` as workers finish them.
 pub struct Running {
@@ -115,12 +117,17 @@ pub struct Running {
 }
 
 /// Starts `items` on `threads` of the pool's workers (started as needed);
-/// items are handed out one at a time.
-pub fn start(items: Vec<Arc<Scenario>>, threads: usize) -> Result<Running, String> {
+/// items are handed out `chunk` consecutive ones at a time (at least one):
+/// a sweep's neighbours then run one after another on one runner, each
+/// warm-started from the one before, where single items would spread
+/// them over the workers. Each answer is sent as soon as it is solved.
+pub fn start(items: Vec<Arc<Scenario>>, threads: usize, chunk: usize) -> Result<Running, String> {
     let threads = threads.clamp(1, items.len().max(1));
+    let chunk = chunk.max(1);
     let batch = Arc::new(Batch {
         items,
         next: AtomicUsize::new(0),
+        chunk,
         cancelled: AtomicBool::new(false),
     });
     let (send, answers) = channel::<Answer>();
@@ -129,14 +136,22 @@ pub fn start(items: Vec<Arc<Scenario>>, threads: usize) -> Result<Running, Strin
         for _ in 0..threads {
             let (batch, send) = (Arc::clone(&batch), send.clone());
             let job: Job = Box::new(move |runner: &mut Runner| {
-                while !batch.cancelled.load(Ordering::Relaxed) {
-                    let i = batch.next.fetch_add(1, Ordering::Relaxed);
-                    let Some(item) = batch.items.get(i) else {
+                'batch: while !batch.cancelled.load(Ordering::Relaxed) {
+                    let first = batch.next.fetch_add(batch.chunk, Ordering::Relaxed);
+                    if first >= batch.items.len() {
                         break;
-                    };
-                    let outcome = catch_unwind(AssertUnwindSafe(|| runner.run(item))).ok();
-                    if send.send((i, outcome)).is_err() {
-                        break; // the caller gave up on the batch
+                    }
+                    for i in first..first.saturating_add(batch.chunk) {
+                        let Some(item) = batch.items.get(i) else {
+                            break 'batch;
+                        };
+                        if batch.cancelled.load(Ordering::Relaxed) {
+                            break 'batch;
+                        }
+                        let outcome = catch_unwind(AssertUnwindSafe(|| runner.run(item))).ok();
+                        if send.send((i, outcome)).is_err() {
+                            break 'batch; // the caller gave up on the batch
+                        }
                     }
                 }
             });

@@ -91,6 +91,19 @@ impl Scenario {
         Ok(self.value.get_or_init(|| v))
     }
 
+    /// The scenario with `patch` applied to its document (a JSON merge
+    /// patch), validated anew.
+    pub(crate) fn replaced(&self, py: Python<'_>, patch: Value) -> PyResult<Self> {
+        let mut document = self.document_value()?.clone();
+        merge_patch(&mut document, patch);
+        let source = if self.source.ends_with(" (replaced)") {
+            self.source.clone()
+        } else {
+            format!("{} (replaced)", self.source)
+        };
+        Self::from_value(py, document, &source)
+    }
+
     /// A scenario from a JSON value (a dict converted, or a document
     /// changed).
     fn from_value(py: Python<'_>, value: Value, source: &str) -> PyResult<Self> {
@@ -350,17 +363,31 @@ impl Scenario {
     /// again), errors naming the field.
     #[pyo3(signature = (**tables))]
     fn replace(&self, py: Python<'_>, tables: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut document = self.document_value()?.clone();
-        if let Some(tables) = tables {
-            let patch = to_value(tables.as_any(), "").map_err(|e| e.into_py_err(py))?;
-            merge_patch(&mut document, patch);
-        }
-        let source = if self.source.ends_with(" (replaced)") {
-            self.source.clone()
-        } else {
-            format!("{} (replaced)", self.source)
+        let patch = match tables {
+            Some(tables) => to_value(tables.as_any(), "").map_err(|e| e.into_py_err(py))?,
+            None => Value::Object(serde_json::Map::new()),
         };
-        Self::from_value(py, document, &source)
+        self.replaced(py, patch)
+    }
+
+    /// The scenario solved over arrays, one item a row: `init` and `goal`
+    /// map state parts (`c`, `dc`, `ddc`, `dddc`, `L`) to `(N, 3)` arrays,
+    /// `durations` is `(N, phases)` (one combination an item) or
+    /// `(N, K, phases)` (K candidates an item); what is not swept is the
+    /// scenario's. With `warm_start` (the default) each item starts from
+    /// the rows active at the answer to the one its worker solved before,
+    /// its neighbour: the same verdicts, and free points to rounding, as
+    /// cold starts. Returns a `Sweep` (its `solve()` answers it); errors
+    /// name the field, `sweep[i].init.dc` for item `i`'s numbers.
+    #[pyo3(signature = (*, init = None, goal = None, durations = None, warm_start = true))]
+    fn sweep(
+        slf: &Bound<'_, Self>,
+        init: Option<&Bound<'_, PyDict>>,
+        goal: Option<&Bound<'_, PyDict>>,
+        durations: Option<&Bound<'_, PyAny>>,
+        warm_start: bool,
+    ) -> PyResult<crate::batch::Sweep> {
+        crate::batch::sweep(slf.py(), slf, init, goal, durations, warm_start)
     }
 
     /// The scenario as it was given, in the JSON form of the schema, as a

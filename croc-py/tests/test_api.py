@@ -15,7 +15,7 @@ STUB = ROOT / "croc-py" / "python" / "croc" / "__init__.pyi"
 
 # Slot wrappers whose run-time docstring is CPython's own and cannot be set
 # from Rust: what the stub says of them, the class docstring says too.
-SLOTS = {"__new__", "__eq__"}
+SLOTS = {"__new__", "__eq__", "__len__", "__getitem__", "__iter__", "__next__"}
 
 
 def _stub_docstrings():

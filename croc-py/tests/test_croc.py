@@ -612,5 +612,18 @@ def test_times_come_as_any_1d_array_like_and_status_is_a_literal():
     )
     assert answer.status in typing.get_args(croc.Status)
     assert sorted(croc.__all__) == sorted(
-        ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Status", "cone", "solve", "solve_all"]
+        [
+            "Scenario",
+            "ScenarioError",
+            "ScenarioFileNotFoundError",
+            "Solution",
+            "Solutions",
+            "SolveIter",
+            "Status",
+            "Sweep",
+            "cone",
+            "solve",
+            "solve_all",
+            "solve_iter",
+        ]
     )

@@ -171,6 +171,13 @@ pub struct Scenario {
 pub mod kernel;
 mod raw;
 
+/// Checks the numbers of a scenario changed in place after it was read (a
+/// sweep's item: another start, goal or durations), as reading it checks
+/// them: the kernel's rules, each error naming its field.
+pub fn check(s: &Scenario) -> Result<(), ScenarioError> {
+    kernel::check(s)
+}
+
 /// Reads and validates a scenario file (`.json` as JSON, anything else as
 /// TOML; `-` reads standard input).
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {

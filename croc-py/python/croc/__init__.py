@@ -1,7 +1,20 @@
 # The package's docstring is the compiled module's (one text, kept in
 # croc-py/src/lib.rs), followed by what the package adds around it.
 from . import croc as _native
-from .croc import Scenario, ScenarioError, ScenarioFileNotFoundError, Solution, Status, cone, solve, solve_all
+from .croc import (
+    Scenario,
+    ScenarioError,
+    ScenarioFileNotFoundError,
+    Solution,
+    Solutions,
+    SolveIter,
+    Status,
+    Sweep,
+    cone,
+    solve,
+    solve_all,
+    solve_iter,
+)
 
 __doc__ = (_native.__doc__ or "") + (
     "\n\nThe package is that compiled module (`croc.croc`), re-exported here,"
@@ -14,4 +27,17 @@ __doc__ = (_native.__doc__ or "") + (
 # Not through `import *`: the compiled module's __all__ does not list it.
 __version__: str = _native.__version__
 
-__all__ = ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Status", "cone", "solve", "solve_all"]
+__all__ = [
+    "Scenario",
+    "ScenarioError",
+    "ScenarioFileNotFoundError",
+    "Solution",
+    "Solutions",
+    "SolveIter",
+    "Status",
+    "Sweep",
+    "cone",
+    "solve",
+    "solve_all",
+    "solve_iter",
+]

@@ -3,12 +3,12 @@ between two contact states? Scenarios follow the `croc` command's schema
 (see the repository's README); every answer carries its certificate."""
 
 from os import PathLike
-from typing import Any, Iterable, Literal, Sequence, final, overload
+from typing import Any, Callable, ClassVar, Generic, Iterable, Iterator, Literal, Mapping, Sequence, TypeVar, final, overload
 
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Status", "cone", "solve", "solve_all"]
+__all__ = ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Solutions", "SolveIter", "Status", "Sweep", "cone", "solve", "solve_all", "solve_iter"]
 __version__: str
 
 Status = Literal["feasible", "infeasible", "iteration_limit", "numerical_error", "undecided"]
@@ -90,6 +90,23 @@ class Scenario:
     def to_json(self) -> str:
         """The scenario as JSON text in the schema (`Scenario.from_json` reads
         it back)."""
+    def sweep(
+        self,
+        *,
+        init: Mapping[str, npt.ArrayLike] | None = None,
+        goal: Mapping[str, npt.ArrayLike] | None = None,
+        durations: npt.ArrayLike | None = None,
+        warm_start: bool = True,
+    ) -> Sweep:
+        """The scenario solved over arrays, one item a row: `init` and `goal`
+        map state parts (`c`, `dc`, `ddc`, `dddc`, `L`) to `(N, 3)` arrays,
+        `durations` is `(N, phases)` (one combination an item) or `(N, K,
+        phases)` (K candidates an item); what is not swept is the scenario's.
+        With `warm_start` (the default) each item starts from the rows active
+        at the answer to the one its worker solved before, its neighbour: the
+        same verdicts, and free points to rounding, as cold starts. Returns a
+        `Sweep` (its `solve()` answers it); errors name the field,
+        `sweep[i].init.dc` for item `i`'s numbers."""
     def replace(self, **tables: Any) -> Scenario:
         """The same scenario with some of its tables changed, as a JSON merge
         patch (RFC 7396) changes a document: a dict merges into the table it
@@ -241,26 +258,147 @@ class Solution:
 def solve(scenario: Scenario) -> Solution:
     """Solves one scenario: its cones, its duration search, the kernel."""
 
+_Item = TypeVar("_Item", Solution, Solution | ScenarioError, covariant=True)
+_Callback = Callable[[int, Any], object]
+
+@final
+class Solutions(Generic[_Item]):
+    """The answers to a batch, in order, with their values as read-only numpy
+    arrays. A sequence of its items (`len`, indexing, iteration, `list()`): a
+    `Solution` each, or with `errors="return"` a `ScenarioError` where an item
+    could not be solved. `feasible` (N,) bool, `status_codes` (N,) int8
+    (indices into `Solutions.STATUSES`, -1 for an error), `free_points` (N, 3),
+    `costs` (N,) and `margins` (N,), NaN where the answer has none; the arrays
+    are made once and shared (reading one copies nothing). Indexing by an int
+    gives an item; by a slice, an index array or a boolean mask
+    (`batch[batch.feasible]`) a `Solutions` of those items. Equal to another
+    `Solutions`, or a list, of equal items in order; pickles as its items.
+    `Solutions(items)` makes one from Solutions and ScenarioErrors."""
+
+    STATUSES: ClassVar[tuple[str, str, str, str, str]]
+    def __new__(cls, items: Iterable[Solution | ScenarioError]) -> Solutions[Any]: ...
+    @property
+    def feasible(self) -> npt.NDArray[np.bool_]:
+        """Whether each answer is feasible, (N,) bool."""
+    @property
+    def status_codes(self) -> npt.NDArray[np.int8]:
+        """Each answer's status as its index in `Solutions.STATUSES`, (N,)
+        int8; -1 for an item that is an error."""
+    @property
+    def free_points(self) -> npt.NDArray[np.float64]:
+        """Each answer's free control point `y` (m), (N, 3); NaN unless
+        feasible."""
+    @property
+    def costs(self) -> npt.NDArray[np.float64]:
+        """Each answer's cost (in the cost's unit), (N,); NaN unless
+        feasible."""
+    @property
+    def margins(self) -> npt.NDArray[np.float64]:
+        """Each answer's margin (m), (N,); NaN where it has none."""
+    def __len__(self) -> int: ...
+    @overload
+    def __getitem__(self, key: int, /) -> _Item: ...
+    @overload
+    def __getitem__(
+        self, key: slice | Sequence[int] | npt.NDArray[np.integer[Any]] | npt.NDArray[np.bool_], /
+    ) -> Solutions[_Item]: ...
+    def __iter__(self) -> Iterator[_Item]: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __reduce__(self) -> tuple[Any, tuple[list[Any]]]:
+        """Pickled as its items."""
+
+@final
+class SolveIter(Generic[_Item]):
+    """A batch's answers as they come: each `next()` gives `(i, answer)` for
+    the next item solved, in the order the workers finish them (not the items'
+    order); `len()` is the batch's size, so that `tqdm(croc.solve_iter(batch))`
+    knows its total. The workers solve ahead while the caller handles an
+    answer. Dropping it (leaving the loop) stops the batch; Ctrl-C raises from
+    `next()`."""
+
+    def __iter__(self) -> SolveIter[_Item]: ...
+    def __next__(self) -> tuple[int, _Item]: ...
+    def __len__(self) -> int: ...
+
+@final
+class Sweep:
+    """One scenario solved over arrays of starts, goals or durations (from
+    `Scenario.sweep`): item `i` is the scenario with row `i` of each array in
+    place (`init.dc = init["dc"][i]`, ...). Its items are built from the
+    scenario already read, each one's numbers checked as a scenario's are
+    (errors name `sweep[i]` and the field); only the first is validated as a
+    whole document, which it shares with the rest. `solve()` answers it (a
+    `Solutions`), `croc.solve_all` and `croc.solve_iter` take it as a batch;
+    workers take runs of neighbouring items, so that with warm starts each item
+    starts from the rows active at its neighbour's answer. `sweep[i]` is item
+    `i` as a `Scenario`, `len(sweep)` their number."""
+
+    def __len__(self) -> int: ...
+    def __getitem__(self, i: int, /) -> Scenario: ...
+    @overload
+    def solve(
+        self,
+        threads: int | None = None,
+        errors: Literal["raise"] = "raise",
+        callback: _Callback | None = None,
+    ) -> Solutions[Solution]:
+        """Solves every item on `threads` workers (as `croc.solve_all`)."""
+    @overload
+    def solve(
+        self,
+        threads: int | None = None,
+        *,
+        errors: Literal["return"],
+        callback: _Callback | None = None,
+    ) -> Solutions[Solution | ScenarioError]: ...
+
 @overload
 def solve_all(
-    scenarios: Iterable[Scenario],
+    scenarios: Iterable[Scenario] | Sweep,
     threads: int | None = None,
     errors: Literal["raise"] = "raise",
-) -> list[Solution]:
+    callback: _Callback | None = None,
+) -> Solutions[Solution]:
     """Solves many scenarios on `threads` workers (every core by default; 1 to
-    1024, else `ValueError`), without the GIL; the answers in order. The
-    workers and their runners are kept between calls, so a small batch costs
-    about its solves. A scenario that cannot be solved (a bad cone) raises
-    `ScenarioError` naming it (`scenarios[i]...`), or with `errors="return"`
-    takes that error's place in the list. Ctrl-C (any signal whose handler
-    raises) stops the batch within a tenth of a second."""
+    1024, else `ValueError`), without the GIL; the answers in order, as a
+    `Solutions` (a sequence of them, with their statuses, free points, costs
+    and margins as numpy arrays). `scenarios` is any iterable of scenarios, or
+    a `Sweep`. The workers and their runners are kept between calls, so a small
+    batch costs about its solves. A scenario that cannot be solved (a bad cone)
+    raises `ScenarioError` naming it (`scenarios[i]...`), or with
+    `errors="return"` takes that error's place. `callback(i, answer)`, when
+    given, is called for each answer as it arrives (in the order the workers
+    finish: a progress bar's update); if it raises, the batch stops. Ctrl-C
+    (any signal whose handler raises) stops the batch within a tenth of a
+    second."""
 @overload
 def solve_all(
-    scenarios: Iterable[Scenario],
+    scenarios: Iterable[Scenario] | Sweep,
     threads: int | None = None,
     *,
     errors: Literal["return"],
-) -> list[Solution | ScenarioError]: ...
+    callback: _Callback | None = None,
+) -> Solutions[Solution | ScenarioError]: ...
+@overload
+def solve_iter(
+    scenarios: Iterable[Scenario] | Sweep,
+    threads: int | None = None,
+    errors: Literal["raise"] = "raise",
+) -> SolveIter[Solution]:
+    """The answers to many scenarios as they come: an iterator of `(i,
+    answer)`, `i` the item's index, in the order the workers finish (not the
+    items'), with `len()` the batch's size, so that
+    `tqdm(croc.solve_iter(batch))` shows its progress. Takes what `solve_all`
+    takes; the workers solve ahead while the loop runs, and leaving the loop
+    (dropping the iterator) stops them. With `errors="return"` an item that
+    cannot be solved gives its `ScenarioError` as its answer."""
+@overload
+def solve_iter(
+    scenarios: Iterable[Scenario] | Sweep,
+    threads: int | None = None,
+    *,
+    errors: Literal["return"],
+) -> SolveIter[Solution | ScenarioError]: ...
 
 def cone(
     contacts: Sequence[dict[str, Any]],
