@@ -1725,3 +1725,87 @@ fn rows_on_demand_keep_every_shipped_answer() {
     }
     assert!(fewer >= 8, "{fewer}");
 }
+
+#[test]
+fn a_contact_placed_by_a_homogeneous_matrix_or_a_rotation_is_the_same_contact() {
+    // The walking step with each flat foot given as a placement (the foot
+    // frame: identity rotation, the centre as translation), as a 4x4
+    // matrix, as { rotation, translation } with a 3x3 matrix, and as a
+    // centre with a 3x3 rotation: each the same problem, the same answer.
+    let text = std::fs::read_to_string(scenarios().join("walking_step.toml")).unwrap();
+    let (_, expected) = solve_json(&scenarios().join("walking_step.toml"));
+    let dir = tempfile::tempdir().unwrap();
+    /// A contact's placement written from its centre's numbers.
+    type Form = fn(&str) -> String;
+    let forms: [(&str, Form); 3] = [
+        ("matrix", |c| {
+            let [x, y, z] = numbers(c);
+            format!("placement = [[1, 0, 0, {x}], [0, 1, 0, {y}], [0, 0, 1, {z}], [0, 0, 0, 1]]")
+        }),
+        ("table", |c| {
+            format!("placement = {{ rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [{c}] }}")
+        }),
+        ("rotation", |c| {
+            format!("center = [{c}], rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]")
+        }),
+    ];
+    fn numbers(c: &str) -> [f64; 3] {
+        let v: Vec<f64> = c.split(',').map(|x| x.trim().parse().unwrap()).collect();
+        [v[0], v[1], v[2]]
+    }
+    for (name, form) in forms {
+        let mut changed = String::new();
+        for line in text.lines() {
+            let placed = line.split_once("center = [").and_then(|(head, rest)| {
+                rest.split_once("], normal = [0.0, 0.0, 1.0]")
+                    .map(|(c, tail)| (head, c, tail))
+            });
+            match placed {
+                Some((head, c, tail)) => changed.push_str(&format!("{head}{}{tail}\n", form(c))),
+                None => changed.push_str(&format!("{line}\n")),
+            }
+        }
+        assert_eq!(
+            changed.matches("normal = [0.0, 0.0, 1.0]").count(),
+            0,
+            "{name}"
+        );
+        let path = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&path, &changed).unwrap();
+        let (code, answer) = solve_json(&path);
+        assert_eq!(code, 0, "{name}: {answer}");
+        assert_eq!(answer["status"], expected["status"], "{name}");
+        let (a, b) = (points(&answer), points(&expected));
+        assert!(
+            a.len() == b.len() && a.iter().zip(&b).all(|(p, q)| close(*p, *q)),
+            "{name}"
+        );
+    }
+    // Not a rotation, and a matrix whose last row is not [0, 0, 0, 1]:
+    // refused, naming the field.
+    for (bad, field, says) in [
+        (
+            "placement = [[2, 0, 0, 0], [0, 1, 0, 0.1], [0, 0, 1, 0], [0, 0, 0, 1]]",
+            "phase[0].contacts[0].rectangle.placement",
+            "not a rotation matrix",
+        ),
+        (
+            "placement = [[1, 0, 0, 0], [0, 1, 0, 0.1], [0, 0, 1, 0], [0, 0, 1, 1]]",
+            "phase[0].contacts[0].rectangle.placement",
+            "the last row of a homogeneous matrix is [0, 0, 0, 1]",
+        ),
+        (
+            "center = [0.0, 0.1, 0.0], rotation = [[1, 0, 0], [0, 1, 0]]",
+            "phase[0].contacts[0].rectangle.rotation",
+            "a 3x3 rotation matrix",
+        ),
+    ] {
+        let changed = text.replacen("center = [0.0, 0.1, 0.0], normal = [0.0, 0.0, 1.0]", bad, 1);
+        let path = dir.path().join("bad.toml");
+        std::fs::write(&path, &changed).unwrap();
+        let out = croc().arg("solve").arg(&path).output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(field) && stderr.contains(says), "{stderr}");
+    }
+}

@@ -237,7 +237,16 @@ fn convert(value: &Bound<'_, PyAny>, path: &Path<'_>) -> Result<Value, NotAValue
     }
     // numpy arrays and scalars: their Python lists and numbers.
     if let Ok(tolist) = value.getattr("tolist") {
+        if let Ok(array) = value.cast::<numpy::PyUntypedArray>() {
+            points_layout(array, path)?;
+        }
         return convert(&tolist.call0()?, path);
+    }
+    // An SE3 placement (pinocchio's `SE3`, or any object with a 4x4
+    // `homogeneous`): its homogeneous matrix. Asked only of values of no
+    // other type, so that no list or array pays for the lookup.
+    if let Ok(homogeneous) = value.getattr("homogeneous") {
+        return convert(&homogeneous, path);
     }
     if let Ok(items) = value.try_iter() {
         let mut out = Vec::new();
@@ -251,6 +260,36 @@ fn convert(value: &Bound<'_, PyAny>, path: &Path<'_>) -> Result<Value, NotAValue
         named(path),
         value.get_type().name()?
     ))))
+}
+
+/// Refuses a numpy array of points whose layout cannot be told: points are
+/// rows, `(n, 3)`, but the reference implementation and ndcurves take them
+/// as columns, `(3, n)`; a `(3, 3)` array reads either way, and a `(3, n)`
+/// one would fail on its row length with a message that does not say why.
+/// (A list of lists is unambiguous: each inner list is a point.)
+fn points_layout(
+    array: &Bound<'_, numpy::PyUntypedArray>,
+    path: &Path<'_>,
+) -> Result<(), NotAValue> {
+    use numpy::PyUntypedArrayMethods;
+    if !matches!(path, Path::Key(_, "points")) || array.ndim() != 2 {
+        return Ok(());
+    }
+    let message = match array.shape() {
+        [3, 3] => "a (3, 3) array is ambiguous: points are rows, (n, 3), one point per row; \
+                   give them as a list of points (`array.tolist()`), or as `array.T.tolist()` \
+                   if the columns are the points"
+            .to_string(),
+        [3, n] if *n != 3 => format!(
+            "a (3, {n}) array: points are rows, (n, 3), one point per row; \
+             transpose it (`array.T`) if its columns are the points"
+        ),
+        _ => return Ok(()),
+    };
+    Err(NotAValue::Other(crate::error::scenario_error(
+        array.py(),
+        &BadScenario::new(path.to_string(), message),
+    )))
 }
 
 /// Applies a JSON merge patch (RFC 7396) to `target`.

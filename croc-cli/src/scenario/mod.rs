@@ -457,6 +457,91 @@ fn rotation(field: &str, q: [f64; 4]) -> Result<[[f64; 3]; 3], ScenarioError> {
     ])
 }
 
+/// A rotation as written (a quaternion or a matrix), as a matrix.
+fn rotation_of(field: &str, r: &raw::Rotation) -> Result<[[f64; 3]; 3], ScenarioError> {
+    match r {
+        raw::Rotation::Quaternion(q) => rotation(field, *q),
+        raw::Rotation::Matrix(rows) => {
+            let mut m = [[0.0; 3]; 3];
+            for (out, row) in m.iter_mut().zip(rows) {
+                *out = <[f64; 3]>::try_from(row.as_slice()).map_err(|_| {
+                    ScenarioError::new(field, "a 3x3 rotation matrix: three rows of three")
+                })?;
+            }
+            rotation_matrix(field, m)
+        }
+    }
+}
+
+/// How far a rotation matrix may be from orthonormal: the kernel's own
+/// tolerance for a rectangle's rotation (a placement read from a robot
+/// model in float64 is orthonormal to 1e-15).
+const ROTATION_TOLERANCE: f64 = 1e-6;
+
+/// A matrix given by its rows, checked to be a rotation: its columns (the
+/// frame's axes in the world) unit and orthogonal, right-handed.
+fn rotation_matrix(field: &str, m: [[f64; 3]; 3]) -> Result<[[f64; 3]; 3], ScenarioError> {
+    finite(field, m.as_flattened())?;
+    let column = |j: usize| m.map(|row| row[j]);
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (x, y, z) = (column(0), column(1), column(2));
+    let cross = [
+        x[1] * y[2] - x[2] * y[1],
+        x[2] * y[0] - x[0] * y[2],
+        x[0] * y[1] - x[1] * y[0],
+    ];
+    let off = [
+        dot(x, x) - 1.0,
+        dot(y, y) - 1.0,
+        dot(z, z) - 1.0,
+        dot(x, y),
+        dot(y, z),
+        dot(x, z),
+        cross[0] - z[0],
+        cross[1] - z[1],
+        cross[2] - z[2],
+    ];
+    if off.iter().any(|v| v.abs() > ROTATION_TOLERANCE) {
+        return Err(ScenarioError::new(
+            field,
+            "not a rotation matrix: its columns (the frame's axes) must be unit, orthogonal and right-handed (to 1e-6)",
+        ));
+    }
+    Ok(m)
+}
+
+/// A placement as written: its rotation (by rows) and its translation.
+fn placement(field: &str, p: &raw::Placement) -> Result<([[f64; 3]; 3], [f64; 3]), ScenarioError> {
+    match p {
+        raw::Placement::Table(t) => {
+            finite(&format!("{field}.translation"), &t.translation)?;
+            Ok((
+                rotation_of(&format!("{field}.rotation"), &t.rotation)?,
+                t.translation,
+            ))
+        }
+        raw::Placement::Matrix(rows) => {
+            let row = |i: usize| -> Result<[f64; 4], ScenarioError> {
+                rows.get(i)
+                    .and_then(|r| <[f64; 4]>::try_from(r.as_slice()).ok())
+                    .ok_or_else(|| {
+                        ScenarioError::new(field, "a 4x4 homogeneous matrix: four rows of four")
+                    })
+            };
+            let [r0, r1, r2, last] = [row(0)?, row(1)?, row(2)?, row(3)?];
+            finite(field, &[r0, r1, r2, last].concat())?;
+            if last != [0.0, 0.0, 0.0, 1.0] {
+                return Err(ScenarioError::new(
+                    field,
+                    format!("the last row of a homogeneous matrix is [0, 0, 0, 1], found {last:?}"),
+                ));
+            }
+            let m = [r0, r1, r2].map(|r| [r[0], r[1], r[2]]);
+            Ok((rotation_matrix(field, m)?, [r0[3], r1[3], r2[3]]))
+        }
+    }
+}
+
 /// A state's position (if written), and the state with its derivatives (0
 /// where not written) and a zero position.
 type StateParts = (Option<[f64; 3]>, State<f64>);
@@ -559,39 +644,93 @@ fn contact(field: &str, c: &raw::Contact) -> Result<ContactSpec, ScenarioError> 
                 "a rectangle takes its normal inside `rectangle`",
             ));
         }
+        if c.placement.is_some() {
+            return Err(ScenarioError::new(
+                format!("{field}.placement"),
+                "a rectangle takes its placement inside `rectangle`",
+            ));
+        }
         let rf = format!("{field}.rectangle");
-        let orientation = match (r.normal, r.rotation) {
-            (Some(n), None) => Orientation::Normal(unit(&format!("{rf}.normal"), n)?),
-            (None, Some(q)) => Orientation::Rotation(rotation(&format!("{rf}.rotation"), q)?),
+        let (center, orientation) = match (&r.placement, r.center, r.normal, &r.rotation) {
+            (Some(p), None, None, None) => {
+                let (rows, translation) = placement(&format!("{rf}.placement"), p)?;
+                (translation, Orientation::Rotation(rows))
+            }
+            (Some(_), ..) => {
+                return Err(ScenarioError::new(
+                    format!("{rf}.placement"),
+                    "a placement gives the centre and the orientation: leave out `center`, `normal` and `rotation`",
+                ))
+            }
+            (None, None, ..) => {
+                return Err(ScenarioError::new(
+                    format!("{rf}.center"),
+                    "missing field `center` (or give a `placement`)",
+                ))
+            }
+            (None, Some(center), Some(n), None) => {
+                (center, Orientation::Normal(unit(&format!("{rf}.normal"), n)?))
+            }
+            (None, Some(center), None, Some(q)) => (
+                center,
+                Orientation::Rotation(rotation_of(&format!("{rf}.rotation"), q)?),
+            ),
             _ => {
                 return Err(ScenarioError::new(
                     &rf,
-                    "needs exactly one of `normal` or `rotation`",
+                    "needs exactly one of `normal`, `rotation` or `placement`",
                 ))
             }
         };
         return Ok(ContactSpec::Rectangle {
-            center: r.center,
+            center,
             orientation,
             length: r.length,
             width: r.width,
             mu,
         });
     }
-    let normal = unit(
-        &format!("{field}.normal"),
-        c.normal
-            .ok_or_else(|| ScenarioError::new(format!("{field}.normal"), "missing"))?,
-    )?;
     let points = match (&c.points, c.point) {
         (Some(list), _) => list.clone(),
         (None, Some(p)) => vec![p],
         (None, None) => Vec::new(),
     };
+    let Some(p) = &c.placement else {
+        let normal = unit(
+            &format!("{field}.normal"),
+            c.normal
+                .ok_or_else(|| ScenarioError::new(format!("{field}.normal"), "missing"))?,
+        )?;
+        if points.is_empty() {
+            return Err(ScenarioError::new(format!("{field}.points"), "empty list"));
+        }
+        return Ok(ContactSpec::Points { points, normal, mu });
+    };
+    // Points in the placement's frame: moved into the world, the normal
+    // the frame's z axis (a sole's frame, a hand's).
+    if c.normal.is_some() {
+        return Err(ScenarioError::new(
+            format!("{field}.normal"),
+            "a placement sets the normal (its z axis): leave out `normal`",
+        ));
+    }
+    let (r, t) = placement(&format!("{field}.placement"), p)?;
     if points.is_empty() {
         return Err(ScenarioError::new(format!("{field}.points"), "empty list"));
     }
-    Ok(ContactSpec::Points { points, normal, mu })
+    let moved = |p: [f64; 3]| {
+        [0, 1, 2].map(|i| {
+            r.get(i)
+                .map_or(0.0, |row| row[0] * p[0] + row[1] * p[1] + row[2] * p[2])
+                + t[i]
+        })
+    };
+    let normal = r.map(|row| row[2]);
+    Ok(ContactSpec::Points {
+        points: points.into_iter().map(moved).collect(),
+        normal,
+        mu,
+    })
 }
 
 fn support(field: &str, p: &raw::Phase) -> Result<SupportSpec, ScenarioError> {
