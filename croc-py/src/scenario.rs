@@ -16,7 +16,12 @@ use serde_json::Value;
 use crate::error::scenario_error;
 use crate::solution::Solution;
 
-/// A validated scenario (see the scenario schema in docs/COMMAND.md).
+/// A validated scenario. `Scenario(**tables)` takes one keyword argument per
+/// top-level table of the schema (`schema`, `robot`, `problem`, `init`,
+/// `goal`, `phase`, ...; `schema` may be left out), validated as
+/// `from_dict`; with none, it is the shipped flat-ground walking step. Two
+/// are equal when both validate to the same problem, however written. A
+/// scenario cannot change: it pickles as its JSON, and a copy is itself.
 #[pyclass(module = "croc", frozen)]
 pub struct Scenario {
     /// Shared with the batches that solve it (no copy per item).
@@ -86,6 +91,19 @@ impl Scenario {
         Ok(self.value.get_or_init(|| v))
     }
 
+    /// The scenario with `patch` applied to its document (a JSON merge
+    /// patch), validated anew.
+    pub(crate) fn replaced(&self, py: Python<'_>, patch: Value) -> PyResult<Self> {
+        let mut document = self.document_value()?.clone();
+        merge_patch(&mut document, patch);
+        let source = if self.source.ends_with(" (replaced)") {
+            self.source.clone()
+        } else {
+            format!("{} (replaced)", self.source)
+        };
+        Self::from_value(py, document, &source)
+    }
+
     /// A scenario from a JSON value (a dict converted, or a document
     /// changed).
     fn from_value(py: Python<'_>, value: Value, source: &str) -> PyResult<Self> {
@@ -99,6 +117,9 @@ impl Scenario {
             .map_err(|e| scenario_error(py, &e))
     }
 }
+
+/// The source the shipped walking step is reported under (in `repr`).
+const SHIPPED: &str = "<the shipped walking step>";
 
 /// Why a Python value is not a scenario value.
 pub(crate) enum NotAValue {
@@ -216,7 +237,16 @@ fn convert(value: &Bound<'_, PyAny>, path: &Path<'_>) -> Result<Value, NotAValue
     }
     // numpy arrays and scalars: their Python lists and numbers.
     if let Ok(tolist) = value.getattr("tolist") {
+        if let Ok(array) = value.cast::<numpy::PyUntypedArray>() {
+            points_layout(array, path)?;
+        }
         return convert(&tolist.call0()?, path);
+    }
+    // An SE3 placement (pinocchio's `SE3`, or any object with a 4x4
+    // `homogeneous`): its homogeneous matrix. Asked only of values of no
+    // other type, so that no list or array pays for the lookup.
+    if let Ok(homogeneous) = value.getattr("homogeneous") {
+        return convert(&homogeneous, path);
     }
     if let Ok(items) = value.try_iter() {
         let mut out = Vec::new();
@@ -230,6 +260,36 @@ fn convert(value: &Bound<'_, PyAny>, path: &Path<'_>) -> Result<Value, NotAValue
         named(path),
         value.get_type().name()?
     ))))
+}
+
+/// Refuses a numpy array of points whose layout cannot be told: points are
+/// rows, `(n, 3)`, but the reference implementation and ndcurves take them
+/// as columns, `(3, n)`; a `(3, 3)` array reads either way, and a `(3, n)`
+/// one would fail on its row length with a message that does not say why.
+/// (A list of lists is unambiguous: each inner list is a point.)
+fn points_layout(
+    array: &Bound<'_, numpy::PyUntypedArray>,
+    path: &Path<'_>,
+) -> Result<(), NotAValue> {
+    use numpy::PyUntypedArrayMethods;
+    if !matches!(path, Path::Key(_, "points")) || array.ndim() != 2 {
+        return Ok(());
+    }
+    let message = match array.shape() {
+        [3, 3] => "a (3, 3) array is ambiguous: points are rows, (n, 3), one point per row; \
+                   give them as a list of points (`array.tolist()`), or as `array.T.tolist()` \
+                   if the columns are the points"
+            .to_string(),
+        [3, n] if *n != 3 => format!(
+            "a (3, {n}) array: points are rows, (n, 3), one point per row; \
+             transpose it (`array.T`) if its columns are the points"
+        ),
+        _ => return Ok(()),
+    };
+    Err(NotAValue::Other(crate::error::scenario_error(
+        array.py(),
+        &BadScenario::new(path.to_string(), message),
+    )))
 }
 
 /// Applies a JSON merge patch (RFC 7396) to `target`.
@@ -282,42 +342,54 @@ impl Scenario {
                 py,
                 scenario::DEFAULT_SCENARIO,
                 false,
-                scenario::DEFAULT_SCENARIO_FILE,
+                // Not the file it is built from: the user has no such path.
+                SHIPPED,
             ),
         }
     }
 
-    /// Reads a scenario file (JSON with a `.json` extension, else TOML).
+    /// A scenario file: JSON with a `.json` extension, else TOML. A path
+    /// that does not exist raises `ScenarioFileNotFoundError` (a
+    /// `FileNotFoundError` and a `ScenarioError`).
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let source = path.display().to_string();
         let text = std::fs::read_to_string(&path)
-            .map_err(|e| scenario_error(py, &BadScenario::new(&source, e.to_string())))?;
+            .map_err(|e| crate::error::unreadable(py, &source, &e))?;
         let json = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("json"));
         Self::parse(py, &text, json, &source)
     }
 
-    /// A scenario from TOML text.
+    /// A scenario from TOML text; `source` names it in errors
+    /// (`source:line:column` for syntax) and in `repr`.
     #[staticmethod]
     #[pyo3(signature = (text, source = "<toml>"))]
     fn from_toml(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
         Self::parse(py, text, false, source)
     }
 
-    /// A scenario from JSON text.
+    /// A scenario from JSON text; `source` names it in errors
+    /// (`source:line:column` for syntax) and in `repr`.
     #[staticmethod]
     #[pyo3(signature = (text, source = "<json>"))]
     fn from_json(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
         Self::parse(py, text, true, source)
     }
 
-    /// A scenario from a dict shaped as the JSON form of the schema
-    /// (numpy arrays allowed wherever a list of numbers is).
+    /// The JSON form of the schema as a dict; numpy arrays are accepted
+    /// wherever a list of numbers is. `schema` may be left out: it is then
+    /// the one version this package reads, 1 (`to_dict` has it written).
     #[staticmethod]
     fn from_dict(py: Python<'_>, scenario: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
+        let mut value = to_value(scenario.as_any(), "").map_err(|e| e.into_py_err(py))?;
+        // A dict is written in this process, against the schema of the
+        // package that reads it: there is no older file whose version could
+        // be misread. Files keep stating theirs (the command requires it).
+        if let Value::Object(map) = &mut value {
+            map.entry("schema").or_insert(Value::from(scenario::SCHEMA));
+        }
         Self::from_value(py, value, "<dict>")
     }
 
@@ -330,21 +402,35 @@ impl Scenario {
     /// again), errors naming the field.
     #[pyo3(signature = (**tables))]
     fn replace(&self, py: Python<'_>, tables: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut document = self.document_value()?.clone();
-        if let Some(tables) = tables {
-            let patch = to_value(tables.as_any(), "").map_err(|e| e.into_py_err(py))?;
-            merge_patch(&mut document, patch);
-        }
-        let source = if self.source.ends_with(" (replaced)") {
-            self.source.clone()
-        } else {
-            format!("{} (replaced)", self.source)
+        let patch = match tables {
+            Some(tables) => to_value(tables.as_any(), "").map_err(|e| e.into_py_err(py))?,
+            None => Value::Object(serde_json::Map::new()),
         };
-        Self::from_value(py, document, &source)
+        self.replaced(py, patch)
     }
 
-    /// The scenario as a dict in the JSON form of the schema, as it was
-    /// given (`Scenario.from_dict(s.to_dict())` is the same scenario).
+    /// The scenario solved over arrays, one item a row: `init` and `goal`
+    /// map state parts (`c`, `dc`, `ddc`, `dddc`, `L`) to `(N, 3)` arrays,
+    /// `durations` is `(N, phases)` (one combination an item) or
+    /// `(N, K, phases)` (K candidates an item); what is not swept is the
+    /// scenario's. With `warm_start` (the default) each item starts from
+    /// the rows active at the answer to the one its worker solved before,
+    /// its neighbour: the same verdicts, and free points to rounding, as
+    /// cold starts. Returns a `Sweep` (its `solve()` answers it); errors
+    /// name the field, `sweep[i].init.dc` for item `i`'s numbers.
+    #[pyo3(signature = (*, init = None, goal = None, durations = None, warm_start = true))]
+    fn sweep(
+        slf: &Bound<'_, Self>,
+        init: Option<&Bound<'_, PyDict>>,
+        goal: Option<&Bound<'_, PyDict>>,
+        durations: Option<&Bound<'_, PyAny>>,
+        warm_start: bool,
+    ) -> PyResult<crate::batch::Sweep> {
+        crate::batch::sweep(slf.py(), slf, init, goal, durations, warm_start)
+    }
+
+    /// The scenario as it was given, in the JSON form of the schema, as a
+    /// dict (`Scenario.from_dict(s.to_dict())` is the same scenario).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let text = self.document_value()?.to_string();
         py.import("json")?.call_method1("loads", (text,))
@@ -371,7 +457,7 @@ impl Scenario {
         slf
     }
 
-    /// Equal when they validate to the same problem (however written).
+    /// Equal when both validate to the same problem, however written.
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other
             .cast::<Scenario>()
@@ -402,7 +488,7 @@ impl Scenario {
         self.inner.durations.clone()
     }
 
-    /// The robot's mass (kg).
+    /// The robot's mass `robot.mass` (kg).
     #[getter]
     fn mass(&self) -> f64 {
         self.inner.mass
@@ -410,7 +496,8 @@ impl Scenario {
 
     /// The contacts of phase `phase`, each as its corners (a rectangle's,
     /// in order around it) or its points: a list of `(k, 3)` arrays, empty
-    /// for a phase in flight or given by its cone's rows.
+    /// for a phase in flight or given by its cone's rows. `IndexError` past
+    /// the last phase.
     fn contacts<'py>(
         &self,
         py: Python<'py>,
