@@ -11,7 +11,6 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Duration;
 
 use croc_cli::batch;
-use croc_cli::report::display_margin;
 use croc_cli::run::Outcome;
 use croc_cli::scenario::{self as cli, ScenarioError as BadScenario};
 use croc_kernel::problem::Status;
@@ -21,83 +20,11 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyInt, PyList, PyString};
 use serde_json::Value;
 
+use crate::document::Scenario;
 use crate::error::{scenario_error, ScenarioError};
 use crate::pool::{self, with_runner, Answer, Running};
-use crate::scenario::Scenario;
+use crate::row::{Row, STATUSES};
 use crate::solution::Solution;
-
-/// The statuses in the order of their codes: `status_codes[i] == k` means
-/// `STATUSES[k]` (and -1 an item that is an error).
-const STATUSES: [Status; 5] = [
-    Status::Feasible,
-    Status::Infeasible,
-    Status::IterationLimit,
-    Status::NumericalError,
-    Status::Undecided,
-];
-
-/// One answer's values as a result set's arrays hold them: what the
-/// scalar API gives, with NaN where it gives None.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Row {
-    code: i8,
-    free_point: [f64; 3],
-    cost: f64,
-    margin: f64,
-}
-
-impl Row {
-    /// An item that is an error, not an answer.
-    const ERROR: Row = Row {
-        code: -1,
-        free_point: [f64::NAN; 3],
-        cost: f64::NAN,
-        margin: f64::NAN,
-    };
-
-    /// The code of a status's name (-1 for a name of no status).
-    pub(crate) fn code(name: &str) -> i8 {
-        STATUSES
-            .iter()
-            .position(|s| s.name() == name)
-            .and_then(|k| i8::try_from(k).ok())
-            .unwrap_or(-1)
-    }
-
-    /// From the kernel's answer, as the report (`croc solve --json`, and so
-    /// `Solution`'s getters) reads it: values only when feasible, the
-    /// margin as displayed (0 within the tolerance).
-    pub(crate) fn of(outcome: &Outcome) -> Row {
-        let sol = &outcome.solution;
-        let code = Row::code(sol.status.name());
-        if sol.status != Status::Feasible {
-            return Row { code, ..Row::ERROR };
-        }
-        Row {
-            code,
-            free_point: sol.y,
-            cost: sol.cost.unwrap_or(f64::NAN),
-            margin: sol
-                .margin
-                .map_or(f64::NAN, |m| display_margin(m, sol.tolerance)),
-        }
-    }
-
-    /// From the values a report holds (an answer read from JSON).
-    pub(crate) fn from_values(
-        status: &str,
-        free_point: Option<[f64; 3]>,
-        cost: Option<f64>,
-        margin: Option<f64>,
-    ) -> Row {
-        Row {
-            code: Row::code(status),
-            free_point: free_point.unwrap_or([f64::NAN; 3]),
-            cost: cost.unwrap_or(f64::NAN),
-            margin: margin.unwrap_or(f64::NAN),
-        }
-    }
-}
 
 /// The answers to a batch, in order, with their values as read-only numpy
 /// arrays. A sequence of its items (`len`, indexing, iteration, `list()`):

@@ -10,8 +10,10 @@
 //! `croc.cone` gives a stance's wrench cone and generators.
 
 mod batch;
+mod document;
 mod error;
 mod pool;
+mod row;
 mod scenario;
 mod solution;
 
@@ -19,8 +21,8 @@ use croc_kernel::problem::Status;
 use numpy::{PyArray1, PyArray2, ToPyArray};
 use pyo3::prelude::*;
 
+use document::Scenario;
 use error::ScenarioError;
-use scenario::Scenario;
 use solution::Solution;
 
 /// Solves one scenario: its cones, its duration search, the kernel.

@@ -60,12 +60,12 @@ impl Solution {
 
     /// Its values as a result set's arrays hold them (from the kernel's
     /// answer when there is one, else from the report it was read from).
-    pub(crate) fn row(&self) -> crate::batch::Row {
+    pub(crate) fn row(&self) -> crate::row::Row {
         match &self.answer {
-            Some(a) => crate::batch::Row::of(&a.outcome),
+            Some(a) => crate::row::Row::of(&a.outcome),
             None => {
                 let y = floats(self.field("free_point"));
-                crate::batch::Row::from_values(
+                crate::row::Row::from_values(
                     &self.status,
                     (y.len() == 3).then(|| [y[0], y[1], y[2]]),
                     self.field("cost").as_f64(),
