@@ -6,7 +6,7 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
+use std::process::{Command, Stdio};
 
 /// The C side: the variant set, a refused contact phase, and a flight
 /// phase solved on the ballistic arc from (0, 0, 1) at (1, 0, 3) m/s.
@@ -68,6 +68,8 @@ fn a_library_of_one_variant_in_f32_from_given_rows() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let target = common::in_target_dir("staticlib-one-variant");
     let status = Command::new(env!("CARGO"))
+        // No input: cargo's probe of the compiler reads its standard input.
+        .stdin(Stdio::null())
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(root.join("croc-ffi/staticlib/Cargo.toml"))
         .args(["--no-default-features", "--features", "f32", "--target-dir"])
@@ -195,6 +197,8 @@ fn a_library_sized_for_the_walking_step() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let target = common::in_target_dir("staticlib-walking");
     let status = Command::new(env!("CARGO"))
+        // No input: cargo's probe of the compiler reads its standard input.
+        .stdin(Stdio::null())
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(root.join("croc-ffi/staticlib/Cargo.toml"))
         .args(["--no-default-features", "--features", "f32,contacts"])
@@ -245,6 +249,8 @@ fn a_capacity_out_of_range_fails_the_build_by_name() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let target = common::in_target_dir("staticlib-bad-capacity");
     let out = Command::new(env!("CARGO"))
+        // No input: cargo's probe of the compiler reads its standard input.
+        .stdin(Stdio::null())
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(root.join("croc-ffi/staticlib/Cargo.toml"))
         .args(["--no-default-features", "--features", "f32", "--target-dir"])

@@ -6,7 +6,7 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
 
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{
@@ -24,6 +24,8 @@ fn build_example() -> PathBuf {
     let root = root();
     let target = common::in_target_dir("staticlib");
     let status = Command::new(env!("CARGO"))
+        // No input: cargo's probe of the compiler reads its standard input.
+        .stdin(Stdio::null())
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(root.join("croc-ffi/staticlib/Cargo.toml"))
         .arg("--target-dir")
