@@ -324,8 +324,11 @@ static const entry entries[] = {
     /* 4096 until the certificates carried their reach and centre (4080 -> 4108). */
     {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f32", solve_static_f32, 0, 4608},
     {"solve, 0-step, static variant (C0Dc0Dc1Ddc1), f64", solve_static_f64, 0, 8192},
-    {"solve, 0-step, VariantId, f32", solve_dynamic_f32, 0, 7168},
-    {"solve, 0-step, VariantId, f64", solve_dynamic_f64, 0, 12288},
+    /* 7168 / 12288 until rows on demand's state joined the solve's frame
+       (2026-12-24: 7124 / 12400 measured, the on-demand code reachable
+       where the settings are read at run time). */
+    {"solve, 0-step, VariantId, f32", solve_dynamic_f32, 0, 7680},
+    {"solve, 0-step, VariantId, f64", solve_dynamic_f64, 0, 12800},
     {"C ABI: croc_solver_init, f32", init_f32, 0, 1024},
     {"C ABI: croc_solver_init, f64", init_f64, 0, 1024},
     {"C ABI: croc_solve, 0-step from contacts, robust margin, f32", abi_capture_f32, 0, 8192},
