@@ -31,22 +31,13 @@ pub fn status_code(status: Status) -> u32 {
     }
 }
 
-/// Every status, in the order of its `CROC_STATUS_*` number.
-pub(crate) const STATUSES: [Status; 5] = [
-    Status::Feasible,
-    Status::Infeasible,
-    Status::IterationLimit,
-    Status::NumericalError,
-    Status::Undecided,
-];
-
 /// The word for a `CROC_STATUS_*` number (`"feasible"`, `"infeasible"`,
 /// `"iteration_limit"`, `"numerical_error"`, `"undecided"`: the words of
 /// the `croc` command and its JSON), NUL-terminated and static; `"unknown"`
 /// for any other number.
 #[no_mangle]
 pub extern "C" fn croc_status_name(status: u32) -> *const c_char {
-    let name = match STATUSES.iter().find(|s| status_code(**s) == status) {
+    let name = match Status::ALL.iter().find(|s| status_code(**s) == status) {
         Some(s) => s.c_name(),
         None => c"unknown",
     };

@@ -23,7 +23,7 @@ use serde_json::Value;
 use crate::document::Scenario;
 use crate::error::{scenario_error, ScenarioError};
 use crate::pool::{self, with_runner, Answer, Running};
-use crate::row::{Row, STATUSES};
+use crate::row::Row;
 use crate::solution::Solution;
 
 /// The answers to a batch, in order, with their values as read-only numpy
@@ -104,7 +104,7 @@ impl Solutions {
         &'static str,
         &'static str,
     ) {
-        let [a, b, c, d, e] = STATUSES.map(Status::name);
+        let [a, b, c, d, e] = Status::ALL.map(Status::name);
         (a, b, c, d, e)
     }
 

@@ -5,21 +5,12 @@ use croc_cli::report::display_margin;
 use croc_cli::run::Outcome;
 use croc_kernel::problem::Status;
 
-/// The statuses in the order of their codes: `status_codes[i] == k` means
-/// `STATUSES[k]` (and -1 an item that is an error).
-pub(crate) const STATUSES: [Status; 5] = [
-    Status::Feasible,
-    Status::Infeasible,
-    Status::IterationLimit,
-    Status::NumericalError,
-    Status::Undecided,
-];
-
 /// One answer's values as a result set's arrays hold them: what the
 /// scalar API gives, with NaN where it gives None.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Row {
-    /// Its status's index in [`STATUSES`] (-1: an error, not an answer).
+    /// Its status's index in [`Status::ALL`] (the C ABI's numbers; -1: an
+    /// error, not an answer).
     pub(crate) code: i8,
     pub(crate) free_point: [f64; 3],
     pub(crate) cost: f64,
@@ -37,7 +28,7 @@ impl Row {
 
     /// The code of a status's name (-1 for a name of no status).
     pub(crate) fn code(name: &str) -> i8 {
-        STATUSES
+        Status::ALL
             .iter()
             .position(|s| s.name() == name)
             .and_then(|k| i8::try_from(k).ok())

@@ -268,17 +268,22 @@ def test_help_says_what_the_module_is():
     assert croc.__doc__.startswith("CROC: is there a dynamically feasible")
 
 
-def test_a_warm_started_sweep_answers_as_a_cold_one():
-    # The walking step, its goal moved 1 cm at a time: each problem of a
-    # worker starts from the rows active at the one before.
+def walking_steps_moved(setting, value, count=40):
+    # The walking step, its goal moved 1 cm at a time, with one problem
+    # setting given: the batch a planner's sweep solves.
     table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
-    def moved(k, warm):
+    def moved(k):
         t = json.loads(json.dumps(table))
         t["goal"]["c"][0] = 0.05 + 0.01 * k
-        t["problem"]["warm_start"] = warm
+        t["problem"][setting] = value
         return croc.Scenario.from_dict(t)
-    cold = croc.solve_all([moved(k, False) for k in range(40)])
-    warm = croc.solve_all([moved(k, True) for k in range(40)])
+    return croc.solve_all([moved(k) for k in range(count)])
+
+
+def test_a_warm_started_sweep_answers_as_a_cold_one():
+    # Each problem of a worker starts from the rows active at the one before.
+    cold = walking_steps_moved("warm_start", False)
+    warm = walking_steps_moved("warm_start", True)
     assert [a.status for a in warm] == [a.status for a in cold]
     assert any(a.feasible for a in cold) and not all(a.feasible for a in cold)
     for a, b in zip(cold, warm):
@@ -287,16 +292,10 @@ def test_a_warm_started_sweep_answers_as_a_cold_one():
 
 
 def test_rows_on_demand_answer_as_every_row_does():
-    # The walking step's sweep again, its contact rows formed on demand:
-    # the same verdicts and free points, fewer rows held, no margin.
-    table = tomllib.loads((ROOT / "croc-cli" / "scenarios" / "walking_step.toml").read_text())
-    def moved(k, on_demand):
-        t = json.loads(json.dumps(table))
-        t["goal"]["c"][0] = 0.05 + 0.01 * k
-        t["problem"]["rows_on_demand"] = on_demand
-        return croc.Scenario.from_dict(t)
-    full = croc.solve_all([moved(k, False) for k in range(40)])
-    lazy = croc.solve_all([moved(k, True) for k in range(40)])
+    # The contact rows formed on demand: the same verdicts and free points,
+    # fewer rows held, no margin.
+    full = walking_steps_moved("rows_on_demand", False)
+    lazy = walking_steps_moved("rows_on_demand", True)
     assert [a.status for a in lazy] == [a.status for a in full]
     for a, b in zip(full, lazy):
         assert a.deferred_rows == 0

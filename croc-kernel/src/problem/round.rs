@@ -26,9 +26,9 @@ struct Filled<F> {
     needed: usize,
     /// The first row violated whatever the unknowns.
     contradiction: Option<usize>,
-    /// The wrench curve's magnitudes, when every point had the form the
-    /// assembly needs (else `None`).
-    assembled: Option<WrenchScale<F>>,
+    /// The wrench curve's magnitudes; `None` when a point lacked the form
+    /// the assembly needs (the answer is then a numerical error).
+    wrench_scale: Option<WrenchScale<F>>,
     /// The wrench rows left out ([`WrenchRows::Deferred`]).
     unformed: usize,
 }
@@ -52,13 +52,13 @@ fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     problem.variant.control_points_into(&bc, points);
     let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
     asm.wrench_rows = wrench_rows;
-    let assembled = assemble(problem, durations, &bc, layout, curve, &mut asm);
+    let wrench_scale = assemble(problem, durations, &bc, layout, curve, &mut asm);
     Filled {
         bc,
         total,
         needed: asm.needed,
         contradiction: asm.contradiction,
-        assembled,
+        wrench_scale,
         unformed: asm.unformed,
     }
 }
@@ -173,7 +173,7 @@ pub(super) fn assemble_and_solve<
         bc,
         total,
         contradiction,
-        assembled,
+        wrench_scale,
         ..
     } = filled;
     let contradiction = match unformed.and_then(|u| u.contradiction) {
@@ -203,7 +203,7 @@ pub(super) fn assemble_and_solve<
     let y = first_three(&x);
     // Field by field: the answer is built in place, not on the stack.
     let s = solution;
-    s.status = if assembled.is_some() {
+    s.status = if wrench_scale.is_some() {
         qp.status
     } else {
         Status::NumericalError
@@ -400,7 +400,7 @@ fn form_on_demand<F: Real, V: Variant, const ROWS: usize, const N: usize, const 
     qp: &mut QpSolution<F, N, K>,
 ) -> Option<Unformed> {
     let settings = &problem.settings;
-    let (total, scale) = (first.total, first.assembled.as_ref()?);
+    let (total, scale) = (first.total, first.wrench_scale.as_ref()?);
     let mut unformed = Unformed {
         rows: first.unformed,
         contradiction: None,

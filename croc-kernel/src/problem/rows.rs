@@ -390,7 +390,8 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
                 self.unformed += n;
                 continue;
             }
-            let widening = self.rounding(&scale.row(p.mass, h, *hr));
+            let row = ConeRow::new(p, h, *hr, scale, at.numbered(j));
+            let widening = self.rounding(&row.scale);
             // A bit a point whose row may be violated (or whose check is
             // not a number: formed, and the solver reports it).
             let mut hits = 0u64;
@@ -402,7 +403,6 @@ impl<'w, F: Real, const ROWS: usize, const N: usize> Assembler<'w, F, ROWS, N> {
             if hits == 0 {
                 continue;
             }
-            let row = ConeRow::new(p, h, *hr, scale, at.numbered(j));
             let threshold = self.dependence_threshold(&row.scale);
             while hits != 0 {
                 let i = hits.trailing_zeros() as usize;

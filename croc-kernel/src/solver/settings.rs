@@ -33,6 +33,16 @@ pub enum Status {
 }
 
 impl Status {
+    /// Every status, in the order the C ABI (`CROC_STATUS_*`) and Python's
+    /// result sets (`Solutions.status_codes`) number them.
+    pub const ALL: [Status; 5] = [
+        Status::Feasible,
+        Status::Infeasible,
+        Status::IterationLimit,
+        Status::NumericalError,
+        Status::Undecided,
+    ];
+
     /// The status as a word (`"feasible"`, `"iteration_limit"`, ...): what
     /// the command, the JSON output, Python and C (`croc_status_name`) say.
     pub const fn name(self) -> &'static str {
@@ -125,5 +135,26 @@ impl<F: Real> Settings<F> {
 impl<F: Real> Default for Settings<F> {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Status;
+
+    /// `Status::ALL` holds every status once: a status added to the enum
+    /// fails to compile here until it is given its place in the list.
+    #[test]
+    fn every_status_is_listed_once() {
+        let place = |s: Status| match s {
+            Status::Feasible => 0,
+            Status::Infeasible => 1,
+            Status::IterationLimit => 2,
+            Status::NumericalError => 3,
+            Status::Undecided => 4,
+        };
+        for (k, s) in Status::ALL.iter().enumerate() {
+            assert_eq!(place(*s), k, "{s:?}");
+        }
     }
 }

@@ -27,17 +27,5 @@ __doc__ = (_native.__doc__ or "") + (
 # Not through `import *`: the compiled module's __all__ does not list it.
 __version__: str = _native.__version__
 
-__all__ = [
-    "Scenario",
-    "ScenarioError",
-    "ScenarioFileNotFoundError",
-    "Solution",
-    "Solutions",
-    "SolveIter",
-    "Status",
-    "Sweep",
-    "cone",
-    "solve",
-    "solve_all",
-    "solve_iter",
-]
+# What the compiled module exports (one list, kept in croc-py/src/lib.rs).
+__all__ = list(_native.__all__)
