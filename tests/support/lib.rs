@@ -20,7 +20,7 @@ pub use rows::{
     recheck_certificate, Rebuilt,
 };
 pub use stance::{
-    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, verify_answer,
+    assert_verified, foot, kernel_cone, kernel_phases, point, requirements, slid, verify_answer,
     TestPhase, TestSupport, FOOT,
 };
 

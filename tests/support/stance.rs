@@ -208,6 +208,41 @@ pub fn verify_answer(
     }
 }
 
+/// `contact` slid by `along`'s part in its own plane (its part along the
+/// contact's normal removed): a foot, or a hand on its wall, moved over
+/// the surface it stands on.
+pub fn slid(contact: &ContactSpec, along: [f64; 3]) -> ContactSpec {
+    let in_plane = |n: &[f64; 3]| -> [f64; 3] {
+        let (dn, nn) = (dot3(&along, n), dot3(n, n));
+        std::array::from_fn(|k| along[k] - dn / nn * n[k])
+    };
+    let shift = |p: &mut [f64; 3], d: [f64; 3]| (0..3).for_each(|k| p[k] += d[k]);
+    let mut c = contact.clone();
+    match &mut c {
+        ContactSpec::Rectangle {
+            center,
+            orientation,
+            ..
+        } => {
+            let n = match orientation {
+                Orientation::Normal(n) => *n,
+                // Its columns: the length and width axes, the normal.
+                Orientation::Rotation(r) => [r[0][2], r[1][2], r[2][2]],
+            };
+            shift(center, in_plane(&n));
+        }
+        ContactSpec::Points { points, normal, .. } => {
+            let d = in_plane(normal);
+            points.iter_mut().for_each(|p| shift(p, d));
+        }
+    }
+    c
+}
+
+fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
 /// [`verify_answer`], panicking when the answer fails.
 pub fn assert_verified(
     p: &Problem<'_, f64>,
