@@ -1,15 +1,19 @@
 //! Verdicts at the feasibility boundary: bisecting a random feasible
 //! problem's friction (every contact's `mu` scaled), its durations (all
 //! scaled) or a foot's position (the first contact of the last phase slid
-//! over its own surface, along a horizontal direction) towards
-//! the value where it stops being feasible, a probe gets a verdict,
-//! feasible (the verifier passes its curve) or infeasible (its
-//! certificate holds), also where the rows are inconsistent by less than
-//! the tolerance (feasible: a point violating none by more). The one band
-//! left undecided is within rounding of the tolerance itself (a
-//! certificate's gap `-tolerance` to a part in 10^4 in f64), where a proof
-//! cannot reach `CERTIFICATE_REACH`. The same bisections in f32 (cones and
-//! problem rounded to f32, as `crosscheck/f32_verdicts.rs` solves them).
+//! over its own surface, along a horizontal direction) towards the value
+//! where it stops being feasible, a probe gets a verdict, feasible (the
+//! verifier passes its curve) or infeasible (its certificate holds), also
+//! where the rows are inconsistent by less than the tolerance (feasible:
+//! a point violating none by more). What is left undecided in f64 is
+//! within rounding of the tolerance itself (a certificate's gap
+//! `-tolerance` to a part in 10^4) on friction and durations, where a
+//! proof cannot reach `CERTIFICATE_REACH`; on position, also rows
+//! inconsistent by a little more than the tolerance whose certificate
+//! does not cancel enough to reach it. The same bisections in f32 (cones
+//! and problem rounded to f32, as `crosscheck/f32_verdicts.rs` solves
+//! them), measured and checked for what holds there (docs/MATH.md
+//! section 7).
 
 use std::collections::BTreeMap;
 
@@ -63,6 +67,9 @@ struct Probe {
     phases: Vec<TestPhase>,
     durations: Vec<f64>,
 }
+
+/// A probe at each value of its parameter.
+type Probing<'a> = Box<dyn Fn(f64) -> Probe + 'a>;
 
 /// A probe's answer, checked.
 enum Verdict {
@@ -132,7 +139,7 @@ fn probes(
     case: &Case,
     direction: [f64; 3],
     shortest: f64,
-) -> [(&'static str, f64, Box<dyn Fn(f64) -> Probe + '_>); 3] {
+) -> [(&'static str, f64, Probing<'_>); 3] {
     let last = case.phases.len() - 1;
     [
         (
