@@ -7,14 +7,17 @@
 //! cargo run --release -p croc-tests --bin measure -- conservativeness   # rewrites CONSERVATIVENESS.md (about 3 min)
 //! cargo run --release -p croc-tests --bin measure -- f32-verdicts       # 10^4 cases, counts for f32_verdicts.md
 //! cargo run --release -p croc-tests --bin measure -- cross-check        # 10^5 cases, counts for cross_check.md (about 10 min)
+//! cargo run --release -p croc-tests --bin measure -- ground-truth-cases OUT.jsonl [CASES]   # the NLP's cases (tests/measure/nlp)
 //! ```
 
 mod conservativeness;
+mod ground_truth;
 
 use std::process::ExitCode;
 use std::time::Instant;
 
-const USAGE: &str = "usage: measure conservativeness | f32-verdicts | cross-check";
+const USAGE: &str =
+    "usage: measure conservativeness | f32-verdicts | cross-check | ground-truth-cases OUT.jsonl [CASES]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -32,6 +35,14 @@ fn main() -> ExitCode {
             println!("100000 cases: {counts:?}");
             assert!(counts.inconclusive + counts.borderline < 1000, "{counts:?}");
         }
+        ["ground-truth-cases", out] => ground_truth::run(std::path::Path::new(out), ground_truth::CASES),
+        ["ground-truth-cases", out, cases] => match cases.parse::<usize>() {
+            Ok(n) if n > 0 => ground_truth::run(std::path::Path::new(out), n),
+            _ => {
+                eprintln!("CASES must be a positive whole number, not {cases:?}\n{USAGE}");
+                return ExitCode::from(2);
+            }
+        },
         _ => {
             eprintln!("{USAGE}");
             return ExitCode::from(2);
