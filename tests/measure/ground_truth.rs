@@ -203,11 +203,16 @@ fn export(out: &Path, cases: usize) {
             );
             let is_feasible = o.solution.status == Status::Feasible;
             if is_feasible {
-                let apart = (0..3).fold(0.0f64, |m, k| m.max((o.solution.y[k] - direct.y[k]).abs()));
+                let apart =
+                    (0..3).fold(0.0f64, |m, k| m.max((o.solution.y[k] - direct.y[k]).abs()));
                 assert!(
                     apart <= 1e-9,
                     "case {index} ({} {:?} {:?}): free points {apart:e} apart: {:?} {:?}",
-                    case.variant.name(), case.kind, case.cost, o.solution.y, direct.y
+                    case.variant.name(),
+                    case.kind,
+                    case.cost,
+                    o.solution.y,
+                    direct.y
                 );
             }
             feasible[slot] += usize::from(is_feasible);

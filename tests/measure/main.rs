@@ -35,7 +35,9 @@ fn main() -> ExitCode {
             println!("100000 cases: {counts:?}");
             assert!(counts.inconclusive + counts.borderline < 1000, "{counts:?}");
         }
-        ["ground-truth-cases", out] => ground_truth::run(std::path::Path::new(out), ground_truth::CASES),
+        ["ground-truth-cases", out] => {
+            ground_truth::run(std::path::Path::new(out), ground_truth::CASES)
+        }
         ["ground-truth-cases", out, cases] => match cases.parse::<usize>() {
             Ok(n) if n > 0 => ground_truth::run(std::path::Path::new(out), n),
             _ => {

@@ -333,25 +333,38 @@ class Grid:
     points: list  # (time, phase, interval, tau)
 
 
-def grid(durations, step, min_intervals=4):
+def grid(durations, step, min_intervals=4, grade=(False, False)):
     """Each phase cut into ``max(min_intervals, ceil(duration / step))``
-    equal intervals; collocation at every knot and every midpoint."""
-    knots = [0.0]
-    points = []
+    equal intervals; collocation at every knot and every midpoint.
+
+    ``grade`` (start, end): the motion's first (last) interval is cut
+    further at 1/8, 1/4 and 1/2 of it. A jerk fixed at an end is the
+    quintic's third derivative there, which meets a degree-6 curve's only to
+    the cube of the interval: graded ends make croc's curves with
+    ``init_jerk`` or ``end_jerk`` points of the NLP to rounding too."""
+    bounds = []
     t0 = 0.0
-    interval = 0
     for phase, d in enumerate(durations):
         m = max(min_intervals, math.ceil(d / step - 1e-9))
-        h = d / m
-        for q in range(m):
-            a = t0 + q * h
-            knots.append(a + h)
-            points.append((a, phase, interval, 0.0))
-            points.append((a + h / 2, phase, interval, 0.5))
-            if q == m - 1:
-                points.append((a + h, phase, interval, 1.0))
-            interval += 1
+        cuts = [q / m for q in range(m + 1)]
+        if phase == 0 and grade[0]:
+            cuts = [0.0, 1 / (8 * m), 1 / (4 * m), 1 / (2 * m)] + cuts[1:]
+        if phase == len(durations) - 1 and grade[1]:
+            cuts = cuts[:-1] + [1 - 1 / (2 * m), 1 - 1 / (4 * m), 1 - 1 / (8 * m), 1.0]
+        bounds.append([t0 + d * c for c in cuts])
         t0 += d
+    knots = [0.0]
+    points = []
+    interval = 0
+    for phase, b in enumerate(bounds):
+        for q in range(len(b) - 1):
+            a, e = b[q], b[q + 1]
+            knots.append(e)
+            points.append((a, phase, interval, 0.0))
+            points.append(((a + e) / 2, phase, interval, 0.5))
+            if q == len(b) - 2:
+                points.append((e, phase, interval, 1.0))
+            interval += 1
     return Grid(list(durations), np.array(knots), points)
 
 
@@ -392,7 +405,8 @@ def _eval_matrix(g: Grid, k, r, block, n_knots, taus=None):
 
 def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
     """Builds the NLP of ``mdl`` for one duration combination."""
-    g = grid(durations, step)
+    grade = ((0, 3) in mdl.fixed, (1, 3) in mdl.fixed)
+    g = grid(durations, step, grade=grade)
     n_knots = len(g.knots)
     weight = mdl.mass * max(np.linalg.norm(mdl.gravity), 9.81)
     x = ca.SX.sym("knots", BLOCK * n_knots)
@@ -472,9 +486,9 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
         if order >= DERIVS:
             interval = 0 if end == 0 else n_knots - 2
             at = [(None, None, interval, 0.0 if end == 0 else 1.0)]
-            # In the units of an acceleration over gravity, the jerk times
-            # its interval: what the jerk changes the acceleration by there.
-            scale = (g.knots[interval + 1] - g.knots[interval]) / 9.81
+            # In the units of an acceleration over gravity: the jerk times
+            # 50 ms, what it changes the acceleration by in that time.
+            scale = 0.05 / 9.81
             row = ca.mtimes(ca.DM(_eval_matrix(g, DERIVS, order, BLOCK, n_knots, at)), x) - value
             cons.append(row * scale)
             lbg += [0.0] * 3

@@ -144,6 +144,48 @@ def run(cases_path, out_path, workers, limit):
                 print(f"{k}/{len(todo)} ({rate:.2f} cases/s, {(len(todo) - k) / rate / 60:.1f} min left)", flush=True)
 
 
+def motion_summary(tr, x):
+    """What kind of motion an NLP answer is: its largest acceleration, the
+    smallest vertical contact force over the weight at a collocation time
+    (near 0: the feet unloaded, a hop), and the share of collocation times
+    in near free fall (vertical force under 5% of the weight)."""
+    mdl = tr.model
+    k = C.BLOCK * len(tr.grid.knots)
+    ddc = (tr.evaluators["ddc"] @ x[:k]).reshape(-1, 3)
+    up = -mdl.gravity / np.linalg.norm(mdl.gravity)
+    lift = (ddc - mdl.gravity) @ up / np.linalg.norm(mdl.gravity)
+    c = (tr.evaluators["c"] @ x[:k]).reshape(-1, 3)
+    return {"max_acc": float(np.abs(ddc).max()), "min_lift": float(lift.min()),
+            "min_height": float((c @ up).min()),
+            "unloaded": float(np.mean(lift < 0.05))}
+
+
+def explain(cases_path, results_path, out_path, count):
+    """Re-solves up to ``count`` cases the NLP solves and croc (adaptive)
+    rejects, and summarises their motions (:func:`motion_summary`)."""
+    with open(results_path) as f:
+        lost = sorted(r["index"] for r in map(json.loads, f) if "error" not in r
+                      and r["naive"]["verified"] and r["croc"]["adaptive"] != "feasible")
+    chosen = set(lost[:count])
+    with open(cases_path) as f, open(out_path, "w") as out:
+        for case in map(json.loads, f):
+            if case["index"] not in chosen:
+                continue
+            mdl = C.model(case["scenario"])
+            durations = mdl.durations[0]
+            for step in (STEP, STEP / 2):
+                tr = C.transcribe(mdl, durations, step)
+                r = C.solve(tr, C.naive_guess(tr))
+                if r.solved and max(C.dense_check(tr, r.x).values()) <= DENSE_TOL:
+                    break
+            rec = {"index": case["index"], "variant": case["variant"], "step": step,
+                   "certificate_phases": sorted({t["phase"] for t in
+                                                 (case["croc"]["adaptive"].get("certificate") or {}).get("terms", [])}),
+                   **motion_summary(tr, r.x)}
+            out.write(json.dumps(rec) + "\n")
+            print(rec, flush=True)
+
+
 # --------------------------------------------------------------------------
 # The shipped scenarios.
 
@@ -201,10 +243,53 @@ def shipped(directory, binary, out_path):
 # The smoke run: 20 cases, and every croc-feasible curve must be accepted.
 
 
+def _verified(tr, r):
+    return r.solved and max(C.dense_check(tr, r.x).values()) <= DENSE_TOL
+
+
+def _checks():
+    """The NLP's own fixtures, physically plain: (name, passed) pairs."""
+    foot = {"rectangle": {"center": [0.0, 0.1, 0.0], "normal": [0.0, 0.0, 1.0], "length": 0.2, "width": 0.1},
+            "mu": 0.5}
+    gens = C.contact_generators(foot)
+    out = [("a foot is 4 corners x 4 pyramid edges", len(gens) == 16)]
+    # Each edge leans from the normal by atan(mu) exactly (inscribed pyramid:
+    # its edges lie on the Coulomb cone), and the corners span the foot.
+    lean = [math.degrees(math.acos(u[2])) for _, u in gens]
+    out.append(("the edges lie on the Coulomb cone", max(abs(a - math.degrees(math.atan(0.5))) for a in lean) < 1e-9))
+    xs = sorted({round(p[0], 12) for p, _ in gens})
+    out.append(("the corners are 0.2 m apart along the length", xs == [-0.1, 0.1]))
+    standing = {"robot": {"mass": 50.0}, "problem": {"kind": "zero_step", "constraints": ["init_pos", "init_vel"],
+                                                      "durations": [[0.8]]},
+                "init": {"c": [0.0, 0.1, 0.8]}, "phase": [{"contacts": [foot]}]}
+    mdl = C.model(standing)
+    tr = C.transcribe(mdl, mdl.durations[0])
+    out.append(("standing still over the foot is solved", _verified(tr, C.solve(tr, C.naive_guess(tr)))))
+    outside = json.loads(json.dumps(standing))
+    outside["init"] = {"c": [1.0, 0.1, 0.8]}  # a metre beside the foot, at rest: it falls
+    mdl = C.model(outside)
+    tr = C.transcribe(mdl, mdl.durations[0])
+    # IPOPT does converge there, to a free fall stopped between two
+    # collocation times: the check between them is what refuses it.
+    out.append(("at rest a metre beside the foot is not", not _verified(tr, C.solve(tr, C.naive_guess(tr)))))
+    bad = json.loads(json.dumps(standing))
+    bad["phase"][0]["contacts"][0]["mu"] = -0.5
+    try:
+        C.model(bad)
+        out.append(("a negative friction is refused", False))
+    except C.NlpInputError as e:
+        out.append(("a negative friction is refused, naming the field", "phase[0].contacts[0].mu" in str(e)))
+    return out
+
+
 def smoke(cases_path, count):
+    passed = failed = 0
+    for name, ok in _checks():
+        print(f"{'ok' if ok else 'FAILED'}: {name}")
+        passed += ok
+        failed += not ok
     with open(cases_path) as f:
         cases = [json.loads(line) for line in f if line.strip()][:count]
-    passed = failed = 0
     for case in cases:
         rec = solve_case(case)
         for f in ("continuous", "adaptive"):
@@ -231,7 +316,7 @@ def _pct(a, b):
     return f"{100.0 * a / b:.1f}%" if b else "-"
 
 
-def report(results_path, shipped_path, out_path):
+def report(results_path, shipped_path, out_path, explained_path=""):
     with open(results_path) as f:
         recs = [json.loads(line) for line in f if line.strip()]
     errors = [r for r in recs if "error" in r]
@@ -289,9 +374,26 @@ def report(results_path, shipped_path, out_path):
         w(f"| {kind} | {a} | {b} | {c} | {d} |")
     w("")
     w("The NLP's failures are not proofs (IPOPT is local), so these are lower bounds on croc's loss "
-      "against the non-linear problem. What croc rejects and the NLP solves is motion outside croc's "
-      "one-free-point Bezier family: typically hops (the CoM in free fall for part of a contact phase, "
-      "then pushed up hard) and sharp changes of acceleration a degree-6 curve cannot make.\n")
+      "against the non-linear problem. Adaptive refinement decides every case (CONSERVATIVENESS.md), "
+      "and its infeasible answers are proofs within croc's family of curves (one free control point "
+      "of the curve its boundary conditions fix), so what it rejects and the NLP solves is motion "
+      "outside that family, not a loss of the convex formulation.\n")
+    if explained_path and os.path.exists(explained_path):
+        with open(explained_path) as f:
+            ex = [json.loads(line) for line in f if line.strip()]
+        if ex:
+            hops = [e for e in ex if e["min_lift"] < 0.05]
+            acc = sorted(e["max_acc"] for e in ex)
+            w(f"What those motions are, on the first {len(ex)} of them (re-solved, "
+              "`ground_truth.py explain`): in {len(hops)} the feet are unloaded for a while (vertical "
+              "contact force under 5% of the weight at some collocation time: a hop, the CoM in free "
+              "fall inside a contact phase), on "
+              f"{100 * statistics.mean(e['unloaded'] for e in ex):.0f}% of the collocation times on "
+              f"average; their largest acceleration component has median {statistics.median(acc):.1f} "
+              f"m/s^2 (largest {acc[-1]:.1f}); the CoM's lowest height is at least "
+              f"{min(e['min_height'] for e in ex):.2f} m (the random cases bound it by nothing, for croc "
+              "and the NLP alike). A single Bezier curve of degree at most 6 whose "
+              "boundary control points are fixed cannot make such motions.\n".replace("{len(hops)}", str(len(hops))))
     w("### croc feasible, the NLP from its naive guess fails\n")
     rows = []
     for f in ("continuous", "adaptive"):
@@ -435,6 +537,12 @@ def main():
     c.add_argument("results")
     c.add_argument("shipped")
     c.add_argument("out")
+    c.add_argument("--explained", default="")
+    e = sub.add_parser("explain")
+    e.add_argument("cases")
+    e.add_argument("results")
+    e.add_argument("out")
+    e.add_argument("--count", type=int, default=40)
     d = sub.add_parser("smoke")
     d.add_argument("cases")
     d.add_argument("--count", type=int, default=20)
@@ -446,7 +554,9 @@ def main():
     elif args.command == "shipped":
         shipped(args.directory, args.croc, args.out)
     elif args.command == "report":
-        report(args.results, args.shipped, args.out)
+        report(args.results, args.shipped, args.out, args.explained)
+    elif args.command == "explain":
+        explain(args.cases, args.results, args.out, args.count)
     else:
         sys.exit(smoke(args.cases, args.count))
 
