@@ -5,12 +5,16 @@ control point and proves feasibility on its control points. This module
 poses the problem croc approximates with nothing restricted but by a fine
 time grid:
 
-* the CoM is a C3 piecewise polynomial: on each interval of the grid, the
-  septic (degree 7) Hermite interpolant of the position, velocity,
-  acceleration and jerk at its two knots, and those twelve numbers are free
-  at every knot. A polynomial of degree at most 7 is its own interpolant,
-  so every croc curve (degree at most 6) is exactly a point of this space:
-  croc's answer is a valid initial guess, not an approximation of one;
+* the CoM is a C2 piecewise polynomial: on each interval of the grid, the
+  quintic Hermite interpolant of the position, velocity and acceleration at
+  its two knots, and those nine numbers are free at every knot; where a
+  boundary condition fixes the jerk at an end, the interval there is a
+  sextic meeting it too. A polynomial is its own interpolant when its
+  degree allows, so every croc curve (degree at most 6, and 6 only with a
+  jerk fixed) is exactly a point of this space: croc's answer is a valid
+  initial guess, not an approximation of one. (A septic with the jerk free
+  at every knot was tried first: IPOPT swung its pieces between the
+  collocation times, meeting every constraint at them and none between);
 * each phase's contact forces are free non-negative weights on the
   generators of its linearised friction cones (docs/MATH.md section 3: a
   rectangle's four corners, each a pyramid of four edges inscribed in the
@@ -25,8 +29,8 @@ time grid:
   ``zero_step`` and ``one_step``, the rest they imply), the kinematic rows,
   the region and the bounds, at every collocation time.
 
-The objective is the integral of ``|ddc|^2`` (exact), the cost croc
-minimises too; the NLP is a feasibility question,
+The objective is the exact integral of ``|ddc|^2`` (the cost croc
+minimises) with a little ``|dddc|^2`` and ``|dc|^2`` (``OBJECTIVE``); the NLP is a feasibility question,
 and the objective only makes the answer unique enough for IPOPT.
 
 The scenario is read from the ``croc`` command's schema (docs/COMMAND.md),
@@ -43,6 +47,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 from scipy.optimize import nnls
+from scipy.sparse import csc_matrix
 
 
 class NlpInputError(ValueError):
@@ -289,38 +294,49 @@ def model(scenario) -> Model:
 # The transcription.
 
 
-def _hermite(degree_pairs):
+def _hermite(left, right):
     """Monomial coefficients of the Hermite basis on [0, 1] matching the
-    first ``degree_pairs`` derivatives at both ends (degree 2 k - 1)."""
-    k = degree_pairs
-    n = 2 * k
+    first ``left`` derivatives at 0 and ``right`` at 1 (degree
+    ``left + right - 1``); column b is basis function b."""
+    n = left + right
     rows = []
-    for end in (0.0, 1.0):
+    for end, k in ((0.0, left), (1.0, right)):
         for r in range(k):
             row = [0.0] * n
             for j in range(r, n):
                 row[j] = math.factorial(j) / math.factorial(j - r) * end ** (j - r)
             rows.append(row)
-    return np.linalg.inv(np.array(rows))  # column b: basis function b's coefficients
+    return np.linalg.inv(np.array(rows))
 
 
-_BASIS = {k: _hermite(k) for k in (2, 3)}
+_BASIS = {}
 
 #: Derivatives free at each CoM knot (position, velocity, acceleration: a
-#: C2 piecewise quintic), and the numbers a knot holds.
+#: C2 piecewise quintic), and the numbers a knot holds. A jerk fixed at an
+#: end (``init_jerk``, ``end_jerk``) is one more condition on the interval
+#: there, a sextic: a croc curve (degree at most 6) is then its own
+#: interpolant on every interval, exactly.
 DERIVS = 3
 BLOCK = 3 * DERIVS
 
 
-def hermite_weights(k, tau, h, r):
-    """Weights of the 2 k end values (left derivatives 0..k-1, right
-    derivatives 0..k-1, each derivative given in time units) for the r-th
-    time derivative at ``tau`` in [0, 1] of an interval of length ``h``."""
-    coef = _BASIS[k]
-    n = 2 * k
+def com_size(n_knots):
+    """The CoM's unknowns: the knots' values, then the jerks at the two ends
+    (fixed by their bounds; unused where no constraint names them)."""
+    return BLOCK * n_knots + 6
+
+
+def hermite_weights(left, right, tau, h, r):
+    """Weights of the end values (derivatives 0..left-1 at the left end,
+    then 0..right-1 at the right, each in time units) for the r-th time
+    derivative at ``tau`` in [0, 1] of an interval of length ``h``."""
+    if (left, right) not in _BASIS:
+        _BASIS[(left, right)] = _hermite(left, right)
+    coef = _BASIS[(left, right)]
+    n = left + right
     mono = np.array([math.factorial(j) / math.factorial(j - r) * tau ** (j - r) if j >= r else 0.0 for j in range(n)])
     w = mono @ coef / h**r
-    scale = np.array([h**d for d in range(k)] * 2)  # end derivatives in tau units
+    scale = np.array([h**d for d in range(left)] + [h**d for d in range(right)])  # end derivatives in tau units
     return w * scale
 
 
@@ -333,38 +349,25 @@ class Grid:
     points: list  # (time, phase, interval, tau)
 
 
-def grid(durations, step, min_intervals=4, grade=(False, False)):
+def grid(durations, step, min_intervals=4):
     """Each phase cut into ``max(min_intervals, ceil(duration / step))``
-    equal intervals; collocation at every knot and every midpoint.
-
-    ``grade`` (start, end): the motion's first (last) interval is cut
-    further at 1/8, 1/4 and 1/2 of it. A jerk fixed at an end is the
-    quintic's third derivative there, which meets a degree-6 curve's only to
-    the cube of the interval: graded ends make croc's curves with
-    ``init_jerk`` or ``end_jerk`` points of the NLP to rounding too."""
-    bounds = []
-    t0 = 0.0
-    for phase, d in enumerate(durations):
-        m = max(min_intervals, math.ceil(d / step - 1e-9))
-        cuts = [q / m for q in range(m + 1)]
-        if phase == 0 and grade[0]:
-            cuts = [0.0, 1 / (8 * m), 1 / (4 * m), 1 / (2 * m)] + cuts[1:]
-        if phase == len(durations) - 1 and grade[1]:
-            cuts = cuts[:-1] + [1 - 1 / (2 * m), 1 - 1 / (4 * m), 1 - 1 / (8 * m), 1.0]
-        bounds.append([t0 + d * c for c in cuts])
-        t0 += d
+    equal intervals; collocation at every knot and every midpoint."""
     knots = [0.0]
     points = []
+    t0 = 0.0
     interval = 0
-    for phase, b in enumerate(bounds):
-        for q in range(len(b) - 1):
-            a, e = b[q], b[q + 1]
-            knots.append(e)
+    for phase, d in enumerate(durations):
+        m = max(min_intervals, math.ceil(d / step - 1e-9))
+        h = d / m
+        for q in range(m):
+            a = t0 + q * h
+            knots.append(a + h)
             points.append((a, phase, interval, 0.0))
-            points.append(((a + e) / 2, phase, interval, 0.5))
-            if q == len(b) - 2:
-                points.append((e, phase, interval, 1.0))
+            points.append((a + h / 2, phase, interval, 0.5))
+            if q == m - 1:
+                points.append((a + h, phase, interval, 1.0))
             interval += 1
+        t0 += d
     return Grid(list(durations), np.array(knots), points)
 
 
@@ -384,52 +387,80 @@ class Transcription:
     force_slices: list  # per collocation point: slice of its forces (or None)
     violation: object  # casadi Function x -> g, for checking a guess
     evaluators: dict  # "c", "dc", "ddc", "L", "dL": numeric matrices from knot values
+    jerk_ends: tuple = (False, False)
 
 
-def _eval_matrix(g: Grid, k, r, block, n_knots, taus=None):
+def _eval_matrix(g: Grid, k, r, block, n_knots, taus=None, jerk_ends=None):
     """The linear map from the knot values (``block`` numbers a knot, k
-    derivatives of 3 coordinates) to the r-th derivative at each
-    collocation point, (3 P) x (block n_knots)."""
+    derivatives of 3 coordinates; with ``jerk_ends``, the CoM's, followed by
+    the two end jerks) to the r-th derivative at each collocation point (or
+    at ``taus``), (3 P) x columns."""
     pts = g.points if taus is None else taus
-    m = np.zeros((3 * len(pts), block * n_knots))
+    cols = block * n_knots + (6 if jerk_ends is not None else 0)
+    m = np.zeros((3 * len(pts), cols))
+    last = n_knots - 2
     for i, (_, _, interval, tau) in enumerate(pts):
         h = g.knots[interval + 1] - g.knots[interval]
-        w = hermite_weights(k, tau, h, r)
-        for side in (0, 1):
+        left = k + int(bool(jerk_ends and jerk_ends[0] and interval == 0))
+        right = k + int(bool(jerk_ends and jerk_ends[1] and interval == last))
+        w = hermite_weights(left, right, tau, h, r)
+        for side, count in ((0, left), (1, right)):
             knot = interval + side
-            for d in range(k):
+            for d in range(count):
+                weight = w[side * left + d]
                 for axis in range(3):
-                    m[3 * i + axis, block * knot + 3 * d + axis] = w[side * k + d]
+                    col = block * knot + 3 * d + axis if d < k else block * n_knots + 3 * side + axis
+                    m[3 * i + axis, col] = weight
     return m
+
+
+def _sparse(m):
+    """A numeric matrix as casadi's sparse DM: its structural zeros stay
+    out of the expressions (a dense DM times symbols makes every entry a
+    term, and IPOPT's derivatives dense)."""
+    return ca.DM(csc_matrix(m))
 
 
 def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
     """Builds the NLP of ``mdl`` for one duration combination."""
-    grade = ((0, 3) in mdl.fixed, (1, 3) in mdl.fixed)
-    g = grid(durations, step, grade=grade)
+    g = grid(durations, step)
+    jerk_ends = ((0, 3) in mdl.fixed, (1, 3) in mdl.fixed)
     n_knots = len(g.knots)
     weight = mdl.mass * max(np.linalg.norm(mdl.gravity), 9.81)
-    x = ca.SX.sym("knots", BLOCK * n_knots)
-    E = {r: _eval_matrix(g, DERIVS, r, BLOCK, n_knots) for r in range(4)}
-    c = ca.reshape(ca.mtimes(ca.DM(E[0]), x), 3, len(g.points))
-    ddc = ca.reshape(ca.mtimes(ca.DM(E[2]), x), 3, len(g.points))
-    dc = ca.reshape(ca.mtimes(ca.DM(E[1]), x), 3, len(g.points))
+    x = ca.SX.sym("knots", com_size(n_knots))
+    E = {r: _eval_matrix(g, DERIVS, r, BLOCK, n_knots, jerk_ends=jerk_ends) for r in range(4)}
+    dc = ca.reshape(ca.mtimes(_sparse(E[1]), x), 3, len(g.points))
     parts = [x]
     offsets = {"knots": 0}
-    size = BLOCK * n_knots
+    size = com_size(n_knots)
     evaluators = {"c": E[0], "dc": E[1], "ddc": E[2]}
     if mdl.angular:
         xl = ca.SX.sym("angular", 6 * n_knots)
         EL = {r: _eval_matrix(g, 2, r, 6, n_knots) for r in range(2)}
-        L = ca.reshape(ca.mtimes(ca.DM(EL[0]), xl), 3, len(g.points))
-        dL = ca.reshape(ca.mtimes(ca.DM(EL[1]), xl), 3, len(g.points))
+        L = ca.reshape(ca.mtimes(_sparse(EL[0]), xl), 3, len(g.points))
+        dL = ca.reshape(ca.mtimes(_sparse(EL[1]), xl), 3, len(g.points))
         parts.append(xl)
         offsets["angular"] = size
         size += 6 * n_knots
         evaluators["L"], evaluators["dL"] = EL[0], EL[1]
+    # The position and acceleration at each collocation time are unknowns of
+    # their own, tied to the knots by linear equalities: the dynamics' only
+    # non-linear term, c x (ddc - g), is then a product of six unknowns, and
+    # IPOPT's Hessian stays as sparse as the physics (built from the knots
+    # directly, every point's product would involve some thirty).
+    n_points = len(g.points)
+    cp = ca.SX.sym("c_at", 3 * n_points)
+    ap = ca.SX.sym("ddc_at", 3 * n_points)
+    parts += [cp, ap]
+    offsets["points"] = size
+    size += 6 * n_points
+    cons = [ca.mtimes(_sparse(E[0]), x) - cp, (ca.mtimes(_sparse(E[2]), x) - ap) / 9.81]
+    lbg = [0.0] * (6 * n_points)
+    ubg = [0.0] * (6 * n_points)
+    c = ca.reshape(cp, 3, n_points)
+    ddc = ca.reshape(ap, 3, n_points)
     force_slices = []
     lam_parts = []
-    cons, lbg, ubg = [], [], []
     gvec = ca.DM(mdl.gravity)
     for i, (_, phase, _, tau) in enumerate(g.points):
         # A point at a phase boundary: the knot ending one phase is also the
@@ -446,7 +477,7 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
             force_slices.append(slice(size, size + k))
             size += k
             lam_parts.append(lam)
-            cons.append(ca.mtimes(ca.DM(ph.generators), lam) - wrench)
+            cons.append(ca.mtimes(_sparse(ph.generators), lam) - wrench)
             lbg += [0.0] * 6
             ubg += [0.0] * 6
         else:
@@ -480,19 +511,6 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
                     cons.append(value[:, i])
                     lbg += [-bound] * 3
                     ubg += [bound] * 3
-    # A jerk at an end (init_jerk, end_jerk) is not a knot value: it is the
-    # quintic's third derivative there, a linear equality.
-    for (end, order), value in mdl.fixed.items():
-        if order >= DERIVS:
-            interval = 0 if end == 0 else n_knots - 2
-            at = [(None, None, interval, 0.0 if end == 0 else 1.0)]
-            # In the units of an acceleration over gravity: the jerk times
-            # 50 ms, what it changes the acceleration by in that time.
-            scale = 0.05 / 9.81
-            row = ca.mtimes(ca.DM(_eval_matrix(g, DERIVS, order, BLOCK, n_knots, at)), x) - value
-            cons.append(row * scale)
-            lbg += [0.0] * 3
-            ubg += [0.0] * 3
     # The last knot's phase boundary duplicates: each phase's boundary knot
     # appears in the list of the phase it ends (tau = 1 of its last interval)
     # and the next phase starts at tau = 0 of its first: both phases, as in
@@ -505,9 +523,12 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
             lbx[sl] = 0.0
     for (end, order), value in mdl.fixed.items():
         knot = 0 if end == 0 else n_knots - 1
-        if order < DERIVS:
-            at = BLOCK * knot + 3 * order
-            lbx[at:at + 3] = ubx[at:at + 3] = value
+        at = BLOCK * knot + 3 * order if order < DERIVS else BLOCK * n_knots + 3 * end
+        lbx[at:at + 3] = ubx[at:at + 3] = value
+    for end in (0, 1):
+        if not jerk_ends[end]:  # unused: held at zero
+            at = BLOCK * n_knots + 3 * end
+            lbx[at:at + 3] = ubx[at:at + 3] = 0.0
     if mdl.angular:
         l0 = np.asarray(mdl.init.get("L", [0.0] * 3), float)
         l1 = np.asarray(mdl.goal.get("L", [0.0] * 3), float) if "end_am" in mdl.constraints else np.zeros(3)
@@ -525,10 +546,11 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
     wq = np.array([(g.knots[i + 1] - g.knots[i]) / 2 * w for i in range(n_knots - 1) for w in weights])
     obj = 0
     for order, scale in OBJECTIVE:
-        q = ca.reshape(ca.mtimes(ca.DM(_eval_matrix(g, DERIVS, order, BLOCK, n_knots, gauss)), x), 3, len(gauss))
+        q = ca.reshape(ca.mtimes(_sparse(_eval_matrix(g, DERIVS, order, BLOCK, n_knots, gauss, jerk_ends)), x),
+                       3, len(gauss))
         obj += scale * ca.dot(ca.DM(wq), ca.sum1(q**2).T)
     if mdl.angular:
-        dL_q = ca.reshape(ca.mtimes(ca.DM(_eval_matrix(g, 2, 1, 6, n_knots, gauss)), xl), 3, len(gauss))
+        dL_q = ca.reshape(ca.mtimes(_sparse(_eval_matrix(g, 2, 1, 6, n_knots, gauss)), xl), 3, len(gauss))
         obj += mdl.angular_weight * ca.dot(ca.DM(wq), ca.sum1((dL_q / mdl.mass) ** 2).T)
     obj = obj / (T * 9.81**2)
     if lam_parts:
@@ -543,7 +565,7 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
     solver = ca.nlpsol("croc_nlp", "ipopt", {"x": X, "f": obj, "g": G}, opts)
     return Transcription(model=mdl, grid=g, solver=solver, x_size=size, lbx=lbx, ubx=ubx,
                          lbg=np.array(lbg), ubg=np.array(ubg), offsets=offsets, force_slices=force_slices,
-                         violation=ca.Function("g", [X], [G]), evaluators=evaluators)
+                         violation=ca.Function("g", [X], [G]), evaluators=evaluators, jerk_ends=jerk_ends)
 
 
 # --------------------------------------------------------------------------
@@ -570,6 +592,17 @@ def _derivative(points, T):
     return n * (pts[1:] - pts[:-1]) / T
 
 
+def _fill_points(tr: Transcription, x):
+    """The collocation times' position and acceleration unknowns in ``x``,
+    from its knots."""
+    k = com_size(len(tr.grid.knots))
+    n = 3 * len(tr.grid.points)
+    at = tr.offsets["points"]
+    x[at:at + n] = tr.evaluators["c"] @ x[:k]
+    x[at + n:at + 2 * n] = tr.evaluators["ddc"] @ x[:k]
+    return x
+
+
 def _forces_for(tr: Transcription, x, balance):
     """Fills each collocation point's forces in ``x``: ``balance(i, G)``
     gives its weights on the phase's generators ``G``."""
@@ -585,7 +618,7 @@ def _required_wrenches(tr: Transcription, x):
     over the weight, at the knot values in ``x``."""
     mdl = tr.model
     weight = mdl.mass * max(np.linalg.norm(mdl.gravity), 9.81)
-    k = BLOCK * len(tr.grid.knots)
+    k = com_size(len(tr.grid.knots))
     c = (tr.evaluators["c"] @ x[:k]).reshape(-1, 3)
     acc = (tr.evaluators["ddc"] @ x[:k]).reshape(-1, 3) - mdl.gravity
     torque = np.cross(c, acc)
@@ -609,7 +642,7 @@ def naive_guess(tr: Transcription):
     for k, t in enumerate(tr.grid.knots):
         x[BLOCK * k:BLOCK * k + 3] = c0 + (c1 - c0) * t / T
         x[BLOCK * k + 3:BLOCK * k + 6] = (c1 - c0) / T
-    x = np.clip(x, tr.lbx, tr.ubx)
+    x = _fill_points(tr, np.clip(x, tr.lbx, tr.ubx))
     up = -mdl.gravity / max(np.linalg.norm(mdl.gravity), 1e-12)
 
     def even(_, G):
@@ -639,6 +672,11 @@ def croc_guess(tr: Transcription, answer):
         vals = _bezier(pts[d], s)
         for k in range(len(s)):
             x[BLOCK * k + 3 * d:BLOCK * k + 3 * d + 3] = vals[k]
+    jerk = _bezier(pts[3], [0.0, 1.0])
+    for end in (0, 1):
+        if tr.jerk_ends[end]:
+            at = BLOCK * len(s) + 3 * end
+            x[at:at + 3] = jerk[end]
     if mdl.angular:
         am = np.asarray(answer["angular_momentum"]["control_points"], float)
         a = tr.offsets["angular"]
@@ -646,6 +684,7 @@ def croc_guess(tr: Transcription, answer):
         for k in range(len(s)):
             x[a + 6 * k:a + 6 * k + 3] = vals[0][k]
             x[a + 6 * k + 3:a + 6 * k + 6] = vals[1][k]
+    x = _fill_points(tr, x)
     w = _required_wrenches(tr, x)
     return _forces_for(tr, x, lambda i, G: nnls(G, w[i], maxiter=50 * G.shape[1])[0])
 
@@ -711,10 +750,9 @@ def dense_check(tr: Transcription, x, per_interval=8):
         phase = phase_of[interval]
         for j in range(1, per_interval + 1):
             taus.append((None, phase, interval, j / (per_interval + 1)))
-    k = BLOCK * n_knots
-    c = (_eval_matrix(g, DERIVS, 0, BLOCK, n_knots, taus) @ x[:k]).reshape(-1, 3)
-    dc = (_eval_matrix(g, DERIVS, 1, BLOCK, n_knots, taus) @ x[:k]).reshape(-1, 3)
-    ddc = (_eval_matrix(g, DERIVS, 2, BLOCK, n_knots, taus) @ x[:k]).reshape(-1, 3)
+    k = com_size(n_knots)
+    c, dc, ddc = ((_eval_matrix(g, DERIVS, r, BLOCK, n_knots, taus, tr.jerk_ends) @ x[:k]).reshape(-1, 3)
+                  for r in range(3))
     acc = ddc - mdl.gravity
     torque = np.cross(c, acc)
     if mdl.angular:

@@ -150,7 +150,7 @@ def motion_summary(tr, x):
     (near 0: the feet unloaded, a hop), and the share of collocation times
     in near free fall (vertical force under 5% of the weight)."""
     mdl = tr.model
-    k = C.BLOCK * len(tr.grid.knots)
+    k = C.com_size(len(tr.grid.knots))
     ddc = (tr.evaluators["ddc"] @ x[:k]).reshape(-1, 3)
     up = -mdl.gravity / np.linalg.norm(mdl.gravity)
     lift = (ddc - mdl.gravity) @ up / np.linalg.norm(mdl.gravity)
@@ -330,7 +330,7 @@ def report(results_path, shipped_path, out_path, explained_path=""):
     w("Written by `tests/measure/nlp/ground_truth.py report` from a benchmark run (not a CI test; "
       "commands at the end). The NLP (`tests/measure/nlp/centroidal.py`, casadi and its IPOPT, "
       "pinned in `tests/measure/nlp/requirements.txt`) poses the problem croc approximates with "
-      "nothing restricted but by a time grid: the CoM a C2 piecewise quintic whose position, "
+      "nothing restricted but by a time grid: the CoM a C2 piecewise quintic (a sextic on an end interval whose jerk is fixed) whose position, "
       "velocity and acceleration are free at every knot (a knot every "
       f"{STEP * 1000:.0f} ms, at least four intervals a phase), each phase's contact forces free "
       "non-negative weights on its friction-pyramid generators (rectangle corners times four edges, "
@@ -454,13 +454,15 @@ def report(results_path, shipped_path, out_path, explained_path=""):
       "NNLS on the generators, `scipy.optimize.nnls`). Converged: IPOPT's own success (as the paper "
       "counts it).\n")
     if pool:
-        w("| initial guess | converged | mean iterations (both converged) | median iterations | mean IPOPT time (both converged) |")
-        w("| --- | ---: | ---: | ---: | ---: |")
+        w("| initial guess | converged | of those, hold between collocation times | mean iterations (both converged) | median iterations | mean IPOPT time (both converged) |")
+        w("| --- | ---: | ---: | ---: | ---: | ---: |")
         for name, key in (("naive (the paper's)", "naive"), ("croc's curve", "warm")):
             it = [r[key]["iterations"] for r in both]
             t = [r[key]["seconds"] for r in both]
             conv = sum(r[key]["converged"] for r in pool)
-            w(f"| {name} | {conv} ({_pct(conv, len(pool))}) | {statistics.mean(it) if it else 0:.1f} | "
+            held = sum(r[key]["converged"] and r[key]["dense"]["wrench"] <= DENSE_TOL
+                       and r[key]["dense"]["other"] <= DENSE_TOL for r in pool)
+            w(f"| {name} | {conv} ({_pct(conv, len(pool))}) | {held} | {statistics.mean(it) if it else 0:.1f} | "
               f"{statistics.median(it) if it else 0:.0f} | {1000 * statistics.mean(t) if t else 0:.1f} ms |")
         w("")
         if both:
