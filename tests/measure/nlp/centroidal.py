@@ -488,9 +488,16 @@ def transcribe(mdl: Model, durations, step=0.05, options=None) -> Transcription:
                 lbg += [-np.inf] * len(h)
                 ubg += [0.0] * len(h)
             elif ph.kind == "flight":
-                cons.append(wrench)
-                lbg += [0.0] * 6
-                ubg += [0.0] * 6
+                # No contact: ddc = g (the moment c x (ddc - g) is then zero
+                # too; stating it again would make the equalities dependent,
+                # which IPOPT cannot take), and dL/dt = 0.
+                cons.append(acc / 9.81)
+                lbg += [0.0] * 3
+                ubg += [0.0] * 3
+                if mdl.angular:
+                    cons.append(dL[:, i] / weight)
+                    lbg += [0.0] * 3
+                    ubg += [0.0] * 3
         if ph.kinematics is not None:
             A, b = ph.kinematics
             cons.append(ca.mtimes(ca.DM(A), c[:, i]) - b)

@@ -316,7 +316,7 @@ def _pct(a, b):
     return f"{100.0 * a / b:.1f}%" if b else "-"
 
 
-def report(results_path, shipped_path, out_path, explained_path=""):
+def report(results_path, shipped_path, out_path, explained_path="", cases_path=""):
     with open(results_path) as f:
         recs = [json.loads(line) for line in f if line.strip()]
     errors = [r for r in recs if "error" in r]
@@ -343,7 +343,17 @@ def report(results_path, shipped_path, out_path, explained_path=""):
       f"(8 times an interval: wrench residual by NNLS on the generators and kinematic/bound "
       f"violation within {DENSE_TOL:g} of the weight, m, m/s, m/s^2); one that converged but does "
       "not is solved again on a grid twice as fine, and if it still does not it is not counted.\n")
+    total = n
+    if cases_path and os.path.exists(cases_path):
+        with open(cases_path) as f:
+            total = sum(1 for line in f if line.strip())
     w(f"## The random baseline: {n} cases\n")
+    if total > n:
+        w(f"**{n} of the baseline's {total} cases were run** in the time the run had (two workers at the "
+          "lowest priority on a shared two-core machine), taken in order: "
+          f"indices 0 to {recs[-1]['index']}, "
+          f"{recs[-1]['index'] + 1 - n - len(errors)} of those still in flight when it was stopped. `run` is resumable: the "
+          "same command carries on from there.\n")
     w(f"The {n} random problems of CONSERVATIVENESS.md (seed `0xc0175`, `tests/support/crosscheck.rs`), "
       "written as scenarios by `measure ground-truth-cases` (each read back by the command's parser "
       "and solved through it, with the verdict and free point of the case as measured there)"
@@ -384,16 +394,22 @@ def report(results_path, shipped_path, out_path, explained_path=""):
         if ex:
             hops = [e for e in ex if e["min_lift"] < 0.05]
             acc = sorted(e["max_acc"] for e in ex)
-            w(f"What those motions are, on the first {len(ex)} of them (re-solved, "
-              "`ground_truth.py explain`): in {len(hops)} the feet are unloaded for a while (vertical "
-              "contact force under 5% of the weight at some collocation time: a hop, the CoM in free "
-              "fall inside a contact phase), on "
-              f"{100 * statistics.mean(e['unloaded'] for e in ex):.0f}% of the collocation times on "
-              f"average; their largest acceleration component has median {statistics.median(acc):.1f} "
-              f"m/s^2 (largest {acc[-1]:.1f}); the CoM's lowest height is at least "
-              f"{min(e['min_height'] for e in ex):.2f} m (the random cases bound it by nothing, for croc "
-              "and the NLP alike). A single Bezier curve of degree at most 6 whose "
-              "boundary control points are fixed cannot make such motions.\n".replace("{len(hops)}", str(len(hops))))
+            text = (f"What those motions are, on the first {len(ex)} of them (re-solved, "
+                    f"`ground_truth.py explain`): in {len(hops)} the feet are unloaded for a while (vertical "
+                    "contact force under 5% of the weight at some collocation time: a hop, the CoM in free "
+                    "fall inside a contact phase), on "
+                    f"{100 * statistics.mean(e['unloaded'] for e in ex):.0f}% of the collocation times on "
+                    f"average; their largest acceleration component has median {statistics.median(acc):.1f} "
+                    f"m/s^2 (largest {acc[-1]:.1f}); the CoM's lowest height is at least "
+                    f"{min(e['min_height'] for e in ex):.2f} m (the random cases bound it by nothing, for croc "
+                    "and the NLP alike). ")
+            if len(hops) <= len(ex) // 10:
+                text += ("So these are gentle motions, not hops or violent manoeuvres: what croc misses is a "
+                         "CoM path its one free control point cannot shape (every other control point is "
+                         "fixed by the boundary conditions and the durations).\n")
+            else:
+                text += "Many are hops, which a single Bezier curve whose boundary control points are fixed cannot make.\n"
+            w(text)
     w("### croc feasible, the NLP from its naive guess fails\n")
     rows = []
     for f in ("continuous", "adaptive"):
@@ -479,7 +495,9 @@ def report(results_path, shipped_path, out_path, explained_path=""):
               f"average (median {100 * statistics.median(rel):.0f}%), its iterations by "
               f"{100 * statistics.mean(reli):.0f}% (the paper: 21% less time). Building croc's guess "
               f"(curve at the knots, NNLS forces) took {1000 * statistics.mean(guess):.1f} ms on average, "
-              "not counted in IPOPT's time; croc itself takes about 0.1 ms (CONSERVATIVENESS.md).\n")
+              "not counted in IPOPT's time; croc itself takes about 0.1 ms (CONSERVATIVENESS.md). "
+              "Times are wall-clock on a shared machine under load (two workers at the lowest priority), "
+              "so the iterations are the steadier figure.\n")
             nonconv = [r for r in pool if not r["naive"]["converged"]]
             if nonconv:
                 st = {}
@@ -502,7 +520,9 @@ def report(results_path, shipped_path, out_path, explained_path=""):
                 w(f"| {s['file']} | {s['croc']['continuous']} | {s['croc']['adaptive']} | not posed: {s['error']} | | |")
                 continue
             last = s["nlp"][-1]
-            verdict = "solved" if s["nlp_solved"] else f"fails ({last['status']})"
+            verdict = "solved" if s["nlp_solved"] else (
+                "fails: converges only to motions that break the constraints between collocation times"
+                if last["converged"] else f"fails ({last['status']})")
             warm = s.get("warm")
             wtxt = (f"{warm['status']}, {warm['iterations']} it, violation at croc's curve "
                     f"{warm['guess_violation']:.0e}") if warm else "-"
@@ -516,7 +536,8 @@ def report(results_path, shipped_path, out_path, explained_path=""):
       "python3 -m venv target/nlp-venv && target/nlp-venv/bin/pip install -r tests/measure/nlp/requirements.txt\n"
       "nice -n 19 target/nlp-venv/bin/python tests/measure/nlp/ground_truth.py run target/nlp/cases.jsonl target/nlp/results.jsonl --workers 2\n"
       "target/nlp-venv/bin/python tests/measure/nlp/ground_truth.py shipped croc-cli/scenarios target/release/croc target/nlp/shipped.jsonl\n"
-      "target/nlp-venv/bin/python tests/measure/nlp/ground_truth.py report target/nlp/results.jsonl target/nlp/shipped.jsonl tests/results/GROUND_TRUTH.md\n"
+      "target/nlp-venv/bin/python tests/measure/nlp/ground_truth.py explain target/nlp/cases.jsonl target/nlp/results.jsonl target/nlp/explained.jsonl --count 40\n"
+      "target/nlp-venv/bin/python tests/measure/nlp/ground_truth.py report target/nlp/results.jsonl target/nlp/shipped.jsonl tests/results/GROUND_TRUTH.md --explained target/nlp/explained.jsonl --cases target/nlp/cases.jsonl\n"
       "```\n")
     text = "\n".join(lines)
     Path(out_path).write_text(text)
@@ -540,6 +561,7 @@ def main():
     c.add_argument("shipped")
     c.add_argument("out")
     c.add_argument("--explained", default="")
+    c.add_argument("--cases", default="", help="the cases file, to say how many of them were run")
     e = sub.add_parser("explain")
     e.add_argument("cases")
     e.add_argument("results")
@@ -556,7 +578,7 @@ def main():
     elif args.command == "shipped":
         shipped(args.directory, args.croc, args.out)
     elif args.command == "report":
-        report(args.results, args.shipped, args.out, args.explained)
+        report(args.results, args.shipped, args.out, args.explained, args.cases)
     elif args.command == "explain":
         explain(args.cases, args.results, args.out, args.count)
     else:
