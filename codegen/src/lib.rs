@@ -8,8 +8,6 @@
 //! code so every step is unit-tested without a compiler and reused by the
 //! `croc-codegen` command.
 
-#![deny(missing_docs)]
-
 pub mod emit;
 pub mod expr;
 pub mod model;

@@ -19,7 +19,12 @@
 //! expansions.
 
 #![no_std]
-#![deny(missing_docs)]
+// `missing_docs` and the SAFETY comments come from the workspace's
+// `[lints]` (the root Cargo.toml). This stricter rule is the library's
+// alone, kept here because a crate attribute reaches only this target, not
+// its tests, examples and benches: the C ABI's own code paths cannot panic, so
+// none of them may unwrap, expect, index unchecked or give up. The same
+// list stands in croc-kernel's and croc-ffi's lib.rs.
 #![deny(
     clippy::indexing_slicing,
     clippy::unwrap_used,

@@ -13,8 +13,6 @@
 //! higher up can be picked instead. Cargo rebuilds the invoking crate
 //! whenever that file changes.
 
-#![deny(missing_docs)]
-
 use std::path::PathBuf;
 
 use proc_macro2::{Span, TokenStream};

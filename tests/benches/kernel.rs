@@ -3,6 +3,10 @@
 //! with QuadProg on a 3.7 GHz Xeon). Run with
 //! `cargo bench -p croc-tests --bench kernel`.
 
+// `criterion_group!` writes a public `fn benches` without a doc comment,
+// and the workspace's `[lints]` deny `missing_docs`.
+#![allow(missing_docs)]
+
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
