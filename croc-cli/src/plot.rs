@@ -123,7 +123,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     let title = format!(
         "{} - {}{} - durations {:?} s",
         s.variant.name(),
-        sol.status.name(),
+        sol.status,
         if feasible { "" } else { " (no curve)" },
         o.durations
     );
@@ -348,7 +348,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     // The last panel: what the answer says, phase by phase.
     if let Some(panel) = panels.get(5) {
         let mut lines = vec![
-            format!("status: {}", sol.status.name()),
+            format!("status: {}", sol.status),
             format!("durations: {:?} s", o.durations),
         ];
         for (i, piece) in sol.pieces().enumerate() {

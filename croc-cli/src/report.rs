@@ -237,7 +237,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         info.name,
         info.degree
     );
-    out += &format!("status      {}\n", sol.status.name());
+    out += &format!("status      {}\n", sol.status);
     // The same index as the JSON's `winner`: into problem.durations.
     let n = s.durations.len();
     let which = match o.winner {

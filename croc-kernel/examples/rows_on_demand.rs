@@ -54,11 +54,7 @@ fn main() -> Result<(), Box<dyn core::error::Error>> {
     let show = |what: &str, s: &Solution<f64>| {
         println!(
             "{what}: {} y {:.9?}, {} rows formed, {} checked only, {} iterations",
-            s.status.name(),
-            s.y,
-            s.rows,
-            s.deferred_rows,
-            s.iterations
+            s.status, s.y, s.rows, s.deferred_rows, s.iterations
         );
     };
     match args.as_slice() {

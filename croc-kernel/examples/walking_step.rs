@@ -31,7 +31,7 @@ fn main() -> Result<(), Box<dyn core::error::Error>> {
                 );
             }
         }
-        None => println!("no candidate is feasible ({})", answer.status.name()),
+        None => println!("no candidate is feasible ({})", answer.status),
     }
     Ok(())
 }

@@ -59,7 +59,7 @@ fn main() -> Result<(), Box<dyn core::error::Error>> {
     match args.as_slice() {
         [what, how] if what == "search" => {
             let (answer, winner) = run_search(start(how), &mut workspace);
-            println!("{how} search: {winner:?}, {}", answer.status.name());
+            println!("{how} search: {winner:?}, {}", answer.status);
         }
         [what, how] if what == "sweep" => {
             let answers = run_sweep(start(how), &mut workspace);

@@ -54,6 +54,15 @@ impl Status {
     }
 }
 
+/// Writes [`Status::name`], so that a status formats as the word the
+/// command, Python and C print (`format!("{}", status)` is `"feasible"`),
+/// padded and aligned as the format asks.
+impl core::fmt::Display for Status {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.pad(self.name())
+    }
+}
+
 /// Solver settings, given per call (a problem carries them in
 /// `Problem::settings`).
 ///
@@ -125,5 +134,30 @@ impl<F: Real> Settings<F> {
 impl<F: Real> Default for Settings<F> {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use std::format;
+
+    use super::Status;
+
+    #[test]
+    fn a_status_displays_as_its_name() {
+        let all = [
+            Status::NumericalError,
+            Status::Feasible,
+            Status::Infeasible,
+            Status::IterationLimit,
+            Status::Undecided,
+        ];
+        for status in all {
+            assert_eq!(format!("{status}"), status.name());
+        }
+        assert_eq!(format!("{}", Status::IterationLimit), "iteration_limit");
+        // The format's width and alignment apply, as for a `str`.
+        assert_eq!(format!("[{:>10}]", Status::Feasible), "[  feasible]");
     }
 }
