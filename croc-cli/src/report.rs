@@ -100,6 +100,9 @@ fn formulation_json(f: Formulation<f64>) -> Value {
         }),
         Formulation::PointsPerPhase(k) => json!({ "discretized": { "points_per_phase": k } }),
         Formulation::TimeStep(dt) => json!({ "discretized": { "time_step": dt } }),
+        // `Formulation` is `#[non_exhaustive]`: one the kernel gains before
+        // the scenario schema spells it is written by its Rust name.
+        f => json!(format!("{f:?}")),
     }
 }
 
@@ -229,6 +232,8 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         }
         Formulation::PointsPerPhase(k) => format!("discretized, {k} points per phase"),
         Formulation::TimeStep(dt) => format!("discretized, time step {dt} s"),
+        // `#[non_exhaustive]`: a formulation not yet described here.
+        f => format!("{f:?}"),
     };
     out += &format!(
         "{} with {} phase(s), curve {} (degree {}), {formulation}\n",

@@ -675,6 +675,11 @@ pub fn formulation_times(f: Formulation<f64>, duration: f64) -> Option<Vec<f64>>
             t.push(duration);
             Some(t)
         }
+        // `Formulation` is `#[non_exhaustive]`: one the kernel gains before
+        // the verifier knows its samples is checked as continuous, at every
+        // time, the stricter check (a discretized answer then fails it
+        // visibly instead of passing unchecked).
+        _ => None,
     }
 }
 

@@ -253,6 +253,10 @@ pub(crate) fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         }
         ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
         ProblemError::MarginWithoutContactRows => info(E::BadChoice, index, what),
+        // `ProblemError` is `#[non_exhaustive]`: an error the kernel gains
+        // before this table names it still reports its field, under the
+        // code of a bad value, until it gets a line of its own above.
+        _ => info(E::OutOfRange, index, what),
     }
 }
 

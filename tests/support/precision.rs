@@ -122,22 +122,10 @@ pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
     formulation_in(f, |dt| dt as f32)
 }
 
-/// A formulation in another float type, its time step converted by `to`.
+/// A formulation in another float type, its time step converted by `to`
+/// ([`Formulation::map`], which names every formulation).
 pub fn formulation_in<F>(f: Formulation<f64>, to: impl Fn(f64) -> F) -> Formulation<F> {
-    match f {
-        Formulation::Continuous => Formulation::Continuous,
-        Formulation::Subdivided(k) => Formulation::Subdivided(k),
-        Formulation::Elevated(r) => Formulation::Elevated(r),
-        Formulation::Adaptive {
-            max_rows,
-            max_rounds,
-        } => Formulation::Adaptive {
-            max_rows,
-            max_rounds,
-        },
-        Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
-        Formulation::TimeStep(dt) => Formulation::TimeStep(to(dt)),
-    }
+    f.map(to)
 }
 
 /// A cost rounded to f32.
@@ -145,19 +133,10 @@ pub fn cost32(c: Cost<f64>) -> Cost<f32> {
     cost_in(c, |v| v as f32)
 }
 
-/// A cost in another float type, each number converted by `to`.
+/// A cost in another float type, each number converted by `to`
+/// ([`Cost::map`], which names every cost).
 pub fn cost_in<F>(c: Cost<f64>, to: impl Fn(f64) -> F) -> Cost<F> {
-    match c {
-        Cost::None => Cost::None,
-        Cost::Acceleration => Cost::Acceleration,
-        Cost::Effort { angular_weight } => Cost::Effort {
-            angular_weight: to(angular_weight),
-        },
-        Cost::Distance => Cost::Distance,
-        Cost::EndTarget(t) => Cost::EndTarget(t.map(to)),
-        Cost::EndVelocity(v) => Cost::EndVelocity(v.map(to)),
-        Cost::RobustMargin => Cost::RobustMargin,
-    }
+    c.map(to)
 }
 
 /// A state rounded to f32.

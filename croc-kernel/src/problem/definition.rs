@@ -141,7 +141,12 @@ impl ProblemKind {
 }
 
 /// How the continuous-time constraints become rows.
+///
+/// `#[non_exhaustive]`: a formulation is added without a major version, so
+/// a `match` outside this crate needs a `_` arm (the kernel's own matches
+/// stay exhaustive, and name every formulation).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Formulation<F> {
     /// Every control point of every per-phase piece of `w`, `c` and `ddc`:
     /// feasible means feasible for all `t` (convex hull property).
@@ -198,7 +203,12 @@ pub const MAX_SUBDIVISIONS: usize = 64;
 pub const MAX_ELEVATION: usize = 16;
 
 /// What to minimise among feasible curves.
+///
+/// `#[non_exhaustive]`: a cost is added without a major version, so a
+/// `match` outside this crate needs a `_` arm (the kernel's own matches
+/// stay exhaustive, and name every cost).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Cost<F> {
     /// Feasibility only (the answer is the feasible `y` nearest a reference).
     None,
@@ -241,6 +251,27 @@ impl<F> Formulation<F> {
             Formulation::TimeStep(_) => "time_step",
         }
     }
+
+    /// The same formulation with its number (the time step) converted by
+    /// `to`, e.g. to f32. Here, in the defining crate, because the enum is
+    /// `#[non_exhaustive]`: only this match has to name every formulation,
+    /// and a new one fails to compile until it is converted.
+    pub fn map<G>(self, to: impl FnOnce(F) -> G) -> Formulation<G> {
+        match self {
+            Formulation::Continuous => Formulation::Continuous,
+            Formulation::Subdivided(k) => Formulation::Subdivided(k),
+            Formulation::Elevated(r) => Formulation::Elevated(r),
+            Formulation::Adaptive {
+                max_rows,
+                max_rounds,
+            } => Formulation::Adaptive {
+                max_rows,
+                max_rounds,
+            },
+            Formulation::PointsPerPhase(k) => Formulation::PointsPerPhase(k),
+            Formulation::TimeStep(dt) => Formulation::TimeStep(to(dt)),
+        }
+    }
 }
 
 impl<F> Cost<F> {
@@ -263,6 +294,24 @@ impl<F> Cost<F> {
             Cost::EndTarget(_) => "end_target",
             Cost::EndVelocity(_) => "end_velocity",
             Cost::RobustMargin => "margin",
+        }
+    }
+
+    /// The same cost with each of its numbers converted by `to`, e.g. to
+    /// f32. Here, in the defining crate, because the enum is
+    /// `#[non_exhaustive]`: only this match has to name every cost, and a
+    /// new one fails to compile until it is converted.
+    pub fn map<G>(self, to: impl Fn(F) -> G) -> Cost<G> {
+        match self {
+            Cost::None => Cost::None,
+            Cost::Acceleration => Cost::Acceleration,
+            Cost::Effort { angular_weight } => Cost::Effort {
+                angular_weight: to(angular_weight),
+            },
+            Cost::Distance => Cost::Distance,
+            Cost::EndTarget(t) => Cost::EndTarget(t.map(to)),
+            Cost::EndVelocity(v) => Cost::EndVelocity(v.map(to)),
+            Cost::RobustMargin => Cost::RobustMargin,
         }
     }
 

@@ -7,7 +7,13 @@ use crate::variant::Constraint;
 
 /// What went wrong with the input. Infeasibility is not an error: see
 /// [`Status`](super::Status).
+///
+/// `#[non_exhaustive]`: each new input brings its errors, added without a
+/// major version, so a `match` outside this crate needs a `_` arm (one
+/// that prints the error's `Display` loses nothing). The kernel's own
+/// matches stay exhaustive.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum ProblemError {
     /// A NaN or infinite number in the field.
     NonFinite(Field),
