@@ -53,7 +53,11 @@ pub unsafe extern "C" fn croc_cone_f32(
     row_count: *mut usize,
     error: *mut CrocErrorInfo,
 ) -> CrocError {
-    // SAFETY: as documented.
+    // SAFETY: the arguments go to `cone` unchanged, which asks what this
+    // function's contract (`# Safety`, the header's) gives: a solver from
+    // `croc_solver_init_f32` or null, `contacts` valid for `contact_count`
+    // contacts, `rows` for `capacity` rows, `row_count` for one write, `error`
+    // null or valid.
     unsafe {
         cone(
             solver,
@@ -82,7 +86,9 @@ pub unsafe extern "C" fn croc_cone_f64(
     row_count: *mut usize,
     error: *mut CrocErrorInfo,
 ) -> CrocError {
-    // SAFETY: as documented.
+    // SAFETY: the arguments go to `cone` unchanged, which asks what this
+    // function's contract (as `croc_cone_f32`'s, the solver from
+    // `croc_solver_init_f64`) gives.
     unsafe {
         cone(
             solver,
@@ -111,13 +117,16 @@ pub(crate) unsafe fn cone<F: Real>(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let result = (|| {
-        // SAFETY: the caller passes a valid solver or null.
+        // SAFETY: `solver` is null (refused here) or, by the contract, one
+        // that `croc_solver_init_*` laid out in memory the caller gives it
+        // alone, so this is the only reference to it during the call.
         let solver =
             unsafe { solver.as_mut() }.ok_or_else(|| info(CrocError::NullPointer, 0, "solver"))?;
         if row_count.is_null() {
             return Err(info(CrocError::NullPointer, 0, "row_count"));
         }
-        // SAFETY: as documented.
+        // SAFETY: `contacts` is null or valid for `contact_count` contacts,
+        // what `alone` needs: this function's contract, passed on.
         let computed = unsafe { solver.cones.alone(contacts, contact_count) }?;
         if computed.len() > capacity {
             return Err(info(CrocError::Capacity, computed.len(), "rows"));
@@ -126,10 +135,13 @@ pub(crate) unsafe fn cone<F: Real>(
             return Err(info(CrocError::NullPointer, 0, "rows"));
         }
         for (k, row) in computed.iter().enumerate() {
-            // SAFETY: `rows` is valid for `capacity >= computed.len()` rows.
+            // SAFETY: `rows` is valid for `capacity` rows (the contract),
+            // non-null and aligned (checked above), and `k < computed.len()`,
+            // which is at most `capacity` (checked above).
             unsafe { rows.add(k).write(*row) };
         }
-        // SAFETY: checked non-null, valid as documented.
+        // SAFETY: `row_count` is non-null (checked first) and, by the contract,
+        // valid for one write.
         unsafe { row_count.write(computed.len()) };
         Ok(())
     })();

@@ -70,7 +70,10 @@ mod computed {
                 if ph.support != CROC_SUPPORT_CONTACTS {
                     continue;
                 }
-                // SAFETY: as documented.
+                // SAFETY: `ph.contacts` is null or valid for `ph.contact_count`
+                // contacts, what `given` needs: this function's contract, which
+                // `solve` has from its C caller's (every pointer of the problem
+                // null or valid for its count).
                 let given = unsafe { given(ph.contacts, ph.contact_count, i) }?;
                 if !given.iter().all(|c| known_kind(c.kind)) {
                     return Err(info(CrocError::BadChoice, i, "contact.kind"));
@@ -85,7 +88,9 @@ mod computed {
                 if ph.support != CROC_SUPPORT_CONTACTS {
                     continue;
                 }
-                // SAFETY: as documented.
+                // SAFETY: `ph.contacts` is null or valid for `ph.contact_count`
+                // contacts, what `read_contacts` needs: this function's
+                // contract, as above.
                 let list = unsafe { read_contacts(ph.contacts, ph.contact_count, i) }?;
                 let list = list.get(..ph.contact_count).unwrap_or(&[]);
                 check_contacts(list, &mut self.rays).map_err(|e| cone_error(i, &e))?;
@@ -106,7 +111,9 @@ mod computed {
                 if ph.support != CROC_SUPPORT_CONTACTS {
                     continue;
                 }
-                // SAFETY: as documented.
+                // SAFETY: `ph.contacts` is null or valid for `ph.contact_count`
+                // contacts, what `cone_into` needs: this function's contract,
+                // which `solve` has from its C caller's.
                 unsafe { cone_into(&mut self.rays, cone, ph.contacts, ph.contact_count, i) }?;
             }
             Ok(())
@@ -126,7 +133,9 @@ mod computed {
                 .cones
                 .first_mut()
                 .ok_or_else(|| info(CrocError::Cone, 0, "cone"))?;
-            // SAFETY: as documented.
+            // SAFETY: `contacts` is null or valid for `count` contacts, what
+            // `cone_into` needs: this function's contract, which `croc_cone_*`
+            // has from its C caller's.
             unsafe { cone_into(&mut self.rays, cone, contacts, count, 0) }?;
             Ok(cone.rows())
         }
@@ -157,7 +166,8 @@ mod computed {
         count: usize,
         phase: usize,
     ) -> Result<[Contact<'static, F>; CROC_MAX_CONTACTS], CrocErrorInfo> {
-        // SAFETY: as documented.
+        // SAFETY: `contacts` is null or valid for `count` contacts, what
+        // `given` needs: this function's contract, passed on.
         let given = unsafe { given(contacts, count, phase) }?;
         let mut list = [Contact::Point {
             position: [F::ZERO; 3],
@@ -183,7 +193,11 @@ mod computed {
         if count == 0 || count > CROC_MAX_CONTACTS {
             return Err(info(CrocError::BadCount, phase, "contacts"));
         }
-        // SAFETY: as documented.
+        // SAFETY: `slice` needs a non-null `contacts` to point to `count` valid
+        // contacts that outlive `'c`: the contract gives `count` valid ones,
+        // which the C caller keeps for the whole call, the only span the slice
+        // lives in (no entry point keeps it); `slice` itself refuses a null or
+        // misaligned pointer.
         unsafe { slice(contacts, count) }
             .ok_or_else(|| info(CrocError::NullPointer, phase, "contacts"))
     }
@@ -200,7 +214,8 @@ mod computed {
         count: usize,
         phase: usize,
     ) -> Result<(), CrocErrorInfo> {
-        // SAFETY: as documented.
+        // SAFETY: `contacts` is null or valid for `count` contacts, what
+        // `read_contacts` needs: this function's contract, passed on.
         let list = unsafe { read_contacts(contacts, count, phase) }?;
         let list = list.get(..count).unwrap_or(&[]);
         wrench_cone(list, rays, cone).map_err(|e| cone_error(phase, &e))
@@ -392,7 +407,9 @@ mod refused {
             &mut self,
             phases: &[CrocPhase<F>],
         ) -> Result<(), CrocErrorInfo> {
-            // SAFETY: none needed.
+            // SAFETY: this build's `compute` reads no pointer (it refuses the
+            // first phase given by contacts); its `unsafe` only matches the
+            // contacts build's signature.
             unsafe { self.compute(phases) }
         }
 

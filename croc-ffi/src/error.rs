@@ -272,7 +272,9 @@ pub(crate) unsafe fn report(
         Ok(()) => info(CrocError::Ok, 0, ""),
         Err(e) => e,
     };
-    // SAFETY: as documented.
+    // SAFETY: `error` is null (then nothing is written) or valid for one write
+    // of a `CrocErrorInfo`: this function's contract, which every entry point
+    // has from its C caller's (`error` null or valid).
     if let Some(slot) = unsafe { error.as_mut() } {
         *slot = report;
     }

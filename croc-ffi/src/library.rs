@@ -24,7 +24,9 @@ pub unsafe extern "C" fn croc_variant_by_name(name: *const c_char) -> i32 {
     if name.is_null() {
         return -1;
     }
-    // SAFETY: as documented.
+    // SAFETY: `name` is non-null (checked) and, by the contract, a
+    // NUL-terminated string, which `CStr::from_ptr` reads up to its NUL; the
+    // `CStr` lives only during this call.
     let name = unsafe { core::ffi::CStr::from_ptr(name) };
     let Ok(name) = name.to_str() else { return -1 };
     ConstraintSet::from_variant_name(name)

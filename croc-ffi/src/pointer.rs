@@ -12,7 +12,9 @@ pub(crate) unsafe fn slice<'a, T>(ptr: *const T, count: usize) -> Option<&'a [T]
     } else if ptr.is_null() || (ptr as usize) % align_of::<T>() != 0 {
         None
     } else {
-        // SAFETY: as documented by the caller.
+        // SAFETY: `ptr` is non-null and aligned (checked just above) and `count
+        // > 0`; the caller's contract (`# Safety`) makes it point to `count`
+        // valid values that outlive `'a`.
         Some(unsafe { core::slice::from_raw_parts(ptr, count) })
     }
 }

@@ -52,7 +52,10 @@ pub(crate) unsafe fn solve<F: Real>(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let result = (|| {
-        // SAFETY: the caller passes valid pointers or null.
+        // SAFETY: `solver` and `p` are null (refused below) or valid, by the
+        // entry points' contract: a solver from `croc_solver_init_*` in memory
+        // the caller gives it alone (so this `&mut` is the only reference
+        // during the call), and a problem valid for reads.
         let (solver, p) = unsafe { (solver.as_mut(), p.as_ref()) };
         let Some(solver) = solver else {
             return Err(info(CrocError::NullPointer, 0, "solver"));
@@ -66,7 +69,9 @@ pub(crate) unsafe fn solve<F: Real>(
         if p.phase_count > CROC_MAX_PHASES {
             return Err(info(CrocError::Capacity, p.phase_count, "phases"));
         }
-        // SAFETY: as documented.
+        // SAFETY: `p.phases` is null or valid for `p.phase_count` phases (the
+        // contract: every pointer of the problem null or valid for its count);
+        // `slice` refuses a null or misaligned one.
         let phases = unsafe { slice(p.phases, p.phase_count) }
             .ok_or_else(|| info(CrocError::NullPointer, 0, "phases"))?;
         let count = match search {
@@ -76,8 +81,11 @@ pub(crate) unsafe fn solve<F: Real>(
         if count > CROC_MAX_CANDIDATES {
             return Err(info(CrocError::BadCount, count, "candidates"));
         }
-        // SAFETY: as documented (`count` candidates of one duration per
-        // phase).
+        // SAFETY: the contract makes `durations` valid for one duration per
+        // phase and candidate: `phase_count` numbers for `croc_solve_*`
+        // (`count` is 1), `candidate_count * phase_count` for the searches.
+        // Both factors are bounded (checked above), so the product does not
+        // overflow.
         let durations = unsafe { slice(durations, p.phase_count.saturating_mul(count)) }
             .ok_or_else(|| info(CrocError::NullPointer, 0, "durations"))?;
         let variant = usize::try_from(p.variant)
@@ -102,7 +110,8 @@ pub(crate) unsafe fn solve<F: Real>(
             h_rhs: &rhs,
         });
         let mut kernel = [Phase::flight(); MAX_PHASES];
-        // SAFETY: as documented.
+        // SAFETY: every pointer of `phases` is null or valid for its count (the
+        // contract), what `read_phases` needs.
         unsafe { read_phases(phases, &mut kernel, stand_in) }?;
         let choices = choices(p, workspace.capacity())?;
         {
@@ -115,11 +124,13 @@ pub(crate) unsafe fn solve<F: Real>(
                 problem.validate(&[]).map_err(|e| problem_error(&e))?;
             }
         }
-        // SAFETY: as documented.
+        // SAFETY: each phase's `contacts` is null or valid for its
+        // `contact_count` (the contract), what `check` needs.
         unsafe { cones.check(phases) }?;
         // The cones of the contact phases, into the solver's cone
         // storage, which the phases then read.
-        // SAFETY: as documented.
+        // SAFETY: each phase's `contacts` is null or valid for its
+        // `contact_count` (the contract), what `compute` needs.
         unsafe { cones.compute(phases) }?;
         // The phases given by contacts take their cones; the rest stay as
         // read.
@@ -136,15 +147,19 @@ pub(crate) unsafe fn solve<F: Real>(
             RowsOf::Six(w) => run(&problem, durations, search, w),
         }
         .map_err(|e| problem_error(&e))?;
-        // SAFETY: `out` is non-null (checked) and valid, as documented.
+        // SAFETY: `out` is non-null (checked at the start) and, by the
+        // contract, valid for one write of a solution, with no other reference
+        // to it during the call.
         unsafe { write_solution(answer, &mut *out) };
-        // SAFETY: `winner` is null or valid, as documented.
+        // SAFETY: `winner` is null (`croc_solve_*` passes null) or valid for
+        // one write (the searches' contract).
         if let Some(slot) = unsafe { winner.as_mut() } {
             *slot = won.and_then(|i| i32::try_from(i).ok()).unwrap_or(-1);
         }
         Ok(())
     })();
-    // SAFETY: `error` is null or valid, as documented.
+    // SAFETY: `error` is null or valid for one write (the contract), what
+    // `report` needs.
     unsafe { report(result, error) }
 }
 
@@ -169,10 +184,13 @@ unsafe fn read_phases<'a, F: Real>(
                 if ph.cone_count == 0 {
                     return Err(info(CrocError::BadCount, i, "cone_count"));
                 }
-                // SAFETY: as documented.
+                // SAFETY: `ph.cone_rows` is null or valid for `ph.cone_count`
+                // rows (the contract: every pointer of a phase null or valid
+                // for its count); `slice` refuses a null or misaligned one.
                 let h_rows = unsafe { slice(ph.cone_rows, ph.cone_count) }
                     .ok_or_else(|| info(CrocError::NullPointer, i, "cone_rows"))?;
-                // SAFETY: as documented.
+                // SAFETY: `ph.cone_rhs` is null or valid for `ph.cone_count`
+                // numbers (the contract), as for `cone_rows`.
                 let h_rhs = unsafe { slice(ph.cone_rhs, ph.cone_count) }
                     .ok_or_else(|| info(CrocError::NullPointer, i, "cone_rhs"))?;
                 Support::Contact(WrenchCone { h_rows, h_rhs })
@@ -180,10 +198,13 @@ unsafe fn read_phases<'a, F: Real>(
             CROC_SUPPORT_FLIGHT => Support::Flight,
             _ => return Err(info(CrocError::BadChoice, i, "support")),
         };
-        // SAFETY: as documented.
+        // SAFETY: `ph.kinematic_rows` is null or valid for `ph.kinematic_count`
+        // rows (the contract); `slice` refuses a null or misaligned one, and
+        // takes no pointer for a count of 0.
         let k_rows = unsafe { slice(ph.kinematic_rows, ph.kinematic_count) }
             .ok_or_else(|| info(CrocError::NullPointer, i, "kinematic_rows"))?;
-        // SAFETY: as documented.
+        // SAFETY: `ph.kinematic_rhs` is null or valid for `ph.kinematic_count`
+        // numbers (the contract), as for `kinematic_rows`.
         let k_rhs = unsafe { slice(ph.kinematic_rhs, ph.kinematic_count) }
             .ok_or_else(|| info(CrocError::NullPointer, i, "kinematic_rhs"))?;
         *slot = Phase {
@@ -277,7 +298,11 @@ pub unsafe extern "C" fn croc_solve_f32(
     out: *mut CrocSolutionF32,
     error: *mut CrocErrorInfo,
 ) -> CrocError {
-    // SAFETY: as documented.
+    // SAFETY: the arguments go to `solve` as given, with a null `winner` (which
+    // it accepts); the rest is what this function's contract gives: `solver`
+    // from `croc_solver_init_f32`, every pointer of `problem` null or valid for
+    // its count, `durations` for `phase_count` numbers, `out` for one write,
+    // `error` null or valid.
     unsafe {
         solve(
             solver,
@@ -304,7 +329,9 @@ pub unsafe extern "C" fn croc_solve_f64(
     out: *mut CrocSolutionF64,
     error: *mut CrocErrorInfo,
 ) -> CrocError {
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solve_f32`: the arguments go to `solve` as given,
+    // with a null `winner`, under the same contract (the solver from
+    // `croc_solver_init_f64`).
     unsafe {
         solve(
             solver,
@@ -344,7 +371,10 @@ pub unsafe extern "C" fn croc_solve_best_f32(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let search = Search::Best(candidate_count);
-    // SAFETY: as documented.
+    // SAFETY: the arguments go to `solve` as given: this function's contract
+    // gives what it needs, `croc_solve_f32`'s with `durations` valid for
+    // `candidate_count * phase_count` numbers and `winner` null or valid for
+    // one write.
     unsafe { solve(solver, problem, durations, search, out, winner, error) }
 }
 
@@ -366,7 +396,8 @@ pub unsafe extern "C" fn croc_solve_first_feasible_f32(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let search = Search::FirstFeasible(candidate_count);
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solve_best_f32`: the arguments go to `solve` as
+    // given, under the same contract.
     unsafe { solve(solver, problem, durations, search, out, winner, error) }
 }
 
@@ -386,7 +417,8 @@ pub unsafe extern "C" fn croc_solve_best_f64(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let search = Search::Best(candidate_count);
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solve_best_f32`: the arguments go to `solve` as
+    // given, under the same contract (the solver from `croc_solver_init_f64`).
     unsafe { solve(solver, problem, durations, search, out, winner, error) }
 }
 
@@ -406,6 +438,7 @@ pub unsafe extern "C" fn croc_solve_first_feasible_f64(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let search = Search::FirstFeasible(candidate_count);
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solve_best_f32`: the arguments go to `solve` as
+    // given, under the same contract (the solver from `croc_solver_init_f64`).
     unsafe { solve(solver, problem, durations, search, out, winner, error) }
 }

@@ -203,7 +203,9 @@ pub extern "C" fn croc_solver_align() -> usize {
 #[cfg(feature = "f32")]
 #[no_mangle]
 pub unsafe extern "C" fn croc_solver_init_f32(memory: *mut u8, bytes: usize) -> *mut CrocSolverF32 {
-    // SAFETY: as documented.
+    // SAFETY: `memory` is null or valid for `bytes` writes and given to the
+    // solver alone (this function's contract), what `init` needs; `init` checks
+    // null, size and alignment itself.
     unsafe { CrocSolver::init::<false>(memory, bytes, CROC_SOLVER_BYTES_F32) }
         .map_or(core::ptr::null_mut(), |s| s)
 }
@@ -215,7 +217,8 @@ pub unsafe extern "C" fn croc_solver_init_f32(memory: *mut u8, bytes: usize) -> 
 #[cfg(feature = "f64")]
 #[no_mangle]
 pub unsafe extern "C" fn croc_solver_init_f64(memory: *mut u8, bytes: usize) -> *mut CrocSolverF64 {
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solver_init_f32`: the contract gives what `init`
+    // needs, which checks null, size and alignment itself.
     unsafe { CrocSolver::init::<false>(memory, bytes, CROC_SOLVER_BYTES_F64) }
         .map_or(core::ptr::null_mut(), |s| s)
 }
@@ -234,7 +237,8 @@ pub unsafe extern "C" fn croc_solver_init_angular_f32(
     memory: *mut u8,
     bytes: usize,
 ) -> *mut CrocSolverF32 {
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solver_init_f32`: the contract gives what `init`
+    // needs, which checks null, size and alignment itself.
     unsafe { CrocSolver::init::<true>(memory, bytes, CROC_SOLVER_BYTES_F32) }
         .map_or(core::ptr::null_mut(), |s| s)
 }
@@ -250,7 +254,8 @@ pub unsafe extern "C" fn croc_solver_init_angular_f64(
     memory: *mut u8,
     bytes: usize,
 ) -> *mut CrocSolverF64 {
-    // SAFETY: as documented.
+    // SAFETY: as in `croc_solver_init_f32`: the contract gives what `init`
+    // needs, which checks null, size and alignment itself.
     unsafe { CrocSolver::init::<true>(memory, bytes, CROC_SOLVER_BYTES_F64) }
         .map_or(core::ptr::null_mut(), |s| s)
 }
