@@ -19,12 +19,14 @@
 //! expansions.
 
 #![no_std]
-// `missing_docs` and the SAFETY comments come from the workspace's
-// `[lints]` (the root Cargo.toml). This stricter rule is the library's
+// The workspace's lints, as attributes: croc-ffi does not inherit the
+// root's `[lints]`, since `croc-ffi/staticlib` (a workspace of its own)
+// then fails to build it. The stricter rule below is the library's
 // alone, kept here because a crate attribute reaches only this target, not
 // its tests, examples and benches: the C ABI's own code paths cannot panic, so
 // none of them may unwrap, expect, index unchecked or give up. The same
 // list stands in croc-kernel's and croc-ffi's lib.rs.
+#![deny(missing_docs, clippy::undocumented_unsafe_blocks)]
 #![deny(
     clippy::indexing_slicing,
     clippy::unwrap_used,
