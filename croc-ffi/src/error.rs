@@ -253,6 +253,10 @@ pub(crate) fn problem_error(e: &ProblemError) -> CrocErrorInfo {
         }
         ProblemError::MarginNeedsThreeUnknowns => info(E::VariantMismatch, 0, "robust_margin"),
         ProblemError::MarginWithoutContactRows => info(E::BadChoice, index, what),
+        // `ProblemError` is `#[non_exhaustive]`: an error the kernel gains
+        // before this table names it still reports its field, under the
+        // code of a bad value, until it gets a line of its own above.
+        _ => info(E::OutOfRange, index, what),
     }
 }
 
@@ -268,7 +272,9 @@ pub(crate) unsafe fn report(
         Ok(()) => info(CrocError::Ok, 0, ""),
         Err(e) => e,
     };
-    // SAFETY: as documented.
+    // SAFETY: `error` is null (then nothing is written) or valid for one write
+    // of a `CrocErrorInfo`: this function's contract, which every entry point
+    // has from its C caller's (`error` null or valid).
     if let Some(slot) = unsafe { error.as_mut() } {
         *slot = report;
     }

@@ -64,6 +64,15 @@ impl Status {
     }
 }
 
+/// Writes [`Status::name`], so that a status formats as the word the
+/// command, Python and C print (`format!("{}", status)` is `"feasible"`),
+/// padded and aligned as the format asks.
+impl core::fmt::Display for Status {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.pad(self.name())
+    }
+}
+
 /// Solver settings, given per call (a problem carries them in
 /// `Problem::settings`).
 ///
@@ -140,6 +149,9 @@ impl<F: Real> Default for Settings<F> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
+    use std::format;
+
     use super::Status;
 
     /// `Status::ALL` holds every status once: a status added to the enum
@@ -156,5 +168,15 @@ mod tests {
         for (k, s) in Status::ALL.iter().enumerate() {
             assert_eq!(place(*s), k, "{s:?}");
         }
+    }
+
+    #[test]
+    fn a_status_displays_as_its_name() {
+        for status in Status::ALL {
+            assert_eq!(format!("{status}"), status.name());
+        }
+        assert_eq!(format!("{}", Status::IterationLimit), "iteration_limit");
+        // The format's width and alignment apply, as for a `str`.
+        assert_eq!(format!("[{:>10}]", Status::Feasible), "[  feasible]");
     }
 }
