@@ -18,8 +18,10 @@ use serde_json::json;
 use crate::run::Runner;
 use crate::scenario;
 
+/// The scenario files of `paths`: each folder's .toml and .json files
+/// (sorted), each file given, `-` for standard input (once).
 #[cfg(feature = "command")]
-fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+pub(crate) fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     let mut files = Vec::new();
     for p in paths {
         if p == Path::new("-") {

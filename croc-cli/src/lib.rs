@@ -8,6 +8,7 @@
 
 pub mod batch;
 pub mod capacity;
+pub mod durations;
 #[cfg(feature = "command")]
 pub mod output;
 #[cfg(feature = "command")]

@@ -6,6 +6,7 @@
 //! croc plot FILE -o OUT.svg      draw the answer (CoM path over the contacts, c/dc/ddc)
 //! croc verify FILE RESULT.json [--curve-only]   check a returned curve against the contacts, independently
 //! croc batch DIR|FILES... [--json [--results]] [--threads N]   many scenarios, a summary table
+//! croc durations --cover DIR|FILES... [--grid MIN:MAX:STEP] [--most K] [--json]   the duration combinations worth trying
 //! croc cone FILE --phase I [--json]   a phase's contact wrench cone rows and generators
 //! croc derive                    rerun the sympy derivation (pinned sympy)
 //! croc expand VARIANT            the Rust generated for one curve variant
@@ -18,7 +19,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use croc_cli::{batch, output, plot, report, run, scenario, verify};
+use croc_cli::{batch, durations, output, plot, report, run, scenario, verify};
 use croc_kernel::problem::Status;
 
 #[derive(Parser)]
@@ -85,6 +86,27 @@ enum Command {
         /// `result`, as `croc solve --json` prints it.
         #[arg(long, requires = "json")]
         results: bool,
+        /// Worker threads (default: one per core).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+        threads: Option<u32>,
+    },
+    /// The durations worth trying: every scenario solved on a grid of
+    /// phase durations, and a small set of combinations that covers every
+    /// scenario one of them makes feasible (greedy set cover).
+    Durations {
+        /// Folders or files of scenarios, all with the same number of phases.
+        #[arg(long, required = true, num_args = 1.., value_name = "DIR|FILES")]
+        cover: Vec<PathBuf>,
+        /// The durations each phase takes, MIN:MAX:STEP in seconds (the
+        /// paper's 0.2 to 2 s by 50 ms).
+        #[arg(long, default_value = "0.2:2.0:0.05", value_parser = durations::Grid::parse)]
+        grid: durations::Grid,
+        /// Most combinations in the cover.
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        most: u32,
+        /// Print one JSON object instead of the table.
+        #[arg(long)]
+        json: bool,
         /// Worker threads (default: one per core).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
         threads: Option<u32>,
@@ -157,6 +179,16 @@ fn dispatch(cli: Cli) -> ExitCode {
         } => {
             let threads = threads.map_or_else(batch::cores, |n| n as usize);
             batch::run(&paths, json, results, threads)
+        }
+        Command::Durations {
+            cover,
+            grid,
+            most,
+            json,
+            threads,
+        } => {
+            let threads = threads.map_or_else(batch::cores, |n| n as usize);
+            durations::run(&cover, &grid, most as usize, json, threads)
         }
         Command::Cone { file, phase, json } => cone(file, phase, json),
         Command::Derive => derive(),

@@ -5,8 +5,8 @@ use std::time::{Duration, Instant};
 
 use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace};
 use croc_kernel::problem::{
-    rows_needed, solve_best, solve_first_feasible, AngularWorkspace, Formulation, Problem,
-    Solution, Workspace,
+    rows_needed, solve, solve_best, solve_first_feasible, AngularWorkspace, Cost, Formulation,
+    Problem, Solution, Status, Workspace,
 };
 
 use crate::capacity::{MAX_ANGULAR_ROWS, MAX_ROWS};
@@ -136,6 +136,70 @@ impl Runner {
             workspace_rows,
         })
     }
+}
+
+impl Runner {
+    /// The verdict of the scenario for each of `count` duration
+    /// combinations, `status(k, verdict)` in order of `k`: the combination
+    /// `durations(k, buffer)` writes (one duration per phase), solved alone,
+    /// `None` where it needs more rows than the workspace holds. The cones
+    /// are computed once; each solve starts from the rows active at the one
+    /// before (`warm_start`), and forms its contact rows on demand where no
+    /// margin is asked for (`rows_on_demand`): the same verdicts, fewer
+    /// instructions (docs/MATH.md section 7). For the duration cover.
+    pub fn statuses(
+        &mut self,
+        s: &Scenario,
+        count: usize,
+        durations: &dyn Fn(usize, &mut [f64]),
+        status: &mut dyn FnMut(usize, Option<Status>),
+    ) -> Result<(), ScenarioError> {
+        let cones = self.cones(s)?;
+        let phases = kernel_phases(s, &cones);
+        let mut problem = kernel_problem(s, &phases);
+        problem.settings.warm_start = true;
+        let margin_asked = matches!(problem.cost, Cost::RobustMargin) || problem.margin != 0.0;
+        problem.settings.rows_on_demand |= !margin_asked;
+        let mut buffer = vec![0.0; s.phases.len()];
+        if s.variant.info().angular_momentum() {
+            let ws = self.angular_workspace.get_or_insert_with(Box::default);
+            each_status(&problem, ws, count, &mut buffer, durations, status)
+        } else {
+            each_status(
+                &problem,
+                &mut self.workspace,
+                count,
+                &mut buffer,
+                durations,
+                status,
+            )
+        }
+    }
+}
+
+/// [`Runner::statuses`] on one workspace.
+fn each_status<const ROWS: usize, const N: usize, const K: usize>(
+    problem: &Problem<'_, f64>,
+    workspace: &mut Workspace<f64, ROWS, N, K>,
+    count: usize,
+    buffer: &mut [f64],
+    durations: &dyn Fn(usize, &mut [f64]),
+    status: &mut dyn FnMut(usize, Option<Status>),
+) -> Result<(), ScenarioError> {
+    for k in 0..count {
+        durations(k, buffer);
+        if rows_needed(problem, buffer) > ROWS {
+            status(k, None);
+            continue;
+        }
+        let answer = solve(problem, buffer, workspace).map_err(|e| {
+            let mut e = problem_error(&e, None);
+            e.message = format!("durations {buffer:?}: {}", e.message);
+            e
+        })?;
+        status(k, Some(answer.status));
+    }
+    Ok(())
 }
 
 /// The wrench generators of a stance (for `croc cone`).

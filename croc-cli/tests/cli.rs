@@ -1809,3 +1809,187 @@ fn a_contact_placed_by_a_homogeneous_matrix_or_a_rotation_is_the_same_contact() 
         assert!(stderr.contains(field) && stderr.contains(says), "{stderr}");
     }
 }
+
+/// `croc durations --cover FILES... --json` on a grid of three values.
+fn cover_json(files: &[PathBuf], grid: &str) -> Value {
+    let out = croc()
+        .arg("durations")
+        .arg("--cover")
+        .args(files)
+        .args(["--grid", grid, "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// A scenario file's text with its candidates replaced by `durations`.
+fn with_durations(text: &str, durations: &str) -> String {
+    let mut out = String::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("durations") {
+            out += &format!("durations = {durations}\n");
+        } else {
+            out += line;
+            out += "\n";
+        }
+    }
+    out
+}
+
+#[test]
+fn the_duration_cover_counts_what_a_solve_of_each_combination_says() {
+    let names = [
+        "walking_step.toml",
+        "inclined_platform.toml",
+        "gap_crossing.toml",
+    ];
+    let files: Vec<PathBuf> = names.iter().map(|n| scenarios().join(n)).collect();
+    let v = cover_json(&files, "0.2:1.0:0.4");
+    let values = [0.2, 0.6, 1.0];
+    assert_eq!(v["combinations"], 27);
+    let tmp = tempfile::tempdir().unwrap();
+    let mut feasible_sets = Vec::new();
+    for (i, file) in files.iter().enumerate() {
+        let text = std::fs::read_to_string(file).unwrap();
+        let mut feasible = Vec::new();
+        // The last phase's duration changing fastest, as the grid counts.
+        let combos = values
+            .iter()
+            .flat_map(|&a| values.iter().map(move |&b| (a, b)))
+            .flat_map(|(a, b)| values.iter().map(move |&c| (a, b, c)));
+        for (a, b, c) in combos {
+            let path = tmp.path().join(format!("{i}.toml"));
+            std::fs::write(&path, with_durations(&text, &format!("[[{a}, {b}, {c}]]"))).unwrap();
+            let (code, answer) = solve_json(&path);
+            assert!(code == 0 || code == 1, "{}: exit {code}", path.display());
+            if answer["status"] == "feasible" {
+                feasible.push(vec![a, b, c]);
+            }
+        }
+        assert_eq!(
+            v["scenarios"][i]["feasible"],
+            feasible.len(),
+            "{}",
+            names[i]
+        );
+        feasible_sets.push(feasible);
+    }
+    // The picks cover exactly what they claim, and every coverable step.
+    let mut covered = vec![false; files.len()];
+    for pick in v["cover"].as_array().unwrap() {
+        let d: Vec<f64> = serde_json::from_value(pick["durations"].clone()).unwrap();
+        let newly = (0..files.len())
+            .filter(|&i| !covered[i] && feasible_sets[i].contains(&d))
+            .count();
+        assert_eq!(pick["newly"], newly);
+        for i in 0..files.len() {
+            covered[i] |= feasible_sets[i].contains(&d);
+        }
+    }
+    let coverable = feasible_sets.iter().filter(|f| !f.is_empty()).count();
+    assert_eq!(v["coverable"], coverable);
+    assert_eq!(covered.iter().filter(|&&c| c).count(), coverable);
+    // The gap needs a flight of 0.1 s, off this grid.
+    assert_eq!(
+        v["feasible_for_none"][0].as_str().unwrap(),
+        files[2].display().to_string()
+    );
+}
+
+#[test]
+fn the_duration_cover_prints_a_durations_line_a_scenario_reads() {
+    let file = scenarios().join("walking_step.toml");
+    let out = croc()
+        .args(["durations", "--cover"])
+        .arg(&file)
+        .args(["--grid", "0.3:0.9:0.3"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let line = text.lines().last().unwrap();
+    assert!(line.starts_with("durations = [["), "{text}");
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("covered.toml");
+    let scenario = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(
+        &path,
+        with_durations(&scenario, line.trim_start_matches("durations = ")),
+    )
+    .unwrap();
+    let (code, answer) = solve_json(&path);
+    assert_eq!((code, answer["winner"].as_u64()), (0, Some(0)), "{text}");
+}
+
+#[test]
+fn the_duration_cover_refuses_bad_input_by_name() {
+    let run = |args: &[&str]| {
+        let out = croc().arg("durations").args(args).output().unwrap();
+        (
+            out.status.code().unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    };
+    let step = scenarios().join("walking_step.toml");
+    let step = step.to_str().unwrap();
+    let capture = scenarios().join("zero_step_capturable.toml");
+    let (code, err) = run(&[
+        "--cover",
+        step,
+        capture.to_str().unwrap(),
+        "--grid",
+        "0.5:1:0.5",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("zero_step_capturable.toml") && err.contains("1 phases"),
+        "{err}"
+    );
+    for (grid, says) in [
+        ("0.5:0.2:0.1", "below"),
+        ("0:1:0.1", "> 0"),
+        ("0.2:1", "MIN:MAX:STEP"),
+        ("0.2:1:nan", "finite"),
+    ] {
+        let (code, err) = run(&["--cover", step, "--grid", grid]);
+        assert_eq!(code, 2, "{grid}");
+        assert!(err.contains(says), "{grid}: {err}");
+    }
+    let (code, err) = run(&["--cover", "/no/such/folder"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("/no/such/folder"), "{err}");
+}
+
+#[test]
+fn steps_names_the_shipped_duration_cover() {
+    let tmp = tempfile::tempdir().unwrap();
+    // Every shipped step (three phases) but the gap, whose flight is
+    // shorter than the grid's shortest duration, is covered by it.
+    for name in [
+        "walking_step.toml",
+        "inclined_platform.toml",
+        "quick_step.toml",
+    ] {
+        let text = std::fs::read_to_string(scenarios().join(name)).unwrap();
+        let path = tmp.path().join(name);
+        std::fs::write(&path, with_durations(&text, "\"steps\"")).unwrap();
+        let (code, answer) = solve_json(&path);
+        assert_eq!(code, 0, "{name}: {answer}");
+    }
+    let text = std::fs::read_to_string(scenarios().join("zero_step_capturable.toml")).unwrap();
+    let path = tmp.path().join("capture.toml");
+    std::fs::write(&path, with_durations(&text, "\"steps\"")).unwrap();
+    let out = croc().arg("solve").arg(&path).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("problem.durations") && err.contains("three phases"),
+        "{err}"
+    );
+}

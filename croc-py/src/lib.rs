@@ -10,6 +10,7 @@
 //! `croc.cone` gives a stance's wrench cone and generators.
 
 mod batch;
+mod cover;
 mod document;
 mod error;
 mod pool;
@@ -79,6 +80,28 @@ fn solve_iter(
     batch::iterate(inner, threads, chunk, keep)
 }
 
+/// The durations worth trying for a family of scenarios (all of one phase
+/// count): each solved for every combination of the grid `(min, max,
+/// step)` (seconds, both ends included; the paper's 0.2 to 2 s by 50 ms by
+/// default), then the greedy set cover of every scenario some combination
+/// makes feasible, at most `most` combinations: a `DurationCover`. The
+/// solves run on `threads` workers without the GIL; `progress(done,
+/// total)` is called as scenarios finish (if it raises, the cover stops);
+/// Ctrl-C stops it within a tenth of a second past the scenarios under
+/// way. As `croc durations --cover DIR` (docs/COMMAND.md).
+#[pyfunction]
+#[pyo3(signature = (scenarios, grid = (0.2, 2.0, 0.05), most = 20, threads = None, progress = None))]
+fn cover_durations(
+    py: Python<'_>,
+    scenarios: &Bound<'_, PyAny>,
+    grid: (f64, f64, f64),
+    most: i64,
+    threads: Option<i64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<cover::DurationCover> {
+    cover::cover(py, scenarios, grid, most, threads, progress)
+}
+
 /// The contact wrench cone of a stance, given as the `contacts` list of a
 /// scenario phase (dicts such as `{"rectangle": {...}, "mu": 0.5}`):
 /// `(H, h, generators)` with `H w_full <= h` (rows normalised, `h = 0`)
@@ -135,6 +158,14 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_all, m)?)?;
     m.add_function(wrap_pyfunction!(solve_iter, m)?)?;
     m.add_function(wrap_pyfunction!(cone, m)?)?;
+    m.add_class::<cover::DurationCover>()?;
+    m.add_function(wrap_pyfunction!(cover_durations, m)?)?;
+    // tests/results/DURATIONS.md's cover (`durations = "steps"`).
+    let steps = croc_cli::durations::STEP_DURATIONS
+        .iter()
+        .map(|d| pyo3::types::PyTuple::new(m.py(), d))
+        .collect::<PyResult<Vec<_>>>()?;
+    m.add("STEP_DURATIONS", pyo3::types::PyTuple::new(m.py(), steps)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // `Solution.status`'s values, as a type (typing.Literal).
     let names = pyo3::types::PyTuple::new(

@@ -21,20 +21,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = sorted((ROOT / "croc-cli" / "scenarios").glob("*.toml"))
 
 
-@pytest.fixture(scope="session")
-def croc_bin():
-    """The `croc` command: $CROC_BIN, else built here."""
-    given = os.environ.get("CROC_BIN")
-    if given:
-        return given
-    subprocess.run(
-        ["cargo", "build", "--release", "-q", "-p", "croc-cli"], cwd=ROOT, check=True
-    )
-    # Where cargo put it: $CARGO_TARGET_DIR when set.
-    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    return str(target / "release" / "croc")
-
-
 def cli(croc_bin, *args):
     return subprocess.run([croc_bin, *args], capture_output=True, text=True, cwd=ROOT)
 

@@ -8,16 +8,29 @@
 //! cargo run --release -p croc-tests --bin measure -- f32-verdicts       # 10^4 cases, counts for f32_verdicts.md
 //! cargo run --release -p croc-tests --bin measure -- cross-check        # 10^5 cases, counts for cross_check.md (about 10 min)
 //! cargo run --release -p croc-tests --bin measure -- ground-truth-cases OUT.jsonl [CASES]   # the NLP's cases (tests/measure/nlp)
+//! cargo run --release -p croc-tests --bin measure -- durations [CASES]       # rewrites DURATIONS.md (about 10 min)
+//! cargo run --release -p croc-tests --bin measure -- durations-cases DIR [CASES]   # its steps as scenario files
 //! ```
 
 mod conservativeness;
+mod durations;
 mod ground_truth;
 
 use std::process::ExitCode;
 use std::time::Instant;
 
-const USAGE: &str =
-    "usage: measure conservativeness | f32-verdicts | cross-check | ground-truth-cases OUT.jsonl [CASES]";
+const USAGE: &str = "usage: measure conservativeness | f32-verdicts | cross-check | ground-truth-cases OUT.jsonl [CASES] | durations [CASES] | durations-cases DIR [CASES]";
+
+/// A positive whole number of cases, or the usage.
+fn count(text: &str) -> Option<usize> {
+    match text.parse::<usize>() {
+        Ok(n) if n > 0 => Some(n),
+        _ => {
+            eprintln!("CASES must be a positive whole number, not {text:?}\n{USAGE}");
+            None
+        }
+    }
+}
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -38,12 +51,21 @@ fn main() -> ExitCode {
         ["ground-truth-cases", out] => {
             ground_truth::run(std::path::Path::new(out), ground_truth::CASES)
         }
-        ["ground-truth-cases", out, cases] => match cases.parse::<usize>() {
-            Ok(n) if n > 0 => ground_truth::run(std::path::Path::new(out), n),
-            _ => {
-                eprintln!("CASES must be a positive whole number, not {cases:?}\n{USAGE}");
-                return ExitCode::from(2);
-            }
+        ["ground-truth-cases", out, cases] => match count(cases) {
+            Some(n) => ground_truth::run(std::path::Path::new(out), n),
+            None => return ExitCode::from(2),
+        },
+        ["durations"] => durations::run(durations::CASES),
+        ["durations", cases] => match count(cases) {
+            Some(n) => durations::run(n),
+            None => return ExitCode::from(2),
+        },
+        ["durations-cases", dir] => {
+            durations::write_cases(std::path::Path::new(dir), durations::CASES)
+        }
+        ["durations-cases", dir, cases] => match count(cases) {
+            Some(n) => durations::write_cases(std::path::Path::new(dir), n),
+            None => return ExitCode::from(2),
         },
         _ => {
             eprintln!("{USAGE}");

@@ -1109,7 +1109,31 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         .enumerate()
         .map(|(i, ph)| phase(&format!("phase[{i}]"), ph))
         .collect::<Result<Vec<_>, _>>()?;
-    if p.durations.is_empty() {
+    let durations = match &p.durations {
+        raw::Durations::List(list) => list.clone(),
+        raw::Durations::Name(name) if name == "steps" => {
+            if phases.len() != 3 {
+                return Err(ScenarioError::new(
+                    "problem.durations",
+                    format!(
+                        "\"steps\" is a list for three phases (a step: both feet, one, both); this scenario has {}",
+                        phases.len()
+                    ),
+                ));
+            }
+            crate::durations::STEP_DURATIONS
+                .iter()
+                .map(|d| d.to_vec())
+                .collect()
+        }
+        raw::Durations::Name(name) => {
+            return Err(ScenarioError::new(
+                "problem.durations",
+                format!("unknown list {name:?}: a list of combinations, or \"steps\""),
+            ))
+        }
+    };
+    if durations.is_empty() {
         return Err(ScenarioError::new(
             "problem.durations",
             "no duration combination",
@@ -1122,7 +1146,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         variant,
         formulation,
         cost,
-        durations: p.durations.clone(),
+        durations,
         search,
         margin,
         max_velocity: p.max_velocity,

@@ -46,6 +46,32 @@ pub struct Scenario {
     pub phases: Vec<Phase>,
 }
 
+/// `durations`: the candidate combinations, or the name of a shipped list
+/// (`"steps"`).
+pub enum Durations {
+    Name(String),
+    List(Vec<Vec<f64>>),
+}
+
+impl<'de> Deserialize<'de> for Durations {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Durations;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a list of duration combinations or a list's name in quotes")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                Ok(Durations::Name(v.to_string()))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Self::Value, A::Error> {
+                Vec::deserialize(de::value::SeqAccessDeserializer::new(seq)).map(Durations::List)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Robot {
@@ -60,7 +86,7 @@ pub struct Problem {
     pub constraints: Vec<String>,
     pub formulation: Option<NameOr<FormulationTable>>,
     pub cost: Option<NameOr<CostTable>>,
-    pub durations: Vec<Vec<f64>>,
+    pub durations: Durations,
     pub search: Option<String>,
     pub margin: Option<f64>,
     pub max_velocity: Option<f64>,

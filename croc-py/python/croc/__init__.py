@@ -2,6 +2,8 @@
 # croc-py/src/lib.rs), followed by what the package adds around it.
 from . import croc as _native
 from .croc import (
+    STEP_DURATIONS,
+    DurationCover,
     Scenario,
     ScenarioError,
     ScenarioFileNotFoundError,
@@ -11,6 +13,7 @@ from .croc import (
     Status,
     Sweep,
     cone,
+    cover_durations,
     solve,
     solve_all,
     solve_iter,

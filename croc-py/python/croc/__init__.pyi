@@ -8,7 +8,7 @@ from typing import Any, Callable, ClassVar, Generic, Iterable, Iterator, Literal
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Solutions", "SolveIter", "Status", "Sweep", "cone", "solve", "solve_all", "solve_iter"]
+__all__ = ["DurationCover", "STEP_DURATIONS", "Scenario", "ScenarioError", "ScenarioFileNotFoundError", "Solution", "Solutions", "SolveIter", "Status", "Sweep", "cone", "cover_durations", "solve", "solve_all", "solve_iter"]
 __version__: str
 
 Status = Literal["feasible", "infeasible", "iteration_limit", "numerical_error", "undecided"]
@@ -407,3 +407,60 @@ def cone(
     scenario phase (dicts such as `{"rectangle": {...}, "mu": 0.5}`): `(H, h,
     generators)` with `H w_full <= h` (rows normalised, `h = 0`) and the
     friction-pyramid generators `[u; p x u]` as columns of a 6 x k array."""
+
+STEP_DURATIONS: tuple[tuple[float, float, float], ...]
+"""The duration combinations (seconds, one per phase) that covered every
+random walking and platform step of tests/results/DURATIONS.md, most
+covering first: a scenario's `durations = "steps"` (three phases)."""
+
+@final
+class DurationCover:
+    """The greedy cover of a family of scenarios by duration combinations:
+    `durations[k]` is the `k`th combination taken (one duration per phase,
+    seconds), `newly[k]` the scenarios it covers that the ones before do not,
+    `covered[k]` the scenarios the first `k + 1` cover; `coverable` the
+    scenarios some combination of the grid makes feasible. Pass `durations`
+    as a scenario's candidates (`search = "first"`)."""
+    @property
+    def durations(self) -> list[tuple[float, ...]]:
+        """The combinations taken, most covering first."""
+    @property
+    def newly(self) -> list[int]:
+        """Scenarios each combination covers that the ones before do not."""
+    @property
+    def covered(self) -> list[int]:
+        """Scenarios the combinations up to each one cover."""
+    @property
+    def coverable(self) -> int:
+        """Scenarios feasible for some combination of the grid."""
+    @property
+    def feasible_counts(self) -> npt.NDArray[np.int64]:
+        """Feasible combinations of each scenario, in the order given."""
+    @property
+    def feasible_for_none(self) -> list[int]:
+        """Indices of the scenarios no combination of the grid makes feasible."""
+    @property
+    def grid(self) -> tuple[float, float, float]:
+        """The grid, `(min, max, step)` in seconds."""
+    @property
+    def combinations(self) -> int:
+        """Combinations solved for each scenario."""
+    def __len__(self) -> int:
+        """The combinations taken."""
+
+def cover_durations(
+    scenarios: Iterable[Scenario] | Sweep,
+    grid: tuple[float, float, float] = (0.2, 2.0, 0.05),
+    most: int = 20,
+    threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+) -> DurationCover:
+    """The durations worth trying for a family of scenarios (all of one phase
+    count): each solved for every combination of the grid `(min, max, step)`
+    (seconds, both ends included; the paper's 0.2 to 2 s by 50 ms by
+    default), then the greedy set cover of every scenario some combination
+    makes feasible, at most `most` combinations: a `DurationCover`. The solves
+    run on `threads` workers without the GIL; `progress(done, total)` is
+    called as scenarios finish (if it raises, the cover stops); Ctrl-C stops it
+    within a tenth of a second past the scenarios under way. As `croc
+    durations --cover DIR` (docs/COMMAND.md)."""
