@@ -149,8 +149,12 @@ pub struct Tolerances {
 impl Default for Tolerances {
     /// The wrench within 1e-5 of the robot's weight: the kernel's cones
     /// treat generators within `Real::DEGENERACY` (6e-6) of a facet as on
-    /// it, so near-degenerate stances are exact to about that much (1.3e-6
-    /// seen in 10^5 random problems). Everything else within a micrometre.
+    /// it, so on near-degenerate stances their rows cut a unit generator
+    /// by up to 1.4 times that (measured against exact arithmetic; 4 times
+    /// it at most, checked) and may admit wrenches outside the contacts'
+    /// cone by more (docs/MATH.md section 3, "Near degeneracy"; 1.3e-6 of
+    /// the weight was seen in 10^5 random problems). Everything else
+    /// within a micrometre.
     fn default() -> Self {
         Tolerances {
             dynamics: 1e-5,

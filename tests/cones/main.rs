@@ -3,5 +3,6 @@
 //! module per aspect.
 
 mod cdd;
+mod exact;
 mod point_contacts;
 mod rows;

@@ -8,6 +8,7 @@
 
 mod basics;
 pub mod crosscheck;
+pub mod exact;
 pub mod fuzz;
 pub mod on_target;
 pub mod precision;

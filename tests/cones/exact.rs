@@ -1,0 +1,336 @@
+//! The kernel's cones near degeneracy against exact arithmetic (issue 35
+//! item 3): on stances built to be nearly degenerate (contacts nearly
+//! coplanar, normals nearly parallel, tiny contacts, and the tilted feet of
+//! the cross-check's walking steps), the rows `H w <= 0` computed in f64
+//! are within the documented bound of `cone(G)` both ways, measured on the
+//! exact values of the rows and generators by an exact double description
+//! written apart from the kernel (`croc_tests::exact`):
+//!
+//! - no row cuts a unit generator by more than the bound (soundness);
+//! - no unit wrench the rows admit is outside an exact facet of `cone(G)`
+//!   by more than the bound (completeness; the facets exact, the distance
+//!   from each to the rows' cone by non-negative least squares). This one
+//!   does not hold yet (issue 35 item 3, open): its test is ignored, and
+//!   says by how much.
+//!
+//! The bound is docs/MATH.md section 3's. The sweep behind the numbers
+//! quoted there (more stances, printed):
+//!
+//! `cargo test -p croc-tests --test cones -- exact::sweep --ignored --nocapture`
+
+use croc_kernel::cone::{
+    contact_points, generators, wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation,
+};
+use croc_tests::exact::{gap, Gap};
+use croc_tests::rng;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// The bound measured on these stances, relative to unit generators and
+/// unit wrenches (docs/MATH.md section 3): twice `Real::DEGENERACY`, the
+/// tolerance within which a generator counts as on a ray's plane (the
+/// final check of every cone guarantees four times it: a cone whose rows
+/// cut a generator by more is an error).
+const BOUND: f64 = 2.0 * <f64 as croc_kernel::Real>::DEGENERACY;
+
+/// The near-degenerate classes of stances.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Class {
+    /// Two or three feet on one plane (tilted up to 20 degrees), each
+    /// tilted off it by 1e-9 to 1e-3 rad and lifted off it by up to 1e-4 m.
+    NearlyCoplanar,
+    /// Two or three feet at different heights and places whose normals are
+    /// within 1e-9 to 1e-3 rad of each other.
+    NearlyParallel,
+    /// A foot and one or two rectangles 0.3 to 10 mm across.
+    Tiny,
+    /// Two or three feet as the cross-check's walking steps have them
+    /// (tilted up to 20 degrees, yawed, each with its own friction).
+    Tilted,
+}
+
+const CLASSES: [Class; 4] = [
+    Class::NearlyCoplanar,
+    Class::NearlyParallel,
+    Class::Tiny,
+    Class::Tilted,
+];
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn normalized(v: [f64; 3]) -> [f64; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|x| x / n)
+}
+
+/// `n` tilted by `angle` towards a random direction orthogonal to it.
+fn tilted(rng: &mut ChaCha8Rng, n: [f64; 3], angle: f64) -> [f64; 3] {
+    let a = normalized(cross(
+        n,
+        [
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        ],
+    ));
+    normalized(std::array::from_fn(|k| {
+        angle.cos() * n[k] + angle.sin() * a[k]
+    }))
+}
+
+/// A rotation whose third column is `n`, yawed by `yaw` about it.
+fn rotation(n: [f64; 3], yaw: f64) -> [[f64; 3]; 3] {
+    let a = normalized(cross([0.0, 1.0, 0.0], n));
+    let b = cross(n, a);
+    let x: [f64; 3] = std::array::from_fn(|k| yaw.cos() * a[k] + yaw.sin() * b[k]);
+    let y = cross(n, x);
+    [[x[0], y[0], n[0]], [x[1], y[1], n[1]], [x[2], y[2], n[2]]]
+}
+
+/// 10^u, u uniform in `range`.
+fn log_uniform(rng: &mut ChaCha8Rng, range: std::ops::Range<f64>) -> f64 {
+    10f64.powf(rng.gen_range(range))
+}
+
+fn rectangle(
+    center: [f64; 3],
+    n: [f64; 3],
+    yaw: f64,
+    size: (f64, f64),
+    mu: f64,
+) -> Contact<'static, f64> {
+    Contact::Rectangle {
+        center,
+        orientation: Orientation::Rotation(rotation(n, yaw)),
+        length: size.0,
+        width: size.1,
+        mu,
+    }
+}
+
+/// A random stance of `class`.
+fn stance(rng: &mut ChaCha8Rng, class: Class) -> Vec<Contact<'static, f64>> {
+    let slope = rng.gen_range(0.0..0.35);
+    let plane = tilted(rng, [0.0, 0.0, 1.0], slope);
+    let feet = rng.gen_range(2..=3);
+    let mu = rng.gen_range(0.3..1.0);
+    let foot_size = |rng: &mut ChaCha8Rng| (rng.gen_range(0.15..0.25), rng.gen_range(0.08..0.15));
+    // Places on the plane through the origin, 0.2 m apart or so.
+    let (t1, t2) = {
+        let a = normalized(cross([0.0, 1.0, 0.0], plane));
+        (a, cross(plane, a))
+    };
+    let on_plane = |u: f64, v: f64| -> [f64; 3] { std::array::from_fn(|k| u * t1[k] + v * t2[k]) };
+    let places = [(0.0, 0.1), (0.15, -0.1), (-0.2, -0.12)];
+    (0..feet)
+        .map(|i| {
+            let (u, v) = places[i];
+            let (u, v) = (
+                u + rng.gen_range(-0.05..0.05),
+                v + rng.gen_range(-0.03..0.03),
+            );
+            let yaw = rng.gen_range(-0.4..0.4);
+            match class {
+                Class::NearlyCoplanar => {
+                    let lift = if rng.gen_bool(0.3) {
+                        0.0
+                    } else {
+                        log_uniform(rng, -9.0..-4.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 }
+                    };
+                    let p = on_plane(u, v);
+                    let center = std::array::from_fn(|k| p[k] + lift * plane[k]);
+                    let n = if rng.gen_bool(0.3) {
+                        plane
+                    } else {
+                        {
+                            let angle = log_uniform(rng, -9.0..-3.0);
+                            tilted(rng, plane, angle)
+                        }
+                    };
+                    rectangle(center, n, yaw, foot_size(rng), mu)
+                }
+                Class::NearlyParallel => {
+                    let height = rng.gen_range(-0.1..0.1);
+                    let p = on_plane(u, v);
+                    let center = std::array::from_fn(|k| p[k] + height * plane[k]);
+                    let n = {
+                        let angle = log_uniform(rng, -9.0..-3.0);
+                        tilted(rng, plane, angle)
+                    };
+                    rectangle(center, n, yaw, foot_size(rng), mu)
+                }
+                Class::Tiny => {
+                    let size = if i == 0 {
+                        foot_size(rng)
+                    } else {
+                        (log_uniform(rng, -3.5..-2.0), log_uniform(rng, -3.5..-2.0))
+                    };
+                    let angle = rng.gen_range(0.0..0.3);
+                    let n = tilted(rng, plane, angle);
+                    rectangle(on_plane(u, v), n, yaw, size, rng.gen_range(0.3..1.0))
+                }
+                Class::Tilted => {
+                    let p = on_plane(u, v);
+                    let center = std::array::from_fn(|k| p[k] + rng.gen_range(-0.05..0.05));
+                    let angle = rng.gen_range(0.0..0.35);
+                    let n = tilted(rng, [0.0, 0.0, 1.0], angle);
+                    rectangle(center, n, yaw, foot_size(rng), rng.gen_range(0.3..1.0))
+                }
+            }
+        })
+        .collect()
+}
+
+/// The kernel's f64 cone of `contacts` and its gap from the exact cone of
+/// its generators (`None`: not full-dimensional, or the kernel refused
+/// the stance).
+fn measure(
+    contacts: &[Contact<'_, f64>],
+    ws: &mut ConeWorkspace<f64, 8192>,
+    h: &mut HalfSpaces<f64, 1024>,
+) -> Option<(Gap, usize)> {
+    if let Err(e) = wrench_cone(contacts, ws, h) {
+        eprintln!("refused: {e}");
+        return None;
+    }
+    if h.dimension != 6 {
+        return None;
+    }
+    let g = generators(&contact_points(contacts).ok()?);
+    gap(h.rows(), g.as_slice()).map(|gap| (gap, h.rows().len()))
+}
+
+/// The worst gaps over `count` stances of each class, from `seed`.
+fn worst(seed: u64, count: usize, print: bool) -> Vec<(Class, Gap, usize)> {
+    let mut rng = rng(seed);
+    let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let mut out = Vec::new();
+    for class in CLASSES {
+        let mut worst = Gap {
+            soundness: f64::NEG_INFINITY,
+            completeness: f64::NEG_INFINITY,
+            ..Gap::default()
+        };
+        let mut measured = 0;
+        for case in 0..count {
+            let contacts = stance(&mut rng, class);
+            let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
+                continue;
+            };
+            measured += 1;
+            if print && (gap.soundness > 1e-9 || gap.completeness > 1e-9) {
+                eprintln!(
+                    "{class:?} case {case}: rows {rows}, exact facets {}, soundness {:.2e}, \
+                     completeness {:.2e}",
+                    gap.facets, gap.soundness, gap.completeness
+                );
+            }
+            worst.soundness = worst.soundness.max(gap.soundness);
+            worst.completeness = worst.completeness.max(gap.completeness);
+            worst.facets = worst.facets.max(gap.facets);
+        }
+        if print {
+            eprintln!(
+                "{class:?}: {measured} of {count} stances measured; worst soundness {:.2e}, \
+                 completeness {:.2e}; most exact facets {}",
+                worst.soundness, worst.completeness, worst.facets
+            );
+        }
+        out.push((class, worst, measured));
+    }
+    out
+}
+
+/// The reported stances: case 1649 of seed 35 (the rows-on-demand test's
+/// stream, two tilted feet) and case 74 of seed 3501 (the boundary
+/// bisections'), each phase measured.
+fn reported(print: bool) -> Vec<(String, Gap)> {
+    use croc_tests::crosscheck::random_case;
+    use croc_tests::TestSupport;
+    let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let mut out = Vec::new();
+    for (seed, index) in [(35, 1649), (3501, 73)] {
+        let mut stream = rng(seed);
+        let case = (0..=index)
+            .map(|i| random_case(&mut stream, i))
+            .last()
+            .unwrap();
+        for (k, phase) in case.phases.iter().enumerate() {
+            let TestSupport::Contacts { contacts, .. } = &phase.support else {
+                continue;
+            };
+            let contacts: Vec<_> = contacts.iter().map(croc_cli::run::kernel_contact).collect();
+            let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
+                continue;
+            };
+            let what = format!("seed {seed} case {index} phase {k}");
+            if print {
+                eprintln!(
+                    "{what}: {} contacts, rows {rows}, exact facets {}, soundness {:.2e}, \
+                     completeness {:.2e}",
+                    contacts.len(),
+                    gap.facets,
+                    gap.soundness,
+                    gap.completeness
+                );
+            }
+            out.push((what, gap));
+        }
+    }
+    out
+}
+
+/// Soundness: no row cuts a unit generator by more than the bound, on
+/// every class and the reported stances.
+#[test]
+fn near_degenerate_rows_cut_no_generator_beyond_the_bound() {
+    for (class, worst, measured) in worst(35, 6, true) {
+        assert!(measured >= 4, "{class:?}: only {measured} stances measured");
+        assert!(
+            worst.soundness <= BOUND,
+            "{class:?}: {worst:?} beyond {BOUND:e}"
+        );
+    }
+    for (what, gap) in reported(true) {
+        assert!(gap.soundness <= BOUND, "{what}: {gap:?} beyond {BOUND:e}");
+    }
+}
+
+/// Completeness: no wrench the rows admit is outside the contacts' cone by
+/// more than the bound. Open (issue 35 item 3): the double description's
+/// tolerance makes rays tight on generators they are only near, and the
+/// combinatorial adjacency test then drops rays; measured, admitted
+/// wrenches reach 1e-2 outside on the reported stance (case 1649 of seed
+/// 35, two feet tilted up to 20 degrees) and 1.4e-1 on nearly parallel
+/// normals (docs/MATH.md section 3).
+#[test]
+#[ignore = "open, issue 35 item 3: the cones near degeneracy admit wrenches beyond the bound"]
+fn near_degenerate_cones_admit_nothing_beyond_the_bound() {
+    let mut failures = Vec::new();
+    for (class, worst, _) in worst(35, 6, true) {
+        if worst.completeness > BOUND {
+            failures.push(format!("{class:?}: {:.2e}", worst.completeness));
+        }
+    }
+    for (what, gap) in reported(true) {
+        if gap.completeness > BOUND {
+            failures.push(format!("{what}: {:.2e}", gap.completeness));
+        }
+    }
+    assert!(failures.is_empty(), "beyond {BOUND:e}: {failures:?}");
+}
+
+#[test]
+#[ignore = "half a minute: the sweep behind docs/MATH.md's numbers"]
+fn sweep() {
+    worst(3535, 25, true);
+    reported(true);
+}
