@@ -257,7 +257,9 @@ fn reported(print: bool) -> Vec<(String, Gap)> {
     let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
     let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
     let mut out = Vec::new();
-    for (seed, index) in [(35, 1649), (3501, 73)] {
+    // (seed, index of the call to `random_case`, the case's number in its
+    // test's messages: the bisections count from one).
+    for (seed, index, label) in [(35, 1649, 1649), (3501, 73, 74)] {
         let mut stream = rng(seed);
         let case = (0..=index)
             .map(|i| random_case(&mut stream, i))
@@ -271,7 +273,7 @@ fn reported(print: bool) -> Vec<(String, Gap)> {
             let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
                 continue;
             };
-            let what = format!("seed {seed} case {index} phase {k}");
+            let what = format!("seed {seed} case {label} phase {k}");
             if print {
                 eprintln!(
                     "{what}: {} contacts, rows {rows}, exact facets {}, soundness {:.2e}, \
