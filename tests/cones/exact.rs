@@ -336,3 +336,63 @@ fn sweep() {
     worst(3535, 25, true);
     reported(true);
 }
+
+/// The same stances computed in f32 (contacts rounded to f32, rows and
+/// generators in f32, measured on their exact values), printed: the f32
+/// bound is `Real::DEGENERACY` of f32 (3.5e-5) in the same way.
+#[test]
+#[ignore = "half a minute: the f32 sweep"]
+fn sweep_f32() {
+    let mut rng = rng(3535);
+    let mut ws: Box<ConeWorkspace<f32, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f32, 1024>> = Box::default();
+    let narrow = |v: [f64; 3]| v.map(|x| x as f32);
+    for class in CLASSES {
+        let (mut sound, mut complete, mut measured) = (f64::NEG_INFINITY, f64::NEG_INFINITY, 0);
+        for _ in 0..25 {
+            let contacts: Vec<Contact<'static, f32>> = stance(&mut rng, class)
+                .iter()
+                .map(|c| match *c {
+                    Contact::Rectangle {
+                        center,
+                        orientation: Orientation::Rotation(r),
+                        length,
+                        width,
+                        mu,
+                    } => Contact::Rectangle {
+                        center: narrow(center),
+                        orientation: Orientation::Rotation(r.map(narrow)),
+                        length: length as f32,
+                        width: width as f32,
+                        mu: mu as f32,
+                    },
+                    _ => unreachable!("the stances are rectangles"),
+                })
+                .collect();
+            if let Err(e) = wrench_cone(&contacts, &mut ws, &mut h) {
+                eprintln!("f32 {class:?} refused: {e}");
+                continue;
+            }
+            if h.dimension != 6 {
+                continue;
+            }
+            let Ok(points) = contact_points(&contacts) else {
+                continue;
+            };
+            let g: Vec<[f64; 6]> = generators(&points)
+                .as_slice()
+                .iter()
+                .map(|c| c.map(f64::from))
+                .collect();
+            let rows: Vec<[f64; 6]> = h.rows().iter().map(|r| r.map(f64::from)).collect();
+            let Some(gap) = gap(&rows, &g) else { continue };
+            measured += 1;
+            sound = sound.max(gap.soundness);
+            complete = complete.max(gap.completeness);
+        }
+        eprintln!(
+            "f32 {class:?}: {measured} of 25 stances measured; worst soundness {sound:.2e}, \
+             completeness {complete:.2e}"
+        );
+    }
+}
