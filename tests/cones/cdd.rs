@@ -337,3 +337,34 @@ fn committed_fixture_is_fresh() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// The exact double description of the tests (`croc_tests::exact`, which
+/// measures the cones near degeneracy) finds each of cdd's facets (1e-9)
+/// on every full-dimensional fixture stance. It runs on the kernel's f64
+/// generators, exactly, where cdd ran on rational ones built from
+/// docs/MATH.md: their rounding leaves points of one foot a rounding off
+/// coplanar, and the exact cone of the f64 generators has slivers besides
+/// (223 facets for the inclined pair, where cdd has 129; every one of
+/// cdd's is among them).
+#[test]
+fn the_exact_double_description_agrees_with_cdd() {
+    let mut checked = 0;
+    for stance in fixture().iter().filter(|s| s.dimension == 6) {
+        let contacts = contacts::<f64>(stance);
+        let g = generators(&contact_points(&contacts).unwrap());
+        let exact: Vec<_> = g.as_slice().iter().map(croc_tests::exact::exact).collect();
+        let facets = croc_tests::exact::polar_rays(&exact).expect("full-dimensional");
+        let units: Vec<[f64; 6]> = facets.iter().map(croc_tests::exact::unit).collect();
+        assert!(facets.len() >= stance.facets, "{}", stance.name);
+        for f in &stance.facet_rows {
+            let (_, d) = nearest(f, &units);
+            assert!(
+                d <= TOL,
+                "{}: cdd facet {d:e} from the exact ones",
+                stance.name
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 5, "{checked} stances");
+}
