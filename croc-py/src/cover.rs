@@ -120,13 +120,17 @@ impl DurationCover {
 pub(crate) fn cover(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
-    grid: (f64, f64, f64),
+    grid: Option<(f64, f64, f64)>,
     most: i64,
     threads: Option<i64>,
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<DurationCover> {
-    let grid = Grid::new(grid.0, grid.1, grid.2)
-        .map_err(|e| PyValueError::new_err(format!("grid: {e}")))?;
+    let grid = match grid {
+        None => Grid::PAPER,
+        Some((min, max, step)) => {
+            Grid::new(min, max, step).map_err(|e| PyValueError::new_err(format!("grid: {e}")))?
+        }
+    };
     let most = usize::try_from(most)
         .ok()
         .filter(|n| (1..=10_000).contains(n))

@@ -82,19 +82,19 @@ fn solve_iter(
 
 /// The durations worth trying for a family of scenarios (all of one phase
 /// count): each solved for every combination of the grid `(min, max,
-/// step)` (seconds, both ends included; the paper's 0.2 to 2 s by 50 ms by
-/// default), then the greedy set cover of every scenario some combination
+/// step)` (seconds, both ends included; `None`: the paper's 0.2 to 2 s by
+/// 50 ms), then the greedy set cover of every scenario some combination
 /// makes feasible, at most `most` combinations: a `DurationCover`. The
 /// solves run on `threads` workers without the GIL; `progress(done,
 /// total)` is called as scenarios finish (if it raises, the cover stops);
 /// Ctrl-C stops it within a tenth of a second past the scenarios under
 /// way. As `croc durations --cover DIR` (docs/COMMAND.md).
 #[pyfunction]
-#[pyo3(signature = (scenarios, grid = (0.2, 2.0, 0.05), most = 20, threads = None, progress = None))]
+#[pyo3(signature = (scenarios, grid = None, most = 20, threads = None, progress = None))]
 fn cover_durations(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
-    grid: (f64, f64, f64),
+    grid: Option<(f64, f64, f64)>,
     most: i64,
     threads: Option<i64>,
     progress: Option<&Bound<'_, PyAny>>,
@@ -168,17 +168,7 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("STEP_DURATIONS", pyo3::types::PyTuple::new(m.py(), steps)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // `Solution.status`'s values, as a type (typing.Literal).
-    let names = pyo3::types::PyTuple::new(
-        m.py(),
-        [
-            Status::Feasible,
-            Status::Infeasible,
-            Status::IterationLimit,
-            Status::NumericalError,
-            Status::Undecided,
-        ]
-        .map(Status::name),
-    )?;
+    let names = pyo3::types::PyTuple::new(m.py(), Status::ALL.map(Status::name))?;
     let status = m
         .py()
         .import("typing")?
@@ -188,6 +178,8 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add(
         "__all__",
         [
+            "DurationCover",
+            "STEP_DURATIONS",
             "Scenario",
             "ScenarioError",
             "ScenarioFileNotFoundError",
@@ -197,6 +189,7 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
             "Status",
             "Sweep",
             "cone",
+            "cover_durations",
             "solve",
             "solve_all",
             "solve_iter",

@@ -605,6 +605,8 @@ def test_times_come_as_any_1d_array_like_and_status_is_a_literal():
     assert answer.status in typing.get_args(croc.Status)
     assert sorted(croc.__all__) == sorted(
         [
+            "DurationCover",
+            "STEP_DURATIONS",
             "Scenario",
             "ScenarioError",
             "ScenarioFileNotFoundError",
@@ -614,6 +616,7 @@ def test_times_come_as_any_1d_array_like_and_status_is_a_literal():
             "Status",
             "Sweep",
             "cone",
+            "cover_durations",
             "solve",
             "solve_all",
             "solve_iter",

@@ -450,15 +450,15 @@ class DurationCover:
 
 def cover_durations(
     scenarios: Iterable[Scenario] | Sweep,
-    grid: tuple[float, float, float] = (0.2, 2.0, 0.05),
+    grid: tuple[float, float, float] | None = None,
     most: int = 20,
     threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
 ) -> DurationCover:
     """The durations worth trying for a family of scenarios (all of one phase
     count): each solved for every combination of the grid `(min, max, step)`
-    (seconds, both ends included; the paper's 0.2 to 2 s by 50 ms by
-    default), then the greedy set cover of every scenario some combination
+    (seconds, both ends included; `None`: the paper's 0.2 to 2 s by 50 ms),
+    then the greedy set cover of every scenario some combination
     makes feasible, at most `most` combinations: a `DurationCover`. The solves
     run on `threads` workers without the GIL; `progress(done, total)` is
     called as scenarios finish (if it raises, the cover stops); Ctrl-C stops it
