@@ -94,7 +94,7 @@ pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
 /// Which input an error is about.
 ///
 /// `what` names it by its path in the C problem, NUL-terminated, as one of
-/// the names below (`croc-ffi/tests/names.rs` checks that every name the
+/// the names below (`croc-ffi/tests/c_abi/names.rs` checks that every name the
 /// library can write is listed here, and nothing else):
 /// - a contact: `"phases[p].contacts[c]"` and the field at fault, `.mu`,
 ///   `.normal`, `.position`, `.rotation`, `.length` or `.width`;

@@ -3,8 +3,7 @@
 //! offers exactly that variant, refuses phases given by contacts, and
 //! defines no f64 or angular-momentum entry point; what it offers works.
 
-mod common;
-
+use crate::common;
 use std::path::Path;
 use std::process::{Command, Stdio};
 

@@ -3,8 +3,7 @@
 //! profile: LTO, panic = "abort", the panic handler that cannot link), run,
 //! and its answers compared with the Rust kernel's on the same problems.
 
-mod common;
-
+use crate::common;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 

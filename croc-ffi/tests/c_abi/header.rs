@@ -1,5 +1,5 @@
 //! The committed C header is what cbindgen generates from the source now.
-//! `CROC_UPDATE_HEADER=1 cargo test -p croc-ffi --test header` rewrites it.
+//! `CROC_UPDATE_HEADER=1 cargo test -p croc-ffi --test c_abi header` rewrites it.
 
 use std::path::PathBuf;
 
@@ -23,7 +23,7 @@ fn the_committed_header_is_up_to_date() {
             .header("committed", "generated")
             .to_string();
         panic!(
-            "{} is stale (CROC_UPDATE_HEADER=1 cargo test -p croc-ffi --test header rewrites it):\n{diff}",
+            "{} is stale (CROC_UPDATE_HEADER=1 cargo test -p croc-ffi --test c_abi header rewrites it):\n{diff}",
             path.display()
         );
     }

@@ -1,9 +1,8 @@
 //! A bad input through the C ABI names its field by its path in the C
 //! problem, as the command names a scenario's (`phases[0].contacts[0].mu`).
 
-mod common;
-
-use common::{zero_step, Memory, FOOT};
+use crate::common;
+use crate::common::{zero_step, Memory, FOOT};
 use croc_ffi::*;
 
 /// A zero-step on one flat foot, with `edit` applied; the error's `what`

@@ -40,7 +40,7 @@ fn every_status_has_the_kernels_name_and_its_own_number() {
 /// `CROC_ERROR_<NAME> = <n>` line gives code `n` the name `<name>`.
 #[test]
 fn every_error_code_has_the_name_of_its_constant() {
-    let header = include_str!("../include/croc.h");
+    let header = include_str!("../../include/croc.h");
     let mut seen = 0;
     for line in header.lines() {
         let Some(rest) = line.trim().strip_prefix("CROC_ERROR_") else {
@@ -138,7 +138,7 @@ fn every_error_name_the_library_writes_is_the_headers_and_back() {
     }
     written.remove("");
     // The header's side: the quoted words of CrocErrorInfo's comment.
-    let header = include_str!("../include/croc.h");
+    let header = include_str!("../../include/croc.h");
     let comment_end = header
         .find("typedef struct {\n")
         .and_then(|_| header.find("} CrocErrorInfo;"))

@@ -3,9 +3,7 @@
 //! equal to the Rust API's on the same problem; solver memory laid out for
 //! six unknowns or three, and laid out again to switch.
 
-mod common;
-
-use common::{variant, zero_step, Memory, FOOT};
+use crate::common::{variant, zero_step, Memory, FOOT};
 use croc_ffi::*;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{

@@ -3,9 +3,7 @@
 //! candidates (`croc_solve_best_*`, `croc_solve_first_feasible_*`),
 //! checked against single solves through the same ABI.
 
-mod common;
-
-use common::{contact_phase, zero_step, Memory, FOOT};
+use crate::common::{contact_phase, zero_step, Memory, FOOT};
 use croc_ffi::*;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 
