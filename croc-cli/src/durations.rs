@@ -18,19 +18,9 @@ use croc_kernel::problem::Status;
 use crate::batch::on_workers;
 use crate::scenario::{Scenario, ScenarioError};
 
-/// The cover of tests/results/DURATIONS.md: the duration combinations (s)
-/// that covered every random walking and platform step some combination of
-/// the paper's grid makes feasible, most covering first. A scenario names
-/// them `durations = "steps"` (three phases); with `search = "first"` a
-/// planner solves at most this many QPs per step.
-pub const STEP_DURATIONS: [[f64; 3]; 6] = [
-    [0.4, 0.2, 0.4],
-    [0.55, 0.65, 0.5],
-    [0.3, 0.2, 0.25],
-    [0.2, 0.2, 0.2],
-    [0.3, 0.2, 0.35],
-    [0.4, 0.4, 0.4],
-];
+/// The cover of tests/results/DURATIONS.md (defined beside the schema
+/// that names it, `durations = "steps"`).
+pub use crate::scenario::STEP_DURATIONS;
 
 /// Most combinations a grid may have (each scenario is solved once for
 /// each).

@@ -67,12 +67,7 @@ pub mod real;
 pub mod solver;
 pub mod variant;
 
-/// The generated variants: one zero-sized type per constraint set, each
-/// implementing [`CurveVariant`], and [`VariantId`] to
-/// pick one at run time.
-pub mod variants {
-    croc_macros::curve_variants!(path = "curves.json");
-}
+pub mod variants;
 
 pub use curve::{
     Affine, AffinePoint, AffineWrench, BoundaryConditions, ControlPoints, CurvePolynomial, Points,

@@ -56,6 +56,20 @@ impl fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {}
 
+/// The cover of tests/results/DURATIONS.md: the duration combinations (s)
+/// that covered every random walking and platform step some combination of
+/// the paper's grid makes feasible, most covering first. A scenario names
+/// them `durations = "steps"` (three phases); with `search = "first"` a
+/// planner solves at most this many QPs per step.
+pub const STEP_DURATIONS: [[f64; 3]; 6] = [
+    [0.4, 0.2, 0.4],
+    [0.55, 0.65, 0.5],
+    [0.3, 0.2, 0.25],
+    [0.2, 0.2, 0.2],
+    [0.3, 0.2, 0.35],
+    [0.4, 0.4, 0.4],
+];
+
 /// How duration combinations are searched.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Search {
@@ -1121,10 +1135,7 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
                     ),
                 ));
             }
-            crate::durations::STEP_DURATIONS
-                .iter()
-                .map(|d| d.to_vec())
-                .collect()
+            STEP_DURATIONS.iter().map(|d| d.to_vec()).collect()
         }
         raw::Durations::Name(name) => {
             return Err(ScenarioError::new(
