@@ -12,12 +12,14 @@
 //! LP would add a second code path, randomisation (or a worse worst case)
 //! and no certificate of its own.
 
+mod certificate;
 pub(crate) mod dense;
 pub mod qp;
+mod rowset;
 mod settings;
 
-pub(crate) use qp::scan_columns;
-pub use qp::{
-    reach, solve_qp, solve_qp_from, Certificate, Combination, DenseRows, QpSolution, RowSet, Scan,
-};
+pub use certificate::{reach, Certificate, Combination};
+pub use qp::{solve_qp, solve_qp_from, QpSolution};
+pub(crate) use rowset::scan_columns;
+pub use rowset::{DenseRows, RowSet, Scan};
 pub use settings::{Settings, Status};

@@ -17,368 +17,15 @@
 //! instead of being updated (as the original QR-update scheme does): for
 //! `N <= 6` that is at most a few hundred flops, simpler and just as
 //! stable.
+//!
+//! The rows it reads are in [`super::rowset`], its certificates in
+//! [`super::certificate`] (both re-exported here).
 
+pub use super::certificate::{reach, Certificate, Combination};
 use super::dense::{at, backward, cholesky, cholesky_solve, dot, forward, greater, set};
+pub use super::rowset::{DenseRows, RowSet, Scan};
 use super::{Settings, Status};
 use crate::real::{largest_abs, Real};
-
-/// The rows `n_j^T x <= b_j` a QP reads, by index. Lets callers present
-/// rows without copying them (the margin problem appends a column).
-pub trait RowSet<F, const N: usize> {
-    /// Number of rows.
-    fn count(&self) -> usize;
-    /// Row `j` and its right-hand side.
-    fn row(&self, j: usize) -> Option<([F; N], F)>;
-    /// The most violated row at `x` (beyond `tolerance`, the first of
-    /// equals) and the largest `n_j^T x - b_j` (at least 0); `None` if a
-    /// violation is not finite. The QP's one pass over the rows per step:
-    /// an implementation over contiguous storage overrides it with a loop
-    /// the compiler can keep tight.
-    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>>
-    where
-        F: Real,
-    {
-        let mut scan = Scan::new();
-        for j in 0..self.count() {
-            let (n, b) = self.row(j)?;
-            scan.offer(j, dot(&n, x) - b, tolerance)?;
-        }
-        Some(scan)
-    }
-}
-
-/// What one pass over the rows found (see [`RowSet::scan`]).
-#[derive(Clone, Copy, Debug)]
-pub struct Scan<F> {
-    /// The most violated row, if any is violated beyond the tolerance (its
-    /// violation is `largest`).
-    pub most_violated: Option<usize>,
-    /// The largest violation over all rows (at least 0).
-    pub largest: F,
-}
-
-impl<F: Real> Scan<F> {
-    /// Nothing seen yet.
-    pub fn new() -> Self {
-        Scan {
-            most_violated: None,
-            largest: F::ZERO,
-        }
-    }
-
-    /// Takes row `j` with violation `v` into account; `None` if `v` is not
-    /// finite.
-    #[inline(always)]
-    pub fn offer(&mut self, j: usize, v: F, tolerance: F) -> Option<()> {
-        if !v.is_finite() {
-            return None;
-        }
-        // The most violated row is the one of the largest violation, if
-        // that is beyond the tolerance (the first of equals: strict `>`).
-        if v > self.largest {
-            self.largest = v;
-            if v > tolerance {
-                self.most_violated = Some(j);
-            }
-        }
-        Some(())
-    }
-}
-
-/// [`RowSet::scan`] over violations `n_j^T x - b_j` given four rows at a
-/// time (`quads`, rows `4 k .. 4 k + 4`) and then the last few (`tail`).
-///
-/// Each of the four lanes keeps its own largest violation and where it is,
-/// so that no comparison waits for the previous row's (one running maximum
-/// made every row wait for the last), and a quad is computed in registers
-/// (the compiler vectorises it). Finiteness is checked once at the end.
-/// The lanes' answers merge to what one pass in order finds: the largest,
-/// the first of equals.
-pub(crate) fn scan_quads<F: Real>(
-    quads: impl Iterator<Item = [F; 4]>,
-    tail: impl Iterator<Item = F>,
-    tolerance: F,
-) -> Option<Scan<F>> {
-    let mut best = [F::ZERO; 4];
-    let mut at = [0usize; 4];
-    let mut finite = true;
-    let mut count = 0;
-    for (k, quad) in quads.enumerate() {
-        for (lane, ((v, b), a)) in quad.iter().zip(&mut best).zip(&mut at).enumerate() {
-            finite &= v.is_finite();
-            if *v > *b {
-                (*b, *a) = (*v, 4 * k + lane);
-            }
-        }
-        count = 4 * k + 4;
-    }
-    if !finite {
-        return None;
-    }
-    let mut scan = Scan::new();
-    let mut first = usize::MAX;
-    for (v, j) in best.iter().zip(at) {
-        if *v > scan.largest || (*v == scan.largest && *v > F::ZERO && j < first) {
-            (scan.largest, first) = (*v, j);
-        }
-    }
-    if scan.largest > tolerance {
-        scan.most_violated = Some(first);
-    }
-    for (j, v) in tail.enumerate() {
-        scan.offer(count + j, v, tolerance)?;
-    }
-    Some(scan)
-}
-
-/// A chunk of `chunks_exact(4)` as an array.
-#[inline(always)]
-fn four<T>(chunk: &[T]) -> Option<&[T; 4]> {
-    <&[T; 4]>::try_from(chunk).ok()
-}
-
-/// The violations of a quad that could not be read (a chunk of
-/// `chunks_exact(4)` always can): not finite, so the scan reports a
-/// breakdown instead of skipping rows and misnumbering the rest.
-fn unreadable<F: Real>() -> [F; 4] {
-    [F::from_f64(f64::NAN); 4]
-}
-
-/// `v[start..]`, empty past the end.
-fn from<T>(v: &[T], start: usize) -> &[T] {
-    v.get(start..).unwrap_or(&[])
-}
-
-/// [`scan_quads`] over rows stored column by column.
-pub(crate) fn scan_columns<F: Real>(
-    [a, b, c]: [&[F]; 3],
-    rhs: &[F],
-    x: &[F; 3],
-    tolerance: F,
-) -> Option<Scan<F>> {
-    let count = a.len().min(b.len()).min(c.len()).min(rhs.len());
-    let whole = count / 4 * 4;
-    let (a, b, c, r) = (
-        a.get(..count)?,
-        b.get(..count)?,
-        c.get(..count)?,
-        rhs.get(..count)?,
-    );
-    let quads = a
-        .chunks_exact(4)
-        .zip(b.chunks_exact(4))
-        .zip(c.chunks_exact(4))
-        .zip(r.chunks_exact(4))
-        .map(
-            |(((a, b), c), r)| match (four(a), four(b), four(c), four(r)) {
-                (Some(a), Some(b), Some(c), Some(r)) => core::array::from_fn(|k| {
-                    let at = |v: &[F; 4]| v.get(k).copied().unwrap_or(F::ZERO);
-                    at(a) * x[0] + at(b) * x[1] + at(c) * x[2] - at(r)
-                }),
-                _ => unreadable(),
-            },
-        );
-    let tail = from(a, whole)
-        .iter()
-        .zip(from(b, whole))
-        .zip(from(c, whole))
-        .zip(from(r, whole))
-        .map(|(((a, b), c), r)| *a * x[0] + *b * x[1] + *c * x[2] - *r);
-    scan_quads(quads, tail, tolerance)
-}
-
-impl<F: Real> Default for Scan<F> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-/// Rows stored as two slices of equal length (the shorter one decides).
-#[derive(Clone, Copy, Debug)]
-pub struct DenseRows<'a, F, const N: usize> {
-    /// `n_j`.
-    pub rows: &'a [[F; N]],
-    /// `b_j`.
-    pub rhs: &'a [F],
-}
-
-impl<F: Real, const N: usize> RowSet<F, N> for DenseRows<'_, F, N> {
-    fn count(&self) -> usize {
-        self.rows.len().min(self.rhs.len())
-    }
-    fn row(&self, j: usize) -> Option<([F; N], F)> {
-        Some((*self.rows.get(j)?, *self.rhs.get(j)?))
-    }
-    fn scan(&self, x: &[F; N], tolerance: F) -> Option<Scan<F>> {
-        let count = self.count();
-        let whole = count / 4 * 4;
-        let (rows, rhs) = (self.rows.get(..count)?, self.rhs.get(..count)?);
-        let quads =
-            rows.chunks_exact(4)
-                .zip(rhs.chunks_exact(4))
-                .map(|(n, b)| match (four(n), four(b)) {
-                    (Some(n), Some(b)) => core::array::from_fn(|k| match (n.get(k), b.get(k)) {
-                        (Some(n), Some(b)) => dot(n, x) - *b,
-                        _ => F::ZERO,
-                    }),
-                    _ => unreadable(),
-                });
-        let tail = rows.get(whole..)?.iter().zip(rhs.get(whole..)?);
-        scan_quads(quads, tail.map(|(n, b)| dot(n, x) - *b), tolerance)
-    }
-}
-
-/// A Farkas certificate of infeasibility: weights `u >= 0` (summing to 1)
-/// on at most `N + 1` rows with `sum u_j n_j ~ 0` and `sum u_j b_j < 0`.
-/// No `x` can satisfy those rows, since it would give `0 <= sum u_j b_j < 0`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Certificate<F, const K: usize> {
-    len: usize,
-    rows: [usize; K],
-    weights: [F; K],
-}
-
-impl<F: Real, const K: usize> Certificate<F, K> {
-    /// The `(row index, weight)` pairs.
-    pub fn terms(&self) -> impl Iterator<Item = (usize, F)> + '_ {
-        self.rows
-            .iter()
-            .copied()
-            .zip(self.weights.iter().copied())
-            .take(self.len)
-    }
-
-    /// `(sum u_j n_j, sum u_j b_j)` recomputed from the rows; `None` if a
-    /// weight is negative or not finite, or a row is missing.
-    pub fn combination<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<([F; N], F)> {
-        let c = self.combination_bounded(rows)?;
-        Some((c.combo, c.gap))
-    }
-
-    /// [`Self::combination`] with the magnitudes that bound its rounding.
-    pub fn combination_bounded<const N: usize>(
-        &self,
-        rows: &impl RowSet<F, N>,
-    ) -> Option<Combination<F, N>> {
-        let mut out = Combination {
-            combo: [F::ZERO; N],
-            gap: F::ZERO,
-            magnitudes: [F::ZERO; N],
-            gap_magnitude: F::ZERO,
-            weight: F::ZERO,
-        };
-        for (j, u) in self.terms() {
-            if !(greater(u, F::ZERO) || u == F::ZERO) {
-                return None;
-            }
-            let (row, b) = rows.row(j)?;
-            let terms = out.combo.iter_mut().zip(out.magnitudes.iter_mut()).zip(row);
-            for ((c, m), n) in terms {
-                *c += u * n;
-                *m += (u * n).abs();
-            }
-            out.gap += u * b;
-            out.gap_magnitude += (u * b).abs();
-            out.weight += u;
-        }
-        Some(out)
-    }
-
-    /// `(|sum u_j n_j|_inf, sum u_j b_j)` recomputed from the rows: a valid
-    /// certificate has the first near zero and the second clearly negative.
-    pub fn evaluate<const N: usize>(&self, rows: &impl RowSet<F, N>) -> Option<(F, F)> {
-        let (combo, gap) = self.combination(rows)?;
-        Some((largest_abs(combo), gap))
-    }
-
-    /// Whether it proves infeasibility: residual `<= tolerance` and
-    /// `sum u_j b_j < -tolerance`.
-    pub fn verify<const N: usize>(&self, rows: &impl RowSet<F, N>, tolerance: F) -> bool {
-        matches!(self.evaluate(rows), Some((r, g)) if r <= tolerance && g < -tolerance)
-    }
-}
-
-/// A Farkas combination as computed in `F`, `c = sum u_j n_j` and `g =
-/// sum u_j b_j`, with what bounds its rounding: the sums of the terms'
-/// magnitudes, and the sum of the weights.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Combination<F, const N: usize> {
-    /// `c`.
-    pub combo: [F; N],
-    /// `g`.
-    pub gap: F,
-    /// `sum_j |u_j n_jk|`, entry by entry.
-    pub magnitudes: [F; N],
-    /// `sum_j |u_j b_j|`.
-    pub gap_magnitude: F,
-    /// `sum_j u_j` (1 up to rounding).
-    pub weight: F,
-}
-
-impl<F: Real, const N: usize> Combination<F, N> {
-    /// One row with weight 1: the sums are the row itself, exact.
-    pub fn of_row(row: [F; N], rhs: F) -> Self {
-        Combination {
-            combo: row,
-            gap: rhs,
-            magnitudes: row.map(F::abs),
-            gap_magnitude: rhs.abs(),
-            weight: F::ONE,
-        }
-    }
-}
-
-/// The reach of a Farkas combination around `centre`, in a box whose
-/// half-widths are `R widths`: the largest `R` such that no point of the
-/// box satisfies the rows to `tolerance` (0 when `centre` itself is not
-/// excluded), for the exact combination of the rows, not only the one
-/// computed.
-///
-/// Every `x` satisfying the rows to `tolerance` has `c*^T x <= g* +
-/// tolerance sum_j u_j` (`c*`, `g*`: the exact sums), while every `x` in
-/// the box has `c*^T x >= c*^T centre - R sum_k |c*_k| widths_k`. So no
-/// point of the box satisfies the rows when `g* - c*^T centre + tolerance
-/// sum_j u_j + R sum_k |c*_k| widths_k < 0`. The computed sums are within
-/// `gamma` times their terms' magnitudes of the exact ones, `gamma` = 16
-/// eps (a sum of at most seven products is within 4 eps; the rest is room
-/// for the arithmetic of this bound and for a wider re-evaluation): each
-/// exact quantity is taken at its worst within that. In f32, where a
-/// combination of unit rows is known only to about 1e-6, a gap that clears
-/// the tolerance by 1e-5 reaches a few metres, not the hundreds a
-/// cancellation to zero in f32 would claim. Rows that are inconsistent by
-/// far reach billions of times a problem's size; two nearly antiparallel
-/// rows, which meet only far away, reach as far as that.
-pub fn reach<F: Real, const N: usize>(
-    c: &Combination<F, N>,
-    centre: &[F; N],
-    widths: &[F; N],
-    tolerance: F,
-) -> F {
-    let gamma = F::from_f64(16.0) * F::EPSILON;
-    let entries = c
-        .combo
-        .iter()
-        .zip(&c.magnitudes)
-        .zip(centre.iter().zip(widths));
-    let (mut at_centre, mut rounding, mut size) = (F::ZERO, gamma * c.gap_magnitude, F::ZERO);
-    for ((ck, mk), (xk, wk)) in entries {
-        at_centre += *ck * *xk;
-        rounding += gamma * (ck.abs() + *mk) * xk.abs();
-        size += (ck.abs() + gamma * *mk) * *wk;
-    }
-    let weight = c.weight * (F::ONE + gamma);
-    let slack = c.gap - at_centre + tolerance * weight + rounding;
-    let excludes_centre = slack < F::ZERO;
-    if !excludes_centre {
-        // (Also a NaN.)
-        return F::ZERO;
-    }
-    if size == F::ZERO {
-        F::from_f64(f64::INFINITY)
-    } else {
-        -slack / size * (F::ONE - gamma)
-    }
-}
 
 /// The result of a solve. `K` is `N + 1` (certificate size).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -516,6 +163,12 @@ pub fn solve_qp_from<F: Real, const N: usize, const K: usize>(
     out
 }
 
+/// The dual active-set iterations, in named steps: the factor of `G` and
+/// its inverse ([`factor`]), the unconstrained minimum, then for each row
+/// taken ([`next_row`]) the steps that make it tight: the directions in
+/// the active set's metric ([`directions`]), the first multiplier to reach
+/// zero ([`partial_step`]), and the full or partial step ([`take_step`]).
+/// `None` is a breakdown (a numerical error).
 fn run<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
@@ -527,21 +180,7 @@ fn run<F: Real, const N: usize, const K: usize>(
     if K != N + 1 {
         return None;
     }
-    let scale = largest_abs(hessian.iter().flatten().copied());
-    if !greater(scale, F::ZERO) || !scale.is_finite() {
-        return None;
-    }
-    let l = cholesky(hessian, N, scale * F::EPSILON)?;
-    // G^-1, column by column (symmetric).
-    let mut g_inv = [[F::ZERO; N]; N];
-    for j in 0..N {
-        let mut e = [F::ZERO; N];
-        *e.get_mut(j)? = F::ONE;
-        let col = cholesky_solve(&l, N, &e)?;
-        for (i, v) in col.iter().enumerate() {
-            set(&mut g_inv, i, j, *v)?;
-        }
-    }
+    let Factor { l, g_inv } = factor(hessian)?;
     let mut x = mat_vec(&g_inv, linear).map(|v| -v);
     out.start = x;
     let mut active = Active::<F, N> {
@@ -557,22 +196,14 @@ fn run<F: Real, const N: usize, const K: usize>(
     let mut hints = hints.iter();
 
     loop {
-        // A hinted row violated at x, if one is left; else the most
-        // violated row (one pass over all of them), and the largest
-        // violation, which is the answer's when none is violated.
-        let hinted = next_hint(&mut hints, rows, &active, &x, tol);
-        let (p, (n_p, b_p)) = match hinted {
-            Some(hint) => hint,
-            None => {
-                let scan = rows.scan(&x, tol)?;
-                let Some(p) = scan.most_violated else {
-                    out.x = x;
-                    out.active_len = active.len;
-                    out.active = active.rows;
-                    out.max_violation = scan.largest;
-                    return Some(Status::Feasible);
-                };
-                (p, rows.row(p)?)
+        let (p, (n_p, b_p)) = match next_row(&mut hints, rows, &active, &x, tol)? {
+            Next::Row(p, row) => (p, row),
+            Next::Satisfied(largest) => {
+                out.x = x;
+                out.active_len = active.len;
+                out.active = active.rows;
+                out.max_violation = largest;
+                return Some(Status::Feasible);
             }
         };
         let mut u_p = F::ZERO;
@@ -585,70 +216,12 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
             out.iterations += 1;
             let q = active.len;
-            // Work in the metric of G (G = L L^T, v~ = L^-1 v): orthonormalise
-            // the active rows there (modified Gram-Schmidt, two passes) so that
-            // r = (N^T G^-1 N)^-1 N^T G^-1 n_p comes from a triangular solve
-            // on R, whose condition number is that of N~, not its square.
-            let tp = forward(&l, N, &n_p)?;
-            let mut qm = [[F::ZERO; N]; N];
-            let mut rm = [[F::ZERO; N]; N];
-            for k in 0..q {
-                let mut v = forward(&l, N, active.normals.get(k)?)?;
-                for _ in 0..2 {
-                    for j in 0..k {
-                        let qj = *qm.get(j)?;
-                        let c = dot(&qj, &v);
-                        let prior = at(&rm, j, k)?;
-                        set(&mut rm, j, k, prior + c)?;
-                        for (a, b) in v.iter_mut().zip(&qj) {
-                            *a -= c * *b;
-                        }
-                    }
-                }
-                let norm = dot(&v, &v).sqrt();
-                if !greater(norm, F::ZERO) {
-                    return Some(Status::NumericalError);
-                }
-                set(&mut rm, k, k, norm)?;
-                *qm.get_mut(k)? = v.map(|a| a / norm);
-            }
-            let mut residual = tp;
-            let mut c = [F::ZERO; N];
-            for _ in 0..2 {
-                for j in 0..q {
-                    let qj = *qm.get(j)?;
-                    let cj = dot(&qj, &residual);
-                    *c.get_mut(j)? += cj;
-                    for (a, b) in residual.iter_mut().zip(&qj) {
-                        *a -= cj * *b;
-                    }
-                }
-            }
-            let mut r = [F::ZERO; N];
-            for k in (0..q).rev() {
-                let mut sum = *c.get(k)?;
-                for j in k + 1..q {
-                    sum -= at(&rm, k, j)? * *r.get(j)?;
-                }
-                *r.get_mut(k)? = sum / at(&rm, k, k)?;
-            }
-            // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
-            let z = backward(&l, N, &residual)?.map(|v| -v);
-            let descent = dot(&residual, &residual); // = -n_p . z >= 0
-                                                     // With N independent rows active, n_p lies in their span: z = 0.
+            let Directions { tp, r, z, residual } = directions(&l, &active, &n_p)?;
+            // `|residual|^2 = -n_p . z >= 0`. With N independent rows
+            // active, n_p lies in their span: z = 0.
+            let descent = dot(&residual, &residual);
             let primal_zero = q >= N || !greater(descent, dependent * dot(&tp, &tp));
-
-            // Partial step: the first active multiplier to reach zero.
-            let mut partial: Option<(usize, F)> = None;
-            for i in 0..q {
-                let ri = *r.get(i)?;
-                if ri > F::ZERO {
-                    let t = *active.u.get(i)? / ri;
-                    if partial.is_none_or(|(_, best)| t < best) {
-                        partial = Some((i, t));
-                    }
-                }
-            }
+            let partial = partial_step(&active, &r)?;
             let violation = dot(&n_p, &x) - b_p;
             // Numerically dependent on the active rows, but not in exact
             // arithmetic (a nearly antiparallel row): if the combination
@@ -675,13 +248,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                 }
                 (Some(t_full), partial) if partial.is_none_or(|(_, t)| t_full <= t) => {
                     // Full step: p becomes active.
-                    for (xi, zi) in x.iter_mut().zip(&z) {
-                        *xi += t_full * *zi;
-                    }
-                    for i in 0..q {
-                        let ui = active.u.get_mut(i)?;
-                        *ui = (*ui - t_full * *r.get(i)?).max(F::ZERO);
-                    }
+                    take_step(&mut x, &z, true, &mut active, &r, t_full)?;
                     u_p += t_full;
                     if active.len >= N {
                         // Cannot happen for independent rows; treat as breakdown.
@@ -692,15 +259,7 @@ fn run<F: Real, const N: usize, const K: usize>(
                 }
                 (full, Some((k, t))) => {
                     // Partial step: row k leaves the active set.
-                    if full.is_some() {
-                        for (xi, zi) in x.iter_mut().zip(&z) {
-                            *xi += t * *zi;
-                        }
-                    }
-                    for i in 0..q {
-                        let ui = active.u.get_mut(i)?;
-                        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
-                    }
+                    take_step(&mut x, &z, full.is_some(), &mut active, &r, t)?;
                     u_p += t;
                     active.remove(k);
                 }
@@ -708,6 +267,182 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
         }
     }
+}
+
+/// The Hessian `G` factored.
+struct Factor<F, const N: usize> {
+    /// The Cholesky factor: `G = L L^T`.
+    l: [[F; N]; N],
+    /// `G^-1`.
+    g_inv: [[F; N]; N],
+}
+
+/// The Cholesky factor of `G` and its inverse; `None` when `G` is zero,
+/// not finite or not positive definite.
+#[inline(always)]
+fn factor<F: Real, const N: usize>(hessian: &[[F; N]; N]) -> Option<Factor<F, N>> {
+    let scale = largest_abs(hessian.iter().flatten().copied());
+    if !greater(scale, F::ZERO) || !scale.is_finite() {
+        return None;
+    }
+    let l = cholesky(hessian, N, scale * F::EPSILON)?;
+    // G^-1, column by column (symmetric).
+    let mut g_inv = [[F::ZERO; N]; N];
+    for j in 0..N {
+        let mut e = [F::ZERO; N];
+        *e.get_mut(j)? = F::ONE;
+        let col = cholesky_solve(&l, N, &e)?;
+        for (i, v) in col.iter().enumerate() {
+            set(&mut g_inv, i, j, *v)?;
+        }
+    }
+    Some(Factor { l, g_inv })
+}
+
+/// The row a dual step takes next, or that none is violated.
+enum Next<F, const N: usize> {
+    /// Row `p`, `(n_p, b_p)`.
+    Row(usize, ([F; N], F)),
+    /// No row violated beyond the tolerance: the largest violation, the
+    /// answer's.
+    Satisfied(F),
+}
+
+/// A hinted row violated at `x`, if one is left; else the most violated
+/// row (one pass over all of them), and the largest violation, which is
+/// the answer's when none is violated.
+#[inline(always)]
+fn next_row<F: Real, const N: usize>(
+    hints: &mut core::slice::Iter<'_, usize>,
+    rows: &impl RowSet<F, N>,
+    active: &Active<F, N>,
+    x: &[F; N],
+    tolerance: F,
+) -> Option<Next<F, N>> {
+    if let Some((p, row)) = next_hint(hints, rows, active, x, tolerance) {
+        return Some(Next::Row(p, row));
+    }
+    let scan = rows.scan(x, tolerance)?;
+    let Some(p) = scan.most_violated else {
+        return Some(Next::Satisfied(scan.largest));
+    };
+    Some(Next::Row(p, rows.row(p)?))
+}
+
+/// What one step of the dual method moves along, for the row `n_p`.
+struct Directions<F, const N: usize> {
+    /// `L^-1 n_p`.
+    tp: [F; N],
+    /// `r = (N^T G^-1 N)^-1 N^T G^-1 n_p` on the active rows: how their
+    /// multipliers change.
+    r: [F; N],
+    /// `z = -G^-1 (n_p - N r)`: the primal direction.
+    z: [F; N],
+    /// `L^-1 (n_p - N r)`: `|residual|^2 = -n_p . z`.
+    residual: [F; N],
+}
+
+/// The directions of a step, worked in the metric of `G` (`G = L L^T`,
+/// `v~ = L^-1 v`): the active rows orthonormalised there (modified
+/// Gram-Schmidt, two passes) so that `r` comes from a triangular solve on
+/// `R`, whose condition number is that of `N~`, not its square. `None` on
+/// a breakdown (an active row dependent on the others).
+#[inline(always)]
+fn directions<F: Real, const N: usize>(
+    l: &[[F; N]; N],
+    active: &Active<F, N>,
+    n_p: &[F; N],
+) -> Option<Directions<F, N>> {
+    let q = active.len;
+    let tp = forward(l, N, n_p)?;
+    let mut qm = [[F::ZERO; N]; N];
+    let mut rm = [[F::ZERO; N]; N];
+    for k in 0..q {
+        let mut v = forward(l, N, active.normals.get(k)?)?;
+        for _ in 0..2 {
+            for j in 0..k {
+                let qj = *qm.get(j)?;
+                let c = dot(&qj, &v);
+                let prior = at(&rm, j, k)?;
+                set(&mut rm, j, k, prior + c)?;
+                for (a, b) in v.iter_mut().zip(&qj) {
+                    *a -= c * *b;
+                }
+            }
+        }
+        let norm = dot(&v, &v).sqrt();
+        if !greater(norm, F::ZERO) {
+            return None;
+        }
+        set(&mut rm, k, k, norm)?;
+        *qm.get_mut(k)? = v.map(|a| a / norm);
+    }
+    let mut residual = tp;
+    let mut c = [F::ZERO; N];
+    for _ in 0..2 {
+        for j in 0..q {
+            let qj = *qm.get(j)?;
+            let cj = dot(&qj, &residual);
+            *c.get_mut(j)? += cj;
+            for (a, b) in residual.iter_mut().zip(&qj) {
+                *a -= cj * *b;
+            }
+        }
+    }
+    let mut r = [F::ZERO; N];
+    for k in (0..q).rev() {
+        let mut sum = *c.get(k)?;
+        for j in k + 1..q {
+            sum -= at(&rm, k, j)? * *r.get(j)?;
+        }
+        *r.get_mut(k)? = sum / at(&rm, k, k)?;
+    }
+    // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
+    let z = backward(l, N, &residual)?.map(|v| -v);
+    Some(Directions { tp, r, z, residual })
+}
+
+/// The partial step: the first active multiplier to reach zero along `r`,
+/// `(its place in the set, the step)`, if any does.
+#[inline(always)]
+fn partial_step<F: Real, const N: usize>(
+    active: &Active<F, N>,
+    r: &[F; N],
+) -> Option<Option<(usize, F)>> {
+    let mut partial: Option<(usize, F)> = None;
+    for i in 0..active.len {
+        let ri = *r.get(i)?;
+        if ri > F::ZERO {
+            let t = *active.u.get(i)? / ri;
+            if partial.is_none_or(|(_, best)| t < best) {
+                partial = Some((i, t));
+            }
+        }
+    }
+    Some(partial)
+}
+
+/// A step of length `t`: `x` moved along `z` (if `primal`), the active
+/// multipliers along `-r`, none below zero.
+#[inline(always)]
+fn take_step<F: Real, const N: usize>(
+    x: &mut [F; N],
+    z: &[F; N],
+    primal: bool,
+    active: &mut Active<F, N>,
+    r: &[F; N],
+    t: F,
+) -> Option<()> {
+    if primal {
+        for (xi, zi) in x.iter_mut().zip(z) {
+            *xi += t * *zi;
+        }
+    }
+    for i in 0..active.len {
+        let ui = active.u.get_mut(i)?;
+        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
+    }
+    Some(())
 }
 
 /// Rows with every right-hand side raised by `relax` (see
@@ -817,6 +552,7 @@ fn certificate<F: Real, const N: usize, const K: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::scan_columns;
 
     const I3: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
