@@ -12,12 +12,18 @@
 //! - `error`: [`ProblemError`], each bad input a typed value;
 //! - `field`: [`Field`], the input an error names, as a typed path;
 //! - `answer`: the [`Solution`] and its certificate;
-//! - `validate`: input checks, each failure a [`ProblemError`];
+//! - `check`: the checks an input is put through (finite, in range);
+//! - `shape`: what decides a problem's rows ([`Shape`]), the points a
+//!   phase's rows are taken at;
 //! - `plan`: the pieces a continuous formulation constrains;
+//! - `layout`: where a formulation takes its rows (pieces, samples);
 //! - `rows`: a row stored normalised, or dropped when independent of `y`;
-//! - `assembly`: the rows' layout by formulation, from the curve, the
-//!   cones and the bounds;
+//! - `family`: the row families, one module each (wrench, kinematics,
+//!   region, speed and acceleration, angular momentum), each with its
+//!   validation, its row count and its rows;
+//! - `validate`: input checks, each failure a [`ProblemError`];
 //! - `sizing`: how many rows a problem's shape can assemble (`rows_for`);
+//! - `assembly`: the rows of a layout, from the curve, family by family;
 //! - `workspace`: the caller's storage for rows, curves and the answer;
 //! - `cost`: the cost as the QP's objective;
 //! - `margin`: the robust margin, measured and maximised;
@@ -29,20 +35,25 @@
 //!
 //! Imports go one way, down this list's pipeline: `solve` calls `refine`
 //! and `round`, `refine` calls `round`, `round` calls `assembly`, `cost`,
-//! `margin` and `certificate`; none calls back.
+//! `margin` and `certificate`; `validate`, `sizing` and `assembly` call
+//! each row family; none calls back.
 
 mod answer;
 mod assembly;
 mod certificate;
+mod check;
 mod cost;
 mod definition;
 mod error;
+mod family;
 mod field;
+mod layout;
 mod margin;
 mod plan;
 mod refine;
 mod round;
 mod rows;
+mod shape;
 mod sizing;
 mod solve;
 mod stance;
@@ -62,7 +73,8 @@ pub use definition::{
 pub use error::{ProblemError, Reason};
 pub use field::{Field, StatePart};
 pub use plan::{Piece, Plan, MAX_LEVEL, MAX_PIECES};
-pub use sizing::{rows_for, rows_needed, PhaseShape, Sampling, Shape};
+pub use shape::{PhaseShape, Sampling, Shape};
+pub use sizing::{rows_for, rows_needed};
 pub use solve::{solve, solve_best, solve_first_feasible};
 pub use stance::{CachedPhases, Stance};
 pub use workspace::{workspace_bytes, AngularWorkspace, Workspace};

@@ -11,7 +11,7 @@
 //! rounds, [`MAX_PIECES`], [`super::MAX_LEVEL`]) bound the work; running out of
 //! them is [`Status::Undecided`].
 
-use super::assembly::Layout;
+use super::layout::Layout;
 use super::plan::{Plan, MAX_PIECES};
 use super::round::{assemble_and_solve, rows_assembled, Warm};
 use super::sizing::rows_with;

@@ -2,11 +2,13 @@
 //! on them, and the answer written in place (status, curve, cost, margin,
 //! certificate).
 
-use super::assembly::{assemble, boundary, phase_spans, violated_rows, y_scale, Layout};
+use super::assembly::{assemble, boundary, y_scale};
 use super::certificate::{infeasibility, reach_widths, single_row_certificate, Proof};
 use super::cost::objective;
+use super::family::{violated_rows, WrenchRows, WrenchScale};
+use super::layout::{phase_spans, Layout};
 use super::margin::{dynamic_margin, max_margin, MarginOutcome};
-use super::rows::{first_three, widen, Assembler, WrenchRows, WrenchScale};
+use super::rows::{first_three, widen, Assembler};
 use super::workspace::{CurveScratch, RowStore};
 use super::{
     curve_piece, ActiveRows, Cost, Problem, ProblemError, Solution, Status, CERTIFICATE_REACH,
@@ -51,7 +53,7 @@ fn fill_rows<F: Real, V: Variant, const ROWS: usize, const N: usize>(
     let bc = boundary(problem, total);
     problem.variant.control_points_into(&bc, points);
     let mut asm = Assembler::new(rows, y_scale(points), problem.settings.tolerance);
-    asm.wrench_rows = wrench_rows;
+    asm.defers_wrench = wrench_rows.deferred();
     let wrench_scale = assemble(problem, durations, &bc, layout, curve, &mut asm);
     Filled {
         bc,

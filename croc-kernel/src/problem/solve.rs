@@ -2,7 +2,7 @@
 //! adaptive rounds of [`super::refine`]), and the searches over duration
 //! combinations. A round itself is [`super::round`].
 
-use super::assembly::Layout;
+use super::layout::Layout;
 use super::plan::Plan;
 use super::refine::solve_adaptive;
 use super::round::{assemble_and_solve, Warm};

@@ -1,91 +1,16 @@
 //! Input checks: every bad input is a typed [`ProblemError`] naming it.
+//! The problem's own inputs here, each row family's in its module
+//! (`super::family`), called in the order the errors are reported.
 
+use super::check::{check_positive, check_range};
+use super::family::{angular, kinematics, motion, region, wrench};
 use super::{
     Cost, Field, Formulation, Problem, ProblemError, ProblemKind, StatePart, Support, MAX_PHASES,
 };
-use crate::limits::InputValue;
 use crate::real::Real;
 use crate::solver::dense::greater;
 use crate::variant::Constraint;
 use crate::variant::Variant;
-
-fn check_finite<F: Real>(values: &[F], field: Field) -> Result<(), ProblemError> {
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(())
-    } else {
-        Err(ProblemError::NonFinite(field))
-    }
-}
-
-/// Finite and within the field's range ([`Field::accepted`]). Compared in
-/// `F`: the range is a constant once this is inlined (the field is), so an
-/// f32 problem is checked without double-precision work. One pass: a NaN
-/// or an infinity is outside every range, and only a failure looks again
-/// to tell the two errors apart.
-#[inline(always)]
-fn check_range<F: Real>(values: &[F], field: Field) -> Result<(), ProblemError> {
-    let Some(range) = field.accepted() else {
-        return check_finite(values, field);
-    };
-    let (min, max) = (F::from_f64(range.min), F::from_f64(range.max));
-    let inside = |v: &F| {
-        if range.signed {
-            v.abs() <= max
-        } else {
-            *v >= min && *v <= max
-        }
-    };
-    match values.iter().find(|v| !inside(v)) {
-        None => Ok(()),
-        Some(v) => {
-            check_finite(values, field)?;
-            Err(ProblemError::OutOfRange {
-                field,
-                value: InputValue::of(*v),
-            })
-        }
-    }
-}
-
-/// Finite, above 0 and within the field's range.
-#[inline(always)]
-fn check_positive<F: Real>(value: F, field: Field) -> Result<(), ProblemError> {
-    check_finite(&[value], field)?;
-    if !greater(value, F::ZERO) {
-        return Err(ProblemError::NonPositive {
-            field,
-            value: InputValue::of(value),
-        });
-    }
-    check_range(&[value], field)
-}
-
-/// An optional positive bound within the field's range.
-#[inline(always)]
-fn check_bound<F: Real>(bound: Option<F>, field: Field) -> Result<(), ProblemError> {
-    match bound {
-        Some(b) => check_positive(b, field),
-        None => Ok(()),
-    }
-}
-
-/// Rows and their right-hand side: one entry each, every number within
-/// [`crate::limits::COEFFICIENT`]. `row_field` names row `r`.
-#[inline(always)]
-fn check_rows<F: Real, const N: usize>(
-    rows: &[[F; N]],
-    rhs: &[F],
-    row_field: impl Fn(usize) -> Field,
-    rhs_field: Field,
-) -> Result<(), ProblemError> {
-    if rows.len() != rhs.len() {
-        return Err(ProblemError::RowLengthMismatch(rhs_field));
-    }
-    for (r, row) in rows.iter().enumerate() {
-        check_range(row, row_field(r))?;
-    }
-    check_range(rhs, rhs_field)
-}
 
 impl<F: Real, V: Variant> Problem<'_, F, V> {
     /// Checks the problem for `durations` as every solve does first,
@@ -137,34 +62,11 @@ pub(super) fn validate<F: Real, V: Variant>(
         check_positive(*d, Field::Duration(i))?;
     }
     for (i, ph) in p.phases.iter().enumerate() {
-        if let Support::Contact(cone) = &ph.support {
-            let row = |row| Field::ConeRows { phase: i, row };
-            check_rows(cone.h_rows, cone.h_rhs, row, Field::ConeRhs(i))?;
-        }
-        if let Some(k) = ph.kinematics {
-            let row = |row| Field::KinematicRows { phase: i, row };
-            check_rows(k.rows, k.rhs, row, Field::KinematicRhs(i))?;
-        }
+        wrench::validate_phase(i, ph)?;
+        kinematics::validate_phase(i, ph)?;
     }
-    // One call per bound, each with its constant range: in a loop over
-    // them the f64 limit would be converted at run time (a soft-float call
-    // on an f32-only FPU).
-    check_bound(p.max_velocity, Field::MaxVelocity)?;
-    check_bound(p.max_acceleration, Field::MaxAcceleration)?;
-    check_bound(p.max_angular_momentum, Field::MaxAngularMomentum)?;
-    check_bound(p.max_angular_rate, Field::MaxAngularRate)?;
-    if !p.variant.info().angular_momentum() {
-        if p.max_angular_momentum.is_some() {
-            return Err(ProblemError::BoundNeedsAngularMomentum(
-                Field::MaxAngularMomentum,
-            ));
-        }
-        if p.max_angular_rate.is_some() {
-            return Err(ProblemError::BoundNeedsAngularMomentum(
-                Field::MaxAngularRate,
-            ));
-        }
-    }
+    motion::validate(p)?;
+    angular::validate(p)?;
     if let Cost::Effort { angular_weight } = p.cost {
         check_positive(angular_weight, Field::AngularWeight)?;
     }
@@ -186,18 +88,7 @@ pub(super) fn validate<F: Real, V: Variant>(
             return Err(ProblemError::CostNeedsFreeEndVelocity);
         }
     }
-    if let Some(region) = p.region {
-        check_range(&region.min, Field::RegionMin)?;
-        check_range(&region.max, Field::RegionMax)?;
-        let empty = region
-            .min
-            .iter()
-            .zip(&region.max)
-            .position(|(lo, hi)| greater(*lo, *hi));
-        if let Some(axis) = empty {
-            return Err(ProblemError::EmptyRegion(axis));
-        }
-    }
+    region::validate(p)?;
     match p.formulation {
         Formulation::Continuous => Ok(()),
         Formulation::Subdivided(k) if (1..=super::MAX_SUBDIVISIONS).contains(&k) => Ok(()),
