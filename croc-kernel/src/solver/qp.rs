@@ -163,12 +163,9 @@ pub fn solve_qp_from<F: Real, const N: usize, const K: usize>(
     out
 }
 
-/// The dual active-set iterations, in named steps: the factor of `G` and
-/// its inverse ([`factor`]), the unconstrained minimum, then for each row
-/// taken ([`next_row`]) the steps that make it tight: the directions in
-/// the active set's metric ([`directions`]), the first multiplier to reach
-/// zero ([`partial_step`]), and the full or partial step ([`take_step`]).
-/// `None` is a breakdown (a numerical error).
+/// The dual active-set iterations. (One function: cut into named steps,
+/// each inlined, it compiled to 27 KB more of a firmware's flash on
+/// thumbv7em, the libcroc budget's 2%.)
 fn run<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
@@ -180,7 +177,21 @@ fn run<F: Real, const N: usize, const K: usize>(
     if K != N + 1 {
         return None;
     }
-    let Factor { l, g_inv } = factor(hessian)?;
+    let scale = largest_abs(hessian.iter().flatten().copied());
+    if !greater(scale, F::ZERO) || !scale.is_finite() {
+        return None;
+    }
+    let l = cholesky(hessian, N, scale * F::EPSILON)?;
+    // G^-1, column by column (symmetric).
+    let mut g_inv = [[F::ZERO; N]; N];
+    for j in 0..N {
+        let mut e = [F::ZERO; N];
+        *e.get_mut(j)? = F::ONE;
+        let col = cholesky_solve(&l, N, &e)?;
+        for (i, v) in col.iter().enumerate() {
+            set(&mut g_inv, i, j, *v)?;
+        }
+    }
     let mut x = mat_vec(&g_inv, linear).map(|v| -v);
     out.start = x;
     let mut active = Active::<F, N> {
@@ -196,14 +207,22 @@ fn run<F: Real, const N: usize, const K: usize>(
     let mut hints = hints.iter();
 
     loop {
-        let (p, (n_p, b_p)) = match next_row(&mut hints, rows, &active, &x, tol)? {
-            Next::Row(p, row) => (p, row),
-            Next::Satisfied(largest) => {
-                out.x = x;
-                out.active_len = active.len;
-                out.active = active.rows;
-                out.max_violation = largest;
-                return Some(Status::Feasible);
+        // A hinted row violated at x, if one is left; else the most
+        // violated row (one pass over all of them), and the largest
+        // violation, which is the answer's when none is violated.
+        let hinted = next_hint(&mut hints, rows, &active, &x, tol);
+        let (p, (n_p, b_p)) = match hinted {
+            Some(hint) => hint,
+            None => {
+                let scan = rows.scan(&x, tol)?;
+                let Some(p) = scan.most_violated else {
+                    out.x = x;
+                    out.active_len = active.len;
+                    out.active = active.rows;
+                    out.max_violation = scan.largest;
+                    return Some(Status::Feasible);
+                };
+                (p, rows.row(p)?)
             }
         };
         let mut u_p = F::ZERO;
@@ -216,12 +235,70 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
             out.iterations += 1;
             let q = active.len;
-            let Directions { tp, r, z, residual } = directions(&l, &active, &n_p)?;
-            // `|residual|^2 = -n_p . z >= 0`. With N independent rows
-            // active, n_p lies in their span: z = 0.
-            let descent = dot(&residual, &residual);
+            // Work in the metric of G (G = L L^T, v~ = L^-1 v): orthonormalise
+            // the active rows there (modified Gram-Schmidt, two passes) so that
+            // r = (N^T G^-1 N)^-1 N^T G^-1 n_p comes from a triangular solve
+            // on R, whose condition number is that of N~, not its square.
+            let tp = forward(&l, N, &n_p)?;
+            let mut qm = [[F::ZERO; N]; N];
+            let mut rm = [[F::ZERO; N]; N];
+            for k in 0..q {
+                let mut v = forward(&l, N, active.normals.get(k)?)?;
+                for _ in 0..2 {
+                    for j in 0..k {
+                        let qj = *qm.get(j)?;
+                        let c = dot(&qj, &v);
+                        let prior = at(&rm, j, k)?;
+                        set(&mut rm, j, k, prior + c)?;
+                        for (a, b) in v.iter_mut().zip(&qj) {
+                            *a -= c * *b;
+                        }
+                    }
+                }
+                let norm = dot(&v, &v).sqrt();
+                if !greater(norm, F::ZERO) {
+                    return Some(Status::NumericalError);
+                }
+                set(&mut rm, k, k, norm)?;
+                *qm.get_mut(k)? = v.map(|a| a / norm);
+            }
+            let mut residual = tp;
+            let mut c = [F::ZERO; N];
+            for _ in 0..2 {
+                for j in 0..q {
+                    let qj = *qm.get(j)?;
+                    let cj = dot(&qj, &residual);
+                    *c.get_mut(j)? += cj;
+                    for (a, b) in residual.iter_mut().zip(&qj) {
+                        *a -= cj * *b;
+                    }
+                }
+            }
+            let mut r = [F::ZERO; N];
+            for k in (0..q).rev() {
+                let mut sum = *c.get(k)?;
+                for j in k + 1..q {
+                    sum -= at(&rm, k, j)? * *r.get(j)?;
+                }
+                *r.get_mut(k)? = sum / at(&rm, k, k)?;
+            }
+            // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
+            let z = backward(&l, N, &residual)?.map(|v| -v);
+            let descent = dot(&residual, &residual); // = -n_p . z >= 0
+                                                     // With N independent rows active, n_p lies in their span: z = 0.
             let primal_zero = q >= N || !greater(descent, dependent * dot(&tp, &tp));
-            let partial = partial_step(&active, &r)?;
+
+            // Partial step: the first active multiplier to reach zero.
+            let mut partial: Option<(usize, F)> = None;
+            for i in 0..q {
+                let ri = *r.get(i)?;
+                if ri > F::ZERO {
+                    let t = *active.u.get(i)? / ri;
+                    if partial.is_none_or(|(_, best)| t < best) {
+                        partial = Some((i, t));
+                    }
+                }
+            }
             let violation = dot(&n_p, &x) - b_p;
             // Numerically dependent on the active rows, but not in exact
             // arithmetic (a nearly antiparallel row): if the combination
@@ -248,7 +325,13 @@ fn run<F: Real, const N: usize, const K: usize>(
                 }
                 (Some(t_full), partial) if partial.is_none_or(|(_, t)| t_full <= t) => {
                     // Full step: p becomes active.
-                    take_step(&mut x, &z, true, &mut active, &r, t_full)?;
+                    for (xi, zi) in x.iter_mut().zip(&z) {
+                        *xi += t_full * *zi;
+                    }
+                    for i in 0..q {
+                        let ui = active.u.get_mut(i)?;
+                        *ui = (*ui - t_full * *r.get(i)?).max(F::ZERO);
+                    }
                     u_p += t_full;
                     if active.len >= N {
                         // Cannot happen for independent rows; treat as breakdown.
@@ -259,7 +342,15 @@ fn run<F: Real, const N: usize, const K: usize>(
                 }
                 (full, Some((k, t))) => {
                     // Partial step: row k leaves the active set.
-                    take_step(&mut x, &z, full.is_some(), &mut active, &r, t)?;
+                    if full.is_some() {
+                        for (xi, zi) in x.iter_mut().zip(&z) {
+                            *xi += t * *zi;
+                        }
+                    }
+                    for i in 0..q {
+                        let ui = active.u.get_mut(i)?;
+                        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
+                    }
                     u_p += t;
                     active.remove(k);
                 }
@@ -267,182 +358,6 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
         }
     }
-}
-
-/// The Hessian `G` factored.
-struct Factor<F, const N: usize> {
-    /// The Cholesky factor: `G = L L^T`.
-    l: [[F; N]; N],
-    /// `G^-1`.
-    g_inv: [[F; N]; N],
-}
-
-/// The Cholesky factor of `G` and its inverse; `None` when `G` is zero,
-/// not finite or not positive definite.
-#[inline(always)]
-fn factor<F: Real, const N: usize>(hessian: &[[F; N]; N]) -> Option<Factor<F, N>> {
-    let scale = largest_abs(hessian.iter().flatten().copied());
-    if !greater(scale, F::ZERO) || !scale.is_finite() {
-        return None;
-    }
-    let l = cholesky(hessian, N, scale * F::EPSILON)?;
-    // G^-1, column by column (symmetric).
-    let mut g_inv = [[F::ZERO; N]; N];
-    for j in 0..N {
-        let mut e = [F::ZERO; N];
-        *e.get_mut(j)? = F::ONE;
-        let col = cholesky_solve(&l, N, &e)?;
-        for (i, v) in col.iter().enumerate() {
-            set(&mut g_inv, i, j, *v)?;
-        }
-    }
-    Some(Factor { l, g_inv })
-}
-
-/// The row a dual step takes next, or that none is violated.
-enum Next<F, const N: usize> {
-    /// Row `p`, `(n_p, b_p)`.
-    Row(usize, ([F; N], F)),
-    /// No row violated beyond the tolerance: the largest violation, the
-    /// answer's.
-    Satisfied(F),
-}
-
-/// A hinted row violated at `x`, if one is left; else the most violated
-/// row (one pass over all of them), and the largest violation, which is
-/// the answer's when none is violated.
-#[inline(always)]
-fn next_row<F: Real, const N: usize>(
-    hints: &mut core::slice::Iter<'_, usize>,
-    rows: &impl RowSet<F, N>,
-    active: &Active<F, N>,
-    x: &[F; N],
-    tolerance: F,
-) -> Option<Next<F, N>> {
-    if let Some((p, row)) = next_hint(hints, rows, active, x, tolerance) {
-        return Some(Next::Row(p, row));
-    }
-    let scan = rows.scan(x, tolerance)?;
-    let Some(p) = scan.most_violated else {
-        return Some(Next::Satisfied(scan.largest));
-    };
-    Some(Next::Row(p, rows.row(p)?))
-}
-
-/// What one step of the dual method moves along, for the row `n_p`.
-struct Directions<F, const N: usize> {
-    /// `L^-1 n_p`.
-    tp: [F; N],
-    /// `r = (N^T G^-1 N)^-1 N^T G^-1 n_p` on the active rows: how their
-    /// multipliers change.
-    r: [F; N],
-    /// `z = -G^-1 (n_p - N r)`: the primal direction.
-    z: [F; N],
-    /// `L^-1 (n_p - N r)`: `|residual|^2 = -n_p . z`.
-    residual: [F; N],
-}
-
-/// The directions of a step, worked in the metric of `G` (`G = L L^T`,
-/// `v~ = L^-1 v`): the active rows orthonormalised there (modified
-/// Gram-Schmidt, two passes) so that `r` comes from a triangular solve on
-/// `R`, whose condition number is that of `N~`, not its square. `None` on
-/// a breakdown (an active row dependent on the others).
-#[inline(always)]
-fn directions<F: Real, const N: usize>(
-    l: &[[F; N]; N],
-    active: &Active<F, N>,
-    n_p: &[F; N],
-) -> Option<Directions<F, N>> {
-    let q = active.len;
-    let tp = forward(l, N, n_p)?;
-    let mut qm = [[F::ZERO; N]; N];
-    let mut rm = [[F::ZERO; N]; N];
-    for k in 0..q {
-        let mut v = forward(l, N, active.normals.get(k)?)?;
-        for _ in 0..2 {
-            for j in 0..k {
-                let qj = *qm.get(j)?;
-                let c = dot(&qj, &v);
-                let prior = at(&rm, j, k)?;
-                set(&mut rm, j, k, prior + c)?;
-                for (a, b) in v.iter_mut().zip(&qj) {
-                    *a -= c * *b;
-                }
-            }
-        }
-        let norm = dot(&v, &v).sqrt();
-        if !greater(norm, F::ZERO) {
-            return None;
-        }
-        set(&mut rm, k, k, norm)?;
-        *qm.get_mut(k)? = v.map(|a| a / norm);
-    }
-    let mut residual = tp;
-    let mut c = [F::ZERO; N];
-    for _ in 0..2 {
-        for j in 0..q {
-            let qj = *qm.get(j)?;
-            let cj = dot(&qj, &residual);
-            *c.get_mut(j)? += cj;
-            for (a, b) in residual.iter_mut().zip(&qj) {
-                *a -= cj * *b;
-            }
-        }
-    }
-    let mut r = [F::ZERO; N];
-    for k in (0..q).rev() {
-        let mut sum = *c.get(k)?;
-        for j in k + 1..q {
-            sum -= at(&rm, k, j)? * *r.get(j)?;
-        }
-        *r.get_mut(k)? = sum / at(&rm, k, k)?;
-    }
-    // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
-    let z = backward(l, N, &residual)?.map(|v| -v);
-    Some(Directions { tp, r, z, residual })
-}
-
-/// The partial step: the first active multiplier to reach zero along `r`,
-/// `(its place in the set, the step)`, if any does.
-#[inline(always)]
-fn partial_step<F: Real, const N: usize>(
-    active: &Active<F, N>,
-    r: &[F; N],
-) -> Option<Option<(usize, F)>> {
-    let mut partial: Option<(usize, F)> = None;
-    for i in 0..active.len {
-        let ri = *r.get(i)?;
-        if ri > F::ZERO {
-            let t = *active.u.get(i)? / ri;
-            if partial.is_none_or(|(_, best)| t < best) {
-                partial = Some((i, t));
-            }
-        }
-    }
-    Some(partial)
-}
-
-/// A step of length `t`: `x` moved along `z` (if `primal`), the active
-/// multipliers along `-r`, none below zero.
-#[inline(always)]
-fn take_step<F: Real, const N: usize>(
-    x: &mut [F; N],
-    z: &[F; N],
-    primal: bool,
-    active: &mut Active<F, N>,
-    r: &[F; N],
-    t: F,
-) -> Option<()> {
-    if primal {
-        for (xi, zi) in x.iter_mut().zip(z) {
-            *xi += t * *zi;
-        }
-    }
-    for i in 0..active.len {
-        let ui = active.u.get_mut(i)?;
-        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
-    }
-    Some(())
 }
 
 /// Rows with every right-hand side raised by `relax` (see
