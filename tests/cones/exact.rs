@@ -116,6 +116,17 @@ fn rectangle(
 
 /// A random stance of `class`.
 fn stance(rng: &mut ChaCha8Rng, class: Class) -> Vec<Contact<'static, f64>> {
+    stance_at(rng, class, None)
+}
+
+/// A random stance of `class`, its near-degeneracy at `scale` where given
+/// (the normals' tilts and the feet's lifts off the common plane, in rad
+/// and m, instead of log-uniform over 1e-9 to 1e-3).
+fn stance_at(rng: &mut ChaCha8Rng, class: Class, scale: Option<f64>) -> Vec<Contact<'static, f64>> {
+    let log_uniform = |rng: &mut ChaCha8Rng, range: std::ops::Range<f64>| match scale {
+        Some(s) => s * rng.gen_range(0.5..1.0),
+        None => log_uniform(rng, range),
+    };
     let slope = rng.gen_range(0.0..0.35);
     let plane = tilted(rng, [0.0, 0.0, 1.0], slope);
     let feet = rng.gen_range(2..=3);
@@ -328,6 +339,37 @@ fn near_degenerate_cones_admit_nothing_beyond_the_bound() {
         }
     }
     assert!(failures.is_empty(), "beyond {BOUND:e}: {failures:?}");
+}
+
+/// The nearly coplanar and nearly parallel classes at one scale each (the
+/// normals tilted by half to all of `scale` rad off the plane, the feet
+/// lifted off it by as many metres), printed: where completeness fails.
+///
+/// `cargo test -p croc-tests --test cones --release -- exact::scales --ignored --nocapture`
+#[test]
+#[ignore = "a minute: the per-scale breakdown"]
+fn scales() {
+    let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    for class in [Class::NearlyCoplanar, Class::NearlyParallel] {
+        for scale in [1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+            let mut rng = rng(3536);
+            let (mut sound, mut complete, mut measured) = (f64::NEG_INFINITY, f64::NEG_INFINITY, 0);
+            for _ in 0..12 {
+                let contacts = stance_at(&mut rng, class, Some(scale));
+                let Some((gap, _)) = measure(&contacts, &mut ws, &mut h) else {
+                    continue;
+                };
+                measured += 1;
+                sound = sound.max(gap.soundness);
+                complete = complete.max(gap.completeness);
+            }
+            eprintln!(
+                "{class:?} at {scale:.0e}: {measured} of 12 measured; worst soundness \
+                 {sound:.2e}, completeness {complete:.2e}"
+            );
+        }
+    }
 }
 
 #[test]
