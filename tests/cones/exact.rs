@@ -21,7 +21,7 @@
 use croc_kernel::cone::{
     contact_points, generators, wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation,
 };
-use croc_tests::exact::{gap, Gap};
+use croc_tests::exact::{certified, gap, Gap};
 use croc_tests::rng;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -323,7 +323,8 @@ fn near_degenerate_rows_cut_no_generator_beyond_the_bound() {
 /// combinatorial adjacency test then drops rays; measured, admitted
 /// wrenches reach 1e-2 outside on the reported stance (case 1649 of seed
 /// 35, two feet tilted up to 20 degrees) and 1.4e-1 on nearly parallel
-/// normals (docs/MATH.md section 3).
+/// normals (docs/MATH.md section 3); by scale (`scales`), where the feet
+/// are 1e-5 to 1e-2 apart, each gap confirmed from below by an LP.
 #[test]
 #[ignore = "open, issue 35 item 3: the cones near degeneracy admit wrenches beyond the bound"]
 fn near_degenerate_cones_admit_nothing_beyond_the_bound() {
@@ -352,14 +353,25 @@ fn scales() {
     let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
     let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
     for class in [Class::NearlyCoplanar, Class::NearlyParallel] {
-        for scale in [1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+        for scale in [0.0, 1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
             let mut rng = rng(3536);
             let (mut sound, mut complete, mut measured) = (f64::NEG_INFINITY, f64::NEG_INFINITY, 0);
-            for _ in 0..12 {
+            for case in 0..12 {
                 let contacts = stance_at(&mut rng, class, Some(scale));
-                let Some((gap, _)) = measure(&contacts, &mut ws, &mut h) else {
+                let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
                     continue;
                 };
+                if gap.completeness > BOUND {
+                    let rows_now: Vec<[f64; 6]> = h.rows().to_vec();
+                    let (lower, violation) = certified(&rows_now, gap.worst_facet);
+                    eprintln!(
+                        "{class:?} at {scale:.0e} case {case}: {} feet, rows {rows}, exact facets {}, \
+                         completeness {:.2e} (certified at least {lower:.2e}, violation {violation:.1e})",
+                        contacts.len(),
+                        gap.facets,
+                        gap.completeness
+                    );
+                }
                 measured += 1;
                 sound = sound.max(gap.soundness);
                 complete = complete.max(gap.completeness);

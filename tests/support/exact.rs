@@ -295,6 +295,8 @@ pub struct Gap {
     pub completeness: f64,
     /// Exact facets of `cone(G)`.
     pub facets: usize,
+    /// The unit exact facet behind `completeness`.
+    pub worst_facet: [f64; 6],
 }
 
 /// The [`Gap`] of `rows` from `cone(generators)`; `None` if the generators
@@ -315,20 +317,71 @@ pub fn gap(rows: &[[f64; 6]], generators: &[[f64; 6]]) -> Option<Gap> {
         .flat_map(|row| g.iter().map(move |gj| cosine(row, gj)))
         .fold(f64::NEG_INFINITY, f64::max);
     let a = nalgebra::DMatrix::from_fn(6, rows.len(), |i, j| rows[j][i]);
-    let completeness = facets
+    let (completeness, worst_facet) = facets
         .iter()
         .map(|f| {
             let b = nalgebra::DVector::from_iterator(6, unit(f));
-            if rows.is_empty() {
+            let d = if rows.is_empty() {
                 1.0
             } else {
                 croc_cli::verify::nnls(&a, &b)
-            }
+            };
+            (d, unit(f))
         })
-        .fold(f64::NEG_INFINITY, f64::max);
+        .fold(
+            (f64::NEG_INFINITY, [0.0; 6]),
+            |a, b| if b.0 > a.0 { b } else { a },
+        );
     Some(Gap {
         soundness,
         completeness,
         facets: facets.len(),
+        worst_facet,
     })
+}
+
+/// A lower bound on `F . w / |w|` over the `w` with `rows w <= 0`, for a
+/// unit `f`, independent of the non-negative least squares behind
+/// [`Gap::completeness`] (an upper bound: an active-set iteration stopped
+/// early overstates it): clarabel's `w` maximising `f . w` in the box
+/// `|w_i| <= 1`, its rows' violation subtracted. Returns the bound and the
+/// violation.
+pub fn certified(rows: &[[f64; 6]], f: [f64; 6]) -> (f64, f64) {
+    use clarabel::algebra::CscMatrix;
+    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT};
+    let mut a: Vec<Vec<f64>> = rows.iter().map(|r| r.to_vec()).collect();
+    for i in 0..6 {
+        for s in [1.0, -1.0] {
+            let mut e = vec![0.0; 6];
+            e[i] = s;
+            a.push(e);
+        }
+    }
+    let mut b = vec![0.0; rows.len()];
+    b.extend(std::iter::repeat_n(1.0, 12));
+    let q: Vec<f64> = f.iter().map(|x| -x).collect();
+    let p = CscMatrix::<f64>::zeros((6, 6));
+    let cones = [NonnegativeConeT(a.len())];
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .tol_gap_abs(1e-12)
+        .tol_gap_rel(1e-12)
+        .tol_feas(1e-12)
+        .max_iter(400)
+        .build()
+        .unwrap();
+    let a = CscMatrix::from(&a);
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).unwrap();
+    solver.solve();
+    let w = &solver.solution.x;
+    let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if norm == 0.0 {
+        return (0.0, 0.0);
+    }
+    let violation = rows
+        .iter()
+        .map(|r| r.iter().zip(w).map(|(a, b)| a * b).sum::<f64>() / norm)
+        .fold(0.0, f64::max);
+    let value = f.iter().zip(w).map(|(a, b)| a * b).sum::<f64>() / norm;
+    (value - violation, violation)
 }
