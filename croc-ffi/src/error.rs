@@ -14,8 +14,8 @@ use croc_kernel::problem::{Field, ProblemError, StatePart};
 pub enum CrocError {
     /// Done: the answer is written.
     Ok = 0,
-    /// A required pointer is null or misaligned for its type (or a count is
-    /// positive with such a pointer).
+    /// A required pointer is null (or a count is positive with a null
+    /// pointer).
     NullPointer = 1,
     /// The solver memory is too small or misaligned.
     Memory = 2,
@@ -272,10 +272,10 @@ pub(crate) unsafe fn report(
         Ok(()) => info(CrocError::Ok, 0, ""),
         Err(e) => e,
     };
-    // SAFETY: `error` is null or misaligned (then nothing is written) or
-    // valid for one write of a `CrocErrorInfo`: this function's contract,
-    // which every entry point has from its C caller's (`error` null or valid).
-    if let Some(slot) = unsafe { crate::pointer::write(error) } {
+    // SAFETY: `error` is null (then nothing is written) or valid for one write
+    // of a `CrocErrorInfo`: this function's contract, which every entry point
+    // has from its C caller's (`error` null or valid).
+    if let Some(slot) = unsafe { error.as_mut() } {
         *slot = report;
     }
     report.code
