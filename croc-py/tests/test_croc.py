@@ -494,6 +494,9 @@ def test_a_batch_stops_on_ctrl_c(tmp_path):
     script = tmp_path / "interrupted.py"
     script.write_text(
         "import signal, threading, time, croc\n"
+        "# Python's own Ctrl-C handler, as in a terminal: a shell starts a\n"
+        "# background job with SIGINT ignored, and Python then keeps it so.\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         "s = croc.Scenario.load(%r)\n"
         "timer = threading.Timer(0.5, lambda: signal.raise_signal(signal.SIGINT))\n"
         "def first_answer(i, answer):\n"
