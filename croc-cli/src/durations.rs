@@ -125,6 +125,27 @@ pub fn combinations(values: usize, phases: usize) -> Option<usize> {
     (total <= MAX_COMBINATIONS).then_some(total)
 }
 
+/// [`combinations`], or the error naming `field` when there are too many.
+fn counted(values: usize, phases: usize, field: &str) -> Result<usize, ScenarioError> {
+    combinations(values, phases).ok_or_else(|| {
+        ScenarioError::new(
+            field,
+            format!(
+                "{values} values a phase over {phases} phases is more than {MAX_COMBINATIONS} combinations: use a coarser grid"
+            ),
+        )
+    })
+}
+
+/// The index of the combination `durations` (values of `values`, one per
+/// phase), the inverse of [`combination`]; `None` for a duration off the grid.
+pub fn index_of(values: &[f64], durations: &[f64]) -> Option<usize> {
+    durations.iter().try_fold(0usize, |index, d| {
+        let k = values.iter().position(|v| v == d)?;
+        Some(index * values.len() + k)
+    })
+}
+
 /// The verdicts of one scenario over the grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Verdicts {
@@ -172,15 +193,7 @@ pub fn verdicts(
     values: &[f64],
 ) -> Result<Verdicts, ScenarioError> {
     let phases = s.phases.len();
-    let count = combinations(values.len(), phases).ok_or_else(|| {
-        ScenarioError::new(
-            "phase",
-            format!(
-                "{} values a phase over {phases} phases is more than {MAX_COMBINATIONS} combinations: use a coarser grid",
-                values.len()
-            ),
-        )
-    })?;
+    let count = counted(values.len(), phases, "phase")?;
     let mut v = Verdicts {
         feasible: vec![0; count.div_ceil(64)],
         feasible_count: 0,
@@ -234,8 +247,11 @@ pub struct Cover {
 /// `phases`), at most `most` picks.
 pub fn greedy_cover(cases: &[Verdicts], values: &[f64], phases: usize, most: usize) -> Cover {
     let count = combinations(values.len(), phases).unwrap_or(0);
-    let coverable: Vec<usize> = (0..cases.len())
-        .filter(|&i| cases.get(i).is_some_and(|c| c.feasible_count > 0))
+    let coverable: Vec<usize> = cases
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.feasible_count > 0)
+        .map(|(i, _)| i)
         .collect();
     let mut uncovered: Vec<usize> = coverable.clone();
     let mut chosen: Vec<usize> = Vec::new();
@@ -323,6 +339,41 @@ pub struct Report {
     pub cover: Cover,
 }
 
+impl Report {
+    /// Combinations solved for each scenario.
+    pub fn combinations(&self) -> usize {
+        combinations(self.values.len(), self.phases).unwrap_or(0)
+    }
+
+    /// Solves run over every scenario (the combinations over capacity
+    /// not run).
+    pub fn solves(&self) -> usize {
+        self.cases
+            .iter()
+            .map(|(_, v)| v.feasible_count + v.infeasible_count + v.other_count)
+            .sum()
+    }
+
+    /// Solves the solver left undecided.
+    pub fn undecided(&self) -> usize {
+        self.cases.iter().map(|(_, v)| v.other_count).sum()
+    }
+
+    /// Combinations not solved for being over the row capacity.
+    pub fn over_capacity(&self) -> usize {
+        self.cases.iter().map(|(_, v)| v.over_capacity).sum()
+    }
+
+    /// The indices of the scenarios no combination makes feasible.
+    pub fn feasible_for_none(&self) -> impl Iterator<Item = usize> + '_ {
+        self.cases
+            .iter()
+            .enumerate()
+            .filter(|(_, (_, v))| v.feasible_count == 0)
+            .map(|(i, _)| i)
+    }
+}
+
 /// Solves every scenario (`(name, scenario)`) on the grid, on `threads`
 /// workers, and covers them, at most `most` picks. Every scenario must
 /// have the same number of phases. `done(n)` is called as the `n`th
@@ -352,15 +403,7 @@ pub fn cover<S: Borrow<Scenario> + Sync>(
         ));
     }
     let values = grid.values();
-    if combinations(values.len(), phases).is_none() {
-        return Err(ScenarioError::new(
-            "grid",
-            format!(
-                "{} values a phase over {phases} phases is more than {MAX_COMBINATIONS} combinations: use a coarser grid",
-                values.len()
-            ),
-        ));
-    }
+    counted(values.len(), phases, "grid")?;
     let finished = AtomicUsize::new(0);
     let stopped = AtomicBool::new(false);
     let answers = on_workers(scenarios, threads, |runner, (name, s)| {
@@ -480,15 +523,13 @@ pub fn report_json(grid: &Grid, r: &Report) -> serde_json::Value {
         .map(|p| json!({ "durations": p.durations, "newly": p.newly, "covered": p.covered }))
         .collect();
     let never: Vec<&str> = r
-        .cases
-        .iter()
-        .filter(|(_, v)| v.feasible_count == 0)
-        .map(|(n, _)| n.as_str())
+        .feasible_for_none()
+        .filter_map(|i| r.cases.get(i).map(|(n, _)| n.as_str()))
         .collect();
     json!({
         "grid": { "min": grid.min, "max": grid.max, "step": grid.step, "values": r.values.len() },
         "phases": r.phases,
-        "combinations": combinations(r.values.len(), r.phases),
+        "combinations": r.combinations(),
         "scenarios": cases,
         "coverable": r.cover.coverable,
         "cover": picks,
@@ -500,7 +541,7 @@ pub fn report_json(grid: &Grid, r: &Report) -> serde_json::Value {
 /// The report as the command's table, ending with the cover as a
 /// scenario's `durations` line.
 pub fn report_table(grid: &Grid, r: &Report) -> String {
-    let combos = combinations(r.values.len(), r.phases).unwrap_or(0);
+    let combos = r.combinations();
     let mut t = format!(
         "grid        {} to {} s by {} s: {} durations a phase, {} phases, {combos} combinations\n",
         grid.min,
@@ -509,13 +550,7 @@ pub fn report_table(grid: &Grid, r: &Report) -> String {
         r.values.len(),
         r.phases
     );
-    let solved: usize = r
-        .cases
-        .iter()
-        .map(|(_, v)| v.feasible_count + v.infeasible_count + v.other_count)
-        .sum();
-    let undecided: usize = r.cases.iter().map(|(_, v)| v.other_count).sum();
-    let over: usize = r.cases.iter().map(|(_, v)| v.over_capacity).sum();
+    let (solved, undecided, over) = (r.solves(), r.undecided(), r.over_capacity());
     t += &format!(
         "scenarios   {}: {} feasible for some combination, {} for none\n",
         r.cases.len(),
@@ -606,6 +641,17 @@ mod tests {
         assert!(Grid::parse("0.2:1e9:1e-9")
             .unwrap_err()
             .contains("more than"));
+    }
+
+    #[test]
+    fn index_of_inverts_combination() {
+        let values = [0.2, 0.4, 0.6, 0.8];
+        let mut out = [0.0; 3];
+        for k in 0..64 {
+            combination(&values, k, &mut out);
+            assert_eq!(index_of(&values, &out), Some(k));
+        }
+        assert_eq!(index_of(&values, &[0.2, 0.5, 0.2]), None);
     }
 
     #[test]

@@ -5,8 +5,8 @@ use std::time::{Duration, Instant};
 
 use croc_kernel::cone::{ConeCache, ConeError, ConeWorkspace};
 use croc_kernel::problem::{
-    rows_needed, solve, solve_best, solve_first_feasible, AngularWorkspace, Cost, Formulation,
-    Problem, Solution, Status, Workspace,
+    rows_needed, solve, solve_best, solve_first_feasible, AngularWorkspace, Formulation, Problem,
+    Solution, Status, Workspace,
 };
 
 use crate::capacity::{MAX_ANGULAR_ROWS, MAX_ROWS};
@@ -144,9 +144,10 @@ impl Runner {
     /// `durations(k, buffer)` writes (one duration per phase), solved alone,
     /// `None` where it needs more rows than the workspace holds. The cones
     /// are computed once; each solve starts from the rows active at the one
-    /// before (`warm_start`), and forms its contact rows on demand where no
-    /// margin is asked for (`rows_on_demand`): the same verdicts, fewer
-    /// instructions (docs/MATH.md section 7). For the duration cover.
+    /// before (`warm_start`) and forms its contact rows on demand
+    /// (`rows_on_demand`, which the kernel sets aside when the margin is
+    /// asked for): the same verdicts, fewer instructions (docs/MATH.md
+    /// section 7). For the duration cover.
     pub fn statuses(
         &mut self,
         s: &Scenario,
@@ -158,8 +159,7 @@ impl Runner {
         let phases = kernel_phases(s, &cones);
         let mut problem = kernel_problem(s, &phases);
         problem.settings.warm_start = true;
-        let margin_asked = matches!(problem.cost, Cost::RobustMargin) || problem.margin != 0.0;
-        problem.settings.rows_on_demand |= !margin_asked;
+        problem.settings.rows_on_demand = true;
         let mut buffer = vec![0.0; s.phases.len()];
         if s.variant.info().angular_momentum() {
             let ws = self.angular_workspace.get_or_insert_with(Box::default);

@@ -72,13 +72,7 @@ impl DurationCover {
     /// Indices of the scenarios no combination of the grid makes feasible.
     #[getter]
     fn feasible_for_none(&self) -> Vec<usize> {
-        self.report
-            .cases
-            .iter()
-            .enumerate()
-            .filter(|(_, (_, v))| v.feasible_count == 0)
-            .map(|(i, _)| i)
-            .collect()
+        self.report.feasible_for_none().collect()
     }
 
     /// The grid, `(min, max, step)` in seconds.
@@ -90,7 +84,7 @@ impl DurationCover {
     /// Combinations solved for each scenario.
     #[getter]
     fn combinations(&self) -> usize {
-        durations::combinations(self.report.values.len(), self.report.phases).unwrap_or(0)
+        self.report.combinations()
     }
 
     /// The combinations taken.
@@ -116,8 +110,18 @@ impl DurationCover {
     }
 }
 
-/// `croc.cover_durations`: see the stub.
-pub(crate) fn cover(
+/// The durations worth trying for a family of scenarios (all of one phase
+/// count): each solved for every combination of the grid `(min, max,
+/// step)` (seconds, both ends included; `None`: the paper's 0.2 to 2 s by
+/// 50 ms), then the greedy set cover of every scenario some combination
+/// makes feasible, at most `most` combinations: a `DurationCover`. The
+/// solves run on `threads` workers without the GIL; `progress(done,
+/// total)` is called as scenarios finish (if it raises, the cover stops);
+/// Ctrl-C stops it within a tenth of a second past the scenarios under
+/// way. As `croc durations --cover DIR` (docs/COMMAND.md).
+#[pyfunction]
+#[pyo3(signature = (scenarios, grid = None, most = 20, threads = None, progress = None))]
+pub(crate) fn cover_durations(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
     grid: Option<(f64, f64, f64)>,

@@ -80,28 +80,6 @@ fn solve_iter(
     batch::iterate(inner, threads, chunk, keep)
 }
 
-/// The durations worth trying for a family of scenarios (all of one phase
-/// count): each solved for every combination of the grid `(min, max,
-/// step)` (seconds, both ends included; `None`: the paper's 0.2 to 2 s by
-/// 50 ms), then the greedy set cover of every scenario some combination
-/// makes feasible, at most `most` combinations: a `DurationCover`. The
-/// solves run on `threads` workers without the GIL; `progress(done,
-/// total)` is called as scenarios finish (if it raises, the cover stops);
-/// Ctrl-C stops it within a tenth of a second past the scenarios under
-/// way. As `croc durations --cover DIR` (docs/COMMAND.md).
-#[pyfunction]
-#[pyo3(signature = (scenarios, grid = None, most = 20, threads = None, progress = None))]
-fn cover_durations(
-    py: Python<'_>,
-    scenarios: &Bound<'_, PyAny>,
-    grid: Option<(f64, f64, f64)>,
-    most: i64,
-    threads: Option<i64>,
-    progress: Option<&Bound<'_, PyAny>>,
-) -> PyResult<cover::DurationCover> {
-    cover::cover(py, scenarios, grid, most, threads, progress)
-}
-
 /// The contact wrench cone of a stance, given as the `contacts` list of a
 /// scenario phase (dicts such as `{"rectangle": {...}, "mu": 0.5}`):
 /// `(H, h, generators)` with `H w_full <= h` (rows normalised, `h = 0`)
@@ -159,7 +137,7 @@ fn croc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_iter, m)?)?;
     m.add_function(wrap_pyfunction!(cone, m)?)?;
     m.add_class::<cover::DurationCover>()?;
-    m.add_function(wrap_pyfunction!(cover_durations, m)?)?;
+    m.add_function(wrap_pyfunction!(cover::cover_durations, m)?)?;
     // tests/results/DURATIONS.md's cover (`durations = "steps"`).
     let steps = croc_cli::durations::STEP_DURATIONS
         .iter()

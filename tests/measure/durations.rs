@@ -209,26 +209,19 @@ pub fn run(cases: usize) {
     eprintln!("wrote {}", out.display());
 }
 
-/// How much of `of` the picks of `cover` cover, in order.
+/// How many of `of`'s steps the combinations `cover` cover, and how many
+/// of them some combination covers.
 fn covered_by(cover: &[Vec<f64>], of: &Report) -> (usize, usize) {
-    let index = |d: &[f64]| {
-        d.iter().fold(0usize, |i, v| {
-            let k = of.values.iter().position(|x| x == v).unwrap_or(0);
-            i * of.values.len() + k
-        })
-    };
-    let picks: Vec<usize> = cover.iter().map(|d| index(d)).collect();
-    let coverable = of
-        .cases
+    let picks: Vec<usize> = cover
         .iter()
-        .filter(|(_, v)| v.feasible_count > 0)
-        .count();
+        .filter_map(|d| durations::index_of(&of.values, d))
+        .collect();
     let covered = of
         .cases
         .iter()
         .filter(|(_, v)| picks.iter().any(|&k| v.is_feasible(k)))
         .count();
-    (covered, coverable)
+    (covered, of.cover.coverable)
 }
 
 fn markdown(
@@ -238,13 +231,8 @@ fn markdown(
     platform: &Report,
     seconds: f64,
 ) -> String {
-    let combos = durations::combinations(all.values.len(), 3).unwrap_or(0);
-    let solves: usize = all
-        .cases
-        .iter()
-        .map(|(_, v)| v.feasible_count + v.infeasible_count + v.other_count)
-        .sum();
-    let undecided: usize = all.cases.iter().map(|(_, v)| v.other_count).sum();
+    let combos = all.combinations();
+    let (solves, undecided) = (all.solves(), all.undecided());
     let feasible_share: Vec<f64> = all
         .cases
         .iter()
