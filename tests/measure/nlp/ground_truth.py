@@ -312,6 +312,11 @@ def smoke(cases_path, count):
 # The report.
 
 
+def _change(fall: float) -> str:
+    """A relative fall (negative: a rise) in words: "fell by 16%", "rose by 11%"."""
+    return f"fell by {100 * fall:.0f}%" if fall >= 0 else f"rose by {-100 * fall:.0f}%"
+
+
 def _pct(a, b):
     return f"{100.0 * a / b:.1f}%" if b else "-"
 
@@ -487,13 +492,17 @@ def report(results_path, shipped_path, out_path, explained_path="", cases_path="
                     for r in both]
             faster = sum(r["warm"]["seconds"] < r["naive"]["seconds"] for r in both)
             guess = [r["warm"]["guess_seconds"] for r in pool]
+            total_naive = sum(r["naive"]["seconds"] for r in both)
+            total_warm = sum(r["warm"]["seconds"] for r in both)
             w(f"- Converged only from croc's curve: {len(only_warm)} of {len(pool)} "
               f"({_pct(len(only_warm), len(pool))}; the paper: 17%); only from the naive guess: "
               f"{len(only_naive)} ({_pct(len(only_naive), len(pool))}).")
             w(f"- Where both converged ({len(both)}): croc's curve was faster on {faster} "
-              f"({_pct(faster, len(both))}); IPOPT's time fell by {100 * statistics.mean(rel):.0f}% on "
-              f"average (median {100 * statistics.median(rel):.0f}%), its iterations by "
-              f"{100 * statistics.mean(reli):.0f}% (the paper: 21% less time). Building croc's guess "
+              f"({_pct(faster, len(both))}); per case, IPOPT's time {_change(statistics.median(rel))} "
+              f"at the median and {_change(statistics.mean(rel))} on average (a few cases took much "
+              f"longer), in all {_change(1 - total_warm / total_naive)} "
+              f"({total_naive:.1f} s to {total_warm:.1f} s); its iterations "
+              f"{_change(statistics.mean(reli))} on average (the paper: 21% less time). Building croc's guess "
               f"(curve at the knots, NNLS forces) took {1000 * statistics.mean(guess):.1f} ms on average, "
               "not counted in IPOPT's time; croc itself takes about 0.1 ms (CONSERVATIVENESS.md). "
               "Times are wall-clock on a shared machine under load (two workers at the lowest priority), "
