@@ -450,3 +450,49 @@ fn sweep_f32() {
         );
     }
 }
+
+/// How often the realistic class (`Tilted`: two or three feet each tilted
+/// up to 20 degrees, as the cross-check's walking steps have them) is
+/// beyond the bound, over `CROC_STANCES` stances (1,000 by default),
+/// printed: the rate behind issue 35 item 3's priority (2 in the first
+/// 100 at 6.8e-2 and 5.6e-2, by accident: some product of a ray and a
+/// generator fell below the tolerance without being zero).
+///
+/// `CROC_STANCES=300 cargo test -p croc-tests --test cones --release -- exact::tilted_rate --ignored --nocapture`
+#[test]
+#[ignore = "minutes: the rate of realistic stances beyond the bound"]
+fn tilted_rate() {
+    let count = std::env::var("CROC_STANCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1000usize);
+    let mut rng = rng(3536);
+    let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let (mut measured, mut beyond) = (0, 0);
+    let (mut sound, mut complete) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for case in 0..count {
+        let contacts = stance(&mut rng, Class::Tilted);
+        let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
+            continue;
+        };
+        measured += 1;
+        sound = sound.max(gap.soundness);
+        complete = complete.max(gap.completeness);
+        if gap.completeness > BOUND || gap.soundness > BOUND {
+            eprintln!(
+                "case {case}: {} feet, rows {rows}, exact facets {}, soundness {:.2e}, \
+                 completeness {:.2e}",
+                contacts.len(),
+                gap.facets,
+                gap.soundness,
+                gap.completeness
+            );
+            beyond += 1;
+        }
+    }
+    eprintln!(
+        "Tilted: {beyond} of {measured} stances beyond {BOUND:.1e}; worst soundness {sound:.2e}, \
+         completeness {complete:.2e}"
+    );
+}
