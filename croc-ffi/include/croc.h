@@ -722,11 +722,14 @@ extern "C" {
 // Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
 // their generators and rho the rays the double description holds (at
 // most `CROC_MAX_RAYS`; the bound holds up to 512, where a build's
-// incidence rows end; 0 for the closed form). The constants are
+// incidence rows end; 0 for the closed form). In f64 a cone on which
+// some product of a ray and a generator falls between the two
+// tolerances is described twice (docs/MATH.md section 3), and the M7's
+// constants are fitted with such cones among the others. The constants are
 // croc-ffi/qemu/bounds', measured on QEMU in the harness image and checked
 // on 300 random stances in CI (croc-ffi/README.md, "Worst case"):
-// - M4F (f32): 36600 + 1310 P + 447 G rho instructions, stack 4584 B
-// - M7 (f64): 40900 + 821 P + 367 G rho instructions, stack 7776 B
+// - M4F (f32): 36800 + 1280 P + 447 G rho instructions, stack 4568 B
+// - M7 (f64): 80700 + 1770 P + 748 G rho instructions, stack 7936 B
 //
 // # Safety
 // `solver` comes from `croc_solver_init_f32`; `contacts` is valid for
@@ -798,12 +801,12 @@ const char *croc_version(void);
 // cost's LPs. The constants are croc-ffi/qemu/bounds', measured on QEMU
 // in the harness image and checked on 300 random stances in CI
 // (croc-ffi/README.md, "Worst case"):
-// - M4F (f32): 4740 + 530 n + 76.1 n k + 548 k + 36100 m instructions, stack 5056 B
-// - M7 (f64): 17400 + 524 n + 74.3 n k + 1220 k + 42500 m instructions, stack 8728 B
+// - M4F (f32): 3710 + 511 n + 75.9 n k + 905 k + 36400 m instructions, stack 4496 B
+// - M7 (f64): 12200 + 536 n + 72.6 n k + 1530 k + 42400 m instructions, stack 7504 B
 //
 // and from contacts, the cones of its phases (`croc_cone_f32`) on top:
-// - M4F (f32): cones + solve instructions, stack 6168 B
-// - M7 (f64): cones + solve instructions, stack 10176 B
+// - M4F (f32): cones + solve instructions, stack 5952 B
+// - M7 (f64): cones + solve instructions, stack 9936 B
 //
 // # Safety
 // `solver` comes from `croc_solver_init_f32`; every pointer is null or
@@ -833,8 +836,8 @@ CrocError croc_solve_f64(CrocSolverF64 *solver,
 //
 // Worst case: the cones once, each candidate's solve, and the best one's
 // again (when it is not the last); as for `croc_solve_f32`:
-// - M4F (f32): cones + solves + largest solve instructions, stack 6208 B
-// - M7 (f64): cones + solves + largest solve instructions, stack 10216 B
+// - M4F (f32): cones + solves + largest solve instructions, stack 5992 B
+// - M7 (f64): cones + solves + largest solve instructions, stack 9976 B
 //
 // # Safety
 // As for `croc_solve_f32`; `winner` is null or valid for one write.

@@ -32,11 +32,14 @@ use crate::solver::CrocSolverF64;
 /// Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
 /// their generators and rho the rays the double description holds (at
 /// most `CROC_MAX_RAYS`; the bound holds up to 512, where a build's
-/// incidence rows end; 0 for the closed form). The constants are
+/// incidence rows end; 0 for the closed form). In f64 a cone on which
+/// some product of a ray and a generator falls between the two
+/// tolerances is described twice (docs/MATH.md section 3), and the M7's
+/// constants are fitted with such cones among the others. The constants are
 /// croc-ffi/qemu/bounds', measured on QEMU in the harness image and checked
 /// on 300 random stances in CI (croc-ffi/README.md, "Worst case"):
-/// - M4F (f32): 36600 + 1310 P + 447 G rho instructions, stack 4584 B
-/// - M7 (f64): 40900 + 821 P + 367 G rho instructions, stack 7776 B
+/// - M4F (f32): 36800 + 1280 P + 447 G rho instructions, stack 4568 B
+/// - M7 (f64): 80700 + 1770 P + 748 G rho instructions, stack 7936 B
 ///
 /// # Safety
 /// `solver` comes from `croc_solver_init_f32`; `contacts` is valid for

@@ -279,12 +279,12 @@ pub(crate) fn candidates<'w, F: Real, const ROWS: usize, const N: usize, const K
 /// cost's LPs. The constants are croc-ffi/qemu/bounds', measured on QEMU
 /// in the harness image and checked on 300 random stances in CI
 /// (croc-ffi/README.md, "Worst case"):
-/// - M4F (f32): 4740 + 530 n + 76.1 n k + 548 k + 36100 m instructions, stack 5056 B
-/// - M7 (f64): 17400 + 524 n + 74.3 n k + 1220 k + 42500 m instructions, stack 8728 B
+/// - M4F (f32): 3710 + 511 n + 75.9 n k + 905 k + 36400 m instructions, stack 4496 B
+/// - M7 (f64): 12200 + 536 n + 72.6 n k + 1530 k + 42400 m instructions, stack 7504 B
 ///
 /// and from contacts, the cones of its phases (`croc_cone_f32`) on top:
-/// - M4F (f32): cones + solve instructions, stack 6168 B
-/// - M7 (f64): cones + solve instructions, stack 10176 B
+/// - M4F (f32): cones + solve instructions, stack 5952 B
+/// - M7 (f64): cones + solve instructions, stack 9936 B
 ///
 /// # Safety
 /// `solver` comes from `croc_solver_init_f32`; every pointer is null or
@@ -354,8 +354,8 @@ pub unsafe extern "C" fn croc_solve_f64(
 ///
 /// Worst case: the cones once, each candidate's solve, and the best one's
 /// again (when it is not the last); as for `croc_solve_f32`:
-/// - M4F (f32): cones + solves + largest solve instructions, stack 6208 B
-/// - M7 (f64): cones + solves + largest solve instructions, stack 10216 B
+/// - M4F (f32): cones + solves + largest solve instructions, stack 5992 B
+/// - M7 (f64): cones + solves + largest solve instructions, stack 9976 B
 ///
 /// # Safety
 /// As for `croc_solve_f32`; `winner` is null or valid for one write.

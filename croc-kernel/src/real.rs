@@ -38,6 +38,14 @@ pub trait Real:
     /// than single precision (1.2e-7), and of the arithmetic. f64: 6e-6
     /// (`EPSILON^(1/3)`); f32: 3.5e-5 (`sqrt(EPSILON) / 10`).
     const DEGENERACY: Self;
+    /// A second, finer tolerance for the double description, where the
+    /// rays are accurate enough for one (0: none). f64: 1e-10, 45 times
+    /// the rays' error; f32: none (its rays are good to 8.6e-6 only). A
+    /// cone on which some product of a ray and a generator fell between
+    /// the two is computed at both and its rows are both sets'
+    /// (`cone::polar`): either tolerance alone drops facets at some
+    /// scales of near-degeneracy.
+    const FINE_DEGENERACY: Self;
     /// The solver's default tolerance, `sqrt(EPSILON) / 10` (1.5e-9 in
     /// f64, 3.5e-5 in f32), as a constant.
     const TOLERANCE: Self;
@@ -83,12 +91,13 @@ pub(crate) fn largest_abs<F: Real>(values: impl IntoIterator<Item = F>) -> F {
 }
 
 macro_rules! impl_real {
-    ($t:ty, $degeneracy:expr, $tolerance:expr, $sqrt:path) => {
+    ($t:ty, $degeneracy:expr, $fine:expr, $tolerance:expr, $sqrt:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const EPSILON: Self = <$t>::EPSILON;
             const DEGENERACY: Self = $degeneracy;
+            const FINE_DEGENERACY: Self = $fine;
             const TOLERANCE: Self = $tolerance;
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
@@ -137,10 +146,11 @@ macro_rules! impl_real {
 impl_real!(
     f64,
     6.055_454_452_393_343e-6,
+    1e-10,
     1.490_116_119_384_765_7e-9,
     sqrt_f64
 );
-impl_real!(f32, 3.452_669_8e-5, 3.452_67e-5, sqrt_f32);
+impl_real!(f32, 3.452_669_8e-5, 0.0, 3.452_67e-5, sqrt_f32);
 
 /// `sqrt` in f32: `libm`'s, except on an Arm FPU with the hard-float ABI,
 /// where it is the `vsqrt.f32` instruction (every hard-float Arm target

@@ -6,14 +6,13 @@
 //! exact values of the rows and generators by an exact double description
 //! written apart from the kernel (`croc_tests::exact`):
 //!
-//! - no row cuts a unit generator by more than the bound (soundness);
+//! - no row cuts a unit generator by more than `SOUND` (soundness);
 //! - no unit wrench the rows admit is outside an exact facet of `cone(G)`
-//!   by more than the bound (completeness; the facets exact, the distance
-//!   from each to the rows' cone by non-negative least squares). This one
-//!   does not hold yet (issue 35 item 3, open): its test is ignored, and
-//!   says by how much.
+//!   by more than `COMPLETE` (completeness; the facets exact, the distance
+//!   from each to the rows' cone by non-negative least squares), on the
+//!   random classes and, by `scales`, at every scale of near-degeneracy.
 //!
-//! The bound is docs/MATH.md section 3's. The sweep behind the numbers
+//! The bounds are docs/MATH.md section 3's. The sweep behind the numbers
 //! quoted there (more stances, printed):
 //!
 //! `cargo test -p croc-tests --test cones -- exact::sweep --ignored --nocapture`
@@ -26,12 +25,17 @@ use croc_tests::rng;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-/// The bound measured on these stances, relative to unit generators and
-/// unit wrenches (docs/MATH.md section 3): twice `Real::DEGENERACY`, the
-/// tolerance within which a generator counts as on a ray's plane (the
-/// final check of every cone guarantees four times it: a cone whose rows
-/// cut a generator by more is an error).
-const BOUND: f64 = 2.0 * <f64 as croc_kernel::Real>::DEGENERACY;
+/// Soundness's bound, relative to unit generators (docs/MATH.md section
+/// 3): twice `Real::DEGENERACY`, the tolerance within which a generator
+/// counts as on a ray's plane (the final check of every cone guarantees
+/// four times it: a cone whose rows cut a generator by more is an error).
+const SOUND: f64 = 2.0 * <f64 as croc_kernel::Real>::DEGENERACY;
+
+/// Completeness's bound, relative to unit wrenches (docs/MATH.md section
+/// 3): a near-degeneracy below the tolerance is resolved as exact
+/// degeneracy, and the rows then admit wrenches outside by about the
+/// size of what was resolved (measured at most 1.4e-6).
+const COMPLETE: f64 = 1e-5;
 
 /// The near-degenerate classes of stances.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -301,50 +305,36 @@ fn reported(print: bool) -> Vec<(String, Gap)> {
     out
 }
 
-/// Soundness: no row cuts a unit generator by more than the bound, on
-/// every class and the reported stances.
+/// No row cuts a unit generator by more than `SOUND`, and no wrench the
+/// rows admit is outside the contacts' cone by more than `COMPLETE`, on
+/// every class and the reported stances (one computation for both). The
+/// second holds since f64 cones are described at two tolerances where a
+/// product falls between them (2026-12-25): before, admitted wrenches
+/// reached 1e-2 outside on the reported stance (case 1649 of seed 35) and
+/// 2.7e-1 on nearly parallel normals.
 #[test]
-fn near_degenerate_rows_cut_no_generator_beyond_the_bound() {
+fn near_degenerate_cones_are_within_both_bounds() {
+    let mut failures = Vec::new();
     for (class, worst, measured) in worst(35, 6, true) {
         assert!(measured >= 4, "{class:?}: only {measured} stances measured");
-        assert!(
-            worst.soundness <= BOUND,
-            "{class:?}: {worst:?} beyond {BOUND:e}"
-        );
-    }
-    for (what, gap) in reported(true) {
-        assert!(gap.soundness <= BOUND, "{what}: {gap:?} beyond {BOUND:e}");
-    }
-}
-
-/// Completeness: no wrench the rows admit is outside the contacts' cone by
-/// more than the bound. Open (issue 35 item 3): the double description's
-/// tolerance makes rays tight on generators they are only near, and the
-/// combinatorial adjacency test then drops rays; measured, admitted
-/// wrenches reach 1e-2 outside on the reported stance (case 1649 of seed
-/// 35, two feet tilted up to 20 degrees) and 1.4e-1 on nearly parallel
-/// normals (docs/MATH.md section 3); by scale (`scales`), where the feet
-/// are 1e-5 to 1e-2 apart, each gap confirmed from below by an LP.
-#[test]
-#[ignore = "open, issue 35 item 3: the cones near degeneracy admit wrenches beyond the bound"]
-fn near_degenerate_cones_admit_nothing_beyond_the_bound() {
-    let mut failures = Vec::new();
-    for (class, worst, _) in worst(35, 6, true) {
-        if worst.completeness > BOUND {
-            failures.push(format!("{class:?}: {:.2e}", worst.completeness));
+        if worst.soundness > SOUND || worst.completeness > COMPLETE {
+            failures.push(format!("{class:?}: {worst:?}"));
         }
     }
     for (what, gap) in reported(true) {
-        if gap.completeness > BOUND {
-            failures.push(format!("{what}: {:.2e}", gap.completeness));
+        if gap.soundness > SOUND || gap.completeness > COMPLETE {
+            failures.push(format!("{what}: {gap:?}"));
         }
     }
-    assert!(failures.is_empty(), "beyond {BOUND:e}: {failures:?}");
+    assert!(
+        failures.is_empty(),
+        "beyond {SOUND:e} (soundness) or {COMPLETE:e} (completeness): {failures:?}"
+    );
 }
 
 /// The nearly coplanar and nearly parallel classes at one scale each (the
 /// normals tilted by half to all of `scale` rad off the plane, the feet
-/// lifted off it by as many metres), printed: where completeness fails.
+/// lifted off it by as many metres), printed, each within `COMPLETE`.
 ///
 /// `cargo test -p croc-tests --test cones --release -- exact::scales --ignored --nocapture`
 #[test]
@@ -352,6 +342,7 @@ fn near_degenerate_cones_admit_nothing_beyond_the_bound() {
 fn scales() {
     let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
     let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let mut failures = Vec::new();
     for class in [Class::NearlyCoplanar, Class::NearlyParallel] {
         for scale in [0.0, 1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
             let mut rng = rng(3536);
@@ -361,7 +352,7 @@ fn scales() {
                 let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
                     continue;
                 };
-                if gap.completeness > BOUND {
+                if gap.completeness > COMPLETE {
                     let rows_now: Vec<[f64; 6]> = h.rows().to_vec();
                     let (lower, violation) = certified(&rows_now, gap.worst_facet);
                     eprintln!(
@@ -380,8 +371,14 @@ fn scales() {
                 "{class:?} at {scale:.0e}: {measured} of 12 measured; worst soundness \
                  {sound:.2e}, completeness {complete:.2e}"
             );
+            if measured < 10 || complete > COMPLETE {
+                failures.push(format!(
+                    "{class:?} at {scale:.0e}: {measured} measured, {complete:.2e}"
+                ));
+            }
         }
     }
+    assert!(failures.is_empty(), "beyond {COMPLETE:e}: {failures:?}");
 }
 
 #[test]
@@ -453,14 +450,14 @@ fn sweep_f32() {
 
 /// How often the realistic class (`Tilted`: two or three feet each tilted
 /// up to 20 degrees, as the cross-check's walking steps have them) is
-/// beyond the bound, over `CROC_STANCES` stances (1,000 by default),
-/// printed: the rate behind issue 35 item 3's priority (2 in the first
-/// 100 at 6.8e-2 and 5.6e-2, by accident: some product of a ray and a
-/// generator fell below the tolerance without being zero).
+/// beyond the bounds, over `CROC_STANCES` stances (1,000 by default),
+/// printed, none beyond (with one tolerance, 2 of the first 300 were, at
+/// 6.8e-2 and 5.6e-2: some product of a ray and a generator fell below it
+/// by accident without being zero).
 ///
 /// `CROC_STANCES=300 cargo test -p croc-tests --test cones --release -- exact::tilted_rate --ignored --nocapture`
 #[test]
-#[ignore = "minutes: the rate of realistic stances beyond the bound"]
+#[ignore = "minutes: realistic stances, many"]
 fn tilted_rate() {
     let count = std::env::var("CROC_STANCES")
         .ok()
@@ -479,7 +476,7 @@ fn tilted_rate() {
         measured += 1;
         sound = sound.max(gap.soundness);
         complete = complete.max(gap.completeness);
-        if gap.completeness > BOUND || gap.soundness > BOUND {
+        if gap.completeness > COMPLETE || gap.soundness > SOUND {
             eprintln!(
                 "case {case}: {} feet, rows {rows}, exact facets {}, soundness {:.2e}, \
                  completeness {:.2e}",
@@ -492,7 +489,8 @@ fn tilted_rate() {
         }
     }
     eprintln!(
-        "Tilted: {beyond} of {measured} stances beyond {BOUND:.1e}; worst soundness {sound:.2e}, \
-         completeness {complete:.2e}"
+        "Tilted: {beyond} of {measured} stances beyond the bounds; worst soundness \
+         {sound:.2e}, completeness {complete:.2e}"
     );
+    assert_eq!(beyond, 0, "stances beyond the bounds");
 }

@@ -94,6 +94,10 @@ pub(crate) struct Rays<F, const RAYS: usize, const WORDS: usize> {
     slots: usize,
     /// Entries of `free`.
     free_len: usize,
+    /// Whether a ray was made tight on a generator whose product with it
+    /// lies between the two tolerances ([`Real::FINE_DEGENERACY`]): then
+    /// the finer one may see facets this one does not.
+    between: bool,
 }
 
 impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
@@ -123,6 +127,7 @@ impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
             shared: [0; WORDS],
             slots: 0,
             free_len: 0,
+            between: false,
         }
     }
 
@@ -130,6 +135,7 @@ impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
     fn reset(&mut self, m: usize) {
         self.slots = 0;
         self.free_len = 0;
+        self.between = false;
         for row in self.incidence.iter_mut().take(m) {
             *row = [0; WORDS];
         }
@@ -267,9 +273,10 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS:
     }
     // A generator this close to a ray's plane is on it (Real::DEGENERACY:
     // above the rounding of contact data given in single precision). A
-    // tolerance below that noise (once sqrt(EPSILON) / 10 in f64) splits
-    // near-degenerate stances into slivers the arithmetic cannot follow,
-    // and the cone came out far larger than the contacts allow.
+    // tolerance below that noise alone (once sqrt(EPSILON) / 10 in f64)
+    // splits near-degenerate stances into slivers, and the cone came out
+    // larger than the contacts allow; the finer one is used only beside
+    // it (below).
     let tol = F::DEGENERACY;
     let m = unit_generators(generators, &mut ws.unit)?;
     let Span { basis, chosen, r } = span_of(&ws.unit, m, &mut ws.coords, tol)?;
@@ -277,29 +284,114 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS:
     coordinates(&ws.unit, m, &basis, r, &mut ws.coords);
     let coords = ws.coords.get(..m).unwrap_or(&[]);
 
-    // What a ray solved or polished to working precision is off by, and
-    // how far off a ray may be and still need no polishing: well below the
-    // classification tolerance, so that a generator is classified
-    // differently than on the exact ray only within a quarter of the
-    // tolerance of its edge (which the tolerance itself blurs), and the
-    // rows are checked against every generator in the end. 1e4 eps =
-    // 2.2e-12 in f64. In f32, whose tolerance is only 290 eps, a quarter of
-    // it: 8.6e-6, 72 eps. A bound of 1e-3 of the tolerance, as f64's margin
-    // would have it, lies below f32's rounding; even a sixteenth had 104 of
-    // the 127 new rays of two staggered feet polished (6 at a quarter), the
-    // most of an f32 cone's instructions on a Cortex-M4F.
+    let (exact, accurate, final_accuracy) = accuracies::<F>();
+    let rays = &mut ws.rays;
+    // In f64, a cone on which some product fell between the tolerances is
+    // described again at the finer one, and keeps both sets of rows
+    // ([`Real::FINE_DEGENERACY`]): a product that is not zero but lies
+    // below a tolerance (a near-degeneracy at that scale, or an accident
+    // of a random stance) can make the adjacency test drop a facet, and
+    // the two tolerances drop them at different scales (feet 1e-5 to 1e-3
+    // rad apart, and 2 in 300 random pairs of tilted feet, at the coarse
+    // one; feet about 1e-9 apart, and points rounded to f32, at the fine
+    // one: docs/MATH.md section 3). Each set's rows are valid, so their
+    // intersection keeps every wrench the contacts make. The finer
+    // description sees slivers the coarse one merged and may need more
+    // rays or rows than the workspace and `out` hold: then (or if it
+    // breaks down) the coarse rows stand alone, as every cone's did
+    // before there were two. One loop, not a second call: with two call
+    // sites `insert` lost what the compiler knew of its one caller, and
+    // even the f32 cones, described once, took 200 bytes more stack.
+    let (mut tol, mut known) = (tol, 0);
+    loop {
+        match describe(rays, coords, m, &chosen, r, tol, accurate, exact).and_then(
+            |(inserted, peak)| {
+                out.peak_rays = out.peak_rays.max(peak);
+                rows_of_rays(
+                    rays,
+                    coords,
+                    &basis,
+                    r,
+                    inserted,
+                    final_accuracy,
+                    exact,
+                    out,
+                    known,
+                )
+            },
+        ) {
+            Ok(()) => {}
+            Err(e) if known == 0 => return Err(e),
+            Err(_) => {
+                out.rows.truncate(known);
+                break;
+            }
+        }
+        if known > 0 || !(F::FINE_DEGENERACY > F::ZERO && rays.between) {
+            break;
+        }
+        (tol, known) = (F::FINE_DEGENERACY, out.rows.len());
+    }
+    out.facets = out.rows.len();
+    let facets = out.facets;
+    confine_span(basis, r, out).map_err(|e| match e {
+        ConeError::TooManyFacets { capacity, .. } => ConeError::TooManyFacets {
+            capacity,
+            needed: facets + 2 * 6usize.saturating_sub(r),
+        },
+        other => other,
+    })?;
+    if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
+        sort_rows(rows);
+    }
+    Ok(())
+}
+
+/// What a ray solved or polished to working precision is off by; how far
+/// off a ray may be and still need no polishing; and the rows' own
+/// accuracy. The second is well below the classification tolerance, so
+/// that a generator is classified differently than on the exact ray only
+/// within a quarter of the tolerance of its edge (which the tolerance
+/// itself blurs), and the rows are checked against every generator in the
+/// end: 1e4 eps = 2.2e-12 in f64; in f32, whose tolerance is only 290 eps,
+/// a quarter of it, 8.6e-6, 72 eps (a bound of 1e-3 of the tolerance, as
+/// f64's margin would have it, lies below f32's rounding; even a
+/// sixteenth had 104 of the 127 new rays of two staggered feet polished,
+/// 6 at a quarter, the most of an f32 cone's instructions on a
+/// Cortex-M4F). The rows themselves are polished past a sixteenth of the
+/// tolerance (2.2e-6 in f32): in f32 a problem's certificate is checked on
+/// them, and rows off by a quarter of the tolerance cost a verdict in
+/// 10^4 random f32 problems (`measure f32-verdicts`); so the 38 rows of
+/// two staggered feet are polished, not their 127 rays. (The finer f64
+/// tolerance, 1e-10, is 45 times the second: the same figures serve it.)
+#[inline(always)]
+fn accuracies<F: Real>() -> (F, F, F) {
+    let tol = F::DEGENERACY;
     let exact = F::from_f64(8.0) * F::EPSILON;
     let accurate = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(4.0));
-    // The rows themselves are polished past a sixteenth of the tolerance
-    // (2.2e-6 in f32): in f32 a problem's certificate is checked on them,
-    // and rows off by a quarter of the tolerance cost a verdict in 10^4
-    // random f32 problems (`measure f32-verdicts`). So the 38 rows of two
-    // staggered feet are polished, not their 127 rays.
     let final_accuracy = (F::from_f64(1e4) * F::EPSILON).min(tol / F::from_f64(16.0));
-    let rays = &mut ws.rays;
-    let mut inserted = simplicial_start(rays, coords, m, &chosen, r, exact)?;
+    (exact, accurate, final_accuracy)
+}
 
-    // Add the remaining generators one at a time.
+/// The double description at tolerance `tol`: the simplicial start, then
+/// the other generators one at a time. Returns the generators inserted
+/// and the most rays held at once; [`Rays::between`] says whether a
+/// product above [`Real::FINE_DEGENERACY`] was taken for zero. Inlined
+/// into `facets`' loop, its one caller.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn describe<F: Real, const RAYS: usize, const WORDS: usize>(
+    rays: &mut Rays<F, RAYS, WORDS>,
+    coords: &[[F; 6]],
+    m: usize,
+    chosen: &[usize; 6],
+    r: usize,
+    tol: F,
+    accurate: F,
+    exact: F,
+) -> Result<(u128, usize), ConeError> {
+    let mut inserted = simplicial_start(rays, coords, m, chosen, r, exact)?;
+    let mut peak = 0;
     for (j, gj) in coords.iter().enumerate() {
         let bit = 1u128 << j;
         if inserted & bit != 0 {
@@ -315,23 +407,40 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS:
             accurate,
             exact,
         };
-        let peak = rays.insert(j, gj, &step)?;
-        out.peak_rays = out.peak_rays.max(peak);
+        peak = peak.max(rays.insert(j, gj, &step)?);
     }
+    Ok((inserted, peak))
+}
 
-    // Back to 6-D: facets, then the pairs confining the span. A cone too
-    // large for `out` says how large it is: its rays and pairs, counted
-    // only then.
+/// The rays held, back in 6-D, as rows of `out` (each polished first if
+/// it is off by more than `accuracy`); a row within the finer tolerance
+/// of one of the first `known` rows is that row, and is not added again.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn rows_of_rays<F: Real, const RAYS: usize, const WORDS: usize, const ROWS: usize>(
+    rays: &Rays<F, RAYS, WORDS>,
+    coords: &[[F; 6]],
+    basis: &[[F; 6]; 6],
+    r: usize,
+    inserted: u128,
+    accuracy: F,
+    exact: F,
+    out: &mut HalfSpaces<F, ROWS>,
+    known: usize,
+) -> Result<(), ConeError> {
+    // A cone too large for `out` says how large it is: its rays and
+    // pairs, counted only then.
     let too_large = |e: ConeError| match e {
         ConeError::TooManyFacets { capacity, .. } => ConeError::TooManyFacets {
             capacity,
-            needed: rays.held().count() + 2 * 6usize.saturating_sub(r),
+            needed: known + rays.held().count() + 2 * 6usize.saturating_sub(r),
         },
         other => other,
     };
+    let same = F::from_f64(10.0) * F::FINE_DEGENERACY;
     for (ray, tight, error) in rays.held() {
-        let polished = if greater(error, final_accuracy)
-            && greater(measured_error(ray, tight, coords, exact), final_accuracy)
+        let polished = if greater(error, accuracy)
+            && greater(measured_error(ray, tight, coords, exact), accuracy)
         {
             polish(ray, tight, coords, r, inserted)
         } else {
@@ -345,14 +454,15 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS:
                 *x += c * *qi;
             }
         }
-        out.push(unit(h).ok_or(ConeError::Numerical)?)
-            .map_err(too_large)?;
-    }
-    out.facets = out.rows.len();
-    confine_span(basis, r, out).map_err(too_large)?;
-    let facets = out.facets;
-    if let Some(rows) = out.rows.as_mut_slice().get_mut(..facets) {
-        sort_rows(rows);
+        let h = unit(h).ok_or(ConeError::Numerical)?;
+        let seen = out
+            .rows
+            .iter()
+            .take(known)
+            .any(|row| !greater(largest_abs(row.iter().zip(&h).map(|(a, b)| *a - *b)), same));
+        if !seen {
+            out.push(h).map_err(too_large)?;
+        }
     }
     Ok(())
 }
@@ -439,6 +549,11 @@ impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
                 // On the plane to within the tolerance: the ray counts as
                 // tight on it, and is off by as much.
                 *e = largest_abs([*e, x]);
+                // (f32 has no finer tolerance: the test folds away; at the
+                // finer tolerance itself no product within it is above it.)
+                if greater(F::FINE_DEGENERACY, F::ZERO) {
+                    self.between |= x.abs() > F::FINE_DEGENERACY;
+                }
                 *v = F::ZERO;
                 *t |= bit;
                 if let Some(row) = self.incidence.get_mut(j) {
