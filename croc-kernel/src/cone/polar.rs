@@ -327,6 +327,11 @@ pub(crate) fn facets<F: Real, const RAYS: usize, const WORDS: usize, const ROWS:
                 break;
             }
         }
+        // Room for the pairs confining the span is kept, or the coarse
+        // rows stand alone (a cone that fitted must not become an error).
+        if known > 0 && out.rows.len() + 2 * 6usize.saturating_sub(r) > ROWS {
+            out.rows.truncate(known);
+        }
         if known > 0 || !(F::FINE_DEGENERACY > F::ZERO && rays.between) {
             break;
         }
