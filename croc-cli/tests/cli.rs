@@ -1670,6 +1670,72 @@ fn an_end_velocity_target_is_a_cost_where_end_vel_is_not_a_constraint() {
     );
 }
 
+/// `cost = { free_point = [x, y, z] }`: the feasible free point nearest
+/// the given point. The walking step's own answer (in 0.8 s a phase, where
+/// its feasible set is not a sliver) given back is its own answer; a point
+/// above the kinematic box pulls the free point up, and the cost is the
+/// squared distance to it. A table with two costs and a point out of range
+/// are refused, named.
+#[test]
+fn a_free_point_cost_gives_the_feasible_free_point_nearest_it() {
+    let walking = std::fs::read_to_string(scenarios().join("walking_step.toml"))
+        .unwrap()
+        .replace(
+            "durations = [[0.3, 0.3, 0.3], [0.6, 0.6, 0.6], [0.8, 0.8, 0.8]]",
+            "durations = [[0.8, 0.8, 0.8]]",
+        );
+    let dir = tempfile::tempdir().unwrap();
+    let slow = dir.path().join("slow.toml");
+    std::fs::write(&slow, &walking).unwrap();
+    let (_, plain) = solve_json(&slow);
+    let y: [f64; 3] = serde_json::from_value(plain["free_point"].clone()).unwrap();
+    let with_point = |point: [f64; 3], name: &str| {
+        let text = walking.replace(
+            r#"cost = "acceleration""#,
+            &format!("cost = {{ free_point = {point:?} }}"),
+        );
+        let file = dir.path().join(name);
+        std::fs::write(&file, &text).unwrap();
+        let (code, v) = solve_json(&file);
+        assert_eq!((code, v["status"].as_str()), (0, Some("feasible")), "{v}");
+        let (vc, report) = verify(&file, &v);
+        assert_eq!(vc, 0, "{report}");
+        let at: [f64; 3] = serde_json::from_value(v["free_point"].clone()).unwrap();
+        (at, v["cost"].as_f64().unwrap())
+    };
+    let (at, cost) = with_point(y, "kept.toml");
+    assert!(close(at, y) && cost <= 1e-12, "{at:?} {y:?} {cost}");
+    let above = [y[0], y[1], 2.0];
+    let (at, cost) = with_point(above, "above.toml");
+    let squared: f64 = (0..3).map(|k| (at[k] - above[k]).powi(2)).sum();
+    assert!(
+        (cost - squared).abs() <= 1e-9 * (1.0 + squared),
+        "{cost} {squared}"
+    );
+    assert!(at[2] > y[2] + 1e-3, "pulled up: {at:?} from {y:?}");
+
+    let two = walking.replace(
+        r#"cost = "acceleration""#,
+        "cost = { free_point = [0.0, 0.0, 0.8], end_target = [0.0, 0.0, 0.8] }",
+    );
+    let (code, _, stderr) = solve_text(&two, "two.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("problem.cost") && stderr.contains("free_point"),
+        "{stderr}"
+    );
+    let far = walking.replace(
+        r#"cost = "acceleration""#,
+        "cost = { free_point = [0.0, 0.0, 1e9] }",
+    );
+    let (code, _, stderr) = solve_text(&far, "far.toml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("problem.cost.free_point") && stderr.contains("1e9"),
+        "{stderr}"
+    );
+}
+
 /// `rows_on_demand = true` on every shipped scenario: the same verdict and
 /// free point as every row formed, fewer rows formed (the others counted
 /// in `deferred_rows`), no margin; with the margin asked for (a margin

@@ -111,6 +111,10 @@
 // (constraints without `end_vel`).
 #define CROC_COST_END_VELOCITY 6
 
+// `CrocProblem*.cost`: distance of the free point to `free_point` (any
+// constraints): the feasible free point nearest it.
+#define CROC_COST_FREE_POINT 7
+
 // `CrocPhase*.support`: the phase's contacts (its cone is computed).
 #define CROC_SUPPORT_CONTACTS 0
 
@@ -228,7 +232,7 @@ typedef CrocContact_f32 CrocContactF32;
 // - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 //   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
 //   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
-//   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
+//   `"end_velocity"`, `"free_point"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
 //   `"region"` (`index`: the axis where `region_min` is above
 //   `region_max`), `"max_iterations"` (past `CROC_MAX_ITERATIONS`),
 //   `"start.c"`, `"start.dc"`, `"start.ddc"`, `"start.dddc"`, `"start.l"`,
@@ -379,6 +383,8 @@ typedef struct {
   float end_target[3];
   // The target of `CROC_COST_END_VELOCITY`, m/s.
   float end_velocity[3];
+  // The point of `CROC_COST_FREE_POINT`, m.
+  float free_point[3];
   // The weight of `CROC_COST_EFFORT`, > 0.
   float angular_weight;
   // Componentwise velocity bound, m/s; 0 for none.
@@ -579,6 +585,8 @@ typedef struct {
   double end_target[3];
   // The target of `CROC_COST_END_VELOCITY`, m/s.
   double end_velocity[3];
+  // The point of `CROC_COST_FREE_POINT`, m.
+  double free_point[3];
   // The weight of `CROC_COST_EFFORT`, > 0.
   double angular_weight;
   // Componentwise velocity bound, m/s; 0 for none.

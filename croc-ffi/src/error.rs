@@ -102,7 +102,7 @@ pub extern "C" fn croc_error_name(code: u32) -> *const c_char {
 /// - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 ///   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
 ///   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
-///   `"end_velocity"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
+///   `"end_velocity"`, `"free_point"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
 ///   `"region"` (`index`: the axis where `region_min` is above
 ///   `region_max`), `"max_iterations"` (past `CROC_MAX_ITERATIONS`),
 ///   `"start.c"`, `"start.dc"`, `"start.ddc"`, `"start.dddc"`, `"start.l"`,
@@ -192,6 +192,7 @@ pub(crate) fn c_field(field: Field) -> (&'static str, usize) {
         Field::Cost => "cost",
         Field::EndTarget => "end_target",
         Field::EndVelocity => "end_velocity",
+        Field::FreePoint => "free_point",
         Field::AngularWeight => "angular_weight",
         Field::Region => "region",
         Field::RegionMin => "region_min",

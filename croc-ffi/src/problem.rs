@@ -67,6 +67,10 @@ pub const CROC_COST_EFFORT: u32 = 5;
 /// (constraints without `end_vel`).
 pub const CROC_COST_END_VELOCITY: u32 = 6;
 
+/// `CrocProblem*.cost`: distance of the free point to `free_point` (any
+/// constraints): the feasible free point nearest it.
+pub const CROC_COST_FREE_POINT: u32 = 7;
+
 /// `CrocPhase*.support`: the phase's contacts (its cone is computed).
 pub const CROC_SUPPORT_CONTACTS: u32 = 0;
 
@@ -192,6 +196,8 @@ pub struct CrocProblem<F> {
     pub end_target: [F; 3],
     /// The target of `CROC_COST_END_VELOCITY`, m/s.
     pub end_velocity: [F; 3],
+    /// The point of `CROC_COST_FREE_POINT`, m.
+    pub free_point: [F; 3],
     /// The weight of `CROC_COST_EFFORT`, > 0.
     pub angular_weight: F,
     /// Componentwise velocity bound, m/s; 0 for none.
@@ -258,6 +264,7 @@ impl<F: Real> Default for CrocProblem<F> {
             cost: CROC_COST_NONE,
             end_target: [F::ZERO; 3],
             end_velocity: [F::ZERO; 3],
+            free_point: [F::ZERO; 3],
             angular_weight: F::ZERO,
             max_velocity: F::ZERO,
             max_acceleration: F::ZERO,
@@ -347,6 +354,7 @@ pub(crate) fn choices<F: Real>(
         CROC_COST_DISTANCE => Cost::Distance,
         CROC_COST_END_TARGET => Cost::EndTarget(p.end_target),
         CROC_COST_END_VELOCITY => Cost::EndVelocity(p.end_velocity),
+        CROC_COST_FREE_POINT => Cost::FreePoint(p.free_point),
         CROC_COST_MARGIN => Cost::RobustMargin,
         CROC_COST_EFFORT => Cost::Effort {
             angular_weight: p.angular_weight,

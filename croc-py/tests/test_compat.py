@@ -270,10 +270,12 @@ def test_the_walking_step_is_croc_with_the_references_tightening_and_bound():
     assert np.linalg.norm(bct.computeCOMTraj(pd, Ts, -1.0).x - a.x) > 1e-5
 
 
-def sampled_acceleration_optimum(c0, dc0, Ts):
+def sampled_acceleration_optimum(c0, dc0, Ts, c1=None):
     """Independently: the y minimising the reference's continuous cost, a
     sum of |ddc|^2 at 0 and 7 evenly spaced times a phase, for the capture
-    cubic c0, c0 + T dc0 / 3, y, y (ddc is affine in y: least squares)."""
+    cubic c0, c0 + T dc0 / 3, y, y, or with `c1` the step's quartic
+    c0, c0 + T dc0 / 4, y, c1, c1 (at rest at c1; ddc is affine in y:
+    least squares)."""
     T = sum(Ts)
     times, t = [0.0], 0.0
     for d in Ts:
@@ -282,8 +284,13 @@ def sampled_acceleration_optimum(c0, dc0, Ts):
             times.append(t)
     times[-1] = T
 
+    def points(y):
+        if c1 is None:
+            return [c0, c0 + T * dc0 / 3, y, y]
+        return [c0, c0 + T * dc0 / 4, y, c1, c1]
+
     def ddc(y, s):
-        return _curves.Bezier(np.array([c0, c0 + T * dc0 / 3, y, y]).T, 0.0, T).derivate(s, 2)
+        return _curves.Bezier(np.array(points(y)).T, 0.0, T).derivate(s, 2)
 
     b = np.array([ddc(np.zeros(3), s) for s in times])  # ddc = beta y + b
     beta = np.array([ddc(np.ones(3), s)[0] - b[i][0] for i, s in enumerate(times)])
@@ -301,6 +308,43 @@ def test_the_acceleration_cost_is_the_references_sampled_sum():
     a = bct.computeCOMTraj(pd, Ts, -1.0)
     assert a.success
     np.testing.assert_allclose(a.x, sampled_acceleration_optimum(c0, dc0, Ts), atol=1e-9)
+
+
+def test_the_step_with_both_ends_fixed_has_the_references_sampled_optimum():
+    """End position and velocity fixed, unequal phases, moving at the start:
+    the reference's sampled sum and croc's exact integral have different
+    centres, and the answer is the reference's (croc's `free_point` cost),
+    here unconstrained."""
+    c0, dc0, c1 = np.array([0.0, 0.0, 0.8]), np.array([0.1, 0.03, 0.0]), np.array([0.02, 0.0, 0.8])
+    Ts = [0.4, 0.9, 0.5]
+    pd = walking_problem(STEP, c0=c0, dc0=dc0, c1=c1, mu=1.5, phases=DOUBLE)
+    pd.constraints_.reduce_h_ = 0.0
+    pd.constraints_.maxAcceleration_ = 1e3
+    a = bct.computeCOMTraj(pd, Ts, -1.0)
+    assert a.success
+    centre = sampled_acceleration_optimum(c0, dc0, Ts, c1=c1)
+    np.testing.assert_allclose(a.x, centre, atol=1e-9)
+    # croc's own acceleration cost (the integral) answers elsewhere.
+    own = croc.solve(
+        croc.Scenario.from_dict(
+            {
+                "robot": {"mass": 50.0},
+                "problem": {
+                    "kind": "transition",
+                    "constraints": ["init_pos", "init_vel", "end_vel", "end_pos"],
+                    "cost": "acceleration",
+                    "durations": [Ts],
+                },
+                "init": {"c": c0.tolist(), "dc": dc0.tolist()},
+                "goal": {"c": c1.tolist(), "dc": [0, 0, 0]},
+                "phase": [
+                    {"contacts": [{"points": corners(f).tolist(), "normal": [0, 0, 1], "mu": 1.5} for f in feet]}
+                    for feet in DOUBLE
+                ],
+            }
+        )
+    )
+    assert own.feasible and np.linalg.norm(np.asarray(own.free_point) - centre) > 1e-4
 
 
 def test_the_distance_cost_is_the_midpoint_even_with_a_free_end():

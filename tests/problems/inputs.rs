@@ -188,6 +188,23 @@ fn every_bad_input_has_its_error() {
         &mut ws,
         ProblemError::NonFinite(Field::EndVelocity),
     );
+    p.cost = Cost::FreePoint([0.0, f64::INFINITY, 0.0]);
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::NonFinite(Field::FreePoint),
+    );
+    p.cost = Cost::FreePoint([0.0, 0.0, 1e9]);
+    check(
+        p,
+        &[1.0],
+        &mut ws,
+        ProblemError::OutOfRange {
+            field: Field::FreePoint,
+            value: InputValue::from(1e9),
+        },
+    );
     let mut p = base(&one);
     p.max_acceleration = Some(-1.0);
     check(

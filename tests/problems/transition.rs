@@ -400,3 +400,67 @@ fn an_end_velocity_target_is_approached_where_the_end_velocity_is_free() {
     }
     assert!(met >= 6 && pulled >= 6, "only {met} / {pulled} answers");
 }
+
+/// `Cost::FreePoint`: the feasible free point nearest the given point, in
+/// every constraint set and formulation. A feasible point is its own
+/// answer; a point outside is projected onto the feasible set: the same
+/// point as clarabel's projection on rows rebuilt apart from the kernel,
+/// with the squared distance as the cost.
+#[test]
+fn a_free_point_cost_answers_the_feasible_point_nearest_it() {
+    let step = step();
+    let phases = kernel_phases(&step);
+    let mut ws: Box<Workspace<f64, 8192>> = Box::default();
+    let squared = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>();
+    let (mut kept, mut projected) = (0, 0);
+    for v in variants_without_angular_momentum() {
+        for formulation in FORMULATIONS {
+            let mut p = problem(&phases, v.name(), formulation);
+            if v.info().free_end() {
+                p.goal = Default::default();
+            }
+            let what = format!("{} {formulation:?}", v.name());
+            let plain = *solve(&p, &DURATIONS, &mut ws).unwrap();
+            if plain.status != Status::Feasible {
+                continue;
+            }
+            p.cost = Cost::FreePoint(plain.y);
+            let again = *solve(&p, &DURATIONS, &mut ws).unwrap();
+            assert_eq!(again.status, Status::Feasible, "{what}");
+            assert_close(&again.y, &plain.y, 1e-9, 1.0, &what);
+            assert!(again.cost.unwrap() <= 1e-12, "{what}: {:?}", again.cost);
+            kept += 1;
+
+            // Beyond the kinematic box (z <= 0.9) and far to one side.
+            let far = [plain.y[0] + 0.4, plain.y[1] - 0.6, 1.5];
+            p.cost = Cost::FreePoint(far);
+            let aimed = *solve(&p, &DURATIONS, &mut ws).unwrap();
+            assert_eq!(aimed.status, Status::Feasible, "{what}");
+            assert_verified(&p, &step, &DURATIONS, &aimed, 500);
+            let cost = aimed.cost.unwrap();
+            assert!(
+                (cost - squared(aimed.y, far)).abs() <= 1e-9 * (1.0 + cost),
+                "{what}: cost {cost} against {}",
+                squared(aimed.y, far)
+            );
+            let (mut rows, mut rhs) = (Vec::new(), Vec::new());
+            for r in rebuild_all(&p, &DURATIONS) {
+                rows.push(r.e.to_vec());
+                rhs.push(r.rhs);
+            }
+            let hessian: Vec<Vec<f64>> = (0..3)
+                .map(|i| (0..3).map(|j| if i == j { 2.0 } else { 0.0 }).collect())
+                .collect();
+            let linear: Vec<f64> = far.iter().map(|v| -2.0 * v).collect();
+            let (status, x) = clarabel_qp(&hessian, &linear, &rows, &rhs);
+            assert_eq!(status, clarabel::solver::SolverStatus::Solved, "{what}");
+            assert_close(&aimed.y, &x, 1e-6, 1.0, &format!("{what} against clarabel"));
+            assert!(squared(aimed.y, far) < squared(plain.y, far), "{what}");
+            projected += 1;
+        }
+    }
+    assert!(
+        kept >= 12 && projected >= 12,
+        "only {kept} / {projected} answers"
+    );
+}

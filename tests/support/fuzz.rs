@@ -762,12 +762,13 @@ pub fn problem_input(u: &mut Unstructured<'_>) -> ProblemInput {
         3 => Formulation::PointsPerPhase(pick(u, 12)),
         _ => Formulation::TimeStep(float(u)),
     };
-    let cost = match byte(u) % 6 {
+    let cost = match byte(u) % 7 {
         0 => Cost::None,
         1 => Cost::Acceleration,
         2 => Cost::Distance,
         3 => Cost::EndTarget(vec3(u)),
         4 => Cost::EndVelocity(vec3(u)),
+        5 => Cost::FreePoint(vec3(u)),
         _ => Cost::RobustMargin,
     };
     let max_velocity = optional(u);

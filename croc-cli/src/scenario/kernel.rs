@@ -156,6 +156,7 @@ pub fn scenario_field(field: Field, candidate: Option<usize>) -> String {
         Field::Cost => "problem.cost",
         Field::EndTarget => "problem.cost.end_target",
         Field::EndVelocity => "problem.cost.end_velocity",
+        Field::FreePoint => "problem.cost.free_point",
         Field::AngularWeight => "problem.cost.acceleration.angular_weight",
         Field::Region => "problem.region",
         Field::RegionMin => "problem.region.min",

@@ -968,40 +968,36 @@ fn cost(
             let named: Vec<&str> = Cost::<f64>::UNPARAMETERISED.iter().map(Cost::name).collect();
             ScenarioError::new(
                 "problem.cost",
-                format!("unknown cost `{n}` ({}, {{ end_target = [x, y, z] }}, {{ end_velocity = [vx, vy, vz] }}, {{ acceleration = {{ angular_weight = w }} }})", named.join(", ")),
+                format!("unknown cost `{n}` ({}, {{ end_target = [x, y, z] }}, {{ end_velocity = [vx, vy, vz] }}, {{ free_point = [x, y, z] }}, {{ acceleration = {{ angular_weight = w }} }})", named.join(", ")),
             )
         }),
-        Some(raw::NameOr::Table(raw::CostTable {
-            end_target: Some(end_target),
-            end_velocity: None,
-            acceleration: None,
-        })) => Ok(Cost::EndTarget(*end_target)),
-        Some(raw::NameOr::Table(raw::CostTable {
-            end_target: None,
-            end_velocity: Some(end_velocity),
-            acceleration: None,
-        })) => Ok(Cost::EndVelocity(*end_velocity)),
-        Some(raw::NameOr::Table(raw::CostTable {
-            end_target: None,
-            end_velocity: None,
-            acceleration: Some(raw::Acceleration { angular_weight }),
-        })) => {
-            // The kernel accepts a weight a variant without angular
-            // momentum ignores; a scenario says it is ignored.
-            if !angular {
-                return Err(ScenarioError::new(
-                    "problem.cost.acceleration.angular_weight",
-                    "weighs the angular momentum, which these constraints do not have: add init_am",
-                ));
+        Some(raw::NameOr::Table(table)) => match (
+            table.end_target,
+            table.end_velocity,
+            table.free_point,
+            &table.acceleration,
+        ) {
+            (Some(end_target), None, None, None) => Ok(Cost::EndTarget(end_target)),
+            (None, Some(end_velocity), None, None) => Ok(Cost::EndVelocity(end_velocity)),
+            (None, None, Some(point), None) => Ok(Cost::FreePoint(point)),
+            (None, None, None, Some(raw::Acceleration { angular_weight })) => {
+                // The kernel accepts a weight a variant without angular
+                // momentum ignores; a scenario says it is ignored.
+                if !angular {
+                    return Err(ScenarioError::new(
+                        "problem.cost.acceleration.angular_weight",
+                        "weighs the angular momentum, which these constraints do not have: add init_am",
+                    ));
+                }
+                Ok(Cost::Effort {
+                    angular_weight: *angular_weight,
+                })
             }
-            Ok(Cost::Effort {
-                angular_weight: *angular_weight,
-            })
-        }
-        Some(raw::NameOr::Table(_)) => Err(ScenarioError::new(
-            "problem.cost",
-            "a cost table holds one of `end_target`, `end_velocity` or `acceleration`",
-        )),
+            _ => Err(ScenarioError::new(
+                "problem.cost",
+                "a cost table holds one of `end_target`, `end_velocity`, `free_point` or `acceleration`",
+            )),
+        },
     }
 }
 

@@ -125,13 +125,14 @@ pub struct Sampling {
     pub time_step: Option<f64>,
 }
 
-/// `{ end_target = [x, y, z] }`, `{ end_velocity = [vx, vy, vz] }` or
-/// `{ acceleration = { angular_weight = w } }`.
+/// `{ end_target = [x, y, z] }`, `{ end_velocity = [vx, vy, vz] }`,
+/// `{ free_point = [x, y, z] }` or `{ acceleration = { angular_weight = w } }`.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CostTable {
     pub end_target: Option<[f64; 3]>,
     pub end_velocity: Option<[f64; 3]>,
+    pub free_point: Option<[f64; 3]>,
     pub acceleration: Option<Acceleration>,
 }
 

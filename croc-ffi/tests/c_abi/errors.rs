@@ -73,6 +73,14 @@ fn a_bad_problem_field_is_named_as_in_the_c_problem() {
     );
     assert_eq!(
         what(|p, _| {
+            p.cost = CROC_COST_FREE_POINT;
+            p.free_point = [0.0, f64::NAN, 0.8];
+        })
+        .0,
+        "free_point"
+    );
+    assert_eq!(
+        what(|p, _| {
             p.formulation = CROC_FORMULATION_TIME_STEP;
             p.time_step = 1e9;
         })

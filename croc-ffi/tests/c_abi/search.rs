@@ -208,3 +208,41 @@ fn rows_on_demand_answer_as_every_row_does() {
         assert!(!lazy.has_margin, "{speed} m/s");
     }
 }
+
+/// `CROC_COST_FREE_POINT` reaches the kernel's `Cost::FreePoint`: centred
+/// on the start (the zero-step's reference point), it is the distance cost
+/// to the bit; centred ahead of the foot, the free point moves towards it
+/// and the cost is the squared distance to it.
+#[test]
+fn the_free_point_cost_is_the_distance_to_the_given_point() {
+    let mut memory = Memory::new(false);
+    let distance = memory
+        .solve(&zero_step(c"c0_dc0_dc1_ddc1", 0.2, CROC_COST_DISTANCE), 1.0)
+        .unwrap();
+    assert_eq!(distance.status, CROC_STATUS_FEASIBLE);
+    let at = |point: [f64; 3], memory: &mut Memory| {
+        let p = CrocProblemF64 {
+            free_point: point,
+            ..zero_step(c"c0_dc0_dc1_ddc1", 0.2, CROC_COST_FREE_POINT)
+        };
+        let s = memory.solve(&p, 1.0).unwrap();
+        assert_eq!(s.status, CROC_STATUS_FEASIBLE);
+        s
+    };
+    let centred = at([0.0, 0.0, 0.8], &mut memory);
+    assert_eq!((centred.y, centred.cost), (distance.y, distance.cost));
+    let ahead = [0.3, 0.0, 0.8];
+    let pulled = at(ahead, &mut memory);
+    let squared: f64 = (0..3).map(|k| (pulled.y[k] - ahead[k]).powi(2)).sum();
+    assert!(
+        pulled.has_cost && (pulled.cost - squared).abs() <= 1e-12,
+        "{} {squared}",
+        pulled.cost
+    );
+    assert!(
+        pulled.y[0] > distance.y[0] + 1e-3,
+        "{:?} {:?}",
+        pulled.y,
+        distance.y
+    );
+}

@@ -86,6 +86,7 @@ fn objective_y<F: Real, V: Variant>(
     };
     match p.cost {
         Cost::None | Cost::Distance | Cost::RobustMargin => distance(reference, F::ONE),
+        Cost::FreePoint(point) => distance(point, F::ONE),
         Cost::EndTarget(target) => {
             // c(T) = alpha y + b; |alpha y + b - t|^2 = alpha^2 |y - (t - b)/alpha|^2.
             let end = points.as_slice().last().copied().unwrap_or_default();

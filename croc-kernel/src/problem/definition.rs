@@ -233,6 +233,12 @@ pub enum Cost<F> {
     /// that knows the velocity it wants to arrive with but would rather
     /// approach it than impose it.
     EndVelocity([F; 3]),
+    /// `|y - point|^2`, m^2: the feasible free control point nearest
+    /// `point` (any variant). [`Cost::Distance`](super::Cost::Distance)
+    /// with a centre of the caller's choosing, for a planner whose own
+    /// cost is isotropic in `y` (the reference implementation's sums of
+    /// `|ddc|^2` over samples are, with a centre of their own).
+    FreePoint([F; 3]),
     /// Robust feasibility: maximise the smallest slack of the normalised
     /// dynamic rows (paper Sec. V-A), reported as [`Solution::margin`](super::Solution::margin).
     RobustMargin,
@@ -284,7 +290,8 @@ impl<F> Cost<F> {
     ];
 
     /// The cost's name: `"none"`, `"acceleration"`, `"effort"`,
-    /// `"distance"`, `"end_target"`, `"end_velocity"` or `"margin"`.
+    /// `"distance"`, `"end_target"`, `"end_velocity"`, `"free_point"` or
+    /// `"margin"`.
     pub const fn name(&self) -> &'static str {
         match self {
             Cost::None => "none",
@@ -293,6 +300,7 @@ impl<F> Cost<F> {
             Cost::Distance => "distance",
             Cost::EndTarget(_) => "end_target",
             Cost::EndVelocity(_) => "end_velocity",
+            Cost::FreePoint(_) => "free_point",
             Cost::RobustMargin => "margin",
         }
     }
@@ -311,6 +319,7 @@ impl<F> Cost<F> {
             Cost::Distance => Cost::Distance,
             Cost::EndTarget(t) => Cost::EndTarget(t.map(to)),
             Cost::EndVelocity(v) => Cost::EndVelocity(v.map(to)),
+            Cost::FreePoint(p) => Cost::FreePoint(p.map(to)),
             Cost::RobustMargin => Cost::RobustMargin,
         }
     }
@@ -327,7 +336,7 @@ impl<F> Cost<F> {
         match self {
             Cost::Acceleration => "m^2/s^3 (integral of |ddc|^2 dt)",
             Cost::Effort { .. } => "m^2/s^3 (integral of |ddc|^2 + w |dL/dt / m|^2 dt)",
-            Cost::Distance | Cost::EndTarget(_) => "m^2",
+            Cost::Distance | Cost::EndTarget(_) | Cost::FreePoint(_) => "m^2",
             Cost::EndVelocity(_) => "m^2/s^2",
             Cost::None | Cost::RobustMargin => "",
         }

@@ -105,6 +105,8 @@ pub enum Field {
     EndTarget,
     /// The target velocity of [`Cost::EndVelocity`](super::Cost::EndVelocity).
     EndVelocity,
+    /// The point of [`Cost::FreePoint`](super::Cost::FreePoint).
+    FreePoint,
     /// The `angular_weight` of [`Cost::Effort`](super::Cost::Effort).
     AngularWeight,
     /// `region`, both corners.
@@ -153,7 +155,7 @@ impl Field {
             Field::MaxVelocity | Field::EndVelocity => speed,
             Field::MaxAngularMomentum => Range::magnitude(limits::ANGULAR_MOMENTUM),
             Field::MaxAngularRate => Range::magnitude(limits::ANGULAR_RATE),
-            Field::EndTarget | Field::RegionMin | Field::RegionMax => length,
+            Field::EndTarget | Field::FreePoint | Field::RegionMin | Field::RegionMax => length,
             Field::AngularWeight => Range::positive(limits::WEIGHT.0, limits::WEIGHT.1),
             Field::Phases
             | Field::Durations
@@ -173,7 +175,7 @@ impl Field {
         match self {
             Field::Mass => "kg",
             Field::Gravity | Field::MaxAcceleration => "m/s^2",
-            Field::Margin | Field::Tolerance | Field::EndTarget => "m",
+            Field::Margin | Field::Tolerance | Field::EndTarget | Field::FreePoint => "m",
             Field::Region | Field::RegionMin | Field::RegionMax => "m",
             Field::Start(part) | Field::Goal(part) => part.unit(),
             Field::Duration(_) | Field::Durations | Field::TimeStep => "s",
@@ -223,6 +225,7 @@ impl fmt::Display for Field {
             Field::Cost => "cost",
             Field::EndTarget => "cost.end_target",
             Field::EndVelocity => "cost.end_velocity",
+            Field::FreePoint => "cost.free_point",
             Field::AngularWeight => "cost.angular_weight",
             Field::Region => "region",
             Field::RegionMin => "region.min",

@@ -88,6 +88,9 @@ pub(super) fn validate<F: Real, V: Variant>(
             return Err(ProblemError::CostNeedsFreeEndVelocity);
         }
     }
+    if let Cost::FreePoint(point) = p.cost {
+        check_range(&point, Field::FreePoint)?;
+    }
     region::validate(p)?;
     match p.formulation {
         Formulation::Continuous => Ok(()),

@@ -212,8 +212,9 @@ def category(family, p):
         return "zero-step, " + ("control points" if p["timeStep"] <= 0 else "sampled")
     both_ends = "dc1 c1" in p["flag_name"]
     if p["cost_name"] == "ACCELERATION" and both_ends:
-        # croc has no cost centred on the reference's sampled optimum
-        # when the end position and velocity are both fixed.
+        # The usual walking step: croc.compat's cost is croc's
+        # `free_point`, centred on the reference's sampled optimum (no
+        # other croc cost can be centred there). Its own row, to show it.
         return "walking step, acceleration cost, end position and velocity fixed"
     return "walking step, the reference's cost exactly"
 
@@ -417,14 +418,14 @@ Reading the tables:
   way) and, in the continuous formulation, the bound of 10 on the
   acceleration's control points, which the reference forms in the curve's
   normalised time (10 / T^2 m/s^2: croc.compat gives croc that bound).
-- The reference's acceleration cost is a sum of |ddc|^2 over samples, an
-  isotropic quadratic in the free point; croc.compat gives croc a cost with
-  the same centre when the end position or the end velocity is free, and
-  the distance cost is croc's own. When the end position and velocity are
-  both fixed (the usual walking step), croc has no cost centred there and
-  minimises the exact integral of |ddc|^2: the verdicts are the same (the
-  cost does not change the feasible set), the curves differ by at most the
-  distance between the two centres, as the row for that case shows.
+- The reference's costs (its acceleration cost, a sum of |ddc|^2 over
+  samples, and its distance) are isotropic quadratics in the free point:
+  croc.compat gives croc `cost = { free_point = y* }` (`|y - y*|^2`) on
+  the same centre, so both minimise the distance to one point over one
+  feasible set. The last row is the usual walking step (end position and
+  velocity fixed), where no other croc cost can be centred there (before
+  croc had `free_point`, its curves differed from the reference's by up to
+  5.3 mm on that row).
 - The reported cost is the reference's QP objective (without its constant),
   recomputed by croc.compat from croc's free point.
 - The cones have the same rows but for a few stances with raised feet,

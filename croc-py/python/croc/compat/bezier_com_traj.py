@@ -31,11 +31,8 @@ to croc as the problem the reference solves, not a similar one:
   Both are isotropic in the free point `y` (`|y - y*|^2` up to a factor and
   a constant), so their minimiser over the feasible set is the point of
   that set nearest `y*`. This module computes `y*` from the reference's
-  curve, and gives croc a cost with that centre: `end_target = y*` when the
-  end point is free (`c(T) = y`), `end_velocity` when the end velocity is
-  free (`dc(T)` affine in `y`); when both the end position and velocity are
-  fixed, croc has no cost centred anywhere else than its own, and the
-  acceleration cost is croc's exact integral (`distance` stays exact). The
+  curve and gives croc that cost, `free_point = y*` (`|y - y*|^2`), for
+  every set of constraints: the same minimiser as the reference's. The
   reported `cost` is the reference's number: its QP's objective
   `y^T H y / 2 + g^T y` (without the constant, hence often negative).
 - `zeroStepCapturability(eq, c0, dc0, l0, useAngMomentum, T, timeStep)`:
@@ -575,24 +572,14 @@ def _quadratic(
     return float(beta @ beta), beta @ d
 
 
-def _croc_cost(
-    flags: int, P: npt.NDArray[np.float64], T: float, h: float, g: npt.NDArray[np.float64], own: str
-) -> Any:
+def _croc_cost(h: float, g: npt.NDArray[np.float64], own: str) -> Any:
     """A croc cost whose minimiser over the feasible set is that of
-    `h |y|^2 / 2 + g . y`: centred on `y* = -g / h`. `own` is croc's cost
-    when no croc cost can be centred there (end position and velocity both
-    fixed)."""
+    `h |y|^2 / 2 + g . y`: `|y - y*|^2`, centred on `y* = -g / h`. `own`
+    is croc's cost when the reference's does not depend on `y` (`h = 0`:
+    a curve of degree below 2 has no acceleration)."""
     if h <= 0.0:
         return own
-    centre = -g / h
-    f = ConstraintFlag(flags)
-    if ConstraintFlag.END_POS not in f:
-        return {"end_target": centre.tolist()}  # c(T) = y
-    if ConstraintFlag.END_VEL not in f:
-        n = len(P) - 1
-        v = n * (P[n] - P[n - 1]) / T  # dc(T) = beta y + d
-        return {"end_velocity": (v[0] * centre + v[1:]).tolist()}
-    return own
+    return {"free_point": (-g / h).tolist()}
 
 
 # --- the calls -------------------------------------------------------------
@@ -641,7 +628,7 @@ def computeCOMTraj(  # noqa: N802 (the reference's name)
     problem: Dict[str, Any] = {
         "kind": "transition",
         "constraints": names,
-        "cost": _croc_cost(flags, P, T, h, g, own),
+        "cost": _croc_cost(h, g, own),
         "durations": [durations.tolist()],
     }
     if discretized:
