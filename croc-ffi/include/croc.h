@@ -159,8 +159,8 @@
 typedef enum {
   // Done: the answer is written.
   CROC_ERROR_OK = 0,
-  // A required pointer is null (or a count is positive with a null
-  // pointer).
+  // A required pointer is null or misaligned for its type (or a count is
+  // positive with such a pointer).
   CROC_ERROR_NULL_POINTER = 1,
   // The solver memory is too small or misaligned.
   CROC_ERROR_MEMORY = 2,

@@ -1,10 +1,9 @@
 //! A phase's contact wrench cone, for C.
 
-use core::mem::align_of;
-
 use croc_kernel::Real;
 
 use crate::error::{info, report, CrocError, CrocErrorInfo};
+use crate::pointer;
 use crate::problem::CrocContact;
 #[cfg(feature = "f32")]
 use crate::problem::CrocContactF32;
@@ -123,9 +122,9 @@ pub(crate) unsafe fn cone<F: Real>(
         // SAFETY: `solver` is null (refused here) or, by the contract, one
         // that `croc_solver_init_*` laid out in memory the caller gives it
         // alone, so this is the only reference to it during the call.
-        let solver =
-            unsafe { solver.as_mut() }.ok_or_else(|| info(CrocError::NullPointer, 0, "solver"))?;
-        if row_count.is_null() {
+        let solver = unsafe { pointer::write(solver) }
+            .ok_or_else(|| info(CrocError::NullPointer, 0, "solver"))?;
+        if !pointer::usable(row_count.cast_const()) {
             return Err(info(CrocError::NullPointer, 0, "row_count"));
         }
         // SAFETY: `contacts` is null or valid for `contact_count` contacts,
@@ -134,7 +133,7 @@ pub(crate) unsafe fn cone<F: Real>(
         if computed.len() > capacity {
             return Err(info(CrocError::Capacity, computed.len(), "rows"));
         }
-        if !computed.is_empty() && (rows.is_null() || (rows as usize) % align_of::<[F; 6]>() != 0) {
+        if !computed.is_empty() && !pointer::usable(rows.cast_const()) {
             return Err(info(CrocError::NullPointer, 0, "rows"));
         }
         for (k, row) in computed.iter().enumerate() {
@@ -143,7 +142,7 @@ pub(crate) unsafe fn cone<F: Real>(
             // which is at most `capacity` (checked above).
             unsafe { rows.add(k).write(*row) };
         }
-        // SAFETY: `row_count` is non-null (checked first) and, by the contract,
+        // SAFETY: `row_count` is non-null and aligned (checked first) and, by the contract,
         // valid for one write.
         unsafe { row_count.write(computed.len()) };
         Ok(())

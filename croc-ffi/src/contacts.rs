@@ -11,7 +11,6 @@ pub(crate) use refused::Cones;
 
 #[cfg(feature = "contacts")]
 mod computed {
-    use core::ffi::c_char;
 
     use croc_kernel::cone::{
         check_contact_field, check_contacts, wrench_cone, ConeError, ConeWorkspace, Contact,
@@ -20,7 +19,7 @@ mod computed {
     use croc_kernel::problem::{Support, WrenchCone};
     use croc_kernel::Real;
 
-    use crate::error::info;
+    use crate::error::{info, Name};
     use crate::limits::{
         CROC_MAX_CONE_ROWS, CROC_MAX_CONTACTS, CROC_MAX_PHASES, CROC_MAX_RAYS, INCIDENCE_WORDS,
     };
@@ -228,30 +227,14 @@ mod computed {
     fn contact_info(code: CrocError, phase: usize, contact: usize, field: &str) -> CrocErrorInfo {
         // Written by hand, not with `core::fmt`: its machinery was most of
         // a bad contact's refusal (some 3,000 instructions on a Cortex-M4F).
-        let mut bytes = [0 as c_char; 32];
-        let mut len = 0;
-        // The last byte stays 0; a name too long is cut short.
-        let mut put = |b: u8| {
-            if let Some(slot) = bytes.get_mut(len).filter(|_| len < 31) {
-                *slot = b as c_char;
-                len += 1;
-            }
-        };
-        let (phase_digits, contact_digits) = (decimal(phase), decimal(contact));
-        b"phases["
-            .iter()
-            .chain(phase_digits.digits())
-            .chain(b"].contacts[")
-            .chain(contact_digits.digits())
-            .chain(b"]")
-            .chain(field.as_bytes())
-            .for_each(|b| put(*b));
-        CrocErrorInfo {
-            code,
-            index: u32::try_from(phase.saturating_mul(256).saturating_add(contact))
-                .unwrap_or(u32::MAX),
-            what: bytes,
-        }
+        let mut name = Name::default();
+        name.push(b"phases[");
+        name.push(decimal(phase).digits());
+        name.push(b"].contacts[");
+        name.push(decimal(contact).digits());
+        name.push(b"]");
+        name.push(field.as_bytes());
+        name.info(code, phase.saturating_mul(256).saturating_add(contact))
     }
 
     /// A number's decimal digits, most significant first, from `start`.

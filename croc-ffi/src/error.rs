@@ -14,8 +14,8 @@ use croc_kernel::problem::{Field, ProblemError, StatePart};
 pub enum CrocError {
     /// Done: the answer is written.
     Ok = 0,
-    /// A required pointer is null (or a count is positive with a null
-    /// pointer).
+    /// A required pointer is null or misaligned for its type (or a count is
+    /// positive with such a pointer).
     NullPointer = 1,
     /// The solver memory is too small or misaligned.
     Memory = 2,
@@ -154,16 +154,41 @@ pub struct CrocErrorInfo {
 }
 
 pub(crate) fn info(code: CrocError, index: usize, what: &str) -> CrocErrorInfo {
-    let mut out = CrocErrorInfo {
-        code,
-        index: u32::try_from(index).unwrap_or(u32::MAX),
-        what: [0; 32],
-    };
-    // The last byte stays 0: a NUL-terminated, possibly shortened name.
-    for (dst, src) in out.what.iter_mut().take(31).zip(what.bytes()) {
-        *dst = src as c_char;
+    let mut name = Name::default();
+    name.push(what.as_bytes());
+    name.info(code, index)
+}
+
+/// A `CrocErrorInfo::what` written in parts (a contact's path is made of
+/// five), each part one slice copy: a byte at a time through one iterator
+/// chain with a bound test per byte cost a refused contact on the
+/// Cortex-M4F more than its aim allows (`croc-ffi/qemu/budgets`).
+#[derive(Default)]
+pub(crate) struct Name {
+    bytes: [u8; 32],
+    len: usize,
+}
+
+impl Name {
+    /// Appends `part`, cut short where it would reach the last byte, which
+    /// stays 0: the name is NUL-terminated, possibly shortened.
+    pub(crate) fn push(&mut self, part: &[u8]) {
+        let room = self.bytes.get_mut(self.len..31).unwrap_or_default();
+        let n = part.len().min(room.len());
+        if let (Some(dst), Some(src)) = (room.get_mut(..n), part.get(..n)) {
+            dst.copy_from_slice(src);
+        }
+        self.len += n;
     }
-    out
+
+    /// The error report with this name.
+    pub(crate) fn info(&self, code: CrocError, index: usize) -> CrocErrorInfo {
+        CrocErrorInfo {
+            code,
+            index: u32::try_from(index).unwrap_or(u32::MAX),
+            what: self.bytes.map(|b| b as c_char),
+        }
+    }
 }
 
 /// The C name of a kernel [`Field`] (a `CrocProblem*` or `CrocPhase`
@@ -273,10 +298,10 @@ pub(crate) unsafe fn report(
         Ok(()) => info(CrocError::Ok, 0, ""),
         Err(e) => e,
     };
-    // SAFETY: `error` is null (then nothing is written) or valid for one write
-    // of a `CrocErrorInfo`: this function's contract, which every entry point
-    // has from its C caller's (`error` null or valid).
-    if let Some(slot) = unsafe { error.as_mut() } {
+    // SAFETY: `error` is null or misaligned (then nothing is written) or
+    // valid for one write of a `CrocErrorInfo`: this function's contract,
+    // which every entry point has from its C caller's (`error` null or valid).
+    if let Some(slot) = unsafe { crate::pointer::write(error) } {
         *slot = report;
     }
     report.code

@@ -9,7 +9,7 @@ use croc_kernel::Real;
 use crate::built::VariantId;
 use crate::error::{info, problem_error, report, CrocError, CrocErrorInfo};
 use crate::limits::{CROC_MAX_CANDIDATES, CROC_MAX_PHASES};
-use crate::pointer::slice;
+use crate::pointer::{self, slice};
 #[cfg(feature = "f32")]
 use crate::problem::CrocProblemF32;
 #[cfg(feature = "f64")]
@@ -52,18 +52,19 @@ pub(crate) unsafe fn solve<F: Real>(
     error: *mut CrocErrorInfo,
 ) -> CrocError {
     let result = (|| {
-        // SAFETY: `solver` and `p` are null (refused below) or valid, by the
-        // entry points' contract: a solver from `croc_solver_init_*` in memory
-        // the caller gives it alone (so this `&mut` is the only reference
-        // during the call), and a problem valid for reads.
-        let (solver, p) = unsafe { (solver.as_mut(), p.as_ref()) };
+        // SAFETY: `solver` and `p` are null or misaligned (refused by
+        // `write`/`read`) or valid, by the entry points' contract: a solver
+        // from `croc_solver_init_*` in memory the caller gives it alone (so
+        // this `&mut` is the only reference during the call), and a problem
+        // valid for reads.
+        let (solver, p) = unsafe { (pointer::write(solver), pointer::read(p)) };
         let Some(solver) = solver else {
             return Err(info(CrocError::NullPointer, 0, "solver"));
         };
         let Some(p) = p else {
             return Err(info(CrocError::NullPointer, 0, "problem"));
         };
-        if out.is_null() {
+        if !pointer::usable(out.cast_const()) {
             return Err(info(CrocError::NullPointer, 0, "out"));
         }
         if p.phase_count > CROC_MAX_PHASES {
@@ -147,13 +148,14 @@ pub(crate) unsafe fn solve<F: Real>(
             RowsOf::Six(w) => run(&problem, durations, search, w),
         }
         .map_err(|e| problem_error(&e))?;
-        // SAFETY: `out` is non-null (checked at the start) and, by the
+        // SAFETY: `out` is non-null and aligned (checked at the start) and, by the
         // contract, valid for one write of a solution, with no other reference
         // to it during the call.
         unsafe { write_solution(answer, &mut *out) };
-        // SAFETY: `winner` is null (`croc_solve_*` passes null) or valid for
-        // one write (the searches' contract).
-        if let Some(slot) = unsafe { winner.as_mut() } {
+        // SAFETY: `winner` is null (`croc_solve_*` passes null; nothing is
+        // written), misaligned (refused: nothing written) or valid for one
+        // write (the searches' contract).
+        if let Some(slot) = unsafe { pointer::write(winner) } {
             *slot = won.and_then(|i| i32::try_from(i).ok()).unwrap_or(-1);
         }
         Ok(())

@@ -235,3 +235,79 @@ fn phases_past_the_capacity_and_null_pointers_are_named() {
     let name = unsafe { std::ffi::CStr::from_ptr(error.what.as_ptr()) };
     assert_eq!(name.to_str().unwrap(), "problem");
 }
+
+/// A struct pointer misaligned for its type is refused as a null one is,
+/// named, and never read: the problem, the answer's `out`.
+#[test]
+fn misaligned_struct_pointers_are_refused_by_name() {
+    let memory = Memory::new(false);
+    let p = common::zero_step(c"c0_dc0_dc1_ddc1", 0.0, CROC_COST_ACCELERATION);
+    let phases = [common::contact_phase(&FOOT, 1)];
+    let p = CrocProblem {
+        phases: phases.as_ptr(),
+        phase_count: 1,
+        ..p
+    };
+    let durations = [0.5];
+    // Room for a problem and a solution one byte past an aligned address.
+    let mut bytes =
+        vec![0u8; 2 * size_of::<CrocProblemF64>() + 2 * size_of::<CrocSolutionF64>() + 64];
+    let base = bytes.as_mut_ptr();
+    let offset = base.align_offset(align_of::<CrocProblemF64>()) + 1;
+    // SAFETY: `offset` is within `bytes` (its first 64 bytes reach any
+    // alignment of a problem, plus one).
+    let shifted = unsafe { base.add(offset) };
+    // SAFETY: `shifted` has room for a problem in `bytes`; the copy is
+    // bytewise (no alignment needed) from a valid problem.
+    unsafe {
+        std::ptr::copy_nonoverlapping(
+            (&raw const p).cast::<u8>(),
+            shifted,
+            size_of::<CrocProblemF64>(),
+        )
+    };
+    let mut out = std::mem::MaybeUninit::<CrocSolutionF64>::uninit();
+    let name = |code: CrocError, error: &std::mem::MaybeUninit<CrocErrorInfo>| {
+        assert_eq!(code, CrocError::NullPointer);
+        // SAFETY: the call wrote `error`.
+        let error = unsafe { error.assume_init_ref() };
+        // SAFETY: its name is NUL-terminated.
+        unsafe { std::ffi::CStr::from_ptr(error.what.as_ptr()) }
+            .to_str()
+            .unwrap()
+            .to_string()
+    };
+    let mut error = std::mem::MaybeUninit::<CrocErrorInfo>::uninit();
+    // SAFETY: every pointer valid but the misaligned problem, refused unread.
+    let code = unsafe {
+        croc_solve_f64(
+            memory.solver,
+            shifted.cast(),
+            durations.as_ptr(),
+            out.as_mut_ptr(),
+            error.as_mut_ptr(),
+        )
+    };
+    assert_eq!(name(code, &error), "problem");
+    // The answer's `out`, misaligned: refused before anything is written.
+    // SAFETY: within `bytes` (room for two problems and two solutions).
+    let misaligned_out = unsafe { shifted.add(size_of::<CrocProblemF64>() + 8) };
+    let misaligned_out = if (misaligned_out as usize) % align_of::<CrocSolutionF64>() == 0 {
+        // SAFETY: one byte further, still within `bytes`.
+        unsafe { misaligned_out.add(1) }
+    } else {
+        misaligned_out
+    };
+    // SAFETY: every pointer valid but `out`, refused unwritten.
+    let code = unsafe {
+        croc_solve_f64(
+            memory.solver,
+            &raw const p,
+            durations.as_ptr(),
+            misaligned_out.cast(),
+            error.as_mut_ptr(),
+        )
+    };
+    assert_eq!(name(code, &error), "out");
+    drop(bytes);
+}
