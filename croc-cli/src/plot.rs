@@ -122,7 +122,7 @@ pub fn write_svg(s: &Scenario, o: &Outcome, path: &Path) -> Result<(), String> {
     root.fill(&WHITE).map_err(err)?;
     let title = format!(
         "{} - {}{} - durations {:?} s",
-        s.variant.name(),
+        s.problem.variant.name(),
         sol.status,
         if feasible { "" } else { " (no curve)" },
         o.durations

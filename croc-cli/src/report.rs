@@ -143,9 +143,9 @@ pub fn json(s: &Scenario, o: &Outcome) -> Value {
     });
     json!({
         "status": sol.status.name(),
-        "problem": s.kind.name(),
-        "variant": s.variant.name(),
-        "formulation": formulation_json(s.formulation),
+        "problem": s.problem.kind.name(),
+        "variant": s.problem.variant.name(),
+        "formulation": formulation_json(s.problem.formulation),
         "durations": o.durations,
         "winner": o.winner,
         "free_point": if feasible { json!(sol.y) } else { Value::Null },
@@ -218,9 +218,9 @@ fn vec3(v: &[f64; 3]) -> String {
 /// The human summary.
 pub fn summary(s: &Scenario, o: &Outcome) -> String {
     let sol = &o.solution;
-    let info = s.variant.info();
+    let info = s.problem.variant.info();
     let mut out = String::new();
-    let formulation = match s.formulation {
+    let formulation = match s.problem.formulation {
         Formulation::Continuous => "continuous".to_string(),
         Formulation::Subdivided(k) => format!("continuous, {k} sub-pieces per phase"),
         Formulation::Elevated(r) => format!("continuous, wrench elevated by {r} degree(s)"),
@@ -237,7 +237,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
     };
     out += &format!(
         "{} with {} phase(s), curve {} (degree {}), {formulation}\n",
-        s.kind.name(),
+        s.problem.kind.name(),
         s.phases.len(),
         info.name,
         info.degree
@@ -271,7 +271,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
             );
         }
         if let Some(c) = sol.cost {
-            out += &format!("cost        {c:.6e} {}\n", s.cost.unit());
+            out += &format!("cost        {c:.6e} {}\n", s.problem.cost.unit());
         }
         if let Some(m) = sol.margin {
             let m = display_margin(m, sol.tolerance);
@@ -359,7 +359,7 @@ pub fn summary(s: &Scenario, o: &Outcome) -> String {
         o.elapsed.as_secs_f64() * 1e6
     );
     // Six columns with angular momentum (an AngularWorkspace), else three.
-    let (f64_bytes, f32_bytes, columns) = if s.variant.info().angular_momentum() {
+    let (f64_bytes, f32_bytes, columns) = if s.problem.variant.info().angular_momentum() {
         let r = o.workspace_rows;
         (
             workspace_bytes::<f64, 6>(r),

@@ -91,10 +91,10 @@ impl Runner {
         let cones = self.cones(s)?;
         let phases = kernel_phases(s, &cones);
         let problem = kernel_problem(s, &phases);
-        let angular = s.variant.info().angular_momentum();
+        let angular = s.problem.variant.info().angular_momentum();
         let capacity = if angular { MAX_ANGULAR_ROWS } else { MAX_ROWS };
         // The adaptive formulation may use its whole row budget.
-        let mut workspace_rows = match s.formulation {
+        let mut workspace_rows = match s.problem.formulation {
             Formulation::Adaptive { max_rows, .. } => max_rows.min(capacity),
             _ => 0,
         };
@@ -161,7 +161,7 @@ impl Runner {
         problem.settings.warm_start = true;
         problem.settings.rows_on_demand = true;
         let mut buffer = vec![0.0; s.phases.len()];
-        if s.variant.info().angular_momentum() {
+        if s.problem.variant.info().angular_momentum() {
             let ws = self.angular_workspace.get_or_insert_with(Box::default);
             each_status(&problem, ws, count, &mut buffer, durations, status)
         } else {

@@ -624,10 +624,10 @@ fn boundary_error(req: &Requirements, curve: &Curve, angular: &[[f64; 3]]) -> f6
 
 /// The requirements a scenario states, for the answer with `durations`.
 pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
-    let at_rest = s.kind != ProblemKind::Transition;
+    let at_rest = s.problem.kind != ProblemKind::Transition;
     Requirements {
-        mass: s.mass,
-        gravity: s.gravity,
+        mass: s.problem.mass,
+        gravity: s.problem.gravity,
         phases: s
             .phases
             .iter()
@@ -645,14 +645,18 @@ pub fn requirements(s: &Scenario, durations: &[f64]) -> Requirements {
                 duration: *d,
             })
             .collect(),
-        constraints: s.variant.info().constraints,
-        start: s.start,
-        goal: if at_rest { State::default() } else { s.goal },
-        max_velocity: s.max_velocity,
-        max_acceleration: s.max_acceleration,
-        max_angular_momentum: s.max_angular_momentum,
-        max_angular_rate: s.max_angular_rate,
-        region: s.region,
+        constraints: s.problem.variant.info().constraints,
+        start: s.problem.start,
+        goal: if at_rest {
+            State::default()
+        } else {
+            s.problem.goal
+        },
+        max_velocity: s.problem.max_velocity,
+        max_acceleration: s.problem.max_acceleration,
+        max_angular_momentum: s.problem.max_angular_momentum,
+        max_angular_rate: s.problem.max_angular_rate,
+        region: s.problem.region,
     }
 }
 
@@ -811,7 +815,7 @@ fn piece_deviation(answer: &Answer, total: f64) -> f64 {
 /// names (the variant's free index: the result must agree with itself);
 /// infinite when it is missing or has no such point.
 fn free_point_deviation(s: &Scenario, a: &Answer) -> f64 {
-    let index = s.variant.info().free_index;
+    let index = s.problem.variant.info().free_index;
     match (a.free_point, a.control_points.get(index)) {
         (Some(y), Some(p)) => (0..3).fold(0.0, |m: f64, k| m.max((y[k] - p[k]).abs())),
         _ => f64::INFINITY,
@@ -945,14 +949,15 @@ pub fn verify_answer(
     if a.status == "undecided" {
         text += "the candidate of an undecided answer (feasible at the adaptive samples, not proved between them)\n";
     }
-    let strict = match formulation_times(s.formulation, 1.0) {
+    let strict = match formulation_times(s.problem.formulation, 1.0) {
         None => {
             text += &format!("checked at {samples} times per phase (continuous formulation: every time counts)\n");
             text += &dense.to_string();
             dense.clone()
         }
         Some(_) => {
-            let at = |_: usize, d: f64| formulation_times(s.formulation, d).unwrap_or_default();
+            let at =
+                |_: usize, d: f64| formulation_times(s.problem.formulation, d).unwrap_or_default();
             let sampled = check_at(&req, motion, &at, 0);
             text += "at the formulation's samples (discretized formulation: these count)\n";
             text += &sampled.to_string();

@@ -748,8 +748,8 @@ pub(crate) fn sweep(
         let mut s = template.clone();
         for column in &made.columns {
             let state = match column.end {
-                End::Init => &mut s.start,
-                End::Goal => &mut s.goal,
+                End::Init => &mut s.problem.start,
+                End::Goal => &mut s.problem.goal,
             };
             if let (Some(slot), Some(v)) = (part_mut(state, column.part), column.values.get(i)) {
                 *slot = *v;

@@ -155,13 +155,13 @@ impl Scenario {
     /// The question: `"transition"`, `"zero_step"` or `"one_step"`.
     #[getter]
     fn kind(&self) -> &'static str {
-        self.inner.kind.name()
+        self.inner.problem.kind.name()
     }
 
     /// The curve variant its constraints select (`"c0_dc0_ddc0_ddc1_dc1_c1"`).
     #[getter]
     fn variant(&self) -> &'static str {
-        self.inner.variant.name()
+        self.inner.problem.variant.name()
     }
 
     /// Number of phases.
@@ -179,7 +179,7 @@ impl Scenario {
     /// The robot's mass `robot.mass` (kg).
     #[getter]
     fn mass(&self) -> f64 {
-        self.inner.mass
+        self.inner.problem.mass
     }
 
     /// The contacts of phase `phase`, each as its corners (a rectangle's,
@@ -226,9 +226,9 @@ impl Scenario {
         format!(
             "Scenario({}, {} with {} phase(s), curve {})",
             self.source,
-            self.inner.kind.name(),
+            self.inner.problem.kind.name(),
             self.inner.phases.len(),
-            self.inner.variant.name()
+            self.inner.problem.variant.name()
         )
     }
 }

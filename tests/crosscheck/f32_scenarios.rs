@@ -8,10 +8,10 @@
 use croc_cli::scenario::{parse, Search, SupportSpec};
 use croc_cli::verify;
 use croc_kernel::problem::{
-    solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Problem, Region, Status,
-    Support, Workspace, WrenchCone,
+    solve_best, solve_first_feasible, Formulation, Kinematics, Phase, Status, Support, Workspace,
+    WrenchCone,
 };
-use croc_tests::precision::{cone_f32, cost32, f32s, formulation32, state32};
+use croc_tests::precision::{cone_f32, f32s};
 
 /// The f32 answer's status, its curve widened to f64 checked against the
 /// scenario's contacts by the independent verifier when feasible (at f32's
@@ -66,27 +66,7 @@ fn status_in_f32(file: &str) -> (Status, Option<String>) {
             kinematics: k.as_ref().map(|(a, b)| Kinematics { rows: a, rhs: b }),
         })
         .collect();
-    let problem = Problem {
-        mass: s.mass as f32,
-        gravity: f32s(s.gravity),
-        kind: s.kind,
-        variant: s.variant,
-        phases: &phases,
-        start: state32(&s.start),
-        goal: state32(&s.goal),
-        formulation: formulation32(s.formulation),
-        cost: cost32(s.cost),
-        max_velocity: s.max_velocity.map(|v| v as f32),
-        max_acceleration: s.max_acceleration.map(|v| v as f32),
-        max_angular_momentum: s.max_angular_momentum.map(|v| v as f32),
-        max_angular_rate: s.max_angular_rate.map(|v| v as f32),
-        margin: s.margin as f32,
-        region: s.region.map(|r| Region {
-            min: f32s(r.min),
-            max: f32s(r.max),
-        }),
-        settings: Default::default(),
-    };
+    let problem = s.problem.map(&phases, |v| v as f32);
     let durations: Vec<Vec<f32>> = s
         .durations
         .iter()
@@ -109,7 +89,7 @@ fn status_in_f32(file: &str) -> (Status, Option<String>) {
         .map(|p| p.map(f64::from))
         .collect();
     let req = verify::requirements(&s, &s.durations[i]);
-    let report = match s.formulation {
+    let report = match s.problem.formulation {
         Formulation::Continuous => verify::check(&req, verify::Motion::com(&points), 1000),
         f => {
             let times = move |_: usize, d: f64| verify::formulation_times(f, d).unwrap_or_default();

@@ -188,7 +188,7 @@ fn export(out: &Path, cases: usize) {
             .unwrap_or_else(|e| panic!("case {index}: the exported scenario is refused: {e}"));
         let mut answers = Vec::new();
         for (slot, formulation) in [Formulation::Continuous, ADAPTIVE].into_iter().enumerate() {
-            s.formulation = formulation;
+            s.problem.formulation = formulation;
             let o = runner
                 .run(&s)
                 .unwrap_or_else(|e| panic!("case {index}: {e}"));

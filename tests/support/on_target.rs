@@ -7,8 +7,6 @@ use std::fmt::Write;
 use croc_cli::scenario::{load, ContactSpec, Scenario, SupportSpec};
 use croc_kernel::cone::Orientation;
 
-use crate::precision::{cost32, formulation32, state32};
-
 /// The scenarios of the image, in the order it runs them.
 pub const SCENARIOS: [&str; 5] = [
     "walking_step",
@@ -81,7 +79,7 @@ fn variant_type(name: &str) -> String {
 }
 
 fn case(name: &str, s: &Scenario) -> Result<String, String> {
-    if s.region.is_some() || s.settings != Default::default() {
+    if s.problem.region.is_some() || s.problem.settings != Default::default() {
         return Err(format!(
             "{name}: a region or solver settings (not in the image's cases)"
         ));
@@ -121,21 +119,23 @@ fn case(name: &str, s: &Scenario) -> Result<String, String> {
         })
         .collect();
     let option = |v: Option<f64>| v.map_or("None".to_string(), |v| format!("Some({})", lit(v)));
+    // The image's numbers are f32 (the M4F's); `lit` writes f64s as f32s.
+    let p32 = s.problem.map(&[], |v| v as f32);
     let mut out = String::new();
     let _ = write!(
         out,
         "/// `croc-cli/scenarios/{name}.toml`.\npub static {upper}: Case = Case {{\n    name: \"{name}\",\n    mass: {mass},\n    gravity: {gravity},\n    kind: ProblemKind::{kind:?},\n    start: {start:?},\n    goal: {goal:?},\n    cost: Cost::{cost:?},\n    formulation: Formulation::{formulation:?},\n    margin: {margin},\n    max_velocity: {vmax},\n    max_acceleration: {amax},\n    phases: &[\n{phases}    ],\n    durations: &[{durations}],\n}};\n",
         upper = name.to_uppercase(),
-        mass = lit(s.mass),
-        gravity = vec3(s.gravity),
-        kind = s.kind,
-        start = state32(&s.start),
-        goal = state32(&s.goal),
-        cost = cost32(s.cost),
-        formulation = formulation32(s.formulation),
-        margin = lit(s.margin),
-        vmax = option(s.max_velocity),
-        amax = option(s.max_acceleration),
+        mass = lit(s.problem.mass),
+        gravity = vec3(s.problem.gravity),
+        kind = s.problem.kind,
+        start = p32.start,
+        goal = p32.goal,
+        cost = p32.cost,
+        formulation = p32.formulation,
+        margin = lit(s.problem.margin),
+        vmax = option(s.problem.max_velocity),
+        amax = option(s.problem.max_acceleration),
         phases = phases.concat(),
         durations = durations.join(", "),
     );
@@ -186,7 +186,7 @@ fn unformatted(root: &std::path::Path) -> Result<String, String> {
             calls,
             "    runner.run(&{}, croc_kernel::variants::{});",
             name.to_uppercase(),
-            variant_type(s.variant.name())
+            variant_type(s.problem.variant.name())
         );
     }
     Ok(format!(

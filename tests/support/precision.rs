@@ -6,9 +6,7 @@
 
 use croc_cli::scenario::ContactSpec;
 use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
-use croc_kernel::problem::{
-    solve, Cost, Formulation, Phase, Problem, Settings, Solution, State, Status, Workspace,
-};
+use croc_kernel::problem::{solve, Cost, Phase, Problem, Settings, Solution, Status, Workspace};
 use rand_chacha::ChaCha8Rng;
 
 use crate::crosscheck::{random_case, Case};
@@ -117,39 +115,6 @@ pub fn cone_f32(contacts: &[ContactSpec]) -> Option<Vec<[f32; 6]>> {
     Some(out.rows().to_vec())
 }
 
-/// A formulation rounded to f32.
-pub fn formulation32(f: Formulation<f64>) -> Formulation<f32> {
-    formulation_in(f, |dt| dt as f32)
-}
-
-/// A formulation in another float type, its time step converted by `to`
-/// ([`Formulation::map`], which names every formulation).
-pub fn formulation_in<F>(f: Formulation<f64>, to: impl Fn(f64) -> F) -> Formulation<F> {
-    f.map(to)
-}
-
-/// A cost rounded to f32.
-pub fn cost32(c: Cost<f64>) -> Cost<f32> {
-    cost_in(c, |v| v as f32)
-}
-
-/// A cost in another float type, each number converted by `to`
-/// ([`Cost::map`], which names every cost).
-pub fn cost_in<F>(c: Cost<f64>, to: impl Fn(f64) -> F) -> Cost<F> {
-    c.map(to)
-}
-
-/// A state rounded to f32.
-pub fn state32(s: &State<f64>) -> State<f32> {
-    State {
-        c: f32s(s.c),
-        dc: f32s(s.dc),
-        ddc: f32s(s.ddc),
-        dddc: f32s(s.dddc),
-        l: f32s(s.l),
-    }
-}
-
 /// The case solved in f32, or `None` when a cone is refused in f32.
 pub fn status_f32(case: &Case, cost: Cost<f64>) -> Option<Status> {
     Some(solve_f32(case, cost, Settings::default())?.status)
@@ -171,13 +136,9 @@ pub fn solve_f32(case: &Case, cost: Cost<f64>, settings: Settings<f32>) -> Optio
         .map(|c| Phase::contact(c, &zeros[..c.len()]))
         .collect();
     let p = Problem {
-        gravity: f32s(crate::GRAVITY),
-        start: state32(&case.start),
-        goal: state32(&case.goal),
-        formulation: formulation32(case.formulation),
-        cost: cost32(cost),
+        cost: cost.map(|v| v as f32),
         settings,
-        ..Problem::new(crate::MASS as f32, case.kind, case.variant, &phases)
+        ..case.problem(&[]).map(&phases, |v| v as f32)
     };
     let durations: Vec<f32> = case.durations.iter().map(|d| *d as f32).collect();
     let mut ws: Box<Workspace<f32, 16384>> = Box::default();

@@ -69,22 +69,8 @@ pub fn kernel_phases<'a>(s: &'a Scenario, cones: &'a [Option<ConeRows>]) -> Vec<
 /// The kernel's problem of a scenario, over its phases ([`kernel_phases`]).
 pub fn kernel_problem<'a>(s: &Scenario, phases: &'a [Phase<'a, f64>]) -> Problem<'a, f64> {
     Problem {
-        mass: s.mass,
-        gravity: s.gravity,
-        kind: s.kind,
-        variant: s.variant,
         phases,
-        start: s.start,
-        goal: s.goal,
-        formulation: s.formulation,
-        cost: s.cost,
-        max_velocity: s.max_velocity,
-        max_acceleration: s.max_acceleration,
-        max_angular_momentum: s.max_angular_momentum,
-        max_angular_rate: s.max_angular_rate,
-        margin: s.margin,
-        region: s.region,
-        settings: s.settings,
+        ..s.problem
     }
 }
 

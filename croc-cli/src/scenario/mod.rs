@@ -15,7 +15,7 @@ use crate::capacity::MAX_ROWS;
 use croc_kernel::cone::Orientation;
 use croc_kernel::limits::{self, Range};
 use croc_kernel::problem::{
-    Cost, Formulation, ProblemKind, Region, State, MAX_ELEVATION, MAX_SUBDIVISIONS,
+    Cost, Formulation, Problem, ProblemKind, Region, State, MAX_ELEVATION, MAX_SUBDIVISIONS,
 };
 use croc_kernel::{Constraint, ConstraintSet, Settings, VariantId, VariantInfo};
 
@@ -141,44 +141,22 @@ pub struct PhaseSpec {
     pub kinematics: Option<(Vec<[f64; 3]>, Vec<f64>)>,
 }
 
-/// A validated scenario.
+/// A validated scenario: the kernel's problem without its phases, which
+/// are computed from `phases` when it runs (each contact phase's cone),
+/// and what a scenario adds, its duration candidates and their search.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
-    /// Robot mass.
-    pub mass: f64,
-    /// Gravity.
-    pub gravity: [f64; 3],
-    /// The question.
-    pub kind: ProblemKind,
-    /// The curve variant the constraints select.
-    pub variant: VariantId,
-    /// Continuous or discretized.
-    pub formulation: Formulation<f64>,
-    /// What to minimise.
-    pub cost: Cost<f64>,
+    /// Every number, choice and bound of the problem (mass, gravity, kind,
+    /// variant, states, formulation, cost, bounds, margin, region,
+    /// settings), its `phases` empty: [`kernel::kernel_problem`] puts the
+    /// kernel's phases in.
+    pub problem: Problem<'static, f64>,
     /// Candidate duration combinations, one duration per phase each.
     pub durations: Vec<Vec<f64>>,
     /// How they are searched.
     pub search: Search,
-    /// Subtracted from each normalised dynamic row.
-    pub margin: f64,
-    /// Optional componentwise bounds.
-    pub max_velocity: Option<f64>,
-    /// Optional componentwise bounds.
-    pub max_acceleration: Option<f64>,
-    /// Optional componentwise bound on the angular momentum, kg m^2/s.
-    pub max_angular_momentum: Option<f64>,
-    /// Optional componentwise bound on its rate, kg m^2/s^2.
-    pub max_angular_rate: Option<f64>,
-    /// Start state.
-    pub start: State<f64>,
-    /// Goal state (transition only; the parts the constraints use).
-    pub goal: State<f64>,
-    /// Optional box the CoM stays in.
-    pub region: Option<Region<f64>>,
-    /// The solver's iteration budget and tolerance.
-    pub settings: Settings<f64>,
-    /// The phases.
+    /// The phases, as the scenario gives them (contacts, cone rows or
+    /// flight, kinematics).
     pub phases: Vec<PhaseSpec>,
 }
 
@@ -1147,23 +1125,26 @@ fn validate(raw: raw::Scenario) -> Result<Scenario, ScenarioError> {
         ));
     }
     let scenario = Scenario {
-        mass,
-        gravity,
-        kind,
-        variant,
-        formulation,
-        cost,
+        problem: Problem {
+            mass,
+            gravity,
+            kind,
+            variant,
+            phases: &[],
+            start,
+            goal,
+            formulation,
+            cost,
+            max_velocity: p.max_velocity,
+            max_acceleration: p.max_acceleration,
+            max_angular_momentum: p.max_angular_momentum,
+            max_angular_rate: p.max_angular_rate,
+            margin,
+            region,
+            settings,
+        },
         durations,
         search,
-        margin,
-        max_velocity: p.max_velocity,
-        max_acceleration: p.max_acceleration,
-        max_angular_momentum: p.max_angular_momentum,
-        max_angular_rate: p.max_angular_rate,
-        start,
-        goal,
-        region,
-        settings,
         phases,
     };
     kernel::check(&scenario)?;

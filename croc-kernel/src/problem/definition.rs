@@ -25,13 +25,26 @@ pub struct State<F> {
     pub l: [F; 3],
 }
 
+impl<F: Copy> State<F> {
+    /// The same state with each number converted by `to`, e.g. to f32.
+    pub fn map<G>(self, to: impl Fn(F) -> G + Copy) -> State<G> {
+        State {
+            c: self.c.map(to),
+            dc: self.dc.map(to),
+            ddc: self.ddc.map(to),
+            dddc: self.dddc.map(to),
+            l: self.l.map(to),
+        }
+    }
+}
+
 /// Rows `H w_full <= h` of a phase's contact wrench cone (`w_full` the total
 /// contact wrench about the origin; `h = 0` for point contacts).
 ///
 /// No rows means every wrench is allowed: contacts that can push in every
 /// direction (two facing walls squeezed) give that cone. A phase without
 /// any contact is [`Support::Flight`], not an empty cone.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WrenchCone<'a, F> {
     /// `H`, one 6-vector per row.
     pub h_rows: &'a [[F; 6]],
@@ -40,7 +53,7 @@ pub struct WrenchCone<'a, F> {
 }
 
 /// Rows `K c <= k` on the CoM position.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Kinematics<'a, F> {
     /// `K`, one 3-vector per row.
     pub rows: &'a [[F; 3]],
@@ -49,7 +62,7 @@ pub struct Kinematics<'a, F> {
 }
 
 /// What holds the robot up during a phase.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Support<'a, F> {
     /// Contacts: the total contact wrench lies in this cone.
     Contact(WrenchCone<'a, F>),
@@ -61,7 +74,7 @@ pub enum Support<'a, F> {
 }
 
 /// One contact phase.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Phase<'a, F> {
     /// Its contacts (a wrench cone) or flight.
     pub support: Support<'a, F>,
@@ -104,6 +117,16 @@ pub struct Region<F> {
     pub min: [F; 3],
     /// Upper corner.
     pub max: [F; 3],
+}
+
+impl<F: Copy> Region<F> {
+    /// The same box with each number converted by `to`, e.g. to f32.
+    pub fn map<G>(self, to: impl Fn(F) -> G + Copy) -> Region<G> {
+        Region {
+            min: self.min.map(to),
+            max: self.max.map(to),
+        }
+    }
 }
 
 /// Which question is asked (docs/MATH.md section 6).
@@ -349,7 +372,7 @@ impl<F> Cost<F> {
 /// variant is linked), or a generated type such as
 /// [`crate::variants::C0Dc0Dc1C1`] to fix it at compile time (that variant
 /// alone is linked, and its code is called directly).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Problem<'a, F, V = VariantId> {
     /// Robot mass, > 0.
     pub mass: F,
@@ -434,6 +457,47 @@ impl<'a, F: Real, V> Problem<'a, F, V> {
             margin: F::ZERO,
             region: None,
             settings: Settings::new(),
+        }
+    }
+
+    /// The same problem in another float type (f64 to f32: a firmware's
+    /// numbers, a test of both), on `phases` already converted (a phase
+    /// borrows its rows), each number converted by `to`. The settings keep
+    /// their budget and switches but take `G`'s own tolerance
+    /// ([`Settings::new`]): a tolerance belongs to its float type, and
+    /// f64's rounded to f32 is below what f32 can resolve. The one place
+    /// outside `new` that names every field: a new field fails to compile
+    /// here until it is converted.
+    pub fn map<'b, G: Real>(
+        &self,
+        phases: &'b [Phase<'b, G>],
+        to: impl Fn(F) -> G + Copy,
+    ) -> Problem<'b, G, V>
+    where
+        V: Copy,
+    {
+        Problem {
+            mass: to(self.mass),
+            gravity: self.gravity.map(to),
+            kind: self.kind,
+            variant: self.variant,
+            phases,
+            start: self.start.map(to),
+            goal: self.goal.map(to),
+            formulation: self.formulation.map(to),
+            cost: self.cost.map(to),
+            max_velocity: self.max_velocity.map(to),
+            max_acceleration: self.max_acceleration.map(to),
+            max_angular_momentum: self.max_angular_momentum.map(to),
+            max_angular_rate: self.max_angular_rate.map(to),
+            margin: to(self.margin),
+            region: self.region.map(|r| r.map(to)),
+            settings: Settings {
+                max_iterations: self.settings.max_iterations,
+                tolerance: G::TOLERANCE,
+                warm_start: self.settings.warm_start,
+                rows_on_demand: self.settings.rows_on_demand,
+            },
         }
     }
 
