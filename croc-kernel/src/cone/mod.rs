@@ -8,6 +8,7 @@ mod error;
 mod halfspaces;
 mod incidence;
 pub mod polar;
+mod polish;
 pub mod rectangle;
 mod span;
 mod wrench;

@@ -23,6 +23,7 @@ use super::halfspaces::{sort_rows, unit, verify, HalfSpaces};
 use super::incidence::{
     at_least, members, set_bit, sharing, third_ray_tight_on, width, INCIDENCE_WORDS,
 };
+use super::polish::{measured_error, polish};
 use super::span::{confine_span, coordinates, span_of, unit_generators, Span};
 use super::ConeError;
 use crate::real::{largest_abs, Real};
@@ -754,110 +755,5 @@ impl<F: Real, const RAYS: usize, const WORDS: usize> Rays<F, RAYS, WORDS> {
     }
 }
 
-/// How far `ray` is from orthogonal to the generators in `tight`, measured:
-/// the largest product with one of them, plus `rounding` for the rounding
-/// of the products themselves. What an error bound of a ray bounds, where
-/// the bound has grown past a threshold, is often still far below it.
-fn measured_error<F: Real>(ray: &[F; 6], tight: u128, coords: &[[F; 6]], rounding: F) -> F {
-    let products = members(tight)
-        .map_while(|j| coords.get(j))
-        .map(|c| dot(c, ray));
-    largest_abs(products) + rounding
-}
-
-/// The direction orthogonal to the generators in `tight` (rank `r - 1`),
-/// near `ray`, to working precision: two steps of inverse iteration on
-/// their Gram matrix from the ray itself (its smallest eigenvalue is ~0,
-/// the next ones of order 1); a singular system means the ray is already
-/// exact. `None` where the ray stays as it is. Not inlined: its Gram
-/// matrix and factors in the frame of `facets` (the final rows' polish)
-/// cost every double description 180 bytes of stack and, measured on a
-/// Cortex-M4F, 2,300 instructions.
-#[inline(never)]
-fn polish<F: Real>(
-    ray: &[F; 6],
-    tight: u128,
-    coords: &[[F; 6]],
-    r: usize,
-    inserted: u128,
-) -> Option<[F; 6]> {
-    // The whole matrix, in fixed loops the compiler unrolls (the
-    // coordinates beyond the span are zero, and so are their entries).
-    let mut gram = [[F::ZERO; 6]; 6];
-    for i in members(tight) {
-        let Some(c) = coords.get(i) else { break };
-        for (row, ci) in gram.iter_mut().zip(c) {
-            for (g, cj) in row.iter_mut().zip(c) {
-                *g += *ci * *cj;
-            }
-        }
-    }
-    // Unused coordinates (beyond the span) stay exactly zero.
-    for (k, row) in gram.iter_mut().enumerate().skip(r) {
-        if let Some(d) = row.get_mut(k) {
-            *d = F::ONE;
-        }
-    }
-    let lu = Lu::new(&gram, F::EPSILON * F::EPSILON)?;
-    let mut x = *ray;
-    for _ in 0..2 {
-        x = lu.solve(&x).and_then(unit)?;
-    }
-    // Same orientation as the ray, and no inserted generator further
-    // outside: where the set does not pin the direction down (nearly
-    // dependent in f32), the step may wander, and the ray stays as it was.
-    // Only the inserted generators count: the others are outside many rays
-    // by far more, and a maximum over them all once hid a polished ray
-    // cutting an inserted generator by 1.3% (two tilted feet, 32
-    // generators; the cone then failed its final check).
-    let sign = if greater(F::ZERO, dot(&x, ray)) {
-        -F::ONE
-    } else {
-        F::ONE
-    };
-    let x = x.map(|v| v * sign);
-    let (mut worst_x, mut worst_ray) = (F::ZERO, F::ZERO);
-    for c in members(inserted).map_while(|j| coords.get(j)) {
-        worst_x = worst_x.max(dot(c, &x));
-        worst_ray = worst_ray.max(dot(c, ray));
-    }
-    (worst_x <= worst_ray).then_some(x)
-}
-
 #[cfg(test)]
-mod tests {
-    use super::{cone_facets, ConeWorkspace, HalfSpaces};
-
-    /// A cone of rank 2: the simplicial start (the first two generators)
-    /// leaves the third outside, and the pair of rays across its plane
-    /// share no tight generator, so only the count of rays held says they
-    /// are adjacent. The cone is that of `e1` and `(-1, 1)` (`e2` lies
-    /// between them), plus the pairs confining it to its plane.
-    #[test]
-    fn a_cone_of_rank_two() {
-        let generators = [
-            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            [-1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-        ];
-        let mut ws = ConeWorkspace::<f64, 16>::new();
-        let mut out = HalfSpaces::<f64, 16>::new();
-        cone_facets(&generators, &mut ws, &mut out).unwrap();
-        assert_eq!((out.dimension, out.facets, out.rows().len()), (2, 2, 10));
-        let facets = &out.rows()[..2];
-        let near = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
-        let h = core::f64::consts::FRAC_1_SQRT_2;
-        assert!(
-            facets
-                .iter()
-                .any(|f| near(f, &[0.0, -1.0, 0.0, 0.0, 0.0, 0.0])),
-            "{facets:?}"
-        );
-        assert!(
-            facets
-                .iter()
-                .any(|f| near(f, &[-h, -h, 0.0, 0.0, 0.0, 0.0])),
-            "{facets:?}"
-        );
-    }
-}
+mod tests;
