@@ -163,9 +163,14 @@ pub fn solve_qp_from<F: Real, const N: usize, const K: usize>(
     out
 }
 
-/// The dual active-set iterations. (One function: cut into named steps,
-/// each inlined, it compiled to 27 KB more of a firmware's flash on
-/// thumbv7em, the libcroc budget's 2%.)
+/// The dual active-set iterations: from the unconstrained minimum, add the
+/// next violated row ([`next_row`]), moving along the direction that keeps
+/// the active rows tight ([`direction`]) until it is tight, each active row
+/// whose multiplier reaches zero first dropped ([`first_to_leave`]); stop
+/// when none is violated, or with a certificate when the rows are
+/// inconsistent. The steps that do not read the rows ([`factor`],
+/// [`direction`]) are compiled once per float type and size, not once per
+/// row set.
 fn run<F: Real, const N: usize, const K: usize>(
     hessian: &[[F; N]; N],
     linear: &[F; N],
@@ -177,21 +182,7 @@ fn run<F: Real, const N: usize, const K: usize>(
     if K != N + 1 {
         return None;
     }
-    let scale = largest_abs(hessian.iter().flatten().copied());
-    if !greater(scale, F::ZERO) || !scale.is_finite() {
-        return None;
-    }
-    let l = cholesky(hessian, N, scale * F::EPSILON)?;
-    // G^-1, column by column (symmetric).
-    let mut g_inv = [[F::ZERO; N]; N];
-    for j in 0..N {
-        let mut e = [F::ZERO; N];
-        *e.get_mut(j)? = F::ONE;
-        let col = cholesky_solve(&l, N, &e)?;
-        for (i, v) in col.iter().enumerate() {
-            set(&mut g_inv, i, j, *v)?;
-        }
-    }
+    let Factors { l, g_inv } = factor(hessian)?;
     let mut x = mat_vec(&g_inv, linear).map(|v| -v);
     out.start = x;
     let mut active = Active::<F, N> {
@@ -202,32 +193,22 @@ fn run<F: Real, const N: usize, const K: usize>(
         u: [F::ZERO; N],
     };
     let tol = settings.tolerance;
-    let dependent = F::from_f64(100.0) * F::EPSILON;
-
     let mut hints = hints.iter();
 
     loop {
-        // A hinted row violated at x, if one is left; else the most
-        // violated row (one pass over all of them), and the largest
-        // violation, which is the answer's when none is violated.
-        let hinted = next_hint(&mut hints, rows, &active, &x, tol);
-        let (p, (n_p, b_p)) = match hinted {
-            Some(hint) => hint,
-            None => {
-                let scan = rows.scan(&x, tol)?;
-                let Some(p) = scan.most_violated else {
-                    out.x = x;
-                    out.active_len = active.len;
-                    out.active = active.rows;
-                    out.max_violation = scan.largest;
-                    return Some(Status::Feasible);
-                };
-                (p, rows.row(p)?)
+        let (p, n_p, b_p) = match next_row(&mut hints, rows, &active, &x, tol)? {
+            Next::Add(p, n_p, b_p) => (p, n_p, b_p),
+            Next::Done(largest) => {
+                out.x = x;
+                out.active_len = active.len;
+                out.active = active.rows;
+                out.max_violation = largest;
+                return Some(Status::Feasible);
             }
         };
         let mut u_p = F::ZERO;
 
-        // Step 2: move until row p is tight, dropping rows whose multiplier hits zero.
+        // Move until row p is tight, dropping rows whose multiplier hits zero.
         loop {
             if out.iterations >= settings.max_iterations {
                 out.x = x;
@@ -235,103 +216,38 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
             out.iterations += 1;
             let q = active.len;
-            // Work in the metric of G (G = L L^T, v~ = L^-1 v): orthonormalise
-            // the active rows there (modified Gram-Schmidt, two passes) so that
-            // r = (N^T G^-1 N)^-1 N^T G^-1 n_p comes from a triangular solve
-            // on R, whose condition number is that of N~, not its square.
-            let tp = forward(&l, N, &n_p)?;
-            let mut qm = [[F::ZERO; N]; N];
-            let mut rm = [[F::ZERO; N]; N];
-            for k in 0..q {
-                let mut v = forward(&l, N, active.normals.get(k)?)?;
-                for _ in 0..2 {
-                    for j in 0..k {
-                        let qj = *qm.get(j)?;
-                        let c = dot(&qj, &v);
-                        let prior = at(&rm, j, k)?;
-                        set(&mut rm, j, k, prior + c)?;
-                        for (a, b) in v.iter_mut().zip(&qj) {
-                            *a -= c * *b;
-                        }
-                    }
-                }
-                let norm = dot(&v, &v).sqrt();
-                if !greater(norm, F::ZERO) {
-                    return Some(Status::NumericalError);
-                }
-                set(&mut rm, k, k, norm)?;
-                *qm.get_mut(k)? = v.map(|a| a / norm);
-            }
-            let mut residual = tp;
-            let mut c = [F::ZERO; N];
-            for _ in 0..2 {
-                for j in 0..q {
-                    let qj = *qm.get(j)?;
-                    let cj = dot(&qj, &residual);
-                    *c.get_mut(j)? += cj;
-                    for (a, b) in residual.iter_mut().zip(&qj) {
-                        *a -= cj * *b;
-                    }
-                }
-            }
-            let mut r = [F::ZERO; N];
-            for k in (0..q).rev() {
-                let mut sum = *c.get(k)?;
-                for j in k + 1..q {
-                    sum -= at(&rm, k, j)? * *r.get(j)?;
-                }
-                *r.get_mut(k)? = sum / at(&rm, k, k)?;
-            }
-            // z = -G^-1 (n_p - N r) = -L^-T residual: the primal direction.
-            let z = backward(&l, N, &residual)?.map(|v| -v);
-            let descent = dot(&residual, &residual); // = -n_p . z >= 0
-                                                     // With N independent rows active, n_p lies in their span: z = 0.
-            let primal_zero = q >= N || !greater(descent, dependent * dot(&tp, &tp));
-
-            // Partial step: the first active multiplier to reach zero.
-            let mut partial: Option<(usize, F)> = None;
-            for i in 0..q {
-                let ri = *r.get(i)?;
-                if ri > F::ZERO {
-                    let t = *active.u.get(i)? / ri;
-                    if partial.is_none_or(|(_, best)| t < best) {
-                        partial = Some((i, t));
-                    }
-                }
-            }
+            let Ok(d) = direction(&l, &active, &n_p)? else {
+                return Some(Status::NumericalError);
+            };
+            let partial = first_to_leave(&active, &d.r)?;
             let violation = dot(&n_p, &x) - b_p;
             // Numerically dependent on the active rows, but not in exact
             // arithmetic (a nearly antiparallel row): if the combination
             // does not cancel to the tolerance, it proves little, and the
             // step (long, along a direction known to a few digits) may
             // still lead to the rows that prove it.
-            let stepping = primal_zero
+            let stepping = d.primal_zero
                 && q < N
                 && partial.is_none()
-                && greater(descent, F::ZERO)
-                && !cancels(&active, &r, &n_p, tol);
-            let full = if primal_zero && !stepping {
+                && greater(d.descent, F::ZERO)
+                && !cancels(&active, &d.r, &n_p, tol);
+            let full = if d.primal_zero && !stepping {
                 None
             } else {
-                Some(violation / descent)
+                Some(violation / d.descent)
             };
 
             match (full, partial) {
                 (None, None) => {
                     // n_p = N r with r <= 0: the rows in the set and p are inconsistent.
                     out.x = x;
-                    out.certificate = Some(certificate(&active, &r, p)?);
+                    out.certificate = Some(certificate(&active, &d.r, p)?);
                     return Some(Status::Infeasible);
                 }
                 (Some(t_full), partial) if partial.is_none_or(|(_, t)| t_full <= t) => {
                     // Full step: p becomes active.
-                    for (xi, zi) in x.iter_mut().zip(&z) {
-                        *xi += t_full * *zi;
-                    }
-                    for i in 0..q {
-                        let ui = active.u.get_mut(i)?;
-                        *ui = (*ui - t_full * *r.get(i)?).max(F::ZERO);
-                    }
+                    advance(&mut x, &d.z, t_full);
+                    lower_multipliers(&mut active, &d.r, t_full)?;
                     u_p += t_full;
                     if active.len >= N {
                         // Cannot happen for independent rows; treat as breakdown.
@@ -343,14 +259,9 @@ fn run<F: Real, const N: usize, const K: usize>(
                 (full, Some((k, t))) => {
                     // Partial step: row k leaves the active set.
                     if full.is_some() {
-                        for (xi, zi) in x.iter_mut().zip(&z) {
-                            *xi += t * *zi;
-                        }
+                        advance(&mut x, &d.z, t);
                     }
-                    for i in 0..q {
-                        let ui = active.u.get_mut(i)?;
-                        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
-                    }
+                    lower_multipliers(&mut active, &d.r, t)?;
                     u_p += t;
                     active.remove(k);
                 }
@@ -358,6 +269,193 @@ fn run<F: Real, const N: usize, const K: usize>(
             }
         }
     }
+}
+
+/// `G`'s Cholesky factor and inverse.
+struct Factors<F, const N: usize> {
+    /// `L`, `G = L L^T`.
+    l: [[F; N]; N],
+    /// `G^-1`.
+    g_inv: [[F; N]; N],
+}
+
+/// [`Factors`] of `G` (its inverse column by column), or `None` when `G`
+/// is not positive definite to working precision. Out of line: once a
+/// solve, the same for every row set.
+#[inline(never)]
+fn factor<F: Real, const N: usize>(hessian: &[[F; N]; N]) -> Option<Factors<F, N>> {
+    let scale = largest_abs(hessian.iter().flatten().copied());
+    if !greater(scale, F::ZERO) || !scale.is_finite() {
+        return None;
+    }
+    let l = cholesky(hessian, N, scale * F::EPSILON)?;
+    let mut g_inv = [[F::ZERO; N]; N];
+    for j in 0..N {
+        let mut e = [F::ZERO; N];
+        *e.get_mut(j)? = F::ONE;
+        let col = cholesky_solve(&l, N, &e)?;
+        for (i, v) in col.iter().enumerate() {
+            set(&mut g_inv, i, j, *v)?;
+        }
+    }
+    Some(Factors { l, g_inv })
+}
+
+/// What the iterations do next.
+enum Next<F, const N: usize> {
+    /// Add row `p`, `n_p x <= b_p`, violated at `x`.
+    Add(usize, [F; N], F),
+    /// Stop: no row is violated; the largest violation (at most the tolerance).
+    Done(F),
+}
+
+/// A hinted row violated at `x`, if one is left; else the most violated
+/// row (one pass over all of them), or [`Next::Done`] with the largest
+/// violation when none is.
+#[inline(always)]
+fn next_row<F: Real, const N: usize>(
+    hints: &mut core::slice::Iter<'_, usize>,
+    rows: &impl RowSet<F, N>,
+    active: &Active<F, N>,
+    x: &[F; N],
+    tolerance: F,
+) -> Option<Next<F, N>> {
+    if let Some((p, (n_p, b_p))) = next_hint(hints, rows, active, x, tolerance) {
+        return Some(Next::Add(p, n_p, b_p));
+    }
+    let scan = rows.scan(x, tolerance)?;
+    match scan.most_violated {
+        None => Some(Next::Done(scan.largest)),
+        Some(p) => {
+            let (n_p, b_p) = rows.row(p)?;
+            Some(Next::Add(p, n_p, b_p))
+        }
+    }
+}
+
+/// The step's direction for adding row `p` (normal `n_p`) to the active rows.
+struct Direction<F, const N: usize> {
+    /// The primal direction `z = -G^-1 (n_p - N r)`.
+    z: [F; N],
+    /// The active rows' part of `n_p` in the metric of `G`, `r = (N^T G^-1
+    /// N)^-1 N^T G^-1 n_p`: how each multiplier falls per unit step.
+    r: [F; N],
+    /// `-n_p . z >= 0`: how fast row p's violation falls per unit step.
+    descent: F,
+    /// `n_p` lies in the active rows' span (to `100 eps`): `z = 0`.
+    primal_zero: bool,
+}
+
+/// [`Direction`] in the metric of `G` (`G = L L^T`, `v~ = L^-1 v`): the
+/// active rows orthonormalised there (modified Gram-Schmidt, two passes),
+/// so that `r` comes from a triangular solve on `R`, whose condition
+/// number is that of `N~`, not its square. `Err(NumericalError)` when an
+/// active row is dependent on those before it. Out of line: the same for
+/// every row set.
+#[inline(never)]
+fn direction<F: Real, const N: usize>(
+    l: &[[F; N]; N],
+    active: &Active<F, N>,
+    n_p: &[F; N],
+) -> Option<Result<Direction<F, N>, Status>> {
+    let q = active.len;
+    let tp = forward(l, N, n_p)?;
+    let mut qm = [[F::ZERO; N]; N];
+    let mut rm = [[F::ZERO; N]; N];
+    for k in 0..q {
+        let mut v = forward(l, N, active.normals.get(k)?)?;
+        for _ in 0..2 {
+            for j in 0..k {
+                let qj = *qm.get(j)?;
+                let c = dot(&qj, &v);
+                let prior = at(&rm, j, k)?;
+                set(&mut rm, j, k, prior + c)?;
+                for (a, b) in v.iter_mut().zip(&qj) {
+                    *a -= c * *b;
+                }
+            }
+        }
+        let norm = dot(&v, &v).sqrt();
+        if !greater(norm, F::ZERO) {
+            return Some(Err(Status::NumericalError));
+        }
+        set(&mut rm, k, k, norm)?;
+        *qm.get_mut(k)? = v.map(|a| a / norm);
+    }
+    let mut residual = tp;
+    let mut c = [F::ZERO; N];
+    for _ in 0..2 {
+        for j in 0..q {
+            let qj = *qm.get(j)?;
+            let cj = dot(&qj, &residual);
+            *c.get_mut(j)? += cj;
+            for (a, b) in residual.iter_mut().zip(&qj) {
+                *a -= cj * *b;
+            }
+        }
+    }
+    let mut r = [F::ZERO; N];
+    for k in (0..q).rev() {
+        let mut sum = *c.get(k)?;
+        for j in k + 1..q {
+            sum -= at(&rm, k, j)? * *r.get(j)?;
+        }
+        *r.get_mut(k)? = sum / at(&rm, k, k)?;
+    }
+    // z = -G^-1 (n_p - N r) = -L^-T residual.
+    let z = backward(l, N, &residual)?.map(|v| -v);
+    let descent = dot(&residual, &residual);
+    // With N independent rows active, n_p lies in their span: z = 0.
+    let dependent = F::from_f64(100.0) * F::EPSILON;
+    let primal_zero = q >= N || !greater(descent, dependent * dot(&tp, &tp));
+    Some(Ok(Direction {
+        z,
+        r,
+        descent,
+        primal_zero,
+    }))
+}
+
+/// The partial step: the first active multiplier to reach zero along `r`
+/// (its index and the step length), or `None` when none falls.
+#[inline(always)]
+fn first_to_leave<F: Real, const N: usize>(
+    active: &Active<F, N>,
+    r: &[F; N],
+) -> Option<Option<(usize, F)>> {
+    let mut partial: Option<(usize, F)> = None;
+    for i in 0..active.len {
+        let ri = *r.get(i)?;
+        if ri > F::ZERO {
+            let t = *active.u.get(i)? / ri;
+            if partial.is_none_or(|(_, best)| t < best) {
+                partial = Some((i, t));
+            }
+        }
+    }
+    Some(partial)
+}
+
+/// `x += t z`.
+#[inline(always)]
+fn advance<F: Real, const N: usize>(x: &mut [F; N], z: &[F; N], t: F) {
+    for (xi, zi) in x.iter_mut().zip(z) {
+        *xi += t * *zi;
+    }
+}
+
+/// The active multipliers after a step `t`: `u_i - t r_i`, kept `>= 0`.
+#[inline(always)]
+fn lower_multipliers<F: Real, const N: usize>(
+    active: &mut Active<F, N>,
+    r: &[F; N],
+    t: F,
+) -> Option<()> {
+    for i in 0..active.len {
+        let ui = active.u.get_mut(i)?;
+        *ui = (*ui - t * *r.get(i)?).max(F::ZERO);
+    }
+    Some(())
 }
 
 /// Rows with every right-hand side raised by `relax` (see

@@ -45,7 +45,7 @@ fn qp_rows() -> Vec<QpRows> {
         let mut s = croc_cli::scenario::load(&root().join("croc-cli/scenarios").join(file))
             .expect("a shipped scenario");
         if let Some(k) = k {
-            s.formulation = Formulation::PointsPerPhase(k);
+            s.problem.formulation = Formulation::PointsPerPhase(k);
         }
         let durations = Runner::default().run(&s).expect("it solves").durations;
         let cones = Runner::default().cones(&s).expect("its cones");
@@ -56,7 +56,7 @@ fn qp_rows() -> Vec<QpRows> {
             name: name.to_string(),
             rows: ws.rows().collect(),
             rhs: ws.rhs().to_vec(),
-            reference: s.start.c,
+            reference: s.problem.start.c,
         }
     };
     for target in [300usize, 1000, 3000] {

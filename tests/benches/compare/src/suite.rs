@@ -32,14 +32,14 @@ macro_rules! side {
 
             use super::{Case, QpRows, DISCRETIZED};
             use $cli::run::{kernel_contact, Runner};
-            use $cli::scenario::{load, Scenario, Search, SupportSpec};
+            use $cli::scenario::{load, parse, Scenario, Search, SupportSpec};
             use $kernel::cone::{
                 cone_facets, contact_points, generators, wrench_cone, ConeWorkspace, Contact,
                 HalfSpaces, Orientation,
             };
             use $kernel::problem::{
-                solve, solve_best, solve_first_feasible, Formulation, Phase, Problem, Status,
-                Support, Workspace, WrenchCone,
+                solve, solve_best, solve_first_feasible, Phase, Problem, Status, Support,
+                Workspace, WrenchCone,
             };
             use $kernel::solver::{solve_qp, DenseRows, Settings};
 
@@ -277,8 +277,13 @@ macro_rules! side {
                     if DISCRETIZED.contains(&name.as_str())
                         && want(&format!("solve from H: {label}"))
                     {
-                        let mut d = load(path).unwrap();
-                        d.formulation = Formulation::PointsPerPhase(6);
+                        // Through the text, which both sides read alike
+                        // (their `Scenario`s differ in layout).
+                        let text = std::fs::read_to_string(path).unwrap().replace(
+                            "formulation = \"continuous\"",
+                            "formulation = { discretized = { points_per_phase = 6 } }",
+                        );
+                        let d = parse(&text, false, &label).unwrap();
                         let d: &'static Scenario = Box::leak(Box::new(d));
                         scenario_cases(&label, d, &|n| want(n) && n.starts_with("solve"), &mut out);
                     }
