@@ -232,9 +232,9 @@ typedef CrocContact_f32 CrocContactF32;
 // - a field of `CrocProblem*`: `"mass"`, `"gravity"`, `"margin"`,
 //   `"max_velocity"`, `"max_acceleration"`, `"max_angular_momentum"`,
 //   `"max_angular_rate"`, `"time_step"`, `"tolerance"`, `"end_target"`,
-//   `"end_velocity"`, `"free_point"`, `"angular_weight"`, `"region_min"`, `"region_max"`,
-//   `"region"` (`index`: the axis where `region_min` is above
-//   `region_max`), `"max_iterations"` (past `CROC_MAX_ITERATIONS`),
+//   `"end_velocity"`, `"free_point"`, `"angular_weight"`, `"region_min"`,
+//   `"region_max"`, `"region"` (`index`: the axis where `region_min` is
+//   above `region_max`), `"max_iterations"` (past `CROC_MAX_ITERATIONS`),
 //   `"start.c"`, `"start.dc"`, `"start.ddc"`, `"start.dddc"`, `"start.l"`,
 //   `"goal.c"`, `"goal.dc"`, `"goal.ddc"`, `"goal.dddc"`, `"goal.l"`,
 //   `"kind"`, `"variant"`, `"formulation"`, `"cost"`;
