@@ -136,6 +136,56 @@ def instruction_targets(w, counts):
     w("")
 
 
+# Issue 34's aims: the reference implementation's instructions per call
+# (hpp-bezier-com-traj v6.0.0 rebuilt, callgrind on its own inputs, by an
+# independent harness; the issue's table) over croc's on the shipped case of
+# the same task, at least this much. The solves from H are asked with rows
+# on demand: the margin is not asked for (the issue's decision).
+REFERENCE_AIMS = [
+    ("cone, two flat feet side by side", "cone: two flat feet", 1_630_000, 100),
+    ("cone, two feet offset (38 rows)", "cone: two feet offset in x", 2_950_000, 40),
+    ("cone, 25-degree incline + flat foot", "cone: inclined 25 deg + flat foot", 10_900_000, 30),
+    ("cone, four contacts", "cone: four contacts (two feet, two hands)", 18_900_000, 40),
+    ("walking step from H (rows on demand)", "solve from H: walking_step, rows on demand", 981_000, 20),
+    ("platform step from H (rows on demand)", "solve from H: inclined_platform, rows on demand", 1_230_000, 15),
+    ("platform step end to end from contacts", "end to end (cones + search): inclined_platform", 14_343_797, 25),
+    ("zero-step from H (rows on demand)", "solve from H: zero_step_capturable, rows on demand", 37_700, 4),
+]
+
+
+def reference_targets(w, counts):
+    """Issue 34's aims: ratios to the reference's instruction counts."""
+    w("## Against the reference (issue 34)")
+    w("")
+    w("The reference's counts are the issue's (its own inputs, an independent")
+    w("harness); croc's are this run's on the shipped case of the same task.")
+    w("")
+    w("| work | reference | croc | ratio | aim | met |")
+    w("| --- | ---: | ---: | ---: | ---: | --- |")
+    for label, name, reference, aim in REFERENCE_AIMS:
+        values = counts.get(name, [])
+        new = num(values[1]) if len(values) > 1 else None
+        ratio = reference / new if new else None
+        met = ratio is not None and ratio >= aim
+        cells = [label, f"{reference:,}", f"{new:,.0f}" if new else "-",
+                 f"{ratio:.1f}x" if ratio else "-", f">= {aim}x", "yes" if met else "**no**"]
+        w("| " + " | ".join(cells) + " |")
+    w("")
+    short = []
+    for label, name, reference, aim in REFERENCE_AIMS:
+        values = counts.get(name, [])
+        new = num(values[1]) if len(values) > 1 else None
+        if new and reference / new < aim:
+            short.append(f"- {label}: the aim allows {reference / aim:,.0f} instructions; "
+                         f"this run {new:,.0f}, {new / (reference / aim):.1f}x that")
+    if short:
+        w("What each aim not met allows, against this run:")
+        w("")
+        for line in short:
+            w(line)
+        w("")
+
+
 def targets(w, times):
     """The issue's targets against this run's measurements."""
 
@@ -319,6 +369,7 @@ def main():
     w(f"- {sh('date', '-u', '+%Y-%m-%d %H:%M UTC')}")
     w("")
     instruction_targets(w, counts)
+    reference_targets(w, counts)
     targets(w, times)
     limits(w, times, counts)
     groups = {}

@@ -22,6 +22,11 @@ pub struct QpRows {
 /// Scenarios whose discretized variant (6 points per phase) is a case too.
 pub const DISCRETIZED: &[&str] = &["walking_step", "inclined_platform"];
 
+/// Scenarios solved with rows on demand too (the margin not asked for:
+/// issue 34's transitions and zero-step), a case of the sides that read
+/// the setting.
+pub const ON_DEMAND: &[&str] = &["walking_step", "inclined_platform", "zero_step_capturable"];
+
 /// One side of the comparison: the kernel and command crates it is built
 /// on.
 macro_rules! side {
@@ -30,7 +35,7 @@ macro_rules! side {
             use std::hint::black_box;
             use std::path::PathBuf;
 
-            use super::{Case, QpRows, DISCRETIZED};
+            use super::{Case, QpRows, DISCRETIZED, ON_DEMAND};
             use $cli::run::{kernel_contact, Runner};
             use $cli::scenario::{load, parse, Scenario, Search, SupportSpec};
             use $kernel::cone::{
@@ -286,6 +291,22 @@ macro_rules! side {
                         let d = parse(&text, false, &label).unwrap();
                         let d: &'static Scenario = Box::leak(Box::new(d));
                         scenario_cases(&label, d, &|n| want(n) && n.starts_with("solve"), &mut out);
+                    }
+                    let on_demand = format!("{name}, rows on demand");
+                    if ON_DEMAND.contains(&name.as_str())
+                        && want(&format!("solve from H: {on_demand}"))
+                    {
+                        let text = std::fs::read_to_string(path).unwrap().replacen(
+                            "[problem]\n",
+                            "[problem]\nrows_on_demand = true\n",
+                            1,
+                        );
+                        // A side older than the setting refuses it: no case.
+                        if let Ok(d) = parse(&text, false, &on_demand) {
+                            let d: &'static Scenario = Box::leak(Box::new(d));
+                            let solve_only = |n: &str| want(n) && n.starts_with("solve");
+                            scenario_cases(&on_demand, d, &solve_only, &mut out);
+                        }
                     }
                 }
                 for q in qp_rows {
