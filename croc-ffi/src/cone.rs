@@ -26,7 +26,11 @@ use crate::solver::CrocSolverF64;
 /// A stance that can push every way (hands braced on opposite walls, with
 /// friction) has the cone of every wrench: no rows. A solve takes such a
 /// phase from its contacts; as `CROC_SUPPORT_CONE_ROWS` zero rows are
-/// refused (`"cone_count"`, a planner's likelier mistake).
+/// refused (`"cone_count"`, a planner's likelier mistake). f32 has one
+/// tolerance: near degeneracy (normals 1e-5 to 1e-3 rad apart, parallel
+/// feet on a slope) its rows may admit wrenches up to 1.7e-1 of their
+/// length that the contacts cannot make; `croc_cone_f64`'s rows rounded
+/// to f32 stay within 3.0e-5 (docs/MATH.md section 3, "f32 cones").
 ///
 /// Worst case, with P the contacts' points (a rectangle has 4), G = 4 P
 /// their generators and rho the rays the double description holds (at

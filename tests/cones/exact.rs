@@ -12,6 +12,11 @@
 //!   from each to the rows' cone by non-negative least squares), on the
 //!   random classes and, by `scales`, at every scale of near-degeneracy.
 //!
+//! In f32, whose single tolerance drops facets near degeneracy, what is
+//! held is the remedy the docs give: the f64 cone of the f32 data, its
+//! rows rounded to f32, within f32's tolerance (`scales_f32` and
+//! `sweep_f32` print f32's own cones beside it).
+//!
 //! The bounds are docs/MATH.md section 3's. The sweep behind the numbers
 //! quoted there (more stances, printed):
 //!
@@ -22,6 +27,7 @@ use croc_kernel::cone::{
 };
 use croc_tests::exact::{certified, gap, Gap};
 use croc_tests::rng;
+use croc_tests::stance::converted;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
@@ -388,63 +394,182 @@ fn sweep() {
     reported(true);
 }
 
+/// `contacts` rounded to f32.
+fn narrowed_contacts(contacts: &[Contact<'static, f64>]) -> Vec<Contact<'static, f32>> {
+    contacts
+        .iter()
+        .map(|c| converted(c, |x| x as f32))
+        .collect()
+}
+
+/// The kernel's f32 cone of `contacts` and its gap from the exact cone of
+/// its (f32) generators, as [`measure`] does in f64.
+fn measure_f32(
+    contacts: &[Contact<'_, f32>],
+    ws: &mut ConeWorkspace<f32, 8192>,
+    h: &mut HalfSpaces<f32, 1024>,
+) -> Option<(Gap, usize)> {
+    if let Err(e) = wrench_cone(contacts, ws, h) {
+        eprintln!("f32 refused: {e}");
+        return None;
+    }
+    if h.dimension != 6 {
+        return None;
+    }
+    let points = contact_points(contacts).ok()?;
+    let g: Vec<[f64; 6]> = generators(&points)
+        .as_slice()
+        .iter()
+        .map(|c| c.map(f64::from))
+        .collect();
+    let rows: Vec<[f64; 6]> = h.rows().iter().map(|r| r.map(f64::from)).collect();
+    gap(&rows, &g).map(|gap| (gap, h.rows().len()))
+}
+
+/// The f64 cone of the f32 `contacts` (widened exactly), its rows rounded
+/// to f32, and its gap from the exact cone of the contacts' generators:
+/// what a host or a double-precision FPU gives an f32 problem that takes
+/// its rows from `wrench_cone::<f64>` (docs/MATH.md section 3).
+fn measure_narrowed(
+    contacts: &[Contact<'_, f32>],
+    ws: &mut ConeWorkspace<f64, 8192>,
+    h: &mut HalfSpaces<f64, 1024>,
+) -> Option<Gap> {
+    let widened: Vec<Contact<'static, f64>> =
+        contacts.iter().map(|c| converted(c, f64::from)).collect();
+    wrench_cone(&widened, ws, h).ok()?;
+    if h.dimension != 6 {
+        return None;
+    }
+    let g = generators(&contact_points(&widened).ok()?);
+    let rows: Vec<[f64; 6]> = h
+        .rows()
+        .iter()
+        .map(|r| r.map(|x| f64::from(x as f32)))
+        .collect();
+    gap(&rows, g.as_slice())
+}
+
+/// The worst soundness and completeness over some stances, and how many
+/// were measured.
+struct Worst {
+    sound: f64,
+    complete: f64,
+    measured: usize,
+}
+
+impl Worst {
+    fn new() -> Self {
+        Self {
+            sound: f64::NEG_INFINITY,
+            complete: f64::NEG_INFINITY,
+            measured: 0,
+        }
+    }
+
+    fn add(&mut self, gap: Option<Gap>) {
+        if let Some(gap) = gap {
+            self.measured += 1;
+            self.sound = self.sound.max(gap.soundness);
+            self.complete = self.complete.max(gap.completeness);
+        }
+    }
+}
+
+/// The f32 cones of `count` stances drawn by `draw` (rounded to f32),
+/// and the f64 cones of the same f32 data narrowed to f32 rows, printed
+/// under `label`.
+fn f32_against_narrowed(
+    label: &str,
+    count: usize,
+    mut draw: impl FnMut() -> Vec<Contact<'static, f64>>,
+) -> (Worst, Worst) {
+    let mut ws: Box<ConeWorkspace<f32, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f32, 1024>> = Box::default();
+    let mut wide_ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut wide_h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let (mut single, mut narrowed) = (Worst::new(), Worst::new());
+    for _ in 0..count {
+        let contacts = narrowed_contacts(&draw());
+        single.add(measure_f32(&contacts, &mut ws, &mut h).map(|(gap, _)| gap));
+        narrowed.add(measure_narrowed(&contacts, &mut wide_ws, &mut wide_h));
+    }
+    eprintln!(
+        "{label}: f32 cones {} of {count} measured, worst soundness {:.2e}, completeness \
+         {:.2e}; f64 cones narrowed {} measured, {:.2e}, {:.2e}",
+        single.measured,
+        single.sound,
+        single.complete,
+        narrowed.measured,
+        narrowed.sound,
+        narrowed.complete
+    );
+    (single, narrowed)
+}
+
+/// The remedy docs/MATH.md section 3 gives f32 problems near degeneracy,
+/// where f32's own cones admit wrenches up to 1.7e-1 outside: the f64
+/// cone of the same f32 data, its rows rounded to f32, is within `SOUND`
+/// and f32's own tolerance, on nearly coplanar and nearly parallel feet at
+/// the scales where f32 cones are worst (1e-4 and 1e-3).
+#[test]
+fn f64_cones_of_f32_data_narrowed_are_within_f32s_tolerance() {
+    let bound = f64::from(<f32 as croc_kernel::Real>::DEGENERACY);
+    let mut ws: Box<ConeWorkspace<f64, 8192>> = Box::default();
+    let mut h: Box<HalfSpaces<f64, 1024>> = Box::default();
+    let mut failures = Vec::new();
+    for class in [Class::NearlyCoplanar, Class::NearlyParallel] {
+        for scale in [1e-4, 1e-3] {
+            let mut rng = rng(3537);
+            let mut worst = Worst::new();
+            for _ in 0..4 {
+                let contacts = narrowed_contacts(&stance_at(&mut rng, class, Some(scale)));
+                worst.add(measure_narrowed(&contacts, &mut ws, &mut h));
+            }
+            eprintln!(
+                "{class:?} at {scale:.0e}: {} measured, soundness {:.2e}, completeness {:.2e}",
+                worst.measured, worst.sound, worst.complete
+            );
+            if worst.measured < 4 || worst.sound > SOUND || worst.complete > bound {
+                failures.push(format!(
+                    "{class:?} at {scale:.0e}: {} measured, {:.2e}, {:.2e}",
+                    worst.measured, worst.sound, worst.complete
+                ));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "beyond {SOUND:e} (soundness) or {bound:e} (completeness): {failures:?}"
+    );
+}
+
 /// The same stances computed in f32 (contacts rounded to f32, rows and
-/// generators in f32, measured on their exact values), printed: the f32
-/// bound is `Real::DEGENERACY` of f32 (3.5e-5) in the same way.
+/// generators in f32, measured on their exact values), beside the f64
+/// cones of the same f32 data with their rows rounded to f32, printed
+/// (docs/MATH.md section 3's f32 figures).
 #[test]
 #[ignore = "half a minute: the f32 sweep"]
 fn sweep_f32() {
     let mut rng = rng(3535);
-    let mut ws: Box<ConeWorkspace<f32, 8192>> = Box::default();
-    let mut h: Box<HalfSpaces<f32, 1024>> = Box::default();
-    let narrow = |v: [f64; 3]| v.map(|x| x as f32);
     for class in CLASSES {
-        let (mut sound, mut complete, mut measured) = (f64::NEG_INFINITY, f64::NEG_INFINITY, 0);
-        for _ in 0..25 {
-            let contacts: Vec<Contact<'static, f32>> = stance(&mut rng, class)
-                .iter()
-                .map(|c| match *c {
-                    Contact::Rectangle {
-                        center,
-                        orientation: Orientation::Rotation(r),
-                        length,
-                        width,
-                        mu,
-                    } => Contact::Rectangle {
-                        center: narrow(center),
-                        orientation: Orientation::Rotation(r.map(narrow)),
-                        length: length as f32,
-                        width: width as f32,
-                        mu: mu as f32,
-                    },
-                    _ => unreachable!("the stances are rectangles"),
-                })
-                .collect();
-            if let Err(e) = wrench_cone(&contacts, &mut ws, &mut h) {
-                eprintln!("f32 {class:?} refused: {e}");
-                continue;
-            }
-            if h.dimension != 6 {
-                continue;
-            }
-            let Ok(points) = contact_points(&contacts) else {
-                continue;
-            };
-            let g: Vec<[f64; 6]> = generators(&points)
-                .as_slice()
-                .iter()
-                .map(|c| c.map(f64::from))
-                .collect();
-            let rows: Vec<[f64; 6]> = h.rows().iter().map(|r| r.map(f64::from)).collect();
-            let Some(gap) = gap(&rows, &g) else { continue };
-            measured += 1;
-            sound = sound.max(gap.soundness);
-            complete = complete.max(gap.completeness);
+        f32_against_narrowed(&format!("{class:?}"), 25, || stance(&mut rng, class));
+    }
+}
+
+/// [`scales`] in f32, beside the narrowed f64 cones, printed.
+///
+/// `cargo test -p croc-tests --test cones --release -- exact::scales_f32 --ignored --nocapture`
+#[test]
+#[ignore = "half a minute: the per-scale breakdown in f32"]
+fn scales_f32() {
+    for class in [Class::NearlyCoplanar, Class::NearlyParallel] {
+        for scale in [0.0, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+            let mut rng = rng(3536);
+            f32_against_narrowed(&format!("{class:?} at {scale:.0e}"), 12, || {
+                stance_at(&mut rng, class, Some(scale))
+            });
         }
-        eprintln!(
-            "f32 {class:?}: {measured} of 25 stances measured; worst soundness {sound:.2e}, \
-             completeness {complete:.2e}"
-        );
     }
 }
 

@@ -24,6 +24,7 @@ fn facets(contacts: &[Contact<'_, f64>]) -> Box<HalfSpaces<f64, 1024>> {
 }
 
 use croc_kernel::cone::{contact_points, generators, ConeError};
+use croc_tests::stance::converted;
 use croc_tests::{clarabel_in_cone, rank, rng};
 use rand::Rng;
 
@@ -888,30 +889,5 @@ fn narrow_incidence_rows_give_the_same_cones() {
 
 /// A contact of [`random_contact`] rounded to f32.
 fn in_f32(c: &Contact<'_, f64>) -> Contact<'static, f32> {
-    let v = |a: [f64; 3]| a.map(|x| x as f32);
-    match *c {
-        Contact::Rectangle {
-            center,
-            orientation: Orientation::Normal(normal),
-            length,
-            width,
-            mu,
-        } => Contact::Rectangle {
-            center: v(center),
-            orientation: Orientation::Normal(v(normal)),
-            length: length as f32,
-            width: width as f32,
-            mu: mu as f32,
-        },
-        Contact::Point {
-            position,
-            normal,
-            mu,
-        } => Contact::Point {
-            position: v(position),
-            normal: v(normal),
-            mu: mu as f32,
-        },
-        _ => unreachable!("random_contact makes rectangles and points"),
-    }
+    converted(c, |x| x as f32)
 }

@@ -6,7 +6,7 @@
 
 use croc_cli::scenario::ContactSpec;
 use croc_cli::verify::{self, PhaseCheck, Report, Requirements, Support, Tolerances};
-use croc_kernel::cone::{wrench_cone, ConeWorkspace, HalfSpaces, Orientation};
+use croc_kernel::cone::{wrench_cone, ConeWorkspace, Contact, HalfSpaces, Orientation};
 use croc_kernel::problem::{Formulation, Phase, Problem, ProblemKind, Solution, State};
 
 /// The reference implementation's foot: 0.2172 x 0.138 m.
@@ -252,4 +252,43 @@ pub fn assert_verified(
     samples: usize,
 ) -> Report {
     verify_answer(p, phases, durations, s, samples).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A point or rectangle contact with each number converted by `to` (to
+/// f32 and back, for the cones' cross-checks in both floats). A
+/// `Contact::Points` borrows its positions and has no owner to convert
+/// into: the tests' stances have none.
+pub fn converted<F: Copy, G>(
+    c: &Contact<'_, F>,
+    to: impl Fn(F) -> G + Copy,
+) -> Contact<'static, G> {
+    let v = |a: [F; 3]| a.map(to);
+    match *c {
+        Contact::Rectangle {
+            center,
+            orientation,
+            length,
+            width,
+            mu,
+        } => Contact::Rectangle {
+            center: v(center),
+            orientation: match orientation {
+                Orientation::Normal(n) => Orientation::Normal(v(n)),
+                Orientation::Rotation(r) => Orientation::Rotation(r.map(v)),
+            },
+            length: to(length),
+            width: to(width),
+            mu: to(mu),
+        },
+        Contact::Point {
+            position,
+            normal,
+            mu,
+        } => Contact::Point {
+            position: v(position),
+            normal: v(normal),
+            mu: to(mu),
+        },
+        Contact::Points { .. } => unreachable!("the tests' stances have no `Contact::Points`"),
+    }
 }
