@@ -216,6 +216,32 @@ def walking_problem(
     return pd
 
 
+def flat_contacts(feet, mu=0.5):
+    """croc's contacts of flat feet centred at `feet`."""
+    return [{"points": corners(f).tolist(), "normal": [0, 0, 1], "mu": mu} for f in feet]
+
+
+def walking_step_scenario(Ts, phases, c0=(0.0, 0.0, 0.8), dc0=(0.0, 0.0, 0.0), c1=(0.125, 0.0, 0.8), **problem):
+    """croc's own walking step (both ends fixed, at rest at `c1`, its own
+    acceleration cost) on scenario `phases`, with `problem`'s extra keys."""
+    return croc.Scenario.from_dict(
+        {
+            "schema": 1,
+            "robot": {"mass": 50.0},
+            "problem": {
+                "kind": "transition",
+                "constraints": ["init_pos", "init_vel", "end_vel", "end_pos"],
+                "cost": "acceleration",
+                "durations": [list(Ts)],
+                **problem,
+            },
+            "init": {"c": list(c0), "dc": list(dc0)},
+            "goal": {"c": list(c1), "dc": [0, 0, 0]},
+            "phase": list(phases),
+        }
+    )
+
+
 F = bct.ConstraintFlag
 STEP = F.INIT_POS | F.INIT_VEL | F.END_VEL | F.END_POS
 CAPTURE = F.INIT_POS | F.INIT_VEL | F.END_VEL
@@ -244,26 +270,9 @@ def test_the_walking_step_is_croc_with_the_references_tightening_and_bound():
     assert a.success
     phases = []
     for feet in ([LEFT, RIGHT], [LEFT], [LEFT, MOVED]):
-        H, h, _ = croc.cone([{"points": corners(f).tolist(), "normal": [0, 0, 1], "mu": 0.5} for f in feet])
+        H, h, _ = croc.cone(flat_contacts(feet))
         phases.append({"cone": {"H": H, "h": h - 50.0 * 1e-3}})
-    expected = croc.solve(
-        croc.Scenario.from_dict(
-            {
-                "schema": 1,
-                "robot": {"mass": 50.0},
-                "problem": {
-                    "kind": "transition",
-                    "constraints": ["init_pos", "init_vel", "end_vel", "end_pos"],
-                    "cost": "acceleration",
-                    "durations": [Ts],
-                    "max_acceleration": 10.0 / 1.8**2,
-                },
-                "init": {"c": [0, 0, 0.8], "dc": [0, 0, 0]},
-                "goal": {"c": [0.125, 0, 0.8], "dc": [0, 0, 0]},
-                "phase": phases,
-            }
-        )
-    )
+    expected = croc.solve(walking_step_scenario(Ts, phases, max_acceleration=10.0 / 1.8**2))
     np.testing.assert_allclose(a.x, expected.free_point, atol=1e-12)
     # Tighter rows: a different answer (the tightening is not a no-op).
     pd.constraints_.reduce_h_ = 0.0
@@ -325,25 +334,8 @@ def test_the_step_with_both_ends_fixed_has_the_references_sampled_optimum():
     centre = sampled_acceleration_optimum(c0, dc0, Ts, c1=c1)
     np.testing.assert_allclose(a.x, centre, atol=1e-9)
     # croc's own acceleration cost (the integral) answers elsewhere.
-    own = croc.solve(
-        croc.Scenario.from_dict(
-            {
-                "robot": {"mass": 50.0},
-                "problem": {
-                    "kind": "transition",
-                    "constraints": ["init_pos", "init_vel", "end_vel", "end_pos"],
-                    "cost": "acceleration",
-                    "durations": [Ts],
-                },
-                "init": {"c": c0.tolist(), "dc": dc0.tolist()},
-                "goal": {"c": c1.tolist(), "dc": [0, 0, 0]},
-                "phase": [
-                    {"contacts": [{"points": corners(f).tolist(), "normal": [0, 0, 1], "mu": 1.5} for f in feet]}
-                    for feet in DOUBLE
-                ],
-            }
-        )
-    )
+    phases = [{"contacts": flat_contacts(feet, mu=1.5)} for feet in DOUBLE]
+    own = croc.solve(walking_step_scenario(Ts, phases, c0=c0.tolist(), dc0=dc0.tolist(), c1=c1.tolist()))
     assert own.feasible and np.linalg.norm(np.asarray(own.free_point) - centre) > 1e-4
 
 

@@ -311,7 +311,7 @@ fn a_free_end_step_ends_at_the_free_point() {
                 let plain = *solve(&p, &DURATIONS, &mut ws).unwrap();
                 p.cost = Cost::EndTarget(target);
                 let aimed = *solve(&p, &DURATIONS, &mut ws).unwrap();
-                let dist = |y: [f64; 3]| (0..3).map(|k| (y[k] - target[k]).powi(2)).sum::<f64>();
+                let dist = |y: [f64; 3]| squared_distance(y, target);
                 assert!(dist(aimed.y) < dist(plain.y));
                 assert!((aimed.cost.unwrap() - dist(aimed.y)).abs() <= 1e-9);
             }
@@ -362,7 +362,6 @@ fn an_end_velocity_target_is_approached_where_the_end_velocity_is_free() {
         !c.contains(Constraint::EndVel) && c.contains(Constraint::InitVel)
     });
     let far = [0.6, -0.2, 0.1];
-    let squared = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>();
     let (mut met, mut pulled) = (0, 0);
     for v in free_velocity {
         for formulation in FORMULATIONS {
@@ -390,11 +389,14 @@ fn an_end_velocity_target_is_approached_where_the_end_velocity_is_free() {
             let arrived = end_velocity(&aimed);
             let cost = aimed.cost.unwrap();
             assert!(
-                (cost - squared(arrived, far)).abs() <= 1e-9 * (1.0 + cost),
+                (cost - squared_distance(arrived, far)).abs() <= 1e-9 * (1.0 + cost),
                 "{what}: cost {cost} against {}",
-                squared(arrived, far)
+                squared_distance(arrived, far)
             );
-            assert!(squared(arrived, far) < squared(reached, far), "{what}");
+            assert!(
+                squared_distance(arrived, far) < squared_distance(reached, far),
+                "{what}"
+            );
             pulled += 1;
         }
     }
@@ -411,7 +413,6 @@ fn a_free_point_cost_answers_the_feasible_point_nearest_it() {
     let step = step();
     let phases = kernel_phases(&step);
     let mut ws: Box<Workspace<f64, 8192>> = Box::default();
-    let squared = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>();
     let (mut kept, mut projected) = (0, 0);
     for v in variants_without_angular_momentum() {
         for formulation in FORMULATIONS {
@@ -439,9 +440,9 @@ fn a_free_point_cost_answers_the_feasible_point_nearest_it() {
             assert_verified(&p, &step, &DURATIONS, &aimed, 500);
             let cost = aimed.cost.unwrap();
             assert!(
-                (cost - squared(aimed.y, far)).abs() <= 1e-9 * (1.0 + cost),
+                (cost - squared_distance(aimed.y, far)).abs() <= 1e-9 * (1.0 + cost),
                 "{what}: cost {cost} against {}",
-                squared(aimed.y, far)
+                squared_distance(aimed.y, far)
             );
             let (mut rows, mut rhs) = (Vec::new(), Vec::new());
             for r in rebuild_all(&p, &DURATIONS) {
@@ -455,7 +456,10 @@ fn a_free_point_cost_answers_the_feasible_point_nearest_it() {
             let (status, x) = clarabel_qp(&hessian, &linear, &rows, &rhs);
             assert_eq!(status, clarabel::solver::SolverStatus::Solved, "{what}");
             assert_close(&aimed.y, &x, 1e-6, 1.0, &format!("{what} against clarabel"));
-            assert!(squared(aimed.y, far) < squared(plain.y, far), "{what}");
+            assert!(
+                squared_distance(aimed.y, far) < squared_distance(plain.y, far),
+                "{what}"
+            );
             projected += 1;
         }
     }

@@ -124,6 +124,11 @@ pub fn gauss_legendre(points: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// `|a - b|^2`.
+pub fn squared_distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum()
+}
+
 /// Largest absolute entry.
 pub fn max_abs(values: impl IntoIterator<Item = f64>) -> f64 {
     values.into_iter().fold(0.0, |m, v| m.max(v.abs()))
