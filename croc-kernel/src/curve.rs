@@ -423,13 +423,45 @@ impl<T: Copy + Default, const CAP: usize> Points<T, CAP> {
     where
         T: Affine<F>,
     {
+        self.keep_right_recording(s, |_, _| {});
+    }
+
+    /// Splits the curve at `s` in one de Casteljau pass: `left` gets the
+    /// control points of the curve on `[0, s]` (the first point of each
+    /// level) and `self` keeps those on `[s, 1]`. Half the work of
+    /// cutting both pieces from the curve.
+    pub fn split_left_off<F: Real>(&mut self, s: F, left: &mut Self)
+    where
+        T: Affine<F>,
+    {
+        left.len = self.len;
+        self.keep_right_recording(s, |k, point| {
+            if let Some(slot) = left.items.get_mut(k) {
+                *slot = point;
+            }
+        });
+    }
+
+    /// [`Self::keep_right`], handing `record` each level's first point
+    /// with its level (from 0).
+    #[inline(always)]
+    fn keep_right_recording<F: Real>(&mut self, s: F, mut record: impl FnMut(usize, T))
+    where
+        T: Affine<F>,
+    {
         let one_minus = F::ONE - s;
         let n = self.len.min(CAP);
+        if let Some(first) = self.items.first() {
+            record(0, *first);
+        }
         for k in 1..n {
             for i in 0..n - k {
                 if let Some([a, b]) = self.items.get_mut(i..=i + 1) {
                     *a = a.lerp(one_minus, *b, s);
                 }
+            }
+            if let Some(first) = self.items.first() {
+                record(k, *first);
             }
         }
     }

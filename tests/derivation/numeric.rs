@@ -228,3 +228,44 @@ fn gauss_legendre_is_exact_for_polynomials() {
         assert!((integral - 1.0 / (k as f64 + 1.0)).abs() < 1e-14, "s^{k}");
     }
 }
+
+/// A wrench curve split at `s` in one pass (`split_left_off`, how rows on
+/// demand cut a phase's piece off what is left of the curve) is the curve
+/// on each side: each piece, evaluated by the tests' own Bernstein sum at
+/// the free point, is the whole curve at the matching time, for every
+/// variant; and the pieces are those `segment` cuts, to rounding.
+#[test]
+fn a_curve_split_in_one_pass_is_the_curve_on_each_side() {
+    let mut rng = rng(3);
+    for v in VariantId::ALL {
+        for case in 0..50 {
+            let bc = random_boundary(&mut rng);
+            let y = random_vec(&mut rng, -1.0, 1.0);
+            let g = random_vec(&mut rng, -10.0, 10.0);
+            let whole = v.wrench_points(&bc, &g);
+            let s = rand::Rng::gen_range(&mut rng, 0.05..0.95);
+            let mut right = whole;
+            let mut left = whole;
+            right.split_left_off(s, &mut left);
+            let (whole_at, left_at, right_at) = (
+                wrench_at(&whole, &y),
+                wrench_at(&left, &y),
+                wrench_at(&right, &y),
+            );
+            let scale = whole_at.iter().map(|w| max_abs(*w)).fold(1.0, f64::max);
+            for j in 0..TIMES {
+                let u = j as f64 / (TIMES - 1) as f64;
+                let what = |side: &str| format!("{} case {case} s={s} u={u}: {side}", v.name());
+                let on_left = bezier(&whole_at, s * u);
+                let on_right = bezier(&whole_at, s + (1.0 - s) * u);
+                assert_close(&bezier(&left_at, u), &on_left, 1e-12, scale, &what("left"));
+                assert_close(&bezier(&right_at, u), &on_right, 1e-12, scale, &what("right"));
+            }
+            for (piece, cut) in [(&left, whole.segment(0.0, s)), (&right, whole.segment(s, 1.0))] {
+                for (a, b) in piece.iter().zip(cut.iter()) {
+                    assert_close(&a.at(&y), &b.at(&y), 1e-12, scale, v.name());
+                }
+            }
+        }
+    }
+}

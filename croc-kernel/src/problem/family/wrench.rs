@@ -4,7 +4,9 @@
 //! row at every wrench point formed by the structured product; and rows
 //! on demand (the wrench rows a point violates, formed after the others).
 
-use crate::curve::{AffinePoint, AffineWrench, WrenchForm, WrenchPoints, MAX_WRENCH_POINTS};
+use crate::curve::{
+    AffinePoint, AffineWrench, WrenchForm, WrenchForms, WrenchPoints, MAX_WRENCH_POINTS,
+};
 use crate::problem::check::check_rows;
 use crate::problem::layout::{phase_spans, Cut, Cuts, Layout};
 use crate::problem::rows::{first_three, squared_norm, widen, Assembler, PointScale, Scale};
@@ -269,6 +271,10 @@ pub(crate) fn violated_rows<F: Real, V: Variant, const ROWS: usize, const N: usi
         return;
     }
     let spans = phase_spans(durations, total);
+    let mut rest = Remainder {
+        forms: None,
+        from: F::ZERO,
+    };
     for (i, cut) in Cuts::new(p, durations, layout, &spans) {
         let Some(Support::Contact(cone)) = p.phases.get(i).map(|ph| ph.support) else {
             continue;
@@ -279,8 +285,7 @@ pub(crate) fn violated_rows<F: Real, V: Variant, const ROWS: usize, const N: usi
                 span: (a, b),
                 ordinal,
             } => {
-                scratch.form_piece = scratch.forms;
-                scratch.form_piece.restrict(a, b);
+                rest.cut(&scratch.forms, (a, b), &mut scratch.form_piece);
                 let forms = scratch.form_piece.as_slice();
                 let first = ordinal.saturating_mul(forms.len());
                 asm.violated_wrench_rows(p, &cone, forms, scale, at, first, x);
@@ -300,6 +305,42 @@ pub(crate) fn violated_rows<F: Real, V: Variant, const ROWS: usize, const N: usi
                     asm.violated_wrench_rows(p, &cone, form, scale, at, k, x);
                 }
             }
+        }
+    }
+}
+
+/// What is left of a wrench curve once the pieces before have been cut
+/// off it: the forms of the curve on `[from, 1]` (`None`: the whole curve,
+/// not copied yet). The pieces come in time order, so each is split off
+/// the rest in one de Casteljau pass, where cutting it from the whole
+/// curve takes two (a middle piece's ends).
+struct Remainder<F> {
+    forms: Option<WrenchForms<F>>,
+    from: F,
+}
+
+impl<F: Real> Remainder<F> {
+    /// The forms of the piece on `[a, b]` of the curve `whole` into `out`.
+    #[inline(always)]
+    fn cut(&mut self, whole: &WrenchForms<F>, (a, b): (F, F), out: &mut WrenchForms<F>) {
+        if a < self.from || (self.forms.is_none() && b == F::ONE) {
+            // Before the rest (not in time order), or a piece that ends the
+            // curve before anything was cut: from the whole curve.
+            *out = *whole;
+            out.restrict(a, b);
+            return;
+        }
+        let rest = self.forms.get_or_insert(*whole);
+        // `from <= a < b <= 1` here, so no division by zero.
+        if a > self.from {
+            rest.restrict((a - self.from) / (F::ONE - self.from), F::ONE);
+            self.from = a;
+        }
+        if b < F::ONE {
+            rest.split_left_off((b - a) / (F::ONE - a), out);
+            self.from = b;
+        } else {
+            *out = *rest;
         }
     }
 }
