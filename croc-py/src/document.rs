@@ -106,7 +106,7 @@ impl Scenario {
     /// A scenario from a JSON value (a dict converted, or a document
     /// changed).
     pub(crate) fn from_value(py: Python<'_>, value: Value, source: &str) -> PyResult<Self> {
-        scenario::from_value(value.clone(), source)
+        scenario::from_value(&value, source)
             .map(|inner| Scenario {
                 inner: Arc::new(inner),
                 source: source.to_string(),

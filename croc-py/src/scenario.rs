@@ -260,7 +260,7 @@ pub(crate) fn cone(py: Python<'_>, contacts: &Bound<'_, PyAny>) -> PyResult<Stan
         message: e.message,
     };
     let s =
-        scenario::from_value(value, "<contacts>").map_err(|e| scenario_error(py, &unwrap(e)))?;
+        scenario::from_value(&value, "<contacts>").map_err(|e| scenario_error(py, &unwrap(e)))?;
     let Some(phase) = s.phases.first() else {
         return Err(scenario_error(
             py,

@@ -162,7 +162,7 @@ pub fn run(cases: usize) {
     let scenarios: Vec<_> = steps(cases)
         .into_iter()
         .map(|(name, value)| {
-            let s = croc_cli::scenario::from_value(value, &name)
+            let s = croc_cli::scenario::from_value(&value, &name)
                 .unwrap_or_else(|e| panic!("{name}: the step is refused: {e}"));
             (name, s)
         })

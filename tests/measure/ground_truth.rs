@@ -184,7 +184,7 @@ fn export(out: &Path, cases: usize) {
         // The stream of CONSERVATIVENESS.md: one draw of the generator a case.
         let case = random_case(&mut rng, index);
         let value = scenario_value(&case);
-        let mut s = scenario::from_value(value.clone(), &format!("case {index}"))
+        let mut s = scenario::from_value(&value, &format!("case {index}"))
             .unwrap_or_else(|e| panic!("case {index}: the exported scenario is refused: {e}"));
         let mut answers = Vec::new();
         for (slot, formulation) in [Formulation::Continuous, ADAPTIVE].into_iter().enumerate() {

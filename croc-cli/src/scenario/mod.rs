@@ -325,14 +325,16 @@ pub fn parse(text: &str, is_json: bool, file: &str) -> Result<Scenario, Scenario
 
 /// Validates a scenario given as a JSON value (what a host language builds
 /// from its own dicts and arrays, without writing text first); errors name
-/// the field, or `file` for the top level.
-pub fn from_value(value: serde_json::Value, file: &str) -> Result<Scenario, ScenarioError> {
+/// the field, or `file` for the top level. Read through a reference: a
+/// host that keeps the value (the Python package keeps its document) does
+/// not copy it.
+pub fn from_value(value: &serde_json::Value, file: &str) -> Result<Scenario, ScenarioError> {
     if !value.is_object() {
         return Err(ScenarioError::new(
             file,
             format!(
                 "the top level must be an object {{ \"schema\": 1, ... }}, found {}",
-                json_kind(&value)
+                json_kind(value)
             ),
         ));
     }
