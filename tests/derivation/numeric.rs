@@ -259,9 +259,18 @@ fn a_curve_split_in_one_pass_is_the_curve_on_each_side() {
                 let on_left = bezier(&whole_at, s * u);
                 let on_right = bezier(&whole_at, s + (1.0 - s) * u);
                 assert_close(&bezier(&left_at, u), &on_left, 1e-12, scale, &what("left"));
-                assert_close(&bezier(&right_at, u), &on_right, 1e-12, scale, &what("right"));
+                assert_close(
+                    &bezier(&right_at, u),
+                    &on_right,
+                    1e-12,
+                    scale,
+                    &what("right"),
+                );
             }
-            for (piece, cut) in [(&left, whole.segment(0.0, s)), (&right, whole.segment(s, 1.0))] {
+            for (piece, cut) in [
+                (&left, whole.segment(0.0, s)),
+                (&right, whole.segment(s, 1.0)),
+            ] {
                 for (a, b) in piece.iter().zip(cut.iter()) {
                     assert_close(&a.at(&y), &b.at(&y), 1e-12, scale, v.name());
                 }

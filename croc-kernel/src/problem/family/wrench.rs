@@ -331,7 +331,8 @@ impl<F: Real> Remainder<F> {
             return;
         }
         let rest = self.forms.get_or_insert(*whole);
-        // `from <= a < b <= 1` here, so no division by zero.
+        // `from < 1` always, and `a <= b < 1` where `1 - a` divides: no
+        // division by zero.
         if a > self.from {
             rest.restrict((a - self.from) / (F::ONE - self.from), F::ONE);
             self.from = a;
