@@ -208,13 +208,13 @@ fn stance_at(rng: &mut ChaCha8Rng, class: Class, scale: Option<f64>) -> Vec<Cont
         .collect()
 }
 
-/// The kernel's f64 cone of `contacts` and its gap from the exact cone of
-/// its generators (`None`: not full-dimensional, or the kernel refused
-/// the stance).
-fn measure(
-    contacts: &[Contact<'_, f64>],
-    ws: &mut ConeWorkspace<f64, 8192>,
-    h: &mut HalfSpaces<f64, 1024>,
+/// The kernel's cone of `contacts` (in f64 or f32) and its gap from the
+/// exact cone of its generators, both taken at their exact values (`None`:
+/// not full-dimensional, or the kernel refused the stance).
+fn measure<F: croc_kernel::Real>(
+    contacts: &[Contact<'_, F>],
+    ws: &mut ConeWorkspace<F, 8192>,
+    h: &mut HalfSpaces<F, 1024>,
 ) -> Option<(Gap, usize)> {
     if let Err(e) = wrench_cone(contacts, ws, h) {
         eprintln!("refused: {e}");
@@ -223,8 +223,14 @@ fn measure(
     if h.dimension != 6 {
         return None;
     }
-    let g = generators(&contact_points(contacts).ok()?);
-    gap(h.rows(), g.as_slice()).map(|gap| (gap, h.rows().len()))
+    let wide = |v: &[F; 6]| v.map(F::to_f64);
+    let g: Vec<[f64; 6]> = generators(&contact_points(contacts).ok()?)
+        .as_slice()
+        .iter()
+        .map(wide)
+        .collect();
+    let rows: Vec<[f64; 6]> = h.rows().iter().map(wide).collect();
+    gap(&rows, &g).map(|gap| (gap, rows.len()))
 }
 
 /// The worst gaps over `count` stances of each class, from `seed`.
@@ -352,7 +358,7 @@ fn scales() {
     for class in [Class::NearlyCoplanar, Class::NearlyParallel] {
         for scale in [0.0, 1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
             let mut rng = rng(3536);
-            let (mut sound, mut complete, mut measured) = (f64::NEG_INFINITY, f64::NEG_INFINITY, 0);
+            let mut worst = Worst::new();
             for case in 0..12 {
                 let contacts = stance_at(&mut rng, class, Some(scale));
                 let Some((gap, rows)) = measure(&contacts, &mut ws, &mut h) else {
@@ -369,10 +375,13 @@ fn scales() {
                         gap.completeness
                     );
                 }
-                measured += 1;
-                sound = sound.max(gap.soundness);
-                complete = complete.max(gap.completeness);
+                worst.add(Some(gap));
             }
+            let Worst {
+                sound,
+                complete,
+                measured,
+            } = worst;
             eprintln!(
                 "{class:?} at {scale:.0e}: {measured} of 12 measured; worst soundness \
                  {sound:.2e}, completeness {complete:.2e}"
@@ -400,30 +409,6 @@ fn narrowed_contacts(contacts: &[Contact<'static, f64>]) -> Vec<Contact<'static,
         .iter()
         .map(|c| converted(c, |x| x as f32))
         .collect()
-}
-
-/// The kernel's f32 cone of `contacts` and its gap from the exact cone of
-/// its (f32) generators, as [`measure`] does in f64.
-fn measure_f32(
-    contacts: &[Contact<'_, f32>],
-    ws: &mut ConeWorkspace<f32, 8192>,
-    h: &mut HalfSpaces<f32, 1024>,
-) -> Option<(Gap, usize)> {
-    if let Err(e) = wrench_cone(contacts, ws, h) {
-        eprintln!("f32 refused: {e}");
-        return None;
-    }
-    if h.dimension != 6 {
-        return None;
-    }
-    let points = contact_points(contacts).ok()?;
-    let g: Vec<[f64; 6]> = generators(&points)
-        .as_slice()
-        .iter()
-        .map(|c| c.map(f64::from))
-        .collect();
-    let rows: Vec<[f64; 6]> = h.rows().iter().map(|r| r.map(f64::from)).collect();
-    gap(&rows, &g).map(|gap| (gap, h.rows().len()))
 }
 
 /// The f64 cone of the f32 `contacts` (widened exactly), its rows rounded
@@ -491,7 +476,7 @@ fn f32_against_narrowed(
     let (mut single, mut narrowed) = (Worst::new(), Worst::new());
     for _ in 0..count {
         let contacts = narrowed_contacts(&draw());
-        single.add(measure_f32(&contacts, &mut ws, &mut h).map(|(gap, _)| gap));
+        single.add(measure(&contacts, &mut ws, &mut h).map(|(gap, _)| gap));
         narrowed.add(measure_narrowed(&contacts, &mut wide_ws, &mut wide_h));
     }
     eprintln!(
